@@ -1,0 +1,241 @@
+mod common;
+
+use petgraph::graph::{DiGraph, NodeIndex};
+use proptest::prelude::*;
+use star_roadnet::*;
+use std::collections::HashMap;
+
+fn load_grid(via: bool) -> RoadNetwork {
+    RoadNetwork::from_xml("grid.net.xml", &common::grid_net(3, 4, via), VehicleClass::TAXI).expect("grid loads")
+}
+
+/// Independent shortest times: petgraph's Dijkstra over an explicitly built line graph where
+/// the weight of (u → v) is u's traversal time plus the junction time.
+fn independent_times(net: &RoadNetwork) -> Vec<Vec<f64>> {
+    let n = net.edges().len();
+    let mut g = DiGraph::<(), f64>::new();
+    let nodes: Vec<NodeIndex> = (0..n).map(|_| g.add_node(())).collect();
+    let via_time = |c: &Connection| c.via.map_or(0.0, |(len, speed)| len / speed);
+    for c in net.connections() {
+        let w = net.edge(c.from).length_m / net.edge(c.from).speed_mps + via_time(c);
+        g.add_edge(nodes[c.from.index()], nodes[c.to.index()], w);
+    }
+    (0..n)
+        .map(|a| {
+            let mut row = vec![f64::INFINITY; n];
+            for c in net.connections().iter().filter(|c| c.from.index() == a) {
+                let dist = petgraph::algo::dijkstra(&g, nodes[c.to.index()], None, |e| *e.weight());
+                for (node, d) in dist {
+                    row[node.index()] = row[node.index()].min(via_time(c) + d);
+                }
+            }
+            row
+        })
+        .collect()
+}
+
+#[test]
+fn shortest_times_match_an_independent_dijkstra() {
+    for via in [false, true] {
+        let net = load_grid(via);
+        let expected = independent_times(&net);
+        let table = TravelTimeTable::build(&net, net.free_flow()).unwrap();
+        for a in 0..net.edges().len() {
+            for b in 0..net.edges().len() {
+                let got = table.edge_to_edge_s(EdgeIdx(a as u32), EdgeIdx(b as u32)).map_or(f64::INFINITY, f64::from);
+                assert!((got - expected[a][b]).abs() < 1e-3, "via={via} {a}->{b}: {got} vs {}", expected[a][b]);
+            }
+        }
+    }
+}
+
+#[test]
+fn reversed_paths_take_the_same_time_on_a_symmetric_network() {
+    let net = load_grid(false);
+    let table = TravelTimeTable::build(&net, net.free_flow()).unwrap();
+    let reverse: HashMap<EdgeIdx, EdgeIdx> = net
+        .edges()
+        .iter()
+        .enumerate()
+        .map(|(i, e)| {
+            let twin = net.edges().iter().position(|t| t.from_junction == e.to_junction && t.to_junction == e.from_junction);
+            (EdgeIdx(i as u32), EdgeIdx(twin.expect("every street is two-way") as u32))
+        })
+        .collect();
+    for a in 0..net.edges().len() as u32 {
+        for b in 0..net.edges().len() as u32 {
+            let (a, b) = (EdgeIdx(a), EdgeIdx(b));
+            if a == b || reverse[&a] == b {
+                continue;
+            }
+            // end of a → start of b  mirrors  end of rev(b) → start of rev(a).
+            let forward = table.edge_to_edge_s(a, b).unwrap();
+            let backward = table.edge_to_edge_s(reverse[&b], reverse[&a]).unwrap();
+            assert!((forward - backward).abs() < 1e-3, "{a:?}->{b:?}: {forward} vs {backward}");
+        }
+    }
+}
+
+#[test]
+fn route_follows_arcs_and_agrees_with_the_table() {
+    let net = load_grid(true);
+    let weights = net.free_flow();
+    let table = TravelTimeTable::build(&net, weights.clone()).unwrap();
+    for (a, b) in [(0u32, 5u32), (3, 17), (10, 10), (21, 2)] {
+        let (a, b) = (EdgeIdx(a), EdgeIdx(b));
+        let route = net.route(&weights, a, b).expect("grid is strongly connected");
+        assert_eq!(route.edges.first(), Some(&a));
+        assert_eq!(route.edges.last(), Some(&b));
+        for w in route.edges.windows(2) {
+            assert!(net.arcs(w[0]).iter().any(|arc| arc.to == w[1]), "{:?} does not lead to {:?}", w[0], w[1]);
+        }
+        assert!((route.time_s - f64::from(table.edge_to_edge_s(a, b).unwrap())).abs() < 1e-3);
+        assert!((route.co2_g - f64::from(table.edge_to_edge_co2_g(a, b).unwrap())).abs() < 1e-2);
+    }
+}
+
+#[test]
+fn live_travel_times_change_routes_and_co2() {
+    let net = load_grid(false);
+    let free = TravelTimeTable::build(&net, net.free_flow()).unwrap();
+    let (a, b) = (EdgeIdx(0), EdgeIdx(9));
+    let route = net.route(&net.free_flow(), a, b).unwrap();
+    // Jam the middle of the fastest path: the time must rise, never fall.
+    let jammed_edge = route.edges[route.edges.len() / 2];
+    let live = EdgeWeights::with_live_times(&net, &[(jammed_edge, 10_000.0)]).unwrap();
+    let jammed = TravelTimeTable::build(&net, live).unwrap();
+    assert!(jammed.edge_to_edge_s(a, b).unwrap() > free.edge_to_edge_s(a, b).unwrap());
+    assert!(EdgeWeights::with_live_times(&net, &[(jammed_edge, -1.0)]).is_err());
+}
+
+#[test]
+fn position_travel_time_adds_partial_edges() {
+    let net = load_grid(false);
+    let table = TravelTimeTable::build(&net, net.free_flow()).unwrap();
+    let e = EdgeIdx(0);
+    let edge = net.edge(e);
+    let t = edge.free_flow_time_s();
+    // Ahead on the same edge: just the stretch between.
+    let ahead = net.travel_time(&table, (e, 0.0), (e, edge.length_m / 2.0)).unwrap();
+    assert!((ahead - t / 2.0).abs() < 1e-6);
+    // Behind on the same edge: around the shortest loop.
+    let behind = net.travel_time(&table, (e, edge.length_m / 2.0), (e, 0.0)).unwrap();
+    let loop_time = f64::from(table.edge_to_edge_s(e, e).unwrap());
+    assert!((behind - (t / 2.0 + loop_time)).abs() < 1e-3);
+}
+
+#[test]
+fn malformed_networks_name_file_line_and_element() {
+    let good = common::grid_net(2, 2, false);
+    let bad_length = good.replacen("length=\"", "length=\"x", 1);
+    let err = RoadNetwork::from_xml("bad.net.xml", &bad_length, VehicleClass::TAXI).unwrap_err().to_string();
+    assert!(err.starts_with("bad.net.xml:5: <lane id=\"E0_0\">"), "{err}");
+    assert!(err.contains("'length'"), "{err}");
+
+    let missing_from = good.replacen("from=\"J0_0\" ", "", 1);
+    let err = RoadNetwork::from_xml("bad.net.xml", &missing_from, VehicleClass::TAXI).unwrap_err().to_string();
+    assert!(err.contains("<edge id=\"E0\">") && err.contains("missing attribute 'from'"), "{err}");
+
+    let unknown_edge = good.replacen("<connection from=\"E0\"", "<connection from=\"nowhere\"", 1);
+    let err = RoadNetwork::from_xml("bad.net.xml", &unknown_edge, VehicleClass::TAXI).unwrap_err().to_string();
+    assert!(err.contains("<connection>") && err.contains("unknown 'from' edge 'nowhere'"), "{err}");
+
+    let broken_xml = good.replacen("</edge>", "</edgy>", 1);
+    let err = RoadNetwork::from_xml("bad.net.xml", &broken_xml, VehicleClass::TAXI).unwrap_err();
+    assert!(matches!(err, NetworkError::Xml { line: 6, .. }), "{err}");
+
+    let err = RoadNetwork::from_xml("routes.xml", "<routes/>", VehicleClass::TAXI).unwrap_err().to_string();
+    assert!(err.contains("no <net> element"), "{err}");
+
+    let err = RoadNetwork::load("/nonexistent/x.net.xml").unwrap_err().to_string();
+    assert!(err.contains("/nonexistent/x.net.xml"), "{err}");
+}
+
+#[test]
+fn nearest_edge_finds_the_edge_under_a_point() {
+    let net = load_grid(false);
+    for (i, edge) in net.edges().iter().enumerate() {
+        let mid = edge.midpoint();
+        let (found, offset) = net.nearest_edge(mid).unwrap();
+        // Both directions of a street share its geometry here, so either may come back.
+        let f = net.edge(found);
+        assert!(found.index() == i || (f.from_junction == edge.to_junction && f.to_junction == edge.from_junction));
+        assert!((offset - f.length_m / 2.0).abs() < 1e-6, "{offset} vs {}", f.length_m / 2.0);
+    }
+}
+
+#[test]
+fn regions_partition_the_grid_deterministically() {
+    let net = load_grid(false);
+    let a = Regions::kmeans(&net, 4, 7).unwrap();
+    let b = Regions::kmeans(&net, 4, 7).unwrap();
+    assert_eq!(a.count(), 4);
+    for r in a.iter() {
+        assert!(!a.members(r).is_empty());
+        assert_eq!(a.members(r), b.members(r));
+        assert_eq!(a.of_edge(a.representative_edge(r)), Some(r));
+    }
+    assert_eq!(a.iter().map(|r| a.members(r).len()).sum::<usize>(), net.edges().len());
+    assert!(Regions::kmeans(&net, 0, 7).is_err());
+    assert!(Regions::kmeans(&net, 10_000, 7).is_err());
+}
+
+fn check_real_network(net: &RoadNetwork, orig_boundary: [f64; 4]) {
+    let summary = net.summary();
+    assert!(summary.main_component_edges > summary.routable_edges / 2, "{summary}");
+    let regions = Regions::kmeans(net, Regions::DEFAULT_COUNT, 42).unwrap();
+    assert_eq!(regions.count(), 13);
+    for r in regions.iter() {
+        assert!(!regions.members(r).is_empty(), "region {r:?} is empty");
+    }
+    // Every junction of the network lies inside the origBoundary it declares (lon/lat), within ~100 m.
+    let [lon0, lat0, lon1, lat1] = orig_boundary;
+    for j in net.junctions().iter().step_by(50) {
+        let ll = net.to_lon_lat(j.position).unwrap();
+        assert!((lon0 - 1e-3..=lon1 + 1e-3).contains(&ll.lon) && (lat0 - 1e-3..=lat1 + 1e-3).contains(&ll.lat), "{ll:?}");
+        let back = net.from_lon_lat(ll).unwrap();
+        assert!((back.x - j.position.x).abs() < 0.01 && (back.y - j.position.y).abs() < 0.01);
+    }
+    // Main-component edges reach each other.
+    let lazy = LazyTravelTimes::new(net, net.free_flow());
+    let main: Vec<EdgeIdx> =
+        (0..net.edges().len() as u32).map(EdgeIdx).filter(|e| net.edge(*e).in_main_component).collect();
+    for w in main.chunks(main.len() / 20).map(|c| c[0]).collect::<Vec<_>>().windows(2) {
+        assert!(lazy.edge_to_edge_s(w[0], w[1]).is_some());
+    }
+}
+
+#[test]
+fn loads_lower_manhattan() {
+    let Some(path) = common::lower_manhattan() else { return };
+    let net = RoadNetwork::load(&path).unwrap();
+    assert_eq!(net.edges().len(), 5299);
+    check_real_network(&net, [-74.021132, 40.681790, -73.954072, 40.750307]);
+}
+
+#[test]
+fn loads_sumo_berlin() {
+    let Some(path) = common::berlin() else { return };
+    let net = RoadNetwork::load(&path).unwrap();
+    // Mostly footpaths and rail: taxis may use about 740 of its 1,943 normal edges.
+    assert_eq!(net.edges().len(), 1943, "{}", net.summary());
+    assert!(net.summary().routable_edges > 500, "{}", net.summary());
+    check_real_network(&net, [13.453860, 52.424406, 13.575739, 52.459757]);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+    /// The lazy oracle, the all-pairs table and a fresh single-pair search agree.
+    #[test]
+    fn oracles_agree(a in 0u32..34, b in 0u32..34, jam in 1.0f64..50.0) {
+        let net = load_grid(true);
+        let live = EdgeWeights::with_live_times(&net, &[(EdgeIdx(3), jam * 20.0)]).unwrap();
+        let table = TravelTimeTable::build(&net, live.clone()).unwrap();
+        let lazy = LazyTravelTimes::new(&net, live.clone());
+        let (a, b) = (EdgeIdx(a), EdgeIdx(b));
+        prop_assert_eq!(table.edge_to_edge_s(a, b), lazy.edge_to_edge_s(a, b));
+        prop_assert_eq!(table.edge_to_edge_co2_g(a, b), lazy.edge_to_edge_co2_g(a, b));
+        let route = net.route(&live, a, b).unwrap();
+        prop_assert!((route.time_s - f64::from(table.edge_to_edge_s(a, b).unwrap())).abs() < 1e-3);
+    }
+}

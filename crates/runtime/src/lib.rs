@@ -1,0 +1,16 @@
+//! What every STAR service shares: typed server settings, telemetry, the gRPC server
+//! bootstrap (health, reflection, deadlines, load shedding, graceful shutdown) and a test
+//! helper that runs a service on `127.0.0.1:0`.
+
+mod layers;
+mod server;
+mod shutdown;
+mod telemetry;
+
+pub use layers::{DeadlineLayer, GrpcErrorLayer, RpcTraceLayer, inject_trace_context};
+pub use server::{GrpcServer, ServerSettings, TestServer, spawn_test_server};
+pub use shutdown::shutdown_signal;
+pub use telemetry::{LogFormat, TelemetryGuard, TelemetrySettings, init_telemetry};
+
+/// Exit code for bad configuration (sysexits EX_USAGE / EX_CONFIG family).
+pub const EXIT_BAD_CONFIG: i32 = 64;

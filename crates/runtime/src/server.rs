@@ -1,0 +1,193 @@
+//! The gRPC server every service runs: health, reflection, the tower stack, graceful drain.
+use crate::layers::{DeadlineLayer, GrpcErrorLayer, RpcTraceLayer};
+use anyhow::Context as _;
+use std::future::Future;
+use std::net::SocketAddr;
+use std::time::Duration;
+use tokio::net::TcpListener;
+use tokio::sync::oneshot;
+use tonic::service::Routes;
+use tonic::transport::Server;
+use tonic_health::ServingStatus;
+use tonic_health::server::HealthReporter;
+use tower::ServiceBuilder;
+use tower::limit::GlobalConcurrencyLimitLayer;
+use tower::load_shed::LoadShedLayer;
+
+pub const DEFAULT_REQUEST_TIMEOUT_MS: u64 = 5_000;
+pub const DEFAULT_MAX_CONCURRENT_REQUESTS: usize = 256;
+pub const DEFAULT_SHUTDOWN_GRACE_MS: u64 = 10_000;
+
+/// Limits of the server stack, shared by every service.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ServerSettings {
+    /// Deadline for a call without its own `grpc-timeout` (and upper bound for those with one).
+    #[arg(long, env = "STAR_REQUEST_TIMEOUT_MS", default_value_t = DEFAULT_REQUEST_TIMEOUT_MS)]
+    pub request_timeout_ms: u64,
+    /// Calls handled at once across all connections; more are shed with RESOURCE_EXHAUSTED.
+    #[arg(long, env = "STAR_MAX_CONCURRENT_REQUESTS", default_value_t = DEFAULT_MAX_CONCURRENT_REQUESTS)]
+    pub max_concurrent_requests: usize,
+    /// Time in-flight calls get to finish after SIGTERM/SIGINT.
+    #[arg(long, env = "STAR_SHUTDOWN_GRACE_MS", default_value_t = DEFAULT_SHUTDOWN_GRACE_MS)]
+    pub shutdown_grace_ms: u64,
+}
+
+impl Default for ServerSettings {
+    fn default() -> Self {
+        Self {
+            request_timeout_ms: DEFAULT_REQUEST_TIMEOUT_MS,
+            max_concurrent_requests: DEFAULT_MAX_CONCURRENT_REQUESTS,
+            shutdown_grace_ms: DEFAULT_SHUTDOWN_GRACE_MS,
+        }
+    }
+}
+
+impl ServerSettings {
+    pub fn validate(&self) -> anyhow::Result<()> {
+        anyhow::ensure!(self.request_timeout_ms > 0, "--request-timeout-ms must be > 0");
+        anyhow::ensure!(self.max_concurrent_requests > 0, "--max-concurrent-requests must be > 0");
+        Ok(())
+    }
+}
+
+/// A bound, not yet serving, gRPC server. Binding first lets callers learn the port
+/// (`127.0.0.1:0`) before serving, with no race.
+#[derive(Debug)]
+pub struct GrpcServer {
+    listener: TcpListener,
+    settings: ServerSettings,
+}
+
+impl GrpcServer {
+    pub async fn bind(addr: SocketAddr, settings: ServerSettings) -> anyhow::Result<Self> {
+        settings.validate()?;
+        let listener = TcpListener::bind(addr).await.with_context(|| format!("failed to bind {addr}"))?;
+        Ok(Self { listener, settings })
+    }
+
+    pub fn local_addr(&self) -> SocketAddr {
+        self.listener.local_addr().expect("a bound listener has an address")
+    }
+
+    /// Serves `routes` plus health and reflection until `shutdown` resolves, then reports
+    /// NOT_SERVING, stops accepting, and gives in-flight calls the grace period.
+    /// `service_names` are the fully qualified names health reports on.
+    pub async fn serve(
+        self,
+        routes: Routes,
+        service_names: &[&str],
+        shutdown: impl Future<Output = ()> + Send + 'static,
+    ) -> anyhow::Result<()> {
+        let (reporter, health_service) = tonic_health::server::health_reporter();
+        set_status(&reporter, service_names, ServingStatus::Serving).await;
+        let reflection = tonic_reflection::server::Builder::configure()
+            .register_encoded_file_descriptor_set(star_proto::FILE_DESCRIPTOR_SET)
+            .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+            .build_v1()
+            .context("failed to build the reflection service")?;
+        let routes = routes.add_service(health_service).add_service(reflection);
+        let stack = ServiceBuilder::new()
+            .layer(RpcTraceLayer)
+            .layer(GrpcErrorLayer)
+            .layer(LoadShedLayer::new())
+            .layer(GlobalConcurrencyLimitLayer::new(self.settings.max_concurrent_requests))
+            .layer(DeadlineLayer::new(Duration::from_millis(self.settings.request_timeout_ms)));
+
+        let addr = self.local_addr();
+        let (draining_tx, draining_rx) = oneshot::channel::<()>();
+        let names: Vec<String> = service_names.iter().map(|s| (*s).to_owned()).collect();
+        let health = reporter.clone();
+        let signal = async move {
+            shutdown.await;
+            let names: Vec<&str> = names.iter().map(String::as_str).collect();
+            set_status(&health, &names, ServingStatus::NotServing).await;
+            tracing::info!("draining in-flight calls");
+            let _ = draining_tx.send(());
+        };
+        tracing::info!(%addr, services = ?service_names, "serving gRPC");
+        let server = Server::builder()
+            .layer(stack)
+            .add_routes(routes)
+            .serve_with_incoming_shutdown(tokio_stream::wrappers::TcpListenerStream::new(self.listener), signal);
+        let grace = Duration::from_millis(self.settings.shutdown_grace_ms);
+        let drain_deadline = async move {
+            if draining_rx.await.is_ok() {
+                tokio::time::sleep(grace).await;
+            } else {
+                std::future::pending::<()>().await;
+            }
+        };
+        tokio::select! {
+            result = server => result.context("gRPC server failed")?,
+            () = drain_deadline => tracing::warn!(?grace, "drain deadline passed; dropping remaining calls"),
+        }
+        tracing::info!("server stopped");
+        Ok(())
+    }
+}
+
+async fn set_status(reporter: &HealthReporter, names: &[&str], status: ServingStatus) {
+    // "" is the whole server, what `grpc_health_probe` asks by default.
+    reporter.set_service_status("", status).await;
+    for name in names {
+        reporter.set_service_status(*name, status).await;
+    }
+}
+
+/// A service running on `127.0.0.1:<ephemeral>` for tests; stops when dropped.
+#[derive(Debug)]
+pub struct TestServer {
+    pub addr: SocketAddr,
+    shutdown: Option<oneshot::Sender<()>>,
+    handle: Option<tokio::task::JoinHandle<anyhow::Result<()>>>,
+}
+
+impl TestServer {
+    pub fn url(&self) -> String {
+        format!("http://{}", self.addr)
+    }
+
+    pub async fn channel(&self) -> anyhow::Result<tonic::transport::Channel> {
+        Ok(tonic::transport::Endpoint::from_shared(self.url())?.connect().await?)
+    }
+
+    /// Graceful stop, as on SIGTERM; returns the server's result.
+    pub async fn stop(mut self) -> anyhow::Result<()> {
+        if let Some(tx) = self.shutdown.take() {
+            let _ = tx.send(());
+        }
+        match self.handle.take() {
+            Some(handle) => handle.await.context("server task panicked")?,
+            None => Ok(()),
+        }
+    }
+}
+
+impl Drop for TestServer {
+    fn drop(&mut self) {
+        if let Some(tx) = self.shutdown.take() {
+            let _ = tx.send(());
+        }
+    }
+}
+
+/// Binds `127.0.0.1:0` and serves `routes` in a background task.
+pub async fn spawn_test_server(
+    routes: Routes,
+    service_names: &[&str],
+    settings: ServerSettings,
+) -> anyhow::Result<TestServer> {
+    let server = GrpcServer::bind(([127, 0, 0, 1], 0).into(), settings).await?;
+    let addr = server.local_addr();
+    let (tx, rx) = oneshot::channel::<()>();
+    let names: Vec<String> = service_names.iter().map(|s| (*s).to_owned()).collect();
+    let handle = tokio::spawn(async move {
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        server
+            .serve(routes, &names, async {
+                let _ = rx.await;
+            })
+            .await
+    });
+    Ok(TestServer { addr, shutdown: Some(tx), handle: Some(handle) })
+}
