@@ -1,0 +1,49 @@
+//! `star`: one binary, a subcommand per service or tool.
+use clap::{Parser, Subcommand};
+use star_runtime::{EXIT_BAD_CONFIG, TelemetrySettings, init_telemetry};
+
+mod network;
+mod sim;
+
+#[derive(Debug, Parser)]
+#[command(name = "star", version, about = "STAR fleet control for autonomous ride-pooling fleets")]
+struct Cli {
+    #[command(flatten)]
+    telemetry: TelemetrySettings,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Run the simulation on a scenario (default: the built-in Manhattan-like grid).
+    Sim(sim::SimArgs),
+    /// Load a SUMO network and print what the router, regions and projection see.
+    Network(network::NetworkArgs),
+}
+
+fn main() {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if e.use_stderr() => {
+            let _ = e.print();
+            std::process::exit(EXIT_BAD_CONFIG);
+        }
+        Err(e) => e.exit(),
+    };
+    let _telemetry = match init_telemetry(&cli.telemetry, "star") {
+        Ok(guard) => guard,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::exit(EXIT_BAD_CONFIG);
+        }
+    };
+    let result = match cli.command {
+        Command::Sim(args) => sim::run(args),
+        Command::Network(args) => network::run(args),
+    };
+    if let Err(e) = result {
+        eprintln!("error: {e:#}");
+        std::process::exit(1);
+    }
+}

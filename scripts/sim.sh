@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# The run command of the README: installs SUMO if missing, builds, runs `star sim` on the
+# built-in default scenario (extra arguments go to `star sim`).
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+scripts/bootstrap.sh sumo
+# shellcheck source=/dev/null
+source .star-env
+cargo run --release --locked --bin star -- sim "$@"
