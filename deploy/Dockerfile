@@ -1,0 +1,17 @@
+# One image for every `star` subcommand. SUMO comes from PyPI (eclipse-sumo), like the
+# bootstrap does natively; no system protoc is needed (protox compiles the protos).
+FROM rust:1.95-bookworm AS build
+WORKDIR /src
+COPY . .
+RUN cargo build --release --locked --bin star
+
+FROM debian:bookworm-slim
+RUN apt-get update -qq \
+    && apt-get install -y -qq --no-install-recommends python3 python3-venv ca-certificates \
+    && rm -rf /var/lib/apt/lists/* \
+    && python3 -m venv /opt/sumo \
+    && /opt/sumo/bin/pip install -q eclipse-sumo==1.28.0
+ENV SUMO_HOME=/opt/sumo/lib/python3.11/site-packages/sumo
+COPY --from=build /src/target/release/star /usr/local/bin/star
+WORKDIR /work
+ENTRYPOINT ["star"]
