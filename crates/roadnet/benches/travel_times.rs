@@ -36,7 +36,7 @@ fn sum_queries(oracle: &impl TravelTimeOracle, pairs: &[(EdgeIdx, EdgeIdx)]) -> 
 fn figures(c: &mut Criterion) {
     let path = network_path();
     let started = Instant::now();
-    let net = RoadNetwork::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    let net = std::sync::Arc::new(RoadNetwork::load(&path).unwrap_or_else(|e| panic!("{e}")));
     let load = started.elapsed();
     println!("network: {}", net.summary());
     println!("load: {:.3} s", load.as_secs_f64());
@@ -57,7 +57,7 @@ fn figures(c: &mut Criterion) {
         (build + table_queries).as_micros() as f64 / QUERIES as f64,
     );
 
-    let lazy = LazyTravelTimes::new(&net, net.free_flow());
+    let lazy = LazyTravelTimes::new(std::sync::Arc::clone(&net), net.free_flow());
     let started = Instant::now();
     black_box(sum_queries(&lazy, &pairs));
     let cold = started.elapsed();
@@ -75,7 +75,7 @@ fn figures(c: &mut Criterion) {
     // A dispatch step's pattern: 1,000 vehicle positions and 300 requests (600 stops).
     let step_sources: Vec<EdgeIdx> = random_pairs(&net, 1_600, 2).into_iter().map(|p| p.0).collect();
     let step_queries = random_pairs(&net, QUERIES, 3);
-    let lazy = LazyTravelTimes::new(&net, net.free_flow());
+    let lazy = LazyTravelTimes::new(std::sync::Arc::clone(&net), net.free_flow());
     let started = Instant::now();
     lazy.prepare(&step_sources);
     let prepare = started.elapsed();

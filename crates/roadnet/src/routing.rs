@@ -285,26 +285,27 @@ struct Row {
 
 /// Rows computed on first use and kept: memory grows only with the sources actually queried,
 /// so it scales to networks where an all-pairs table does not fit. Lock-free reads.
-pub struct LazyTravelTimes<'n> {
-    net: &'n RoadNetwork,
+pub struct LazyTravelTimes {
+    net: std::sync::Arc<RoadNetwork>,
     weights: EdgeWeights,
     rows: Vec<OnceLock<Row>>,
 }
 
-impl std::fmt::Debug for LazyTravelTimes<'_> {
+impl std::fmt::Debug for LazyTravelTimes {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("LazyTravelTimes").field("rows_computed", &self.rows_computed()).finish()
     }
 }
 
-impl<'n> LazyTravelTimes<'n> {
-    pub fn new(net: &'n RoadNetwork, weights: EdgeWeights) -> Self {
-        Self { net, weights, rows: (0..net.edges().len()).map(|_| OnceLock::new()).collect() }
+impl LazyTravelTimes {
+    pub fn new(net: std::sync::Arc<RoadNetwork>, weights: EdgeWeights) -> Self {
+        let rows = (0..net.edges().len()).map(|_| OnceLock::new()).collect();
+        Self { net, weights, rows }
     }
 
     fn row(&self, source: EdgeIdx) -> &Row {
         self.rows[source.index()].get_or_init(|| {
-            let (t, c) = dijkstra_from(self.net, &self.weights, source);
+            let (t, c) = dijkstra_from(&self.net, &self.weights, source);
             Row { time_s: t.into_boxed_slice(), co2_g: c.into_boxed_slice() }
         })
     }
@@ -321,7 +322,7 @@ impl<'n> LazyTravelTimes<'n> {
     }
 }
 
-impl TravelTimeOracle for LazyTravelTimes<'_> {
+impl TravelTimeOracle for LazyTravelTimes {
     fn weights(&self) -> &EdgeWeights {
         &self.weights
     }

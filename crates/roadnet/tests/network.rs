@@ -180,7 +180,7 @@ fn regions_partition_the_grid_deterministically() {
     assert!(Regions::kmeans(&net, 10_000, 7).is_err());
 }
 
-fn check_real_network(net: &RoadNetwork, orig_boundary: [f64; 4]) {
+fn check_real_network(net: &std::sync::Arc<RoadNetwork>, orig_boundary: [f64; 4]) {
     let summary = net.summary();
     assert!(summary.main_component_edges > summary.routable_edges / 2, "{summary}");
     let regions = Regions::kmeans(net, Regions::DEFAULT_COUNT, 42).unwrap();
@@ -197,7 +197,7 @@ fn check_real_network(net: &RoadNetwork, orig_boundary: [f64; 4]) {
         assert!((back.x - j.position.x).abs() < 0.01 && (back.y - j.position.y).abs() < 0.01);
     }
     // Main-component edges reach each other.
-    let lazy = LazyTravelTimes::new(net, net.free_flow());
+    let lazy = LazyTravelTimes::new(std::sync::Arc::clone(net), net.free_flow());
     let main: Vec<EdgeIdx> =
         (0..net.edges().len() as u32).map(EdgeIdx).filter(|e| net.edge(*e).in_main_component).collect();
     for w in main.chunks(main.len() / 20).map(|c| c[0]).collect::<Vec<_>>().windows(2) {
@@ -208,7 +208,7 @@ fn check_real_network(net: &RoadNetwork, orig_boundary: [f64; 4]) {
 #[test]
 fn loads_lower_manhattan() {
     let Some(path) = common::lower_manhattan() else { return };
-    let net = RoadNetwork::load(&path).unwrap();
+    let net = std::sync::Arc::new(RoadNetwork::load(&path).unwrap());
     assert_eq!(net.edges().len(), 5299);
     check_real_network(&net, [-74.021132, 40.681790, -73.954072, 40.750307]);
 }
@@ -216,7 +216,7 @@ fn loads_lower_manhattan() {
 #[test]
 fn loads_sumo_berlin() {
     let Some(path) = common::berlin() else { return };
-    let net = RoadNetwork::load(&path).unwrap();
+    let net = std::sync::Arc::new(RoadNetwork::load(&path).unwrap());
     // Mostly footpaths and rail: taxis may use about 740 of its 1,943 normal edges.
     assert_eq!(net.edges().len(), 1943, "{}", net.summary());
     assert!(net.summary().routable_edges > 500, "{}", net.summary());
@@ -228,10 +228,10 @@ proptest! {
     /// The lazy oracle, the all-pairs table and a fresh single-pair search agree.
     #[test]
     fn oracles_agree(a in 0u32..34, b in 0u32..34, jam in 1.0f64..50.0) {
-        let net = load_grid(true);
+        let net = std::sync::Arc::new(load_grid(true));
         let live = EdgeWeights::with_live_times(&net, &[(EdgeIdx(3), jam * 20.0)]).unwrap();
         let table = TravelTimeTable::build(&net, live.clone()).unwrap();
-        let lazy = LazyTravelTimes::new(&net, live.clone());
+        let lazy = LazyTravelTimes::new(std::sync::Arc::clone(&net), live.clone());
         let (a, b) = (EdgeIdx(a), EdgeIdx(b));
         prop_assert_eq!(table.edge_to_edge_s(a, b), lazy.edge_to_edge_s(a, b));
         prop_assert_eq!(table.edge_to_edge_co2_g(a, b), lazy.edge_to_edge_co2_g(a, b));
