@@ -2,6 +2,7 @@
 use clap::{Parser, Subcommand};
 use star_runtime::{EXIT_BAD_CONFIG, TelemetrySettings, init_telemetry};
 
+mod dispatcher;
 mod network;
 mod sim;
 
@@ -20,6 +21,12 @@ enum Command {
     Sim(sim::SimArgs),
     /// Load a SUMO network and print what the router, regions and projection see.
     Network(network::NetworkArgs),
+    /// Serve the Dispatcher gRPC service.
+    Dispatcher(dispatcher::DispatcherArgs),
+}
+
+fn tokio_main(service: impl std::future::Future<Output = anyhow::Result<()>>) -> anyhow::Result<()> {
+    tokio::runtime::Builder::new_multi_thread().enable_all().build()?.block_on(service)
 }
 
 fn main() {
@@ -41,6 +48,7 @@ fn main() {
     let result = match cli.command {
         Command::Sim(args) => sim::run(args),
         Command::Network(args) => network::run(args),
+        Command::Dispatcher(args) => tokio_main(dispatcher::run(args)),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

@@ -246,7 +246,7 @@ impl RoadNetwork {
     }
 
     /// Travel time between two positions under `oracle`, seconds; `None` when unreachable.
-    pub fn travel_time(&self, oracle: &impl TravelTimeOracle, from: (EdgeIdx, f64), to: (EdgeIdx, f64)) -> Option<f64> {
+    pub fn travel_time(&self, oracle: &(impl TravelTimeOracle + ?Sized), from: (EdgeIdx, f64), to: (EdgeIdx, f64)) -> Option<f64> {
         let weights = oracle.weights();
         let (a, xa) = from;
         let (b, xb) = to;

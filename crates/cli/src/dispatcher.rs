@@ -1,0 +1,46 @@
+use anyhow::Context as _;
+use star_dispatcher::{DEFAULT_TIME_BUDGET_MS, Dispatcher, DispatcherService, SERVICE_NAME, SolverConfig};
+use star_runtime::{GrpcServer, ServerSettings, shutdown_signal};
+use star_sumo_bridge::{GridSpec, Scenario, SumoInstall};
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Duration;
+
+pub const DEFAULT_LISTEN: &str = "127.0.0.1:50051";
+
+#[derive(Debug, clap::Args)]
+pub struct DispatcherArgs {
+    /// Address to serve gRPC on.
+    #[arg(long, env = "STAR_DISPATCHER_LISTEN", default_value = DEFAULT_LISTEN)]
+    pub listen: SocketAddr,
+    /// SUMO network the fleet drives on; default: the built-in grid scenario.
+    #[arg(long, env = "STAR_NET_FILE")]
+    pub net: Option<PathBuf>,
+    /// Where the built-in scenario is written when --net is not given.
+    #[arg(long, default_value = "out/scenario")]
+    pub scenario_dir: PathBuf,
+    /// Solver budget for calls that do not set time_budget_ms.
+    #[arg(long, env = "STAR_DISPATCH_BUDGET_MS", default_value_t = DEFAULT_TIME_BUDGET_MS)]
+    pub default_budget_ms: u64,
+    #[command(flatten)]
+    pub server: ServerSettings,
+}
+
+pub async fn run(args: DispatcherArgs) -> anyhow::Result<()> {
+    let scenario = match &args.net {
+        Some(net) => Scenario::from_network_file(net)?,
+        None => Scenario::default_grid(&SumoInstall::from_env()?, &GridSpec::default(), &args.scenario_dir)
+            .context("failed to build the default scenario")?,
+    };
+    tracing::info!(network = %scenario.net_file.display(), summary = %scenario.network.summary(), "network loaded");
+    let dispatcher = Dispatcher::new(
+        Arc::new(scenario.network),
+        SolverConfig::default(),
+        Duration::from_millis(args.default_budget_ms),
+    );
+    let server = GrpcServer::bind(args.listen, args.server).await?;
+    println!("dispatcher listening on {}", server.local_addr());
+    let routes = tonic::service::Routes::new(DispatcherService::new(Arc::new(dispatcher)).into_server());
+    server.serve(routes, &[SERVICE_NAME], shutdown_signal()).await
+}

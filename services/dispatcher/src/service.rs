@@ -1,0 +1,175 @@
+//! The `Dispatcher` gRPC service: validation at the edge, the solve on a blocking thread,
+//! travel-time tables cached per snapshot.
+use crate::model::Travel;
+use crate::resolve::{live_times, resolve};
+use crate::schedule::Kind;
+use crate::solve::{Solution, SolverConfig, solve};
+use star_domain as d;
+use star_proto::{IntoStatus, pb};
+use star_roadnet::{EdgeWeights, LazyTravelTimes, RoadNetwork, TravelTimeOracle};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+use tonic::{Request, Response, Status};
+
+pub const DEFAULT_TIME_BUDGET_MS: u64 = 1_000;
+
+/// Fully qualified service name, for health reporting.
+pub const SERVICE_NAME: &str = "star.v1.Dispatcher";
+
+#[derive(Debug)]
+pub struct Dispatcher {
+    net: Arc<RoadNetwork>,
+    free_flow: Arc<LazyTravelTimes>,
+    /// The last live-time snapshot, keyed by the caller's version label.
+    live: Mutex<Option<(String, Arc<LazyTravelTimes>)>>,
+    config: SolverConfig,
+    default_budget: Duration,
+}
+
+impl Dispatcher {
+    pub fn new(net: Arc<RoadNetwork>, config: SolverConfig, default_budget: Duration) -> Self {
+        let free_flow = Arc::new(LazyTravelTimes::new(Arc::clone(&net), net.free_flow()));
+        Self { net, free_flow, live: Mutex::new(None), config, default_budget }
+    }
+
+    pub fn network(&self) -> &Arc<RoadNetwork> {
+        &self.net
+    }
+
+    fn oracle_for(&self, problem: &d::DispatchProblem) -> Result<Arc<LazyTravelTimes>, Status> {
+        if problem.edge_travel_times.is_empty() {
+            return Ok(Arc::clone(&self.free_flow));
+        }
+        let times = live_times(problem, &self.net).map_err(IntoStatus::into_status)?;
+        let mut cache = self.live.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        if let (Some(version), Some((cached, oracle))) = (&problem.travel_time_version, cache.as_ref())
+            && version == cached
+        {
+            return Ok(Arc::clone(oracle));
+        }
+        let weights = EdgeWeights::with_live_times(&self.net, &times).map_err(|e| Status::invalid_argument(e.to_string()))?;
+        let oracle = Arc::new(LazyTravelTimes::new(Arc::clone(&self.net), weights));
+        if let Some(version) = &problem.travel_time_version {
+            *cache = Some((version.clone(), Arc::clone(&oracle)));
+        }
+        Ok(oracle)
+    }
+
+    /// Validates against the network and solves: the whole call minus the wire conversion.
+    pub fn dispatch(&self, problem: &d::DispatchProblem) -> Result<d::DispatchOutcome, Status> {
+        let started = Instant::now();
+        let oracle = self.oracle_for(problem)?;
+        let travel = Travel { net: &self.net, oracle: oracle.as_ref() as &dyn TravelTimeOracle };
+        let instance = resolve(problem, &self.net, &travel).map_err(IntoStatus::into_status)?;
+        let budget = problem.time_budget.unwrap_or(self.default_budget);
+        let open: Vec<d::RequestId> = instance.open.iter().map(|r| instance.requests[*r].id.clone()).collect();
+        let requests = instance.requests.clone();
+        let solution = solve(instance, &travel, problem.method, budget, &self.config);
+        if !solution.late_commitments.is_empty() {
+            tracing::warn!(count = solution.late_commitments.len(), "commitments already late; planned as early as possible");
+        }
+        Ok(outcome(problem, &requests, &open, solution, started.elapsed()))
+    }
+}
+
+fn outcome(
+    problem: &d::DispatchProblem,
+    requests: &[crate::model::Req],
+    open: &[d::RequestId],
+    solution: Solution,
+    elapsed: Duration,
+) -> d::DispatchOutcome {
+    // Positions as the caller gave them, by request id.
+    let mut positions = std::collections::HashMap::new();
+    let all = problem
+        .vehicles
+        .iter()
+        .flat_map(|v| v.onboard.iter().map(|o| &o.request).chain(&v.assigned))
+        .chain(&problem.requests);
+    for r in all {
+        positions.insert(r.id.clone(), (r.pickup.clone(), r.dropoff.clone()));
+    }
+    let served = solution.served() as u32;
+    let plans: Vec<d::VehiclePlan> = problem
+        .vehicles
+        .iter()
+        .zip(&solution.plans)
+        .map(|(v, plan)| d::VehiclePlan {
+            vehicle: v.id.clone(),
+            stops: plan
+                .stops
+                .iter()
+                .map(|s| {
+                    let id = requests[s.req].id.clone();
+                    let (pickup, dropoff) = positions[&id].clone();
+                    let (kind, position) = match s.kind {
+                        Kind::Pickup => (d::StopKind::Pickup, pickup),
+                        Kind::Dropoff => (d::StopKind::Dropoff, dropoff),
+                    };
+                    d::Stop { request: id, kind, position, planned_arrival_s: Some(s.arrival_s) }
+                })
+                .collect(),
+            expected_co2_g: plan.co2_g,
+        })
+        .collect();
+    let total_co2 = plans.iter().map(|p| p.expected_co2_g).sum();
+    let assignments = open
+        .iter()
+        .enumerate()
+        .map(|(i, id)| d::RequestAssignment {
+            request: id.clone(),
+            outcome: match solution.served_by[i] {
+                Some(v) => d::AssignmentOutcome::Assigned(problem.vehicles[v].id.clone()),
+                None => d::AssignmentOutcome::Unassigned(solution.unassigned_reason[i]),
+            },
+        })
+        .collect();
+    d::DispatchOutcome {
+        plans,
+        assignments,
+        stats: d::SolverStats {
+            method: problem.method,
+            solve_time_ms: elapsed.as_secs_f64() * 1e3,
+            optimal: solution.optimal,
+            timed_out: solution.timed_out,
+            optimality_gap: solution.gap,
+            shareable_pairs: solution.shareable_pairs,
+            trips_enumerated: solution.trips_enumerated,
+            requests_served: served,
+            total_expected_co2_g: total_co2,
+        },
+    }
+}
+
+/// The tonic adapter.
+#[derive(Debug, Clone)]
+pub struct DispatcherService {
+    inner: Arc<Dispatcher>,
+}
+
+impl DispatcherService {
+    pub fn new(inner: Arc<Dispatcher>) -> Self {
+        Self { inner }
+    }
+
+    pub fn into_server(self) -> pb::dispatcher_server::DispatcherServer<Self> {
+        pb::dispatcher_server::DispatcherServer::new(self)
+    }
+}
+
+#[tonic::async_trait]
+impl pb::dispatcher_server::Dispatcher for DispatcherService {
+    #[tracing::instrument(skip_all, fields(vehicles = request.get_ref().vehicles.len(), requests = request.get_ref().requests.len()))]
+    async fn dispatch(&self, request: Request<pb::DispatchRequest>) -> Result<Response<pb::DispatchResponse>, Status> {
+        let problem = d::DispatchProblem::try_from(request.into_inner()).map_err(IntoStatus::into_status)?;
+        let inner = Arc::clone(&self.inner);
+        let outcome = tokio::task::spawn_blocking(move || inner.dispatch(&problem))
+            .await
+            .map_err(|e| {
+                tracing::error!(error = %e, "dispatch task failed");
+                Status::internal("internal error")
+            })??;
+        tracing::info!(served = outcome.stats.requests_served, solve_ms = outcome.stats.solve_time_ms, "dispatched");
+        Ok(Response::new(outcome.into()))
+    }
+}

@@ -1,0 +1,604 @@
+//! The three dispatch methods over one [`Instance`]:
+//! - **exact** (Alonso-Mora et al. 2017): request–vehicle and request–request shareability,
+//!   trips enumerated up to the capacity (a trip is tried only if all its sub-trips are
+//!   feasible), the best stop order per vehicle–trip pair, and an ILP over (vehicle, trip)
+//!   columns, started from the best heuristic solution and bounded by the time budget;
+//! - **greedy** (the paper's GR): insertion into vehicles already serving someone, then idle
+//!   vehicles matched to unserved requests by minimum-time linear assignment, repeated;
+//! - **reference**: the public reference code's rule, at most one new request per vehicle per
+//!   step and only "all pickups, then all drop-offs".
+//!
+//! Every returned plan comes from [`best_plan`]/[`evaluate_order`], which only build
+//! schedules that satisfy capacity, pickup deadlines and ride-time limits.
+use crate::model::{Instance, Rq, Travel, Veh};
+use crate::schedule::{Kind, Plan, best_plan, evaluate_order, plan_ignoring_deadlines};
+use good_lp::{Expression, ProblemVariables, Solution as _, SolverModel as _, Variable, WithInitialSolution as _, variable};
+use rayon::prelude::*;
+use star_domain::{DispatchMethod, TieBreak, UnassignedReason};
+use std::collections::{HashMap, HashSet};
+use std::time::{Duration, Instant};
+
+/// Tuning of the exact method.
+#[derive(Debug, Clone)]
+pub struct SolverConfig {
+    /// Nearest (by pickup time) vehicles considered per request.
+    pub vehicles_per_request: usize,
+    /// Columns kept per vehicle for the ILP, best first.
+    pub trips_per_vehicle: usize,
+    /// Share of the budget trip enumeration may use before the ILP gets the rest.
+    pub enumeration_share: f64,
+}
+
+impl Default for SolverConfig {
+    fn default() -> Self {
+        Self { vehicles_per_request: 30, trips_per_vehicle: 60, enumeration_share: 0.5 }
+    }
+}
+
+/// The solver's answer, in instance indices.
+#[derive(Debug, Clone)]
+pub struct Solution {
+    /// One plan per vehicle (its commitments at least).
+    pub plans: Vec<Plan>,
+    /// Vehicle serving each open request (same order as `Instance::open`).
+    pub served_by: Vec<Option<usize>>,
+    pub unassigned_reason: Vec<UnassignedReason>,
+    pub optimal: bool,
+    pub timed_out: bool,
+    pub gap: Option<f64>,
+    pub shareable_pairs: u64,
+    pub trips_enumerated: u64,
+    /// Commitments whose deadlines traffic had already broken: planned as early as possible.
+    pub late_commitments: Vec<Rq>,
+}
+
+impl Solution {
+    pub fn served(&self) -> usize {
+        self.served_by.iter().flatten().count()
+    }
+}
+
+/// A vehicle's schedule with a set of new requests.
+#[derive(Debug, Clone)]
+struct Column {
+    vehicle: usize,
+    trip: Vec<Rq>,
+    plan: Plan,
+}
+
+struct Context<'a> {
+    inst: Instance,
+    travel: &'a Travel<'a>,
+    tie: TieBreak,
+    base: Vec<Plan>,
+    late: Vec<Rq>,
+}
+
+impl<'a> Context<'a> {
+    /// Plans each vehicle's commitments; where traffic already broke a deadline, that
+    /// commitment's limit is relaxed to the earliest time it can still be met.
+    fn new(mut inst: Instance, travel: &'a Travel<'a>) -> Self {
+        let tie = inst.tie_break;
+        let mut base = Vec::with_capacity(inst.vehicles.len());
+        let mut late = Vec::new();
+        for vi in 0..inst.vehicles.len() {
+            if let Some(plan) = best_plan(&inst, travel, &inst.vehicles[vi], &[], tie) {
+                base.push(plan);
+                continue;
+            }
+            let fallback = plan_ignoring_deadlines(&inst, travel, &inst.vehicles[vi])
+                .expect("stops on the strongly connected network are mutually reachable");
+            let mut picked: HashMap<Rq, f64> = HashMap::new();
+            for s in &fallback.stops {
+                let r = &mut inst.requests[s.req];
+                match s.kind {
+                    Kind::Pickup => {
+                        picked.insert(s.req, s.arrival_s);
+                        if s.arrival_s > r.latest_pickup_s {
+                            r.latest_pickup_s = s.arrival_s;
+                            late.push(s.req);
+                        }
+                    }
+                    Kind::Dropoff => {
+                        let at = picked.get(&s.req).copied().or(r.picked_up_at_s).unwrap_or(inst.now_s);
+                        if s.arrival_s - at > r.max_ride_s {
+                            r.max_ride_s = s.arrival_s - at;
+                            late.push(s.req);
+                        }
+                    }
+                }
+            }
+            let plan = best_plan(&inst, travel, &inst.vehicles[vi], &[], tie).unwrap_or(fallback);
+            base.push(plan);
+        }
+        Self { inst, travel, tie, base, late }
+    }
+
+    fn vehicle(&self, v: usize) -> &Veh {
+        &self.inst.vehicles[v]
+    }
+
+    fn plan(&self, v: usize, trip: &[Rq]) -> Option<Plan> {
+        best_plan(&self.inst, self.travel, self.vehicle(v), trip, self.tie)
+    }
+
+    fn extra_cost(&self, v: usize, plan: &Plan) -> f64 {
+        (plan.cost(self.tie) - self.base[v].cost(self.tie)).max(0.0)
+    }
+
+    /// Vehicles that can reach each open request's pickup in time, nearest first.
+    fn reachable_vehicles(&self, limit: usize) -> Vec<Vec<usize>> {
+        self.inst
+            .open
+            .par_iter()
+            .map(|&r| {
+                let req = &self.inst.requests[r];
+                let slack = req.latest_pickup_s - self.inst.now_s;
+                let mut near: Vec<(f64, usize)> = self
+                    .inst
+                    .vehicles
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(vi, v)| {
+                        let t = self.travel.time(v.position, req.pickup)?;
+                        (t <= slack + 1e-6 && v.capacity >= req.passengers).then_some((t, vi))
+                    })
+                    .collect();
+                near.sort_by(|a, b| a.0.total_cmp(&b.0));
+                near.truncate(limit);
+                near.into_iter().map(|(_, v)| v).collect()
+            })
+            .collect()
+    }
+
+    fn finish(
+        self,
+        columns: Vec<Column>,
+        chosen: Vec<usize>,
+        feasible_somewhere: &[bool],
+        considered: &[bool],
+    ) -> Solution {
+        let mut plans = self.base.clone();
+        let mut served_by = vec![None; self.inst.open.len()];
+        let position: HashMap<Rq, usize> = self.inst.open.iter().enumerate().map(|(i, r)| (*r, i)).collect();
+        for c in chosen {
+            let col = &columns[c];
+            plans[col.vehicle] = col.plan.clone();
+            for r in &col.trip {
+                served_by[position[r]] = Some(col.vehicle);
+            }
+        }
+        let unassigned_reason = (0..self.inst.open.len())
+            .map(|i| {
+                if !considered[i] {
+                    UnassignedReason::BudgetExhausted
+                } else if feasible_somewhere[i] {
+                    UnassignedReason::NotSelected
+                } else {
+                    UnassignedReason::NoFeasibleVehicle
+                }
+            })
+            .collect();
+        Solution {
+            plans,
+            served_by,
+            unassigned_reason,
+            optimal: false,
+            timed_out: false,
+            gap: None,
+            shareable_pairs: 0,
+            trips_enumerated: 0,
+            late_commitments: self.late,
+        }
+    }
+}
+
+/// Greedy insertion: requests in order of request time, each into the candidate vehicle whose
+/// cost rises least. `eligible` limits the vehicles (GR's first phase uses busy ones only).
+fn insertion(
+    ctx: &Context<'_>,
+    candidates: &[Vec<usize>],
+    eligible: impl Fn(usize) -> bool,
+    trips: &mut [Vec<Rq>],
+    plans: &mut [Plan],
+    feasible_somewhere: &mut [bool],
+) {
+    let mut order: Vec<usize> = (0..ctx.inst.open.len()).collect();
+    order.sort_by(|a, b| {
+        let ra = &ctx.inst.requests[ctx.inst.open[*a]];
+        let rb = &ctx.inst.requests[ctx.inst.open[*b]];
+        ra.request_time_s.total_cmp(&rb.request_time_s)
+    });
+    for i in order {
+        let r = ctx.inst.open[i];
+        let best = candidates[i]
+            .iter()
+            .filter(|v| eligible(**v) && trips[**v].len() < ctx.vehicle(**v).capacity as usize)
+            .filter_map(|&v| {
+                let mut trip = trips[v].clone();
+                trip.push(r);
+                let plan = ctx.plan(v, &trip)?;
+                Some((plan.cost(ctx.tie) - plans[v].cost(ctx.tie), v, trip, plan))
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        if let Some((_, v, trip, plan)) = best {
+            feasible_somewhere[i] = true;
+            trips[v] = trip;
+            plans[v] = plan;
+        }
+    }
+}
+
+fn columns_from(ctx: &Context<'_>, trips: Vec<Vec<Rq>>, plans: Vec<Plan>) -> Vec<Column> {
+    trips
+        .into_iter()
+        .zip(plans)
+        .enumerate()
+        .filter(|(_, (t, _))| !t.is_empty())
+        .map(|(vehicle, (mut trip, plan))| {
+            trip.sort_unstable();
+            let _ = ctx;
+            Column { vehicle, trip, plan }
+        })
+        .collect()
+}
+
+fn greedy_columns(ctx: &Context<'_>, candidates: &[Vec<usize>], feasible: &mut [bool]) -> Vec<Column> {
+    let mut trips = vec![Vec::new(); ctx.inst.vehicles.len()];
+    let mut plans = ctx.base.clone();
+    insertion(ctx, candidates, |_| true, &mut trips, &mut plans, feasible);
+    columns_from(ctx, trips, plans)
+}
+
+/// The paper's GR baseline.
+fn gr_columns(ctx: &Context<'_>, candidates: &[Vec<usize>], feasible: &mut [bool]) -> Vec<Column> {
+    let n = ctx.inst.vehicles.len();
+    let busy = |v: usize| !ctx.base[v].stops.is_empty();
+    let mut trips = vec![Vec::new(); n];
+    let mut plans = ctx.base.clone();
+    insertion(ctx, candidates, busy, &mut trips, &mut plans, feasible);
+    // Idle vehicles ↔ unserved requests, minimum total pickup time, until nothing changes.
+    let served: HashSet<Rq> = trips.iter().flatten().copied().collect();
+    let mut unserved: Vec<usize> = (0..ctx.inst.open.len()).filter(|i| !served.contains(&ctx.inst.open[*i])).collect();
+    let mut idle: Vec<usize> = (0..n).filter(|v| !busy(*v) && trips[*v].is_empty()).collect();
+    const INFEASIBLE: i64 = i64::MAX / 1_000_000;
+    loop {
+        if idle.is_empty() || unserved.is_empty() {
+            break;
+        }
+        // Feasible pairs only; pickup time in milliseconds as the weight.
+        let pairs: HashMap<(usize, usize), (i64, Plan)> = unserved
+            .par_iter()
+            .flat_map_iter(|&i| {
+                let r = ctx.inst.open[i];
+                idle.iter()
+                    .filter(|v| candidates[i].contains(v))
+                    .filter_map(move |&v| {
+                        let plan = ctx.plan(v, &[r])?;
+                        let pickup = plan.stops.iter().find(|s| s.req == r && s.kind == Kind::Pickup)?.arrival_s;
+                        Some(((i, v), (((pickup - ctx.inst.now_s) * 1000.0) as i64, plan)))
+                    })
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        if pairs.is_empty() {
+            break;
+        }
+        let (rows, cols, transpose) =
+            if unserved.len() <= idle.len() { (&unserved, &idle, false) } else { (&idle, &unserved, true) };
+        let weights = pathfinding::matrix::Matrix::from_fn(rows.len(), cols.len(), |(a, b)| {
+            let key = if transpose { (cols[b], rows[a]) } else { (rows[a], cols[b]) };
+            pairs.get(&key).map_or(INFEASIBLE, |(w, _)| *w)
+        });
+        let (_, assignment) = pathfinding::kuhn_munkres::kuhn_munkres_min(&weights);
+        let mut matched = Vec::new();
+        for (a, b) in assignment.into_iter().enumerate() {
+            let key = if transpose { (cols[b], rows[a]) } else { (rows[a], cols[b]) };
+            if let Some((_, plan)) = pairs.get(&key) {
+                matched.push((key, plan.clone()));
+            }
+        }
+        if matched.is_empty() {
+            break;
+        }
+        for ((i, v), plan) in matched {
+            feasible[i] = true;
+            trips[v] = vec![ctx.inst.open[i]];
+            plans[v] = plan;
+            unserved.retain(|u| *u != i);
+            idle.retain(|x| *x != v);
+        }
+    }
+    columns_from(ctx, trips, plans)
+}
+
+/// The public reference heuristic.
+fn reference_columns(ctx: &Context<'_>, candidates: &[Vec<usize>], feasible: &mut [bool]) -> Vec<Column> {
+    let n = ctx.inst.vehicles.len();
+    let mut taken = vec![false; n];
+    let mut columns = Vec::new();
+    for (i, &r) in ctx.inst.open.iter().enumerate() {
+        let best = candidates[i]
+            .iter()
+            .filter(|v| !taken[**v])
+            .filter_map(|&vi| {
+                let v = ctx.vehicle(vi);
+                let order: Vec<(Rq, Kind)> = v
+                    .assigned
+                    .iter()
+                    .map(|a| (*a, Kind::Pickup))
+                    .chain([(r, Kind::Pickup)])
+                    .chain(v.onboard.iter().chain(&v.assigned).map(|d| (*d, Kind::Dropoff)))
+                    .chain([(r, Kind::Dropoff)])
+                    .collect();
+                let plan = evaluate_order(&ctx.inst, ctx.travel, v, &order)?;
+                let pickup = plan.stops.iter().find(|s| s.req == r && s.kind == Kind::Pickup)?.arrival_s;
+                Some((pickup, vi, plan))
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        if let Some((_, vi, plan)) = best {
+            feasible[i] = true;
+            taken[vi] = true;
+            columns.push(Column { vehicle: vi, trip: vec![r], plan });
+        }
+    }
+    columns
+}
+
+/// (served, cost) of a set of columns: the lexicographic objective.
+fn score(ctx: &Context<'_>, columns: &[Column]) -> (usize, f64) {
+    (columns.iter().map(|c| c.trip.len()).sum(), columns.iter().map(|c| ctx.extra_cost(c.vehicle, &c.plan)).sum())
+}
+
+fn better(a: (usize, f64), b: (usize, f64)) -> bool {
+    a.0 > b.0 || (a.0 == b.0 && a.1 < b.1 - 1e-9)
+}
+
+/// Solves `inst` with `method` within `budget`.
+pub fn solve(inst: Instance, travel: &Travel<'_>, method: DispatchMethod, budget: Duration, config: &SolverConfig) -> Solution {
+    let started = Instant::now();
+    let ctx = Context::new(inst, travel);
+    let n_open = ctx.inst.open.len();
+    if n_open == 0 || ctx.inst.vehicles.is_empty() {
+        return ctx.finish(Vec::new(), Vec::new(), &vec![false; n_open], &vec![true; n_open]);
+    }
+    let candidates = ctx.reachable_vehicles(config.vehicles_per_request);
+    let mut feasible = vec![false; n_open];
+    let considered = vec![true; n_open];
+    match method {
+        DispatchMethod::Greedy => {
+            let columns = gr_columns(&ctx, &candidates, &mut feasible);
+            let chosen = (0..columns.len()).collect();
+            ctx.finish(columns, chosen, &feasible, &considered)
+        }
+        DispatchMethod::Reference => {
+            let columns = reference_columns(&ctx, &candidates, &mut feasible);
+            let chosen = (0..columns.len()).collect();
+            ctx.finish(columns, chosen, &feasible, &considered)
+        }
+        DispatchMethod::Exact => exact(ctx, &candidates, feasible, started, budget, config),
+    }
+}
+
+fn exact(
+    ctx: Context<'_>,
+    candidates: &[Vec<usize>],
+    mut feasible: Vec<bool>,
+    started: Instant,
+    budget: Duration,
+    config: &SolverConfig,
+) -> Solution {
+    let n_open = ctx.inst.open.len();
+    let enumeration_deadline = started + budget.mul_f64(config.enumeration_share);
+    let mut timed_out = false;
+
+    // The incumbents: greedy insertion and GR; the ILP can only improve on the better one.
+    let mut scratch = vec![false; n_open];
+    let greedy = greedy_columns(&ctx, candidates, &mut feasible);
+    let gr = gr_columns(&ctx, candidates, &mut scratch);
+    let incumbent = if better(score(&ctx, &gr), score(&ctx, &greedy)) { gr } else { greedy };
+
+    // Request–vehicle edges: single-request trips per vehicle.
+    let mut per_vehicle: Vec<Vec<usize>> = vec![Vec::new(); ctx.inst.vehicles.len()];
+    for (i, vs) in candidates.iter().enumerate() {
+        for &v in vs {
+            per_vehicle[v].push(i);
+        }
+    }
+    let singles: Vec<Vec<(usize, Plan)>> = per_vehicle
+        .par_iter()
+        .enumerate()
+        .map(|(v, reqs)| reqs.iter().filter_map(|&i| Some((i, ctx.plan(v, &[ctx.inst.open[i]])?))).collect())
+        .collect();
+    for list in &singles {
+        for (i, _) in list {
+            feasible[*i] = true;
+        }
+    }
+
+    // Request–request shareability, for pairs some vehicle could take both of: could an empty
+    // vehicle starting at either pickup, now, serve both?
+    let mut pair_keys: HashSet<(usize, usize)> = HashSet::new();
+    for list in &singles {
+        for (a, (i, _)) in list.iter().enumerate() {
+            for (j, _) in &list[a + 1..] {
+                pair_keys.insert(((*i).min(*j), (*i).max(*j)));
+            }
+        }
+    }
+    let pair_keys: Vec<(usize, usize)> = pair_keys.into_iter().collect();
+    let shareable: HashSet<(usize, usize)> = pair_keys
+        .par_iter()
+        .filter(|(i, j)| {
+            let (ri, rj) = (ctx.inst.open[*i], ctx.inst.open[*j]);
+            [ri, rj].iter().any(|&start| {
+                let virtual_vehicle = Veh {
+                    id: star_domain::VehicleId::from("virtual"),
+                    position: ctx.inst.requests[start].pickup,
+                    capacity: ctx.inst.limits.capacity,
+                    onboard: Vec::new(),
+                    assigned: Vec::new(),
+                };
+                best_plan(&ctx.inst, ctx.travel, &virtual_vehicle, &[ri, rj], ctx.tie).is_some()
+            })
+        })
+        .copied()
+        .collect();
+
+    // Trips of size 2..=capacity per vehicle, each only when all its sub-trips are feasible.
+    let enumerated: Vec<Vec<Column>> = singles
+        .par_iter()
+        .enumerate()
+        .map(|(v, list)| {
+            let mut columns: Vec<Column> = list
+                .iter()
+                .map(|(i, plan)| Column { vehicle: v, trip: vec![ctx.inst.open[*i]], plan: plan.clone() })
+                .collect();
+            let capacity = ctx.vehicle(v).capacity as usize;
+            let mut level: Vec<Vec<usize>> = list.iter().map(|(i, _)| vec![*i]).collect();
+            let mut feasible_sets: HashSet<Vec<usize>> = level.iter().cloned().collect();
+            let singles: Vec<usize> = list.iter().map(|(i, _)| *i).collect();
+            for _size in 2..=capacity {
+                if Instant::now() > enumeration_deadline {
+                    break;
+                }
+                let mut next = Vec::new();
+                let mut seen = HashSet::new();
+                for set in &level {
+                    let last = *set.last().expect("non-empty");
+                    for &i in singles.iter().filter(|i| **i > last) {
+                        let mut candidate = set.clone();
+                        candidate.push(i);
+                        let subsets_ok = (0..candidate.len()).all(|skip| {
+                            let sub: Vec<usize> =
+                                candidate.iter().enumerate().filter(|(k, _)| *k != skip).map(|(_, x)| *x).collect();
+                            sub.len() < 2 || feasible_sets.contains(&sub)
+                        });
+                        let pairs_ok = set.iter().all(|s| shareable.contains(&((*s).min(i), (*s).max(i))));
+                        if !subsets_ok || !pairs_ok || !seen.insert(candidate.clone()) {
+                            continue;
+                        }
+                        let trip: Vec<Rq> = candidate.iter().map(|k| ctx.inst.open[*k]).collect();
+                        if let Some(plan) = ctx.plan(v, &trip) {
+                            columns.push(Column { vehicle: v, trip, plan });
+                            next.push(candidate);
+                        }
+                    }
+                }
+                feasible_sets.extend(next.iter().cloned());
+                if next.is_empty() {
+                    break;
+                }
+                level = next;
+            }
+            // Bigger trips first, then cheaper: what the ILP most likely picks.
+            columns.sort_by(|a, b| {
+                b.trip.len().cmp(&a.trip.len()).then(ctx.extra_cost(v, &a.plan).total_cmp(&ctx.extra_cost(v, &b.plan)))
+            });
+            columns.truncate(config.trips_per_vehicle);
+            columns
+        })
+        .collect();
+    if Instant::now() > enumeration_deadline {
+        timed_out = true;
+    }
+    let mut columns: Vec<Column> = enumerated.into_iter().flatten().collect();
+    let trips_enumerated = columns.len() as u64;
+
+    // The incumbent's columns must be in the model so that its solution is feasible there.
+    let mut index: HashMap<(usize, Vec<Rq>), usize> =
+        columns.iter().enumerate().map(|(k, c)| ((c.vehicle, c.trip.clone()), k)).collect();
+    let mut incumbent_ids = Vec::new();
+    for c in incumbent {
+        let key = (c.vehicle, c.trip.clone());
+        let k = *index.entry(key).or_insert_with(|| {
+            columns.push(c.clone());
+            columns.len() - 1
+        });
+        incumbent_ids.push(k);
+    }
+    let incumbent_score = score(&ctx, &incumbent_ids.iter().map(|k| columns[*k].clone()).collect::<Vec<_>>());
+
+    let remaining = budget.saturating_sub(started.elapsed());
+    let (chosen, optimal, ilp_timed_out, gap) = match ilp(&ctx, &columns, &incumbent_ids, remaining) {
+        Some((chosen, optimal, hit_limit)) => {
+            let chosen_score = score(&ctx, &chosen.iter().map(|k| columns[*k].clone()).collect::<Vec<_>>());
+            if better(incumbent_score, chosen_score) {
+                (incumbent_ids, false, hit_limit, None)
+            } else {
+                (chosen, optimal, hit_limit, optimal.then_some(0.0))
+            }
+        }
+        None => (incumbent_ids, false, true, None),
+    };
+    let mut solution = ctx.finish(columns, chosen, &feasible, &vec![true; n_open]);
+    solution.optimal = optimal && !timed_out;
+    solution.timed_out = timed_out || ilp_timed_out;
+    solution.gap = if solution.optimal { gap } else { None };
+    solution.shareable_pairs = shareable.len() as u64;
+    solution.trips_enumerated = trips_enumerated;
+    solution
+}
+
+/// Maximises served requests, then minimises the added cost, over (vehicle, trip) columns:
+/// at most one column per vehicle, each request at most once. Returns the chosen columns,
+/// whether optimality was proven, and whether the time limit stopped the solver.
+fn ilp(ctx: &Context<'_>, columns: &[Column], start: &[usize], time_left: Duration) -> Option<(Vec<usize>, bool, bool)> {
+    if columns.is_empty() {
+        return Some((Vec::new(), true, false));
+    }
+    if time_left < Duration::from_millis(5) {
+        return None;
+    }
+    // One more served request must outweigh any possible cost saving.
+    let mut worst_per_vehicle: HashMap<usize, f64> = HashMap::new();
+    for c in columns {
+        let e = worst_per_vehicle.entry(c.vehicle).or_insert(0.0);
+        *e = e.max(ctx.extra_cost(c.vehicle, &c.plan));
+    }
+    let served_weight = worst_per_vehicle.values().sum::<f64>() + 1.0;
+    let mut vars = ProblemVariables::new();
+    let x: Vec<Variable> = columns.iter().map(|_| vars.add(variable().binary())).collect();
+    let objective: Expression = columns
+        .iter()
+        .zip(&x)
+        .map(|(c, v)| (served_weight * c.trip.len() as f64 - ctx.extra_cost(c.vehicle, &c.plan)) * *v)
+        .sum();
+    let start_set: HashSet<usize> = start.iter().copied().collect();
+    let initial: Vec<(Variable, f64)> =
+        x.iter().enumerate().map(|(k, v)| (*v, if start_set.contains(&k) { 1.0 } else { 0.0 })).collect();
+    let mut model = vars
+        .maximise(objective)
+        .using(good_lp::solvers::highs::highs)
+        .set_time_limit(time_left.as_secs_f64())
+        .set_threads(1)
+        .with_initial_solution(initial);
+    model.set_verbose(false);
+    let mut by_vehicle: HashMap<usize, Expression> = HashMap::new();
+    let mut by_request: HashMap<Rq, Expression> = HashMap::new();
+    for (c, v) in columns.iter().zip(&x) {
+        *by_vehicle.entry(c.vehicle).or_default() += *v;
+        for r in &c.trip {
+            *by_request.entry(*r).or_default() += *v;
+        }
+    }
+    for (_, e) in by_vehicle {
+        model = model.with(e.leq(1));
+    }
+    for (_, e) in by_request {
+        model = model.with(e.leq(1));
+    }
+    let solution = match model.solve() {
+        Ok(s) => s,
+        Err(e) => {
+            tracing::warn!(error = %e, "ILP gave no solution; keeping the heuristic incumbent");
+            return None;
+        }
+    };
+    let status = solution.status();
+    let chosen = x.iter().enumerate().filter(|(_, v)| solution.value(**v) > 0.5).map(|(k, _)| k).collect();
+    use good_lp::solvers::SolutionStatus;
+    let optimal = matches!(status, SolutionStatus::Optimal);
+    let hit_limit = matches!(status, SolutionStatus::TimeLimit);
+    Some((chosen, optimal, hit_limit))
+}

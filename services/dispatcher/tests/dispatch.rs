@@ -1,0 +1,240 @@
+//! The dispatcher's hard constraints, optimality on small instances, baselines, validation
+//! and the gRPC service, on a real netgenerate grid.
+mod common;
+
+use common::{brute_force_served, check, grid, instance};
+use proptest::prelude::*;
+use star_dispatcher::{Dispatcher, DispatcherService, SERVICE_NAME, SolverConfig};
+use star_domain as d;
+use star_proto::pb;
+use std::sync::Arc;
+use std::time::Duration;
+
+fn dispatcher() -> Dispatcher {
+    Dispatcher::new(Arc::clone(&grid().net), SolverConfig::default(), Duration::from_secs(2))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    /// Every method's every schedule satisfies Eq. 3–8 when re-checked independently, and the
+    /// exact method serves at least as many as GR and the reference heuristic.
+    #[test]
+    fn schedules_always_satisfy_the_limits(seed in 0u64..10_000, vehicles in 1usize..10, requests in 0usize..14) {
+        let g = grid();
+        let dispatcher = dispatcher();
+        let mut served = Vec::new();
+        for method in [d::DispatchMethod::Exact, d::DispatchMethod::Greedy, d::DispatchMethod::Reference] {
+            let problem = instance(g, seed, vehicles, requests, method);
+            let outcome = dispatcher.dispatch(&problem).unwrap();
+            served.push(check(g, &problem, &outcome));
+        }
+        prop_assert!(served[0] >= served[1], "exact {} < GR {}", served[0], served[1]);
+        prop_assert!(served[0] >= served[2], "exact {} < reference {}", served[0], served[2]);
+    }
+
+    /// On instances small enough to enumerate, the ILP serves the brute-force optimum.
+    #[test]
+    fn exact_matches_brute_force(seed in 0u64..10_000, vehicles in 1usize..4, requests in 1usize..5) {
+        let g = grid();
+        let problem = instance(g, seed, vehicles, requests, d::DispatchMethod::Exact);
+        let outcome = dispatcher().dispatch(&problem).unwrap();
+        let served = check(g, &problem, &outcome);
+        prop_assert_eq!(served, brute_force_served(g, &problem));
+        prop_assert!(outcome.stats.optimal);
+    }
+}
+
+#[test]
+fn commitments_stay_with_their_vehicle_across_steps() {
+    let g = grid();
+    let dispatcher = dispatcher();
+    let mut problem = instance(g, 7, 4, 8, d::DispatchMethod::Exact);
+    let first = dispatcher.dispatch(&problem).unwrap();
+    check(g, &problem, &first);
+    // The next call at the same instant: the assigned requests are now commitments (had the
+    // vehicles stood still for a while instead, the commitments would be late; see below).
+    for (v, plan) in problem.vehicles.iter_mut().zip(&first.plans) {
+        for stop in plan.stops.iter().filter(|s| s.kind == d::StopKind::Pickup) {
+            if let Some(r) = problem.requests.iter().find(|r| r.id == stop.request) {
+                v.assigned.push(r.clone());
+            }
+        }
+    }
+    let assigned: std::collections::HashSet<_> = problem.vehicles.iter().flat_map(|v| v.assigned.iter().map(|a| a.id.clone())).collect();
+    assert!(!assigned.is_empty(), "the first step served someone");
+    problem.requests.retain(|r| !assigned.contains(&r.id));
+    let second = dispatcher.dispatch(&problem).unwrap();
+    check(g, &problem, &second);
+}
+
+#[test]
+fn a_late_commitment_is_kept_and_served_as_early_as_possible() {
+    let g = grid();
+    let mut problem = instance(g, 3, 1, 0, d::DispatchMethod::Exact);
+    // Assigned 170 s ago with W = 180 s, pickup far away: the wait limit cannot be met any more.
+    let far = common::position(&g.net, (g.net.edges().len() / 2) as u32, 0.5);
+    let late = d::Request {
+        id: d::RequestId("late".into()),
+        request_time_s: problem.now_s - 170.0,
+        pickup: far.clone(),
+        dropoff: common::position(&g.net, 3, 0.5),
+        passengers: 1,
+    };
+    problem.vehicles[0].onboard.clear();
+    problem.vehicles[0].assigned.push(late);
+    let outcome = dispatcher().dispatch(&problem).unwrap();
+    let stops = &outcome.plans[0].stops;
+    assert_eq!(stops.len(), 2, "the commitment stays: {stops:?}");
+    assert_eq!(stops[0].kind, d::StopKind::Pickup);
+}
+
+#[test]
+fn empty_fleet_or_no_requests_is_a_fast_no_op() {
+    let g = grid();
+    let dispatcher = dispatcher();
+    let mut problem = instance(g, 1, 0, 5, d::DispatchMethod::Exact);
+    let outcome = dispatcher.dispatch(&problem).unwrap();
+    assert!(outcome.plans.is_empty());
+    assert!(outcome.assignments.iter().all(|a| a.outcome == d::AssignmentOutcome::Unassigned(d::UnassignedReason::NoFeasibleVehicle)));
+    problem = instance(g, 1, 5, 0, d::DispatchMethod::Exact);
+    let outcome = dispatcher.dispatch(&problem).unwrap();
+    assert_eq!(outcome.stats.requests_served, 0);
+    assert!(outcome.stats.solve_time_ms < 1_000.0);
+    check(g, &problem, &outcome);
+}
+
+#[test]
+fn a_tiny_budget_still_returns_feasible_schedules() {
+    let g = grid();
+    let mut problem = instance(g, 11, 30, 40, d::DispatchMethod::Exact);
+    problem.time_budget = Some(Duration::from_millis(1));
+    let outcome = dispatcher().dispatch(&problem).unwrap();
+    check(g, &problem, &outcome);
+    assert!(outcome.stats.timed_out, "{:?}", outcome.stats);
+    assert!(!outcome.stats.optimal);
+}
+
+#[test]
+fn live_travel_times_slow_the_plans_down() {
+    let g = grid();
+    let dispatcher = dispatcher();
+    let problem = instance(g, 5, 3, 0, d::DispatchMethod::Exact);
+    let free = dispatcher.dispatch(&problem).unwrap();
+    let mut jammed = problem.clone();
+    jammed.edge_travel_times = g
+        .net
+        .edges()
+        .iter()
+        .map(|e| d::EdgeTravelTime { edge: d::EdgeId(e.id.clone()), travel_time_s: e.free_flow_time_s() * 3.0 })
+        .collect();
+    jammed.travel_time_version = Some("jam".into());
+    let slow = dispatcher.dispatch(&jammed).unwrap();
+    let last = |o: &d::DispatchOutcome| o.plans.iter().flat_map(|p| p.stops.last()).map(|s| s.planned_arrival_s.unwrap()).fold(0.0, f64::max);
+    if last(&free) > problem.now_s {
+        assert!(last(&slow) > last(&free), "jammed {} vs free {}", last(&slow), last(&free));
+    }
+    // Same version label: the cached snapshot is reused and gives the same answer.
+    assert_eq!(dispatcher.dispatch(&jammed).unwrap().plans, slow.plans);
+}
+
+fn invalid(problem: &d::DispatchProblem) -> String {
+    let status = dispatcher().dispatch(problem).unwrap_err();
+    assert_eq!(status.code(), tonic::Code::InvalidArgument, "{status:?}");
+    status.message().to_owned()
+}
+
+#[test]
+fn network_checks_name_the_field_and_id() {
+    let g = grid();
+    let base = instance(g, 2, 2, 2, d::DispatchMethod::Exact);
+
+    let mut p = base.clone();
+    p.requests[1].pickup.edge = d::EdgeId("no-such-edge".into());
+    let msg = invalid(&p);
+    assert!(msg.contains("`requests[1].pickup.edge_id` (id 'r1'): unknown edge 'no-such-edge'"), "{msg}");
+
+    let mut p = base.clone();
+    p.vehicles[0].position.offset_m = 1e6;
+    let msg = invalid(&p);
+    assert!(msg.contains("`vehicles[0].position.edge_id` (id 'v0')") && msg.contains("outside edge"), "{msg}");
+
+    let mut p = base.clone();
+    p.requests[0].request_time_s = p.now_s + 5.0;
+    assert!(invalid(&p).contains("`requests[0].request_time_s` (id 'r0'): is after now_s"));
+
+    let mut p = base.clone();
+    p.edge_travel_times = vec![d::EdgeTravelTime { edge: d::EdgeId("ghost".into()), travel_time_s: 3.0 }];
+    assert!(invalid(&p).contains("`edge_travel_times[0].edge_id`"));
+}
+
+#[test]
+fn an_unreachable_dropoff_is_invalid_on_a_real_network() {
+    let path = std::env::var_os("STAR_DATA_DIR")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data"))
+        .join("lower-manhattan/osm.net.xml.gz");
+    if !path.exists() {
+        assert!(std::env::var_os("STAR_REQUIRE_DATA").is_none(), "missing {}", path.display());
+        eprintln!("skipping: {} not found", path.display());
+        return;
+    }
+    let net = Arc::new(star_roadnet::RoadNetwork::load(&path).unwrap());
+    let island = net.edges().iter().find(|e| e.routable && !e.in_main_component).expect("an edge outside the main component");
+    let good = net.edges().iter().find(|e| e.in_main_component).unwrap();
+    let problem = d::DispatchProblem {
+        now_s: 10.0,
+        vehicles: vec![],
+        requests: vec![d::Request {
+            id: d::RequestId("r".into()),
+            request_time_s: 0.0,
+            pickup: d::Position::new(good.id.clone(), 0.0),
+            dropoff: d::Position::new(island.id.clone(), 0.0),
+            passengers: 1,
+        }],
+        limits: d::ServiceLimits::default(),
+        time_budget: None,
+        method: d::DispatchMethod::Exact,
+        tie_break: d::TieBreak::Co2,
+        edge_travel_times: vec![],
+        travel_time_version: None,
+    };
+    let status = Dispatcher::new(net, SolverConfig::default(), Duration::from_secs(1)).dispatch(&problem).unwrap_err();
+    assert_eq!(status.code(), tonic::Code::InvalidArgument);
+    assert!(status.message().contains("`requests[0].dropoff.edge_id` (id 'r')"), "{}", status.message());
+}
+
+#[tokio::test]
+async fn grpc_dispatches_a_small_fleet_end_to_end() {
+    let g = grid();
+    let service = DispatcherService::new(Arc::new(dispatcher()));
+    let server = star_runtime::spawn_test_server(
+        tonic::service::Routes::new(service.into_server()),
+        &[SERVICE_NAME],
+        star_runtime::ServerSettings::default(),
+    )
+    .await
+    .unwrap();
+    let channel = server.channel().await.unwrap();
+    let mut health = tonic_health_client(channel.clone());
+    assert_eq!(
+        health.check(tonic_health::pb::HealthCheckRequest { service: SERVICE_NAME.into() }).await.unwrap().into_inner().status,
+        tonic_health::pb::health_check_response::ServingStatus::Serving as i32
+    );
+    let mut client = pb::dispatcher_client::DispatcherClient::new(channel);
+    let problem = instance(g, 42, 5, 6, d::DispatchMethod::Exact);
+    let reply = client.dispatch(pb::DispatchRequest::from(problem.clone())).await.unwrap().into_inner();
+    let outcome = d::DispatchOutcome::try_from(reply).unwrap();
+    assert!(check(g, &problem, &outcome) > 0, "someone is served: {:?}", outcome.stats);
+
+    let mut bad: pb::DispatchRequest = problem.into();
+    bad.vehicles[0].capacity = Some(0);
+    let status = client.dispatch(bad).await.unwrap_err();
+    assert_eq!(status.code(), tonic::Code::InvalidArgument);
+    assert!(status.message().contains("vehicles[0].capacity"), "{}", status.message());
+    server.stop().await.unwrap();
+}
+
+fn tonic_health_client(channel: tonic::transport::Channel) -> tonic_health::pb::health_client::HealthClient<tonic::transport::Channel> {
+    tonic_health::pb::health_client::HealthClient::new(channel)
+}
