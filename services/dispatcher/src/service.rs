@@ -64,7 +64,7 @@ impl Dispatcher {
         let budget = problem.time_budget.unwrap_or(self.default_budget);
         let open: Vec<d::RequestId> = instance.open.iter().map(|r| instance.requests[*r].id.clone()).collect();
         let requests = instance.requests.clone();
-        let solution = solve(instance, &travel, problem.method, budget, &self.config);
+        let solution = solve(instance, &travel, problem.method, started, budget, &self.config);
         if !solution.late_commitments.is_empty() {
             tracing::warn!(count = solution.late_commitments.len(), "commitments already late; planned as early as possible");
         }

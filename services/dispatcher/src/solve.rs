@@ -354,9 +354,16 @@ fn better(a: (usize, f64), b: (usize, f64)) -> bool {
     a.0 > b.0 || (a.0 == b.0 && a.1 < b.1 - 1e-9)
 }
 
-/// Solves `inst` with `method` within `budget`.
-pub fn solve(inst: Instance, travel: &Travel<'_>, method: DispatchMethod, budget: Duration, config: &SolverConfig) -> Solution {
-    let started = Instant::now();
+/// Solves `inst` with `method` within `budget`, counted from `started` (the call's arrival,
+/// so validation and table lookups are inside the budget).
+pub fn solve(
+    inst: Instance,
+    travel: &Travel<'_>,
+    method: DispatchMethod,
+    started: Instant,
+    budget: Duration,
+    config: &SolverConfig,
+) -> Solution {
     let ctx = Context::new(inst, travel);
     let n_open = ctx.inst.open.len();
     if n_open == 0 || ctx.inst.vehicles.is_empty() {
@@ -519,7 +526,9 @@ fn exact(
     }
     let incumbent_score = score(&ctx, &incumbent_ids.iter().map(|k| columns[*k].clone()).collect::<Vec<_>>());
 
-    let remaining = budget.saturating_sub(started.elapsed());
+    // Keep a reserve for reading the solution and building the reply.
+    let reserve = Duration::from_millis(20) + budget.mul_f64(0.03);
+    let remaining = budget.saturating_sub(started.elapsed()).saturating_sub(reserve);
     let (chosen, optimal, ilp_timed_out, gap) = match ilp(&ctx, &columns, &incumbent_ids, remaining) {
         Some((chosen, optimal, hit_limit)) => {
             let chosen_score = score(&ctx, &chosen.iter().map(|k| columns[*k].clone()).collect::<Vec<_>>());
