@@ -1,10 +1,12 @@
 //! The bridge to the SUMO traffic simulator.
 //!
-//! Today: finding the SUMO installation and building the built-in default scenario network.
-//! The TraCI client and the decision loop build on these.
+//! Today: finding the SUMO installation, building the built-in default scenario network, and
+//! a TraCI client; the decision loop builds on these.
 
 pub mod scenario;
 pub mod sumo;
+pub mod traci;
 
 pub use scenario::{GridSpec, Scenario, ScenarioError};
 pub use sumo::{SumoError, SumoInstall};
+pub use traci::{SubscriptionResult, TraciClient, TraciError, Value};

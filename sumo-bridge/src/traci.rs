@@ -1,0 +1,468 @@
+//! A TraCI client over TCP (protocol version 22, SUMO 1.28).
+//!
+//! Written here rather than taken from the `traci-rs` crate: that crate is young, EPL-2.0,
+//! and drops the response SUMO sends with a new subscription (the current values), which the
+//! decision loop needs on the step it subscribes. The protocol is small: big-endian values;
+//! a message is `int32 total length` then commands, each `[ubyte len | 0, int32 len][id][payload]`;
+//! every reply starts with one status block per command.
+//!
+//! Blocking I/O on purpose: one simulation has one client and every call waits for SUMO.
+use crate::sumo::SumoInstall;
+use std::io::{BufReader, BufWriter, Read, Write};
+use std::net::{SocketAddr, TcpListener, TcpStream};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// Command and variable ids (SUMO's `traci/constants.py`).
+pub mod ids {
+    pub const TRACI_VERSION: i32 = 22;
+    pub const CMD_GETVERSION: u8 = 0x00;
+    pub const CMD_SIMSTEP: u8 = 0x02;
+    pub const CMD_CLOSE: u8 = 0x7F;
+    pub const CMD_GET_VEHICLE_VARIABLE: u8 = 0xa4;
+    pub const CMD_SUBSCRIBE_VEHICLE_VARIABLE: u8 = 0xd4;
+    pub const RESPONSE_SUBSCRIBE_VEHICLE_VARIABLE: u8 = 0xe4;
+    pub const CMD_GET_SIM_VARIABLE: u8 = 0xab;
+    pub const VAR_SPEED: u8 = 0x40;
+    pub const VAR_ROAD_ID: u8 = 0x50;
+    pub const VAR_LANEPOSITION: u8 = 0x56;
+    pub const VAR_CO2EMISSION: u8 = 0x60;
+    pub const VAR_DISTANCE: u8 = 0x84;
+    pub const VAR_TIME: u8 = 0x66;
+    pub const VAR_DEPARTED_VEHICLES_IDS: u8 = 0x74;
+    pub const VAR_ARRIVED_VEHICLES_IDS: u8 = 0x7a;
+    pub const RTYPE_OK: u8 = 0x00;
+    pub const RTYPE_NOTIMPLEMENTED: u8 = 0x01;
+    pub const RTYPE_ERR: u8 = 0xFF;
+}
+
+const TYPE_UBYTE: u8 = 0x07;
+const TYPE_BYTE: u8 = 0x08;
+const TYPE_INTEGER: u8 = 0x09;
+const TYPE_DOUBLE: u8 = 0x0B;
+const TYPE_STRING: u8 = 0x0C;
+const TYPE_STRINGLIST: u8 = 0x0E;
+const TYPE_COMPOUND: u8 = 0x0F;
+const TYPE_DOUBLELIST: u8 = 0x10;
+const TYPE_COLOR: u8 = 0x11;
+const POSITION_2D: u8 = 0x01;
+const POSITION_3D: u8 = 0x03;
+
+#[derive(Debug, thiserror::Error)]
+pub enum TraciError {
+    #[error("TraCI connection failed: {0}")]
+    Io(#[from] std::io::Error),
+    #[error("SUMO rejected command 0x{command:02x}: {message}")]
+    Sumo { command: u8, message: String },
+    #[error("SUMO does not implement command 0x{command:02x}: {message}")]
+    NotImplemented { command: u8, message: String },
+    #[error("TraCI protocol error: {0}")]
+    Protocol(String),
+    #[error("could not start SUMO ({binary}): {message}")]
+    Launch { binary: String, message: String },
+}
+
+pub type Result<T> = std::result::Result<T, TraciError>;
+
+/// A typed TraCI value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    UByte(u8),
+    Byte(i8),
+    Int(i32),
+    Double(f64),
+    String(String),
+    StringList(Vec<String>),
+    DoubleList(Vec<f64>),
+    Position2D(f64, f64),
+    Position3D(f64, f64, f64),
+    Color([u8; 4]),
+    Compound(Vec<Value>),
+}
+
+impl Value {
+    pub fn as_f64(&self) -> Option<f64> {
+        match self {
+            Self::Double(v) => Some(*v),
+            Self::Int(v) => Some(f64::from(*v)),
+            _ => None,
+        }
+    }
+
+    pub fn as_str(&self) -> Option<&str> {
+        match self {
+            Self::String(s) => Some(s),
+            _ => None,
+        }
+    }
+}
+
+/// The values of one subscribed object, as SUMO reports them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SubscriptionResult {
+    pub response: u8,
+    pub object: String,
+    pub values: Vec<(u8, Value)>,
+}
+
+impl SubscriptionResult {
+    pub fn get(&self, variable: u8) -> Option<&Value> {
+        self.values.iter().find(|(v, _)| *v == variable).map(|(_, value)| value)
+    }
+}
+
+/// Encoder of one command's payload.
+#[derive(Debug, Default)]
+struct Payload(Vec<u8>);
+
+impl Payload {
+    fn ubyte(mut self, v: u8) -> Self {
+        self.0.push(v);
+        self
+    }
+    fn double(mut self, v: f64) -> Self {
+        self.0.extend_from_slice(&v.to_be_bytes());
+        self
+    }
+    fn string(mut self, s: &str) -> Self {
+        self.0.extend_from_slice(&(s.len() as i32).to_be_bytes());
+        self.0.extend_from_slice(s.as_bytes());
+        self
+    }
+}
+
+/// Decoder over one reply.
+struct Cursor<'a> {
+    data: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Cursor<'a> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8]> {
+        let end = self.pos.checked_add(n).filter(|e| *e <= self.data.len()).ok_or_else(|| {
+            TraciError::Protocol(format!("reply truncated: need {n} bytes at {}, have {}", self.pos, self.data.len()))
+        })?;
+        let s = &self.data[self.pos..end];
+        self.pos = end;
+        Ok(s)
+    }
+    fn ubyte(&mut self) -> Result<u8> {
+        Ok(self.take(1)?[0])
+    }
+    fn int(&mut self) -> Result<i32> {
+        Ok(i32::from_be_bytes(self.take(4)?.try_into().expect("4 bytes")))
+    }
+    fn double(&mut self) -> Result<f64> {
+        Ok(f64::from_be_bytes(self.take(8)?.try_into().expect("8 bytes")))
+    }
+    fn count(&mut self) -> Result<usize> {
+        let n = self.int()?;
+        usize::try_from(n).map_err(|_| TraciError::Protocol(format!("negative length {n}")))
+    }
+    fn string(&mut self) -> Result<String> {
+        let n = self.count()?;
+        Ok(String::from_utf8_lossy(self.take(n)?).into_owned())
+    }
+    fn value(&mut self) -> Result<Value> {
+        let ty = self.ubyte()?;
+        Ok(match ty {
+            TYPE_UBYTE => Value::UByte(self.ubyte()?),
+            TYPE_BYTE => Value::Byte(self.ubyte()? as i8),
+            TYPE_INTEGER => Value::Int(self.int()?),
+            TYPE_DOUBLE => Value::Double(self.double()?),
+            TYPE_STRING => Value::String(self.string()?),
+            TYPE_STRINGLIST => {
+                let n = self.count()?;
+                Value::StringList((0..n).map(|_| self.string()).collect::<Result<_>>()?)
+            }
+            TYPE_DOUBLELIST => {
+                let n = self.count()?;
+                Value::DoubleList((0..n).map(|_| self.double()).collect::<Result<_>>()?)
+            }
+            POSITION_2D => Value::Position2D(self.double()?, self.double()?),
+            POSITION_3D => Value::Position3D(self.double()?, self.double()?, self.double()?),
+            TYPE_COLOR => {
+                let c = self.take(4)?;
+                Value::Color([c[0], c[1], c[2], c[3]])
+            }
+            TYPE_COMPOUND => {
+                let n = self.count()?;
+                Value::Compound((0..n).map(|_| self.value()).collect::<Result<_>>()?)
+            }
+            other => return Err(TraciError::Protocol(format!("unsupported value type 0x{other:02x}"))),
+        })
+    }
+    /// The length prefix of a command inside a reply; returns the command's end offset.
+    fn command_start(&mut self) -> Result<usize> {
+        let start = self.pos;
+        let short = self.ubyte()?;
+        let len = if short == 0 { self.count()? } else { usize::from(short) };
+        Ok(start + len)
+    }
+}
+
+/// A connection to one SUMO process.
+#[derive(Debug)]
+pub struct TraciClient {
+    reader: BufReader<TcpStream>,
+    writer: BufWriter<TcpStream>,
+    child: Option<Child>,
+}
+
+impl TraciClient {
+    /// Starts `sumo` with `args` plus a free `--remote-port`, and connects to it.
+    pub fn launch(sumo: &SumoInstall, args: &[String]) -> Result<Self> {
+        let binary = sumo.binary("sumo");
+        let launch_error = |message: String| TraciError::Launch { binary: binary.display().to_string(), message };
+        // Ask the OS for a free port, then hand it to SUMO (it listens, we connect).
+        let port = TcpListener::bind("127.0.0.1:0")?.local_addr()?.port();
+        let mut child = Command::new(&binary)
+            .args(args)
+            .args(["--remote-port", &port.to_string(), "--no-step-log", "true"])
+            .env("SUMO_HOME", sumo.home())
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .map_err(|e| launch_error(e.to_string()))?;
+        let addr: SocketAddr = ([127, 0, 0, 1], port).into();
+        let started = Instant::now();
+        loop {
+            if let Some(status) = child.try_wait()? {
+                let mut stderr = String::new();
+                if let Some(mut s) = child.stderr.take() {
+                    let _ = s.read_to_string(&mut stderr);
+                }
+                return Err(launch_error(format!("exited with {status}: {}", stderr.trim())));
+            }
+            match TcpStream::connect_timeout(&addr, Duration::from_millis(200)) {
+                Ok(stream) => {
+                    let mut client = Self::from_stream(stream)?;
+                    // SUMO opens the port before it loads its inputs: a bad configuration shows
+                    // up as a dropped connection on the first command, so handshake here.
+                    return match client.version() {
+                        Ok((api, _)) if api == ids::TRACI_VERSION => {
+                            // Drain SUMO's stderr into the log: an unread pipe would fill up and
+                            // block SUMO on a long, warning-rich run.
+                            if let Some(stderr) = child.stderr.take() {
+                                std::thread::spawn(move || {
+                                    use std::io::BufRead as _;
+                                    for line in BufReader::new(stderr).lines().map_while(std::result::Result::ok) {
+                                        tracing::warn!(target: "sumo", "{line}");
+                                    }
+                                });
+                            }
+                            client.child = Some(child);
+                            Ok(client)
+                        }
+                        Ok((api, version)) => {
+                            let _ = child.kill();
+                            Err(launch_error(format!("{version} speaks TraCI {api}, expected {}", ids::TRACI_VERSION)))
+                        }
+                        Err(e) => {
+                            let status = child.wait()?;
+                            let mut stderr = String::new();
+                            if let Some(mut s) = child.stderr.take() {
+                                let _ = s.read_to_string(&mut stderr);
+                            }
+                            Err(launch_error(format!("exited with {status} ({e}): {}", stderr.trim())))
+                        }
+                    };
+                }
+                Err(_) if started.elapsed() < Duration::from_secs(30) => std::thread::sleep(Duration::from_millis(50)),
+                Err(e) => {
+                    let _ = child.kill();
+                    return Err(launch_error(format!("no TraCI server on {addr} after 30 s: {e}")));
+                }
+            }
+        }
+    }
+
+    /// Connects to a SUMO already listening on `addr`.
+    pub fn connect(addr: SocketAddr) -> Result<Self> {
+        Self::from_stream(TcpStream::connect(addr)?)
+    }
+
+    fn from_stream(stream: TcpStream) -> Result<Self> {
+        // Every call is a small request/response: Nagle's delay would dominate.
+        stream.set_nodelay(true)?;
+        Ok(Self { reader: BufReader::new(stream.try_clone()?), writer: BufWriter::new(stream), child: None })
+    }
+
+    /// Sends one command and returns the reply after the status block.
+    fn call(&mut self, command: u8, payload: Payload) -> Result<Vec<u8>> {
+        let body = payload.0;
+        let mut cmd = Vec::with_capacity(body.len() + 6);
+        if body.len() + 2 <= 255 {
+            cmd.push((body.len() + 2) as u8);
+        } else {
+            cmd.push(0);
+            cmd.extend_from_slice(&((body.len() + 6) as i32).to_be_bytes());
+        }
+        cmd.push(command);
+        cmd.extend_from_slice(&body);
+        self.writer.write_all(&((cmd.len() + 4) as i32).to_be_bytes())?;
+        self.writer.write_all(&cmd)?;
+        self.writer.flush()?;
+
+        let mut len = [0u8; 4];
+        self.reader.read_exact(&mut len)?;
+        let total = i32::from_be_bytes(len);
+        let body_len = usize::try_from(total - 4).map_err(|_| TraciError::Protocol(format!("bad message length {total}")))?;
+        let mut reply = vec![0u8; body_len];
+        self.reader.read_exact(&mut reply)?;
+        let mut c = Cursor { data: &reply, pos: 0 };
+        let end = c.command_start()?;
+        let answered = c.ubyte()?;
+        let result = c.ubyte()?;
+        let message = c.string()?;
+        if answered != command {
+            return Err(TraciError::Protocol(format!("status for 0x{answered:02x}, expected 0x{command:02x}")));
+        }
+        match result {
+            ids::RTYPE_OK => Ok(reply[end..].to_vec()),
+            ids::RTYPE_NOTIMPLEMENTED => Err(TraciError::NotImplemented { command, message }),
+            _ => Err(TraciError::Sumo { command, message }),
+        }
+    }
+
+    /// (TraCI API version, SUMO version string).
+    pub fn version(&mut self) -> Result<(i32, String)> {
+        let reply = self.call(ids::CMD_GETVERSION, Payload::default())?;
+        let mut c = Cursor { data: &reply, pos: 0 };
+        c.command_start()?;
+        c.ubyte()?;
+        Ok((c.int()?, c.string()?))
+    }
+
+    /// Advances the simulation to `target_s` (0: one step) and returns the subscription results.
+    pub fn step(&mut self, target_s: f64) -> Result<Vec<SubscriptionResult>> {
+        let reply = self.call(ids::CMD_SIMSTEP, Payload::default().double(target_s))?;
+        let mut c = Cursor { data: &reply, pos: 0 };
+        let n = c.count()?;
+        (0..n).map(|_| read_subscription(&mut c)).collect()
+    }
+
+    fn get(&mut self, command: u8, variable: u8, object: &str) -> Result<Value> {
+        let reply = self.call(command, Payload::default().ubyte(variable).string(object))?;
+        let mut c = Cursor { data: &reply, pos: 0 };
+        c.command_start()?;
+        let _response = c.ubyte()?;
+        let var = c.ubyte()?;
+        let id = c.string()?;
+        if var != variable || id != object {
+            return Err(TraciError::Protocol(format!("answer for 0x{var:02x} '{id}', asked 0x{variable:02x} '{object}'")));
+        }
+        c.value()
+    }
+
+    pub fn vehicle_variable(&mut self, vehicle: &str, variable: u8) -> Result<Value> {
+        self.get(ids::CMD_GET_VEHICLE_VARIABLE, variable, vehicle)
+    }
+
+    pub fn sim_time(&mut self) -> Result<f64> {
+        self.get(ids::CMD_GET_SIM_VARIABLE, ids::VAR_TIME, "")?
+            .as_f64()
+            .ok_or_else(|| TraciError::Protocol("simulation time is not a number".into()))
+    }
+
+    fn sim_list(&mut self, variable: u8) -> Result<Vec<String>> {
+        match self.get(ids::CMD_GET_SIM_VARIABLE, variable, "")? {
+            Value::StringList(list) => Ok(list),
+            other => Err(TraciError::Protocol(format!("expected a string list, got {other:?}"))),
+        }
+    }
+
+    /// Vehicles that departed in the last step.
+    pub fn departed(&mut self) -> Result<Vec<String>> {
+        self.sim_list(ids::VAR_DEPARTED_VEHICLES_IDS)
+    }
+
+    /// Vehicles that arrived in the last step.
+    pub fn arrived(&mut self) -> Result<Vec<String>> {
+        self.sim_list(ids::VAR_ARRIVED_VEHICLES_IDS)
+    }
+
+    /// Subscribes to `variables` of `vehicle`; returns the current values, which SUMO sends
+    /// with the subscription (later values arrive with each [`step`](Self::step)).
+    pub fn subscribe_vehicle(&mut self, vehicle: &str, variables: &[u8]) -> Result<SubscriptionResult> {
+        let mut payload = Payload::default().double(0.0).double(f64::MAX).string(vehicle).ubyte(variables.len() as u8);
+        for v in variables {
+            payload = payload.ubyte(*v);
+        }
+        let reply = self.call(ids::CMD_SUBSCRIBE_VEHICLE_VARIABLE, payload)?;
+        read_subscription(&mut Cursor { data: &reply, pos: 0 })
+    }
+
+    /// Ends the simulation and waits for SUMO to exit.
+    pub fn close(mut self) -> Result<()> {
+        self.call(ids::CMD_CLOSE, Payload::default())?;
+        if let Some(mut child) = self.child.take() {
+            child.wait()?;
+        }
+        Ok(())
+    }
+}
+
+impl Drop for TraciClient {
+    fn drop(&mut self) {
+        // A client dropped without close() must not leave SUMO running.
+        if let Some(mut child) = self.child.take() {
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+    }
+}
+
+fn read_subscription(c: &mut Cursor<'_>) -> Result<SubscriptionResult> {
+    let end = c.command_start()?;
+    let response = c.ubyte()?;
+    let object = c.string()?;
+    let n = c.ubyte()?;
+    let mut values = Vec::with_capacity(usize::from(n));
+    for _ in 0..n {
+        let variable = c.ubyte()?;
+        let status = c.ubyte()?;
+        let value = c.value()?;
+        if status != ids::RTYPE_OK {
+            return Err(TraciError::Sumo {
+                command: response,
+                message: format!("subscribed variable 0x{variable:02x} of '{object}': {value:?}"),
+            });
+        }
+        values.push((variable, value));
+    }
+    if c.pos != end {
+        return Err(TraciError::Protocol(format!("subscription of '{object}' ended at {} instead of {end}", c.pos)));
+    }
+    Ok(SubscriptionResult { response, object, values })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decodes_nested_values() {
+        let mut data = vec![TYPE_COMPOUND, 0, 0, 0, 3, TYPE_INTEGER, 0, 0, 0, 7, TYPE_STRING, 0, 0, 0, 2, b'h', b'i'];
+        data.push(TYPE_STRINGLIST);
+        data.extend_from_slice(&1i32.to_be_bytes());
+        data.extend_from_slice(&1i32.to_be_bytes());
+        data.push(b'x');
+        let mut c = Cursor { data: &data, pos: 0 };
+        assert_eq!(
+            c.value().unwrap(),
+            Value::Compound(vec![Value::Int(7), Value::String("hi".into()), Value::StringList(vec!["x".into()])])
+        );
+        assert_eq!(c.pos, data.len());
+    }
+
+    #[test]
+    fn truncated_replies_are_protocol_errors() {
+        let data = [TYPE_DOUBLE, 0, 0];
+        let err = Cursor { data: &data, pos: 0 }.value().unwrap_err();
+        assert!(matches!(err, TraciError::Protocol(_)), "{err}");
+        let err = Cursor { data: &[0x42], pos: 0 }.value().unwrap_err();
+        assert!(err.to_string().contains("unsupported value type 0x42"));
+    }
+}
