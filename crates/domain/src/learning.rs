@@ -1,0 +1,37 @@
+use crate::{Observation, RunId, VehicleId};
+use serde::{Deserialize, Serialize};
+
+/// The global state s_t = (ĥ_t, (o_v)_v) of the rebalancing agents.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct GlobalState {
+    /// Forecast regional volumes ĥ_t, one per region.
+    pub forecast: Vec<f64>,
+    /// Local observations of the vehicles that acted.
+    pub observations: Vec<Observation>,
+}
+
+/// One agent's decision: drive to `region`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AgentAction {
+    pub vehicle: VehicleId,
+    pub region: u32,
+}
+
+/// r_t = w1·r_idle + w2·r_sr, with its parts.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Reward {
+    pub total: f64,
+    pub idle: f64,
+    pub service_rate: f64,
+}
+
+/// (s_{t-1}, a_{t-1}, r_t, s_t) of one decision step.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Transition {
+    pub run: RunId,
+    pub step: u64,
+    pub state: GlobalState,
+    pub actions: Vec<AgentAction>,
+    pub reward: Reward,
+    pub next_state: GlobalState,
+}
