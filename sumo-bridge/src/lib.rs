@@ -3,10 +3,12 @@
 //! Today: finding the SUMO installation, building the built-in default scenario network, and
 //! a TraCI client; the decision loop builds on these.
 
+pub mod requests;
 pub mod scenario;
 pub mod sumo;
 pub mod traci;
 
+pub use requests::{RideRequest, load_person_requests};
 pub use scenario::{GridSpec, Scenario, ScenarioError};
 pub use sumo::{SumoError, SumoInstall};
 pub use traci::{SubscriptionResult, TraciClient, TraciError, Value};

@@ -5,8 +5,6 @@
 //! Run: `cargo bench -p star-dispatcher --bench dispatch [-- SAMPLES]` (default 10 steps per
 //! cell; data from `$STAR_DATA_DIR`, default `../shared/data`). Service rate is requests
 //! served / requests offered in the step; the exact method's is also given relative to GR's.
-use quick_xml::Reader;
-use quick_xml::events::Event;
 use rand::{Rng, SeedableRng};
 use star_dispatcher::{Dispatcher, SolverConfig};
 use star_domain as d;
@@ -23,33 +21,11 @@ fn data_dir() -> PathBuf {
 
 /// (pickup edge, pickup offset, drop-off edge) of every request in the file.
 fn real_requests(path: &std::path::Path) -> Vec<(String, f64, String)> {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let mut reader = Reader::from_str(&text);
-    let mut out = Vec::new();
-    let mut depart_pos = 0.0;
-    loop {
-        match reader.read_event().expect("well-formed request file") {
-            Event::Start(e) if e.name().as_ref() == b"person" => {
-                depart_pos = e
-                    .attributes()
-                    .flatten()
-                    .find(|a| a.key.as_ref() == b"departPos")
-                    .and_then(|a| String::from_utf8_lossy(&a.value).parse().ok())
-                    .unwrap_or(0.0);
-            }
-            Event::Empty(e) if e.name().as_ref() == b"ride" => {
-                let get = |k: &[u8]| {
-                    e.attributes().flatten().find(|a| a.key.as_ref() == k).map(|a| String::from_utf8_lossy(&a.value).into_owned())
-                };
-                if let (Some(from), Some(to)) = (get(b"from"), get(b"to")) {
-                    out.push((from, depart_pos, to));
-                }
-            }
-            Event::Eof => break,
-            _ => {}
-        }
-    }
-    out
+    star_sumo_bridge::load_person_requests(path, None)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .into_iter()
+        .map(|r| (r.from_edge, r.depart_pos_m, r.to_edge))
+        .collect()
 }
 
 fn peak_rss_mb() -> f64 {
