@@ -86,18 +86,32 @@ PY
 }
 
 # Postgres and Redis: the production storage and event bus, exercised for real by the tests.
+as_postgres() {
+    if [ "$(id -u)" -eq 0 ]; then runuser -u postgres -- "$@"; else sudo -u postgres "$@"; fi
+}
+
 ensure_postgres() {
-    if pg_isready -q -h 127.0.0.1 -p 5432 2>/dev/null; then return 0; fi
-    command -v pg_ctlcluster >/dev/null || apt_install postgresql postgresql-client
-    local version
-    version="$(ls /etc/postgresql | sort -V | tail -n1)"
-    log "starting PostgreSQL $version"
-    $SUDO pg_ctlcluster --skip-systemctl-redirect "$version" main start || true
-    for _ in $(seq 1 30); do pg_isready -q -h 127.0.0.1 -p 5432 && break; sleep 1; done
-    pg_isready -q -h 127.0.0.1 -p 5432 || { log "PostgreSQL did not come up on 127.0.0.1:5432"; exit 1; }
-    # Trust auth over loopback keeps the test URL password-free, as on the dev machines.
-    $SUDO -u postgres psql -qtAc "SELECT 1 FROM pg_roles WHERE rolname='$(id -un)'" | grep -q 1 \
-        || $SUDO -u postgres createuser --superuser "$(id -un)" || true
+    if ! pg_isready -q -h 127.0.0.1 -p 5432 2>/dev/null; then
+        command -v pg_ctlcluster >/dev/null || apt_install postgresql postgresql-client
+        local version
+        version="$(ls /etc/postgresql | sort -V | tail -n1)"
+        log "starting PostgreSQL $version"
+        $SUDO pg_ctlcluster --skip-systemctl-redirect "$version" main start || true
+        for _ in $(seq 1 30); do pg_isready -q -h 127.0.0.1 -p 5432 && break; sleep 1; done
+        pg_isready -q -h 127.0.0.1 -p 5432 || { log "PostgreSQL did not come up on 127.0.0.1:5432"; exit 1; }
+    fi
+    # The tests connect as the current user over loopback; create that role if it is missing.
+    if ! psql -h 127.0.0.1 -U "$(id -un)" -d postgres -tAc 'SELECT 1' >/dev/null 2>&1; then
+        log "creating PostgreSQL role $(id -un)"
+        as_postgres psql -qc "CREATE ROLE \"$(id -un)\" SUPERUSER LOGIN" || true
+        # A fresh Debian cluster asks loopback clients for a password: trust them, as the dev machines do.
+        local hba
+        hba="$(as_postgres psql -tAc 'SHOW hba_file')"
+        if ! grep -q '^host all all 127.0.0.1/32 trust' "$hba"; then
+            sed -i '1i host all all 127.0.0.1/32 trust' "$hba"
+            as_postgres psql -qc 'SELECT pg_reload_conf()' >/dev/null
+        fi
+    fi
 }
 
 ensure_redis() {
