@@ -3,6 +3,7 @@
 //! Today: finding the SUMO installation, building the built-in default scenario network, and
 //! a TraCI client; the decision loop builds on these.
 
+pub mod demand;
 pub mod requests;
 pub mod scenario;
 pub mod sumo;

@@ -37,4 +37,10 @@ fn sim_builds_and_summarises_the_default_scenario() {
     assert!(stdout.contains("412 edges (412 routable, 412 in the main component"), "{stdout}");
     assert_eq!(stdout.lines().filter(|l| l.trim_start().chars().next().is_some_and(|c| c.is_ascii_digit())).count(), 5);
     assert!(dir.path().join("scenario/grid.net.xml").is_file());
+    assert!(stdout.contains("demand 28800-32400 s: "), "{stdout}");
+    assert!(dir.path().join("scenario/requests.person.xml").is_file());
+    assert!(dir.path().join("scenario/background.rou.xml").is_file());
+    let out = star().args(["sim", "--begin", "100", "--end", "50", "--out"]).arg(dir.path()).output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--begin/--end"));
 }

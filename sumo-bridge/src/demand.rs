@@ -1,0 +1,176 @@
+//! Synthetic demand for the built-in scenario: ride requests with a time-of-day profile and
+//! spatial hot spots, and background (human-driven) traffic from an hourly volume profile with
+//! departures sampled uniformly within each hour. Deterministic for a seed.
+use crate::requests::RideRequest;
+use crate::scenario::ScenarioError;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use star_roadnet::{EdgeIdx, Point, RoadNetwork};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// Relative demand per hour of day (mean 1): night trough, morning and evening peaks, the
+/// shape of NYC for-hire trips.
+pub const HOURLY_PROFILE: [f64; 24] = [
+    0.55, 0.40, 0.30, 0.25, 0.25, 0.35, 0.70, 1.15, 1.40, 1.30, 1.15, 1.15, //
+    1.20, 1.20, 1.25, 1.30, 1.35, 1.45, 1.50, 1.40, 1.25, 1.10, 0.95, 0.75,
+];
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct DemandSpec {
+    /// Mean ride requests per hour over the day (scaled by [`HOURLY_PROFILE`]).
+    pub requests_per_hour: f64,
+    /// Number of hot spots requests cluster around.
+    pub hot_spots: usize,
+    /// Share of requests whose pickup lies near a hot spot.
+    pub hot_spot_share: f64,
+    pub hot_spot_radius_m: f64,
+    /// Pickups and drop-offs are at least this far apart (straight line).
+    pub min_trip_m: f64,
+    /// Mean background vehicles departing per hour (scaled by [`HOURLY_PROFILE`]).
+    pub background_per_hour: f64,
+    pub seed: u64,
+}
+
+impl Default for DemandSpec {
+    fn default() -> Self {
+        Self {
+            requests_per_hour: 120.0,
+            hot_spots: 4,
+            hot_spot_share: 0.6,
+            hot_spot_radius_m: 250.0,
+            min_trip_m: 400.0,
+            background_per_hour: 600.0,
+            seed: 0,
+        }
+    }
+}
+
+/// A background trip: SUMO routes it at insertion.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BackgroundTrip {
+    pub id: String,
+    pub depart_s: f64,
+    pub from_edge: String,
+    pub to_edge: String,
+}
+
+/// Departure times for `per_hour × profile` departures in each hour overlapping
+/// [`begin_s`, `end_s`), uniform within the hour, sorted.
+fn departures(rng: &mut ChaCha8Rng, per_hour: f64, begin_s: f64, end_s: f64) -> Vec<f64> {
+    let mut out = Vec::new();
+    let first_hour = (begin_s / 3600.0).floor() as i64;
+    let last_hour = (end_s / 3600.0).ceil() as i64;
+    for hour in first_hour..last_hour {
+        let (start, stop) = ((hour as f64 * 3600.0).max(begin_s), ((hour + 1) as f64 * 3600.0).min(end_s));
+        if stop <= start {
+            continue;
+        }
+        let expected = per_hour * HOURLY_PROFILE[hour.rem_euclid(24) as usize] * (stop - start) / 3600.0;
+        // Whole departures, with the fractional part kept in expectation.
+        let count = expected.floor() as usize + usize::from(rng.random_bool(expected.fract()));
+        out.extend((0..count).map(|_| rng.random_range(start..stop)));
+    }
+    out.sort_by(f64::total_cmp);
+    out
+}
+
+fn main_edges(net: &RoadNetwork) -> Vec<EdgeIdx> {
+    (0..net.edges().len() as u32).map(EdgeIdx).filter(|e| net.edge(*e).in_main_component).collect()
+}
+
+fn distance(a: Point, b: Point) -> f64 {
+    (a.x - b.x).hypot(a.y - b.y)
+}
+
+/// The hot spot centres a seed gives: midpoints of random main-component edges.
+pub fn hot_spot_centres(net: &RoadNetwork, spec: &DemandSpec) -> Vec<Point> {
+    let mut rng = ChaCha8Rng::seed_from_u64(spec.seed ^ 0x5eed_0f_5907);
+    let edges = main_edges(net);
+    (0..spec.hot_spots).map(|_| net.edge(edges[rng.random_range(0..edges.len())]).midpoint()).collect()
+}
+
+/// Ride requests departing in [`begin_s`, `end_s`).
+pub fn generate_requests(net: &RoadNetwork, spec: &DemandSpec, begin_s: f64, end_s: f64) -> Vec<RideRequest> {
+    let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
+    let edges = main_edges(net);
+    let centres = hot_spot_centres(net, spec);
+    let times = departures(&mut rng, spec.requests_per_hour, begin_s, end_s);
+    let mut out = Vec::with_capacity(times.len());
+    for (i, depart_s) in times.into_iter().enumerate() {
+        let near_hot_spot = !centres.is_empty() && rng.random_bool(spec.hot_spot_share.clamp(0.0, 1.0));
+        let (from, offset) = if near_hot_spot {
+            let c = centres[rng.random_range(0..centres.len())];
+            let (r, angle) = (spec.hot_spot_radius_m * rng.random::<f64>().sqrt(), rng.random_range(0.0..std::f64::consts::TAU));
+            net.nearest_edge(Point { x: c.x + r * angle.cos(), y: c.y + r * angle.sin() }).expect("the network has edges")
+        } else {
+            let e = edges[rng.random_range(0..edges.len())];
+            (e, rng.random_range(0.0..net.edge(e).length_m))
+        };
+        let origin = net.edge(from).midpoint();
+        // A handful of draws finds a destination far enough away on any realistic network.
+        let to = (0..50)
+            .map(|_| edges[rng.random_range(0..edges.len())])
+            .find(|e| *e != from && distance(net.edge(*e).midpoint(), origin) >= spec.min_trip_m)
+            .unwrap_or_else(|| edges[(from.index() + 1) % edges.len()]);
+        out.push(RideRequest {
+            id: format!("req{i}"),
+            depart_s,
+            from_edge: net.edge(from).id.clone(),
+            depart_pos_m: offset,
+            to_edge: net.edge(to).id.clone(),
+        });
+    }
+    out
+}
+
+/// Background trips departing in [`begin_s`, `end_s`), between random main-component edges.
+pub fn generate_background(net: &RoadNetwork, spec: &DemandSpec, begin_s: f64, end_s: f64) -> Vec<BackgroundTrip> {
+    let mut rng = ChaCha8Rng::seed_from_u64(spec.seed.wrapping_add(1));
+    let edges = main_edges(net);
+    departures(&mut rng, spec.background_per_hour, begin_s, end_s)
+        .into_iter()
+        .enumerate()
+        .map(|(i, depart_s)| {
+            let from = edges[rng.random_range(0..edges.len())];
+            let mut to = edges[rng.random_range(0..edges.len())];
+            if to == from {
+                to = edges[(from.index() + 1) % edges.len()];
+            }
+            BackgroundTrip { id: format!("hdv{i}"), depart_s, from_edge: net.edge(from).id.clone(), to_edge: net.edge(to).id.clone() }
+        })
+        .collect()
+}
+
+fn write(path: &Path, text: String) -> Result<(), ScenarioError> {
+    std::fs::write(path, text).map_err(|e| ScenarioError::File { file: path.to_owned(), message: format!("cannot write: {e}") })
+}
+
+/// Writes requests as SUMO persons riding a taxi (the format `load_person_requests` reads).
+pub fn write_person_file(path: &Path, requests: &[RideRequest]) -> Result<(), ScenarioError> {
+    let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
+    for r in requests {
+        let _ = writeln!(
+            xml,
+            "    <person id=\"{}\" depart=\"{:.2}\" departPos=\"{:.2}\"><ride from=\"{}\" to=\"{}\" lines=\"taxi\"/></person>",
+            r.id, r.depart_s, r.depart_pos_m, r.from_edge, r.to_edge
+        );
+    }
+    xml.push_str("</routes>\n");
+    write(path, xml)
+}
+
+/// Writes background trips with their own vehicle type; SUMO routes each at insertion.
+pub fn write_background_file(path: &Path, trips: &[BackgroundTrip]) -> Result<(), ScenarioError> {
+    let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
+    xml.push_str("    <vType id=\"hdv\" vClass=\"passenger\" emissionClass=\"HBEFA3/PC_G_EU4\"/>\n");
+    for t in trips {
+        let _ = writeln!(
+            xml,
+            "    <trip id=\"{}\" type=\"hdv\" depart=\"{:.2}\" from=\"{}\" to=\"{}\" departLane=\"best\"/>",
+            t.id, t.depart_s, t.from_edge, t.to_edge
+        );
+    }
+    xml.push_str("</routes>\n");
+    write(path, xml)
+}
