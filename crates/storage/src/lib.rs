@@ -115,28 +115,26 @@ impl Store {
         let what = || format!("run '{}'", info.run);
         let seed = i64::try_from(info.seed).map_err(|_| StoreError::Corrupt("seed above i64::MAX".into()))?;
         let parameters = info.parameters.to_string();
+        macro_rules! insert {
+            ($pool:expr, $sql:expr) => {
+                sqlx::query($sql)
+                    .bind(info.run.as_str())
+                    .bind(&info.scenario)
+                    .bind(&info.policy)
+                    .bind(seed)
+                    .bind(parameters)
+                    .execute($pool)
+                    .await
+                    .map(drop)
+            };
+        }
         let result = match self {
-            Self::Postgres(pool) => {
-                sqlx::query("INSERT INTO runs (run_id, scenario, policy, seed, parameters) VALUES ($1, $2, $3, $4, $5::jsonb)")
-                    .bind(info.run.as_str())
-                    .bind(&info.scenario)
-                    .bind(&info.policy)
-                    .bind(seed)
-                    .bind(parameters)
-                    .execute(pool)
-                    .await
-                    .map(drop)
-            }
+            Self::Postgres(pool) => insert!(
+                pool,
+                "INSERT INTO runs (run_id, scenario, policy, seed, parameters) VALUES ($1, $2, $3, $4, $5::jsonb)"
+            ),
             Self::Sqlite(pool) => {
-                sqlx::query("INSERT INTO runs (run_id, scenario, policy, seed, parameters) VALUES (?, ?, ?, ?, ?)")
-                    .bind(info.run.as_str())
-                    .bind(&info.scenario)
-                    .bind(&info.policy)
-                    .bind(seed)
-                    .bind(parameters)
-                    .execute(pool)
-                    .await
-                    .map(drop)
+                insert!(pool, "INSERT INTO runs (run_id, scenario, policy, seed, parameters) VALUES (?, ?, ?, ?, ?)")
             }
         };
         result.map_err(|e| StoreError::from_sqlx(e, &info.run, what))
@@ -179,27 +177,16 @@ impl Store {
     pub async fn log_region_volumes(&self, run: &RunId, v: &RegionVolumes) -> Result<(), StoreError> {
         let step = i64::try_from(v.step).map_err(|_| StoreError::Corrupt("step above i64::MAX".into()))?;
         let volumes = json(&v.volumes);
+        macro_rules! insert {
+            ($pool:expr, $sql:expr) => {
+                sqlx::query($sql).bind(run.as_str()).bind(step).bind(v.time_s).bind(volumes).execute($pool).await.map(drop)
+            };
+        }
         let result = match self {
             Self::Postgres(pool) => {
-                sqlx::query("INSERT INTO region_volumes (run_id, step, time_s, volumes) VALUES ($1, $2, $3, $4::jsonb)")
-                    .bind(run.as_str())
-                    .bind(step)
-                    .bind(v.time_s)
-                    .bind(volumes)
-                    .execute(pool)
-                    .await
-                    .map(drop)
+                insert!(pool, "INSERT INTO region_volumes (run_id, step, time_s, volumes) VALUES ($1, $2, $3, $4::jsonb)")
             }
-            Self::Sqlite(pool) => {
-                sqlx::query("INSERT INTO region_volumes (run_id, step, time_s, volumes) VALUES (?, ?, ?, ?)")
-                    .bind(run.as_str())
-                    .bind(step)
-                    .bind(v.time_s)
-                    .bind(volumes)
-                    .execute(pool)
-                    .await
-                    .map(drop)
-            }
+            Self::Sqlite(pool) => insert!(pool, "INSERT INTO region_volumes (run_id, step, time_s, volumes) VALUES (?, ?, ?, ?)"),
         };
         result.map_err(|e| StoreError::from_sqlx(e, run, || format!("region volumes of run '{run}' step {}", v.step)))
     }
