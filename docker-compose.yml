@@ -22,13 +22,13 @@ services:
     build:
       context: .
       dockerfile: deploy/Dockerfile
-    command: ["sim", "--out", "/work/out"]
+    command: ["sim", "--out", "/srv/star/out"]
     environment:
       OTEL_EXPORTER_OTLP_ENDPOINT: http://otel-collector:4317
       DATABASE_URL: postgres://postgres@postgres:5432/postgres
       REDIS_URL: redis://redis:6379
     volumes:
-      - ./out:/work/out
+      - ./out:/srv/star/out
     depends_on:
       postgres:
         condition: service_healthy

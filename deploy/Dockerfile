@@ -13,5 +13,5 @@ RUN apt-get update -qq \
     && /opt/sumo/bin/pip install -q eclipse-sumo==1.28.0
 ENV SUMO_HOME=/opt/sumo/lib/python3.11/site-packages/sumo
 COPY --from=build /src/target/release/star /usr/local/bin/star
-WORKDIR /work
+WORKDIR /srv/star
 ENTRYPOINT ["star"]
