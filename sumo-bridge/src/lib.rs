@@ -12,4 +12,4 @@ pub mod traci;
 pub use requests::{RideRequest, load_person_requests};
 pub use scenario::{GridSpec, Scenario, ScenarioError};
 pub use sumo::{SumoError, SumoInstall};
-pub use traci::{SubscriptionResult, TraciClient, TraciError, Value};
+pub use traci::{Reservation, SubscriptionResult, TraciClient, TraciError, Value};

@@ -31,6 +31,13 @@ pub mod ids {
     pub const VAR_TIME: u8 = 0x66;
     pub const VAR_DEPARTED_VEHICLES_IDS: u8 = 0x74;
     pub const VAR_ARRIVED_VEHICLES_IDS: u8 = 0x7a;
+    pub const CMD_SET_VEHICLE_VARIABLE: u8 = 0xc4;
+    pub const CMD_TAXI_DISPATCH: u8 = 0x21;
+    pub const CMD_CHANGETARGET: u8 = 0x31;
+    pub const CMD_GET_EDGE_VARIABLE: u8 = 0xaa;
+    pub const VAR_CURRENT_TRAVELTIME: u8 = 0x5a;
+    pub const CMD_GET_PERSON_VARIABLE: u8 = 0xae;
+    pub const VAR_TAXI_RESERVATIONS: u8 = 0xc6;
     pub const RTYPE_OK: u8 = 0x00;
     pub const RTYPE_NOTIMPLEMENTED: u8 = 0x01;
     pub const RTYPE_ERR: u8 = 0xFF;
@@ -128,6 +135,67 @@ impl Payload {
         self.0.extend_from_slice(&(s.len() as i32).to_be_bytes());
         self.0.extend_from_slice(s.as_bytes());
         self
+    }
+    fn typed_int(mut self, v: i32) -> Self {
+        self.0.push(TYPE_INTEGER);
+        self.0.extend_from_slice(&v.to_be_bytes());
+        self
+    }
+    fn typed_string(self, s: &str) -> Self {
+        self.ubyte(TYPE_STRING).string(s)
+    }
+    fn typed_string_list(mut self, items: &[&str]) -> Self {
+        self.0.push(TYPE_STRINGLIST);
+        self.0.extend_from_slice(&(items.len() as i32).to_be_bytes());
+        items.iter().fold(self, |p, s| p.string(s))
+    }
+}
+
+/// A taxi reservation: one or more persons waiting for a ride (SUMO's `Reservation`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reservation {
+    pub id: String,
+    pub persons: Vec<String>,
+    pub group: String,
+    pub from_edge: String,
+    pub to_edge: String,
+    pub depart_pos_m: f64,
+    pub arrival_pos_m: f64,
+    pub depart_s: f64,
+    pub reservation_time_s: f64,
+    /// SUMO's state bits: 1 new, 2 retrieved, 4 assigned, 8 picked up.
+    pub state: i32,
+}
+
+impl Reservation {
+    fn from_value(value: Value) -> Result<Self> {
+        let bad = |what: &str| TraciError::Protocol(format!("reservation: {what}"));
+        let Value::Compound(fields) = value else { return Err(bad("not a compound")) };
+        let mut it = fields.into_iter();
+        let mut next = || it.next().ok_or_else(|| bad("too few fields"));
+        let string = |v: Value| match v {
+            Value::String(s) => Ok(s),
+            _ => Err(bad("expected a string")),
+        };
+        let number = |v: Value| v.as_f64().ok_or_else(|| bad("expected a number"));
+        Ok(Self {
+            id: string(next()?)?,
+            persons: match next()? {
+                Value::StringList(l) => l,
+                _ => return Err(bad("expected the person list")),
+            },
+            group: string(next()?)?,
+            from_edge: string(next()?)?,
+            to_edge: string(next()?)?,
+            depart_pos_m: number(next()?)?,
+            arrival_pos_m: number(next()?)?,
+            depart_s: number(next()?)?,
+            reservation_time_s: number(next()?)?,
+            state: match next()? {
+                Value::Int(i) => i,
+                _ => return Err(bad("expected the state")),
+            },
+        })
     }
 }
 
@@ -344,7 +412,14 @@ impl TraciClient {
     }
 
     fn get(&mut self, command: u8, variable: u8, object: &str) -> Result<Value> {
-        let reply = self.call(command, Payload::default().ubyte(variable).string(object))?;
+        self.get_with(command, variable, object, Payload::default())
+    }
+
+    /// A get command whose variable takes a typed parameter (`parameter` is appended).
+    fn get_with(&mut self, command: u8, variable: u8, object: &str, parameter: Payload) -> Result<Value> {
+        let mut payload = Payload::default().ubyte(variable).string(object);
+        payload.0.extend_from_slice(&parameter.0);
+        let reply = self.call(command, payload)?;
         let mut c = Cursor { data: &reply, pos: 0 };
         c.command_start()?;
         let _response = c.ubyte()?;
@@ -354,6 +429,39 @@ impl TraciClient {
             return Err(TraciError::Protocol(format!("answer for 0x{var:02x} '{id}', asked 0x{variable:02x} '{object}'")));
         }
         c.value()
+    }
+
+    fn set(&mut self, command: u8, variable: u8, object: &str, value: Payload) -> Result<()> {
+        let mut payload = Payload::default().ubyte(variable).string(object);
+        payload.0.extend_from_slice(&value.0);
+        self.call(command, payload).map(drop)
+    }
+
+    /// Open taxi reservations; with `only_new`, each is returned once.
+    pub fn taxi_reservations(&mut self, only_new: bool) -> Result<Vec<Reservation>> {
+        let parameter = Payload::default().typed_int(i32::from(only_new));
+        match self.get_with(ids::CMD_GET_PERSON_VARIABLE, ids::VAR_TAXI_RESERVATIONS, "", parameter)? {
+            Value::Compound(items) => items.into_iter().map(Reservation::from_value).collect(),
+            other => Err(TraciError::Protocol(format!("expected a compound of reservations, got {other:?}"))),
+        }
+    }
+
+    /// Sends `taxi` to serve `reservations`: one id means pickup then drop-off; several must
+    /// each appear twice, in pickup/drop-off order (ride sharing).
+    pub fn dispatch_taxi(&mut self, taxi: &str, reservations: &[&str]) -> Result<()> {
+        self.set(ids::CMD_SET_VEHICLE_VARIABLE, ids::CMD_TAXI_DISPATCH, taxi, Payload::default().typed_string_list(reservations))
+    }
+
+    /// Reroutes `vehicle` to end on `edge` (rebalancing).
+    pub fn change_target(&mut self, vehicle: &str, edge: &str) -> Result<()> {
+        self.set(ids::CMD_SET_VEHICLE_VARIABLE, ids::CMD_CHANGETARGET, vehicle, Payload::default().typed_string(edge))
+    }
+
+    /// SUMO's current estimate of the time to traverse `edge`, seconds.
+    pub fn edge_travel_time(&mut self, edge: &str) -> Result<f64> {
+        self.get(ids::CMD_GET_EDGE_VARIABLE, ids::VAR_CURRENT_TRAVELTIME, edge)?
+            .as_f64()
+            .ok_or_else(|| TraciError::Protocol("edge travel time is not a number".into()))
     }
 
     pub fn vehicle_variable(&mut self, vehicle: &str, variable: u8) -> Result<Value> {

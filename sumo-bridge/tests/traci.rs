@@ -62,6 +62,8 @@ fn handshake_step_subscribe_and_close() {
         distance = d;
     }
     assert!(distance > 10.0, "car0 drove {distance} m in 9 s");
+    // Rebalancing reroutes with changeTarget; an unknown edge is SUMO's error, typed.
+    assert!(matches!(traci.change_target("car0", "no-such-edge"), Err(TraciError::Sumo { .. })));
     traci.close().unwrap();
 }
 
@@ -87,4 +89,57 @@ fn a_bad_sumo_configuration_is_a_launch_error_with_sumos_message() {
     let err = TraciClient::launch(&sumo(), &args).unwrap_err();
     assert!(matches!(err, TraciError::Launch { .. }), "{err}");
     assert!(err.to_string().contains("nonexistent.net.xml"), "{err}");
+}
+
+#[test]
+fn a_taxi_serves_a_reservation_dispatched_over_traci() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = GridSpec { avenues: 4, streets: 4, ..GridSpec::default() };
+    let scenario = Scenario::default_grid(&sumo(), &spec, dir.path()).unwrap();
+    let edges: Vec<&str> = scenario.network.edges().iter().map(|e| e.id.as_str()).collect();
+    let (start, pickup, dropoff) = (edges[0], edges[edges.len() / 2], edges[edges.len() - 1]);
+    let routes = dir.path().join("taxi.rou.xml");
+    std::fs::write(
+        &routes,
+        format!(
+            "<routes>\n  <vType id=\"taxi\" vClass=\"taxi\" personCapacity=\"3\" emissionClass=\"HBEFA3/PC_G_EU4\">\n    <param key=\"has.taxi.device\" value=\"true\"/>\n  </vType>\n  \
+             <vehicle id=\"taxi0\" type=\"taxi\" depart=\"0\" line=\"taxi\"><route edges=\"{start}\"/></vehicle>\n  \
+             <person id=\"p0\" depart=\"1\" departPos=\"5\"><ride from=\"{pickup}\" to=\"{dropoff}\" lines=\"taxi\"/></person>\n</routes>\n"
+        ),
+    )
+    .unwrap();
+    let args: Vec<String> = [
+        "--net-file",
+        &scenario.net_file.display().to_string(),
+        "--route-files",
+        &routes.display().to_string(),
+        "--device.taxi.dispatch-algorithm",
+        "traci",
+        "--device.taxi.idle-algorithm",
+        "stop",
+    ]
+    .iter()
+    .map(|s| (*s).to_owned())
+    .collect();
+    let mut traci = TraciClient::launch(&sumo(), &args).unwrap();
+    traci.step(5.0).unwrap();
+    let open = traci.taxi_reservations(false).unwrap();
+    assert_eq!(open.len(), 1, "{open:?}");
+    let r = &open[0];
+    assert_eq!((r.persons.as_slice(), r.from_edge.as_str(), r.to_edge.as_str()), (&["p0".to_owned()][..], pickup, dropoff));
+    assert!(traci.edge_travel_time(pickup).unwrap() > 0.0);
+    traci.dispatch_taxi("taxi0", &[r.id.as_str()]).unwrap();
+    // SUMO drops the reservation once the taxi has served it.
+    let mut served_at = None;
+    for t in 6..=900 {
+        traci.step(f64::from(t)).unwrap();
+        if traci.taxi_reservations(false).unwrap().is_empty() {
+            served_at = Some(t);
+            break;
+        }
+    }
+    assert!(served_at.is_some(), "the reservation was never completed");
+    let err = traci.dispatch_taxi("taxi0", &["no-such-reservation"]).unwrap_err();
+    assert!(matches!(err, TraciError::Sumo { .. }), "{err}");
+    traci.close().unwrap();
 }
