@@ -27,6 +27,7 @@ pub mod ids {
     pub const VAR_ROAD_ID: u8 = 0x50;
     pub const VAR_LANEPOSITION: u8 = 0x56;
     pub const VAR_CO2EMISSION: u8 = 0x60;
+    pub const VAR_ACCELERATION: u8 = 0x72;
     pub const VAR_DISTANCE: u8 = 0x84;
     pub const VAR_TIME: u8 = 0x66;
     pub const VAR_DEPARTED_VEHICLES_IDS: u8 = 0x74;
