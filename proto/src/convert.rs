@@ -519,6 +519,7 @@ impl TryFrom<pb::RebalanceRequest> for d::RebalanceQuery {
             forecast: r.forecast.map(d::RegionVolumes::try_from).transpose().map_err(|e| e.within("forecast"))?,
             explain: r.explain,
             seed: r.seed,
+            recent_volumes: each(r.recent_volumes, "recent_volumes", |_| String::new(), d::RegionVolumes::try_from)?,
         })
     }
 }
@@ -548,6 +549,7 @@ impl From<d::RebalanceQuery> for pb::RebalanceRequest {
             forecast: q.forecast.map(Into::into),
             explain: q.explain,
             seed: q.seed,
+            recent_volumes: q.recent_volumes.into_iter().map(Into::into).collect(),
         }
     }
 }

@@ -119,6 +119,7 @@ fn rebalance_messages_roundtrip() {
         forecast: Some(d::RegionVolumes { step: 10, time_s: 900.0, volumes: vec![3.0; 13] }),
         explain: true,
         seed: 7,
+        recent_volumes: vec![d::RegionVolumes { step: 9, time_s: 810.0, volumes: vec![2.0; 13] }],
     };
     assert_eq!(roundtrip::<_, pb::RebalanceRequest>(query.clone()), query);
     let plan = d::RebalancePlan {

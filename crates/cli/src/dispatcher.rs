@@ -27,12 +27,17 @@ pub struct DispatcherArgs {
     pub server: ServerSettings,
 }
 
-pub async fn run(args: DispatcherArgs) -> anyhow::Result<()> {
-    let scenario = match &args.net {
+/// The network a service runs on: `--net`, or the built-in grid built into `scenario_dir`.
+pub fn load_scenario(net: Option<&std::path::Path>, scenario_dir: &std::path::Path) -> anyhow::Result<Scenario> {
+    Ok(match net {
         Some(net) => Scenario::from_network_file(net)?,
-        None => Scenario::default_grid(&SumoInstall::from_env()?, &GridSpec::default(), &args.scenario_dir)
+        None => Scenario::default_grid(&SumoInstall::from_env()?, &GridSpec::default(), scenario_dir)
             .context("failed to build the default scenario")?,
-    };
+    })
+}
+
+pub async fn run(args: DispatcherArgs) -> anyhow::Result<()> {
+    let scenario = load_scenario(args.net.as_deref(), &args.scenario_dir)?;
     tracing::info!(network = %scenario.net_file.display(), summary = %scenario.network.summary(), "network loaded");
     let dispatcher = Dispatcher::new(
         Arc::new(scenario.network),

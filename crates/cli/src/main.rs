@@ -4,6 +4,7 @@ use star_runtime::{EXIT_BAD_CONFIG, TelemetrySettings, init_telemetry};
 
 mod dispatcher;
 mod network;
+mod policy;
 mod sim;
 
 #[derive(Debug, Parser)]
@@ -23,6 +24,8 @@ enum Command {
     Network(network::NetworkArgs),
     /// Serve the Dispatcher gRPC service.
     Dispatcher(dispatcher::DispatcherArgs),
+    /// Serve the RebalancingPolicy gRPC service (heuristic policies none, random, ha).
+    Policy(policy::PolicyArgs),
 }
 
 fn tokio_main(service: impl std::future::Future<Output = anyhow::Result<()>>) -> anyhow::Result<()> {
@@ -49,6 +52,7 @@ fn main() {
         Command::Sim(args) => sim::run(args),
         Command::Network(args) => network::run(args),
         Command::Dispatcher(args) => tokio_main(dispatcher::run(args)),
+        Command::Policy(args) => tokio_main(policy::run(args)),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

@@ -29,6 +29,8 @@ pub struct RebalanceQuery {
     pub forecast: Option<RegionVolumes>,
     pub explain: bool,
     pub seed: u64,
+    /// Observed volumes of the last N_h steps, oldest first.
+    pub recent_volumes: Vec<RegionVolumes>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

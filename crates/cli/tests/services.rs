@@ -1,14 +1,23 @@
-//! `star dispatcher` as an operator runs it: alone, on a port, healthy, and stopping cleanly on SIGTERM.
+//! `star dispatcher` and `star policy` as an operator runs them: alone, on a port, healthy, and stopping cleanly on SIGTERM.
 use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
 
 #[tokio::test]
-async fn serves_health_and_stops_on_sigterm() {
+async fn dispatcher_serves_health_and_stops_on_sigterm() {
+    serves_health_and_stops_on_sigterm("dispatcher", "star.v1.Dispatcher").await;
+}
+
+#[tokio::test]
+async fn policy_serves_health_and_stops_on_sigterm() {
+    serves_health_and_stops_on_sigterm("policy", "star.v1.RebalancingPolicy").await;
+}
+
+async fn serves_health_and_stops_on_sigterm(command: &str, service: &str) {
     let dir = tempfile::tempdir().unwrap();
     let mut child = Command::new(env!("CARGO_BIN_EXE_star"))
         // An idle client connection holds tonic's graceful drain until the grace period ends;
         // keep it short here.
-        .args(["dispatcher", "--listen", "127.0.0.1:0", "--shutdown-grace-ms", "500", "--scenario-dir"])
+        .args([command, "--listen", "127.0.0.1:0", "--shutdown-grace-ms", "500", "--scenario-dir"])
         .arg(dir.path())
         .stdout(Stdio::piped())
         .stderr(Stdio::null())
@@ -16,12 +25,13 @@ async fn serves_health_and_stops_on_sigterm() {
         .unwrap();
     let mut line = String::new();
     BufReader::new(child.stdout.take().unwrap()).read_line(&mut line).unwrap();
-    let addr = line.trim().strip_prefix("dispatcher listening on ").unwrap_or_else(|| panic!("unexpected: {line}")).to_owned();
+    let prefix = format!("{command} listening on ");
+    let addr = line.trim().strip_prefix(prefix.as_str()).unwrap_or_else(|| panic!("unexpected: {line}")).to_owned();
 
     let channel = tonic::transport::Endpoint::from_shared(format!("http://{addr}")).unwrap().connect().await.unwrap();
     let mut health = tonic_health::pb::health_client::HealthClient::new(channel);
     let reply = health
-        .check(tonic_health::pb::HealthCheckRequest { service: "star.v1.Dispatcher".into() })
+        .check(tonic_health::pb::HealthCheckRequest { service: service.into() })
         .await
         .unwrap()
         .into_inner();

@@ -1,0 +1,142 @@
+//! The heuristic policies on a real generated grid, their validation, and the gRPC service.
+use star_domain as d;
+use star_policy::{PolicyService, Rebalancer, SERVICE_NAME};
+use star_proto::pb;
+use star_roadnet::{EdgeIdx, Regions, RoadNetwork};
+use star_sumo_bridge::{GridSpec, Scenario, SumoInstall};
+use std::sync::{Arc, OnceLock};
+
+struct Fixture {
+    net: Arc<RoadNetwork>,
+    regions: Arc<Regions>,
+    _dir: tempfile::TempDir,
+}
+
+fn fixture() -> &'static Fixture {
+    static F: OnceLock<Fixture> = OnceLock::new();
+    F.get_or_init(|| {
+        let dir = tempfile::tempdir().unwrap();
+        let sumo = SumoInstall::from_env().expect("SUMO_HOME (scripts/bootstrap.sh sumo)");
+        let s = Scenario::default_grid(&sumo, &GridSpec { avenues: 5, streets: 6, ..GridSpec::default() }, dir.path()).unwrap();
+        let net = Arc::new(s.network);
+        let regions = Arc::new(Regions::kmeans(&net, 4, 3).unwrap());
+        Fixture { net, regions, _dir: dir }
+    })
+}
+
+fn rebalancer() -> Rebalancer {
+    let f = fixture();
+    Rebalancer::new(Arc::clone(&f.net), Arc::clone(&f.regions))
+}
+
+fn query(policy: &str, vehicles: usize) -> d::RebalanceQuery {
+    let net = &fixture().net;
+    d::RebalanceQuery {
+        run: d::RunId("run".into()),
+        now_s: 900.0,
+        policy: Some(policy.into()),
+        vehicles: (0..vehicles)
+            .map(|i| {
+                let e = net.edge(EdgeIdx((i * 7 % net.edges().len()) as u32));
+                d::IdleVehicle {
+                    vehicle: d::VehicleId(format!("v{i}")),
+                    position: d::Position::new(e.id.clone(), e.length_m / 2.0),
+                    idle_time_s: 240.0,
+                    onboard_count: 0,
+                }
+            })
+            .collect(),
+        open_requests: vec![],
+        observations: vec![],
+        forecast: None,
+        explain: false,
+        seed: 1,
+        recent_volumes: vec![],
+    }
+}
+
+fn volumes(step: u64, v: [f64; 4]) -> d::RegionVolumes {
+    d::RegionVolumes { step, time_s: step as f64 * 90.0, volumes: v.to_vec() }
+}
+
+#[test]
+fn none_stays_where_it_is() {
+    let q = query("none", 5);
+    let plan = rebalancer().rebalance(&q).unwrap();
+    assert_eq!(plan.policy, "none");
+    for (v, decision) in q.vehicles.iter().zip(&plan.decisions) {
+        assert_eq!(decision.target_edge, v.position.edge);
+        let own = fixture().regions.of_edge(fixture().net.edge_idx(v.position.edge.as_str()).unwrap()).unwrap();
+        assert_eq!(decision.target_region, own.0);
+    }
+}
+
+#[test]
+fn ha_sends_everyone_to_the_least_congested_region_on_average() {
+    let mut q = query("ha", 6);
+    // Region 2 is busiest now but quietest on average over the window.
+    q.recent_volumes = vec![volumes(1, [5.0, 6.0, 0.0, 4.0]), volumes(2, [5.0, 6.0, 1.0, 4.0]), volumes(3, [1.0, 1.0, 9.0, 4.0])];
+    let plan = rebalancer().rebalance(&q).unwrap();
+    let f = fixture();
+    for decision in &plan.decisions {
+        assert_eq!(decision.target_region, 2, "average volumes are 3.67, 4.33, 3.33, 4");
+        assert_eq!(decision.target_edge.as_str(), f.net.edge(f.regions.representative_edge(star_roadnet::RegionId(2))).id);
+    }
+    // Without history or forecast HA cannot rank regions.
+    let status = rebalancer().rebalance(&query("ha", 1)).unwrap_err();
+    assert_eq!(status.code(), tonic::Code::FailedPrecondition);
+}
+
+#[test]
+fn random_is_reproducible_from_the_seed() {
+    let a = rebalancer().rebalance(&query("random", 20)).unwrap();
+    let b = rebalancer().rebalance(&query("random", 20)).unwrap();
+    assert_eq!(a, b);
+    let other = rebalancer().rebalance(&d::RebalanceQuery { seed: 2, ..query("random", 20) }).unwrap();
+    assert_ne!(a, other);
+    assert!(a.decisions.iter().all(|d| d.target_region < 4));
+    let distinct: std::collections::HashSet<u32> = a.decisions.iter().map(|d| d.target_region).collect();
+    assert!(distinct.len() > 1, "20 random draws over 4 regions");
+}
+
+#[test]
+fn bad_input_names_the_field() {
+    let status = rebalancer().rebalance(&query("teleport", 1)).unwrap_err();
+    assert_eq!(status.code(), tonic::Code::InvalidArgument);
+    assert!(status.message().contains("`policy`") && status.message().contains("teleport"), "{}", status.message());
+
+    let mut q = query("none", 2);
+    q.vehicles[1].position.edge = d::EdgeId("nowhere".into());
+    let status = rebalancer().rebalance(&q).unwrap_err();
+    assert!(status.message().contains("`vehicles[1].position.edge_id` (id 'v1')"), "{}", status.message());
+
+    let mut q = query("ha", 1);
+    q.recent_volumes = vec![d::RegionVolumes { step: 1, time_s: 0.0, volumes: vec![1.0; 3] }];
+    let status = rebalancer().rebalance(&q).unwrap_err();
+    assert!(status.message().contains("`recent_volumes[0].volumes`") && status.message().contains("3 values for 4 regions"));
+}
+
+#[tokio::test]
+async fn grpc_rebalance_end_to_end() {
+    let service = PolicyService::new(Arc::new(rebalancer()));
+    let server = star_runtime::spawn_test_server(
+        tonic::service::Routes::new(service.into_server()),
+        &[SERVICE_NAME],
+        star_runtime::ServerSettings::default(),
+    )
+    .await
+    .unwrap();
+    let mut client = pb::rebalancing_policy_client::RebalancingPolicyClient::new(server.channel().await.unwrap());
+    let mut q = query("ha", 3);
+    q.forecast = Some(volumes(4, [2.0, 0.5, 3.0, 1.0]));
+    let reply = client.rebalance(pb::RebalanceRequest::from(q)).await.unwrap().into_inner();
+    let plan = d::RebalancePlan::try_from(reply).unwrap();
+    assert_eq!(plan.decisions.len(), 3);
+    assert!(plan.decisions.iter().all(|d| d.target_region == 1), "the forecast ranks region 1 lowest");
+    let mut bad: pb::RebalanceRequest = query("none", 1).into();
+    bad.vehicles[0].idle_time_s = -1.0;
+    let status = client.rebalance(bad).await.unwrap_err();
+    assert_eq!(status.code(), tonic::Code::InvalidArgument);
+    assert!(status.message().contains("vehicles[0].idle_time_s"));
+    server.stop().await.unwrap();
+}
