@@ -174,3 +174,51 @@ pub fn write_background_file(path: &Path, trips: &[BackgroundTrip]) -> Result<()
     xml.push_str("</routes>\n");
     write(path, xml)
 }
+
+/// The fleet: taxis with `personCapacity` = C and the paper's emission class, at seeded
+/// start edges on the network's strongly connected part.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FleetSpec {
+    pub size: usize,
+    pub capacity: u32,
+    pub depart_s: f64,
+    pub seed: u64,
+}
+
+/// Vehicle ids of the fleet, `taxi0 … taxi{n-1}`.
+pub fn fleet_ids(size: usize) -> Vec<String> {
+    (0..size).map(|i| format!("taxi{i}")).collect()
+}
+
+/// Writes the fleet's route file; returns the start edge of each taxi.
+///
+/// The fleet drives at exactly the speed limit (`speedFactor="1"`), the free-flow speed the
+/// dispatcher plans with, and stops for boarding only as long as the persons take to board
+/// (no extra pick-up or drop-off dwell), so planned and simulated times differ only by traffic.
+pub fn write_fleet_file(path: &Path, net: &RoadNetwork, spec: &FleetSpec) -> Result<Vec<String>, ScenarioError> {
+    let mut rng = ChaCha8Rng::seed_from_u64(spec.seed.wrapping_add(2));
+    let edges = main_edges(net);
+    let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
+    let _ = writeln!(
+        xml,
+        "    <vType id=\"star-taxi\" vClass=\"taxi\" personCapacity=\"{}\" emissionClass=\"HBEFA3/PC_G_EU4\" speedFactor=\"1\">",
+        spec.capacity
+    );
+    xml.push_str("        <param key=\"has.taxi.device\" value=\"true\"/>\n");
+    xml.push_str("        <param key=\"device.taxi.pickUpDuration\" value=\"0\"/>\n");
+    xml.push_str("        <param key=\"device.taxi.dropOffDuration\" value=\"0\"/>\n");
+    xml.push_str("    </vType>\n");
+    let mut starts = Vec::with_capacity(spec.size);
+    for id in fleet_ids(spec.size) {
+        let edge = &net.edge(edges[rng.random_range(0..edges.len())]).id;
+        let _ = writeln!(
+            xml,
+            "    <vehicle id=\"{id}\" type=\"star-taxi\" depart=\"{:.2}\" line=\"taxi\"><route edges=\"{edge}\"/></vehicle>",
+            spec.depart_s
+        );
+        starts.push(edge.clone());
+    }
+    xml.push_str("</routes>\n");
+    write(path, xml)?;
+    Ok(starts)
+}

@@ -1,9 +1,11 @@
 //! The bridge to the SUMO traffic simulator.
 //!
-//! Today: finding the SUMO installation, building the built-in default scenario network, and
-//! a TraCI client; the decision loop builds on these.
+//! Finding the SUMO installation, building scenarios, a TraCI client, and the closed decision
+//! loop (Algorithm 1) with the paper's metrics.
 
+pub mod closed_loop;
 pub mod demand;
+pub mod metrics;
 pub mod requests;
 pub mod scenario;
 pub mod sumo;

@@ -219,3 +219,43 @@ fn make_interior_one_way(
     }
     std::fs::write(output, writer.into_inner()).map_err(|e| xml_error(output, e))
 }
+
+/// Converts an OpenStreetMap extract (`.osm`, `.osm.xml` or `.osm.xml.gz`) into a SUMO
+/// network with the options of the paper's `osm.netccfg.xml` (OSM type map, guessed
+/// roundabouts, ramps and signals, joined junctions and traffic lights, actuated signals),
+/// and loads it to check that passenger cars can route on it.
+pub fn import_osm(sumo: &SumoInstall, osm: &Path, output: &Path) -> Result<Scenario, ScenarioError> {
+    if !osm.is_file() {
+        return Err(ScenarioError::File { file: osm.to_owned(), message: "no such file".into() });
+    }
+    let absolute = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_owned());
+    let (osm, output) = (absolute(osm), absolute(output));
+    if let Some(parent) = output.parent() {
+        std::fs::create_dir_all(parent)
+            .map_err(|e| ScenarioError::File { file: parent.to_owned(), message: format!("cannot create: {e}") })?;
+    }
+    let type_map = sumo.home().join("data/typemap/osmNetconvert.typ.xml");
+    let (osm_arg, out_arg, types_arg) = (osm.display().to_string(), output.display().to_string(), type_map.display().to_string());
+    let cwd = output.parent().unwrap_or(Path::new("."));
+    sumo.run(
+        "netconvert",
+        &[
+            "--type-files", &types_arg,
+            "--osm-files", &osm_arg,
+            "--output-file", &out_arg,
+            "--output.street-names", "true",
+            "--output.original-names", "true",
+            "--geometry.remove", "true",
+            "--roundabouts.guess", "true",
+            "--tls.discard-simple", "true",
+            "--tls.join", "true",
+            "--tls.guess-signals", "true",
+            "--tls.default-type", "actuated",
+            "--ramps.guess", "true",
+            "--junctions.join", "true",
+            "--junctions.corner-detail", "5",
+        ],
+        cwd,
+    )?;
+    Scenario::from_network_file(&output)
+}

@@ -39,6 +39,17 @@ pub mod ids {
     pub const VAR_CURRENT_TRAVELTIME: u8 = 0x5a;
     pub const CMD_GET_PERSON_VARIABLE: u8 = 0xae;
     pub const VAR_TAXI_RESERVATIONS: u8 = 0xc6;
+    pub const CMD_SET_PERSON_VARIABLE: u8 = 0xce;
+    pub const REMOVE: u8 = 0x81;
+    pub const REMOVE_VAPORIZED: u8 = 0x03;
+    pub const CMD_STOP: u8 = 0x12;
+    pub const CMD_RESUME: u8 = 0x19;
+    pub const STOP_PARKING: u8 = 0x01;
+    pub const VAR_STOPSTATE: u8 = 0xb5;
+    pub const VAR_EDGES: u8 = 0x54;
+    pub const VAR_ROUTE_INDEX: u8 = 0x69;
+    pub const LAST_STEP_VEHICLE_NUMBER: u8 = 0x10;
+    pub const INVALID_DOUBLE: f64 = -1_073_741_824.0;
     pub const RTYPE_OK: u8 = 0x00;
     pub const RTYPE_NOTIMPLEMENTED: u8 = 0x01;
     pub const RTYPE_ERR: u8 = 0xFF;
@@ -140,6 +151,21 @@ impl Payload {
     fn typed_int(mut self, v: i32) -> Self {
         self.0.push(TYPE_INTEGER);
         self.0.extend_from_slice(&v.to_be_bytes());
+        self
+    }
+    fn typed_double(mut self, v: f64) -> Self {
+        self.0.push(TYPE_DOUBLE);
+        self.0.extend_from_slice(&v.to_be_bytes());
+        self
+    }
+    fn typed_byte(mut self, v: u8) -> Self {
+        self.0.push(TYPE_BYTE);
+        self.0.push(v);
+        self
+    }
+    fn compound(mut self, items: i32) -> Self {
+        self.0.push(TYPE_COMPOUND);
+        self.0.extend_from_slice(&items.to_be_bytes());
         self
     }
     fn typed_string(self, s: &str) -> Self {
@@ -358,41 +384,98 @@ impl TraciClient {
         Ok(Self { reader: BufReader::new(stream.try_clone()?), writer: BufWriter::new(stream), child: None })
     }
 
-    /// Sends one command and returns the reply after the status block.
-    fn call(&mut self, command: u8, payload: Payload) -> Result<Vec<u8>> {
-        let body = payload.0;
-        let mut cmd = Vec::with_capacity(body.len() + 6);
+    fn encode_command(out: &mut Vec<u8>, command: u8, body: &[u8]) {
         if body.len() + 2 <= 255 {
-            cmd.push((body.len() + 2) as u8);
+            out.push((body.len() + 2) as u8);
         } else {
-            cmd.push(0);
-            cmd.extend_from_slice(&((body.len() + 6) as i32).to_be_bytes());
+            out.push(0);
+            out.extend_from_slice(&((body.len() + 6) as i32).to_be_bytes());
         }
-        cmd.push(command);
-        cmd.extend_from_slice(&body);
-        self.writer.write_all(&((cmd.len() + 4) as i32).to_be_bytes())?;
-        self.writer.write_all(&cmd)?;
-        self.writer.flush()?;
+        out.push(command);
+        out.extend_from_slice(body);
+    }
 
+    /// Writes one message holding `commands` and reads the whole reply.
+    fn exchange(&mut self, commands: &[u8]) -> Result<Vec<u8>> {
+        self.writer.write_all(&((commands.len() + 4) as i32).to_be_bytes())?;
+        self.writer.write_all(commands)?;
+        self.writer.flush()?;
         let mut len = [0u8; 4];
         self.reader.read_exact(&mut len)?;
         let total = i32::from_be_bytes(len);
         let body_len = usize::try_from(total - 4).map_err(|_| TraciError::Protocol(format!("bad message length {total}")))?;
         let mut reply = vec![0u8; body_len];
         self.reader.read_exact(&mut reply)?;
-        let mut c = Cursor { data: &reply, pos: 0 };
+        Ok(reply)
+    }
+
+    /// Reads one status block; `Err` carries SUMO's message for a failed command.
+    fn status(c: &mut Cursor<'_>, command: u8) -> Result<()> {
         let end = c.command_start()?;
         let answered = c.ubyte()?;
         let result = c.ubyte()?;
         let message = c.string()?;
+        c.pos = end;
         if answered != command {
             return Err(TraciError::Protocol(format!("status for 0x{answered:02x}, expected 0x{command:02x}")));
         }
         match result {
-            ids::RTYPE_OK => Ok(reply[end..].to_vec()),
+            ids::RTYPE_OK => Ok(()),
             ids::RTYPE_NOTIMPLEMENTED => Err(TraciError::NotImplemented { command, message }),
             _ => Err(TraciError::Sumo { command, message }),
         }
+    }
+
+    /// Sends one command and returns the reply after the status block.
+    fn call(&mut self, command: u8, payload: Payload) -> Result<Vec<u8>> {
+        let mut cmd = Vec::with_capacity(payload.0.len() + 6);
+        Self::encode_command(&mut cmd, command, &payload.0);
+        let reply = self.exchange(&cmd)?;
+        let mut c = Cursor { data: &reply, pos: 0 };
+        Self::status(&mut c, command)?;
+        Ok(reply[c.pos..].to_vec())
+    }
+
+    /// The same get command for many objects in one message (one round trip): what makes
+    /// reading every edge of a city network each decision step cheap.
+    pub fn get_many(&mut self, command: u8, variable: u8, objects: &[&str]) -> Result<Vec<Value>> {
+        let mut message = Vec::with_capacity(objects.len() * 24);
+        for object in objects {
+            let body = Payload::default().ubyte(variable).string(object);
+            Self::encode_command(&mut message, command, &body.0);
+        }
+        let reply = self.exchange(&message)?;
+        let mut c = Cursor { data: &reply, pos: 0 };
+        let mut first_error = None;
+        let mut values = Vec::with_capacity(objects.len());
+        for object in objects {
+            // Every command gets a status; only a successful one is followed by its response.
+            if let Err(e) = Self::status(&mut c, command) {
+                first_error.get_or_insert(e);
+                continue;
+            }
+            let end = c.command_start()?;
+            let _response = c.ubyte()?;
+            let var = c.ubyte()?;
+            let id = c.string()?;
+            if var != variable || id != *object {
+                return Err(TraciError::Protocol(format!("answer for 0x{var:02x} '{id}', asked 0x{variable:02x} '{object}'")));
+            }
+            values.push(c.value()?);
+            c.pos = end;
+        }
+        match first_error {
+            Some(e) => Err(e),
+            None => Ok(values),
+        }
+    }
+
+    /// A number per object, e.g. every edge's travel time or vehicle count.
+    pub fn get_many_f64(&mut self, command: u8, variable: u8, objects: &[&str]) -> Result<Vec<f64>> {
+        self.get_many(command, variable, objects)?
+            .into_iter()
+            .map(|v| v.as_f64().ok_or_else(|| TraciError::Protocol(format!("expected a number, got {v:?}"))))
+            .collect()
     }
 
     /// (TraCI API version, SUMO version string).
@@ -456,6 +539,43 @@ impl TraciClient {
     /// Reroutes `vehicle` to end on `edge` (rebalancing).
     pub fn change_target(&mut self, vehicle: &str, edge: &str) -> Result<()> {
         self.set(ids::CMD_SET_VEHICLE_VARIABLE, ids::CMD_CHANGETARGET, vehicle, Payload::default().typed_string(edge))
+    }
+
+    /// Adds a parking stop of `duration_s` at `pos_m` on lane 0 of `edge` (a rebalancing target).
+    pub fn set_parking_stop(&mut self, vehicle: &str, edge: &str, pos_m: f64, duration_s: f64) -> Result<()> {
+        let value = Payload::default()
+            .compound(7)
+            .typed_string(edge)
+            .typed_double(pos_m)
+            .typed_byte(0)
+            .typed_double(duration_s)
+            .typed_byte(ids::STOP_PARKING)
+            .typed_double(ids::INVALID_DOUBLE)
+            .typed_double(ids::INVALID_DOUBLE);
+        self.set(ids::CMD_SET_VEHICLE_VARIABLE, ids::CMD_STOP, vehicle, value)
+    }
+
+    /// Ends the current stop of `vehicle`.
+    pub fn resume(&mut self, vehicle: &str) -> Result<()> {
+        self.set(ids::CMD_SET_VEHICLE_VARIABLE, ids::CMD_RESUME, vehicle, Payload::default().compound(0))
+    }
+
+    /// Removes a person from the simulation (a rejected request).
+    pub fn remove_person(&mut self, person: &str) -> Result<()> {
+        self.set(ids::CMD_SET_PERSON_VARIABLE, ids::REMOVE, person, Payload::default().typed_byte(ids::REMOVE_VAPORIZED))
+    }
+
+    /// The edges of `vehicle`'s route and its index on it.
+    pub fn route(&mut self, vehicle: &str) -> Result<(Vec<String>, usize)> {
+        let edges = match self.vehicle_variable(vehicle, ids::VAR_EDGES)? {
+            Value::StringList(l) => l,
+            other => return Err(TraciError::Protocol(format!("route is not a string list: {other:?}"))),
+        };
+        let index = match self.vehicle_variable(vehicle, ids::VAR_ROUTE_INDEX)? {
+            Value::Int(i) => usize::try_from(i).unwrap_or(0),
+            other => return Err(TraciError::Protocol(format!("route index is not an integer: {other:?}"))),
+        };
+        Ok((edges, index))
     }
 
     /// SUMO's current estimate of the time to traverse `edge`, seconds.

@@ -143,3 +143,124 @@ fn a_taxi_serves_a_reservation_dispatched_over_traci() {
     assert!(matches!(err, TraciError::Sumo { .. }), "{err}");
     traci.close().unwrap();
 }
+
+/// One taxi, one person; the taxi device idles with `stop`.
+fn taxi_scenario(dir: &std::path::Path, person_depart: u32) -> (Scenario, TraciClient, Vec<String>) {
+    let spec = GridSpec { avenues: 4, streets: 4, ..GridSpec::default() };
+    let scenario = Scenario::default_grid(&sumo(), &spec, dir).unwrap();
+    let edges: Vec<String> = scenario.network.edges().iter().filter(|e| e.in_main_component).map(|e| e.id.clone()).collect();
+    let routes = dir.join("taxi.rou.xml");
+    std::fs::write(
+        &routes,
+        format!(
+            "<routes>\n  <vType id=\"taxi\" vClass=\"taxi\" personCapacity=\"3\"><param key=\"has.taxi.device\" value=\"true\"/></vType>\n  \
+             <vehicle id=\"taxi0\" type=\"taxi\" depart=\"0\" line=\"taxi\"><route edges=\"{}\"/></vehicle>\n  \
+             <person id=\"p0\" depart=\"{person_depart}\" departPos=\"5\"><ride from=\"{}\" to=\"{}\" lines=\"taxi\"/></person>\n</routes>\n",
+            edges[0],
+            edges[edges.len() / 2],
+            edges[edges.len() - 1]
+        ),
+    )
+    .unwrap();
+    let args: Vec<String> = [
+        "--net-file",
+        &scenario.net_file.display().to_string(),
+        "--route-files",
+        &routes.display().to_string(),
+        "--device.taxi.dispatch-algorithm",
+        "traci",
+        "--device.taxi.idle-algorithm",
+        "stop",
+    ]
+    .iter()
+    .map(|s| (*s).to_owned())
+    .collect();
+    let traci = TraciClient::launch(&sumo(), &args).unwrap();
+    (scenario, traci, edges)
+}
+
+#[test]
+fn batched_reads_equal_single_reads() {
+    let (_dir, mut traci) = run_grid();
+    traci.step(6.0).unwrap();
+    let edges: Vec<String> = edge_ids(&mut traci);
+    let refs: Vec<&str> = edges.iter().map(String::as_str).collect();
+    let batched = traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, ids::VAR_CURRENT_TRAVELTIME, &refs).unwrap();
+    assert_eq!(batched.len(), edges.len());
+    for (edge, t) in edges.iter().zip(&batched) {
+        assert_eq!(traci.edge_travel_time(edge).unwrap(), *t, "{edge}");
+    }
+    // The three cars are counted on the edges they drive on (none on a junction here).
+    let counts = traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, ids::LAST_STEP_VEHICLE_NUMBER, &refs).unwrap();
+    let mut expected = vec![0.0; edges.len()];
+    for car in ["car0", "car1", "car2"] {
+        let road = traci.vehicle_variable(car, ids::VAR_ROAD_ID).unwrap();
+        if let Some(i) = edges.iter().position(|e| Some(e.as_str()) == road.as_str()) {
+            expected[i] += 1.0;
+        }
+    }
+    assert_eq!(counts, expected);
+    // One unknown object fails the batch with SUMO's message, and the connection survives.
+    let err = traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, ids::VAR_CURRENT_TRAVELTIME, &[refs[0], "no-such-edge"]).unwrap_err();
+    assert!(matches!(&err, TraciError::Sumo { message, .. } if message.contains("no-such-edge")), "{err}");
+    traci.step(7.0).unwrap();
+    traci.close().unwrap();
+}
+
+/// The ids of the grid's edges, as SUMO lists them.
+fn edge_ids(traci: &mut TraciClient) -> Vec<String> {
+    const ID_LIST: u8 = 0x00;
+    match traci.get_many(ids::CMD_GET_EDGE_VARIABLE, ID_LIST, &[""]).unwrap().remove(0) {
+        Value::StringList(l) => l.into_iter().filter(|e| !e.starts_with(':')).collect(),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn an_idle_taxi_is_rebalanced_and_a_dispatch_overrides_its_parking_stop() {
+    let dir = tempfile::tempdir().unwrap();
+    let (_scenario, mut traci, edges) = taxi_scenario(dir.path(), 400);
+    traci.step(30.0).unwrap();
+    let state = |t: &mut TraciClient| t.vehicle_variable("taxi0", ids::VAR_STOPSTATE).unwrap();
+    assert!(matches!(state(&mut traci), Value::Int(s) if s & 1 == 1), "idle taxis park where they are");
+    let target = &edges[edges.len() - 2];
+    traci.change_target("taxi0", target).unwrap();
+    traci.set_parking_stop("taxi0", target, 10.0, 86_400.0).unwrap();
+    traci.resume("taxi0").unwrap();
+    let mut arrived = false;
+    for t in 31..=390 {
+        traci.step(f64::from(t)).unwrap();
+        let road = traci.vehicle_variable("taxi0", ids::VAR_ROAD_ID).unwrap();
+        if road.as_str() == Some(target.as_str()) && matches!(state(&mut traci), Value::Int(s) if s & 1 == 1) {
+            arrived = true;
+            break;
+        }
+    }
+    assert!(arrived, "the taxi reached and parked at its rebalancing target");
+    traci.step(401.0).unwrap();
+    let reservation = traci.taxi_reservations(false).unwrap().remove(0);
+    traci.dispatch_taxi("taxi0", &[reservation.id.as_str()]).unwrap();
+    let mut picked_up = false;
+    for t in 402..=900 {
+        traci.step(f64::from(t)).unwrap();
+        if traci.taxi_reservations(false).unwrap().iter().any(|r| r.state & 8 != 0) {
+            picked_up = true;
+            break;
+        }
+    }
+    assert!(picked_up, "dispatchTaxi replaced the parking stop and the taxi picked the person up");
+    traci.close().unwrap();
+}
+
+#[test]
+fn a_removed_person_leaves_the_reservations() {
+    let dir = tempfile::tempdir().unwrap();
+    let (_scenario, mut traci, _edges) = taxi_scenario(dir.path(), 1);
+    traci.step(3.0).unwrap();
+    assert_eq!(traci.taxi_reservations(false).unwrap().len(), 1);
+    traci.remove_person("p0").unwrap();
+    traci.step(4.0).unwrap();
+    assert!(traci.taxi_reservations(false).unwrap().is_empty());
+    assert!(matches!(traci.remove_person("p0"), Err(TraciError::Sumo { .. })));
+    traci.close().unwrap();
+}

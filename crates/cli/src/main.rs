@@ -5,6 +5,7 @@ use star_runtime::{EXIT_BAD_CONFIG, TelemetrySettings, init_telemetry};
 mod dispatcher;
 mod network;
 mod policy;
+mod scenario;
 mod sim;
 
 #[derive(Debug, Parser)]
@@ -20,6 +21,8 @@ struct Cli {
 enum Command {
     /// Run the simulation on a scenario (default: the built-in Manhattan-like grid).
     Sim(sim::SimArgs),
+    /// Build scenario inputs from users' files (`import-osm`).
+    Scenario(scenario::ScenarioArgs),
     /// Load a SUMO network and print what the router, regions and projection see.
     Network(network::NetworkArgs),
     /// Serve the Dispatcher gRPC service.
@@ -41,7 +44,9 @@ fn main() {
         }
         Err(e) => e.exit(),
     };
-    let _telemetry = match init_telemetry(&cli.telemetry, "star") {
+    // `star sim` shows a progress bar and a table; its in-process services log only problems.
+    let default_filter = if matches!(cli.command, Command::Sim(_)) { "warn" } else { "info" };
+    let _telemetry = match init_telemetry(&cli.telemetry, "star", default_filter) {
         Ok(guard) => guard,
         Err(e) => {
             eprintln!("error: {e:#}");
@@ -51,6 +56,7 @@ fn main() {
     let result = match cli.command {
         Command::Sim(args) => sim::run(args),
         Command::Network(args) => network::run(args),
+        Command::Scenario(args) => scenario::run(args),
         Command::Dispatcher(args) => tokio_main(dispatcher::run(args)),
         Command::Policy(args) => tokio_main(policy::run(args)),
     };

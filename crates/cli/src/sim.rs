@@ -1,68 +1,345 @@
+//! `star sim`: a whole simulation on SUMO with the services in the loop.
+//!
+//! The scenario is the built-in grid (generated network, synthetic requests and background
+//! traffic) or a user's network with a person file of requests. The dispatcher and policy run
+//! in-process on loopback gRPC unless `--dispatcher-addr/--policy-addr` name running services;
+//! transitions go to SQLite in the output directory unless `--database-url` names Postgres,
+//! events to an in-process bus unless `--redis-url` is given.
 use anyhow::Context as _;
+use star_dispatcher::{Dispatcher, DispatcherService, SolverConfig};
+use star_domain as d;
+use star_events::{EventBus, InProcessBus, RedisBus};
+use star_policy::{PolicyService, Rebalancer};
 use star_roadnet::Regions;
-use star_sumo_bridge::demand::{self, DemandSpec};
-use star_sumo_bridge::{GridSpec, Scenario, SumoInstall};
-use std::path::PathBuf;
+use star_runtime::{LoopbackServer, ServerSettings, spawn_loopback_server};
+use star_storage::Store;
+use star_sumo_bridge::closed_loop::{FleetPolicy, LoopConfig, RunReport, ServiceClients, Sinks, SimulationInputs, run_episode};
+use star_sumo_bridge::demand::{self, DemandSpec, FleetSpec};
+use star_sumo_bridge::{GridSpec, RideRequest, Scenario, SumoInstall, load_person_requests};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+/// Events kept per run stream on Redis.
+const EVENT_STREAM_MAX_LEN: usize = 100_000;
 
 #[derive(Debug, clap::Args)]
 pub struct SimArgs {
     /// A SUMO network to run on instead of the built-in grid.
-    #[arg(long)]
+    #[arg(long, requires = "requests")]
     pub net: Option<PathBuf>,
-    /// Output directory (scenario files, later metrics).
+    /// Ride requests: a SUMO person file (`<person depart><ride from to lines="taxi"/>`).
+    #[arg(long, requires = "net")]
+    pub requests: Option<PathBuf>,
+    /// Size of the built-in grid, AVENUESxSTREETS (default 8x24, about 1.9 × 1.8 km).
+    #[arg(long, value_parser = parse_grid)]
+    pub grid: Option<(usize, usize)>,
+    /// Fleet size.
+    #[arg(long, default_value_t = 10)]
+    pub fleet: usize,
+    /// Rebalancing policy: none, ha, random (with the exact dispatcher), or gr (greedy baseline).
+    #[arg(long, default_value = "ha", value_parser = ["none", "ha", "random", "gr"])]
+    pub policy: String,
+    /// Simulation start, seconds (default 08:00 of day 0).
+    #[arg(long, default_value_t = 28_800.0)]
+    pub begin: f64,
+    /// Simulation end, seconds (default 09:00: one simulated hour).
+    #[arg(long, default_value_t = 32_400.0)]
+    pub end: f64,
+    /// Seed of everything random in the run (demand, fleet start, SUMO, random policy).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Output directory: scenario files, metrics.json, steps.csv, trips.csv.
     #[arg(long, default_value = "out/sim")]
     pub out: PathBuf,
+    /// Postgres URL for runs, transitions and region volumes (default: SQLite in --out).
+    #[arg(long, env = "STAR_DATABASE_URL")]
+    pub database_url: Option<String>,
+    /// Redis URL for the event streams (default: an in-process bus).
+    #[arg(long, env = "STAR_REDIS_URL")]
+    pub redis_url: Option<String>,
+    /// A running dispatcher (default: one in-process on loopback).
+    #[arg(long)]
+    pub dispatcher_addr: Option<String>,
+    /// A running policy service (default: one in-process on loopback).
+    #[arg(long)]
+    pub policy_addr: Option<String>,
+    /// Background (human-driven) vehicles departing per hour, scaled by the hourly profile.
+    #[arg(long, default_value_t = DemandSpec::default().background_per_hour)]
+    pub background_per_hour: f64,
+    /// Ride requests per hour for the built-in scenario.
+    #[arg(long, default_value_t = DemandSpec::default().requests_per_hour)]
+    pub requests_per_hour: f64,
     /// Regions (K).
     #[arg(long, default_value_t = Regions::DEFAULT_COUNT)]
     pub regions: usize,
-    /// Seed of everything random in the run.
+    /// Seed of the k-means regions (must match a running policy service's).
     #[arg(long, default_value_t = 0)]
-    pub seed: u64,
-    /// Simulation start, seconds of the day (default 08:00).
-    #[arg(long, default_value_t = 28_800.0)]
-    pub begin: f64,
-    /// Simulation end, seconds of the day (default 09:00: one simulated hour).
-    #[arg(long, default_value_t = 32_400.0)]
-    pub end: f64,
+    pub region_seed: u64,
+    /// Seats per vehicle (C).
+    #[arg(long, default_value_t = d::ServiceLimits::DEFAULT_CAPACITY)]
+    pub capacity: u32,
+    /// Maximum wait (W), seconds.
+    #[arg(long, default_value_t = d::ServiceLimits::DEFAULT_MAX_WAIT_S)]
+    pub max_wait: f64,
+    /// Maximum travel delay (T), seconds.
+    #[arg(long, default_value_t = d::ServiceLimits::DEFAULT_MAX_DETOUR_S)]
+    pub max_delay: f64,
+    /// Idle time after which a vehicle is rebalanced (N), seconds.
+    #[arg(long, default_value_t = 180.0)]
+    pub idle_threshold: f64,
+    /// Solver budget per decision step, milliseconds.
+    #[arg(long, default_value_t = 1_000)]
+    pub dispatch_budget_ms: u64,
+    /// Plan with free-flow travel times instead of SUMO's live ones.
+    #[arg(long)]
+    pub free_flow: bool,
+    /// Run bare SUMO on the same scenario (its own greedy taxi dispatch, no TraCI) and report
+    /// its wall time: the baseline of the bridge's overhead.
+    #[arg(long)]
+    pub bare: bool,
 }
 
-pub fn run(args: SimArgs) -> anyhow::Result<()> {
-    anyhow::ensure!(
-        args.begin.is_finite() && args.end.is_finite() && 0.0 <= args.begin && args.begin < args.end,
-        "--begin/--end: need 0 <= begin < end, got {} and {}",
-        args.begin,
-        args.end
-    );
+impl SimArgs {
+    fn validate(&self) -> anyhow::Result<()> {
+        anyhow::ensure!(
+            self.begin.is_finite() && self.end.is_finite() && 0.0 <= self.begin && self.begin < self.end,
+            "--begin/--end: need 0 <= begin < end, got {} and {}",
+            self.begin,
+            self.end
+        );
+        anyhow::ensure!(self.fleet > 0, "--fleet: need at least one vehicle");
+        anyhow::ensure!(self.capacity > 0, "--capacity: need at least one seat");
+        for (flag, v) in [("--max-wait", self.max_wait), ("--max-delay", self.max_delay), ("--idle-threshold", self.idle_threshold)] {
+            anyhow::ensure!(v.is_finite() && v >= 0.0, "{flag}: need a non-negative number of seconds, got {v}");
+        }
+        anyhow::ensure!(
+            self.background_per_hour.is_finite() && self.background_per_hour >= 0.0,
+            "--background-per-hour: need a non-negative rate"
+        );
+        Ok(())
+    }
+}
+
+/// The scenario files of a run, written into `OUT/scenario`.
+struct PreparedScenario {
+    inputs: SimulationInputs,
+    requests: usize,
+    background: usize,
+}
+
+fn prepare(args: &SimArgs, sumo: Option<&SumoInstall>) -> anyhow::Result<PreparedScenario> {
+    let dir = args.out.join("scenario");
+    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let scenario = match &args.net {
         Some(net) => Scenario::from_network_file(net)?,
         None => {
-            let sumo = SumoInstall::from_env()?;
-            let dir = args.out.join("scenario");
-            Scenario::default_grid(&sumo, &GridSpec::default(), &dir)
+            let sumo = sumo.context("the built-in scenario needs SUMO's netgenerate")?;
+            let mut grid = GridSpec::default();
+            if let Some((avenues, streets)) = args.grid {
+                (grid.avenues, grid.streets) = (avenues, streets);
+            }
+            Scenario::default_grid(sumo, &grid, &dir)
                 .with_context(|| format!("failed to build the default scenario in {}", dir.display()))?
         }
     };
-    println!("scenario: {} ({})", scenario.name, scenario.net_file.display());
-    crate::network::print_network(&scenario.network, args.regions, args.seed)?;
-    if args.net.is_none() {
-        let spec = DemandSpec { seed: args.seed, ..DemandSpec::default() };
-        let requests = demand::generate_requests(&scenario.network, &spec, args.begin, args.end);
-        let background = demand::generate_background(&scenario.network, &spec, args.begin, args.end);
-        let dir = args.out.join("scenario");
-        demand::write_person_file(&dir.join("requests.person.xml"), &requests)?;
-        demand::write_background_file(&dir.join("background.rou.xml"), &background)?;
-        println!(
-            "demand {:.0}-{:.0} s: {} ride requests ({} hot spots), {} background vehicles, written to {}",
-            args.begin,
-            args.end,
-            requests.len(),
-            spec.hot_spots,
-            background.len(),
-            dir.display()
-        );
+    let spec = DemandSpec {
+        seed: args.seed,
+        requests_per_hour: args.requests_per_hour,
+        background_per_hour: args.background_per_hour,
+        ..DemandSpec::default()
+    };
+    let mut requests: Vec<RideRequest> = match &args.requests {
+        Some(file) => load_person_requests(file, Some((args.begin, args.end)))?,
+        None => demand::generate_requests(&scenario.network, &spec, args.begin, args.end),
+    };
+    // SUMO reads route files in departure order.
+    requests.sort_by(|a, b| a.depart_s.total_cmp(&b.depart_s));
+    let background = demand::generate_background(&scenario.network, &spec, args.begin, args.end);
+    let fleet_file = dir.join("fleet.rou.xml");
+    demand::write_fleet_file(
+        &fleet_file,
+        &scenario.network,
+        &FleetSpec { size: args.fleet, capacity: args.capacity, depart_s: args.begin, seed: args.seed },
+    )?;
+    let mut route_files = vec![fleet_file];
+    if !background.is_empty() {
+        let file = dir.join("background.rou.xml");
+        demand::write_background_file(&file, &background)?;
+        route_files.push(file);
     }
-    println!(
-        "the closed simulation loop (dispatching, rebalancing, metrics) is not built yet; this run built and checked the scenario only"
-    );
+    let person_file = dir.join("requests.person.xml");
+    demand::write_person_file(&person_file, &requests)?;
+    route_files.push(person_file);
+    let net = Arc::new(scenario.network);
+    let regions = Arc::new(Regions::kmeans(&net, args.regions, args.region_seed)?);
+    Ok(PreparedScenario {
+        inputs: SimulationInputs {
+            net,
+            regions,
+            net_file: scenario.net_file,
+            route_files,
+            fleet: demand::fleet_ids(args.fleet),
+            scenario_name: scenario.name,
+        },
+        requests: requests.len(),
+        background: background.len(),
+    })
+}
+
+/// The dispatcher and policy on loopback gRPC, as separate services would be.
+async fn loopback_services(inputs: &SimulationInputs, budget: Duration) -> anyhow::Result<(LoopbackServer, LoopbackServer)> {
+    let dispatcher = Dispatcher::new(Arc::clone(&inputs.net), SolverConfig::default(), budget);
+    let dispatcher = spawn_loopback_server(
+        tonic::service::Routes::new(DispatcherService::new(Arc::new(dispatcher)).into_server()),
+        &[star_dispatcher::SERVICE_NAME],
+        ServerSettings::default(),
+    )
+    .await?;
+    let rebalancer = Rebalancer::new(Arc::clone(&inputs.net), Arc::clone(&inputs.regions));
+    let policy = spawn_loopback_server(
+        tonic::service::Routes::new(PolicyService::new(Arc::new(rebalancer)).into_server()),
+        &[star_policy::SERVICE_NAME],
+        ServerSettings::default(),
+    )
+    .await?;
+    Ok((dispatcher, policy))
+}
+
+fn run_id(args: &SimArgs, scenario: &str) -> d::RunId {
+    let millis = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_millis());
+    // Milliseconds plus the process id keep concurrent runs apart.
+    d::RunId(format!("{scenario}-{}-s{}-{millis}-{}", args.policy, args.seed, std::process::id()))
+}
+
+fn write_outputs(out: &Path, report: &RunReport) -> anyhow::Result<()> {
+    let json = serde_json::to_string_pretty(report)?;
+    std::fs::write(out.join("metrics.json"), json + "\n").with_context(|| format!("cannot write {}", out.join("metrics.json").display()))?;
+    star_sumo_bridge::metrics::write_steps_csv(out, &report.steps)?;
+    let mut trips = String::from("request,wait_s,planned_wait_s,ride_s,direct_s,delay_s\n");
+    for (id, t) in &report.trips {
+        let ride = t.ride_s.map_or(String::new(), |r| format!("{r:.1}"));
+        let delay = t.ride_s.map_or(String::new(), |r| format!("{:.1}", r - t.direct_s));
+        let planned = t.planned_wait_s.map_or(String::new(), |w| format!("{w:.1}"));
+        trips.push_str(&format!("{id},{:.1},{planned},{ride},{:.1},{delay}\n", t.wait_s, t.direct_s));
+    }
+    std::fs::write(out.join("trips.csv"), trips)?;
     Ok(())
+}
+
+fn bare_sumo(sumo: &SumoInstall, inputs: &SimulationInputs, args: &SimArgs) -> anyhow::Result<()> {
+    let routes = inputs.route_files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(",");
+    let started = Instant::now();
+    let status = std::process::Command::new(sumo.binary("sumo"))
+        .args(["--net-file", &inputs.net_file.display().to_string(), "--route-files", &routes])
+        .args(["--begin", &args.begin.to_string(), "--end", &args.end.to_string(), "--step-length", "1"])
+        .args(["--seed", &(args.seed % i32::MAX as u64).to_string(), "--device.taxi.dispatch-algorithm", "greedy"])
+        .args(["--ignore-route-errors", "true", "--no-warnings", "true", "--no-step-log", "true", "--duration-log.disable", "true"])
+        .env("SUMO_HOME", sumo.home())
+        .stdout(std::process::Stdio::null())
+        .status()
+        .context("cannot start sumo")?;
+    anyhow::ensure!(status.success(), "bare sumo failed: {status}");
+    let wall = started.elapsed().as_secs_f64();
+    let hours = (args.end - args.begin) / 3600.0;
+    println!("bare sumo: {wall:.2} s wall for {hours:.2} simulated h ({:.2} s per simulated hour)", wall / hours);
+    std::fs::write(args.out.join("bare.json"), format!("{{\"wall_s\": {wall:.3}, \"simulated_h\": {hours:.4}}}\n"))?;
+    Ok(())
+}
+
+pub fn run(args: SimArgs) -> anyhow::Result<()> {
+    args.validate()?;
+    let sumo = SumoInstall::from_env()?;
+    let prepared = prepare(&args, Some(&sumo))?;
+    let inputs = &prepared.inputs;
+    println!("scenario: {} ({})", inputs.scenario_name, inputs.net_file.display());
+    crate::network::print_network(&inputs.net, args.regions, args.region_seed)?;
+    println!(
+        "demand {:.0}-{:.0} s: {} ride requests, {} background vehicles, fleet of {} (policy {})",
+        args.begin, args.end, prepared.requests, prepared.background, args.fleet, args.policy
+    );
+    if args.bare {
+        return bare_sumo(&sumo, inputs, &args);
+    }
+    let runtime = tokio::runtime::Builder::new_multi_thread().enable_all().build()?;
+    // The loop itself runs on this thread (its TraCI calls block); the services and clients
+    // run on the runtime's workers.
+    let report = runtime.block_on(async {
+        let budget = Duration::from_millis(args.dispatch_budget_ms);
+        let (servers, (dispatcher_url, policy_url)) = match (&args.dispatcher_addr, &args.policy_addr) {
+            (Some(d), Some(p)) => (None, (d.clone(), p.clone())),
+            (None, None) => {
+                let (d, p) = loopback_services(inputs, budget).await?;
+                let urls = (d.url(), p.url());
+                (Some((d, p)), urls)
+            }
+            _ => anyhow::bail!("--dispatcher-addr and --policy-addr go together (or neither, for in-process services)"),
+        };
+        let mut clients = ServiceClients::connect(&dispatcher_url, &policy_url).await?;
+        let database_url = match &args.database_url {
+            Some(url) => url.clone(),
+            None => format!("sqlite://{}", args.out.join("star.sqlite").display()),
+        };
+        let store = Store::connect(&database_url).await?;
+        let bus: Arc<dyn EventBus> = match &args.redis_url {
+            Some(url) => Arc::new(RedisBus::connect(url, EVENT_STREAM_MAX_LEN).await?),
+            None => Arc::new(InProcessBus::new(EVENT_STREAM_MAX_LEN)),
+        };
+        let sinks = Sinks { store, bus };
+        let mut cfg = LoopConfig::new(FleetPolicy::parse(&args.policy), args.begin, args.end, args.seed);
+        cfg.params.limits = d::ServiceLimits { capacity: args.capacity, max_wait_s: args.max_wait, max_detour_s: args.max_delay };
+        cfg.params.rebalance_idle_threshold_s = args.idle_threshold;
+        cfg.params.regions = args.regions as u32;
+        cfg.idle_reward_delta_s = args.idle_threshold;
+        cfg.dispatch_budget = budget;
+        cfg.live_travel_times = !args.free_flow;
+        let run = run_id(&args, &inputs.scenario_name);
+        println!("run {run}: transitions to {}", redact(&database_url));
+        let bar = indicatif::ProgressBar::new((args.end - args.begin) as u64);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} simulated s  {msg}")
+                .expect("valid template")
+                .progress_chars("=> "),
+        );
+        let report = run_episode(&sumo, inputs, &cfg, &mut clients, &sinks, run, Some(&bar)).await;
+        bar.finish_and_clear();
+        if let Some((d, p)) = servers {
+            d.stop().await?;
+            p.stop().await?;
+        }
+        report
+    })?;
+    write_outputs(&args.out, &report)?;
+    println!("{}", report.metrics.table());
+    let hours = (args.end - args.begin) / 3600.0;
+    println!(
+        "wall time {:.1} s ({:.1} s per simulated hour; SUMO stepping {:.1} s, dispatch {:.1} s, rebalance {:.1} s)",
+        report.timing.total_s,
+        report.timing.total_s / hours,
+        report.timing.sumo_step_s,
+        report.timing.dispatch_s,
+        report.timing.rebalance_s
+    );
+    println!("metrics: {}", args.out.join("metrics.json").display());
+    Ok(())
+}
+
+fn parse_grid(text: &str) -> Result<(usize, usize), String> {
+    let bad = || format!("expected AVENUESxSTREETS such as 8x24, got '{text}'");
+    let (a, s) = text.split_once('x').ok_or_else(bad)?;
+    Ok((a.trim().parse().map_err(|_| bad())?, s.trim().parse().map_err(|_| bad())?))
+}
+
+/// A database URL without its password, for printing.
+fn redact(url: &str) -> String {
+    match (url.find("://"), url.rfind('@')) {
+        (Some(scheme), Some(at)) if at > scheme => {
+            let credentials = &url[scheme + 3..at];
+            match credentials.split_once(':') {
+                Some((user, _)) => format!("{}{user}:***{}", &url[..scheme + 3], &url[at..]),
+                None => url.to_owned(),
+            }
+        }
+        _ => url.to_owned(),
+    }
 }

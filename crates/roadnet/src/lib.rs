@@ -105,13 +105,16 @@ pub struct Connection {
     pub to_lane: u32,
     /// Length and speed of the internal junction lane, when the connection has one.
     pub via: Option<(f64, f64)>,
+    /// Expected wait at the traffic light controlling the connection (0 without one), from
+    /// its default program: what makes planned times match a signalised city.
+    pub signal_delay_s: f64,
 }
 
 /// An arc of the routable edge graph: from the end of one edge to the start of `to`.
 #[derive(Debug, Clone, Copy)]
 pub struct Arc {
     pub to: EdgeIdx,
-    /// Free-flow time through the junction, seconds.
+    /// Free-flow time through the junction plus the expected signal wait, seconds.
     pub junction_time_s: f32,
     pub junction_length_m: f32,
     /// Expected CO2 through the junction, grams.

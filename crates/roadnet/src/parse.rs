@@ -39,6 +39,8 @@ struct RawConnection {
     from_lane: u32,
     to_lane: u32,
     via: Option<String>,
+    /// The traffic light controlling the connection and its link index there.
+    signal: Option<(String, usize)>,
 }
 
 struct Parser<'a> {
@@ -147,6 +149,9 @@ pub(crate) fn parse_str(path: &Path, text: &str, class: VehicleClass) -> Result<
     let mut internal_lanes: HashMap<String, (f64, f64)> = HashMap::new();
     let mut projection = None;
     let mut saw_net = false;
+    // Traffic-light programs: id → (duration, state) of each phase, in order.
+    let mut programs: HashMap<String, Vec<(f64, String)>> = HashMap::new();
+    let mut open_program: Option<String> = None;
     // The edge whose <lane> children are being read, and whether it is internal.
     let mut open_edge: Option<(Edge, usize)> = None;
     let mut open_internal = false;
@@ -162,6 +167,9 @@ pub(crate) fn parse_str(path: &Path, text: &str, class: VehicleClass) -> Result<
             Event::Start(e) => (Some(e), false),
             Event::Empty(e) => (Some(e), true),
             Event::End(e) => {
+                if e.name().as_ref() == b"tlLogic" {
+                    open_program = None;
+                }
                 if e.name().as_ref() == b"edge" {
                     if let Some((edge, edge_pos)) = open_edge.take() {
                         edges.push(finish_edge(&parser, edge, edge_pos)?);
@@ -229,6 +237,26 @@ pub(crate) fn parse_str(path: &Path, text: &str, class: VehicleClass) -> Result<
                 }
                 junctions.push(Junction { id: id.to_owned(), position: Point { x: a.number("x")?, y: a.number("y")? } });
             }
+            b"tlLogic" => {
+                let a = Attrs::read(&parser, e, pos)?;
+                let id = a.required("id")?.to_owned();
+                // A network may hold several programs per light; the first one is the default.
+                if !programs.contains_key(&id) && !is_empty {
+                    programs.insert(id.clone(), Vec::new());
+                    open_program = Some(id);
+                }
+            }
+            b"phase" => {
+                if let Some(id) = &open_program {
+                    let a = Attrs::read(&parser, e, pos)?;
+                    let duration = a.number("duration")?;
+                    if duration < 0.0 {
+                        return Err(a.error("phase duration must be >= 0"));
+                    }
+                    let state = a.required("state")?.to_owned();
+                    programs.get_mut(id).expect("opened").push((duration, state));
+                }
+            }
             b"connection" => {
                 let a = Attrs::read(&parser, e, pos)?;
                 let from = a.required("from")?;
@@ -244,6 +272,14 @@ pub(crate) fn parse_str(path: &Path, text: &str, class: VehicleClass) -> Result<
                     from_lane: a.unsigned("fromLane")?,
                     to_lane: a.unsigned("toLane")?,
                     via: a.get("via").map(str::to_owned),
+                    // linkIndex -1 marks a connection the light does not control.
+                    signal: match (a.get("tl"), a.get("linkIndex")) {
+                        (Some(tl), Some(_)) => {
+                            let link = a.number("linkIndex")?;
+                            (link >= 0.0).then(|| (tl.to_owned(), link as usize))
+                        }
+                        _ => None,
+                    },
                 });
             }
             _ => {}
@@ -286,7 +322,14 @@ pub(crate) fn parse_str(path: &Path, text: &str, class: VehicleClass) -> Result<
             }
             None => None,
         };
-        connections.push(Connection { from, to, from_lane: c.from_lane, to_lane: c.to_lane, via });
+        let signal_delay_s = match &c.signal {
+            Some((tl, link)) => {
+                let program = programs.get(tl).ok_or_else(|| conn_error(format!("unknown traffic light '{tl}'")))?;
+                expected_signal_delay_s(program, *link).ok_or_else(|| conn_error(format!("traffic light '{tl}' has no link {link}")))?
+            }
+            None => 0.0,
+        };
+        connections.push(Connection { from, to, from_lane: c.from_lane, to_lane: c.to_lane, via, signal_delay_s });
     }
     Ok(ParsedNetwork { edges, junctions, connections, projection })
 }
@@ -301,4 +344,58 @@ fn finish_edge(parser: &Parser<'_>, mut edge: Edge, pos: usize) -> Result<Edge, 
     edge.speed_mps = usable.iter().map(|l| l.speed_mps).fold(0.0, f64::max);
     edge.routable = !usable.is_empty();
     Ok(edge)
+}
+
+/// The mean wait at a signal for a vehicle arriving at a uniformly random moment of the cycle
+/// (Webster's uniform-delay term without queueing): each red interval of length r costs
+/// r²/2 over a cycle of length C, so the mean is Σ r² / (2C). Yellow counts as red (a vehicle
+/// that arrives on yellow stops). `None` when a phase state is shorter than the link index.
+pub(crate) fn expected_signal_delay_s(program: &[(f64, String)], link: usize) -> Option<f64> {
+    let cycle: f64 = program.iter().map(|(d, _)| d).sum();
+    if cycle <= 0.0 {
+        return Some(0.0);
+    }
+    let stops: Vec<(f64, bool)> = program
+        .iter()
+        .map(|(d, state)| state.as_bytes().get(link).map(|s| (*d, matches!(s, b'r' | b'y' | b'u'))))
+        .collect::<Option<_>>()?;
+    // Red runs, joined across the end of the cycle.
+    let mut runs = Vec::new();
+    let mut current = 0.0;
+    for (d, red) in &stops {
+        if *red {
+            current += d;
+        } else if current > 0.0 {
+            runs.push(current);
+            current = 0.0;
+        }
+    }
+    if current > 0.0 {
+        match (stops.first(), runs.is_empty()) {
+            (Some((_, true)), false) => runs[0] += current,
+            _ => runs.push(current),
+        }
+    }
+    Some(runs.iter().map(|r| r * r).sum::<f64>() / (2.0 * cycle))
+}
+
+#[cfg(test)]
+mod signal_tests {
+    use super::expected_signal_delay_s;
+
+    fn program(phases: &[(f64, &str)]) -> Vec<(f64, String)> {
+        phases.iter().map(|(d, s)| (*d, (*s).to_owned())).collect()
+    }
+
+    #[test]
+    fn uniform_delay_is_red_squared_over_twice_the_cycle() {
+        // SUMO's default two-phase program: 42 s green, 3 s yellow, then the other way.
+        let p = program(&[(42.0, "Gr"), (3.0, "yr"), (42.0, "rG"), (3.0, "ry")]);
+        // Link 0 is red (yellow included) for 3 + 42 + 3 = 48 s of 90 s.
+        assert!((expected_signal_delay_s(&p, 0).unwrap() - 48.0 * 48.0 / 180.0).abs() < 1e-9);
+        // Link 1: red 42 + 3 at the start joined with the final 3 s of yellow across the cycle end.
+        assert!((expected_signal_delay_s(&p, 1).unwrap() - 48.0 * 48.0 / 180.0).abs() < 1e-9);
+        assert_eq!(expected_signal_delay_s(&program(&[(30.0, "G")]), 0), Some(0.0));
+        assert_eq!(expected_signal_delay_s(&p, 2), None, "no such link");
+    }
 }

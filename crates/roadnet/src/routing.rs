@@ -18,7 +18,8 @@ pub(crate) fn build_arcs(edges: &[Edge], connections: &[Connection]) -> (Vec<u32
             continue;
         }
         let (length, speed) = c.via.unwrap_or((0.0, 1.0));
-        let time = if speed > 0.0 { length / speed } else { 0.0 };
+        let drive = if speed > 0.0 { length / speed } else { 0.0 };
+        let time = drive + c.signal_delay_s;
         let arcs = &mut per_edge[c.from.index()];
         // Lane-level connections collapse to one arc per edge pair: keep the fastest.
         match arcs.iter_mut().find(|a| a.to == c.to) {
@@ -26,13 +27,13 @@ pub(crate) fn build_arcs(edges: &[Edge], connections: &[Connection]) -> (Vec<u32
             Some(a) => {
                 a.junction_time_s = time as f32;
                 a.junction_length_m = length as f32;
-                a.junction_co2_g = co2.grams_for(length, time) as f32;
+                a.junction_co2_g = co2.grams_for(length, drive) as f32;
             }
             None => arcs.push(Arc {
                 to: c.to,
                 junction_time_s: time as f32,
                 junction_length_m: length as f32,
-                junction_co2_g: co2.grams_for(length, time) as f32,
+                junction_co2_g: co2.grams_for(length, drive) as f32,
             }),
         }
     }

@@ -8,7 +8,7 @@ mod shutdown;
 mod telemetry;
 
 pub use layers::{DeadlineLayer, GrpcErrorLayer, RpcTraceLayer, inject_trace_context};
-pub use server::{GrpcServer, ServerSettings, TestServer, spawn_test_server};
+pub use server::{GrpcServer, LoopbackServer, ServerSettings, TestServer, spawn_loopback_server, spawn_test_server};
 pub use shutdown::shutdown_signal;
 pub use telemetry::{LogFormat, TelemetryGuard, TelemetrySettings, init_telemetry};
 

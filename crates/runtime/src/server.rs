@@ -134,15 +134,16 @@ async fn set_status(reporter: &HealthReporter, names: &[&str], status: ServingSt
     }
 }
 
-/// A service running on `127.0.0.1:<ephemeral>` for tests; stops when dropped.
+/// A service running on `127.0.0.1:<ephemeral>` (tests, and `star sim`'s in-process
+/// services); stops when dropped.
 #[derive(Debug)]
-pub struct TestServer {
+pub struct LoopbackServer {
     pub addr: SocketAddr,
     shutdown: Option<oneshot::Sender<()>>,
     handle: Option<tokio::task::JoinHandle<anyhow::Result<()>>>,
 }
 
-impl TestServer {
+impl LoopbackServer {
     pub fn url(&self) -> String {
         format!("http://{}", self.addr)
     }
@@ -163,7 +164,7 @@ impl TestServer {
     }
 }
 
-impl Drop for TestServer {
+impl Drop for LoopbackServer {
     fn drop(&mut self) {
         if let Some(tx) = self.shutdown.take() {
             let _ = tx.send(());
@@ -171,12 +172,20 @@ impl Drop for TestServer {
     }
 }
 
+/// The name tests use for a [`LoopbackServer`].
+pub type TestServer = LoopbackServer;
+
 /// Binds `127.0.0.1:0` and serves `routes` in a background task.
-pub async fn spawn_test_server(
+pub async fn spawn_test_server(routes: Routes, service_names: &[&str], settings: ServerSettings) -> anyhow::Result<TestServer> {
+    spawn_loopback_server(routes, service_names, settings).await
+}
+
+/// Binds `127.0.0.1:0` and serves `routes` in a background task.
+pub async fn spawn_loopback_server(
     routes: Routes,
     service_names: &[&str],
     settings: ServerSettings,
-) -> anyhow::Result<TestServer> {
+) -> anyhow::Result<LoopbackServer> {
     let server = GrpcServer::bind(([127, 0, 0, 1], 0).into(), settings).await?;
     let addr = server.local_addr();
     let (tx, rx) = oneshot::channel::<()>();
@@ -189,5 +198,5 @@ pub async fn spawn_test_server(
             })
             .await
     });
-    Ok(TestServer { addr, shutdown: Some(tx), handle: Some(handle) })
+    Ok(LoopbackServer { addr, shutdown: Some(tx), handle: Some(handle) })
 }

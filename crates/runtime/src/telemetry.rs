@@ -43,9 +43,10 @@ impl Drop for TelemetryGuard {
     }
 }
 
-/// Installs the global subscriber. `service_name` labels exported spans.
-pub fn init_telemetry(settings: &TelemetrySettings, service_name: &str) -> anyhow::Result<TelemetryGuard> {
-    let filter = EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new("info"));
+/// Installs the global subscriber. `service_name` labels exported spans; `default_filter`
+/// applies when `RUST_LOG` is not set (`info` for services, quieter for interactive tools).
+pub fn init_telemetry(settings: &TelemetrySettings, service_name: &str, default_filter: &str) -> anyhow::Result<TelemetryGuard> {
+    let filter = EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new(default_filter));
     let fmt = match settings.log_format {
         LogFormat::Text => tracing_subscriber::fmt::layer().with_writer(std::io::stderr).boxed(),
         LogFormat::Json => tracing_subscriber::fmt::layer().json().with_writer(std::io::stderr).boxed(),

@@ -1,0 +1,1006 @@
+//! The decision loop of Algorithm 1 on a running SUMO.
+//!
+//! SUMO advances one second at a time. Every second the bridge reads the fleet by
+//! subscription (never polling background vehicles) and the open taxi reservations, so pickup
+//! and drop-off times are measured to the second. Every Δt it:
+//!
+//! 1. rejects requests still unassigned after W (and removes their persons from SUMO);
+//! 2. reads live edge travel times and per-edge vehicle counts in one round trip each, and
+//!    aggregates the counts per region (h_t);
+//! 3. calls `Dispatch` and applies every changed plan with `dispatchTaxi`;
+//! 4. calls `Rebalance` for vehicles unmatched and idle longer than N, and sends each one to its
+//!    target edge (`changeTarget` + a parking stop);
+//! 5. computes the reward r_t (Eq. 14–16), logs (s_{t-1}, a_{t-1}, r_t, s_t) and h_t to the
+//!    store, and publishes events.
+//!
+//! All per-episode state lives in [`Episode`], built fresh for each run.
+use crate::metrics::{Measurements, Metrics, ServedTrip, StepRecord};
+use crate::traci::{Reservation, SubscriptionResult, TraciClient, Value, ids};
+use crate::{SumoInstall, TraciError};
+use anyhow::Context as _;
+use star_domain as d;
+use star_events::EventBus;
+use star_proto::pb;
+use star_roadnet::{EdgeIdx, LazyTravelTimes, Point, Regions, RoadNetwork};
+use star_storage::{RunInfo, Store};
+use std::collections::{BTreeMap, HashMap, HashSet};
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+use tonic::transport::Channel;
+
+/// How the fleet is dispatched and rebalanced.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum FleetPolicy {
+    /// The exact dispatcher, then `Rebalance` with this policy name (`none`, `ha`, `random`, …).
+    Rebalance(String),
+    /// The paper's GR baseline: the dispatcher's greedy mode, whose second phase sends idle
+    /// vehicles to unserved requests; no separate rebalancing.
+    Greedy,
+}
+
+impl FleetPolicy {
+    pub fn parse(name: &str) -> Self {
+        match name {
+            "gr" => Self::Greedy,
+            other => Self::Rebalance(other.to_owned()),
+        }
+    }
+
+    pub fn name(&self) -> &str {
+        match self {
+            Self::Rebalance(name) => name,
+            Self::Greedy => "gr",
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct LoopConfig {
+    pub params: d::StarParameters,
+    pub policy: FleetPolicy,
+    pub begin_s: f64,
+    pub end_s: f64,
+    pub seed: u64,
+    /// Solver budget per `Dispatch` call.
+    pub dispatch_budget: Duration,
+    /// Send SUMO's live edge travel times with each `Dispatch` (else free-flow times).
+    pub live_travel_times: bool,
+    /// γ of r_idle = −Σ tanh(γ(τ_v − δ)), per second.
+    pub idle_reward_gamma_per_s: f64,
+    /// δ of r_idle, seconds: idling shorter than this is rewarded, longer penalised.
+    pub idle_reward_delta_s: f64,
+}
+
+impl LoopConfig {
+    pub fn new(policy: FleetPolicy, begin_s: f64, end_s: f64, seed: u64) -> Self {
+        let params = d::StarParameters::default();
+        let delta = params.rebalance_idle_threshold_s;
+        Self {
+            params,
+            policy,
+            begin_s,
+            end_s,
+            seed,
+            dispatch_budget: Duration::from_millis(1_000),
+            live_travel_times: true,
+            idle_reward_gamma_per_s: 1.0 / 60.0,
+            idle_reward_delta_s: delta,
+        }
+    }
+}
+
+/// The SUMO side of a run: the network and the files SUMO loads.
+#[derive(Debug, Clone)]
+pub struct SimulationInputs {
+    pub net: Arc<RoadNetwork>,
+    pub regions: Arc<Regions>,
+    pub net_file: PathBuf,
+    /// Fleet, background traffic and persons (requests), in that order.
+    pub route_files: Vec<PathBuf>,
+    pub fleet: Vec<String>,
+    pub scenario_name: String,
+}
+
+/// The services a run talks to.
+#[derive(Debug, Clone)]
+pub struct ServiceClients {
+    pub dispatcher: pb::dispatcher_client::DispatcherClient<Channel>,
+    pub policy: pb::rebalancing_policy_client::RebalancingPolicyClient<Channel>,
+}
+
+impl ServiceClients {
+    pub async fn connect(dispatcher: &str, policy: &str) -> anyhow::Result<Self> {
+        let channel = |url: &str| -> anyhow::Result<tonic::transport::Endpoint> {
+            Ok(tonic::transport::Endpoint::from_shared(url.to_owned())
+                .with_context(|| format!("bad service address '{url}'"))?
+                .connect_timeout(Duration::from_secs(10)))
+        };
+        Ok(Self {
+            dispatcher: pb::dispatcher_client::DispatcherClient::new(
+                channel(dispatcher)?.connect().await.with_context(|| format!("cannot reach the dispatcher at {dispatcher}"))?,
+            )
+            .max_decoding_message_size(64 << 20)
+            .max_encoding_message_size(64 << 20),
+            policy: pb::rebalancing_policy_client::RebalancingPolicyClient::new(
+                channel(policy)?.connect().await.with_context(|| format!("cannot reach the policy service at {policy}"))?,
+            ),
+        })
+    }
+}
+
+/// Where a run's records go.
+#[derive(Debug, Clone)]
+pub struct Sinks {
+    pub store: Store,
+    pub bus: Arc<dyn EventBus>,
+}
+
+/// Wall time spent in each part of the loop, seconds.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+pub struct LoopTiming {
+    pub total_s: f64,
+    pub sumo_step_s: f64,
+    pub traci_reads_s: f64,
+    pub dispatch_s: f64,
+    pub rebalance_s: f64,
+    pub records_s: f64,
+}
+
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct RunReport {
+    pub run: String,
+    pub scenario: String,
+    pub policy: String,
+    pub seed: u64,
+    pub begin_s: f64,
+    pub end_s: f64,
+    pub metrics: Metrics,
+    pub timing: LoopTiming,
+    pub dispatch_failures: u64,
+    /// Rejected requests whose person SUMO still listed a second later (0 unless removal failed).
+    pub rejected_still_in_sumo: u64,
+    #[serde(skip)]
+    pub steps: Vec<StepRecord>,
+    /// Every served passenger's measured wait and ride, for checks against W and T.
+    #[serde(skip)]
+    pub trips: Vec<(String, ServedTrip)>,
+}
+
+const FLEET_VARIABLES: [u8; 6] =
+    [ids::VAR_ROAD_ID, ids::VAR_LANEPOSITION, ids::VAR_SPEED, ids::VAR_CO2EMISSION, ids::VAR_DISTANCE, ids::VAR_STOPSTATE];
+/// SUMO's step length the loop runs at, seconds.
+const STEP_S: f64 = 1.0;
+/// A queue at a red light makes SUMO report an edge's travel time as length / (almost 0);
+/// capped at this multiple of free flow so one stalled edge does not cut the graph.
+const MAX_SLOWDOWN: f64 = 10.0;
+
+#[derive(Debug)]
+struct Taxi {
+    id: d::VehicleId,
+    subscribed: bool,
+    road: String,
+    lane_pos_m: f64,
+    speed_mps: f64,
+    stop_state: i32,
+    co2_g: f64,
+    distance_m: f64,
+    /// The remaining plan as last sent to SUMO.
+    stops: Vec<d::Stop>,
+    /// Since when the vehicle has had no request; `None` while serving.
+    idle_since_s: Option<f64>,
+    rebalancing_to: Option<String>,
+}
+
+impl Taxi {
+    fn update(&mut self, r: &SubscriptionResult) {
+        for (variable, value) in &r.values {
+            match (*variable, value) {
+                (ids::VAR_ROAD_ID, Value::String(s)) => self.road.clone_from(s),
+                (ids::VAR_LANEPOSITION, v) => self.lane_pos_m = v.as_f64().unwrap_or(self.lane_pos_m),
+                (ids::VAR_SPEED, v) => self.speed_mps = v.as_f64().unwrap_or(0.0),
+                // mg/s over one step.
+                (ids::VAR_CO2EMISSION, v) => self.co2_g += v.as_f64().unwrap_or(0.0).max(0.0) * STEP_S / 1000.0,
+                (ids::VAR_DISTANCE, v) => self.distance_m = v.as_f64().unwrap_or(self.distance_m).max(self.distance_m),
+                (ids::VAR_STOPSTATE, Value::Int(s)) => self.stop_state = *s,
+                _ => {}
+            }
+        }
+    }
+
+    fn is_parked(&self) -> bool {
+        self.stop_state & 1 == 1
+    }
+
+    fn idle_time_s(&self, now_s: f64) -> f64 {
+        self.idle_since_s.map_or(0.0, |t| now_s - t)
+    }
+}
+
+#[derive(Debug)]
+struct Passenger {
+    request: d::Request,
+    reservation: String,
+    direct_s: f64,
+    vehicle: Option<usize>,
+    /// Pickup − request time as planned when the request was assigned.
+    planned_wait_s: Option<f64>,
+    pickup_s: Option<f64>,
+    finished: bool,
+}
+
+/// Everything one episode accumulates; nothing carries over between runs.
+struct Episode<'a> {
+    inputs: &'a SimulationInputs,
+    cfg: &'a LoopConfig,
+    run: d::RunId,
+    free_flow: LazyTravelTimes,
+    taxis: Vec<Taxi>,
+    taxi_index: HashMap<String, usize>,
+    passengers: BTreeMap<String, Passenger>,
+    by_reservation: HashMap<String, String>,
+    received: u64,
+    rejected: u64,
+    served: Vec<(String, ServedTrip)>,
+    volumes: Vec<d::RegionVolumes>,
+    previous: Option<(d::GlobalState, Vec<d::AgentAction>)>,
+    sequence: u64,
+    events: Vec<d::Event>,
+    steps: Vec<StepRecord>,
+    timing: LoopTiming,
+    dispatch_failures: u64,
+    rejected_still_in_sumo: HashSet<String>,
+    edge_ids: Vec<String>,
+    edge_idx: Vec<EdgeIdx>,
+    bbox: (Point, Point),
+}
+
+fn routable_edges(net: &RoadNetwork) -> Vec<EdgeIdx> {
+    (0..net.edges().len() as u32).map(EdgeIdx).filter(|e| net.edge(*e).in_main_component).collect()
+}
+
+impl<'a> Episode<'a> {
+    fn new(inputs: &'a SimulationInputs, cfg: &'a LoopConfig, run: d::RunId) -> Self {
+        let edge_idx = routable_edges(&inputs.net);
+        let edge_ids = edge_idx.iter().map(|e| inputs.net.edge(*e).id.clone()).collect();
+        let mut lo = Point { x: f64::INFINITY, y: f64::INFINITY };
+        let mut hi = Point { x: f64::NEG_INFINITY, y: f64::NEG_INFINITY };
+        for e in &edge_idx {
+            let p = inputs.net.edge(*e).midpoint();
+            (lo.x, lo.y, hi.x, hi.y) = (lo.x.min(p.x), lo.y.min(p.y), hi.x.max(p.x), hi.y.max(p.y));
+        }
+        let taxis: Vec<Taxi> = inputs
+            .fleet
+            .iter()
+            .map(|id| Taxi {
+                id: d::VehicleId(id.clone()),
+                subscribed: false,
+                road: String::new(),
+                lane_pos_m: 0.0,
+                speed_mps: 0.0,
+                stop_state: 0,
+                co2_g: 0.0,
+                distance_m: 0.0,
+                stops: Vec::new(),
+                idle_since_s: Some(cfg.begin_s),
+                rebalancing_to: None,
+            })
+            .collect();
+        let taxi_index = inputs.fleet.iter().enumerate().map(|(i, id)| (id.clone(), i)).collect();
+        Self {
+            inputs,
+            cfg,
+            run,
+            free_flow: LazyTravelTimes::new(Arc::clone(&inputs.net), inputs.net.free_flow()),
+            taxis,
+            taxi_index,
+            passengers: BTreeMap::new(),
+            by_reservation: HashMap::new(),
+            received: 0,
+            rejected: 0,
+            served: Vec::new(),
+            volumes: Vec::new(),
+            previous: None,
+            sequence: 0,
+            events: Vec::new(),
+            steps: Vec::new(),
+            timing: LoopTiming::default(),
+            dispatch_failures: 0,
+            rejected_still_in_sumo: HashSet::new(),
+            edge_ids,
+            edge_idx,
+            bbox: (lo, hi),
+        }
+    }
+
+    fn emit(&mut self, now_s: f64, payload: d::EventPayload) {
+        self.sequence += 1;
+        self.events.push(d::Event { run: self.run.clone(), sequence: self.sequence, sim_time_s: now_s, payload });
+    }
+
+    /// A position on the network's routable part, or `None` when it is not on it.
+    fn position(&self, edge: &str, offset_m: f64) -> Option<(d::Position, EdgeIdx)> {
+        let idx = self.inputs.net.edge_idx(edge).ok()?;
+        let e = self.inputs.net.edge(idx);
+        e.in_main_component.then(|| (d::Position::new(edge, offset_m.clamp(0.0, e.length_m)), idx))
+    }
+
+    fn reject(&mut self, traci: &mut TraciClient, now_s: f64, person: &str, reason: d::RejectionReason) -> anyhow::Result<()> {
+        if let Some(p) = self.passengers.get_mut(person) {
+            p.finished = true;
+        }
+        self.rejected += 1;
+        match traci.remove_person(person) {
+            Ok(()) => {}
+            // Already gone (e.g. SUMO removed it itself): nothing left to remove.
+            Err(TraciError::Sumo { message, .. }) => tracing::debug!(person, %message, "person already removed"),
+            Err(e) => return Err(e.into()),
+        }
+        self.emit(now_s, d::EventPayload::RequestRejected { request: d::RequestId(person.to_owned()), reason });
+        Ok(())
+    }
+
+    /// Follows the reservations second by second: new requests, pickups and drop-offs.
+    fn track(&mut self, traci: &mut TraciClient, now_s: f64, reservations: Vec<Reservation>) -> anyhow::Result<()> {
+        let limits = self.cfg.params.limits;
+        let mut present = HashSet::with_capacity(reservations.len());
+        for r in reservations {
+            let Some(person) = r.persons.first().cloned() else { continue };
+            present.insert(person.clone());
+            if !self.passengers.contains_key(&person) {
+                self.received += 1;
+                let pickup = self.position(&r.from_edge, r.depart_pos_m);
+                let dropoff = self.position(&r.to_edge, r.arrival_pos_m.max(0.0));
+                let passengers = r.persons.len() as u32;
+                let request = d::Request {
+                    id: d::RequestId(person.clone()),
+                    request_time_s: r.depart_s.min(now_s),
+                    pickup: pickup.as_ref().map_or_else(|| d::Position::new(r.from_edge.clone(), 0.0), |p| p.0.clone()),
+                    dropoff: dropoff.as_ref().map_or_else(|| d::Position::new(r.to_edge.clone(), 0.0), |p| p.0.clone()),
+                    passengers,
+                };
+                let direct_s = match (&pickup, &dropoff) {
+                    (Some((pp, pe)), Some((dp, de))) => {
+                        self.inputs.net.travel_time(&self.free_flow, (*pe, pp.offset_m), (*de, dp.offset_m))
+                    }
+                    _ => None,
+                };
+                self.by_reservation.insert(r.id.clone(), person.clone());
+                self.passengers.insert(
+                    person.clone(),
+                    Passenger { request: request.clone(), reservation: r.id.clone(), direct_s: direct_s.unwrap_or(0.0), vehicle: None, planned_wait_s: None, pickup_s: None, finished: false },
+                );
+                self.emit(now_s, d::EventPayload::RequestCreated(request));
+                if direct_s.is_none() || passengers > limits.capacity {
+                    // Off the routable network, unreachable, or larger than a vehicle.
+                    self.reject(traci, now_s, &person, d::RejectionReason::Infeasible)?;
+                    continue;
+                }
+            }
+            let p = &self.passengers[&person];
+            if p.finished && p.pickup_s.is_none() {
+                self.rejected_still_in_sumo.insert(person);
+                continue;
+            }
+            if r.state & 8 != 0 && p.pickup_s.is_none() && !p.finished {
+                self.picked_up(now_s, &person);
+            }
+        }
+        // Reservations SUMO no longer lists have been delivered.
+        let gone: Vec<String> = self
+            .passengers
+            .iter()
+            .filter(|(id, p)| !p.finished && !present.contains(*id))
+            .map(|(id, _)| id.clone())
+            .collect();
+        for person in gone {
+            if self.passengers[&person].pickup_s.is_none() {
+                // Picked up and delivered within one second is impossible: the person left
+                // SUMO some other way. Counted as rejected so nothing is lost silently.
+                tracing::warn!(person, "reservation vanished before pickup");
+                self.passengers.get_mut(&person).expect("known").finished = true;
+                self.rejected += 1;
+                self.emit(now_s, d::EventPayload::RequestRejected { request: d::RequestId(person), reason: d::RejectionReason::Infeasible });
+                continue;
+            }
+            self.dropped_off(now_s, &person);
+        }
+        Ok(())
+    }
+
+    fn picked_up(&mut self, now_s: f64, person: &str) {
+        let p = self.passengers.get_mut(person).expect("known passenger");
+        p.pickup_s = Some(now_s);
+        tracing::debug!(person, now_s, "picked up");
+        let wait_s = now_s - p.request.request_time_s;
+        let Some(v) = p.vehicle else {
+            tracing::warn!(person, "picked up by a vehicle the bridge did not assign");
+            return;
+        };
+        let taxi = &mut self.taxis[v];
+        taxi.stops.retain(|s| !(s.request.as_str() == person && s.kind == d::StopKind::Pickup));
+        let vehicle = taxi.id.clone();
+        self.emit(now_s, d::EventPayload::RequestPickedUp { request: d::RequestId(person.to_owned()), vehicle, wait_s });
+    }
+
+    fn dropped_off(&mut self, now_s: f64, person: &str) {
+        let p = self.passengers.get_mut(person).expect("known passenger");
+        p.finished = true;
+        let pickup_s = p.pickup_s.expect("picked up");
+        tracing::debug!(person, now_s, "dropped off");
+        let trip = ServedTrip {
+            wait_s: pickup_s - p.request.request_time_s,
+            planned_wait_s: p.planned_wait_s,
+            ride_s: Some(now_s - pickup_s),
+            direct_s: p.direct_s,
+        };
+        self.served.push((person.to_owned(), trip));
+        let Some(v) = p.vehicle else { return };
+        let taxi = &mut self.taxis[v];
+        taxi.stops.retain(|s| s.request.as_str() != person);
+        if taxi.stops.is_empty() {
+            taxi.idle_since_s = Some(now_s);
+        }
+        let vehicle = taxi.id.clone();
+        self.emit(
+            now_s,
+            d::EventPayload::RequestDroppedOff {
+                request: d::RequestId(person.to_owned()),
+                vehicle,
+                ride_time_s: trip.ride_s.unwrap_or(0.0),
+                direct_time_s: trip.direct_s,
+            },
+        );
+    }
+
+    /// Where a taxi is, as the dispatcher needs it: on a junction, the next edge of its route.
+    fn taxi_position(&self, traci: &mut TraciClient, v: usize) -> anyhow::Result<Option<d::Position>> {
+        let taxi = &self.taxis[v];
+        if !taxi.subscribed {
+            return Ok(None);
+        }
+        if taxi.road.starts_with(':') {
+            let (route, index) = traci.route(taxi.id.as_str())?;
+            let next = route.get(index + 1).or(route.get(index));
+            return Ok(next.and_then(|e| self.position(e, 0.0)).map(|p| p.0));
+        }
+        Ok(self.position(&taxi.road, taxi.lane_pos_m).map(|p| p.0))
+    }
+
+    fn region_volumes(&self, step: u64, now_s: f64, counts: &[f64]) -> d::RegionVolumes {
+        let mut volumes = vec![0.0; self.inputs.regions.count()];
+        for (e, n) in self.edge_idx.iter().zip(counts) {
+            if let Some(r) = self.inputs.regions.of_edge(*e) {
+                volumes[r.0 as usize] += n;
+            }
+        }
+        d::RegionVolumes { step, time_s: now_s, volumes }
+    }
+
+    fn normalised(&self, p: Point) -> (f32, f32) {
+        let (lo, hi) = self.bbox;
+        let span = |a: f64, b: f64| if b > a { b - a } else { 1.0 };
+        (((p.x - lo.x) / span(lo.x, hi.x)) as f32, ((p.y - lo.y) / span(lo.y, hi.y)) as f32)
+    }
+
+    fn point_of(&self, p: &d::Position) -> Point {
+        match self.inputs.net.edge_idx(p.edge.as_str()) {
+            Ok(e) => self.inputs.net.edge(e).midpoint(),
+            Err(_) => Point { x: 0.0, y: 0.0 },
+        }
+    }
+
+    /// o_v = (ξ_v, ρ_1..ρ_k): normalised location, τ_v / N, b_v, then for each of the k nearest
+    /// unassigned requests its age / W and normalised pickup and drop-off (zero-padded).
+    fn observation(&self, now_s: f64, v: usize, position: &d::Position, open: &[&d::Request]) -> d::Observation {
+        let params = &self.cfg.params;
+        let taxi = &self.taxis[v];
+        let here = self.point_of(position);
+        let (x, y) = self.normalised(here);
+        let onboard = self.passengers.values().filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some() && !p.finished).count();
+        let mut features = vec![x, y, (taxi.idle_time_s(now_s) / params.rebalance_idle_threshold_s) as f32, onboard as f32];
+        let mut nearest: Vec<(f64, &d::Request)> = open
+            .iter()
+            .map(|r| {
+                let p = self.point_of(&r.pickup);
+                ((p.x - here.x).hypot(p.y - here.y), *r)
+            })
+            .collect();
+        nearest.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for i in 0..params.nearest_requests as usize {
+            match nearest.get(i) {
+                Some((_, r)) => {
+                    let (px, py) = self.normalised(self.point_of(&r.pickup));
+                    let (dx, dy) = self.normalised(self.point_of(&r.dropoff));
+                    features.extend([((now_s - r.request_time_s) / params.limits.max_wait_s) as f32, px, py, dx, dy]);
+                }
+                None => features.extend([0.0; 5]),
+            }
+        }
+        d::Observation { vehicle: taxi.id.clone(), features }
+    }
+
+    fn dispatcher_vehicle(&self, v: usize, position: d::Position) -> d::Vehicle {
+        let mut onboard = Vec::new();
+        let mut assigned = Vec::new();
+        for p in self.passengers.values().filter(|p| p.vehicle == Some(v) && !p.finished) {
+            match p.pickup_s {
+                Some(t) => onboard.push(d::OnboardRequest { request: p.request.clone(), pickup_time_s: t }),
+                None => assigned.push(p.request.clone()),
+            }
+        }
+        let taxi = &self.taxis[v];
+        d::Vehicle {
+            id: taxi.id.clone(),
+            position,
+            capacity: self.cfg.params.limits.capacity,
+            onboard,
+            assigned,
+            planned_stops: taxi.stops.clone(),
+        }
+    }
+
+    /// The reservation list `dispatchTaxi` takes for a plan: one entry per stop (a request on
+    /// board only has its drop-off left); a lone request is named once.
+    fn reservation_sequence(&self, stops: &[d::Stop]) -> Vec<String> {
+        let ids: Vec<String> = stops
+            .iter()
+            .filter_map(|s| self.passengers.get(s.request.as_str()).map(|p| p.reservation.clone()))
+            .collect();
+        if ids.len() == 2 && ids[0] == ids[1] { vec![ids[0].clone()] } else { ids }
+    }
+
+    fn same_plan(a: &[d::Stop], b: &[d::Stop]) -> bool {
+        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.request == y.request && x.kind == y.kind)
+    }
+
+    fn reward(&self, now_s: f64) -> d::Reward {
+        let idle: f64 = self
+            .taxis
+            .iter()
+            .filter(|t| t.subscribed && t.idle_since_s.is_some())
+            .map(|t| (self.cfg.idle_reward_gamma_per_s * (t.idle_time_s(now_s) - self.cfg.idle_reward_delta_s)).tanh())
+            .sum();
+        let served = self.passengers.values().filter(|p| p.pickup_s.is_some()).count() as f64;
+        let service_rate = if self.received == 0 { 0.0 } else { served / self.received as f64 };
+        let (w1, w2) = (self.cfg.params.idle_reward_weight, self.cfg.params.service_rate_reward_weight);
+        d::Reward { total: w1 * -idle + w2 * service_rate, idle: -idle, service_rate }
+    }
+}
+
+/// Runs one episode on SUMO and returns its metrics. `progress` (if any) is advanced in
+/// simulated seconds.
+pub async fn run_episode(
+    sumo: &SumoInstall,
+    inputs: &SimulationInputs,
+    cfg: &LoopConfig,
+    clients: &mut ServiceClients,
+    sinks: &Sinks,
+    run: d::RunId,
+    progress: Option<&indicatif::ProgressBar>,
+) -> anyhow::Result<RunReport> {
+    anyhow::ensure!(cfg.end_s > cfg.begin_s, "the run must end after it begins");
+    anyhow::ensure!(cfg.params.step_s >= 1.0, "the decision step must be at least one second");
+    let started = Instant::now();
+    sinks
+        .store
+        .create_run(&RunInfo {
+            run: run.clone(),
+            scenario: inputs.scenario_name.clone(),
+            policy: cfg.policy.name().to_owned(),
+            seed: cfg.seed,
+            parameters: serde_json::to_value(&cfg.params)?,
+        })
+        .await?;
+    let mut args = vec![
+        "--net-file".to_owned(),
+        inputs.net_file.display().to_string(),
+        "--route-files".to_owned(),
+        inputs.route_files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(","),
+        "--begin".to_owned(),
+        format!("{}", cfg.begin_s),
+        "--end".to_owned(),
+        format!("{}", cfg.end_s),
+        "--step-length".to_owned(),
+        format!("{STEP_S}"),
+        "--seed".to_owned(),
+        (cfg.seed % (i32::MAX as u64)).to_string(),
+    ];
+    args.extend(
+        [
+            "--device.taxi.dispatch-algorithm", "traci",
+            "--device.taxi.idle-algorithm", "stop",
+            "--ignore-route-errors", "true",
+            "--no-warnings", "true",
+            "--duration-log.disable", "true",
+        ]
+        .map(str::to_owned),
+    );
+    let mut traci = TraciClient::launch(sumo, &args)?;
+    let mut episode = Episode::new(inputs, cfg, run.clone());
+    let mut pending: HashSet<String> = inputs.fleet.iter().cloned().collect();
+    let step_s = cfg.params.step_s.round() as u64;
+    let total = (cfg.end_s - cfg.begin_s).floor() as u64;
+    let mut step_index = 0u64;
+    for second in 1..=total {
+        let now_s = cfg.begin_s + second as f64 * STEP_S;
+        let t = Instant::now();
+        let results = traci.step(now_s)?;
+        episode.timing.sumo_step_s += t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let mut reported = vec![false; episode.taxis.len()];
+        for r in &results {
+            if let Some(&v) = episode.taxi_index.get(&r.object) {
+                episode.taxis[v].update(r);
+                reported[v] = true;
+            }
+        }
+        // SUMO stops reporting a vehicle that left the simulation (arrived or teleported out).
+        for (taxi, seen) in episode.taxis.iter_mut().zip(reported) {
+            if taxi.subscribed && !seen {
+                tracing::warn!(vehicle = %taxi.id, now_s, "fleet vehicle left the simulation");
+                taxi.subscribed = false;
+            }
+        }
+        if !pending.is_empty() {
+            for id in traci.departed()? {
+                if pending.remove(&id) {
+                    let first = traci.subscribe_vehicle(&id, &FLEET_VARIABLES)?;
+                    let v = episode.taxi_index[&id];
+                    episode.taxis[v].update(&first);
+                    episode.taxis[v].subscribed = true;
+                }
+            }
+        }
+        for taxi in &mut episode.taxis {
+            if taxi.rebalancing_to.as_deref().is_some_and(|e| e == taxi.road) && taxi.is_parked() {
+                taxi.rebalancing_to = None;
+            }
+        }
+        let reservations = traci.taxi_reservations(false)?;
+        episode.track(&mut traci, now_s, reservations)?;
+        episode.timing.traci_reads_s += t.elapsed().as_secs_f64();
+        if second % step_s == 0 {
+            step_index += 1;
+            decision_step(&mut episode, &mut traci, clients, sinks, step_index, now_s).await?;
+            if let Some(bar) = progress {
+                let served = episode.passengers.values().filter(|p| p.pickup_s.is_some()).count();
+                let rate = if episode.received == 0 { 0.0 } else { served as f64 / episode.received as f64 };
+                bar.set_message(format!("served {served}/{} ({rate:.3})", episode.received));
+            }
+        }
+        if let Some(bar) = progress {
+            bar.set_position(second);
+        }
+    }
+    // Passengers on board when the run ends were served (picked up within W), not delivered.
+    let mut served: Vec<(String, ServedTrip)> = std::mem::take(&mut episode.served);
+    for (id, p) in &episode.passengers {
+        if let (Some(pickup_s), false) = (p.pickup_s, p.finished) {
+            let wait_s = pickup_s - p.request.request_time_s;
+            served.push((id.clone(), ServedTrip { wait_s, planned_wait_s: p.planned_wait_s, ride_s: None, direct_s: p.direct_s }));
+        }
+    }
+    let measurements = Measurements {
+        requests_received: episode.received,
+        requests_rejected: episode.rejected,
+        served: served.iter().map(|(_, t)| *t).collect(),
+        fleet_co2_g: episode.taxis.iter().map(|t| t.co2_g).sum(),
+        fleet_distance_m: episode.taxis.iter().map(|t| t.distance_m).collect(),
+    };
+    let _ = traci.close();
+    episode.timing.total_s = started.elapsed().as_secs_f64();
+    Ok(RunReport {
+        run: run.0,
+        scenario: inputs.scenario_name.clone(),
+        policy: cfg.policy.name().to_owned(),
+        seed: cfg.seed,
+        begin_s: cfg.begin_s,
+        end_s: cfg.end_s,
+        metrics: Metrics::compute(&measurements),
+        timing: episode.timing.clone(),
+        dispatch_failures: episode.dispatch_failures,
+        rejected_still_in_sumo: episode.rejected_still_in_sumo.len() as u64,
+        steps: std::mem::take(&mut episode.steps),
+        trips: served,
+    })
+}
+
+async fn decision_step(
+    ep: &mut Episode<'_>,
+    traci: &mut TraciClient,
+    clients: &mut ServiceClients,
+    sinks: &Sinks,
+    step: u64,
+    now_s: f64,
+) -> anyhow::Result<()> {
+    let cfg = ep.cfg;
+    let limits = cfg.params.limits;
+    let t = Instant::now();
+    // 1. Requests nobody picked up within W, and that no vehicle is on its way to, are lost.
+    let expired: Vec<String> = ep
+        .passengers
+        .iter()
+        .filter(|(_, p)| !p.finished && p.vehicle.is_none() && now_s - p.request.request_time_s > limits.max_wait_s)
+        .map(|(id, _)| id.clone())
+        .collect();
+    for person in expired {
+        ep.reject(traci, now_s, &person, d::RejectionReason::WaitExceeded)?;
+    }
+    // 2. Live edge times and vehicle counts, one round trip each.
+    let edge_refs: Vec<&str> = ep.edge_ids.iter().map(String::as_str).collect();
+    let counts = traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, ids::LAST_STEP_VEHICLE_NUMBER, &edge_refs)?;
+    let live = if cfg.live_travel_times {
+        let times = traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, ids::VAR_CURRENT_TRAVELTIME, &edge_refs)?;
+        ep.edge_idx
+            .iter()
+            .zip(times)
+            .map(|(e, time)| {
+                let free = ep.inputs.net.edge(*e).free_flow_time_s();
+                let time = if time.is_finite() { time.clamp(free, free * MAX_SLOWDOWN) } else { free * MAX_SLOWDOWN };
+                d::EdgeTravelTime { edge: d::EdgeId(ep.inputs.net.edge(*e).id.clone()), travel_time_s: time }
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let h_t = ep.region_volumes(step, now_s, &counts);
+    let mut positions: Vec<Option<d::Position>> = Vec::with_capacity(ep.taxis.len());
+    for v in 0..ep.taxis.len() {
+        positions.push(ep.taxi_position(traci, v)?);
+    }
+    ep.timing.traci_reads_s += t.elapsed().as_secs_f64();
+
+    // 3. Dispatch.
+    let t = Instant::now();
+    let open: Vec<d::Request> =
+        ep.passengers.values().filter(|p| !p.finished && p.vehicle.is_none()).map(|p| p.request.clone()).collect();
+    let vehicles: Vec<(usize, d::Vehicle)> = positions
+        .iter()
+        .enumerate()
+        .filter_map(|(v, p)| p.clone().map(|p| (v, ep.dispatcher_vehicle(v, p))))
+        .collect();
+    let method = match cfg.policy {
+        FleetPolicy::Greedy => d::DispatchMethod::Greedy,
+        FleetPolicy::Rebalance(_) => d::DispatchMethod::Exact,
+    };
+    let problem = d::DispatchProblem {
+        now_s,
+        vehicles: vehicles.iter().map(|(_, v)| v.clone()).collect(),
+        requests: open.clone(),
+        limits,
+        time_budget: Some(cfg.dispatch_budget),
+        method,
+        tie_break: d::TieBreak::Co2,
+        edge_travel_times: live,
+        travel_time_version: cfg.live_travel_times.then(|| format!("{}-{step}", ep.run)),
+    };
+    let mut dispatch_ms = 0.0;
+    if !open.is_empty() || vehicles.iter().any(|(_, v)| !v.assigned.is_empty() || !v.onboard.is_empty()) {
+        let mut request = tonic::Request::new(pb::DispatchRequest::from(problem));
+        request.set_timeout(cfg.dispatch_budget + Duration::from_secs(5));
+        match clients.dispatcher.dispatch(request).await {
+            Ok(response) => {
+                let outcome = d::DispatchOutcome::try_from(response.into_inner())
+                    .map_err(|e| anyhow::anyhow!("the dispatcher answered an invalid response: {e}"))?;
+                dispatch_ms = outcome.stats.solve_time_ms;
+                apply_plans(ep, traci, now_s, &vehicles, outcome)?;
+            }
+            // A bad request is the bridge's bug: stop rather than run on with wrong state.
+            Err(status) if status.code() == tonic::Code::InvalidArgument => {
+                anyhow::bail!("the dispatcher rejected step {step}: {}", status.message())
+            }
+            Err(status) => {
+                ep.dispatch_failures += 1;
+                tracing::warn!(step, code = ?status.code(), message = status.message(), "dispatch failed; plans unchanged this step");
+            }
+        }
+    }
+    ep.timing.dispatch_s += t.elapsed().as_secs_f64();
+
+    // 4. Rebalance vehicles unmatched and idle longer than N.
+    let t = Instant::now();
+    let still_open: Vec<d::Request> =
+        ep.passengers.values().filter(|p| !p.finished && p.vehicle.is_none()).map(|p| p.request.clone()).collect();
+    let open_refs: Vec<&d::Request> = still_open.iter().collect();
+    let idle: Vec<usize> = (0..ep.taxis.len())
+        .filter(|v| {
+            let taxi = &ep.taxis[*v];
+            positions[*v].is_some()
+                && taxi.stops.is_empty()
+                && taxi.rebalancing_to.is_none()
+                && taxi.idle_time_s(now_s) >= cfg.params.rebalance_idle_threshold_s
+        })
+        .collect();
+    let observations: Vec<d::Observation> =
+        idle.iter().map(|v| ep.observation(now_s, *v, positions[*v].as_ref().expect("located"), &open_refs)).collect();
+    let history_from = ep.volumes.len().saturating_sub(cfg.params.history_steps as usize);
+    let mut recent: Vec<d::RegionVolumes> = ep.volumes[history_from..].to_vec();
+    recent.push(h_t.clone());
+    if recent.len() > cfg.params.history_steps as usize {
+        recent.remove(0);
+    }
+    let mut actions = Vec::new();
+    if let (FleetPolicy::Rebalance(policy), false) = (&cfg.policy, idle.is_empty()) {
+        let query = d::RebalanceQuery {
+            run: ep.run.clone(),
+            now_s,
+            policy: Some(policy.clone()),
+            vehicles: idle
+                .iter()
+                .map(|v| d::IdleVehicle {
+                    vehicle: ep.taxis[*v].id.clone(),
+                    position: positions[*v].clone().expect("located"),
+                    idle_time_s: ep.taxis[*v].idle_time_s(now_s),
+                    onboard_count: 0,
+                })
+                .collect(),
+            open_requests: still_open.clone(),
+            observations: observations.clone(),
+            forecast: None,
+            explain: false,
+            seed: cfg.seed.wrapping_mul(1_000_003).wrapping_add(step),
+            recent_volumes: recent.clone(),
+        };
+        let plan = clients
+            .policy
+            .rebalance(pb::RebalanceRequest::from(query))
+            .await
+            .map_err(|s| anyhow::anyhow!("Rebalance failed at step {step}: {} ({:?})", s.message(), s.code()))?
+            .into_inner();
+        let plan = d::RebalancePlan::try_from(plan).map_err(|e| anyhow::anyhow!("the policy answered an invalid plan: {e}"))?;
+        let mut decided = Vec::new();
+        for decision in &plan.decisions {
+            let Some(&v) = ep.taxi_index.get(decision.vehicle.as_str()) else { continue };
+            actions.push(d::AgentAction { vehicle: decision.vehicle.clone(), region: decision.target_region });
+            decided.push((decision.vehicle.clone(), decision.target_region, decision.target_edge.clone()));
+            if positions[v].as_ref().is_some_and(|p| p.edge == decision.target_edge) {
+                continue; // already there
+            }
+            send_to(ep, traci, v, decision.target_edge.as_str())?;
+        }
+        ep.emit(now_s, d::EventPayload::RebalanceDecided { policy: plan.policy, model_version: plan.model_version, decisions: decided });
+    }
+    ep.timing.rebalance_s += t.elapsed().as_secs_f64();
+
+    // 5. Reward, transition, records.
+    let t = Instant::now();
+    let reward = ep.reward(now_s);
+    let state = d::GlobalState { forecast: h_t.volumes.clone(), observations };
+    if let Some((previous_state, previous_actions)) = ep.previous.take() {
+        sinks
+            .store
+            .log_transition(&d::Transition {
+                run: ep.run.clone(),
+                step,
+                state: previous_state,
+                actions: previous_actions,
+                reward,
+                next_state: state.clone(),
+            })
+            .await?;
+    }
+    ep.previous = Some((state, actions.clone()));
+    sinks.store.log_region_volumes(&ep.run, &h_t).await?;
+    ep.emit(now_s, d::EventPayload::RegionVolumes(h_t.clone()));
+    for v in 0..ep.taxis.len() {
+        if let Some(position) = positions[v].clone() {
+            let onboard_count =
+                ep.passengers.values().filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some() && !p.finished).count() as u32;
+            let taxi = &ep.taxis[v];
+            let payload = d::EventPayload::VehicleState {
+                vehicle: taxi.id.clone(),
+                position,
+                speed_mps: taxi.speed_mps,
+                onboard_count,
+                idle_time_s: taxi.idle_time_s(now_s),
+                co2_g: taxi.co2_g,
+                distance_m: taxi.distance_m,
+            };
+            ep.emit(now_s, payload);
+        }
+    }
+    for event in std::mem::take(&mut ep.events) {
+        sinks.bus.publish(&event).await?;
+    }
+    ep.volumes.push(h_t);
+    let served = ep.passengers.values().filter(|p| p.pickup_s.is_some()).count() as u64;
+    let record = StepRecord {
+        step,
+        time_s: now_s,
+        requests_received: ep.received,
+        requests_served: served,
+        requests_rejected: ep.rejected,
+        open_requests: ep.passengers.values().filter(|p| !p.finished && p.vehicle.is_none()).count(),
+        idle_vehicles: ep.taxis.iter().filter(|t| t.subscribed && t.stops.is_empty()).count(),
+        rebalanced: actions.len(),
+        fleet_co2_kg: ep.taxis.iter().map(|t| t.co2_g).sum::<f64>() / 1000.0,
+        reward: reward.total,
+        dispatch_ms,
+    };
+    ep.steps.push(record);
+    ep.timing.records_s += t.elapsed().as_secs_f64();
+    Ok(())
+}
+
+/// Sends every vehicle whose plan changed its new stop list.
+fn apply_plans(
+    ep: &mut Episode<'_>,
+    traci: &mut TraciClient,
+    now_s: f64,
+    vehicles: &[(usize, d::Vehicle)],
+    outcome: d::DispatchOutcome,
+) -> anyhow::Result<()> {
+    let by_id: HashMap<&str, usize> = vehicles.iter().map(|(v, veh)| (veh.id.as_str(), *v)).collect();
+    for plan in outcome.plans {
+        let Some(&v) = by_id.get(plan.vehicle.as_str()) else {
+            anyhow::bail!("the dispatcher planned for unknown vehicle '{}'", plan.vehicle);
+        };
+        if Episode::same_plan(&ep.taxis[v].stops, &plan.stops) || plan.stops.is_empty() {
+            continue;
+        }
+        let sequence = ep.reservation_sequence(&plan.stops);
+        tracing::debug!(
+            vehicle = %plan.vehicle,
+            now_s,
+            stops = ?plan.stops.iter().map(|s| (s.request.as_str(), s.kind, s.planned_arrival_s.map(|t| t.round()))).collect::<Vec<_>>(),
+            "applying plan"
+        );
+        let refs: Vec<&str> = sequence.iter().map(String::as_str).collect();
+        match traci.dispatch_taxi(ep.taxis[v].id.as_str(), &refs) {
+            Ok(()) => {}
+            Err(TraciError::Sumo { message, .. }) => {
+                // SUMO refuses a plan it cannot follow any more (e.g. a stop it is already
+                // past); the vehicle keeps its old plan and the new requests stay open.
+                tracing::warn!(vehicle = %plan.vehicle, %message, "SUMO refused the plan");
+                continue;
+            }
+            Err(e) => return Err(e.into()),
+        }
+        for stop in &plan.stops {
+            let Some(p) = ep.passengers.get_mut(stop.request.as_str()) else { continue };
+            if p.vehicle.is_none() && stop.kind == d::StopKind::Pickup {
+                p.vehicle = Some(v);
+                let planned_pickup_s = stop.planned_arrival_s.unwrap_or(now_s);
+                p.planned_wait_s = Some(planned_pickup_s - p.request.request_time_s);
+                let (request, vehicle) = (p.request.id.clone(), plan.vehicle.clone());
+                ep.emit(now_s, d::EventPayload::RequestAssigned { request, vehicle, planned_pickup_s });
+            }
+        }
+        let taxi = &mut ep.taxis[v];
+        taxi.stops = plan.stops;
+        taxi.idle_since_s = None;
+        taxi.rebalancing_to = None;
+    }
+    Ok(())
+}
+
+/// Rebalancing: route to `edge` and park there until dispatched (`dispatchTaxi` replaces the
+/// stop). The stop is set before the idling stop is resumed, so SUMO's idle algorithm does not
+/// park the vehicle again where it stands.
+fn send_to(ep: &mut Episode<'_>, traci: &mut TraciClient, v: usize, edge: &str) -> anyhow::Result<()> {
+    let net = &ep.inputs.net;
+    let Ok(idx) = net.edge_idx(edge) else {
+        tracing::warn!(edge, "rebalancing target is not on the network");
+        return Ok(());
+    };
+    let e = net.edge(idx);
+    let lane_ok = e.lanes.first().is_some_and(|l| l.permissions.allows(net.routing_class()));
+    let taxi_id = ep.taxis[v].id.clone();
+    let result = (|| -> Result<(), TraciError> {
+        traci.change_target(taxi_id.as_str(), edge)?;
+        if lane_ok {
+            traci.set_parking_stop(taxi_id.as_str(), edge, (e.length_m * 0.5).max(0.1), 86_400.0)?;
+        }
+        if ep.taxis[v].is_parked() {
+            traci.resume(taxi_id.as_str())?;
+        }
+        Ok(())
+    })();
+    match result {
+        Ok(()) => ep.taxis[v].rebalancing_to = Some(edge.to_owned()),
+        Err(TraciError::Sumo { message, .. }) => tracing::warn!(vehicle = %taxi_id, edge, %message, "could not rebalance"),
+        Err(e) => return Err(e.into()),
+    }
+    Ok(())
+}

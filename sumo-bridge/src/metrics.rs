@@ -1,0 +1,188 @@
+//! The paper's evaluation metrics (DESIGN.md §2, paper Table 3), computed from what the
+//! simulation measured, and their outputs: `metrics.json`, a printed table and a per-step CSV.
+use serde::{Deserialize, Serialize};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// One served passenger as measured in SUMO.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ServedTrip {
+    /// Pickup time − request time, seconds.
+    pub wait_s: f64,
+    /// The wait the dispatcher planned when it assigned the request.
+    pub planned_wait_s: Option<f64>,
+    /// Drop-off time − pickup time; `None` while still on board at the end of the run.
+    pub ride_s: Option<f64>,
+    /// Free-flow shortest-path time from pickup to drop-off.
+    pub direct_s: f64,
+}
+
+/// Everything the metrics are computed from.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Measurements {
+    pub requests_received: u64,
+    pub requests_rejected: u64,
+    pub served: Vec<ServedTrip>,
+    /// Total CO2 emitted by the fleet (all fleet vehicles, every simulation step), grams.
+    pub fleet_co2_g: f64,
+    /// Odometer of each fleet vehicle at the end, metres.
+    pub fleet_distance_m: Vec<f64>,
+}
+
+/// The five metrics and their counts, with the names `metrics.json` uses.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Metrics {
+    /// Fleet CO2 / passengers served, kg (`None` when nobody was served).
+    pub co2_per_passenger_kg: Option<f64>,
+    /// Requests served / requests received.
+    pub service_rate: Option<f64>,
+    /// Mean distance driven per fleet vehicle, km.
+    pub average_travel_distance_km: f64,
+    /// Mean of (ride time − direct time) over delivered passengers, seconds.
+    pub average_travel_delay_s: Option<f64>,
+    /// Mean of (pickup time − request time) over served passengers, seconds.
+    pub average_waiting_time_s: Option<f64>,
+    pub requests_received: u64,
+    pub requests_served: u64,
+    pub requests_rejected: u64,
+    /// Served passengers already delivered (the others were on board when the run ended).
+    pub passengers_delivered: u64,
+    pub fleet_co2_kg: f64,
+    pub fleet_size: usize,
+}
+
+fn mean(values: impl Iterator<Item = f64>) -> Option<f64> {
+    let (sum, n) = values.fold((0.0, 0u64), |(s, n), v| (s + v, n + 1));
+    (n > 0).then(|| sum / n as f64)
+}
+
+impl Metrics {
+    /// A passenger counts as served once picked up: the fleet committed to and began the
+    /// ride within the wait limit, and every CO2 gram of that ride is in `fleet_co2_g`.
+    pub fn compute(m: &Measurements) -> Self {
+        let served = m.served.len() as u64;
+        let fleet_co2_kg = m.fleet_co2_g / 1000.0;
+        Self {
+            co2_per_passenger_kg: (served > 0).then(|| fleet_co2_kg / served as f64),
+            service_rate: (m.requests_received > 0).then(|| served as f64 / m.requests_received as f64),
+            average_travel_distance_km: mean(m.fleet_distance_m.iter().copied()).unwrap_or(0.0) / 1000.0,
+            average_travel_delay_s: mean(m.served.iter().filter_map(|t| t.ride_s.map(|r| r - t.direct_s))),
+            average_waiting_time_s: mean(m.served.iter().map(|t| t.wait_s)),
+            requests_received: m.requests_received,
+            requests_served: served,
+            requests_rejected: m.requests_rejected,
+            passengers_delivered: m.served.iter().filter(|t| t.ride_s.is_some()).count() as u64,
+            fleet_co2_kg,
+            fleet_size: m.fleet_distance_m.len(),
+        }
+    }
+
+    /// The metrics as a table for the terminal.
+    pub fn table(&self) -> String {
+        let opt = |v: Option<f64>, digits: usize| v.map_or("-".to_owned(), |v| format!("{v:.digits$}"));
+        let rows = [
+            ("CO2 per passenger (kg)", opt(self.co2_per_passenger_kg, 3)),
+            ("service rate", opt(self.service_rate, 3)),
+            ("average travel distance (km)", format!("{:.2}", self.average_travel_distance_km)),
+            ("average travel delay (s)", opt(self.average_travel_delay_s, 1)),
+            ("average waiting time (s)", opt(self.average_waiting_time_s, 1)),
+            ("requests received", self.requests_received.to_string()),
+            ("requests served", self.requests_served.to_string()),
+            ("requests rejected", self.requests_rejected.to_string()),
+            ("fleet CO2 (kg)", format!("{:.3}", self.fleet_co2_kg)),
+        ];
+        let width = rows.iter().map(|(k, _)| k.len()).max().unwrap_or(0);
+        let mut out = String::new();
+        for (k, v) in rows {
+            let _ = writeln!(out, "{k:<width$}  {v:>10}");
+        }
+        out
+    }
+}
+
+/// One decision step of the per-step time series.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StepRecord {
+    pub step: u64,
+    pub time_s: f64,
+    pub requests_received: u64,
+    pub requests_served: u64,
+    pub requests_rejected: u64,
+    pub open_requests: usize,
+    pub idle_vehicles: usize,
+    pub rebalanced: usize,
+    pub fleet_co2_kg: f64,
+    pub reward: f64,
+    pub dispatch_ms: f64,
+}
+
+impl StepRecord {
+    pub const CSV_HEADER: &'static str = "step,time_s,requests_received,requests_served,requests_rejected,open_requests,idle_vehicles,rebalanced,fleet_co2_kg,reward,dispatch_ms";
+
+    pub fn csv_row(&self) -> String {
+        format!(
+            "{},{:.0},{},{},{},{},{},{},{:.4},{:.4},{:.1}",
+            self.step,
+            self.time_s,
+            self.requests_received,
+            self.requests_served,
+            self.requests_rejected,
+            self.open_requests,
+            self.idle_vehicles,
+            self.rebalanced,
+            self.fleet_co2_kg,
+            self.reward,
+            self.dispatch_ms
+        )
+    }
+}
+
+/// Writes `steps.csv` into `dir`.
+pub fn write_steps_csv(dir: &Path, steps: &[StepRecord]) -> std::io::Result<()> {
+    let mut text = String::from(StepRecord::CSV_HEADER);
+    text.push('\n');
+    for s in steps {
+        text.push_str(&s.csv_row());
+        text.push('\n');
+    }
+    std::fs::write(dir.join("steps.csv"), text)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn metrics_follow_the_papers_definitions() {
+        let m = Measurements {
+            requests_received: 4,
+            requests_rejected: 1,
+            served: vec![
+                ServedTrip { wait_s: 60.0, planned_wait_s: None, ride_s: Some(400.0), direct_s: 300.0 },
+                ServedTrip { wait_s: 120.0, planned_wait_s: None, ride_s: Some(250.0), direct_s: 250.0 },
+                ServedTrip { wait_s: 30.0, planned_wait_s: None, ride_s: None, direct_s: 100.0 },
+            ],
+            fleet_co2_g: 1500.0,
+            fleet_distance_m: vec![10_000.0, 20_000.0],
+        };
+        let metrics = Metrics::compute(&m);
+        assert_eq!(metrics.co2_per_passenger_kg, Some(0.5));
+        assert_eq!(metrics.service_rate, Some(0.75));
+        assert_eq!(metrics.average_travel_distance_km, 15.0);
+        // Delay over delivered passengers only: (100 + 0) / 2.
+        assert_eq!(metrics.average_travel_delay_s, Some(50.0));
+        assert_eq!(metrics.average_waiting_time_s, Some(70.0));
+        assert_eq!((metrics.requests_served, metrics.passengers_delivered), (3, 2));
+        let json = serde_json::to_value(&metrics).unwrap();
+        for key in ["co2_per_passenger_kg", "service_rate", "average_travel_distance_km", "average_travel_delay_s", "average_waiting_time_s"] {
+            assert!(json.get(key).is_some(), "metrics.json lacks {key}");
+        }
+    }
+
+    #[test]
+    fn nothing_served_gives_no_ratio_rather_than_a_division_by_zero() {
+        let metrics = Metrics::compute(&Measurements { fleet_distance_m: vec![0.0], ..Measurements::default() });
+        assert_eq!((metrics.co2_per_passenger_kg, metrics.service_rate, metrics.average_waiting_time_s), (None, None, None));
+        assert!(metrics.table().contains("service rate"));
+    }
+}
