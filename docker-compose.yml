@@ -1,6 +1,7 @@
 # The full simulation in containers: `docker compose up`.
-# Postgres and Redis are the production storage and event bus the services will use;
-# traces go to the OpenTelemetry collector.
+# The dispatcher and policy run as their own services (each builds the same default grid);
+# the sim (bridge) drives SUMO and calls them over gRPC, logs transitions to Postgres and
+# publishes events to Redis Streams; traces go to the OpenTelemetry collector.
 services:
   postgres:
     image: postgres:15
@@ -18,18 +19,37 @@ services:
     command: ["--config=/etc/otel-collector.yaml"]
     volumes:
       - ./deploy/otel-collector.yaml:/etc/otel-collector.yaml:ro
+  dispatcher:
+    build:
+      context: .
+      dockerfile: deploy/Dockerfile
+    command: ["dispatcher", "--listen", "0.0.0.0:50051", "--scenario-dir", "/tmp/scenario"]
+    environment:
+      OTEL_EXPORTER_OTLP_ENDPOINT: http://otel-collector:4317
+  policy:
+    build:
+      context: .
+      dockerfile: deploy/Dockerfile
+    command: ["policy", "--listen", "0.0.0.0:50053", "--scenario-dir", "/tmp/scenario"]
+    environment:
+      OTEL_EXPORTER_OTLP_ENDPOINT: http://otel-collector:4317
   sim:
     build:
       context: .
       dockerfile: deploy/Dockerfile
-    command: ["sim", "--out", "/srv/star/out"]
+    command:
+      ["sim", "--out", "/srv/star/out", "--dispatcher-addr", "http://dispatcher:50051", "--policy-addr", "http://policy:50053"]
     environment:
       OTEL_EXPORTER_OTLP_ENDPOINT: http://otel-collector:4317
-      DATABASE_URL: postgres://postgres@postgres:5432/postgres
-      REDIS_URL: redis://redis:6379
+      STAR_DATABASE_URL: postgres://postgres@postgres:5432/postgres
+      STAR_REDIS_URL: redis://redis:6379
     volumes:
       - ./out:/srv/star/out
     depends_on:
+      dispatcher:
+        condition: service_started
+      policy:
+        condition: service_started
       postgres:
         condition: service_healthy
       redis:

@@ -1,6 +1,8 @@
 # One image for every `star` subcommand. SUMO comes from PyPI (eclipse-sumo), like the
 # bootstrap does natively; no system protoc is needed (protox compiles the protos).
 FROM rust:1.95-bookworm AS build
+# HiGHS (the dispatcher's MILP solver) is built from source: cmake, and libclang for bindgen.
+RUN apt-get update -qq && apt-get install -y -qq --no-install-recommends cmake libclang-dev && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY . .
 RUN cargo build --release --locked --bin star

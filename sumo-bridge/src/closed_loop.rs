@@ -110,22 +110,36 @@ pub struct ServiceClients {
 }
 
 impl ServiceClients {
+    /// How long [`connect`](Self::connect) waits for services that are still starting.
+    pub const CONNECT_PATIENCE: Duration = Duration::from_secs(60);
+
+    /// Connects to both services, retrying while they start (as under `docker compose up`).
     pub async fn connect(dispatcher: &str, policy: &str) -> anyhow::Result<Self> {
-        let channel = |url: &str| -> anyhow::Result<tonic::transport::Endpoint> {
-            Ok(tonic::transport::Endpoint::from_shared(url.to_owned())
-                .with_context(|| format!("bad service address '{url}'"))?
-                .connect_timeout(Duration::from_secs(10)))
-        };
+        let dispatcher_channel = Self::channel(dispatcher, "dispatcher").await?;
+        let policy_channel = Self::channel(policy, "policy service").await?;
         Ok(Self {
-            dispatcher: pb::dispatcher_client::DispatcherClient::new(
-                channel(dispatcher)?.connect().await.with_context(|| format!("cannot reach the dispatcher at {dispatcher}"))?,
-            )
-            .max_decoding_message_size(64 << 20)
-            .max_encoding_message_size(64 << 20),
-            policy: pb::rebalancing_policy_client::RebalancingPolicyClient::new(
-                channel(policy)?.connect().await.with_context(|| format!("cannot reach the policy service at {policy}"))?,
-            ),
+            dispatcher: pb::dispatcher_client::DispatcherClient::new(dispatcher_channel)
+                .max_decoding_message_size(64 << 20)
+                .max_encoding_message_size(64 << 20),
+            policy: pb::rebalancing_policy_client::RebalancingPolicyClient::new(policy_channel),
         })
+    }
+
+    async fn channel(url: &str, what: &str) -> anyhow::Result<Channel> {
+        let endpoint = tonic::transport::Endpoint::from_shared(url.to_owned())
+            .with_context(|| format!("bad {what} address '{url}'"))?
+            .connect_timeout(Duration::from_secs(5));
+        let deadline = Instant::now() + Self::CONNECT_PATIENCE;
+        loop {
+            match endpoint.connect().await {
+                Ok(channel) => return Ok(channel),
+                Err(e) if Instant::now() < deadline => {
+                    tracing::info!(url, error = %e, "waiting for the {what}");
+                    tokio::time::sleep(Duration::from_millis(500)).await;
+                }
+                Err(e) => return Err(anyhow::anyhow!("cannot reach the {what} at {url} after {:?}: {e}", Self::CONNECT_PATIENCE)),
+            }
+        }
     }
 }
 
