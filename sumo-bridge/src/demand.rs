@@ -35,7 +35,7 @@ pub struct DemandSpec {
 impl Default for DemandSpec {
     fn default() -> Self {
         Self {
-            requests_per_hour: 120.0,
+            requests_per_hour: 60.0,
             hot_spots: 4,
             hot_spot_share: 0.6,
             hot_spot_radius_m: 250.0,

@@ -4,6 +4,7 @@ use star_runtime::{EXIT_BAD_CONFIG, TelemetrySettings, init_telemetry};
 
 mod dispatcher;
 mod network;
+mod plot;
 mod policy;
 mod scenario;
 mod sim;

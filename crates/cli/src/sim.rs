@@ -224,6 +224,8 @@ fn write_outputs(out: &Path, report: &RunReport) -> anyhow::Result<()> {
         trips.push_str(&format!("{id},{:.1},{planned},{ride},{:.1},{delay}\n", t.wait_s, t.direct_s));
     }
     std::fs::write(out.join("trips.csv"), trips)?;
+    let title = format!("{} — policy {}, seed {}", report.scenario, report.policy, report.seed);
+    crate::plot::write_steps_svg(&out.join("steps.svg"), &report.steps, &title)?;
     Ok(())
 }
 

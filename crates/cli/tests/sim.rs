@@ -80,6 +80,8 @@ fn requests_are_served_within_the_limits_and_logged_to_sqlite() {
     }
     let steps = std::fs::read_to_string(out.join("steps.csv")).unwrap();
     assert_eq!(steps.lines().count(), 1 + 20, "one row per 90 s step of 30 min");
+    let svg = std::fs::read_to_string(out.join("steps.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("service rate"), "the time series is plotted");
 
     // The embedded default store: the run's transitions in SQLite.
     let run = d::RunId(r["run"].as_str().unwrap().to_owned());

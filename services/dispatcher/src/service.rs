@@ -66,7 +66,9 @@ impl Dispatcher {
         let requests = instance.requests.clone();
         let solution = solve(instance, &travel, problem.method, started, budget, &self.config);
         if !solution.late_commitments.is_empty() {
-            tracing::warn!(count = solution.late_commitments.len(), "commitments already late; planned as early as possible");
+            // Expected under traffic noise (a simulated taxi runs late); the plan keeps the
+            // passengers and serves them as early as still possible.
+            tracing::info!(count = solution.late_commitments.len(), "commitments already late; planned as early as possible");
         }
         Ok(outcome(problem, &requests, &open, solution, started.elapsed()))
     }

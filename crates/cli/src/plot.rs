@@ -1,0 +1,34 @@
+//! The per-step time series of a run as a picture: service rate and fleet CO2 over time.
+use plotters::prelude::*;
+use star_sumo_bridge::metrics::StepRecord;
+use std::path::Path;
+
+/// Writes an SVG with two panels sharing the time axis (simulated hours since the start).
+pub fn write_steps_svg(path: &Path, steps: &[StepRecord], title: &str) -> anyhow::Result<()> {
+    let Some(first) = steps.first() else { return Ok(()) };
+    let start = first.time_s - 90.0;
+    let hours = |t: f64| (t - start) / 3600.0;
+    let span = hours(steps.last().map_or(first.time_s, |s| s.time_s)).max(1e-3);
+    let rate = |s: &StepRecord| if s.requests_received == 0 { 0.0 } else { s.requests_served as f64 / s.requests_received as f64 };
+    let co2_max = steps.iter().map(|s| s.fleet_co2_kg).fold(0.0, f64::max).max(1e-3) * 1.05;
+    let root = SVGBackend::new(path, (900, 600)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let root = root.titled(title, ("sans-serif", 20))?;
+    let (top, bottom) = root.split_vertically(290);
+    let mut chart = ChartBuilder::on(&top)
+        .margin(10)
+        .x_label_area_size(30)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..span, 0.0..1.05)?;
+    chart.configure_mesh().y_desc("service rate (cumulative)").draw()?;
+    chart.draw_series(LineSeries::new(steps.iter().map(|s| (hours(s.time_s), rate(s))), &BLUE))?;
+    let mut chart = ChartBuilder::on(&bottom)
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..span, 0.0..co2_max)?;
+    chart.configure_mesh().x_desc("simulated hours").y_desc("fleet CO2 (kg, cumulative)").draw()?;
+    chart.draw_series(LineSeries::new(steps.iter().map(|s| (hours(s.time_s), s.fleet_co2_kg)), &RED))?;
+    root.present()?;
+    Ok(())
+}
