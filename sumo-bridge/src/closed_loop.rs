@@ -204,6 +204,9 @@ struct Taxi {
     /// Since when the vehicle has had no request; `None` while serving.
     idle_since_s: Option<f64>,
     rebalancing_to: Option<String>,
+    /// When the vehicle last reached a rebalancing target: it waits N there before the next
+    /// rebalancing (else an idle vehicle would be sent on every step, forever).
+    rebalanced_at_s: Option<f64>,
 }
 
 impl Taxi {
@@ -228,6 +231,14 @@ impl Taxi {
 
     fn idle_time_s(&self, now_s: f64) -> f64 {
         self.idle_since_s.map_or(0.0, |t| now_s - t)
+    }
+
+    /// Idle, not on its way anywhere, and waiting at least N since it last became idle or
+    /// reached a rebalancing target.
+    fn due_for_rebalancing(&self, now_s: f64, threshold_s: f64) -> bool {
+        let Some(idle_since) = self.idle_since_s else { return false };
+        let waiting_since = self.rebalanced_at_s.map_or(idle_since, |t| t.max(idle_since));
+        self.stops.is_empty() && self.rebalancing_to.is_none() && now_s - waiting_since >= threshold_s
     }
 }
 
@@ -298,6 +309,7 @@ impl<'a> Episode<'a> {
                 stops: Vec::new(),
                 idle_since_s: Some(cfg.begin_s),
                 rebalancing_to: None,
+                rebalanced_at_s: None,
             })
             .collect();
         let taxi_index = inputs.fleet.iter().enumerate().map(|(i, id)| (id.clone(), i)).collect();
@@ -669,6 +681,7 @@ pub async fn run_episode(
         for taxi in &mut episode.taxis {
             if taxi.rebalancing_to.as_deref().is_some_and(|e| e == taxi.road) && taxi.is_parked() {
                 taxi.rebalancing_to = None;
+                taxi.rebalanced_at_s = Some(now_s);
             }
         }
         let reservations = traci.taxi_reservations(false)?;
@@ -820,10 +833,7 @@ async fn decision_step(
     let idle: Vec<usize> = (0..ep.taxis.len())
         .filter(|v| {
             let taxi = &ep.taxis[*v];
-            positions[*v].is_some()
-                && taxi.stops.is_empty()
-                && taxi.rebalancing_to.is_none()
-                && taxi.idle_time_s(now_s) >= cfg.params.rebalance_idle_threshold_s
+            positions[*v].is_some() && taxi.due_for_rebalancing(now_s, cfg.params.rebalance_idle_threshold_s)
         })
         .collect();
     let observations: Vec<d::Observation> =
@@ -985,6 +995,7 @@ fn apply_plans(
         taxi.stops = plan.stops;
         taxi.idle_since_s = None;
         taxi.rebalancing_to = None;
+        taxi.rebalanced_at_s = None;
     }
     Ok(())
 }

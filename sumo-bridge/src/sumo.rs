@@ -42,12 +42,25 @@ impl SumoInstall {
         self.home.join("bin").join(tool)
     }
 
+    /// A command for one of SUMO's binaries, with the environment SUMO expects: `SUMO_HOME`,
+    /// and PROJ's data (the wheel ships `proj.db`; without it SUMO prints "Cannot find
+    /// proj.db" for every network with a geo-projection).
+    pub fn command(&self, tool: &str) -> Command {
+        let mut command = Command::new(self.binary(tool));
+        command.env("SUMO_HOME", &self.home);
+        let proj = self.home.join("data/proj");
+        if proj.join("proj.db").is_file() {
+            command.env("PROJ_DATA", &proj).env("PROJ_LIB", &proj);
+        }
+        command
+    }
+
     /// Runs a SUMO tool to completion, turning a non-zero exit into an error carrying its stderr.
     pub fn run(&self, tool: &str, args: &[&str], cwd: &Path) -> Result<(), SumoError> {
-        let output = Command::new(self.binary(tool))
+        let output = self
+            .command(tool)
             .args(args)
             .current_dir(cwd)
-            .env("SUMO_HOME", &self.home)
             .output()
             .map_err(|source| SumoError::Spawn { tool: tool.to_owned(), source })?;
         if !output.status.success() {

@@ -10,7 +10,7 @@
 use crate::sumo::SumoInstall;
 use std::io::{BufReader, BufWriter, Read, Write};
 use std::net::{SocketAddr, TcpListener, TcpStream};
-use std::process::{Child, Command, Stdio};
+use std::process::{Child, Stdio};
 use std::time::{Duration, Instant};
 
 /// Command and variable ids (SUMO's `traci/constants.py`).
@@ -311,10 +311,10 @@ impl TraciClient {
         let launch_error = |message: String| TraciError::Launch { binary: binary.display().to_string(), message };
         // Ask the OS for a free port, then hand it to SUMO (it listens, we connect).
         let port = TcpListener::bind("127.0.0.1:0")?.local_addr()?.port();
-        let mut child = Command::new(&binary)
+        let mut child = sumo
+            .command("sumo")
             .args(args)
             .args(["--remote-port", &port.to_string(), "--no-step-log", "true"])
-            .env("SUMO_HOME", sumo.home())
             .stdin(Stdio::null())
             .stdout(Stdio::null())
             .stderr(Stdio::piped())

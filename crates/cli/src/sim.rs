@@ -232,12 +232,12 @@ fn write_outputs(out: &Path, report: &RunReport) -> anyhow::Result<()> {
 fn bare_sumo(sumo: &SumoInstall, inputs: &SimulationInputs, args: &SimArgs) -> anyhow::Result<()> {
     let routes = inputs.route_files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(",");
     let started = Instant::now();
-    let status = std::process::Command::new(sumo.binary("sumo"))
+    let status = sumo
+        .command("sumo")
         .args(["--net-file", &inputs.net_file.display().to_string(), "--route-files", &routes])
         .args(["--begin", &args.begin.to_string(), "--end", &args.end.to_string(), "--step-length", "1"])
         .args(["--seed", &(args.seed % i32::MAX as u64).to_string(), "--device.taxi.dispatch-algorithm", "greedy"])
         .args(["--ignore-route-errors", "true", "--no-warnings", "true", "--no-step-log", "true", "--duration-log.disable", "true"])
-        .env("SUMO_HOME", sumo.home())
         .stdout(std::process::Stdio::null())
         .status()
         .context("cannot start sumo")?;
