@@ -221,3 +221,50 @@ fn import_osm_builds_a_routable_network() {
     assert!(!missing.status.success());
     assert!(String::from_utf8_lossy(&missing.stderr).contains("/nonexistent.osm"));
 }
+
+/// A service started as its own process; killed when dropped.
+struct Service(std::process::Child, String);
+
+impl Service {
+    /// Starts `star <name> --listen 127.0.0.1:0` and reads the address it prints.
+    fn start(name: &str, scenario_dir: &Path) -> Self {
+        use std::io::BufRead as _;
+        let mut child = Command::new(env!("CARGO_BIN_EXE_star"))
+            .args([name, "--listen", "127.0.0.1:0", "--scenario-dir"])
+            .arg(scenario_dir)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        let stdout = child.stdout.take().unwrap();
+        let line = std::io::BufReader::new(stdout).lines().next().expect("the service prints its address").unwrap();
+        let addr = line.rsplit(' ').next().unwrap().to_owned();
+        Self(child, format!("http://{addr}"))
+    }
+}
+
+impl Drop for Service {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+#[test]
+fn the_bridge_drives_separately_running_services() {
+    let dir = tempfile::tempdir().unwrap();
+    // Both services build the same default grid the sim builds.
+    let dispatcher = Service::start("dispatcher", &dir.path().join("dispatcher"));
+    let policy = Service::start("policy", &dir.path().join("policy"));
+    let out = dir.path().join("sim");
+    let output = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["sim", "--begin", "28800", "--end", "29700", "--fleet", "5", "--background-per-hour", "0"])
+        .args(["--dispatcher-addr", &dispatcher.1, "--policy-addr", &policy.1, "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let m = &report(&out)["metrics"];
+    assert!(m["requests_served"].as_u64().unwrap() > 0, "{m}");
+    assert_eq!(report(&out)["dispatch_failures"].as_u64(), Some(0));
+}
