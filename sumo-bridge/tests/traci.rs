@@ -94,34 +94,8 @@ fn a_bad_sumo_configuration_is_a_launch_error_with_sumos_message() {
 #[test]
 fn a_taxi_serves_a_reservation_dispatched_over_traci() {
     let dir = tempfile::tempdir().unwrap();
-    let spec = GridSpec { avenues: 4, streets: 4, ..GridSpec::default() };
-    let scenario = Scenario::default_grid(&sumo(), &spec, dir.path()).unwrap();
-    let edges: Vec<&str> = scenario.network.edges().iter().map(|e| e.id.as_str()).collect();
-    let (start, pickup, dropoff) = (edges[0], edges[edges.len() / 2], edges[edges.len() - 1]);
-    let routes = dir.path().join("taxi.rou.xml");
-    std::fs::write(
-        &routes,
-        format!(
-            "<routes>\n  <vType id=\"taxi\" vClass=\"taxi\" personCapacity=\"3\" emissionClass=\"HBEFA3/PC_G_EU4\">\n    <param key=\"has.taxi.device\" value=\"true\"/>\n  </vType>\n  \
-             <vehicle id=\"taxi0\" type=\"taxi\" depart=\"0\" line=\"taxi\"><route edges=\"{start}\"/></vehicle>\n  \
-             <person id=\"p0\" depart=\"1\" departPos=\"5\"><ride from=\"{pickup}\" to=\"{dropoff}\" lines=\"taxi\"/></person>\n</routes>\n"
-        ),
-    )
-    .unwrap();
-    let args: Vec<String> = [
-        "--net-file",
-        &scenario.net_file.display().to_string(),
-        "--route-files",
-        &routes.display().to_string(),
-        "--device.taxi.dispatch-algorithm",
-        "traci",
-        "--device.taxi.idle-algorithm",
-        "stop",
-    ]
-    .iter()
-    .map(|s| (*s).to_owned())
-    .collect();
-    let mut traci = TraciClient::launch(&sumo(), &args).unwrap();
+    let (_scenario, mut traci, edges) = taxi_scenario(dir.path(), 1);
+    let (pickup, dropoff) = (edges[edges.len() / 2].as_str(), edges[edges.len() - 1].as_str());
     traci.step(5.0).unwrap();
     let open = traci.taxi_reservations(false).unwrap();
     assert_eq!(open.len(), 1, "{open:?}");
@@ -153,7 +127,7 @@ fn taxi_scenario(dir: &std::path::Path, person_depart: u32) -> (Scenario, TraciC
     std::fs::write(
         &routes,
         format!(
-            "<routes>\n  <vType id=\"taxi\" vClass=\"taxi\" personCapacity=\"3\"><param key=\"has.taxi.device\" value=\"true\"/></vType>\n  \
+            "<routes>\n  <vType id=\"taxi\" vClass=\"taxi\" personCapacity=\"3\" emissionClass=\"HBEFA3/PC_G_EU4\"><param key=\"has.taxi.device\" value=\"true\"/></vType>\n  \
              <vehicle id=\"taxi0\" type=\"taxi\" depart=\"0\" line=\"taxi\"><route edges=\"{}\"/></vehicle>\n  \
              <person id=\"p0\" depart=\"{person_depart}\" departPos=\"5\"><ride from=\"{}\" to=\"{}\" lines=\"taxi\"/></person>\n</routes>\n",
             edges[0],
