@@ -1,0 +1,14 @@
+//! The STAR encoder: forecasting next-step traffic volume per region.
+//!
+//! - [`graph`]: the region graph (Gaussian kernel over centroid distances, kept between
+//!   road-connected regions) and the Chebyshev basis of its scaled Laplacian;
+//! - [`model`]: the STGCN in tch, with its normalisation in the var store;
+//! - [`baselines`]: last value, historical average, linear autoregression.
+//!
+//! The `Forecast` gRPC service, the dataset builder and the trainer build on these (issue #5).
+pub mod baselines;
+pub mod graph;
+pub mod model;
+
+pub use graph::{GraphError, Matrix, chebyshev_basis, region_weights, scaled_laplacian};
+pub use model::{Stgcn, StgcnConfig};
