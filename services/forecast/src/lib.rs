@@ -5,10 +5,15 @@
 //! - [`model`]: the STGCN in tch, with its normalisation in the var store;
 //! - [`baselines`]: last value, historical average, linear autoregression.
 //!
-//! The `Forecast` gRPC service, the dataset builder and the trainer build on these (issue #5).
+//! - [`service`]: the `Forecast` gRPC service (rolling windows per run, the model or the
+//!   stated fallback, checkpoint loading).
+//!
+//! The dataset builder, `star forecast collect` and the trainer build on these (issue #5).
 pub mod baselines;
 pub mod graph;
 pub mod model;
+pub mod service;
 
 pub use graph::{GraphError, Matrix, chebyshev_basis, region_weights, scaled_laplacian};
 pub use model::{Stgcn, StgcnConfig};
+pub use service::{CheckpointMeta, ForecastService, Forecaster, SERVICE_NAME, save_checkpoint};
