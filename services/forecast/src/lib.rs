@@ -10,9 +10,11 @@
 //!
 //! The dataset builder, `star forecast collect` and the trainer build on these (issue #5).
 pub mod baselines;
+pub mod dataset;
 pub mod graph;
 pub mod model;
 pub mod service;
+pub mod train;
 
 pub use graph::{GraphError, Matrix, chebyshev_basis, region_weights, scaled_laplacian};
 pub use model::{Stgcn, StgcnConfig};

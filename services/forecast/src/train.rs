@@ -1,0 +1,140 @@
+//! Training the STGCN: MAE loss on the normalised scale, Adam, early stopping on validation
+//! MAE (the best epoch's weights are kept).
+use crate::dataset::Window;
+use crate::graph::Matrix;
+use crate::model::{Stgcn, StgcnConfig};
+use tch::nn::{self, OptimizerConfig as _};
+use tch::{Device, Kind, Tensor};
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrainSettings {
+    pub max_epochs: usize,
+    pub learning_rate: f64,
+    pub batch_size: usize,
+    /// Epochs without a better validation MAE before stopping.
+    pub patience: usize,
+    pub seed: i64,
+}
+
+impl Default for TrainSettings {
+    fn default() -> Self {
+        Self { max_epochs: 100, learning_rate: 1e-3, batch_size: 32, patience: 10, seed: 0 }
+    }
+}
+
+/// MAE in volume units, per epoch.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EpochReport {
+    pub epoch: usize,
+    pub train_mae: f64,
+    pub validation_mae: f64,
+}
+
+#[derive(Debug)]
+pub struct Trained {
+    pub vs: nn::VarStore,
+    pub model: Stgcn,
+    pub epochs: Vec<EpochReport>,
+    pub best_epoch: usize,
+}
+
+/// `[n, steps, regions]` tensors of the windows' inputs and targets.
+pub fn tensors(windows: &[Window]) -> (Tensor, Tensor) {
+    let stack = |pick: &dyn Fn(&Window) -> &Vec<Vec<f64>>| {
+        let rows = pick(&windows[0]).len() as i64;
+        let regions = pick(&windows[0])[0].len() as i64;
+        let flat: Vec<f32> = windows.iter().flat_map(|w| pick(w).iter().flatten().map(|v| *v as f32)).collect();
+        Tensor::from_slice(&flat).reshape([windows.len() as i64, rows, regions])
+    };
+    (stack(&|w| &w.input), stack(&|w| &w.target))
+}
+
+/// Mean absolute error of `model` on `windows`, in volume units.
+pub fn mae(model: &Stgcn, windows: &[Window]) -> f64 {
+    if windows.is_empty() {
+        return f64::NAN;
+    }
+    let (x, y) = tensors(windows);
+    tch::no_grad(|| (model.forward(&x) - y).abs().mean(Kind::Float).double_value(&[]))
+}
+
+/// Trains a fresh model; `on_epoch` sees each epoch's report (a progress bar, a log line).
+pub fn train(
+    config: StgcnConfig,
+    basis: &[Matrix],
+    train: &[Window],
+    validation: &[Window],
+    settings: &TrainSettings,
+    mut on_epoch: impl FnMut(&EpochReport),
+) -> Result<Trained, String> {
+    if train.is_empty() || validation.is_empty() {
+        return Err(format!("need training and validation windows, got {} and {}", train.len(), validation.len()));
+    }
+    tch::manual_seed(settings.seed);
+    let mut vs = nn::VarStore::new(Device::Cpu);
+    let mut model = Stgcn::new(&vs.root(), config, basis)?;
+    let (x, y) = tensors(train);
+    // Normalisation statistics from the training inputs only.
+    let (mean, std) = (x.mean(Kind::Double).double_value(&[]), x.std(true).double_value(&[]));
+    model.set_normalisation(mean, std);
+    let mut best = nn::VarStore::new(Device::Cpu);
+    let _shadow = Stgcn::new(&best.root(), model.config.clone(), basis)?;
+    let mut opt = nn::Adam::default().build(&vs, settings.learning_rate).map_err(|e| e.to_string())?;
+    let n = train.len() as i64;
+    let mut epochs = Vec::new();
+    let (mut best_mae, mut best_epoch) = (f64::INFINITY, 0);
+    for epoch in 1..=settings.max_epochs {
+        let order = Tensor::randperm(n, (Kind::Int64, Device::Cpu));
+        for start in (0..n).step_by(settings.batch_size.max(1)) {
+            let len = (settings.batch_size as i64).min(n - start);
+            let idx = order.narrow(0, start, len);
+            opt.backward_step(&model.loss(&x.index_select(0, &idx), &y.index_select(0, &idx)));
+        }
+        let report = EpochReport { epoch, train_mae: mae(&model, train), validation_mae: mae(&model, validation) };
+        on_epoch(&report);
+        if report.validation_mae < best_mae {
+            (best_mae, best_epoch) = (report.validation_mae, epoch);
+            best.copy(&vs).map_err(|e| e.to_string())?;
+        }
+        epochs.push(report);
+        if epoch - best_epoch >= settings.patience {
+            break;
+        }
+    }
+    vs.copy(&best).map_err(|e| e.to_string())?;
+    Ok(Trained { vs, model, epochs, best_epoch })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dataset::Day;
+    use crate::graph::{chebyshev_basis, scaled_laplacian};
+
+    #[test]
+    fn training_beats_the_last_value_on_a_periodic_signal_and_keeps_the_best_epoch() {
+        let k = 3;
+        let mut w = Matrix::zeros(k);
+        for (i, j) in [(0, 1), (1, 2), (2, 0)] {
+            w.set(i, j, 1.0);
+            w.set(j, i, 1.0);
+        }
+        let basis = chebyshev_basis(&scaled_laplacian(&w).unwrap(), 2).unwrap();
+        let day = |offset: f64| Day {
+            volumes: (0..80)
+                .map(|t| (0..k).map(|r| 30.0 + 10.0 * ((t as f64 + offset) * 0.5 + r as f64).sin()).collect())
+                .collect(),
+        };
+        let train_windows = [day(0.0), day(3.0)].iter().flat_map(|d| d.windows(12, 1)).collect::<Vec<_>>();
+        let validation = day(7.0).windows(12, 1);
+        let config = StgcnConfig { regions: k as i64, ks: 2, ..StgcnConfig::new(k as i64) };
+        let settings = TrainSettings { max_epochs: 40, learning_rate: 3e-3, patience: 5, ..TrainSettings::default() };
+        let mut seen = 0;
+        let trained = train(config, &basis, &train_windows, &validation, &settings, |_| seen += 1).unwrap();
+        assert_eq!(seen, trained.epochs.len());
+        let best = trained.epochs.iter().map(|e| e.validation_mae).fold(f64::INFINITY, f64::min);
+        assert!((mae(&trained.model, &validation) - best).abs() < 1e-6, "the best epoch's weights are kept");
+        let last_value = crate::dataset::errors(validation.iter().map(|w| (&w.input[11][..], &w.target[0][..]))).unwrap().mae;
+        assert!(best < last_value / 2.0, "STGCN MAE {best} vs last value {last_value}");
+    }
+}
