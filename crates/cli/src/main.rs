@@ -3,6 +3,8 @@ use clap::{Parser, Subcommand};
 use star_runtime::{EXIT_BAD_CONFIG, TelemetrySettings, init_telemetry};
 
 mod dispatcher;
+#[cfg(feature = "torch")]
+mod forecast;
 mod network;
 mod plot;
 mod policy;
@@ -30,6 +32,13 @@ enum Command {
     Dispatcher(dispatcher::DispatcherArgs),
     /// Serve the RebalancingPolicy gRPC service (heuristic policies none, random, ha).
     Policy(policy::PolicyArgs),
+    /// Serve the Forecast gRPC service (STGCN; built with --features torch).
+    #[cfg(feature = "torch")]
+    Forecast(forecast::ForecastArgs),
+    /// Train models from logged runs (built with --features torch).
+    #[cfg(feature = "torch")]
+    #[command(subcommand)]
+    Trainer(forecast::TrainerCommand),
 }
 
 fn tokio_main(service: impl std::future::Future<Output = anyhow::Result<()>>) -> anyhow::Result<()> {
@@ -60,6 +69,10 @@ fn main() {
         Command::Scenario(args) => scenario::run(args),
         Command::Dispatcher(args) => tokio_main(dispatcher::run(args)),
         Command::Policy(args) => tokio_main(policy::run(args)),
+        #[cfg(feature = "torch")]
+        Command::Forecast(args) => tokio_main(forecast::serve(args)),
+        #[cfg(feature = "torch")]
+        Command::Trainer(forecast::TrainerCommand::Forecast(args)) => tokio_main(forecast::train_forecast(args)),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

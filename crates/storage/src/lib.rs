@@ -261,4 +261,28 @@ impl Store {
             .map(|(step, time_s, volumes)| Ok(RegionVolumes { step: step as u64, time_s, volumes: parse(&volumes)? }))
             .collect()
     }
+
+    /// Ids of the runs of `scenario`, oldest first (what the trainer reads as days).
+    pub async fn runs_of_scenario(&self, scenario: &str) -> Result<Vec<RunId>, StoreError> {
+        let map = |e: sqlx::Error| StoreError::from_sqlx(e, &RunId(String::new()), || "read".into());
+        let ids: Vec<String> = match self {
+            Self::Postgres(pool) => sqlx::query("SELECT run_id FROM runs WHERE scenario = $1 ORDER BY created_at, run_id")
+                .bind(scenario)
+                .fetch_all(pool)
+                .await
+                .map_err(map)?
+                .into_iter()
+                .map(|r| r.get(0))
+                .collect(),
+            Self::Sqlite(pool) => sqlx::query("SELECT run_id FROM runs WHERE scenario = ? ORDER BY created_at, run_id")
+                .bind(scenario)
+                .fetch_all(pool)
+                .await
+                .map_err(map)?
+                .into_iter()
+                .map(|r| r.get(0))
+                .collect(),
+        };
+        Ok(ids.into_iter().map(RunId).collect())
+    }
 }

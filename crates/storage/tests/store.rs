@@ -35,6 +35,9 @@ async fn behaves(store: &Store) {
     store.create_run(&run_info("b")).await.unwrap();
     // Re-running with the same id never overwrites the earlier run.
     assert!(matches!(store.create_run(&run_info("a")).await, Err(StoreError::AlreadyExists { .. })));
+    let runs = store.runs_of_scenario("grid-8x24").await.unwrap();
+    assert_eq!(runs, vec![d::RunId("a".into()), d::RunId("b".into())]);
+    assert!(store.runs_of_scenario("elsewhere").await.unwrap().is_empty());
 
     for step in 1..=3 {
         store.log_transition(&transition("a", step)).await.unwrap();

@@ -1,0 +1,159 @@
+//! `star forecast` (serve the Forecast service) and `star trainer forecast` (train the STGCN
+//! on logged region volumes and compare it with the baselines). Built with `--features torch`:
+//! they link libtorch, which the simulation itself does not need.
+use anyhow::Context as _;
+use star_forecast::baselines::{HistoricalAverage, LinearAutoregressive};
+use star_forecast::dataset::{Day, Window, errors, split_by_day};
+use star_forecast::train::{TrainSettings, train};
+use star_forecast::{ForecastService, Forecaster, Matrix, StgcnConfig, chebyshev_basis, region_weights, save_checkpoint, scaled_laplacian};
+use star_roadnet::Regions;
+use star_runtime::{GrpcServer, ServerSettings, shutdown_signal};
+use star_storage::Store;
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+pub const DEFAULT_LISTEN: &str = "127.0.0.1:50052";
+/// Chebyshev basis size the service prepares (a checkpoint may use fewer).
+const MAX_KS: usize = 3;
+
+#[derive(Debug, clap::Args)]
+pub struct RegionGraphArgs {
+    /// SUMO network; default: the built-in grid scenario.
+    #[arg(long, env = "STAR_NET_FILE")]
+    pub net: Option<PathBuf>,
+    /// Where the built-in scenario is written when --net is not given.
+    #[arg(long, default_value = "out/scenario")]
+    pub scenario_dir: PathBuf,
+    /// Regions (K); must match the bridge's.
+    #[arg(long, default_value_t = Regions::DEFAULT_COUNT)]
+    pub regions: usize,
+    /// Seed of the k-means partition; must match the bridge's.
+    #[arg(long, default_value_t = 0)]
+    pub region_seed: u64,
+}
+
+impl RegionGraphArgs {
+    fn basis(&self) -> anyhow::Result<Vec<Matrix>> {
+        let scenario = crate::dispatcher::load_scenario(self.net.as_deref(), &self.scenario_dir)?;
+        let regions = Regions::kmeans(&scenario.network, self.regions, self.region_seed)?;
+        let weights = region_weights(&scenario.network, &regions)?;
+        Ok(chebyshev_basis(&scaled_laplacian(&weights)?, MAX_KS)?)
+    }
+}
+
+#[derive(Debug, clap::Args)]
+pub struct ForecastArgs {
+    #[arg(long, env = "STAR_FORECAST_LISTEN", default_value = DEFAULT_LISTEN)]
+    pub listen: SocketAddr,
+    /// Checkpoint stem (NAME for NAME.safetensors + NAME.json); without it, the fallback.
+    #[arg(long)]
+    pub checkpoint: Option<PathBuf>,
+    /// Steps of history (N_h).
+    #[arg(long, default_value_t = 12)]
+    pub history: usize,
+    #[command(flatten)]
+    pub graph: RegionGraphArgs,
+    #[command(flatten)]
+    pub server: ServerSettings,
+}
+
+pub async fn serve(args: ForecastArgs) -> anyhow::Result<()> {
+    let forecaster = Arc::new(Forecaster::new(args.graph.basis()?, args.history));
+    if let Some(stem) = &args.checkpoint {
+        let version = forecaster.load_checkpoint(stem)?;
+        tracing::info!(%version, "checkpoint loaded");
+    }
+    let server = GrpcServer::bind(args.listen, args.server).await?;
+    println!("forecast listening on {}", server.local_addr());
+    let routes = tonic::service::Routes::new(ForecastService::new(forecaster).into_server());
+    server.serve(routes, &[star_forecast::SERVICE_NAME], shutdown_signal()).await
+}
+
+#[derive(Debug, clap::Args)]
+pub struct TrainForecastArgs {
+    /// Where `star sim` logged region volumes (each run is a day).
+    #[arg(long, env = "STAR_DATABASE_URL")]
+    pub database_url: String,
+    /// The scenario name the runs were logged under (e.g. grid-8x24).
+    #[arg(long)]
+    pub scenario: String,
+    /// Checkpoint stem to write.
+    #[arg(long, default_value = "out/forecast/stgcn")]
+    pub out: PathBuf,
+    #[arg(long, default_value_t = 1)]
+    pub validation_days: usize,
+    #[arg(long, default_value_t = 1)]
+    pub test_days: usize,
+    #[arg(long, default_value_t = 100)]
+    pub epochs: usize,
+    #[arg(long, default_value_t = 0)]
+    pub seed: i64,
+    #[command(flatten)]
+    pub graph: RegionGraphArgs,
+}
+
+#[derive(Debug, clap::Subcommand)]
+pub enum TrainerCommand {
+    /// Train the STGCN forecaster on logged region volumes.
+    Forecast(TrainForecastArgs),
+}
+
+pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
+    let store = Store::connect(&args.database_url).await?;
+    let runs = store.runs_of_scenario(&args.scenario).await?;
+    let mut days = Vec::with_capacity(runs.len());
+    for run in &runs {
+        days.push(Day::from_logged(store.region_volumes(run).await?));
+    }
+    let (train_days, validation_days, test_days) = split_by_day(&days, args.validation_days, args.test_days).with_context(|| {
+        format!("{} runs of '{}': need {} or more", days.len(), args.scenario, args.validation_days + args.test_days + 1)
+    })?;
+    let config = StgcnConfig::new(args.graph.regions as i64);
+    let (h, p) = (config.history as usize, config.horizon as usize);
+    let windows = |set: &[Day]| set.iter().flat_map(|d| d.windows(h, p)).collect::<Vec<Window>>();
+    let (train_w, validation_w, test_w) = (windows(train_days), windows(validation_days), windows(test_days));
+    println!("{} days: {} / {} / {} windows (train / validation / test)", days.len(), train_w.len(), validation_w.len(), test_w.len());
+    let basis = args.graph.basis()?;
+    let settings = TrainSettings { max_epochs: args.epochs, seed: args.seed, ..TrainSettings::default() };
+    let bar = indicatif::ProgressBar::new(args.epochs as u64);
+    bar.set_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] epoch {pos}/{len}  {msg}").expect("valid template"));
+    let trained = train(config, &basis[..], &train_w, &validation_w, &settings, |e| {
+        bar.set_position(e.epoch as u64);
+        bar.set_message(format!("train MAE {:.3}  validation MAE {:.3}", e.train_mae, e.validation_mae));
+        let line = format!("epoch {:>3}: train MAE {:.4}, validation MAE {:.4}", e.epoch, e.train_mae, e.validation_mae);
+        if bar.is_hidden() { println!("{line}") } else { bar.println(line) }
+    })
+    .map_err(anyhow::Error::msg)?;
+    bar.finish_and_clear();
+    if let Some(parent) = args.out.parent() {
+        std::fs::create_dir_all(parent)?;
+    }
+    let version = format!("stgcn-{}-e{}", args.scenario, trained.best_epoch);
+    save_checkpoint(&trained.vs, &trained.model, &args.out, &version)?;
+    println!("best epoch {} → {} ({}.safetensors)", trained.best_epoch, version, args.out.display());
+
+    // Held-out days: the model against the three baselines.
+    let (x, _) = star_forecast::train::tensors(&test_w);
+    let predicted = tch::no_grad(|| trained.model.forward(&x));
+    let predicted: Vec<f32> = Vec::<f32>::try_from(predicted.reshape([-1]))?;
+    let k = args.graph.regions;
+    let model_rows: Vec<Vec<f64>> = predicted.chunks(k * p).map(|c| c[..k].iter().map(|v| f64::from(*v)).collect()).collect();
+    let history_days: Vec<Vec<Vec<f64>>> = train_days.iter().map(|d| d.volumes.clone()).collect();
+    let average = HistoricalAverage::fit(&history_days);
+    let autoregressive = LinearAutoregressive::fit(&history_days, 3).context("too little data for the AR baseline")?;
+    let truth = |w: &Window| w.target[0].clone();
+    let rows: Vec<(&str, Vec<Vec<f64>>)> = vec![
+        ("STGCN", model_rows),
+        ("last value", test_w.iter().map(|w| w.input[h - 1].clone()).collect()),
+        ("historical average", test_w.iter().map(|w| average.predict(w.target_step_of_day).map_or_else(|| w.input[h - 1].clone(), <[f64]>::to_vec)).collect()),
+        ("linear AR(3)", test_w.iter().map(|w| autoregressive.predict(&w.input).expect("N_h >= 3")).collect()),
+    ];
+    let truths: Vec<Vec<f64>> = test_w.iter().map(truth).collect();
+    println!("{:<20} {:>8} {:>8} {:>8}", "test days", "MAE", "RMSE", "MAPE %");
+    for (name, forecasts) in rows {
+        let e = errors(forecasts.iter().zip(&truths).map(|(f, t)| (f.as_slice(), t.as_slice()))).context("no test windows")?;
+        println!("{name:<20} {:>8.3} {:>8.3} {:>8.1}", e.mae, e.rmse, e.mape);
+    }
+    Ok(())
+}

@@ -1,0 +1,54 @@
+//! `star trainer forecast` on runs logged by `star sim`, and `star forecast` serving the
+//! checkpoint (built with `--features torch`).
+#![cfg(feature = "torch")]
+use std::process::Command;
+
+fn run(args: &[&str]) -> String {
+    let output = Command::new(env!("CARGO_BIN_EXE_star")).args(args).output().unwrap();
+    assert!(output.status.success(), "star {args:?}: {}", String::from_utf8_lossy(&output.stderr));
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+#[test]
+fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = format!("sqlite://{}", dir.path().join("star.sqlite").display());
+    for seed in ["1", "2", "3"] {
+        let out = dir.path().join(format!("sim{seed}"));
+        run(&[
+            "sim", "--grid", "5x8", "--begin", "28800", "--end", "32400", "--fleet", "3", "--policy", "none",
+            "--background-per-hour", "800", "--seed", seed, "--database-url", &db, "--out", out.to_str().unwrap(),
+        ]);
+    }
+    let net = dir.path().join("sim1/scenario/grid.net.xml");
+    let stem = dir.path().join("ckpt/stgcn");
+    let report = run(&[
+        "trainer", "forecast", "--database-url", &db, "--scenario", "grid-5x8", "--epochs", "3",
+        "--net", net.to_str().unwrap(), "--out", stem.to_str().unwrap(),
+    ]);
+    assert!(report.contains("3 days"), "{report}");
+    for row in ["STGCN", "last value", "historical average", "linear AR(3)"] {
+        assert!(report.lines().any(|l| l.starts_with(row)), "no {row} row: {report}");
+    }
+    assert!(stem.with_extension("safetensors").is_file() && stem.with_extension("json").is_file());
+
+    // The service starts with that checkpoint and says where it listens.
+    use std::io::BufRead as _;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["forecast", "--listen", "127.0.0.1:0", "--net", net.to_str().unwrap(), "--checkpoint", stem.to_str().unwrap()])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let line = std::io::BufReader::new(child.stdout.take().unwrap()).lines().next().unwrap().unwrap();
+    let _ = child.kill();
+    let _ = child.wait();
+    assert!(line.starts_with("forecast listening on 127.0.0.1:"), "{line}");
+
+    let err = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["trainer", "forecast", "--database-url", &db, "--scenario", "nowhere", "--net", net.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(!err.status.success());
+    assert!(String::from_utf8_lossy(&err.stderr).contains("0 runs of 'nowhere'"));
+}
