@@ -27,6 +27,31 @@ pub struct DispatcherArgs {
     pub server: ServerSettings,
 }
 
+/// The network and regions a region-aware service (policy, forecast) runs on.
+#[derive(Debug, clap::Args)]
+pub struct NetworkRegionArgs {
+    /// SUMO network the fleet drives on; default: the built-in grid scenario.
+    #[arg(long, env = "STAR_NET_FILE")]
+    pub net: Option<PathBuf>,
+    /// Where the built-in scenario is written when --net is not given.
+    #[arg(long, default_value = "out/scenario")]
+    pub scenario_dir: PathBuf,
+    /// Regions (K); must match the bridge's.
+    #[arg(long, default_value_t = star_roadnet::Regions::DEFAULT_COUNT)]
+    pub regions: usize,
+    /// Seed of the k-means partition; must match the bridge's.
+    #[arg(long, default_value_t = 0)]
+    pub region_seed: u64,
+}
+
+impl NetworkRegionArgs {
+    pub fn load(&self) -> anyhow::Result<(star_roadnet::RoadNetwork, star_roadnet::Regions)> {
+        let scenario = load_scenario(self.net.as_deref(), &self.scenario_dir)?;
+        let regions = star_roadnet::Regions::kmeans(&scenario.network, self.regions, self.region_seed)?;
+        Ok((scenario.network, regions))
+    }
+}
+
 /// The network a service runs on: `--net`, or the built-in grid built into `scenario_dir`.
 pub fn load_scenario(net: Option<&std::path::Path>, scenario_dir: &std::path::Path) -> anyhow::Result<Scenario> {
     Ok(match net {

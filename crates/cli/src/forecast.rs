@@ -6,7 +6,7 @@ use star_forecast::baselines::{HistoricalAverage, LinearAutoregressive};
 use star_forecast::dataset::{Day, Window, errors, split_by_day};
 use star_forecast::train::{TrainSettings, train};
 use star_forecast::{ForecastService, Forecaster, Matrix, StgcnConfig, chebyshev_basis, region_weights, save_checkpoint, scaled_laplacian};
-use star_roadnet::Regions;
+use crate::dispatcher::NetworkRegionArgs;
 use star_runtime::{GrpcServer, ServerSettings, shutdown_signal};
 use star_storage::Store;
 use std::net::SocketAddr;
@@ -17,29 +17,10 @@ pub const DEFAULT_LISTEN: &str = "127.0.0.1:50052";
 /// Chebyshev basis size the service prepares (a checkpoint may use fewer).
 const MAX_KS: usize = 3;
 
-#[derive(Debug, clap::Args)]
-pub struct RegionGraphArgs {
-    /// SUMO network; default: the built-in grid scenario.
-    #[arg(long, env = "STAR_NET_FILE")]
-    pub net: Option<PathBuf>,
-    /// Where the built-in scenario is written when --net is not given.
-    #[arg(long, default_value = "out/scenario")]
-    pub scenario_dir: PathBuf,
-    /// Regions (K); must match the bridge's.
-    #[arg(long, default_value_t = Regions::DEFAULT_COUNT)]
-    pub regions: usize,
-    /// Seed of the k-means partition; must match the bridge's.
-    #[arg(long, default_value_t = 0)]
-    pub region_seed: u64,
-}
-
-impl RegionGraphArgs {
-    fn basis(&self) -> anyhow::Result<Vec<Matrix>> {
-        let scenario = crate::dispatcher::load_scenario(self.net.as_deref(), &self.scenario_dir)?;
-        let regions = Regions::kmeans(&scenario.network, self.regions, self.region_seed)?;
-        let weights = region_weights(&scenario.network, &regions)?;
-        Ok(chebyshev_basis(&scaled_laplacian(&weights)?, MAX_KS)?)
-    }
+fn region_basis(args: &NetworkRegionArgs) -> anyhow::Result<Vec<Matrix>> {
+    let (net, regions) = args.load()?;
+    let weights = region_weights(&net, &regions)?;
+    Ok(chebyshev_basis(&scaled_laplacian(&weights)?, MAX_KS)?)
 }
 
 #[derive(Debug, clap::Args)]
@@ -53,13 +34,13 @@ pub struct ForecastArgs {
     #[arg(long, default_value_t = 12)]
     pub history: usize,
     #[command(flatten)]
-    pub graph: RegionGraphArgs,
+    pub graph: NetworkRegionArgs,
     #[command(flatten)]
     pub server: ServerSettings,
 }
 
 pub async fn serve(args: ForecastArgs) -> anyhow::Result<()> {
-    let forecaster = Arc::new(Forecaster::new(args.graph.basis()?, args.history));
+    let forecaster = Arc::new(Forecaster::new(region_basis(&args.graph)?, args.history));
     if let Some(stem) = &args.checkpoint {
         let version = forecaster.load_checkpoint(stem)?;
         tracing::info!(%version, "checkpoint loaded");
@@ -90,7 +71,7 @@ pub struct TrainForecastArgs {
     #[arg(long, default_value_t = 0)]
     pub seed: i64,
     #[command(flatten)]
-    pub graph: RegionGraphArgs,
+    pub graph: NetworkRegionArgs,
 }
 
 #[derive(Debug, clap::Subcommand)]
@@ -114,7 +95,7 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
     let windows = |set: &[Day]| set.iter().flat_map(|d| d.windows(h, p)).collect::<Vec<Window>>();
     let (train_w, validation_w, test_w) = (windows(train_days), windows(validation_days), windows(test_days));
     println!("{} days: {} / {} / {} windows (train / validation / test)", days.len(), train_w.len(), validation_w.len(), test_w.len());
-    let basis = args.graph.basis()?;
+    let basis = region_basis(&args.graph)?;
     let settings = TrainSettings { max_epochs: args.epochs, seed: args.seed, ..TrainSettings::default() };
     let bar = indicatif::ProgressBar::new(args.epochs as u64);
     bar.set_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] epoch {pos}/{len}  {msg}").expect("valid template"));

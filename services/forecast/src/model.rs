@@ -10,7 +10,7 @@ use crate::graph::Matrix;
 use tch::nn::{self, Module as _};
 use tch::{Kind, Tensor};
 
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct StgcnConfig {
     pub regions: i64,
     /// Steps of history read (N_h).

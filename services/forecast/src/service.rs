@@ -20,37 +20,7 @@ pub const SERVICE_NAME: &str = "star.v1.Forecast";
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CheckpointMeta {
     pub version: String,
-    pub regions: i64,
-    pub history: i64,
-    pub horizon: i64,
-    pub kt: i64,
-    pub ks: i64,
-    pub channels: [(i64, i64, i64); 2],
-}
-
-impl CheckpointMeta {
-    pub fn config(&self) -> StgcnConfig {
-        StgcnConfig {
-            regions: self.regions,
-            history: self.history,
-            horizon: self.horizon,
-            kt: self.kt,
-            ks: self.ks,
-            channels: self.channels,
-        }
-    }
-
-    pub fn of(config: &StgcnConfig, version: &str) -> Self {
-        Self {
-            version: version.to_owned(),
-            regions: config.regions,
-            history: config.history,
-            horizon: config.horizon,
-            kt: config.kt,
-            ks: config.ks,
-            channels: config.channels,
-        }
-    }
+    pub config: StgcnConfig,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -67,7 +37,8 @@ pub fn save_checkpoint(vs: &tch::nn::VarStore, model: &Stgcn, stem: &Path, versi
     let weights = stem.with_extension("safetensors");
     vs.save(&weights).map_err(|e| file_error(&weights, &e))?;
     let meta = stem.with_extension("json");
-    let json = serde_json::to_string_pretty(&CheckpointMeta::of(&model.config, version)).expect("plain data");
+    let meta_json = CheckpointMeta { version: version.to_owned(), config: model.config.clone() };
+    let json = serde_json::to_string_pretty(&meta_json).expect("plain data");
     std::fs::write(&meta, json).map_err(|e| file_error(&meta, &e))
 }
 
@@ -114,18 +85,19 @@ impl Forecaster {
         let meta: CheckpointMeta = serde_json::from_str(&text)
             .map_err(|e| CheckpointError::File { file: meta_file.display().to_string(), message: e.to_string() })?;
         let mismatch = |message: String| CheckpointError::Mismatch { version: meta.version.clone(), message };
-        if meta.regions as usize != self.regions || meta.history as usize != self.history_steps {
+        let config = &meta.config;
+        if config.regions as usize != self.regions || config.history as usize != self.history_steps {
             return Err(mismatch(format!(
                 "it has {} regions and N_h = {}, the service {} and {}",
-                meta.regions, meta.history, self.regions, self.history_steps
+                config.regions, config.history, self.regions, self.history_steps
             )));
         }
-        let basis: Vec<Matrix> = self.basis.iter().take(meta.ks as usize).cloned().collect();
-        if basis.len() != meta.ks as usize {
-            return Err(mismatch(format!("Ks = {} exceeds the service's basis of {}", meta.ks, self.basis.len())));
+        let basis: Vec<Matrix> = self.basis.iter().take(config.ks as usize).cloned().collect();
+        if basis.len() != config.ks as usize {
+            return Err(mismatch(format!("Ks = {} exceeds the service's basis of {}", config.ks, self.basis.len())));
         }
         let mut vs = tch::nn::VarStore::new(tch::Device::Cpu);
-        let model = Stgcn::new(&vs.root(), meta.config(), &basis).map_err(mismatch)?;
+        let model = Stgcn::new(&vs.root(), config.clone(), &basis).map_err(mismatch)?;
         let weights = stem.with_extension("safetensors");
         vs.load(&weights).map_err(|e| CheckpointError::File { file: weights.display().to_string(), message: e.to_string() })?;
         let version = meta.version.clone();
