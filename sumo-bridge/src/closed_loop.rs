@@ -107,6 +107,8 @@ pub struct SimulationInputs {
 pub struct ServiceClients {
     pub dispatcher: pb::dispatcher_client::DispatcherClient<Channel>,
     pub policy: pb::rebalancing_policy_client::RebalancingPolicyClient<Channel>,
+    /// The congestion forecaster; without it the state's ĥ_t is the observed h_t.
+    pub forecast: Option<pb::forecast_client::ForecastClient<Channel>>,
 }
 
 impl ServiceClients {
@@ -122,7 +124,14 @@ impl ServiceClients {
                 .max_decoding_message_size(64 << 20)
                 .max_encoding_message_size(64 << 20),
             policy: pb::rebalancing_policy_client::RebalancingPolicyClient::new(policy_channel),
+            forecast: None,
         })
+    }
+
+    /// Adds the forecaster at `url` (the bridge then sends it every h_t and asks for ĥ_t).
+    pub async fn with_forecast(mut self, url: &str) -> anyhow::Result<Self> {
+        self.forecast = Some(pb::forecast_client::ForecastClient::new(Self::channel(url, "forecast service").await?));
+        Ok(self)
     }
 
     async fn channel(url: &str, what: &str) -> anyhow::Result<Channel> {
@@ -157,6 +166,7 @@ pub struct LoopTiming {
     pub sumo_step_s: f64,
     pub traci_reads_s: f64,
     pub dispatch_s: f64,
+    pub forecast_s: f64,
     pub rebalance_s: f64,
     pub records_s: f64,
 }
@@ -825,6 +835,28 @@ async fn decision_step(
     }
     ep.timing.dispatch_s += t.elapsed().as_secs_f64();
 
+    // ĥ_t: the forecaster sees h_t, then predicts the next step from its window.
+    let t = Instant::now();
+    let forecast = match clients.forecast.as_mut() {
+        Some(client) => {
+            let observation = d::VolumeObservation { run: ep.run.clone(), observed: h_t.clone() };
+            client
+                .observe_volumes(pb::ObserveVolumesRequest::from(observation))
+                .await
+                .map_err(|s| anyhow::anyhow!("ObserveVolumes failed at step {step}: {} ({:?})", s.message(), s.code()))?;
+            let query = d::PredictQuery { run: ep.run.clone(), history: Vec::new(), horizon_steps: Some(1) };
+            let response = client
+                .predict(pb::PredictRequest::from(query))
+                .await
+                .map_err(|s| anyhow::anyhow!("Predict failed at step {step}: {} ({:?})", s.message(), s.code()))?
+                .into_inner();
+            let f = d::Forecast::try_from(response).map_err(|e| anyhow::anyhow!("the forecaster answered an invalid forecast: {e}"))?;
+            f.steps.into_iter().next()
+        }
+        None => None,
+    };
+    ep.timing.forecast_s += t.elapsed().as_secs_f64();
+
     // 4. Rebalance vehicles unmatched and idle longer than N.
     let t = Instant::now();
     let still_open: Vec<d::Request> =
@@ -861,7 +893,7 @@ async fn decision_step(
                 .collect(),
             open_requests: still_open.clone(),
             observations: observations.clone(),
-            forecast: None,
+            forecast: forecast.clone(),
             explain: false,
             seed: cfg.seed.wrapping_mul(1_000_003).wrapping_add(step),
             recent_volumes: recent.clone(),
@@ -890,7 +922,7 @@ async fn decision_step(
     // 5. Reward, transition, records.
     let t = Instant::now();
     let reward = ep.reward(now_s);
-    let state = d::GlobalState { forecast: h_t.volumes.clone(), observations };
+    let state = d::GlobalState { forecast: forecast.map_or_else(|| h_t.volumes.clone(), |f| f.volumes), observations };
     if let Some((previous_state, previous_actions)) = ep.previous.take() {
         sinks
             .store

@@ -64,6 +64,10 @@ pub struct SimArgs {
     /// A running policy service (default: one in-process on loopback).
     #[arg(long)]
     pub policy_addr: Option<String>,
+    /// A running forecast service (`star forecast`); without it the state's ĥ_t is the
+    /// observed h_t and Rebalance gets no forecast.
+    #[arg(long)]
+    pub forecast_addr: Option<String>,
     /// Background (human-driven) vehicles departing per hour, scaled by the hourly profile.
     #[arg(long, default_value_t = DemandSpec::default().background_per_hour)]
     pub background_per_hour: f64,
@@ -278,6 +282,9 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
             _ => anyhow::bail!("--dispatcher-addr and --policy-addr go together (or neither, for in-process services)"),
         };
         let mut clients = ServiceClients::connect(&dispatcher_url, &policy_url).await?;
+        if let Some(url) = &args.forecast_addr {
+            clients = clients.with_forecast(url).await?;
+        }
         let database_url = match &args.database_url {
             Some(url) => url.clone(),
             None => format!("sqlite://{}", args.out.join("star.sqlite").display()),

@@ -41,9 +41,34 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         .spawn()
         .unwrap();
     let line = std::io::BufReader::new(child.stdout.take().unwrap()).lines().next().unwrap().unwrap();
+    assert!(line.starts_with("forecast listening on 127.0.0.1:"), "{line}");
+    let url = format!("http://{}", line.rsplit(' ').next().unwrap());
+
+    // The bridge feeds it h_t and puts its ĥ_t into the logged state.
+    let db2 = format!("sqlite://{}", dir.path().join("with-forecast.sqlite").display());
+    let out = dir.path().join("with-forecast");
+    run(&[
+        "sim", "--grid", "5x8", "--begin", "28800", "--end", "30600", "--fleet", "3", "--policy", "ha",
+        "--background-per-hour", "800", "--forecast-addr", &url, "--database-url", &db2, "--out", out.to_str().unwrap(),
+    ]);
     let _ = child.kill();
     let _ = child.wait();
-    assert!(line.starts_with("forecast listening on 127.0.0.1:"), "{line}");
+    let metrics: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    assert!(metrics["timing"]["forecast_s"].as_f64().unwrap() > 0.0);
+    let run_id = star_domain::RunId(metrics["run"].as_str().unwrap().to_owned());
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    let (transitions, observed) = rt.block_on(async {
+        let store = star_storage::Store::connect(&db2).await.unwrap();
+        (store.transitions(&run_id).await.unwrap(), store.region_volumes(&run_id).await.unwrap())
+    });
+    assert_eq!(transitions.len(), 19);
+    let differs = transitions.iter().filter(|t| {
+        let h = &observed.iter().find(|v| v.step == t.step).unwrap().volumes;
+        assert_eq!(t.next_state.forecast.len(), 13);
+        assert!(t.next_state.forecast.iter().all(|v| *v >= 0.0));
+        t.next_state.forecast != *h
+    });
+    assert!(differs.count() > 10, "the state carries the forecaster's ĥ_t, not the observed h_t");
 
     let err = Command::new(env!("CARGO_BIN_EXE_star"))
         .args(["trainer", "forecast", "--database-url", &db, "--scenario", "nowhere", "--net", net.to_str().unwrap()])
