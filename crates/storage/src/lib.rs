@@ -265,23 +265,14 @@ impl Store {
     /// Ids of the runs of `scenario`, oldest first (what the trainer reads as days).
     pub async fn runs_of_scenario(&self, scenario: &str) -> Result<Vec<RunId>, StoreError> {
         let map = |e: sqlx::Error| StoreError::from_sqlx(e, &RunId(String::new()), || "read".into());
+        macro_rules! ids {
+            ($pool:expr, $sql:expr) => {
+                sqlx::query($sql).bind(scenario).fetch_all($pool).await.map_err(map)?.into_iter().map(|r| r.get(0)).collect()
+            };
+        }
         let ids: Vec<String> = match self {
-            Self::Postgres(pool) => sqlx::query("SELECT run_id FROM runs WHERE scenario = $1 ORDER BY created_at, run_id")
-                .bind(scenario)
-                .fetch_all(pool)
-                .await
-                .map_err(map)?
-                .into_iter()
-                .map(|r| r.get(0))
-                .collect(),
-            Self::Sqlite(pool) => sqlx::query("SELECT run_id FROM runs WHERE scenario = ? ORDER BY created_at, run_id")
-                .bind(scenario)
-                .fetch_all(pool)
-                .await
-                .map_err(map)?
-                .into_iter()
-                .map(|r| r.get(0))
-                .collect(),
+            Self::Postgres(pool) => ids!(pool, "SELECT run_id FROM runs WHERE scenario = $1 ORDER BY created_at, run_id"),
+            Self::Sqlite(pool) => ids!(pool, "SELECT run_id FROM runs WHERE scenario = ? ORDER BY created_at, run_id"),
         };
         Ok(ids.into_iter().map(RunId).collect())
     }

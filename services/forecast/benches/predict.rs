@@ -12,12 +12,7 @@ use std::time::{Duration, Instant};
 const K: usize = 13;
 
 fn ring_basis() -> Vec<Matrix> {
-    let mut w = Matrix::zeros(K);
-    for i in 0..K {
-        w.set(i, (i + 1) % K, 1.0);
-        w.set((i + 1) % K, i, 1.0);
-    }
-    chebyshev_basis(&scaled_laplacian(&w).unwrap(), 3).unwrap()
+    chebyshev_basis(&scaled_laplacian(&Matrix::ring(K)).unwrap(), 3).unwrap()
 }
 
 fn percentiles(mut samples: Vec<Duration>) -> (f64, f64) {

@@ -27,6 +27,17 @@ impl Matrix {
         m
     }
 
+    /// Unit weights of a ring 0 — 1 — … — n−1 — 0 (synthetic data, tests, benches).
+    pub fn ring(n: usize) -> Self {
+        let mut w = Self::zeros(n);
+        for i in 0..n {
+            let j = (i + 1) % n;
+            w.set(i, j, 1.0);
+            w.set(j, i, 1.0);
+        }
+        w
+    }
+
     pub fn get(&self, i: usize, j: usize) -> f64 {
         self.values[i * self.n + j]
     }

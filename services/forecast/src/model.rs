@@ -204,13 +204,7 @@ mod tests {
     use tch::{Device, nn::OptimizerConfig as _};
 
     fn ring(k: usize) -> Vec<Matrix> {
-        let mut w = Matrix::zeros(k);
-        for i in 0..k {
-            let j = (i + 1) % k;
-            w.set(i, j, 1.0);
-            w.set(j, i, 1.0);
-        }
-        chebyshev_basis(&scaled_laplacian(&w).unwrap(), 3).unwrap()
+        chebyshev_basis(&scaled_laplacian(&Matrix::ring(k)).unwrap(), 3).unwrap()
     }
 
     /// Windows of a sine wave per region, phase-shifted along the ring.

@@ -114,12 +114,7 @@ mod tests {
     #[test]
     fn training_beats_the_last_value_on_a_periodic_signal_and_keeps_the_best_epoch() {
         let k = 3;
-        let mut w = Matrix::zeros(k);
-        for (i, j) in [(0, 1), (1, 2), (2, 0)] {
-            w.set(i, j, 1.0);
-            w.set(j, i, 1.0);
-        }
-        let basis = chebyshev_basis(&scaled_laplacian(&w).unwrap(), 2).unwrap();
+        let basis = chebyshev_basis(&scaled_laplacian(&Matrix::ring(k)).unwrap(), 2).unwrap();
         let day = |offset: f64| Day {
             volumes: (0..80)
                 .map(|t| (0..k).map(|r| 30.0 + 10.0 * ((t as f64 + offset) * 0.5 + r as f64).sin()).collect())

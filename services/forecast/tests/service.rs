@@ -7,12 +7,7 @@ use std::sync::Arc;
 const K: usize = 4;
 
 fn basis() -> Vec<Matrix> {
-    let mut w = Matrix::zeros(K);
-    for i in 0..K {
-        w.set(i, (i + 1) % K, 1.0);
-        w.set((i + 1) % K, i, 1.0);
-    }
-    chebyshev_basis(&scaled_laplacian(&w).unwrap(), 3).unwrap()
+    chebyshev_basis(&scaled_laplacian(&Matrix::ring(K)).unwrap(), 3).unwrap()
 }
 
 fn volumes(step: u64, base: f64) -> pb::RegionVolumes {
