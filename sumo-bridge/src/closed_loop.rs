@@ -23,7 +23,7 @@ use star_events::EventBus;
 use star_proto::pb;
 use star_roadnet::{EdgeIdx, LazyTravelTimes, Point, Regions, RoadNetwork};
 use star_storage::{RunInfo, Store};
-use std::collections::{BTreeMap, HashMap, HashSet};
+use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -273,6 +273,11 @@ struct Episode<'a> {
     taxis: Vec<Taxi>,
     taxi_index: HashMap<String, usize>,
     passengers: BTreeMap<String, Passenger>,
+    /// Ids of the passengers not yet delivered or rejected: what every per-second and
+    /// per-step scan walks (sorted, so the dispatcher sees requests in a stable order).
+    unfinished: BTreeSet<String>,
+    /// Passengers picked up so far (served).
+    served_count: u64,
     by_reservation: HashMap<String, String>,
     received: u64,
     rejected: u64,
@@ -331,6 +336,8 @@ impl<'a> Episode<'a> {
             taxis,
             taxi_index,
             passengers: BTreeMap::new(),
+            unfinished: BTreeSet::new(),
+            served_count: 0,
             by_reservation: HashMap::new(),
             received: 0,
             rejected: 0,
@@ -349,6 +356,18 @@ impl<'a> Episode<'a> {
         }
     }
 
+    /// The passengers still waiting or riding.
+    fn active(&self) -> impl Iterator<Item = &Passenger> {
+        self.unfinished.iter().map(|id| &self.passengers[id])
+    }
+
+    fn finish(&mut self, person: &str) {
+        if let Some(p) = self.passengers.get_mut(person) {
+            p.finished = true;
+        }
+        self.unfinished.remove(person);
+    }
+
     fn emit(&mut self, now_s: f64, payload: d::EventPayload) {
         self.sequence += 1;
         self.events.push(d::Event { run: self.run.clone(), sequence: self.sequence, sim_time_s: now_s, payload });
@@ -362,9 +381,7 @@ impl<'a> Episode<'a> {
     }
 
     fn reject(&mut self, traci: &mut TraciClient, now_s: f64, person: &str, reason: d::RejectionReason) -> anyhow::Result<()> {
-        if let Some(p) = self.passengers.get_mut(person) {
-            p.finished = true;
-        }
+        self.finish(person);
         self.rejected += 1;
         match traci.remove_person(person) {
             Ok(()) => {}
@@ -402,6 +419,7 @@ impl<'a> Episode<'a> {
                     _ => None,
                 };
                 self.by_reservation.insert(r.id.clone(), person.clone());
+                self.unfinished.insert(person.clone());
                 self.passengers.insert(
                     person.clone(),
                     Passenger { request: request.clone(), reservation: r.id.clone(), direct_s: direct_s.unwrap_or(0.0), vehicle: None, planned_wait_s: None, pickup_s: None, finished: false },
@@ -423,18 +441,13 @@ impl<'a> Episode<'a> {
             }
         }
         // Reservations SUMO no longer lists have been delivered.
-        let gone: Vec<String> = self
-            .passengers
-            .iter()
-            .filter(|(id, p)| !p.finished && !present.contains(*id))
-            .map(|(id, _)| id.clone())
-            .collect();
+        let gone: Vec<String> = self.unfinished.iter().filter(|id| !present.contains(*id)).cloned().collect();
         for person in gone {
             if self.passengers[&person].pickup_s.is_none() {
                 // Picked up and delivered within one second is impossible: the person left
                 // SUMO some other way. Counted as rejected so nothing is lost silently.
                 tracing::warn!(person, "reservation vanished before pickup");
-                self.passengers.get_mut(&person).expect("known").finished = true;
+                self.finish(&person);
                 self.rejected += 1;
                 self.emit(now_s, d::EventPayload::RequestRejected { request: d::RequestId(person), reason: d::RejectionReason::Infeasible });
                 continue;
@@ -445,6 +458,7 @@ impl<'a> Episode<'a> {
     }
 
     fn picked_up(&mut self, now_s: f64, person: &str) {
+        self.served_count += 1;
         let p = self.passengers.get_mut(person).expect("known passenger");
         p.pickup_s = Some(now_s);
         tracing::debug!(person, now_s, "picked up");
@@ -460,8 +474,8 @@ impl<'a> Episode<'a> {
     }
 
     fn dropped_off(&mut self, now_s: f64, person: &str) {
-        let p = self.passengers.get_mut(person).expect("known passenger");
-        p.finished = true;
+        self.finish(person);
+        let p = &self.passengers[person];
         let pickup_s = p.pickup_s.expect("picked up");
         tracing::debug!(person, now_s, "dropped off");
         let trip = ServedTrip {
@@ -533,7 +547,7 @@ impl<'a> Episode<'a> {
         let taxi = &self.taxis[v];
         let here = self.point_of(position);
         let (x, y) = self.normalised(here);
-        let onboard = self.passengers.values().filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some() && !p.finished).count();
+        let onboard = self.active().filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some()).count();
         let mut features = vec![x, y, (taxi.idle_time_s(now_s) / params.rebalance_idle_threshold_s) as f32, onboard as f32];
         let mut nearest: Vec<(f64, &d::Request)> = open
             .iter()
@@ -559,7 +573,7 @@ impl<'a> Episode<'a> {
     fn dispatcher_vehicle(&self, v: usize, position: d::Position) -> d::Vehicle {
         let mut onboard = Vec::new();
         let mut assigned = Vec::new();
-        for p in self.passengers.values().filter(|p| p.vehicle == Some(v) && !p.finished) {
+        for p in self.active().filter(|p| p.vehicle == Some(v)) {
             match p.pickup_s {
                 Some(t) => onboard.push(d::OnboardRequest { request: p.request.clone(), pickup_time_s: t }),
                 None => assigned.push(p.request.clone()),
@@ -597,7 +611,7 @@ impl<'a> Episode<'a> {
             .filter(|t| t.subscribed && t.idle_since_s.is_some())
             .map(|t| (self.cfg.idle_reward_gamma_per_s * (t.idle_time_s(now_s) - self.cfg.idle_reward_delta_s)).tanh())
             .sum();
-        let served = self.passengers.values().filter(|p| p.pickup_s.is_some()).count() as f64;
+        let served = self.served_count as f64;
         let service_rate = if self.received == 0 { 0.0 } else { served / self.received as f64 };
         let (w1, w2) = (self.cfg.params.idle_reward_weight, self.cfg.params.service_rate_reward_weight);
         d::Reward { total: w1 * -idle + w2 * service_rate, idle: -idle, service_rate }
@@ -701,7 +715,7 @@ pub async fn run_episode(
             step_index += 1;
             decision_step(&mut episode, &mut traci, clients, sinks, step_index, now_s).await?;
             if let Some(bar) = progress {
-                let served = episode.passengers.values().filter(|p| p.pickup_s.is_some()).count();
+                let served = episode.served_count;
                 let rate = if episode.received == 0 { 0.0 } else { served as f64 / episode.received as f64 };
                 bar.set_message(format!("served {served}/{} ({rate:.3})", episode.received));
             }
@@ -756,10 +770,9 @@ async fn decision_step(
     let t = Instant::now();
     // 1. Requests nobody picked up within W, and that no vehicle is on its way to, are lost.
     let expired: Vec<String> = ep
-        .passengers
-        .iter()
-        .filter(|(_, p)| !p.finished && p.vehicle.is_none() && now_s - p.request.request_time_s > limits.max_wait_s)
-        .map(|(id, _)| id.clone())
+        .active()
+        .filter(|p| p.vehicle.is_none() && now_s - p.request.request_time_s > limits.max_wait_s)
+        .map(|p| p.request.id.0.clone())
         .collect();
     for person in expired {
         ep.reject(traci, now_s, &person, d::RejectionReason::WaitExceeded)?;
@@ -791,7 +804,7 @@ async fn decision_step(
     // 3. Dispatch.
     let t = Instant::now();
     let open: Vec<d::Request> =
-        ep.passengers.values().filter(|p| !p.finished && p.vehicle.is_none()).map(|p| p.request.clone()).collect();
+        ep.active().filter(|p| p.vehicle.is_none()).map(|p| p.request.clone()).collect();
     let vehicles: Vec<(usize, d::Vehicle)> = positions
         .iter()
         .enumerate()
@@ -860,7 +873,7 @@ async fn decision_step(
     // 4. Rebalance vehicles unmatched and idle longer than N.
     let t = Instant::now();
     let still_open: Vec<d::Request> =
-        ep.passengers.values().filter(|p| !p.finished && p.vehicle.is_none()).map(|p| p.request.clone()).collect();
+        ep.active().filter(|p| p.vehicle.is_none()).map(|p| p.request.clone()).collect();
     let open_refs: Vec<&d::Request> = still_open.iter().collect();
     let idle: Vec<usize> = (0..ep.taxis.len())
         .filter(|v| {
@@ -942,7 +955,7 @@ async fn decision_step(
     for v in 0..ep.taxis.len() {
         if let Some(position) = positions[v].clone() {
             let onboard_count =
-                ep.passengers.values().filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some() && !p.finished).count() as u32;
+                ep.active().filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some()).count() as u32;
             let taxi = &ep.taxis[v];
             let payload = d::EventPayload::VehicleState {
                 vehicle: taxi.id.clone(),
@@ -960,14 +973,14 @@ async fn decision_step(
         sinks.bus.publish(&event).await?;
     }
     ep.volumes.push(h_t);
-    let served = ep.passengers.values().filter(|p| p.pickup_s.is_some()).count() as u64;
+    let served = ep.served_count;
     let record = StepRecord {
         step,
         time_s: now_s,
         requests_received: ep.received,
         requests_served: served,
         requests_rejected: ep.rejected,
-        open_requests: ep.passengers.values().filter(|p| !p.finished && p.vehicle.is_none()).count(),
+        open_requests: ep.active().filter(|p| p.vehicle.is_none()).count(),
         idle_vehicles: ep.taxis.iter().filter(|t| t.subscribed && t.stops.is_empty()).count(),
         rebalanced: actions.len(),
         fleet_co2_kg: ep.taxis.iter().map(|t| t.co2_g).sum::<f64>() / 1000.0,

@@ -24,16 +24,16 @@ pub fn run(args: NetworkArgs) -> anyhow::Result<()> {
     let started = Instant::now();
     let net = RoadNetwork::load_for(&args.file, class)?;
     println!("{}: loaded in {:.2} s", args.file.display(), started.elapsed().as_secs_f64());
-    print_network(&net, args.regions, args.seed)
+    let regions = Regions::kmeans(&net, args.regions, args.seed)?;
+    print_network(&net, &regions)
 }
 
 /// The summary `star network` and `star sim` print.
-pub fn print_network(net: &RoadNetwork, regions: usize, seed: u64) -> anyhow::Result<()> {
+pub fn print_network(net: &RoadNetwork, partition: &Regions) -> anyhow::Result<()> {
     println!("network: {}", net.summary());
     if let Some(projection) = net.projection() {
         println!("projection: {}", projection.definition());
     }
-    let partition = Regions::kmeans(net, regions, seed)?;
     println!("{:>6} {:>7} {:>9} {:>11}  {}", "region", "edges", "km", "centroid", "rebalancing target");
     for r in partition.iter() {
         let members = partition.members(r);

@@ -259,7 +259,7 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
     let prepared = prepare(&args, Some(&sumo))?;
     let inputs = &prepared.inputs;
     println!("scenario: {} ({})", inputs.scenario_name, inputs.net_file.display());
-    crate::network::print_network(&inputs.net, args.regions, args.region_seed)?;
+    crate::network::print_network(&inputs.net, &inputs.regions)?;
     println!(
         "demand {:.0}-{:.0} s: {} ride requests, {} background vehicles, fleet of {} (policy {})",
         args.begin, args.end, prepared.requests, prepared.background, args.fleet, args.policy
