@@ -33,6 +33,17 @@ pub struct ForecastArgs {
     /// Steps of history (N_h).
     #[arg(long, default_value_t = 12)]
     pub history: usize,
+    /// Follow every run's region volumes on this Redis (the bridge's `--redis-url`), besides
+    /// `ObserveVolumes` calls.
+    #[arg(long, env = "STAR_REDIS_URL")]
+    pub redis_url: Option<String>,
+    /// How often the checkpoint's JSON file is checked for a new version, milliseconds
+    /// (SIGHUP reloads at once).
+    #[arg(long, default_value_t = 1_000)]
+    pub reload_poll_ms: u64,
+    /// libtorch intra-op threads; one suits this small model best (requests are batched).
+    #[arg(long, default_value_t = 1)]
+    pub torch_threads: i32,
     #[command(flatten)]
     pub graph: NetworkRegionArgs,
     #[command(flatten)]
@@ -40,10 +51,29 @@ pub struct ForecastArgs {
 }
 
 pub async fn serve(args: ForecastArgs) -> anyhow::Result<()> {
+    anyhow::ensure!(args.torch_threads > 0, "--torch-threads: need at least one");
+    tch::set_num_threads(args.torch_threads);
     let forecaster = Arc::new(Forecaster::new(region_basis(&args.graph)?, args.history));
+    let mut background = tokio::task::JoinSet::new();
     if let Some(stem) = &args.checkpoint {
         let version = forecaster.load_checkpoint(stem)?;
         tracing::info!(%version, "checkpoint loaded");
+        let reload = Arc::new(tokio::sync::Notify::new());
+        let mut hangup = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::hangup())?;
+        let on_hangup = Arc::clone(&reload);
+        background.spawn(async move {
+            while hangup.recv().await.is_some() {
+                tracing::info!("SIGHUP: reloading the checkpoint");
+                on_hangup.notify_one();
+            }
+        });
+        let interval = std::time::Duration::from_millis(args.reload_poll_ms.max(10));
+        background.spawn(star_forecast::feed::watch_checkpoint(Arc::clone(&forecaster), stem.clone(), interval, reload));
+    }
+    if let Some(url) = &args.redis_url {
+        let bus: Arc<dyn star_events::EventBus> = Arc::new(star_events::RedisBus::connect(url, star_events::DEFAULT_MAX_LEN).await?);
+        background.spawn(star_forecast::feed::follow_volumes(Arc::clone(&forecaster), bus, star_events::StreamPosition::start()));
+        tracing::info!("following region volumes on the event bus");
     }
     let server = GrpcServer::bind(args.listen, args.server).await?;
     println!("forecast listening on {}", server.local_addr());
@@ -99,10 +129,10 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
     let settings = TrainSettings { max_epochs: args.epochs, seed: args.seed, ..TrainSettings::default() };
     let bar = indicatif::ProgressBar::new(args.epochs as u64);
     bar.set_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] epoch {pos}/{len}  {msg}").expect("valid template"));
-    let trained = train(config, &basis[..], &train_w, &validation_w, &settings, |e| {
+    let trained = train(config, &basis[..], &train_w, &validation_w, &test_w, &settings, |e| {
         bar.set_position(e.epoch as u64);
-        bar.set_message(format!("train MAE {:.3}  validation MAE {:.3}", e.train_mae, e.validation_mae));
-        let line = format!("epoch {:>3}: train MAE {:.4}, validation MAE {:.4}", e.epoch, e.train_mae, e.validation_mae);
+        bar.set_message(format!("train MAE {:.3}  validation MAE {:.3}  test MAE {:.3}", e.train_mae, e.validation_mae, e.test_mae));
+        let line = format!("epoch {:>3}: train MAE {:.4}, validation MAE {:.4}, test MAE {:.4}", e.epoch, e.train_mae, e.validation_mae, e.test_mae);
         if bar.is_hidden() { println!("{line}") } else { bar.println(line) }
     })
     .map_err(anyhow::Error::msg)?;
@@ -113,6 +143,9 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
     let version = format!("stgcn-{}-e{}", args.scenario, trained.best_epoch);
     save_checkpoint(&trained.vs, &trained.model, &args.out, &version)?;
     println!("best epoch {} → {} ({}.safetensors)", trained.best_epoch, version, args.out.display());
+    let curve: Vec<(usize, [f64; 3])> = trained.epochs.iter().map(|e| (e.epoch, [e.train_mae, e.validation_mae, e.test_mae])).collect();
+    let curve_file = args.out.with_extension("curve.svg");
+    crate::plot::write_lines_svg(&curve_file, &format!("STGCN on {}: MAE per epoch", args.scenario), "epoch", "MAE (vehicles per region)", &["train", "validation", "test"], &curve)?;
 
     // Held-out days: the model against the three baselines.
     let (x, _) = star_forecast::train::tensors(&test_w);
@@ -131,10 +164,36 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
         ("linear AR(3)", test_w.iter().map(|w| autoregressive.predict(&w.input).expect("N_h >= 3")).collect()),
     ];
     let truths: Vec<Vec<f64>> = test_w.iter().map(truth).collect();
-    println!("{:<20} {:>8} {:>8} {:>8}", "test days", "MAE", "RMSE", "MAPE %");
+    let mut measured = Vec::new();
     for (name, forecasts) in rows {
         let e = errors(forecasts.iter().zip(&truths).map(|(f, t)| (f.as_slice(), t.as_slice()))).context("no test windows")?;
-        println!("{name:<20} {:>8.3} {:>8.3} {:>8.1}", e.mae, e.rmse, e.mape);
+        measured.push((name, e));
     }
+    let stgcn_mae = measured[0].1.mae;
+    let mut table = format!(
+        "Test days of '{}' ({} days: {} train / {} validation / {} test; {} test windows)\n\n| forecaster | MAE | RMSE | MAPE % | STGCN's MAE gain |\n|---|---|---|---|---|\n",
+        args.scenario,
+        days.len(),
+        train_days.len(),
+        validation_days.len(),
+        test_days.len(),
+        test_w.len()
+    );
+    let mut json_rows = Vec::new();
+    for (name, e) in &measured {
+        let gain = if *name == "STGCN" { "—".to_owned() } else { format!("{:+.1} %", 100.0 * (1.0 - stgcn_mae / e.mae)) };
+        table.push_str(&format!("| {name} | {:.3} | {:.3} | {:.1} | {gain} |\n", e.mae, e.rmse, e.mape));
+        json_rows.push(serde_json::json!({ "forecaster": name, "mae": e.mae, "rmse": e.rmse, "mape_percent": e.mape }));
+    }
+    println!("{table}");
+    let table_file = args.out.with_extension("errors.md");
+    std::fs::write(&table_file, &table).with_context(|| format!("cannot write {}", table_file.display()))?;
+    let json = serde_json::json!({
+        "scenario": args.scenario, "version": version, "best_epoch": trained.best_epoch,
+        "days": { "train": train_days.len(), "validation": validation_days.len(), "test": test_days.len() },
+        "test_windows": test_w.len(), "errors": json_rows,
+    });
+    std::fs::write(args.out.with_extension("errors.json"), serde_json::to_string_pretty(&json)? + "\n")?;
+    println!("table: {}  learning curve: {}", table_file.display(), curve_file.display());
     Ok(())
 }

@@ -2,6 +2,7 @@
 use clap::{Parser, Subcommand};
 use star_runtime::{EXIT_BAD_CONFIG, TelemetrySettings, init_telemetry};
 
+mod collect;
 mod dispatcher;
 #[cfg(feature = "torch")]
 mod forecast;
@@ -32,13 +33,39 @@ enum Command {
     Dispatcher(dispatcher::DispatcherArgs),
     /// Serve the RebalancingPolicy gRPC service (heuristic policies none, random, ha).
     Policy(policy::PolicyArgs),
-    /// Serve the Forecast gRPC service (STGCN; built with --features torch).
-    #[cfg(feature = "torch")]
-    Forecast(forecast::ForecastArgs),
+    /// Serve the Forecast gRPC service (STGCN; built with --features torch), or `collect`
+    /// simulated days of region volumes for its training.
+    Forecast(ForecastCommand),
     /// Train models from logged runs (built with --features torch).
     #[cfg(feature = "torch")]
     #[command(subcommand)]
     Trainer(forecast::TrainerCommand),
+}
+
+#[derive(Debug, clap::Args)]
+#[command(args_conflicts_with_subcommands = true)]
+struct ForecastCommand {
+    #[command(subcommand)]
+    action: Option<ForecastAction>,
+    #[cfg(feature = "torch")]
+    #[command(flatten)]
+    serve: forecast::ForecastArgs,
+}
+
+#[derive(Debug, Subcommand)]
+enum ForecastAction {
+    /// Simulate days (one `star sim` run each) and log their region volumes.
+    Collect(collect::CollectArgs),
+}
+
+fn forecast_main(command: ForecastCommand) -> anyhow::Result<()> {
+    match command.action {
+        Some(ForecastAction::Collect(args)) => collect::run(args),
+        #[cfg(feature = "torch")]
+        None => tokio_main(forecast::serve(command.serve)),
+        #[cfg(not(feature = "torch"))]
+        None => anyhow::bail!("serving forecasts needs libtorch: build star with --features torch"),
+    }
 }
 
 fn tokio_main(service: impl std::future::Future<Output = anyhow::Result<()>>) -> anyhow::Result<()> {
@@ -55,7 +82,8 @@ fn main() {
         Err(e) => e.exit(),
     };
     // `star sim` shows a progress bar and a table; its in-process services log only problems.
-    let default_filter = if matches!(cli.command, Command::Sim(_)) { "warn" } else { "info" };
+    let quiet = matches!(cli.command, Command::Sim(_) | Command::Forecast(ForecastCommand { action: Some(ForecastAction::Collect(_)), .. }));
+    let default_filter = if quiet { "warn" } else { "info" };
     let _telemetry = match init_telemetry(&cli.telemetry, "star", default_filter) {
         Ok(guard) => guard,
         Err(e) => {
@@ -69,8 +97,7 @@ fn main() {
         Command::Scenario(args) => scenario::run(args),
         Command::Dispatcher(args) => tokio_main(dispatcher::run(args)),
         Command::Policy(args) => tokio_main(policy::run(args)),
-        #[cfg(feature = "torch")]
-        Command::Forecast(args) => tokio_main(forecast::serve(args)),
+        Command::Forecast(command) => forecast_main(command),
         #[cfg(feature = "torch")]
         Command::Trainer(forecast::TrainerCommand::Forecast(args)) => tokio_main(forecast::train_forecast(args)),
     };

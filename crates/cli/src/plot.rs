@@ -1,4 +1,4 @@
-//! The per-step time series of a run as a picture: service rate and fleet CO2 over time.
+//! Pictures of results: a run's per-step service rate and fleet CO2, and learning curves.
 use plotters::prelude::*;
 use star_sumo_bridge::metrics::StepRecord;
 use std::path::Path;
@@ -29,6 +29,37 @@ pub fn write_steps_svg(path: &Path, steps: &[StepRecord], title: &str) -> anyhow
         .build_cartesian_2d(0.0..span, 0.0..co2_max)?;
     chart.configure_mesh().x_desc("simulated hours").y_desc("fleet CO2 (kg, cumulative)").draw()?;
     chart.draw_series(LineSeries::new(steps.iter().map(|s| (hours(s.time_s), s.fleet_co2_kg)), &RED))?;
+    root.present()?;
+    Ok(())
+}
+
+/// Writes an SVG of one line per series over an integer x (epochs, episodes); NaN points
+/// are left out.
+pub fn write_lines_svg<const N: usize>(path: &Path, title: &str, x_desc: &str, y_desc: &str, names: &[&str; N], points: &[(usize, [f64; N])]) -> anyhow::Result<()> {
+    let Some(last) = points.last() else { return Ok(()) };
+    let finite = || points.iter().flat_map(|(_, ys)| ys.iter().copied()).filter(|y| y.is_finite());
+    let (low, high) = (finite().fold(f64::INFINITY, f64::min), finite().fold(f64::NEG_INFINITY, f64::max));
+    if !low.is_finite() {
+        return Ok(());
+    }
+    let pad = ((high - low) * 0.05).max(1e-6);
+    let root = SVGBackend::new(path, (900, 500)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 20))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(points[0].0 as f64..(last.0 as f64).max(points[0].0 as f64 + 1.0), (low - pad)..(high + pad))?;
+    chart.configure_mesh().x_desc(x_desc).y_desc(y_desc).draw()?;
+    for (i, name) in names.iter().enumerate() {
+        let color = Palette99::pick(i).to_rgba();
+        chart
+            .draw_series(LineSeries::new(points.iter().filter(|(_, ys)| ys[i].is_finite()).map(|(x, ys)| (*x as f64, ys[i])), color))?
+            .label(*name)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+    }
+    chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
     root.present()?;
     Ok(())
 }

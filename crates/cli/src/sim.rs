@@ -23,7 +23,7 @@ use std::time::{Duration, Instant};
 /// Events kept per run stream on Redis.
 const EVENT_STREAM_MAX_LEN: usize = 100_000;
 
-#[derive(Debug, clap::Args)]
+#[derive(Debug, Clone, clap::Args)]
 pub struct SimArgs {
     /// A SUMO network to run on instead of the built-in grid.
     #[arg(long, requires = "requests")]

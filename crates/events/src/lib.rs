@@ -3,6 +3,9 @@
 //! Streams, bounded with MAXLEN) for production, [`InProcessBus`] as the embedded default and
 //! for unit tests. Readers poll with a position, so a consumer that restarts resumes where it
 //! left off and duplicates are recognisable by `Event::sequence`.
+//!
+//! Region-volume events also go to one shared stream ([`EventBus::read_volumes`]), so the
+//! forecaster follows every run with one read instead of discovering run streams.
 use prost::Message as _;
 use star_domain::{Event, RunId};
 use star_proto::pb;
@@ -13,6 +16,12 @@ use tokio::sync::Notify;
 
 /// Events kept per run unless configured otherwise.
 pub const DEFAULT_MAX_LEN: usize = 100_000;
+/// Region-volume events kept on the shared volumes stream (a 3-hour run has 120).
+pub const VOLUMES_MAX_LEN: usize = 20_000;
+
+fn is_volumes(event: &Event) -> bool {
+    matches!(event.payload, star_domain::EventPayload::RegionVolumes(_))
+}
 
 #[derive(Debug, thiserror::Error)]
 pub enum BusError {
@@ -43,6 +52,8 @@ pub trait EventBus: Send + Sync + std::fmt::Debug {
         max: usize,
         wait: Duration,
     ) -> Result<Vec<(StreamPosition, Event)>, BusError>;
+    /// Up to `max` region-volume events of any run after `after`, waiting up to `wait`.
+    async fn read_volumes(&self, after: &StreamPosition, max: usize, wait: Duration) -> Result<Vec<(StreamPosition, Event)>, BusError>;
 }
 
 fn encode(event: &Event) -> Vec<u8> {
@@ -86,6 +97,9 @@ impl RedisBus {
         format!("star:events:{run}")
     }
 
+    /// The shared stream of every run's region volumes.
+    pub const VOLUMES_KEY: &'static str = "star:volumes";
+
     /// Entries currently held for `run`.
     pub async fn len(&self, run: &RunId) -> Result<usize, BusError> {
         let mut conn = self.conn.clone();
@@ -97,15 +111,14 @@ impl RedisBus {
 impl EventBus for RedisBus {
     async fn publish(&self, event: &Event) -> Result<(), BusError> {
         let mut conn = self.conn.clone();
-        let _: String = redis::cmd("XADD")
-            .arg(Self::stream_key(&event.run))
-            .arg("MAXLEN")
-            .arg(self.max_len)
-            .arg("*")
-            .arg("event")
-            .arg(encode(event))
-            .query_async(&mut conn)
-            .await?;
+        let bytes = encode(event);
+        let mut pipe = redis::pipe();
+        // Both entries or neither: a forecaster never sees volumes the run's stream lacks.
+        pipe.atomic().cmd("XADD").arg(Self::stream_key(&event.run)).arg("MAXLEN").arg(self.max_len).arg("*").arg("event").arg(&bytes).ignore();
+        if is_volumes(event) {
+            pipe.cmd("XADD").arg(Self::VOLUMES_KEY).arg("MAXLEN").arg("~").arg(VOLUMES_MAX_LEN).arg("*").arg("event").arg(&bytes).ignore();
+        }
+        let () = pipe.query_async(&mut conn).await?;
         Ok(())
     }
 
@@ -116,8 +129,18 @@ impl EventBus for RedisBus {
         max: usize,
         wait: Duration,
     ) -> Result<Vec<(StreamPosition, Event)>, BusError> {
+        self.read_key(Self::stream_key(run), after, max, wait).await
+    }
+
+    async fn read_volumes(&self, after: &StreamPosition, max: usize, wait: Duration) -> Result<Vec<(StreamPosition, Event)>, BusError> {
+        self.read_key(Self::VOLUMES_KEY.to_owned(), after, max, wait).await
+    }
+}
+
+impl RedisBus {
+    async fn read_key(&self, key: String, after: &StreamPosition, max: usize, wait: Duration) -> Result<Vec<(StreamPosition, Event)>, BusError> {
         let wait = wait.min(Self::MAX_READ_WAIT);
-        let key = [Self::stream_key(run)];
+        let key = [key];
         let position = [after.0.as_str()];
         let reply: Option<redis::streams::StreamReadReply> = if wait.is_zero() {
             // BLOCK 0 would mean "forever": a non-blocking read has no BLOCK at all.
@@ -153,50 +176,35 @@ impl EventBus for RedisBus {
 pub struct InProcessBus {
     max_len: usize,
     streams: Mutex<HashMap<RunId, (u64, std::collections::VecDeque<(u64, Vec<u8>)>)>>,
+    volumes: Mutex<(u64, std::collections::VecDeque<(u64, Vec<u8>)>)>,
     published: Notify,
 }
 
 impl InProcessBus {
     pub fn new(max_len: usize) -> Self {
-        Self { max_len: max_len.max(1), streams: Mutex::default(), published: Notify::new() }
+        Self { max_len: max_len.max(1), streams: Mutex::default(), volumes: Mutex::default(), published: Notify::new() }
     }
 
-    fn after(&self, run: &RunId, after: &StreamPosition, max: usize) -> Result<Vec<(StreamPosition, Event)>, BusError> {
+    fn after(&self, run: Option<&RunId>, after: &StreamPosition, max: usize) -> Result<Vec<(StreamPosition, Event)>, BusError> {
         let first: u64 = after.0.parse().unwrap_or(0);
-        let streams = self.streams.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-        let Some((_, entries)) = streams.get(run) else { return Ok(Vec::new()) };
-        entries
-            .iter()
-            .filter(|(n, _)| *n > first)
-            .take(max)
-            .map(|(n, bytes)| Ok((StreamPosition(n.to_string()), decode(&n.to_string(), bytes)?)))
-            .collect()
-    }
-}
-
-#[async_trait::async_trait]
-impl EventBus for InProcessBus {
-    async fn publish(&self, event: &Event) -> Result<(), BusError> {
-        {
-            let mut streams = self.streams.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-            let (last, entries) = streams.entry(event.run.clone()).or_default();
-            *last += 1;
-            entries.push_back((*last, encode(event)));
-            while entries.len() > self.max_len {
-                entries.pop_front();
+        let read = |entries: &std::collections::VecDeque<(u64, Vec<u8>)>| {
+            entries
+                .iter()
+                .filter(|(n, _)| *n > first)
+                .take(max)
+                .map(|(n, bytes)| Ok((StreamPosition(n.to_string()), decode(&n.to_string(), bytes)?)))
+                .collect()
+        };
+        match run {
+            Some(run) => {
+                let streams = self.streams.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+                streams.get(run).map_or_else(|| Ok(Vec::new()), |(_, entries)| read(entries))
             }
+            None => read(&self.volumes.lock().unwrap_or_else(std::sync::PoisonError::into_inner).1),
         }
-        self.published.notify_waiters();
-        Ok(())
     }
 
-    async fn read(
-        &self,
-        run: &RunId,
-        after: &StreamPosition,
-        max: usize,
-        wait: Duration,
-    ) -> Result<Vec<(StreamPosition, Event)>, BusError> {
+    async fn wait_for(&self, run: Option<&RunId>, after: &StreamPosition, max: usize, wait: Duration) -> Result<Vec<(StreamPosition, Event)>, BusError> {
         let deadline = tokio::time::Instant::now() + wait;
         loop {
             // Register interest before looking, so a publish in between is not missed.
@@ -209,5 +217,43 @@ impl EventBus for InProcessBus {
                 return self.after(run, after, max);
             }
         }
+    }
+}
+
+fn push_bounded(stream: &mut (u64, std::collections::VecDeque<(u64, Vec<u8>)>), bytes: Vec<u8>, max_len: usize) {
+    let (last, entries) = stream;
+    *last += 1;
+    entries.push_back((*last, bytes));
+    while entries.len() > max_len {
+        entries.pop_front();
+    }
+}
+
+#[async_trait::async_trait]
+impl EventBus for InProcessBus {
+    async fn publish(&self, event: &Event) -> Result<(), BusError> {
+        let bytes = encode(event);
+        if is_volumes(event) {
+            push_bounded(&mut self.volumes.lock().unwrap_or_else(std::sync::PoisonError::into_inner), bytes.clone(), VOLUMES_MAX_LEN);
+        }
+        let mut streams = self.streams.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        push_bounded(streams.entry(event.run.clone()).or_default(), bytes, self.max_len);
+        drop(streams);
+        self.published.notify_waiters();
+        Ok(())
+    }
+
+    async fn read(
+        &self,
+        run: &RunId,
+        after: &StreamPosition,
+        max: usize,
+        wait: Duration,
+    ) -> Result<Vec<(StreamPosition, Event)>, BusError> {
+        self.wait_for(Some(run), after, max, wait).await
+    }
+
+    async fn read_volumes(&self, after: &StreamPosition, max: usize, wait: Duration) -> Result<Vec<(StreamPosition, Event)>, BusError> {
+        self.wait_for(None, after, max, wait).await
     }
 }

@@ -95,3 +95,31 @@ async fn an_unreachable_redis_is_an_error_not_a_hang() {
     let result = tokio::time::timeout(Duration::from_secs(20), RedisBus::connect("redis://127.0.0.1:1", 10)).await;
     assert!(matches!(result, Ok(Err(_))), "connect must fail fast");
 }
+
+/// Region volumes of every run, and nothing else, reach the shared volumes stream.
+async fn volumes_of_all_runs_share_one_stream(bus: &dyn EventBus) {
+    let (a, b) = (unique_run("volumes-a"), unique_run("volumes-b"));
+    let other = d::Event {
+        payload: d::EventPayload::RequestRejected { request: d::RequestId("r".into()), reason: d::RejectionReason::WaitExceeded },
+        ..event(&a, 1)
+    };
+    bus.publish(&other).await.unwrap();
+    bus.publish(&event(&a, 2)).await.unwrap();
+    bus.publish(&event(&b, 1)).await.unwrap();
+    let all = bus.read_volumes(&StreamPosition::start(), 100_000, Duration::ZERO).await.unwrap();
+    let ours: Vec<(String, u64)> = all.iter().filter(|(_, e)| e.run == a || e.run == b).map(|(_, e)| (e.run.0.clone(), e.sequence)).collect();
+    assert_eq!(ours, [(a.0.clone(), 2), (b.0.clone(), 1)]);
+    assert_eq!(bus.read(&a, &StreamPosition::start(), 10, Duration::ZERO).await.unwrap().len(), 2, "the run's own stream has both");
+    let last = all.last().unwrap().0.clone();
+    assert!(bus.read_volumes(&last, 10, Duration::ZERO).await.unwrap().is_empty(), "resumes after the last one");
+}
+
+#[tokio::test]
+async fn in_process_volumes_of_all_runs_share_one_stream() {
+    volumes_of_all_runs_share_one_stream(&InProcessBus::new(100)).await;
+}
+
+#[tokio::test]
+async fn redis_volumes_of_all_runs_share_one_stream() {
+    volumes_of_all_runs_share_one_stream(&RedisBus::connect(&redis_url(), 100).await.unwrap()).await;
+}

@@ -5,12 +5,14 @@
 //! - [`model`]: the STGCN in tch, with its normalisation in the var store;
 //! - [`baselines`]: last value, historical average, linear autoregression.
 //!
-//! - [`service`]: the `Forecast` gRPC service (rolling windows per run, the model or the
-//!   stated fallback, checkpoint loading).
-//!
-//! The dataset builder, `star forecast collect` and the trainer build on these (issue #5).
+//! - [`dataset`]: days of logged volumes, sliding windows, the split by day, error measures;
+//! - [`train`]: training with early stopping, and online fine-tuning ([`train::FineTuner`]);
+//! - [`service`]: the `Forecast` gRPC service (rolling windows per run, one model thread that
+//!   batches concurrent requests, the stated fallback, checkpoint loading);
+//! - [`feed`]: following region volumes on the event bus, and hot-reloading checkpoints.
 pub mod baselines;
 pub mod dataset;
+pub mod feed;
 pub mod graph;
 pub mod model;
 pub mod service;
@@ -18,4 +20,4 @@ pub mod train;
 
 pub use graph::{GraphError, Matrix, chebyshev_basis, region_weights, scaled_laplacian};
 pub use model::{Stgcn, StgcnConfig};
-pub use service::{CheckpointMeta, ForecastService, Forecaster, SERVICE_NAME, save_checkpoint};
+pub use service::{CheckpointError, CheckpointMeta, ForecastService, Forecaster, SERVICE_NAME, load_model, save_checkpoint};

@@ -3,15 +3,15 @@
 //! of the known steps (source `HISTORICAL_AVERAGE`, with the reason).
 //!
 //! A checkpoint is a pair `NAME.safetensors` (weights and normalisation) + `NAME.json`
-//! ([`CheckpointMeta`]); [`Forecaster::load_checkpoint`] swaps it in under a lock, so requests
-//! in flight finish on the old model and none is dropped.
+//! ([`CheckpointMeta`]); [`Forecaster::load_checkpoint`] queues the swap behind the requests
+//! already waiting for the model thread, so they finish on the old model and none is dropped.
 use crate::graph::Matrix;
 use crate::model::{Stgcn, StgcnConfig};
 use star_domain as d;
 use star_proto::{IntoStatus, pb};
 use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, RwLock};
 use tonic::{Request, Response, Status};
 
 pub const SERVICE_NAME: &str = "star.v1.Forecast";
@@ -31,15 +31,49 @@ pub enum CheckpointError {
     Mismatch { version: String, message: String },
 }
 
-/// Writes `NAME.safetensors` and `NAME.json` for `model` (whose weights live in `vs`).
+/// Writes `NAME.safetensors` and `NAME.json` for `model` (whose weights live in `vs`). Each
+/// file is written beside its place and renamed into it, the JSON last: a service watching
+/// the JSON never loads a half-written checkpoint.
 pub fn save_checkpoint(vs: &tch::nn::VarStore, model: &Stgcn, stem: &Path, version: &str) -> Result<(), CheckpointError> {
     let file_error = |file: &Path, e: &dyn std::fmt::Display| CheckpointError::File { file: file.display().to_string(), message: e.to_string() };
+    let partial = |extension: &str| {
+        let name = stem.file_name().map_or_else(|| "checkpoint".into(), |n| n.to_string_lossy().into_owned());
+        stem.with_file_name(format!(".{name}.partial.{extension}"))
+    };
     let weights = stem.with_extension("safetensors");
-    vs.save(&weights).map_err(|e| file_error(&weights, &e))?;
+    let weights_partial = partial("safetensors");
+    vs.save(&weights_partial).map_err(|e| file_error(&weights_partial, &e))?;
+    std::fs::rename(&weights_partial, &weights).map_err(|e| file_error(&weights, &e))?;
     let meta = stem.with_extension("json");
+    let meta_partial = partial("json");
     let meta_json = CheckpointMeta { version: version.to_owned(), config: model.config.clone() };
     let json = serde_json::to_string_pretty(&meta_json).expect("plain data");
-    std::fs::write(&meta, json).map_err(|e| file_error(&meta, &e))
+    std::fs::write(&meta_partial, json).map_err(|e| file_error(&meta_partial, &e))?;
+    std::fs::rename(&meta_partial, &meta).map_err(|e| file_error(&meta, &e))
+}
+
+/// Reads a checkpoint into a fresh var store, over the first Ks matrices of `basis` (the
+/// Chebyshev basis of the region graph, whose size fixes K).
+pub fn load_model(stem: &Path, basis: &[Matrix]) -> Result<(tch::nn::VarStore, Stgcn, CheckpointMeta), CheckpointError> {
+    let file_error = |file: &Path, e: &dyn std::fmt::Display| CheckpointError::File { file: file.display().to_string(), message: e.to_string() };
+    let meta_file = stem.with_extension("json");
+    let text = std::fs::read_to_string(&meta_file).map_err(|e| file_error(&meta_file, &e))?;
+    let meta: CheckpointMeta = serde_json::from_str(&text).map_err(|e| file_error(&meta_file, &e))?;
+    let mismatch = |message: String| CheckpointError::Mismatch { version: meta.version.clone(), message };
+    let config = &meta.config;
+    let regions = basis.first().map_or(0, |m| m.n);
+    if config.regions as usize != regions {
+        return Err(mismatch(format!("it has {} regions, the region graph {regions}", config.regions)));
+    }
+    let ks = usize::try_from(config.ks).unwrap_or(0);
+    if ks > basis.len() {
+        return Err(mismatch(format!("Ks = {} exceeds the service's basis of {}", config.ks, basis.len())));
+    }
+    let mut vs = tch::nn::VarStore::new(tch::Device::Cpu);
+    let model = Stgcn::new(&vs.root(), config.clone(), &basis[..ks]).map_err(mismatch)?;
+    let weights = stem.with_extension("safetensors");
+    vs.load(&weights).map_err(|e| file_error(&weights, &e))?;
+    Ok((vs, model, meta))
 }
 
 struct LoadedModel {
@@ -49,15 +83,90 @@ struct LoadedModel {
     version: String,
 }
 
+/// What requests need to know of the current model without waiting for it.
+#[derive(Debug, Clone)]
+struct ModelInfo {
+    version: String,
+    horizon: usize,
+}
+
+/// A forecast from the model worker: `horizon × K` values, row-major, and the model's version.
+type WorkerReply = Result<(Vec<f32>, String), String>;
+
+enum Job {
+    Predict { input: Vec<f32>, reply: tokio::sync::oneshot::Sender<WorkerReply> },
+    Swap(Box<LoadedModel>),
+}
+
+/// Most requests one forward pass serves.
+pub const MAX_BATCH: usize = 64;
+
+/// The model lives on one thread (tch tensors are not Sync). Requests queue to it; it takes
+/// every request waiting at once and runs them as one batch, so concurrent callers share one
+/// forward pass instead of queueing for a lock: a batch of 16 costs little more than one.
+/// A checkpoint swap is a job in the same queue, so requests before it finish on the old
+/// model, those after it run on the new one, and none is dropped.
+fn model_worker(regions: usize, history: usize, jobs: std::sync::mpsc::Receiver<Job>) {
+    let mut model: Option<Box<LoadedModel>> = None;
+    let mut batch: Vec<(Vec<f32>, tokio::sync::oneshot::Sender<WorkerReply>)> = Vec::with_capacity(MAX_BATCH);
+    while let Ok(first) = jobs.recv() {
+        let mut next = Some(first);
+        while let Some(job) = next {
+            match job {
+                Job::Swap(loaded) => {
+                    run_batch(model.as_deref(), regions, history, &mut batch);
+                    model = Some(loaded);
+                }
+                Job::Predict { input, reply } => {
+                    batch.push((input, reply));
+                    if batch.len() == MAX_BATCH {
+                        run_batch(model.as_deref(), regions, history, &mut batch);
+                    }
+                }
+            }
+            next = jobs.try_recv().ok();
+        }
+        run_batch(model.as_deref(), regions, history, &mut batch);
+    }
+}
+
+fn run_batch(model: Option<&LoadedModel>, regions: usize, history: usize, batch: &mut Vec<(Vec<f32>, tokio::sync::oneshot::Sender<WorkerReply>)>) {
+    if batch.is_empty() {
+        return;
+    }
+    let Some(loaded) = model else {
+        for (_, reply) in batch.drain(..) {
+            let _ = reply.send(Err("no checkpoint loaded".into()));
+        }
+        return;
+    };
+    let flat: Vec<f32> = batch.iter().flat_map(|(input, _)| input.iter().copied()).collect();
+    let input = tch::Tensor::from_slice(&flat).reshape([batch.len() as i64, history as i64, regions as i64]);
+    let output = tch::no_grad(|| loaded.model.forward(&input)); // [batch, horizon, K]
+    let per_request = (loaded.model.config.horizon as usize) * regions;
+    match Vec::<f32>::try_from(output.reshape([-1])) {
+        Ok(values) => {
+            for ((_, reply), chunk) in batch.drain(..).zip(values.chunks(per_request)) {
+                // A caller that gave up (deadline) has dropped its receiver; nothing to do.
+                let _ = reply.send(Ok((chunk.to_vec(), loaded.version.clone())));
+            }
+        }
+        Err(e) => {
+            for (_, reply) in batch.drain(..) {
+                let _ = reply.send(Err(format!("forecast tensor: {e}")));
+            }
+        }
+    }
+}
+
 /// The forecasting engine: windows per run, and the model when one is loaded.
 pub struct Forecaster {
     regions: usize,
     history_steps: usize,
     basis: Vec<Matrix>,
     windows: Mutex<HashMap<d::RunId, BTreeMap<u64, d::RegionVolumes>>>,
-    // tch tensors are Send but not Sync: the model is used under a lock (a forward pass is
-    // tens of microseconds on this size).
-    model: Mutex<Option<LoadedModel>>,
+    model_info: RwLock<Option<ModelInfo>>,
+    jobs: Mutex<std::sync::mpsc::Sender<Job>>,
 }
 
 impl std::fmt::Debug for Forecaster {
@@ -67,41 +176,52 @@ impl std::fmt::Debug for Forecaster {
 }
 
 impl Forecaster {
-    /// `basis`: the Chebyshev basis of the region graph (its size fixes K).
+    /// `basis`: the Chebyshev basis of the region graph (its size fixes K). Starts the model
+    /// worker thread, which ends when the forecaster is dropped.
     pub fn new(basis: Vec<Matrix>, history_steps: usize) -> Self {
         let regions = basis.first().map_or(0, |m| m.n);
-        Self { regions, history_steps, basis, windows: Mutex::new(HashMap::new()), model: Mutex::new(None) }
+        let (jobs, queue) = std::sync::mpsc::channel();
+        std::thread::Builder::new()
+            .name("forecast-model".into())
+            .spawn(move || model_worker(regions, history_steps, queue))
+            .expect("cannot start the model thread");
+        Self { regions, history_steps, basis, windows: Mutex::new(HashMap::new()), model_info: RwLock::new(None), jobs: Mutex::new(jobs) }
     }
 
     pub fn regions(&self) -> usize {
         self.regions
     }
 
+    pub fn history_steps(&self) -> usize {
+        self.history_steps
+    }
+
+    /// The loaded model's version, if any.
+    pub fn model_version(&self) -> Option<String> {
+        self.model_info.read().unwrap_or_else(std::sync::PoisonError::into_inner).as_ref().map(|m| m.version.clone())
+    }
+
+    fn send(&self, job: Job) -> Result<(), Status> {
+        let jobs = self.jobs.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        jobs.send(job).map_err(|_| Status::internal("the model thread has stopped"))
+    }
+
     /// Loads `NAME.safetensors` + `NAME.json` and makes it the model; returns its version.
     pub fn load_checkpoint(&self, stem: &Path) -> Result<String, CheckpointError> {
-        let meta_file = stem.with_extension("json");
-        let text = std::fs::read_to_string(&meta_file)
-            .map_err(|e| CheckpointError::File { file: meta_file.display().to_string(), message: e.to_string() })?;
-        let meta: CheckpointMeta = serde_json::from_str(&text)
-            .map_err(|e| CheckpointError::File { file: meta_file.display().to_string(), message: e.to_string() })?;
-        let mismatch = |message: String| CheckpointError::Mismatch { version: meta.version.clone(), message };
-        let config = &meta.config;
-        if config.regions as usize != self.regions || config.history as usize != self.history_steps {
-            return Err(mismatch(format!(
-                "it has {} regions and N_h = {}, the service {} and {}",
-                config.regions, config.history, self.regions, self.history_steps
-            )));
+        let (vs, model, meta) = load_model(stem, &self.basis)?;
+        if meta.config.history as usize != self.history_steps {
+            return Err(CheckpointError::Mismatch {
+                version: meta.version,
+                message: format!("it has N_h = {}, the service {}", meta.config.history, self.history_steps),
+            });
         }
-        let basis: Vec<Matrix> = self.basis.iter().take(config.ks as usize).cloned().collect();
-        if basis.len() != config.ks as usize {
-            return Err(mismatch(format!("Ks = {} exceeds the service's basis of {}", config.ks, self.basis.len())));
-        }
-        let mut vs = tch::nn::VarStore::new(tch::Device::Cpu);
-        let model = Stgcn::new(&vs.root(), config.clone(), &basis).map_err(mismatch)?;
-        let weights = stem.with_extension("safetensors");
-        vs.load(&weights).map_err(|e| CheckpointError::File { file: weights.display().to_string(), message: e.to_string() })?;
         let version = meta.version.clone();
-        *self.model.lock().unwrap_or_else(std::sync::PoisonError::into_inner) = Some(LoadedModel { _vs: vs, model, version: version.clone() });
+        let info = ModelInfo { version: version.clone(), horizon: meta.config.horizon as usize };
+        // Info first: a request that sees it and queues after the swap runs on the new model;
+        // one queued before the swap runs on the old one and reports the old version.
+        let loaded = Box::new(LoadedModel { _vs: vs, model, version: version.clone() });
+        *self.model_info.write().unwrap_or_else(std::sync::PoisonError::into_inner) = Some(info);
+        self.send(Job::Swap(loaded)).map_err(|e| CheckpointError::Mismatch { version: version.clone(), message: e.message().to_owned() })?;
         Ok(version)
     }
 
@@ -125,7 +245,12 @@ impl Forecaster {
         Ok(window.len())
     }
 
-    pub fn predict(&self, q: &d::PredictQuery) -> Result<d::Forecast, Status> {
+    /// Steps held for `run`.
+    pub fn window_len(&self, run: &d::RunId) -> usize {
+        self.windows.lock().unwrap_or_else(std::sync::PoisonError::into_inner).get(run).map_or(0, BTreeMap::len)
+    }
+
+    pub async fn predict(&self, q: &d::PredictQuery) -> Result<d::Forecast, Status> {
         let history: Vec<d::RegionVolumes> = if q.history.is_empty() {
             let windows = self.windows.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
             windows.get(&q.run).map(|w| w.values().cloned().collect()).unwrap_or_default()
@@ -138,8 +263,8 @@ impl Forecaster {
         let Some(last) = history.last() else {
             return Err(Status::failed_precondition(format!("no volumes known for run '{}': send history or ObserveVolumes first", q.run)));
         };
-        let guard = self.model.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-        let horizon = q.horizon_steps.map_or_else(|| guard.as_ref().map_or(1, |m| m.model.config.horizon as usize), |h| h as usize);
+        let info = self.model_info.read().unwrap_or_else(std::sync::PoisonError::into_inner).clone();
+        let horizon = q.horizon_steps.map_or_else(|| info.as_ref().map_or(1, |m| m.horizon), |h| h as usize);
         let steps_after = |i: usize, volumes: Vec<f64>| d::RegionVolumes { step: last.step + i as u64 + 1, time_s: last.time_s, volumes };
         let fallback = |reason: String| {
             let n = history.len() as f64;
@@ -151,26 +276,25 @@ impl Forecaster {
                 fallback_reason: Some(reason),
             }
         };
-        let Some(loaded) = guard.as_ref() else { return Ok(fallback("no checkpoint loaded".into())) };
+        let Some(info) = info else { return Ok(fallback("no checkpoint loaded".into())) };
         if history.len() < self.history_steps {
             return Ok(fallback(format!("{} of N_h = {} steps known", history.len(), self.history_steps)));
         }
-        if horizon as i64 > loaded.model.config.horizon {
-            return Err(d::ValidationError::new("horizon_steps", format!("the model predicts at most {} steps", loaded.model.config.horizon))
-                .into_status());
+        if horizon > info.horizon {
+            return Err(d::ValidationError::new("horizon_steps", format!("the model predicts at most {} steps", info.horizon)).into_status());
         }
         let recent = &history[history.len() - self.history_steps..];
-        let flat: Vec<f32> = recent.iter().flat_map(|h| h.volumes.iter().map(|v| *v as f32)).collect();
-        let input = tch::Tensor::from_slice(&flat).reshape([1, self.history_steps as i64, self.regions as i64]);
-        let output = tch::no_grad(|| loaded.model.forward(&input)).squeeze_dim(0); // [horizon, K]
-        let values = Vec::<f32>::try_from(output.reshape([-1])).map_err(|e| Status::internal(format!("forecast tensor: {e}")))?;
+        let input: Vec<f32> = recent.iter().flat_map(|h| h.volumes.iter().map(|v| *v as f32)).collect();
+        let (reply, answer) = tokio::sync::oneshot::channel();
+        self.send(Job::Predict { input, reply })?;
+        let (values, version) = answer.await.map_err(|_| Status::internal("the model thread has stopped"))?.map_err(Status::internal)?;
         let steps = values
             .chunks(self.regions)
             .take(horizon)
             .enumerate()
             .map(|(i, chunk)| steps_after(i, chunk.iter().map(|v| f64::from(*v).max(0.0)).collect()))
             .collect();
-        Ok(d::Forecast { steps, model_version: loaded.version.clone(), source: d::ForecastSource::Model, fallback_reason: None })
+        Ok(d::Forecast { steps, model_version: version, source: d::ForecastSource::Model, fallback_reason: None })
     }
 }
 
@@ -194,7 +318,7 @@ impl ForecastService {
 impl pb::forecast_server::Forecast for ForecastService {
     async fn predict(&self, request: Request<pb::PredictRequest>) -> Result<Response<pb::PredictResponse>, Status> {
         let query = d::PredictQuery::try_from(request.into_inner()).map_err(IntoStatus::into_status)?;
-        Ok(Response::new(self.inner.predict(&query)?.into()))
+        Ok(Response::new(self.inner.predict(&query).await?.into()))
     }
 
     async fn observe_volumes(&self, request: Request<pb::ObserveVolumesRequest>) -> Result<Response<pb::ObserveVolumesResponse>, Status> {

@@ -28,6 +28,8 @@ pub struct EpochReport {
     pub epoch: usize,
     pub train_mae: f64,
     pub validation_mae: f64,
+    /// On the held-out test windows (NaN without any); reported only, never used to choose.
+    pub test_mae: f64,
 }
 
 #[derive(Debug)]
@@ -64,6 +66,7 @@ pub fn train(
     basis: &[Matrix],
     train: &[Window],
     validation: &[Window],
+    test: &[Window],
     settings: &TrainSettings,
     mut on_epoch: impl FnMut(&EpochReport),
 ) -> Result<Trained, String> {
@@ -90,7 +93,7 @@ pub fn train(
             let idx = order.narrow(0, start, len);
             opt.backward_step(&model.loss(&x.index_select(0, &idx), &y.index_select(0, &idx)));
         }
-        let report = EpochReport { epoch, train_mae: mae(&model, train), validation_mae: mae(&model, validation) };
+        let report = EpochReport { epoch, train_mae: mae(&model, train), validation_mae: mae(&model, validation), test_mae: mae(&model, test) };
         on_epoch(&report);
         if report.validation_mae < best_mae {
             (best_mae, best_epoch) = (report.validation_mae, epoch);
@@ -103,6 +106,55 @@ pub fn train(
     }
     vs.copy(&best).map_err(|e| e.to_string())?;
     Ok(Trained { vs, model, epochs, best_epoch })
+}
+
+/// Online fine-tuning of a trained model (Algorithm 1, line 13): each [`FineTuner::step`] is
+/// one Adam step of the MAE loss on a batch of recent windows. The joint trainer can instead
+/// add [`FineTuner::loss`] to its own objective and step its optimiser over [`FineTuner::vs`].
+#[derive(Debug)]
+pub struct FineTuner {
+    pub vs: nn::VarStore,
+    pub model: Stgcn,
+    opt: nn::Optimizer,
+    /// Steps taken since the checkpoint.
+    pub steps: u64,
+    pub base_version: String,
+}
+
+impl FineTuner {
+    pub fn from_checkpoint(stem: &std::path::Path, basis: &[Matrix], learning_rate: f64) -> Result<Self, crate::service::CheckpointError> {
+        let (vs, model, meta) = crate::service::load_model(stem, basis)?;
+        let opt = nn::Adam::default()
+            .build(&vs, learning_rate)
+            .map_err(|e| crate::service::CheckpointError::Mismatch { version: meta.version.clone(), message: e.to_string() })?;
+        Ok(Self { vs, model, opt, steps: 0, base_version: meta.version })
+    }
+
+    /// The MAE loss on `windows` (normalised scale), with its graph for backpropagation.
+    pub fn loss(&self, windows: &[Window]) -> Option<Tensor> {
+        if windows.is_empty() {
+            return None;
+        }
+        let (x, y) = tensors(windows);
+        Some(self.model.loss(&x, &y))
+    }
+
+    /// One optimiser step on `windows`; returns the loss before it (None for no windows).
+    pub fn step(&mut self, windows: &[Window]) -> Option<f64> {
+        let loss = self.loss(windows)?;
+        let value = loss.double_value(&[]);
+        self.opt.backward_step(&loss);
+        self.steps += 1;
+        Some(value)
+    }
+
+    /// Writes the fine-tuned model as checkpoint `stem`, version `BASE+ftSTEPS`, which a
+    /// watching service reloads.
+    pub fn save(&self, stem: &std::path::Path) -> Result<String, crate::service::CheckpointError> {
+        let version = format!("{}+ft{}", self.base_version, self.steps);
+        crate::service::save_checkpoint(&self.vs, &self.model, stem, &version)?;
+        Ok(version)
+    }
 }
 
 #[cfg(test)]
@@ -125,11 +177,41 @@ mod tests {
         let config = StgcnConfig { regions: k as i64, ks: 2, ..StgcnConfig::new(k as i64) };
         let settings = TrainSettings { max_epochs: 40, learning_rate: 3e-3, patience: 5, ..TrainSettings::default() };
         let mut seen = 0;
-        let trained = train(config, &basis, &train_windows, &validation, &settings, |_| seen += 1).unwrap();
+        let trained = train(config, &basis, &train_windows, &validation, &[], &settings, |_| seen += 1).unwrap();
         assert_eq!(seen, trained.epochs.len());
         let best = trained.epochs.iter().map(|e| e.validation_mae).fold(f64::INFINITY, f64::min);
         assert!((mae(&trained.model, &validation) - best).abs() < 1e-6, "the best epoch's weights are kept");
         let last_value = crate::dataset::errors(validation.iter().map(|w| (&w.input[11][..], &w.target[0][..]))).unwrap().mae;
         assert!(best < last_value / 2.0, "STGCN MAE {best} vs last value {last_value}");
+    }
+
+    #[test]
+    fn fine_tuning_a_checkpoint_lowers_the_loss_on_new_data_and_saves_a_new_version() {
+        let k = 3;
+        let basis = chebyshev_basis(&scaled_laplacian(&Matrix::ring(k)).unwrap(), 2).unwrap();
+        let day = |level: f64| Day {
+            volumes: (0..40).map(|t| (0..k).map(|r| level + 5.0 * ((t as f64) * 0.5 + r as f64).sin()).collect()).collect(),
+        };
+        let config = StgcnConfig { regions: k as i64, ks: 2, ..StgcnConfig::new(k as i64) };
+        let settings = TrainSettings { max_epochs: 5, learning_rate: 3e-3, ..TrainSettings::default() };
+        let trained = train(config, &basis, &day(20.0).windows(12, 1), &day(20.0).windows(12, 1), &[], &settings, |_| {}).unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let stem = dir.path().join("stgcn");
+        crate::service::save_checkpoint(&trained.vs, &trained.model, &stem, "v1").unwrap();
+
+        // Traffic has shifted: the same shape at a higher level.
+        let shifted = day(35.0).windows(12, 1);
+        let mut tuner = FineTuner::from_checkpoint(&stem, &basis, 3e-3).unwrap();
+        let before = mae(&tuner.model, &shifted);
+        assert!(tuner.step(&[]).is_none(), "no windows, no step");
+        for _ in 0..30 {
+            tuner.step(&shifted).unwrap();
+        }
+        let after = mae(&tuner.model, &shifted);
+        assert!(after < before * 0.8, "MAE {before} -> {after}");
+        assert_eq!(tuner.save(&stem).unwrap(), "v1+ft30");
+        let (_, reloaded, meta) = crate::service::load_model(&stem, &basis).unwrap();
+        assert_eq!(meta.version, "v1+ft30");
+        assert!((mae(&reloaded, &shifted) - after).abs() < 1e-9, "the saved checkpoint is the tuned model");
     }
 }
