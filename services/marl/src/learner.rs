@@ -1,0 +1,349 @@
+//! Centralised training: decision steps built from logged transitions, a bounded replay, and
+//! double-DQN on the mixed value Q_tot with a soft-updated target network.
+//!
+//! A logged transition covers one 90 s step, but agents decide only at steps where some
+//! vehicle has idled past N. A [`Sample`] therefore runs from one decision step to the next
+//! (a semi-Markov step): the rewards in between are summed with discount, and the target
+//! bootstraps from the next step that has agents, discounted by γ^m for the m steps taken.
+use crate::features::{agent_input, global_state, relative_forecast};
+use crate::nets::{PolicyConfig, PolicyNets};
+use rand::{Rng as _, SeedableRng as _};
+use star_domain as d;
+use std::collections::VecDeque;
+use tch::nn::{self, OptimizerConfig as _};
+use tch::{Device, Kind, Reduction, Tensor};
+
+/// One decision step: the agents that acted, what they chose, the discounted reward until
+/// the next decision step and that step's agents (none and `discount` 0 at the end).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sample {
+    pub inputs: Vec<Vec<f32>>,
+    pub state: Vec<f32>,
+    pub actions: Vec<i64>,
+    pub reward: f64,
+    pub discount: f64,
+    pub next_inputs: Vec<Vec<f32>>,
+    pub next_state: Vec<f32>,
+}
+
+/// Agent inputs and global state of a logged state.
+pub fn encode_state(state: &d::GlobalState, observation_dim: usize) -> (Vec<Vec<f32>>, Vec<f32>) {
+    let forecast = relative_forecast(&state.forecast);
+    let inputs = state.observations.iter().map(|o| agent_input(&o.features, &forecast)).collect();
+    let observations: Vec<&[f32]> = state.observations.iter().map(|o| o.features.as_slice()).collect();
+    (inputs, global_state(&forecast, &observations, observation_dim))
+}
+
+/// The samples of one run's transitions (any order; they are sorted by step). Transitions
+/// whose observations do not have `observation_dim` features, or whose actions name a vehicle
+/// the state does not hold, are errors: they come from another configuration.
+pub fn samples_from_run(transitions: &[d::Transition], gamma: f64, observation_dim: usize) -> Result<Vec<Sample>, String> {
+    let mut sorted: Vec<&d::Transition> = transitions.iter().collect();
+    sorted.sort_by_key(|t| t.step);
+    for t in &sorted {
+        for o in t.state.observations.iter().chain(&t.next_state.observations) {
+            if o.features.len() != observation_dim {
+                return Err(format!("run {} step {}: observation of {} has {} features, the policy {observation_dim}", t.run, t.step, o.vehicle, o.features.len()));
+            }
+        }
+    }
+    let mut samples = Vec::new();
+    for (i, t) in sorted.iter().enumerate() {
+        if t.actions.is_empty() {
+            continue;
+        }
+        let (all_inputs, state) = encode_state(&t.state, observation_dim);
+        let mut inputs = Vec::with_capacity(t.actions.len());
+        let mut actions = Vec::with_capacity(t.actions.len());
+        for a in &t.actions {
+            let Some(at) = t.state.observations.iter().position(|o| o.vehicle == a.vehicle) else {
+                return Err(format!("run {} step {}: action for {} without its observation", t.run, t.step, a.vehicle));
+            };
+            inputs.push(all_inputs[at].clone());
+            actions.push(i64::from(a.region));
+        }
+        let (mut reward, mut factor) = (0.0, 1.0);
+        let mut next = None;
+        for later in &sorted[i..] {
+            reward += factor * later.reward.total;
+            factor *= gamma;
+            if !later.next_state.observations.is_empty() {
+                next = Some(&later.next_state);
+                break;
+            }
+        }
+        let (next_inputs, next_state, discount) = match next {
+            Some(s) => {
+                let (inputs, state) = encode_state(s, observation_dim);
+                (inputs, state, factor)
+            }
+            None => (Vec::new(), state.clone(), 0.0),
+        };
+        samples.push(Sample { inputs, state, actions, reward, discount, next_inputs, next_state });
+    }
+    Ok(samples)
+}
+
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct LearnerSettings {
+    /// Discount per 90 s step.
+    pub gamma: f64,
+    pub learning_rate: f64,
+    pub batch_size: usize,
+    pub replay_capacity: usize,
+    /// Soft target update: θ⁻ ← (1 − τ) θ⁻ + τ θ after every gradient step.
+    pub tau: f64,
+    pub grad_clip: f64,
+    /// ε-greedy exploration, decayed linearly over `epsilon_decay_episodes`.
+    pub epsilon_start: f64,
+    pub epsilon_end: f64,
+    pub epsilon_decay_episodes: usize,
+    pub seed: u64,
+}
+
+impl Default for LearnerSettings {
+    fn default() -> Self {
+        Self {
+            gamma: 0.95,
+            learning_rate: 5e-4,
+            batch_size: 32,
+            replay_capacity: 100_000,
+            tau: 0.01,
+            grad_clip: 10.0,
+            epsilon_start: 1.0,
+            epsilon_end: 0.05,
+            epsilon_decay_episodes: 20,
+            seed: 0,
+        }
+    }
+}
+
+impl LearnerSettings {
+    pub fn epsilon(&self, episode: usize) -> f64 {
+        let progress = if self.epsilon_decay_episodes == 0 { 1.0 } else { (episode as f64 / self.epsilon_decay_episodes as f64).min(1.0) };
+        self.epsilon_start + (self.epsilon_end - self.epsilon_start) * progress
+    }
+}
+
+/// The online and target networks, the optimiser and the replay.
+#[derive(Debug)]
+pub struct Learner {
+    pub vs: nn::VarStore,
+    pub nets: PolicyNets,
+    target_vs: nn::VarStore,
+    target: PolicyNets,
+    opt: nn::Optimizer,
+    replay: VecDeque<Sample>,
+    rng: rand_chacha::ChaCha8Rng,
+    pub settings: LearnerSettings,
+    pub gradient_steps: u64,
+}
+
+/// `[batch, agents, D]` inputs and the `[batch, agents]` presence mask, padded to the most
+/// agents in the batch (at least one column).
+fn pad(rows: &[&Vec<Vec<f32>>], dim: i64) -> (Tensor, Tensor) {
+    let n = rows.iter().map(|r| r.len()).max().unwrap_or(0).max(1);
+    let mut flat = Vec::with_capacity(rows.len() * n * dim as usize);
+    let mut mask = Vec::with_capacity(rows.len() * n);
+    for row in rows {
+        for i in 0..n {
+            match row.get(i) {
+                Some(input) => {
+                    flat.extend_from_slice(input);
+                    mask.push(1.0f32);
+                }
+                None => {
+                    flat.extend(std::iter::repeat_n(0.0f32, dim as usize));
+                    mask.push(0.0);
+                }
+            }
+        }
+    }
+    let b = rows.len() as i64;
+    (Tensor::from_slice(&flat).reshape([b, n as i64, dim]), Tensor::from_slice(&mask).reshape([b, n as i64]))
+}
+
+fn stack(rows: &[&Vec<f32>]) -> Tensor {
+    let dim = rows[0].len() as i64;
+    let flat: Vec<f32> = rows.iter().flat_map(|r| r.iter().copied()).collect();
+    Tensor::from_slice(&flat).reshape([rows.len() as i64, dim])
+}
+
+impl Learner {
+    pub fn new(config: PolicyConfig, settings: LearnerSettings) -> Result<Self, String> {
+        tch::manual_seed(settings.seed as i64);
+        let vs = nn::VarStore::new(Device::Cpu);
+        let nets = PolicyNets::new(&vs.root(), config.clone())?;
+        let mut target_vs = nn::VarStore::new(Device::Cpu);
+        let target = PolicyNets::new(&target_vs.root(), config)?;
+        target_vs.copy(&vs).map_err(|e| e.to_string())?;
+        let opt = nn::Adam::default().build(&vs, settings.learning_rate).map_err(|e| e.to_string())?;
+        let rng = rand_chacha::ChaCha8Rng::seed_from_u64(settings.seed);
+        Ok(Self { vs, nets, target_vs, target, opt, replay: VecDeque::new(), rng, settings, gradient_steps: 0 })
+    }
+
+    /// Continues from a checkpoint's weights (the target starts equal to them).
+    pub fn load_weights(&mut self, vs: &nn::VarStore) -> Result<(), String> {
+        self.vs.copy(vs).map_err(|e| e.to_string())?;
+        self.target_vs.copy(vs).map_err(|e| e.to_string())
+    }
+
+    pub fn replay_len(&self) -> usize {
+        self.replay.len()
+    }
+
+    /// Adds samples, dropping the oldest beyond the replay's capacity. QMIX keeps at most
+    /// `max_agents` agents of a step.
+    pub fn push(&mut self, samples: impl IntoIterator<Item = Sample>) {
+        let max_agents = self.nets.config.max_agents as usize;
+        for mut s in samples {
+            s.inputs.truncate(max_agents);
+            s.actions.truncate(max_agents);
+            s.next_inputs.truncate(max_agents);
+            self.replay.push_back(s);
+            while self.replay.len() > self.settings.replay_capacity.max(1) {
+                self.replay.pop_front();
+            }
+        }
+    }
+
+    /// The double-DQN loss on `batch`.
+    pub fn loss(&self, batch: &[&Sample]) -> Tensor {
+        let d = self.nets.config.agent_input_dim();
+        let (inputs, mask) = pad(&batch.iter().map(|s| &s.inputs).collect::<Vec<_>>(), d);
+        let state = stack(&batch.iter().map(|s| &s.state).collect::<Vec<_>>());
+        let n = inputs.size()[1] as usize;
+        let actions: Vec<i64> = batch.iter().flat_map(|s| (0..n).map(|i| s.actions.get(i).copied().unwrap_or(0))).collect();
+        let actions = Tensor::from_slice(&actions).reshape([batch.len() as i64, n as i64, 1]);
+        let chosen = self.nets.q_values(&inputs).gather(2, &actions, false).squeeze_dim(2);
+        let q_tot = self.nets.mix(&chosen, &inputs, &state, &mask);
+
+        let target = tch::no_grad(|| {
+            let (next, next_mask) = pad(&batch.iter().map(|s| &s.next_inputs).collect::<Vec<_>>(), d);
+            let next_state = stack(&batch.iter().map(|s| &s.next_state).collect::<Vec<_>>());
+            // Double DQN: the online network picks, the target network evaluates.
+            let best = self.nets.q_values(&next).argmax(2, true);
+            let value = self.target.q_values(&next).gather(2, &best, false).squeeze_dim(2);
+            let has_agents = next_mask.sum_dim_intlist(1, false, Kind::Float).clamp_max(1.0);
+            let next_tot = self.target.mix(&value, &next, &next_state, &next_mask) * has_agents;
+            let reward = Tensor::from_slice(&batch.iter().map(|s| s.reward as f32).collect::<Vec<_>>());
+            let discount = Tensor::from_slice(&batch.iter().map(|s| s.discount as f32).collect::<Vec<_>>());
+            reward + discount * next_tot
+        });
+        q_tot.huber_loss(&target, Reduction::Mean, 1.0)
+    }
+
+    /// One gradient step on a uniformly sampled batch; None while the replay is empty.
+    pub fn train_step(&mut self) -> Option<f64> {
+        if self.replay.is_empty() {
+            return None;
+        }
+        let size = self.settings.batch_size.max(1);
+        let picks: Vec<usize> = (0..size).map(|_| self.rng.random_range(0..self.replay.len())).collect();
+        let batch: Vec<&Sample> = picks.iter().map(|i| &self.replay[*i]).collect();
+        let loss = self.loss(&batch);
+        let value = loss.double_value(&[]);
+        self.opt.zero_grad();
+        loss.backward();
+        self.opt.clip_grad_norm(self.settings.grad_clip);
+        self.opt.step();
+        let tau = self.settings.tau;
+        tch::no_grad(|| {
+            let online = self.vs.variables();
+            for (name, mut t) in self.target_vs.variables() {
+                if let Some(o) = online.get(&name) {
+                    t.copy_(&(&t * (1.0 - tau) + o * tau));
+                }
+            }
+        });
+        self.gradient_steps += 1;
+        Some(value)
+    }
+}
+
+/// Greedy (or, with probability ε per agent, uniformly random valid) actions for one decision
+/// step: `inputs` `[agents, D]`, `valid` `[agents, K]` (1 = allowed; None = all allowed).
+/// Returns the actions and the Q-values `[agents, K]`.
+pub fn act(nets: &PolicyNets, inputs: &Tensor, valid: Option<&Tensor>, epsilon: f64, rng: &mut impl rand::Rng) -> (Vec<i64>, Tensor) {
+    let q = tch::no_grad(|| nets.q_values(&inputs.unsqueeze(0)).squeeze_dim(0));
+    let scored = valid.map_or_else(|| q.shallow_clone(), |v| crate::nets::mask_invalid(&q, v));
+    let greedy: Vec<i64> = Vec::try_from(scored.argmax(1, false)).unwrap_or_default();
+    let k = nets.config.regions;
+    let allowed: Option<Vec<f32>> = valid.and_then(|v| Vec::try_from(v.reshape([-1])).ok());
+    let actions = greedy
+        .into_iter()
+        .enumerate()
+        .map(|(i, best)| {
+            if epsilon > 0.0 && rng.random_bool(epsilon.clamp(0.0, 1.0)) {
+                let choices: Vec<i64> = (0..k).filter(|a| allowed.as_ref().is_none_or(|m| m[i * k as usize + *a as usize] > 0.5)).collect();
+                if choices.is_empty() { best } else { choices[rng.random_range(0..choices.len())] }
+            } else {
+                best
+            }
+        })
+        .collect();
+    (actions, q)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn obs(vehicle: &str, f: f32) -> d::Observation {
+        d::Observation { vehicle: d::VehicleId(vehicle.into()), features: vec![f, 0.0] }
+    }
+
+    fn transition(step: u64, acting: &[&str], next: &[&str], reward: f64) -> d::Transition {
+        let state = |vs: &[&str]| d::GlobalState { forecast: vec![1.0, 2.0], observations: vs.iter().map(|v| obs(v, 0.5)).collect() };
+        d::Transition {
+            run: d::RunId("r".into()),
+            step,
+            state: state(acting),
+            actions: acting.iter().map(|v| d::AgentAction { vehicle: d::VehicleId((*v).into()), region: 1 }).collect(),
+            reward: d::Reward { total: reward, idle: reward, service_rate: 0.0 },
+            next_state: state(next),
+        }
+    }
+
+    #[test]
+    fn samples_span_from_one_decision_step_to_the_next() {
+        // Step 1: a and b act; steps 2-3 have no agents; step 4: c; then the run ends.
+        let run = [transition(3, &[], &["c"], -3.0), transition(1, &["a", "b"], &[], -1.0), transition(2, &[], &[], -2.0), transition(4, &["c"], &[], -4.0)];
+        let samples = samples_from_run(&run, 0.5, 2).unwrap();
+        assert_eq!(samples.len(), 2);
+        let first = &samples[0];
+        assert_eq!((first.inputs.len(), first.actions.as_slice()), (2, &[1i64, 1][..]));
+        assert_eq!(first.reward, -1.0 - 0.5 * 2.0 - 0.25 * 3.0);
+        assert_eq!(first.discount, 0.125, "bootstraps three steps later");
+        assert_eq!(first.next_inputs.len(), 1);
+        assert_eq!(first.inputs[0].len(), 4, "o_v ++ relative forecast");
+        let last = &samples[1];
+        assert_eq!((last.reward, last.discount, last.next_inputs.len()), (-4.0, 0.0, 0), "the end of the run is terminal");
+
+        let mut bad = transition(1, &["a"], &[], 0.0);
+        bad.state.observations[0].features.push(1.0);
+        assert!(samples_from_run(&[bad], 0.5, 2).unwrap_err().contains("3 features"));
+        let mut orphan = transition(1, &["a"], &[], 0.0);
+        orphan.actions[0].vehicle = d::VehicleId("zz".into());
+        assert!(samples_from_run(&[orphan], 0.5, 2).unwrap_err().contains("zz"));
+    }
+
+    #[test]
+    fn epsilon_decays_linearly_then_stays() {
+        let s = LearnerSettings { epsilon_start: 1.0, epsilon_end: 0.1, epsilon_decay_episodes: 10, ..LearnerSettings::default() };
+        assert_eq!(s.epsilon(0), 1.0);
+        assert!((s.epsilon(5) - 0.55).abs() < 1e-12);
+        assert!((s.epsilon(10) - 0.1).abs() < 1e-12 && (s.epsilon(50) - 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn replay_is_bounded_and_keeps_the_newest() {
+        let config = PolicyConfig::new(2, 2, crate::MixerKind::Star);
+        let mut learner = Learner::new(config, LearnerSettings { replay_capacity: 3, ..LearnerSettings::default() }).unwrap();
+        let sample = |r: f64| Sample { inputs: vec![vec![0.0; 4]], state: vec![0.0; 4], actions: vec![0], reward: r, discount: 0.0, next_inputs: vec![], next_state: vec![0.0; 4] };
+        learner.push((0..5).map(|i| sample(f64::from(i))));
+        assert_eq!(learner.replay_len(), 3);
+        assert_eq!(learner.replay.iter().map(|s| s.reward).collect::<Vec<_>>(), [2.0, 3.0, 4.0]);
+        assert!(learner.train_step().unwrap().is_finite());
+    }
+}
