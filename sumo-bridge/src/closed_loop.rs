@@ -21,7 +21,8 @@ use anyhow::Context as _;
 use star_domain as d;
 use star_events::EventBus;
 use star_proto::pb;
-use star_roadnet::{EdgeIdx, LazyTravelTimes, Point, Regions, RoadNetwork};
+use star_policy::observation::{ObservationFrame, ObservationParams};
+use star_roadnet::{EdgeIdx, LazyTravelTimes, Regions, RoadNetwork};
 use star_storage::{RunInfo, Store};
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 use std::path::PathBuf;
@@ -292,7 +293,7 @@ struct Episode<'a> {
     rejected_still_in_sumo: HashSet<String>,
     edge_ids: Vec<String>,
     edge_idx: Vec<EdgeIdx>,
-    bbox: (Point, Point),
+    frame: ObservationFrame,
 }
 
 fn routable_edges(net: &RoadNetwork) -> Vec<EdgeIdx> {
@@ -303,12 +304,6 @@ impl<'a> Episode<'a> {
     fn new(inputs: &'a SimulationInputs, cfg: &'a LoopConfig, run: d::RunId) -> Self {
         let edge_idx = routable_edges(&inputs.net);
         let edge_ids = edge_idx.iter().map(|e| inputs.net.edge(*e).id.clone()).collect();
-        let mut lo = Point { x: f64::INFINITY, y: f64::INFINITY };
-        let mut hi = Point { x: f64::NEG_INFINITY, y: f64::NEG_INFINITY };
-        for e in &edge_idx {
-            let p = inputs.net.edge(*e).midpoint();
-            (lo.x, lo.y, hi.x, hi.y) = (lo.x.min(p.x), lo.y.min(p.y), hi.x.max(p.x), hi.y.max(p.y));
-        }
         let taxis: Vec<Taxi> = inputs
             .fleet
             .iter()
@@ -352,7 +347,7 @@ impl<'a> Episode<'a> {
             rejected_still_in_sumo: HashSet::new(),
             edge_ids,
             edge_idx,
-            bbox: (lo, hi),
+            frame: ObservationFrame::new(Arc::clone(&inputs.net)),
         }
     }
 
@@ -527,47 +522,17 @@ impl<'a> Episode<'a> {
         d::RegionVolumes { step, time_s: now_s, volumes }
     }
 
-    fn normalised(&self, p: Point) -> (f32, f32) {
-        let (lo, hi) = self.bbox;
-        let span = |a: f64, b: f64| if b > a { b - a } else { 1.0 };
-        (((p.x - lo.x) / span(lo.x, hi.x)) as f32, ((p.y - lo.y) / span(lo.y, hi.y)) as f32)
-    }
-
-    fn point_of(&self, p: &d::Position) -> Point {
-        match self.inputs.net.edge_idx(p.edge.as_str()) {
-            Ok(e) => self.inputs.net.edge(e).midpoint(),
-            Err(_) => Point { x: 0.0, y: 0.0 },
-        }
-    }
-
-    /// o_v = (ξ_v, ρ_1..ρ_k): normalised location, τ_v / N, b_v, then for each of the k nearest
-    /// unassigned requests its age / W and normalised pickup and drop-off (zero-padded).
+    /// o_v as the policy service defines it ([`star_policy::observation`]).
     fn observation(&self, now_s: f64, v: usize, position: &d::Position, open: &[&d::Request]) -> d::Observation {
         let params = &self.cfg.params;
         let taxi = &self.taxis[v];
-        let here = self.point_of(position);
-        let (x, y) = self.normalised(here);
-        let onboard = self.active().filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some()).count();
-        let mut features = vec![x, y, (taxi.idle_time_s(now_s) / params.rebalance_idle_threshold_s) as f32, onboard as f32];
-        let mut nearest: Vec<(f64, &d::Request)> = open
-            .iter()
-            .map(|r| {
-                let p = self.point_of(&r.pickup);
-                ((p.x - here.x).hypot(p.y - here.y), *r)
-            })
-            .collect();
-        nearest.sort_by(|a, b| a.0.total_cmp(&b.0));
-        for i in 0..params.nearest_requests as usize {
-            match nearest.get(i) {
-                Some((_, r)) => {
-                    let (px, py) = self.normalised(self.point_of(&r.pickup));
-                    let (dx, dy) = self.normalised(self.point_of(&r.dropoff));
-                    features.extend([((now_s - r.request_time_s) / params.limits.max_wait_s) as f32, px, py, dx, dy]);
-                }
-                None => features.extend([0.0; 5]),
-            }
-        }
-        d::Observation { vehicle: taxi.id.clone(), features }
+        let onboard = self.active().filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some()).count() as u32;
+        let observation_params = ObservationParams {
+            idle_threshold_s: params.rebalance_idle_threshold_s,
+            max_wait_s: params.limits.max_wait_s,
+            nearest_requests: params.nearest_requests as usize,
+        };
+        self.frame.observe(&observation_params, now_s, &taxi.id, position, taxi.idle_time_s(now_s), onboard, open)
     }
 
     fn dispatcher_vehicle(&self, v: usize, position: d::Position) -> d::Vehicle {

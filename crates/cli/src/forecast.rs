@@ -58,15 +58,7 @@ pub async fn serve(args: ForecastArgs) -> anyhow::Result<()> {
     if let Some(stem) = &args.checkpoint {
         let version = forecaster.load_checkpoint(stem)?;
         tracing::info!(%version, "checkpoint loaded");
-        let reload = Arc::new(tokio::sync::Notify::new());
-        let mut hangup = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::hangup())?;
-        let on_hangup = Arc::clone(&reload);
-        background.spawn(async move {
-            while hangup.recv().await.is_some() {
-                tracing::info!("SIGHUP: reloading the checkpoint");
-                on_hangup.notify_one();
-            }
-        });
+        let reload = star_runtime::reload_on_hangup()?;
         let interval = std::time::Duration::from_millis(args.reload_poll_ms.max(10));
         background.spawn(star_forecast::feed::watch_checkpoint(Arc::clone(&forecaster), stem.clone(), interval, reload));
     }

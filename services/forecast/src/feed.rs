@@ -5,7 +5,7 @@ use star_domain as d;
 use star_events::{EventBus, StreamPosition};
 use std::path::PathBuf;
 use std::sync::Arc;
-use std::time::{Duration, SystemTime};
+use std::time::Duration;
 use tokio::sync::Notify;
 
 /// Events taken per read of the volumes stream.
@@ -40,36 +40,10 @@ pub async fn follow_volumes(forecaster: Arc<Forecaster>, bus: Arc<dyn EventBus>,
     }
 }
 
-fn stamp(file: &std::path::Path) -> Option<(SystemTime, u64)> {
-    let meta = std::fs::metadata(file).ok()?;
-    Some((meta.modified().ok()?, meta.len()))
-}
-
-/// Reloads the checkpoint `stem` when its JSON side file changes (looked at every `interval`;
-/// a stat poll works on every filesystem, container volumes included, where change
-/// notifications do not) or when `reload` is notified (SIGHUP in `star forecast`). A
-/// checkpoint that fails to load is logged and the current model kept. Runs until dropped.
+/// Reloads the checkpoint `stem` when its JSON side file changes (looked at every
+/// `interval`) or when `reload` is notified (SIGHUP in `star forecast`); a checkpoint that
+/// fails to load is logged and the current model kept. Runs until dropped.
 pub async fn watch_checkpoint(forecaster: Arc<Forecaster>, stem: PathBuf, interval: Duration, reload: Arc<Notify>) {
-    let meta = stem.with_extension("json");
-    let mut seen = stamp(&meta);
-    let mut ticks = tokio::time::interval(interval);
-    ticks.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
-    loop {
-        let forced = tokio::select! {
-            _ = ticks.tick() => false,
-            () = reload.notified() => true,
-        };
-        let now = stamp(&meta);
-        if !forced && (now.is_none() || now == seen) {
-            continue;
-        }
-        seen = now;
-        let (forecaster, stem) = (Arc::clone(&forecaster), stem.clone());
-        // Loading reads files and builds tensors: off the async workers.
-        match tokio::task::spawn_blocking(move || forecaster.load_checkpoint(&stem)).await {
-            Ok(Ok(version)) => tracing::info!(%version, "checkpoint reloaded"),
-            Ok(Err(e)) => tracing::warn!(error = %e, "checkpoint not reloaded; keeping the current model"),
-            Err(e) => tracing::warn!(error = %e, "checkpoint reload panicked; keeping the current model"),
-        }
-    }
+    let file = stem.with_extension("json");
+    star_runtime::watch_and_reload(file, interval, reload, move || forecaster.load_checkpoint(&stem).map_err(|e| e.to_string())).await;
 }

@@ -5,7 +5,16 @@
 //! - `none`: stay (target = the vehicle's own region and edge);
 //! - `random`: a uniformly random region, reproducible from the request's seed;
 //! - `ha`: every idle vehicle goes to the least congested region by average volume over the
-//!   request's `recent_volumes` (the last N_h steps); ties go to the nearer region centroid.
+//!   request's `recent_volumes` (the last N_h steps); ties go to the nearer region centroid;
+//! - learned (feature `torch`): `star`, `qmix`, `dqn` from checkpoints ([`learned`]). They
+//!   read o_v per vehicle — the caller's `observations`, or built here from the raw fleet
+//!   state ([`observation`]) — and ĥ_t: the request's forecast, else `Forecast/Predict` on
+//!   the recent volumes when a forecaster is configured, else the last observed volumes.
+//!   A vehicle whose chosen region is its own stays where it is.
+#[cfg(feature = "torch")]
+pub mod learned;
+pub mod observation;
+
 use rand::{Rng, SeedableRng};
 use star_domain as d;
 use star_proto::{IntoStatus, pb};
@@ -49,11 +58,56 @@ impl Heuristic {
 pub struct Rebalancer {
     net: Arc<RoadNetwork>,
     regions: Arc<Regions>,
+    frame: observation::ObservationFrame,
+    observation_params: observation::ObservationParams,
+    #[cfg(feature = "torch")]
+    learned: Option<Arc<learned::LearnedPolicies>>,
 }
 
 impl Rebalancer {
     pub fn new(net: Arc<RoadNetwork>, regions: Arc<Regions>) -> Self {
-        Self { net, regions }
+        let frame = observation::ObservationFrame::new(Arc::clone(&net));
+        Self {
+            net,
+            regions,
+            frame,
+            observation_params: observation::ObservationParams::default(),
+            #[cfg(feature = "torch")]
+            learned: None,
+        }
+    }
+
+    /// Serves learned policies besides the heuristics.
+    #[cfg(feature = "torch")]
+    pub fn with_learned(mut self, learned: Arc<learned::LearnedPolicies>) -> Self {
+        self.learned = Some(learned);
+        self
+    }
+
+    /// The normalisation of observations built here (N, W, k); must match the bridge's.
+    pub fn with_observation_params(mut self, params: observation::ObservationParams) -> Self {
+        self.observation_params = params;
+        self
+    }
+
+    fn available(&self) -> String {
+        #[allow(unused_mut)]
+        let mut names = vec!["none".to_owned(), "random".into(), "ha".into()];
+        #[cfg(feature = "torch")]
+        if let Some(learned) = &self.learned {
+            names.extend(learned.names());
+        }
+        names.join(", ")
+    }
+
+    /// Whether `name` is a learned policy loaded here (its requests may need a forecast).
+    pub fn is_learned(&self, name: &str) -> bool {
+        #[cfg(feature = "torch")]
+        if let Some(learned) = &self.learned {
+            return learned.contains(name);
+        }
+        let _ = name;
+        false
     }
 
     fn invalid(field: String, subject: &str, reason: String) -> Status {
@@ -63,9 +117,10 @@ impl Rebalancer {
     /// Validates against the network and decides.
     pub fn rebalance(&self, query: &d::RebalanceQuery) -> Result<d::RebalancePlan, Status> {
         let name = query.policy.as_deref().unwrap_or(DEFAULT_POLICY);
-        let policy = Heuristic::parse(name).ok_or_else(|| {
-            d::ValidationError::new("policy", format!("unknown policy '{name}' (available: none, random, ha)")).into_status()
-        })?;
+        let heuristic = Heuristic::parse(name);
+        if heuristic.is_none() && !self.is_learned(name) {
+            return Err(d::ValidationError::new("policy", format!("unknown policy '{name}' (available: {})", self.available())).into_status());
+        }
         let k = self.regions.count();
         let mut here: Vec<(EdgeIdx, RegionId)> = Vec::with_capacity(query.vehicles.len());
         for (i, v) in query.vehicles.iter().enumerate() {
@@ -93,6 +148,7 @@ impl Rebalancer {
         {
             return Err(d::ValidationError::new("forecast.volumes", format!("has {} values for {k} regions", f.volumes.len())).into_status());
         }
+        let Some(policy) = heuristic else { return self.learned_plan(name, query, &here) };
         let targets: Vec<RegionId> = match policy {
             Heuristic::None => here.iter().map(|(_, r)| *r).collect(),
             Heuristic::Random => {
@@ -123,6 +179,80 @@ impl Rebalancer {
             })
             .collect();
         Ok(d::RebalancePlan { decisions, policy: policy.name().to_owned(), model_version: HEURISTIC_VERSION.to_owned() })
+    }
+
+    /// o_v per vehicle: the caller's (checked against the vehicles), or built here.
+    pub fn observations(&self, query: &d::RebalanceQuery) -> Result<Vec<d::Observation>, Status> {
+        let dim = observation::observation_dim(self.observation_params.nearest_requests);
+        if query.observations.is_empty() {
+            let open: Vec<&d::Request> = query.open_requests.iter().collect();
+            return Ok(query
+                .vehicles
+                .iter()
+                .map(|v| self.frame.observe(&self.observation_params, query.now_s, &v.vehicle, &v.position, v.idle_time_s, v.onboard_count, &open))
+                .collect());
+        }
+        if query.observations.len() != query.vehicles.len() {
+            return Err(d::ValidationError::new(
+                "observations",
+                format!("has {} entries for {} vehicles (send one per vehicle, or none)", query.observations.len(), query.vehicles.len()),
+            )
+            .into_status());
+        }
+        for (i, (o, v)) in query.observations.iter().zip(&query.vehicles).enumerate() {
+            if o.vehicle != v.vehicle {
+                return Err(Self::invalid(format!("observations[{i}].vehicle_id"), o.vehicle.as_str(), format!("is not vehicles[{i}] ('{}')", v.vehicle)));
+            }
+            if o.features.len() != dim || o.features.iter().any(|f| !f.is_finite()) {
+                return Err(Self::invalid(format!("observations[{i}].features"), o.vehicle.as_str(), format!("need {dim} finite values, got {}", o.features.len())));
+            }
+        }
+        Ok(query.observations.clone())
+    }
+
+    #[cfg(not(feature = "torch"))]
+    fn learned_plan(&self, name: &str, _query: &d::RebalanceQuery, _here: &[(EdgeIdx, RegionId)]) -> Result<d::RebalancePlan, Status> {
+        Err(Status::unimplemented(format!("policy '{name}' needs a build with the torch feature")))
+    }
+
+    #[cfg(feature = "torch")]
+    fn learned_plan(&self, name: &str, query: &d::RebalanceQuery, here: &[(EdgeIdx, RegionId)]) -> Result<d::RebalancePlan, Status> {
+        let learned = self.learned.as_ref().ok_or_else(|| Status::unimplemented(format!("policy '{name}' is not loaded")))?;
+        let forecast = match (&query.forecast, query.recent_volumes.last()) {
+            (Some(f), _) => f.volumes.clone(),
+            (None, Some(h)) => h.volumes.clone(),
+            (None, None) => {
+                return Err(Status::failed_precondition(format!("policy '{name}' needs a forecast or recent_volumes (or a forecaster behind this service)")));
+            }
+        };
+        let observations = self.observations(query)?;
+        if observations.is_empty() {
+            let version = learned.version(name).unwrap_or_default();
+            return Ok(d::RebalancePlan { decisions: Vec::new(), policy: name.to_owned(), model_version: version });
+        }
+        let features: Vec<&[f32]> = observations.iter().map(|o| o.features.as_slice()).collect();
+        let decision = learned
+            .decide(name, &features, &forecast, query.explain, query.seed)
+            .ok_or_else(|| Status::unavailable(format!("policy '{name}' was unloaded")))?
+            .map_err(|e| Status::internal(format!("policy '{name}': {e}")))?;
+        let decisions = query
+            .vehicles
+            .iter()
+            .zip(here)
+            .enumerate()
+            .map(|(i, (v, (edge, own)))| {
+                let target = RegionId(decision.actions[i].min(self.regions.count() as u32 - 1));
+                let target_edge = if target == *own { *edge } else { self.regions.representative_edge(target) };
+                d::RebalanceDecision {
+                    vehicle: v.vehicle.clone(),
+                    target_region: target.0,
+                    target_edge: d::EdgeId(self.net.edge(target_edge).id.clone()),
+                    q_values: decision.q_values.get(i).cloned().unwrap_or_default(),
+                    attention_weight: decision.attention.as_ref().and_then(|a| a.get(i).copied()),
+                }
+            })
+            .collect();
+        Ok(d::RebalancePlan { decisions, policy: name.to_owned(), model_version: decision.version })
     }
 
     /// Mean volume per region over the recent steps, or the forecast when no history is given.
@@ -157,11 +287,18 @@ impl Rebalancer {
 #[derive(Debug, Clone)]
 pub struct PolicyService {
     inner: Arc<Rebalancer>,
+    forecast: Option<pb::forecast_client::ForecastClient<tonic::transport::Channel>>,
 }
 
 impl PolicyService {
     pub fn new(inner: Arc<Rebalancer>) -> Self {
-        Self { inner }
+        Self { inner, forecast: None }
+    }
+
+    /// Asks this forecaster for ĥ_t when a learned policy's request carries no forecast.
+    pub fn with_forecaster(mut self, client: pb::forecast_client::ForecastClient<tonic::transport::Channel>) -> Self {
+        self.forecast = Some(client);
+        self
     }
 
     pub fn into_server(self) -> pb::rebalancing_policy_server::RebalancingPolicyServer<Self> {
@@ -173,7 +310,20 @@ impl PolicyService {
 impl pb::rebalancing_policy_server::RebalancingPolicy for PolicyService {
     #[tracing::instrument(skip_all, fields(vehicles = request.get_ref().vehicles.len(), policy = %request.get_ref().policy))]
     async fn rebalance(&self, request: Request<pb::RebalanceRequest>) -> Result<Response<pb::RebalanceResponse>, Status> {
-        let query = d::RebalanceQuery::try_from(request.into_inner()).map_err(IntoStatus::into_status)?;
+        let mut query = d::RebalanceQuery::try_from(request.into_inner()).map_err(IntoStatus::into_status)?;
+        let name = query.policy.clone().unwrap_or_else(|| DEFAULT_POLICY.to_owned());
+        if let (None, Some(client), true) = (&query.forecast, &self.forecast, self.inner.is_learned(&name))
+            && !query.recent_volumes.is_empty()
+        {
+            let predict = d::PredictQuery { run: query.run.clone(), history: query.recent_volumes.clone(), horizon_steps: Some(1) };
+            match client.clone().predict(pb::PredictRequest::from(predict)).await {
+                Ok(reply) => match d::Forecast::try_from(reply.into_inner()) {
+                    Ok(f) => query.forecast = f.steps.into_iter().next(),
+                    Err(e) => tracing::warn!(error = %e, "the forecaster answered an invalid forecast; using the last observed volumes"),
+                },
+                Err(status) => tracing::warn!(error = %status.message(), "Forecast/Predict failed; using the last observed volumes"),
+            }
+        }
         let plan = self.inner.rebalance(&query)?;
         Ok(Response::new(plan.into()))
     }

@@ -1,0 +1,123 @@
+//! Learned policies (feature `torch`): STAR and its ablations, served under the checkpoint's
+//! kind (`star`, `qmix`, `dqn`). Each vehicle decides alone with the shared agent network —
+//! decentralised execution — from o_v and the forecast ĥ_t; the mixer is only asked for the
+//! attention weights α_v when the caller wants an explanation.
+use crate::observation::observation_dim;
+use rand::SeedableRng as _;
+use star_marl::features::{agent_input, global_state, relative_forecast};
+use star_marl::{PolicyCheckpoint, learner::act};
+use std::collections::HashMap;
+use std::path::Path;
+use std::sync::{Arc, Mutex, RwLock};
+use tch::Tensor;
+
+/// What one learned decision step returns.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LearnedDecision {
+    pub actions: Vec<u32>,
+    pub q_values: Vec<Vec<f32>>,
+    pub attention: Option<Vec<f32>>,
+    pub version: String,
+}
+
+struct Loaded {
+    // Keeps the weights alive: the networks' tensors live in this store.
+    _vs: tch::nn::VarStore,
+    nets: star_marl::PolicyNets,
+    version: String,
+}
+
+/// The loaded learned policies by name, and the exploration rate (0 when serving; the
+/// trainer raises it during training episodes).
+pub struct LearnedPolicies {
+    regions: usize,
+    observation_dim: usize,
+    // tch tensors are not Sync: each model is used under its own lock. A decision for 100
+    // vehicles is one small forward pass (tens of microseconds).
+    models: RwLock<HashMap<String, Arc<Mutex<Loaded>>>>,
+    epsilon_bits: std::sync::atomic::AtomicU64,
+}
+
+impl std::fmt::Debug for LearnedPolicies {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("LearnedPolicies").field("names", &self.names()).finish_non_exhaustive()
+    }
+}
+
+impl LearnedPolicies {
+    pub fn new(regions: usize, nearest_requests: usize) -> Self {
+        Self { regions, observation_dim: observation_dim(nearest_requests), models: RwLock::new(HashMap::new()), epsilon_bits: 0f64.to_bits().into() }
+    }
+
+    pub fn names(&self) -> Vec<String> {
+        let mut names: Vec<String> = self.models.read().unwrap_or_else(std::sync::PoisonError::into_inner).keys().cloned().collect();
+        names.sort();
+        names
+    }
+
+    pub fn contains(&self, name: &str) -> bool {
+        self.models.read().unwrap_or_else(std::sync::PoisonError::into_inner).contains_key(name)
+    }
+
+    pub fn version(&self, name: &str) -> Option<String> {
+        let models = self.models.read().unwrap_or_else(std::sync::PoisonError::into_inner);
+        models.get(name).map(|m| m.lock().unwrap_or_else(std::sync::PoisonError::into_inner).version.clone())
+    }
+
+    pub fn set_epsilon(&self, epsilon: f64) {
+        self.epsilon_bits.store(epsilon.clamp(0.0, 1.0).to_bits(), std::sync::atomic::Ordering::Relaxed);
+    }
+
+    pub fn epsilon(&self) -> f64 {
+        f64::from_bits(self.epsilon_bits.load(std::sync::atomic::Ordering::Relaxed))
+    }
+
+    /// Loads a checkpoint and serves it under its kind, replacing that kind's model; requests
+    /// already deciding finish on the old one. Returns (kind, version).
+    pub fn load(&self, stem: &Path) -> Result<(String, String), String> {
+        let checkpoint = PolicyCheckpoint::load(stem).map_err(|e| e.to_string())?;
+        let config = &checkpoint.meta.config;
+        if config.regions as usize != self.regions || config.observation_dim as usize != self.observation_dim {
+            return Err(format!(
+                "checkpoint {} has K = {} and o_v of {}; this service has K = {} and o_v of {}",
+                checkpoint.meta.version, config.regions, config.observation_dim, self.regions, self.observation_dim
+            ));
+        }
+        let kind = checkpoint.meta.kind.clone();
+        let version = checkpoint.meta.version.clone();
+        let loaded = Arc::new(Mutex::new(Loaded { _vs: checkpoint.vs, nets: checkpoint.nets, version: version.clone() }));
+        self.models.write().unwrap_or_else(std::sync::PoisonError::into_inner).insert(kind.clone(), loaded);
+        Ok((kind, version))
+    }
+
+    /// Decides for the agents with observations `observations` under forecast `forecast`;
+    /// None if no model is loaded under `name`.
+    pub fn decide(&self, name: &str, observations: &[&[f32]], forecast: &[f64], explain: bool, seed: u64) -> Option<Result<LearnedDecision, String>> {
+        let model = self.models.read().unwrap_or_else(std::sync::PoisonError::into_inner).get(name).cloned()?;
+        let relative = relative_forecast(forecast);
+        let inputs: Vec<f32> = observations.iter().flat_map(|o| agent_input(o, &relative)).collect();
+        let n = observations.len() as i64;
+        let epsilon = self.epsilon();
+        let loaded = model.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        let d = loaded.nets.config.agent_input_dim();
+        let inputs = Tensor::from_slice(&inputs).reshape([n, d]);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let (actions, q) = act(&loaded.nets, &inputs, None, epsilon, &mut rng);
+        let result = (|| {
+            let actions = actions.into_iter().map(|a| u32::try_from(a).map_err(|e| e.to_string())).collect::<Result<Vec<_>, _>>()?;
+            if !explain {
+                return Ok(LearnedDecision { actions, q_values: Vec::new(), attention: None, version: loaded.version.clone() });
+            }
+            let flat = Vec::<f32>::try_from(q.reshape([-1])).map_err(|e| e.to_string())?;
+            let q_values = flat.chunks(self.regions).map(<[f32]>::to_vec).collect();
+            let state = global_state(&relative, observations, self.observation_dim);
+            let state = Tensor::from_slice(&state).reshape([1, -1]);
+            let mask = Tensor::ones([1, n], (tch::Kind::Float, tch::Device::Cpu));
+            let attention = tch::no_grad(|| loaded.nets.weights(&inputs.unsqueeze(0), &state, &mask))
+                .map(|w| Vec::<f32>::try_from(w.reshape([-1])).map_err(|e| e.to_string()))
+                .transpose()?;
+            Ok(LearnedDecision { actions, q_values, attention, version: loaded.version.clone() })
+        })();
+        Some(result)
+    }
+}

@@ -1,0 +1,180 @@
+//! Learned policies behind `Rebalance`: raw fleet state in, per-vehicle decisions from the
+//! shared agent network out, explanations on request, input checked, checkpoints hot-reloaded
+//! under concurrent requests without losing one.
+use star_domain as d;
+use star_marl::{MixerKind, PolicyConfig, PolicyMeta, PolicyNets};
+use star_policy::learned::LearnedPolicies;
+use star_policy::observation::observation_dim;
+use star_policy::{PolicyService, Rebalancer, SERVICE_NAME};
+use star_proto::pb;
+use star_roadnet::{EdgeIdx, Regions, RoadNetwork};
+use star_sumo_bridge::{GridSpec, Scenario, SumoInstall};
+use std::sync::Arc;
+
+const K: usize = 4;
+
+struct Fixture {
+    net: Arc<RoadNetwork>,
+    regions: Arc<Regions>,
+    dir: tempfile::TempDir,
+}
+
+fn fixture() -> Fixture {
+    let dir = tempfile::tempdir().unwrap();
+    let sumo = SumoInstall::from_env().expect("SUMO_HOME (scripts/bootstrap.sh sumo)");
+    let s = Scenario::default_grid(&sumo, &GridSpec { avenues: 5, streets: 6, ..GridSpec::default() }, dir.path()).unwrap();
+    let net = Arc::new(s.network);
+    let regions = Arc::new(Regions::kmeans(&net, K, 3).unwrap());
+    Fixture { net, regions, dir }
+}
+
+fn write_policy(stem: &std::path::Path, kind: MixerKind, seed: i64, version: &str) {
+    tch::manual_seed(seed);
+    let vs = tch::nn::VarStore::new(tch::Device::Cpu);
+    let config = PolicyConfig::new(observation_dim(3) as i64, K as i64, kind);
+    let _nets = PolicyNets::new(&vs.root(), config.clone()).unwrap();
+    let meta = PolicyMeta {
+        version: version.into(),
+        kind: kind.policy_name().into(),
+        scenario: "test".into(),
+        episodes: 0,
+        gradient_steps: 0,
+        metrics: serde_json::Value::Null,
+        config,
+    };
+    star_marl::checkpoint::save(&vs, &meta, stem).unwrap();
+}
+
+fn query(f: &Fixture, policy: &str, vehicles: usize) -> d::RebalanceQuery {
+    let edge = |i: usize| f.net.edge(EdgeIdx((i * 7 % f.net.edges().len()) as u32));
+    d::RebalanceQuery {
+        run: d::RunId("run".into()),
+        now_s: 900.0,
+        policy: Some(policy.into()),
+        vehicles: (0..vehicles)
+            .map(|i| d::IdleVehicle {
+                vehicle: d::VehicleId(format!("v{i}")),
+                position: d::Position::new(edge(i).id.clone(), edge(i).length_m / 2.0),
+                idle_time_s: 200.0 + i as f64,
+                onboard_count: 0,
+            })
+            .collect(),
+        open_requests: vec![d::Request {
+            id: d::RequestId("r0".into()),
+            request_time_s: 850.0,
+            pickup: d::Position::new(edge(3).id.clone(), 1.0),
+            dropoff: d::Position::new(edge(9).id.clone(), 1.0),
+            passengers: 1,
+        }],
+        observations: vec![],
+        forecast: Some(d::RegionVolumes { step: 10, time_s: 900.0, volumes: vec![3.0, 9.0, 1.0, 5.0] }),
+        explain: true,
+        seed: 1,
+        recent_volumes: vec![],
+    }
+}
+
+fn rebalancer(f: &Fixture, learned: &Arc<LearnedPolicies>) -> Rebalancer {
+    Rebalancer::new(Arc::clone(&f.net), Arc::clone(&f.regions)).with_learned(Arc::clone(learned))
+}
+
+#[test]
+fn star_decides_each_vehicle_by_its_best_q_value_and_explains() {
+    let f = fixture();
+    let stem = f.dir.path().join("star");
+    write_policy(&stem, MixerKind::Star, 1, "star-v1");
+    let learned = Arc::new(LearnedPolicies::new(K, 3));
+    assert_eq!(learned.load(&stem).unwrap(), ("star".to_owned(), "star-v1".to_owned()));
+    let plan = rebalancer(&f, &learned).rebalance(&query(&f, "star", 6)).unwrap();
+    assert_eq!((plan.policy.as_str(), plan.model_version.as_str(), plan.decisions.len()), ("star", "star-v1", 6));
+    let alpha: f32 = plan.decisions.iter().map(|d| d.attention_weight.unwrap()).sum();
+    assert!((alpha - 1.0).abs() < 1e-5, "attention weights sum to 1, got {alpha}");
+    for decision in &plan.decisions {
+        assert_eq!(decision.q_values.len(), K);
+        let best = decision.q_values.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).unwrap().0;
+        assert_eq!(decision.target_region as usize, best, "greedy with ε = 0");
+        let edge = f.net.edge_idx(decision.target_edge.as_str()).unwrap();
+        assert_eq!(f.regions.of_edge(edge).unwrap().0, decision.target_region, "the target edge lies in the target region");
+    }
+    // The observations the service builds are what the bridge would send: same answer.
+    let q = query(&f, "star", 6);
+    let observations = rebalancer(&f, &learned).observations(&q).unwrap();
+    assert_eq!(observations[0].features.len(), observation_dim(3));
+    let with_observations = rebalancer(&f, &learned).rebalance(&d::RebalanceQuery { observations, ..q }).unwrap();
+    assert_eq!(with_observations, plan);
+    // Without explain, no Q-values or weights.
+    let quiet = rebalancer(&f, &learned).rebalance(&d::RebalanceQuery { explain: false, ..query(&f, "star", 6) }).unwrap();
+    assert!(quiet.decisions.iter().all(|d| d.q_values.is_empty() && d.attention_weight.is_none()));
+}
+
+#[test]
+fn learned_requests_are_validated_like_the_others() {
+    let f = fixture();
+    let stem = f.dir.path().join("dqn");
+    write_policy(&stem, MixerKind::Uniform, 2, "dqn-v1");
+    let learned = Arc::new(LearnedPolicies::new(K, 3));
+    learned.load(&stem).unwrap();
+    let r = rebalancer(&f, &learned);
+    let status = r.rebalance(&query(&f, "star", 2)).unwrap_err();
+    assert!(status.code() == tonic::Code::InvalidArgument && status.message().contains("dqn"), "{status:?}");
+    let mut q = query(&f, "dqn", 2);
+    q.observations = vec![d::Observation { vehicle: d::VehicleId("v0".into()), features: vec![0.0; 3] }];
+    let status = r.rebalance(&q).unwrap_err();
+    assert!(status.code() == tonic::Code::InvalidArgument && status.message().contains("observations"), "{status:?}");
+    q.observations = (0..2).map(|i| d::Observation { vehicle: d::VehicleId(format!("v{i}")), features: vec![0.0; 3] }).collect();
+    let status = r.rebalance(&q).unwrap_err();
+    assert!(status.message().contains("observations[0].features"), "{status:?}");
+    let status = r.rebalance(&d::RebalanceQuery { forecast: None, ..query(&f, "dqn", 2) }).unwrap_err();
+    assert_eq!(status.code(), tonic::Code::FailedPrecondition, "no forecast and no volumes");
+    let other = LearnedPolicies::new(K + 1, 3);
+    assert!(other.load(&stem).unwrap_err().contains("K = 4"), "a checkpoint for another region count is refused");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_new_checkpoint_is_served_under_load_without_losing_a_request() {
+    let f = fixture();
+    let stem = f.dir.path().join("policy");
+    write_policy(&stem, MixerKind::Star, 1, "v1");
+    let learned = Arc::new(LearnedPolicies::new(K, 3));
+    learned.load(&stem).unwrap();
+    let routes = tonic::service::Routes::new(PolicyService::new(Arc::new(rebalancer(&f, &learned))).into_server());
+    let server = star_runtime::spawn_test_server(routes, &[SERVICE_NAME], star_runtime::ServerSettings::default()).await.unwrap();
+    let channel = server.channel().await.unwrap();
+    let reload = Arc::new(tokio::sync::Notify::new());
+    let watched = Arc::clone(&learned);
+    let watch_stem = stem.clone();
+    let watcher = tokio::spawn(star_runtime::watch_and_reload(stem.with_extension("json"), std::time::Duration::from_millis(50), reload, move || {
+        watched.load(&watch_stem).map(|(_, v)| v)
+    }));
+    let stop = Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let request = pb::RebalanceRequest::from(query(&f, "star", 20));
+    let clients: Vec<_> = (0..8)
+        .map(|_| {
+            let (mut client, stop, request) = (pb::rebalancing_policy_client::RebalancingPolicyClient::new(channel.clone()), Arc::clone(&stop), request.clone());
+            tokio::spawn(async move {
+                let mut versions = Vec::new();
+                while !stop.load(std::sync::atomic::Ordering::Relaxed) {
+                    let plan = client.rebalance(request.clone()).await.expect("no request fails during a reload").into_inner();
+                    assert_eq!(plan.decisions.len(), 20);
+                    versions.push(plan.model_version);
+                }
+                versions
+            })
+        })
+        .collect();
+    tokio::time::sleep(std::time::Duration::from_millis(150)).await;
+    write_policy(&stem, MixerKind::Star, 2, "v2");
+    let deadline = tokio::time::Instant::now() + std::time::Duration::from_secs(10);
+    while learned.version("star").as_deref() != Some("v2") {
+        assert!(tokio::time::Instant::now() < deadline, "not reloaded");
+        tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+    }
+    tokio::time::sleep(std::time::Duration::from_millis(150)).await;
+    stop.store(true, std::sync::atomic::Ordering::Relaxed);
+    for client in clients {
+        let versions = client.await.unwrap();
+        let switch = versions.iter().position(|v| v == "v2").expect("every client ends on v2");
+        assert!(versions[..switch].iter().all(|v| v == "v1") && versions[switch..].iter().all(|v| v == "v2"), "{versions:?}");
+    }
+    watcher.abort();
+}
