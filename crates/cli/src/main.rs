@@ -11,6 +11,8 @@ mod plot;
 mod policy;
 mod scenario;
 mod sim;
+#[cfg(feature = "torch")]
+mod train;
 
 #[derive(Debug, Parser)]
 #[command(name = "star", version, about = "STAR fleet control for autonomous ride-pooling fleets")]
@@ -36,6 +38,10 @@ enum Command {
     /// Serve the Forecast gRPC service (STGCN; built with --features torch), or `collect`
     /// simulated days of region volumes for its training.
     Forecast(ForecastCommand),
+    /// Train a learned rebalancing policy (star, qmix, dqn) over simulation episodes (built
+    /// with --features torch).
+    #[cfg(feature = "torch")]
+    Train(Box<train::TrainArgs>),
     /// Train models from logged runs (built with --features torch).
     #[cfg(feature = "torch")]
     #[command(subcommand)]
@@ -82,7 +88,12 @@ fn main() {
         Err(e) => e.exit(),
     };
     // `star sim` shows a progress bar and a table; its in-process services log only problems.
-    let quiet = matches!(cli.command, Command::Sim(_) | Command::Forecast(ForecastCommand { action: Some(ForecastAction::Collect(_)), .. }));
+    let quiet = match &cli.command {
+        Command::Sim(_) | Command::Forecast(ForecastCommand { action: Some(ForecastAction::Collect(_)), .. }) => true,
+        #[cfg(feature = "torch")]
+        Command::Train(_) => true,
+        _ => false,
+    };
     let default_filter = if quiet { "warn" } else { "info" };
     let _telemetry = match init_telemetry(&cli.telemetry, "star", default_filter) {
         Ok(guard) => guard,
@@ -98,6 +109,8 @@ fn main() {
         Command::Dispatcher(args) => tokio_main(dispatcher::run(args)),
         Command::Policy(args) => tokio_main(policy::run(args)),
         Command::Forecast(command) => forecast_main(command),
+        #[cfg(feature = "torch")]
+        Command::Train(args) => train::run(*args),
         #[cfg(feature = "torch")]
         Command::Trainer(forecast::TrainerCommand::Forecast(args)) => tokio_main(forecast::train_forecast(args)),
     };

@@ -33,6 +33,7 @@ pub fn write_steps_svg(path: &Path, steps: &[StepRecord], title: &str) -> anyhow
     Ok(())
 }
 
+#[cfg(feature = "torch")]
 /// Writes an SVG of one line per series over an integer x (epochs, episodes); NaN points
 /// are left out.
 pub fn write_lines_svg<const N: usize>(path: &Path, title: &str, x_desc: &str, y_desc: &str, names: &[&str; N], points: &[(usize, [f64; N])]) -> anyhow::Result<()> {
@@ -60,6 +61,32 @@ pub fn write_lines_svg<const N: usize>(path: &Path, title: &str, x_desc: &str, y
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
     }
     chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+    root.present()?;
+    Ok(())
+}
+
+#[cfg(feature = "torch")]
+/// Writes an SVG of stacked panels sharing an integer x axis, one series each; NaN points are
+/// left out.
+pub fn write_panels_svg(path: &Path, title: &str, x_desc: &str, panels: &[(&str, Vec<(usize, f64)>)]) -> anyhow::Result<()> {
+    let x_max = panels.iter().flat_map(|(_, p)| p.iter().map(|(x, _)| *x)).max().unwrap_or(0) as f64;
+    let root = SVGBackend::new(path, (900, 260 * panels.len().max(1) as u32)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let root = root.titled(title, ("sans-serif", 20))?;
+    for ((name, points), area) in panels.iter().zip(root.split_evenly((panels.len().max(1), 1))) {
+        let finite = || points.iter().map(|(_, y)| *y).filter(|y| y.is_finite());
+        let (low, high) = (finite().fold(f64::INFINITY, f64::min), finite().fold(f64::NEG_INFINITY, f64::max));
+        let (low, high) = if low.is_finite() { (low, high) } else { (0.0, 1.0) };
+        let pad = ((high - low) * 0.1).max(1e-3);
+        let mut chart = ChartBuilder::on(&area)
+            .margin(10)
+            .x_label_area_size(30)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..x_max.max(1.0), (low - pad)..(high + pad))?;
+        chart.configure_mesh().x_desc(x_desc).y_desc(*name).draw()?;
+        chart.draw_series(LineSeries::new(points.iter().filter(|(_, y)| y.is_finite()).map(|(x, y)| (*x as f64, *y)), &BLUE))?;
+        chart.draw_series(points.iter().filter(|(_, y)| y.is_finite()).map(|(x, y)| Circle::new((*x as f64, *y), 3, BLUE.filled())))?;
+    }
     root.present()?;
     Ok(())
 }

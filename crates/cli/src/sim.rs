@@ -37,9 +37,14 @@ pub struct SimArgs {
     /// Fleet size.
     #[arg(long, default_value_t = 10)]
     pub fleet: usize,
-    /// Rebalancing policy: none, ha, random (with the exact dispatcher), or gr (greedy baseline).
-    #[arg(long, default_value = "ha", value_parser = ["none", "ha", "random", "gr"])]
+    /// Rebalancing policy: none, ha, random (with the exact dispatcher), gr (greedy
+    /// baseline), or a learned one — star, qmix, dqn — from --policy-checkpoint (built with
+    /// --features torch; star defaults to the shipped checkpoint of the default scenario).
+    #[arg(long, default_value = "ha", value_parser = ["none", "ha", "random", "gr", "star", "qmix", "dqn"])]
     pub policy: String,
+    /// Checkpoint stem (NAME for NAME.safetensors + NAME.json) of the learned policy.
+    #[arg(long)]
+    pub policy_checkpoint: Option<PathBuf>,
     /// Simulation start, seconds (default 08:00 of day 0).
     #[arg(long, default_value_t = 28_800.0)]
     pub begin: f64,
@@ -192,7 +197,59 @@ fn prepare(args: &SimArgs, sumo: Option<&SumoInstall>) -> anyhow::Result<Prepare
 }
 
 /// The dispatcher and policy on loopback gRPC, as separate services would be.
-async fn loopback_services(inputs: &SimulationInputs, budget: Duration) -> anyhow::Result<(LoopbackServer, LoopbackServer)> {
+/// Learned policies the in-process policy service serves (a trainer passes its own, whose
+/// checkpoint and exploration it updates between episodes).
+#[cfg(feature = "torch")]
+pub type Learned = Option<Arc<star_policy::learned::LearnedPolicies>>;
+#[cfg(not(feature = "torch"))]
+pub type Learned = Option<std::convert::Infallible>;
+
+/// Where the shipped STAR checkpoint of the default scenario lives.
+#[cfg(feature = "torch")]
+pub const SHIPPED_STAR_CHECKPOINT: &str = "models/star-grid-8x24";
+
+/// `$STAR_POLICY_CHECKPOINT`, else the shipped one under the working directory (the
+/// repository root, as the scripts run), else under the source tree this binary was built from.
+#[cfg(feature = "torch")]
+fn shipped_star_checkpoint() -> PathBuf {
+    if let Some(stem) = std::env::var_os("STAR_POLICY_CHECKPOINT") {
+        return PathBuf::from(stem);
+    }
+    let here = PathBuf::from(SHIPPED_STAR_CHECKPOINT);
+    if here.with_extension("json").exists() {
+        return here;
+    }
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").join(SHIPPED_STAR_CHECKPOINT)
+}
+
+fn is_learned(policy: &str) -> bool {
+    matches!(policy, "star" | "qmix" | "dqn")
+}
+
+#[cfg(feature = "torch")]
+fn learned_policies(args: &SimArgs, regions: usize) -> anyhow::Result<Learned> {
+    if !is_learned(&args.policy) {
+        return Ok(None);
+    }
+    let stem = match (&args.policy_checkpoint, args.policy.as_str()) {
+        (Some(stem), _) => stem.clone(),
+        (None, "star") => shipped_star_checkpoint(),
+        (None, other) => anyhow::bail!("--policy {other}: give its checkpoint with --policy-checkpoint"),
+    };
+    let learned = Arc::new(star_policy::learned::LearnedPolicies::new(regions, d::StarParameters::default().nearest_requests as usize));
+    let (kind, version) = learned.load(&stem).map_err(anyhow::Error::msg).with_context(|| format!("--policy-checkpoint {}", stem.display()))?;
+    anyhow::ensure!(kind == args.policy, "--policy-checkpoint {}: a '{kind}' checkpoint, not '{}'", stem.display(), args.policy);
+    println!("policy {kind}: checkpoint {version}");
+    Ok(Some(learned))
+}
+
+#[cfg(not(feature = "torch"))]
+fn learned_policies(args: &SimArgs, _regions: usize) -> anyhow::Result<Learned> {
+    anyhow::ensure!(!is_learned(&args.policy), "--policy {}: learned policies need a build with --features torch", args.policy);
+    Ok(None)
+}
+
+async fn loopback_services(inputs: &SimulationInputs, budget: Duration, learned: Learned) -> anyhow::Result<(LoopbackServer, LoopbackServer)> {
     let dispatcher = Dispatcher::new(Arc::clone(&inputs.net), SolverConfig::default(), budget);
     let dispatcher = spawn_loopback_server(
         tonic::service::Routes::new(DispatcherService::new(Arc::new(dispatcher)).into_server()),
@@ -201,6 +258,13 @@ async fn loopback_services(inputs: &SimulationInputs, budget: Duration) -> anyho
     )
     .await?;
     let rebalancer = Rebalancer::new(Arc::clone(&inputs.net), Arc::clone(&inputs.regions));
+    #[cfg(feature = "torch")]
+    let rebalancer = match learned {
+        Some(learned) => rebalancer.with_learned(learned),
+        None => rebalancer,
+    };
+    #[cfg(not(feature = "torch"))]
+    let _ = learned;
     let policy = spawn_loopback_server(
         tonic::service::Routes::new(PolicyService::new(Arc::new(rebalancer)).into_server()),
         &[star_policy::SERVICE_NAME],
@@ -254,6 +318,12 @@ fn bare_sumo(sumo: &SumoInstall, inputs: &SimulationInputs, args: &SimArgs) -> a
 }
 
 pub fn run(args: SimArgs) -> anyhow::Result<()> {
+    simulate(args, None).map(|_| ())
+}
+
+/// Runs one simulation and writes its outputs; `learned` replaces the policies loaded from
+/// `--policy-checkpoint` (a trainer's). Returns the report (None for `--bare`).
+pub fn simulate(args: SimArgs, learned: Learned) -> anyhow::Result<Option<RunReport>> {
     args.validate()?;
     let sumo = SumoInstall::from_env()?;
     let prepared = prepare(&args, Some(&sumo))?;
@@ -265,8 +335,12 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
         args.begin, args.end, prepared.requests, prepared.background, args.fleet, args.policy
     );
     if args.bare {
-        return bare_sumo(&sumo, inputs, &args);
+        return bare_sumo(&sumo, inputs, &args).map(|()| None);
     }
+    let learned = match learned {
+        Some(learned) => Some(learned),
+        None => learned_policies(&args, inputs.regions.count())?,
+    };
     let runtime = tokio::runtime::Builder::new_multi_thread().enable_all().build()?;
     // The loop itself runs on this thread (its TraCI calls block); the services and clients
     // run on the runtime's workers.
@@ -275,7 +349,7 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
         let (servers, (dispatcher_url, policy_url)) = match (&args.dispatcher_addr, &args.policy_addr) {
             (Some(d), Some(p)) => (None, (d.clone(), p.clone())),
             (None, None) => {
-                let (d, p) = loopback_services(inputs, budget).await?;
+                let (d, p) = loopback_services(inputs, budget, learned).await?;
                 let urls = (d.url(), p.url());
                 (Some((d, p)), urls)
             }
@@ -330,7 +404,7 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
         report.timing.rebalance_s
     );
     println!("metrics: {}", args.out.join("metrics.json").display());
-    Ok(())
+    Ok(Some(report))
 }
 
 fn parse_grid(text: &str) -> Result<(usize, usize), String> {

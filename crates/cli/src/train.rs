@@ -1,0 +1,203 @@
+//! `star train`: simulation episodes through the bridge with the learned policy exploring
+//! (ε-greedy) and the learner training between episodes on everything logged so far — the
+//! separate trainer of the architecture, here driving its own episodes. After each episode
+//! its transitions go into the replay, the learner takes `--gradient-steps` double-DQN steps,
+//! a new checkpoint is written and the in-process policy service reloads it. Outputs: the
+//! checkpoint (NAME.safetensors + NAME.json), OUT/learning.csv and OUT/learning.svg (reward,
+//! service rate and CO2 per passenger per episode).
+use crate::sim::SimArgs;
+use anyhow::Context as _;
+use star_marl::learner::samples_from_run;
+use star_marl::{Learner, LearnerSettings, MixerKind, PolicyCheckpoint, PolicyConfig, PolicyMeta};
+use star_policy::learned::LearnedPolicies;
+use star_policy::observation::observation_dim;
+use star_storage::Store;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+#[derive(Debug, clap::Args)]
+pub struct TrainArgs {
+    /// Episodes to simulate.
+    #[arg(long, default_value_t = 20)]
+    pub episodes: usize,
+    /// Gradient steps after each episode.
+    #[arg(long, default_value_t = 300)]
+    pub gradient_steps: usize,
+    /// Checkpoint stem written after every episode (what `star policy --checkpoint` and
+    /// `star sim --policy-checkpoint` load).
+    #[arg(long, default_value = "out/train/policy")]
+    pub checkpoint: PathBuf,
+    /// Continue from this checkpoint's weights instead of fresh ones.
+    #[arg(long)]
+    pub resume: Option<PathBuf>,
+    #[arg(long, default_value_t = LearnerSettings::default().replay_capacity)]
+    pub replay_capacity: usize,
+    #[arg(long, default_value_t = LearnerSettings::default().batch_size)]
+    pub batch_size: usize,
+    /// Discount per 90 s decision step.
+    #[arg(long, default_value_t = LearnerSettings::default().gamma)]
+    pub gamma: f64,
+    #[arg(long, default_value_t = LearnerSettings::default().learning_rate)]
+    pub learning_rate: f64,
+    #[arg(long, default_value_t = LearnerSettings::default().epsilon_start)]
+    pub epsilon_start: f64,
+    #[arg(long, default_value_t = LearnerSettings::default().epsilon_end)]
+    pub epsilon_end: f64,
+    /// Episodes over which ε falls linearly (default: 60 % of --episodes).
+    #[arg(long)]
+    pub epsilon_decay_episodes: Option<usize>,
+    /// The simulation of each episode: --policy is the learned kind (star, qmix or dqn);
+    /// --out holds the episodes (OUT/episode-EE) and, by default, the database OUT/star.sqlite.
+    #[command(flatten)]
+    pub sim: SimArgs,
+}
+
+/// One row of the learning curve.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct EpisodeRecord {
+    pub episode: usize,
+    pub epsilon: f64,
+    pub reward: f64,
+    pub service_rate: Option<f64>,
+    pub co2_per_passenger_kg: Option<f64>,
+    pub samples: usize,
+    pub mean_loss: Option<f64>,
+    pub simulate_s: f64,
+    pub learn_s: f64,
+}
+
+fn block_on<T>(future: impl std::future::Future<Output = T>) -> anyhow::Result<T> {
+    Ok(tokio::runtime::Builder::new_current_thread().enable_all().build()?.block_on(future))
+}
+
+pub fn run(args: TrainArgs) -> anyhow::Result<()> {
+    let kind = MixerKind::parse(&args.sim.policy)
+        .filter(|k| k.policy_name() == args.sim.policy)
+        .with_context(|| format!("--policy {}: star train learns star, qmix or dqn", args.sim.policy))?;
+    anyhow::ensure!(args.episodes > 0, "--episodes: need at least one");
+    anyhow::ensure!(!args.sim.bare, "--bare: training needs the closed loop");
+    let regions = args.sim.regions;
+    let nearest = star_domain::StarParameters::default().nearest_requests as usize;
+    let config = PolicyConfig::new(observation_dim(nearest) as i64, regions as i64, kind);
+    let settings = LearnerSettings {
+        gamma: args.gamma,
+        learning_rate: args.learning_rate,
+        batch_size: args.batch_size,
+        replay_capacity: args.replay_capacity,
+        epsilon_start: args.epsilon_start,
+        epsilon_end: args.epsilon_end,
+        epsilon_decay_episodes: args.epsilon_decay_episodes.unwrap_or((args.episodes * 3).div_ceil(5)),
+        seed: args.sim.seed,
+        ..LearnerSettings::default()
+    };
+    let mut learner = Learner::new(config.clone(), settings.clone()).map_err(anyhow::Error::msg)?;
+    if let Some(stem) = &args.resume {
+        let checkpoint = PolicyCheckpoint::load(stem)?;
+        anyhow::ensure!(checkpoint.meta.config == config, "--resume {}: its configuration differs from this run's", stem.display());
+        learner.load_weights(&checkpoint.vs).map_err(anyhow::Error::msg)?;
+    }
+    std::fs::create_dir_all(&args.sim.out).with_context(|| format!("cannot create {}", args.sim.out.display()))?;
+    let database_url = args.sim.database_url.clone().unwrap_or_else(|| format!("sqlite://{}", args.sim.out.join("star.sqlite").display()));
+    let scenario = match (&args.sim.net, args.sim.grid) {
+        (Some(net), _) => net.file_name().map_or_else(|| "network".into(), |n| n.to_string_lossy().into_owned()),
+        (None, Some((a, s))) => format!("grid-{a}x{s}"),
+        (None, None) => "grid-8x24".into(),
+    };
+    let learned = Arc::new(LearnedPolicies::new(regions, nearest));
+    let save = |learner: &Learner, episodes: usize, metrics: serde_json::Value| -> anyhow::Result<String> {
+        let version = format!("{}-{scenario}-e{episodes}-g{}", kind.policy_name(), learner.gradient_steps);
+        let meta = PolicyMeta {
+            version: version.clone(),
+            kind: kind.policy_name().into(),
+            scenario: scenario.clone(),
+            episodes: episodes as u64,
+            gradient_steps: learner.gradient_steps,
+            metrics,
+            config: config.clone(),
+        };
+        star_marl::checkpoint::save(&learner.vs, &meta, &args.checkpoint)?;
+        learned.load(&args.checkpoint).map_err(anyhow::Error::msg)?;
+        Ok(version)
+    };
+    save(&learner, 0, serde_json::Value::Null)?;
+    let store = block_on(Store::connect(&database_url))??;
+    let observation_len = config.observation_dim as usize;
+    let mut records: Vec<EpisodeRecord> = Vec::new();
+    let bar = indicatif::ProgressBar::new(args.episodes as u64);
+    bar.set_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:30}] episode {pos}/{len}  {msg}").expect("valid template"));
+    for episode in 0..args.episodes {
+        let epsilon = settings.epsilon(episode);
+        learned.set_epsilon(epsilon);
+        let mut sim = args.sim.clone();
+        sim.seed = args.sim.seed + episode as u64;
+        sim.out = args.sim.out.join(format!("episode-{episode:02}"));
+        sim.database_url = Some(database_url.clone());
+        let started = std::time::Instant::now();
+        bar.suspend(|| println!("== episode {episode}: ε = {epsilon:.2}, seed {}", sim.seed));
+        let report = bar.suspend(|| crate::sim::simulate(sim, Some(Arc::clone(&learned))))?.context("no report")?;
+        let simulate_s = started.elapsed().as_secs_f64();
+        let run = star_domain::RunId(report.run.clone());
+        let transitions = block_on(store.transitions(&run))??;
+        let samples = samples_from_run(&transitions, settings.gamma, observation_len).map_err(anyhow::Error::msg)?;
+        let sample_count = samples.len();
+        learner.push(samples);
+        let started = std::time::Instant::now();
+        let losses: Vec<f64> = (0..args.gradient_steps).filter_map(|_| learner.train_step()).collect();
+        let learn_s = started.elapsed().as_secs_f64();
+        let record = EpisodeRecord {
+            episode,
+            epsilon,
+            reward: report.steps.iter().map(|s| s.reward).sum(),
+            service_rate: report.metrics.service_rate,
+            co2_per_passenger_kg: report.metrics.co2_per_passenger_kg,
+            samples: sample_count,
+            mean_loss: (!losses.is_empty()).then(|| losses.iter().sum::<f64>() / losses.len() as f64),
+            simulate_s,
+            learn_s,
+        };
+        let version = save(&learner, episode + 1, serde_json::to_value(&record)?)?;
+        bar.inc(1);
+        bar.set_message(format!(
+            "reward {:.1}  service {}  loss {}  → {version}",
+            record.reward,
+            record.service_rate.map_or("-".into(), |v| format!("{v:.3}")),
+            record.mean_loss.map_or("-".into(), |v| format!("{v:.4}"))
+        ));
+        records.push(record);
+        write_learning_curve(&args.sim.out, &records)?;
+    }
+    bar.finish();
+    println!("checkpoint: {}  learning curve: {}", args.checkpoint.display(), args.sim.out.join("learning.svg").display());
+    Ok(())
+}
+
+fn write_learning_curve(out: &std::path::Path, records: &[EpisodeRecord]) -> anyhow::Result<()> {
+    let mut csv = String::from("episode,epsilon,reward,service_rate,co2_per_passenger_kg,samples,mean_loss,simulate_s,learn_s\n");
+    let opt = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:.6}"));
+    for r in records {
+        csv.push_str(&format!(
+            "{},{:.4},{:.4},{},{},{},{},{:.2},{:.2}\n",
+            r.episode,
+            r.epsilon,
+            r.reward,
+            opt(r.service_rate),
+            opt(r.co2_per_passenger_kg),
+            r.samples,
+            opt(r.mean_loss),
+            r.simulate_s,
+            r.learn_s
+        ));
+    }
+    std::fs::write(out.join("learning.csv"), csv)?;
+    let series = |f: &dyn Fn(&EpisodeRecord) -> Option<f64>| records.iter().map(|r| (r.episode, f(r).unwrap_or(f64::NAN))).collect::<Vec<_>>();
+    crate::plot::write_panels_svg(
+        &out.join("learning.svg"),
+        "learning curve",
+        "episode",
+        &[
+            ("reward (sum over the episode)", series(&|r| Some(r.reward))),
+            ("service rate", series(&|r| r.service_rate)),
+            ("CO2 per passenger (kg)", series(&|r| r.co2_per_passenger_kg)),
+        ],
+    )
+}
