@@ -4,6 +4,7 @@ use star_runtime::{EXIT_BAD_CONFIG, TelemetrySettings, init_telemetry};
 
 mod collect;
 mod dispatcher;
+mod eval;
 #[cfg(feature = "torch")]
 mod forecast;
 mod network;
@@ -42,6 +43,8 @@ enum Command {
     /// with --features torch).
     #[cfg(feature = "torch")]
     Train(Box<train::TrainArgs>),
+    /// Every policy × fleet size × seed on a scenario: the Table 3 and Table 6 analogues.
+    Eval(Box<eval::EvalArgs>),
     /// Train models from logged runs (built with --features torch).
     #[cfg(feature = "torch")]
     #[command(subcommand)]
@@ -89,7 +92,7 @@ fn main() {
     };
     // `star sim` shows a progress bar and a table; its in-process services log only problems.
     let quiet = match &cli.command {
-        Command::Sim(_) | Command::Forecast(ForecastCommand { action: Some(ForecastAction::Collect(_)), .. }) => true,
+        Command::Sim(_) | Command::Eval(_) | Command::Forecast(ForecastCommand { action: Some(ForecastAction::Collect(_)), .. }) => true,
         #[cfg(feature = "torch")]
         Command::Train(_) => true,
         _ => false,
@@ -109,6 +112,7 @@ fn main() {
         Command::Dispatcher(args) => tokio_main(dispatcher::run(args)),
         Command::Policy(args) => tokio_main(policy::run(args)),
         Command::Forecast(command) => forecast_main(command),
+        Command::Eval(args) => eval::run(*args),
         #[cfg(feature = "torch")]
         Command::Train(args) => train::run(*args),
         #[cfg(feature = "torch")]

@@ -108,7 +108,12 @@ impl GrpcServer {
         let server = Server::builder()
             .layer(stack)
             .add_routes(routes)
-            .serve_with_incoming_shutdown(tokio_stream::wrappers::TcpListenerStream::new(self.listener), signal);
+            .serve_with_incoming_shutdown(
+                // Without TCP_NODELAY a reply larger than one segment waits for the client's
+                // delayed ACK (40 ms on Linux): measured on a 100-vehicle Rebalance.
+                tonic::transport::server::TcpIncoming::from(self.listener).with_nodelay(Some(true)),
+                signal,
+            );
         let grace = Duration::from_millis(self.settings.shutdown_grace_ms);
         let drain_deadline = async move {
             if draining_rx.await.is_ok() {

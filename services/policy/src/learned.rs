@@ -11,6 +11,23 @@ use std::path::Path;
 use std::sync::{Arc, Mutex, RwLock};
 use tch::Tensor;
 
+thread_local! {
+    static ONE_THREAD: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// libtorch's intra-op thread count is per calling thread (OpenMP); a request runs on
+/// whichever async worker took it, and for a forward pass this small, fanning out to a
+/// thread pool costs more than it saves (the Rebalance bench: p50 0.83 → 0.51 ms), so each worker
+/// runs its passes on itself.
+fn one_torch_thread() {
+    ONE_THREAD.with(|set| {
+        if !set.get() {
+            tch::set_num_threads(1);
+            set.set(true);
+        }
+    });
+}
+
 /// What one learned decision step returns.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LearnedDecision {
@@ -94,6 +111,7 @@ impl LearnedPolicies {
     /// None if no model is loaded under `name`.
     pub fn decide(&self, name: &str, observations: &[&[f32]], forecast: &[f64], explain: bool, seed: u64) -> Option<Result<LearnedDecision, String>> {
         let model = self.models.read().unwrap_or_else(std::sync::PoisonError::into_inner).get(name).cloned()?;
+        one_torch_thread();
         let relative = relative_forecast(forecast);
         let inputs: Vec<f32> = observations.iter().flat_map(|o| agent_input(o, &relative)).collect();
         let n = observations.len() as i64;

@@ -1,0 +1,217 @@
+//! `star eval`: every policy × fleet size × seed on one scenario, and the analogues of the
+//! paper's Table 3 (five metrics, mean ± std over seeds) and Table 6 (CO2 per passenger and
+//! service rate of the learned decoders) as Markdown and CSV, with a bar chart.
+//!
+//! Learned policies load `CHECKPOINTS/KIND` (`star` defaults to the shipped checkpoint); the
+//! agent network is shared across vehicles, so one checkpoint serves every fleet size.
+use crate::sim::SimArgs;
+use anyhow::Context as _;
+use plotters::prelude::*;
+use star_sumo_bridge::metrics::Metrics;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, clap::Args)]
+pub struct EvalArgs {
+    /// Policies to compare.
+    #[arg(long, value_delimiter = ',', default_value = "none,ha,gr,dqn,qmix,star")]
+    pub policies: Vec<String>,
+    /// Fleet sizes.
+    #[arg(long, value_delimiter = ',', default_value = "5,10,100")]
+    pub fleets: Vec<usize>,
+    /// Seeds per policy and fleet size (seeds SEED-BASE .. SEED-BASE + SEEDS − 1).
+    #[arg(long, default_value_t = 10)]
+    pub seeds: u64,
+    /// First seed; keep it away from the training episodes' seeds.
+    #[arg(long, default_value_t = 1000)]
+    pub seed_base: u64,
+    /// Directory of learned checkpoints, one stem per kind (DIR/star, DIR/qmix, DIR/dqn).
+    #[arg(long)]
+    pub checkpoints: Option<PathBuf>,
+    /// The scenario and its settings (--policy, --fleet and --seed are set per run; --out is
+    /// the evaluation's directory).
+    #[command(flatten)]
+    pub sim: SimArgs,
+}
+
+const METRICS: [(&str, &str); 5] = [
+    ("co2_per_passenger_kg", "CO2 / passenger (kg)"),
+    ("service_rate", "service rate"),
+    ("average_travel_distance_km", "distance / vehicle (km)"),
+    ("average_travel_delay_s", "travel delay (s)"),
+    ("average_waiting_time_s", "waiting time (s)"),
+];
+
+fn metric(m: &Metrics, name: &str) -> Option<f64> {
+    match name {
+        "co2_per_passenger_kg" => m.co2_per_passenger_kg,
+        "service_rate" => m.service_rate,
+        "average_travel_distance_km" => Some(m.average_travel_distance_km),
+        "average_travel_delay_s" => m.average_travel_delay_s,
+        "average_waiting_time_s" => m.average_waiting_time_s,
+        _ => None,
+    }
+}
+
+/// Mean and sample standard deviation of the defined values (None without any).
+pub fn mean_std(values: &[Option<f64>]) -> Option<(f64, f64, usize)> {
+    let known: Vec<f64> = values.iter().flatten().copied().collect();
+    if known.is_empty() {
+        return None;
+    }
+    let n = known.len() as f64;
+    let mean = known.iter().sum::<f64>() / n;
+    let var = if known.len() > 1 { known.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0) } else { 0.0 };
+    Some((mean, var.sqrt(), known.len()))
+}
+
+pub fn run(args: EvalArgs) -> anyhow::Result<()> {
+    anyhow::ensure!(args.seeds > 0 && !args.fleets.is_empty() && !args.policies.is_empty(), "need at least one seed, fleet size and policy");
+    for p in &args.policies {
+        anyhow::ensure!(["none", "ha", "random", "gr", "star", "qmix", "dqn"].contains(&p.as_str()), "--policies: unknown policy '{p}'");
+    }
+    std::fs::create_dir_all(&args.sim.out).with_context(|| format!("cannot create {}", args.sim.out.display()))?;
+    let mut results: Vec<(usize, String, Vec<Metrics>)> = Vec::new();
+    let total = args.fleets.len() * args.policies.len() * args.seeds as usize;
+    let started = std::time::Instant::now();
+    let mut done = 0;
+    for &fleet in &args.fleets {
+        for policy in &args.policies {
+            let mut runs = Vec::new();
+            for seed in args.seed_base..args.seed_base + args.seeds {
+                let mut sim = args.sim.clone();
+                sim.fleet = fleet;
+                sim.policy = policy.clone();
+                sim.seed = seed;
+                sim.out = args.sim.out.join(format!("fleet-{fleet}")).join(policy).join(format!("seed-{seed}"));
+                sim.policy_checkpoint = match (&args.checkpoints, policy.as_str()) {
+                    (Some(dir), "star" | "qmix" | "dqn") => Some(dir.join(policy)),
+                    _ => args.sim.policy_checkpoint.clone().filter(|_| policy == &args.sim.policy),
+                };
+                done += 1;
+                println!("== run {done}/{total}: fleet {fleet}, policy {policy}, seed {seed} ({:.0} s elapsed)", started.elapsed().as_secs_f64());
+                let report = crate::sim::simulate(sim, None).with_context(|| format!("fleet {fleet}, policy {policy}, seed {seed}"))?.context("no report")?;
+                runs.push(report.metrics);
+            }
+            results.push((fleet, policy.clone(), runs));
+        }
+    }
+    write_tables(&args.sim.out, &results, args.seeds)?;
+    write_bars(&args.sim.out.join("eval.svg"), &results)?;
+    println!("{}", std::fs::read_to_string(args.sim.out.join("table3.md"))?);
+    println!("tables: {0}/table3.md, {0}/table6.md (and .csv); chart: {0}/eval.svg", args.sim.out.display());
+    Ok(())
+}
+
+fn write_tables(out: &Path, results: &[(usize, String, Vec<Metrics>)], seeds: u64) -> anyhow::Result<()> {
+    let cell = |runs: &[Metrics], name: &str| {
+        mean_std(&runs.iter().map(|m| metric(m, name)).collect::<Vec<_>>()).map_or("—".to_owned(), |(m, s, _)| format!("{m:.3} ± {s:.3}"))
+    };
+    let mut md = format!("Mean ± standard deviation over {seeds} seeds.\n\n| fleet | policy |");
+    let mut csv = String::from("fleet,policy,metric,mean,std,runs\n");
+    for (_, title) in METRICS {
+        write!(md, " {title} |")?;
+    }
+    md.push_str("\n|---|---|");
+    md.push_str(&"---|".repeat(METRICS.len()));
+    md.push('\n');
+    for (fleet, policy, runs) in results {
+        write!(md, "| {fleet} | {policy} |")?;
+        for (name, _) in METRICS {
+            write!(md, " {} |", cell(runs, name))?;
+            if let Some((m, s, n)) = mean_std(&runs.iter().map(|r| metric(r, name)).collect::<Vec<_>>()) {
+                writeln!(csv, "{fleet},{policy},{name},{m:.6},{s:.6},{n}")?;
+            }
+        }
+        md.push('\n');
+    }
+    std::fs::write(out.join("table3.md"), md)?;
+    std::fs::write(out.join("table3.csv"), &csv)?;
+    let mut md6 = String::from("Decoder ablations (TD3 is not implemented).\n\n| fleet | decoder | CO2 / passenger (kg) | service rate |\n|---|---|---|---|\n");
+    for (fleet, policy, runs) in results.iter().filter(|(_, p, _)| ["dqn", "qmix", "star"].contains(&p.as_str())) {
+        writeln!(md6, "| {fleet} | {} | {} | {} |", policy.to_uppercase(), cell(runs, "co2_per_passenger_kg"), cell(runs, "service_rate"))?;
+    }
+    std::fs::write(out.join("table6.md"), md6)?;
+    let csv6: String = csv
+        .lines()
+        .filter(|l| l.starts_with("fleet") || (["dqn", "qmix", "star"].iter().any(|p| l.contains(&format!(",{p},"))) && (l.contains("co2_per") || l.contains("service_rate"))))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    std::fs::write(out.join("table6.csv"), csv6)?;
+    Ok(())
+}
+
+/// CO2 per passenger and service rate per policy, grouped by fleet size, with ±1 std bars.
+fn write_bars(path: &Path, results: &[(usize, String, Vec<Metrics>)]) -> anyhow::Result<()> {
+    let root = SVGBackend::new(path, (1000, 700)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let panels = root.split_evenly((2, 1));
+    let groups: Vec<usize> = results.iter().map(|(f, _, _)| *f).fold(Vec::new(), |mut v, f| {
+        if !v.contains(&f) {
+            v.push(f);
+        }
+        v
+    });
+    let policies: Vec<&str> = results.iter().map(|(_, p, _)| p.as_str()).fold(Vec::new(), |mut v, p| {
+        if !v.contains(&p) {
+            v.push(p);
+        }
+        v
+    });
+    for ((name, title), area) in [("co2_per_passenger_kg", "CO2 per passenger (kg)"), ("service_rate", "service rate")].into_iter().zip(panels) {
+        let bars: Vec<(usize, usize, f64, f64)> = results
+            .iter()
+            .filter_map(|(f, p, runs)| {
+                let (m, s, _) = mean_std(&runs.iter().map(|r| metric(r, name)).collect::<Vec<_>>())?;
+                Some((groups.iter().position(|g| g == f)?, policies.iter().position(|q| q == p)?, m, s))
+            })
+            .collect();
+        let top = bars.iter().map(|(_, _, m, s)| m + s).fold(0.0, f64::max).max(1e-3) * 1.1;
+        let width = policies.len() as f64 + 1.0;
+        let mut chart = ChartBuilder::on(&area)
+            .caption(title, ("sans-serif", 18))
+            .margin(10)
+            .x_label_area_size(30)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..width * groups.len() as f64, 0.0..top)?;
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(groups.len() * 2)
+            .x_label_formatter(&|x| {
+                let g = (*x / width).floor() as usize;
+                groups.get(g).map_or(String::new(), |f| format!("fleet {f}"))
+            })
+            .draw()?;
+        for (g, p, m, s) in &bars {
+            let x0 = *g as f64 * width + *p as f64 + 0.5;
+            let color = Palette99::pick(*p).to_rgba();
+            chart.draw_series(std::iter::once(Rectangle::new([(x0, 0.0), (x0 + 0.8, *m)], color.filled())))?;
+            chart.draw_series(std::iter::once(PathElement::new(vec![(x0 + 0.4, (m - s).max(0.0)), (x0 + 0.4, m + s)], BLACK)))?;
+        }
+        for (p, policy) in policies.iter().enumerate() {
+            let color = Palette99::pick(p).to_rgba();
+            chart
+                .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())?
+                .label(*policy)
+                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 10, y + 5)], color.filled()));
+        }
+        chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+    }
+    root.present()?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mean_and_sample_std_skip_undefined_runs() {
+        let (m, s, n) = mean_std(&[Some(1.0), None, Some(3.0)]).unwrap();
+        assert_eq!((m, n), (2.0, 2));
+        assert!((s - std::f64::consts::SQRT_2).abs() < 1e-12);
+        assert_eq!(mean_std(&[None]), None);
+        assert_eq!(mean_std(&[Some(4.0)]), Some((4.0, 0.0, 1)));
+    }
+}
