@@ -1,0 +1,45 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<routes>
+    <person id="req0" depart="28811.35" departPos="188.45"><ride from="E7D7" to="B1A1" lines="taxi"/></person>
+    <person id="req1" depart="28895.87" departPos="130.47"><ride from="B4C4" to="A3A2" lines="taxi"/></person>
+    <person id="req2" depart="28908.31" departPos="90.87"><ride from="A4B4" to="D1D2" lines="taxi"/></person>
+    <person id="req3" depart="29077.72" departPos="21.31"><ride from="C1C0" to="C7D7" lines="taxi"/></person>
+    <person id="req4" depart="29086.33" departPos="58.49"><ride from="A5A6" to="E7D7" lines="taxi"/></person>
+    <person id="req5" depart="29141.34" departPos="156.19"><ride from="B0A0" to="B7A7" lines="taxi"/></person>
+    <person id="req6" depart="29363.68" departPos="64.08"><ride from="A0B0" to="E4E3" lines="taxi"/></person>
+    <person id="req7" depart="29416.15" departPos="69.60"><ride from="A1A0" to="D0C0" lines="taxi"/></person>
+    <person id="req8" depart="29431.41" departPos="41.33"><ride from="E2E3" to="C0B0" lines="taxi"/></person>
+    <person id="req9" depart="29488.16" departPos="117.70"><ride from="E3D3" to="A1A2" lines="taxi"/></person>
+    <person id="req10" depart="29522.35" departPos="253.20"><ride from="D0E0" to="A2A3" lines="taxi"/></person>
+    <person id="req11" depart="29575.48" departPos="181.28"><ride from="D4E4" to="A7A6" lines="taxi"/></person>
+    <person id="req12" depart="29583.52" departPos="75.00"><ride from="C5B5" to="E5E6" lines="taxi"/></person>
+    <person id="req13" depart="29593.85" departPos="26.21"><ride from="D1D2" to="A7A6" lines="taxi"/></person>
+    <person id="req14" depart="29638.66" departPos="0.00"><ride from="A2A1" to="E3D3" lines="taxi"/></person>
+    <person id="req15" depart="29678.58" departPos="1.40"><ride from="E1D1" to="B1B2" lines="taxi"/></person>
+    <person id="req16" depart="29718.21" departPos="253.20"><ride from="E7D7" to="D0E0" lines="taxi"/></person>
+    <person id="req17" depart="29732.41" departPos="41.04"><ride from="A5A4" to="C6C5" lines="taxi"/></person>
+    <person id="req18" depart="29741.21" departPos="15.59"><ride from="A4A3" to="C2C1" lines="taxi"/></person>
+    <person id="req19" depart="29743.30" departPos="206.24"><ride from="D4E4" to="B2B3" lines="taxi"/></person>
+    <person id="req20" depart="29789.16" departPos="128.34"><ride from="D4E4" to="C0B0" lines="taxi"/></person>
+    <person id="req21" depart="29831.16" departPos="69.60"><ride from="E6E7" to="B0A0" lines="taxi"/></person>
+    <person id="req22" depart="29884.10" departPos="91.78"><ride from="E7D7" to="C7C6" lines="taxi"/></person>
+    <person id="req23" depart="29956.77" departPos="27.61"><ride from="E1E2" to="B5A5" lines="taxi"/></person>
+    <person id="req24" depart="30011.62" departPos="63.60"><ride from="E7D7" to="D0D1" lines="taxi"/></person>
+    <person id="req25" depart="30019.26" departPos="28.97"><ride from="D3C3" to="A3A2" lines="taxi"/></person>
+    <person id="req26" depart="30058.46" departPos="39.76"><ride from="B6B7" to="E5E6" lines="taxi"/></person>
+    <person id="req27" depart="30152.39" departPos="58.61"><ride from="E3D3" to="A0B0" lines="taxi"/></person>
+    <person id="req28" depart="30173.69" departPos="39.15"><ride from="A3A2" to="E2E3" lines="taxi"/></person>
+    <person id="req29" depart="30176.18" departPos="238.20"><ride from="C6D6" to="E1E2" lines="taxi"/></person>
+    <person id="req30" depart="30187.00" departPos="26.24"><ride from="B5B6" to="E3E2" lines="taxi"/></person>
+    <person id="req31" depart="30246.81" departPos="95.00"><ride from="E7D7" to="D1D2" lines="taxi"/></person>
+    <person id="req32" depart="30292.17" departPos="68.71"><ride from="E4E5" to="A6B6" lines="taxi"/></person>
+    <person id="req33" depart="30303.13" departPos="4.08"><ride from="A2A1" to="D0D1" lines="taxi"/></person>
+    <person id="req34" depart="30382.40" departPos="83.29"><ride from="D1C1" to="B7C7" lines="taxi"/></person>
+    <person id="req35" depart="30385.28" departPos="34.30"><ride from="C0B0" to="E5E4" lines="taxi"/></person>
+    <person id="req36" depart="30398.75" departPos="55.67"><ride from="B0B1" to="E4E3" lines="taxi"/></person>
+    <person id="req37" depart="30445.16" departPos="131.27"><ride from="D2E2" to="D7C7" lines="taxi"/></person>
+    <person id="req38" depart="30483.77" departPos="0.00"><ride from="E5E6" to="B4B5" lines="taxi"/></person>
+    <person id="req39" depart="30490.17" departPos="144.05"><ride from="D4E4" to="A0B0" lines="taxi"/></person>
+    <person id="req40" depart="30525.72" departPos="54.86"><ride from="E0E1" to="B5B6" lines="taxi"/></person>
+    <person id="req41" depart="30542.63" departPos="221.81"><ride from="A4B4" to="E5E4" lines="taxi"/></person>
+</routes>
