@@ -1,10 +1,17 @@
 #!/usr/bin/env bash
 # The run command of the README: installs SUMO (and cmake/libclang for HiGHS) if missing, builds, runs `star sim` on the
-# built-in default scenario (extra arguments go to `star sim`).
+# built-in default scenario (extra arguments go to `star sim`). STAR_FEATURES=torch also
+# fetches libtorch and builds the learned policies (--policy star|qmix|dqn).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
-scripts/bootstrap.sh sumo build-deps
+FEATURES=()
+if [ -n "${STAR_FEATURES:-}" ]; then
+    FEATURES=(--features "$STAR_FEATURES")
+    scripts/bootstrap.sh sumo libtorch build-deps
+else
+    scripts/bootstrap.sh sumo build-deps
+fi
 # shellcheck source=/dev/null
 source .star-env
-cargo run --release --locked --bin star -- sim "$@"
+cargo run --release --locked "${FEATURES[@]}" --bin star -- sim "$@"
