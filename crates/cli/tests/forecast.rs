@@ -27,9 +27,14 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         "--net", net.to_str().unwrap(), "--out", stem.to_str().unwrap(),
     ]);
     assert!(report.contains("3 days"), "{report}");
+    let table = std::fs::read_to_string(stem.with_extension("errors.md")).unwrap();
     for row in ["STGCN", "last value", "historical average", "linear AR(3)"] {
-        assert!(report.lines().any(|l| l.starts_with(row)), "no {row} row: {report}");
+        assert!(report.contains(&format!("| {row} |")) && table.contains(&format!("| {row} |")), "no {row} row: {report}");
     }
+    let errors: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(stem.with_extension("errors.json")).unwrap()).unwrap();
+    assert_eq!(errors["errors"].as_array().unwrap().len(), 4);
+    assert!(errors["errors"][0]["mae"].as_f64().unwrap() > 0.0);
+    assert!(stem.with_extension("curve.svg").is_file(), "the learning curve is drawn");
     assert!(stem.with_extension("safetensors").is_file() && stem.with_extension("json").is_file());
 
     // The service starts with that checkpoint and says where it listens.
