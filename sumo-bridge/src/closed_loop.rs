@@ -21,7 +21,7 @@ use anyhow::Context as _;
 use star_domain as d;
 use star_events::EventBus;
 use star_proto::pb;
-use star_policy::observation::{ObservationFrame, ObservationParams};
+use star_policy::observation::{ObservationFrame, ObservationParams, OpenRequest};
 use star_roadnet::{EdgeIdx, LazyTravelTimes, Regions, RoadNetwork};
 use star_storage::{RunInfo, Store};
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
@@ -523,7 +523,7 @@ impl<'a> Episode<'a> {
     }
 
     /// o_v as the policy service defines it ([`star_policy::observation`]).
-    fn observation(&self, now_s: f64, v: usize, position: &d::Position, open: &[&d::Request]) -> d::Observation {
+    fn observation(&self, now_s: f64, v: usize, position: &d::Position, open: &[OpenRequest]) -> d::Observation {
         let params = &self.cfg.params;
         let taxi = &self.taxis[v];
         let onboard = self.active().filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some()).count() as u32;
@@ -847,7 +847,10 @@ async fn decision_step(
         })
         .collect();
     let observations: Vec<d::Observation> =
-        idle.iter().map(|v| ep.observation(now_s, *v, positions[*v].as_ref().expect("located"), &open_refs)).collect();
+        {
+            let open = ep.frame.prepare(&open_refs);
+            idle.iter().map(|v| ep.observation(now_s, *v, positions[*v].as_ref().expect("located"), &open)).collect()
+        };
     let history_from = ep.volumes.len().saturating_sub(cfg.params.history_steps as usize);
     let mut recent: Vec<d::RegionVolumes> = ep.volumes[history_from..].to_vec();
     recent.push(h_t.clone());

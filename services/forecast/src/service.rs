@@ -107,6 +107,9 @@ pub const MAX_BATCH: usize = 64;
 /// A checkpoint swap is a job in the same queue, so requests before it finish on the old
 /// model, those after it run on the new one, and none is dropped.
 fn model_worker(regions: usize, history: usize, jobs: std::sync::mpsc::Receiver<Job>) {
+    // libtorch's intra-op thread count is per thread (OpenMP). On this model a second thread
+    // costs more in hand-off than it saves (Predict p99 at 16 clients: 5.6 → 3.3 ms).
+    tch::set_num_threads(1);
     let mut model: Option<Box<LoadedModel>> = None;
     let mut batch: Vec<(Vec<f32>, tokio::sync::oneshot::Sender<WorkerReply>)> = Vec::with_capacity(MAX_BATCH);
     while let Ok(first) = jobs.recv() {

@@ -78,9 +78,34 @@ fn main() {
         seed: 1,
         recent_volumes: vec![],
     };
+    // In process, without gRPC: where a learned decision's time goes.
+    let in_process = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions)).with_learned(Arc::clone(&learned));
+    for policy in ["none", "star"] {
+        let q = query(policy);
+        let samples: Vec<Duration> = (0..500)
+            .map(|_| {
+                let t = Instant::now();
+                let _ = in_process.rebalance(&q).unwrap();
+                t.elapsed()
+            })
+            .collect();
+        let (p50, p99) = percentiles(samples);
+        println!("{:<34} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms", format!("in process {policy}, 100 vehicles"));
+    }
+    let q = query("star");
+    let samples: Vec<Duration> = (0..500)
+        .map(|_| {
+            let t = Instant::now();
+            let _ = in_process.observations(&q).unwrap();
+            t.elapsed()
+        })
+        .collect();
+    let (p50, p99) = percentiles(samples);
+    println!("{:<34} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms", "  of which observations");
+
     let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build().unwrap();
     rt.block_on(async {
-        let rebalancer = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions)).with_learned(learned);
+        let rebalancer = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions)).with_learned(Arc::clone(&learned));
         let routes = tonic::service::Routes::new(PolicyService::new(Arc::new(rebalancer)).into_server());
         let settings = star_runtime::ServerSettings { max_concurrent_requests: 1024, ..star_runtime::ServerSettings::default() };
         let server = star_runtime::spawn_test_server(routes, &[SERVICE_NAME], settings).await.unwrap();

@@ -185,7 +185,7 @@ impl Rebalancer {
     pub fn observations(&self, query: &d::RebalanceQuery) -> Result<Vec<d::Observation>, Status> {
         let dim = observation::observation_dim(self.observation_params.nearest_requests);
         if query.observations.is_empty() {
-            let open: Vec<&d::Request> = query.open_requests.iter().collect();
+            let open = self.frame.prepare(&query.open_requests.iter().collect::<Vec<_>>());
             return Ok(query
                 .vehicles
                 .iter()

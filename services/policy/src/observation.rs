@@ -35,6 +35,14 @@ impl Default for ObservationParams {
     }
 }
 
+/// An open request as observations need it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OpenRequest {
+    pub request_time_s: f64,
+    pub pickup: Point,
+    pub dropoff: Point,
+}
+
 /// A network's frame for observations: the bounding box of its routable edges' midpoints.
 #[derive(Debug, Clone)]
 pub struct ObservationFrame {
@@ -64,6 +72,15 @@ impl ObservationFrame {
         (((p.x - self.lo.x) / span(self.lo.x, self.hi.x)) as f32, ((p.y - self.lo.y) / span(self.lo.y, self.hi.y)) as f32)
     }
 
+    /// The open requests' pickup and drop-off points, once per decision step rather than once
+    /// per vehicle (a midpoint walks the edge's shape).
+    pub fn prepare(&self, open: &[&d::Request]) -> Vec<OpenRequest> {
+        open.iter()
+            .map(|r| OpenRequest { request_time_s: r.request_time_s, pickup: self.point_of(&r.pickup), dropoff: self.point_of(&r.dropoff) })
+            .collect()
+    }
+
+    #[allow(clippy::too_many_arguments)]
     pub fn observe(
         &self,
         params: &ObservationParams,
@@ -72,30 +89,69 @@ impl ObservationFrame {
         position: &d::Position,
         idle_time_s: f64,
         onboard: u32,
-        open: &[&d::Request],
+        open: &[OpenRequest],
     ) -> d::Observation {
         let here = self.point_of(position);
         let (x, y) = self.normalised(here);
         let mut features = Vec::with_capacity(observation_dim(params.nearest_requests));
         features.extend([x, y, (idle_time_s / params.idle_threshold_s) as f32, onboard as f32]);
-        let mut nearest: Vec<(f64, &d::Request)> = open
-            .iter()
-            .map(|r| {
-                let p = self.point_of(&r.pickup);
-                ((p.x - here.x).hypot(p.y - here.y), *r)
-            })
-            .collect();
-        nearest.sort_by(|a, b| a.0.total_cmp(&b.0));
+        // Nearest first, ties in request order: the first k of a stable sort, without sorting all.
+        let mut nearest: Vec<(f64, usize, &OpenRequest)> =
+            open.iter().enumerate().map(|(i, r)| ((r.pickup.x - here.x).hypot(r.pickup.y - here.y), i, r)).collect();
+        let order = |a: &(f64, usize, &OpenRequest), b: &(f64, usize, &OpenRequest)| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1));
+        let k = params.nearest_requests.min(nearest.len());
+        if k > 0 && k < nearest.len() {
+            nearest.select_nth_unstable_by(k - 1, order);
+        }
+        nearest[..k].sort_by(order);
         for i in 0..params.nearest_requests {
-            match nearest.get(i) {
-                Some((_, r)) => {
-                    let (px, py) = self.normalised(self.point_of(&r.pickup));
-                    let (dx, dy) = self.normalised(self.point_of(&r.dropoff));
+            match nearest.get(i).filter(|_| i < k) {
+                Some((_, _, r)) => {
+                    let (px, py) = self.normalised(r.pickup);
+                    let (dx, dy) = self.normalised(r.dropoff);
                     features.extend([((now_s - r.request_time_s) / params.max_wait_s) as f32, px, py, dx, dy]);
                 }
                 None => features.extend([0.0; REQUEST_FEATURES]),
             }
         }
         d::Observation { vehicle: vehicle.clone(), features }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn net() -> Arc<RoadNetwork> {
+        // Two edges of a line: a (0,0)→(100,0) and b (100,0)→(200,0), both ways.
+        let xml = r#"<net>
+  <edge id="a" from="j0" to="j1"><lane id="a_0" index="0" speed="10" length="100" shape="0,0 100,0"/></edge>
+  <edge id="b" from="j1" to="j2"><lane id="b_0" index="0" speed="10" length="100" shape="100,0 200,0"/></edge>
+  <edge id="-b" from="j2" to="j1"><lane id="-b_0" index="0" speed="10" length="100" shape="200,0 100,0"/></edge>
+  <edge id="-a" from="j1" to="j0"><lane id="-a_0" index="0" speed="10" length="100" shape="100,0 0,0"/></edge>
+  <junction id="j0" type="priority" x="0" y="0"/><junction id="j1" type="priority" x="100" y="0"/><junction id="j2" type="priority" x="200" y="0"/>
+  <connection from="a" to="b" fromLane="0" toLane="0"/><connection from="b" to="-b" fromLane="0" toLane="0"/>
+  <connection from="-b" to="-a" fromLane="0" toLane="0"/><connection from="-a" to="a" fromLane="0" toLane="0"/>
+</net>"#;
+        Arc::new(RoadNetwork::from_xml("line", xml, star_roadnet::VehicleClass::TAXI).unwrap())
+    }
+
+    fn request(id: &str, t: f64, pickup: &str, dropoff: &str) -> d::Request {
+        d::Request { id: d::RequestId(id.into()), request_time_s: t, pickup: d::Position::new(pickup, 1.0), dropoff: d::Position::new(dropoff, 1.0), passengers: 1 }
+    }
+
+    #[test]
+    fn observation_lists_the_nearest_requests_first_and_pads_the_rest() {
+        let frame = ObservationFrame::new(net());
+        let params = ObservationParams { idle_threshold_s: 100.0, max_wait_s: 200.0, nearest_requests: 3 };
+        let open = [request("far", 0.0, "b", "a"), request("near", 50.0, "a", "b")];
+        let prepared = frame.prepare(&open.iter().collect::<Vec<_>>());
+        let o = frame.observe(&params, 100.0, &d::VehicleId("v".into()), &d::Position::new("a", 1.0), 50.0, 2, &prepared);
+        assert_eq!(o.features.len(), observation_dim(3));
+        // Midpoints: a at x = 50, b at x = 150; the bounding box spans 50..150.
+        assert_eq!(&o.features[..4], &[0.0, 0.0, 0.5, 2.0]);
+        assert_eq!(&o.features[4..9], &[0.25, 0.0, 0.0, 1.0, 0.0], "the request at the vehicle's edge comes first");
+        assert_eq!(&o.features[9..14], &[0.5, 1.0, 0.0, 0.0, 0.0]);
+        assert_eq!(&o.features[14..], &[0.0; 5], "a missing third request is zeros");
     }
 }
