@@ -71,6 +71,9 @@ pub struct LoopConfig {
     pub idle_reward_gamma_per_s: f64,
     /// δ of r_idle, seconds: idling shorter than this is rewarded, longer penalised.
     pub idle_reward_delta_s: f64,
+    /// Ask the policy to explain its decisions and record the STAR attention weights
+    /// ([`RunReport::attention`]).
+    pub explain: bool,
 }
 
 impl LoopConfig {
@@ -87,6 +90,7 @@ impl LoopConfig {
             live_travel_times: true,
             idle_reward_gamma_per_s: 1.0 / 60.0,
             idle_reward_delta_s: delta,
+            explain: false,
         }
     }
 }
@@ -190,6 +194,25 @@ pub struct RunReport {
     /// Every served passenger's measured wait and ride, for checks against W and T.
     #[serde(skip)]
     pub trips: Vec<(String, ServedTrip)>,
+    /// With `LoopConfig::explain` and a policy that has attention: one record per decision.
+    #[serde(skip)]
+    pub attention: Vec<AttentionRecord>,
+}
+
+/// One vehicle's STAR attention weight at a decision step, with what the paper relates it to
+/// (its Fig. 5): the congestion of the vehicle's region and its distance to the nearest open
+/// request.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct AttentionRecord {
+    pub step: u64,
+    pub vehicle: String,
+    /// α_v × the number of agents deciding: 1 is a uniform share.
+    pub relative_weight: f64,
+    pub agents: usize,
+    /// ĥ of the vehicle's region over the mean ĥ.
+    pub relative_congestion: f64,
+    /// Straight-line distance to the nearest open request's pickup, metres (None: no request).
+    pub nearest_request_m: Option<f64>,
 }
 
 const FLEET_VARIABLES: [u8; 6] =
@@ -288,6 +311,7 @@ struct Episode<'a> {
     sequence: u64,
     events: Vec<d::Event>,
     steps: Vec<StepRecord>,
+    attention: Vec<AttentionRecord>,
     timing: LoopTiming,
     dispatch_failures: u64,
     rejected_still_in_sumo: HashSet<String>,
@@ -342,6 +366,7 @@ impl<'a> Episode<'a> {
             sequence: 0,
             events: Vec::new(),
             steps: Vec::new(),
+            attention: Vec::new(),
             timing: LoopTiming::default(),
             dispatch_failures: 0,
             rejected_still_in_sumo: HashSet::new(),
@@ -718,6 +743,7 @@ pub async fn run_episode(
         dispatch_failures: episode.dispatch_failures,
         rejected_still_in_sumo: episode.rejected_still_in_sumo.len() as u64,
         steps: std::mem::take(&mut episode.steps),
+        attention: std::mem::take(&mut episode.attention),
         trips: served,
     })
 }
@@ -875,7 +901,7 @@ async fn decision_step(
             open_requests: still_open.clone(),
             observations: observations.clone(),
             forecast: forecast.clone(),
-            explain: false,
+            explain: cfg.explain,
             seed: cfg.seed.wrapping_mul(1_000_003).wrapping_add(step),
             recent_volumes: recent.clone(),
         };
@@ -887,7 +913,31 @@ async fn decision_step(
             .into_inner();
         let plan = d::RebalancePlan::try_from(plan).map_err(|e| anyhow::anyhow!("the policy answered an invalid plan: {e}"))?;
         let mut decided = Vec::new();
+        let state_forecast = forecast.as_ref().map_or(&h_t.volumes, |f| &f.volumes);
+        let mean_forecast = state_forecast.iter().sum::<f64>() / state_forecast.len().max(1) as f64;
         for decision in &plan.decisions {
+            if let (Some(alpha), Some(&v)) = (decision.attention_weight, ep.taxi_index.get(decision.vehicle.as_str()))
+                && let Some(position) = positions[v].as_ref()
+            {
+                let here = ep.frame.point_of(position);
+                let region = ep.inputs.net.edge_idx(position.edge.as_str()).ok().and_then(|e| ep.inputs.regions.of_edge(e));
+                let congestion = region.map_or(f64::NAN, |r| state_forecast[r.0 as usize] / (mean_forecast + 1e-9));
+                let nearest = still_open
+                    .iter()
+                    .map(|r| {
+                        let p = ep.frame.point_of(&r.pickup);
+                        (p.x - here.x).hypot(p.y - here.y)
+                    })
+                    .min_by(f64::total_cmp);
+                ep.attention.push(AttentionRecord {
+                    step,
+                    vehicle: decision.vehicle.as_str().to_owned(),
+                    relative_weight: f64::from(alpha) * plan.decisions.len() as f64,
+                    agents: plan.decisions.len(),
+                    relative_congestion: congestion,
+                    nearest_request_m: nearest,
+                });
+            }
             let Some(&v) = ep.taxi_index.get(decision.vehicle.as_str()) else { continue };
             actions.push(d::AgentAction { vehicle: decision.vehicle.clone(), region: decision.target_region });
             decided.push((decision.vehicle.clone(), decision.target_region, decision.target_edge.clone()));

@@ -83,6 +83,8 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                 sim.fleet = fleet;
                 sim.policy = policy.clone();
                 sim.seed = seed;
+                // STAR's runs also record its attention weights (the paper's Fig. 5).
+                sim.explain = policy == "star";
                 sim.out = args.sim.out.join(format!("fleet-{fleet}")).join(policy).join(format!("seed-{seed}"));
                 sim.policy_checkpoint = match (&args.checkpoints, policy.as_str()) {
                     (Some(dir), "star" | "qmix" | "dqn") => Some(dir.join(policy)),

@@ -90,3 +90,22 @@ pub fn write_panels_svg(path: &Path, title: &str, x_desc: &str, panels: &[(&str,
     root.present()?;
     Ok(())
 }
+
+/// Writes an SVG of scatter panels side by side, y shared in meaning (each panel its own axes).
+pub fn write_scatter_panels_svg(path: &Path, title: &str, panels: &[(&str, Vec<(f64, f64)>)]) -> anyhow::Result<()> {
+    let root = SVGBackend::new(path, (500 * panels.len().max(1) as u32, 450)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let root = root.titled(title, ("sans-serif", 16))?;
+    for ((name, points), area) in panels.iter().zip(root.split_evenly((1, panels.len().max(1)))) {
+        let range = |pick: fn(&(f64, f64)) -> f64| {
+            let (lo, hi) = points.iter().map(pick).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+            if lo.is_finite() { (lo - (hi - lo).max(1e-3) * 0.05, hi + (hi - lo).max(1e-3) * 0.05) } else { (0.0, 1.0) }
+        };
+        let ((x0, x1), (y0, y1)) = (range(|p| p.0), range(|p| p.1));
+        let mut chart = ChartBuilder::on(&area).margin(10).x_label_area_size(40).y_label_area_size(50).build_cartesian_2d(x0..x1, y0..y1)?;
+        chart.configure_mesh().x_desc(*name).y_desc("relative attention weight").draw()?;
+        chart.draw_series(points.iter().map(|(x, y)| Circle::new((*x, *y), 2, BLUE.mix(0.5).filled())))?;
+    }
+    root.present()?;
+    Ok(())
+}

@@ -103,6 +103,10 @@ pub struct SimArgs {
     /// Plan with free-flow travel times instead of SUMO's live ones.
     #[arg(long)]
     pub free_flow: bool,
+    /// Ask the policy to explain its decisions: with `star`, writes the attention weights
+    /// against congestion and distance to the nearest request (attention.csv, attention.svg).
+    #[arg(long)]
+    pub explain: bool,
     /// Run bare SUMO on the same scenario (its own greedy taxi dispatch, no TraCI) and report
     /// its wall time: the baseline of the bridge's overhead.
     #[arg(long)]
@@ -294,6 +298,25 @@ fn write_outputs(out: &Path, report: &RunReport) -> anyhow::Result<()> {
     std::fs::write(out.join("trips.csv"), trips)?;
     let title = format!("{} — policy {}, seed {}", report.scenario, report.policy, report.seed);
     crate::plot::write_steps_svg(&out.join("steps.svg"), &report.steps, &title)?;
+    if !report.attention.is_empty() {
+        let mut csv = String::from("step,vehicle,relative_weight,agents,relative_congestion,nearest_request_m\n");
+        for a in &report.attention {
+            let nearest = a.nearest_request_m.map_or(String::new(), |m| format!("{m:.1}"));
+            csv.push_str(&format!("{},{},{:.5},{},{:.5},{nearest}\n", a.step, a.vehicle, a.relative_weight, a.agents, a.relative_congestion));
+        }
+        std::fs::write(out.join("attention.csv"), csv)?;
+        let points = |x: &dyn Fn(&star_sumo_bridge::closed_loop::AttentionRecord) -> Option<f64>| {
+            report.attention.iter().filter(|a| a.agents > 1).filter_map(|a| Some((x(a)?, a.relative_weight))).collect::<Vec<_>>()
+        };
+        crate::plot::write_scatter_panels_svg(
+            &out.join("attention.svg"),
+            &format!("{title}: attention weight × agents (1 = uniform), steps with 2+ agents"),
+            &[
+                ("congestion of the vehicle's region / mean", points(&|a| Some(a.relative_congestion).filter(|c| c.is_finite()))),
+                ("distance to the nearest open request (m)", points(&|a| a.nearest_request_m)),
+            ],
+        )?;
+    }
     Ok(())
 }
 
@@ -376,6 +399,7 @@ pub fn simulate(args: SimArgs, learned: Learned) -> anyhow::Result<Option<RunRep
         cfg.idle_reward_delta_s = args.idle_threshold;
         cfg.dispatch_budget = budget;
         cfg.live_travel_times = !args.free_flow;
+        cfg.explain = args.explain;
         let run = run_id(&args, &inputs.scenario_name);
         println!("run {run}: transitions to {}", redact(&database_url));
         let bar = indicatif::ProgressBar::new((args.end - args.begin) as u64);

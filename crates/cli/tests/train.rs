@@ -38,13 +38,27 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
 
     // The checkpoint drives a simulation; its decisions are logged as transitions.
     let sim_out = dir.path().join("sim");
-    let mut args = vec!["sim", "--policy", "star", "--policy-checkpoint", stem.to_str().unwrap(), "--idle-threshold", "90"];
+    let mut args = vec!["sim", "--policy", "star", "--policy-checkpoint", stem.to_str().unwrap(), "--idle-threshold", "90", "--explain"];
     args.extend(TINY);
     args.extend(["--out", sim_out.to_str().unwrap()]);
     let printed = run(&args);
     assert!(printed.contains("policy star: checkpoint star-grid-5x8-e2-g40"), "{printed}");
     let metrics: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(sim_out.join("metrics.json")).unwrap()).unwrap();
     assert_eq!(metrics["policy"], "star");
+    // --explain: per decision α_v × agents; the weights of one step sum to one.
+    let attention = std::fs::read_to_string(sim_out.join("attention.csv")).unwrap();
+    let mut by_step: std::collections::BTreeMap<u64, (f64, usize)> = Default::default();
+    for line in attention.lines().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let entry = by_step.entry(f[0].parse().unwrap()).or_default();
+        entry.0 += f[2].parse::<f64>().unwrap() / f[3].parse::<f64>().unwrap();
+        entry.1 = f[3].parse().unwrap();
+    }
+    assert!(!by_step.is_empty(), "some decisions were explained: {attention}");
+    for (step, (alpha_sum, _)) in &by_step {
+        assert!((alpha_sum - 1.0).abs() < 1e-3, "step {step}: attention weights sum to {alpha_sum}");
+    }
+    assert!(sim_out.join("attention.svg").is_file());
 
     // A checkpoint of the wrong kind, or none for qmix, is a clear error.
     let mut args = vec!["sim", "--policy", "qmix", "--policy-checkpoint", stem.to_str().unwrap()];

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T20:51:40.880491+00:00 by Eclipse SUMO netgenerate 1.28.0
+<!-- generated on 2026-12-14T21:06:22.116972+00:00 by Eclipse SUMO netgenerate 1.28.0
 <netgenerateConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netgenerateConfiguration.xsd">
 
     <grid_network>
