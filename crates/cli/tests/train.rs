@@ -61,10 +61,11 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
     assert!(sim_out.join("attention.svg").is_file());
 
     // A checkpoint of the wrong kind, or none for qmix, is a clear error.
-    let mut args = vec!["sim", "--policy", "qmix", "--policy-checkpoint", stem.to_str().unwrap()];
+    let refused = dir.path().join("refused");
+    let mut args = vec!["sim", "--policy", "qmix", "--policy-checkpoint", stem.to_str().unwrap(), "--out", refused.to_str().unwrap()];
     args.extend(TINY);
     assert!(fails(&args).contains("a 'star' checkpoint, not 'qmix'"));
-    let mut args = vec!["sim", "--policy", "dqn"];
+    let mut args = vec!["sim", "--policy", "dqn", "--out", refused.to_str().unwrap()];
     args.extend(TINY);
     assert!(fails(&args).contains("--policy-checkpoint"));
 
