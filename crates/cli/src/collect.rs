@@ -40,7 +40,7 @@ pub fn day_args(args: &CollectArgs, day: u32) -> SimArgs {
     sim.seed = args.sim.seed + u64::from(day);
     sim.background_per_hour *= factor;
     sim.out = args.sim.out.join(format!("day-{day:02}"));
-    sim.database_url = Some(args.sim.database_url.clone().unwrap_or_else(|| format!("sqlite://{}", args.sim.out.join("star.sqlite").display())));
+    sim.database_url = Some(args.sim.database_url_or_default());
     sim
 }
 
@@ -68,7 +68,7 @@ pub fn run(args: CollectArgs) -> anyhow::Result<()> {
         );
         crate::sim::run(sim).with_context(|| format!("day {day}"))?;
     }
-    let database = args.sim.database_url.clone().unwrap_or_else(|| format!("sqlite://{}", args.sim.out.join("star.sqlite").display()));
+    let database = args.sim.database_url_or_default();
     println!("{} days in {:.0} s; region volumes in {database}", args.days, started.elapsed().as_secs_f64());
     Ok(())
 }

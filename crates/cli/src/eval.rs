@@ -111,6 +111,7 @@ fn write_tables(out: &Path, results: &[(usize, String, Vec<Metrics>)], seeds: u6
     };
     let mut md = format!("Mean ± standard deviation over {seeds} seeds.\n\n| fleet | policy |");
     let mut csv = String::from("fleet,policy,metric,mean,std,runs\n");
+    let mut csv6 = csv.clone();
     for (_, title) in METRICS {
         write!(md, " {title} |")?;
     }
@@ -122,7 +123,11 @@ fn write_tables(out: &Path, results: &[(usize, String, Vec<Metrics>)], seeds: u6
         for (name, _) in METRICS {
             write!(md, " {} |", cell(runs, name))?;
             if let Some((m, s, n)) = mean_std(&runs.iter().map(|r| metric(r, name)).collect::<Vec<_>>()) {
-                writeln!(csv, "{fleet},{policy},{name},{m:.6},{s:.6},{n}")?;
+                let row = format!("{fleet},{policy},{name},{m:.6},{s:.6},{n}\n");
+                if ["dqn", "qmix", "star"].contains(&policy.as_str()) && ["co2_per_passenger_kg", "service_rate"].contains(&name) {
+                    csv6.push_str(&row);
+                }
+                csv.push_str(&row);
             }
         }
         md.push('\n');
@@ -134,11 +139,6 @@ fn write_tables(out: &Path, results: &[(usize, String, Vec<Metrics>)], seeds: u6
         writeln!(md6, "| {fleet} | {} | {} | {} |", policy.to_uppercase(), cell(runs, "co2_per_passenger_kg"), cell(runs, "service_rate"))?;
     }
     std::fs::write(out.join("table6.md"), md6)?;
-    let csv6: String = csv
-        .lines()
-        .filter(|l| l.starts_with("fleet") || (["dqn", "qmix", "star"].iter().any(|p| l.contains(&format!(",{p},"))) && (l.contains("co2_per") || l.contains("service_rate"))))
-        .map(|l| format!("{l}\n"))
-        .collect();
     std::fs::write(out.join("table6.csv"), csv6)?;
     Ok(())
 }

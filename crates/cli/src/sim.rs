@@ -114,6 +114,11 @@ pub struct SimArgs {
 }
 
 impl SimArgs {
+    /// `--database-url`, else SQLite in `--out`.
+    pub fn database_url_or_default(&self) -> String {
+        self.database_url.clone().unwrap_or_else(|| format!("sqlite://{}", self.out.join("star.sqlite").display()))
+    }
+
     fn validate(&self) -> anyhow::Result<()> {
         anyhow::ensure!(
             self.begin.is_finite() && self.end.is_finite() && 0.0 <= self.begin && self.begin < self.end,
@@ -382,10 +387,7 @@ pub fn simulate(args: SimArgs, learned: Learned) -> anyhow::Result<Option<RunRep
         if let Some(url) = &args.forecast_addr {
             clients = clients.with_forecast(url).await?;
         }
-        let database_url = match &args.database_url {
-            Some(url) => url.clone(),
-            None => format!("sqlite://{}", args.out.join("star.sqlite").display()),
-        };
+        let database_url = args.database_url_or_default();
         let store = Store::connect(&database_url).await?;
         let bus: Arc<dyn EventBus> = match &args.redis_url {
             Some(url) => Arc::new(RedisBus::connect(url, EVENT_STREAM_MAX_LEN).await?),

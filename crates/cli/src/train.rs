@@ -66,10 +66,6 @@ pub struct EpisodeRecord {
     pub learn_s: f64,
 }
 
-fn block_on<T>(future: impl std::future::Future<Output = T>) -> anyhow::Result<T> {
-    Ok(tokio::runtime::Builder::new_current_thread().enable_all().build()?.block_on(future))
-}
-
 pub fn run(args: TrainArgs) -> anyhow::Result<()> {
     let kind = MixerKind::parse(&args.sim.policy)
         .filter(|k| k.policy_name() == args.sim.policy)
@@ -97,11 +93,14 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         learner.load_weights(&checkpoint.vs).map_err(anyhow::Error::msg)?;
     }
     std::fs::create_dir_all(&args.sim.out).with_context(|| format!("cannot create {}", args.sim.out.display()))?;
-    let database_url = args.sim.database_url.clone().unwrap_or_else(|| format!("sqlite://{}", args.sim.out.join("star.sqlite").display()));
+    let database_url = args.sim.database_url_or_default();
     let scenario = match (&args.sim.net, args.sim.grid) {
         (Some(net), _) => net.file_name().map_or_else(|| "network".into(), |n| n.to_string_lossy().into_owned()),
         (None, Some((a, s))) => format!("grid-{a}x{s}"),
-        (None, None) => "grid-8x24".into(),
+        (None, None) => {
+            let grid = star_sumo_bridge::GridSpec::default();
+            format!("grid-{}x{}", grid.avenues, grid.streets)
+        }
     };
     let learned = Arc::new(LearnedPolicies::new(regions, nearest));
     let save = |learner: &Learner, episodes: usize, metrics: serde_json::Value| -> anyhow::Result<String> {
@@ -120,7 +119,10 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         Ok(version)
     };
     save(&learner, 0, serde_json::Value::Null)?;
-    let store = block_on(Store::connect(&database_url))??;
+    // One runtime for every store call: a connection pool stays bound to the runtime it was
+    // opened on (each episode's simulation runs on its own).
+    let store_runtime = tokio::runtime::Builder::new_current_thread().enable_all().build()?;
+    let store = store_runtime.block_on(Store::connect(&database_url))?;
     let observation_len = config.observation_dim as usize;
     let mut records: Vec<EpisodeRecord> = Vec::new();
     let bar = indicatif::ProgressBar::new(args.episodes as u64);
@@ -137,7 +139,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         let report = bar.suspend(|| crate::sim::simulate(sim, Some(Arc::clone(&learned))))?.context("no report")?;
         let simulate_s = started.elapsed().as_secs_f64();
         let run = star_domain::RunId(report.run.clone());
-        let transitions = block_on(store.transitions(&run))??;
+        let transitions = store_runtime.block_on(store.transitions(&run))?;
         let samples = samples_from_run(&transitions, settings.gamma, observation_len).map_err(anyhow::Error::msg)?;
         let sample_count = samples.len();
         learner.push(samples);
