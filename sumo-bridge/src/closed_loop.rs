@@ -241,6 +241,8 @@ struct Taxi {
     /// When the vehicle last reached a rebalancing target: it waits N there before the next
     /// rebalancing (else an idle vehicle would be sent on every step, forever).
     rebalanced_at_s: Option<f64>,
+    /// Passengers picked up since the last decision step (its own reward, for DeepPool).
+    pickups_this_step: u32,
 }
 
 impl Taxi {
@@ -344,6 +346,7 @@ impl<'a> Episode<'a> {
                 idle_since_s: Some(cfg.begin_s),
                 rebalancing_to: None,
                 rebalanced_at_s: None,
+                pickups_this_step: 0,
             })
             .collect();
         let taxi_index = inputs.fleet.iter().enumerate().map(|(i, id)| (id.clone(), i)).collect();
@@ -488,6 +491,7 @@ impl<'a> Episode<'a> {
             return;
         };
         let taxi = &mut self.taxis[v];
+        taxi.pickups_this_step += 1;
         taxi.stops.retain(|s| !(s.request.as_str() == person && s.kind == d::StopKind::Pickup));
         let vehicle = taxi.id.clone();
         self.emit(now_s, d::EventPayload::RequestPickedUp { request: d::RequestId(person.to_owned()), vehicle, wait_s });
@@ -605,6 +609,25 @@ impl<'a> Episode<'a> {
         let service_rate = if self.received == 0 { 0.0 } else { served / self.received as f64 };
         let (w1, w2) = (self.cfg.params.idle_reward_weight, self.cfg.params.service_rate_reward_weight);
         d::Reward { total: w1 * -idle + w2 * service_rate, idle: -idle, service_rate }
+    }
+
+    /// Each vehicle's own reward for the step ending now (see [`d::VehicleReward`]), and the
+    /// pickup counters restarted for the next one.
+    fn vehicle_rewards(&mut self, now_s: f64) -> Vec<d::VehicleReward> {
+        let (w1, w2) = (self.cfg.params.idle_reward_weight, self.cfg.params.service_rate_reward_weight);
+        let (gamma, delta) = (self.cfg.idle_reward_gamma_per_s, self.cfg.idle_reward_delta_s);
+        let mut rewards = Vec::new();
+        for taxi in &mut self.taxis {
+            let idle = match taxi.idle_since_s {
+                Some(_) if taxi.subscribed => -(gamma * (taxi.idle_time_s(now_s) - delta)).tanh(),
+                _ => 0.0,
+            };
+            let pickups = std::mem::take(&mut taxi.pickups_this_step);
+            if idle != 0.0 || pickups > 0 {
+                rewards.push(d::VehicleReward { vehicle: taxi.id.clone(), total: w1 * idle + w2 * f64::from(pickups), idle, pickups });
+            }
+        }
+        rewards
     }
 }
 
@@ -953,6 +976,7 @@ async fn decision_step(
     // 5. Reward, transition, records.
     let t = Instant::now();
     let reward = ep.reward(now_s);
+    let vehicle_rewards = ep.vehicle_rewards(now_s);
     let state = d::GlobalState { forecast: forecast.map_or_else(|| h_t.volumes.clone(), |f| f.volumes), observations };
     if let Some((previous_state, previous_actions)) = ep.previous.take() {
         sinks
@@ -963,6 +987,7 @@ async fn decision_step(
                 state: previous_state,
                 actions: previous_actions,
                 reward,
+                vehicle_rewards,
                 next_state: state.clone(),
             })
             .await?;

@@ -2,7 +2,7 @@
 //! paper's Table 3 (five metrics, mean ± std over seeds) and Table 6 (CO2 per passenger and
 //! service rate of the learned decoders) as Markdown and CSV, with a bar chart.
 //!
-//! Learned policies load `CHECKPOINTS/KIND` (`star` defaults to the shipped checkpoint); the
+//! Learned policies (star, qmix, dqn, td3, deeppool) load `CHECKPOINTS/KIND` (`star` defaults to the shipped checkpoint); the
 //! agent network is shared across vehicles, so one checkpoint serves every fleet size.
 use crate::sim::SimArgs;
 use anyhow::Context as _;
@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, clap::Args)]
 pub struct EvalArgs {
     /// Policies to compare.
-    #[arg(long, value_delimiter = ',', default_value = "none,ha,gr,dqn,qmix,star")]
+    #[arg(long, value_delimiter = ',', default_value = "none,ha,gr,deeppool,dqn,td3,qmix,star")]
     pub policies: Vec<String>,
     /// Fleet sizes.
     #[arg(long, value_delimiter = ',', default_value = "5,10,100")]
@@ -25,7 +25,8 @@ pub struct EvalArgs {
     /// First seed; keep it away from the training episodes' seeds.
     #[arg(long, default_value_t = 1000)]
     pub seed_base: u64,
-    /// Directory of learned checkpoints, one stem per kind (DIR/star, DIR/qmix, DIR/dqn).
+    /// Directory of learned checkpoints, one stem per kind (DIR/star, DIR/qmix, DIR/dqn,
+    /// DIR/td3, DIR/deeppool).
     #[arg(long)]
     pub checkpoints: Option<PathBuf>,
     /// The scenario and its settings (--policy, --fleet and --seed are set per run; --out is
@@ -68,7 +69,10 @@ pub fn mean_std(values: &[Option<f64>]) -> Option<(f64, f64, usize)> {
 pub fn run(args: EvalArgs) -> anyhow::Result<()> {
     anyhow::ensure!(args.seeds > 0 && !args.fleets.is_empty() && !args.policies.is_empty(), "need at least one seed, fleet size and policy");
     for p in &args.policies {
-        anyhow::ensure!(["none", "ha", "random", "gr", "star", "qmix", "dqn"].contains(&p.as_str()), "--policies: unknown policy '{p}'");
+        anyhow::ensure!(
+            ["none", "ha", "random", "gr"].contains(&p.as_str()) || crate::sim::LEARNED_POLICIES.contains(&p.as_str()),
+            "--policies: unknown policy '{p}'"
+        );
     }
     std::fs::create_dir_all(&args.sim.out).with_context(|| format!("cannot create {}", args.sim.out.display()))?;
     let mut results: Vec<(usize, String, Vec<Metrics>)> = Vec::new();
@@ -87,7 +91,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                 sim.explain = policy == "star";
                 sim.out = args.sim.out.join(format!("fleet-{fleet}")).join(policy).join(format!("seed-{seed}"));
                 sim.policy_checkpoint = match (&args.checkpoints, policy.as_str()) {
-                    (Some(dir), "star" | "qmix" | "dqn") => Some(dir.join(policy)),
+                    (Some(dir), learned) if crate::sim::LEARNED_POLICIES.contains(&learned) => Some(dir.join(policy)),
                     _ => args.sim.policy_checkpoint.clone().filter(|_| policy == &args.sim.policy),
                 };
                 done += 1;
@@ -104,6 +108,9 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
     println!("tables: {0}/table3.md, {0}/table6.md (and .csv); chart: {0}/eval.svg", args.sim.out.display());
     Ok(())
 }
+
+/// The decoders of the paper's Table 6.
+const TABLE6_DECODERS: [&str; 4] = ["dqn", "td3", "qmix", "star"];
 
 fn write_tables(out: &Path, results: &[(usize, String, Vec<Metrics>)], seeds: u64) -> anyhow::Result<()> {
     let cell = |runs: &[Metrics], name: &str| {
@@ -124,7 +131,7 @@ fn write_tables(out: &Path, results: &[(usize, String, Vec<Metrics>)], seeds: u6
             write!(md, " {} |", cell(runs, name))?;
             if let Some((m, s, n)) = mean_std(&runs.iter().map(|r| metric(r, name)).collect::<Vec<_>>()) {
                 let row = format!("{fleet},{policy},{name},{m:.6},{s:.6},{n}\n");
-                if ["dqn", "qmix", "star"].contains(&policy.as_str()) && ["co2_per_passenger_kg", "service_rate"].contains(&name) {
+                if TABLE6_DECODERS.contains(&policy.as_str()) && ["co2_per_passenger_kg", "service_rate"].contains(&name) {
                     csv6.push_str(&row);
                 }
                 csv.push_str(&row);
@@ -134,8 +141,8 @@ fn write_tables(out: &Path, results: &[(usize, String, Vec<Metrics>)], seeds: u6
     }
     std::fs::write(out.join("table3.md"), md)?;
     std::fs::write(out.join("table3.csv"), &csv)?;
-    let mut md6 = String::from("Decoder ablations (TD3 is not implemented).\n\n| fleet | decoder | CO2 / passenger (kg) | service rate |\n|---|---|---|---|\n");
-    for (fleet, policy, runs) in results.iter().filter(|(_, p, _)| ["dqn", "qmix", "star"].contains(&p.as_str())) {
+    let mut md6 = String::from("Decoder ablations.\n\n| fleet | decoder | CO2 / passenger (kg) | service rate |\n|---|---|---|---|\n");
+    for (fleet, policy, runs) in results.iter().filter(|(_, p, _)| TABLE6_DECODERS.contains(&p.as_str())) {
         writeln!(md6, "| {fleet} | {} | {} | {} |", policy.to_uppercase(), cell(runs, "co2_per_passenger_kg"), cell(runs, "service_rate"))?;
     }
     std::fs::write(out.join("table6.md"), md6)?;

@@ -38,9 +38,10 @@ pub struct SimArgs {
     #[arg(long, default_value_t = 10)]
     pub fleet: usize,
     /// Rebalancing policy: none, ha, random (with the exact dispatcher), gr (greedy
-    /// baseline), or a learned one — star, qmix, dqn — from --policy-checkpoint (built with
-    /// --features torch; star defaults to the shipped checkpoint of the default scenario).
-    #[arg(long, default_value = "ha", value_parser = ["none", "ha", "random", "gr", "star", "qmix", "dqn"])]
+    /// baseline), or a learned one — star, qmix, dqn, td3, deeppool — from
+    /// --policy-checkpoint (built with --features torch; star defaults to the shipped
+    /// checkpoint of the default scenario).
+    #[arg(long, default_value = "ha", value_parser = ["none", "ha", "random", "gr", "star", "qmix", "dqn", "td3", "deeppool"])]
     pub policy: String,
     /// Checkpoint stem (NAME for NAME.safetensors + NAME.json) of the learned policy.
     #[arg(long)]
@@ -146,21 +147,38 @@ struct PreparedScenario {
     background: usize,
 }
 
-fn prepare(args: &SimArgs, sumo: Option<&SumoInstall>) -> anyhow::Result<PreparedScenario> {
-    let dir = args.out.join("scenario");
-    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let scenario = match &args.net {
-        Some(net) => Scenario::from_network_file(net)?,
+/// The road network of a run (`--net`, or the grid built into `dir`).
+fn scenario_network(args: &SimArgs, sumo: Option<&SumoInstall>, dir: &Path) -> anyhow::Result<Scenario> {
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    match &args.net {
+        Some(net) => Ok(Scenario::from_network_file(net)?),
         None => {
             let sumo = sumo.context("the built-in scenario needs SUMO's netgenerate")?;
             let mut grid = GridSpec::default();
             if let Some((avenues, streets)) = args.grid {
                 (grid.avenues, grid.streets) = (avenues, streets);
             }
-            Scenario::default_grid(sumo, &grid, &dir)
-                .with_context(|| format!("failed to build the default scenario in {}", dir.display()))?
+            Scenario::default_grid(sumo, &grid, dir).with_context(|| format!("failed to build the default scenario in {}", dir.display()))
         }
-    };
+    }
+}
+
+/// The regions' centroids in the observation frame of the run's network (TD3's targets),
+/// built into OUT/scenario.
+pub fn region_points(args: &SimArgs) -> anyhow::Result<Vec<[f32; 2]>> {
+    let sumo = SumoInstall::from_env()?;
+    let scenario = scenario_network(args, Some(&sumo), &args.out.join("scenario"))?;
+    let net = Arc::new(scenario.network);
+    let regions = Regions::kmeans(&net, args.regions, args.region_seed)?;
+    Ok(star_policy::observation::ObservationFrame::new(net).region_points(&regions))
+}
+
+/// The learned policies `star sim` can serve (with --features torch).
+pub const LEARNED_POLICIES: [&str; 5] = ["star", "qmix", "dqn", "td3", "deeppool"];
+
+fn prepare(args: &SimArgs, sumo: Option<&SumoInstall>) -> anyhow::Result<PreparedScenario> {
+    let dir = args.out.join("scenario");
+    let scenario = scenario_network(args, sumo, &dir)?;
     let spec = DemandSpec {
         seed: args.seed,
         requests_per_hour: args.requests_per_hour,
@@ -232,7 +250,7 @@ fn shipped_star_checkpoint() -> PathBuf {
 }
 
 fn is_learned(policy: &str) -> bool {
-    matches!(policy, "star" | "qmix" | "dqn")
+    LEARNED_POLICIES.contains(&policy)
 }
 
 #[cfg(feature = "torch")]

@@ -1,14 +1,15 @@
 //! `star train`: simulation episodes through the bridge with the learned policy exploring
 //! (ε-greedy) and the learner training between episodes on everything logged so far — the
 //! separate trainer of the architecture, here driving its own episodes. After each episode
-//! its transitions go into the replay, the learner takes `--gradient-steps` double-DQN steps,
+//! its transitions go into the replay (team samples, or each vehicle's own for DeepPool), the
+//! learner takes `--gradient-steps` steps (double DQN; TD3: critic steps, the actor every
+//! second),
 //! a new checkpoint is written and the in-process policy service reloads it. Outputs: the
 //! checkpoint (NAME.safetensors + NAME.json), OUT/learning.csv and OUT/learning.svg (reward,
 //! service rate and CO2 per passenger per episode).
 use crate::sim::SimArgs;
 use anyhow::Context as _;
-use star_marl::learner::samples_from_run;
-use star_marl::{Learner, LearnerSettings, MixerKind, PolicyCheckpoint, PolicyConfig, PolicyMeta};
+use star_marl::{LearnerSettings, PolicyCheckpoint, PolicyConfig, PolicyKind, PolicyLearner, PolicyMeta};
 use star_policy::learned::LearnedPolicies;
 use star_policy::observation::observation_dim;
 use star_storage::Store;
@@ -46,7 +47,8 @@ pub struct TrainArgs {
     /// Episodes over which ε falls linearly (default: 60 % of --episodes).
     #[arg(long)]
     pub epsilon_decay_episodes: Option<usize>,
-    /// The simulation of each episode: --policy is the learned kind (star, qmix or dqn);
+    /// The simulation of each episode: --policy is the learned kind (star, qmix, dqn, td3 or
+    /// deeppool);
     /// --out holds the episodes (OUT/episode-EE) and, by default, the database OUT/star.sqlite.
     #[command(flatten)]
     pub sim: SimArgs,
@@ -67,14 +69,16 @@ pub struct EpisodeRecord {
 }
 
 pub fn run(args: TrainArgs) -> anyhow::Result<()> {
-    let kind = MixerKind::parse(&args.sim.policy)
-        .filter(|k| k.policy_name() == args.sim.policy)
-        .with_context(|| format!("--policy {}: star train learns star, qmix or dqn", args.sim.policy))?;
+    let kind = PolicyKind::parse(&args.sim.policy)
+        .with_context(|| format!("--policy {}: star train learns star, qmix, dqn, td3 or deeppool", args.sim.policy))?;
     anyhow::ensure!(args.episodes > 0, "--episodes: need at least one");
     anyhow::ensure!(!args.sim.bare, "--bare: training needs the closed loop");
     let regions = args.sim.regions;
     let nearest = star_domain::StarParameters::default().nearest_requests as usize;
-    let config = PolicyConfig::new(observation_dim(nearest) as i64, regions as i64, kind);
+    let mut config = PolicyConfig::new(observation_dim(nearest) as i64, regions as i64, kind.mixer());
+    if kind == PolicyKind::Td3 {
+        config.region_points = crate::sim::region_points(&args.sim)?;
+    }
     let settings = LearnerSettings {
         gamma: args.gamma,
         learning_rate: args.learning_rate,
@@ -86,11 +90,11 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         seed: args.sim.seed,
         ..LearnerSettings::default()
     };
-    let mut learner = Learner::new(config.clone(), settings.clone()).map_err(anyhow::Error::msg)?;
+    let mut learner = PolicyLearner::new(kind, config.clone(), settings.clone()).map_err(anyhow::Error::msg)?;
     if let Some(stem) = &args.resume {
         let checkpoint = PolicyCheckpoint::load(stem)?;
-        anyhow::ensure!(checkpoint.meta.config == config, "--resume {}: its configuration differs from this run's", stem.display());
-        learner.load_weights(&checkpoint.vs).map_err(anyhow::Error::msg)?;
+        anyhow::ensure!(checkpoint.kind == kind, "--resume {}: a '{}' checkpoint, not '{kind}'", stem.display(), checkpoint.kind);
+        learner.resume(&checkpoint, stem).map_err(|e| anyhow::anyhow!("--resume {e}"))?;
     }
     std::fs::create_dir_all(&args.sim.out).with_context(|| format!("cannot create {}", args.sim.out.display()))?;
     let database_url = args.sim.database_url_or_default();
@@ -103,18 +107,18 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         }
     };
     let learned = Arc::new(LearnedPolicies::new(regions, nearest));
-    let save = |learner: &Learner, episodes: usize, metrics: serde_json::Value| -> anyhow::Result<String> {
-        let version = format!("{}-{scenario}-e{episodes}-g{}", kind.policy_name(), learner.gradient_steps);
+    let save = |learner: &PolicyLearner, episodes: usize, metrics: serde_json::Value| -> anyhow::Result<String> {
+        let version = format!("{kind}-{scenario}-e{episodes}-g{}", learner.gradient_steps());
         let meta = PolicyMeta {
             version: version.clone(),
-            kind: kind.policy_name().into(),
+            kind: kind.name().into(),
             scenario: scenario.clone(),
             episodes: episodes as u64,
-            gradient_steps: learner.gradient_steps,
+            gradient_steps: learner.gradient_steps(),
             metrics,
-            config: config.clone(),
+            config: learner.config().clone(),
         };
-        star_marl::checkpoint::save(&learner.vs, &meta, &args.checkpoint)?;
+        learner.save(&meta, &args.checkpoint)?;
         learned.load(&args.checkpoint).map_err(anyhow::Error::msg)?;
         Ok(version)
     };
@@ -140,7 +144,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         let simulate_s = started.elapsed().as_secs_f64();
         let run = star_domain::RunId(report.run.clone());
         let transitions = store_runtime.block_on(store.transitions(&run))?;
-        let samples = samples_from_run(&transitions, settings.gamma, observation_len).map_err(anyhow::Error::msg)?;
+        let samples = PolicyLearner::samples(kind, &transitions, settings.gamma, observation_len).map_err(anyhow::Error::msg)?;
         let sample_count = samples.len();
         learner.push(samples);
         let started = std::time::Instant::now();

@@ -97,6 +97,50 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
 }
 
 #[test]
+fn td3_and_deeppool_train_and_drive_simulations() {
+    let dir = tempfile::tempdir().unwrap();
+    for kind in ["td3", "deeppool"] {
+        let out = dir.path().join(format!("train-{kind}"));
+        let stem = dir.path().join("ckpt").join(kind);
+        let mut args = vec!["train", "--policy", kind, "--episodes", "1", "--gradient-steps", "10", "--idle-threshold", "90"];
+        args.extend(TINY);
+        args.extend(["--out", out.to_str().unwrap(), "--checkpoint", stem.to_str().unwrap()]);
+        run(&args);
+        let meta: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(stem.with_extension("json")).unwrap()).unwrap();
+        assert_eq!(meta["kind"].as_str(), Some(kind));
+        if kind == "td3" {
+            assert_eq!(meta["config"]["region_points"].as_array().map(Vec::len), Some(13), "one centroid per region");
+            assert!(stem.with_extension("critic.safetensors").is_file(), "the critics are kept for --resume");
+        }
+        // DeepPool learns from each vehicle's own reward: the episode logged it.
+        let rt = tokio::runtime::Runtime::new().unwrap();
+        let pickups: u32 = rt.block_on(async {
+            let store = star_storage::Store::connect(&format!("sqlite://{}", out.join("star.sqlite").display())).await.unwrap();
+            let runs = store.runs_of_scenario("grid-5x8").await.unwrap();
+            let transitions = store.transitions(&runs[0]).await.unwrap();
+            transitions.iter().flat_map(|t| &t.vehicle_rewards).map(|r| r.pickups).sum()
+        });
+        let episode: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("episode-00/metrics.json")).unwrap()).unwrap();
+        let served = episode["metrics"]["requests_served"].as_u64().unwrap();
+        assert!(served > 0 && u64::from(pickups) <= served && u64::from(pickups) >= served / 2, "{pickups} logged pickups of {served} served");
+
+        let sim_out = dir.path().join(format!("sim-{kind}"));
+        let mut args = vec!["sim", "--policy", kind, "--policy-checkpoint", stem.to_str().unwrap(), "--idle-threshold", "90"];
+        args.extend(TINY);
+        args.extend(["--out", sim_out.to_str().unwrap()]);
+        let printed = run(&args);
+        assert!(printed.contains(&format!("policy {kind}: checkpoint {kind}-grid-5x8-e1-g10")), "{printed}");
+    }
+    // Resuming TD3 reads its critics back; a checkpoint of another kind is refused.
+    let stem = dir.path().join("ckpt/td3");
+    let mut args = vec!["train", "--policy", "deeppool", "--episodes", "1", "--resume", stem.to_str().unwrap()];
+    args.extend(TINY);
+    let (out, refused_stem) = (dir.path().join("refused"), dir.path().join("refused/p"));
+    args.extend(["--out", out.to_str().unwrap(), "--checkpoint", refused_stem.to_str().unwrap()]);
+    assert!(fails(&args).contains("a 'td3' checkpoint, not 'deeppool'"));
+}
+
+#[test]
 fn the_shipped_star_checkpoint_runs_the_default_scenario_out_of_the_box() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("sim");

@@ -25,6 +25,18 @@ pub struct Reward {
     pub service_rate: f64,
 }
 
+/// One vehicle's own part of r_t, for learners that reward each vehicle alone (DeepPool):
+/// r_v = w1·r_idle,v + w2·pickups_v, where r_idle,v = −tanh(γ(τ_v − δ)) while it idles and
+/// pickups_v counts the passengers it picked up during the step. Vehicles with neither are
+/// left out of a transition's list.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VehicleReward {
+    pub vehicle: VehicleId,
+    pub total: f64,
+    pub idle: f64,
+    pub pickups: u32,
+}
+
 /// (s_{t-1}, a_{t-1}, r_t, s_t) of one decision step.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Transition {
@@ -33,5 +45,8 @@ pub struct Transition {
     pub state: GlobalState,
     pub actions: Vec<AgentAction>,
     pub reward: Reward,
+    /// Each vehicle's own reward for the same step (empty in rows logged before it existed).
+    #[serde(default)]
+    pub vehicle_rewards: Vec<VehicleReward>,
     pub next_state: GlobalState,
 }

@@ -143,6 +143,7 @@ impl Store {
     pub async fn log_transition(&self, t: &Transition) -> Result<(), StoreError> {
         let step = i64::try_from(t.step).map_err(|_| StoreError::Corrupt("step above i64::MAX".into()))?;
         let (state, actions, next) = (json(&t.state), json(&t.actions), json(&t.next_state));
+        let vehicle_rewards = json(&t.vehicle_rewards);
         macro_rules! insert {
             ($pool:expr, $sql:expr) => {
                 sqlx::query($sql)
@@ -154,6 +155,7 @@ impl Store {
                     .bind(t.reward.idle)
                     .bind(t.reward.service_rate)
                     .bind(next)
+                    .bind(vehicle_rewards)
                     .execute($pool)
                     .await
                     .map(drop)
@@ -162,13 +164,13 @@ impl Store {
         let result = match self {
             Self::Postgres(pool) => insert!(
                 pool,
-                "INSERT INTO transitions (run_id, step, state, actions, reward, reward_idle, reward_service_rate, next_state) \
-                 VALUES ($1, $2, $3::jsonb, $4::jsonb, $5, $6, $7, $8::jsonb)"
+                "INSERT INTO transitions (run_id, step, state, actions, reward, reward_idle, reward_service_rate, next_state, vehicle_rewards) \
+                 VALUES ($1, $2, $3::jsonb, $4::jsonb, $5, $6, $7, $8::jsonb, $9::jsonb)"
             ),
             Self::Sqlite(pool) => insert!(
                 pool,
-                "INSERT INTO transitions (run_id, step, state, actions, reward, reward_idle, reward_service_rate, next_state) \
-                 VALUES (?, ?, ?, ?, ?, ?, ?, ?)"
+                "INSERT INTO transitions (run_id, step, state, actions, reward, reward_idle, reward_service_rate, next_state, vehicle_rewards) \
+                 VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"
             ),
         };
         result.map_err(|e| StoreError::from_sqlx(e, &t.run, || format!("transition of run '{}' step {}", t.run, t.step)))
@@ -194,9 +196,9 @@ impl Store {
     /// A run's transitions in step order (the trainer samples its replay from these).
     pub async fn transitions(&self, run: &RunId) -> Result<Vec<Transition>, StoreError> {
         let read_error = |e: sqlx::Error| StoreError::from_sqlx(e, run, || "read".into());
-        let rows: Vec<(i64, String, String, f64, f64, f64, String)> = match self {
+        let rows: Vec<(i64, String, String, f64, f64, f64, String, String)> = match self {
             Self::Postgres(pool) => sqlx::query(
-                "SELECT step, state::text, actions::text, reward, reward_idle, reward_service_rate, next_state::text \
+                "SELECT step, state::text, actions::text, reward, reward_idle, reward_service_rate, next_state::text, vehicle_rewards::text \
                  FROM transitions WHERE run_id = $1 ORDER BY step",
             )
             .bind(run.as_str())
@@ -204,10 +206,10 @@ impl Store {
             .await
             .map_err(read_error)?
             .into_iter()
-            .map(|r| (r.get(0), r.get(1), r.get(2), r.get(3), r.get(4), r.get(5), r.get(6)))
+            .map(|r| (r.get(0), r.get(1), r.get(2), r.get(3), r.get(4), r.get(5), r.get(6), r.get(7)))
             .collect(),
             Self::Sqlite(pool) => sqlx::query(
-                "SELECT step, state, actions, reward, reward_idle, reward_service_rate, next_state \
+                "SELECT step, state, actions, reward, reward_idle, reward_service_rate, next_state, vehicle_rewards \
                  FROM transitions WHERE run_id = ? ORDER BY step",
             )
                 .bind(run.as_str())
@@ -215,17 +217,18 @@ impl Store {
                 .await
                 .map_err(read_error)?
                 .into_iter()
-                .map(|r| (r.get(0), r.get(1), r.get(2), r.get(3), r.get(4), r.get(5), r.get(6)))
+                .map(|r| (r.get(0), r.get(1), r.get(2), r.get(3), r.get(4), r.get(5), r.get(6), r.get(7)))
                 .collect(),
         };
         rows.into_iter()
-            .map(|(step, state, actions, total, idle, service_rate, next)| {
+            .map(|(step, state, actions, total, idle, service_rate, next, vehicle_rewards)| {
                 Ok(Transition {
                     run: run.clone(),
                     step: step as u64,
                     state: parse(&state)?,
                     actions: parse(&actions)?,
                     reward: star_domain::Reward { total, idle, service_rate },
+                    vehicle_rewards: parse(&vehicle_rewards)?,
                     next_state: parse(&next)?,
                 })
             })

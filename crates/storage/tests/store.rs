@@ -26,6 +26,7 @@ fn transition(run: &str, step: u64) -> d::Transition {
         state: state(step as f64),
         actions: vec![d::AgentAction { vehicle: d::VehicleId("v1".into()), region: 4 }],
         reward: d::Reward { total: -0.25, idle: -1.0, service_rate: 0.5 },
+        vehicle_rewards: vec![d::VehicleReward { vehicle: d::VehicleId("v1".into()), total: 0.5, idle: -0.5, pickups: step as u32 }],
         next_state: state(step as f64 + 1.0),
     }
 }

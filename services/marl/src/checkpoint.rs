@@ -1,14 +1,17 @@
 //! Versioned policy checkpoints: `NAME.safetensors` (weights) and `NAME.json`
 //! ([`PolicyMeta`]: version, policy kind, scenario, training step, metrics, configuration),
 //! each written beside its place and renamed into it, the JSON last, so a watching service
-//! never reads a half-written one.
+//! never reads a half-written one. TD3 also writes its critics to `NAME.critic.safetensors`
+//! (before the JSON), which only resuming training reads.
+use crate::kind::PolicyKind;
 use crate::nets::{PolicyConfig, PolicyNets};
+use crate::td3::{Td3Actor, Td3Learner};
 use std::path::Path;
 
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PolicyMeta {
     pub version: String,
-    /// The policy name it serves: star, qmix or dqn.
+    /// The policy name it serves: star, qmix, dqn, deeppool or td3 ([`PolicyKind`]).
     pub kind: String,
     pub scenario: String,
     pub episodes: u64,
@@ -26,11 +29,28 @@ pub enum CheckpointError {
     Invalid { version: String, message: String },
 }
 
+/// What decentralised execution runs: an agent Q-network, or TD3's actor.
+#[derive(Debug)]
+pub enum AgentNets {
+    Q(PolicyNets),
+    Td3(Td3Actor),
+}
+
+impl AgentNets {
+    pub fn config(&self) -> &PolicyConfig {
+        match self {
+            Self::Q(nets) => &nets.config,
+            Self::Td3(actor) => &actor.config,
+        }
+    }
+}
+
 /// A loaded checkpoint: the networks with their weights.
 #[derive(Debug)]
 pub struct PolicyCheckpoint {
     pub vs: tch::nn::VarStore,
-    pub nets: PolicyNets,
+    pub nets: AgentNets,
+    pub kind: PolicyKind,
     pub meta: PolicyMeta,
 }
 
@@ -43,14 +63,23 @@ fn file_error(file: &Path, e: &dyn std::fmt::Display) -> CheckpointError {
     CheckpointError::File { file: file.display().to_string(), message: e.to_string() }
 }
 
-pub fn save(vs: &tch::nn::VarStore, meta: &PolicyMeta, stem: &Path) -> Result<(), CheckpointError> {
+fn write_weights(vs: &tch::nn::VarStore, stem: &Path, extension: &str) -> Result<(), CheckpointError> {
     if let Some(parent) = stem.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(|e| file_error(parent, &e))?;
     }
-    let weights = stem.with_extension("safetensors");
-    let weights_partial = partial(stem, "safetensors");
+    let weights = stem.with_extension(extension);
+    let weights_partial = partial(stem, extension);
     vs.save(&weights_partial).map_err(|e| file_error(&weights_partial, &e))?;
-    std::fs::rename(&weights_partial, &weights).map_err(|e| file_error(&weights, &e))?;
+    std::fs::rename(&weights_partial, &weights).map_err(|e| file_error(&weights, &e))
+}
+
+/// TD3's critics, `NAME.critic.safetensors`; written before [`save`] so the JSON stays last.
+pub fn save_critics(vs: &tch::nn::VarStore, stem: &Path) -> Result<(), CheckpointError> {
+    write_weights(vs, stem, "critic.safetensors")
+}
+
+pub fn save(vs: &tch::nn::VarStore, meta: &PolicyMeta, stem: &Path) -> Result<(), CheckpointError> {
+    write_weights(vs, stem, "safetensors")?;
     let json = serde_json::to_string_pretty(meta).expect("plain data");
     let meta_file = stem.with_extension("json");
     let meta_partial = partial(stem, "json");
@@ -63,11 +92,24 @@ impl PolicyCheckpoint {
         let meta_file = stem.with_extension("json");
         let text = std::fs::read_to_string(&meta_file).map_err(|e| file_error(&meta_file, &e))?;
         let meta: PolicyMeta = serde_json::from_str(&text).map_err(|e| file_error(&meta_file, &e))?;
+        let invalid = |message: String| CheckpointError::Invalid { version: meta.version.clone(), message };
+        let kind = PolicyKind::parse(&meta.kind).ok_or_else(|| invalid(format!("unknown policy kind '{}'", meta.kind)))?;
         let mut vs = tch::nn::VarStore::new(tch::Device::Cpu);
-        let nets = PolicyNets::new(&vs.root(), meta.config.clone()).map_err(|message| CheckpointError::Invalid { version: meta.version.clone(), message })?;
+        let nets = match kind {
+            PolicyKind::Td3 => AgentNets::Td3(Td3Actor::new(&vs.root(), meta.config.clone()).map_err(invalid)?),
+            _ => AgentNets::Q(PolicyNets::new(&vs.root(), meta.config.clone()).map_err(invalid)?),
+        };
         let weights = stem.with_extension("safetensors");
         vs.load(&weights).map_err(|e| file_error(&weights, &e))?;
-        Ok(Self { vs, nets, meta })
+        Ok(Self { vs, nets, kind, meta })
+    }
+
+    /// TD3's critics from `NAME.critic.safetensors` (to resume training).
+    pub fn load_critics(&self, stem: &Path) -> Result<tch::nn::VarStore, CheckpointError> {
+        let mut vs = Td3Learner::critic_store(&self.meta.config);
+        let file = stem.with_extension("critic.safetensors");
+        vs.load(&file).map_err(|e| file_error(&file, &e))?;
+        Ok(vs)
     }
 }
 
@@ -100,8 +142,40 @@ mod tests {
         let inputs = Tensor::randn([2, 3, 11], (Kind::Float, Device::Cpu));
         let state = Tensor::randn([2, 11], (Kind::Float, Device::Cpu));
         let mask = Tensor::ones([2, 3], (Kind::Float, Device::Cpu));
-        assert!(nets.q_values(&inputs).equal(&loaded.nets.q_values(&inputs)));
-        assert!(nets.weights(&inputs, &state, &mask).unwrap().equal(&loaded.nets.weights(&inputs, &state, &mask).unwrap()));
+        let AgentNets::Q(loaded_nets) = &loaded.nets else { panic!("a star checkpoint holds Q-networks") };
+        assert!(nets.q_values(&inputs).equal(&loaded_nets.q_values(&inputs)));
+        assert!(nets.weights(&inputs, &state, &mask).unwrap().equal(&loaded_nets.weights(&inputs, &state, &mask).unwrap()));
         assert!(PolicyCheckpoint::load(&dir.path().join("missing")).unwrap_err().to_string().contains("missing.json"));
+        let unknown = PolicyMeta { kind: "deepish".into(), ..meta };
+        save(&vs, &unknown, &stem).unwrap();
+        assert!(PolicyCheckpoint::load(&stem).unwrap_err().to_string().contains("unknown policy kind 'deepish'"));
+    }
+
+    #[test]
+    fn td3_checkpoints_keep_actor_and_critics() {
+        let config = PolicyConfig { region_points: vec![[0.0, 0.0], [1.0, 1.0]], ..PolicyConfig::new(3, 2, MixerKind::Uniform) };
+        let learner = Td3Learner::new(config.clone(), crate::LearnerSettings::default()).unwrap();
+        let meta = PolicyMeta {
+            version: "td3-test".into(),
+            kind: "td3".into(),
+            scenario: "grid".into(),
+            episodes: 1,
+            gradient_steps: 0,
+            metrics: serde_json::Value::Null,
+            config,
+        };
+        let dir = tempfile::tempdir().unwrap();
+        let stem = dir.path().join("td3");
+        save_critics(&learner.critic_vs, &stem).unwrap();
+        save(&learner.actor_vs, &meta, &stem).unwrap();
+        let loaded = PolicyCheckpoint::load(&stem).unwrap();
+        let AgentNets::Td3(actor) = &loaded.nets else { panic!("a td3 checkpoint holds the actor") };
+        let inputs = Tensor::randn([4, 5], (Kind::Float, Device::Cpu));
+        assert!(actor.points(&inputs).equal(&learner.actor.points(&inputs)));
+        let critics = loaded.load_critics(&stem).unwrap();
+        let original = learner.critic_vs.variables();
+        for (name, t) in critics.variables() {
+            assert!(t.equal(&original[&name]), "critic variable {name}");
+        }
     }
 }

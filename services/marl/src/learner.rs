@@ -84,6 +84,64 @@ pub fn samples_from_run(transitions: &[d::Transition], gamma: f64, observation_d
     Ok(samples)
 }
 
+/// DeepPool's samples: one per acting vehicle, from its decision to its own next decision
+/// (the steps in between, when it serves or drives, summed with discount), rewarded with its
+/// own reward r_v (`Transition::vehicle_rewards`) instead of the team's. A vehicle that never
+/// decides again ends the sample at the end of the run. Runs logged without per-vehicle
+/// rewards are refused.
+pub fn independent_samples_from_run(transitions: &[d::Transition], gamma: f64, observation_dim: usize) -> Result<Vec<Sample>, String> {
+    let mut sorted: Vec<&d::Transition> = transitions.iter().collect();
+    sorted.sort_by_key(|t| t.step);
+    if sorted.iter().any(|t| !t.actions.is_empty()) && sorted.iter().all(|t| t.vehicle_rewards.is_empty()) {
+        let run = &sorted[0].run;
+        return Err(format!("run {run} has no per-vehicle rewards (logged before they were recorded); independent learners need them"));
+    }
+    for t in &sorted {
+        for o in t.state.observations.iter().chain(&t.next_state.observations) {
+            if o.features.len() != observation_dim {
+                return Err(format!("run {} step {}: observation of {} has {} features, the policy {observation_dim}", t.run, t.step, o.vehicle, o.features.len()));
+            }
+        }
+    }
+    let own_reward = |t: &d::Transition, v: &d::VehicleId| t.vehicle_rewards.iter().find(|r| &r.vehicle == v).map_or(0.0, |r| r.total);
+    let mut samples = Vec::new();
+    for (i, t) in sorted.iter().enumerate() {
+        let (all_inputs, state) = encode_state(&t.state, observation_dim);
+        for a in &t.actions {
+            let Some(at) = t.state.observations.iter().position(|o| o.vehicle == a.vehicle) else {
+                return Err(format!("run {} step {}: action for {} without its observation", t.run, t.step, a.vehicle));
+            };
+            let (mut reward, mut factor) = (0.0, 1.0);
+            let mut next = None;
+            for later in &sorted[i..] {
+                reward += factor * own_reward(later, &a.vehicle);
+                factor *= gamma;
+                if let Some(o) = later.next_state.observations.iter().position(|o| o.vehicle == a.vehicle) {
+                    next = Some((&later.next_state, o));
+                    break;
+                }
+            }
+            let (next_inputs, next_state, discount) = match next {
+                Some((s, o)) => {
+                    let (mut inputs, state) = encode_state(s, observation_dim);
+                    (vec![inputs.swap_remove(o)], state, factor)
+                }
+                None => (Vec::new(), state.clone(), 0.0),
+            };
+            samples.push(Sample {
+                inputs: vec![all_inputs[at].clone()],
+                state: state.clone(),
+                actions: vec![i64::from(a.region)],
+                reward,
+                discount,
+                next_inputs,
+                next_state,
+            });
+        }
+    }
+    Ok(samples)
+}
+
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LearnerSettings {
     /// Discount per 90 s step.
@@ -141,7 +199,7 @@ pub struct Learner {
 
 /// `[batch, agents, D]` inputs and the `[batch, agents]` presence mask, padded to the most
 /// agents in the batch (at least one column).
-fn pad(rows: &[&Vec<Vec<f32>>], dim: i64) -> (Tensor, Tensor) {
+pub(crate) fn pad(rows: &[&Vec<Vec<f32>>], dim: i64) -> (Tensor, Tensor) {
     let n = rows.iter().map(|r| r.len()).max().unwrap_or(0).max(1);
     let mut flat = Vec::with_capacity(rows.len() * n * dim as usize);
     let mut mask = Vec::with_capacity(rows.len() * n);
@@ -301,6 +359,7 @@ mod tests {
             state: state(acting),
             actions: acting.iter().map(|v| d::AgentAction { vehicle: d::VehicleId((*v).into()), region: 1 }).collect(),
             reward: d::Reward { total: reward, idle: reward, service_rate: 0.0 },
+            vehicle_rewards: Vec::new(),
             next_state: state(next),
         }
     }
@@ -326,6 +385,28 @@ mod tests {
         let mut orphan = transition(1, &["a"], &[], 0.0);
         orphan.actions[0].vehicle = d::VehicleId("zz".into());
         assert!(samples_from_run(&[orphan], 0.5, 2).unwrap_err().contains("zz"));
+    }
+
+    #[test]
+    fn independent_samples_follow_each_vehicle_to_its_own_next_decision() {
+        let own = |v: &str, total: f64| d::VehicleReward { vehicle: d::VehicleId(v.into()), total, idle: 0.0, pickups: 0 };
+        // Step 1: a and b act; step 2: only b acts again; then a acts at step 3.
+        let mut run = [transition(1, &["a", "b"], &["b"], -1.0), transition(2, &["b"], &["a"], -2.0), transition(3, &["a"], &[], -3.0)];
+        run[0].vehicle_rewards = vec![own("a", 1.0), own("b", 2.0)];
+        run[1].vehicle_rewards = vec![own("a", 4.0)];
+        run[2].vehicle_rewards = vec![own("a", 8.0), own("b", 16.0)];
+        let samples = independent_samples_from_run(&run, 0.5, 2).unwrap();
+        assert_eq!(samples.len(), 4, "one per acting vehicle and step");
+        let (a1, b1) = (&samples[0], &samples[1]);
+        assert_eq!((a1.inputs.len(), a1.next_inputs.len()), (1, 1));
+        assert_eq!((a1.reward, a1.discount), (1.0 + 0.5 * 4.0, 0.25), "a's own rewards until it decides again at step 3");
+        assert_eq!((b1.reward, b1.discount), (2.0, 0.5), "b decides again at once; never the team's -1");
+        let (b2, a3) = (&samples[2], &samples[3]);
+        assert_eq!((b2.reward, b2.discount, b2.next_inputs.len()), (0.0 + 0.5 * 16.0, 0.0, 0), "b never decides again: terminal");
+        assert_eq!((a3.reward, a3.discount), (8.0, 0.0));
+
+        let old: Vec<d::Transition> = run.iter().cloned().map(|t| d::Transition { vehicle_rewards: vec![], ..t }).collect();
+        assert!(independent_samples_from_run(&old, 0.5, 2).unwrap_err().contains("no per-vehicle rewards"));
     }
 
     #[test]

@@ -22,26 +22,6 @@ pub enum MixerKind {
     Uniform,
 }
 
-impl MixerKind {
-    pub fn parse(name: &str) -> Option<Self> {
-        match name {
-            "star" => Some(Self::Star),
-            "qmix" => Some(Self::Qmix),
-            "dqn" | "uniform" => Some(Self::Uniform),
-            _ => None,
-        }
-    }
-
-    /// The policy name it is served under.
-    pub fn policy_name(self) -> &'static str {
-        match self {
-            Self::Star => "star",
-            Self::Qmix => "qmix",
-            Self::Uniform => "dqn",
-        }
-    }
-}
-
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PolicyConfig {
     /// Length of o_v.
@@ -53,11 +33,15 @@ pub struct PolicyConfig {
     pub mixer_hidden: i64,
     /// QMIX only: most agents in one decision step.
     pub max_agents: i64,
+    /// TD3 only: each region's centroid in the normalised frame of o_v's coordinates, the
+    /// points the actor's target is mapped to.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub region_points: Vec<[f32; 2]>,
 }
 
 impl PolicyConfig {
     pub fn new(observation_dim: i64, regions: i64, mixer: MixerKind) -> Self {
-        Self { observation_dim, regions, hidden: 64, mixer, mixer_hidden: 32, max_agents: 128 }
+        Self { observation_dim, regions, hidden: 64, mixer, mixer_hidden: 32, max_agents: 128, region_points: Vec::new() }
     }
 
     pub fn agent_input_dim(&self) -> i64 {
@@ -76,18 +60,19 @@ impl PolicyConfig {
     }
 }
 
+/// Linear layers with ReLU between them (none after the last).
 #[derive(Debug)]
-struct Mlp {
+pub(crate) struct Mlp {
     layers: Vec<nn::Linear>,
 }
 
 impl Mlp {
-    fn new(p: nn::Path<'_>, sizes: &[i64]) -> Self {
+    pub(crate) fn new(p: nn::Path<'_>, sizes: &[i64]) -> Self {
         let layers = sizes.windows(2).enumerate().map(|(i, w)| nn::linear(&p / format!("l{i}"), w[0], w[1], Default::default())).collect();
         Self { layers }
     }
 
-    fn forward(&self, x: &Tensor) -> Tensor {
+    pub(crate) fn forward(&self, x: &Tensor) -> Tensor {
         let mut h = x.shallow_clone();
         for (i, layer) in self.layers.iter().enumerate() {
             h = layer.forward(&h);

@@ -75,3 +75,35 @@ fn star_learns_the_optimal_joint_policy() {
 fn qmix_learns_the_optimal_joint_policy() {
     learns_the_optimal_joint_policy(MixerKind::Qmix);
 }
+
+/// TD3's actor chooses a point, not a region: three regions on a line, one vehicle in the
+/// middle, demand in one region (the forecast shows which); reaching it earns 1, driving
+/// costs 0.2 per region. From uniformly random actions, the actor's point must map to the
+/// demand region in every configuration.
+#[test]
+fn td3_learns_to_point_at_the_demand() {
+    use star_marl::td3::Td3Learner;
+    let centroids = vec![[0.1f32, 0.5], [0.5, 0.5], [0.9, 0.5]];
+    let config = PolicyConfig { hidden: 32, region_points: centroids, ..PolicyConfig::new(2, 3, MixerKind::Uniform) };
+    let settings = LearnerSettings { learning_rate: 3e-3, batch_size: 64, seed: 3, ..LearnerSettings::default() };
+    let mut learner = Td3Learner::new(config, settings).unwrap();
+    let demands = [[10.0, 0.0, 0.0], [0.0, 10.0, 0.0], [0.0, 0.0, 10.0]];
+    let input = |demand: &[f64; 3]| agent_input(&[0.5, 1.0], &relative_forecast(demand));
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+    let samples: Vec<Sample> = (0..3000)
+        .map(|_| {
+            let d = rng.random_range(0..3);
+            let a: i64 = rng.random_range(0..3);
+            let reward = f64::from(u8::from(a == d as i64)) - 0.2 * (a - 1).abs() as f64;
+            Sample { inputs: vec![input(&demands[d])], state: vec![0.0; 5], actions: vec![a], reward, discount: 0.0, next_inputs: vec![], next_state: vec![0.0; 5] }
+        })
+        .collect();
+    learner.push(samples);
+    for _ in 0..2000 {
+        learner.train_step().unwrap();
+    }
+    for (d, demand) in demands.iter().enumerate() {
+        let (regions, points) = learner.actor.act(&Tensor::from_slice(&input(demand)).reshape([1, 5]), 0.0, &mut rng);
+        assert_eq!(regions, [d as i64], "demand in region {d}: actor pointed at {points:?}");
+    }
+}

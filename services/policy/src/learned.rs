@@ -1,11 +1,12 @@
-//! Learned policies (feature `torch`): STAR and its ablations, served under the checkpoint's
-//! kind (`star`, `qmix`, `dqn`). Each vehicle decides alone with the shared agent network —
-//! decentralised execution — from o_v and the forecast ĥ_t; the mixer is only asked for the
-//! attention weights α_v when the caller wants an explanation.
+//! Learned policies (feature `torch`): STAR, its ablations and DeepPool, served under the
+//! checkpoint's kind (`star`, `qmix`, `dqn`, `td3`, `deeppool`). Each vehicle decides alone
+//! with the shared agent network — decentralised execution — from o_v and the forecast ĥ_t
+//! (argmax of its Q-values; TD3: the region nearest to its actor's point); the mixer is only
+//! asked for the attention weights α_v when the caller wants an explanation.
 use crate::observation::observation_dim;
 use rand::SeedableRng as _;
 use star_marl::features::{agent_input, global_state, relative_forecast};
-use star_marl::{PolicyCheckpoint, learner::act};
+use star_marl::{AgentNets, PolicyCheckpoint, learner::act};
 use std::collections::HashMap;
 use std::path::Path;
 use std::sync::{Arc, Mutex, RwLock};
@@ -40,7 +41,7 @@ pub struct LearnedDecision {
 struct Loaded {
     // Keeps the weights alive: the networks' tensors live in this store.
     _vs: tch::nn::VarStore,
-    nets: star_marl::PolicyNets,
+    nets: AgentNets,
     version: String,
 }
 
@@ -93,7 +94,7 @@ impl LearnedPolicies {
     /// already deciding finish on the old one. Returns (kind, version).
     pub fn load(&self, stem: &Path) -> Result<(String, String), String> {
         let checkpoint = PolicyCheckpoint::load(stem).map_err(|e| e.to_string())?;
-        let config = &checkpoint.meta.config;
+        let config = checkpoint.nets.config();
         if config.regions as usize != self.regions || config.observation_dim as usize != self.observation_dim {
             return Err(format!(
                 "checkpoint {} has K = {} and o_v of {}; this service has K = {} and o_v of {}",
@@ -117,12 +118,21 @@ impl LearnedPolicies {
         let n = observations.len() as i64;
         let epsilon = self.epsilon();
         let loaded = model.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-        let d = loaded.nets.config.agent_input_dim();
+        let d = loaded.nets.config().agent_input_dim();
         let inputs = Tensor::from_slice(&inputs).reshape([n, d]);
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-        let (actions, q) = act(&loaded.nets, &inputs, None, epsilon, &mut rng);
+        let to_u32 = |actions: Vec<i64>| actions.into_iter().map(|a| u32::try_from(a).map_err(|e| e.to_string())).collect::<Result<Vec<_>, _>>();
+        let nets = match &loaded.nets {
+            AgentNets::Q(nets) => nets,
+            AgentNets::Td3(actor) => {
+                // TD3 has no per-region values to explain; its critics stay with the trainer.
+                let (actions, _points) = actor.act(&inputs, epsilon, &mut rng);
+                return Some(to_u32(actions).map(|actions| LearnedDecision { actions, q_values: Vec::new(), attention: None, version: loaded.version.clone() }));
+            }
+        };
+        let (actions, q) = act(nets, &inputs, None, epsilon, &mut rng);
         let result = (|| {
-            let actions = actions.into_iter().map(|a| u32::try_from(a).map_err(|e| e.to_string())).collect::<Result<Vec<_>, _>>()?;
+            let actions = to_u32(actions)?;
             if !explain {
                 return Ok(LearnedDecision { actions, q_values: Vec::new(), attention: None, version: loaded.version.clone() });
             }
@@ -131,7 +141,7 @@ impl LearnedPolicies {
             let state = global_state(&relative, observations, self.observation_dim);
             let state = Tensor::from_slice(&state).reshape([1, -1]);
             let mask = Tensor::ones([1, n], (tch::Kind::Float, tch::Device::Cpu));
-            let attention = tch::no_grad(|| loaded.nets.weights(&inputs.unsqueeze(0), &state, &mask))
+            let attention = tch::no_grad(|| nets.weights(&inputs.unsqueeze(0), &state, &mask))
                 .map(|w| Vec::<f32>::try_from(w.reshape([-1])).map_err(|e| e.to_string()))
                 .transpose()?;
             Ok(LearnedDecision { actions, q_values, attention, version: loaded.version.clone() })

@@ -72,6 +72,14 @@ impl ObservationFrame {
         (((p.x - self.lo.x) / span(self.lo.x, self.hi.x)) as f32, ((p.y - self.lo.y) / span(self.lo.y, self.hi.y)) as f32)
     }
 
+    /// Each region's centroid in this frame (what TD3's target points are mapped to).
+    pub fn region_points(&self, regions: &star_roadnet::Regions) -> Vec<[f32; 2]> {
+        regions.iter().map(|r| {
+            let (x, y) = self.normalised(regions.centroid(r));
+            [x, y]
+        }).collect()
+    }
+
     /// The open requests' pickup and drop-off points, once per decision step rather than once
     /// per vehicle (a midpoint walks the edge's shape).
     pub fn prepare(&self, open: &[&d::Request]) -> Vec<OpenRequest> {

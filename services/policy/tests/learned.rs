@@ -2,9 +2,10 @@
 //! shared agent network out, explanations on request, input checked, checkpoints hot-reloaded
 //! under concurrent requests without losing one.
 use star_domain as d;
-use star_marl::{MixerKind, PolicyConfig, PolicyMeta, PolicyNets};
+use star_marl::td3::Td3Actor;
+use star_marl::{PolicyConfig, PolicyKind, PolicyMeta, PolicyNets};
 use star_policy::learned::LearnedPolicies;
-use star_policy::observation::observation_dim;
+use star_policy::observation::{ObservationFrame, observation_dim};
 use star_policy::{PolicyService, Rebalancer, SERVICE_NAME};
 use star_proto::pb;
 use star_roadnet::{EdgeIdx, Regions, RoadNetwork};
@@ -28,14 +29,22 @@ fn fixture() -> Fixture {
     Fixture { net, regions, dir }
 }
 
-fn write_policy(stem: &std::path::Path, kind: MixerKind, seed: i64, version: &str) {
+fn write_policy(stem: &std::path::Path, kind: PolicyKind, seed: i64, version: &str) {
+    write_policy_with(stem, kind, seed, version, Vec::new());
+}
+
+fn write_policy_with(stem: &std::path::Path, kind: PolicyKind, seed: i64, version: &str, region_points: Vec<[f32; 2]>) {
     tch::manual_seed(seed);
     let vs = tch::nn::VarStore::new(tch::Device::Cpu);
-    let config = PolicyConfig::new(observation_dim(3) as i64, K as i64, kind);
-    let _nets = PolicyNets::new(&vs.root(), config.clone()).unwrap();
+    let config = PolicyConfig { region_points, ..PolicyConfig::new(observation_dim(3) as i64, K as i64, kind.mixer()) };
+    if kind == PolicyKind::Td3 {
+        let _actor = Td3Actor::new(&vs.root(), config.clone()).unwrap();
+    } else {
+        let _nets = PolicyNets::new(&vs.root(), config.clone()).unwrap();
+    }
     let meta = PolicyMeta {
         version: version.into(),
-        kind: kind.policy_name().into(),
+        kind: kind.name().into(),
         scenario: "test".into(),
         episodes: 0,
         gradient_steps: 0,
@@ -82,7 +91,7 @@ fn rebalancer(f: &Fixture, learned: &Arc<LearnedPolicies>) -> Rebalancer {
 fn star_decides_each_vehicle_by_its_best_q_value_and_explains() {
     let f = fixture();
     let stem = f.dir.path().join("star");
-    write_policy(&stem, MixerKind::Star, 1, "star-v1");
+    write_policy(&stem, PolicyKind::Star, 1, "star-v1");
     let learned = Arc::new(LearnedPolicies::new(K, 3));
     assert_eq!(learned.load(&stem).unwrap(), ("star".to_owned(), "star-v1".to_owned()));
     let plan = rebalancer(&f, &learned).rebalance(&query(&f, "star", 6)).unwrap();
@@ -108,10 +117,50 @@ fn star_decides_each_vehicle_by_its_best_q_value_and_explains() {
 }
 
 #[test]
+fn td3_and_deeppool_are_served_beside_star() {
+    let f = fixture();
+    let frame = ObservationFrame::new(Arc::clone(&f.net));
+    let centroids = frame.region_points(&f.regions);
+    write_policy_with(&f.dir.path().join("td3"), PolicyKind::Td3, 3, "td3-v1", centroids.clone());
+    write_policy(&f.dir.path().join("deeppool"), PolicyKind::DeepPool, 4, "deeppool-v1");
+    let learned = Arc::new(LearnedPolicies::new(K, 3));
+    assert_eq!(learned.load(&f.dir.path().join("td3")).unwrap().0, "td3");
+    assert_eq!(learned.load(&f.dir.path().join("deeppool")).unwrap().0, "deeppool");
+    assert_eq!(learned.names(), ["deeppool", "td3"]);
+    let r = rebalancer(&f, &learned);
+
+    // TD3: each vehicle goes to the region whose centroid is nearest its actor's point.
+    let q = query(&f, "td3", 8);
+    let plan = r.rebalance(&q).unwrap();
+    assert_eq!((plan.policy.as_str(), plan.model_version.as_str(), plan.decisions.len()), ("td3", "td3-v1", 8));
+    let checkpoint = star_marl::PolicyCheckpoint::load(&f.dir.path().join("td3")).unwrap();
+    let star_marl::AgentNets::Td3(actor) = &checkpoint.nets else { panic!("td3 checkpoint") };
+    let observations = r.observations(&q).unwrap();
+    let relative = star_marl::features::relative_forecast(&q.forecast.as_ref().unwrap().volumes);
+    for (decision, o) in plan.decisions.iter().zip(&observations) {
+        let input = star_marl::features::agent_input(&o.features, &relative);
+        let point: Vec<f32> = Vec::try_from(actor.points(&tch::Tensor::from_slice(&input))).unwrap();
+        let distance = |c: &[f32; 2]| (c[0] - point[0]).powi(2) + (c[1] - point[1]).powi(2);
+        let nearest = (0..K).min_by(|a, b| distance(&centroids[*a]).total_cmp(&distance(&centroids[*b]))).unwrap();
+        assert_eq!(decision.target_region as usize, nearest, "{} pointed at {point:?}", decision.vehicle);
+        assert!(decision.q_values.is_empty() && decision.attention_weight.is_none(), "td3 has no values to explain");
+    }
+
+    // DeepPool: the argmax of its independently trained Q-network; no mixer, no attention.
+    let plan = r.rebalance(&query(&f, "deeppool", 5)).unwrap();
+    assert_eq!(plan.model_version, "deeppool-v1");
+    for decision in &plan.decisions {
+        let best = decision.q_values.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).unwrap().0;
+        assert_eq!(decision.target_region as usize, best);
+        assert_eq!(decision.attention_weight, Some(1.0 / 5.0), "uniform weights");
+    }
+}
+
+#[test]
 fn learned_requests_are_validated_like_the_others() {
     let f = fixture();
     let stem = f.dir.path().join("dqn");
-    write_policy(&stem, MixerKind::Uniform, 2, "dqn-v1");
+    write_policy(&stem, PolicyKind::Dqn, 2, "dqn-v1");
     let learned = Arc::new(LearnedPolicies::new(K, 3));
     learned.load(&stem).unwrap();
     let r = rebalancer(&f, &learned);
@@ -134,7 +183,7 @@ fn learned_requests_are_validated_like_the_others() {
 async fn a_new_checkpoint_is_served_under_load_without_losing_a_request() {
     let f = fixture();
     let stem = f.dir.path().join("policy");
-    write_policy(&stem, MixerKind::Star, 1, "v1");
+    write_policy(&stem, PolicyKind::Star, 1, "v1");
     let learned = Arc::new(LearnedPolicies::new(K, 3));
     learned.load(&stem).unwrap();
     let routes = tonic::service::Routes::new(PolicyService::new(Arc::new(rebalancer(&f, &learned))).into_server());
@@ -163,7 +212,7 @@ async fn a_new_checkpoint_is_served_under_load_without_losing_a_request() {
         })
         .collect();
     tokio::time::sleep(std::time::Duration::from_millis(150)).await;
-    write_policy(&stem, MixerKind::Star, 2, "v2");
+    write_policy(&stem, PolicyKind::Star, 2, "v2");
     let deadline = tokio::time::Instant::now() + std::time::Duration::from_secs(10);
     while learned.version("star").as_deref() != Some("v2") {
         assert!(tokio::time::Instant::now() < deadline, "not reloaded");
