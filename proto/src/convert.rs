@@ -1,6 +1,8 @@
 //! `TryFrom<pb::X> for domain::X` (validating) and `From<domain::X> for pb::X`.
 use crate::pb;
-use crate::validate::{Result, each, enum_value, non_empty, non_negative, positive, required, unique};
+use crate::validate::{
+    Result, each, enum_value, non_empty, non_negative, positive, required, unique,
+};
 use star_domain as d;
 use star_domain::ValidationError;
 use std::time::Duration;
@@ -19,7 +21,10 @@ impl TryFrom<pb::Position> for d::Position {
 
 impl From<d::Position> for pb::Position {
     fn from(p: d::Position) -> Self {
-        Self { edge_id: p.edge.0, offset_m: p.offset_m }
+        Self {
+            edge_id: p.edge.0,
+            offset_m: p.offset_m,
+        }
     }
 }
 
@@ -69,7 +74,11 @@ impl TryFrom<pb::ServiceLimits> for d::ServiceLimits {
         }
         Ok(Self {
             capacity,
-            max_wait_s: l.max_wait_s.map(|w| non_negative(w, "max_wait_s")).transpose()?.unwrap_or(defaults.max_wait_s),
+            max_wait_s: l
+                .max_wait_s
+                .map(|w| non_negative(w, "max_wait_s"))
+                .transpose()?
+                .unwrap_or(defaults.max_wait_s),
             max_detour_s: l
                 .max_detour_s
                 .map(|t| non_negative(t, "max_detour_s"))
@@ -81,7 +90,11 @@ impl TryFrom<pb::ServiceLimits> for d::ServiceLimits {
 
 impl From<d::ServiceLimits> for pb::ServiceLimits {
     fn from(l: d::ServiceLimits) -> Self {
-        Self { capacity: Some(l.capacity), max_wait_s: Some(l.max_wait_s), max_detour_s: Some(l.max_detour_s) }
+        Self {
+            capacity: Some(l.capacity),
+            max_wait_s: Some(l.max_wait_s),
+            max_detour_s: Some(l.max_detour_s),
+        }
     }
 }
 
@@ -91,7 +104,9 @@ impl TryFrom<pb::Stop> for d::Stop {
         let kind = match enum_value::<pb::StopKind>(s.kind, "kind")? {
             pb::StopKind::Pickup => d::StopKind::Pickup,
             pb::StopKind::Dropoff => d::StopKind::Dropoff,
-            pb::StopKind::Unspecified => return Err(ValidationError::new("kind", "must be PICKUP or DROPOFF")),
+            pb::StopKind::Unspecified => {
+                return Err(ValidationError::new("kind", "must be PICKUP or DROPOFF"));
+            }
         };
         Ok(Self {
             request: d::RequestId(non_empty(s.request_id, "request_id")?),
@@ -132,13 +147,21 @@ impl TryFrom<pb::RegionVolumes> for d::RegionVolumes {
             .enumerate()
             .map(|(i, x)| non_negative(x, &format!("volumes[{i}]")))
             .collect::<Result<_>>()?;
-        Ok(Self { step: v.step, time_s: non_negative(v.time_s, "time_s")?, volumes })
+        Ok(Self {
+            step: v.step,
+            time_s: non_negative(v.time_s, "time_s")?,
+            volumes,
+        })
     }
 }
 
 impl From<d::RegionVolumes> for pb::RegionVolumes {
     fn from(v: d::RegionVolumes) -> Self {
-        Self { step: v.step, time_s: v.time_s, volumes: v.volumes }
+        Self {
+            step: v.step,
+            time_s: v.time_s,
+            volumes: v.volumes,
+        }
     }
 }
 
@@ -151,20 +174,41 @@ impl TryFrom<pb::DispatchRequest> for d::DispatchProblem {
             Some(l) => d::ServiceLimits::try_from(l).map_err(|e| e.within("limits"))?,
             None => d::ServiceLimits::default(),
         };
-        let vehicles = each(r.vehicles, "vehicles", |v| v.id.clone(), |v| vehicle(v, &limits))?;
+        let vehicles = each(
+            r.vehicles,
+            "vehicles",
+            |v| v.id.clone(),
+            |v| vehicle(v, &limits),
+        )?;
         let requests = requests(r.requests, "requests")?;
-        unique(vehicles.iter().enumerate().map(|(i, v)| (v.id.as_str(), format!("vehicles[{i}].id"))))?;
+        unique(
+            vehicles
+                .iter()
+                .enumerate()
+                .map(|(i, v)| (v.id.as_str(), format!("vehicles[{i}].id"))),
+        )?;
         let known_requests = vehicles
             .iter()
             .enumerate()
             .flat_map(|(i, v)| {
-                let onboard =
-                    v.onboard.iter().enumerate().map(move |(j, o)| (o.request.id.as_str(), format!("vehicles[{i}].onboard[{j}].request.id")));
+                let onboard = v.onboard.iter().enumerate().map(move |(j, o)| {
+                    (
+                        o.request.id.as_str(),
+                        format!("vehicles[{i}].onboard[{j}].request.id"),
+                    )
+                });
                 let assigned =
-                    v.assigned.iter().enumerate().map(move |(j, a)| (a.id.as_str(), format!("vehicles[{i}].assigned[{j}].id")));
+                    v.assigned.iter().enumerate().map(move |(j, a)| {
+                        (a.id.as_str(), format!("vehicles[{i}].assigned[{j}].id"))
+                    });
                 onboard.chain(assigned)
             })
-            .chain(requests.iter().enumerate().map(|(i, q)| (q.id.as_str(), format!("requests[{i}].id"))));
+            .chain(
+                requests
+                    .iter()
+                    .enumerate()
+                    .map(|(i, q)| (q.id.as_str(), format!("requests[{i}].id"))),
+            );
         unique(known_requests)?;
         let edge_travel_times = each(
             r.edge_travel_times,
@@ -182,9 +226,12 @@ impl TryFrom<pb::DispatchRequest> for d::DispatchProblem {
             vehicles,
             requests,
             limits,
-            time_budget: (r.time_budget_ms > 0).then(|| Duration::from_millis(r.time_budget_ms.into())),
+            time_budget: (r.time_budget_ms > 0)
+                .then(|| Duration::from_millis(r.time_budget_ms.into())),
             method: match enum_value::<pb::DispatchMethod>(r.method, "method")? {
-                pb::DispatchMethod::Unspecified | pb::DispatchMethod::Exact => d::DispatchMethod::Exact,
+                pb::DispatchMethod::Unspecified | pb::DispatchMethod::Exact => {
+                    d::DispatchMethod::Exact
+                }
                 pb::DispatchMethod::Greedy => d::DispatchMethod::Greedy,
                 pb::DispatchMethod::Reference => d::DispatchMethod::Reference,
             },
@@ -193,7 +240,8 @@ impl TryFrom<pb::DispatchRequest> for d::DispatchProblem {
                 pb::DispatchTieBreak::TravelTime => d::TieBreak::TravelTime,
             },
             edge_travel_times,
-            travel_time_version: (!r.travel_time_version.is_empty()).then_some(r.travel_time_version),
+            travel_time_version: (!r.travel_time_version.is_empty())
+                .then_some(r.travel_time_version),
         })
     }
 }
@@ -209,7 +257,8 @@ fn vehicle(v: pb::Vehicle, limits: &d::ServiceLimits) -> Result<d::Vehicle> {
         |o| o.request.as_ref().map(|r| r.id.clone()).unwrap_or_default(),
         |o| {
             Ok(d::OnboardRequest {
-                request: d::Request::try_from(required(o.request, "request")?).map_err(|e| e.within("request"))?,
+                request: d::Request::try_from(required(o.request, "request")?)
+                    .map_err(|e| e.within("request"))?,
                 pickup_time_s: non_negative(o.pickup_time_s, "pickup_time_s")?,
             })
         },
@@ -225,7 +274,10 @@ fn vehicle(v: pb::Vehicle, limits: &d::ServiceLimits) -> Result<d::Vehicle> {
     if vehicle.seats_taken() > capacity {
         return Err(ValidationError::new(
             "onboard",
-            format!("{} passengers on board exceed the capacity of {capacity}", vehicle.seats_taken()),
+            format!(
+                "{} passengers on board exceed the capacity of {capacity}",
+                vehicle.seats_taken()
+            ),
         ));
     }
     Ok(vehicle)
@@ -240,7 +292,10 @@ impl From<d::Vehicle> for pb::Vehicle {
             onboard: v
                 .onboard
                 .into_iter()
-                .map(|o| pb::OnboardRequest { request: Some(o.request.into()), pickup_time_s: o.pickup_time_s })
+                .map(|o| pb::OnboardRequest {
+                    request: Some(o.request.into()),
+                    pickup_time_s: o.pickup_time_s,
+                })
                 .collect(),
             assigned: v.assigned.into_iter().map(Into::into).collect(),
             planned_stops: v.planned_stops.into_iter().map(Into::into).collect(),
@@ -265,7 +320,9 @@ impl From<d::DispatchProblem> for pb::DispatchRequest {
             vehicles: p.vehicles.into_iter().map(Into::into).collect(),
             requests: p.requests.into_iter().map(Into::into).collect(),
             limits: Some(p.limits.into()),
-            time_budget_ms: p.time_budget.map_or(0, |b| u32::try_from(b.as_millis()).unwrap_or(u32::MAX)),
+            time_budget_ms: p
+                .time_budget
+                .map_or(0, |b| u32::try_from(b.as_millis()).unwrap_or(u32::MAX)),
             method: pb::DispatchMethod::from(p.method) as i32,
             tie_break: match p.tie_break {
                 d::TieBreak::Co2 => pb::DispatchTieBreak::Co2,
@@ -274,7 +331,10 @@ impl From<d::DispatchProblem> for pb::DispatchRequest {
             edge_travel_times: p
                 .edge_travel_times
                 .into_iter()
-                .map(|e| pb::EdgeTravelTime { edge_id: e.edge.0, travel_time_s: e.travel_time_s })
+                .map(|e| pb::EdgeTravelTime {
+                    edge_id: e.edge.0,
+                    travel_time_s: e.travel_time_s,
+                })
                 .collect(),
             travel_time_version: p.travel_time_version.unwrap_or_default(),
         }
@@ -300,14 +360,23 @@ impl From<d::DispatchOutcome> for pb::DispatchResponse {
                 .map(|a| pb::RequestAssignment {
                     request_id: a.request.0,
                     outcome: Some(match a.outcome {
-                        d::AssignmentOutcome::Assigned(v) => pb::request_assignment::Outcome::VehicleId(v.0),
-                        d::AssignmentOutcome::Unassigned(r) => pb::request_assignment::Outcome::Unassigned(
-                            match r {
-                                d::UnassignedReason::NoFeasibleVehicle => pb::UnassignedReason::NoFeasibleVehicle,
-                                d::UnassignedReason::NotSelected => pb::UnassignedReason::NotSelected,
-                                d::UnassignedReason::BudgetExhausted => pb::UnassignedReason::BudgetExhausted,
-                            } as i32,
-                        ),
+                        d::AssignmentOutcome::Assigned(v) => {
+                            pb::request_assignment::Outcome::VehicleId(v.0)
+                        }
+                        d::AssignmentOutcome::Unassigned(r) => {
+                            pb::request_assignment::Outcome::Unassigned(match r {
+                                d::UnassignedReason::NoFeasibleVehicle => {
+                                    pb::UnassignedReason::NoFeasibleVehicle
+                                }
+                                d::UnassignedReason::NotSelected => {
+                                    pb::UnassignedReason::NotSelected
+                                }
+                                d::UnassignedReason::BudgetExhausted => {
+                                    pb::UnassignedReason::BudgetExhausted
+                                }
+                            }
+                                as i32)
+                        }
                     }),
                 })
                 .collect(),
@@ -351,17 +420,31 @@ impl TryFrom<pb::DispatchResponse> for d::DispatchOutcome {
                         d::AssignmentOutcome::Assigned(d::VehicleId(non_empty(v, "vehicle_id")?))
                     }
                     pb::request_assignment::Outcome::Unassigned(r) => {
-                        d::AssignmentOutcome::Unassigned(match enum_value::<pb::UnassignedReason>(r, "unassigned")? {
-                            pb::UnassignedReason::NoFeasibleVehicle => d::UnassignedReason::NoFeasibleVehicle,
-                            pb::UnassignedReason::NotSelected => d::UnassignedReason::NotSelected,
-                            pb::UnassignedReason::BudgetExhausted => d::UnassignedReason::BudgetExhausted,
-                            pb::UnassignedReason::Unspecified => {
-                                return Err(ValidationError::new("unassigned", "reason must be set"));
-                            }
-                        })
+                        d::AssignmentOutcome::Unassigned(
+                            match enum_value::<pb::UnassignedReason>(r, "unassigned")? {
+                                pb::UnassignedReason::NoFeasibleVehicle => {
+                                    d::UnassignedReason::NoFeasibleVehicle
+                                }
+                                pb::UnassignedReason::NotSelected => {
+                                    d::UnassignedReason::NotSelected
+                                }
+                                pb::UnassignedReason::BudgetExhausted => {
+                                    d::UnassignedReason::BudgetExhausted
+                                }
+                                pb::UnassignedReason::Unspecified => {
+                                    return Err(ValidationError::new(
+                                        "unassigned",
+                                        "reason must be set",
+                                    ));
+                                }
+                            },
+                        )
                     }
                 };
-                Ok(d::RequestAssignment { request: d::RequestId(non_empty(a.request_id, "request_id")?), outcome })
+                Ok(d::RequestAssignment {
+                    request: d::RequestId(non_empty(a.request_id, "request_id")?),
+                    outcome,
+                })
             },
         )?;
         let s = required(r.stats, "stats")?;
@@ -370,7 +453,9 @@ impl TryFrom<pb::DispatchResponse> for d::DispatchOutcome {
             assignments,
             stats: d::SolverStats {
                 method: match enum_value::<pb::DispatchMethod>(s.method, "stats.method")? {
-                    pb::DispatchMethod::Unspecified | pb::DispatchMethod::Exact => d::DispatchMethod::Exact,
+                    pb::DispatchMethod::Unspecified | pb::DispatchMethod::Exact => {
+                        d::DispatchMethod::Exact
+                    }
                     pb::DispatchMethod::Greedy => d::DispatchMethod::Greedy,
                     pb::DispatchMethod::Reference => d::DispatchMethod::Reference,
                 },
@@ -381,7 +466,10 @@ impl TryFrom<pb::DispatchResponse> for d::DispatchOutcome {
                 shareable_pairs: s.shareable_pairs,
                 trips_enumerated: s.trips_enumerated,
                 requests_served: s.requests_served,
-                total_expected_co2_g: non_negative(s.total_expected_co2_g, "stats.total_expected_co2_g")?,
+                total_expected_co2_g: non_negative(
+                    s.total_expected_co2_g,
+                    "stats.total_expected_co2_g",
+                )?,
             },
         })
     }
@@ -392,13 +480,24 @@ impl TryFrom<pb::DispatchResponse> for d::DispatchOutcome {
 impl TryFrom<pb::PredictRequest> for d::PredictQuery {
     type Error = ValidationError;
     fn try_from(r: pb::PredictRequest) -> Result<Self> {
-        let history = each(r.history, "history", |_| String::new(), d::RegionVolumes::try_from)?;
+        let history = each(
+            r.history,
+            "history",
+            |_| String::new(),
+            d::RegionVolumes::try_from,
+        )?;
         if let Some(first) = history.first()
-            && let Some((i, _)) = history.iter().enumerate().find(|(_, h)| h.volumes.len() != first.volumes.len())
+            && let Some((i, _)) = history
+                .iter()
+                .enumerate()
+                .find(|(_, h)| h.volumes.len() != first.volumes.len())
         {
             return Err(ValidationError::new(
                 format!("history[{i}].volumes"),
-                format!("has a different region count than history[0] ({})", first.volumes.len()),
+                format!(
+                    "has a different region count than history[0] ({})",
+                    first.volumes.len()
+                ),
             ));
         }
         Ok(Self {
@@ -437,12 +536,19 @@ impl TryFrom<pb::PredictResponse> for d::Forecast {
     type Error = ValidationError;
     fn try_from(r: pb::PredictResponse) -> Result<Self> {
         Ok(Self {
-            steps: each(r.forecast, "forecast", |_| String::new(), d::RegionVolumes::try_from)?,
+            steps: each(
+                r.forecast,
+                "forecast",
+                |_| String::new(),
+                d::RegionVolumes::try_from,
+            )?,
             model_version: r.model_version,
             source: match enum_value::<pb::ForecastSource>(r.source, "source")? {
                 pb::ForecastSource::Model => d::ForecastSource::Model,
                 pb::ForecastSource::HistoricalAverage => d::ForecastSource::HistoricalAverage,
-                pb::ForecastSource::Unspecified => return Err(ValidationError::new("source", "must be set")),
+                pb::ForecastSource::Unspecified => {
+                    return Err(ValidationError::new("source", "must be set"));
+                }
             },
             fallback_reason: (!r.fallback_reason.is_empty()).then_some(r.fallback_reason),
         })
@@ -454,14 +560,18 @@ impl TryFrom<pb::ObserveVolumesRequest> for d::VolumeObservation {
     fn try_from(r: pb::ObserveVolumesRequest) -> Result<Self> {
         Ok(Self {
             run: d::RunId(non_empty(r.run_id, "run_id")?),
-            observed: d::RegionVolumes::try_from(required(r.observed, "observed")?).map_err(|e| e.within("observed"))?,
+            observed: d::RegionVolumes::try_from(required(r.observed, "observed")?)
+                .map_err(|e| e.within("observed"))?,
         })
     }
 }
 
 impl From<d::VolumeObservation> for pb::ObserveVolumesRequest {
     fn from(o: d::VolumeObservation) -> Self {
-        Self { run_id: o.run.0, observed: Some(o.observed.into()) }
+        Self {
+            run_id: o.run.0,
+            observed: Some(o.observed.into()),
+        }
     }
 }
 
@@ -483,30 +593,57 @@ impl TryFrom<pb::RebalanceRequest> for d::RebalanceQuery {
                 })
             },
         )?;
-        unique(vehicles.iter().enumerate().map(|(i, v)| (v.vehicle.as_str(), format!("vehicles[{i}].vehicle_id"))))?;
+        unique(
+            vehicles
+                .iter()
+                .enumerate()
+                .map(|(i, v)| (v.vehicle.as_str(), format!("vehicles[{i}].vehicle_id"))),
+        )?;
         let open_requests = requests(r.open_requests, "open_requests")?;
-        unique(open_requests.iter().enumerate().map(|(i, q)| (q.id.as_str(), format!("open_requests[{i}].id"))))?;
+        unique(
+            open_requests
+                .iter()
+                .enumerate()
+                .map(|(i, q)| (q.id.as_str(), format!("open_requests[{i}].id"))),
+        )?;
         let observations = each(
             r.observations,
             "observations",
             |o| o.vehicle_id.clone(),
             |o| {
                 if let Some(i) = o.features.iter().position(|x| !x.is_finite()) {
-                    return Err(ValidationError::new(format!("features[{i}]"), "must be finite"));
+                    return Err(ValidationError::new(
+                        format!("features[{i}]"),
+                        "must be finite",
+                    ));
                 }
-                Ok(d::Observation { vehicle: d::VehicleId(non_empty(o.vehicle_id, "vehicle_id")?), features: o.features })
+                Ok(d::Observation {
+                    vehicle: d::VehicleId(non_empty(o.vehicle_id, "vehicle_id")?),
+                    features: o.features,
+                })
             },
         )?;
         if !observations.is_empty() {
             if observations.len() != vehicles.len() {
                 return Err(ValidationError::new(
                     "observations",
-                    format!("has {} entries for {} vehicles", observations.len(), vehicles.len()),
+                    format!(
+                        "has {} entries for {} vehicles",
+                        observations.len(),
+                        vehicles.len()
+                    ),
                 ));
             }
-            if let Some(i) = observations.iter().zip(&vehicles).position(|(o, v)| o.vehicle != v.vehicle) {
-                return Err(ValidationError::new(format!("observations[{i}].vehicle_id"), "does not match vehicles[i]")
-                    .with_subject(observations[i].vehicle.0.clone()));
+            if let Some(i) = observations
+                .iter()
+                .zip(&vehicles)
+                .position(|(o, v)| o.vehicle != v.vehicle)
+            {
+                return Err(ValidationError::new(
+                    format!("observations[{i}].vehicle_id"),
+                    "does not match vehicles[i]",
+                )
+                .with_subject(observations[i].vehicle.0.clone()));
             }
         }
         Ok(Self {
@@ -516,10 +653,19 @@ impl TryFrom<pb::RebalanceRequest> for d::RebalanceQuery {
             vehicles,
             open_requests,
             observations,
-            forecast: r.forecast.map(d::RegionVolumes::try_from).transpose().map_err(|e| e.within("forecast"))?,
+            forecast: r
+                .forecast
+                .map(d::RegionVolumes::try_from)
+                .transpose()
+                .map_err(|e| e.within("forecast"))?,
             explain: r.explain,
             seed: r.seed,
-            recent_volumes: each(r.recent_volumes, "recent_volumes", |_| String::new(), d::RegionVolumes::try_from)?,
+            recent_volumes: each(
+                r.recent_volumes,
+                "recent_volumes",
+                |_| String::new(),
+                d::RegionVolumes::try_from,
+            )?,
         })
     }
 }
@@ -544,7 +690,10 @@ impl From<d::RebalanceQuery> for pb::RebalanceRequest {
             observations: q
                 .observations
                 .into_iter()
-                .map(|o| pb::Observation { vehicle_id: o.vehicle.0, features: o.features })
+                .map(|o| pb::Observation {
+                    vehicle_id: o.vehicle.0,
+                    features: o.features,
+                })
                 .collect(),
             forecast: q.forecast.map(Into::into),
             explain: q.explain,
@@ -605,56 +754,88 @@ impl From<d::Event> for pb::Event {
     fn from(e: d::Event) -> Self {
         use pb::event::Payload as P;
         let payload = match e.payload {
-            d::EventPayload::VehicleState { vehicle, position, speed_mps, onboard_count, idle_time_s, co2_g, distance_m } => {
-                P::VehicleState(pb::VehicleState {
-                    vehicle_id: vehicle.0,
-                    position: Some(position.into()),
-                    speed_mps,
-                    onboard_count,
-                    idle_time_s,
-                    co2_g,
-                    distance_m,
-                })
-            }
-            d::EventPayload::RequestCreated(r) => P::RequestCreated(pb::RequestCreated { request: Some(r.into()) }),
-            d::EventPayload::RequestAssigned { request, vehicle, planned_pickup_s } => {
-                P::RequestAssigned(pb::RequestAssigned { request_id: request.0, vehicle_id: vehicle.0, planned_pickup_s })
-            }
-            d::EventPayload::RequestPickedUp { request, vehicle, wait_s } => {
-                P::RequestPickedUp(pb::RequestPickedUp { request_id: request.0, vehicle_id: vehicle.0, wait_s })
-            }
-            d::EventPayload::RequestDroppedOff { request, vehicle, ride_time_s, direct_time_s } => {
-                P::RequestDroppedOff(pb::RequestDroppedOff {
-                    request_id: request.0,
-                    vehicle_id: vehicle.0,
-                    ride_time_s,
-                    direct_time_s,
-                })
-            }
-            d::EventPayload::RequestRejected { request, reason } => P::RequestRejected(pb::RequestRejected {
-                request_id: request.0,
-                reason: match reason {
-                    d::RejectionReason::WaitExceeded => pb::RejectionReason::WaitExceeded,
-                    d::RejectionReason::Infeasible => pb::RejectionReason::Infeasible,
-                } as i32,
+            d::EventPayload::VehicleState {
+                vehicle,
+                position,
+                speed_mps,
+                onboard_count,
+                idle_time_s,
+                co2_g,
+                distance_m,
+            } => P::VehicleState(pb::VehicleState {
+                vehicle_id: vehicle.0,
+                position: Some(position.into()),
+                speed_mps,
+                onboard_count,
+                idle_time_s,
+                co2_g,
+                distance_m,
             }),
-            d::EventPayload::RegionVolumes(v) => P::RegionVolumes(v.into()),
-            d::EventPayload::RebalanceDecided { policy, model_version, decisions } => {
-                P::RebalanceDecided(pb::RebalanceDecided {
-                    policy,
-                    model_version,
-                    decisions: decisions
-                        .into_iter()
-                        .map(|(v, region, edge)| pb::RebalanceDecisionRecord {
-                            vehicle_id: v.0,
-                            target_region: region,
-                            target_edge_id: edge.0,
-                        })
-                        .collect(),
+            d::EventPayload::RequestCreated(r) => P::RequestCreated(pb::RequestCreated {
+                request: Some(r.into()),
+            }),
+            d::EventPayload::RequestAssigned {
+                request,
+                vehicle,
+                planned_pickup_s,
+            } => P::RequestAssigned(pb::RequestAssigned {
+                request_id: request.0,
+                vehicle_id: vehicle.0,
+                planned_pickup_s,
+            }),
+            d::EventPayload::RequestPickedUp {
+                request,
+                vehicle,
+                wait_s,
+            } => P::RequestPickedUp(pb::RequestPickedUp {
+                request_id: request.0,
+                vehicle_id: vehicle.0,
+                wait_s,
+            }),
+            d::EventPayload::RequestDroppedOff {
+                request,
+                vehicle,
+                ride_time_s,
+                direct_time_s,
+            } => P::RequestDroppedOff(pb::RequestDroppedOff {
+                request_id: request.0,
+                vehicle_id: vehicle.0,
+                ride_time_s,
+                direct_time_s,
+            }),
+            d::EventPayload::RequestRejected { request, reason } => {
+                P::RequestRejected(pb::RequestRejected {
+                    request_id: request.0,
+                    reason: match reason {
+                        d::RejectionReason::WaitExceeded => pb::RejectionReason::WaitExceeded,
+                        d::RejectionReason::Infeasible => pb::RejectionReason::Infeasible,
+                    } as i32,
                 })
             }
+            d::EventPayload::RegionVolumes(v) => P::RegionVolumes(v.into()),
+            d::EventPayload::RebalanceDecided {
+                policy,
+                model_version,
+                decisions,
+            } => P::RebalanceDecided(pb::RebalanceDecided {
+                policy,
+                model_version,
+                decisions: decisions
+                    .into_iter()
+                    .map(|(v, region, edge)| pb::RebalanceDecisionRecord {
+                        vehicle_id: v.0,
+                        target_region: region,
+                        target_edge_id: edge.0,
+                    })
+                    .collect(),
+            }),
         };
-        Self { run_id: e.run.0, sequence: e.sequence, sim_time_s: e.sim_time_s, payload: Some(payload) }
+        Self {
+            run_id: e.run.0,
+            sequence: e.sequence,
+            sim_time_s: e.sim_time_s,
+            payload: Some(payload),
+        }
     }
 }
 
@@ -680,7 +861,10 @@ impl TryFrom<pb::Event> for d::Event {
             P::RequestAssigned(a) => d::EventPayload::RequestAssigned {
                 request: d::RequestId(id(a.request_id, "request_assigned.request_id")?),
                 vehicle: d::VehicleId(id(a.vehicle_id, "request_assigned.vehicle_id")?),
-                planned_pickup_s: non_negative(a.planned_pickup_s, "request_assigned.planned_pickup_s")?,
+                planned_pickup_s: non_negative(
+                    a.planned_pickup_s,
+                    "request_assigned.planned_pickup_s",
+                )?,
             },
             P::RequestPickedUp(p) => d::EventPayload::RequestPickedUp {
                 request: d::RequestId(id(p.request_id, "request_picked_up.request_id")?),
@@ -695,17 +879,23 @@ impl TryFrom<pb::Event> for d::Event {
             },
             P::RequestRejected(r) => d::EventPayload::RequestRejected {
                 request: d::RequestId(id(r.request_id, "request_rejected.request_id")?),
-                reason: match enum_value::<pb::RejectionReason>(r.reason, "request_rejected.reason")? {
+                reason: match enum_value::<pb::RejectionReason>(
+                    r.reason,
+                    "request_rejected.reason",
+                )? {
                     pb::RejectionReason::WaitExceeded => d::RejectionReason::WaitExceeded,
                     pb::RejectionReason::Infeasible => d::RejectionReason::Infeasible,
                     pb::RejectionReason::Unspecified => {
-                        return Err(ValidationError::new("request_rejected.reason", "must be set"));
+                        return Err(ValidationError::new(
+                            "request_rejected.reason",
+                            "must be set",
+                        ));
                     }
                 },
             },
-            P::RegionVolumes(v) => {
-                d::EventPayload::RegionVolumes(d::RegionVolumes::try_from(v).map_err(|e| e.within("region_volumes"))?)
-            }
+            P::RegionVolumes(v) => d::EventPayload::RegionVolumes(
+                d::RegionVolumes::try_from(v).map_err(|e| e.within("region_volumes"))?,
+            ),
             P::RebalanceDecided(r) => d::EventPayload::RebalanceDecided {
                 policy: r.policy,
                 model_version: r.model_version,

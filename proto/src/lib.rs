@@ -16,4 +16,5 @@ mod validate;
 pub use validate::IntoStatus;
 
 /// Encoded `FileDescriptorSet` of every star.v1 file, for gRPC reflection.
-pub const FILE_DESCRIPTOR_SET: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/star_descriptor.bin"));
+pub const FILE_DESCRIPTOR_SET: &[u8] =
+    include_bytes!(concat!(env!("OUT_DIR"), "/star_descriptor.bin"));

@@ -16,14 +16,20 @@ pub(crate) fn non_empty(value: String, field: &str) -> Result<String> {
 
 pub(crate) fn non_negative(value: f64, field: &str) -> Result<f64> {
     if !value.is_finite() || value < 0.0 {
-        return Err(ValidationError::new(field, format!("must be a finite number >= 0, got {value}")));
+        return Err(ValidationError::new(
+            field,
+            format!("must be a finite number >= 0, got {value}"),
+        ));
     }
     Ok(value)
 }
 
 pub(crate) fn positive(value: f64, field: &str) -> Result<f64> {
     if !value.is_finite() || value <= 0.0 {
-        return Err(ValidationError::new(field, format!("must be a finite number > 0, got {value}")));
+        return Err(ValidationError::new(
+            field,
+            format!("must be a finite number > 0, got {value}"),
+        ));
     }
     Ok(value)
 }
@@ -42,7 +48,11 @@ pub(crate) fn each<P, D>(
             let id = id_of(&item);
             convert(item).map_err(|e| {
                 let e = e.within(&format!("{field}[{i}]"));
-                if e.subject.is_none() && !id.is_empty() { e.with_subject(id) } else { e }
+                if e.subject.is_none() && !id.is_empty() {
+                    e.with_subject(id)
+                } else {
+                    e
+                }
             })
         })
         .collect()
@@ -60,7 +70,8 @@ pub(crate) fn unique<'a>(ids: impl IntoIterator<Item = (&'a str, String)>) -> Re
 }
 
 pub(crate) fn enum_value<E: TryFrom<i32>>(value: i32, field: &str) -> Result<E> {
-    E::try_from(value).map_err(|_| ValidationError::new(field, format!("unknown enum value {value}")))
+    E::try_from(value)
+        .map_err(|_| ValidationError::new(field, format!("unknown enum value {value}")))
 }
 
 /// Turns a domain validation error into the gRPC status every service returns for it.

@@ -19,7 +19,10 @@ fn vehicle(id: &str) -> d::Vehicle {
         id: d::VehicleId(id.into()),
         position: d::Position::new("e4", 1.0),
         capacity: 3,
-        onboard: vec![d::OnboardRequest { request: request(&format!("{id}-on"), 5.0), pickup_time_s: 20.0 }],
+        onboard: vec![d::OnboardRequest {
+            request: request(&format!("{id}-on"), 5.0),
+            pickup_time_s: 20.0,
+        }],
         assigned: vec![request(&format!("{id}-as"), 30.0)],
         planned_stops: vec![d::Stop {
             request: d::RequestId(format!("{id}-as")),
@@ -39,7 +42,10 @@ fn problem() -> d::DispatchProblem {
         time_budget: Some(Duration::from_millis(250)),
         method: d::DispatchMethod::Greedy,
         tie_break: d::TieBreak::TravelTime,
-        edge_travel_times: vec![d::EdgeTravelTime { edge: d::EdgeId("e1".into()), travel_time_s: 12.5 }],
+        edge_travel_times: vec![d::EdgeTravelTime {
+            edge: d::EdgeId("e1".into()),
+            travel_time_s: 12.5,
+        }],
         travel_time_version: Some("step-7".into()),
     }
 }
@@ -61,9 +67,16 @@ fn dispatch_request_roundtrips() {
 #[test]
 fn dispatch_response_roundtrips() {
     let outcome = d::DispatchOutcome {
-        plans: vec![d::VehiclePlan { vehicle: d::VehicleId("v1".into()), stops: vehicle("v1").planned_stops, expected_co2_g: 41.0 }],
+        plans: vec![d::VehiclePlan {
+            vehicle: d::VehicleId("v1".into()),
+            stops: vehicle("v1").planned_stops,
+            expected_co2_g: 41.0,
+        }],
         assignments: vec![
-            d::RequestAssignment { request: d::RequestId("r1".into()), outcome: d::AssignmentOutcome::Assigned(d::VehicleId("v1".into())) },
+            d::RequestAssignment {
+                request: d::RequestId("r1".into()),
+                outcome: d::AssignmentOutcome::Assigned(d::VehicleId("v1".into())),
+            },
             d::RequestAssignment {
                 request: d::RequestId("r2".into()),
                 outcome: d::AssignmentOutcome::Unassigned(d::UnassignedReason::NoFeasibleVehicle),
@@ -81,15 +94,35 @@ fn dispatch_response_roundtrips() {
             total_expected_co2_g: 41.0,
         },
     };
-    assert_eq!(roundtrip::<_, pb::DispatchResponse>(outcome.clone()), outcome);
-    let with_gap = d::DispatchOutcome { stats: d::SolverStats { optimality_gap: Some(0.02), ..outcome.stats.clone() }, ..outcome };
-    assert_eq!(roundtrip::<_, pb::DispatchResponse>(with_gap.clone()), with_gap);
+    assert_eq!(
+        roundtrip::<_, pb::DispatchResponse>(outcome.clone()),
+        outcome
+    );
+    let with_gap = d::DispatchOutcome {
+        stats: d::SolverStats {
+            optimality_gap: Some(0.02),
+            ..outcome.stats.clone()
+        },
+        ..outcome
+    };
+    assert_eq!(
+        roundtrip::<_, pb::DispatchResponse>(with_gap.clone()),
+        with_gap
+    );
 }
 
 #[test]
 fn forecast_messages_roundtrip() {
-    let volumes = |step| d::RegionVolumes { step, time_s: step as f64 * 90.0, volumes: vec![1.0, 0.0, 7.5] };
-    let query = d::PredictQuery { run: d::RunId("run".into()), history: vec![volumes(1), volumes(2)], horizon_steps: Some(1) };
+    let volumes = |step| d::RegionVolumes {
+        step,
+        time_s: step as f64 * 90.0,
+        volumes: vec![1.0, 0.0, 7.5],
+    };
+    let query = d::PredictQuery {
+        run: d::RunId("run".into()),
+        history: vec![volumes(1), volumes(2)],
+        horizon_steps: Some(1),
+    };
     assert_eq!(roundtrip::<_, pb::PredictRequest>(query.clone()), query);
     let forecast = d::Forecast {
         steps: vec![volumes(3)],
@@ -97,9 +130,18 @@ fn forecast_messages_roundtrip() {
         source: d::ForecastSource::HistoricalAverage,
         fallback_reason: Some("3 of 12 steps".into()),
     };
-    assert_eq!(roundtrip::<_, pb::PredictResponse>(forecast.clone()), forecast);
-    let observation = d::VolumeObservation { run: d::RunId("run".into()), observed: volumes(4) };
-    assert_eq!(roundtrip::<_, pb::ObserveVolumesRequest>(observation.clone()), observation);
+    assert_eq!(
+        roundtrip::<_, pb::PredictResponse>(forecast.clone()),
+        forecast
+    );
+    let observation = d::VolumeObservation {
+        run: d::RunId("run".into()),
+        observed: volumes(4),
+    };
+    assert_eq!(
+        roundtrip::<_, pb::ObserveVolumesRequest>(observation.clone()),
+        observation
+    );
 }
 
 #[test]
@@ -115,11 +157,22 @@ fn rebalance_messages_roundtrip() {
             onboard_count: 0,
         }],
         open_requests: vec![request("r1", 880.0)],
-        observations: vec![d::Observation { vehicle: d::VehicleId("v1".into()), features: vec![0.5, 1.0] }],
-        forecast: Some(d::RegionVolumes { step: 10, time_s: 900.0, volumes: vec![3.0; 13] }),
+        observations: vec![d::Observation {
+            vehicle: d::VehicleId("v1".into()),
+            features: vec![0.5, 1.0],
+        }],
+        forecast: Some(d::RegionVolumes {
+            step: 10,
+            time_s: 900.0,
+            volumes: vec![3.0; 13],
+        }),
         explain: true,
         seed: 7,
-        recent_volumes: vec![d::RegionVolumes { step: 9, time_s: 810.0, volumes: vec![2.0; 13] }],
+        recent_volumes: vec![d::RegionVolumes {
+            step: 9,
+            time_s: 810.0,
+            volumes: vec![2.0; 13],
+        }],
     };
     assert_eq!(roundtrip::<_, pb::RebalanceRequest>(query.clone()), query);
     let plan = d::RebalancePlan {
@@ -149,16 +202,31 @@ fn every_event_roundtrips() {
             distance_m: 900.0,
         },
         d::EventPayload::RequestCreated(request("r1", 1.0)),
-        d::EventPayload::RequestAssigned { request: d::RequestId("r1".into()), vehicle: d::VehicleId("v1".into()), planned_pickup_s: 60.0 },
-        d::EventPayload::RequestPickedUp { request: d::RequestId("r1".into()), vehicle: d::VehicleId("v1".into()), wait_s: 59.0 },
+        d::EventPayload::RequestAssigned {
+            request: d::RequestId("r1".into()),
+            vehicle: d::VehicleId("v1".into()),
+            planned_pickup_s: 60.0,
+        },
+        d::EventPayload::RequestPickedUp {
+            request: d::RequestId("r1".into()),
+            vehicle: d::VehicleId("v1".into()),
+            wait_s: 59.0,
+        },
         d::EventPayload::RequestDroppedOff {
             request: d::RequestId("r1".into()),
             vehicle: d::VehicleId("v1".into()),
             ride_time_s: 300.0,
             direct_time_s: 250.0,
         },
-        d::EventPayload::RequestRejected { request: d::RequestId("r2".into()), reason: d::RejectionReason::WaitExceeded },
-        d::EventPayload::RegionVolumes(d::RegionVolumes { step: 3, time_s: 270.0, volumes: vec![1.0, 2.0] }),
+        d::EventPayload::RequestRejected {
+            request: d::RequestId("r2".into()),
+            reason: d::RejectionReason::WaitExceeded,
+        },
+        d::EventPayload::RegionVolumes(d::RegionVolumes {
+            step: 3,
+            time_s: 270.0,
+            volumes: vec![1.0, 2.0],
+        }),
         d::EventPayload::RebalanceDecided {
             policy: "ha".into(),
             model_version: "heuristic".into(),
@@ -166,7 +234,12 @@ fn every_event_roundtrips() {
         },
     ];
     for (sequence, payload) in payloads.into_iter().enumerate() {
-        let event = d::Event { run: d::RunId("run".into()), sequence: sequence as u64, sim_time_s: 42.0, payload };
+        let event = d::Event {
+            run: d::RunId("run".into()),
+            sequence: sequence as u64,
+            sim_time_s: 42.0,
+            payload,
+        };
         assert_eq!(roundtrip::<_, pb::Event>(event.clone()), event);
     }
 }
@@ -174,7 +247,9 @@ fn every_event_roundtrips() {
 fn dispatch_error(mutate: impl FnOnce(&mut pb::DispatchRequest)) -> String {
     let mut wire: pb::DispatchRequest = problem().into();
     mutate(&mut wire);
-    d::DispatchProblem::try_from(wire).expect_err("must be rejected").to_string()
+    d::DispatchProblem::try_from(wire)
+        .expect_err("must be rejected")
+        .to_string()
 }
 
 #[test]
@@ -182,28 +257,74 @@ fn bad_dispatch_fields_are_named() {
     let cases: Vec<(Box<dyn FnOnce(&mut pb::DispatchRequest)>, &str)> = vec![
         (Box::new(|r| r.now_s = -1.0), "`now_s`"),
         (Box::new(|r| r.now_s = f64::NAN), "`now_s`"),
-        (Box::new(|r| r.vehicles[1].id = String::new()), "`vehicles[1].id`"),
-        (Box::new(|r| r.vehicles[1].id = "v1".into()), "`vehicles[1].id` (id 'v1'): duplicate id"),
-        (Box::new(|r| r.vehicles[0].capacity = Some(0)), "`vehicles[0].capacity` (id 'v1')"),
+        (
+            Box::new(|r| r.vehicles[1].id = String::new()),
+            "`vehicles[1].id`",
+        ),
+        (
+            Box::new(|r| r.vehicles[1].id = "v1".into()),
+            "`vehicles[1].id` (id 'v1'): duplicate id",
+        ),
+        (
+            Box::new(|r| r.vehicles[0].capacity = Some(0)),
+            "`vehicles[0].capacity` (id 'v1')",
+        ),
         (Box::new(|r| r.vehicles[0].capacity = Some(0)), "at least 1"),
-        (Box::new(|r| r.vehicles[0].position = None), "`vehicles[0].position` (id 'v1'): is required"),
-        (Box::new(|r| r.vehicles[0].position.as_mut().unwrap().offset_m = -2.0), "`vehicles[0].position.offset_m`"),
+        (
+            Box::new(|r| r.vehicles[0].position = None),
+            "`vehicles[0].position` (id 'v1'): is required",
+        ),
+        (
+            Box::new(|r| r.vehicles[0].position.as_mut().unwrap().offset_m = -2.0),
+            "`vehicles[0].position.offset_m`",
+        ),
         (
             Box::new(|r| {
                 r.vehicles[0].capacity = Some(1);
-                r.vehicles[0].onboard[0].request.as_mut().unwrap().passengers = 2;
+                r.vehicles[0].onboard[0]
+                    .request
+                    .as_mut()
+                    .unwrap()
+                    .passengers = 2;
             }),
             "`vehicles[0].onboard` (id 'v1'): 2 passengers on board exceed the capacity of 1",
         ),
-        (Box::new(|r| r.requests[1].id = "r1".into()), "`requests[1].id` (id 'r1'): duplicate id"),
-        (Box::new(|r| r.requests[1].id = "v1-on".into()), "duplicate id"),
-        (Box::new(|r| r.requests[0].request_time_s = -5.0), "`requests[0].request_time_s` (id 'r1')"),
-        (Box::new(|r| r.requests[0].dropoff = None), "`requests[0].dropoff` (id 'r1'): is required"),
-        (Box::new(|r| r.requests[0].pickup.as_mut().unwrap().edge_id = String::new()), "`requests[0].pickup.edge_id`"),
-        (Box::new(|r| r.limits.as_mut().unwrap().capacity = Some(0)), "`limits.capacity`"),
-        (Box::new(|r| r.limits.as_mut().unwrap().max_wait_s = Some(-1.0)), "`limits.max_wait_s`"),
-        (Box::new(|r| r.method = 99), "`method`: unknown enum value 99"),
-        (Box::new(|r| r.edge_travel_times[0].travel_time_s = 0.0), "`edge_travel_times[0].travel_time_s` (id 'e1')"),
+        (
+            Box::new(|r| r.requests[1].id = "r1".into()),
+            "`requests[1].id` (id 'r1'): duplicate id",
+        ),
+        (
+            Box::new(|r| r.requests[1].id = "v1-on".into()),
+            "duplicate id",
+        ),
+        (
+            Box::new(|r| r.requests[0].request_time_s = -5.0),
+            "`requests[0].request_time_s` (id 'r1')",
+        ),
+        (
+            Box::new(|r| r.requests[0].dropoff = None),
+            "`requests[0].dropoff` (id 'r1'): is required",
+        ),
+        (
+            Box::new(|r| r.requests[0].pickup.as_mut().unwrap().edge_id = String::new()),
+            "`requests[0].pickup.edge_id`",
+        ),
+        (
+            Box::new(|r| r.limits.as_mut().unwrap().capacity = Some(0)),
+            "`limits.capacity`",
+        ),
+        (
+            Box::new(|r| r.limits.as_mut().unwrap().max_wait_s = Some(-1.0)),
+            "`limits.max_wait_s`",
+        ),
+        (
+            Box::new(|r| r.method = 99),
+            "`method`: unknown enum value 99",
+        ),
+        (
+            Box::new(|r| r.edge_travel_times[0].travel_time_s = 0.0),
+            "`edge_travel_times[0].travel_time_s` (id 'e1')",
+        ),
     ];
     for (mutate, expected) in cases {
         let err = dispatch_error(mutate);
@@ -227,31 +348,66 @@ fn defaults_apply_to_unset_limits_and_capacity() {
 
 #[test]
 fn bad_forecast_and_rebalance_fields_are_named() {
-    let err = d::PredictQuery::try_from(pb::PredictRequest::default()).unwrap_err().to_string();
+    let err = d::PredictQuery::try_from(pb::PredictRequest::default())
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("`run_id`"), "{err}");
     let history = vec![
-        pb::RegionVolumes { step: 1, time_s: 0.0, volumes: vec![1.0, 2.0] },
-        pb::RegionVolumes { step: 2, time_s: 90.0, volumes: vec![1.0] },
+        pb::RegionVolumes {
+            step: 1,
+            time_s: 0.0,
+            volumes: vec![1.0, 2.0],
+        },
+        pb::RegionVolumes {
+            step: 2,
+            time_s: 90.0,
+            volumes: vec![1.0],
+        },
     ];
-    let err = d::PredictQuery::try_from(pb::PredictRequest { run_id: "r".into(), history, horizon_steps: 0 }).unwrap_err();
+    let err = d::PredictQuery::try_from(pb::PredictRequest {
+        run_id: "r".into(),
+        history,
+        horizon_steps: 0,
+    })
+    .unwrap_err();
     assert!(err.to_string().contains("`history[1].volumes`"), "{err}");
     let bad_volume = pb::ObserveVolumesRequest {
         run_id: "r".into(),
-        observed: Some(pb::RegionVolumes { step: 1, time_s: 0.0, volumes: vec![1.0, -3.0] }),
+        observed: Some(pb::RegionVolumes {
+            step: 1,
+            time_s: 0.0,
+            volumes: vec![1.0, -3.0],
+        }),
     };
-    let err = d::VolumeObservation::try_from(bad_volume).unwrap_err().to_string();
+    let err = d::VolumeObservation::try_from(bad_volume)
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("`observed.volumes[1]`"), "{err}");
 
     let vehicle = |id: &str, idle: f64| pb::IdleVehicle {
         vehicle_id: id.into(),
-        position: Some(pb::Position { edge_id: "e".into(), offset_m: 0.0 }),
+        position: Some(pb::Position {
+            edge_id: "e".into(),
+            offset_m: 0.0,
+        }),
         idle_time_s: idle,
         onboard_count: 0,
     };
-    let rebalance = |vehicles| pb::RebalanceRequest { run_id: "r".into(), vehicles, ..Default::default() };
-    let err = d::RebalanceQuery::try_from(rebalance(vec![vehicle("a", 1.0), vehicle("a", 1.0)])).unwrap_err().to_string();
-    assert!(err.contains("`vehicles[1].vehicle_id` (id 'a'): duplicate id"), "{err}");
-    let err = d::RebalanceQuery::try_from(rebalance(vec![vehicle("a", -1.0)])).unwrap_err().to_string();
+    let rebalance = |vehicles| pb::RebalanceRequest {
+        run_id: "r".into(),
+        vehicles,
+        ..Default::default()
+    };
+    let err = d::RebalanceQuery::try_from(rebalance(vec![vehicle("a", 1.0), vehicle("a", 1.0)]))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("`vehicles[1].vehicle_id` (id 'a'): duplicate id"),
+        "{err}"
+    );
+    let err = d::RebalanceQuery::try_from(rebalance(vec![vehicle("a", -1.0)]))
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("`vehicles[0].idle_time_s` (id 'a')"), "{err}");
 }
 

@@ -20,8 +20,8 @@ use crate::{SumoInstall, TraciError};
 use anyhow::Context as _;
 use star_domain as d;
 use star_events::EventBus;
-use star_proto::pb;
 use star_policy::observation::{ObservationFrame, ObservationParams, OpenRequest};
+use star_proto::pb;
 use star_roadnet::{EdgeIdx, LazyTravelTimes, Regions, RoadNetwork};
 use star_storage::{RunInfo, Store};
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
@@ -135,7 +135,9 @@ impl ServiceClients {
 
     /// Adds the forecaster at `url` (the bridge then sends it every h_t and asks for ĥ_t).
     pub async fn with_forecast(mut self, url: &str) -> anyhow::Result<Self> {
-        self.forecast = Some(pb::forecast_client::ForecastClient::new(Self::channel(url, "forecast service").await?));
+        self.forecast = Some(pb::forecast_client::ForecastClient::new(
+            Self::channel(url, "forecast service").await?,
+        ));
         Ok(self)
     }
 
@@ -151,7 +153,12 @@ impl ServiceClients {
                     tracing::info!(url, error = %e, "waiting for the {what}");
                     tokio::time::sleep(Duration::from_millis(500)).await;
                 }
-                Err(e) => return Err(anyhow::anyhow!("cannot reach the {what} at {url} after {:?}: {e}", Self::CONNECT_PATIENCE)),
+                Err(e) => {
+                    return Err(anyhow::anyhow!(
+                        "cannot reach the {what} at {url} after {:?}: {e}",
+                        Self::CONNECT_PATIENCE
+                    ));
+                }
             }
         }
     }
@@ -215,8 +222,14 @@ pub struct AttentionRecord {
     pub nearest_request_m: Option<f64>,
 }
 
-const FLEET_VARIABLES: [u8; 6] =
-    [ids::VAR_ROAD_ID, ids::VAR_LANEPOSITION, ids::VAR_SPEED, ids::VAR_CO2EMISSION, ids::VAR_DISTANCE, ids::VAR_STOPSTATE];
+const FLEET_VARIABLES: [u8; 6] = [
+    ids::VAR_ROAD_ID,
+    ids::VAR_LANEPOSITION,
+    ids::VAR_SPEED,
+    ids::VAR_CO2EMISSION,
+    ids::VAR_DISTANCE,
+    ids::VAR_STOPSTATE,
+];
 /// SUMO's step length the loop runs at, seconds.
 const STEP_S: f64 = 1.0;
 /// A queue at a red light makes SUMO report an edge's travel time as length / (almost 0);
@@ -250,11 +263,17 @@ impl Taxi {
         for (variable, value) in &r.values {
             match (*variable, value) {
                 (ids::VAR_ROAD_ID, Value::String(s)) => self.road.clone_from(s),
-                (ids::VAR_LANEPOSITION, v) => self.lane_pos_m = v.as_f64().unwrap_or(self.lane_pos_m),
+                (ids::VAR_LANEPOSITION, v) => {
+                    self.lane_pos_m = v.as_f64().unwrap_or(self.lane_pos_m)
+                }
                 (ids::VAR_SPEED, v) => self.speed_mps = v.as_f64().unwrap_or(0.0),
                 // mg/s over one step.
-                (ids::VAR_CO2EMISSION, v) => self.co2_g += v.as_f64().unwrap_or(0.0).max(0.0) * STEP_S / 1000.0,
-                (ids::VAR_DISTANCE, v) => self.distance_m = v.as_f64().unwrap_or(self.distance_m).max(self.distance_m),
+                (ids::VAR_CO2EMISSION, v) => {
+                    self.co2_g += v.as_f64().unwrap_or(0.0).max(0.0) * STEP_S / 1000.0
+                }
+                (ids::VAR_DISTANCE, v) => {
+                    self.distance_m = v.as_f64().unwrap_or(self.distance_m).max(self.distance_m)
+                }
                 (ids::VAR_STOPSTATE, Value::Int(s)) => self.stop_state = *s,
                 _ => {}
             }
@@ -272,9 +291,15 @@ impl Taxi {
     /// Idle, not on its way anywhere, and waiting at least N since it last became idle or
     /// reached a rebalancing target.
     fn due_for_rebalancing(&self, now_s: f64, threshold_s: f64) -> bool {
-        let Some(idle_since) = self.idle_since_s else { return false };
-        let waiting_since = self.rebalanced_at_s.map_or(idle_since, |t| t.max(idle_since));
-        self.stops.is_empty() && self.rebalancing_to.is_none() && now_s - waiting_since >= threshold_s
+        let Some(idle_since) = self.idle_since_s else {
+            return false;
+        };
+        let waiting_since = self
+            .rebalanced_at_s
+            .map_or(idle_since, |t| t.max(idle_since));
+        self.stops.is_empty()
+            && self.rebalancing_to.is_none()
+            && now_s - waiting_since >= threshold_s
     }
 }
 
@@ -323,13 +348,19 @@ struct Episode<'a> {
 }
 
 fn routable_edges(net: &RoadNetwork) -> Vec<EdgeIdx> {
-    (0..net.edges().len() as u32).map(EdgeIdx).filter(|e| net.edge(*e).in_main_component).collect()
+    (0..net.edges().len() as u32)
+        .map(EdgeIdx)
+        .filter(|e| net.edge(*e).in_main_component)
+        .collect()
 }
 
 impl<'a> Episode<'a> {
     fn new(inputs: &'a SimulationInputs, cfg: &'a LoopConfig, run: d::RunId) -> Self {
         let edge_idx = routable_edges(&inputs.net);
-        let edge_ids = edge_idx.iter().map(|e| inputs.net.edge(*e).id.clone()).collect();
+        let edge_ids = edge_idx
+            .iter()
+            .map(|e| inputs.net.edge(*e).id.clone())
+            .collect();
         let taxis: Vec<Taxi> = inputs
             .fleet
             .iter()
@@ -349,7 +380,12 @@ impl<'a> Episode<'a> {
                 pickups_this_step: 0,
             })
             .collect();
-        let taxi_index = inputs.fleet.iter().enumerate().map(|(i, id)| (id.clone(), i)).collect();
+        let taxi_index = inputs
+            .fleet
+            .iter()
+            .enumerate()
+            .map(|(i, id)| (id.clone(), i))
+            .collect();
         Self {
             inputs,
             cfg,
@@ -393,35 +429,62 @@ impl<'a> Episode<'a> {
 
     fn emit(&mut self, now_s: f64, payload: d::EventPayload) {
         self.sequence += 1;
-        self.events.push(d::Event { run: self.run.clone(), sequence: self.sequence, sim_time_s: now_s, payload });
+        self.events.push(d::Event {
+            run: self.run.clone(),
+            sequence: self.sequence,
+            sim_time_s: now_s,
+            payload,
+        });
     }
 
     /// A position on the network's routable part, or `None` when it is not on it.
     fn position(&self, edge: &str, offset_m: f64) -> Option<(d::Position, EdgeIdx)> {
         let idx = self.inputs.net.edge_idx(edge).ok()?;
         let e = self.inputs.net.edge(idx);
-        e.in_main_component.then(|| (d::Position::new(edge, offset_m.clamp(0.0, e.length_m)), idx))
+        e.in_main_component
+            .then(|| (d::Position::new(edge, offset_m.clamp(0.0, e.length_m)), idx))
     }
 
-    fn reject(&mut self, traci: &mut TraciClient, now_s: f64, person: &str, reason: d::RejectionReason) -> anyhow::Result<()> {
+    fn reject(
+        &mut self,
+        traci: &mut TraciClient,
+        now_s: f64,
+        person: &str,
+        reason: d::RejectionReason,
+    ) -> anyhow::Result<()> {
         self.finish(person);
         self.rejected += 1;
         match traci.remove_person(person) {
             Ok(()) => {}
             // Already gone (e.g. SUMO removed it itself): nothing left to remove.
-            Err(TraciError::Sumo { message, .. }) => tracing::debug!(person, %message, "person already removed"),
+            Err(TraciError::Sumo { message, .. }) => {
+                tracing::debug!(person, %message, "person already removed")
+            }
             Err(e) => return Err(e.into()),
         }
-        self.emit(now_s, d::EventPayload::RequestRejected { request: d::RequestId(person.to_owned()), reason });
+        self.emit(
+            now_s,
+            d::EventPayload::RequestRejected {
+                request: d::RequestId(person.to_owned()),
+                reason,
+            },
+        );
         Ok(())
     }
 
     /// Follows the reservations second by second: new requests, pickups and drop-offs.
-    fn track(&mut self, traci: &mut TraciClient, now_s: f64, reservations: Vec<Reservation>) -> anyhow::Result<()> {
+    fn track(
+        &mut self,
+        traci: &mut TraciClient,
+        now_s: f64,
+        reservations: Vec<Reservation>,
+    ) -> anyhow::Result<()> {
         let limits = self.cfg.params.limits;
         let mut present = HashSet::with_capacity(reservations.len());
         for r in reservations {
-            let Some(person) = r.persons.first().cloned() else { continue };
+            let Some(person) = r.persons.first().cloned() else {
+                continue;
+            };
             present.insert(person.clone());
             if !self.passengers.contains_key(&person) {
                 self.received += 1;
@@ -431,21 +494,36 @@ impl<'a> Episode<'a> {
                 let request = d::Request {
                     id: d::RequestId(person.clone()),
                     request_time_s: r.depart_s.min(now_s),
-                    pickup: pickup.as_ref().map_or_else(|| d::Position::new(r.from_edge.clone(), 0.0), |p| p.0.clone()),
-                    dropoff: dropoff.as_ref().map_or_else(|| d::Position::new(r.to_edge.clone(), 0.0), |p| p.0.clone()),
+                    pickup: pickup.as_ref().map_or_else(
+                        || d::Position::new(r.from_edge.clone(), 0.0),
+                        |p| p.0.clone(),
+                    ),
+                    dropoff: dropoff
+                        .as_ref()
+                        .map_or_else(|| d::Position::new(r.to_edge.clone(), 0.0), |p| p.0.clone()),
                     passengers,
                 };
                 let direct_s = match (&pickup, &dropoff) {
-                    (Some((pp, pe)), Some((dp, de))) => {
-                        self.inputs.net.travel_time(&self.free_flow, (*pe, pp.offset_m), (*de, dp.offset_m))
-                    }
+                    (Some((pp, pe)), Some((dp, de))) => self.inputs.net.travel_time(
+                        &self.free_flow,
+                        (*pe, pp.offset_m),
+                        (*de, dp.offset_m),
+                    ),
                     _ => None,
                 };
                 self.by_reservation.insert(r.id.clone(), person.clone());
                 self.unfinished.insert(person.clone());
                 self.passengers.insert(
                     person.clone(),
-                    Passenger { request: request.clone(), reservation: r.id.clone(), direct_s: direct_s.unwrap_or(0.0), vehicle: None, planned_wait_s: None, pickup_s: None, finished: false },
+                    Passenger {
+                        request: request.clone(),
+                        reservation: r.id.clone(),
+                        direct_s: direct_s.unwrap_or(0.0),
+                        vehicle: None,
+                        planned_wait_s: None,
+                        pickup_s: None,
+                        finished: false,
+                    },
                 );
                 self.emit(now_s, d::EventPayload::RequestCreated(request));
                 if direct_s.is_none() || passengers > limits.capacity {
@@ -464,7 +542,12 @@ impl<'a> Episode<'a> {
             }
         }
         // Reservations SUMO no longer lists have been delivered.
-        let gone: Vec<String> = self.unfinished.iter().filter(|id| !present.contains(*id)).cloned().collect();
+        let gone: Vec<String> = self
+            .unfinished
+            .iter()
+            .filter(|id| !present.contains(*id))
+            .cloned()
+            .collect();
         for person in gone {
             if self.passengers[&person].pickup_s.is_none() {
                 // Picked up and delivered within one second is impossible: the person left
@@ -472,7 +555,13 @@ impl<'a> Episode<'a> {
                 tracing::warn!(person, "reservation vanished before pickup");
                 self.finish(&person);
                 self.rejected += 1;
-                self.emit(now_s, d::EventPayload::RequestRejected { request: d::RequestId(person), reason: d::RejectionReason::Infeasible });
+                self.emit(
+                    now_s,
+                    d::EventPayload::RequestRejected {
+                        request: d::RequestId(person),
+                        reason: d::RejectionReason::Infeasible,
+                    },
+                );
                 continue;
             }
             self.dropped_off(now_s, &person);
@@ -492,9 +581,17 @@ impl<'a> Episode<'a> {
         };
         let taxi = &mut self.taxis[v];
         taxi.pickups_this_step += 1;
-        taxi.stops.retain(|s| !(s.request.as_str() == person && s.kind == d::StopKind::Pickup));
+        taxi.stops
+            .retain(|s| !(s.request.as_str() == person && s.kind == d::StopKind::Pickup));
         let vehicle = taxi.id.clone();
-        self.emit(now_s, d::EventPayload::RequestPickedUp { request: d::RequestId(person.to_owned()), vehicle, wait_s });
+        self.emit(
+            now_s,
+            d::EventPayload::RequestPickedUp {
+                request: d::RequestId(person.to_owned()),
+                vehicle,
+                wait_s,
+            },
+        );
     }
 
     fn dropped_off(&mut self, now_s: f64, person: &str) {
@@ -528,7 +625,11 @@ impl<'a> Episode<'a> {
     }
 
     /// Where a taxi is, as the dispatcher needs it: on a junction, the next edge of its route.
-    fn taxi_position(&self, traci: &mut TraciClient, v: usize) -> anyhow::Result<Option<d::Position>> {
+    fn taxi_position(
+        &self,
+        traci: &mut TraciClient,
+        v: usize,
+    ) -> anyhow::Result<Option<d::Position>> {
         let taxi = &self.taxis[v];
         if !taxi.subscribed {
             return Ok(None);
@@ -548,20 +649,41 @@ impl<'a> Episode<'a> {
                 volumes[r.0 as usize] += n;
             }
         }
-        d::RegionVolumes { step, time_s: now_s, volumes }
+        d::RegionVolumes {
+            step,
+            time_s: now_s,
+            volumes,
+        }
     }
 
     /// o_v as the policy service defines it ([`star_policy::observation`]).
-    fn observation(&self, now_s: f64, v: usize, position: &d::Position, open: &[OpenRequest]) -> d::Observation {
+    fn observation(
+        &self,
+        now_s: f64,
+        v: usize,
+        position: &d::Position,
+        open: &[OpenRequest],
+    ) -> d::Observation {
         let params = &self.cfg.params;
         let taxi = &self.taxis[v];
-        let onboard = self.active().filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some()).count() as u32;
+        let onboard = self
+            .active()
+            .filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some())
+            .count() as u32;
         let observation_params = ObservationParams {
             idle_threshold_s: params.rebalance_idle_threshold_s,
             max_wait_s: params.limits.max_wait_s,
             nearest_requests: params.nearest_requests as usize,
         };
-        self.frame.observe(&observation_params, now_s, &taxi.id, position, taxi.idle_time_s(now_s), onboard, open)
+        self.frame.observe(
+            &observation_params,
+            now_s,
+            &taxi.id,
+            position,
+            taxi.idle_time_s(now_s),
+            onboard,
+            open,
+        )
     }
 
     fn dispatcher_vehicle(&self, v: usize, position: d::Position) -> d::Vehicle {
@@ -569,7 +691,10 @@ impl<'a> Episode<'a> {
         let mut assigned = Vec::new();
         for p in self.active().filter(|p| p.vehicle == Some(v)) {
             match p.pickup_s {
-                Some(t) => onboard.push(d::OnboardRequest { request: p.request.clone(), pickup_time_s: t }),
+                Some(t) => onboard.push(d::OnboardRequest {
+                    request: p.request.clone(),
+                    pickup_time_s: t,
+                }),
                 None => assigned.push(p.request.clone()),
             }
         }
@@ -589,13 +714,24 @@ impl<'a> Episode<'a> {
     fn reservation_sequence(&self, stops: &[d::Stop]) -> Vec<String> {
         let ids: Vec<String> = stops
             .iter()
-            .filter_map(|s| self.passengers.get(s.request.as_str()).map(|p| p.reservation.clone()))
+            .filter_map(|s| {
+                self.passengers
+                    .get(s.request.as_str())
+                    .map(|p| p.reservation.clone())
+            })
             .collect();
-        if ids.len() == 2 && ids[0] == ids[1] { vec![ids[0].clone()] } else { ids }
+        if ids.len() == 2 && ids[0] == ids[1] {
+            vec![ids[0].clone()]
+        } else {
+            ids
+        }
     }
 
     fn same_plan(a: &[d::Stop], b: &[d::Stop]) -> bool {
-        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.request == y.request && x.kind == y.kind)
+        a.len() == b.len()
+            && a.iter()
+                .zip(b)
+                .all(|(x, y)| x.request == y.request && x.kind == y.kind)
     }
 
     fn reward(&self, now_s: f64) -> d::Reward {
@@ -603,19 +739,40 @@ impl<'a> Episode<'a> {
             .taxis
             .iter()
             .filter(|t| t.subscribed && t.idle_since_s.is_some())
-            .map(|t| (self.cfg.idle_reward_gamma_per_s * (t.idle_time_s(now_s) - self.cfg.idle_reward_delta_s)).tanh())
+            .map(|t| {
+                (self.cfg.idle_reward_gamma_per_s
+                    * (t.idle_time_s(now_s) - self.cfg.idle_reward_delta_s))
+                    .tanh()
+            })
             .sum();
         let served = self.served_count as f64;
-        let service_rate = if self.received == 0 { 0.0 } else { served / self.received as f64 };
-        let (w1, w2) = (self.cfg.params.idle_reward_weight, self.cfg.params.service_rate_reward_weight);
-        d::Reward { total: w1 * -idle + w2 * service_rate, idle: -idle, service_rate }
+        let service_rate = if self.received == 0 {
+            0.0
+        } else {
+            served / self.received as f64
+        };
+        let (w1, w2) = (
+            self.cfg.params.idle_reward_weight,
+            self.cfg.params.service_rate_reward_weight,
+        );
+        d::Reward {
+            total: w1 * -idle + w2 * service_rate,
+            idle: -idle,
+            service_rate,
+        }
     }
 
     /// Each vehicle's own reward for the step ending now (see [`d::VehicleReward`]), and the
     /// pickup counters restarted for the next one.
     fn vehicle_rewards(&mut self, now_s: f64) -> Vec<d::VehicleReward> {
-        let (w1, w2) = (self.cfg.params.idle_reward_weight, self.cfg.params.service_rate_reward_weight);
-        let (gamma, delta) = (self.cfg.idle_reward_gamma_per_s, self.cfg.idle_reward_delta_s);
+        let (w1, w2) = (
+            self.cfg.params.idle_reward_weight,
+            self.cfg.params.service_rate_reward_weight,
+        );
+        let (gamma, delta) = (
+            self.cfg.idle_reward_gamma_per_s,
+            self.cfg.idle_reward_delta_s,
+        );
         let mut rewards = Vec::new();
         for taxi in &mut self.taxis {
             let idle = match taxi.idle_since_s {
@@ -624,7 +781,12 @@ impl<'a> Episode<'a> {
             };
             let pickups = std::mem::take(&mut taxi.pickups_this_step);
             if idle != 0.0 || pickups > 0 {
-                rewards.push(d::VehicleReward { vehicle: taxi.id.clone(), total: w1 * idle + w2 * f64::from(pickups), idle, pickups });
+                rewards.push(d::VehicleReward {
+                    vehicle: taxi.id.clone(),
+                    total: w1 * idle + w2 * f64::from(pickups),
+                    idle,
+                    pickups,
+                });
             }
         }
         rewards
@@ -643,7 +805,10 @@ pub async fn run_episode(
     progress: Option<&indicatif::ProgressBar>,
 ) -> anyhow::Result<RunReport> {
     anyhow::ensure!(cfg.end_s > cfg.begin_s, "the run must end after it begins");
-    anyhow::ensure!(cfg.params.step_s >= 1.0, "the decision step must be at least one second");
+    anyhow::ensure!(
+        cfg.params.step_s >= 1.0,
+        "the decision step must be at least one second"
+    );
     let started = Instant::now();
     sinks
         .store
@@ -659,7 +824,12 @@ pub async fn run_episode(
         "--net-file".to_owned(),
         inputs.net_file.display().to_string(),
         "--route-files".to_owned(),
-        inputs.route_files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(","),
+        inputs
+            .route_files
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect::<Vec<_>>()
+            .join(","),
         "--begin".to_owned(),
         format!("{}", cfg.begin_s),
         "--end".to_owned(),
@@ -671,11 +841,16 @@ pub async fn run_episode(
     ];
     args.extend(
         [
-            "--device.taxi.dispatch-algorithm", "traci",
-            "--device.taxi.idle-algorithm", "stop",
-            "--ignore-route-errors", "true",
-            "--no-warnings", "true",
-            "--duration-log.disable", "true",
+            "--device.taxi.dispatch-algorithm",
+            "traci",
+            "--device.taxi.idle-algorithm",
+            "stop",
+            "--ignore-route-errors",
+            "true",
+            "--no-warnings",
+            "true",
+            "--duration-log.disable",
+            "true",
         ]
         .map(str::to_owned),
     );
@@ -716,7 +891,12 @@ pub async fn run_episode(
             }
         }
         for taxi in &mut episode.taxis {
-            if taxi.rebalancing_to.as_deref().is_some_and(|e| e == taxi.road) && taxi.is_parked() {
+            if taxi
+                .rebalancing_to
+                .as_deref()
+                .is_some_and(|e| e == taxi.road)
+                && taxi.is_parked()
+            {
                 taxi.rebalancing_to = None;
                 taxi.rebalanced_at_s = Some(now_s);
             }
@@ -729,7 +909,11 @@ pub async fn run_episode(
             decision_step(&mut episode, &mut traci, clients, sinks, step_index, now_s).await?;
             if let Some(bar) = progress {
                 let served = episode.served_count;
-                let rate = if episode.received == 0 { 0.0 } else { served as f64 / episode.received as f64 };
+                let rate = if episode.received == 0 {
+                    0.0
+                } else {
+                    served as f64 / episode.received as f64
+                };
                 bar.set_message(format!("served {served}/{} ({rate:.3})", episode.received));
             }
         }
@@ -742,7 +926,15 @@ pub async fn run_episode(
     for (id, p) in &episode.passengers {
         if let (Some(pickup_s), false) = (p.pickup_s, p.finished) {
             let wait_s = pickup_s - p.request.request_time_s;
-            served.push((id.clone(), ServedTrip { wait_s, planned_wait_s: p.planned_wait_s, ride_s: None, direct_s: p.direct_s }));
+            served.push((
+                id.clone(),
+                ServedTrip {
+                    wait_s,
+                    planned_wait_s: p.planned_wait_s,
+                    ride_s: None,
+                    direct_s: p.direct_s,
+                },
+            ));
         }
     }
     let measurements = Measurements {
@@ -793,16 +985,31 @@ async fn decision_step(
     }
     // 2. Live edge times and vehicle counts, one round trip each.
     let edge_refs: Vec<&str> = ep.edge_ids.iter().map(String::as_str).collect();
-    let counts = traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, ids::LAST_STEP_VEHICLE_NUMBER, &edge_refs)?;
+    let counts = traci.get_many_f64(
+        ids::CMD_GET_EDGE_VARIABLE,
+        ids::LAST_STEP_VEHICLE_NUMBER,
+        &edge_refs,
+    )?;
     let live = if cfg.live_travel_times {
-        let times = traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, ids::VAR_CURRENT_TRAVELTIME, &edge_refs)?;
+        let times = traci.get_many_f64(
+            ids::CMD_GET_EDGE_VARIABLE,
+            ids::VAR_CURRENT_TRAVELTIME,
+            &edge_refs,
+        )?;
         ep.edge_idx
             .iter()
             .zip(times)
             .map(|(e, time)| {
                 let free = ep.inputs.net.edge(*e).free_flow_time_s();
-                let time = if time.is_finite() { time.clamp(free, free * MAX_SLOWDOWN) } else { free * MAX_SLOWDOWN };
-                d::EdgeTravelTime { edge: d::EdgeId(ep.inputs.net.edge(*e).id.clone()), travel_time_s: time }
+                let time = if time.is_finite() {
+                    time.clamp(free, free * MAX_SLOWDOWN)
+                } else {
+                    free * MAX_SLOWDOWN
+                };
+                d::EdgeTravelTime {
+                    edge: d::EdgeId(ep.inputs.net.edge(*e).id.clone()),
+                    travel_time_s: time,
+                }
             })
             .collect()
     } else {
@@ -817,8 +1024,11 @@ async fn decision_step(
 
     // 3. Dispatch.
     let t = Instant::now();
-    let open: Vec<d::Request> =
-        ep.active().filter(|p| p.vehicle.is_none()).map(|p| p.request.clone()).collect();
+    let open: Vec<d::Request> = ep
+        .active()
+        .filter(|p| p.vehicle.is_none())
+        .map(|p| p.request.clone())
+        .collect();
     let vehicles: Vec<(usize, d::Vehicle)> = positions
         .iter()
         .enumerate()
@@ -840,13 +1050,18 @@ async fn decision_step(
         travel_time_version: cfg.live_travel_times.then(|| format!("{}-{step}", ep.run)),
     };
     let mut dispatch_ms = 0.0;
-    if !open.is_empty() || vehicles.iter().any(|(_, v)| !v.assigned.is_empty() || !v.onboard.is_empty()) {
+    if !open.is_empty()
+        || vehicles
+            .iter()
+            .any(|(_, v)| !v.assigned.is_empty() || !v.onboard.is_empty())
+    {
         let mut request = tonic::Request::new(pb::DispatchRequest::from(problem));
         request.set_timeout(cfg.dispatch_budget + Duration::from_secs(5));
         match clients.dispatcher.dispatch(request).await {
             Ok(response) => {
-                let outcome = d::DispatchOutcome::try_from(response.into_inner())
-                    .map_err(|e| anyhow::anyhow!("the dispatcher answered an invalid response: {e}"))?;
+                let outcome = d::DispatchOutcome::try_from(response.into_inner()).map_err(|e| {
+                    anyhow::anyhow!("the dispatcher answered an invalid response: {e}")
+                })?;
                 dispatch_ms = outcome.stats.solve_time_ms;
                 apply_plans(ep, traci, now_s, &vehicles, outcome)?;
             }
@@ -866,18 +1081,38 @@ async fn decision_step(
     let t = Instant::now();
     let forecast = match clients.forecast.as_mut() {
         Some(client) => {
-            let observation = d::VolumeObservation { run: ep.run.clone(), observed: h_t.clone() };
+            let observation = d::VolumeObservation {
+                run: ep.run.clone(),
+                observed: h_t.clone(),
+            };
             client
                 .observe_volumes(pb::ObserveVolumesRequest::from(observation))
                 .await
-                .map_err(|s| anyhow::anyhow!("ObserveVolumes failed at step {step}: {} ({:?})", s.message(), s.code()))?;
-            let query = d::PredictQuery { run: ep.run.clone(), history: Vec::new(), horizon_steps: Some(1) };
+                .map_err(|s| {
+                    anyhow::anyhow!(
+                        "ObserveVolumes failed at step {step}: {} ({:?})",
+                        s.message(),
+                        s.code()
+                    )
+                })?;
+            let query = d::PredictQuery {
+                run: ep.run.clone(),
+                history: Vec::new(),
+                horizon_steps: Some(1),
+            };
             let response = client
                 .predict(pb::PredictRequest::from(query))
                 .await
-                .map_err(|s| anyhow::anyhow!("Predict failed at step {step}: {} ({:?})", s.message(), s.code()))?
+                .map_err(|s| {
+                    anyhow::anyhow!(
+                        "Predict failed at step {step}: {} ({:?})",
+                        s.message(),
+                        s.code()
+                    )
+                })?
                 .into_inner();
-            let f = d::Forecast::try_from(response).map_err(|e| anyhow::anyhow!("the forecaster answered an invalid forecast: {e}"))?;
+            let f = d::Forecast::try_from(response)
+                .map_err(|e| anyhow::anyhow!("the forecaster answered an invalid forecast: {e}"))?;
             f.steps.into_iter().next()
         }
         None => None,
@@ -886,21 +1121,29 @@ async fn decision_step(
 
     // 4. Rebalance vehicles unmatched and idle longer than N.
     let t = Instant::now();
-    let still_open: Vec<d::Request> =
-        ep.active().filter(|p| p.vehicle.is_none()).map(|p| p.request.clone()).collect();
+    let still_open: Vec<d::Request> = ep
+        .active()
+        .filter(|p| p.vehicle.is_none())
+        .map(|p| p.request.clone())
+        .collect();
     let open_refs: Vec<&d::Request> = still_open.iter().collect();
     let idle: Vec<usize> = (0..ep.taxis.len())
         .filter(|v| {
             let taxi = &ep.taxis[*v];
-            positions[*v].is_some() && taxi.due_for_rebalancing(now_s, cfg.params.rebalance_idle_threshold_s)
+            positions[*v].is_some()
+                && taxi.due_for_rebalancing(now_s, cfg.params.rebalance_idle_threshold_s)
         })
         .collect();
-    let observations: Vec<d::Observation> =
-        {
-            let open = ep.frame.prepare(&open_refs);
-            idle.iter().map(|v| ep.observation(now_s, *v, positions[*v].as_ref().expect("located"), &open)).collect()
-        };
-    let history_from = ep.volumes.len().saturating_sub(cfg.params.history_steps as usize);
+    let observations: Vec<d::Observation> = {
+        let open = ep.frame.prepare(&open_refs);
+        idle.iter()
+            .map(|v| ep.observation(now_s, *v, positions[*v].as_ref().expect("located"), &open))
+            .collect()
+    };
+    let history_from = ep
+        .volumes
+        .len()
+        .saturating_sub(cfg.params.history_steps as usize);
     let mut recent: Vec<d::RegionVolumes> = ep.volumes[history_from..].to_vec();
     recent.push(h_t.clone());
     if recent.len() > cfg.params.history_steps as usize {
@@ -932,19 +1175,35 @@ async fn decision_step(
             .policy
             .rebalance(pb::RebalanceRequest::from(query))
             .await
-            .map_err(|s| anyhow::anyhow!("Rebalance failed at step {step}: {} ({:?})", s.message(), s.code()))?
+            .map_err(|s| {
+                anyhow::anyhow!(
+                    "Rebalance failed at step {step}: {} ({:?})",
+                    s.message(),
+                    s.code()
+                )
+            })?
             .into_inner();
-        let plan = d::RebalancePlan::try_from(plan).map_err(|e| anyhow::anyhow!("the policy answered an invalid plan: {e}"))?;
+        let plan = d::RebalancePlan::try_from(plan)
+            .map_err(|e| anyhow::anyhow!("the policy answered an invalid plan: {e}"))?;
         let mut decided = Vec::new();
         let state_forecast = forecast.as_ref().map_or(&h_t.volumes, |f| &f.volumes);
         let mean_forecast = state_forecast.iter().sum::<f64>() / state_forecast.len().max(1) as f64;
         for decision in &plan.decisions {
-            if let (Some(alpha), Some(&v)) = (decision.attention_weight, ep.taxi_index.get(decision.vehicle.as_str()))
-                && let Some(position) = positions[v].as_ref()
+            if let (Some(alpha), Some(&v)) = (
+                decision.attention_weight,
+                ep.taxi_index.get(decision.vehicle.as_str()),
+            ) && let Some(position) = positions[v].as_ref()
             {
                 let here = ep.frame.point_of(position);
-                let region = ep.inputs.net.edge_idx(position.edge.as_str()).ok().and_then(|e| ep.inputs.regions.of_edge(e));
-                let congestion = region.map_or(f64::NAN, |r| state_forecast[r.0 as usize] / (mean_forecast + 1e-9));
+                let region = ep
+                    .inputs
+                    .net
+                    .edge_idx(position.edge.as_str())
+                    .ok()
+                    .and_then(|e| ep.inputs.regions.of_edge(e));
+                let congestion = region.map_or(f64::NAN, |r| {
+                    state_forecast[r.0 as usize] / (mean_forecast + 1e-9)
+                });
                 let nearest = still_open
                     .iter()
                     .map(|r| {
@@ -961,15 +1220,34 @@ async fn decision_step(
                     nearest_request_m: nearest,
                 });
             }
-            let Some(&v) = ep.taxi_index.get(decision.vehicle.as_str()) else { continue };
-            actions.push(d::AgentAction { vehicle: decision.vehicle.clone(), region: decision.target_region });
-            decided.push((decision.vehicle.clone(), decision.target_region, decision.target_edge.clone()));
-            if positions[v].as_ref().is_some_and(|p| p.edge == decision.target_edge) {
+            let Some(&v) = ep.taxi_index.get(decision.vehicle.as_str()) else {
+                continue;
+            };
+            actions.push(d::AgentAction {
+                vehicle: decision.vehicle.clone(),
+                region: decision.target_region,
+            });
+            decided.push((
+                decision.vehicle.clone(),
+                decision.target_region,
+                decision.target_edge.clone(),
+            ));
+            if positions[v]
+                .as_ref()
+                .is_some_and(|p| p.edge == decision.target_edge)
+            {
                 continue; // already there
             }
             send_to(ep, traci, v, decision.target_edge.as_str())?;
         }
-        ep.emit(now_s, d::EventPayload::RebalanceDecided { policy: plan.policy, model_version: plan.model_version, decisions: decided });
+        ep.emit(
+            now_s,
+            d::EventPayload::RebalanceDecided {
+                policy: plan.policy,
+                model_version: plan.model_version,
+                decisions: decided,
+            },
+        );
     }
     ep.timing.rebalance_s += t.elapsed().as_secs_f64();
 
@@ -977,7 +1255,10 @@ async fn decision_step(
     let t = Instant::now();
     let reward = ep.reward(now_s);
     let vehicle_rewards = ep.vehicle_rewards(now_s);
-    let state = d::GlobalState { forecast: forecast.map_or_else(|| h_t.volumes.clone(), |f| f.volumes), observations };
+    let state = d::GlobalState {
+        forecast: forecast.map_or_else(|| h_t.volumes.clone(), |f| f.volumes),
+        observations,
+    };
     if let Some((previous_state, previous_actions)) = ep.previous.take() {
         sinks
             .store
@@ -997,8 +1278,10 @@ async fn decision_step(
     ep.emit(now_s, d::EventPayload::RegionVolumes(h_t.clone()));
     for v in 0..ep.taxis.len() {
         if let Some(position) = positions[v].clone() {
-            let onboard_count =
-                ep.active().filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some()).count() as u32;
+            let onboard_count = ep
+                .active()
+                .filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some())
+                .count() as u32;
             let taxi = &ep.taxis[v];
             let payload = d::EventPayload::VehicleState {
                 vehicle: taxi.id.clone(),
@@ -1024,7 +1307,11 @@ async fn decision_step(
         requests_served: served,
         requests_rejected: ep.rejected,
         open_requests: ep.active().filter(|p| p.vehicle.is_none()).count(),
-        idle_vehicles: ep.taxis.iter().filter(|t| t.subscribed && t.stops.is_empty()).count(),
+        idle_vehicles: ep
+            .taxis
+            .iter()
+            .filter(|t| t.subscribed && t.stops.is_empty())
+            .count(),
         rebalanced: actions.len(),
         fleet_co2_kg: ep.taxis.iter().map(|t| t.co2_g).sum::<f64>() / 1000.0,
         reward: reward.total,
@@ -1043,10 +1330,16 @@ fn apply_plans(
     vehicles: &[(usize, d::Vehicle)],
     outcome: d::DispatchOutcome,
 ) -> anyhow::Result<()> {
-    let by_id: HashMap<&str, usize> = vehicles.iter().map(|(v, veh)| (veh.id.as_str(), *v)).collect();
+    let by_id: HashMap<&str, usize> = vehicles
+        .iter()
+        .map(|(v, veh)| (veh.id.as_str(), *v))
+        .collect();
     for plan in outcome.plans {
         let Some(&v) = by_id.get(plan.vehicle.as_str()) else {
-            anyhow::bail!("the dispatcher planned for unknown vehicle '{}'", plan.vehicle);
+            anyhow::bail!(
+                "the dispatcher planned for unknown vehicle '{}'",
+                plan.vehicle
+            );
         };
         if Episode::same_plan(&ep.taxis[v].stops, &plan.stops) || plan.stops.is_empty() {
             continue;
@@ -1070,13 +1363,22 @@ fn apply_plans(
             Err(e) => return Err(e.into()),
         }
         for stop in &plan.stops {
-            let Some(p) = ep.passengers.get_mut(stop.request.as_str()) else { continue };
+            let Some(p) = ep.passengers.get_mut(stop.request.as_str()) else {
+                continue;
+            };
             if p.vehicle.is_none() && stop.kind == d::StopKind::Pickup {
                 p.vehicle = Some(v);
                 let planned_pickup_s = stop.planned_arrival_s.unwrap_or(now_s);
                 p.planned_wait_s = Some(planned_pickup_s - p.request.request_time_s);
                 let (request, vehicle) = (p.request.id.clone(), plan.vehicle.clone());
-                ep.emit(now_s, d::EventPayload::RequestAssigned { request, vehicle, planned_pickup_s });
+                ep.emit(
+                    now_s,
+                    d::EventPayload::RequestAssigned {
+                        request,
+                        vehicle,
+                        planned_pickup_s,
+                    },
+                );
             }
         }
         let taxi = &mut ep.taxis[v];
@@ -1091,19 +1393,32 @@ fn apply_plans(
 /// Rebalancing: route to `edge` and park there until dispatched (`dispatchTaxi` replaces the
 /// stop). The stop is set before the idling stop is resumed, so SUMO's idle algorithm does not
 /// park the vehicle again where it stands.
-fn send_to(ep: &mut Episode<'_>, traci: &mut TraciClient, v: usize, edge: &str) -> anyhow::Result<()> {
+fn send_to(
+    ep: &mut Episode<'_>,
+    traci: &mut TraciClient,
+    v: usize,
+    edge: &str,
+) -> anyhow::Result<()> {
     let net = &ep.inputs.net;
     let Ok(idx) = net.edge_idx(edge) else {
         tracing::warn!(edge, "rebalancing target is not on the network");
         return Ok(());
     };
     let e = net.edge(idx);
-    let lane_ok = e.lanes.first().is_some_and(|l| l.permissions.allows(net.routing_class()));
+    let lane_ok = e
+        .lanes
+        .first()
+        .is_some_and(|l| l.permissions.allows(net.routing_class()));
     let taxi_id = ep.taxis[v].id.clone();
     let result = (|| -> Result<(), TraciError> {
         traci.change_target(taxi_id.as_str(), edge)?;
         if lane_ok {
-            traci.set_parking_stop(taxi_id.as_str(), edge, (e.length_m * 0.5).max(0.1), 86_400.0)?;
+            traci.set_parking_stop(
+                taxi_id.as_str(),
+                edge,
+                (e.length_m * 0.5).max(0.1),
+                86_400.0,
+            )?;
         }
         if ep.taxis[v].is_parked() {
             traci.resume(taxi_id.as_str())?;
@@ -1112,7 +1427,9 @@ fn send_to(ep: &mut Episode<'_>, traci: &mut TraciClient, v: usize, edge: &str) 
     })();
     match result {
         Ok(()) => ep.taxis[v].rebalancing_to = Some(edge.to_owned()),
-        Err(TraciError::Sumo { message, .. }) => tracing::warn!(vehicle = %taxi_id, edge, %message, "could not rebalance"),
+        Err(TraciError::Sumo { message, .. }) => {
+            tracing::warn!(vehicle = %taxi_id, edge, %message, "could not rebalance")
+        }
         Err(e) => return Err(e.into()),
     }
     Ok(())

@@ -62,11 +62,15 @@ fn departures(rng: &mut ChaCha8Rng, per_hour: f64, begin_s: f64, end_s: f64) -> 
     let first_hour = (begin_s / 3600.0).floor() as i64;
     let last_hour = (end_s / 3600.0).ceil() as i64;
     for hour in first_hour..last_hour {
-        let (start, stop) = ((hour as f64 * 3600.0).max(begin_s), ((hour + 1) as f64 * 3600.0).min(end_s));
+        let (start, stop) = (
+            (hour as f64 * 3600.0).max(begin_s),
+            ((hour + 1) as f64 * 3600.0).min(end_s),
+        );
         if stop <= start {
             continue;
         }
-        let expected = per_hour * HOURLY_PROFILE[hour.rem_euclid(24) as usize] * (stop - start) / 3600.0;
+        let expected =
+            per_hour * HOURLY_PROFILE[hour.rem_euclid(24) as usize] * (stop - start) / 3600.0;
         // Whole departures, with the fractional part kept in expectation.
         let count = expected.floor() as usize + usize::from(rng.random_bool(expected.fract()));
         out.extend((0..count).map(|_| rng.random_range(start..stop)));
@@ -76,7 +80,10 @@ fn departures(rng: &mut ChaCha8Rng, per_hour: f64, begin_s: f64, end_s: f64) -> 
 }
 
 fn main_edges(net: &RoadNetwork) -> Vec<EdgeIdx> {
-    (0..net.edges().len() as u32).map(EdgeIdx).filter(|e| net.edge(*e).in_main_component).collect()
+    (0..net.edges().len() as u32)
+        .map(EdgeIdx)
+        .filter(|e| net.edge(*e).in_main_component)
+        .collect()
 }
 
 fn distance(a: Point, b: Point) -> f64 {
@@ -87,22 +94,37 @@ fn distance(a: Point, b: Point) -> f64 {
 pub fn hot_spot_centres(net: &RoadNetwork, spec: &DemandSpec) -> Vec<Point> {
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed ^ 0x5eed_0f_5907);
     let edges = main_edges(net);
-    (0..spec.hot_spots).map(|_| net.edge(edges[rng.random_range(0..edges.len())]).midpoint()).collect()
+    (0..spec.hot_spots)
+        .map(|_| net.edge(edges[rng.random_range(0..edges.len())]).midpoint())
+        .collect()
 }
 
 /// Ride requests departing in [`begin_s`, `end_s`).
-pub fn generate_requests(net: &RoadNetwork, spec: &DemandSpec, begin_s: f64, end_s: f64) -> Vec<RideRequest> {
+pub fn generate_requests(
+    net: &RoadNetwork,
+    spec: &DemandSpec,
+    begin_s: f64,
+    end_s: f64,
+) -> Vec<RideRequest> {
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
     let edges = main_edges(net);
     let centres = hot_spot_centres(net, spec);
     let times = departures(&mut rng, spec.requests_per_hour, begin_s, end_s);
     let mut out = Vec::with_capacity(times.len());
     for (i, depart_s) in times.into_iter().enumerate() {
-        let near_hot_spot = !centres.is_empty() && rng.random_bool(spec.hot_spot_share.clamp(0.0, 1.0));
+        let near_hot_spot =
+            !centres.is_empty() && rng.random_bool(spec.hot_spot_share.clamp(0.0, 1.0));
         let (from, offset) = if near_hot_spot {
             let c = centres[rng.random_range(0..centres.len())];
-            let (r, angle) = (spec.hot_spot_radius_m * rng.random::<f64>().sqrt(), rng.random_range(0.0..std::f64::consts::TAU));
-            net.nearest_edge(Point { x: c.x + r * angle.cos(), y: c.y + r * angle.sin() }).expect("the network has edges")
+            let (r, angle) = (
+                spec.hot_spot_radius_m * rng.random::<f64>().sqrt(),
+                rng.random_range(0.0..std::f64::consts::TAU),
+            );
+            net.nearest_edge(Point {
+                x: c.x + r * angle.cos(),
+                y: c.y + r * angle.sin(),
+            })
+            .expect("the network has edges")
         } else {
             let e = edges[rng.random_range(0..edges.len())];
             (e, rng.random_range(0.0..net.edge(e).length_m))
@@ -125,7 +147,12 @@ pub fn generate_requests(net: &RoadNetwork, spec: &DemandSpec, begin_s: f64, end
 }
 
 /// Background trips departing in [`begin_s`, `end_s`), between random main-component edges.
-pub fn generate_background(net: &RoadNetwork, spec: &DemandSpec, begin_s: f64, end_s: f64) -> Vec<BackgroundTrip> {
+pub fn generate_background(
+    net: &RoadNetwork,
+    spec: &DemandSpec,
+    begin_s: f64,
+    end_s: f64,
+) -> Vec<BackgroundTrip> {
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed.wrapping_add(1));
     let edges = main_edges(net);
     departures(&mut rng, spec.background_per_hour, begin_s, end_s)
@@ -137,13 +164,21 @@ pub fn generate_background(net: &RoadNetwork, spec: &DemandSpec, begin_s: f64, e
             if to == from {
                 to = edges[(from.index() + 1) % edges.len()];
             }
-            BackgroundTrip { id: format!("hdv{i}"), depart_s, from_edge: net.edge(from).id.clone(), to_edge: net.edge(to).id.clone() }
+            BackgroundTrip {
+                id: format!("hdv{i}"),
+                depart_s,
+                from_edge: net.edge(from).id.clone(),
+                to_edge: net.edge(to).id.clone(),
+            }
         })
         .collect()
 }
 
 fn write(path: &Path, text: String) -> Result<(), ScenarioError> {
-    std::fs::write(path, text).map_err(|e| ScenarioError::File { file: path.to_owned(), message: format!("cannot write: {e}") })
+    std::fs::write(path, text).map_err(|e| ScenarioError::File {
+        file: path.to_owned(),
+        message: format!("cannot write: {e}"),
+    })
 }
 
 /// Writes requests as SUMO persons riding a taxi (the format `load_person_requests` reads).
@@ -163,7 +198,9 @@ pub fn write_person_file(path: &Path, requests: &[RideRequest]) -> Result<(), Sc
 /// Writes background trips with their own vehicle type; SUMO routes each at insertion.
 pub fn write_background_file(path: &Path, trips: &[BackgroundTrip]) -> Result<(), ScenarioError> {
     let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
-    xml.push_str("    <vType id=\"hdv\" vClass=\"passenger\" emissionClass=\"HBEFA3/PC_G_EU4\"/>\n");
+    xml.push_str(
+        "    <vType id=\"hdv\" vClass=\"passenger\" emissionClass=\"HBEFA3/PC_G_EU4\"/>\n",
+    );
     for t in trips {
         let _ = writeln!(
             xml,
@@ -195,7 +232,11 @@ pub fn fleet_ids(size: usize) -> Vec<String> {
 /// The fleet drives at exactly the speed limit (`speedFactor="1"`), the free-flow speed the
 /// dispatcher plans with, and stops for boarding only as long as the persons take to board
 /// (no extra pick-up or drop-off dwell), so planned and simulated times differ only by traffic.
-pub fn write_fleet_file(path: &Path, net: &RoadNetwork, spec: &FleetSpec) -> Result<Vec<String>, ScenarioError> {
+pub fn write_fleet_file(
+    path: &Path,
+    net: &RoadNetwork,
+    spec: &FleetSpec,
+) -> Result<Vec<String>, ScenarioError> {
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed.wrapping_add(2));
     let edges = main_edges(net);
     let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");

@@ -64,9 +64,15 @@ impl Metrics {
         let fleet_co2_kg = m.fleet_co2_g / 1000.0;
         Self {
             co2_per_passenger_kg: (served > 0).then(|| fleet_co2_kg / served as f64),
-            service_rate: (m.requests_received > 0).then(|| served as f64 / m.requests_received as f64),
-            average_travel_distance_km: mean(m.fleet_distance_m.iter().copied()).unwrap_or(0.0) / 1000.0,
-            average_travel_delay_s: mean(m.served.iter().filter_map(|t| t.ride_s.map(|r| r - t.direct_s))),
+            service_rate: (m.requests_received > 0)
+                .then(|| served as f64 / m.requests_received as f64),
+            average_travel_distance_km: mean(m.fleet_distance_m.iter().copied()).unwrap_or(0.0)
+                / 1000.0,
+            average_travel_delay_s: mean(
+                m.served
+                    .iter()
+                    .filter_map(|t| t.ride_s.map(|r| r - t.direct_s)),
+            ),
             average_waiting_time_s: mean(m.served.iter().map(|t| t.wait_s)),
             requests_received: m.requests_received,
             requests_served: served,
@@ -79,13 +85,23 @@ impl Metrics {
 
     /// The metrics as a table for the terminal.
     pub fn table(&self) -> String {
-        let opt = |v: Option<f64>, digits: usize| v.map_or("-".to_owned(), |v| format!("{v:.digits$}"));
+        let opt =
+            |v: Option<f64>, digits: usize| v.map_or("-".to_owned(), |v| format!("{v:.digits$}"));
         let rows = [
             ("CO2 per passenger (kg)", opt(self.co2_per_passenger_kg, 3)),
             ("service rate", opt(self.service_rate, 3)),
-            ("average travel distance (km)", format!("{:.2}", self.average_travel_distance_km)),
-            ("average travel delay (s)", opt(self.average_travel_delay_s, 1)),
-            ("average waiting time (s)", opt(self.average_waiting_time_s, 1)),
+            (
+                "average travel distance (km)",
+                format!("{:.2}", self.average_travel_distance_km),
+            ),
+            (
+                "average travel delay (s)",
+                opt(self.average_travel_delay_s, 1),
+            ),
+            (
+                "average waiting time (s)",
+                opt(self.average_waiting_time_s, 1),
+            ),
             ("requests received", self.requests_received.to_string()),
             ("requests served", self.requests_served.to_string()),
             ("requests rejected", self.requests_rejected.to_string()),
@@ -158,9 +174,24 @@ mod tests {
             requests_received: 4,
             requests_rejected: 1,
             served: vec![
-                ServedTrip { wait_s: 60.0, planned_wait_s: None, ride_s: Some(400.0), direct_s: 300.0 },
-                ServedTrip { wait_s: 120.0, planned_wait_s: None, ride_s: Some(250.0), direct_s: 250.0 },
-                ServedTrip { wait_s: 30.0, planned_wait_s: None, ride_s: None, direct_s: 100.0 },
+                ServedTrip {
+                    wait_s: 60.0,
+                    planned_wait_s: None,
+                    ride_s: Some(400.0),
+                    direct_s: 300.0,
+                },
+                ServedTrip {
+                    wait_s: 120.0,
+                    planned_wait_s: None,
+                    ride_s: Some(250.0),
+                    direct_s: 250.0,
+                },
+                ServedTrip {
+                    wait_s: 30.0,
+                    planned_wait_s: None,
+                    ride_s: None,
+                    direct_s: 100.0,
+                },
             ],
             fleet_co2_g: 1500.0,
             fleet_distance_m: vec![10_000.0, 20_000.0],
@@ -172,17 +203,36 @@ mod tests {
         // Delay over delivered passengers only: (100 + 0) / 2.
         assert_eq!(metrics.average_travel_delay_s, Some(50.0));
         assert_eq!(metrics.average_waiting_time_s, Some(70.0));
-        assert_eq!((metrics.requests_served, metrics.passengers_delivered), (3, 2));
+        assert_eq!(
+            (metrics.requests_served, metrics.passengers_delivered),
+            (3, 2)
+        );
         let json = serde_json::to_value(&metrics).unwrap();
-        for key in ["co2_per_passenger_kg", "service_rate", "average_travel_distance_km", "average_travel_delay_s", "average_waiting_time_s"] {
+        for key in [
+            "co2_per_passenger_kg",
+            "service_rate",
+            "average_travel_distance_km",
+            "average_travel_delay_s",
+            "average_waiting_time_s",
+        ] {
             assert!(json.get(key).is_some(), "metrics.json lacks {key}");
         }
     }
 
     #[test]
     fn nothing_served_gives_no_ratio_rather_than_a_division_by_zero() {
-        let metrics = Metrics::compute(&Measurements { fleet_distance_m: vec![0.0], ..Measurements::default() });
-        assert_eq!((metrics.co2_per_passenger_kg, metrics.service_rate, metrics.average_waiting_time_s), (None, None, None));
+        let metrics = Metrics::compute(&Measurements {
+            fleet_distance_m: vec![0.0],
+            ..Measurements::default()
+        });
+        assert_eq!(
+            (
+                metrics.co2_per_passenger_kg,
+                metrics.service_rate,
+                metrics.average_waiting_time_s
+            ),
+            (None, None, None)
+        );
         assert!(metrics.table().contains("service rate"));
     }
 }

@@ -19,24 +19,44 @@ pub struct RideRequest {
 
 /// Requests with `begin <= depart < end` (all when `window` is `None`), in file order.
 /// Errors name the file and line.
-pub fn load_person_requests(path: &Path, window: Option<(f64, f64)>) -> Result<Vec<RideRequest>, ScenarioError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| ScenarioError::File { file: path.to_owned(), message: format!("cannot read: {e}") })?;
-    let line_at = |pos: usize| text.as_bytes()[..pos.min(text.len())].iter().filter(|b| **b == b'\n').count() + 1;
+pub fn load_person_requests(
+    path: &Path,
+    window: Option<(f64, f64)>,
+) -> Result<Vec<RideRequest>, ScenarioError> {
+    let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::File {
+        file: path.to_owned(),
+        message: format!("cannot read: {e}"),
+    })?;
+    let line_at = |pos: usize| {
+        text.as_bytes()[..pos.min(text.len())]
+            .iter()
+            .filter(|b| **b == b'\n')
+            .count()
+            + 1
+    };
     let error = |pos: usize, message: String| ScenarioError::File {
         file: path.to_owned(),
         message: format!("line {}: {message}", line_at(pos)),
     };
-    let attr = |e: &BytesStart<'_>, key: &str, pos: usize| -> Result<Option<String>, ScenarioError> {
-        for a in e.attributes() {
-            let a = a.map_err(|err| error(pos, err.to_string()))?;
-            if a.key.as_ref() == key.as_bytes() {
-                return Ok(Some(a.unescape_value().map_err(|err| error(pos, err.to_string()))?.into_owned()));
+    let attr =
+        |e: &BytesStart<'_>, key: &str, pos: usize| -> Result<Option<String>, ScenarioError> {
+            for a in e.attributes() {
+                let a = a.map_err(|err| error(pos, err.to_string()))?;
+                if a.key.as_ref() == key.as_bytes() {
+                    return Ok(Some(
+                        a.unescape_value()
+                            .map_err(|err| error(pos, err.to_string()))?
+                            .into_owned(),
+                    ));
+                }
             }
-        }
-        Ok(None)
-    };
-    let number = |raw: Option<String>, key: &str, pos: usize, default: Option<f64>| -> Result<f64, ScenarioError> {
+            Ok(None)
+        };
+    let number = |raw: Option<String>,
+                  key: &str,
+                  pos: usize,
+                  default: Option<f64>|
+     -> Result<f64, ScenarioError> {
         match raw {
             Some(v) => v
                 .parse::<f64>()
@@ -52,10 +72,13 @@ pub fn load_person_requests(path: &Path, window: Option<(f64, f64)>) -> Result<V
     let mut person: Option<(String, f64, f64, usize)> = None;
     loop {
         let pos = reader.buffer_position() as usize;
-        let event = reader.read_event().map_err(|e| error(reader.error_position() as usize, e.to_string()))?;
+        let event = reader
+            .read_event()
+            .map_err(|e| error(reader.error_position() as usize, e.to_string()))?;
         match event {
             Event::Start(e) if e.name().as_ref() == b"person" => {
-                let id = attr(&e, "id", pos)?.ok_or_else(|| error(pos, "<person> without 'id'".into()))?;
+                let id = attr(&e, "id", pos)?
+                    .ok_or_else(|| error(pos, "<person> without 'id'".into()))?;
                 let depart = number(attr(&e, "depart", pos)?, "depart", pos, None)?;
                 let depart_pos = number(attr(&e, "departPos", pos)?, "departPos", pos, Some(0.0))?;
                 person = Some((id, depart, depart_pos, pos));
@@ -64,8 +87,10 @@ pub fn load_person_requests(path: &Path, window: Option<(f64, f64)>) -> Result<V
                 let Some((id, depart, depart_pos, _)) = person.as_ref() else {
                     return Err(error(pos, "<ride> outside a <person>".into()));
                 };
-                let from = attr(&e, "from", pos)?.ok_or_else(|| error(pos, format!("ride of '{id}' without 'from'")))?;
-                let to = attr(&e, "to", pos)?.ok_or_else(|| error(pos, format!("ride of '{id}' without 'to'")))?;
+                let from = attr(&e, "from", pos)?
+                    .ok_or_else(|| error(pos, format!("ride of '{id}' without 'from'")))?;
+                let to = attr(&e, "to", pos)?
+                    .ok_or_else(|| error(pos, format!("ride of '{id}' without 'to'")))?;
                 let in_window = window.is_none_or(|(begin, end)| *depart >= begin && *depart < end);
                 if in_window {
                     out.push(RideRequest {

@@ -43,7 +43,14 @@ impl Default for GridSpec {
     /// Manhattan's proportions: long blocks between avenues (~270 m), short ones between
     /// streets (~80 m); 8 × 24 lines cover about 1.9 × 1.8 km.
     fn default() -> Self {
-        Self { avenues: 8, streets: 24, avenue_spacing_m: 270.0, street_spacing_m: 80.0, lanes: 2, speed_mps: 13.89 }
+        Self {
+            avenues: 8,
+            streets: 24,
+            avenue_spacing_m: 270.0,
+            street_spacing_m: 80.0,
+            lanes: 2,
+            speed_mps: 13.89,
+        }
     }
 }
 
@@ -55,8 +62,14 @@ impl GridSpec {
                 self.avenues, self.streets
             )));
         }
-        if !(self.avenue_spacing_m > 10.0 && self.street_spacing_m > 10.0 && self.speed_mps > 0.0 && self.lanes > 0) {
-            return Err(ScenarioError::Grid("spacings must exceed 10 m, speed and lanes must be positive".into()));
+        if !(self.avenue_spacing_m > 10.0
+            && self.street_spacing_m > 10.0
+            && self.speed_mps > 0.0
+            && self.lanes > 0)
+        {
+            return Err(ScenarioError::Grid(
+                "spacings must exceed 10 m, speed and lanes must be positive".into(),
+            ));
         }
         Ok(())
     }
@@ -72,53 +85,94 @@ pub struct Scenario {
 
 impl Scenario {
     /// Builds the default Manhattan-like grid in `dir` and loads it.
-    pub fn default_grid(sumo: &SumoInstall, spec: &GridSpec, dir: &Path) -> Result<Self, ScenarioError> {
+    pub fn default_grid(
+        sumo: &SumoInstall,
+        spec: &GridSpec,
+        dir: &Path,
+    ) -> Result<Self, ScenarioError> {
         let net_file = build_grid_network(sumo, spec, dir)?;
         let network = RoadNetwork::load(&net_file)?;
-        Ok(Self { name: format!("grid-{}x{}", spec.avenues, spec.streets), net_file, network })
+        Ok(Self {
+            name: format!("grid-{}x{}", spec.avenues, spec.streets),
+            net_file,
+            network,
+        })
     }
 
     /// A user-supplied SUMO network.
     pub fn from_network_file(path: &Path) -> Result<Self, ScenarioError> {
         let network = RoadNetwork::load(path)?;
-        let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "network".into());
-        Ok(Self { name, net_file: path.to_owned(), network })
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "network".into());
+        Ok(Self {
+            name,
+            net_file: path.to_owned(),
+            network,
+        })
     }
 }
 
 /// Writes `grid.net.xml` into `dir` (created if needed) and returns its path.
-pub fn build_grid_network(sumo: &SumoInstall, spec: &GridSpec, dir: &Path) -> Result<PathBuf, ScenarioError> {
+pub fn build_grid_network(
+    sumo: &SumoInstall,
+    spec: &GridSpec,
+    dir: &Path,
+) -> Result<PathBuf, ScenarioError> {
     spec.validate()?;
-    std::fs::create_dir_all(dir)
-        .map_err(|e| ScenarioError::File { file: dir.to_owned(), message: format!("cannot create: {e}") })?;
+    std::fs::create_dir_all(dir).map_err(|e| ScenarioError::File {
+        file: dir.to_owned(),
+        message: format!("cannot create: {e}"),
+    })?;
     let (avenues, streets) = (spec.avenues.to_string(), spec.streets.to_string());
-    let (dx, dy) = (spec.avenue_spacing_m.to_string(), spec.street_spacing_m.to_string());
+    let (dx, dy) = (
+        spec.avenue_spacing_m.to_string(),
+        spec.street_spacing_m.to_string(),
+    );
     let (lanes, speed) = (spec.lanes.to_string(), spec.speed_mps.to_string());
     sumo.run(
         "netgenerate",
         &[
             "--grid",
-            "--grid.x-number", &avenues,
-            "--grid.y-number", &streets,
-            "--grid.x-length", &dx,
-            "--grid.y-length", &dy,
-            "--default.lanenumber", &lanes,
-            "--default.speed", &speed,
-            "--default-junction-type", "traffic_light",
-            "--plain-output-prefix", "grid-plain",
-            "--output-file", "grid-two-way.net.xml",
+            "--grid.x-number",
+            &avenues,
+            "--grid.y-number",
+            &streets,
+            "--grid.x-length",
+            &dx,
+            "--grid.y-length",
+            &dy,
+            "--default.lanenumber",
+            &lanes,
+            "--default.speed",
+            &speed,
+            "--default-junction-type",
+            "traffic_light",
+            "--plain-output-prefix",
+            "grid-plain",
+            "--output-file",
+            "grid-two-way.net.xml",
         ],
         dir,
     )?;
     let nodes = read_node_positions(&dir.join("grid-plain.nod.xml"))?;
-    make_interior_one_way(&dir.join("grid-plain.edg.xml"), &dir.join("grid-one-way.edg.xml"), &nodes)?;
+    make_interior_one_way(
+        &dir.join("grid-plain.edg.xml"),
+        &dir.join("grid-one-way.edg.xml"),
+        &nodes,
+    )?;
     sumo.run(
         "netconvert",
         &[
-            "--node-files", "grid-plain.nod.xml",
-            "--edge-files", "grid-one-way.edg.xml",
-            "--no-turnarounds", "true",
-            "--output-file", "grid.net.xml",
+            "--node-files",
+            "grid-plain.nod.xml",
+            "--edge-files",
+            "grid-one-way.edg.xml",
+            "--no-turnarounds",
+            "true",
+            "--output-file",
+            "grid.net.xml",
         ],
         dir,
     )?;
@@ -126,17 +180,29 @@ pub fn build_grid_network(sumo: &SumoInstall, spec: &GridSpec, dir: &Path) -> Re
 }
 
 fn xml_error(file: &Path, e: impl std::fmt::Display) -> ScenarioError {
-    ScenarioError::File { file: file.to_owned(), message: e.to_string() }
+    ScenarioError::File {
+        file: file.to_owned(),
+        message: e.to_string(),
+    }
 }
 
 fn attr(e: &BytesStart<'_>, file: &Path, key: &str) -> Result<String, ScenarioError> {
     for a in e.attributes() {
         let a = a.map_err(|err| xml_error(file, err))?;
         if a.key.as_ref() == key.as_bytes() {
-            return Ok(a.unescape_value().map_err(|err| xml_error(file, err))?.into_owned());
+            return Ok(a
+                .unescape_value()
+                .map_err(|err| xml_error(file, err))?
+                .into_owned());
         }
     }
-    Err(xml_error(file, format!("<{}> without '{key}'", String::from_utf8_lossy(e.name().as_ref()))))
+    Err(xml_error(
+        file,
+        format!(
+            "<{}> without '{key}'",
+            String::from_utf8_lossy(e.name().as_ref())
+        ),
+    ))
 }
 
 fn read_node_positions(file: &Path) -> Result<HashMap<String, (f64, f64)>, ScenarioError> {
@@ -147,7 +213,9 @@ fn read_node_positions(file: &Path) -> Result<HashMap<String, (f64, f64)>, Scena
         match reader.read_event().map_err(|e| xml_error(file, e))? {
             Event::Empty(e) | Event::Start(e) if e.name().as_ref() == b"node" => {
                 let number = |key: &str| -> Result<f64, ScenarioError> {
-                    attr(&e, file, key)?.parse().map_err(|err| xml_error(file, format!("node {key}: {err}")))
+                    attr(&e, file, key)?
+                        .parse()
+                        .map_err(|err| xml_error(file, format!("node {key}: {err}")))
                 };
                 nodes.insert(attr(&e, file, "id")?, (number("x")?, number("y")?));
             }
@@ -173,7 +241,8 @@ fn make_interior_one_way(
     };
     let xs = line_index(nodes.values().map(|p| p.0).collect());
     let ys = line_index(nodes.values().map(|p| p.1).collect());
-    let index_of = |lines: &[f64], v: f64| lines.iter().position(|l| (l - v).abs() < 0.01).unwrap_or(0);
+    let index_of =
+        |lines: &[f64], v: f64| lines.iter().position(|l| (l - v).abs() < 0.01).unwrap_or(0);
     let keep = |from: (f64, f64), to: (f64, f64)| -> bool {
         if (from.0 - to.0).abs() < 0.01 {
             // An avenue segment: column i, two-way on the outer columns.
@@ -195,7 +264,9 @@ fn make_interior_one_way(
             Event::Start(e) | Event::Empty(e) if skipping == 0 && e.name().as_ref() == b"edge" => {
                 let position = |key: &str| -> Result<(f64, f64), ScenarioError> {
                     let id = attr(e, input, key)?;
-                    nodes.get(&id).copied().ok_or_else(|| xml_error(input, format!("edge refers to unknown node '{id}'")))
+                    nodes.get(&id).copied().ok_or_else(|| {
+                        xml_error(input, format!("edge refers to unknown node '{id}'"))
+                    })
                 };
                 if !keep(position("from")?, position("to")?) {
                     if matches!(event, Event::Start(_)) {
@@ -215,7 +286,9 @@ fn make_interior_one_way(
             _ if skipping > 0 => continue,
             _ => {}
         }
-        writer.write_event(event).map_err(|e| xml_error(output, e))?;
+        writer
+            .write_event(event)
+            .map_err(|e| xml_error(output, e))?;
     }
     std::fs::write(output, writer.into_inner()).map_err(|e| xml_error(output, e))
 }
@@ -224,36 +297,63 @@ fn make_interior_one_way(
 /// network with the options of the paper's `osm.netccfg.xml` (OSM type map, guessed
 /// roundabouts, ramps and signals, joined junctions and traffic lights, actuated signals),
 /// and loads it to check that passenger cars can route on it.
-pub fn import_osm(sumo: &SumoInstall, osm: &Path, output: &Path) -> Result<Scenario, ScenarioError> {
+pub fn import_osm(
+    sumo: &SumoInstall,
+    osm: &Path,
+    output: &Path,
+) -> Result<Scenario, ScenarioError> {
     if !osm.is_file() {
-        return Err(ScenarioError::File { file: osm.to_owned(), message: "no such file".into() });
+        return Err(ScenarioError::File {
+            file: osm.to_owned(),
+            message: "no such file".into(),
+        });
     }
     let absolute = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_owned());
     let (osm, output) = (absolute(osm), absolute(output));
     if let Some(parent) = output.parent() {
-        std::fs::create_dir_all(parent)
-            .map_err(|e| ScenarioError::File { file: parent.to_owned(), message: format!("cannot create: {e}") })?;
+        std::fs::create_dir_all(parent).map_err(|e| ScenarioError::File {
+            file: parent.to_owned(),
+            message: format!("cannot create: {e}"),
+        })?;
     }
     let type_map = sumo.home().join("data/typemap/osmNetconvert.typ.xml");
-    let (osm_arg, out_arg, types_arg) = (osm.display().to_string(), output.display().to_string(), type_map.display().to_string());
+    let (osm_arg, out_arg, types_arg) = (
+        osm.display().to_string(),
+        output.display().to_string(),
+        type_map.display().to_string(),
+    );
     let cwd = output.parent().unwrap_or(Path::new("."));
     sumo.run(
         "netconvert",
         &[
-            "--type-files", &types_arg,
-            "--osm-files", &osm_arg,
-            "--output-file", &out_arg,
-            "--output.street-names", "true",
-            "--output.original-names", "true",
-            "--geometry.remove", "true",
-            "--roundabouts.guess", "true",
-            "--tls.discard-simple", "true",
-            "--tls.join", "true",
-            "--tls.guess-signals", "true",
-            "--tls.default-type", "actuated",
-            "--ramps.guess", "true",
-            "--junctions.join", "true",
-            "--junctions.corner-detail", "5",
+            "--type-files",
+            &types_arg,
+            "--osm-files",
+            &osm_arg,
+            "--output-file",
+            &out_arg,
+            "--output.street-names",
+            "true",
+            "--output.original-names",
+            "true",
+            "--geometry.remove",
+            "true",
+            "--roundabouts.guess",
+            "true",
+            "--tls.discard-simple",
+            "true",
+            "--tls.join",
+            "true",
+            "--tls.guess-signals",
+            "true",
+            "--tls.default-type",
+            "actuated",
+            "--ramps.guess",
+            "true",
+            "--junctions.join",
+            "true",
+            "--junctions.corner-detail",
+            "5",
         ],
         cwd,
     )?;

@@ -7,9 +7,16 @@ pub enum SumoError {
     #[error("SUMO not found: set SUMO_HOME or run `scripts/bootstrap.sh sumo` (looked for {0})")]
     NotFound(PathBuf),
     #[error("failed to start {tool}: {source}")]
-    Spawn { tool: String, source: std::io::Error },
+    Spawn {
+        tool: String,
+        source: std::io::Error,
+    },
     #[error("{tool} failed ({status}): {stderr}")]
-    Failed { tool: String, status: String, stderr: String },
+    Failed {
+        tool: String,
+        status: String,
+        stderr: String,
+    },
 }
 
 /// A SUMO installation: `$SUMO_HOME` with its `bin/` directory.
@@ -21,7 +28,9 @@ pub struct SumoInstall {
 impl SumoInstall {
     /// From `$SUMO_HOME` (the bootstrap writes it to `.star-env`).
     pub fn from_env() -> Result<Self, SumoError> {
-        let home = std::env::var_os("SUMO_HOME").map(PathBuf::from).unwrap_or_default();
+        let home = std::env::var_os("SUMO_HOME")
+            .map(PathBuf::from)
+            .unwrap_or_default();
         Self::at(home)
     }
 
@@ -62,7 +71,10 @@ impl SumoInstall {
             .args(args)
             .current_dir(cwd)
             .output()
-            .map_err(|source| SumoError::Spawn { tool: tool.to_owned(), source })?;
+            .map_err(|source| SumoError::Spawn {
+                tool: tool.to_owned(),
+                source,
+            })?;
         if !output.status.success() {
             return Err(SumoError::Failed {
                 tool: tool.to_owned(),

@@ -126,7 +126,10 @@ pub struct SubscriptionResult {
 
 impl SubscriptionResult {
     pub fn get(&self, variable: u8) -> Option<&Value> {
-        self.values.iter().find(|(v, _)| *v == variable).map(|(_, value)| value)
+        self.values
+            .iter()
+            .find(|(v, _)| *v == variable)
+            .map(|(_, value)| value)
     }
 }
 
@@ -173,7 +176,8 @@ impl Payload {
     }
     fn typed_string_list(mut self, items: &[&str]) -> Self {
         self.0.push(TYPE_STRINGLIST);
-        self.0.extend_from_slice(&(items.len() as i32).to_be_bytes());
+        self.0
+            .extend_from_slice(&(items.len() as i32).to_be_bytes());
         items.iter().fold(self, |p, s| p.string(s))
     }
 }
@@ -197,7 +201,9 @@ pub struct Reservation {
 impl Reservation {
     fn from_value(value: Value) -> Result<Self> {
         let bad = |what: &str| TraciError::Protocol(format!("reservation: {what}"));
-        let Value::Compound(fields) = value else { return Err(bad("not a compound")) };
+        let Value::Compound(fields) = value else {
+            return Err(bad("not a compound"));
+        };
         let mut it = fields.into_iter();
         let mut next = || it.next().ok_or_else(|| bad("too few fields"));
         let string = |v: Value| match v {
@@ -234,9 +240,17 @@ struct Cursor<'a> {
 
 impl<'a> Cursor<'a> {
     fn take(&mut self, n: usize) -> Result<&'a [u8]> {
-        let end = self.pos.checked_add(n).filter(|e| *e <= self.data.len()).ok_or_else(|| {
-            TraciError::Protocol(format!("reply truncated: need {n} bytes at {}, have {}", self.pos, self.data.len()))
-        })?;
+        let end = self
+            .pos
+            .checked_add(n)
+            .filter(|e| *e <= self.data.len())
+            .ok_or_else(|| {
+                TraciError::Protocol(format!(
+                    "reply truncated: need {n} bytes at {}, have {}",
+                    self.pos,
+                    self.data.len()
+                ))
+            })?;
         let s = &self.data[self.pos..end];
         self.pos = end;
         Ok(s)
@@ -245,10 +259,14 @@ impl<'a> Cursor<'a> {
         Ok(self.take(1)?[0])
     }
     fn int(&mut self) -> Result<i32> {
-        Ok(i32::from_be_bytes(self.take(4)?.try_into().expect("4 bytes")))
+        Ok(i32::from_be_bytes(
+            self.take(4)?.try_into().expect("4 bytes"),
+        ))
     }
     fn double(&mut self) -> Result<f64> {
-        Ok(f64::from_be_bytes(self.take(8)?.try_into().expect("8 bytes")))
+        Ok(f64::from_be_bytes(
+            self.take(8)?.try_into().expect("8 bytes"),
+        ))
     }
     fn count(&mut self) -> Result<usize> {
         let n = self.int()?;
@@ -284,14 +302,22 @@ impl<'a> Cursor<'a> {
                 let n = self.count()?;
                 Value::Compound((0..n).map(|_| self.value()).collect::<Result<_>>()?)
             }
-            other => return Err(TraciError::Protocol(format!("unsupported value type 0x{other:02x}"))),
+            other => {
+                return Err(TraciError::Protocol(format!(
+                    "unsupported value type 0x{other:02x}"
+                )));
+            }
         })
     }
     /// The length prefix of a command inside a reply; returns the command's end offset.
     fn command_start(&mut self) -> Result<usize> {
         let start = self.pos;
         let short = self.ubyte()?;
-        let len = if short == 0 { self.count()? } else { usize::from(short) };
+        let len = if short == 0 {
+            self.count()?
+        } else {
+            usize::from(short)
+        };
         Ok(start + len)
     }
 }
@@ -308,7 +334,10 @@ impl TraciClient {
     /// Starts `sumo` with `args` plus a free `--remote-port`, and connects to it.
     pub fn launch(sumo: &SumoInstall, args: &[String]) -> Result<Self> {
         let binary = sumo.binary("sumo");
-        let launch_error = |message: String| TraciError::Launch { binary: binary.display().to_string(), message };
+        let launch_error = |message: String| TraciError::Launch {
+            binary: binary.display().to_string(),
+            message,
+        };
         // Ask the OS for a free port, then hand it to SUMO (it listens, we connect).
         let port = TcpListener::bind("127.0.0.1:0")?.local_addr()?.port();
         let mut child = sumo
@@ -328,7 +357,10 @@ impl TraciClient {
                 if let Some(mut s) = child.stderr.take() {
                     let _ = s.read_to_string(&mut stderr);
                 }
-                return Err(launch_error(format!("exited with {status}: {}", stderr.trim())));
+                return Err(launch_error(format!(
+                    "exited with {status}: {}",
+                    stderr.trim()
+                )));
             }
             match TcpStream::connect_timeout(&addr, Duration::from_millis(200)) {
                 Ok(stream) => {
@@ -342,7 +374,10 @@ impl TraciClient {
                             if let Some(stderr) = child.stderr.take() {
                                 std::thread::spawn(move || {
                                     use std::io::BufRead as _;
-                                    for line in BufReader::new(stderr).lines().map_while(std::result::Result::ok) {
+                                    for line in BufReader::new(stderr)
+                                        .lines()
+                                        .map_while(std::result::Result::ok)
+                                    {
                                         tracing::warn!(target: "sumo", "{line}");
                                     }
                                 });
@@ -352,7 +387,10 @@ impl TraciClient {
                         }
                         Ok((api, version)) => {
                             let _ = child.kill();
-                            Err(launch_error(format!("{version} speaks TraCI {api}, expected {}", ids::TRACI_VERSION)))
+                            Err(launch_error(format!(
+                                "{version} speaks TraCI {api}, expected {}",
+                                ids::TRACI_VERSION
+                            )))
                         }
                         Err(e) => {
                             let status = child.wait()?;
@@ -360,14 +398,21 @@ impl TraciClient {
                             if let Some(mut s) = child.stderr.take() {
                                 let _ = s.read_to_string(&mut stderr);
                             }
-                            Err(launch_error(format!("exited with {status} ({e}): {}", stderr.trim())))
+                            Err(launch_error(format!(
+                                "exited with {status} ({e}): {}",
+                                stderr.trim()
+                            )))
                         }
                     };
                 }
-                Err(_) if started.elapsed() < Duration::from_secs(30) => std::thread::sleep(Duration::from_millis(50)),
+                Err(_) if started.elapsed() < Duration::from_secs(30) => {
+                    std::thread::sleep(Duration::from_millis(50))
+                }
                 Err(e) => {
                     let _ = child.kill();
-                    return Err(launch_error(format!("no TraCI server on {addr} after 30 s: {e}")));
+                    return Err(launch_error(format!(
+                        "no TraCI server on {addr} after 30 s: {e}"
+                    )));
                 }
             }
         }
@@ -381,7 +426,11 @@ impl TraciClient {
     fn from_stream(stream: TcpStream) -> Result<Self> {
         // Every call is a small request/response: Nagle's delay would dominate.
         stream.set_nodelay(true)?;
-        Ok(Self { reader: BufReader::new(stream.try_clone()?), writer: BufWriter::new(stream), child: None })
+        Ok(Self {
+            reader: BufReader::new(stream.try_clone()?),
+            writer: BufWriter::new(stream),
+            child: None,
+        })
     }
 
     fn encode_command(out: &mut Vec<u8>, command: u8, body: &[u8]) {
@@ -397,13 +446,15 @@ impl TraciClient {
 
     /// Writes one message holding `commands` and reads the whole reply.
     fn exchange(&mut self, commands: &[u8]) -> Result<Vec<u8>> {
-        self.writer.write_all(&((commands.len() + 4) as i32).to_be_bytes())?;
+        self.writer
+            .write_all(&((commands.len() + 4) as i32).to_be_bytes())?;
         self.writer.write_all(commands)?;
         self.writer.flush()?;
         let mut len = [0u8; 4];
         self.reader.read_exact(&mut len)?;
         let total = i32::from_be_bytes(len);
-        let body_len = usize::try_from(total - 4).map_err(|_| TraciError::Protocol(format!("bad message length {total}")))?;
+        let body_len = usize::try_from(total - 4)
+            .map_err(|_| TraciError::Protocol(format!("bad message length {total}")))?;
         let mut reply = vec![0u8; body_len];
         self.reader.read_exact(&mut reply)?;
         Ok(reply)
@@ -417,7 +468,9 @@ impl TraciClient {
         let message = c.string()?;
         c.pos = end;
         if answered != command {
-            return Err(TraciError::Protocol(format!("status for 0x{answered:02x}, expected 0x{command:02x}")));
+            return Err(TraciError::Protocol(format!(
+                "status for 0x{answered:02x}, expected 0x{command:02x}"
+            )));
         }
         match result {
             ids::RTYPE_OK => Ok(()),
@@ -431,7 +484,10 @@ impl TraciClient {
         let mut cmd = Vec::with_capacity(payload.0.len() + 6);
         Self::encode_command(&mut cmd, command, &payload.0);
         let reply = self.exchange(&cmd)?;
-        let mut c = Cursor { data: &reply, pos: 0 };
+        let mut c = Cursor {
+            data: &reply,
+            pos: 0,
+        };
         Self::status(&mut c, command)?;
         Ok(reply[c.pos..].to_vec())
     }
@@ -445,7 +501,10 @@ impl TraciClient {
             Self::encode_command(&mut message, command, &body.0);
         }
         let reply = self.exchange(&message)?;
-        let mut c = Cursor { data: &reply, pos: 0 };
+        let mut c = Cursor {
+            data: &reply,
+            pos: 0,
+        };
         let mut first_error = None;
         let mut values = Vec::with_capacity(objects.len());
         for object in objects {
@@ -459,7 +518,9 @@ impl TraciClient {
             let var = c.ubyte()?;
             let id = c.string()?;
             if var != variable || id != *object {
-                return Err(TraciError::Protocol(format!("answer for 0x{var:02x} '{id}', asked 0x{variable:02x} '{object}'")));
+                return Err(TraciError::Protocol(format!(
+                    "answer for 0x{var:02x} '{id}', asked 0x{variable:02x} '{object}'"
+                )));
             }
             values.push(c.value()?);
             c.pos = end;
@@ -471,17 +532,28 @@ impl TraciClient {
     }
 
     /// A number per object, e.g. every edge's travel time or vehicle count.
-    pub fn get_many_f64(&mut self, command: u8, variable: u8, objects: &[&str]) -> Result<Vec<f64>> {
+    pub fn get_many_f64(
+        &mut self,
+        command: u8,
+        variable: u8,
+        objects: &[&str],
+    ) -> Result<Vec<f64>> {
         self.get_many(command, variable, objects)?
             .into_iter()
-            .map(|v| v.as_f64().ok_or_else(|| TraciError::Protocol(format!("expected a number, got {v:?}"))))
+            .map(|v| {
+                v.as_f64()
+                    .ok_or_else(|| TraciError::Protocol(format!("expected a number, got {v:?}")))
+            })
             .collect()
     }
 
     /// (TraCI API version, SUMO version string).
     pub fn version(&mut self) -> Result<(i32, String)> {
         let reply = self.call(ids::CMD_GETVERSION, Payload::default())?;
-        let mut c = Cursor { data: &reply, pos: 0 };
+        let mut c = Cursor {
+            data: &reply,
+            pos: 0,
+        };
         c.command_start()?;
         c.ubyte()?;
         Ok((c.int()?, c.string()?))
@@ -490,7 +562,10 @@ impl TraciClient {
     /// Advances the simulation to `target_s` (0: one step) and returns the subscription results.
     pub fn step(&mut self, target_s: f64) -> Result<Vec<SubscriptionResult>> {
         let reply = self.call(ids::CMD_SIMSTEP, Payload::default().double(target_s))?;
-        let mut c = Cursor { data: &reply, pos: 0 };
+        let mut c = Cursor {
+            data: &reply,
+            pos: 0,
+        };
         let n = c.count()?;
         (0..n).map(|_| read_subscription(&mut c)).collect()
     }
@@ -500,17 +575,28 @@ impl TraciClient {
     }
 
     /// A get command whose variable takes a typed parameter (`parameter` is appended).
-    fn get_with(&mut self, command: u8, variable: u8, object: &str, parameter: Payload) -> Result<Value> {
+    fn get_with(
+        &mut self,
+        command: u8,
+        variable: u8,
+        object: &str,
+        parameter: Payload,
+    ) -> Result<Value> {
         let mut payload = Payload::default().ubyte(variable).string(object);
         payload.0.extend_from_slice(&parameter.0);
         let reply = self.call(command, payload)?;
-        let mut c = Cursor { data: &reply, pos: 0 };
+        let mut c = Cursor {
+            data: &reply,
+            pos: 0,
+        };
         c.command_start()?;
         let _response = c.ubyte()?;
         let var = c.ubyte()?;
         let id = c.string()?;
         if var != variable || id != object {
-            return Err(TraciError::Protocol(format!("answer for 0x{var:02x} '{id}', asked 0x{variable:02x} '{object}'")));
+            return Err(TraciError::Protocol(format!(
+                "answer for 0x{var:02x} '{id}', asked 0x{variable:02x} '{object}'"
+            )));
         }
         c.value()
     }
@@ -524,25 +610,48 @@ impl TraciClient {
     /// Open taxi reservations; with `only_new`, each is returned once.
     pub fn taxi_reservations(&mut self, only_new: bool) -> Result<Vec<Reservation>> {
         let parameter = Payload::default().typed_int(i32::from(only_new));
-        match self.get_with(ids::CMD_GET_PERSON_VARIABLE, ids::VAR_TAXI_RESERVATIONS, "", parameter)? {
+        match self.get_with(
+            ids::CMD_GET_PERSON_VARIABLE,
+            ids::VAR_TAXI_RESERVATIONS,
+            "",
+            parameter,
+        )? {
             Value::Compound(items) => items.into_iter().map(Reservation::from_value).collect(),
-            other => Err(TraciError::Protocol(format!("expected a compound of reservations, got {other:?}"))),
+            other => Err(TraciError::Protocol(format!(
+                "expected a compound of reservations, got {other:?}"
+            ))),
         }
     }
 
     /// Sends `taxi` to serve `reservations`: one id means pickup then drop-off; several must
     /// each appear twice, in pickup/drop-off order (ride sharing).
     pub fn dispatch_taxi(&mut self, taxi: &str, reservations: &[&str]) -> Result<()> {
-        self.set(ids::CMD_SET_VEHICLE_VARIABLE, ids::CMD_TAXI_DISPATCH, taxi, Payload::default().typed_string_list(reservations))
+        self.set(
+            ids::CMD_SET_VEHICLE_VARIABLE,
+            ids::CMD_TAXI_DISPATCH,
+            taxi,
+            Payload::default().typed_string_list(reservations),
+        )
     }
 
     /// Reroutes `vehicle` to end on `edge` (rebalancing).
     pub fn change_target(&mut self, vehicle: &str, edge: &str) -> Result<()> {
-        self.set(ids::CMD_SET_VEHICLE_VARIABLE, ids::CMD_CHANGETARGET, vehicle, Payload::default().typed_string(edge))
+        self.set(
+            ids::CMD_SET_VEHICLE_VARIABLE,
+            ids::CMD_CHANGETARGET,
+            vehicle,
+            Payload::default().typed_string(edge),
+        )
     }
 
     /// Adds a parking stop of `duration_s` at `pos_m` on lane 0 of `edge` (a rebalancing target).
-    pub fn set_parking_stop(&mut self, vehicle: &str, edge: &str, pos_m: f64, duration_s: f64) -> Result<()> {
+    pub fn set_parking_stop(
+        &mut self,
+        vehicle: &str,
+        edge: &str,
+        pos_m: f64,
+        duration_s: f64,
+    ) -> Result<()> {
         let value = Payload::default()
             .compound(7)
             .typed_string(edge)
@@ -557,32 +666,54 @@ impl TraciClient {
 
     /// Ends the current stop of `vehicle`.
     pub fn resume(&mut self, vehicle: &str) -> Result<()> {
-        self.set(ids::CMD_SET_VEHICLE_VARIABLE, ids::CMD_RESUME, vehicle, Payload::default().compound(0))
+        self.set(
+            ids::CMD_SET_VEHICLE_VARIABLE,
+            ids::CMD_RESUME,
+            vehicle,
+            Payload::default().compound(0),
+        )
     }
 
     /// Removes a person from the simulation (a rejected request).
     pub fn remove_person(&mut self, person: &str) -> Result<()> {
-        self.set(ids::CMD_SET_PERSON_VARIABLE, ids::REMOVE, person, Payload::default().typed_byte(ids::REMOVE_VAPORIZED))
+        self.set(
+            ids::CMD_SET_PERSON_VARIABLE,
+            ids::REMOVE,
+            person,
+            Payload::default().typed_byte(ids::REMOVE_VAPORIZED),
+        )
     }
 
     /// The edges of `vehicle`'s route and its index on it.
     pub fn route(&mut self, vehicle: &str) -> Result<(Vec<String>, usize)> {
         let edges = match self.vehicle_variable(vehicle, ids::VAR_EDGES)? {
             Value::StringList(l) => l,
-            other => return Err(TraciError::Protocol(format!("route is not a string list: {other:?}"))),
+            other => {
+                return Err(TraciError::Protocol(format!(
+                    "route is not a string list: {other:?}"
+                )));
+            }
         };
         let index = match self.vehicle_variable(vehicle, ids::VAR_ROUTE_INDEX)? {
             Value::Int(i) => usize::try_from(i).unwrap_or(0),
-            other => return Err(TraciError::Protocol(format!("route index is not an integer: {other:?}"))),
+            other => {
+                return Err(TraciError::Protocol(format!(
+                    "route index is not an integer: {other:?}"
+                )));
+            }
         };
         Ok((edges, index))
     }
 
     /// SUMO's current estimate of the time to traverse `edge`, seconds.
     pub fn edge_travel_time(&mut self, edge: &str) -> Result<f64> {
-        self.get(ids::CMD_GET_EDGE_VARIABLE, ids::VAR_CURRENT_TRAVELTIME, edge)?
-            .as_f64()
-            .ok_or_else(|| TraciError::Protocol("edge travel time is not a number".into()))
+        self.get(
+            ids::CMD_GET_EDGE_VARIABLE,
+            ids::VAR_CURRENT_TRAVELTIME,
+            edge,
+        )?
+        .as_f64()
+        .ok_or_else(|| TraciError::Protocol("edge travel time is not a number".into()))
     }
 
     pub fn vehicle_variable(&mut self, vehicle: &str, variable: u8) -> Result<Value> {
@@ -598,7 +729,9 @@ impl TraciClient {
     fn sim_list(&mut self, variable: u8) -> Result<Vec<String>> {
         match self.get(ids::CMD_GET_SIM_VARIABLE, variable, "")? {
             Value::StringList(list) => Ok(list),
-            other => Err(TraciError::Protocol(format!("expected a string list, got {other:?}"))),
+            other => Err(TraciError::Protocol(format!(
+                "expected a string list, got {other:?}"
+            ))),
         }
     }
 
@@ -614,13 +747,24 @@ impl TraciClient {
 
     /// Subscribes to `variables` of `vehicle`; returns the current values, which SUMO sends
     /// with the subscription (later values arrive with each [`step`](Self::step)).
-    pub fn subscribe_vehicle(&mut self, vehicle: &str, variables: &[u8]) -> Result<SubscriptionResult> {
-        let mut payload = Payload::default().double(0.0).double(f64::MAX).string(vehicle).ubyte(variables.len() as u8);
+    pub fn subscribe_vehicle(
+        &mut self,
+        vehicle: &str,
+        variables: &[u8],
+    ) -> Result<SubscriptionResult> {
+        let mut payload = Payload::default()
+            .double(0.0)
+            .double(f64::MAX)
+            .string(vehicle)
+            .ubyte(variables.len() as u8);
         for v in variables {
             payload = payload.ubyte(*v);
         }
         let reply = self.call(ids::CMD_SUBSCRIBE_VEHICLE_VARIABLE, payload)?;
-        read_subscription(&mut Cursor { data: &reply, pos: 0 })
+        read_subscription(&mut Cursor {
+            data: &reply,
+            pos: 0,
+        })
     }
 
     /// Ends the simulation and waits for SUMO to exit.
@@ -662,9 +806,16 @@ fn read_subscription(c: &mut Cursor<'_>) -> Result<SubscriptionResult> {
         values.push((variable, value));
     }
     if c.pos != end {
-        return Err(TraciError::Protocol(format!("subscription of '{object}' ended at {} instead of {end}", c.pos)));
+        return Err(TraciError::Protocol(format!(
+            "subscription of '{object}' ended at {} instead of {end}",
+            c.pos
+        )));
     }
-    Ok(SubscriptionResult { response, object, values })
+    Ok(SubscriptionResult {
+        response,
+        object,
+        values,
+    })
 }
 
 #[cfg(test)]
@@ -673,15 +824,40 @@ mod tests {
 
     #[test]
     fn decodes_nested_values() {
-        let mut data = vec![TYPE_COMPOUND, 0, 0, 0, 3, TYPE_INTEGER, 0, 0, 0, 7, TYPE_STRING, 0, 0, 0, 2, b'h', b'i'];
+        let mut data = vec![
+            TYPE_COMPOUND,
+            0,
+            0,
+            0,
+            3,
+            TYPE_INTEGER,
+            0,
+            0,
+            0,
+            7,
+            TYPE_STRING,
+            0,
+            0,
+            0,
+            2,
+            b'h',
+            b'i',
+        ];
         data.push(TYPE_STRINGLIST);
         data.extend_from_slice(&1i32.to_be_bytes());
         data.extend_from_slice(&1i32.to_be_bytes());
         data.push(b'x');
-        let mut c = Cursor { data: &data, pos: 0 };
+        let mut c = Cursor {
+            data: &data,
+            pos: 0,
+        };
         assert_eq!(
             c.value().unwrap(),
-            Value::Compound(vec![Value::Int(7), Value::String("hi".into()), Value::StringList(vec!["x".into()])])
+            Value::Compound(vec![
+                Value::Int(7),
+                Value::String("hi".into()),
+                Value::StringList(vec!["x".into()])
+            ])
         );
         assert_eq!(c.pos, data.len());
     }
@@ -689,9 +865,19 @@ mod tests {
     #[test]
     fn truncated_replies_are_protocol_errors() {
         let data = [TYPE_DOUBLE, 0, 0];
-        let err = Cursor { data: &data, pos: 0 }.value().unwrap_err();
+        let err = Cursor {
+            data: &data,
+            pos: 0,
+        }
+        .value()
+        .unwrap_err();
         assert!(matches!(err, TraciError::Protocol(_)), "{err}");
-        let err = Cursor { data: &[0x42], pos: 0 }.value().unwrap_err();
+        let err = Cursor {
+            data: &[0x42],
+            pos: 0,
+        }
+        .value()
+        .unwrap_err();
         assert!(err.to_string().contains("unsupported value type 0x42"));
     }
 }

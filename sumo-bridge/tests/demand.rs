@@ -14,31 +14,66 @@ fn requests_follow_the_profile_and_hot_spots_deterministically() {
     let dir = tempfile::tempdir().unwrap();
     let s = scenario(dir.path());
     let net = &s.network;
-    let spec = DemandSpec { requests_per_hour: 400.0, ..DemandSpec::default() };
+    let spec = DemandSpec {
+        requests_per_hour: 400.0,
+        ..DemandSpec::default()
+    };
     let day = demand::generate_requests(net, &spec, 0.0, 86_400.0);
-    assert_eq!(day, demand::generate_requests(net, &spec, 0.0, 86_400.0), "same seed, same demand");
-    assert_ne!(day, demand::generate_requests(net, &DemandSpec { seed: 1, ..spec.clone() }, 0.0, 86_400.0));
+    assert_eq!(
+        day,
+        demand::generate_requests(net, &spec, 0.0, 86_400.0),
+        "same seed, same demand"
+    );
+    assert_ne!(
+        day,
+        demand::generate_requests(
+            net,
+            &DemandSpec {
+                seed: 1,
+                ..spec.clone()
+            },
+            0.0,
+            86_400.0
+        )
+    );
 
     // Per-hour counts within 25% of the profile (≥ 100 expected per hour, so noise is small).
     for (hour, weight) in HOURLY_PROFILE.iter().enumerate() {
-        let n = day.iter().filter(|r| (r.depart_s / 3600.0) as usize == hour).count() as f64;
+        let n = day
+            .iter()
+            .filter(|r| (r.depart_s / 3600.0) as usize == hour)
+            .count() as f64;
         let expected = 400.0 * weight;
-        assert!((n - expected).abs() <= 0.25 * expected, "hour {hour}: {n} vs {expected}");
+        assert!(
+            (n - expected).abs() <= 0.25 * expected,
+            "hour {hour}: {n} vs {expected}"
+        );
     }
-    assert!(day.windows(2).all(|w| w[0].depart_s <= w[1].depart_s), "sorted by request time");
+    assert!(
+        day.windows(2).all(|w| w[0].depart_s <= w[1].depart_s),
+        "sorted by request time"
+    );
 
     let centres = demand::hot_spot_centres(net, &spec);
     let near = day
         .iter()
         .filter(|r| {
             let m = net.edge(net.edge_idx(&r.from_edge).unwrap()).midpoint();
-            centres.iter().any(|c: &Point| (c.x - m.x).hypot(c.y - m.y) <= spec.hot_spot_radius_m + 150.0)
+            centres
+                .iter()
+                .any(|c: &Point| (c.x - m.x).hypot(c.y - m.y) <= spec.hot_spot_radius_m + 150.0)
         })
         .count() as f64
         / day.len() as f64;
-    assert!(near >= spec.hot_spot_share - 0.05, "{near} of pickups near hot spots");
+    assert!(
+        near >= spec.hot_spot_share - 0.05,
+        "{near} of pickups near hot spots"
+    );
     for r in &day {
-        let (a, b) = (net.edge_idx(&r.from_edge).unwrap(), net.edge_idx(&r.to_edge).unwrap());
+        let (a, b) = (
+            net.edge_idx(&r.from_edge).unwrap(),
+            net.edge_idx(&r.to_edge).unwrap(),
+        );
         assert!(net.edge(a).in_main_component && net.edge(b).in_main_component && a != b);
         assert!(r.depart_pos_m <= net.edge(a).length_m);
     }
@@ -51,17 +86,29 @@ fn a_window_only_holds_its_departures() {
     let spec = DemandSpec::default();
     let window = demand::generate_requests(&s.network, &spec, 8.5 * 3600.0, 9.25 * 3600.0);
     assert!(!window.is_empty());
-    assert!(window.iter().all(|r| (8.5 * 3600.0..9.25 * 3600.0).contains(&r.depart_s)));
+    assert!(
+        window
+            .iter()
+            .all(|r| (8.5 * 3600.0..9.25 * 3600.0).contains(&r.depart_s))
+    );
     let background = demand::generate_background(&s.network, &spec, 0.0, 3600.0);
     let expected = spec.background_per_hour * HOURLY_PROFILE[0];
-    assert!((background.len() as f64 - expected).abs() <= 0.2 * expected, "{} vs {expected}", background.len());
+    assert!(
+        (background.len() as f64 - expected).abs() <= 0.2 * expected,
+        "{} vs {expected}",
+        background.len()
+    );
 }
 
 #[test]
 fn sumo_accepts_the_written_files() {
     let dir = tempfile::tempdir().unwrap();
     let s = scenario(dir.path());
-    let spec = DemandSpec { requests_per_hour: 200.0, background_per_hour: 1200.0, ..DemandSpec::default() };
+    let spec = DemandSpec {
+        requests_per_hour: 200.0,
+        background_per_hour: 1200.0,
+        ..DemandSpec::default()
+    };
     let requests = demand::generate_requests(&s.network, &spec, 0.0, 600.0);
     let background = demand::generate_background(&s.network, &spec, 0.0, 600.0);
     let persons = dir.path().join("requests.person.xml");
@@ -71,7 +118,9 @@ fn sumo_accepts_the_written_files() {
     // Round trip through our reader (times and offsets are written with 2 decimals).
     let read = load_person_requests(&persons, None).unwrap();
     assert_eq!(read.len(), requests.len());
-    assert!(read.iter().zip(&requests).all(|(a, b)| a.id == b.id && (a.depart_s - b.depart_s).abs() < 0.01 && a.to_edge == b.to_edge));
+    assert!(read.iter().zip(&requests).all(|(a, b)| a.id == b.id
+        && (a.depart_s - b.depart_s).abs() < 0.01
+        && a.to_edge == b.to_edge));
 
     let sumo = SumoInstall::from_env().unwrap();
     let args = vec![
@@ -90,6 +139,9 @@ fn sumo_accepts_the_written_files() {
     }
     // Every trip due in the first 300 s is inserted (a few may wait for space at their edge).
     let due = background.iter().filter(|t| t.depart_s < 299.0).count();
-    assert!(due > 20 && departed as f64 >= 0.9 * due as f64, "{departed} of {due} background trips departed");
+    assert!(
+        due > 20 && departed as f64 >= 0.9 * due as f64,
+        "{departed} of {due} background trips departed"
+    );
     traci.close().unwrap();
 }

@@ -9,9 +9,18 @@ fn sumo() -> SumoInstall {
 /// A 4 × 4 grid with three cars crossing it; returns (dir, client).
 fn run_grid() -> (tempfile::TempDir, TraciClient) {
     let dir = tempfile::tempdir().unwrap();
-    let spec = GridSpec { avenues: 4, streets: 4, ..GridSpec::default() };
+    let spec = GridSpec {
+        avenues: 4,
+        streets: 4,
+        ..GridSpec::default()
+    };
     let scenario = Scenario::default_grid(&sumo(), &spec, dir.path()).unwrap();
-    let edges: Vec<&str> = scenario.network.edges().iter().map(|e| e.id.as_str()).collect();
+    let edges: Vec<&str> = scenario
+        .network
+        .edges()
+        .iter()
+        .map(|e| e.id.as_str())
+        .collect();
     let trips: String = (0..3)
         .map(|i| {
             format!(
@@ -49,28 +58,47 @@ fn handshake_step_subscribe_and_close() {
     assert_eq!(departed, vec!["car0".to_owned()]);
 
     // The subscription's own reply carries the current values (traci-rs drops it).
-    let first = traci.subscribe_vehicle("car0", &[ids::VAR_ROAD_ID, ids::VAR_SPEED, ids::VAR_DISTANCE]).unwrap();
+    let first = traci
+        .subscribe_vehicle(
+            "car0",
+            &[ids::VAR_ROAD_ID, ids::VAR_SPEED, ids::VAR_DISTANCE],
+        )
+        .unwrap();
     assert_eq!(first.object, "car0");
-    assert!(first.get(ids::VAR_ROAD_ID).and_then(Value::as_str).is_some_and(|r| !r.is_empty()), "{first:?}");
+    assert!(
+        first
+            .get(ids::VAR_ROAD_ID)
+            .and_then(Value::as_str)
+            .is_some_and(|r| !r.is_empty()),
+        "{first:?}"
+    );
 
     let mut distance = 0.0;
     for t in 2..=10 {
         let results = traci.step(f64::from(t)).unwrap();
-        let car0 = results.iter().find(|r| r.object == "car0").expect("subscribed values every step");
+        let car0 = results
+            .iter()
+            .find(|r| r.object == "car0")
+            .expect("subscribed values every step");
         let d = car0.get(ids::VAR_DISTANCE).and_then(Value::as_f64).unwrap();
         assert!(d >= distance, "distance only grows");
         distance = d;
     }
     assert!(distance > 10.0, "car0 drove {distance} m in 9 s");
     // Rebalancing reroutes with changeTarget; an unknown edge is SUMO's error, typed.
-    assert!(matches!(traci.change_target("car0", "no-such-edge"), Err(TraciError::Sumo { .. })));
+    assert!(matches!(
+        traci.change_target("car0", "no-such-edge"),
+        Err(TraciError::Sumo { .. })
+    ));
     traci.close().unwrap();
 }
 
 #[test]
 fn sumo_errors_carry_sumos_message() {
     let (_dir, mut traci) = run_grid();
-    let err = traci.vehicle_variable("no-such-car", ids::VAR_SPEED).unwrap_err();
+    let err = traci
+        .vehicle_variable("no-such-car", ids::VAR_SPEED)
+        .unwrap_err();
     match err {
         TraciError::Sumo { command, message } => {
             assert_eq!(command, ids::CMD_GET_VEHICLE_VARIABLE);
@@ -95,12 +123,22 @@ fn a_bad_sumo_configuration_is_a_launch_error_with_sumos_message() {
 fn a_taxi_serves_a_reservation_dispatched_over_traci() {
     let dir = tempfile::tempdir().unwrap();
     let (_scenario, mut traci, edges) = taxi_scenario(dir.path(), 1);
-    let (pickup, dropoff) = (edges[edges.len() / 2].as_str(), edges[edges.len() - 1].as_str());
+    let (pickup, dropoff) = (
+        edges[edges.len() / 2].as_str(),
+        edges[edges.len() - 1].as_str(),
+    );
     traci.step(5.0).unwrap();
     let open = traci.taxi_reservations(false).unwrap();
     assert_eq!(open.len(), 1, "{open:?}");
     let r = &open[0];
-    assert_eq!((r.persons.as_slice(), r.from_edge.as_str(), r.to_edge.as_str()), (&["p0".to_owned()][..], pickup, dropoff));
+    assert_eq!(
+        (
+            r.persons.as_slice(),
+            r.from_edge.as_str(),
+            r.to_edge.as_str()
+        ),
+        (&["p0".to_owned()][..], pickup, dropoff)
+    );
     assert!(traci.edge_travel_time(pickup).unwrap() > 0.0);
     traci.dispatch_taxi("taxi0", &[r.id.as_str()]).unwrap();
     // SUMO drops the reservation once the taxi has served it.
@@ -113,16 +151,31 @@ fn a_taxi_serves_a_reservation_dispatched_over_traci() {
         }
     }
     assert!(served_at.is_some(), "the reservation was never completed");
-    let err = traci.dispatch_taxi("taxi0", &["no-such-reservation"]).unwrap_err();
+    let err = traci
+        .dispatch_taxi("taxi0", &["no-such-reservation"])
+        .unwrap_err();
     assert!(matches!(err, TraciError::Sumo { .. }), "{err}");
     traci.close().unwrap();
 }
 
 /// One taxi, one person; the taxi device idles with `stop`.
-fn taxi_scenario(dir: &std::path::Path, person_depart: u32) -> (Scenario, TraciClient, Vec<String>) {
-    let spec = GridSpec { avenues: 4, streets: 4, ..GridSpec::default() };
+fn taxi_scenario(
+    dir: &std::path::Path,
+    person_depart: u32,
+) -> (Scenario, TraciClient, Vec<String>) {
+    let spec = GridSpec {
+        avenues: 4,
+        streets: 4,
+        ..GridSpec::default()
+    };
     let scenario = Scenario::default_grid(&sumo(), &spec, dir).unwrap();
-    let edges: Vec<String> = scenario.network.edges().iter().filter(|e| e.in_main_component).map(|e| e.id.clone()).collect();
+    let edges: Vec<String> = scenario
+        .network
+        .edges()
+        .iter()
+        .filter(|e| e.in_main_component)
+        .map(|e| e.id.clone())
+        .collect();
     let routes = dir.join("taxi.rou.xml");
     std::fs::write(
         &routes,
@@ -159,13 +212,25 @@ fn batched_reads_equal_single_reads() {
     traci.step(6.0).unwrap();
     let edges: Vec<String> = edge_ids(&mut traci);
     let refs: Vec<&str> = edges.iter().map(String::as_str).collect();
-    let batched = traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, ids::VAR_CURRENT_TRAVELTIME, &refs).unwrap();
+    let batched = traci
+        .get_many_f64(
+            ids::CMD_GET_EDGE_VARIABLE,
+            ids::VAR_CURRENT_TRAVELTIME,
+            &refs,
+        )
+        .unwrap();
     assert_eq!(batched.len(), edges.len());
     for (edge, t) in edges.iter().zip(&batched) {
         assert_eq!(traci.edge_travel_time(edge).unwrap(), *t, "{edge}");
     }
     // The three cars are counted on the edges they drive on (none on a junction here).
-    let counts = traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, ids::LAST_STEP_VEHICLE_NUMBER, &refs).unwrap();
+    let counts = traci
+        .get_many_f64(
+            ids::CMD_GET_EDGE_VARIABLE,
+            ids::LAST_STEP_VEHICLE_NUMBER,
+            &refs,
+        )
+        .unwrap();
     let mut expected = vec![0.0; edges.len()];
     for car in ["car0", "car1", "car2"] {
         let road = traci.vehicle_variable(car, ids::VAR_ROAD_ID).unwrap();
@@ -175,8 +240,17 @@ fn batched_reads_equal_single_reads() {
     }
     assert_eq!(counts, expected);
     // One unknown object fails the batch with SUMO's message, and the connection survives.
-    let err = traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, ids::VAR_CURRENT_TRAVELTIME, &[refs[0], "no-such-edge"]).unwrap_err();
-    assert!(matches!(&err, TraciError::Sumo { message, .. } if message.contains("no-such-edge")), "{err}");
+    let err = traci
+        .get_many_f64(
+            ids::CMD_GET_EDGE_VARIABLE,
+            ids::VAR_CURRENT_TRAVELTIME,
+            &[refs[0], "no-such-edge"],
+        )
+        .unwrap_err();
+    assert!(
+        matches!(&err, TraciError::Sumo { message, .. } if message.contains("no-such-edge")),
+        "{err}"
+    );
     traci.step(7.0).unwrap();
     traci.close().unwrap();
 }
@@ -184,7 +258,11 @@ fn batched_reads_equal_single_reads() {
 /// The ids of the grid's edges, as SUMO lists them.
 fn edge_ids(traci: &mut TraciClient) -> Vec<String> {
     const ID_LIST: u8 = 0x00;
-    match traci.get_many(ids::CMD_GET_EDGE_VARIABLE, ID_LIST, &[""]).unwrap().remove(0) {
+    match traci
+        .get_many(ids::CMD_GET_EDGE_VARIABLE, ID_LIST, &[""])
+        .unwrap()
+        .remove(0)
+    {
         Value::StringList(l) => l.into_iter().filter(|e| !e.starts_with(':')).collect(),
         other => panic!("{other:?}"),
     }
@@ -196,33 +274,53 @@ fn an_idle_taxi_is_rebalanced_and_a_dispatch_overrides_its_parking_stop() {
     let (_scenario, mut traci, edges) = taxi_scenario(dir.path(), 400);
     traci.step(30.0).unwrap();
     let state = |t: &mut TraciClient| t.vehicle_variable("taxi0", ids::VAR_STOPSTATE).unwrap();
-    assert!(matches!(state(&mut traci), Value::Int(s) if s & 1 == 1), "idle taxis park where they are");
+    assert!(
+        matches!(state(&mut traci), Value::Int(s) if s & 1 == 1),
+        "idle taxis park where they are"
+    );
     let target = &edges[edges.len() - 2];
     traci.change_target("taxi0", target).unwrap();
-    traci.set_parking_stop("taxi0", target, 10.0, 86_400.0).unwrap();
+    traci
+        .set_parking_stop("taxi0", target, 10.0, 86_400.0)
+        .unwrap();
     traci.resume("taxi0").unwrap();
     let mut arrived = false;
     for t in 31..=390 {
         traci.step(f64::from(t)).unwrap();
         let road = traci.vehicle_variable("taxi0", ids::VAR_ROAD_ID).unwrap();
-        if road.as_str() == Some(target.as_str()) && matches!(state(&mut traci), Value::Int(s) if s & 1 == 1) {
+        if road.as_str() == Some(target.as_str())
+            && matches!(state(&mut traci), Value::Int(s) if s & 1 == 1)
+        {
             arrived = true;
             break;
         }
     }
-    assert!(arrived, "the taxi reached and parked at its rebalancing target");
+    assert!(
+        arrived,
+        "the taxi reached and parked at its rebalancing target"
+    );
     traci.step(401.0).unwrap();
     let reservation = traci.taxi_reservations(false).unwrap().remove(0);
-    traci.dispatch_taxi("taxi0", &[reservation.id.as_str()]).unwrap();
+    traci
+        .dispatch_taxi("taxi0", &[reservation.id.as_str()])
+        .unwrap();
     let mut picked_up = false;
     for t in 402..=900 {
         traci.step(f64::from(t)).unwrap();
-        if traci.taxi_reservations(false).unwrap().iter().any(|r| r.state & 8 != 0) {
+        if traci
+            .taxi_reservations(false)
+            .unwrap()
+            .iter()
+            .any(|r| r.state & 8 != 0)
+        {
             picked_up = true;
             break;
         }
     }
-    assert!(picked_up, "dispatchTaxi replaced the parking stop and the taxi picked the person up");
+    assert!(
+        picked_up,
+        "dispatchTaxi replaced the parking stop and the taxi picked the person up"
+    );
     traci.close().unwrap();
 }
 
@@ -235,6 +333,9 @@ fn a_removed_person_leaves_the_reservations() {
     traci.remove_person("p0").unwrap();
     traci.step(4.0).unwrap();
     assert!(traci.taxi_reservations(false).unwrap().is_empty());
-    assert!(matches!(traci.remove_person("p0"), Err(TraciError::Sumo { .. })));
+    assert!(matches!(
+        traci.remove_person("p0"),
+        Err(TraciError::Sumo { .. })
+    ));
     traci.close().unwrap();
 }

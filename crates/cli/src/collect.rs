@@ -31,7 +31,8 @@ pub struct CollectArgs {
 
 /// The simulation settings of day `day`.
 pub fn day_args(args: &CollectArgs, day: u32) -> SimArgs {
-    let mut rng = rand::rngs::StdRng::seed_from_u64(args.sim.seed ^ (u64::from(day) << 32) ^ 0x5eed_da75);
+    let mut rng =
+        rand::rngs::StdRng::seed_from_u64(args.sim.seed ^ (u64::from(day) << 32) ^ 0x5eed_da75);
     let factor = 1.0 + args.day_variation * rng.random_range(-1.0..=1.0);
     let shift = SECONDS_PER_DAY * f64::from(day);
     let mut sim = args.sim.clone();
@@ -51,8 +52,12 @@ pub fn run(args: CollectArgs) -> anyhow::Result<()> {
         "--day-variation: need 0 <= v < 1, got {}",
         args.day_variation
     );
-    anyhow::ensure!(!args.sim.bare, "--bare: collecting needs the closed loop, which logs the region volumes");
-    std::fs::create_dir_all(&args.sim.out).with_context(|| format!("cannot create {}", args.sim.out.display()))?;
+    anyhow::ensure!(
+        !args.sim.bare,
+        "--bare: collecting needs the closed loop, which logs the region volumes"
+    );
+    std::fs::create_dir_all(&args.sim.out)
+        .with_context(|| format!("cannot create {}", args.sim.out.display()))?;
     let started = std::time::Instant::now();
     for (i, day) in (args.first_day..args.first_day + args.days).enumerate() {
         let sim = day_args(&args, day);
@@ -69,7 +74,11 @@ pub fn run(args: CollectArgs) -> anyhow::Result<()> {
         crate::sim::run(sim).with_context(|| format!("day {day}"))?;
     }
     let database = args.sim.database_url_or_default();
-    println!("{} days in {:.0} s; region volumes in {database}", args.days, started.elapsed().as_secs_f64());
+    println!(
+        "{} days in {:.0} s; region volumes in {database}",
+        args.days,
+        started.elapsed().as_secs_f64()
+    );
     Ok(())
 }
 
@@ -86,18 +95,30 @@ mod tests {
 
     #[test]
     fn each_day_shifts_the_window_and_seed_and_shares_one_database() {
-        let cli = Cli::parse_from(["collect", "--days", "3", "--out", "o", "--begin", "100", "--end", "200", "--seed", "7"]);
+        let cli = Cli::parse_from([
+            "collect", "--days", "3", "--out", "o", "--begin", "100", "--end", "200", "--seed", "7",
+        ]);
         let days: Vec<SimArgs> = (0..3).map(|d| day_args(&cli.collect, d)).collect();
         for (d, sim) in days.iter().enumerate() {
             assert_eq!(sim.begin, 100.0 + 86_400.0 * d as f64);
             assert_eq!(sim.end - sim.begin, 100.0);
             assert_eq!(sim.seed, 7 + d as u64);
-            assert_eq!(sim.out, std::path::Path::new("o").join(format!("day-{d:02}")));
+            assert_eq!(
+                sim.out,
+                std::path::Path::new("o").join(format!("day-{d:02}"))
+            );
             assert_eq!(sim.database_url.as_deref(), Some("sqlite://o/star.sqlite"));
             let factor = sim.background_per_hour / cli.collect.sim.background_per_hour;
             assert!((0.8..=1.2).contains(&factor), "day {d}: factor {factor}");
         }
-        assert_ne!(days[0].background_per_hour, days[1].background_per_hour, "days differ");
-        assert_eq!(day_args(&cli.collect, 1).background_per_hour, days[1].background_per_hour, "and are reproducible");
+        assert_ne!(
+            days[0].background_per_hour, days[1].background_per_hour,
+            "days differ"
+        );
+        assert_eq!(
+            day_args(&cli.collect, 1).background_per_hour,
+            days[1].background_per_hour,
+            "and are reproducible"
+        );
     }
 }

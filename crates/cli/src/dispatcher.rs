@@ -1,5 +1,7 @@
 use anyhow::Context as _;
-use star_dispatcher::{DEFAULT_TIME_BUDGET_MS, Dispatcher, DispatcherService, SERVICE_NAME, SolverConfig};
+use star_dispatcher::{
+    DEFAULT_TIME_BUDGET_MS, Dispatcher, DispatcherService, SERVICE_NAME, SolverConfig,
+};
 use star_runtime::{GrpcServer, ServerSettings, shutdown_signal};
 use star_sumo_bridge::{GridSpec, Scenario, SumoInstall};
 use std::net::SocketAddr;
@@ -47,17 +49,25 @@ pub struct NetworkRegionArgs {
 impl NetworkRegionArgs {
     pub fn load(&self) -> anyhow::Result<(star_roadnet::RoadNetwork, star_roadnet::Regions)> {
         let scenario = load_scenario(self.net.as_deref(), &self.scenario_dir)?;
-        let regions = star_roadnet::Regions::kmeans(&scenario.network, self.regions, self.region_seed)?;
+        let regions =
+            star_roadnet::Regions::kmeans(&scenario.network, self.regions, self.region_seed)?;
         Ok((scenario.network, regions))
     }
 }
 
 /// The network a service runs on: `--net`, or the built-in grid built into `scenario_dir`.
-pub fn load_scenario(net: Option<&std::path::Path>, scenario_dir: &std::path::Path) -> anyhow::Result<Scenario> {
+pub fn load_scenario(
+    net: Option<&std::path::Path>,
+    scenario_dir: &std::path::Path,
+) -> anyhow::Result<Scenario> {
     Ok(match net {
         Some(net) => Scenario::from_network_file(net)?,
-        None => Scenario::default_grid(&SumoInstall::from_env()?, &GridSpec::default(), scenario_dir)
-            .context("failed to build the default scenario")?,
+        None => Scenario::default_grid(
+            &SumoInstall::from_env()?,
+            &GridSpec::default(),
+            scenario_dir,
+        )
+        .context("failed to build the default scenario")?,
     })
 }
 
@@ -71,6 +81,9 @@ pub async fn run(args: DispatcherArgs) -> anyhow::Result<()> {
     );
     let server = GrpcServer::bind(args.listen, args.server).await?;
     println!("dispatcher listening on {}", server.local_addr());
-    let routes = tonic::service::Routes::new(DispatcherService::new(Arc::new(dispatcher)).into_server());
-    server.serve(routes, &[SERVICE_NAME], shutdown_signal()).await
+    let routes =
+        tonic::service::Routes::new(DispatcherService::new(Arc::new(dispatcher)).into_server());
+    server
+        .serve(routes, &[SERVICE_NAME], shutdown_signal())
+        .await
 }

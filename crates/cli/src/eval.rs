@@ -14,7 +14,11 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, clap::Args)]
 pub struct EvalArgs {
     /// Policies to compare.
-    #[arg(long, value_delimiter = ',', default_value = "none,ha,gr,deeppool,dqn,td3,qmix,star")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "none,ha,gr,deeppool,dqn,td3,qmix,star"
+    )]
     pub policies: Vec<String>,
     /// Fleet sizes.
     #[arg(long, value_delimiter = ',', default_value = "5,10,100")]
@@ -62,19 +66,28 @@ pub fn mean_std(values: &[Option<f64>]) -> Option<(f64, f64, usize)> {
     }
     let n = known.len() as f64;
     let mean = known.iter().sum::<f64>() / n;
-    let var = if known.len() > 1 { known.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0) } else { 0.0 };
+    let var = if known.len() > 1 {
+        known.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)
+    } else {
+        0.0
+    };
     Some((mean, var.sqrt(), known.len()))
 }
 
 pub fn run(args: EvalArgs) -> anyhow::Result<()> {
-    anyhow::ensure!(args.seeds > 0 && !args.fleets.is_empty() && !args.policies.is_empty(), "need at least one seed, fleet size and policy");
+    anyhow::ensure!(
+        args.seeds > 0 && !args.fleets.is_empty() && !args.policies.is_empty(),
+        "need at least one seed, fleet size and policy"
+    );
     for p in &args.policies {
         anyhow::ensure!(
-            ["none", "ha", "random", "gr"].contains(&p.as_str()) || crate::sim::LEARNED_POLICIES.contains(&p.as_str()),
+            ["none", "ha", "random", "gr"].contains(&p.as_str())
+                || crate::sim::LEARNED_POLICIES.contains(&p.as_str()),
             "--policies: unknown policy '{p}'"
         );
     }
-    std::fs::create_dir_all(&args.sim.out).with_context(|| format!("cannot create {}", args.sim.out.display()))?;
+    std::fs::create_dir_all(&args.sim.out)
+        .with_context(|| format!("cannot create {}", args.sim.out.display()))?;
     let mut results: Vec<(usize, String, Vec<Metrics>)> = Vec::new();
     let total = args.fleets.len() * args.policies.len() * args.seeds as usize;
     let started = std::time::Instant::now();
@@ -89,14 +102,30 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                 sim.seed = seed;
                 // STAR's runs also record its attention weights (the paper's Fig. 5).
                 sim.explain = policy == "star";
-                sim.out = args.sim.out.join(format!("fleet-{fleet}")).join(policy).join(format!("seed-{seed}"));
+                sim.out = args
+                    .sim
+                    .out
+                    .join(format!("fleet-{fleet}"))
+                    .join(policy)
+                    .join(format!("seed-{seed}"));
                 sim.policy_checkpoint = match (&args.checkpoints, policy.as_str()) {
-                    (Some(dir), learned) if crate::sim::LEARNED_POLICIES.contains(&learned) => Some(dir.join(policy)),
-                    _ => args.sim.policy_checkpoint.clone().filter(|_| policy == &args.sim.policy),
+                    (Some(dir), learned) if crate::sim::LEARNED_POLICIES.contains(&learned) => {
+                        Some(dir.join(policy))
+                    }
+                    _ => args
+                        .sim
+                        .policy_checkpoint
+                        .clone()
+                        .filter(|_| policy == &args.sim.policy),
                 };
                 done += 1;
-                println!("== run {done}/{total}: fleet {fleet}, policy {policy}, seed {seed} ({:.0} s elapsed)", started.elapsed().as_secs_f64());
-                let report = crate::sim::simulate(sim, None).with_context(|| format!("fleet {fleet}, policy {policy}, seed {seed}"))?.context("no report")?;
+                println!(
+                    "== run {done}/{total}: fleet {fleet}, policy {policy}, seed {seed} ({:.0} s elapsed)",
+                    started.elapsed().as_secs_f64()
+                );
+                let report = crate::sim::simulate(sim, None)
+                    .with_context(|| format!("fleet {fleet}, policy {policy}, seed {seed}"))?
+                    .context("no report")?;
                 runs.push(report.metrics);
             }
             results.push((fleet, policy.clone(), runs));
@@ -104,17 +133,28 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
     }
     write_tables(&args.sim.out, &results, args.seeds)?;
     write_bars(&args.sim.out.join("eval.svg"), &results)?;
-    println!("{}", std::fs::read_to_string(args.sim.out.join("table3.md"))?);
-    println!("tables: {0}/table3.md, {0}/table6.md (and .csv); chart: {0}/eval.svg", args.sim.out.display());
+    println!(
+        "{}",
+        std::fs::read_to_string(args.sim.out.join("table3.md"))?
+    );
+    println!(
+        "tables: {0}/table3.md, {0}/table6.md (and .csv); chart: {0}/eval.svg",
+        args.sim.out.display()
+    );
     Ok(())
 }
 
 /// The decoders of the paper's Table 6.
 const TABLE6_DECODERS: [&str; 4] = ["dqn", "td3", "qmix", "star"];
 
-fn write_tables(out: &Path, results: &[(usize, String, Vec<Metrics>)], seeds: u64) -> anyhow::Result<()> {
+fn write_tables(
+    out: &Path,
+    results: &[(usize, String, Vec<Metrics>)],
+    seeds: u64,
+) -> anyhow::Result<()> {
     let cell = |runs: &[Metrics], name: &str| {
-        mean_std(&runs.iter().map(|m| metric(m, name)).collect::<Vec<_>>()).map_or("—".to_owned(), |(m, s, _)| format!("{m:.3} ± {s:.3}"))
+        mean_std(&runs.iter().map(|m| metric(m, name)).collect::<Vec<_>>())
+            .map_or("—".to_owned(), |(m, s, _)| format!("{m:.3} ± {s:.3}"))
     };
     let mut md = format!("Mean ± standard deviation over {seeds} seeds.\n\n| fleet | policy |");
     let mut csv = String::from("fleet,policy,metric,mean,std,runs\n");
@@ -129,9 +169,13 @@ fn write_tables(out: &Path, results: &[(usize, String, Vec<Metrics>)], seeds: u6
         write!(md, "| {fleet} | {policy} |")?;
         for (name, _) in METRICS {
             write!(md, " {} |", cell(runs, name))?;
-            if let Some((m, s, n)) = mean_std(&runs.iter().map(|r| metric(r, name)).collect::<Vec<_>>()) {
+            if let Some((m, s, n)) =
+                mean_std(&runs.iter().map(|r| metric(r, name)).collect::<Vec<_>>())
+            {
                 let row = format!("{fleet},{policy},{name},{m:.6},{s:.6},{n}\n");
-                if TABLE6_DECODERS.contains(&policy.as_str()) && ["co2_per_passenger_kg", "service_rate"].contains(&name) {
+                if TABLE6_DECODERS.contains(&policy.as_str())
+                    && ["co2_per_passenger_kg", "service_rate"].contains(&name)
+                {
                     csv6.push_str(&row);
                 }
                 csv.push_str(&row);
@@ -141,9 +185,20 @@ fn write_tables(out: &Path, results: &[(usize, String, Vec<Metrics>)], seeds: u6
     }
     std::fs::write(out.join("table3.md"), md)?;
     std::fs::write(out.join("table3.csv"), &csv)?;
-    let mut md6 = String::from("Decoder ablations.\n\n| fleet | decoder | CO2 / passenger (kg) | service rate |\n|---|---|---|---|\n");
-    for (fleet, policy, runs) in results.iter().filter(|(_, p, _)| TABLE6_DECODERS.contains(&p.as_str())) {
-        writeln!(md6, "| {fleet} | {} | {} | {} |", policy.to_uppercase(), cell(runs, "co2_per_passenger_kg"), cell(runs, "service_rate"))?;
+    let mut md6 = String::from(
+        "Decoder ablations.\n\n| fleet | decoder | CO2 / passenger (kg) | service rate |\n|---|---|---|---|\n",
+    );
+    for (fleet, policy, runs) in results
+        .iter()
+        .filter(|(_, p, _)| TABLE6_DECODERS.contains(&p.as_str()))
+    {
+        writeln!(
+            md6,
+            "| {fleet} | {} | {} | {} |",
+            policy.to_uppercase(),
+            cell(runs, "co2_per_passenger_kg"),
+            cell(runs, "service_rate")
+        )?;
     }
     std::fs::write(out.join("table6.md"), md6)?;
     std::fs::write(out.join("table6.csv"), csv6)?;
@@ -155,27 +210,51 @@ fn write_bars(path: &Path, results: &[(usize, String, Vec<Metrics>)]) -> anyhow:
     let root = SVGBackend::new(path, (1000, 700)).into_drawing_area();
     root.fill(&WHITE)?;
     let panels = root.split_evenly((2, 1));
-    let groups: Vec<usize> = results.iter().map(|(f, _, _)| *f).fold(Vec::new(), |mut v, f| {
-        if !v.contains(&f) {
-            v.push(f);
-        }
-        v
-    });
-    let policies: Vec<&str> = results.iter().map(|(_, p, _)| p.as_str()).fold(Vec::new(), |mut v, p| {
-        if !v.contains(&p) {
-            v.push(p);
-        }
-        v
-    });
-    for ((name, title), area) in [("co2_per_passenger_kg", "CO2 per passenger (kg)"), ("service_rate", "service rate")].into_iter().zip(panels) {
+    let groups: Vec<usize> = results
+        .iter()
+        .map(|(f, _, _)| *f)
+        .fold(Vec::new(), |mut v, f| {
+            if !v.contains(&f) {
+                v.push(f);
+            }
+            v
+        });
+    let policies: Vec<&str> =
+        results
+            .iter()
+            .map(|(_, p, _)| p.as_str())
+            .fold(Vec::new(), |mut v, p| {
+                if !v.contains(&p) {
+                    v.push(p);
+                }
+                v
+            });
+    for ((name, title), area) in [
+        ("co2_per_passenger_kg", "CO2 per passenger (kg)"),
+        ("service_rate", "service rate"),
+    ]
+    .into_iter()
+    .zip(panels)
+    {
         let bars: Vec<(usize, usize, f64, f64)> = results
             .iter()
             .filter_map(|(f, p, runs)| {
-                let (m, s, _) = mean_std(&runs.iter().map(|r| metric(r, name)).collect::<Vec<_>>())?;
-                Some((groups.iter().position(|g| g == f)?, policies.iter().position(|q| q == p)?, m, s))
+                let (m, s, _) =
+                    mean_std(&runs.iter().map(|r| metric(r, name)).collect::<Vec<_>>())?;
+                Some((
+                    groups.iter().position(|g| g == f)?,
+                    policies.iter().position(|q| q == p)?,
+                    m,
+                    s,
+                ))
             })
             .collect();
-        let top = bars.iter().map(|(_, _, m, s)| m + s).fold(0.0, f64::max).max(1e-3) * 1.1;
+        let top = bars
+            .iter()
+            .map(|(_, _, m, s)| m + s)
+            .fold(0.0, f64::max)
+            .max(1e-3)
+            * 1.1;
         let width = policies.len() as f64 + 1.0;
         let mut chart = ChartBuilder::on(&area)
             .caption(title, ("sans-serif", 18))
@@ -189,23 +268,37 @@ fn write_bars(path: &Path, results: &[(usize, String, Vec<Metrics>)]) -> anyhow:
             .x_labels(groups.len() * 2)
             .x_label_formatter(&|x| {
                 let g = (*x / width).floor() as usize;
-                groups.get(g).map_or(String::new(), |f| format!("fleet {f}"))
+                groups
+                    .get(g)
+                    .map_or(String::new(), |f| format!("fleet {f}"))
             })
             .draw()?;
         for (g, p, m, s) in &bars {
             let x0 = *g as f64 * width + *p as f64 + 0.5;
             let color = Palette99::pick(*p).to_rgba();
-            chart.draw_series(std::iter::once(Rectangle::new([(x0, 0.0), (x0 + 0.8, *m)], color.filled())))?;
-            chart.draw_series(std::iter::once(PathElement::new(vec![(x0 + 0.4, (m - s).max(0.0)), (x0 + 0.4, m + s)], BLACK)))?;
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [(x0, 0.0), (x0 + 0.8, *m)],
+                color.filled(),
+            )))?;
+            chart.draw_series(std::iter::once(PathElement::new(
+                vec![(x0 + 0.4, (m - s).max(0.0)), (x0 + 0.4, m + s)],
+                BLACK,
+            )))?;
         }
         for (p, policy) in policies.iter().enumerate() {
             let color = Palette99::pick(p).to_rgba();
             chart
                 .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())?
                 .label(*policy)
-                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 10, y + 5)], color.filled()));
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 5), (x + 10, y + 5)], color.filled())
+                });
         }
-        chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
     }
     root.present()?;
     Ok(())

@@ -1,12 +1,15 @@
 //! `star forecast` (serve the Forecast service) and `star trainer forecast` (train the STGCN
 //! on logged region volumes and compare it with the baselines). Built with `--features torch`:
 //! they link libtorch, which the simulation itself does not need.
+use crate::dispatcher::NetworkRegionArgs;
 use anyhow::Context as _;
 use star_forecast::baselines::{HistoricalAverage, LinearAutoregressive};
 use star_forecast::dataset::{Day, Window, errors, split_by_day};
 use star_forecast::train::{TrainSettings, train};
-use star_forecast::{ForecastService, Forecaster, Matrix, StgcnConfig, chebyshev_basis, region_weights, save_checkpoint, scaled_laplacian};
-use crate::dispatcher::NetworkRegionArgs;
+use star_forecast::{
+    ForecastService, Forecaster, Matrix, StgcnConfig, chebyshev_basis, region_weights,
+    save_checkpoint, scaled_laplacian,
+};
 use star_runtime::{GrpcServer, ServerSettings, shutdown_signal};
 use star_storage::Store;
 use std::net::SocketAddr;
@@ -60,17 +63,29 @@ pub async fn serve(args: ForecastArgs) -> anyhow::Result<()> {
         tracing::info!(%version, "checkpoint loaded");
         let reload = star_runtime::reload_on_hangup()?;
         let interval = std::time::Duration::from_millis(args.reload_poll_ms.max(10));
-        background.spawn(star_forecast::feed::watch_checkpoint(Arc::clone(&forecaster), stem.clone(), interval, reload));
+        background.spawn(star_forecast::feed::watch_checkpoint(
+            Arc::clone(&forecaster),
+            stem.clone(),
+            interval,
+            reload,
+        ));
     }
     if let Some(url) = &args.redis_url {
-        let bus: Arc<dyn star_events::EventBus> = Arc::new(star_events::RedisBus::connect(url, star_events::DEFAULT_MAX_LEN).await?);
-        background.spawn(star_forecast::feed::follow_volumes(Arc::clone(&forecaster), bus, star_events::StreamPosition::start()));
+        let bus: Arc<dyn star_events::EventBus> =
+            Arc::new(star_events::RedisBus::connect(url, star_events::DEFAULT_MAX_LEN).await?);
+        background.spawn(star_forecast::feed::follow_volumes(
+            Arc::clone(&forecaster),
+            bus,
+            star_events::StreamPosition::start(),
+        ));
         tracing::info!("following region volumes on the event bus");
     }
     let server = GrpcServer::bind(args.listen, args.server).await?;
     println!("forecast listening on {}", server.local_addr());
     let routes = tonic::service::Routes::new(ForecastService::new(forecaster).into_server());
-    server.serve(routes, &[star_forecast::SERVICE_NAME], shutdown_signal()).await
+    server
+        .serve(routes, &[star_forecast::SERVICE_NAME], shutdown_signal())
+        .await
 }
 
 #[derive(Debug, clap::Args)]
@@ -109,24 +124,71 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
     for run in &runs {
         days.push(Day::from_logged(store.region_volumes(run).await?));
     }
-    let (train_days, validation_days, test_days) = split_by_day(&days, args.validation_days, args.test_days).with_context(|| {
-        format!("{} runs of '{}': need {} or more", days.len(), args.scenario, args.validation_days + args.test_days + 1)
-    })?;
+    let (train_days, validation_days, test_days) =
+        split_by_day(&days, args.validation_days, args.test_days).with_context(|| {
+            format!(
+                "{} runs of '{}': need {} or more",
+                days.len(),
+                args.scenario,
+                args.validation_days + args.test_days + 1
+            )
+        })?;
     let config = StgcnConfig::new(args.graph.regions as i64);
     let (h, p) = (config.history as usize, config.horizon as usize);
-    let windows = |set: &[Day]| set.iter().flat_map(|d| d.windows(h, p)).collect::<Vec<Window>>();
-    let (train_w, validation_w, test_w) = (windows(train_days), windows(validation_days), windows(test_days));
-    println!("{} days: {} / {} / {} windows (train / validation / test)", days.len(), train_w.len(), validation_w.len(), test_w.len());
+    let windows = |set: &[Day]| {
+        set.iter()
+            .flat_map(|d| d.windows(h, p))
+            .collect::<Vec<Window>>()
+    };
+    let (train_w, validation_w, test_w) = (
+        windows(train_days),
+        windows(validation_days),
+        windows(test_days),
+    );
+    println!(
+        "{} days: {} / {} / {} windows (train / validation / test)",
+        days.len(),
+        train_w.len(),
+        validation_w.len(),
+        test_w.len()
+    );
     let basis = region_basis(&args.graph)?;
-    let settings = TrainSettings { max_epochs: args.epochs, seed: args.seed, ..TrainSettings::default() };
+    let settings = TrainSettings {
+        max_epochs: args.epochs,
+        seed: args.seed,
+        ..TrainSettings::default()
+    };
     let bar = indicatif::ProgressBar::new(args.epochs as u64);
-    bar.set_style(indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] epoch {pos}/{len}  {msg}").expect("valid template"));
-    let trained = train(config, &basis[..], &train_w, &validation_w, &test_w, &settings, |e| {
-        bar.set_position(e.epoch as u64);
-        bar.set_message(format!("train MAE {:.3}  validation MAE {:.3}  test MAE {:.3}", e.train_mae, e.validation_mae, e.test_mae));
-        let line = format!("epoch {:>3}: train MAE {:.4}, validation MAE {:.4}, test MAE {:.4}", e.epoch, e.train_mae, e.validation_mae, e.test_mae);
-        if bar.is_hidden() { println!("{line}") } else { bar.println(line) }
-    })
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:40}] epoch {pos}/{len}  {msg}",
+        )
+        .expect("valid template"),
+    );
+    let trained = train(
+        config,
+        &basis[..],
+        &train_w,
+        &validation_w,
+        &test_w,
+        &settings,
+        |e| {
+            bar.set_position(e.epoch as u64);
+            bar.set_message(format!(
+                "train MAE {:.3}  validation MAE {:.3}  test MAE {:.3}",
+                e.train_mae, e.validation_mae, e.test_mae
+            ));
+            let line = format!(
+                "epoch {:>3}: train MAE {:.4}, validation MAE {:.4}, test MAE {:.4}",
+                e.epoch, e.train_mae, e.validation_mae, e.test_mae
+            );
+            if bar.is_hidden() {
+                println!("{line}")
+            } else {
+                bar.println(line)
+            }
+        },
+    )
     .map_err(anyhow::Error::msg)?;
     bar.finish_and_clear();
     if let Some(parent) = args.out.parent() {
@@ -134,31 +196,76 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
     }
     let version = format!("stgcn-{}-e{}", args.scenario, trained.best_epoch);
     save_checkpoint(&trained.vs, &trained.model, &args.out, &version)?;
-    println!("best epoch {} → {} ({}.safetensors)", trained.best_epoch, version, args.out.display());
-    let curve: Vec<(usize, [f64; 3])> = trained.epochs.iter().map(|e| (e.epoch, [e.train_mae, e.validation_mae, e.test_mae])).collect();
+    println!(
+        "best epoch {} → {} ({}.safetensors)",
+        trained.best_epoch,
+        version,
+        args.out.display()
+    );
+    let curve: Vec<(usize, [f64; 3])> = trained
+        .epochs
+        .iter()
+        .map(|e| (e.epoch, [e.train_mae, e.validation_mae, e.test_mae]))
+        .collect();
     let curve_file = args.out.with_extension("curve.svg");
-    crate::plot::write_lines_svg(&curve_file, &format!("STGCN on {}: MAE per epoch", args.scenario), "epoch", "MAE (vehicles per region)", &["train", "validation", "test"], &curve)?;
+    crate::plot::write_lines_svg(
+        &curve_file,
+        &format!("STGCN on {}: MAE per epoch", args.scenario),
+        "epoch",
+        "MAE (vehicles per region)",
+        &["train", "validation", "test"],
+        &curve,
+    )?;
 
     // Held-out days: the model against the three baselines.
     let (x, _) = star_forecast::train::tensors(&test_w);
     let predicted = tch::no_grad(|| trained.model.forward(&x));
     let predicted: Vec<f32> = Vec::<f32>::try_from(predicted.reshape([-1]))?;
     let k = args.graph.regions;
-    let model_rows: Vec<Vec<f64>> = predicted.chunks(k * p).map(|c| c[..k].iter().map(|v| f64::from(*v)).collect()).collect();
+    let model_rows: Vec<Vec<f64>> = predicted
+        .chunks(k * p)
+        .map(|c| c[..k].iter().map(|v| f64::from(*v)).collect())
+        .collect();
     let history_days: Vec<Vec<Vec<f64>>> = train_days.iter().map(|d| d.volumes.clone()).collect();
     let average = HistoricalAverage::fit(&history_days);
-    let autoregressive = LinearAutoregressive::fit(&history_days, 3).context("too little data for the AR baseline")?;
+    let autoregressive = LinearAutoregressive::fit(&history_days, 3)
+        .context("too little data for the AR baseline")?;
     let truth = |w: &Window| w.target[0].clone();
     let rows: Vec<(&str, Vec<Vec<f64>>)> = vec![
         ("STGCN", model_rows),
-        ("last value", test_w.iter().map(|w| w.input[h - 1].clone()).collect()),
-        ("historical average", test_w.iter().map(|w| average.predict(w.target_step_of_day).map_or_else(|| w.input[h - 1].clone(), <[f64]>::to_vec)).collect()),
-        ("linear AR(3)", test_w.iter().map(|w| autoregressive.predict(&w.input).expect("N_h >= 3")).collect()),
+        (
+            "last value",
+            test_w.iter().map(|w| w.input[h - 1].clone()).collect(),
+        ),
+        (
+            "historical average",
+            test_w
+                .iter()
+                .map(|w| {
+                    average
+                        .predict(w.target_step_of_day)
+                        .map_or_else(|| w.input[h - 1].clone(), <[f64]>::to_vec)
+                })
+                .collect(),
+        ),
+        (
+            "linear AR(3)",
+            test_w
+                .iter()
+                .map(|w| autoregressive.predict(&w.input).expect("N_h >= 3"))
+                .collect(),
+        ),
     ];
     let truths: Vec<Vec<f64>> = test_w.iter().map(truth).collect();
     let mut measured = Vec::new();
     for (name, forecasts) in rows {
-        let e = errors(forecasts.iter().zip(&truths).map(|(f, t)| (f.as_slice(), t.as_slice()))).context("no test windows")?;
+        let e = errors(
+            forecasts
+                .iter()
+                .zip(&truths)
+                .map(|(f, t)| (f.as_slice(), t.as_slice())),
+        )
+        .context("no test windows")?;
         measured.push((name, e));
     }
     let stgcn_mae = measured[0].1.mae;
@@ -173,19 +280,34 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
     );
     let mut json_rows = Vec::new();
     for (name, e) in &measured {
-        let gain = if *name == "STGCN" { "—".to_owned() } else { format!("{:+.1} %", 100.0 * (1.0 - stgcn_mae / e.mae)) };
-        table.push_str(&format!("| {name} | {:.3} | {:.3} | {:.1} | {gain} |\n", e.mae, e.rmse, e.mape));
+        let gain = if *name == "STGCN" {
+            "—".to_owned()
+        } else {
+            format!("{:+.1} %", 100.0 * (1.0 - stgcn_mae / e.mae))
+        };
+        table.push_str(&format!(
+            "| {name} | {:.3} | {:.3} | {:.1} | {gain} |\n",
+            e.mae, e.rmse, e.mape
+        ));
         json_rows.push(serde_json::json!({ "forecaster": name, "mae": e.mae, "rmse": e.rmse, "mape_percent": e.mape }));
     }
     println!("{table}");
     let table_file = args.out.with_extension("errors.md");
-    std::fs::write(&table_file, &table).with_context(|| format!("cannot write {}", table_file.display()))?;
+    std::fs::write(&table_file, &table)
+        .with_context(|| format!("cannot write {}", table_file.display()))?;
     let json = serde_json::json!({
         "scenario": args.scenario, "version": version, "best_epoch": trained.best_epoch,
         "days": { "train": train_days.len(), "validation": validation_days.len(), "test": test_days.len() },
         "test_windows": test_w.len(), "errors": json_rows,
     });
-    std::fs::write(args.out.with_extension("errors.json"), serde_json::to_string_pretty(&json)? + "\n")?;
-    println!("table: {}  learning curve: {}", table_file.display(), curve_file.display());
+    std::fs::write(
+        args.out.with_extension("errors.json"),
+        serde_json::to_string_pretty(&json)? + "\n",
+    )?;
+    println!(
+        "table: {}  learning curve: {}",
+        table_file.display(),
+        curve_file.display()
+    );
     Ok(())
 }

@@ -7,6 +7,8 @@ mod dispatcher;
 mod eval;
 #[cfg(feature = "torch")]
 mod forecast;
+#[cfg(feature = "torch")]
+mod joint;
 mod network;
 mod plot;
 mod policy;
@@ -16,7 +18,11 @@ mod sim;
 mod train;
 
 #[derive(Debug, Parser)]
-#[command(name = "star", version, about = "STAR fleet control for autonomous ride-pooling fleets")]
+#[command(
+    name = "star",
+    version,
+    about = "STAR fleet control for autonomous ride-pooling fleets"
+)]
 struct Cli {
     #[command(flatten)]
     telemetry: TelemetrySettings,
@@ -77,8 +83,13 @@ fn forecast_main(command: ForecastCommand) -> anyhow::Result<()> {
     }
 }
 
-fn tokio_main(service: impl std::future::Future<Output = anyhow::Result<()>>) -> anyhow::Result<()> {
-    tokio::runtime::Builder::new_multi_thread().enable_all().build()?.block_on(service)
+fn tokio_main(
+    service: impl std::future::Future<Output = anyhow::Result<()>>,
+) -> anyhow::Result<()> {
+    tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()?
+        .block_on(service)
 }
 
 fn main() {
@@ -92,7 +103,12 @@ fn main() {
     };
     // `star sim` shows a progress bar and a table; its in-process services log only problems.
     let quiet = match &cli.command {
-        Command::Sim(_) | Command::Eval(_) | Command::Forecast(ForecastCommand { action: Some(ForecastAction::Collect(_)), .. }) => true,
+        Command::Sim(_)
+        | Command::Eval(_)
+        | Command::Forecast(ForecastCommand {
+            action: Some(ForecastAction::Collect(_)),
+            ..
+        }) => true,
         #[cfg(feature = "torch")]
         Command::Train(_) => true,
         _ => false,
@@ -116,7 +132,9 @@ fn main() {
         #[cfg(feature = "torch")]
         Command::Train(args) => train::run(*args),
         #[cfg(feature = "torch")]
-        Command::Trainer(forecast::TrainerCommand::Forecast(args)) => tokio_main(forecast::train_forecast(args)),
+        Command::Trainer(forecast::TrainerCommand::Forecast(args)) => {
+            tokio_main(forecast::train_forecast(args))
+        }
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

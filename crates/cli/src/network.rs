@@ -23,7 +23,11 @@ pub fn run(args: NetworkArgs) -> anyhow::Result<()> {
         .with_context(|| format!("--vclass: unknown SUMO vehicle class '{}'", args.vclass))?;
     let started = Instant::now();
     let net = RoadNetwork::load_for(&args.file, class)?;
-    println!("{}: loaded in {:.2} s", args.file.display(), started.elapsed().as_secs_f64());
+    println!(
+        "{}: loaded in {:.2} s",
+        args.file.display(),
+        started.elapsed().as_secs_f64()
+    );
     let regions = Regions::kmeans(&net, args.regions, args.seed)?;
     print_network(&net, &regions)
 }
@@ -34,7 +38,10 @@ pub fn print_network(net: &RoadNetwork, partition: &Regions) -> anyhow::Result<(
     if let Some(projection) = net.projection() {
         println!("projection: {}", projection.definition());
     }
-    println!("{:>6} {:>7} {:>9} {:>11}  {}", "region", "edges", "km", "centroid", "rebalancing target");
+    println!(
+        "{:>6} {:>7} {:>9} {:>11}  {}",
+        "region", "edges", "km", "centroid", "rebalancing target"
+    );
     for r in partition.iter() {
         let members = partition.members(r);
         let km: f64 = members.iter().map(|e| net.edge(*e).length_m).sum::<f64>() / 1000.0;

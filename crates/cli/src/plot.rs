@@ -5,12 +5,25 @@ use std::path::Path;
 
 /// Writes an SVG with two panels sharing the time axis (simulated hours since the start).
 pub fn write_steps_svg(path: &Path, steps: &[StepRecord], title: &str) -> anyhow::Result<()> {
-    let Some(first) = steps.first() else { return Ok(()) };
+    let Some(first) = steps.first() else {
+        return Ok(());
+    };
     let start = first.time_s - 90.0;
     let hours = |t: f64| (t - start) / 3600.0;
     let span = hours(steps.last().map_or(first.time_s, |s| s.time_s)).max(1e-3);
-    let rate = |s: &StepRecord| if s.requests_received == 0 { 0.0 } else { s.requests_served as f64 / s.requests_received as f64 };
-    let co2_max = steps.iter().map(|s| s.fleet_co2_kg).fold(0.0, f64::max).max(1e-3) * 1.05;
+    let rate = |s: &StepRecord| {
+        if s.requests_received == 0 {
+            0.0
+        } else {
+            s.requests_served as f64 / s.requests_received as f64
+        }
+    };
+    let co2_max = steps
+        .iter()
+        .map(|s| s.fleet_co2_kg)
+        .fold(0.0, f64::max)
+        .max(1e-3)
+        * 1.05;
     let root = SVGBackend::new(path, (900, 600)).into_drawing_area();
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 20))?;
@@ -20,15 +33,28 @@ pub fn write_steps_svg(path: &Path, steps: &[StepRecord], title: &str) -> anyhow
         .x_label_area_size(30)
         .y_label_area_size(60)
         .build_cartesian_2d(0.0..span, 0.0..1.05)?;
-    chart.configure_mesh().y_desc("service rate (cumulative)").draw()?;
-    chart.draw_series(LineSeries::new(steps.iter().map(|s| (hours(s.time_s), rate(s))), &BLUE))?;
+    chart
+        .configure_mesh()
+        .y_desc("service rate (cumulative)")
+        .draw()?;
+    chart.draw_series(LineSeries::new(
+        steps.iter().map(|s| (hours(s.time_s), rate(s))),
+        &BLUE,
+    ))?;
     let mut chart = ChartBuilder::on(&bottom)
         .margin(10)
         .x_label_area_size(40)
         .y_label_area_size(60)
         .build_cartesian_2d(0.0..span, 0.0..co2_max)?;
-    chart.configure_mesh().x_desc("simulated hours").y_desc("fleet CO2 (kg, cumulative)").draw()?;
-    chart.draw_series(LineSeries::new(steps.iter().map(|s| (hours(s.time_s), s.fleet_co2_kg)), &RED))?;
+    chart
+        .configure_mesh()
+        .x_desc("simulated hours")
+        .y_desc("fleet CO2 (kg, cumulative)")
+        .draw()?;
+    chart.draw_series(LineSeries::new(
+        steps.iter().map(|s| (hours(s.time_s), s.fleet_co2_kg)),
+        &RED,
+    ))?;
     root.present()?;
     Ok(())
 }
@@ -36,10 +62,27 @@ pub fn write_steps_svg(path: &Path, steps: &[StepRecord], title: &str) -> anyhow
 #[cfg(feature = "torch")]
 /// Writes an SVG of one line per series over an integer x (epochs, episodes); NaN points
 /// are left out.
-pub fn write_lines_svg<const N: usize>(path: &Path, title: &str, x_desc: &str, y_desc: &str, names: &[&str; N], points: &[(usize, [f64; N])]) -> anyhow::Result<()> {
-    let Some(last) = points.last() else { return Ok(()) };
-    let finite = || points.iter().flat_map(|(_, ys)| ys.iter().copied()).filter(|y| y.is_finite());
-    let (low, high) = (finite().fold(f64::INFINITY, f64::min), finite().fold(f64::NEG_INFINITY, f64::max));
+pub fn write_lines_svg<const N: usize>(
+    path: &Path,
+    title: &str,
+    x_desc: &str,
+    y_desc: &str,
+    names: &[&str; N],
+    points: &[(usize, [f64; N])],
+) -> anyhow::Result<()> {
+    let Some(last) = points.last() else {
+        return Ok(());
+    };
+    let finite = || {
+        points
+            .iter()
+            .flat_map(|(_, ys)| ys.iter().copied())
+            .filter(|y| y.is_finite())
+    };
+    let (low, high) = (
+        finite().fold(f64::INFINITY, f64::min),
+        finite().fold(f64::NEG_INFINITY, f64::max),
+    );
     if !low.is_finite() {
         return Ok(());
     }
@@ -51,16 +94,33 @@ pub fn write_lines_svg<const N: usize>(path: &Path, title: &str, x_desc: &str, y
         .margin(10)
         .x_label_area_size(40)
         .y_label_area_size(60)
-        .build_cartesian_2d(points[0].0 as f64..(last.0 as f64).max(points[0].0 as f64 + 1.0), (low - pad)..(high + pad))?;
-    chart.configure_mesh().x_desc(x_desc).y_desc(y_desc).draw()?;
+        .build_cartesian_2d(
+            points[0].0 as f64..(last.0 as f64).max(points[0].0 as f64 + 1.0),
+            (low - pad)..(high + pad),
+        )?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .draw()?;
     for (i, name) in names.iter().enumerate() {
         let color = Palette99::pick(i).to_rgba();
         chart
-            .draw_series(LineSeries::new(points.iter().filter(|(_, ys)| ys[i].is_finite()).map(|(x, ys)| (*x as f64, ys[i])), color))?
+            .draw_series(LineSeries::new(
+                points
+                    .iter()
+                    .filter(|(_, ys)| ys[i].is_finite())
+                    .map(|(x, ys)| (*x as f64, ys[i])),
+                color,
+            ))?
             .label(*name)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
     }
-    chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
     root.present()?;
     Ok(())
 }
@@ -68,15 +128,34 @@ pub fn write_lines_svg<const N: usize>(path: &Path, title: &str, x_desc: &str, y
 #[cfg(feature = "torch")]
 /// Writes an SVG of stacked panels sharing an integer x axis, one series each; NaN points are
 /// left out.
-pub fn write_panels_svg(path: &Path, title: &str, x_desc: &str, panels: &[(&str, Vec<(usize, f64)>)]) -> anyhow::Result<()> {
-    let x_max = panels.iter().flat_map(|(_, p)| p.iter().map(|(x, _)| *x)).max().unwrap_or(0) as f64;
+pub fn write_panels_svg(
+    path: &Path,
+    title: &str,
+    x_desc: &str,
+    panels: &[(&str, Vec<(usize, f64)>)],
+) -> anyhow::Result<()> {
+    let x_max = panels
+        .iter()
+        .flat_map(|(_, p)| p.iter().map(|(x, _)| *x))
+        .max()
+        .unwrap_or(0) as f64;
     let root = SVGBackend::new(path, (900, 260 * panels.len().max(1) as u32)).into_drawing_area();
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 20))?;
-    for ((name, points), area) in panels.iter().zip(root.split_evenly((panels.len().max(1), 1))) {
+    for ((name, points), area) in panels
+        .iter()
+        .zip(root.split_evenly((panels.len().max(1), 1)))
+    {
         let finite = || points.iter().map(|(_, y)| *y).filter(|y| y.is_finite());
-        let (low, high) = (finite().fold(f64::INFINITY, f64::min), finite().fold(f64::NEG_INFINITY, f64::max));
-        let (low, high) = if low.is_finite() { (low, high) } else { (0.0, 1.0) };
+        let (low, high) = (
+            finite().fold(f64::INFINITY, f64::min),
+            finite().fold(f64::NEG_INFINITY, f64::max),
+        );
+        let (low, high) = if low.is_finite() {
+            (low, high)
+        } else {
+            (0.0, 1.0)
+        };
         let pad = ((high - low) * 0.1).max(1e-3);
         let mut chart = ChartBuilder::on(&area)
             .margin(10)
@@ -84,27 +163,69 @@ pub fn write_panels_svg(path: &Path, title: &str, x_desc: &str, panels: &[(&str,
             .y_label_area_size(60)
             .build_cartesian_2d(0.0..x_max.max(1.0), (low - pad)..(high + pad))?;
         chart.configure_mesh().x_desc(x_desc).y_desc(*name).draw()?;
-        chart.draw_series(LineSeries::new(points.iter().filter(|(_, y)| y.is_finite()).map(|(x, y)| (*x as f64, *y)), &BLUE))?;
-        chart.draw_series(points.iter().filter(|(_, y)| y.is_finite()).map(|(x, y)| Circle::new((*x as f64, *y), 3, BLUE.filled())))?;
+        chart.draw_series(LineSeries::new(
+            points
+                .iter()
+                .filter(|(_, y)| y.is_finite())
+                .map(|(x, y)| (*x as f64, *y)),
+            &BLUE,
+        ))?;
+        chart.draw_series(
+            points
+                .iter()
+                .filter(|(_, y)| y.is_finite())
+                .map(|(x, y)| Circle::new((*x as f64, *y), 3, BLUE.filled())),
+        )?;
     }
     root.present()?;
     Ok(())
 }
 
 /// Writes an SVG of scatter panels side by side, y shared in meaning (each panel its own axes).
-pub fn write_scatter_panels_svg(path: &Path, title: &str, panels: &[(&str, Vec<(f64, f64)>)]) -> anyhow::Result<()> {
+pub fn write_scatter_panels_svg(
+    path: &Path,
+    title: &str,
+    panels: &[(&str, Vec<(f64, f64)>)],
+) -> anyhow::Result<()> {
     let root = SVGBackend::new(path, (500 * panels.len().max(1) as u32, 450)).into_drawing_area();
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 16))?;
-    for ((name, points), area) in panels.iter().zip(root.split_evenly((1, panels.len().max(1)))) {
+    for ((name, points), area) in panels
+        .iter()
+        .zip(root.split_evenly((1, panels.len().max(1))))
+    {
         let range = |pick: fn(&(f64, f64)) -> f64| {
-            let (lo, hi) = points.iter().map(pick).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
-            if lo.is_finite() { (lo - (hi - lo).max(1e-3) * 0.05, hi + (hi - lo).max(1e-3) * 0.05) } else { (0.0, 1.0) }
+            let (lo, hi) = points
+                .iter()
+                .map(pick)
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                    (a.min(v), b.max(v))
+                });
+            if lo.is_finite() {
+                (
+                    lo - (hi - lo).max(1e-3) * 0.05,
+                    hi + (hi - lo).max(1e-3) * 0.05,
+                )
+            } else {
+                (0.0, 1.0)
+            }
         };
         let ((x0, x1), (y0, y1)) = (range(|p| p.0), range(|p| p.1));
-        let mut chart = ChartBuilder::on(&area).margin(10).x_label_area_size(40).y_label_area_size(50).build_cartesian_2d(x0..x1, y0..y1)?;
-        chart.configure_mesh().x_desc(*name).y_desc("relative attention weight").draw()?;
-        chart.draw_series(points.iter().map(|(x, y)| Circle::new((*x, *y), 2, BLUE.mix(0.5).filled())))?;
+        let mut chart = ChartBuilder::on(&area)
+            .margin(10)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d(x0..x1, y0..y1)?;
+        chart
+            .configure_mesh()
+            .x_desc(*name)
+            .y_desc("relative attention weight")
+            .draw()?;
+        chart.draw_series(
+            points
+                .iter()
+                .map(|(x, y)| Circle::new((*x, *y), 2, BLUE.mix(0.5).filled())),
+        )?;
     }
     root.present()?;
     Ok(())

@@ -36,28 +36,41 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
         rebalancer
     } else {
         let nearest = star_domain::StarParameters::default().nearest_requests as usize;
-        let learned = Arc::new(star_policy::learned::LearnedPolicies::new(regions.count(), nearest));
+        let learned = Arc::new(star_policy::learned::LearnedPolicies::new(
+            regions.count(),
+            nearest,
+        ));
         let reload = star_runtime::reload_on_hangup()?;
         for stem in &args.checkpoint {
             let (kind, version) = learned.load(stem).map_err(anyhow::Error::msg)?;
             tracing::info!(%kind, %version, "checkpoint loaded");
             let (watched, stem) = (Arc::clone(&learned), stem.clone());
             let interval = std::time::Duration::from_millis(args.reload_poll_ms.max(10));
-            tokio::spawn(star_runtime::watch_and_reload(stem.with_extension("json"), interval, Arc::clone(&reload), move || {
-                watched.load(&stem).map(|(_, version)| version)
-            }));
+            tokio::spawn(star_runtime::watch_and_reload(
+                stem.with_extension("json"),
+                interval,
+                Arc::clone(&reload),
+                move || watched.load(&stem).map(|(_, version)| version),
+            ));
         }
         rebalancer.with_learned(learned)
     };
     #[cfg(not(feature = "torch"))]
-    anyhow::ensure!(args.checkpoint.is_empty(), "--checkpoint: learned policies need a build with --features torch");
+    anyhow::ensure!(
+        args.checkpoint.is_empty(),
+        "--checkpoint: learned policies need a build with --features torch"
+    );
     let mut service = PolicyService::new(Arc::new(rebalancer));
     if let Some(url) = &args.forecast_addr {
         let channel = tonic::transport::Endpoint::from_shared(url.clone())?.connect_lazy();
-        service = service.with_forecaster(star_proto::pb::forecast_client::ForecastClient::new(channel));
+        service = service.with_forecaster(star_proto::pb::forecast_client::ForecastClient::new(
+            channel,
+        ));
     }
     let server = GrpcServer::bind(args.listen, args.server).await?;
     println!("policy listening on {}", server.local_addr());
     let routes = tonic::service::Routes::new(service.into_server());
-    server.serve(routes, &[SERVICE_NAME], shutdown_signal()).await
+    server
+        .serve(routes, &[SERVICE_NAME], shutdown_signal())
+        .await
 }

@@ -24,7 +24,11 @@ pub fn run(args: ScenarioArgs) -> anyhow::Result<()> {
         ScenarioCommand::ImportOsm { file, output } => {
             let sumo = star_sumo_bridge::SumoInstall::from_env()?;
             let scenario = star_sumo_bridge::scenario::import_osm(&sumo, &file, &output)?;
-            println!("{}: {}", scenario.net_file.display(), scenario.network.summary());
+            println!(
+                "{}: {}",
+                scenario.net_file.display(),
+                scenario.network.summary()
+            );
             Ok(())
         }
     }

@@ -13,7 +13,9 @@ use star_policy::{PolicyService, Rebalancer};
 use star_roadnet::Regions;
 use star_runtime::{LoopbackServer, ServerSettings, spawn_loopback_server};
 use star_storage::Store;
-use star_sumo_bridge::closed_loop::{FleetPolicy, LoopConfig, RunReport, ServiceClients, Sinks, SimulationInputs, run_episode};
+use star_sumo_bridge::closed_loop::{
+    FleetPolicy, LoopConfig, RunReport, ServiceClients, SimulationInputs, Sinks, run_episode,
+};
 use star_sumo_bridge::demand::{self, DemandSpec, FleetSpec};
 use star_sumo_bridge::{GridSpec, RideRequest, Scenario, SumoInstall, load_person_requests};
 use std::path::{Path, PathBuf};
@@ -117,20 +119,32 @@ pub struct SimArgs {
 impl SimArgs {
     /// `--database-url`, else SQLite in `--out`.
     pub fn database_url_or_default(&self) -> String {
-        self.database_url.clone().unwrap_or_else(|| format!("sqlite://{}", self.out.join("star.sqlite").display()))
+        self.database_url
+            .clone()
+            .unwrap_or_else(|| format!("sqlite://{}", self.out.join("star.sqlite").display()))
     }
 
     fn validate(&self) -> anyhow::Result<()> {
         anyhow::ensure!(
-            self.begin.is_finite() && self.end.is_finite() && 0.0 <= self.begin && self.begin < self.end,
+            self.begin.is_finite()
+                && self.end.is_finite()
+                && 0.0 <= self.begin
+                && self.begin < self.end,
             "--begin/--end: need 0 <= begin < end, got {} and {}",
             self.begin,
             self.end
         );
         anyhow::ensure!(self.fleet > 0, "--fleet: need at least one vehicle");
         anyhow::ensure!(self.capacity > 0, "--capacity: need at least one seat");
-        for (flag, v) in [("--max-wait", self.max_wait), ("--max-delay", self.max_delay), ("--idle-threshold", self.idle_threshold)] {
-            anyhow::ensure!(v.is_finite() && v >= 0.0, "{flag}: need a non-negative number of seconds, got {v}");
+        for (flag, v) in [
+            ("--max-wait", self.max_wait),
+            ("--max-delay", self.max_delay),
+            ("--idle-threshold", self.idle_threshold),
+        ] {
+            anyhow::ensure!(
+                v.is_finite() && v >= 0.0,
+                "{flag}: need a non-negative number of seconds, got {v}"
+            );
         }
         anyhow::ensure!(
             self.background_per_hour.is_finite() && self.background_per_hour >= 0.0,
@@ -148,7 +162,11 @@ struct PreparedScenario {
 }
 
 /// The road network of a run (`--net`, or the grid built into `dir`).
-fn scenario_network(args: &SimArgs, sumo: Option<&SumoInstall>, dir: &Path) -> anyhow::Result<Scenario> {
+fn scenario_network(
+    args: &SimArgs,
+    sumo: Option<&SumoInstall>,
+    dir: &Path,
+) -> anyhow::Result<Scenario> {
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     match &args.net {
         Some(net) => Ok(Scenario::from_network_file(net)?),
@@ -158,18 +176,29 @@ fn scenario_network(args: &SimArgs, sumo: Option<&SumoInstall>, dir: &Path) -> a
             if let Some((avenues, streets)) = args.grid {
                 (grid.avenues, grid.streets) = (avenues, streets);
             }
-            Scenario::default_grid(sumo, &grid, dir).with_context(|| format!("failed to build the default scenario in {}", dir.display()))
+            Scenario::default_grid(sumo, &grid, dir).with_context(|| {
+                format!("failed to build the default scenario in {}", dir.display())
+            })
         }
     }
 }
 
-/// The regions' centroids in the observation frame of the run's network (TD3's targets),
-/// built into OUT/scenario.
-pub fn region_points(args: &SimArgs) -> anyhow::Result<Vec<[f32; 2]>> {
+/// The run's network (built into OUT/scenario) and its regions, as the run will have them.
+#[cfg(feature = "torch")]
+pub fn scenario_regions(
+    args: &SimArgs,
+) -> anyhow::Result<(Arc<star_roadnet::RoadNetwork>, Regions)> {
     let sumo = SumoInstall::from_env()?;
     let scenario = scenario_network(args, Some(&sumo), &args.out.join("scenario"))?;
     let net = Arc::new(scenario.network);
     let regions = Regions::kmeans(&net, args.regions, args.region_seed)?;
+    Ok((net, regions))
+}
+
+/// The regions' centroids in the observation frame of the run's network (TD3's targets).
+#[cfg(feature = "torch")]
+pub fn region_points(args: &SimArgs) -> anyhow::Result<Vec<[f32; 2]>> {
+    let (net, regions) = scenario_regions(args)?;
     Ok(star_policy::observation::ObservationFrame::new(net).region_points(&regions))
 }
 
@@ -196,7 +225,12 @@ fn prepare(args: &SimArgs, sumo: Option<&SumoInstall>) -> anyhow::Result<Prepare
     demand::write_fleet_file(
         &fleet_file,
         &scenario.network,
-        &FleetSpec { size: args.fleet, capacity: args.capacity, depart_s: args.begin, seed: args.seed },
+        &FleetSpec {
+            size: args.fleet,
+            capacity: args.capacity,
+            depart_s: args.begin,
+            seed: args.seed,
+        },
     )?;
     let mut route_files = vec![fleet_file];
     if !background.is_empty() {
@@ -246,7 +280,9 @@ fn shipped_star_checkpoint() -> PathBuf {
     if here.with_extension("json").exists() {
         return here;
     }
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").join(SHIPPED_STAR_CHECKPOINT)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(SHIPPED_STAR_CHECKPOINT)
 }
 
 fn is_learned(policy: &str) -> bool {
@@ -261,22 +297,43 @@ fn learned_policies(args: &SimArgs, regions: usize) -> anyhow::Result<Learned> {
     let stem = match (&args.policy_checkpoint, args.policy.as_str()) {
         (Some(stem), _) => stem.clone(),
         (None, "star") => shipped_star_checkpoint(),
-        (None, other) => anyhow::bail!("--policy {other}: give its checkpoint with --policy-checkpoint"),
+        (None, other) => {
+            anyhow::bail!("--policy {other}: give its checkpoint with --policy-checkpoint")
+        }
     };
-    let learned = Arc::new(star_policy::learned::LearnedPolicies::new(regions, d::StarParameters::default().nearest_requests as usize));
-    let (kind, version) = learned.load(&stem).map_err(anyhow::Error::msg).with_context(|| format!("--policy-checkpoint {}", stem.display()))?;
-    anyhow::ensure!(kind == args.policy, "--policy-checkpoint {}: a '{kind}' checkpoint, not '{}'", stem.display(), args.policy);
+    let learned = Arc::new(star_policy::learned::LearnedPolicies::new(
+        regions,
+        d::StarParameters::default().nearest_requests as usize,
+    ));
+    let (kind, version) = learned
+        .load(&stem)
+        .map_err(anyhow::Error::msg)
+        .with_context(|| format!("--policy-checkpoint {}", stem.display()))?;
+    anyhow::ensure!(
+        kind == args.policy,
+        "--policy-checkpoint {}: a '{kind}' checkpoint, not '{}'",
+        stem.display(),
+        args.policy
+    );
     println!("policy {kind}: checkpoint {version}");
     Ok(Some(learned))
 }
 
 #[cfg(not(feature = "torch"))]
 fn learned_policies(args: &SimArgs, _regions: usize) -> anyhow::Result<Learned> {
-    anyhow::ensure!(!is_learned(&args.policy), "--policy {}: learned policies need a build with --features torch", args.policy);
+    anyhow::ensure!(
+        !is_learned(&args.policy),
+        "--policy {}: learned policies need a build with --features torch",
+        args.policy
+    );
     Ok(None)
 }
 
-async fn loopback_services(inputs: &SimulationInputs, budget: Duration, learned: Learned) -> anyhow::Result<(LoopbackServer, LoopbackServer)> {
+async fn loopback_services(
+    inputs: &SimulationInputs,
+    budget: Duration,
+    learned: Learned,
+) -> anyhow::Result<(LoopbackServer, LoopbackServer)> {
     let dispatcher = Dispatcher::new(Arc::clone(&inputs.net), SolverConfig::default(), budget);
     let dispatcher = spawn_loopback_server(
         tonic::service::Routes::new(DispatcherService::new(Arc::new(dispatcher)).into_server()),
@@ -302,41 +359,78 @@ async fn loopback_services(inputs: &SimulationInputs, budget: Duration, learned:
 }
 
 fn run_id(args: &SimArgs, scenario: &str) -> d::RunId {
-    let millis = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_millis());
+    let millis = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis());
     // Milliseconds plus the process id keep concurrent runs apart.
-    d::RunId(format!("{scenario}-{}-s{}-{millis}-{}", args.policy, args.seed, std::process::id()))
+    d::RunId(format!(
+        "{scenario}-{}-s{}-{millis}-{}",
+        args.policy,
+        args.seed,
+        std::process::id()
+    ))
 }
 
 fn write_outputs(out: &Path, report: &RunReport) -> anyhow::Result<()> {
     let json = serde_json::to_string_pretty(report)?;
-    std::fs::write(out.join("metrics.json"), json + "\n").with_context(|| format!("cannot write {}", out.join("metrics.json").display()))?;
+    std::fs::write(out.join("metrics.json"), json + "\n")
+        .with_context(|| format!("cannot write {}", out.join("metrics.json").display()))?;
     star_sumo_bridge::metrics::write_steps_csv(out, &report.steps)?;
     let mut trips = String::from("request,wait_s,planned_wait_s,ride_s,direct_s,delay_s\n");
     for (id, t) in &report.trips {
         let ride = t.ride_s.map_or(String::new(), |r| format!("{r:.1}"));
-        let delay = t.ride_s.map_or(String::new(), |r| format!("{:.1}", r - t.direct_s));
-        let planned = t.planned_wait_s.map_or(String::new(), |w| format!("{w:.1}"));
-        trips.push_str(&format!("{id},{:.1},{planned},{ride},{:.1},{delay}\n", t.wait_s, t.direct_s));
+        let delay = t
+            .ride_s
+            .map_or(String::new(), |r| format!("{:.1}", r - t.direct_s));
+        let planned = t
+            .planned_wait_s
+            .map_or(String::new(), |w| format!("{w:.1}"));
+        trips.push_str(&format!(
+            "{id},{:.1},{planned},{ride},{:.1},{delay}\n",
+            t.wait_s, t.direct_s
+        ));
     }
     std::fs::write(out.join("trips.csv"), trips)?;
-    let title = format!("{} — policy {}, seed {}", report.scenario, report.policy, report.seed);
+    let title = format!(
+        "{} — policy {}, seed {}",
+        report.scenario, report.policy, report.seed
+    );
     crate::plot::write_steps_svg(&out.join("steps.svg"), &report.steps, &title)?;
     if !report.attention.is_empty() {
-        let mut csv = String::from("step,vehicle,relative_weight,agents,relative_congestion,nearest_request_m\n");
+        let mut csv = String::from(
+            "step,vehicle,relative_weight,agents,relative_congestion,nearest_request_m\n",
+        );
         for a in &report.attention {
-            let nearest = a.nearest_request_m.map_or(String::new(), |m| format!("{m:.1}"));
-            csv.push_str(&format!("{},{},{:.5},{},{:.5},{nearest}\n", a.step, a.vehicle, a.relative_weight, a.agents, a.relative_congestion));
+            let nearest = a
+                .nearest_request_m
+                .map_or(String::new(), |m| format!("{m:.1}"));
+            csv.push_str(&format!(
+                "{},{},{:.5},{},{:.5},{nearest}\n",
+                a.step, a.vehicle, a.relative_weight, a.agents, a.relative_congestion
+            ));
         }
         std::fs::write(out.join("attention.csv"), csv)?;
-        let points = |x: &dyn Fn(&star_sumo_bridge::closed_loop::AttentionRecord) -> Option<f64>| {
-            report.attention.iter().filter(|a| a.agents > 1).filter_map(|a| Some((x(a)?, a.relative_weight))).collect::<Vec<_>>()
-        };
+        let points =
+            |x: &dyn Fn(&star_sumo_bridge::closed_loop::AttentionRecord) -> Option<f64>| {
+                report
+                    .attention
+                    .iter()
+                    .filter(|a| a.agents > 1)
+                    .filter_map(|a| Some((x(a)?, a.relative_weight)))
+                    .collect::<Vec<_>>()
+            };
         crate::plot::write_scatter_panels_svg(
             &out.join("attention.svg"),
             &format!("{title}: attention weight × agents (1 = uniform), steps with 2+ agents"),
             &[
-                ("congestion of the vehicle's region / mean", points(&|a| Some(a.relative_congestion).filter(|c| c.is_finite()))),
-                ("distance to the nearest open request (m)", points(&|a| a.nearest_request_m)),
+                (
+                    "congestion of the vehicle's region / mean",
+                    points(&|a| Some(a.relative_congestion).filter(|c| c.is_finite())),
+                ),
+                (
+                    "distance to the nearest open request (m)",
+                    points(&|a| a.nearest_request_m),
+                ),
             ],
         )?;
     }
@@ -344,22 +438,59 @@ fn write_outputs(out: &Path, report: &RunReport) -> anyhow::Result<()> {
 }
 
 fn bare_sumo(sumo: &SumoInstall, inputs: &SimulationInputs, args: &SimArgs) -> anyhow::Result<()> {
-    let routes = inputs.route_files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(",");
+    let routes = inputs
+        .route_files
+        .iter()
+        .map(|p| p.display().to_string())
+        .collect::<Vec<_>>()
+        .join(",");
     let started = Instant::now();
     let status = sumo
         .command("sumo")
-        .args(["--net-file", &inputs.net_file.display().to_string(), "--route-files", &routes])
-        .args(["--begin", &args.begin.to_string(), "--end", &args.end.to_string(), "--step-length", "1"])
-        .args(["--seed", &(args.seed % i32::MAX as u64).to_string(), "--device.taxi.dispatch-algorithm", "greedy"])
-        .args(["--ignore-route-errors", "true", "--no-warnings", "true", "--no-step-log", "true", "--duration-log.disable", "true"])
+        .args([
+            "--net-file",
+            &inputs.net_file.display().to_string(),
+            "--route-files",
+            &routes,
+        ])
+        .args([
+            "--begin",
+            &args.begin.to_string(),
+            "--end",
+            &args.end.to_string(),
+            "--step-length",
+            "1",
+        ])
+        .args([
+            "--seed",
+            &(args.seed % i32::MAX as u64).to_string(),
+            "--device.taxi.dispatch-algorithm",
+            "greedy",
+        ])
+        .args([
+            "--ignore-route-errors",
+            "true",
+            "--no-warnings",
+            "true",
+            "--no-step-log",
+            "true",
+            "--duration-log.disable",
+            "true",
+        ])
         .stdout(std::process::Stdio::null())
         .status()
         .context("cannot start sumo")?;
     anyhow::ensure!(status.success(), "bare sumo failed: {status}");
     let wall = started.elapsed().as_secs_f64();
     let hours = (args.end - args.begin) / 3600.0;
-    println!("bare sumo: {wall:.2} s wall for {hours:.2} simulated h ({:.2} s per simulated hour)", wall / hours);
-    std::fs::write(args.out.join("bare.json"), format!("{{\"wall_s\": {wall:.3}, \"simulated_h\": {hours:.4}}}\n"))?;
+    println!(
+        "bare sumo: {wall:.2} s wall for {hours:.2} simulated h ({:.2} s per simulated hour)",
+        wall / hours
+    );
+    std::fs::write(
+        args.out.join("bare.json"),
+        format!("{{\"wall_s\": {wall:.3}, \"simulated_h\": {hours:.4}}}\n"),
+    )?;
     Ok(())
 }
 
@@ -374,7 +505,11 @@ pub fn simulate(args: SimArgs, learned: Learned) -> anyhow::Result<Option<RunRep
     let sumo = SumoInstall::from_env()?;
     let prepared = prepare(&args, Some(&sumo))?;
     let inputs = &prepared.inputs;
-    println!("scenario: {} ({})", inputs.scenario_name, inputs.net_file.display());
+    println!(
+        "scenario: {} ({})",
+        inputs.scenario_name,
+        inputs.net_file.display()
+    );
     crate::network::print_network(&inputs.net, &inputs.regions)?;
     println!(
         "demand {:.0}-{:.0} s: {} ride requests, {} background vehicles, fleet of {} (policy {})",
@@ -387,7 +522,9 @@ pub fn simulate(args: SimArgs, learned: Learned) -> anyhow::Result<Option<RunRep
         Some(learned) => Some(learned),
         None => learned_policies(&args, inputs.regions.count())?,
     };
-    let runtime = tokio::runtime::Builder::new_multi_thread().enable_all().build()?;
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()?;
     // The loop itself runs on this thread (its TraCI calls block); the services and clients
     // run on the runtime's workers.
     let report = runtime.block_on(async {
@@ -454,7 +591,10 @@ pub fn simulate(args: SimArgs, learned: Learned) -> anyhow::Result<Option<RunRep
 fn parse_grid(text: &str) -> Result<(usize, usize), String> {
     let bad = || format!("expected AVENUESxSTREETS such as 8x24, got '{text}'");
     let (a, s) = text.split_once('x').ok_or_else(bad)?;
-    Ok((a.trim().parse().map_err(|_| bad())?, s.trim().parse().map_err(|_| bad())?))
+    Ok((
+        a.trim().parse().map_err(|_| bad())?,
+        s.trim().parse().map_err(|_| bad())?,
+    ))
 }
 
 /// A database URL without its password, for printing.

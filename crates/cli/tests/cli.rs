@@ -13,34 +13,75 @@ fn a_malformed_network_names_the_file_and_line() {
     let out = star().arg("network").arg(&file).output().unwrap();
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(stderr.contains(&format!("{}:3: <lane id=\"a_0\">", file.display())), "{stderr}");
-    assert!(stderr.contains("'speed' is not a number: 'fast'"), "{stderr}");
+    assert!(
+        stderr.contains(&format!("{}:3: <lane id=\"a_0\">", file.display())),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains("'speed' is not a number: 'fast'"),
+        "{stderr}"
+    );
 }
 
 #[test]
 fn bad_flags_exit_with_the_config_error_code() {
-    let out = star().args(["network", "x.net.xml", "--regions", "many"]).output().unwrap();
+    let out = star()
+        .args(["network", "x.net.xml", "--regions", "many"])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(64));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--regions"));
-    let out = star().args(["network", "x.net.xml", "--vclass", "hovercraft"]).output().unwrap();
+    let out = star()
+        .args(["network", "x.net.xml", "--vclass", "hovercraft"])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--vclass: unknown SUMO vehicle class 'hovercraft'"));
+    assert!(
+        String::from_utf8_lossy(&out.stderr)
+            .contains("--vclass: unknown SUMO vehicle class 'hovercraft'")
+    );
 }
 
 #[test]
 fn sim_builds_and_summarises_the_default_scenario() {
     let dir = tempfile::tempdir().unwrap();
-    let out = star().args(["sim", "--regions", "5", "--out"]).arg(dir.path()).output().unwrap();
+    let out = star()
+        .args(["sim", "--regions", "5", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success(), "{}\n{}", stdout, String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}\n{}",
+        stdout,
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(stdout.contains("scenario: grid-8x24"), "{stdout}");
-    assert!(stdout.contains("412 edges (412 routable, 412 in the main component"), "{stdout}");
-    assert_eq!(stdout.lines().filter(|l| l.trim_start().chars().next().is_some_and(|c| c.is_ascii_digit())).count(), 5);
+    assert!(
+        stdout.contains("412 edges (412 routable, 412 in the main component"),
+        "{stdout}"
+    );
+    assert_eq!(
+        stdout
+            .lines()
+            .filter(|l| l
+                .trim_start()
+                .chars()
+                .next()
+                .is_some_and(|c| c.is_ascii_digit()))
+            .count(),
+        5
+    );
     assert!(dir.path().join("scenario/grid.net.xml").is_file());
     assert!(stdout.contains("demand 28800-32400 s: "), "{stdout}");
     assert!(dir.path().join("scenario/requests.person.xml").is_file());
     assert!(dir.path().join("scenario/background.rou.xml").is_file());
-    let out = star().args(["sim", "--begin", "100", "--end", "50", "--out"]).arg(dir.path()).output().unwrap();
+    let out = star()
+        .args(["sim", "--begin", "100", "--end", "50", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--begin/--end"));
 }

@@ -4,8 +4,15 @@
 use std::process::Command;
 
 fn run(args: &[&str]) -> String {
-    let output = Command::new(env!("CARGO_BIN_EXE_star")).args(args).output().unwrap();
-    assert!(output.status.success(), "star {args:?}: {}", String::from_utf8_lossy(&output.stderr));
+    let output = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "star {args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     String::from_utf8_lossy(&output.stdout).into_owned()
 }
 
@@ -16,55 +23,230 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
     for seed in ["1", "2", "3"] {
         let out = dir.path().join(format!("sim{seed}"));
         run(&[
-            "sim", "--grid", "5x8", "--begin", "28800", "--end", "32400", "--fleet", "3", "--policy", "none",
-            "--background-per-hour", "800", "--seed", seed, "--database-url", &db, "--out", out.to_str().unwrap(),
+            "sim",
+            "--grid",
+            "5x8",
+            "--begin",
+            "28800",
+            "--end",
+            "32400",
+            "--fleet",
+            "3",
+            "--policy",
+            "none",
+            "--background-per-hour",
+            "800",
+            "--seed",
+            seed,
+            "--database-url",
+            &db,
+            "--out",
+            out.to_str().unwrap(),
         ]);
     }
     let net = dir.path().join("sim1/scenario/grid.net.xml");
     let stem = dir.path().join("ckpt/stgcn");
     let report = run(&[
-        "trainer", "forecast", "--database-url", &db, "--scenario", "grid-5x8", "--epochs", "3",
-        "--net", net.to_str().unwrap(), "--out", stem.to_str().unwrap(),
+        "trainer",
+        "forecast",
+        "--database-url",
+        &db,
+        "--scenario",
+        "grid-5x8",
+        "--epochs",
+        "3",
+        "--net",
+        net.to_str().unwrap(),
+        "--out",
+        stem.to_str().unwrap(),
     ]);
     assert!(report.contains("3 days"), "{report}");
     let table = std::fs::read_to_string(stem.with_extension("errors.md")).unwrap();
     for row in ["STGCN", "last value", "historical average", "linear AR(3)"] {
-        assert!(report.contains(&format!("| {row} |")) && table.contains(&format!("| {row} |")), "no {row} row: {report}");
+        assert!(
+            report.contains(&format!("| {row} |")) && table.contains(&format!("| {row} |")),
+            "no {row} row: {report}"
+        );
     }
-    let errors: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(stem.with_extension("errors.json")).unwrap()).unwrap();
+    let errors: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(stem.with_extension("errors.json")).unwrap())
+            .unwrap();
     assert_eq!(errors["errors"].as_array().unwrap().len(), 4);
     assert!(errors["errors"][0]["mae"].as_f64().unwrap() > 0.0);
-    assert!(stem.with_extension("curve.svg").is_file(), "the learning curve is drawn");
+    assert!(
+        stem.with_extension("curve.svg").is_file(),
+        "the learning curve is drawn"
+    );
     assert!(stem.with_extension("safetensors").is_file() && stem.with_extension("json").is_file());
+
+    // Joint encoder–decoder training tunes that STGCN with the RL loss plus its MAE, and the
+    // episodes act on the tuned encoder.
+    let train_out = dir.path().join("joint");
+    let policy = dir.path().join("ckpt/star-joint");
+    run(&[
+        "train",
+        "--policy",
+        "star",
+        "--encoder",
+        "joint",
+        "--forecast-checkpoint",
+        stem.to_str().unwrap(),
+        "--episodes",
+        "2",
+        "--gradient-steps",
+        "5",
+        "--idle-threshold",
+        "90",
+        "--grid",
+        "5x8",
+        "--begin",
+        "28800",
+        "--end",
+        "32400",
+        "--fleet",
+        "3",
+        "--background-per-hour",
+        "800",
+        "--out",
+        train_out.to_str().unwrap(),
+        "--checkpoint",
+        policy.to_str().unwrap(),
+    ]);
+    let tuned_stem = dir.path().join("ckpt/star-joint-encoder");
+    let tuned: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(tuned_stem.with_extension("json")).unwrap())
+            .unwrap();
+    let base: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(stem.with_extension("json")).unwrap())
+            .unwrap();
+    let steps: u64 = tuned["version"]
+        .as_str()
+        .unwrap()
+        .strip_prefix(&format!("{}+ft", base["version"].as_str().unwrap()))
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        (1..=10).contains(&steps),
+        "at most 5 joint steps per episode reach the encoder: {}",
+        tuned["version"]
+    );
+    assert_ne!(
+        std::fs::read(tuned_stem.with_extension("safetensors")).unwrap(),
+        std::fs::read(stem.with_extension("safetensors")).unwrap(),
+        "the encoder moved"
+    );
+    let curve = std::fs::read_to_string(train_out.join("learning.csv")).unwrap();
+    let mae: f64 = curve
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .nth(7)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        mae > 0.0,
+        "the forecast MAE is part of the objective: {curve}"
+    );
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(policy.with_extension("json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        meta["metrics"]["encoder_version"], tuned["version"],
+        "the policy names the encoder it was trained with"
+    );
+    assert!(
+        meta["metrics"]["encoded_states"].as_u64().unwrap() > 0,
+        "{}",
+        meta["metrics"]
+    );
+    let mut frozen = vec![
+        "train",
+        "--policy",
+        "td3",
+        "--encoder",
+        "joint",
+        "--forecast-checkpoint",
+        stem.to_str().unwrap(),
+    ];
+    frozen.extend(["--grid", "5x8", "--out", train_out.to_str().unwrap()]);
+    let output = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(&frozen)
+        .output()
+        .unwrap();
+    assert!(
+        !output.status.success() && String::from_utf8_lossy(&output.stderr).contains("not td3")
+    );
 
     // The service starts with that checkpoint and says where it listens.
     use std::io::BufRead as _;
     let mut child = Command::new(env!("CARGO_BIN_EXE_star"))
-        .args(["forecast", "--listen", "127.0.0.1:0", "--net", net.to_str().unwrap(), "--checkpoint", stem.to_str().unwrap()])
+        .args([
+            "forecast",
+            "--listen",
+            "127.0.0.1:0",
+            "--net",
+            net.to_str().unwrap(),
+            "--checkpoint",
+            stem.to_str().unwrap(),
+        ])
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::null())
         .spawn()
         .unwrap();
-    let line = std::io::BufReader::new(child.stdout.take().unwrap()).lines().next().unwrap().unwrap();
-    assert!(line.starts_with("forecast listening on 127.0.0.1:"), "{line}");
+    let line = std::io::BufReader::new(child.stdout.take().unwrap())
+        .lines()
+        .next()
+        .unwrap()
+        .unwrap();
+    assert!(
+        line.starts_with("forecast listening on 127.0.0.1:"),
+        "{line}"
+    );
     let url = format!("http://{}", line.rsplit(' ').next().unwrap());
 
     // The bridge feeds it h_t and puts its ĥ_t into the logged state.
-    let db2 = format!("sqlite://{}", dir.path().join("with-forecast.sqlite").display());
+    let db2 = format!(
+        "sqlite://{}",
+        dir.path().join("with-forecast.sqlite").display()
+    );
     let out = dir.path().join("with-forecast");
     run(&[
-        "sim", "--grid", "5x8", "--begin", "28800", "--end", "30600", "--fleet", "3", "--policy", "ha",
-        "--background-per-hour", "800", "--forecast-addr", &url, "--database-url", &db2, "--out", out.to_str().unwrap(),
+        "sim",
+        "--grid",
+        "5x8",
+        "--begin",
+        "28800",
+        "--end",
+        "30600",
+        "--fleet",
+        "3",
+        "--policy",
+        "ha",
+        "--background-per-hour",
+        "800",
+        "--forecast-addr",
+        &url,
+        "--database-url",
+        &db2,
+        "--out",
+        out.to_str().unwrap(),
     ]);
     let _ = child.kill();
     let _ = child.wait();
-    let metrics: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     assert!(metrics["timing"]["forecast_s"].as_f64().unwrap() > 0.0);
     let run_id = star_domain::RunId(metrics["run"].as_str().unwrap().to_owned());
     let rt = tokio::runtime::Runtime::new().unwrap();
     let (transitions, observed) = rt.block_on(async {
         let store = star_storage::Store::connect(&db2).await.unwrap();
-        (store.transitions(&run_id).await.unwrap(), store.region_volumes(&run_id).await.unwrap())
+        (
+            store.transitions(&run_id).await.unwrap(),
+            store.region_volumes(&run_id).await.unwrap(),
+        )
     });
     assert_eq!(transitions.len(), 19);
     let differs = transitions.iter().filter(|t| {
@@ -73,10 +255,22 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         assert!(t.next_state.forecast.iter().all(|v| *v >= 0.0));
         t.next_state.forecast != *h
     });
-    assert!(differs.count() > 10, "the state carries the forecaster's ĥ_t, not the observed h_t");
+    assert!(
+        differs.count() > 10,
+        "the state carries the forecaster's ĥ_t, not the observed h_t"
+    );
 
     let err = Command::new(env!("CARGO_BIN_EXE_star"))
-        .args(["trainer", "forecast", "--database-url", &db, "--scenario", "nowhere", "--net", net.to_str().unwrap()])
+        .args([
+            "trainer",
+            "forecast",
+            "--database-url",
+            &db,
+            "--scenario",
+            "nowhere",
+            "--net",
+            net.to_str().unwrap(),
+        ])
         .output()
         .unwrap();
     assert!(!err.status.success());

@@ -17,7 +17,9 @@ const SIMULATION_TOLERANCE_S: f64 = 240.0;
 
 fn star(out: &Path, extra: &[&str]) -> std::process::Output {
     let output = Command::new(env!("CARGO_BIN_EXE_star"))
-        .args(["sim", "--grid", "5x8", "--begin", "28800", "--end", "30600", "--out"])
+        .args([
+            "sim", "--grid", "5x8", "--begin", "28800", "--end", "30600", "--out",
+        ])
         .arg(out)
         .args(extra)
         .output()
@@ -43,7 +45,14 @@ fn trips(out: &Path) -> Vec<(String, f64, Option<f64>, Option<f64>, f64, Option<
         .skip(1)
         .map(|line| {
             let f: Vec<&str> = line.split(',').collect();
-            (f[0].to_owned(), f[1].parse().unwrap(), number(f[2]), number(f[3]), f[4].parse().unwrap(), number(f[5]))
+            (
+                f[0].to_owned(),
+                f[1].parse().unwrap(),
+                number(f[2]),
+                number(f[3]),
+                f[4].parse().unwrap(),
+                number(f[5]),
+            )
         })
         .collect()
 }
@@ -52,15 +61,33 @@ fn trips(out: &Path) -> Vec<(String, f64, Option<f64>, Option<f64>, f64, Option<
 fn requests_are_served_within_the_limits_and_logged_to_sqlite() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path();
-    let output = star(out, &["--fleet", "4", "--requests-per-hour", "60", "--background-per-hour", "200", "--policy", "ha"]);
+    let output = star(
+        out,
+        &[
+            "--fleet",
+            "4",
+            "--requests-per-hour",
+            "60",
+            "--background-per-hour",
+            "200",
+            "--policy",
+            "ha",
+        ],
+    );
     let stdout = String::from_utf8_lossy(&output.stdout);
-    assert!(stdout.contains("service rate"), "the metrics table is printed: {stdout}");
+    assert!(
+        stdout.contains("service rate"),
+        "the metrics table is printed: {stdout}"
+    );
 
     let r = report(out);
     let m = &r["metrics"];
     let received = m["requests_received"].as_u64().unwrap();
     let served = m["requests_served"].as_u64().unwrap();
-    assert!(received >= 15, "30 min at 60/h (×1.4 at 8 am) gives requests, got {received}");
+    assert!(
+        received >= 15,
+        "30 min at 60/h (×1.4 at 8 am) gives requests, got {received}"
+    );
     assert!(served > 0, "nobody was served: {r}");
     let rate = m["service_rate"].as_f64().unwrap();
     assert!((rate - served as f64 / received as f64).abs() < 1e-9);
@@ -71,36 +98,71 @@ fn requests_are_served_within_the_limits_and_logged_to_sqlite() {
     assert_eq!(rows.len() as u64, served);
     for (id, wait, planned_wait, ride, direct, delay) in &rows {
         let planned_wait = planned_wait.expect("served requests were assigned");
-        assert!(planned_wait <= 180.0 + 1e-6, "{id}: the dispatcher planned a wait of {planned_wait} s");
-        assert!(*wait >= 0.0 && *wait <= 180.0 + SIMULATION_TOLERANCE_S, "{id} waited {wait} s");
+        assert!(
+            planned_wait <= 180.0 + 1e-6,
+            "{id}: the dispatcher planned a wait of {planned_wait} s"
+        );
+        assert!(
+            *wait >= 0.0 && *wait <= 180.0 + SIMULATION_TOLERANCE_S,
+            "{id} waited {wait} s"
+        );
         if let (Some(ride), Some(delay)) = (ride, delay) {
-            assert!(*direct > 0.0 && *ride > 0.0, "{id}: ride {ride}, direct {direct}");
-            assert!(*delay <= 300.0 + SIMULATION_TOLERANCE_S, "{id} was delayed {delay} s");
+            assert!(
+                *direct > 0.0 && *ride > 0.0,
+                "{id}: ride {ride}, direct {direct}"
+            );
+            assert!(
+                *delay <= 300.0 + SIMULATION_TOLERANCE_S,
+                "{id} was delayed {delay} s"
+            );
         }
     }
     let steps = std::fs::read_to_string(out.join("steps.csv")).unwrap();
-    assert_eq!(steps.lines().count(), 1 + 20, "one row per 90 s step of 30 min");
+    assert_eq!(
+        steps.lines().count(),
+        1 + 20,
+        "one row per 90 s step of 30 min"
+    );
     let svg = std::fs::read_to_string(out.join("steps.svg")).unwrap();
-    assert!(svg.starts_with("<svg") && svg.contains("service rate"), "the time series is plotted");
+    assert!(
+        svg.starts_with("<svg") && svg.contains("service rate"),
+        "the time series is plotted"
+    );
 
     // The embedded default store: the run's transitions in SQLite.
     let run = d::RunId(r["run"].as_str().unwrap().to_owned());
     let rt = tokio::runtime::Runtime::new().unwrap();
     let (transitions, volumes) = rt.block_on(async {
-        let store = Store::connect(&format!("sqlite://{}", out.join("star.sqlite").display())).await.unwrap();
-        (store.transitions(&run).await.unwrap(), store.region_volumes(&run).await.unwrap())
+        let store = Store::connect(&format!("sqlite://{}", out.join("star.sqlite").display()))
+            .await
+            .unwrap();
+        (
+            store.transitions(&run).await.unwrap(),
+            store.region_volumes(&run).await.unwrap(),
+        )
     });
-    assert_eq!(transitions.len(), 19, "one transition per step after the first");
+    assert_eq!(
+        transitions.len(),
+        19,
+        "one transition per step after the first"
+    );
     assert_eq!(volumes.len(), 20);
     assert!(volumes.iter().all(|v| v.volumes.len() == 13));
-    assert!(volumes.iter().any(|v| v.volumes.iter().sum::<f64>() > 0.0), "vehicles are counted per region");
+    assert!(
+        volumes.iter().any(|v| v.volumes.iter().sum::<f64>() > 0.0),
+        "vehicles are counted per region"
+    );
     let t = &transitions[5];
     assert!(t.reward.service_rate > 0.0 && t.reward.service_rate <= 1.0);
     assert!((t.reward.total - (0.5 * t.reward.idle + 0.5 * t.reward.service_rate)).abs() < 1e-9);
     // Every action names a vehicle observed in the state it was taken in.
     for t in &transitions {
         for a in &t.actions {
-            assert!(t.state.observations.iter().any(|o| o.vehicle == a.vehicle), "step {}: {a:?} without an observation", t.step);
+            assert!(
+                t.state.observations.iter().any(|o| o.vehicle == a.vehicle),
+                "step {}: {a:?} without an observation",
+                t.step
+            );
             assert!(a.region < 13);
         }
     }
@@ -108,23 +170,45 @@ fn requests_are_served_within_the_limits_and_logged_to_sqlite() {
 
 #[test]
 fn a_request_no_vehicle_can_reach_within_w_is_rejected_and_removed_with_postgres_and_redis() {
-    let database = std::env::var("DATABASE_URL").unwrap_or_else(|_| "postgres://postgres@127.0.0.1:5432/postgres".into());
+    let database = std::env::var("DATABASE_URL")
+        .unwrap_or_else(|_| "postgres://postgres@127.0.0.1:5432/postgres".into());
     let redis = std::env::var("REDIS_URL").unwrap_or_else(|_| "redis://127.0.0.1:6379".into());
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path();
     // One taxi and a 20 s wait limit: most pickups are out of reach.
     star(
         out,
-        &["--fleet", "1", "--max-wait", "20", "--requests-per-hour", "60", "--background-per-hour", "0", "--policy", "none"],
+        &[
+            "--fleet",
+            "1",
+            "--max-wait",
+            "20",
+            "--requests-per-hour",
+            "60",
+            "--background-per-hour",
+            "0",
+            "--policy",
+            "none",
+        ],
     );
     let r = report(out);
     let m = &r["metrics"];
     let rejected = m["requests_rejected"].as_u64().unwrap();
     assert!(rejected > 0, "{r}");
-    assert_eq!(r["rejected_still_in_sumo"].as_u64(), Some(0), "rejected persons are removed from SUMO");
+    assert_eq!(
+        r["rejected_still_in_sumo"].as_u64(),
+        Some(0),
+        "rejected persons are removed from SUMO"
+    );
     for (id, wait, planned_wait, ..) in trips(out) {
-        assert!(planned_wait.unwrap() <= 20.0 + 1e-6, "{id}: planned wait {planned_wait:?}");
-        assert!(wait <= 20.0 + SIMULATION_TOLERANCE_S, "{id} waited {wait} s");
+        assert!(
+            planned_wait.unwrap() <= 20.0 + 1e-6,
+            "{id}: planned wait {planned_wait:?}"
+        );
+        assert!(
+            wait <= 20.0 + SIMULATION_TOLERANCE_S,
+            "{id} waited {wait} s"
+        );
     }
 
     // The same run again into Postgres and Redis.
@@ -132,8 +216,18 @@ fn a_request_no_vehicle_can_reach_within_w_is_rejected_and_removed_with_postgres
     star(
         &out2,
         &[
-            "--fleet", "2", "--requests-per-hour", "60", "--background-per-hour", "0", "--policy", "random",
-            "--database-url", &database, "--redis-url", &redis,
+            "--fleet",
+            "2",
+            "--requests-per-hour",
+            "60",
+            "--background-per-hour",
+            "0",
+            "--policy",
+            "random",
+            "--database-url",
+            &database,
+            "--redis-url",
+            &redis,
         ],
     );
     let run = d::RunId(report(&out2)["run"].as_str().unwrap().to_owned());
@@ -143,11 +237,31 @@ fn a_request_no_vehicle_can_reach_within_w_is_rejected_and_removed_with_postgres
         assert_eq!(store.transitions(&run).await.unwrap().len(), 19);
         let bus = star_events::RedisBus::connect(&redis, 10).await.unwrap();
         use star_events::EventBus as _;
-        let events = bus.read(&run, &star_events::StreamPosition::start(), 10_000, std::time::Duration::ZERO).await.unwrap();
-        assert!(events.iter().any(|(_, e)| matches!(e.event_payload(), "request_created")), "events on the Redis stream");
-        assert!(events.iter().any(|(_, e)| matches!(e.event_payload(), "region_volumes")));
+        let events = bus
+            .read(
+                &run,
+                &star_events::StreamPosition::start(),
+                10_000,
+                std::time::Duration::ZERO,
+            )
+            .await
+            .unwrap();
+        assert!(
+            events
+                .iter()
+                .any(|(_, e)| matches!(e.event_payload(), "request_created")),
+            "events on the Redis stream"
+        );
+        assert!(
+            events
+                .iter()
+                .any(|(_, e)| matches!(e.event_payload(), "region_volumes"))
+        );
         let sequences: Vec<u64> = events.iter().map(|(_, e)| e.sequence).collect();
-        assert!(sequences.windows(2).all(|w| w[0] < w[1]), "events are ordered");
+        assert!(
+            sequences.windows(2).all(|w| w[0] < w[1]),
+            "events are ordered"
+        );
     });
 }
 
@@ -170,7 +284,9 @@ fn bad_inputs_are_clear_errors_naming_the_file() {
     let dir = tempfile::tempdir().unwrap();
     let requests = dir.path().join("bad.person.xml");
     std::fs::write(&requests, "<routes>\n<person id=\"p\" depart=\"soon\"><ride from=\"a\" to=\"b\" lines=\"taxi\"/></person>\n</routes>\n").unwrap();
-    let net = std::env::var("SUMO_HOME").map(|h| format!("{h}/tools/game/DRT/osm.net.xml")).unwrap();
+    let net = std::env::var("SUMO_HOME")
+        .map(|h| format!("{h}/tools/game/DRT/osm.net.xml"))
+        .unwrap();
     let output = Command::new(env!("CARGO_BIN_EXE_star"))
         .args(["sim", "--net", &net, "--requests"])
         .arg(&requests)
@@ -180,9 +296,15 @@ fn bad_inputs_are_clear_errors_naming_the_file() {
         .unwrap();
     assert!(!output.status.success());
     let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(stderr.contains("bad.person.xml") && stderr.contains("line 2") && stderr.contains("depart"), "{stderr}");
+    assert!(
+        stderr.contains("bad.person.xml") && stderr.contains("line 2") && stderr.contains("depart"),
+        "{stderr}"
+    );
 
-    let output = Command::new(env!("CARGO_BIN_EXE_star")).args(["sim", "--fleet", "0"]).output().unwrap();
+    let output = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["sim", "--fleet", "0"])
+        .output()
+        .unwrap();
     assert!(!output.status.success());
     assert!(String::from_utf8_lossy(&output.stderr).contains("--fleet"));
 }
@@ -192,10 +314,17 @@ fn import_osm_builds_a_routable_network() {
     let dir = tempfile::tempdir().unwrap();
     let osm = dir.path().join("tiny.osm");
     // Four nodes on a square, joined by two-way residential streets.
-    let nodes = [(1, 40.7100, -74.0100), (2, 40.7100, -74.0080), (3, 40.7115, -74.0080), (4, 40.7115, -74.0100)];
+    let nodes = [
+        (1, 40.7100, -74.0100),
+        (2, 40.7100, -74.0080),
+        (3, 40.7115, -74.0080),
+        (4, 40.7115, -74.0100),
+    ];
     let mut xml = String::from("<?xml version='1.0' encoding='UTF-8'?>\n<osm version=\"0.6\">\n");
     for (id, lat, lon) in nodes {
-        xml.push_str(&format!("  <node id=\"{id}\" lat=\"{lat}\" lon=\"{lon}\" version=\"1\"/>\n"));
+        xml.push_str(&format!(
+            "  <node id=\"{id}\" lat=\"{lat}\" lon=\"{lon}\" version=\"1\"/>\n"
+        ));
     }
     for (id, (a, b)) in [(10, (1, 2)), (11, (2, 3)), (12, (3, 4)), (13, (4, 1))] {
         xml.push_str(&format!(
@@ -205,19 +334,42 @@ fn import_osm_builds_a_routable_network() {
     xml.push_str("</osm>\n");
     std::fs::write(&osm, xml).unwrap();
     let net = dir.path().join("tiny.net.xml");
-    let output =
-        Command::new(env!("CARGO_BIN_EXE_star")).args(["scenario", "import-osm"]).arg(&osm).arg("--output").arg(&net).output().unwrap();
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let output = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["scenario", "import-osm"])
+        .arg(&osm)
+        .arg("--output")
+        .arg(&net)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     let network = star_roadnet::RoadNetwork::load(&net).unwrap();
     // --geometry.remove turns two of the square's corners into mere geometry points, so the
     // four two-way streets become two two-way edges between the remaining junctions.
-    let routable = network.edges().iter().filter(|e| e.in_main_component).count();
-    assert!(routable >= 2 && network.junctions().len() >= 2, "{}", network.summary());
+    let routable = network
+        .edges()
+        .iter()
+        .filter(|e| e.in_main_component)
+        .count();
+    assert!(
+        routable >= 2 && network.junctions().len() >= 2,
+        "{}",
+        network.summary()
+    );
     let length: f64 = network.edges().iter().map(|e| e.length_m).sum();
-    assert!((length - 2.0 * (2.0 * 169.0 + 2.0 * 167.0)).abs() < 80.0, "both directions of the whole square: {length} m");
+    assert!(
+        (length - 2.0 * (2.0 * 169.0 + 2.0 * 167.0)).abs() < 80.0,
+        "both directions of the whole square: {length} m"
+    );
     assert!(network.projection().is_some(), "the OSM projection is kept");
 
-    let missing = Command::new(env!("CARGO_BIN_EXE_star")).args(["scenario", "import-osm", "/nonexistent.osm"]).output().unwrap();
+    let missing = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["scenario", "import-osm", "/nonexistent.osm"])
+        .output()
+        .unwrap();
     assert!(!missing.status.success());
     assert!(String::from_utf8_lossy(&missing.stderr).contains("/nonexistent.osm"));
 }
@@ -237,7 +389,11 @@ impl Service {
             .spawn()
             .unwrap();
         let stdout = child.stdout.take().unwrap();
-        let line = std::io::BufReader::new(stdout).lines().next().expect("the service prints its address").unwrap();
+        let line = std::io::BufReader::new(stdout)
+            .lines()
+            .next()
+            .expect("the service prints its address")
+            .unwrap();
         let addr = line.rsplit(' ').next().unwrap().to_owned();
         Self(child, format!("http://{addr}"))
     }
@@ -258,12 +414,32 @@ fn the_bridge_drives_separately_running_services() {
     let policy = Service::start("policy", &dir.path().join("policy"));
     let out = dir.path().join("sim");
     let output = Command::new(env!("CARGO_BIN_EXE_star"))
-        .args(["sim", "--begin", "28800", "--end", "29700", "--fleet", "5", "--background-per-hour", "0"])
-        .args(["--dispatcher-addr", &dispatcher.1, "--policy-addr", &policy.1, "--out"])
+        .args([
+            "sim",
+            "--begin",
+            "28800",
+            "--end",
+            "29700",
+            "--fleet",
+            "5",
+            "--background-per-hour",
+            "0",
+        ])
+        .args([
+            "--dispatcher-addr",
+            &dispatcher.1,
+            "--policy-addr",
+            &policy.1,
+            "--out",
+        ])
         .arg(&out)
         .output()
         .unwrap();
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     let m = &report(&out)["metrics"];
     assert!(m["requests_served"].as_u64().unwrap() > 0, "{m}");
     assert_eq!(report(&out)["dispatch_failures"].as_u64(), Some(0));

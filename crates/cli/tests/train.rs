@@ -5,45 +5,119 @@
 use std::process::Command;
 
 fn run(args: &[&str]) -> String {
-    let output = Command::new(env!("CARGO_BIN_EXE_star")).args(args).output().unwrap();
-    assert!(output.status.success(), "star {args:?}: {}", String::from_utf8_lossy(&output.stderr));
+    let output = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "star {args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     String::from_utf8_lossy(&output.stdout).into_owned()
 }
 
 fn fails(args: &[&str]) -> String {
-    let output = Command::new(env!("CARGO_BIN_EXE_star")).args(args).output().unwrap();
+    let output = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(args)
+        .output()
+        .unwrap();
     assert!(!output.status.success(), "star {args:?} should fail");
     String::from_utf8_lossy(&output.stderr).into_owned()
 }
 
-const TINY: [&str; 10] = ["--grid", "5x8", "--begin", "28800", "--end", "30600", "--fleet", "4", "--background-per-hour", "300"];
+const TINY: [&str; 10] = [
+    "--grid",
+    "5x8",
+    "--begin",
+    "28800",
+    "--end",
+    "30600",
+    "--fleet",
+    "4",
+    "--background-per-hour",
+    "300",
+];
 
 #[test]
 fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("train");
     let stem = dir.path().join("ckpt/star");
-    let mut args = vec!["train", "--policy", "star", "--episodes", "2", "--gradient-steps", "20", "--idle-threshold", "90"];
+    let mut args = vec![
+        "train",
+        "--policy",
+        "star",
+        "--episodes",
+        "2",
+        "--gradient-steps",
+        "20",
+        "--idle-threshold",
+        "90",
+    ];
     args.extend(TINY);
-    args.extend(["--out", out.to_str().unwrap(), "--checkpoint", stem.to_str().unwrap()]);
+    args.extend(["--fleets", "2,4"]);
+    args.extend([
+        "--out",
+        out.to_str().unwrap(),
+        "--checkpoint",
+        stem.to_str().unwrap(),
+    ]);
     run(&args);
     let curve = std::fs::read_to_string(out.join("learning.csv")).unwrap();
-    assert_eq!(curve.lines().count(), 3, "a header and one row per episode: {curve}");
+    assert_eq!(
+        curve.lines().count(),
+        3,
+        "a header and one row per episode: {curve}"
+    );
+    let fleets: Vec<&str> = curve
+        .lines()
+        .skip(1)
+        .map(|l| l.rsplit(',').next().unwrap())
+        .collect();
+    assert_eq!(fleets, ["2", "4"], "the episodes cycle through --fleets");
     assert!(out.join("learning.svg").is_file());
-    let meta: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(stem.with_extension("json")).unwrap()).unwrap();
-    assert_eq!((meta["kind"].as_str(), meta["episodes"].as_u64()), (Some("star"), Some(2)));
-    let samples: u64 = curve.lines().skip(1).map(|l| l.split(',').nth(5).unwrap().parse::<u64>().unwrap()).sum();
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(stem.with_extension("json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        (meta["kind"].as_str(), meta["episodes"].as_u64()),
+        (Some("star"), Some(2))
+    );
+    let samples: u64 = curve
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(5).unwrap().parse::<u64>().unwrap())
+        .sum();
     assert!(samples > 0, "the episodes logged decision steps: {curve}");
-    assert_eq!(meta["gradient_steps"].as_u64(), Some(40), "20 steps after each episode");
+    assert_eq!(
+        meta["gradient_steps"].as_u64(),
+        Some(40),
+        "20 steps after each episode"
+    );
 
     // The checkpoint drives a simulation; its decisions are logged as transitions.
     let sim_out = dir.path().join("sim");
-    let mut args = vec!["sim", "--policy", "star", "--policy-checkpoint", stem.to_str().unwrap(), "--idle-threshold", "90", "--explain"];
+    let mut args = vec![
+        "sim",
+        "--policy",
+        "star",
+        "--policy-checkpoint",
+        stem.to_str().unwrap(),
+        "--idle-threshold",
+        "90",
+        "--explain",
+    ];
     args.extend(TINY);
     args.extend(["--out", sim_out.to_str().unwrap()]);
     let printed = run(&args);
-    assert!(printed.contains("policy star: checkpoint star-grid-5x8-e2-g40"), "{printed}");
-    let metrics: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(sim_out.join("metrics.json")).unwrap()).unwrap();
+    assert!(
+        printed.contains("policy star: checkpoint star-grid-5x8-e2-g40"),
+        "{printed}"
+    );
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(sim_out.join("metrics.json")).unwrap())
+            .unwrap();
     assert_eq!(metrics["policy"], "star");
     // --explain: per decision α_v × agents; the weights of one step sum to one.
     let attention = std::fs::read_to_string(sim_out.join("attention.csv")).unwrap();
@@ -54,15 +128,29 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         entry.0 += f[2].parse::<f64>().unwrap() / f[3].parse::<f64>().unwrap();
         entry.1 = f[3].parse().unwrap();
     }
-    assert!(!by_step.is_empty(), "some decisions were explained: {attention}");
+    assert!(
+        !by_step.is_empty(),
+        "some decisions were explained: {attention}"
+    );
     for (step, (alpha_sum, _)) in &by_step {
-        assert!((alpha_sum - 1.0).abs() < 1e-3, "step {step}: attention weights sum to {alpha_sum}");
+        assert!(
+            (alpha_sum - 1.0).abs() < 1e-3,
+            "step {step}: attention weights sum to {alpha_sum}"
+        );
     }
     assert!(sim_out.join("attention.svg").is_file());
 
     // A checkpoint of the wrong kind, or none for qmix, is a clear error.
     let refused = dir.path().join("refused");
-    let mut args = vec!["sim", "--policy", "qmix", "--policy-checkpoint", stem.to_str().unwrap(), "--out", refused.to_str().unwrap()];
+    let mut args = vec![
+        "sim",
+        "--policy",
+        "qmix",
+        "--policy-checkpoint",
+        stem.to_str().unwrap(),
+        "--out",
+        refused.to_str().unwrap(),
+    ];
     args.extend(TINY);
     assert!(fails(&args).contains("a 'star' checkpoint, not 'qmix'"));
     let mut args = vec!["sim", "--policy", "dqn", "--out", refused.to_str().unwrap()];
@@ -72,28 +160,59 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
     // Evaluation: every policy × fleet × seed, tabulated.
     let eval_out = dir.path().join("eval");
     let ckpts = dir.path().join("ckpt");
-    let mut args = vec!["eval", "--policies", "none,star", "--fleets", "2,4", "--seeds", "2", "--checkpoints", ckpts.to_str().unwrap()];
+    let mut args = vec![
+        "eval",
+        "--policies",
+        "none,star",
+        "--fleets",
+        "2,4",
+        "--seeds",
+        "2",
+        "--checkpoints",
+        ckpts.to_str().unwrap(),
+    ];
     args.extend(TINY);
     args.extend(["--out", eval_out.to_str().unwrap()]);
     run(&args);
     let table = std::fs::read_to_string(eval_out.join("table3.md")).unwrap();
-    for row in ["| 2 | none |", "| 2 | star |", "| 4 | none |", "| 4 | star |"] {
+    for row in [
+        "| 2 | none |",
+        "| 2 | star |",
+        "| 4 | none |",
+        "| 4 | star |",
+    ] {
         assert!(table.contains(row), "no row {row}: {table}");
     }
     let csv = std::fs::read_to_string(eval_out.join("table3.csv")).unwrap();
-    let service: Vec<&str> = csv.lines().filter(|l| l.starts_with("4,none,service_rate,")).collect();
+    let service: Vec<&str> = csv
+        .lines()
+        .filter(|l| l.starts_with("4,none,service_rate,"))
+        .collect();
     assert_eq!(service.len(), 1);
     let runs: f64 = [1000, 1001]
         .iter()
         .map(|s| {
-            let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(eval_out.join(format!("fleet-4/none/seed-{s}/metrics.json"))).unwrap()).unwrap();
+            let m: serde_json::Value = serde_json::from_str(
+                &std::fs::read_to_string(
+                    eval_out.join(format!("fleet-4/none/seed-{s}/metrics.json")),
+                )
+                .unwrap(),
+            )
+            .unwrap();
             m["metrics"]["service_rate"].as_f64().unwrap()
         })
         .sum::<f64>()
         / 2.0;
     let tabled: f64 = service[0].split(',').nth(3).unwrap().parse().unwrap();
-    assert!((tabled - runs).abs() < 1e-6, "the table's mean {tabled} is the runs' mean {runs}");
-    assert!(std::fs::read_to_string(eval_out.join("table6.md")).unwrap().contains("| 4 | STAR |"));
+    assert!(
+        (tabled - runs).abs() < 1e-6,
+        "the table's mean {tabled} is the runs' mean {runs}"
+    );
+    assert!(
+        std::fs::read_to_string(eval_out.join("table6.md"))
+            .unwrap()
+            .contains("| 4 | STAR |")
+    );
 }
 
 #[test]
@@ -102,41 +221,104 @@ fn td3_and_deeppool_train_and_drive_simulations() {
     for kind in ["td3", "deeppool"] {
         let out = dir.path().join(format!("train-{kind}"));
         let stem = dir.path().join("ckpt").join(kind);
-        let mut args = vec!["train", "--policy", kind, "--episodes", "1", "--gradient-steps", "10", "--idle-threshold", "90"];
+        let mut args = vec![
+            "train",
+            "--policy",
+            kind,
+            "--episodes",
+            "1",
+            "--gradient-steps",
+            "10",
+            "--idle-threshold",
+            "90",
+        ];
         args.extend(TINY);
-        args.extend(["--out", out.to_str().unwrap(), "--checkpoint", stem.to_str().unwrap()]);
+        args.extend([
+            "--out",
+            out.to_str().unwrap(),
+            "--checkpoint",
+            stem.to_str().unwrap(),
+        ]);
         run(&args);
-        let meta: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(stem.with_extension("json")).unwrap()).unwrap();
+        let meta: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(stem.with_extension("json")).unwrap())
+                .unwrap();
         assert_eq!(meta["kind"].as_str(), Some(kind));
         if kind == "td3" {
-            assert_eq!(meta["config"]["region_points"].as_array().map(Vec::len), Some(13), "one centroid per region");
-            assert!(stem.with_extension("critic.safetensors").is_file(), "the critics are kept for --resume");
+            assert_eq!(
+                meta["config"]["region_points"].as_array().map(Vec::len),
+                Some(13),
+                "one centroid per region"
+            );
+            assert!(
+                stem.with_extension("critic.safetensors").is_file(),
+                "the critics are kept for --resume"
+            );
         }
         // DeepPool learns from each vehicle's own reward: the episode logged it.
         let rt = tokio::runtime::Runtime::new().unwrap();
         let pickups: u32 = rt.block_on(async {
-            let store = star_storage::Store::connect(&format!("sqlite://{}", out.join("star.sqlite").display())).await.unwrap();
+            let store = star_storage::Store::connect(&format!(
+                "sqlite://{}",
+                out.join("star.sqlite").display()
+            ))
+            .await
+            .unwrap();
             let runs = store.runs_of_scenario("grid-5x8").await.unwrap();
             let transitions = store.transitions(&runs[0]).await.unwrap();
-            transitions.iter().flat_map(|t| &t.vehicle_rewards).map(|r| r.pickups).sum()
+            transitions
+                .iter()
+                .flat_map(|t| &t.vehicle_rewards)
+                .map(|r| r.pickups)
+                .sum()
         });
-        let episode: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("episode-00/metrics.json")).unwrap()).unwrap();
+        let episode: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(out.join("episode-00/metrics.json")).unwrap(),
+        )
+        .unwrap();
         let served = episode["metrics"]["requests_served"].as_u64().unwrap();
-        assert!(served > 0 && u64::from(pickups) <= served && u64::from(pickups) >= served / 2, "{pickups} logged pickups of {served} served");
+        assert!(
+            served > 0 && u64::from(pickups) <= served && u64::from(pickups) >= served / 2,
+            "{pickups} logged pickups of {served} served"
+        );
 
         let sim_out = dir.path().join(format!("sim-{kind}"));
-        let mut args = vec!["sim", "--policy", kind, "--policy-checkpoint", stem.to_str().unwrap(), "--idle-threshold", "90"];
+        let mut args = vec![
+            "sim",
+            "--policy",
+            kind,
+            "--policy-checkpoint",
+            stem.to_str().unwrap(),
+            "--idle-threshold",
+            "90",
+        ];
         args.extend(TINY);
         args.extend(["--out", sim_out.to_str().unwrap()]);
         let printed = run(&args);
-        assert!(printed.contains(&format!("policy {kind}: checkpoint {kind}-grid-5x8-e1-g10")), "{printed}");
+        assert!(
+            printed.contains(&format!("policy {kind}: checkpoint {kind}-grid-5x8-e1-g10")),
+            "{printed}"
+        );
     }
     // Resuming TD3 reads its critics back; a checkpoint of another kind is refused.
     let stem = dir.path().join("ckpt/td3");
-    let mut args = vec!["train", "--policy", "deeppool", "--episodes", "1", "--resume", stem.to_str().unwrap()];
+    let mut args = vec![
+        "train",
+        "--policy",
+        "deeppool",
+        "--episodes",
+        "1",
+        "--resume",
+        stem.to_str().unwrap(),
+    ];
     args.extend(TINY);
     let (out, refused_stem) = (dir.path().join("refused"), dir.path().join("refused/p"));
-    args.extend(["--out", out.to_str().unwrap(), "--checkpoint", refused_stem.to_str().unwrap()]);
+    args.extend([
+        "--out",
+        out.to_str().unwrap(),
+        "--checkpoint",
+        refused_stem.to_str().unwrap(),
+    ]);
     assert!(fails(&args).contains("a 'td3' checkpoint, not 'deeppool'"));
 }
 
@@ -144,8 +326,19 @@ fn td3_and_deeppool_train_and_drive_simulations() {
 fn the_shipped_star_checkpoint_runs_the_default_scenario_out_of_the_box() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("sim");
-    let printed = run(&["sim", "--policy", "star", "--end", "30600", "--out", out.to_str().unwrap()]);
-    assert!(printed.contains("policy star: checkpoint star-grid-8x24"), "{printed}");
+    let printed = run(&[
+        "sim",
+        "--policy",
+        "star",
+        "--end",
+        "30600",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        printed.contains("policy star: checkpoint star-grid-8x24"),
+        "{printed}"
+    );
 }
 
 #[test]
@@ -158,7 +351,12 @@ fn collect_logs_one_run_per_day_with_its_region_volumes() {
     run(&args);
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
-        let store = star_storage::Store::connect(&format!("sqlite://{}", out.join("star.sqlite").display())).await.unwrap();
+        let store = star_storage::Store::connect(&format!(
+            "sqlite://{}",
+            out.join("star.sqlite").display()
+        ))
+        .await
+        .unwrap();
         let runs = store.runs_of_scenario("grid-5x8").await.unwrap();
         assert_eq!(runs.len(), 2, "{runs:?}");
         for run in &runs {
@@ -167,7 +365,10 @@ fn collect_logs_one_run_per_day_with_its_region_volumes() {
         }
         let first = store.region_volumes(&runs[0]).await.unwrap();
         let second = store.region_volumes(&runs[1]).await.unwrap();
-        assert!((second[0].time_s - first[0].time_s - 86_400.0).abs() < 1.0, "day 1 is a day after day 0");
+        assert!(
+            (second[0].time_s - first[0].time_s - 86_400.0).abs() < 1.0,
+            "day 1 is a day after day 0"
+        );
     });
     assert!(fails(&["forecast", "collect", "--days", "0"]).contains("--days"));
 }

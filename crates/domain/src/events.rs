@@ -28,10 +28,30 @@ pub enum EventPayload {
         distance_m: f64,
     },
     RequestCreated(Request),
-    RequestAssigned { request: RequestId, vehicle: VehicleId, planned_pickup_s: f64 },
-    RequestPickedUp { request: RequestId, vehicle: VehicleId, wait_s: f64 },
-    RequestDroppedOff { request: RequestId, vehicle: VehicleId, ride_time_s: f64, direct_time_s: f64 },
-    RequestRejected { request: RequestId, reason: RejectionReason },
+    RequestAssigned {
+        request: RequestId,
+        vehicle: VehicleId,
+        planned_pickup_s: f64,
+    },
+    RequestPickedUp {
+        request: RequestId,
+        vehicle: VehicleId,
+        wait_s: f64,
+    },
+    RequestDroppedOff {
+        request: RequestId,
+        vehicle: VehicleId,
+        ride_time_s: f64,
+        direct_time_s: f64,
+    },
+    RequestRejected {
+        request: RequestId,
+        reason: RejectionReason,
+    },
     RegionVolumes(RegionVolumes),
-    RebalanceDecided { policy: String, model_version: String, decisions: Vec<(VehicleId, u32, EdgeId)> },
+    RebalanceDecided {
+        policy: String,
+        model_version: String,
+        decisions: Vec<(VehicleId, u32, EdgeId)>,
+    },
 }

@@ -37,7 +37,11 @@ pub struct ValidationError {
 
 impl ValidationError {
     pub fn new(field: impl Into<String>, reason: impl Into<String>) -> Self {
-        Self { field: field.into(), subject: None, reason: reason.into() }
+        Self {
+            field: field.into(),
+            subject: None,
+            reason: reason.into(),
+        }
     }
 
     pub fn with_subject(mut self, subject: impl Into<String>) -> Self {

@@ -18,7 +18,11 @@ impl ServiceLimits {
 
     /// The relaxed setting of the paper's sensitivity study: W = 5 min, T = 7 min.
     pub fn relaxed() -> Self {
-        Self { capacity: Self::DEFAULT_CAPACITY, max_wait_s: 300.0, max_detour_s: 420.0 }
+        Self {
+            capacity: Self::DEFAULT_CAPACITY,
+            max_wait_s: 300.0,
+            max_detour_s: 420.0,
+        }
     }
 }
 
@@ -73,6 +77,10 @@ impl Default for StarParameters {
 impl StarParameters {
     /// The paper's relaxed sensitivity setting: (W, T, N) = (5, 7, 5) min.
     pub fn relaxed() -> Self {
-        Self { limits: ServiceLimits::relaxed(), rebalance_idle_threshold_s: 300.0, ..Self::default() }
+        Self {
+            limits: ServiceLimits::relaxed(),
+            rebalance_idle_threshold_s: 300.0,
+            ..Self::default()
+        }
     }
 }

@@ -10,7 +10,10 @@ pub struct Position {
 
 impl Position {
     pub fn new(edge: impl Into<String>, offset_m: f64) -> Self {
-        Self { edge: EdgeId(edge.into()), offset_m }
+        Self {
+            edge: EdgeId(edge.into()),
+            offset_m,
+        }
     }
 }
 

@@ -53,7 +53,12 @@ pub trait EventBus: Send + Sync + std::fmt::Debug {
         wait: Duration,
     ) -> Result<Vec<(StreamPosition, Event)>, BusError>;
     /// Up to `max` region-volume events of any run after `after`, waiting up to `wait`.
-    async fn read_volumes(&self, after: &StreamPosition, max: usize, wait: Duration) -> Result<Vec<(StreamPosition, Event)>, BusError>;
+    async fn read_volumes(
+        &self,
+        after: &StreamPosition,
+        max: usize,
+        wait: Duration,
+    ) -> Result<Vec<(StreamPosition, Event)>, BusError>;
 }
 
 fn encode(event: &Event) -> Vec<u8> {
@@ -61,7 +66,10 @@ fn encode(event: &Event) -> Vec<u8> {
 }
 
 fn decode(position: &str, bytes: &[u8]) -> Result<Event, BusError> {
-    let corrupt = |message: String| BusError::Corrupt { position: position.to_owned(), message };
+    let corrupt = |message: String| BusError::Corrupt {
+        position: position.to_owned(),
+        message,
+    };
     let wire = pb::Event::decode(bytes).map_err(|e| corrupt(e.to_string()))?;
     Event::try_from(wire).map_err(|e| corrupt(e.to_string()))
 }
@@ -76,7 +84,9 @@ pub struct RedisBus {
 
 impl std::fmt::Debug for RedisBus {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("RedisBus").field("max_len", &self.max_len).finish()
+        f.debug_struct("RedisBus")
+            .field("max_len", &self.max_len)
+            .finish()
     }
 }
 
@@ -90,7 +100,11 @@ impl RedisBus {
             .set_connection_timeout(Some(Duration::from_secs(5)))
             .set_response_timeout(Some(Self::MAX_READ_WAIT + Duration::from_secs(5)));
         let conn = redis::aio::ConnectionManager::new_with_config(client.clone(), config).await?;
-        Ok(Self { client, conn, max_len })
+        Ok(Self {
+            client,
+            conn,
+            max_len,
+        })
     }
 
     pub fn stream_key(run: &RunId) -> String {
@@ -103,7 +117,10 @@ impl RedisBus {
     /// Entries currently held for `run`.
     pub async fn len(&self, run: &RunId) -> Result<usize, BusError> {
         let mut conn = self.conn.clone();
-        Ok(redis::cmd("XLEN").arg(Self::stream_key(run)).query_async(&mut conn).await?)
+        Ok(redis::cmd("XLEN")
+            .arg(Self::stream_key(run))
+            .query_async(&mut conn)
+            .await?)
     }
 }
 
@@ -114,9 +131,25 @@ impl EventBus for RedisBus {
         let bytes = encode(event);
         let mut pipe = redis::pipe();
         // Both entries or neither: a forecaster never sees volumes the run's stream lacks.
-        pipe.atomic().cmd("XADD").arg(Self::stream_key(&event.run)).arg("MAXLEN").arg(self.max_len).arg("*").arg("event").arg(&bytes).ignore();
+        pipe.atomic()
+            .cmd("XADD")
+            .arg(Self::stream_key(&event.run))
+            .arg("MAXLEN")
+            .arg(self.max_len)
+            .arg("*")
+            .arg("event")
+            .arg(&bytes)
+            .ignore();
         if is_volumes(event) {
-            pipe.cmd("XADD").arg(Self::VOLUMES_KEY).arg("MAXLEN").arg("~").arg(VOLUMES_MAX_LEN).arg("*").arg("event").arg(&bytes).ignore();
+            pipe.cmd("XADD")
+                .arg(Self::VOLUMES_KEY)
+                .arg("MAXLEN")
+                .arg("~")
+                .arg(VOLUMES_MAX_LEN)
+                .arg("*")
+                .arg("event")
+                .arg(&bytes)
+                .ignore();
         }
         let () = pipe.query_async(&mut conn).await?;
         Ok(())
@@ -132,13 +165,25 @@ impl EventBus for RedisBus {
         self.read_key(Self::stream_key(run), after, max, wait).await
     }
 
-    async fn read_volumes(&self, after: &StreamPosition, max: usize, wait: Duration) -> Result<Vec<(StreamPosition, Event)>, BusError> {
-        self.read_key(Self::VOLUMES_KEY.to_owned(), after, max, wait).await
+    async fn read_volumes(
+        &self,
+        after: &StreamPosition,
+        max: usize,
+        wait: Duration,
+    ) -> Result<Vec<(StreamPosition, Event)>, BusError> {
+        self.read_key(Self::VOLUMES_KEY.to_owned(), after, max, wait)
+            .await
     }
 }
 
 impl RedisBus {
-    async fn read_key(&self, key: String, after: &StreamPosition, max: usize, wait: Duration) -> Result<Vec<(StreamPosition, Event)>, BusError> {
+    async fn read_key(
+        &self,
+        key: String,
+        after: &StreamPosition,
+        max: usize,
+        wait: Duration,
+    ) -> Result<Vec<(StreamPosition, Event)>, BusError> {
         let wait = wait.min(Self::MAX_READ_WAIT);
         let key = [key];
         let position = [after.0.as_str()];
@@ -153,8 +198,13 @@ impl RedisBus {
             let config = redis::AsyncConnectionConfig::new()
                 .set_connection_timeout(Some(Duration::from_secs(5)))
                 .set_response_timeout(Some(wait + Duration::from_secs(5)));
-            let mut conn = self.client.get_multiplexed_async_connection_with_config(&config).await?;
-            let options = redis::streams::StreamReadOptions::default().count(max).block(wait.as_millis().max(1) as usize);
+            let mut conn = self
+                .client
+                .get_multiplexed_async_connection_with_config(&config)
+                .await?;
+            let options = redis::streams::StreamReadOptions::default()
+                .count(max)
+                .block(wait.as_millis().max(1) as usize);
             redis::AsyncCommands::xread_options(&mut conn, &key, &position, &options).await?
         };
         let mut out = Vec::new();
@@ -182,29 +232,61 @@ pub struct InProcessBus {
 
 impl InProcessBus {
     pub fn new(max_len: usize) -> Self {
-        Self { max_len: max_len.max(1), streams: Mutex::default(), volumes: Mutex::default(), published: Notify::new() }
+        Self {
+            max_len: max_len.max(1),
+            streams: Mutex::default(),
+            volumes: Mutex::default(),
+            published: Notify::new(),
+        }
     }
 
-    fn after(&self, run: Option<&RunId>, after: &StreamPosition, max: usize) -> Result<Vec<(StreamPosition, Event)>, BusError> {
+    fn after(
+        &self,
+        run: Option<&RunId>,
+        after: &StreamPosition,
+        max: usize,
+    ) -> Result<Vec<(StreamPosition, Event)>, BusError> {
         let first: u64 = after.0.parse().unwrap_or(0);
         let read = |entries: &std::collections::VecDeque<(u64, Vec<u8>)>| {
             entries
                 .iter()
                 .filter(|(n, _)| *n > first)
                 .take(max)
-                .map(|(n, bytes)| Ok((StreamPosition(n.to_string()), decode(&n.to_string(), bytes)?)))
+                .map(|(n, bytes)| {
+                    Ok((
+                        StreamPosition(n.to_string()),
+                        decode(&n.to_string(), bytes)?,
+                    ))
+                })
                 .collect()
         };
         match run {
             Some(run) => {
-                let streams = self.streams.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-                streams.get(run).map_or_else(|| Ok(Vec::new()), |(_, entries)| read(entries))
+                let streams = self
+                    .streams
+                    .lock()
+                    .unwrap_or_else(std::sync::PoisonError::into_inner);
+                streams
+                    .get(run)
+                    .map_or_else(|| Ok(Vec::new()), |(_, entries)| read(entries))
             }
-            None => read(&self.volumes.lock().unwrap_or_else(std::sync::PoisonError::into_inner).1),
+            None => read(
+                &self
+                    .volumes
+                    .lock()
+                    .unwrap_or_else(std::sync::PoisonError::into_inner)
+                    .1,
+            ),
         }
     }
 
-    async fn wait_for(&self, run: Option<&RunId>, after: &StreamPosition, max: usize, wait: Duration) -> Result<Vec<(StreamPosition, Event)>, BusError> {
+    async fn wait_for(
+        &self,
+        run: Option<&RunId>,
+        after: &StreamPosition,
+        max: usize,
+        wait: Duration,
+    ) -> Result<Vec<(StreamPosition, Event)>, BusError> {
         let deadline = tokio::time::Instant::now() + wait;
         loop {
             // Register interest before looking, so a publish in between is not missed.
@@ -220,7 +302,11 @@ impl InProcessBus {
     }
 }
 
-fn push_bounded(stream: &mut (u64, std::collections::VecDeque<(u64, Vec<u8>)>), bytes: Vec<u8>, max_len: usize) {
+fn push_bounded(
+    stream: &mut (u64, std::collections::VecDeque<(u64, Vec<u8>)>),
+    bytes: Vec<u8>,
+    max_len: usize,
+) {
     let (last, entries) = stream;
     *last += 1;
     entries.push_back((*last, bytes));
@@ -234,10 +320,24 @@ impl EventBus for InProcessBus {
     async fn publish(&self, event: &Event) -> Result<(), BusError> {
         let bytes = encode(event);
         if is_volumes(event) {
-            push_bounded(&mut self.volumes.lock().unwrap_or_else(std::sync::PoisonError::into_inner), bytes.clone(), VOLUMES_MAX_LEN);
+            push_bounded(
+                &mut self
+                    .volumes
+                    .lock()
+                    .unwrap_or_else(std::sync::PoisonError::into_inner),
+                bytes.clone(),
+                VOLUMES_MAX_LEN,
+            );
         }
-        let mut streams = self.streams.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-        push_bounded(streams.entry(event.run.clone()).or_default(), bytes, self.max_len);
+        let mut streams = self
+            .streams
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        push_bounded(
+            streams.entry(event.run.clone()).or_default(),
+            bytes,
+            self.max_len,
+        );
         drop(streams);
         self.published.notify_waiters();
         Ok(())
@@ -253,7 +353,12 @@ impl EventBus for InProcessBus {
         self.wait_for(Some(run), after, max, wait).await
     }
 
-    async fn read_volumes(&self, after: &StreamPosition, max: usize, wait: Duration) -> Result<Vec<(StreamPosition, Event)>, BusError> {
+    async fn read_volumes(
+        &self,
+        after: &StreamPosition,
+        max: usize,
+        wait: Duration,
+    ) -> Result<Vec<(StreamPosition, Event)>, BusError> {
         self.wait_for(None, after, max, wait).await
     }
 }

@@ -23,14 +23,26 @@ fn network_path() -> PathBuf {
 }
 
 fn random_pairs(net: &RoadNetwork, n: usize, seed: u64) -> Vec<(EdgeIdx, EdgeIdx)> {
-    let main: Vec<EdgeIdx> =
-        (0..net.edges().len() as u32).map(EdgeIdx).filter(|e| net.edge(*e).in_main_component).collect();
+    let main: Vec<EdgeIdx> = (0..net.edges().len() as u32)
+        .map(EdgeIdx)
+        .filter(|e| net.edge(*e).in_main_component)
+        .collect();
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
-    (0..n).map(|_| (main[rng.random_range(0..main.len())], main[rng.random_range(0..main.len())])).collect()
+    (0..n)
+        .map(|_| {
+            (
+                main[rng.random_range(0..main.len())],
+                main[rng.random_range(0..main.len())],
+            )
+        })
+        .collect()
 }
 
 fn sum_queries(oracle: &impl TravelTimeOracle, pairs: &[(EdgeIdx, EdgeIdx)]) -> f64 {
-    pairs.iter().map(|(a, b)| f64::from(oracle.edge_to_edge_s(*a, *b).unwrap_or(0.0))).sum()
+    pairs
+        .iter()
+        .map(|(a, b)| f64::from(oracle.edge_to_edge_s(*a, *b).unwrap_or(0.0)))
+        .sum()
 }
 
 fn figures(c: &mut Criterion) {
@@ -73,15 +85,21 @@ fn figures(c: &mut Criterion) {
     );
 
     // A dispatch step's pattern: 1,000 vehicle positions and 300 requests (600 stops).
-    let step_sources: Vec<EdgeIdx> = random_pairs(&net, 1_600, 2).into_iter().map(|p| p.0).collect();
+    let step_sources: Vec<EdgeIdx> = random_pairs(&net, 1_600, 2)
+        .into_iter()
+        .map(|p| p.0)
+        .collect();
     let step_queries = random_pairs(&net, QUERIES, 3);
     let lazy = LazyTravelTimes::new(std::sync::Arc::clone(&net), net.free_flow());
     let started = Instant::now();
     lazy.prepare(&step_sources);
     let prepare = started.elapsed();
     let started = Instant::now();
-    let step_pairs: Vec<(EdgeIdx, EdgeIdx)> =
-        step_queries.iter().enumerate().map(|(i, (_, b))| (step_sources[i % step_sources.len()], *b)).collect();
+    let step_pairs: Vec<(EdgeIdx, EdgeIdx)> = step_queries
+        .iter()
+        .enumerate()
+        .map(|(i, (_, b))| (step_sources[i % step_sources.len()], *b))
+        .collect();
     black_box(sum_queries(&lazy, &step_pairs));
     let reads = started.elapsed();
     println!(
@@ -92,8 +110,12 @@ fn figures(c: &mut Criterion) {
     );
 
     let sample: Vec<(EdgeIdx, EdgeIdx)> = pairs[..10_000].to_vec();
-    c.bench_function("table: 10k queries", |b| b.iter(|| sum_queries(&table, black_box(&sample))));
-    c.bench_function("lazy (warm): 10k queries", |b| b.iter(|| sum_queries(&lazy, black_box(&sample))));
+    c.bench_function("table: 10k queries", |b| {
+        b.iter(|| sum_queries(&table, black_box(&sample)))
+    });
+    c.bench_function("lazy (warm): 10k queries", |b| {
+        b.iter(|| sum_queries(&lazy, black_box(&sample)))
+    });
 }
 
 criterion_group!(benches, figures);

@@ -36,13 +36,17 @@ pub struct Hbefa3Co2 {
 
 impl Hbefa3Co2 {
     pub const fn new(class: Hbefa3Class) -> Self {
-        Self { c: class.co2_coefficients() }
+        Self {
+            c: class.co2_coefficients(),
+        }
     }
 
     /// CO2 emission rate in mg/s at speed `v` (m/s) and acceleration `a` (m/s²).
     pub fn rate_mg_per_s(&self, v: f64, a: f64) -> f64 {
         let c = &self.c;
-        ((c[0] + c[1] * a * v + c[2] * a * a * v + c[3] * v + c[4] * v * v + c[5] * v * v * v) / 3.6).max(0.0)
+        ((c[0] + c[1] * a * v + c[2] * a * a * v + c[3] * v + c[4] * v * v + c[5] * v * v * v)
+            / 3.6)
+            .max(0.0)
     }
 
     /// Grams of CO2 to cover `length_m` in `time_s` at constant speed.

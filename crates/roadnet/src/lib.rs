@@ -25,7 +25,9 @@ pub use emissions::{Hbefa3Class, Hbefa3Co2};
 pub use error::{NetworkError, QueryError};
 pub use projection::{LonLat, Projection};
 pub use regions::{RegionId, Regions};
-pub use routing::{EdgeWeights, LazyTravelTimes, Route, TravelTimeOracle, TravelTimeTable, dijkstra_from};
+pub use routing::{
+    EdgeWeights, LazyTravelTimes, Route, TravelTimeOracle, TravelTimeTable, dijkstra_from,
+};
 pub use vclass::{Permissions, VEHICLE_CLASSES, VehicleClass};
 
 use std::collections::HashMap;
@@ -156,19 +158,46 @@ impl RoadNetwork {
         Self::from_parsed(PathBuf::from(name), class, raw)
     }
 
-    fn from_parsed(source: PathBuf, routing_class: VehicleClass, raw: parse::ParsedNetwork) -> Result<Self, NetworkError> {
-        let parse::ParsedNetwork { mut edges, junctions, connections, projection } = raw;
+    fn from_parsed(
+        source: PathBuf,
+        routing_class: VehicleClass,
+        raw: parse::ParsedNetwork,
+    ) -> Result<Self, NetworkError> {
+        let parse::ParsedNetwork {
+            mut edges,
+            junctions,
+            connections,
+            projection,
+        } = raw;
         if !edges.iter().any(|e| e.routable) {
             return Err(NetworkError::Network {
                 file: source,
-                message: format!("no edge may be used by vehicle class '{}'", routing_class.name()),
+                message: format!(
+                    "no edge may be used by vehicle class '{}'",
+                    routing_class.name()
+                ),
             });
         }
-        let by_id = edges.iter().enumerate().map(|(i, e)| (e.id.clone(), EdgeIdx(i as u32))).collect();
+        let by_id = edges
+            .iter()
+            .enumerate()
+            .map(|(i, e)| (e.id.clone(), EdgeIdx(i as u32)))
+            .collect();
         let (first_arc, arcs) = routing::build_arcs(&edges, &connections);
         routing::mark_main_component(&mut edges, &first_arc, &arcs);
         let spatial = spatial::EdgeIndex::build(&edges);
-        Ok(Self { source, routing_class, edges, by_id, junctions, connections, first_arc, arcs, projection, spatial })
+        Ok(Self {
+            source,
+            routing_class,
+            edges,
+            by_id,
+            junctions,
+            connections,
+            first_arc,
+            arcs,
+            projection,
+            spatial,
+        })
     }
 
     pub fn source(&self) -> &Path {
@@ -196,7 +225,10 @@ impl RoadNetwork {
     }
 
     pub fn edge_idx(&self, id: &str) -> Result<EdgeIdx, QueryError> {
-        self.by_id.get(id).copied().ok_or_else(|| QueryError::UnknownEdge(id.to_owned()))
+        self.by_id
+            .get(id)
+            .copied()
+            .ok_or_else(|| QueryError::UnknownEdge(id.to_owned()))
     }
 
     /// The edge, checked to be drivable by the routing class and within its length.
@@ -208,7 +240,11 @@ impl RoadNetwork {
         }
         // SUMO positions may exceed the length by rounding of the lane geometry.
         if !(0.0..=edge.length_m + 0.1).contains(&offset_m) {
-            return Err(QueryError::OffsetOutOfRange { edge: edge_id.to_owned(), offset: offset_m, length: edge.length_m });
+            return Err(QueryError::OffsetOutOfRange {
+                edge: edge_id.to_owned(),
+                offset: offset_m,
+                length: edge.length_m,
+            });
         }
         Ok(idx)
     }
@@ -230,12 +266,18 @@ impl RoadNetwork {
 
     /// Network coordinates → WGS84 longitude/latitude.
     pub fn to_lon_lat(&self, p: Point) -> Result<LonLat, QueryError> {
-        self.projection.as_ref().ok_or(QueryError::NoProjection)?.to_lon_lat(p)
+        self.projection
+            .as_ref()
+            .ok_or(QueryError::NoProjection)?
+            .to_lon_lat(p)
     }
 
     /// WGS84 longitude/latitude → network coordinates.
     pub fn from_lon_lat(&self, ll: LonLat) -> Result<Point, QueryError> {
-        self.projection.as_ref().ok_or(QueryError::NoProjection)?.from_lon_lat(ll)
+        self.projection
+            .as_ref()
+            .ok_or(QueryError::NoProjection)?
+            .from_lon_lat(ll)
     }
 
     /// The main-component edge nearest to `p`, and the offset along it of the closest point.
@@ -249,7 +291,12 @@ impl RoadNetwork {
     }
 
     /// Travel time between two positions under `oracle`, seconds; `None` when unreachable.
-    pub fn travel_time(&self, oracle: &(impl TravelTimeOracle + ?Sized), from: (EdgeIdx, f64), to: (EdgeIdx, f64)) -> Option<f64> {
+    pub fn travel_time(
+        &self,
+        oracle: &(impl TravelTimeOracle + ?Sized),
+        from: (EdgeIdx, f64),
+        to: (EdgeIdx, f64),
+    ) -> Option<f64> {
         let weights = oracle.weights();
         let (a, xa) = from;
         let (b, xb) = to;
@@ -268,7 +315,13 @@ impl RoadNetwork {
     pub fn summary(&self) -> NetworkSummary {
         let routable = self.edges.iter().filter(|e| e.routable).count();
         let main = self.edges.iter().filter(|e| e.in_main_component).count();
-        let length_km = self.edges.iter().filter(|e| e.routable).map(|e| e.length_m).sum::<f64>() / 1000.0;
+        let length_km = self
+            .edges
+            .iter()
+            .filter(|e| e.routable)
+            .map(|e| e.length_m)
+            .sum::<f64>()
+            / 1000.0;
         NetworkSummary {
             edges: self.edges.len(),
             routable_edges: routable,

@@ -17,15 +17,21 @@ pub(crate) struct ParsedNetwork {
 }
 
 pub(crate) fn parse_file(path: &Path, class: VehicleClass) -> Result<ParsedNetwork, NetworkError> {
-    let io = |source| NetworkError::Io { file: path.to_owned(), source };
+    let io = |source| NetworkError::Io {
+        file: path.to_owned(),
+        source,
+    };
     let bytes = std::fs::read(path).map_err(io)?;
     // Detect gzip by its magic number, not the file name.
     let text = if bytes.starts_with(&[0x1f, 0x8b]) {
         let mut text = String::new();
-        flate2::read::MultiGzDecoder::new(&bytes[..]).read_to_string(&mut text).map_err(io)?;
+        flate2::read::MultiGzDecoder::new(&bytes[..])
+            .read_to_string(&mut text)
+            .map_err(io)?;
         text
     } else {
-        String::from_utf8(bytes).map_err(|e| io(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))?
+        String::from_utf8(bytes)
+            .map_err(|e| io(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))?
     };
     parse_str(path, &text, class)
 }
@@ -51,10 +57,20 @@ struct Parser<'a> {
 
 impl Parser<'_> {
     fn line_at(&self, pos: usize) -> usize {
-        self.text.as_bytes()[..pos.min(self.text.len())].iter().filter(|b| **b == b'\n').count() + 1
+        self.text.as_bytes()[..pos.min(self.text.len())]
+            .iter()
+            .filter(|b| **b == b'\n')
+            .count()
+            + 1
     }
 
-    fn element_error(&self, pos: usize, element: &str, id: Option<&str>, message: impl Into<String>) -> NetworkError {
+    fn element_error(
+        &self,
+        pos: usize,
+        element: &str,
+        id: Option<&str>,
+        message: impl Into<String>,
+    ) -> NetworkError {
         NetworkError::Element {
             file: self.file.clone(),
             line: self.line_at(pos),
@@ -78,19 +94,36 @@ impl<'p, 'a> Attrs<'p, 'a> {
         let element = String::from_utf8_lossy(e.name().as_ref()).into_owned();
         let mut values = Vec::new();
         for attr in e.attributes() {
-            let attr = attr.map_err(|err| parser.element_error(pos, &element, None, format!("bad attribute: {err}")))?;
+            let attr = attr.map_err(|err| {
+                parser.element_error(pos, &element, None, format!("bad attribute: {err}"))
+            })?;
             let key = String::from_utf8_lossy(attr.key.as_ref()).into_owned();
             let value = attr
                 .unescape_value()
-                .map_err(|err| parser.element_error(pos, &element, None, format!("bad value of '{key}': {err}")))?
+                .map_err(|err| {
+                    parser.element_error(
+                        pos,
+                        &element,
+                        None,
+                        format!("bad value of '{key}': {err}"),
+                    )
+                })?
                 .into_owned();
             values.push((key, value));
         }
-        Ok(Self { parser, element, pos, values })
+        Ok(Self {
+            parser,
+            element,
+            pos,
+            values,
+        })
     }
 
     fn get(&self, key: &str) -> Option<&str> {
-        self.values.iter().find(|(k, _)| k == key).map(|(_, v)| v.as_str())
+        self.values
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.as_str())
     }
 
     fn id(&self) -> Option<&str> {
@@ -98,11 +131,13 @@ impl<'p, 'a> Attrs<'p, 'a> {
     }
 
     fn error(&self, message: impl Into<String>) -> NetworkError {
-        self.parser.element_error(self.pos, &self.element, self.id(), message)
+        self.parser
+            .element_error(self.pos, &self.element, self.id(), message)
     }
 
     fn required(&self, key: &str) -> Result<&str, NetworkError> {
-        self.get(key).ok_or_else(|| self.error(format!("missing attribute '{key}'")))
+        self.get(key)
+            .ok_or_else(|| self.error(format!("missing attribute '{key}'")))
     }
 
     fn number(&self, key: &str) -> Result<f64, NetworkError> {
@@ -115,18 +150,30 @@ impl<'p, 'a> Attrs<'p, 'a> {
 
     fn unsigned(&self, key: &str) -> Result<u32, NetworkError> {
         let raw = self.required(key)?;
-        raw.parse::<u32>().map_err(|_| self.error(format!("attribute '{key}' is not a non-negative integer: '{raw}'")))
+        raw.parse::<u32>().map_err(|_| {
+            self.error(format!(
+                "attribute '{key}' is not a non-negative integer: '{raw}'"
+            ))
+        })
     }
 
     fn shape(&self, key: &str) -> Result<Option<Vec<Point>>, NetworkError> {
-        let Some(raw) = self.get(key) else { return Ok(None) };
-        let bad = || self.error(format!("attribute '{key}' is not a list of x,y points: '{raw}'"));
+        let Some(raw) = self.get(key) else {
+            return Ok(None);
+        };
+        let bad = || {
+            self.error(format!(
+                "attribute '{key}' is not a list of x,y points: '{raw}'"
+            ))
+        };
         let points = raw
             .split_whitespace()
             .map(|pair| {
                 let mut it = pair.split(',').map(str::parse::<f64>);
                 match (it.next(), it.next()) {
-                    (Some(Ok(x)), Some(Ok(y))) if x.is_finite() && y.is_finite() => Ok(Point { x, y }),
+                    (Some(Ok(x)), Some(Ok(y))) if x.is_finite() && y.is_finite() => {
+                        Ok(Point { x, y })
+                    }
                     _ => Err(bad()),
                 }
             })
@@ -138,8 +185,16 @@ impl<'p, 'a> Attrs<'p, 'a> {
     }
 }
 
-pub(crate) fn parse_str(path: &Path, text: &str, class: VehicleClass) -> Result<ParsedNetwork, NetworkError> {
-    let parser = Parser { file: path.to_owned(), text, class };
+pub(crate) fn parse_str(
+    path: &Path,
+    text: &str,
+    class: VehicleClass,
+) -> Result<ParsedNetwork, NetworkError> {
+    let parser = Parser {
+        file: path.to_owned(),
+        text,
+        class,
+    };
     let mut reader = Reader::from_str(text);
     reader.config_mut().trim_text(true);
 
@@ -186,7 +241,8 @@ pub(crate) fn parse_str(path: &Path, text: &str, class: VehicleClass) -> Result<
             b"net" => saw_net = true,
             b"location" => {
                 let a = Attrs::read(&parser, e, pos)?;
-                projection = Projection::from_location(a.get("netOffset"), a.get("projParameter")).map_err(|m| a.error(m))?;
+                projection = Projection::from_location(a.get("netOffset"), a.get("projParameter"))
+                    .map_err(|m| a.error(m))?;
             }
             b"edge" => {
                 let a = Attrs::read(&parser, e, pos)?;
@@ -224,9 +280,19 @@ pub(crate) fn parse_str(path: &Path, text: &str, class: VehicleClass) -> Result<
                     internal_lanes.insert(id, (length_m, speed_mps));
                 } else if let Some((edge, _)) = open_edge.as_mut() {
                     let permissions =
-                        Permissions::from_attributes(a.get("allow"), a.get("disallow")).map_err(|m| a.error(m))?;
-                    let shape = a.shape("shape")?.ok_or_else(|| a.error("missing attribute 'shape'"))?;
-                    edge.lanes.push(Lane { id, index: a.unsigned("index")?, length_m, speed_mps, permissions, shape });
+                        Permissions::from_attributes(a.get("allow"), a.get("disallow"))
+                            .map_err(|m| a.error(m))?;
+                    let shape = a
+                        .shape("shape")?
+                        .ok_or_else(|| a.error("missing attribute 'shape'"))?;
+                    edge.lanes.push(Lane {
+                        id,
+                        index: a.unsigned("index")?,
+                        length_m,
+                        speed_mps,
+                        permissions,
+                        shape,
+                    });
                 }
             }
             b"junction" => {
@@ -235,7 +301,13 @@ pub(crate) fn parse_str(path: &Path, text: &str, class: VehicleClass) -> Result<
                 if a.get("type") == Some("internal") {
                     continue;
                 }
-                junctions.push(Junction { id: id.to_owned(), position: Point { x: a.number("x")?, y: a.number("y")? } });
+                junctions.push(Junction {
+                    id: id.to_owned(),
+                    position: Point {
+                        x: a.number("x")?,
+                        y: a.number("y")?,
+                    },
+                });
             }
             b"tlLogic" => {
                 let a = Attrs::read(&parser, e, pos)?;
@@ -254,7 +326,10 @@ pub(crate) fn parse_str(path: &Path, text: &str, class: VehicleClass) -> Result<
                         return Err(a.error("phase duration must be >= 0"));
                     }
                     let state = a.required("state")?.to_owned();
-                    programs.get_mut(id).expect("opened").push((duration, state));
+                    programs
+                        .get_mut(id)
+                        .expect("opened")
+                        .push((duration, state));
                 }
             }
             b"connection" => {
@@ -286,16 +361,33 @@ pub(crate) fn parse_str(path: &Path, text: &str, class: VehicleClass) -> Result<
         }
     }
     if !saw_net {
-        return Err(NetworkError::Network { file: parser.file, message: "not a SUMO network: no <net> element".into() });
+        return Err(NetworkError::Network {
+            file: parser.file,
+            message: "not a SUMO network: no <net> element".into(),
+        });
     }
     if edges.is_empty() {
-        return Err(NetworkError::Network { file: parser.file, message: "the network has no normal edges".into() });
+        return Err(NetworkError::Network {
+            file: parser.file,
+            message: "the network has no normal edges".into(),
+        });
     }
-    let index: HashMap<&str, EdgeIdx> = edges.iter().enumerate().map(|(i, e)| (e.id.as_str(), EdgeIdx(i as u32))).collect();
+    let index: HashMap<&str, EdgeIdx> = edges
+        .iter()
+        .enumerate()
+        .map(|(i, e)| (e.id.as_str(), EdgeIdx(i as u32)))
+        .collect();
     if index.len() != edges.len() {
         let mut seen = std::collections::HashSet::new();
-        let dup = edges.iter().find(|e| !seen.insert(e.id.as_str())).map(|e| e.id.clone()).unwrap_or_default();
-        return Err(NetworkError::Network { file: parser.file, message: format!("duplicate edge id '{dup}'") });
+        let dup = edges
+            .iter()
+            .find(|e| !seen.insert(e.id.as_str()))
+            .map(|e| e.id.clone())
+            .unwrap_or_default();
+        return Err(NetworkError::Network {
+            file: parser.file,
+            message: format!("duplicate edge id '{dup}'"),
+        });
     }
     let mut connections = Vec::with_capacity(raw_connections.len());
     for c in raw_connections {
@@ -306,40 +398,73 @@ pub(crate) fn parse_str(path: &Path, text: &str, class: VehicleClass) -> Result<
             id: None,
             message,
         };
-        let from = *index.get(c.from.as_str()).ok_or_else(|| conn_error(format!("unknown 'from' edge '{}'", c.from)))?;
-        let to = *index.get(c.to.as_str()).ok_or_else(|| conn_error(format!("unknown 'to' edge '{}'", c.to)))?;
+        let from = *index
+            .get(c.from.as_str())
+            .ok_or_else(|| conn_error(format!("unknown 'from' edge '{}'", c.from)))?;
+        let to = *index
+            .get(c.to.as_str())
+            .ok_or_else(|| conn_error(format!("unknown 'to' edge '{}'", c.to)))?;
         let lane_allows = |edge: EdgeIdx, lane: u32| {
-            edges[edge.index()].lanes.iter().find(|l| l.index == lane).map(|l| l.permissions.allows(class))
+            edges[edge.index()]
+                .lanes
+                .iter()
+                .find(|l| l.index == lane)
+                .map(|l| l.permissions.allows(class))
         };
         match (lane_allows(from, c.from_lane), lane_allows(to, c.to_lane)) {
             (Some(true), Some(true)) => {}
             (Some(_), Some(_)) => continue,
-            _ => return Err(conn_error(format!("lane {} or {} does not exist", c.from_lane, c.to_lane))),
+            _ => {
+                return Err(conn_error(format!(
+                    "lane {} or {} does not exist",
+                    c.from_lane, c.to_lane
+                )));
+            }
         }
         let via = match c.via {
-            Some(lane) => {
-                Some(*internal_lanes.get(&lane).ok_or_else(|| conn_error(format!("unknown 'via' lane '{lane}'")))?)
-            }
+            Some(lane) => Some(
+                *internal_lanes
+                    .get(&lane)
+                    .ok_or_else(|| conn_error(format!("unknown 'via' lane '{lane}'")))?,
+            ),
             None => None,
         };
         let signal_delay_s = match &c.signal {
             Some((tl, link)) => {
-                let program = programs.get(tl).ok_or_else(|| conn_error(format!("unknown traffic light '{tl}'")))?;
-                expected_signal_delay_s(program, *link).ok_or_else(|| conn_error(format!("traffic light '{tl}' has no link {link}")))?
+                let program = programs
+                    .get(tl)
+                    .ok_or_else(|| conn_error(format!("unknown traffic light '{tl}'")))?;
+                expected_signal_delay_s(program, *link)
+                    .ok_or_else(|| conn_error(format!("traffic light '{tl}' has no link {link}")))?
             }
             None => 0.0,
         };
-        connections.push(Connection { from, to, from_lane: c.from_lane, to_lane: c.to_lane, via, signal_delay_s });
+        connections.push(Connection {
+            from,
+            to,
+            from_lane: c.from_lane,
+            to_lane: c.to_lane,
+            via,
+            signal_delay_s,
+        });
     }
-    Ok(ParsedNetwork { edges, junctions, connections, projection })
+    Ok(ParsedNetwork {
+        edges,
+        junctions,
+        connections,
+        projection,
+    })
 }
 
 fn finish_edge(parser: &Parser<'_>, mut edge: Edge, pos: usize) -> Result<Edge, NetworkError> {
     if edge.lanes.is_empty() {
         return Err(parser.element_error(pos, "edge", Some(&edge.id), "edge has no lanes"));
     }
-    let usable: Vec<&Lane> =
-        edge.lanes.iter().filter(|l| l.permissions.allows(parser.class) && l.speed_mps > 0.0).collect();
+    let usable: Vec<&Lane> = edge
+        .lanes
+        .iter()
+        .filter(|l| l.permissions.allows(parser.class) && l.speed_mps > 0.0)
+        .collect();
     edge.length_m = usable.first().unwrap_or(&&edge.lanes[0]).length_m.max(0.01);
     edge.speed_mps = usable.iter().map(|l| l.speed_mps).fold(0.0, f64::max);
     edge.routable = !usable.is_empty();
@@ -357,7 +482,12 @@ pub(crate) fn expected_signal_delay_s(program: &[(f64, String)], link: usize) ->
     }
     let stops: Vec<(f64, bool)> = program
         .iter()
-        .map(|(d, state)| state.as_bytes().get(link).map(|s| (*d, matches!(s, b'r' | b'y' | b'u'))))
+        .map(|(d, state)| {
+            state
+                .as_bytes()
+                .get(link)
+                .map(|s| (*d, matches!(s, b'r' | b'y' | b'u')))
+        })
         .collect::<Option<_>>()?;
     // Red runs, joined across the end of the cycle.
     let mut runs = Vec::new();
@@ -395,7 +525,10 @@ mod signal_tests {
         assert!((expected_signal_delay_s(&p, 0).unwrap() - 48.0 * 48.0 / 180.0).abs() < 1e-9);
         // Link 1: red 42 + 3 at the start joined with the final 3 s of yellow across the cycle end.
         assert!((expected_signal_delay_s(&p, 1).unwrap() - 48.0 * 48.0 / 180.0).abs() < 1e-9);
-        assert_eq!(expected_signal_delay_s(&program(&[(30.0, "G")]), 0), Some(0.0));
+        assert_eq!(
+            expected_signal_delay_s(&program(&[(30.0, "G")]), 0),
+            Some(0.0)
+        );
         assert_eq!(expected_signal_delay_s(&p, 2), None, "no such link");
     }
 }

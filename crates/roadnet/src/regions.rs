@@ -25,8 +25,10 @@ impl Regions {
 
     /// Deterministic for a given network, `k` and `seed`.
     pub fn kmeans(net: &RoadNetwork, k: usize, seed: u64) -> Result<Self, QueryError> {
-        let edges: Vec<EdgeIdx> =
-            (0..net.edges().len() as u32).map(EdgeIdx).filter(|e| net.edge(*e).in_main_component).collect();
+        let edges: Vec<EdgeIdx> = (0..net.edges().len() as u32)
+            .map(EdgeIdx)
+            .filter(|e| net.edge(*e).in_main_component)
+            .collect();
         if k == 0 || k > edges.len() {
             return Err(QueryError::Regions(format!(
                 "cannot make {k} regions from {} main-component edges",
@@ -55,10 +57,16 @@ impl Regions {
             members[*label].push(*e);
         }
         if let Some(empty) = members.iter().position(Vec::is_empty) {
-            return Err(QueryError::Regions(format!("k-means left region {empty} empty; use fewer regions")));
+            return Err(QueryError::Regions(format!(
+                "k-means left region {empty} empty; use fewer regions"
+            )));
         }
-        let centroids: Vec<Point> =
-            model.centroids().rows().into_iter().map(|c| Point { x: c[0], y: c[1] }).collect();
+        let centroids: Vec<Point> = model
+            .centroids()
+            .rows()
+            .into_iter()
+            .map(|c| Point { x: c[0], y: c[1] })
+            .collect();
         let representatives = members
             .iter()
             .zip(&centroids)
@@ -72,7 +80,12 @@ impl Regions {
                     .expect("regions are non-empty")
             })
             .collect();
-        Ok(Self { of_edge, centroids, members, representatives })
+        Ok(Self {
+            of_edge,
+            centroids,
+            members,
+            representatives,
+        })
     }
 
     pub fn count(&self) -> usize {

@@ -80,9 +80,24 @@ impl EdgeWeights {
         let edges = net.edges();
         let time_s: Vec<f32> = edges
             .iter()
-            .map(|e| if e.routable { e.free_flow_time_s() as f32 } else { f32::INFINITY })
+            .map(|e| {
+                if e.routable {
+                    e.free_flow_time_s() as f32
+                } else {
+                    f32::INFINITY
+                }
+            })
             .collect();
-        let co2_g = edges.iter().map(|e| if e.routable { co2.grams_for(e.length_m, e.free_flow_time_s()) as f32 } else { 0.0 }).collect();
+        let co2_g = edges
+            .iter()
+            .map(|e| {
+                if e.routable {
+                    co2.grams_for(e.length_m, e.free_flow_time_s()) as f32
+                } else {
+                    0.0
+                }
+            })
+            .collect();
         Self { time_s, co2_g }
     }
 
@@ -96,7 +111,10 @@ impl EdgeWeights {
                 continue;
             }
             if !(time.is_finite() && time > 0.0) {
-                return Err(QueryError::Regions(format!("travel time of edge '{}' must be > 0, got {time}", e.id)));
+                return Err(QueryError::Regions(format!(
+                    "travel time of edge '{}' must be > 0, got {time}",
+                    e.id
+                )));
             }
             w.time_s[edge.index()] = time as f32;
             w.co2_g[edge.index()] = co2.grams_for(e.length_m, time) as f32;
@@ -115,7 +133,11 @@ impl EdgeWeights {
 
 /// Shortest times (and the CO2 along those paths) from the end of `source` to the start of
 /// every edge. Unreachable edges get `f32::INFINITY`.
-pub fn dijkstra_from(net: &RoadNetwork, weights: &EdgeWeights, source: EdgeIdx) -> (Vec<f32>, Vec<f32>) {
+pub fn dijkstra_from(
+    net: &RoadNetwork,
+    weights: &EdgeWeights,
+    source: EdgeIdx,
+) -> (Vec<f32>, Vec<f32>) {
     let n = net.edges().len();
     let mut time = vec![f32::INFINITY; n];
     let mut co2 = vec![0.0f32; n];
@@ -211,7 +233,11 @@ impl RoadNetwork {
             cur = pred[cur as usize];
         }
         edges.reverse();
-        Some(Route { edges, time_s: f64::from(time[to.index()]), co2_g: f64::from(co2[to.index()]) })
+        Some(Route {
+            edges,
+            time_s: f64::from(time[to.index()]),
+            co2_g: f64::from(co2[to.index()]),
+        })
     }
 }
 
@@ -246,22 +272,39 @@ impl TravelTimeTable {
         Self::build_with_limit(net, weights, Self::DEFAULT_MAX_BYTES)
     }
 
-    pub fn build_with_limit(net: &RoadNetwork, weights: EdgeWeights, max_bytes: usize) -> Result<Self, QueryError> {
+    pub fn build_with_limit(
+        net: &RoadNetwork,
+        weights: EdgeWeights,
+        max_bytes: usize,
+    ) -> Result<Self, QueryError> {
         let n = net.edges().len();
         let bytes = n * n * 2 * std::mem::size_of::<f32>();
         if bytes > max_bytes {
-            return Err(QueryError::TableTooLarge { edges: n, bytes, limit: max_bytes });
+            return Err(QueryError::TableTooLarge {
+                edges: n,
+                bytes,
+                limit: max_bytes,
+            });
         }
         let mut time_s = vec![f32::INFINITY; n * n];
         let mut co2_g = vec![0.0f32; n * n];
-        time_s.par_chunks_mut(n).zip(co2_g.par_chunks_mut(n)).enumerate().for_each(|(src, (trow, crow))| {
-            if net.edges()[src].routable {
-                let (t, c) = dijkstra_from(net, &weights, EdgeIdx(src as u32));
-                trow.copy_from_slice(&t);
-                crow.copy_from_slice(&c);
-            }
-        });
-        Ok(Self { n, weights, time_s, co2_g })
+        time_s
+            .par_chunks_mut(n)
+            .zip(co2_g.par_chunks_mut(n))
+            .enumerate()
+            .for_each(|(src, (trow, crow))| {
+                if net.edges()[src].routable {
+                    let (t, c) = dijkstra_from(net, &weights, EdgeIdx(src as u32));
+                    trow.copy_from_slice(&t);
+                    crow.copy_from_slice(&c);
+                }
+            });
+        Ok(Self {
+            n,
+            weights,
+            time_s,
+            co2_g,
+        })
     }
 }
 
@@ -275,7 +318,8 @@ impl TravelTimeOracle for TravelTimeTable {
     }
 
     fn edge_to_edge_co2_g(&self, from: EdgeIdx, to: EdgeIdx) -> Option<f32> {
-        self.edge_to_edge_s(from, to).map(|_| self.co2_g[from.index() * self.n + to.index()])
+        self.edge_to_edge_s(from, to)
+            .map(|_| self.co2_g[from.index() * self.n + to.index()])
     }
 }
 
@@ -294,7 +338,9 @@ pub struct LazyTravelTimes {
 
 impl std::fmt::Debug for LazyTravelTimes {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("LazyTravelTimes").field("rows_computed", &self.rows_computed()).finish()
+        f.debug_struct("LazyTravelTimes")
+            .field("rows_computed", &self.rows_computed())
+            .finish()
     }
 }
 
@@ -307,7 +353,10 @@ impl LazyTravelTimes {
     fn row(&self, source: EdgeIdx) -> &Row {
         self.rows[source.index()].get_or_init(|| {
             let (t, c) = dijkstra_from(&self.net, &self.weights, source);
-            Row { time_s: t.into_boxed_slice(), co2_g: c.into_boxed_slice() }
+            Row {
+                time_s: t.into_boxed_slice(),
+                co2_g: c.into_boxed_slice(),
+            }
         })
     }
 

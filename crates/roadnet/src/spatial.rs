@@ -15,15 +15,24 @@ impl EdgeIndex {
     /// Indexes main-component edges only: a vehicle placed anywhere else might not reach every region.
     pub fn build(edges: &[Edge]) -> Self {
         let mut segments = Vec::new();
-        for (i, edge) in edges.iter().enumerate().filter(|(_, e)| e.in_main_component) {
+        for (i, edge) in edges
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| e.in_main_component)
+        {
             let mut along = 0.0;
             for w in edge.shape().windows(2) {
                 let (a, b) = (w[0], w[1]);
-                segments.push(Segment::new(Line::new([a.x, a.y], [b.x, b.y]), (EdgeIdx(i as u32), along)));
+                segments.push(Segment::new(
+                    Line::new([a.x, a.y], [b.x, b.y]),
+                    (EdgeIdx(i as u32), along),
+                ));
                 along += dist(a, b);
             }
         }
-        Self { tree: RTree::bulk_load(segments) }
+        Self {
+            tree: RTree::bulk_load(segments),
+        }
     }
 
     /// The nearest edge and the offset (in edge length, metres) of the closest point on it.
@@ -34,12 +43,20 @@ impl EdgeIndex {
         let (a, b) = (line.from, line.to);
         let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
         let len2 = dx * dx + dy * dy;
-        let t = if len2 > 0.0 { (((p.x - a[0]) * dx + (p.y - a[1]) * dy) / len2).clamp(0.0, 1.0) } else { 0.0 };
+        let t = if len2 > 0.0 {
+            (((p.x - a[0]) * dx + (p.y - a[1]) * dy) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         let edge = &edges[idx.index()];
         let shape_len = shape_length(edge.shape());
         let shape_offset = along + t * len2.sqrt();
         // Lane shapes and lengths differ slightly (junction cuts): scale to the edge length.
-        let offset = if shape_len > 0.0 { shape_offset / shape_len * edge.length_m } else { 0.0 };
+        let offset = if shape_len > 0.0 {
+            shape_offset / shape_len * edge.length_m
+        } else {
+            0.0
+        };
         debug_assert!(seg.distance_2(&[p.x, p.y]).is_finite());
         Some((idx, offset.clamp(0.0, edge.length_m)))
     }
@@ -61,7 +78,10 @@ pub(crate) fn point_along(shape: &[Point], fraction: f64) -> Point {
         let d = dist(w[0], w[1]);
         if walked + d >= target && d > 0.0 {
             let t = (target - walked) / d;
-            return Point { x: w[0].x + t * (w[1].x - w[0].x), y: w[0].y + t * (w[1].y - w[0].y) };
+            return Point {
+                x: w[0].x + t * (w[1].x - w[0].x),
+                y: w[0].y + t * (w[1].y - w[0].y),
+            };
         }
         walked += d;
     }

@@ -2,10 +2,39 @@
 
 /// SUMO's vehicle classes, in a fixed order so a lane's permissions fit one bitmask.
 pub const VEHICLE_CLASSES: &[&str] = &[
-    "private", "emergency", "authority", "army", "vip", "pedestrian", "passenger", "hov", "taxi", "bus",
-    "coach", "delivery", "truck", "trailer", "motorcycle", "moped", "bicycle", "evehicle", "tram",
-    "rail_urban", "rail", "rail_electric", "rail_fast", "ship", "container", "cable_car", "subway",
-    "aircraft", "wheelchair", "scooter", "drone", "custom1", "custom2",
+    "private",
+    "emergency",
+    "authority",
+    "army",
+    "vip",
+    "pedestrian",
+    "passenger",
+    "hov",
+    "taxi",
+    "bus",
+    "coach",
+    "delivery",
+    "truck",
+    "trailer",
+    "motorcycle",
+    "moped",
+    "bicycle",
+    "evehicle",
+    "tram",
+    "rail_urban",
+    "rail",
+    "rail_electric",
+    "rail_fast",
+    "ship",
+    "container",
+    "cable_car",
+    "subway",
+    "aircraft",
+    "wheelchair",
+    "scooter",
+    "drone",
+    "custom1",
+    "custom2",
 ];
 
 /// The set of vehicle classes allowed on a lane.
@@ -32,7 +61,11 @@ impl Permissions {
                 "all" => bits = Self::ALL.0,
                 // Removed or aliased classes of older SUMO versions.
                 "ignoring" | "custom" => {}
-                _ => bits |= 1 << class_index(name).ok_or_else(|| format!("unknown vehicle class '{name}'"))?,
+                _ => {
+                    bits |= 1
+                        << class_index(name)
+                            .ok_or_else(|| format!("unknown vehicle class '{name}'"))?
+                }
             }
         }
         Ok(Self(bits))
@@ -44,12 +77,19 @@ impl Permissions {
 
     /// Names of the allowed classes.
     pub fn classes(self) -> impl Iterator<Item = &'static str> {
-        VEHICLE_CLASSES.iter().enumerate().filter(move |(i, _)| self.0 & (1 << i) != 0).map(|(_, n)| *n)
+        VEHICLE_CLASSES
+            .iter()
+            .enumerate()
+            .filter(move |(i, _)| self.0 & (1 << i) != 0)
+            .map(|(_, n)| *n)
     }
 }
 
 fn class_index(name: &str) -> Option<u8> {
-    VEHICLE_CLASSES.iter().position(|c| *c == name).map(|i| i as u8)
+    VEHICLE_CLASSES
+        .iter()
+        .position(|c| *c == name)
+        .map(|i| i as u8)
 }
 
 /// One SUMO vehicle class.
@@ -85,8 +125,17 @@ mod tests {
         assert!(p.allows(VehicleClass::TAXI) && !p.allows(VehicleClass::PASSENGER));
         let p = Permissions::from_attributes(None, Some("pedestrian taxi")).unwrap();
         assert!(!p.allows(VehicleClass::TAXI) && p.allows(VehicleClass::PASSENGER));
-        assert_eq!(Permissions::from_attributes(None, None).unwrap(), Permissions::ALL);
+        assert_eq!(
+            Permissions::from_attributes(None, None).unwrap(),
+            Permissions::ALL
+        );
         assert!(Permissions::from_attributes(Some("hovercraft"), None).is_err());
-        assert_eq!(Permissions::from_attributes(Some("bus"), None).unwrap().classes().collect::<Vec<_>>(), ["bus"]);
+        assert_eq!(
+            Permissions::from_attributes(Some("bus"), None)
+                .unwrap()
+                .classes()
+                .collect::<Vec<_>>(),
+            ["bus"]
+        );
     }
 }

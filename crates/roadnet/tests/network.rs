@@ -6,7 +6,12 @@ use star_roadnet::*;
 use std::collections::HashMap;
 
 fn load_grid(via: bool) -> RoadNetwork {
-    RoadNetwork::from_xml("grid.net.xml", &common::grid_net(3, 4, via), VehicleClass::TAXI).expect("grid loads")
+    RoadNetwork::from_xml(
+        "grid.net.xml",
+        &common::grid_net(3, 4, via),
+        VehicleClass::TAXI,
+    )
+    .expect("grid loads")
 }
 
 /// Independent shortest times: petgraph's Dijkstra over an explicitly built line graph where
@@ -42,8 +47,14 @@ fn shortest_times_match_an_independent_dijkstra() {
         let table = TravelTimeTable::build(&net, net.free_flow()).unwrap();
         for a in 0..net.edges().len() {
             for b in 0..net.edges().len() {
-                let got = table.edge_to_edge_s(EdgeIdx(a as u32), EdgeIdx(b as u32)).map_or(f64::INFINITY, f64::from);
-                assert!((got - expected[a][b]).abs() < 1e-3, "via={via} {a}->{b}: {got} vs {}", expected[a][b]);
+                let got = table
+                    .edge_to_edge_s(EdgeIdx(a as u32), EdgeIdx(b as u32))
+                    .map_or(f64::INFINITY, f64::from);
+                assert!(
+                    (got - expected[a][b]).abs() < 1e-3,
+                    "via={via} {a}->{b}: {got} vs {}",
+                    expected[a][b]
+                );
             }
         }
     }
@@ -53,15 +64,20 @@ fn shortest_times_match_an_independent_dijkstra() {
 fn reversed_paths_take_the_same_time_on_a_symmetric_network() {
     let net = load_grid(false);
     let table = TravelTimeTable::build(&net, net.free_flow()).unwrap();
-    let reverse: HashMap<EdgeIdx, EdgeIdx> = net
-        .edges()
-        .iter()
-        .enumerate()
-        .map(|(i, e)| {
-            let twin = net.edges().iter().position(|t| t.from_junction == e.to_junction && t.to_junction == e.from_junction);
-            (EdgeIdx(i as u32), EdgeIdx(twin.expect("every street is two-way") as u32))
-        })
-        .collect();
+    let reverse: HashMap<EdgeIdx, EdgeIdx> =
+        net.edges()
+            .iter()
+            .enumerate()
+            .map(|(i, e)| {
+                let twin = net.edges().iter().position(|t| {
+                    t.from_junction == e.to_junction && t.to_junction == e.from_junction
+                });
+                (
+                    EdgeIdx(i as u32),
+                    EdgeIdx(twin.expect("every street is two-way") as u32),
+                )
+            })
+            .collect();
     for a in 0..net.edges().len() as u32 {
         for b in 0..net.edges().len() as u32 {
             let (a, b) = (EdgeIdx(a), EdgeIdx(b));
@@ -71,7 +87,10 @@ fn reversed_paths_take_the_same_time_on_a_symmetric_network() {
             // end of a → start of b  mirrors  end of rev(b) → start of rev(a).
             let forward = table.edge_to_edge_s(a, b).unwrap();
             let backward = table.edge_to_edge_s(reverse[&b], reverse[&a]).unwrap();
-            assert!((forward - backward).abs() < 1e-3, "{a:?}->{b:?}: {forward} vs {backward}");
+            assert!(
+                (forward - backward).abs() < 1e-3,
+                "{a:?}->{b:?}: {forward} vs {backward}"
+            );
         }
     }
 }
@@ -83,11 +102,18 @@ fn route_follows_arcs_and_agrees_with_the_table() {
     let table = TravelTimeTable::build(&net, weights.clone()).unwrap();
     for (a, b) in [(0u32, 5u32), (3, 17), (10, 10), (21, 2)] {
         let (a, b) = (EdgeIdx(a), EdgeIdx(b));
-        let route = net.route(&weights, a, b).expect("grid is strongly connected");
+        let route = net
+            .route(&weights, a, b)
+            .expect("grid is strongly connected");
         assert_eq!(route.edges.first(), Some(&a));
         assert_eq!(route.edges.last(), Some(&b));
         for w in route.edges.windows(2) {
-            assert!(net.arcs(w[0]).iter().any(|arc| arc.to == w[1]), "{:?} does not lead to {:?}", w[0], w[1]);
+            assert!(
+                net.arcs(w[0]).iter().any(|arc| arc.to == w[1]),
+                "{:?} does not lead to {:?}",
+                w[0],
+                w[1]
+            );
         }
         assert!((route.time_s - f64::from(table.edge_to_edge_s(a, b).unwrap())).abs() < 1e-3);
         assert!((route.co2_g - f64::from(table.edge_to_edge_co2_g(a, b).unwrap())).abs() < 1e-2);
@@ -116,10 +142,14 @@ fn position_travel_time_adds_partial_edges() {
     let edge = net.edge(e);
     let t = edge.free_flow_time_s();
     // Ahead on the same edge: just the stretch between.
-    let ahead = net.travel_time(&table, (e, 0.0), (e, edge.length_m / 2.0)).unwrap();
+    let ahead = net
+        .travel_time(&table, (e, 0.0), (e, edge.length_m / 2.0))
+        .unwrap();
     assert!((ahead - t / 2.0).abs() < 1e-6);
     // Behind on the same edge: around the shortest loop.
-    let behind = net.travel_time(&table, (e, edge.length_m / 2.0), (e, 0.0)).unwrap();
+    let behind = net
+        .travel_time(&table, (e, edge.length_m / 2.0), (e, 0.0))
+        .unwrap();
     let loop_time = f64::from(table.edge_to_edge_s(e, e).unwrap());
     assert!((behind - (t / 2.0 + loop_time)).abs() < 1e-3);
 }
@@ -128,26 +158,45 @@ fn position_travel_time_adds_partial_edges() {
 fn malformed_networks_name_file_line_and_element() {
     let good = common::grid_net(2, 2, false);
     let bad_length = good.replacen("length=\"", "length=\"x", 1);
-    let err = RoadNetwork::from_xml("bad.net.xml", &bad_length, VehicleClass::TAXI).unwrap_err().to_string();
-    assert!(err.starts_with("bad.net.xml:5: <lane id=\"E0_0\">"), "{err}");
+    let err = RoadNetwork::from_xml("bad.net.xml", &bad_length, VehicleClass::TAXI)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.starts_with("bad.net.xml:5: <lane id=\"E0_0\">"),
+        "{err}"
+    );
     assert!(err.contains("'length'"), "{err}");
 
     let missing_from = good.replacen("from=\"J0_0\" ", "", 1);
-    let err = RoadNetwork::from_xml("bad.net.xml", &missing_from, VehicleClass::TAXI).unwrap_err().to_string();
-    assert!(err.contains("<edge id=\"E0\">") && err.contains("missing attribute 'from'"), "{err}");
+    let err = RoadNetwork::from_xml("bad.net.xml", &missing_from, VehicleClass::TAXI)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("<edge id=\"E0\">") && err.contains("missing attribute 'from'"),
+        "{err}"
+    );
 
     let unknown_edge = good.replacen("<connection from=\"E0\"", "<connection from=\"nowhere\"", 1);
-    let err = RoadNetwork::from_xml("bad.net.xml", &unknown_edge, VehicleClass::TAXI).unwrap_err().to_string();
-    assert!(err.contains("<connection>") && err.contains("unknown 'from' edge 'nowhere'"), "{err}");
+    let err = RoadNetwork::from_xml("bad.net.xml", &unknown_edge, VehicleClass::TAXI)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("<connection>") && err.contains("unknown 'from' edge 'nowhere'"),
+        "{err}"
+    );
 
     let broken_xml = good.replacen("</edge>", "</edgy>", 1);
     let err = RoadNetwork::from_xml("bad.net.xml", &broken_xml, VehicleClass::TAXI).unwrap_err();
     assert!(matches!(err, NetworkError::Xml { line: 6, .. }), "{err}");
 
-    let err = RoadNetwork::from_xml("routes.xml", "<routes/>", VehicleClass::TAXI).unwrap_err().to_string();
+    let err = RoadNetwork::from_xml("routes.xml", "<routes/>", VehicleClass::TAXI)
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("no <net> element"), "{err}");
 
-    let err = RoadNetwork::load("/nonexistent/x.net.xml").unwrap_err().to_string();
+    let err = RoadNetwork::load("/nonexistent/x.net.xml")
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("/nonexistent/x.net.xml"), "{err}");
 }
 
@@ -159,8 +208,15 @@ fn nearest_edge_finds_the_edge_under_a_point() {
         let (found, offset) = net.nearest_edge(mid).unwrap();
         // Both directions of a street share its geometry here, so either may come back.
         let f = net.edge(found);
-        assert!(found.index() == i || (f.from_junction == edge.to_junction && f.to_junction == edge.from_junction));
-        assert!((offset - f.length_m / 2.0).abs() < 1e-6, "{offset} vs {}", f.length_m / 2.0);
+        assert!(
+            found.index() == i
+                || (f.from_junction == edge.to_junction && f.to_junction == edge.from_junction)
+        );
+        assert!(
+            (offset - f.length_m / 2.0).abs() < 1e-6,
+            "{offset} vs {}",
+            f.length_m / 2.0
+        );
     }
 }
 
@@ -175,14 +231,20 @@ fn regions_partition_the_grid_deterministically() {
         assert_eq!(a.members(r), b.members(r));
         assert_eq!(a.of_edge(a.representative_edge(r)), Some(r));
     }
-    assert_eq!(a.iter().map(|r| a.members(r).len()).sum::<usize>(), net.edges().len());
+    assert_eq!(
+        a.iter().map(|r| a.members(r).len()).sum::<usize>(),
+        net.edges().len()
+    );
     assert!(Regions::kmeans(&net, 0, 7).is_err());
     assert!(Regions::kmeans(&net, 10_000, 7).is_err());
 }
 
 fn check_real_network(net: &std::sync::Arc<RoadNetwork>, orig_boundary: [f64; 4]) {
     let summary = net.summary();
-    assert!(summary.main_component_edges > summary.routable_edges / 2, "{summary}");
+    assert!(
+        summary.main_component_edges > summary.routable_edges / 2,
+        "{summary}"
+    );
     let regions = Regions::kmeans(net, Regions::DEFAULT_COUNT, 42).unwrap();
     assert_eq!(regions.count(), 13);
     for r in regions.iter() {
@@ -192,22 +254,35 @@ fn check_real_network(net: &std::sync::Arc<RoadNetwork>, orig_boundary: [f64; 4]
     let [lon0, lat0, lon1, lat1] = orig_boundary;
     for j in net.junctions().iter().step_by(50) {
         let ll = net.to_lon_lat(j.position).unwrap();
-        assert!((lon0 - 1e-3..=lon1 + 1e-3).contains(&ll.lon) && (lat0 - 1e-3..=lat1 + 1e-3).contains(&ll.lat), "{ll:?}");
+        assert!(
+            (lon0 - 1e-3..=lon1 + 1e-3).contains(&ll.lon)
+                && (lat0 - 1e-3..=lat1 + 1e-3).contains(&ll.lat),
+            "{ll:?}"
+        );
         let back = net.from_lon_lat(ll).unwrap();
         assert!((back.x - j.position.x).abs() < 0.01 && (back.y - j.position.y).abs() < 0.01);
     }
     // Main-component edges reach each other.
     let lazy = LazyTravelTimes::new(std::sync::Arc::clone(net), net.free_flow());
-    let main: Vec<EdgeIdx> =
-        (0..net.edges().len() as u32).map(EdgeIdx).filter(|e| net.edge(*e).in_main_component).collect();
-    for w in main.chunks(main.len() / 20).map(|c| c[0]).collect::<Vec<_>>().windows(2) {
+    let main: Vec<EdgeIdx> = (0..net.edges().len() as u32)
+        .map(EdgeIdx)
+        .filter(|e| net.edge(*e).in_main_component)
+        .collect();
+    for w in main
+        .chunks(main.len() / 20)
+        .map(|c| c[0])
+        .collect::<Vec<_>>()
+        .windows(2)
+    {
         assert!(lazy.edge_to_edge_s(w[0], w[1]).is_some());
     }
 }
 
 #[test]
 fn loads_lower_manhattan() {
-    let Some(path) = common::lower_manhattan() else { return };
+    let Some(path) = common::lower_manhattan() else {
+        return;
+    };
     let net = std::sync::Arc::new(RoadNetwork::load(&path).unwrap());
     assert_eq!(net.edges().len(), 5299);
     check_real_network(&net, [-74.021132, 40.681790, -73.954072, 40.750307]);

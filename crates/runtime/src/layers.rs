@@ -45,7 +45,10 @@ impl DeadlineLayer {
 impl<S> Layer<S> for DeadlineLayer {
     type Service = Deadline<S>;
     fn layer(&self, inner: S) -> Self::Service {
-        Deadline { inner, default: self.default }
+        Deadline {
+            inner,
+            default: self.default,
+        }
     }
 }
 
@@ -70,13 +73,20 @@ where
     }
 
     fn call(&mut self, req: http::Request<B>) -> Self::Future {
-        let client = req.headers().get("grpc-timeout").and_then(|v| v.to_str().ok()).and_then(parse_grpc_timeout);
+        let client = req
+            .headers()
+            .get("grpc-timeout")
+            .and_then(|v| v.to_str().ok())
+            .and_then(parse_grpc_timeout);
         let limit = client.map_or(self.default, |c| c.min(self.default));
         let fut = self.inner.call(req);
         Box::pin(async move {
             match tokio::time::timeout(limit, fut).await {
                 Ok(result) => result.map_err(Into::into),
-                Err(_) => Ok(tonic::Status::deadline_exceeded(format!("deadline of {limit:?} exceeded")).into_http()),
+                Err(_) => Ok(tonic::Status::deadline_exceeded(format!(
+                    "deadline of {limit:?} exceeded"
+                ))
+                .into_http()),
             }
         })
     }
@@ -123,7 +133,10 @@ where
                     let e: BoxError = e.into();
                     if e.is::<tower::load_shed::error::Overloaded>() {
                         tracing::warn!("request shed: concurrency limit reached");
-                        Ok(tonic::Status::resource_exhausted("server overloaded; retry with backoff").into_http())
+                        Ok(tonic::Status::resource_exhausted(
+                            "server overloaded; retry with backoff",
+                        )
+                        .into_http())
                     } else {
                         tracing::error!(error = %e, "request failed inside the server stack");
                         Ok(tonic::Status::internal("internal error").into_http())
@@ -161,7 +174,9 @@ impl Injector for MetadataInjector<'_> {
 /// Adds the current span's W3C `traceparent` to an outgoing call's metadata.
 pub fn inject_trace_context(metadata: &mut tonic::metadata::MetadataMap) {
     let cx = tracing::Span::current().context();
-    opentelemetry::global::get_text_map_propagator(|p| p.inject_context(&cx, &mut MetadataInjector(metadata)));
+    opentelemetry::global::get_text_map_propagator(|p| {
+        p.inject_context(&cx, &mut MetadataInjector(metadata))
+    });
 }
 
 /// One span per RPC, parented on the caller's `traceparent`, and one structured event with
@@ -197,7 +212,9 @@ where
 
     fn call(&mut self, req: http::Request<B>) -> Self::Future {
         let method = req.uri().path().to_owned();
-        let parent = opentelemetry::global::get_text_map_propagator(|p| p.extract(&HeaderExtractor(req.headers())));
+        let parent = opentelemetry::global::get_text_map_propagator(|p| {
+            p.extract(&HeaderExtractor(req.headers()))
+        });
         let span = tracing::info_span!("rpc", rpc.method = %method, otel.kind = "server");
         let _ = span.set_parent(parent);
         let started = Instant::now();
@@ -208,7 +225,12 @@ where
                 // Errors answered before any message carry grpc-status in the headers; a
                 // successful unary reply carries it in the trailers, i.e. OK.
                 let status = match &result {
-                    Ok(r) => r.headers().get("grpc-status").and_then(|v| v.to_str().ok()).unwrap_or("0").to_owned(),
+                    Ok(r) => r
+                        .headers()
+                        .get("grpc-status")
+                        .and_then(|v| v.to_str().ok())
+                        .unwrap_or("0")
+                        .to_owned(),
                     Err(_) => "transport".to_owned(),
                 };
                 tracing::debug!(
@@ -230,11 +252,18 @@ mod tests {
     use tower::ServiceExt as _;
 
     fn grpc_status(response: &HttpResponse) -> Option<&str> {
-        response.headers().get("grpc-status").and_then(|v| v.to_str().ok())
+        response
+            .headers()
+            .get("grpc-status")
+            .and_then(|v| v.to_str().ok())
     }
 
     /// A handler that never answers, behind the deadline layer.
-    fn never_answers(default: Duration) -> Deadline<impl Service<http::Request<()>, Response = HttpResponse, Error = BoxError, Future = impl Send>> {
+    fn never_answers(
+        default: Duration,
+    ) -> Deadline<
+        impl Service<http::Request<()>, Response = HttpResponse, Error = BoxError, Future = impl Send>,
+    > {
         DeadlineLayer::new(default).layer(tower::service_fn(|_req: http::Request<()>| async {
             std::future::pending::<Result<HttpResponse, BoxError>>().await
         }))
@@ -242,18 +271,30 @@ mod tests {
 
     #[tokio::test(start_paused = true)]
     async fn callers_deadline_wins_when_earlier() {
-        let request = http::Request::builder().header("grpc-timeout", "50m").body(()).unwrap();
+        let request = http::Request::builder()
+            .header("grpc-timeout", "50m")
+            .body(())
+            .unwrap();
         let started = tokio::time::Instant::now();
-        let response = never_answers(Duration::from_secs(5)).oneshot(request).await.unwrap();
+        let response = never_answers(Duration::from_secs(5))
+            .oneshot(request)
+            .await
+            .unwrap();
         assert_eq!(grpc_status(&response), Some("4"), "DEADLINE_EXCEEDED");
         assert_eq!(started.elapsed(), Duration::from_millis(50));
     }
 
     #[tokio::test(start_paused = true)]
     async fn server_default_caps_a_later_caller_deadline() {
-        let request = http::Request::builder().header("grpc-timeout", "1H").body(()).unwrap();
+        let request = http::Request::builder()
+            .header("grpc-timeout", "1H")
+            .body(())
+            .unwrap();
         let started = tokio::time::Instant::now();
-        let response = never_answers(Duration::from_secs(5)).oneshot(request).await.unwrap();
+        let response = never_answers(Duration::from_secs(5))
+            .oneshot(request)
+            .await
+            .unwrap();
         assert_eq!(grpc_status(&response), Some("4"));
         assert_eq!(started.elapsed(), Duration::from_secs(5));
     }
@@ -263,10 +304,20 @@ mod tests {
         let failing = tower::service_fn(|_req: http::Request<()>| async {
             Err::<HttpResponse, BoxError>(Box::new(tower::load_shed::error::Overloaded::new()))
         });
-        let response = GrpcErrorLayer.layer(failing).oneshot(http::Request::new(())).await.unwrap();
+        let response = GrpcErrorLayer
+            .layer(failing)
+            .oneshot(http::Request::new(()))
+            .await
+            .unwrap();
         assert_eq!(grpc_status(&response), Some("8"), "RESOURCE_EXHAUSTED");
-        let failing = tower::service_fn(|_req: http::Request<()>| async { Err::<HttpResponse, BoxError>("boom".into()) });
-        let response = GrpcErrorLayer.layer(failing).oneshot(http::Request::new(())).await.unwrap();
+        let failing = tower::service_fn(|_req: http::Request<()>| async {
+            Err::<HttpResponse, BoxError>("boom".into())
+        });
+        let response = GrpcErrorLayer
+            .layer(failing)
+            .oneshot(http::Request::new(()))
+            .await
+            .unwrap();
         assert_eq!(grpc_status(&response), Some("13"), "INTERNAL");
     }
 

@@ -10,7 +10,10 @@ mod telemetry;
 
 pub use layers::{DeadlineLayer, GrpcErrorLayer, RpcTraceLayer, inject_trace_context};
 pub use reload::{reload_on_hangup, watch_and_reload};
-pub use server::{GrpcServer, LoopbackServer, ServerSettings, TestServer, spawn_loopback_server, spawn_test_server};
+pub use server::{
+    GrpcServer, LoopbackServer, ServerSettings, TestServer, spawn_loopback_server,
+    spawn_test_server,
+};
 pub use shutdown::shutdown_signal;
 pub use telemetry::{LogFormat, TelemetryGuard, TelemetrySettings, init_telemetry};
 

@@ -36,9 +36,15 @@ where
         seen = now;
         let load = Arc::clone(&load);
         match tokio::task::spawn_blocking(move || load()).await {
-            Ok(Ok(version)) => tracing::info!(file = %file.display(), %version, "checkpoint reloaded"),
-            Ok(Err(error)) => tracing::warn!(file = %file.display(), %error, "checkpoint not reloaded; keeping the current one"),
-            Err(e) => tracing::warn!(file = %file.display(), error = %e, "checkpoint reload panicked; keeping the current one"),
+            Ok(Ok(version)) => {
+                tracing::info!(file = %file.display(), %version, "checkpoint reloaded")
+            }
+            Ok(Err(error)) => {
+                tracing::warn!(file = %file.display(), %error, "checkpoint not reloaded; keeping the current one")
+            }
+            Err(e) => {
+                tracing::warn!(file = %file.display(), error = %e, "checkpoint reload panicked; keeping the current one")
+            }
         }
     }
 }

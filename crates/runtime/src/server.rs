@@ -44,8 +44,14 @@ impl Default for ServerSettings {
 
 impl ServerSettings {
     pub fn validate(&self) -> anyhow::Result<()> {
-        anyhow::ensure!(self.request_timeout_ms > 0, "--request-timeout-ms must be > 0");
-        anyhow::ensure!(self.max_concurrent_requests > 0, "--max-concurrent-requests must be > 0");
+        anyhow::ensure!(
+            self.request_timeout_ms > 0,
+            "--request-timeout-ms must be > 0"
+        );
+        anyhow::ensure!(
+            self.max_concurrent_requests > 0,
+            "--max-concurrent-requests must be > 0"
+        );
         Ok(())
     }
 }
@@ -61,12 +67,16 @@ pub struct GrpcServer {
 impl GrpcServer {
     pub async fn bind(addr: SocketAddr, settings: ServerSettings) -> anyhow::Result<Self> {
         settings.validate()?;
-        let listener = TcpListener::bind(addr).await.with_context(|| format!("failed to bind {addr}"))?;
+        let listener = TcpListener::bind(addr)
+            .await
+            .with_context(|| format!("failed to bind {addr}"))?;
         Ok(Self { listener, settings })
     }
 
     pub fn local_addr(&self) -> SocketAddr {
-        self.listener.local_addr().expect("a bound listener has an address")
+        self.listener
+            .local_addr()
+            .expect("a bound listener has an address")
     }
 
     /// Serves `routes` plus health and reflection until `shutdown` resolves, then reports
@@ -90,8 +100,12 @@ impl GrpcServer {
             .layer(RpcTraceLayer)
             .layer(GrpcErrorLayer)
             .layer(LoadShedLayer::new())
-            .layer(GlobalConcurrencyLimitLayer::new(self.settings.max_concurrent_requests))
-            .layer(DeadlineLayer::new(Duration::from_millis(self.settings.request_timeout_ms)));
+            .layer(GlobalConcurrencyLimitLayer::new(
+                self.settings.max_concurrent_requests,
+            ))
+            .layer(DeadlineLayer::new(Duration::from_millis(
+                self.settings.request_timeout_ms,
+            )));
 
         let addr = self.local_addr();
         let (draining_tx, draining_rx) = oneshot::channel::<()>();
@@ -154,7 +168,9 @@ impl LoopbackServer {
     }
 
     pub async fn channel(&self) -> anyhow::Result<tonic::transport::Channel> {
-        Ok(tonic::transport::Endpoint::from_shared(self.url())?.connect().await?)
+        Ok(tonic::transport::Endpoint::from_shared(self.url())?
+            .connect()
+            .await?)
     }
 
     /// Graceful stop, as on SIGTERM; returns the server's result.
@@ -181,7 +197,11 @@ impl Drop for LoopbackServer {
 pub type TestServer = LoopbackServer;
 
 /// Binds `127.0.0.1:0` and serves `routes` in a background task.
-pub async fn spawn_test_server(routes: Routes, service_names: &[&str], settings: ServerSettings) -> anyhow::Result<TestServer> {
+pub async fn spawn_test_server(
+    routes: Routes,
+    service_names: &[&str],
+    settings: ServerSettings,
+) -> anyhow::Result<TestServer> {
     spawn_loopback_server(routes, service_names, settings).await
 }
 
@@ -203,5 +223,9 @@ pub async fn spawn_loopback_server(
             })
             .await
     });
-    Ok(LoopbackServer { addr, shutdown: Some(tx), handle: Some(handle) })
+    Ok(LoopbackServer {
+        addr,
+        shutdown: Some(tx),
+        handle: Some(handle),
+    })
 }

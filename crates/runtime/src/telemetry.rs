@@ -45,11 +45,21 @@ impl Drop for TelemetryGuard {
 
 /// Installs the global subscriber. `service_name` labels exported spans; `default_filter`
 /// applies when `RUST_LOG` is not set (`info` for services, quieter for interactive tools).
-pub fn init_telemetry(settings: &TelemetrySettings, service_name: &str, default_filter: &str) -> anyhow::Result<TelemetryGuard> {
-    let filter = EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new(default_filter));
+pub fn init_telemetry(
+    settings: &TelemetrySettings,
+    service_name: &str,
+    default_filter: &str,
+) -> anyhow::Result<TelemetryGuard> {
+    let filter =
+        EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new(default_filter));
     let fmt = match settings.log_format {
-        LogFormat::Text => tracing_subscriber::fmt::layer().with_writer(std::io::stderr).boxed(),
-        LogFormat::Json => tracing_subscriber::fmt::layer().json().with_writer(std::io::stderr).boxed(),
+        LogFormat::Text => tracing_subscriber::fmt::layer()
+            .with_writer(std::io::stderr)
+            .boxed(),
+        LogFormat::Json => tracing_subscriber::fmt::layer()
+            .json()
+            .with_writer(std::io::stderr)
+            .boxed(),
     };
     // W3C traceparent in gRPC metadata, whether or not spans are exported.
     opentelemetry::global::set_text_map_propagator(TraceContextPropagator::new());
@@ -62,11 +72,18 @@ pub fn init_telemetry(settings: &TelemetrySettings, service_name: &str, default_
                 .context("failed to build the OTLP span exporter")?;
             let provider = SdkTracerProvider::builder()
                 .with_batch_exporter(exporter)
-                .with_resource(opentelemetry_sdk::Resource::builder().with_service_name(service_name.to_owned()).build())
+                .with_resource(
+                    opentelemetry_sdk::Resource::builder()
+                        .with_service_name(service_name.to_owned())
+                        .build(),
+                )
                 .build();
             let tracer = provider.tracer(service_name.to_owned());
             opentelemetry::global::set_tracer_provider(provider.clone());
-            (Some(tracing_opentelemetry::layer().with_tracer(tracer)), Some(provider))
+            (
+                Some(tracing_opentelemetry::layer().with_tracer(tracer)),
+                Some(provider),
+            )
         }
         None => (None, None),
     };

@@ -32,9 +32,15 @@ impl StoreError {
     /// refers to for a missing parent.
     fn from_sqlx(e: sqlx::Error, run: &RunId, what: impl FnOnce() -> String) -> Self {
         match &e {
-            sqlx::Error::Database(db) if db.is_unique_violation() => Self::AlreadyExists { what: what() },
-            sqlx::Error::Database(db) if db.is_foreign_key_violation() => Self::UnknownRun(run.to_string()),
-            sqlx::Error::PoolTimedOut | sqlx::Error::Io(_) | sqlx::Error::PoolClosed => Self::Unavailable(e.to_string()),
+            sqlx::Error::Database(db) if db.is_unique_violation() => {
+                Self::AlreadyExists { what: what() }
+            }
+            sqlx::Error::Database(db) if db.is_foreign_key_violation() => {
+                Self::UnknownRun(run.to_string())
+            }
+            sqlx::Error::PoolTimedOut | sqlx::Error::Io(_) | sqlx::Error::PoolClosed => {
+                Self::Unavailable(e.to_string())
+            }
             _ => Self::Database(e),
         }
     }
@@ -70,13 +76,18 @@ fn parse<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, StoreError> {
 impl Store {
     /// Connects and applies the migrations. `postgres://…` or `sqlite://FILE` (created if absent).
     pub async fn connect(url: &str) -> Result<Self, StoreError> {
-        let bad = |message: String| StoreError::BadUrl { url: url.to_owned(), message };
+        let bad = |message: String| StoreError::BadUrl {
+            url: url.to_owned(),
+            message,
+        };
         let store = if url.starts_with("postgres://") || url.starts_with("postgresql://") {
             let options = PgConnectOptions::from_str(url).map_err(|e| bad(e.to_string()))?;
             Self::postgres(options).await?
         } else if url.starts_with("sqlite:") {
-            let options =
-                SqliteConnectOptions::from_str(url).map_err(|e| bad(e.to_string()))?.create_if_missing(true).foreign_keys(true);
+            let options = SqliteConnectOptions::from_str(url)
+                .map_err(|e| bad(e.to_string()))?
+                .create_if_missing(true)
+                .foreign_keys(true);
             let pool = SqlitePoolOptions::new()
                 .acquire_timeout(CONNECT_TIMEOUT)
                 .connect_with(options)
@@ -113,7 +124,8 @@ impl Store {
 
     pub async fn create_run(&self, info: &RunInfo) -> Result<(), StoreError> {
         let what = || format!("run '{}'", info.run);
-        let seed = i64::try_from(info.seed).map_err(|_| StoreError::Corrupt("seed above i64::MAX".into()))?;
+        let seed = i64::try_from(info.seed)
+            .map_err(|_| StoreError::Corrupt("seed above i64::MAX".into()))?;
         let parameters = info.parameters.to_string();
         macro_rules! insert {
             ($pool:expr, $sql:expr) => {
@@ -134,14 +146,18 @@ impl Store {
                 "INSERT INTO runs (run_id, scenario, policy, seed, parameters) VALUES ($1, $2, $3, $4, $5::jsonb)"
             ),
             Self::Sqlite(pool) => {
-                insert!(pool, "INSERT INTO runs (run_id, scenario, policy, seed, parameters) VALUES (?, ?, ?, ?, ?)")
+                insert!(
+                    pool,
+                    "INSERT INTO runs (run_id, scenario, policy, seed, parameters) VALUES (?, ?, ?, ?, ?)"
+                )
             }
         };
         result.map_err(|e| StoreError::from_sqlx(e, &info.run, what))
     }
 
     pub async fn log_transition(&self, t: &Transition) -> Result<(), StoreError> {
-        let step = i64::try_from(t.step).map_err(|_| StoreError::Corrupt("step above i64::MAX".into()))?;
+        let step =
+            i64::try_from(t.step).map_err(|_| StoreError::Corrupt("step above i64::MAX".into()))?;
         let (state, actions, next) = (json(&t.state), json(&t.actions), json(&t.next_state));
         let vehicle_rewards = json(&t.vehicle_rewards);
         macro_rules! insert {
@@ -173,24 +189,50 @@ impl Store {
                  VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"
             ),
         };
-        result.map_err(|e| StoreError::from_sqlx(e, &t.run, || format!("transition of run '{}' step {}", t.run, t.step)))
+        result.map_err(|e| {
+            StoreError::from_sqlx(e, &t.run, || {
+                format!("transition of run '{}' step {}", t.run, t.step)
+            })
+        })
     }
 
-    pub async fn log_region_volumes(&self, run: &RunId, v: &RegionVolumes) -> Result<(), StoreError> {
-        let step = i64::try_from(v.step).map_err(|_| StoreError::Corrupt("step above i64::MAX".into()))?;
+    pub async fn log_region_volumes(
+        &self,
+        run: &RunId,
+        v: &RegionVolumes,
+    ) -> Result<(), StoreError> {
+        let step =
+            i64::try_from(v.step).map_err(|_| StoreError::Corrupt("step above i64::MAX".into()))?;
         let volumes = json(&v.volumes);
         macro_rules! insert {
             ($pool:expr, $sql:expr) => {
-                sqlx::query($sql).bind(run.as_str()).bind(step).bind(v.time_s).bind(volumes).execute($pool).await.map(drop)
+                sqlx::query($sql)
+                    .bind(run.as_str())
+                    .bind(step)
+                    .bind(v.time_s)
+                    .bind(volumes)
+                    .execute($pool)
+                    .await
+                    .map(drop)
             };
         }
         let result = match self {
             Self::Postgres(pool) => {
-                insert!(pool, "INSERT INTO region_volumes (run_id, step, time_s, volumes) VALUES ($1, $2, $3, $4::jsonb)")
+                insert!(
+                    pool,
+                    "INSERT INTO region_volumes (run_id, step, time_s, volumes) VALUES ($1, $2, $3, $4::jsonb)"
+                )
             }
-            Self::Sqlite(pool) => insert!(pool, "INSERT INTO region_volumes (run_id, step, time_s, volumes) VALUES (?, ?, ?, ?)"),
+            Self::Sqlite(pool) => insert!(
+                pool,
+                "INSERT INTO region_volumes (run_id, step, time_s, volumes) VALUES (?, ?, ?, ?)"
+            ),
         };
-        result.map_err(|e| StoreError::from_sqlx(e, run, || format!("region volumes of run '{run}' step {}", v.step)))
+        result.map_err(|e| {
+            StoreError::from_sqlx(e, run, || {
+                format!("region volumes of run '{run}' step {}", v.step)
+            })
+        })
     }
 
     /// A run's transitions in step order (the trainer samples its replay from these).
@@ -221,17 +263,23 @@ impl Store {
                 .collect(),
         };
         rows.into_iter()
-            .map(|(step, state, actions, total, idle, service_rate, next, vehicle_rewards)| {
-                Ok(Transition {
-                    run: run.clone(),
-                    step: step as u64,
-                    state: parse(&state)?,
-                    actions: parse(&actions)?,
-                    reward: star_domain::Reward { total, idle, service_rate },
-                    vehicle_rewards: parse(&vehicle_rewards)?,
-                    next_state: parse(&next)?,
-                })
-            })
+            .map(
+                |(step, state, actions, total, idle, service_rate, next, vehicle_rewards)| {
+                    Ok(Transition {
+                        run: run.clone(),
+                        step: step as u64,
+                        state: parse(&state)?,
+                        actions: parse(&actions)?,
+                        reward: star_domain::Reward {
+                            total,
+                            idle,
+                            service_rate,
+                        },
+                        vehicle_rewards: parse(&vehicle_rewards)?,
+                        next_state: parse(&next)?,
+                    })
+                },
+            )
             .collect()
     }
 
@@ -261,21 +309,41 @@ impl Store {
             }
         };
         rows.into_iter()
-            .map(|(step, time_s, volumes)| Ok(RegionVolumes { step: step as u64, time_s, volumes: parse(&volumes)? }))
+            .map(|(step, time_s, volumes)| {
+                Ok(RegionVolumes {
+                    step: step as u64,
+                    time_s,
+                    volumes: parse(&volumes)?,
+                })
+            })
             .collect()
     }
 
     /// Ids of the runs of `scenario`, oldest first (what the trainer reads as days).
     pub async fn runs_of_scenario(&self, scenario: &str) -> Result<Vec<RunId>, StoreError> {
-        let map = |e: sqlx::Error| StoreError::from_sqlx(e, &RunId(String::new()), || "read".into());
+        let map =
+            |e: sqlx::Error| StoreError::from_sqlx(e, &RunId(String::new()), || "read".into());
         macro_rules! ids {
             ($pool:expr, $sql:expr) => {
-                sqlx::query($sql).bind(scenario).fetch_all($pool).await.map_err(map)?.into_iter().map(|r| r.get(0)).collect()
+                sqlx::query($sql)
+                    .bind(scenario)
+                    .fetch_all($pool)
+                    .await
+                    .map_err(map)?
+                    .into_iter()
+                    .map(|r| r.get(0))
+                    .collect()
             };
         }
         let ids: Vec<String> = match self {
-            Self::Postgres(pool) => ids!(pool, "SELECT run_id FROM runs WHERE scenario = $1 ORDER BY created_at, run_id"),
-            Self::Sqlite(pool) => ids!(pool, "SELECT run_id FROM runs WHERE scenario = ? ORDER BY created_at, run_id"),
+            Self::Postgres(pool) => ids!(
+                pool,
+                "SELECT run_id FROM runs WHERE scenario = $1 ORDER BY created_at, run_id"
+            ),
+            Self::Sqlite(pool) => ids!(
+                pool,
+                "SELECT run_id FROM runs WHERE scenario = ? ORDER BY created_at, run_id"
+            ),
         };
         Ok(ids.into_iter().map(RunId).collect())
     }

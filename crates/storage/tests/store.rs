@@ -18,15 +18,30 @@ fn run_info(id: &str) -> RunInfo {
 fn transition(run: &str, step: u64) -> d::Transition {
     let state = |x: f64| d::GlobalState {
         forecast: vec![x; 13],
-        observations: vec![d::Observation { vehicle: d::VehicleId("v1".into()), features: vec![x as f32, 1.0] }],
+        observations: vec![d::Observation {
+            vehicle: d::VehicleId("v1".into()),
+            features: vec![x as f32, 1.0],
+        }],
     };
     d::Transition {
         run: d::RunId(run.into()),
         step,
         state: state(step as f64),
-        actions: vec![d::AgentAction { vehicle: d::VehicleId("v1".into()), region: 4 }],
-        reward: d::Reward { total: -0.25, idle: -1.0, service_rate: 0.5 },
-        vehicle_rewards: vec![d::VehicleReward { vehicle: d::VehicleId("v1".into()), total: 0.5, idle: -0.5, pickups: step as u32 }],
+        actions: vec![d::AgentAction {
+            vehicle: d::VehicleId("v1".into()),
+            region: 4,
+        }],
+        reward: d::Reward {
+            total: -0.25,
+            idle: -1.0,
+            service_rate: 0.5,
+        },
+        vehicle_rewards: vec![d::VehicleReward {
+            vehicle: d::VehicleId("v1".into()),
+            total: 0.5,
+            idle: -0.5,
+            pickups: step as u32,
+        }],
         next_state: state(step as f64 + 1.0),
     }
 }
@@ -35,29 +50,87 @@ async fn behaves(store: &Store) {
     store.create_run(&run_info("a")).await.unwrap();
     store.create_run(&run_info("b")).await.unwrap();
     // Re-running with the same id never overwrites the earlier run.
-    assert!(matches!(store.create_run(&run_info("a")).await, Err(StoreError::AlreadyExists { .. })));
+    assert!(matches!(
+        store.create_run(&run_info("a")).await,
+        Err(StoreError::AlreadyExists { .. })
+    ));
     let runs = store.runs_of_scenario("grid-8x24").await.unwrap();
     assert_eq!(runs, vec![d::RunId("a".into()), d::RunId("b".into())]);
-    assert!(store.runs_of_scenario("elsewhere").await.unwrap().is_empty());
+    assert!(
+        store
+            .runs_of_scenario("elsewhere")
+            .await
+            .unwrap()
+            .is_empty()
+    );
 
     for step in 1..=3 {
         store.log_transition(&transition("a", step)).await.unwrap();
     }
     store.log_transition(&transition("b", 1)).await.unwrap();
-    let err = store.log_transition(&d::Transition { reward: d::Reward { total: 9.0, idle: 9.0, service_rate: 9.0 }, ..transition("a", 2) }).await;
-    assert!(matches!(err, Err(StoreError::AlreadyExists { .. })), "{err:?}");
-    assert!(matches!(store.log_transition(&transition("ghost", 1)).await, Err(StoreError::UnknownRun(r)) if r == "ghost"));
+    let err = store
+        .log_transition(&d::Transition {
+            reward: d::Reward {
+                total: 9.0,
+                idle: 9.0,
+                service_rate: 9.0,
+            },
+            ..transition("a", 2)
+        })
+        .await;
+    assert!(
+        matches!(err, Err(StoreError::AlreadyExists { .. })),
+        "{err:?}"
+    );
+    assert!(
+        matches!(store.log_transition(&transition("ghost", 1)).await, Err(StoreError::UnknownRun(r)) if r == "ghost")
+    );
 
     let a = store.transitions(&d::RunId("a".into())).await.unwrap();
-    assert_eq!(a, (1..=3).map(|s| transition("a", s)).collect::<Vec<_>>(), "read back exactly, first write kept");
-    assert_eq!(store.transitions(&d::RunId("b".into())).await.unwrap().len(), 1);
+    assert_eq!(
+        a,
+        (1..=3).map(|s| transition("a", s)).collect::<Vec<_>>(),
+        "read back exactly, first write kept"
+    );
+    assert_eq!(
+        store
+            .transitions(&d::RunId("b".into()))
+            .await
+            .unwrap()
+            .len(),
+        1
+    );
 
-    let volumes = |step| d::RegionVolumes { step, time_s: step as f64 * 90.0, volumes: vec![1.5, 0.0, 3.0] };
-    store.log_region_volumes(&d::RunId("a".into()), &volumes(2)).await.unwrap();
-    store.log_region_volumes(&d::RunId("a".into()), &volumes(1)).await.unwrap();
-    assert!(store.log_region_volumes(&d::RunId("a".into()), &volumes(1)).await.is_err());
-    assert_eq!(store.region_volumes(&d::RunId("a".into())).await.unwrap(), vec![volumes(1), volumes(2)]);
-    assert!(store.region_volumes(&d::RunId("b".into())).await.unwrap().is_empty());
+    let volumes = |step| d::RegionVolumes {
+        step,
+        time_s: step as f64 * 90.0,
+        volumes: vec![1.5, 0.0, 3.0],
+    };
+    store
+        .log_region_volumes(&d::RunId("a".into()), &volumes(2))
+        .await
+        .unwrap();
+    store
+        .log_region_volumes(&d::RunId("a".into()), &volumes(1))
+        .await
+        .unwrap();
+    assert!(
+        store
+            .log_region_volumes(&d::RunId("a".into()), &volumes(1))
+            .await
+            .is_err()
+    );
+    assert_eq!(
+        store.region_volumes(&d::RunId("a".into())).await.unwrap(),
+        vec![volumes(1), volumes(2)]
+    );
+    assert!(
+        store
+            .region_volumes(&d::RunId("b".into()))
+            .await
+            .unwrap()
+            .is_empty()
+    );
 }
 
 #[tokio::test]
@@ -67,24 +140,55 @@ async fn sqlite_file_store() {
     behaves(&Store::connect(&url).await.unwrap()).await;
     // Reopening the file keeps the rows and does not re-apply migrations destructively.
     let again = Store::connect(&url).await.unwrap();
-    assert_eq!(again.transitions(&d::RunId("a".into())).await.unwrap().len(), 3);
+    assert_eq!(
+        again
+            .transitions(&d::RunId("a".into()))
+            .await
+            .unwrap()
+            .len(),
+        3
+    );
 }
 
 #[tokio::test]
 async fn postgres_store() {
-    let url = std::env::var("DATABASE_URL").unwrap_or_else(|_| "postgres://postgres@127.0.0.1:5432/postgres".into());
-    let admin = sqlx::PgPool::connect(&url).await.expect("PostgreSQL must be running (scripts/bootstrap.sh services)");
-    let schema = format!("star_test_{}_{}", std::process::id(), std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).unwrap().as_nanos());
-    sqlx::query(&format!("CREATE SCHEMA {schema}")).execute(&admin).await.unwrap();
-    let options = PgConnectOptions::from_str(&url).unwrap().options([("search_path", schema.as_str())]);
+    let url = std::env::var("DATABASE_URL")
+        .unwrap_or_else(|_| "postgres://postgres@127.0.0.1:5432/postgres".into());
+    let admin = sqlx::PgPool::connect(&url)
+        .await
+        .expect("PostgreSQL must be running (scripts/bootstrap.sh services)");
+    let schema = format!(
+        "star_test_{}_{}",
+        std::process::id(),
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .unwrap()
+            .as_nanos()
+    );
+    sqlx::query(&format!("CREATE SCHEMA {schema}"))
+        .execute(&admin)
+        .await
+        .unwrap();
+    let options = PgConnectOptions::from_str(&url)
+        .unwrap()
+        .options([("search_path", schema.as_str())]);
     behaves(&Store::postgres(options).await.unwrap()).await;
-    sqlx::query(&format!("DROP SCHEMA {schema} CASCADE")).execute(&admin).await.unwrap();
+    sqlx::query(&format!("DROP SCHEMA {schema} CASCADE"))
+        .execute(&admin)
+        .await
+        .unwrap();
 }
 
 #[tokio::test]
 async fn bad_urls_and_absent_servers_are_clear_errors() {
     let err = Store::connect("mysql://x").await.unwrap_err();
-    assert!(err.to_string().contains("expected postgres://… or sqlite://FILE"), "{err}");
-    let err = Store::connect("postgres://nobody@127.0.0.1:1/db").await.unwrap_err();
+    assert!(
+        err.to_string()
+            .contains("expected postgres://… or sqlite://FILE"),
+        "{err}"
+    );
+    let err = Store::connect("postgres://nobody@127.0.0.1:1/db")
+        .await
+        .unwrap_err();
     assert!(matches!(err, StoreError::Unavailable(_)), "{err}");
 }

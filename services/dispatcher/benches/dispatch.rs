@@ -31,7 +31,11 @@ fn real_requests(path: &std::path::Path) -> Vec<(String, f64, String)> {
 fn peak_rss_mb() -> f64 {
     std::fs::read_to_string("/proc/self/status")
         .ok()
-        .and_then(|s| s.lines().find(|l| l.starts_with("VmHWM:")).and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok()))
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
+        })
         .map_or(f64::NAN, |kb| kb / 1024.0)
 }
 
@@ -40,9 +44,17 @@ fn reset_peak_rss() {
     let _ = std::fs::write("/proc/self/clear_refs", "5");
 }
 
-fn step(net: &RoadNetwork, pool: &[(String, f64, String)], fleet: usize, requests: usize, seed: u64, method: d::DispatchMethod) -> d::DispatchProblem {
+fn step(
+    net: &RoadNetwork,
+    pool: &[(String, f64, String)],
+    fleet: usize,
+    requests: usize,
+    seed: u64,
+    method: d::DispatchMethod,
+) -> d::DispatchProblem {
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
-    let main: Vec<&star_roadnet::Edge> = net.edges().iter().filter(|e| e.in_main_component).collect();
+    let main: Vec<&star_roadnet::Edge> =
+        net.edges().iter().filter(|e| e.in_main_component).collect();
     let now = 10_000.0;
     let at = |rng: &mut rand::rngs::StdRng| {
         let e = main[rng.random_range(0..main.len())];
@@ -65,13 +77,22 @@ fn step(net: &RoadNetwork, pool: &[(String, f64, String)], fleet: usize, request
             } else {
                 Vec::new()
             };
-            d::Vehicle { id: d::VehicleId(format!("v{i}")), position, capacity: 3, onboard, assigned: vec![], planned_stops: vec![] }
+            d::Vehicle {
+                id: d::VehicleId(format!("v{i}")),
+                position,
+                capacity: 3,
+                onboard,
+                assigned: vec![],
+                planned_stops: vec![],
+            }
         })
         .collect();
     let mut reqs = Vec::with_capacity(requests);
     while reqs.len() < requests {
         let (from, offset, to) = &pool[rng.random_range(0..pool.len())];
-        let (Ok(a), Ok(b)) = (net.edge_idx(from), net.edge_idx(to)) else { continue };
+        let (Ok(a), Ok(b)) = (net.edge_idx(from), net.edge_idx(to)) else {
+            continue;
+        };
         if !net.edge(a).in_main_component || !net.edge(b).in_main_component || a == b {
             continue;
         }
@@ -101,22 +122,44 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
 }
 
 fn main() {
-    let samples: u64 = std::env::args().skip(1).find_map(|a| a.parse().ok()).unwrap_or(10);
+    let samples: u64 = std::env::args()
+        .skip(1)
+        .find_map(|a| a.parse().ok())
+        .unwrap_or(10);
     let dir = data_dir().join("lower-manhattan");
-    let net = Arc::new(RoadNetwork::load(dir.join("osm.net.xml.gz")).unwrap_or_else(|e| panic!("{e}")));
+    let net =
+        Arc::new(RoadNetwork::load(dir.join("osm.net.xml.gz")).unwrap_or_else(|e| panic!("{e}")));
     let pool = real_requests(&dir.join("requests-days00-20.person.xml"));
-    println!("network: {}; {} real requests to resample; {samples} steps per cell", net.summary(), pool.len());
-    let dispatcher = Dispatcher::new(Arc::clone(&net), SolverConfig::default(), Duration::from_secs(1));
+    println!(
+        "network: {}; {} real requests to resample; {samples} steps per cell",
+        net.summary(),
+        pool.len()
+    );
+    let dispatcher = Dispatcher::new(
+        Arc::clone(&net),
+        SolverConfig::default(),
+        Duration::from_secs(1),
+    );
     // Warm the free-flow travel-time rows once, as a long-running service has them.
     let warm = step(&net, &pool, 1000, 300, 999, d::DispatchMethod::Greedy);
     let _ = dispatcher.dispatch(&warm);
-    println!("{:>6} {:>5} {:>10} {:>9} {:>9} {:>8} {:>9} {:>8}", "fleet", "req", "method", "p50 ms", "p99 ms", "served", "vs GR", "peak MB");
+    println!(
+        "{:>6} {:>5} {:>10} {:>9} {:>9} {:>8} {:>9} {:>8}",
+        "fleet", "req", "method", "p50 ms", "p99 ms", "served", "vs GR", "peak MB"
+    );
     let progress = indicatif::ProgressBar::new(9 * 3 * samples);
-    progress.set_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps {elapsed}").expect("valid template"));
+    progress.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps {elapsed}")
+            .expect("valid template"),
+    );
     for fleet in [10, 100, 1000] {
         for requests in [5, 50, 300] {
             let mut gr_rate = f64::NAN;
-            for method in [d::DispatchMethod::Greedy, d::DispatchMethod::Reference, d::DispatchMethod::Exact] {
+            for method in [
+                d::DispatchMethod::Greedy,
+                d::DispatchMethod::Reference,
+                d::DispatchMethod::Exact,
+            ] {
                 reset_peak_rss();
                 let mut times = Vec::new();
                 let (mut served, mut offered) = (0usize, 0usize);
@@ -145,7 +188,11 @@ fn main() {
                         rate,
                         format!("{:+.3}", rate - gr_rate),
                         peak_rss_mb(),
-                        if timed_out > 0 { format!("  ({timed_out} budget-limited)") } else { String::new() }
+                        if timed_out > 0 {
+                            format!("  ({timed_out} budget-limited)")
+                        } else {
+                            String::new()
+                        }
                     )
                 });
             }

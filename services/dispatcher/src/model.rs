@@ -54,7 +54,8 @@ impl std::fmt::Debug for Travel<'_> {
 
 impl Travel<'_> {
     pub fn time(&self, a: Pt, b: Pt) -> Option<f64> {
-        self.net.travel_time(self.oracle, (a.edge, a.offset_m), (b.edge, b.offset_m))
+        self.net
+            .travel_time(self.oracle, (a.edge, a.offset_m), (b.edge, b.offset_m))
     }
 
     /// Expected CO2 (g) of driving the fastest path from `a` to `b`.

@@ -28,7 +28,11 @@ pub struct Plan {
 
 impl Plan {
     pub fn empty() -> Self {
-        Self { stops: Vec::new(), co2_g: 0.0, duration_s: 0.0 }
+        Self {
+            stops: Vec::new(),
+            co2_g: 0.0,
+            duration_s: 0.0,
+        }
     }
 
     /// What the solver minimises after served requests.
@@ -76,14 +80,20 @@ impl Search<'_> {
     }
 
     fn picked_at(&self, req: Rq) -> Option<f64> {
-        self.pickup_time.iter().rev().find(|(r, _)| *r == req).map(|(_, t)| *t)
+        self.pickup_time
+            .iter()
+            .rev()
+            .find(|(r, _)| *r == req)
+            .map(|(_, t)| *t)
     }
 
     /// Can every remaining stop still be reached in time (a necessary condition, by the
     /// triangle inequality of shortest paths)?
     fn still_possible(&self, pos: Pt, time: f64) -> bool {
         self.tasks.iter().filter(|t| !t.done).all(|t| {
-            let Some(leg) = self.travel.time(pos, self.stop_position(t)) else { return false };
+            let Some(leg) = self.travel.time(pos, self.stop_position(t)) else {
+                return false;
+            };
             let arrival = time + leg;
             let r = &self.inst.requests[t.req];
             match t.kind {
@@ -108,7 +118,11 @@ impl Search<'_> {
         }
         if self.tasks.iter().all(|t| t.done) {
             self.best_cost = cost_so_far;
-            self.best = Some(Plan { stops: self.path.clone(), co2_g: co2, duration_s: time - self.inst.now_s });
+            self.best = Some(Plan {
+                stops: self.path.clone(),
+                co2_g: co2,
+                duration_s: time - self.inst.now_s,
+            });
             return;
         }
         if self.strict && !self.still_possible(pos, time) {
@@ -128,14 +142,18 @@ impl Search<'_> {
                 Kind::Dropoff => load - r.passengers,
             };
             let target = self.stop_position(&task);
-            let (Some(leg), Some(leg_co2)) = (self.travel.time(pos, target), self.travel.co2(pos, target)) else {
+            let (Some(leg), Some(leg_co2)) =
+                (self.travel.time(pos, target), self.travel.co2(pos, target))
+            else {
                 continue;
             };
             let arrival = time + leg;
             if self.strict {
                 let ok = match task.kind {
                     Kind::Pickup => arrival <= r.latest_pickup_s + 1e-6,
-                    Kind::Dropoff => arrival - self.picked_at(task.req).unwrap_or(arrival) <= r.max_ride_s + 1e-6,
+                    Kind::Dropoff => {
+                        arrival - self.picked_at(task.req).unwrap_or(arrival) <= r.max_ride_s + 1e-6
+                    }
                 };
                 if !ok {
                     continue;
@@ -145,7 +163,11 @@ impl Search<'_> {
             if task.kind == Kind::Pickup {
                 self.pickup_time.push((task.req, arrival));
             }
-            self.path.push(PlannedStop { req: task.req, kind: task.kind, arrival_s: arrival });
+            self.path.push(PlannedStop {
+                req: task.req,
+                kind: task.kind,
+                arrival_s: arrival,
+            });
             self.dfs(target, arrival, new_load, co2 + leg_co2);
             self.path.pop();
             if task.kind == Kind::Pickup {
@@ -158,7 +180,13 @@ impl Search<'_> {
 
 /// The cheapest feasible schedule serving `v`'s commitments plus `extra` new requests, or
 /// `None` when none exists.
-pub fn best_plan(inst: &Instance, travel: &Travel<'_>, v: &Veh, extra: &[Rq], tie: TieBreak) -> Option<Plan> {
+pub fn best_plan(
+    inst: &Instance,
+    travel: &Travel<'_>,
+    v: &Veh,
+    extra: &[Rq],
+    tie: TieBreak,
+) -> Option<Plan> {
     plan_with(inst, travel, v, extra, tie, true)
 }
 
@@ -168,16 +196,35 @@ pub fn plan_ignoring_deadlines(inst: &Instance, travel: &Travel<'_>, v: &Veh) ->
     plan_with(inst, travel, v, &[], TieBreak::TravelTime, false)
 }
 
-fn plan_with(inst: &Instance, travel: &Travel<'_>, v: &Veh, extra: &[Rq], tie: TieBreak, strict: bool) -> Option<Plan> {
+fn plan_with(
+    inst: &Instance,
+    travel: &Travel<'_>,
+    v: &Veh,
+    extra: &[Rq],
+    tie: TieBreak,
+    strict: bool,
+) -> Option<Plan> {
     let mut tasks = Vec::with_capacity(v.onboard.len() + 2 * (v.assigned.len() + extra.len()));
     let mut pickup_time = Vec::new();
     for &r in &v.onboard {
-        tasks.push(Task { req: r, kind: Kind::Dropoff, done: false });
+        tasks.push(Task {
+            req: r,
+            kind: Kind::Dropoff,
+            done: false,
+        });
         pickup_time.push((r, inst.requests[r].picked_up_at_s.unwrap_or(inst.now_s)));
     }
     for &r in v.assigned.iter().chain(extra) {
-        tasks.push(Task { req: r, kind: Kind::Pickup, done: false });
-        tasks.push(Task { req: r, kind: Kind::Dropoff, done: false });
+        tasks.push(Task {
+            req: r,
+            kind: Kind::Pickup,
+            done: false,
+        });
+        tasks.push(Task {
+            req: r,
+            kind: Kind::Dropoff,
+            done: false,
+        });
     }
     let load = v.onboard.iter().map(|r| inst.requests[*r].passengers).sum();
     let mut search = Search {
@@ -198,9 +245,17 @@ fn plan_with(inst: &Instance, travel: &Travel<'_>, v: &Veh, extra: &[Rq], tie: T
 }
 
 /// Evaluates one fixed stop order (the reference heuristic's), `None` when it breaks a limit.
-pub fn evaluate_order(inst: &Instance, travel: &Travel<'_>, v: &Veh, order: &[(Rq, Kind)]) -> Option<Plan> {
-    let mut picked: Vec<(Rq, f64)> =
-        v.onboard.iter().map(|r| (*r, inst.requests[*r].picked_up_at_s.unwrap_or(inst.now_s))).collect();
+pub fn evaluate_order(
+    inst: &Instance,
+    travel: &Travel<'_>,
+    v: &Veh,
+    order: &[(Rq, Kind)],
+) -> Option<Plan> {
+    let mut picked: Vec<(Rq, f64)> = v
+        .onboard
+        .iter()
+        .map(|r| (*r, inst.requests[*r].picked_up_at_s.unwrap_or(inst.now_s)))
+        .collect();
     let mut load: u32 = v.onboard.iter().map(|r| inst.requests[*r].passengers).sum();
     let (mut pos, mut time, mut co2) = (v.position, inst.now_s, 0.0);
     let mut stops = Vec::with_capacity(order.len());
@@ -228,8 +283,16 @@ pub fn evaluate_order(inst: &Instance, travel: &Travel<'_>, v: &Veh, order: &[(R
                 load -= r.passengers;
             }
         }
-        stops.push(PlannedStop { req, kind, arrival_s: time });
+        stops.push(PlannedStop {
+            req,
+            kind,
+            arrival_s: time,
+        });
         pos = target;
     }
-    Some(Plan { stops, co2_g: co2, duration_s: time - inst.now_s })
+    Some(Plan {
+        stops,
+        co2_g: co2,
+        duration_s: time - inst.now_s,
+    })
 }

@@ -29,7 +29,13 @@ pub struct Dispatcher {
 impl Dispatcher {
     pub fn new(net: Arc<RoadNetwork>, config: SolverConfig, default_budget: Duration) -> Self {
         let free_flow = Arc::new(LazyTravelTimes::new(Arc::clone(&net), net.free_flow()));
-        Self { net, free_flow, live: Mutex::new(None), config, default_budget }
+        Self {
+            net,
+            free_flow,
+            live: Mutex::new(None),
+            config,
+            default_budget,
+        }
     }
 
     pub fn network(&self) -> &Arc<RoadNetwork> {
@@ -41,13 +47,18 @@ impl Dispatcher {
             return Ok(Arc::clone(&self.free_flow));
         }
         let times = live_times(problem, &self.net).map_err(IntoStatus::into_status)?;
-        let mut cache = self.live.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-        if let (Some(version), Some((cached, oracle))) = (&problem.travel_time_version, cache.as_ref())
+        let mut cache = self
+            .live
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        if let (Some(version), Some((cached, oracle))) =
+            (&problem.travel_time_version, cache.as_ref())
             && version == cached
         {
             return Ok(Arc::clone(oracle));
         }
-        let weights = EdgeWeights::with_live_times(&self.net, &times).map_err(|e| Status::invalid_argument(e.to_string()))?;
+        let weights = EdgeWeights::with_live_times(&self.net, &times)
+            .map_err(|e| Status::invalid_argument(e.to_string()))?;
         let oracle = Arc::new(LazyTravelTimes::new(Arc::clone(&self.net), weights));
         if let Some(version) = &problem.travel_time_version {
             *cache = Some((version.clone(), Arc::clone(&oracle)));
@@ -59,18 +70,41 @@ impl Dispatcher {
     pub fn dispatch(&self, problem: &d::DispatchProblem) -> Result<d::DispatchOutcome, Status> {
         let started = Instant::now();
         let oracle = self.oracle_for(problem)?;
-        let travel = Travel { net: &self.net, oracle: oracle.as_ref() as &dyn TravelTimeOracle };
+        let travel = Travel {
+            net: &self.net,
+            oracle: oracle.as_ref() as &dyn TravelTimeOracle,
+        };
         let instance = resolve(problem, &self.net, &travel).map_err(IntoStatus::into_status)?;
         let budget = problem.time_budget.unwrap_or(self.default_budget);
-        let open: Vec<d::RequestId> = instance.open.iter().map(|r| instance.requests[*r].id.clone()).collect();
+        let open: Vec<d::RequestId> = instance
+            .open
+            .iter()
+            .map(|r| instance.requests[*r].id.clone())
+            .collect();
         let requests = instance.requests.clone();
-        let solution = solve(instance, &travel, problem.method, started, budget, &self.config);
+        let solution = solve(
+            instance,
+            &travel,
+            problem.method,
+            started,
+            budget,
+            &self.config,
+        );
         if !solution.late_commitments.is_empty() {
             // Expected under traffic noise (a simulated taxi runs late); the plan keeps the
             // passengers and serves them as early as still possible.
-            tracing::info!(count = solution.late_commitments.len(), "commitments already late; planned as early as possible");
+            tracing::info!(
+                count = solution.late_commitments.len(),
+                "commitments already late; planned as early as possible"
+            );
         }
-        Ok(outcome(problem, &requests, &open, solution, started.elapsed()))
+        Ok(outcome(
+            problem,
+            &requests,
+            &open,
+            solution,
+            started.elapsed(),
+        ))
     }
 }
 
@@ -108,7 +142,12 @@ fn outcome(
                         Kind::Pickup => (d::StopKind::Pickup, pickup),
                         Kind::Dropoff => (d::StopKind::Dropoff, dropoff),
                     };
-                    d::Stop { request: id, kind, position, planned_arrival_s: Some(s.arrival_s) }
+                    d::Stop {
+                        request: id,
+                        kind,
+                        position,
+                        planned_arrival_s: Some(s.arrival_s),
+                    }
                 })
                 .collect(),
             expected_co2_g: plan.co2_g,
@@ -162,8 +201,12 @@ impl DispatcherService {
 #[tonic::async_trait]
 impl pb::dispatcher_server::Dispatcher for DispatcherService {
     #[tracing::instrument(skip_all, fields(vehicles = request.get_ref().vehicles.len(), requests = request.get_ref().requests.len()))]
-    async fn dispatch(&self, request: Request<pb::DispatchRequest>) -> Result<Response<pb::DispatchResponse>, Status> {
-        let problem = d::DispatchProblem::try_from(request.into_inner()).map_err(IntoStatus::into_status)?;
+    async fn dispatch(
+        &self,
+        request: Request<pb::DispatchRequest>,
+    ) -> Result<Response<pb::DispatchResponse>, Status> {
+        let problem =
+            d::DispatchProblem::try_from(request.into_inner()).map_err(IntoStatus::into_status)?;
         let inner = Arc::clone(&self.inner);
         let outcome = tokio::task::spawn_blocking(move || inner.dispatch(&problem))
             .await
@@ -171,7 +214,11 @@ impl pb::dispatcher_server::Dispatcher for DispatcherService {
                 tracing::error!(error = %e, "dispatch task failed");
                 Status::internal("internal error")
             })??;
-        tracing::info!(served = outcome.stats.requests_served, solve_ms = outcome.stats.solve_time_ms, "dispatched");
+        tracing::info!(
+            served = outcome.stats.requests_served,
+            solve_ms = outcome.stats.solve_time_ms,
+            "dispatched"
+        );
         Ok(Response::new(outcome.into()))
     }
 }

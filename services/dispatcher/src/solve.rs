@@ -12,7 +12,10 @@
 //! schedules that satisfy capacity, pickup deadlines and ride-time limits.
 use crate::model::{Instance, Rq, Travel, Veh};
 use crate::schedule::{Kind, Plan, best_plan, evaluate_order, plan_ignoring_deadlines};
-use good_lp::{Expression, ProblemVariables, Solution as _, SolverModel as _, Variable, WithInitialSolution as _, variable};
+use good_lp::{
+    Expression, ProblemVariables, Solution as _, SolverModel as _, Variable,
+    WithInitialSolution as _, variable,
+};
 use rayon::prelude::*;
 use star_domain::{DispatchMethod, TieBreak, UnassignedReason};
 use std::collections::{HashMap, HashSet};
@@ -31,7 +34,11 @@ pub struct SolverConfig {
 
 impl Default for SolverConfig {
     fn default() -> Self {
-        Self { vehicles_per_request: 30, trips_per_vehicle: 60, enumeration_share: 0.5 }
+        Self {
+            vehicles_per_request: 30,
+            trips_per_vehicle: 60,
+            enumeration_share: 0.5,
+        }
     }
 }
 
@@ -100,7 +107,11 @@ impl<'a> Context<'a> {
                         }
                     }
                     Kind::Dropoff => {
-                        let at = picked.get(&s.req).copied().or(r.picked_up_at_s).unwrap_or(inst.now_s);
+                        let at = picked
+                            .get(&s.req)
+                            .copied()
+                            .or(r.picked_up_at_s)
+                            .unwrap_or(inst.now_s);
                         if s.arrival_s - at > r.max_ride_s {
                             r.max_ride_s = s.arrival_s - at;
                             late.push(s.req);
@@ -111,7 +122,13 @@ impl<'a> Context<'a> {
             let plan = best_plan(&inst, travel, &inst.vehicles[vi], &[], tie).unwrap_or(fallback);
             base.push(plan);
         }
-        Self { inst, travel, tie, base, late }
+        Self {
+            inst,
+            travel,
+            tie,
+            base,
+            late,
+        }
     }
 
     fn vehicle(&self, v: usize) -> &Veh {
@@ -160,7 +177,13 @@ impl<'a> Context<'a> {
     ) -> Solution {
         let mut plans = self.base.clone();
         let mut served_by = vec![None; self.inst.open.len()];
-        let position: HashMap<Rq, usize> = self.inst.open.iter().enumerate().map(|(i, r)| (*r, i)).collect();
+        let position: HashMap<Rq, usize> = self
+            .inst
+            .open
+            .iter()
+            .enumerate()
+            .map(|(i, r)| (*r, i))
+            .collect();
         for c in chosen {
             let col = &columns[c];
             plans[col.vehicle] = col.plan.clone();
@@ -238,12 +261,20 @@ fn columns_from(ctx: &Context<'_>, trips: Vec<Vec<Rq>>, plans: Vec<Plan>) -> Vec
         .map(|(vehicle, (mut trip, plan))| {
             trip.sort_unstable();
             let _ = ctx;
-            Column { vehicle, trip, plan }
+            Column {
+                vehicle,
+                trip,
+                plan,
+            }
         })
         .collect()
 }
 
-fn greedy_columns(ctx: &Context<'_>, candidates: &[Vec<usize>], feasible: &mut [bool]) -> Vec<Column> {
+fn greedy_columns(
+    ctx: &Context<'_>,
+    candidates: &[Vec<usize>],
+    feasible: &mut [bool],
+) -> Vec<Column> {
     let mut trips = vec![Vec::new(); ctx.inst.vehicles.len()];
     let mut plans = ctx.base.clone();
     insertion(ctx, candidates, |_| true, &mut trips, &mut plans, feasible);
@@ -259,8 +290,12 @@ fn gr_columns(ctx: &Context<'_>, candidates: &[Vec<usize>], feasible: &mut [bool
     insertion(ctx, candidates, busy, &mut trips, &mut plans, feasible);
     // Idle vehicles ↔ unserved requests, minimum total pickup time, until nothing changes.
     let served: HashSet<Rq> = trips.iter().flatten().copied().collect();
-    let mut unserved: Vec<usize> = (0..ctx.inst.open.len()).filter(|i| !served.contains(&ctx.inst.open[*i])).collect();
-    let mut idle: Vec<usize> = (0..n).filter(|v| !busy(*v) && trips[*v].is_empty()).collect();
+    let mut unserved: Vec<usize> = (0..ctx.inst.open.len())
+        .filter(|i| !served.contains(&ctx.inst.open[*i]))
+        .collect();
+    let mut idle: Vec<usize> = (0..n)
+        .filter(|v| !busy(*v) && trips[*v].is_empty())
+        .collect();
     const INFEASIBLE: i64 = i64::MAX / 1_000_000;
     loop {
         if idle.is_empty() || unserved.is_empty() {
@@ -275,7 +310,11 @@ fn gr_columns(ctx: &Context<'_>, candidates: &[Vec<usize>], feasible: &mut [bool
                     .filter(|v| candidates[i].contains(v))
                     .filter_map(move |&v| {
                         let plan = ctx.plan(v, &[r])?;
-                        let pickup = plan.stops.iter().find(|s| s.req == r && s.kind == Kind::Pickup)?.arrival_s;
+                        let pickup = plan
+                            .stops
+                            .iter()
+                            .find(|s| s.req == r && s.kind == Kind::Pickup)?
+                            .arrival_s;
                         Some(((i, v), (((pickup - ctx.inst.now_s) * 1000.0) as i64, plan)))
                     })
                     .collect::<Vec<_>>()
@@ -284,16 +323,27 @@ fn gr_columns(ctx: &Context<'_>, candidates: &[Vec<usize>], feasible: &mut [bool
         if pairs.is_empty() {
             break;
         }
-        let (rows, cols, transpose) =
-            if unserved.len() <= idle.len() { (&unserved, &idle, false) } else { (&idle, &unserved, true) };
+        let (rows, cols, transpose) = if unserved.len() <= idle.len() {
+            (&unserved, &idle, false)
+        } else {
+            (&idle, &unserved, true)
+        };
         let weights = pathfinding::matrix::Matrix::from_fn(rows.len(), cols.len(), |(a, b)| {
-            let key = if transpose { (cols[b], rows[a]) } else { (rows[a], cols[b]) };
+            let key = if transpose {
+                (cols[b], rows[a])
+            } else {
+                (rows[a], cols[b])
+            };
             pairs.get(&key).map_or(INFEASIBLE, |(w, _)| *w)
         });
         let (_, assignment) = pathfinding::kuhn_munkres::kuhn_munkres_min(&weights);
         let mut matched = Vec::new();
         for (a, b) in assignment.into_iter().enumerate() {
-            let key = if transpose { (cols[b], rows[a]) } else { (rows[a], cols[b]) };
+            let key = if transpose {
+                (cols[b], rows[a])
+            } else {
+                (rows[a], cols[b])
+            };
             if let Some((_, plan)) = pairs.get(&key) {
                 matched.push((key, plan.clone()));
             }
@@ -313,7 +363,11 @@ fn gr_columns(ctx: &Context<'_>, candidates: &[Vec<usize>], feasible: &mut [bool
 }
 
 /// The public reference heuristic.
-fn reference_columns(ctx: &Context<'_>, candidates: &[Vec<usize>], feasible: &mut [bool]) -> Vec<Column> {
+fn reference_columns(
+    ctx: &Context<'_>,
+    candidates: &[Vec<usize>],
+    feasible: &mut [bool],
+) -> Vec<Column> {
     let n = ctx.inst.vehicles.len();
     let mut taken = vec![false; n];
     let mut columns = Vec::new();
@@ -328,18 +382,31 @@ fn reference_columns(ctx: &Context<'_>, candidates: &[Vec<usize>], feasible: &mu
                     .iter()
                     .map(|a| (*a, Kind::Pickup))
                     .chain([(r, Kind::Pickup)])
-                    .chain(v.onboard.iter().chain(&v.assigned).map(|d| (*d, Kind::Dropoff)))
+                    .chain(
+                        v.onboard
+                            .iter()
+                            .chain(&v.assigned)
+                            .map(|d| (*d, Kind::Dropoff)),
+                    )
                     .chain([(r, Kind::Dropoff)])
                     .collect();
                 let plan = evaluate_order(&ctx.inst, ctx.travel, v, &order)?;
-                let pickup = plan.stops.iter().find(|s| s.req == r && s.kind == Kind::Pickup)?.arrival_s;
+                let pickup = plan
+                    .stops
+                    .iter()
+                    .find(|s| s.req == r && s.kind == Kind::Pickup)?
+                    .arrival_s;
                 Some((pickup, vi, plan))
             })
             .min_by(|a, b| a.0.total_cmp(&b.0));
         if let Some((_, vi, plan)) = best {
             feasible[i] = true;
             taken[vi] = true;
-            columns.push(Column { vehicle: vi, trip: vec![r], plan });
+            columns.push(Column {
+                vehicle: vi,
+                trip: vec![r],
+                plan,
+            });
         }
     }
     columns
@@ -347,7 +414,13 @@ fn reference_columns(ctx: &Context<'_>, candidates: &[Vec<usize>], feasible: &mu
 
 /// (served, cost) of a set of columns: the lexicographic objective.
 fn score(ctx: &Context<'_>, columns: &[Column]) -> (usize, f64) {
-    (columns.iter().map(|c| c.trip.len()).sum(), columns.iter().map(|c| ctx.extra_cost(c.vehicle, &c.plan)).sum())
+    (
+        columns.iter().map(|c| c.trip.len()).sum(),
+        columns
+            .iter()
+            .map(|c| ctx.extra_cost(c.vehicle, &c.plan))
+            .sum(),
+    )
 }
 
 fn better(a: (usize, f64), b: (usize, f64)) -> bool {
@@ -367,7 +440,12 @@ pub fn solve(
     let ctx = Context::new(inst, travel);
     let n_open = ctx.inst.open.len();
     if n_open == 0 || ctx.inst.vehicles.is_empty() {
-        return ctx.finish(Vec::new(), Vec::new(), &vec![false; n_open], &vec![true; n_open]);
+        return ctx.finish(
+            Vec::new(),
+            Vec::new(),
+            &vec![false; n_open],
+            &vec![true; n_open],
+        );
     }
     let candidates = ctx.reachable_vehicles(config.vehicles_per_request);
     let mut feasible = vec![false; n_open];
@@ -403,7 +481,11 @@ fn exact(
     let mut scratch = vec![false; n_open];
     let greedy = greedy_columns(&ctx, candidates, &mut feasible);
     let gr = gr_columns(&ctx, candidates, &mut scratch);
-    let incumbent = if better(score(&ctx, &gr), score(&ctx, &greedy)) { gr } else { greedy };
+    let incumbent = if better(score(&ctx, &gr), score(&ctx, &greedy)) {
+        gr
+    } else {
+        greedy
+    };
 
     // Request–vehicle edges: single-request trips per vehicle.
     let mut per_vehicle: Vec<Vec<usize>> = vec![Vec::new(); ctx.inst.vehicles.len()];
@@ -415,7 +497,11 @@ fn exact(
     let singles: Vec<Vec<(usize, Plan)>> = per_vehicle
         .par_iter()
         .enumerate()
-        .map(|(v, reqs)| reqs.iter().filter_map(|&i| Some((i, ctx.plan(v, &[ctx.inst.open[i]])?))).collect())
+        .map(|(v, reqs)| {
+            reqs.iter()
+                .filter_map(|&i| Some((i, ctx.plan(v, &[ctx.inst.open[i]])?)))
+                .collect()
+        })
         .collect();
     for list in &singles {
         for (i, _) in list {
@@ -459,7 +545,11 @@ fn exact(
         .map(|(v, list)| {
             let mut columns: Vec<Column> = list
                 .iter()
-                .map(|(i, plan)| Column { vehicle: v, trip: vec![ctx.inst.open[*i]], plan: plan.clone() })
+                .map(|(i, plan)| Column {
+                    vehicle: v,
+                    trip: vec![ctx.inst.open[*i]],
+                    plan: plan.clone(),
+                })
                 .collect();
             let capacity = ctx.vehicle(v).capacity as usize;
             let mut level: Vec<Vec<usize>> = list.iter().map(|(i, _)| vec![*i]).collect();
@@ -477,17 +567,27 @@ fn exact(
                         let mut candidate = set.clone();
                         candidate.push(i);
                         let subsets_ok = (0..candidate.len()).all(|skip| {
-                            let sub: Vec<usize> =
-                                candidate.iter().enumerate().filter(|(k, _)| *k != skip).map(|(_, x)| *x).collect();
+                            let sub: Vec<usize> = candidate
+                                .iter()
+                                .enumerate()
+                                .filter(|(k, _)| *k != skip)
+                                .map(|(_, x)| *x)
+                                .collect();
                             sub.len() < 2 || feasible_sets.contains(&sub)
                         });
-                        let pairs_ok = set.iter().all(|s| shareable.contains(&((*s).min(i), (*s).max(i))));
+                        let pairs_ok = set
+                            .iter()
+                            .all(|s| shareable.contains(&((*s).min(i), (*s).max(i))));
                         if !subsets_ok || !pairs_ok || !seen.insert(candidate.clone()) {
                             continue;
                         }
                         let trip: Vec<Rq> = candidate.iter().map(|k| ctx.inst.open[*k]).collect();
                         if let Some(plan) = ctx.plan(v, &trip) {
-                            columns.push(Column { vehicle: v, trip, plan });
+                            columns.push(Column {
+                                vehicle: v,
+                                trip,
+                                plan,
+                            });
                             next.push(candidate);
                         }
                     }
@@ -500,7 +600,10 @@ fn exact(
             }
             // Bigger trips first, then cheaper: what the ILP most likely picks.
             columns.sort_by(|a, b| {
-                b.trip.len().cmp(&a.trip.len()).then(ctx.extra_cost(v, &a.plan).total_cmp(&ctx.extra_cost(v, &b.plan)))
+                b.trip.len().cmp(&a.trip.len()).then(
+                    ctx.extra_cost(v, &a.plan)
+                        .total_cmp(&ctx.extra_cost(v, &b.plan)),
+                )
             });
             columns.truncate(config.trips_per_vehicle);
             columns
@@ -513,8 +616,11 @@ fn exact(
     let trips_enumerated = columns.len() as u64;
 
     // The incumbent's columns must be in the model so that its solution is feasible there.
-    let mut index: HashMap<(usize, Vec<Rq>), usize> =
-        columns.iter().enumerate().map(|(k, c)| ((c.vehicle, c.trip.clone()), k)).collect();
+    let mut index: HashMap<(usize, Vec<Rq>), usize> = columns
+        .iter()
+        .enumerate()
+        .map(|(k, c)| ((c.vehicle, c.trip.clone()), k))
+        .collect();
     let mut incumbent_ids = Vec::new();
     for c in incumbent {
         let key = (c.vehicle, c.trip.clone());
@@ -524,14 +630,29 @@ fn exact(
         });
         incumbent_ids.push(k);
     }
-    let incumbent_score = score(&ctx, &incumbent_ids.iter().map(|k| columns[*k].clone()).collect::<Vec<_>>());
+    let incumbent_score = score(
+        &ctx,
+        &incumbent_ids
+            .iter()
+            .map(|k| columns[*k].clone())
+            .collect::<Vec<_>>(),
+    );
 
     // Keep a reserve for reading the solution and building the reply.
     let reserve = Duration::from_millis(20) + budget.mul_f64(0.03);
-    let remaining = budget.saturating_sub(started.elapsed()).saturating_sub(reserve);
-    let (chosen, optimal, ilp_timed_out, gap) = match ilp(&ctx, &columns, &incumbent_ids, remaining) {
+    let remaining = budget
+        .saturating_sub(started.elapsed())
+        .saturating_sub(reserve);
+    let (chosen, optimal, ilp_timed_out, gap) = match ilp(&ctx, &columns, &incumbent_ids, remaining)
+    {
         Some((chosen, optimal, hit_limit)) => {
-            let chosen_score = score(&ctx, &chosen.iter().map(|k| columns[*k].clone()).collect::<Vec<_>>());
+            let chosen_score = score(
+                &ctx,
+                &chosen
+                    .iter()
+                    .map(|k| columns[*k].clone())
+                    .collect::<Vec<_>>(),
+            );
             if better(incumbent_score, chosen_score) {
                 (incumbent_ids, false, hit_limit, None)
             } else {
@@ -552,7 +673,12 @@ fn exact(
 /// Maximises served requests, then minimises the added cost, over (vehicle, trip) columns:
 /// at most one column per vehicle, each request at most once. Returns the chosen columns,
 /// whether optimality was proven, and whether the time limit stopped the solver.
-fn ilp(ctx: &Context<'_>, columns: &[Column], start: &[usize], time_left: Duration) -> Option<(Vec<usize>, bool, bool)> {
+fn ilp(
+    ctx: &Context<'_>,
+    columns: &[Column],
+    start: &[usize],
+    time_left: Duration,
+) -> Option<(Vec<usize>, bool, bool)> {
     if columns.is_empty() {
         return Some((Vec::new(), true, false));
     }
@@ -567,15 +693,23 @@ fn ilp(ctx: &Context<'_>, columns: &[Column], start: &[usize], time_left: Durati
     }
     let served_weight = worst_per_vehicle.values().sum::<f64>() + 1.0;
     let mut vars = ProblemVariables::new();
-    let x: Vec<Variable> = columns.iter().map(|_| vars.add(variable().binary())).collect();
+    let x: Vec<Variable> = columns
+        .iter()
+        .map(|_| vars.add(variable().binary()))
+        .collect();
     let objective: Expression = columns
         .iter()
         .zip(&x)
-        .map(|(c, v)| (served_weight * c.trip.len() as f64 - ctx.extra_cost(c.vehicle, &c.plan)) * *v)
+        .map(|(c, v)| {
+            (served_weight * c.trip.len() as f64 - ctx.extra_cost(c.vehicle, &c.plan)) * *v
+        })
         .sum();
     let start_set: HashSet<usize> = start.iter().copied().collect();
-    let initial: Vec<(Variable, f64)> =
-        x.iter().enumerate().map(|(k, v)| (*v, if start_set.contains(&k) { 1.0 } else { 0.0 })).collect();
+    let initial: Vec<(Variable, f64)> = x
+        .iter()
+        .enumerate()
+        .map(|(k, v)| (*v, if start_set.contains(&k) { 1.0 } else { 0.0 }))
+        .collect();
     let mut model = vars
         .maximise(objective)
         .using(good_lp::solvers::highs::highs)
@@ -605,7 +739,12 @@ fn ilp(ctx: &Context<'_>, columns: &[Column], start: &[usize], time_left: Durati
         }
     };
     let status = solution.status();
-    let chosen = x.iter().enumerate().filter(|(_, v)| solution.value(**v) > 0.5).map(|(k, _)| k).collect();
+    let chosen = x
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| solution.value(**v) > 0.5)
+        .map(|(k, _)| k)
+        .collect();
     use good_lp::solvers::SolutionStatus;
     let optimal = matches!(status, SolutionStatus::Optimal);
     let hit_limit = matches!(status, SolutionStatus::TimeLimit);

@@ -11,7 +11,11 @@ use std::sync::Arc;
 use std::time::Duration;
 
 fn dispatcher() -> Dispatcher {
-    Dispatcher::new(Arc::clone(&grid().net), SolverConfig::default(), Duration::from_secs(2))
+    Dispatcher::new(
+        Arc::clone(&grid().net),
+        SolverConfig::default(),
+        Duration::from_secs(2),
+    )
 }
 
 proptest! {
@@ -61,7 +65,11 @@ fn commitments_stay_with_their_vehicle_across_steps() {
             }
         }
     }
-    let assigned: std::collections::HashSet<_> = problem.vehicles.iter().flat_map(|v| v.assigned.iter().map(|a| a.id.clone())).collect();
+    let assigned: std::collections::HashSet<_> = problem
+        .vehicles
+        .iter()
+        .flat_map(|v| v.assigned.iter().map(|a| a.id.clone()))
+        .collect();
     assert!(!assigned.is_empty(), "the first step served someone");
     problem.requests.retain(|r| !assigned.contains(&r.id));
     let second = dispatcher.dispatch(&problem).unwrap();
@@ -96,7 +104,10 @@ fn empty_fleet_or_no_requests_is_a_fast_no_op() {
     let mut problem = instance(g, 1, 0, 5, d::DispatchMethod::Exact);
     let outcome = dispatcher.dispatch(&problem).unwrap();
     assert!(outcome.plans.is_empty());
-    assert!(outcome.assignments.iter().all(|a| a.outcome == d::AssignmentOutcome::Unassigned(d::UnassignedReason::NoFeasibleVehicle)));
+    assert!(
+        outcome.assignments.iter().all(|a| a.outcome
+            == d::AssignmentOutcome::Unassigned(d::UnassignedReason::NoFeasibleVehicle))
+    );
     problem = instance(g, 1, 5, 0, d::DispatchMethod::Exact);
     let outcome = dispatcher.dispatch(&problem).unwrap();
     assert_eq!(outcome.stats.requests_served, 0);
@@ -126,13 +137,27 @@ fn live_travel_times_slow_the_plans_down() {
         .net
         .edges()
         .iter()
-        .map(|e| d::EdgeTravelTime { edge: d::EdgeId(e.id.clone()), travel_time_s: e.free_flow_time_s() * 3.0 })
+        .map(|e| d::EdgeTravelTime {
+            edge: d::EdgeId(e.id.clone()),
+            travel_time_s: e.free_flow_time_s() * 3.0,
+        })
         .collect();
     jammed.travel_time_version = Some("jam".into());
     let slow = dispatcher.dispatch(&jammed).unwrap();
-    let last = |o: &d::DispatchOutcome| o.plans.iter().flat_map(|p| p.stops.last()).map(|s| s.planned_arrival_s.unwrap()).fold(0.0, f64::max);
+    let last = |o: &d::DispatchOutcome| {
+        o.plans
+            .iter()
+            .flat_map(|p| p.stops.last())
+            .map(|s| s.planned_arrival_s.unwrap())
+            .fold(0.0, f64::max)
+    };
     if last(&free) > problem.now_s {
-        assert!(last(&slow) > last(&free), "jammed {} vs free {}", last(&slow), last(&free));
+        assert!(
+            last(&slow) > last(&free),
+            "jammed {} vs free {}",
+            last(&slow),
+            last(&free)
+        );
     }
     // Same version label: the cached snapshot is reused and gives the same answer.
     assert_eq!(dispatcher.dispatch(&jammed).unwrap().plans, slow.plans);
@@ -152,19 +177,28 @@ fn network_checks_name_the_field_and_id() {
     let mut p = base.clone();
     p.requests[1].pickup.edge = d::EdgeId("no-such-edge".into());
     let msg = invalid(&p);
-    assert!(msg.contains("`requests[1].pickup.edge_id` (id 'r1'): unknown edge 'no-such-edge'"), "{msg}");
+    assert!(
+        msg.contains("`requests[1].pickup.edge_id` (id 'r1'): unknown edge 'no-such-edge'"),
+        "{msg}"
+    );
 
     let mut p = base.clone();
     p.vehicles[0].position.offset_m = 1e6;
     let msg = invalid(&p);
-    assert!(msg.contains("`vehicles[0].position.edge_id` (id 'v0')") && msg.contains("outside edge"), "{msg}");
+    assert!(
+        msg.contains("`vehicles[0].position.edge_id` (id 'v0')") && msg.contains("outside edge"),
+        "{msg}"
+    );
 
     let mut p = base.clone();
     p.requests[0].request_time_s = p.now_s + 5.0;
     assert!(invalid(&p).contains("`requests[0].request_time_s` (id 'r0'): is after now_s"));
 
     let mut p = base.clone();
-    p.edge_travel_times = vec![d::EdgeTravelTime { edge: d::EdgeId("ghost".into()), travel_time_s: 3.0 }];
+    p.edge_travel_times = vec![d::EdgeTravelTime {
+        edge: d::EdgeId("ghost".into()),
+        travel_time_s: 3.0,
+    }];
     assert!(invalid(&p).contains("`edge_travel_times[0].edge_id`"));
 }
 
@@ -172,15 +206,25 @@ fn network_checks_name_the_field_and_id() {
 fn an_unreachable_dropoff_is_invalid_on_a_real_network() {
     let path = std::env::var_os("STAR_DATA_DIR")
         .map(std::path::PathBuf::from)
-        .unwrap_or_else(|| std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data"))
+        .unwrap_or_else(|| {
+            std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data")
+        })
         .join("lower-manhattan/osm.net.xml.gz");
     if !path.exists() {
-        assert!(std::env::var_os("STAR_REQUIRE_DATA").is_none(), "missing {}", path.display());
+        assert!(
+            std::env::var_os("STAR_REQUIRE_DATA").is_none(),
+            "missing {}",
+            path.display()
+        );
         eprintln!("skipping: {} not found", path.display());
         return;
     }
     let net = Arc::new(star_roadnet::RoadNetwork::load(&path).unwrap());
-    let island = net.edges().iter().find(|e| e.routable && !e.in_main_component).expect("an edge outside the main component");
+    let island = net
+        .edges()
+        .iter()
+        .find(|e| e.routable && !e.in_main_component)
+        .expect("an edge outside the main component");
     let good = net.edges().iter().find(|e| e.in_main_component).unwrap();
     let problem = d::DispatchProblem {
         now_s: 10.0,
@@ -199,9 +243,17 @@ fn an_unreachable_dropoff_is_invalid_on_a_real_network() {
         edge_travel_times: vec![],
         travel_time_version: None,
     };
-    let status = Dispatcher::new(net, SolverConfig::default(), Duration::from_secs(1)).dispatch(&problem).unwrap_err();
+    let status = Dispatcher::new(net, SolverConfig::default(), Duration::from_secs(1))
+        .dispatch(&problem)
+        .unwrap_err();
     assert_eq!(status.code(), tonic::Code::InvalidArgument);
-    assert!(status.message().contains("`requests[0].dropoff.edge_id` (id 'r')"), "{}", status.message());
+    assert!(
+        status
+            .message()
+            .contains("`requests[0].dropoff.edge_id` (id 'r')"),
+        "{}",
+        status.message()
+    );
 }
 
 #[tokio::test]
@@ -218,23 +270,44 @@ async fn grpc_dispatches_a_small_fleet_end_to_end() {
     let channel = server.channel().await.unwrap();
     let mut health = tonic_health_client(channel.clone());
     assert_eq!(
-        health.check(tonic_health::pb::HealthCheckRequest { service: SERVICE_NAME.into() }).await.unwrap().into_inner().status,
+        health
+            .check(tonic_health::pb::HealthCheckRequest {
+                service: SERVICE_NAME.into()
+            })
+            .await
+            .unwrap()
+            .into_inner()
+            .status,
         tonic_health::pb::health_check_response::ServingStatus::Serving as i32
     );
     let mut client = pb::dispatcher_client::DispatcherClient::new(channel);
     let problem = instance(g, 42, 5, 6, d::DispatchMethod::Exact);
-    let reply = client.dispatch(pb::DispatchRequest::from(problem.clone())).await.unwrap().into_inner();
+    let reply = client
+        .dispatch(pb::DispatchRequest::from(problem.clone()))
+        .await
+        .unwrap()
+        .into_inner();
     let outcome = d::DispatchOutcome::try_from(reply).unwrap();
-    assert!(check(g, &problem, &outcome) > 0, "someone is served: {:?}", outcome.stats);
+    assert!(
+        check(g, &problem, &outcome) > 0,
+        "someone is served: {:?}",
+        outcome.stats
+    );
 
     let mut bad: pb::DispatchRequest = problem.into();
     bad.vehicles[0].capacity = Some(0);
     let status = client.dispatch(bad).await.unwrap_err();
     assert_eq!(status.code(), tonic::Code::InvalidArgument);
-    assert!(status.message().contains("vehicles[0].capacity"), "{}", status.message());
+    assert!(
+        status.message().contains("vehicles[0].capacity"),
+        "{}",
+        status.message()
+    );
     server.stop().await.unwrap();
 }
 
-fn tonic_health_client(channel: tonic::transport::Channel) -> tonic_health::pb::health_client::HealthClient<tonic::transport::Channel> {
+fn tonic_health_client(
+    channel: tonic::transport::Channel,
+) -> tonic_health::pb::health_client::HealthClient<tonic::transport::Channel> {
     tonic_health::pb::health_client::HealthClient::new(channel)
 }

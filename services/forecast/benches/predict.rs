@@ -3,7 +3,10 @@
 //! loopback round trip that runs no model). Prints p50 / p99 per row.
 //!
 //! `cargo bench -p star-forecast --bench predict [-- REQUESTS_PER_CLIENT]`
-use star_forecast::{ForecastService, Forecaster, Matrix, SERVICE_NAME, Stgcn, StgcnConfig, chebyshev_basis, save_checkpoint, scaled_laplacian};
+use star_forecast::{
+    ForecastService, Forecaster, Matrix, SERVICE_NAME, Stgcn, StgcnConfig, chebyshev_basis,
+    save_checkpoint, scaled_laplacian,
+};
 use star_proto::pb;
 use star_runtime::{ServerSettings, spawn_test_server};
 use std::sync::Arc;
@@ -17,12 +20,16 @@ fn ring_basis() -> Vec<Matrix> {
 
 fn percentiles(mut samples: Vec<Duration>) -> (f64, f64) {
     samples.sort();
-    let at = |q: f64| samples[((samples.len() - 1) as f64 * q).round() as usize].as_secs_f64() * 1e3;
+    let at =
+        |q: f64| samples[((samples.len() - 1) as f64 * q).round() as usize].as_secs_f64() * 1e3;
     (at(0.5), at(0.99))
 }
 
 fn main() {
-    let per_client: usize = std::env::args().skip(1).find_map(|a| a.parse().ok()).unwrap_or(500);
+    let per_client: usize = std::env::args()
+        .skip(1)
+        .find_map(|a| a.parse().ok())
+        .unwrap_or(500);
     tch::set_num_threads(1);
     let dir = tempfile::tempdir().unwrap();
     let stem = dir.path().join("bench");
@@ -43,18 +50,41 @@ fn main() {
         })
         .collect();
     let (p50, p99) = percentiles(forward);
-    println!("{:<28} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms", "forward pass (batch 1)");
+    println!(
+        "{:<28} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms",
+        "forward pass (batch 1)"
+    );
 
-    let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build().unwrap();
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .unwrap();
     rt.block_on(async {
-        let routes = tonic::service::Routes::new(ForecastService::new(Arc::clone(&forecaster)).into_server());
-        let settings = ServerSettings { max_concurrent_requests: 1024, ..ServerSettings::default() };
-        let server = spawn_test_server(routes, &[SERVICE_NAME], settings).await.unwrap();
+        let routes = tonic::service::Routes::new(
+            ForecastService::new(Arc::clone(&forecaster)).into_server(),
+        );
+        let settings = ServerSettings {
+            max_concurrent_requests: 1024,
+            ..ServerSettings::default()
+        };
+        let server = spawn_test_server(routes, &[SERVICE_NAME], settings)
+            .await
+            .unwrap();
         let channel = server.channel().await.unwrap();
         let mut client = pb::forecast_client::ForecastClient::new(channel.clone());
         for step in 1..=12u64 {
-            let observed = pb::RegionVolumes { step, time_s: step as f64 * 90.0, volumes: vec![step as f64; K] };
-            client.observe_volumes(pb::ObserveVolumesRequest { run_id: "bench".into(), observed: Some(observed) }).await.unwrap();
+            let observed = pb::RegionVolumes {
+                step,
+                time_s: step as f64 * 90.0,
+                volumes: vec![step as f64; K],
+            };
+            client
+                .observe_volumes(pb::ObserveVolumesRequest {
+                    run_id: "bench".into(),
+                    observed: Some(observed),
+                })
+                .await
+                .unwrap();
         }
         for clients in [1usize, 16, 64] {
             for (name, predict) in [("ObserveVolumes", false), ("Predict", true)] {
@@ -66,14 +96,28 @@ fn main() {
                             for i in 0..per_client {
                                 let t = Instant::now();
                                 if predict {
-                                    let request = pb::PredictRequest { run_id: "bench".into(), history: vec![], horizon_steps: 0 };
+                                    let request = pb::PredictRequest {
+                                        run_id: "bench".into(),
+                                        history: vec![],
+                                        horizon_steps: 0,
+                                    };
                                     let f = client.predict(request).await.unwrap().into_inner();
                                     assert_eq!(f.source, pb::ForecastSource::Model as i32);
                                 } else {
                                     // Its own run, so the benchmark's window stays as it is.
-                                    let observed = pb::RegionVolumes { step: i as u64, time_s: 0.0, volumes: vec![1.0; K] };
+                                    let observed = pb::RegionVolumes {
+                                        step: i as u64,
+                                        time_s: 0.0,
+                                        volumes: vec![1.0; K],
+                                    };
                                     let run_id = format!("observe-{c}");
-                                    client.observe_volumes(pb::ObserveVolumesRequest { run_id, observed: Some(observed) }).await.unwrap();
+                                    client
+                                        .observe_volumes(pb::ObserveVolumesRequest {
+                                            run_id,
+                                            observed: Some(observed),
+                                        })
+                                        .await
+                                        .unwrap();
                                 }
                                 samples.push(t.elapsed());
                             }
@@ -86,7 +130,10 @@ fn main() {
                     all.extend(task.await.unwrap());
                 }
                 let (p50, p99) = percentiles(all);
-                println!("{:<28} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms", format!("{name}, {clients} clients"));
+                println!(
+                    "{:<28} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms",
+                    format!("{name}, {clients} clients")
+                );
             }
         }
         server.stop().await.unwrap();

@@ -28,7 +28,11 @@ impl HistoricalAverage {
                 }
             }
         }
-        let means = sums.into_iter().zip(counts).map(|(row, n)| row.into_iter().map(|s| s / n.max(1) as f64).collect()).collect();
+        let means = sums
+            .into_iter()
+            .zip(counts)
+            .map(|(row, n)| row.into_iter().map(|s| s / n.max(1) as f64).collect())
+            .collect();
         Self { means }
     }
 
@@ -69,12 +73,16 @@ impl LinearAutoregressive {
             let a = tch::Tensor::from_slice(&rows).reshape([n, order as i64 + 1]);
             let b = tch::Tensor::from_slice(&targets).reshape([n, 1]);
             // Ridge-free least squares; a tiny diagonal keeps a constant series solvable.
-            let ata = a.transpose(0, 1).matmul(&a) + tch::Tensor::eye(order as i64 + 1, (tch::Kind::Double, tch::Device::Cpu)) * 1e-9;
+            let ata = a.transpose(0, 1).matmul(&a)
+                + tch::Tensor::eye(order as i64 + 1, (tch::Kind::Double, tch::Device::Cpu)) * 1e-9;
             let atb = a.transpose(0, 1).matmul(&b);
             let x = tch::Tensor::linalg_solve(&ata, &atb, true).reshape([order as i64 + 1]);
             coefficients.push(Vec::<f64>::try_from(&x).ok()?);
         }
-        Some(Self { order, coefficients })
+        Some(Self {
+            order,
+            coefficients,
+        })
     }
 
     /// The forecast after `history` (oldest first, at least `order` steps).
@@ -86,7 +94,11 @@ impl LinearAutoregressive {
             self.coefficients
                 .iter()
                 .enumerate()
-                .map(|(r, a)| a[0] + (1..=self.order).map(|l| a[l] * history[history.len() - l][r]).sum::<f64>())
+                .map(|(r, a)| {
+                    a[0] + (1..=self.order)
+                        .map(|l| a[l] * history[history.len() - l][r])
+                        .sum::<f64>()
+                })
                 .collect(),
         )
     }
@@ -98,12 +110,22 @@ mod tests {
 
     #[test]
     fn last_value_and_historical_average() {
-        assert_eq!(last_value(&[vec![1.0, 2.0], vec![3.0, 4.0]]), Some(vec![3.0, 4.0]));
+        assert_eq!(
+            last_value(&[vec![1.0, 2.0], vec![3.0, 4.0]]),
+            Some(vec![3.0, 4.0])
+        );
         assert_eq!(last_value(&[]), None);
-        let ha = HistoricalAverage::fit(&[vec![vec![2.0], vec![4.0]], vec![vec![4.0], vec![8.0], vec![1.0]]]);
+        let ha = HistoricalAverage::fit(&[
+            vec![vec![2.0], vec![4.0]],
+            vec![vec![4.0], vec![8.0], vec![1.0]],
+        ]);
         assert_eq!(ha.predict(0), Some(&[3.0][..]));
         assert_eq!(ha.predict(1), Some(&[6.0][..]));
-        assert_eq!(ha.predict(2), Some(&[1.0][..]), "only one day reached step 2");
+        assert_eq!(
+            ha.predict(2),
+            Some(&[1.0][..]),
+            "only one day reached step 2"
+        );
         assert_eq!(ha.predict(3), None);
     }
 
@@ -112,13 +134,17 @@ mod tests {
         // x_t = 5 + 0.5 x_{t-1} − 0.2 x_{t-2} in region 0; region 1 is twice region 0.
         let mut day = vec![vec![1.0, 2.0], vec![3.0, 6.0]];
         for t in 2..40 {
-            let x: f64 = 5.0 + 0.5 * day[t - 1][0] - 0.2 * day[t - 2][0] + if t % 7 == 0 { 0.3 } else { 0.0 };
+            let x: f64 = 5.0 + 0.5 * day[t - 1][0] - 0.2 * day[t - 2][0]
+                + if t % 7 == 0 { 0.3 } else { 0.0 };
             day.push(vec![x, 2.0 * x]);
         }
         // Drop the perturbed steps from the check of the fit, not from the data.
         let model = LinearAutoregressive::fit(&[day.clone()], 2).unwrap();
         let a = &model.coefficients[0];
-        assert!((a[1] - 0.5).abs() < 0.05 && (a[2] + 0.2).abs() < 0.05, "{a:?}");
+        assert!(
+            (a[1] - 0.5).abs() < 0.05 && (a[2] + 0.2).abs() < 0.05,
+            "{a:?}"
+        );
         let next = model.predict(&day[..10]).unwrap();
         let truth = 5.0 + 0.5 * day[9][0] - 0.2 * day[8][0];
         assert!((next[0] - truth).abs() < 0.2, "{next:?} vs {truth}");

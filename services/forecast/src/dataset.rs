@@ -21,7 +21,9 @@ impl Day {
     /// From a run's logged volumes (any order); steps are sorted, gaps are not filled.
     pub fn from_logged(mut logged: Vec<RegionVolumes>) -> Self {
         logged.sort_by_key(|v| v.step);
-        Self { volumes: logged.into_iter().map(|v| v.volumes).collect() }
+        Self {
+            volumes: logged.into_iter().map(|v| v.volumes).collect(),
+        }
     }
 
     /// Every window of `history` steps followed by `horizon` steps.
@@ -41,12 +43,20 @@ impl Day {
 
 /// Whole days to training, validation and test, in order: the last `test` days are the test
 /// set, the `validation` days before them validate, the rest train.
-pub fn split_by_day(days: &[Day], validation: usize, test: usize) -> Option<(&[Day], &[Day], &[Day])> {
+pub fn split_by_day(
+    days: &[Day],
+    validation: usize,
+    test: usize,
+) -> Option<(&[Day], &[Day], &[Day])> {
     if days.len() < validation + test + 1 {
         return None;
     }
     let train_end = days.len() - validation - test;
-    Some((&days[..train_end], &days[train_end..train_end + validation], &days[train_end + validation..]))
+    Some((
+        &days[..train_end],
+        &days[train_end..train_end + validation],
+        &days[train_end + validation..],
+    ))
 }
 
 /// MAE, RMSE and MAPE (over truths above zero, in %) of forecasts against truths.
@@ -74,7 +84,11 @@ pub fn errors<'a>(pairs: impl IntoIterator<Item = (&'a [f64], &'a [f64])>) -> Op
     (n > 0).then(|| Errors {
         mae: abs / n as f64,
         rmse: (sq / n as f64).sqrt(),
-        mape: if n_pct > 0 { 100.0 * pct / n_pct as f64 } else { f64::NAN },
+        mape: if n_pct > 0 {
+            100.0 * pct / n_pct as f64
+        } else {
+            f64::NAN
+        },
     })
 }
 
@@ -85,12 +99,22 @@ mod tests {
     #[test]
     fn windows_cover_every_position_and_split_keeps_days_whole() {
         let day = Day::from_logged(
-            (0..6).rev().map(|s| RegionVolumes { step: s, time_s: s as f64 * 90.0, volumes: vec![s as f64] }).collect(),
+            (0..6)
+                .rev()
+                .map(|s| RegionVolumes {
+                    step: s,
+                    time_s: s as f64 * 90.0,
+                    volumes: vec![s as f64],
+                })
+                .collect(),
         );
         let w = day.windows(3, 1);
         assert_eq!(w.len(), 3);
         assert_eq!(w[0].input, vec![vec![0.0], vec![1.0], vec![2.0]]);
-        assert_eq!((w[0].target.clone(), w[0].target_step_of_day), (vec![vec![3.0]], 3));
+        assert_eq!(
+            (w[0].target.clone(), w[0].target_step_of_day),
+            (vec![vec![3.0]], 3)
+        );
         assert_eq!(w[2].target, vec![vec![5.0]]);
         assert!(day.windows(6, 1).is_empty());
 

@@ -17,7 +17,11 @@ const READ_WAIT: Duration = Duration::from_secs(5);
 /// after `from` (`StreamPosition::start()`: everything the bounded stream still holds, so a
 /// restarted forecaster has full windows at once). Runs until the task is dropped; a bus
 /// outage is logged and retried, a malformed event (wrong K) logged and skipped.
-pub async fn follow_volumes(forecaster: Arc<Forecaster>, bus: Arc<dyn EventBus>, from: StreamPosition) {
+pub async fn follow_volumes(
+    forecaster: Arc<Forecaster>,
+    bus: Arc<dyn EventBus>,
+    from: StreamPosition,
+) {
     let mut position = from;
     loop {
         match bus.read_volumes(&position, READ_BATCH, READ_WAIT).await {
@@ -25,7 +29,10 @@ pub async fn follow_volumes(forecaster: Arc<Forecaster>, bus: Arc<dyn EventBus>,
                 for (at, event) in events {
                     position = at;
                     if let d::EventPayload::RegionVolumes(observed) = event.payload {
-                        let observation = d::VolumeObservation { run: event.run, observed };
+                        let observation = d::VolumeObservation {
+                            run: event.run,
+                            observed,
+                        };
                         if let Err(status) = forecaster.observe(&observation) {
                             tracing::warn!(run = %observation.run, position = %position.0, error = %status.message(), "volume event skipped");
                         }
@@ -43,7 +50,15 @@ pub async fn follow_volumes(forecaster: Arc<Forecaster>, bus: Arc<dyn EventBus>,
 /// Reloads the checkpoint `stem` when its JSON side file changes (looked at every
 /// `interval`) or when `reload` is notified (SIGHUP in `star forecast`); a checkpoint that
 /// fails to load is logged and the current model kept. Runs until dropped.
-pub async fn watch_checkpoint(forecaster: Arc<Forecaster>, stem: PathBuf, interval: Duration, reload: Arc<Notify>) {
+pub async fn watch_checkpoint(
+    forecaster: Arc<Forecaster>,
+    stem: PathBuf,
+    interval: Duration,
+    reload: Arc<Notify>,
+) {
     let file = stem.with_extension("json");
-    star_runtime::watch_and_reload(file, interval, reload, move || forecaster.load_checkpoint(&stem).map_err(|e| e.to_string())).await;
+    star_runtime::watch_and_reload(file, interval, reload, move || {
+        forecaster.load_checkpoint(&stem).map_err(|e| e.to_string())
+    })
+    .await;
 }

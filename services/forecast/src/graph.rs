@@ -16,7 +16,10 @@ pub struct Matrix {
 
 impl Matrix {
     pub fn zeros(n: usize) -> Self {
-        Self { n, values: vec![0.0; n * n] }
+        Self {
+            n,
+            values: vec![0.0; n * n],
+        }
     }
 
     pub fn identity(n: usize) -> Self {
@@ -63,7 +66,15 @@ impl Matrix {
     }
 
     fn lin(&self, a: f64, other: &Self, b: f64) -> Self {
-        Self { n: self.n, values: self.values.iter().zip(&other.values).map(|(x, y)| a * x + b * y).collect() }
+        Self {
+            n: self.n,
+            values: self
+                .values
+                .iter()
+                .zip(&other.values)
+                .map(|(x, y)| a * x + b * y)
+                .collect(),
+        }
     }
 }
 
@@ -85,7 +96,9 @@ pub fn region_weights(net: &RoadNetwork, regions: &Regions) -> Result<Matrix, Gr
     }
     let mut connected = vec![false; k * k];
     for from in 0..net.edges().len() as u32 {
-        let Some(a) = regions.of_edge(EdgeIdx(from)) else { continue };
+        let Some(a) = regions.of_edge(EdgeIdx(from)) else {
+            continue;
+        };
         for arc in net.arcs(EdgeIdx(from)) {
             if let Some(b) = regions.of_edge(arc.to)
                 && a != b
@@ -96,10 +109,18 @@ pub fn region_weights(net: &RoadNetwork, regions: &Regions) -> Result<Matrix, Gr
         }
     }
     let centroid: Vec<_> = regions.iter().map(|r| regions.centroid(r)).collect();
-    let distance = |i: usize, j: usize| (centroid[i].x - centroid[j].x).hypot(centroid[i].y - centroid[j].y);
-    let pairs: Vec<f64> =
-        (0..k).flat_map(|i| (0..k).map(move |j| (i, j))).filter(|(i, j)| i < j && connected[i * k + j]).map(|(i, j)| distance(i, j)).collect();
-    let sigma = if pairs.is_empty() { 1.0 } else { pairs.iter().sum::<f64>() / pairs.len() as f64 };
+    let distance =
+        |i: usize, j: usize| (centroid[i].x - centroid[j].x).hypot(centroid[i].y - centroid[j].y);
+    let pairs: Vec<f64> = (0..k)
+        .flat_map(|i| (0..k).map(move |j| (i, j)))
+        .filter(|(i, j)| i < j && connected[i * k + j])
+        .map(|(i, j)| distance(i, j))
+        .collect();
+    let sigma = if pairs.is_empty() {
+        1.0
+    } else {
+        pairs.iter().sum::<f64>() / pairs.len() as f64
+    };
     let mut w = Matrix::zeros(k);
     for i in 0..k {
         for j in 0..k {
@@ -118,13 +139,17 @@ fn largest_eigenvalue(m: &Matrix) -> f64 {
     let mut v: Vec<f64> = (0..n).map(|i| 1.0 + i as f64 / n as f64).collect();
     let mut lambda = 0.0;
     for _ in 0..500 {
-        let w: Vec<f64> = (0..n).map(|i| (0..n).map(|j| m.get(i, j) * v[j]).sum()).collect();
+        let w: Vec<f64> = (0..n)
+            .map(|i| (0..n).map(|j| m.get(i, j) * v[j]).sum())
+            .collect();
         let norm = w.iter().map(|x| x * x).sum::<f64>().sqrt();
         if norm < 1e-12 {
             return 0.0;
         }
         let next: Vec<f64> = w.iter().map(|x| x / norm).collect();
-        let rayleigh: f64 = (0..n).map(|i| next[i] * (0..n).map(|j| m.get(i, j) * next[j]).sum::<f64>()).sum();
+        let rayleigh: f64 = (0..n)
+            .map(|i| next[i] * (0..n).map(|j| m.get(i, j) * next[j]).sum::<f64>())
+            .sum();
         if (rayleigh - lambda).abs() < 1e-12 {
             return rayleigh;
         }
@@ -152,7 +177,11 @@ pub fn scaled_laplacian(w: &Matrix) -> Result<Matrix, GraphError> {
     for i in 0..n {
         for j in 0..n {
             if degree[i] > 0.0 && degree[j] > 0.0 {
-                l.set(i, j, l.get(i, j) - w.get(i, j) / (degree[i] * degree[j]).sqrt());
+                l.set(
+                    i,
+                    j,
+                    l.get(i, j) - w.get(i, j) / (degree[i] * degree[j]).sqrt(),
+                );
             }
         }
     }
@@ -212,10 +241,16 @@ mod tests {
 
     #[test]
     fn bad_graphs_are_errors() {
-        assert_eq!(scaled_laplacian(&Matrix::zeros(1)), Err(GraphError::TooSmall(1)));
+        assert_eq!(
+            scaled_laplacian(&Matrix::zeros(1)),
+            Err(GraphError::TooSmall(1))
+        );
         let mut w = path();
         w.set(0, 2, 0.5);
         assert_eq!(scaled_laplacian(&w), Err(GraphError::BadWeights(3)));
-        assert_eq!(chebyshev_basis(&Matrix::identity(3), 0), Err(GraphError::BadOrder));
+        assert_eq!(
+            chebyshev_basis(&Matrix::identity(3), 0),
+            Err(GraphError::BadOrder)
+        );
     }
 }

@@ -20,4 +20,7 @@ pub mod train;
 
 pub use graph::{GraphError, Matrix, chebyshev_basis, region_weights, scaled_laplacian};
 pub use model::{Stgcn, StgcnConfig};
-pub use service::{CheckpointError, CheckpointMeta, ForecastService, Forecaster, SERVICE_NAME, load_model, save_checkpoint};
+pub use service::{
+    CheckpointError, CheckpointMeta, ForecastService, Forecaster, SERVICE_NAME, load_model,
+    save_checkpoint,
+};

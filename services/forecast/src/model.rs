@@ -28,7 +28,14 @@ pub struct StgcnConfig {
 impl StgcnConfig {
     /// The paper's shape for K regions and N_h = 12, N_p = 1, with CPU-sized channels.
     pub fn new(regions: i64) -> Self {
-        Self { regions, history: 12, horizon: 1, kt: 3, ks: 3, channels: [(32, 8, 32), (32, 8, 32)] }
+        Self {
+            regions,
+            history: 12,
+            horizon: 1,
+            kt: 3,
+            ks: 3,
+            channels: [(32, 8, 32), (32, 8, 32)],
+        }
     }
 
     /// Time steps left after the two blocks (each shortens the series by 2(Kt − 1)).
@@ -38,13 +45,22 @@ impl StgcnConfig {
 
     pub fn validate(&self) -> Result<(), String> {
         if self.ks < 2 {
-            return Err(format!("ks = {}: the graph convolution needs Ks >= 2", self.ks));
+            return Err(format!(
+                "ks = {}: the graph convolution needs Ks >= 2",
+                self.ks
+            ));
         }
         if self.kt < 1 || self.remaining_steps() < 1 {
-            return Err(format!("history {} is too short for two blocks of kt = {}", self.history, self.kt));
+            return Err(format!(
+                "history {} is too short for two blocks of kt = {}",
+                self.history, self.kt
+            ));
         }
         if self.regions < 2 || self.horizon < 1 {
-            return Err(format!("need >= 2 regions and horizon >= 1, got {} and {}", self.regions, self.horizon));
+            return Err(format!(
+                "need >= 2 regions and horizon >= 1, got {} and {}",
+                self.regions, self.horizon
+            ));
         }
         Ok(())
     }
@@ -62,15 +78,24 @@ struct TemporalGate {
 impl TemporalGate {
     fn new(p: nn::Path<'_>, kt: i64, cin: i64, out: i64) -> Self {
         let conv = nn::linear(&p / "conv", cin * kt, 2 * out, Default::default());
-        let residual = (cin != out).then(|| nn::linear(&p / "residual", cin, out, Default::default()));
-        Self { kt, out, conv, residual }
+        let residual =
+            (cin != out).then(|| nn::linear(&p / "residual", cin, out, Default::default()));
+        Self {
+            kt,
+            out,
+            conv,
+            residual,
+        }
     }
 
     fn forward(&self, x: &Tensor) -> Tensor {
         let (b, t, k, c) = x.size4().expect("[batch, time, region, channel]");
         let steps = t - self.kt + 1;
         // [b, steps, k, c, kt] → [b, steps, k, kt·c]
-        let windows = x.unfold(1, self.kt, 1).permute([0, 1, 2, 4, 3]).reshape([b, steps, k, self.kt * c]);
+        let windows =
+            x.unfold(1, self.kt, 1)
+                .permute([0, 1, 2, 4, 3])
+                .reshape([b, steps, k, self.kt * c]);
         let pq = self.conv.forward(&windows);
         let (p, q) = (pq.narrow(3, 0, self.out), pq.narrow(3, self.out, self.out));
         let aligned = x.narrow(1, self.kt - 1, steps);
@@ -92,13 +117,21 @@ struct ChebConv {
 impl ChebConv {
     fn new(p: nn::Path<'_>, basis: &Tensor, cin: i64, out: i64) -> Self {
         let ks = basis.size()[0];
-        Self { basis: basis.shallow_clone(), theta: nn::linear(&p / "theta", ks * cin, out, Default::default()) }
+        Self {
+            basis: basis.shallow_clone(),
+            theta: nn::linear(&p / "theta", ks * cin, out, Default::default()),
+        }
     }
 
     fn forward(&self, x: &Tensor) -> Tensor {
         let (b, t, k, c) = x.size4().expect("[batch, time, region, channel]");
         let ks = self.basis.size()[0];
-        let mixed = Tensor::einsum("sij,btjc->btisc", &[&self.basis, x], None::<i64>).reshape([b, t, k, ks * c]);
+        let mixed = Tensor::einsum("sij,btjc->btisc", &[&self.basis, x], None::<i64>).reshape([
+            b,
+            t,
+            k,
+            ks * c,
+        ]);
         self.theta.forward(&mixed).relu()
     }
 }
@@ -112,7 +145,13 @@ struct StBlock {
 }
 
 impl StBlock {
-    fn new(p: nn::Path<'_>, basis: &Tensor, cfg: &StgcnConfig, cin: i64, (ct, cs, co): (i64, i64, i64)) -> Self {
+    fn new(
+        p: nn::Path<'_>,
+        basis: &Tensor,
+        cfg: &StgcnConfig,
+        cin: i64,
+        (ct, cs, co): (i64, i64, i64),
+    ) -> Self {
         Self {
             first: TemporalGate::new(&p / "t1", cfg.kt, cin, ct),
             graph: ChebConv::new(&p / "graph", basis, ct, cs),
@@ -122,7 +161,11 @@ impl StBlock {
     }
 
     fn forward(&self, x: &Tensor) -> Tensor {
-        self.norm.forward(&self.second.forward(&self.graph.forward(&self.first.forward(x))))
+        self.norm.forward(
+            &self
+                .second
+                .forward(&self.graph.forward(&self.first.forward(x))),
+        )
     }
 }
 
@@ -144,20 +187,50 @@ impl Stgcn {
     pub fn new(vs: &nn::Path<'_>, config: StgcnConfig, basis: &[Matrix]) -> Result<Self, String> {
         config.validate()?;
         if basis.len() != config.ks as usize || basis.iter().any(|m| m.n as i64 != config.regions) {
-            return Err(format!("need {} basis matrices of {} × {}", config.ks, config.regions, config.regions));
+            return Err(format!(
+                "need {} basis matrices of {} × {}",
+                config.ks, config.regions, config.regions
+            ));
         }
-        let values: Vec<f32> = basis.iter().flat_map(|m| m.values.iter().map(|v| *v as f32)).collect();
-        let basis = Tensor::from_slice(&values).reshape([config.ks, config.regions, config.regions]).to_device(vs.device());
+        let values: Vec<f32> = basis
+            .iter()
+            .flat_map(|m| m.values.iter().map(|v| *v as f32))
+            .collect();
+        let basis = Tensor::from_slice(&values)
+            .reshape([config.ks, config.regions, config.regions])
+            .to_device(vs.device());
         let [c1, c2] = config.channels;
-        let blocks = [StBlock::new(vs / "block1", &basis, &config, 1, c1), StBlock::new(vs / "block2", &basis, &config, c1.2, c2)];
+        let blocks = [
+            StBlock::new(vs / "block1", &basis, &config, 1, c1),
+            StBlock::new(vs / "block2", &basis, &config, c1.2, c2),
+        ];
         let co = c2.2;
-        let collapse = TemporalGate::new(vs / "output" / "collapse", config.remaining_steps(), co, co);
-        let norm = nn::layer_norm(vs / "output" / "norm", vec![config.regions, co], Default::default());
+        let collapse =
+            TemporalGate::new(vs / "output" / "collapse", config.remaining_steps(), co, co);
+        let norm = nn::layer_norm(
+            vs / "output" / "norm",
+            vec![config.regions, co],
+            Default::default(),
+        );
         let hidden = nn::linear(vs / "output" / "hidden", co, co, Default::default());
-        let out = nn::linear(vs / "output" / "out", co, config.horizon, Default::default());
+        let out = nn::linear(
+            vs / "output" / "out",
+            co,
+            config.horizon,
+            Default::default(),
+        );
         let mean = (vs / "norm").zeros_no_train("mean", &[1]);
         let std = (vs / "norm").ones_no_train("std", &[1]);
-        Ok(Self { config, blocks, collapse, norm, hidden, out, mean, std })
+        Ok(Self {
+            config,
+            blocks,
+            collapse,
+            norm,
+            hidden,
+            out,
+            mean,
+            std,
+        })
     }
 
     /// Sets the z-score statistics (from the training data).
@@ -212,8 +285,18 @@ mod tests {
         let series = Tensor::arange(n + history + 1, (Kind::Float, Device::Cpu)).unsqueeze(1);
         let phase = Tensor::arange(k, (Kind::Float, Device::Cpu)).unsqueeze(0) * 0.7;
         let volumes = ((series * (2.0 * std::f64::consts::PI / 16.0)) + phase).sin() * 10.0 + 20.0; // [n+h+1, k]
-        let x = Tensor::stack(&(0..n).map(|i| volumes.narrow(0, i, history)).collect::<Vec<_>>(), 0);
-        let y = Tensor::stack(&(0..n).map(|i| volumes.narrow(0, i + history, 1)).collect::<Vec<_>>(), 0);
+        let x = Tensor::stack(
+            &(0..n)
+                .map(|i| volumes.narrow(0, i, history))
+                .collect::<Vec<_>>(),
+            0,
+        );
+        let y = Tensor::stack(
+            &(0..n)
+                .map(|i| volumes.narrow(0, i + history, 1))
+                .collect::<Vec<_>>(),
+            0,
+        );
         (x, y)
     }
 
@@ -221,12 +304,36 @@ mod tests {
     fn shapes_follow_the_configuration() {
         tch::manual_seed(0);
         let vs = nn::VarStore::new(Device::Cpu);
-        let config = StgcnConfig { horizon: 2, ..StgcnConfig::new(5) };
+        let config = StgcnConfig {
+            horizon: 2,
+            ..StgcnConfig::new(5)
+        };
         let model = Stgcn::new(&vs.root(), config, &ring(5)).unwrap();
         let out = model.forward(&Tensor::ones([4, 12, 5], (Kind::Float, Device::Cpu)));
         assert_eq!(out.size(), [4, 2, 5]);
-        assert!(Stgcn::new(&vs.root(), StgcnConfig { ks: 1, ..StgcnConfig::new(5) }, &ring(5)[..1]).is_err(), "Ks = 1 is refused");
-        assert!(Stgcn::new(&vs.root(), StgcnConfig { history: 8, ..StgcnConfig::new(5) }, &ring(5)).is_err());
+        assert!(
+            Stgcn::new(
+                &vs.root(),
+                StgcnConfig {
+                    ks: 1,
+                    ..StgcnConfig::new(5)
+                },
+                &ring(5)[..1]
+            )
+            .is_err(),
+            "Ks = 1 is refused"
+        );
+        assert!(
+            Stgcn::new(
+                &vs.root(),
+                StgcnConfig {
+                    history: 8,
+                    ..StgcnConfig::new(5)
+                },
+                &ring(5)
+            )
+            .is_err()
+        );
     }
 
     #[test]
@@ -243,7 +350,10 @@ mod tests {
         }
         let last = model.loss(&x, &y).double_value(&[]);
         // MAE below 0.05 on the normalised scale = 0.5 volume units on an amplitude of 10.
-        assert!(last < 0.05 && last < first / 5.0, "MAE went from {first} to {last}");
+        assert!(
+            last < 0.05 && last < first / 5.0,
+            "MAE went from {first} to {last}"
+        );
     }
 
     #[test]
@@ -262,7 +372,11 @@ mod tests {
         let mut vs2 = nn::VarStore::new(Device::Cpu);
         let loaded = Stgcn::new(&vs2.root(), StgcnConfig::new(4), &ring(4)).unwrap();
         vs2.load(&path).unwrap();
-        assert_eq!(loaded.normalisation(), (12.5, 3.0), "normalisation travels with the checkpoint");
+        assert_eq!(
+            loaded.normalisation(),
+            (12.5, 3.0),
+            "normalisation travels with the checkpoint"
+        );
         let after = loaded.forward(&x);
         assert!(before.equal(&after), "outputs differ after a reload");
     }

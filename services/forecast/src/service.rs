@@ -34,19 +34,33 @@ pub enum CheckpointError {
 /// Writes `NAME.safetensors` and `NAME.json` for `model` (whose weights live in `vs`). Each
 /// file is written beside its place and renamed into it, the JSON last: a service watching
 /// the JSON never loads a half-written checkpoint.
-pub fn save_checkpoint(vs: &tch::nn::VarStore, model: &Stgcn, stem: &Path, version: &str) -> Result<(), CheckpointError> {
-    let file_error = |file: &Path, e: &dyn std::fmt::Display| CheckpointError::File { file: file.display().to_string(), message: e.to_string() };
+pub fn save_checkpoint(
+    vs: &tch::nn::VarStore,
+    model: &Stgcn,
+    stem: &Path,
+    version: &str,
+) -> Result<(), CheckpointError> {
+    let file_error = |file: &Path, e: &dyn std::fmt::Display| CheckpointError::File {
+        file: file.display().to_string(),
+        message: e.to_string(),
+    };
     let partial = |extension: &str| {
-        let name = stem.file_name().map_or_else(|| "checkpoint".into(), |n| n.to_string_lossy().into_owned());
+        let name = stem
+            .file_name()
+            .map_or_else(|| "checkpoint".into(), |n| n.to_string_lossy().into_owned());
         stem.with_file_name(format!(".{name}.partial.{extension}"))
     };
     let weights = stem.with_extension("safetensors");
     let weights_partial = partial("safetensors");
-    vs.save(&weights_partial).map_err(|e| file_error(&weights_partial, &e))?;
+    vs.save(&weights_partial)
+        .map_err(|e| file_error(&weights_partial, &e))?;
     std::fs::rename(&weights_partial, &weights).map_err(|e| file_error(&weights, &e))?;
     let meta = stem.with_extension("json");
     let meta_partial = partial("json");
-    let meta_json = CheckpointMeta { version: version.to_owned(), config: model.config.clone() };
+    let meta_json = CheckpointMeta {
+        version: version.to_owned(),
+        config: model.config.clone(),
+    };
     let json = serde_json::to_string_pretty(&meta_json).expect("plain data");
     std::fs::write(&meta_partial, json).map_err(|e| file_error(&meta_partial, &e))?;
     std::fs::rename(&meta_partial, &meta).map_err(|e| file_error(&meta, &e))
@@ -54,20 +68,37 @@ pub fn save_checkpoint(vs: &tch::nn::VarStore, model: &Stgcn, stem: &Path, versi
 
 /// Reads a checkpoint into a fresh var store, over the first Ks matrices of `basis` (the
 /// Chebyshev basis of the region graph, whose size fixes K).
-pub fn load_model(stem: &Path, basis: &[Matrix]) -> Result<(tch::nn::VarStore, Stgcn, CheckpointMeta), CheckpointError> {
-    let file_error = |file: &Path, e: &dyn std::fmt::Display| CheckpointError::File { file: file.display().to_string(), message: e.to_string() };
+pub fn load_model(
+    stem: &Path,
+    basis: &[Matrix],
+) -> Result<(tch::nn::VarStore, Stgcn, CheckpointMeta), CheckpointError> {
+    let file_error = |file: &Path, e: &dyn std::fmt::Display| CheckpointError::File {
+        file: file.display().to_string(),
+        message: e.to_string(),
+    };
     let meta_file = stem.with_extension("json");
     let text = std::fs::read_to_string(&meta_file).map_err(|e| file_error(&meta_file, &e))?;
-    let meta: CheckpointMeta = serde_json::from_str(&text).map_err(|e| file_error(&meta_file, &e))?;
-    let mismatch = |message: String| CheckpointError::Mismatch { version: meta.version.clone(), message };
+    let meta: CheckpointMeta =
+        serde_json::from_str(&text).map_err(|e| file_error(&meta_file, &e))?;
+    let mismatch = |message: String| CheckpointError::Mismatch {
+        version: meta.version.clone(),
+        message,
+    };
     let config = &meta.config;
     let regions = basis.first().map_or(0, |m| m.n);
     if config.regions as usize != regions {
-        return Err(mismatch(format!("it has {} regions, the region graph {regions}", config.regions)));
+        return Err(mismatch(format!(
+            "it has {} regions, the region graph {regions}",
+            config.regions
+        )));
     }
     let ks = usize::try_from(config.ks).unwrap_or(0);
     if ks > basis.len() {
-        return Err(mismatch(format!("Ks = {} exceeds the service's basis of {}", config.ks, basis.len())));
+        return Err(mismatch(format!(
+            "Ks = {} exceeds the service's basis of {}",
+            config.ks,
+            basis.len()
+        )));
     }
     let mut vs = tch::nn::VarStore::new(tch::Device::Cpu);
     let model = Stgcn::new(&vs.root(), config.clone(), &basis[..ks]).map_err(mismatch)?;
@@ -94,7 +125,10 @@ struct ModelInfo {
 type WorkerReply = Result<(Vec<f32>, String), String>;
 
 enum Job {
-    Predict { input: Vec<f32>, reply: tokio::sync::oneshot::Sender<WorkerReply> },
+    Predict {
+        input: Vec<f32>,
+        reply: tokio::sync::oneshot::Sender<WorkerReply>,
+    },
     Swap(Box<LoadedModel>),
 }
 
@@ -111,7 +145,8 @@ fn model_worker(regions: usize, history: usize, jobs: std::sync::mpsc::Receiver<
     // costs more in hand-off than it saves (Predict p99 at 16 clients: 5.6 → 3.3 ms).
     tch::set_num_threads(1);
     let mut model: Option<Box<LoadedModel>> = None;
-    let mut batch: Vec<(Vec<f32>, tokio::sync::oneshot::Sender<WorkerReply>)> = Vec::with_capacity(MAX_BATCH);
+    let mut batch: Vec<(Vec<f32>, tokio::sync::oneshot::Sender<WorkerReply>)> =
+        Vec::with_capacity(MAX_BATCH);
     while let Ok(first) = jobs.recv() {
         let mut next = Some(first);
         while let Some(job) = next {
@@ -133,7 +168,12 @@ fn model_worker(regions: usize, history: usize, jobs: std::sync::mpsc::Receiver<
     }
 }
 
-fn run_batch(model: Option<&LoadedModel>, regions: usize, history: usize, batch: &mut Vec<(Vec<f32>, tokio::sync::oneshot::Sender<WorkerReply>)>) {
+fn run_batch(
+    model: Option<&LoadedModel>,
+    regions: usize,
+    history: usize,
+    batch: &mut Vec<(Vec<f32>, tokio::sync::oneshot::Sender<WorkerReply>)>,
+) {
     if batch.is_empty() {
         return;
     }
@@ -143,8 +183,15 @@ fn run_batch(model: Option<&LoadedModel>, regions: usize, history: usize, batch:
         }
         return;
     };
-    let flat: Vec<f32> = batch.iter().flat_map(|(input, _)| input.iter().copied()).collect();
-    let input = tch::Tensor::from_slice(&flat).reshape([batch.len() as i64, history as i64, regions as i64]);
+    let flat: Vec<f32> = batch
+        .iter()
+        .flat_map(|(input, _)| input.iter().copied())
+        .collect();
+    let input = tch::Tensor::from_slice(&flat).reshape([
+        batch.len() as i64,
+        history as i64,
+        regions as i64,
+    ]);
     let output = tch::no_grad(|| loaded.model.forward(&input)); // [batch, horizon, K]
     let per_request = (loaded.model.config.horizon as usize) * regions;
     match Vec::<f32>::try_from(output.reshape([-1])) {
@@ -174,7 +221,10 @@ pub struct Forecaster {
 
 impl std::fmt::Debug for Forecaster {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Forecaster").field("regions", &self.regions).field("history_steps", &self.history_steps).finish_non_exhaustive()
+        f.debug_struct("Forecaster")
+            .field("regions", &self.regions)
+            .field("history_steps", &self.history_steps)
+            .finish_non_exhaustive()
     }
 }
 
@@ -188,7 +238,14 @@ impl Forecaster {
             .name("forecast-model".into())
             .spawn(move || model_worker(regions, history_steps, queue))
             .expect("cannot start the model thread");
-        Self { regions, history_steps, basis, windows: Mutex::new(HashMap::new()), model_info: RwLock::new(None), jobs: Mutex::new(jobs) }
+        Self {
+            regions,
+            history_steps,
+            basis,
+            windows: Mutex::new(HashMap::new()),
+            model_info: RwLock::new(None),
+            jobs: Mutex::new(jobs),
+        }
     }
 
     pub fn regions(&self) -> usize {
@@ -201,12 +258,20 @@ impl Forecaster {
 
     /// The loaded model's version, if any.
     pub fn model_version(&self) -> Option<String> {
-        self.model_info.read().unwrap_or_else(std::sync::PoisonError::into_inner).as_ref().map(|m| m.version.clone())
+        self.model_info
+            .read()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .as_ref()
+            .map(|m| m.version.clone())
     }
 
     fn send(&self, job: Job) -> Result<(), Status> {
-        let jobs = self.jobs.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-        jobs.send(job).map_err(|_| Status::internal("the model thread has stopped"))
+        let jobs = self
+            .jobs
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        jobs.send(job)
+            .map_err(|_| Status::internal("the model thread has stopped"))
     }
 
     /// Loads `NAME.safetensors` + `NAME.json` and makes it the model; returns its version.
@@ -215,23 +280,47 @@ impl Forecaster {
         if meta.config.history as usize != self.history_steps {
             return Err(CheckpointError::Mismatch {
                 version: meta.version,
-                message: format!("it has N_h = {}, the service {}", meta.config.history, self.history_steps),
+                message: format!(
+                    "it has N_h = {}, the service {}",
+                    meta.config.history, self.history_steps
+                ),
             });
         }
         let version = meta.version.clone();
-        let info = ModelInfo { version: version.clone(), horizon: meta.config.horizon as usize };
+        let info = ModelInfo {
+            version: version.clone(),
+            horizon: meta.config.horizon as usize,
+        };
         // Info first: a request that sees it and queues after the swap runs on the new model;
         // one queued before the swap runs on the old one and reports the old version.
-        let loaded = Box::new(LoadedModel { _vs: vs, model, version: version.clone() });
-        *self.model_info.write().unwrap_or_else(std::sync::PoisonError::into_inner) = Some(info);
-        self.send(Job::Swap(loaded)).map_err(|e| CheckpointError::Mismatch { version: version.clone(), message: e.message().to_owned() })?;
+        let loaded = Box::new(LoadedModel {
+            _vs: vs,
+            model,
+            version: version.clone(),
+        });
+        *self
+            .model_info
+            .write()
+            .unwrap_or_else(std::sync::PoisonError::into_inner) = Some(info);
+        self.send(Job::Swap(loaded))
+            .map_err(|e| CheckpointError::Mismatch {
+                version: version.clone(),
+                message: e.message().to_owned(),
+            })?;
         Ok(version)
     }
 
     fn check_regions(&self, v: &d::RegionVolumes, field: &str) -> Result<(), Status> {
         if v.volumes.len() != self.regions {
-            return Err(d::ValidationError::new(format!("{field}.volumes"), format!("has {} values for {} regions", v.volumes.len(), self.regions))
-                .into_status());
+            return Err(d::ValidationError::new(
+                format!("{field}.volumes"),
+                format!(
+                    "has {} values for {} regions",
+                    v.volumes.len(),
+                    self.regions
+                ),
+            )
+            .into_status());
         }
         Ok(())
     }
@@ -239,7 +328,10 @@ impl Forecaster {
     /// Adds (or, for a step already held, replaces) an observation; returns the window length.
     pub fn observe(&self, o: &d::VolumeObservation) -> Result<usize, Status> {
         self.check_regions(&o.observed, "observed")?;
-        let mut windows = self.windows.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        let mut windows = self
+            .windows
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
         let window = windows.entry(o.run.clone()).or_default();
         window.insert(o.observed.step, o.observed.clone());
         while window.len() > self.history_steps {
@@ -250,13 +342,23 @@ impl Forecaster {
 
     /// Steps held for `run`.
     pub fn window_len(&self, run: &d::RunId) -> usize {
-        self.windows.lock().unwrap_or_else(std::sync::PoisonError::into_inner).get(run).map_or(0, BTreeMap::len)
+        self.windows
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .get(run)
+            .map_or(0, BTreeMap::len)
     }
 
     pub async fn predict(&self, q: &d::PredictQuery) -> Result<d::Forecast, Status> {
         let history: Vec<d::RegionVolumes> = if q.history.is_empty() {
-            let windows = self.windows.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-            windows.get(&q.run).map(|w| w.values().cloned().collect()).unwrap_or_default()
+            let windows = self
+                .windows
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            windows
+                .get(&q.run)
+                .map(|w| w.values().cloned().collect())
+                .unwrap_or_default()
         } else {
             for (i, h) in q.history.iter().enumerate() {
                 self.check_regions(h, &format!("history[{i}]"))?;
@@ -264,14 +366,29 @@ impl Forecaster {
             q.history.clone()
         };
         let Some(last) = history.last() else {
-            return Err(Status::failed_precondition(format!("no volumes known for run '{}': send history or ObserveVolumes first", q.run)));
+            return Err(Status::failed_precondition(format!(
+                "no volumes known for run '{}': send history or ObserveVolumes first",
+                q.run
+            )));
         };
-        let info = self.model_info.read().unwrap_or_else(std::sync::PoisonError::into_inner).clone();
-        let horizon = q.horizon_steps.map_or_else(|| info.as_ref().map_or(1, |m| m.horizon), |h| h as usize);
-        let steps_after = |i: usize, volumes: Vec<f64>| d::RegionVolumes { step: last.step + i as u64 + 1, time_s: last.time_s, volumes };
+        let info = self
+            .model_info
+            .read()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .clone();
+        let horizon = q
+            .horizon_steps
+            .map_or_else(|| info.as_ref().map_or(1, |m| m.horizon), |h| h as usize);
+        let steps_after = |i: usize, volumes: Vec<f64>| d::RegionVolumes {
+            step: last.step + i as u64 + 1,
+            time_s: last.time_s,
+            volumes,
+        };
         let fallback = |reason: String| {
             let n = history.len() as f64;
-            let mean: Vec<f64> = (0..self.regions).map(|r| history.iter().map(|h| h.volumes[r]).sum::<f64>() / n).collect();
+            let mean: Vec<f64> = (0..self.regions)
+                .map(|r| history.iter().map(|h| h.volumes[r]).sum::<f64>() / n)
+                .collect();
             d::Forecast {
                 steps: (0..horizon).map(|i| steps_after(i, mean.clone())).collect(),
                 model_version: "historical-average".into(),
@@ -279,25 +396,48 @@ impl Forecaster {
                 fallback_reason: Some(reason),
             }
         };
-        let Some(info) = info else { return Ok(fallback("no checkpoint loaded".into())) };
+        let Some(info) = info else {
+            return Ok(fallback("no checkpoint loaded".into()));
+        };
         if history.len() < self.history_steps {
-            return Ok(fallback(format!("{} of N_h = {} steps known", history.len(), self.history_steps)));
+            return Ok(fallback(format!(
+                "{} of N_h = {} steps known",
+                history.len(),
+                self.history_steps
+            )));
         }
         if horizon > info.horizon {
-            return Err(d::ValidationError::new("horizon_steps", format!("the model predicts at most {} steps", info.horizon)).into_status());
+            return Err(d::ValidationError::new(
+                "horizon_steps",
+                format!("the model predicts at most {} steps", info.horizon),
+            )
+            .into_status());
         }
         let recent = &history[history.len() - self.history_steps..];
-        let input: Vec<f32> = recent.iter().flat_map(|h| h.volumes.iter().map(|v| *v as f32)).collect();
+        let input: Vec<f32> = recent
+            .iter()
+            .flat_map(|h| h.volumes.iter().map(|v| *v as f32))
+            .collect();
         let (reply, answer) = tokio::sync::oneshot::channel();
         self.send(Job::Predict { input, reply })?;
-        let (values, version) = answer.await.map_err(|_| Status::internal("the model thread has stopped"))?.map_err(Status::internal)?;
+        let (values, version) = answer
+            .await
+            .map_err(|_| Status::internal("the model thread has stopped"))?
+            .map_err(Status::internal)?;
         let steps = values
             .chunks(self.regions)
             .take(horizon)
             .enumerate()
-            .map(|(i, chunk)| steps_after(i, chunk.iter().map(|v| f64::from(*v).max(0.0)).collect()))
+            .map(|(i, chunk)| {
+                steps_after(i, chunk.iter().map(|v| f64::from(*v).max(0.0)).collect())
+            })
             .collect();
-        Ok(d::Forecast { steps, model_version: version, source: d::ForecastSource::Model, fallback_reason: None })
+        Ok(d::Forecast {
+            steps,
+            model_version: version,
+            source: d::ForecastSource::Model,
+            fallback_reason: None,
+        })
     }
 }
 
@@ -319,14 +459,24 @@ impl ForecastService {
 
 #[tonic::async_trait]
 impl pb::forecast_server::Forecast for ForecastService {
-    async fn predict(&self, request: Request<pb::PredictRequest>) -> Result<Response<pb::PredictResponse>, Status> {
-        let query = d::PredictQuery::try_from(request.into_inner()).map_err(IntoStatus::into_status)?;
+    async fn predict(
+        &self,
+        request: Request<pb::PredictRequest>,
+    ) -> Result<Response<pb::PredictResponse>, Status> {
+        let query =
+            d::PredictQuery::try_from(request.into_inner()).map_err(IntoStatus::into_status)?;
         Ok(Response::new(self.inner.predict(&query).await?.into()))
     }
 
-    async fn observe_volumes(&self, request: Request<pb::ObserveVolumesRequest>) -> Result<Response<pb::ObserveVolumesResponse>, Status> {
-        let observation = d::VolumeObservation::try_from(request.into_inner()).map_err(IntoStatus::into_status)?;
+    async fn observe_volumes(
+        &self,
+        request: Request<pb::ObserveVolumesRequest>,
+    ) -> Result<Response<pb::ObserveVolumesResponse>, Status> {
+        let observation = d::VolumeObservation::try_from(request.into_inner())
+            .map_err(IntoStatus::into_status)?;
         let window_len = self.inner.observe(&observation)?;
-        Ok(Response::new(pb::ObserveVolumesResponse { window_len: window_len as u32 }))
+        Ok(Response::new(pb::ObserveVolumesResponse {
+            window_len: window_len as u32,
+        }))
     }
 }

@@ -1,5 +1,8 @@
 //! `Forecast/Predict` and `ObserveVolumes` over loopback gRPC.
-use star_forecast::{ForecastService, Forecaster, Matrix, SERVICE_NAME, Stgcn, StgcnConfig, chebyshev_basis, save_checkpoint, scaled_laplacian};
+use star_forecast::{
+    ForecastService, Forecaster, Matrix, SERVICE_NAME, Stgcn, StgcnConfig, chebyshev_basis,
+    save_checkpoint, scaled_laplacian,
+};
 use star_proto::pb;
 use star_runtime::{ServerSettings, spawn_test_server};
 use std::sync::Arc;
@@ -11,22 +14,48 @@ fn basis() -> Vec<Matrix> {
 }
 
 fn volumes(step: u64, base: f64) -> pb::RegionVolumes {
-    pb::RegionVolumes { step, time_s: step as f64 * 90.0, volumes: (0..K).map(|r| base + r as f64).collect() }
+    pb::RegionVolumes {
+        step,
+        time_s: step as f64 * 90.0,
+        volumes: (0..K).map(|r| base + r as f64).collect(),
+    }
 }
 
-async fn client(forecaster: Arc<Forecaster>) -> (star_runtime::TestServer, pb::forecast_client::ForecastClient<tonic::transport::Channel>) {
+async fn client(
+    forecaster: Arc<Forecaster>,
+) -> (
+    star_runtime::TestServer,
+    pb::forecast_client::ForecastClient<tonic::transport::Channel>,
+) {
     let routes = tonic::service::Routes::new(ForecastService::new(forecaster).into_server());
-    let server = spawn_test_server(routes, &[SERVICE_NAME], ServerSettings::default()).await.unwrap();
+    let server = spawn_test_server(routes, &[SERVICE_NAME], ServerSettings::default())
+        .await
+        .unwrap();
     let channel = server.channel().await.unwrap();
     (server, pb::forecast_client::ForecastClient::new(channel))
 }
 
-async fn observe(c: &mut pb::forecast_client::ForecastClient<tonic::transport::Channel>, run: &str, v: pb::RegionVolumes) -> u32 {
-    c.observe_volumes(pb::ObserveVolumesRequest { run_id: run.into(), observed: Some(v) }).await.unwrap().into_inner().window_len
+async fn observe(
+    c: &mut pb::forecast_client::ForecastClient<tonic::transport::Channel>,
+    run: &str,
+    v: pb::RegionVolumes,
+) -> u32 {
+    c.observe_volumes(pb::ObserveVolumesRequest {
+        run_id: run.into(),
+        observed: Some(v),
+    })
+    .await
+    .unwrap()
+    .into_inner()
+    .window_len
 }
 
 fn predict(run: &str) -> pb::PredictRequest {
-    pb::PredictRequest { run_id: run.into(), history: vec![], horizon_steps: 0 }
+    pb::PredictRequest {
+        run_id: run.into(),
+        history: vec![],
+        horizon_steps: 0,
+    }
 }
 
 #[tokio::test]
@@ -41,19 +70,49 @@ async fn without_a_checkpoint_the_forecast_is_the_stated_average() {
     assert_eq!(observe(&mut c, "r", volumes(2, 30.0)).await, 2);
     let f = c.predict(predict("r")).await.unwrap().into_inner();
     assert_eq!(f.source, pb::ForecastSource::HistoricalAverage as i32);
-    assert!(f.fallback_reason.contains("no checkpoint"), "{}", f.fallback_reason);
+    assert!(
+        f.fallback_reason.contains("no checkpoint"),
+        "{}",
+        f.fallback_reason
+    );
     assert_eq!(f.forecast.len(), 1);
     assert_eq!(f.forecast[0].step, 3);
     assert_eq!(f.forecast[0].volumes, vec![20.0, 21.0, 22.0, 23.0]);
     // Runs are separate.
-    assert_eq!(c.predict(predict("other")).await.unwrap_err().code(), tonic::Code::FailedPrecondition);
+    assert_eq!(
+        c.predict(predict("other")).await.unwrap_err().code(),
+        tonic::Code::FailedPrecondition
+    );
 
-    let bad = pb::RegionVolumes { step: 3, time_s: 0.0, volumes: vec![1.0; K + 1] };
-    let err = c.observe_volumes(pb::ObserveVolumesRequest { run_id: "r".into(), observed: Some(bad) }).await.unwrap_err();
+    let bad = pb::RegionVolumes {
+        step: 3,
+        time_s: 0.0,
+        volumes: vec![1.0; K + 1],
+    };
+    let err = c
+        .observe_volumes(pb::ObserveVolumesRequest {
+            run_id: "r".into(),
+            observed: Some(bad),
+        })
+        .await
+        .unwrap_err();
     assert_eq!(err.code(), tonic::Code::InvalidArgument);
-    assert!(err.message().contains("observed.volumes"), "{}", err.message());
-    let err = c.observe_volumes(pb::ObserveVolumesRequest { run_id: String::new(), observed: Some(volumes(1, 1.0)) }).await.unwrap_err();
-    assert!(err.code() == tonic::Code::InvalidArgument && err.message().contains("run_id"), "{err:?}");
+    assert!(
+        err.message().contains("observed.volumes"),
+        "{}",
+        err.message()
+    );
+    let err = c
+        .observe_volumes(pb::ObserveVolumesRequest {
+            run_id: String::new(),
+            observed: Some(volumes(1, 1.0)),
+        })
+        .await
+        .unwrap_err();
+    assert!(
+        err.code() == tonic::Code::InvalidArgument && err.message().contains("run_id"),
+        "{err:?}"
+    );
 }
 
 #[tokio::test]
@@ -73,32 +132,81 @@ async fn a_loaded_checkpoint_forecasts_once_the_window_is_full() {
         observe(&mut c, "r", volumes(step, step as f64)).await;
     }
     let f = c.predict(predict("r")).await.unwrap().into_inner();
-    assert_eq!(f.source, pb::ForecastSource::HistoricalAverage as i32, "11 of 12 steps is not enough");
-    assert!(f.fallback_reason.contains("11 of N_h = 12"), "{}", f.fallback_reason);
+    assert_eq!(
+        f.source,
+        pb::ForecastSource::HistoricalAverage as i32,
+        "11 of 12 steps is not enough"
+    );
+    assert!(
+        f.fallback_reason.contains("11 of N_h = 12"),
+        "{}",
+        f.fallback_reason
+    );
 
     assert_eq!(observe(&mut c, "r", volumes(12, 12.0)).await, 12);
-    assert_eq!(observe(&mut c, "r", volumes(13, 13.0)).await, 12, "the window keeps N_h steps");
+    assert_eq!(
+        observe(&mut c, "r", volumes(13, 13.0)).await,
+        12,
+        "the window keeps N_h steps"
+    );
     let f = c.predict(predict("r")).await.unwrap().into_inner();
-    assert_eq!((f.source, f.model_version.as_str()), (pb::ForecastSource::Model as i32, "stgcn-v1"));
+    assert_eq!(
+        (f.source, f.model_version.as_str()),
+        (pb::ForecastSource::Model as i32, "stgcn-v1")
+    );
     // The same numbers as the model itself on steps 2..=13.
-    let input: Vec<f32> = (2..=13).flat_map(|s| (0..K).map(move |r| (s as f64 + r as f64) as f32)).collect();
+    let input: Vec<f32> = (2..=13)
+        .flat_map(|s| (0..K).map(move |r| (s as f64 + r as f64) as f32))
+        .collect();
     let direct = model.forward(&tch::Tensor::from_slice(&input).reshape([1, 12, K as i64]));
     let direct = Vec::<f32>::try_from(direct.reshape([-1])).unwrap();
     for (got, want) in f.forecast[0].volumes.iter().zip(direct) {
-        assert!((got - f64::from(want).max(0.0)).abs() < 1e-4, "{got} vs {want}");
+        assert!(
+            (got - f64::from(want).max(0.0)).abs() < 1e-4,
+            "{got} vs {want}"
+        );
     }
-    let err = c.predict(pb::PredictRequest { horizon_steps: 2, ..predict("r") }).await.unwrap_err();
-    assert!(err.code() == tonic::Code::InvalidArgument && err.message().contains("horizon_steps"), "{err:?}");
+    let err = c
+        .predict(pb::PredictRequest {
+            horizon_steps: 2,
+            ..predict("r")
+        })
+        .await
+        .unwrap_err();
+    assert!(
+        err.code() == tonic::Code::InvalidArgument && err.message().contains("horizon_steps"),
+        "{err:?}"
+    );
 
     // A checkpoint for another region count is refused and the loaded one stays.
-    let other = Forecaster::new(chebyshev_basis(&scaled_laplacian(&{
-        let mut w = Matrix::zeros(3);
-        for (i, j) in [(0, 1), (1, 2)] {
-            w.set(i, j, 1.0);
-            w.set(j, i, 1.0);
-        }
-        w
-    }).unwrap(), 3).unwrap(), 12);
-    assert!(other.load_checkpoint(&stem).unwrap_err().to_string().contains("4 regions"));
-    assert!(forecaster.load_checkpoint(&dir.path().join("missing")).unwrap_err().to_string().contains("missing.json"));
+    let other = Forecaster::new(
+        chebyshev_basis(
+            &scaled_laplacian(&{
+                let mut w = Matrix::zeros(3);
+                for (i, j) in [(0, 1), (1, 2)] {
+                    w.set(i, j, 1.0);
+                    w.set(j, i, 1.0);
+                }
+                w
+            })
+            .unwrap(),
+            3,
+        )
+        .unwrap(),
+        12,
+    );
+    assert!(
+        other
+            .load_checkpoint(&stem)
+            .unwrap_err()
+            .to_string()
+            .contains("4 regions")
+    );
+    assert!(
+        forecaster
+            .load_checkpoint(&dir.path().join("missing"))
+            .unwrap_err()
+            .to_string()
+            .contains("missing.json")
+    );
 }

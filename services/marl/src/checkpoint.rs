@@ -55,21 +55,31 @@ pub struct PolicyCheckpoint {
 }
 
 fn partial(stem: &Path, extension: &str) -> std::path::PathBuf {
-    let name = stem.file_name().map_or_else(|| "policy".into(), |n| n.to_string_lossy().into_owned());
+    let name = stem
+        .file_name()
+        .map_or_else(|| "policy".into(), |n| n.to_string_lossy().into_owned());
     stem.with_file_name(format!(".{name}.partial.{extension}"))
 }
 
 fn file_error(file: &Path, e: &dyn std::fmt::Display) -> CheckpointError {
-    CheckpointError::File { file: file.display().to_string(), message: e.to_string() }
+    CheckpointError::File {
+        file: file.display().to_string(),
+        message: e.to_string(),
+    }
 }
 
-fn write_weights(vs: &tch::nn::VarStore, stem: &Path, extension: &str) -> Result<(), CheckpointError> {
+fn write_weights(
+    vs: &tch::nn::VarStore,
+    stem: &Path,
+    extension: &str,
+) -> Result<(), CheckpointError> {
     if let Some(parent) = stem.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(|e| file_error(parent, &e))?;
     }
     let weights = stem.with_extension(extension);
     let weights_partial = partial(stem, extension);
-    vs.save(&weights_partial).map_err(|e| file_error(&weights_partial, &e))?;
+    vs.save(&weights_partial)
+        .map_err(|e| file_error(&weights_partial, &e))?;
     std::fs::rename(&weights_partial, &weights).map_err(|e| file_error(&weights, &e))
 }
 
@@ -91,17 +101,29 @@ impl PolicyCheckpoint {
     pub fn load(stem: &Path) -> Result<Self, CheckpointError> {
         let meta_file = stem.with_extension("json");
         let text = std::fs::read_to_string(&meta_file).map_err(|e| file_error(&meta_file, &e))?;
-        let meta: PolicyMeta = serde_json::from_str(&text).map_err(|e| file_error(&meta_file, &e))?;
-        let invalid = |message: String| CheckpointError::Invalid { version: meta.version.clone(), message };
-        let kind = PolicyKind::parse(&meta.kind).ok_or_else(|| invalid(format!("unknown policy kind '{}'", meta.kind)))?;
+        let meta: PolicyMeta =
+            serde_json::from_str(&text).map_err(|e| file_error(&meta_file, &e))?;
+        let invalid = |message: String| CheckpointError::Invalid {
+            version: meta.version.clone(),
+            message,
+        };
+        let kind = PolicyKind::parse(&meta.kind)
+            .ok_or_else(|| invalid(format!("unknown policy kind '{}'", meta.kind)))?;
         let mut vs = tch::nn::VarStore::new(tch::Device::Cpu);
         let nets = match kind {
-            PolicyKind::Td3 => AgentNets::Td3(Td3Actor::new(&vs.root(), meta.config.clone()).map_err(invalid)?),
+            PolicyKind::Td3 => {
+                AgentNets::Td3(Td3Actor::new(&vs.root(), meta.config.clone()).map_err(invalid)?)
+            }
             _ => AgentNets::Q(PolicyNets::new(&vs.root(), meta.config.clone()).map_err(invalid)?),
         };
         let weights = stem.with_extension("safetensors");
         vs.load(&weights).map_err(|e| file_error(&weights, &e))?;
-        Ok(Self { vs, nets, kind, meta })
+        Ok(Self {
+            vs,
+            nets,
+            kind,
+            meta,
+        })
     }
 
     /// TD3's critics from `NAME.critic.safetensors` (to resume training).
@@ -142,18 +164,40 @@ mod tests {
         let inputs = Tensor::randn([2, 3, 11], (Kind::Float, Device::Cpu));
         let state = Tensor::randn([2, 11], (Kind::Float, Device::Cpu));
         let mask = Tensor::ones([2, 3], (Kind::Float, Device::Cpu));
-        let AgentNets::Q(loaded_nets) = &loaded.nets else { panic!("a star checkpoint holds Q-networks") };
+        let AgentNets::Q(loaded_nets) = &loaded.nets else {
+            panic!("a star checkpoint holds Q-networks")
+        };
         assert!(nets.q_values(&inputs).equal(&loaded_nets.q_values(&inputs)));
-        assert!(nets.weights(&inputs, &state, &mask).unwrap().equal(&loaded_nets.weights(&inputs, &state, &mask).unwrap()));
-        assert!(PolicyCheckpoint::load(&dir.path().join("missing")).unwrap_err().to_string().contains("missing.json"));
-        let unknown = PolicyMeta { kind: "deepish".into(), ..meta };
+        assert!(
+            nets.weights(&inputs, &state, &mask)
+                .unwrap()
+                .equal(&loaded_nets.weights(&inputs, &state, &mask).unwrap())
+        );
+        assert!(
+            PolicyCheckpoint::load(&dir.path().join("missing"))
+                .unwrap_err()
+                .to_string()
+                .contains("missing.json")
+        );
+        let unknown = PolicyMeta {
+            kind: "deepish".into(),
+            ..meta
+        };
         save(&vs, &unknown, &stem).unwrap();
-        assert!(PolicyCheckpoint::load(&stem).unwrap_err().to_string().contains("unknown policy kind 'deepish'"));
+        assert!(
+            PolicyCheckpoint::load(&stem)
+                .unwrap_err()
+                .to_string()
+                .contains("unknown policy kind 'deepish'")
+        );
     }
 
     #[test]
     fn td3_checkpoints_keep_actor_and_critics() {
-        let config = PolicyConfig { region_points: vec![[0.0, 0.0], [1.0, 1.0]], ..PolicyConfig::new(3, 2, MixerKind::Uniform) };
+        let config = PolicyConfig {
+            region_points: vec![[0.0, 0.0], [1.0, 1.0]],
+            ..PolicyConfig::new(3, 2, MixerKind::Uniform)
+        };
         let learner = Td3Learner::new(config.clone(), crate::LearnerSettings::default()).unwrap();
         let meta = PolicyMeta {
             version: "td3-test".into(),
@@ -169,7 +213,9 @@ mod tests {
         save_critics(&learner.critic_vs, &stem).unwrap();
         save(&learner.actor_vs, &meta, &stem).unwrap();
         let loaded = PolicyCheckpoint::load(&stem).unwrap();
-        let AgentNets::Td3(actor) = &loaded.nets else { panic!("a td3 checkpoint holds the actor") };
+        let AgentNets::Td3(actor) = &loaded.nets else {
+            panic!("a td3 checkpoint holds the actor")
+        };
         let inputs = Tensor::randn([4, 5], (Kind::Float, Device::Cpu));
         assert!(actor.points(&inputs).equal(&learner.actor.points(&inputs)));
         let critics = loaded.load_critics(&stem).unwrap();

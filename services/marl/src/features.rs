@@ -6,7 +6,11 @@
 
 /// ĥ_r / (mean ĥ + 1): 1 is average congestion, the +1 keeps an empty network finite.
 pub fn relative_forecast(forecast: &[f64]) -> Vec<f32> {
-    let mean = if forecast.is_empty() { 0.0 } else { forecast.iter().sum::<f64>() / forecast.len() as f64 };
+    let mean = if forecast.is_empty() {
+        0.0
+    } else {
+        forecast.iter().sum::<f64>() / forecast.len() as f64
+    };
     forecast.iter().map(|h| (h / (mean + 1.0)) as f32).collect()
 }
 
@@ -19,7 +23,11 @@ pub fn agent_input(observation: &[f32], relative_forecast: &[f32]) -> Vec<f32> {
 }
 
 /// relative ĥ_t ++ mean over agents of o_v (zeros without agents).
-pub fn global_state(relative_forecast: &[f32], observations: &[&[f32]], observation_dim: usize) -> Vec<f32> {
+pub fn global_state(
+    relative_forecast: &[f32],
+    observations: &[&[f32]],
+    observation_dim: usize,
+) -> Vec<f32> {
     let mut state = relative_forecast.to_vec();
     let mut mean = vec![0.0f32; observation_dim];
     for o in observations {

@@ -24,26 +24,72 @@ pub struct Sample {
     pub discount: f64,
     pub next_inputs: Vec<Vec<f32>>,
     pub next_state: Vec<f32>,
+    /// Where its states were logged, for a trainer that recomputes ĥ_t with the encoder.
+    pub origin: Option<SampleOrigin>,
+}
+
+/// The logged steps behind a sample's two states: the state's forecast was made from the
+/// region volumes up to `volumes_step`, the next state's up to `next_volumes_step` (None when
+/// the sample ends the run).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SampleOrigin {
+    pub run: d::RunId,
+    pub volumes_step: u64,
+    pub next_volumes_step: Option<u64>,
+}
+
+/// Forecasts that replace the logged ĥ of a batch: relative forecasts `[batch, K]` for the
+/// states (with gradients, so the RL loss reaches the encoder) and for the next states.
+#[derive(Debug)]
+pub struct ForecastOverride {
+    pub now: Tensor,
+    pub next: Tensor,
 }
 
 /// Agent inputs and global state of a logged state.
 pub fn encode_state(state: &d::GlobalState, observation_dim: usize) -> (Vec<Vec<f32>>, Vec<f32>) {
     let forecast = relative_forecast(&state.forecast);
-    let inputs = state.observations.iter().map(|o| agent_input(&o.features, &forecast)).collect();
-    let observations: Vec<&[f32]> = state.observations.iter().map(|o| o.features.as_slice()).collect();
-    (inputs, global_state(&forecast, &observations, observation_dim))
+    let inputs = state
+        .observations
+        .iter()
+        .map(|o| agent_input(&o.features, &forecast))
+        .collect();
+    let observations: Vec<&[f32]> = state
+        .observations
+        .iter()
+        .map(|o| o.features.as_slice())
+        .collect();
+    (
+        inputs,
+        global_state(&forecast, &observations, observation_dim),
+    )
 }
 
 /// The samples of one run's transitions (any order; they are sorted by step). Transitions
 /// whose observations do not have `observation_dim` features, or whose actions name a vehicle
 /// the state does not hold, are errors: they come from another configuration.
-pub fn samples_from_run(transitions: &[d::Transition], gamma: f64, observation_dim: usize) -> Result<Vec<Sample>, String> {
+pub fn samples_from_run(
+    transitions: &[d::Transition],
+    gamma: f64,
+    observation_dim: usize,
+) -> Result<Vec<Sample>, String> {
     let mut sorted: Vec<&d::Transition> = transitions.iter().collect();
     sorted.sort_by_key(|t| t.step);
     for t in &sorted {
-        for o in t.state.observations.iter().chain(&t.next_state.observations) {
+        for o in t
+            .state
+            .observations
+            .iter()
+            .chain(&t.next_state.observations)
+        {
             if o.features.len() != observation_dim {
-                return Err(format!("run {} step {}: observation of {} has {} features, the policy {observation_dim}", t.run, t.step, o.vehicle, o.features.len()));
+                return Err(format!(
+                    "run {} step {}: observation of {} has {} features, the policy {observation_dim}",
+                    t.run,
+                    t.step,
+                    o.vehicle,
+                    o.features.len()
+                ));
             }
         }
     }
@@ -56,8 +102,16 @@ pub fn samples_from_run(transitions: &[d::Transition], gamma: f64, observation_d
         let mut inputs = Vec::with_capacity(t.actions.len());
         let mut actions = Vec::with_capacity(t.actions.len());
         for a in &t.actions {
-            let Some(at) = t.state.observations.iter().position(|o| o.vehicle == a.vehicle) else {
-                return Err(format!("run {} step {}: action for {} without its observation", t.run, t.step, a.vehicle));
+            let Some(at) = t
+                .state
+                .observations
+                .iter()
+                .position(|o| o.vehicle == a.vehicle)
+            else {
+                return Err(format!(
+                    "run {} step {}: action for {} without its observation",
+                    t.run, t.step, a.vehicle
+                ));
             };
             inputs.push(all_inputs[at].clone());
             actions.push(i64::from(a.region));
@@ -68,18 +122,28 @@ pub fn samples_from_run(transitions: &[d::Transition], gamma: f64, observation_d
             reward += factor * later.reward.total;
             factor *= gamma;
             if !later.next_state.observations.is_empty() {
-                next = Some(&later.next_state);
+                next = Some(*later);
                 break;
             }
         }
         let (next_inputs, next_state, discount) = match next {
-            Some(s) => {
-                let (inputs, state) = encode_state(s, observation_dim);
+            Some(later) => {
+                let (inputs, state) = encode_state(&later.next_state, observation_dim);
                 (inputs, state, factor)
             }
             None => (Vec::new(), state.clone(), 0.0),
         };
-        samples.push(Sample { inputs, state, actions, reward, discount, next_inputs, next_state });
+        let origin = origin_of(t, next);
+        samples.push(Sample {
+            inputs,
+            state,
+            actions,
+            reward,
+            discount,
+            next_inputs,
+            next_state,
+            origin,
+        });
     }
     Ok(samples)
 }
@@ -89,41 +153,78 @@ pub fn samples_from_run(transitions: &[d::Transition], gamma: f64, observation_d
 /// own reward r_v (`Transition::vehicle_rewards`) instead of the team's. A vehicle that never
 /// decides again ends the sample at the end of the run. Runs logged without per-vehicle
 /// rewards are refused.
-pub fn independent_samples_from_run(transitions: &[d::Transition], gamma: f64, observation_dim: usize) -> Result<Vec<Sample>, String> {
+pub fn independent_samples_from_run(
+    transitions: &[d::Transition],
+    gamma: f64,
+    observation_dim: usize,
+) -> Result<Vec<Sample>, String> {
     let mut sorted: Vec<&d::Transition> = transitions.iter().collect();
     sorted.sort_by_key(|t| t.step);
-    if sorted.iter().any(|t| !t.actions.is_empty()) && sorted.iter().all(|t| t.vehicle_rewards.is_empty()) {
+    if sorted.iter().any(|t| !t.actions.is_empty())
+        && sorted.iter().all(|t| t.vehicle_rewards.is_empty())
+    {
         let run = &sorted[0].run;
-        return Err(format!("run {run} has no per-vehicle rewards (logged before they were recorded); independent learners need them"));
+        return Err(format!(
+            "run {run} has no per-vehicle rewards (logged before they were recorded); independent learners need them"
+        ));
     }
     for t in &sorted {
-        for o in t.state.observations.iter().chain(&t.next_state.observations) {
+        for o in t
+            .state
+            .observations
+            .iter()
+            .chain(&t.next_state.observations)
+        {
             if o.features.len() != observation_dim {
-                return Err(format!("run {} step {}: observation of {} has {} features, the policy {observation_dim}", t.run, t.step, o.vehicle, o.features.len()));
+                return Err(format!(
+                    "run {} step {}: observation of {} has {} features, the policy {observation_dim}",
+                    t.run,
+                    t.step,
+                    o.vehicle,
+                    o.features.len()
+                ));
             }
         }
     }
-    let own_reward = |t: &d::Transition, v: &d::VehicleId| t.vehicle_rewards.iter().find(|r| &r.vehicle == v).map_or(0.0, |r| r.total);
+    let own_reward = |t: &d::Transition, v: &d::VehicleId| {
+        t.vehicle_rewards
+            .iter()
+            .find(|r| &r.vehicle == v)
+            .map_or(0.0, |r| r.total)
+    };
     let mut samples = Vec::new();
     for (i, t) in sorted.iter().enumerate() {
         let (all_inputs, state) = encode_state(&t.state, observation_dim);
         for a in &t.actions {
-            let Some(at) = t.state.observations.iter().position(|o| o.vehicle == a.vehicle) else {
-                return Err(format!("run {} step {}: action for {} without its observation", t.run, t.step, a.vehicle));
+            let Some(at) = t
+                .state
+                .observations
+                .iter()
+                .position(|o| o.vehicle == a.vehicle)
+            else {
+                return Err(format!(
+                    "run {} step {}: action for {} without its observation",
+                    t.run, t.step, a.vehicle
+                ));
             };
             let (mut reward, mut factor) = (0.0, 1.0);
             let mut next = None;
             for later in &sorted[i..] {
                 reward += factor * own_reward(later, &a.vehicle);
                 factor *= gamma;
-                if let Some(o) = later.next_state.observations.iter().position(|o| o.vehicle == a.vehicle) {
-                    next = Some((&later.next_state, o));
+                if let Some(o) = later
+                    .next_state
+                    .observations
+                    .iter()
+                    .position(|o| o.vehicle == a.vehicle)
+                {
+                    next = Some((*later, o));
                     break;
                 }
             }
             let (next_inputs, next_state, discount) = match next {
-                Some((s, o)) => {
-                    let (mut inputs, state) = encode_state(s, observation_dim);
+                Some((later, o)) => {
+                    let (mut inputs, state) = encode_state(&later.next_state, observation_dim);
                     (vec![inputs.swap_remove(o)], state, factor)
                 }
                 None => (Vec::new(), state.clone(), 0.0),
@@ -136,10 +237,20 @@ pub fn independent_samples_from_run(transitions: &[d::Transition], gamma: f64, o
                 discount,
                 next_inputs,
                 next_state,
+                origin: origin_of(t, next.map(|(later, _)| later)),
             });
         }
     }
     Ok(samples)
+}
+
+/// A transition logged at step t holds s_{t−1} (made from the volumes up to t − 1) and s_t.
+fn origin_of(t: &d::Transition, next: Option<&d::Transition>) -> Option<SampleOrigin> {
+    Some(SampleOrigin {
+        run: t.run.clone(),
+        volumes_step: t.step.checked_sub(1)?,
+        next_volumes_step: next.map(|later| later.step),
+    })
 }
 
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -178,7 +289,11 @@ impl Default for LearnerSettings {
 
 impl LearnerSettings {
     pub fn epsilon(&self, episode: usize) -> f64 {
-        let progress = if self.epsilon_decay_episodes == 0 { 1.0 } else { (episode as f64 / self.epsilon_decay_episodes as f64).min(1.0) };
+        let progress = if self.epsilon_decay_episodes == 0 {
+            1.0
+        } else {
+            (episode as f64 / self.epsilon_decay_episodes as f64).min(1.0)
+        };
         self.epsilon_start + (self.epsilon_end - self.epsilon_start) * progress
     }
 }
@@ -218,7 +333,10 @@ pub(crate) fn pad(rows: &[&Vec<Vec<f32>>], dim: i64) -> (Tensor, Tensor) {
         }
     }
     let b = rows.len() as i64;
-    (Tensor::from_slice(&flat).reshape([b, n as i64, dim]), Tensor::from_slice(&mask).reshape([b, n as i64]))
+    (
+        Tensor::from_slice(&flat).reshape([b, n as i64, dim]),
+        Tensor::from_slice(&mask).reshape([b, n as i64]),
+    )
 }
 
 fn stack(rows: &[&Vec<f32>]) -> Tensor {
@@ -235,9 +353,21 @@ impl Learner {
         let mut target_vs = nn::VarStore::new(Device::Cpu);
         let target = PolicyNets::new(&target_vs.root(), config)?;
         target_vs.copy(&vs).map_err(|e| e.to_string())?;
-        let opt = nn::Adam::default().build(&vs, settings.learning_rate).map_err(|e| e.to_string())?;
+        let opt = nn::Adam::default()
+            .build(&vs, settings.learning_rate)
+            .map_err(|e| e.to_string())?;
         let rng = rand_chacha::ChaCha8Rng::seed_from_u64(settings.seed);
-        Ok(Self { vs, nets, target_vs, target, opt, replay: VecDeque::new(), rng, settings, gradient_steps: 0 })
+        Ok(Self {
+            vs,
+            nets,
+            target_vs,
+            target,
+            opt,
+            replay: VecDeque::new(),
+            rng,
+            settings,
+            gradient_steps: 0,
+        })
     }
 
     /// Continues from a checkpoint's weights (the target starts equal to them).
@@ -267,42 +397,104 @@ impl Learner {
 
     /// The double-DQN loss on `batch`.
     pub fn loss(&self, batch: &[&Sample]) -> Tensor {
+        self.loss_with(batch, None)
+    }
+
+    /// The double-DQN loss on `batch`, with the forecasts in inputs and states replaced by
+    /// `forecast` when given (joint encoder–decoder training).
+    pub fn loss_with(&self, batch: &[&Sample], forecast: Option<&ForecastOverride>) -> Tensor {
         let d = self.nets.config.agent_input_dim();
         let (inputs, mask) = pad(&batch.iter().map(|s| &s.inputs).collect::<Vec<_>>(), d);
         let state = stack(&batch.iter().map(|s| &s.state).collect::<Vec<_>>());
+        let (inputs, state) = match forecast {
+            Some(f) => self.with_forecast(&inputs, &state, &f.now),
+            None => (inputs, state),
+        };
         let n = inputs.size()[1] as usize;
-        let actions: Vec<i64> = batch.iter().flat_map(|s| (0..n).map(|i| s.actions.get(i).copied().unwrap_or(0))).collect();
+        let actions: Vec<i64> = batch
+            .iter()
+            .flat_map(|s| (0..n).map(|i| s.actions.get(i).copied().unwrap_or(0)))
+            .collect();
         let actions = Tensor::from_slice(&actions).reshape([batch.len() as i64, n as i64, 1]);
-        let chosen = self.nets.q_values(&inputs).gather(2, &actions, false).squeeze_dim(2);
+        let chosen = self
+            .nets
+            .q_values(&inputs)
+            .gather(2, &actions, false)
+            .squeeze_dim(2);
         let q_tot = self.nets.mix(&chosen, &inputs, &state, &mask);
 
         let target = tch::no_grad(|| {
-            let (next, next_mask) = pad(&batch.iter().map(|s| &s.next_inputs).collect::<Vec<_>>(), d);
+            let (next, next_mask) =
+                pad(&batch.iter().map(|s| &s.next_inputs).collect::<Vec<_>>(), d);
             let next_state = stack(&batch.iter().map(|s| &s.next_state).collect::<Vec<_>>());
+            let (next, next_state) = match forecast {
+                Some(f) => self.with_forecast(&next, &next_state, &f.next),
+                None => (next, next_state),
+            };
             // Double DQN: the online network picks, the target network evaluates.
             let best = self.nets.q_values(&next).argmax(2, true);
-            let value = self.target.q_values(&next).gather(2, &best, false).squeeze_dim(2);
-            let has_agents = next_mask.sum_dim_intlist(1, false, Kind::Float).clamp_max(1.0);
+            let value = self
+                .target
+                .q_values(&next)
+                .gather(2, &best, false)
+                .squeeze_dim(2);
+            let has_agents = next_mask
+                .sum_dim_intlist(1, false, Kind::Float)
+                .clamp_max(1.0);
             let next_tot = self.target.mix(&value, &next, &next_state, &next_mask) * has_agents;
-            let reward = Tensor::from_slice(&batch.iter().map(|s| s.reward as f32).collect::<Vec<_>>());
-            let discount = Tensor::from_slice(&batch.iter().map(|s| s.discount as f32).collect::<Vec<_>>());
+            let reward =
+                Tensor::from_slice(&batch.iter().map(|s| s.reward as f32).collect::<Vec<_>>());
+            let discount =
+                Tensor::from_slice(&batch.iter().map(|s| s.discount as f32).collect::<Vec<_>>());
             reward + discount * next_tot
         });
         q_tot.huber_loss(&target, Reduction::Mean, 1.0)
     }
 
-    /// One gradient step on a uniformly sampled batch; None while the replay is empty.
-    pub fn train_step(&mut self) -> Option<f64> {
+    /// Inputs `[batch, agents, o ++ K]` and states `[batch, K ++ o]` with their relative
+    /// forecast replaced by `relative` `[batch, K]`.
+    fn with_forecast(
+        &self,
+        inputs: &Tensor,
+        state: &Tensor,
+        relative: &Tensor,
+    ) -> (Tensor, Tensor) {
+        let (o, k) = (self.nets.config.observation_dim, self.nets.config.regions);
+        let n = inputs.size()[1];
+        let inputs = Tensor::cat(
+            &[
+                inputs.narrow(2, 0, o),
+                relative.unsqueeze(1).expand([-1, n, k], false),
+            ],
+            2,
+        );
+        let state = Tensor::cat(&[relative.shallow_clone(), state.narrow(1, k, o)], 1);
+        (inputs, state)
+    }
+
+    /// Indices of a uniformly sampled batch of the replay; None while it is empty.
+    pub fn sample_batch(&mut self) -> Option<Vec<usize>> {
         if self.replay.is_empty() {
             return None;
         }
         let size = self.settings.batch_size.max(1);
-        let picks: Vec<usize> = (0..size).map(|_| self.rng.random_range(0..self.replay.len())).collect();
-        let batch: Vec<&Sample> = picks.iter().map(|i| &self.replay[*i]).collect();
-        let loss = self.loss(&batch);
-        let value = loss.double_value(&[]);
+        Some(
+            (0..size)
+                .map(|_| self.rng.random_range(0..self.replay.len()))
+                .collect(),
+        )
+    }
+
+    pub fn replay_sample(&self, index: usize) -> &Sample {
+        &self.replay[index]
+    }
+
+    pub fn zero_grad(&mut self) {
         self.opt.zero_grad();
-        loss.backward();
+    }
+
+    /// Clips and applies the gradients already computed, then soft-updates the target.
+    pub fn apply_gradients(&mut self) {
         self.opt.clip_grad_norm(self.settings.grad_clip);
         self.opt.step();
         let tau = self.settings.tau;
@@ -315,6 +507,17 @@ impl Learner {
             }
         });
         self.gradient_steps += 1;
+    }
+
+    /// One gradient step on a uniformly sampled batch; None while the replay is empty.
+    pub fn train_step(&mut self) -> Option<f64> {
+        let picks = self.sample_batch()?;
+        let batch: Vec<&Sample> = picks.iter().map(|i| &self.replay[*i]).collect();
+        let loss = self.loss(&batch);
+        let value = loss.double_value(&[]);
+        self.zero_grad();
+        loss.backward();
+        self.apply_gradients();
         Some(value)
     }
 }
@@ -322,7 +525,13 @@ impl Learner {
 /// Greedy (or, with probability ε per agent, uniformly random valid) actions for one decision
 /// step: `inputs` `[agents, D]`, `valid` `[agents, K]` (1 = allowed; None = all allowed).
 /// Returns the actions and the Q-values `[agents, K]`.
-pub fn act(nets: &PolicyNets, inputs: &Tensor, valid: Option<&Tensor>, epsilon: f64, rng: &mut impl rand::Rng) -> (Vec<i64>, Tensor) {
+pub fn act(
+    nets: &PolicyNets,
+    inputs: &Tensor,
+    valid: Option<&Tensor>,
+    epsilon: f64,
+    rng: &mut impl rand::Rng,
+) -> (Vec<i64>, Tensor) {
     let q = tch::no_grad(|| nets.q_values(&inputs.unsqueeze(0)).squeeze_dim(0));
     let scored = valid.map_or_else(|| q.shallow_clone(), |v| crate::nets::mask_invalid(&q, v));
     let greedy: Vec<i64> = Vec::try_from(scored.argmax(1, false)).unwrap_or_default();
@@ -333,8 +542,18 @@ pub fn act(nets: &PolicyNets, inputs: &Tensor, valid: Option<&Tensor>, epsilon: 
         .enumerate()
         .map(|(i, best)| {
             if epsilon > 0.0 && rng.random_bool(epsilon.clamp(0.0, 1.0)) {
-                let choices: Vec<i64> = (0..k).filter(|a| allowed.as_ref().is_none_or(|m| m[i * k as usize + *a as usize] > 0.5)).collect();
-                if choices.is_empty() { best } else { choices[rng.random_range(0..choices.len())] }
+                let choices: Vec<i64> = (0..k)
+                    .filter(|a| {
+                        allowed
+                            .as_ref()
+                            .is_none_or(|m| m[i * k as usize + *a as usize] > 0.5)
+                    })
+                    .collect();
+                if choices.is_empty() {
+                    best
+                } else {
+                    choices[rng.random_range(0..choices.len())]
+                }
             } else {
                 best
             }
@@ -348,17 +567,33 @@ mod tests {
     use super::*;
 
     fn obs(vehicle: &str, f: f32) -> d::Observation {
-        d::Observation { vehicle: d::VehicleId(vehicle.into()), features: vec![f, 0.0] }
+        d::Observation {
+            vehicle: d::VehicleId(vehicle.into()),
+            features: vec![f, 0.0],
+        }
     }
 
     fn transition(step: u64, acting: &[&str], next: &[&str], reward: f64) -> d::Transition {
-        let state = |vs: &[&str]| d::GlobalState { forecast: vec![1.0, 2.0], observations: vs.iter().map(|v| obs(v, 0.5)).collect() };
+        let state = |vs: &[&str]| d::GlobalState {
+            forecast: vec![1.0, 2.0],
+            observations: vs.iter().map(|v| obs(v, 0.5)).collect(),
+        };
         d::Transition {
             run: d::RunId("r".into()),
             step,
             state: state(acting),
-            actions: acting.iter().map(|v| d::AgentAction { vehicle: d::VehicleId((*v).into()), region: 1 }).collect(),
-            reward: d::Reward { total: reward, idle: reward, service_rate: 0.0 },
+            actions: acting
+                .iter()
+                .map(|v| d::AgentAction {
+                    vehicle: d::VehicleId((*v).into()),
+                    region: 1,
+                })
+                .collect(),
+            reward: d::Reward {
+                total: reward,
+                idle: reward,
+                service_rate: 0.0,
+            },
             vehicle_rewards: Vec::new(),
             next_state: state(next),
         }
@@ -367,31 +602,67 @@ mod tests {
     #[test]
     fn samples_span_from_one_decision_step_to_the_next() {
         // Step 1: a and b act; steps 2-3 have no agents; step 4: c; then the run ends.
-        let run = [transition(3, &[], &["c"], -3.0), transition(1, &["a", "b"], &[], -1.0), transition(2, &[], &[], -2.0), transition(4, &["c"], &[], -4.0)];
+        let run = [
+            transition(3, &[], &["c"], -3.0),
+            transition(1, &["a", "b"], &[], -1.0),
+            transition(2, &[], &[], -2.0),
+            transition(4, &["c"], &[], -4.0),
+        ];
         let samples = samples_from_run(&run, 0.5, 2).unwrap();
         assert_eq!(samples.len(), 2);
         let first = &samples[0];
-        assert_eq!((first.inputs.len(), first.actions.as_slice()), (2, &[1i64, 1][..]));
+        assert_eq!(
+            (first.inputs.len(), first.actions.as_slice()),
+            (2, &[1i64, 1][..])
+        );
         assert_eq!(first.reward, -1.0 - 0.5 * 2.0 - 0.25 * 3.0);
         assert_eq!(first.discount, 0.125, "bootstraps three steps later");
         assert_eq!(first.next_inputs.len(), 1);
         assert_eq!(first.inputs[0].len(), 4, "o_v ++ relative forecast");
+        let origin = first.origin.as_ref().unwrap();
+        assert_eq!(
+            (origin.volumes_step, origin.next_volumes_step),
+            (0, Some(3)),
+            "s_0 from volumes up to step 0, bootstrap from step 3's"
+        );
         let last = &samples[1];
-        assert_eq!((last.reward, last.discount, last.next_inputs.len()), (-4.0, 0.0, 0), "the end of the run is terminal");
+        assert_eq!(
+            (last.reward, last.discount, last.next_inputs.len()),
+            (-4.0, 0.0, 0),
+            "the end of the run is terminal"
+        );
+        assert_eq!(last.origin.as_ref().unwrap().next_volumes_step, None);
 
         let mut bad = transition(1, &["a"], &[], 0.0);
         bad.state.observations[0].features.push(1.0);
-        assert!(samples_from_run(&[bad], 0.5, 2).unwrap_err().contains("3 features"));
+        assert!(
+            samples_from_run(&[bad], 0.5, 2)
+                .unwrap_err()
+                .contains("3 features")
+        );
         let mut orphan = transition(1, &["a"], &[], 0.0);
         orphan.actions[0].vehicle = d::VehicleId("zz".into());
-        assert!(samples_from_run(&[orphan], 0.5, 2).unwrap_err().contains("zz"));
+        assert!(
+            samples_from_run(&[orphan], 0.5, 2)
+                .unwrap_err()
+                .contains("zz")
+        );
     }
 
     #[test]
     fn independent_samples_follow_each_vehicle_to_its_own_next_decision() {
-        let own = |v: &str, total: f64| d::VehicleReward { vehicle: d::VehicleId(v.into()), total, idle: 0.0, pickups: 0 };
+        let own = |v: &str, total: f64| d::VehicleReward {
+            vehicle: d::VehicleId(v.into()),
+            total,
+            idle: 0.0,
+            pickups: 0,
+        };
         // Step 1: a and b act; step 2: only b acts again; then a acts at step 3.
-        let mut run = [transition(1, &["a", "b"], &["b"], -1.0), transition(2, &["b"], &["a"], -2.0), transition(3, &["a"], &[], -3.0)];
+        let mut run = [
+            transition(1, &["a", "b"], &["b"], -1.0),
+            transition(2, &["b"], &["a"], -2.0),
+            transition(3, &["a"], &[], -3.0),
+        ];
         run[0].vehicle_rewards = vec![own("a", 1.0), own("b", 2.0)];
         run[1].vehicle_rewards = vec![own("a", 4.0)];
         run[2].vehicle_rewards = vec![own("a", 8.0), own("b", 16.0)];
@@ -399,19 +670,92 @@ mod tests {
         assert_eq!(samples.len(), 4, "one per acting vehicle and step");
         let (a1, b1) = (&samples[0], &samples[1]);
         assert_eq!((a1.inputs.len(), a1.next_inputs.len()), (1, 1));
-        assert_eq!((a1.reward, a1.discount), (1.0 + 0.5 * 4.0, 0.25), "a's own rewards until it decides again at step 3");
-        assert_eq!((b1.reward, b1.discount), (2.0, 0.5), "b decides again at once; never the team's -1");
+        assert_eq!(
+            (a1.reward, a1.discount),
+            (1.0 + 0.5 * 4.0, 0.25),
+            "a's own rewards until it decides again at step 3"
+        );
+        assert_eq!(
+            (b1.reward, b1.discount),
+            (2.0, 0.5),
+            "b decides again at once; never the team's -1"
+        );
         let (b2, a3) = (&samples[2], &samples[3]);
-        assert_eq!((b2.reward, b2.discount, b2.next_inputs.len()), (0.0 + 0.5 * 16.0, 0.0, 0), "b never decides again: terminal");
+        assert_eq!(
+            (b2.reward, b2.discount, b2.next_inputs.len()),
+            (0.0 + 0.5 * 16.0, 0.0, 0),
+            "b never decides again: terminal"
+        );
         assert_eq!((a3.reward, a3.discount), (8.0, 0.0));
 
-        let old: Vec<d::Transition> = run.iter().cloned().map(|t| d::Transition { vehicle_rewards: vec![], ..t }).collect();
-        assert!(independent_samples_from_run(&old, 0.5, 2).unwrap_err().contains("no per-vehicle rewards"));
+        let old: Vec<d::Transition> = run
+            .iter()
+            .cloned()
+            .map(|t| d::Transition {
+                vehicle_rewards: vec![],
+                ..t
+            })
+            .collect();
+        assert!(
+            independent_samples_from_run(&old, 0.5, 2)
+                .unwrap_err()
+                .contains("no per-vehicle rewards")
+        );
+    }
+
+    #[test]
+    fn a_forecast_override_replaces_the_logged_one_and_carries_the_gradient() {
+        let config = PolicyConfig::new(2, 2, crate::MixerKind::Star);
+        let learner = Learner::new(config, LearnerSettings::default()).unwrap();
+        let run = [
+            transition(1, &["a", "b"], &["c"], -1.0),
+            transition(2, &["c"], &[], 2.0),
+        ];
+        let samples = samples_from_run(&run, 0.9, 2).unwrap();
+        let batch: Vec<&Sample> = samples.iter().collect();
+        let logged: Vec<f32> = batch.iter().flat_map(|s| s.state[..2].to_vec()).collect();
+        let logged = Tensor::from_slice(&logged).reshape([2, 2]);
+        let next: Vec<f32> = batch
+            .iter()
+            .flat_map(|s| s.next_state[..2].to_vec())
+            .collect();
+        let next = Tensor::from_slice(&next).reshape([2, 2]);
+        let same = learner.loss_with(
+            &batch,
+            Some(&ForecastOverride {
+                now: logged.shallow_clone(),
+                next: next.shallow_clone(),
+            }),
+        );
+        assert!(
+            (same.double_value(&[]) - learner.loss(&batch).double_value(&[])).abs() < 1e-6,
+            "the logged forecast is what the override replaces"
+        );
+        let now = Tensor::from_slice(&[3.0f32, 0.0, 0.0, 3.0])
+            .reshape([2, 2])
+            .set_requires_grad(true);
+        let loss = learner.loss_with(
+            &batch,
+            Some(&ForecastOverride {
+                now: now.shallow_clone(),
+                next,
+            }),
+        );
+        loss.backward();
+        assert!(
+            now.grad().abs().sum(Kind::Float).double_value(&[]) > 0.0,
+            "the RL loss reaches the forecast"
+        );
     }
 
     #[test]
     fn epsilon_decays_linearly_then_stays() {
-        let s = LearnerSettings { epsilon_start: 1.0, epsilon_end: 0.1, epsilon_decay_episodes: 10, ..LearnerSettings::default() };
+        let s = LearnerSettings {
+            epsilon_start: 1.0,
+            epsilon_end: 0.1,
+            epsilon_decay_episodes: 10,
+            ..LearnerSettings::default()
+        };
         assert_eq!(s.epsilon(0), 1.0);
         assert!((s.epsilon(5) - 0.55).abs() < 1e-12);
         assert!((s.epsilon(10) - 0.1).abs() < 1e-12 && (s.epsilon(50) - 0.1).abs() < 1e-12);
@@ -420,11 +764,30 @@ mod tests {
     #[test]
     fn replay_is_bounded_and_keeps_the_newest() {
         let config = PolicyConfig::new(2, 2, crate::MixerKind::Star);
-        let mut learner = Learner::new(config, LearnerSettings { replay_capacity: 3, ..LearnerSettings::default() }).unwrap();
-        let sample = |r: f64| Sample { inputs: vec![vec![0.0; 4]], state: vec![0.0; 4], actions: vec![0], reward: r, discount: 0.0, next_inputs: vec![], next_state: vec![0.0; 4] };
+        let mut learner = Learner::new(
+            config,
+            LearnerSettings {
+                replay_capacity: 3,
+                ..LearnerSettings::default()
+            },
+        )
+        .unwrap();
+        let sample = |r: f64| Sample {
+            inputs: vec![vec![0.0; 4]],
+            state: vec![0.0; 4],
+            actions: vec![0],
+            reward: r,
+            discount: 0.0,
+            next_inputs: vec![],
+            next_state: vec![0.0; 4],
+            origin: None,
+        };
         learner.push((0..5).map(|i| sample(f64::from(i))));
         assert_eq!(learner.replay_len(), 3);
-        assert_eq!(learner.replay.iter().map(|s| s.reward).collect::<Vec<_>>(), [2.0, 3.0, 4.0]);
+        assert_eq!(
+            learner.replay.iter().map(|s| s.reward).collect::<Vec<_>>(),
+            [2.0, 3.0, 4.0]
+        );
         assert!(learner.train_step().unwrap().is_finite());
     }
 }

@@ -41,7 +41,15 @@ pub struct PolicyConfig {
 
 impl PolicyConfig {
     pub fn new(observation_dim: i64, regions: i64, mixer: MixerKind) -> Self {
-        Self { observation_dim, regions, hidden: 64, mixer, mixer_hidden: 32, max_agents: 128, region_points: Vec::new() }
+        Self {
+            observation_dim,
+            regions,
+            hidden: 64,
+            mixer,
+            mixer_hidden: 32,
+            max_agents: 128,
+            region_points: Vec::new(),
+        }
     }
 
     pub fn agent_input_dim(&self) -> i64 {
@@ -53,7 +61,12 @@ impl PolicyConfig {
     }
 
     pub fn validate(&self) -> Result<(), String> {
-        if self.observation_dim < 1 || self.regions < 2 || self.hidden < 1 || self.mixer_hidden < 1 || self.max_agents < 1 {
+        if self.observation_dim < 1
+            || self.regions < 2
+            || self.hidden < 1
+            || self.mixer_hidden < 1
+            || self.max_agents < 1
+        {
             return Err(format!("invalid policy configuration {self:?}"));
         }
         Ok(())
@@ -68,7 +81,11 @@ pub(crate) struct Mlp {
 
 impl Mlp {
     pub(crate) fn new(p: nn::Path<'_>, sizes: &[i64]) -> Self {
-        let layers = sizes.windows(2).enumerate().map(|(i, w)| nn::linear(&p / format!("l{i}"), w[0], w[1], Default::default())).collect();
+        let layers = sizes
+            .windows(2)
+            .enumerate()
+            .map(|(i, w)| nn::linear(&p / format!("l{i}"), w[0], w[1], Default::default()))
+            .collect();
         Self { layers }
     }
 
@@ -87,7 +104,14 @@ impl Mlp {
 #[derive(Debug)]
 enum Mixer {
     Star(Mlp),
-    Qmix { w1: nn::Linear, b1: nn::Linear, w2: nn::Linear, b2: Mlp, embed: i64, max_agents: i64 },
+    Qmix {
+        w1: nn::Linear,
+        b1: nn::Linear,
+        w2: nn::Linear,
+        b2: Mlp,
+        embed: i64,
+        max_agents: i64,
+    },
     Uniform,
 }
 
@@ -103,7 +127,10 @@ pub struct PolicyNets {
 fn masked_softmax(scores: &Tensor, mask: &Tensor) -> Tensor {
     let present = mask.gt(0.5);
     let scores = scores.masked_fill(&present.logical_not(), f64::NEG_INFINITY);
-    scores.softmax(1, Kind::Float).nan_to_num(0.0, None::<f64>, None::<f64>) * mask
+    scores
+        .softmax(1, Kind::Float)
+        .nan_to_num(0.0, None::<f64>, None::<f64>)
+        * mask
 }
 
 impl PolicyNets {
@@ -115,7 +142,12 @@ impl PolicyNets {
         let mixer = match config.mixer {
             MixerKind::Star => Mixer::Star(Mlp::new(p / "mixer" / "attention", &[s + d, e, 1])),
             MixerKind::Qmix => Mixer::Qmix {
-                w1: nn::linear(p / "mixer" / "hyper_w1", s, config.max_agents * e, Default::default()),
+                w1: nn::linear(
+                    p / "mixer" / "hyper_w1",
+                    s,
+                    config.max_agents * e,
+                    Default::default(),
+                ),
                 b1: nn::linear(p / "mixer" / "hyper_b1", s, e, Default::default()),
                 w2: nn::linear(p / "mixer" / "hyper_w2", s, e, Default::default()),
                 b2: Mlp::new(p / "mixer" / "hyper_b2", &[s, e, 1]),
@@ -124,7 +156,11 @@ impl PolicyNets {
             },
             MixerKind::Uniform => Mixer::Uniform,
         };
-        Ok(Self { config, agent, mixer })
+        Ok(Self {
+            config,
+            agent,
+            mixer,
+        })
     }
 
     /// `[batch, agents, D]` → Q-values `[batch, agents, K]`.
@@ -138,7 +174,9 @@ impl PolicyNets {
             Mixer::Star(attention) => {
                 let n = inputs.size()[1];
                 let expanded = state.unsqueeze(1).expand([-1, n, -1], false);
-                let scores = attention.forward(&Tensor::cat(&[expanded, inputs.shallow_clone()], 2)).squeeze_dim(2);
+                let scores = attention
+                    .forward(&Tensor::cat(&[expanded, inputs.shallow_clone()], 2))
+                    .squeeze_dim(2);
                 Some(masked_softmax(&scores, mask))
             }
             Mixer::Uniform => {
@@ -152,14 +190,26 @@ impl PolicyNets {
     /// Q_tot `[batch]` from the chosen actions' values `[batch, agents]`.
     pub fn mix(&self, chosen: &Tensor, inputs: &Tensor, state: &Tensor, mask: &Tensor) -> Tensor {
         match &self.mixer {
-            Mixer::Qmix { w1, b1, w2, b2, embed, max_agents } => {
+            Mixer::Qmix {
+                w1,
+                b1,
+                w2,
+                b2,
+                embed,
+                max_agents,
+            } => {
                 let (b, n) = (chosen.size()[0], chosen.size()[1]);
-                assert!(n <= *max_agents, "{n} agents exceed QMIX's max_agents {max_agents}");
+                assert!(
+                    n <= *max_agents,
+                    "{n} agents exceed QMIX's max_agents {max_agents}"
+                );
                 let padded = (chosen * mask).constant_pad_nd([0, max_agents - n]);
                 let w1 = w1.forward(state).abs().reshape([b, *max_agents, *embed]);
-                let hidden = (padded.unsqueeze(1).bmm(&w1).squeeze_dim(1) + b1.forward(state)).elu();
+                let hidden =
+                    (padded.unsqueeze(1).bmm(&w1).squeeze_dim(1) + b1.forward(state)).elu();
                 let w2 = w2.forward(state).abs();
-                (hidden * w2).sum_dim_intlist(1, false, Kind::Float) + b2.forward(state).squeeze_dim(1)
+                (hidden * w2).sum_dim_intlist(1, false, Kind::Float)
+                    + b2.forward(state).squeeze_dim(1)
             }
             _ => {
                 let alpha = self.weights(inputs, state, mask).expect("weighting mixer");
@@ -170,7 +220,11 @@ impl PolicyNets {
 
     /// Parameters of the agent network alone (what decentralised execution runs).
     pub fn agent_parameter_count(vs: &nn::VarStore) -> i64 {
-        vs.variables().iter().filter(|(name, _)| name.starts_with("agent")).map(|(_, t)| t.numel() as i64).sum()
+        vs.variables()
+            .iter()
+            .filter(|(name, _)| name.starts_with("agent"))
+            .map(|(_, t)| t.numel() as i64)
+            .sum()
     }
 }
 
@@ -187,14 +241,22 @@ mod tests {
     fn nets(kind: MixerKind) -> (nn::VarStore, PolicyNets) {
         tch::manual_seed(0);
         let vs = nn::VarStore::new(Device::Cpu);
-        let nets = PolicyNets::new(&vs.root(), PolicyConfig { max_agents: 8, ..PolicyConfig::new(5, 4, kind) }).unwrap();
+        let nets = PolicyNets::new(
+            &vs.root(),
+            PolicyConfig {
+                max_agents: 8,
+                ..PolicyConfig::new(5, 4, kind)
+            },
+        )
+        .unwrap();
         (vs, nets)
     }
 
     fn batch(b: i64, n: i64, present: &[i64]) -> (Tensor, Tensor, Tensor) {
         let inputs = Tensor::randn([b, n, 9], (Kind::Float, Device::Cpu));
         let state = Tensor::randn([b, 9], (Kind::Float, Device::Cpu));
-        let mask = Tensor::from_slice(&present.iter().map(|p| *p as f32).collect::<Vec<_>>()).reshape([b, n]);
+        let mask = Tensor::from_slice(&present.iter().map(|p| *p as f32).collect::<Vec<_>>())
+            .reshape([b, n]);
         (inputs, state, mask)
     }
 
@@ -208,11 +270,18 @@ mod tests {
             present.extend(vec![0; n as usize]);
             let (inputs, state, mask) = batch(3, n, &present);
             let alpha = nets.weights(&inputs, &state, &mask).unwrap();
-            let rows: Vec<f32> = Vec::try_from(alpha.sum_dim_intlist(1, false, Kind::Float)).unwrap();
-            assert!((rows[0] - 1.0).abs() < 1e-5 && (rows[1] - 1.0).abs() < 1e-5 && rows[2] == 0.0, "n = {n}: {rows:?}");
+            let rows: Vec<f32> =
+                Vec::try_from(alpha.sum_dim_intlist(1, false, Kind::Float)).unwrap();
+            assert!(
+                (rows[0] - 1.0).abs() < 1e-5 && (rows[1] - 1.0).abs() < 1e-5 && rows[2] == 0.0,
+                "n = {n}: {rows:?}"
+            );
             let values: Vec<f32> = Vec::try_from(alpha.reshape([-1])).unwrap();
             for (w, p) in values.iter().zip(&present) {
-                assert!(if *p == 1 { *w > 0.0 } else { *w == 0.0 }, "n = {n}: weight {w} for presence {p}");
+                assert!(
+                    if *p == 1 { *w > 0.0 } else { *w == 0.0 },
+                    "n = {n}: weight {w} for presence {p}"
+                );
             }
         }
     }
@@ -229,7 +298,10 @@ mod tests {
                     let bumped = chosen.copy();
                     let _ = bumped.get(0).get(v).g_add_scalar_(delta);
                     let up = nets.mix(&bumped, &inputs, &state, &mask).double_value(&[0]);
-                    assert!(up >= base - 1e-6, "{kind:?}: raising Q_{v} by {delta} lowered Q_tot {base} -> {up}");
+                    assert!(
+                        up >= base - 1e-6,
+                        "{kind:?}: raising Q_{v} by {delta} lowered Q_tot {base} -> {up}"
+                    );
                 }
             }
         }
@@ -244,12 +316,28 @@ mod tests {
             let permutation = Tensor::from_slice(&[3i64, 0, 2, 1, 4]);
             let q = nets.mix(&chosen, &inputs, &state, &mask).double_value(&[0]);
             let permuted = nets
-                .mix(&chosen.index_select(1, &permutation), &inputs.index_select(1, &permutation), &state, &mask.index_select(1, &permutation))
+                .mix(
+                    &chosen.index_select(1, &permutation),
+                    &inputs.index_select(1, &permutation),
+                    &state,
+                    &mask.index_select(1, &permutation),
+                )
                 .double_value(&[0]);
             assert!((q - permuted).abs() < 1e-5, "{kind:?}: {q} vs {permuted}");
             let alpha = nets.weights(&inputs, &state, &mask).unwrap();
-            let alpha_permuted = nets.weights(&inputs.index_select(1, &permutation), &state, &mask.index_select(1, &permutation)).unwrap();
-            assert!(alpha.index_select(1, &permutation).allclose(&alpha_permuted, 1e-5, 1e-6, false), "{kind:?}: weights follow their agents");
+            let alpha_permuted = nets
+                .weights(
+                    &inputs.index_select(1, &permutation),
+                    &state,
+                    &mask.index_select(1, &permutation),
+                )
+                .unwrap();
+            assert!(
+                alpha
+                    .index_select(1, &permutation)
+                    .allclose(&alpha_permuted, 1e-5, 1e-6, false),
+                "{kind:?}: weights follow their agents"
+            );
         }
     }
 
@@ -264,6 +352,12 @@ mod tests {
         }
         let q = Tensor::from_slice(&[5.0f32, 1.0, 3.0, 4.0]).reshape([1, 1, 4]);
         let valid = Tensor::from_slice(&[0.0f32, 1.0, 1.0, 0.0]).reshape([1, 1, 4]);
-        assert_eq!(mask_invalid(&q, &valid).argmax(2, false).int64_value(&[0, 0]), 2, "best valid action");
+        assert_eq!(
+            mask_invalid(&q, &valid)
+                .argmax(2, false)
+                .int64_value(&[0, 0]),
+            2,
+            "best valid action"
+        );
     }
 }

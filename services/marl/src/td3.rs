@@ -37,7 +37,11 @@ impl Td3Actor {
     pub fn new(p: &nn::Path<'_>, config: PolicyConfig) -> Result<Self, String> {
         config.validate()?;
         if config.region_points.len() != config.regions as usize {
-            return Err(format!("td3 needs one centroid per region: {} for K = {}", config.region_points.len(), config.regions));
+            return Err(format!(
+                "td3 needs one centroid per region: {} for K = {}",
+                config.region_points.len(),
+                config.regions
+            ));
         }
         let h = config.hidden;
         let actor = Mlp::new(p / "actor", &[config.agent_input_dim(), h, h, 2]);
@@ -52,23 +56,38 @@ impl Td3Actor {
     /// The region nearest to each point `[n, 2]` → `[n]`.
     pub fn nearest_regions(&self, points: &Tensor) -> Vec<i64> {
         let centroids = self.centroids();
-        let distances = (points.unsqueeze(1) - centroids.unsqueeze(0)).square().sum_dim_intlist(2, false, Kind::Float);
+        let distances = (points.unsqueeze(1) - centroids.unsqueeze(0))
+            .square()
+            .sum_dim_intlist(2, false, Kind::Float);
         Vec::try_from(distances.argmin(1, false)).unwrap_or_default()
     }
 
     /// The region centroids `[K, 2]`.
     pub fn centroids(&self) -> Tensor {
-        let flat: Vec<f32> = self.config.region_points.iter().flatten().copied().collect();
+        let flat: Vec<f32> = self
+            .config
+            .region_points
+            .iter()
+            .flatten()
+            .copied()
+            .collect();
         Tensor::from_slice(&flat).reshape([self.config.regions, 2])
     }
 
     /// Regions for one decision step, `inputs` `[agents, D]`: the actor's points, with
     /// probability ε per agent a uniformly random region and otherwise, while ε > 0, the
     /// point moved by N(0, EXPLORATION_NOISE). Returns the regions and the points.
-    pub fn act(&self, inputs: &Tensor, epsilon: f64, rng: &mut impl rand::Rng) -> (Vec<i64>, Tensor) {
+    pub fn act(
+        &self,
+        inputs: &Tensor,
+        epsilon: f64,
+        rng: &mut impl rand::Rng,
+    ) -> (Vec<i64>, Tensor) {
         let points = tch::no_grad(|| self.points(inputs));
         let executed = if epsilon > 0.0 {
-            let noise: Vec<f32> = (0..points.numel()).map(|_| (gaussian(rng) * EXPLORATION_NOISE) as f32).collect();
+            let noise: Vec<f32> = (0..points.numel())
+                .map(|_| (gaussian(rng) * EXPLORATION_NOISE) as f32)
+                .collect();
             (&points + Tensor::from_slice(&noise).reshape(points.size())).clamp(0.0, 1.0)
         } else {
             points.shallow_clone()
@@ -98,19 +117,26 @@ struct Critics {
 impl Critics {
     fn new(p: &nn::Path<'_>, config: &PolicyConfig) -> Self {
         let (d, h) = (config.agent_input_dim() + 2, config.hidden);
-        Self { q1: Mlp::new(p / "critic1", &[d, h, h, 1]), q2: Mlp::new(p / "critic2", &[d, h, h, 1]) }
+        Self {
+            q1: Mlp::new(p / "critic1", &[d, h, h, 1]),
+            q2: Mlp::new(p / "critic2", &[d, h, h, 1]),
+        }
     }
 
     /// Both critics at `[batch, agents, D]` inputs and `[batch, agents, 2]` points → `[batch, agents]` each.
     fn values(&self, inputs: &Tensor, points: &Tensor) -> (Tensor, Tensor) {
         let x = Tensor::cat(&[inputs.shallow_clone(), points.shallow_clone()], 2);
-        (self.q1.forward(&x).squeeze_dim(2), self.q2.forward(&x).squeeze_dim(2))
+        (
+            self.q1.forward(&x).squeeze_dim(2),
+            self.q2.forward(&x).squeeze_dim(2),
+        )
     }
 }
 
 /// Mean over the agents present, `[batch, agents]` → `[batch]` (0 without agents).
 fn agent_mean(values: &Tensor, mask: &Tensor) -> Tensor {
-    (values * mask).sum_dim_intlist(1, false, Kind::Float) / mask.sum_dim_intlist(1, false, Kind::Float).clamp_min(1.0)
+    (values * mask).sum_dim_intlist(1, false, Kind::Float)
+        / mask.sum_dim_intlist(1, false, Kind::Float).clamp_min(1.0)
 }
 
 fn soft_update(target: &mut nn::VarStore, online: &nn::VarStore, tau: f64) {
@@ -155,9 +181,15 @@ impl Td3Learner {
         let mut target_critic_vs = nn::VarStore::new(Device::Cpu);
         let target_critics = Critics::new(&target_critic_vs.root(), &config);
         target_actor_vs.copy(&actor_vs).map_err(|e| e.to_string())?;
-        target_critic_vs.copy(&critic_vs).map_err(|e| e.to_string())?;
-        let actor_opt = nn::Adam::default().build(&actor_vs, settings.learning_rate).map_err(|e| e.to_string())?;
-        let critic_opt = nn::Adam::default().build(&critic_vs, settings.learning_rate).map_err(|e| e.to_string())?;
+        target_critic_vs
+            .copy(&critic_vs)
+            .map_err(|e| e.to_string())?;
+        let actor_opt = nn::Adam::default()
+            .build(&actor_vs, settings.learning_rate)
+            .map_err(|e| e.to_string())?;
+        let critic_opt = nn::Adam::default()
+            .build(&critic_vs, settings.learning_rate)
+            .map_err(|e| e.to_string())?;
         let rng = rand_chacha::ChaCha8Rng::seed_from_u64(settings.seed);
         Ok(Self {
             actor_vs,
@@ -178,11 +210,19 @@ impl Td3Learner {
     }
 
     /// Continues from a checkpoint's actor and critics (the targets start equal to them).
-    pub fn load_weights(&mut self, actor: &nn::VarStore, critics: &nn::VarStore) -> Result<(), String> {
+    pub fn load_weights(
+        &mut self,
+        actor: &nn::VarStore,
+        critics: &nn::VarStore,
+    ) -> Result<(), String> {
         self.actor_vs.copy(actor).map_err(|e| e.to_string())?;
         self.critic_vs.copy(critics).map_err(|e| e.to_string())?;
-        self.target_actor_vs.copy(actor).map_err(|e| e.to_string())?;
-        self.target_critic_vs.copy(critics).map_err(|e| e.to_string())
+        self.target_actor_vs
+            .copy(actor)
+            .map_err(|e| e.to_string())?;
+        self.target_critic_vs
+            .copy(critics)
+            .map_err(|e| e.to_string())
     }
 
     /// A var store shaped like the critics (to load a checkpoint's critic file into).
@@ -210,7 +250,10 @@ impl Td3Learner {
         let points = &self.actor.config.region_points;
         let flat: Vec<f32> = batch
             .iter()
-            .flat_map(|s| (0..agents).flat_map(|i| s.actions.get(i).map_or([0.0, 0.0], |a| points[*a as usize])))
+            .flat_map(|s| {
+                (0..agents)
+                    .flat_map(|i| s.actions.get(i).map_or([0.0, 0.0], |a| points[*a as usize]))
+            })
             .collect();
         Tensor::from_slice(&flat).reshape([batch.len() as i64, agents as i64, 2])
     }
@@ -222,22 +265,36 @@ impl Td3Learner {
         let points = self.action_points(batch, inputs.size()[1] as usize);
         let (q1, q2) = self.critics.values(&inputs, &points);
         let target = tch::no_grad(|| {
-            let (next, next_mask) = pad(&batch.iter().map(|s| &s.next_inputs).collect::<Vec<_>>(), d);
-            let noise = (Tensor::randn(next.size()[..2].iter().copied().chain([2]).collect::<Vec<_>>(), (Kind::Float, Device::Cpu)) * TARGET_NOISE)
+            let (next, next_mask) =
+                pad(&batch.iter().map(|s| &s.next_inputs).collect::<Vec<_>>(), d);
+            let noise = (Tensor::randn(
+                next.size()[..2]
+                    .iter()
+                    .copied()
+                    .chain([2])
+                    .collect::<Vec<_>>(),
+                (Kind::Float, Device::Cpu),
+            ) * TARGET_NOISE)
                 .clamp(-TARGET_NOISE_CLIP, TARGET_NOISE_CLIP);
             let next_points = (self.target_actor.points(&next) + noise).clamp(0.0, 1.0);
             let (t1, t2) = self.target_critics.values(&next, &next_points);
             let next_value = agent_mean(&t1.minimum(&t2), &next_mask);
-            let reward = Tensor::from_slice(&batch.iter().map(|s| s.reward as f32).collect::<Vec<_>>());
-            let discount = Tensor::from_slice(&batch.iter().map(|s| s.discount as f32).collect::<Vec<_>>());
+            let reward =
+                Tensor::from_slice(&batch.iter().map(|s| s.reward as f32).collect::<Vec<_>>());
+            let discount =
+                Tensor::from_slice(&batch.iter().map(|s| s.discount as f32).collect::<Vec<_>>());
             reward + discount * next_value
         });
-        agent_mean(&q1, &mask).huber_loss(&target, Reduction::Mean, 1.0) + agent_mean(&q2, &mask).huber_loss(&target, Reduction::Mean, 1.0)
+        agent_mean(&q1, &mask).huber_loss(&target, Reduction::Mean, 1.0)
+            + agent_mean(&q2, &mask).huber_loss(&target, Reduction::Mean, 1.0)
     }
 
     /// −Q_1 at the actor's points, averaged over the agents present.
     fn actor_loss(&self, batch: &[&Sample]) -> Tensor {
-        let (inputs, mask) = pad(&batch.iter().map(|s| &s.inputs).collect::<Vec<_>>(), self.actor.config.agent_input_dim());
+        let (inputs, mask) = pad(
+            &batch.iter().map(|s| &s.inputs).collect::<Vec<_>>(),
+            self.actor.config.agent_input_dim(),
+        );
         let (q1, _) = self.critics.values(&inputs, &self.actor.points(&inputs));
         -agent_mean(&q1, &mask).mean(Kind::Float)
     }
@@ -250,7 +307,9 @@ impl Td3Learner {
             return None;
         }
         let size = self.settings.batch_size.max(1);
-        let picks: Vec<usize> = (0..size).map(|_| self.rng.random_range(0..self.replay.len())).collect();
+        let picks: Vec<usize> = (0..size)
+            .map(|_| self.rng.random_range(0..self.replay.len()))
+            .collect();
         let batch: Vec<&Sample> = picks.iter().map(|i| &self.replay[*i]).collect();
         let loss = self.critic_loss(&batch);
         let value = loss.double_value(&[]);
@@ -271,7 +330,6 @@ impl Td3Learner {
         }
         Some(value)
     }
-
 }
 
 #[cfg(test)]
@@ -279,7 +337,10 @@ mod tests {
     use super::*;
 
     fn config() -> PolicyConfig {
-        PolicyConfig { region_points: vec![[0.1, 0.1], [0.9, 0.1], [0.5, 0.9]], ..PolicyConfig::new(2, 3, crate::MixerKind::Uniform) }
+        PolicyConfig {
+            region_points: vec![[0.1, 0.1], [0.9, 0.1], [0.5, 0.9]],
+            ..PolicyConfig::new(2, 3, crate::MixerKind::Uniform)
+        }
     }
 
     #[test]
@@ -288,10 +349,18 @@ mod tests {
         let actor = Td3Actor::new(&vs.root(), config()).unwrap();
         let points = actor.points(&(Tensor::randn([7, 5], (Kind::Float, Device::Cpu)) * 10.0));
         assert!(points.min().double_value(&[]) >= 0.0 && points.max().double_value(&[]) <= 1.0);
-        let probe = Tensor::from_slice(&[0.0f32, 0.0, 1.0, 0.0, 0.45, 0.8, 0.55, 0.6]).reshape([4, 2]);
+        let probe =
+            Tensor::from_slice(&[0.0f32, 0.0, 1.0, 0.0, 0.45, 0.8, 0.55, 0.6]).reshape([4, 2]);
         assert_eq!(actor.nearest_regions(&probe), [0, 1, 2, 2]);
-        let bad = PolicyConfig { region_points: vec![[0.0, 0.0]], ..config() };
-        assert!(Td3Actor::new(&vs.root(), bad).unwrap_err().contains("one centroid per region"));
+        let bad = PolicyConfig {
+            region_points: vec![[0.0, 0.0]],
+            ..config()
+        };
+        assert!(
+            Td3Actor::new(&vs.root(), bad)
+                .unwrap_err()
+                .contains("one centroid per region")
+        );
     }
 
     #[test]
@@ -302,7 +371,14 @@ mod tests {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
         let (explored, _) = actor.act(&inputs, 1.0, &mut rng);
         assert!(explored.iter().all(|r| (0..3).contains(r)));
-        assert!(explored.iter().collect::<std::collections::HashSet<_>>().len() > 1, "ε = 1 explores");
+        assert!(
+            explored
+                .iter()
+                .collect::<std::collections::HashSet<_>>()
+                .len()
+                > 1,
+            "ε = 1 explores"
+        );
         let (a, _) = actor.act(&inputs, 0.0, &mut rng);
         let (b, _) = actor.act(&inputs, 0.0, &mut rng);
         assert_eq!(a, b);

@@ -2,7 +2,9 @@
 //! DeepPool on per-vehicle samples) and TD3, so `star train` drives them the same way.
 use crate::checkpoint::{self, CheckpointError, PolicyCheckpoint, PolicyMeta};
 use crate::kind::PolicyKind;
-use crate::learner::{Learner, LearnerSettings, Sample, independent_samples_from_run, samples_from_run};
+use crate::learner::{
+    Learner, LearnerSettings, Sample, independent_samples_from_run, samples_from_run,
+};
 use crate::nets::PolicyConfig;
 use crate::td3::Td3Learner;
 use star_domain as d;
@@ -17,8 +19,15 @@ pub enum PolicyLearner {
 impl PolicyLearner {
     /// A fresh learner of `kind`; `config.mixer` is set from the kind, and TD3 needs
     /// `config.region_points`.
-    pub fn new(kind: PolicyKind, config: PolicyConfig, settings: LearnerSettings) -> Result<Self, String> {
-        let config = PolicyConfig { mixer: kind.mixer(), ..config };
+    pub fn new(
+        kind: PolicyKind,
+        config: PolicyConfig,
+        settings: LearnerSettings,
+    ) -> Result<Self, String> {
+        let config = PolicyConfig {
+            mixer: kind.mixer(),
+            ..config
+        };
         match kind {
             PolicyKind::Td3 => Td3Learner::new(config, settings).map(Self::Td3),
             _ => Learner::new(config, settings).map(Self::Q),
@@ -26,8 +35,17 @@ impl PolicyLearner {
     }
 
     /// The samples `kind` learns from in one run's transitions.
-    pub fn samples(kind: PolicyKind, transitions: &[d::Transition], gamma: f64, observation_dim: usize) -> Result<Vec<Sample>, String> {
-        if kind.independent() { independent_samples_from_run(transitions, gamma, observation_dim) } else { samples_from_run(transitions, gamma, observation_dim) }
+    pub fn samples(
+        kind: PolicyKind,
+        transitions: &[d::Transition],
+        gamma: f64,
+        observation_dim: usize,
+    ) -> Result<Vec<Sample>, String> {
+        if kind.independent() {
+            independent_samples_from_run(transitions, gamma, observation_dim)
+        } else {
+            samples_from_run(transitions, gamma, observation_dim)
+        }
     }
 
     pub fn config(&self) -> &PolicyConfig {
@@ -61,7 +79,10 @@ impl PolicyLearner {
     /// Continues from a checkpoint of the same configuration.
     pub fn resume(&mut self, checkpoint: &PolicyCheckpoint, stem: &Path) -> Result<(), String> {
         if &checkpoint.meta.config != self.config() {
-            return Err(format!("{}: its configuration differs from this run's", stem.display()));
+            return Err(format!(
+                "{}: its configuration differs from this run's",
+                stem.display()
+            ));
         }
         match self {
             Self::Q(l) => l.load_weights(&checkpoint.vs),

@@ -19,12 +19,16 @@ const K: usize = 13;
 
 fn percentiles(mut samples: Vec<Duration>) -> (f64, f64) {
     samples.sort();
-    let at = |q: f64| samples[((samples.len() - 1) as f64 * q).round() as usize].as_secs_f64() * 1e3;
+    let at =
+        |q: f64| samples[((samples.len() - 1) as f64 * q).round() as usize].as_secs_f64() * 1e3;
     (at(0.5), at(0.99))
 }
 
 fn main() {
-    let per_client: usize = std::env::args().skip(1).find_map(|a| a.parse().ok()).unwrap_or(300);
+    let per_client: usize = std::env::args()
+        .skip(1)
+        .find_map(|a| a.parse().ok())
+        .unwrap_or(300);
     tch::set_num_threads(1);
     let dir = tempfile::tempdir().unwrap();
     let sumo = SumoInstall::from_env().expect("SUMO_HOME (scripts/bootstrap.sh sumo)");
@@ -36,14 +40,28 @@ fn main() {
     let vs = tch::nn::VarStore::new(tch::Device::Cpu);
     let nets = PolicyNets::new(&vs.root(), config.clone()).unwrap();
     let stem = dir.path().join("star");
-    let meta = PolicyMeta { version: "bench".into(), kind: "star".into(), scenario: "bench".into(), episodes: 0, gradient_steps: 0, metrics: serde_json::Value::Null, config: config.clone() };
+    let meta = PolicyMeta {
+        version: "bench".into(),
+        kind: "star".into(),
+        scenario: "bench".into(),
+        episodes: 0,
+        gradient_steps: 0,
+        metrics: serde_json::Value::Null,
+        config: config.clone(),
+    };
     star_marl::checkpoint::save(&vs, &meta, &stem).unwrap();
     let learned = Arc::new(LearnedPolicies::new(K, 3));
     learned.load(&stem).unwrap();
 
-    println!("agent network: {} parameters, whatever the fleet size", PolicyNets::agent_parameter_count(&vs));
+    println!(
+        "agent network: {} parameters, whatever the fleet size",
+        PolicyNets::agent_parameter_count(&vs)
+    );
     for vehicles in [5i64, 10, 100, 1000] {
-        let inputs = tch::Tensor::randn([vehicles, config.agent_input_dim()], (tch::Kind::Float, tch::Device::Cpu));
+        let inputs = tch::Tensor::randn(
+            [vehicles, config.agent_input_dim()],
+            (tch::Kind::Float, tch::Device::Cpu),
+        );
         let samples: Vec<Duration> = (0..500)
             .map(|_| {
                 let t = Instant::now();
@@ -52,7 +70,10 @@ fn main() {
             })
             .collect();
         let (p50, p99) = percentiles(samples);
-        println!("{:<34} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms", format!("decision for {vehicles} vehicles"));
+        println!(
+            "{:<34} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms",
+            format!("decision for {vehicles} vehicles")
+        );
     }
 
     let edge = |i: usize| net.edge(EdgeIdx((i * 7 % net.edges().len()) as u32));
@@ -61,7 +82,12 @@ fn main() {
         now_s: 900.0,
         policy: Some(policy.into()),
         vehicles: (0..100)
-            .map(|i| d::IdleVehicle { vehicle: d::VehicleId(format!("v{i}")), position: d::Position::new(edge(i).id.clone(), 1.0), idle_time_s: 240.0, onboard_count: 0 })
+            .map(|i| d::IdleVehicle {
+                vehicle: d::VehicleId(format!("v{i}")),
+                position: d::Position::new(edge(i).id.clone(), 1.0),
+                idle_time_s: 240.0,
+                onboard_count: 0,
+            })
             .collect(),
         open_requests: (0..20)
             .map(|i| d::Request {
@@ -73,13 +99,18 @@ fn main() {
             })
             .collect(),
         observations: vec![],
-        forecast: Some(d::RegionVolumes { step: 1, time_s: 900.0, volumes: (0..K).map(|r| r as f64).collect() }),
+        forecast: Some(d::RegionVolumes {
+            step: 1,
+            time_s: 900.0,
+            volumes: (0..K).map(|r| r as f64).collect(),
+        }),
         explain: false,
         seed: 1,
         recent_volumes: vec![],
     };
     // In process, without gRPC: where a learned decision's time goes.
-    let in_process = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions)).with_learned(Arc::clone(&learned));
+    let in_process =
+        Rebalancer::new(Arc::clone(&net), Arc::clone(&regions)).with_learned(Arc::clone(&learned));
     for policy in ["none", "star"] {
         let q = query(policy);
         let samples: Vec<Duration> = (0..500)
@@ -90,7 +121,10 @@ fn main() {
             })
             .collect();
         let (p50, p99) = percentiles(samples);
-        println!("{:<34} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms", format!("in process {policy}, 100 vehicles"));
+        println!(
+            "{:<34} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms",
+            format!("in process {policy}, 100 vehicles")
+        );
     }
     let q = query("star");
     let samples: Vec<Duration> = (0..500)
@@ -101,26 +135,48 @@ fn main() {
         })
         .collect();
     let (p50, p99) = percentiles(samples);
-    println!("{:<34} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms", "  of which observations");
+    println!(
+        "{:<34} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms",
+        "  of which observations"
+    );
 
-    let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build().unwrap();
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .unwrap();
     rt.block_on(async {
-        let rebalancer = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions)).with_learned(Arc::clone(&learned));
-        let routes = tonic::service::Routes::new(PolicyService::new(Arc::new(rebalancer)).into_server());
-        let settings = star_runtime::ServerSettings { max_concurrent_requests: 1024, ..star_runtime::ServerSettings::default() };
-        let server = star_runtime::spawn_test_server(routes, &[SERVICE_NAME], settings).await.unwrap();
+        let rebalancer = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions))
+            .with_learned(Arc::clone(&learned));
+        let routes =
+            tonic::service::Routes::new(PolicyService::new(Arc::new(rebalancer)).into_server());
+        let settings = star_runtime::ServerSettings {
+            max_concurrent_requests: 1024,
+            ..star_runtime::ServerSettings::default()
+        };
+        let server = star_runtime::spawn_test_server(routes, &[SERVICE_NAME], settings)
+            .await
+            .unwrap();
         let channel = server.channel().await.unwrap();
         for clients in [1usize, 16] {
             for policy in ["none", "star"] {
                 let request = pb::RebalanceRequest::from(query(policy));
                 let tasks: Vec<_> = (0..clients)
                     .map(|_| {
-                        let (mut client, request) = (pb::rebalancing_policy_client::RebalancingPolicyClient::new(channel.clone()), request.clone());
+                        let (mut client, request) = (
+                            pb::rebalancing_policy_client::RebalancingPolicyClient::new(
+                                channel.clone(),
+                            ),
+                            request.clone(),
+                        );
                         tokio::spawn(async move {
                             let mut samples = Vec::with_capacity(per_client);
                             for _ in 0..per_client {
                                 let t = Instant::now();
-                                let plan = client.rebalance(request.clone()).await.unwrap().into_inner();
+                                let plan = client
+                                    .rebalance(request.clone())
+                                    .await
+                                    .unwrap()
+                                    .into_inner();
                                 assert_eq!(plan.decisions.len(), 100);
                                 samples.push(t.elapsed());
                             }
@@ -133,7 +189,10 @@ fn main() {
                     all.extend(t.await.unwrap());
                 }
                 let (p50, p99) = percentiles(all);
-                println!("{:<34} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms", format!("Rebalance {policy}, 100 vehicles, {clients} client(s)"));
+                println!(
+                    "{:<34} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms",
+                    format!("Rebalance {policy}, 100 vehicles, {clients} client(s)")
+                );
             }
         }
     });

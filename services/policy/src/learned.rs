@@ -58,32 +58,59 @@ pub struct LearnedPolicies {
 
 impl std::fmt::Debug for LearnedPolicies {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("LearnedPolicies").field("names", &self.names()).finish_non_exhaustive()
+        f.debug_struct("LearnedPolicies")
+            .field("names", &self.names())
+            .finish_non_exhaustive()
     }
 }
 
 impl LearnedPolicies {
     pub fn new(regions: usize, nearest_requests: usize) -> Self {
-        Self { regions, observation_dim: observation_dim(nearest_requests), models: RwLock::new(HashMap::new()), epsilon_bits: 0f64.to_bits().into() }
+        Self {
+            regions,
+            observation_dim: observation_dim(nearest_requests),
+            models: RwLock::new(HashMap::new()),
+            epsilon_bits: 0f64.to_bits().into(),
+        }
     }
 
     pub fn names(&self) -> Vec<String> {
-        let mut names: Vec<String> = self.models.read().unwrap_or_else(std::sync::PoisonError::into_inner).keys().cloned().collect();
+        let mut names: Vec<String> = self
+            .models
+            .read()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .keys()
+            .cloned()
+            .collect();
         names.sort();
         names
     }
 
     pub fn contains(&self, name: &str) -> bool {
-        self.models.read().unwrap_or_else(std::sync::PoisonError::into_inner).contains_key(name)
+        self.models
+            .read()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .contains_key(name)
     }
 
     pub fn version(&self, name: &str) -> Option<String> {
-        let models = self.models.read().unwrap_or_else(std::sync::PoisonError::into_inner);
-        models.get(name).map(|m| m.lock().unwrap_or_else(std::sync::PoisonError::into_inner).version.clone())
+        let models = self
+            .models
+            .read()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        models.get(name).map(|m| {
+            m.lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+                .version
+                .clone()
+        })
     }
 
     pub fn set_epsilon(&self, epsilon: f64) {
-        self.epsilon_bits.store(epsilon.clamp(0.0, 1.0).to_bits(), std::sync::atomic::Ordering::Relaxed);
+        self.epsilon_bits.store(
+            epsilon.clamp(0.0, 1.0).to_bits(),
+            std::sync::atomic::Ordering::Relaxed,
+        );
     }
 
     pub fn epsilon(&self) -> f64 {
@@ -95,46 +122,91 @@ impl LearnedPolicies {
     pub fn load(&self, stem: &Path) -> Result<(String, String), String> {
         let checkpoint = PolicyCheckpoint::load(stem).map_err(|e| e.to_string())?;
         let config = checkpoint.nets.config();
-        if config.regions as usize != self.regions || config.observation_dim as usize != self.observation_dim {
+        if config.regions as usize != self.regions
+            || config.observation_dim as usize != self.observation_dim
+        {
             return Err(format!(
                 "checkpoint {} has K = {} and o_v of {}; this service has K = {} and o_v of {}",
-                checkpoint.meta.version, config.regions, config.observation_dim, self.regions, self.observation_dim
+                checkpoint.meta.version,
+                config.regions,
+                config.observation_dim,
+                self.regions,
+                self.observation_dim
             ));
         }
         let kind = checkpoint.meta.kind.clone();
         let version = checkpoint.meta.version.clone();
-        let loaded = Arc::new(Mutex::new(Loaded { _vs: checkpoint.vs, nets: checkpoint.nets, version: version.clone() }));
-        self.models.write().unwrap_or_else(std::sync::PoisonError::into_inner).insert(kind.clone(), loaded);
+        let loaded = Arc::new(Mutex::new(Loaded {
+            _vs: checkpoint.vs,
+            nets: checkpoint.nets,
+            version: version.clone(),
+        }));
+        self.models
+            .write()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .insert(kind.clone(), loaded);
         Ok((kind, version))
     }
 
     /// Decides for the agents with observations `observations` under forecast `forecast`;
     /// None if no model is loaded under `name`.
-    pub fn decide(&self, name: &str, observations: &[&[f32]], forecast: &[f64], explain: bool, seed: u64) -> Option<Result<LearnedDecision, String>> {
-        let model = self.models.read().unwrap_or_else(std::sync::PoisonError::into_inner).get(name).cloned()?;
+    pub fn decide(
+        &self,
+        name: &str,
+        observations: &[&[f32]],
+        forecast: &[f64],
+        explain: bool,
+        seed: u64,
+    ) -> Option<Result<LearnedDecision, String>> {
+        let model = self
+            .models
+            .read()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .get(name)
+            .cloned()?;
         one_torch_thread();
         let relative = relative_forecast(forecast);
-        let inputs: Vec<f32> = observations.iter().flat_map(|o| agent_input(o, &relative)).collect();
+        let inputs: Vec<f32> = observations
+            .iter()
+            .flat_map(|o| agent_input(o, &relative))
+            .collect();
         let n = observations.len() as i64;
         let epsilon = self.epsilon();
-        let loaded = model.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        let loaded = model
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
         let d = loaded.nets.config().agent_input_dim();
         let inputs = Tensor::from_slice(&inputs).reshape([n, d]);
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-        let to_u32 = |actions: Vec<i64>| actions.into_iter().map(|a| u32::try_from(a).map_err(|e| e.to_string())).collect::<Result<Vec<_>, _>>();
+        let to_u32 = |actions: Vec<i64>| {
+            actions
+                .into_iter()
+                .map(|a| u32::try_from(a).map_err(|e| e.to_string()))
+                .collect::<Result<Vec<_>, _>>()
+        };
         let nets = match &loaded.nets {
             AgentNets::Q(nets) => nets,
             AgentNets::Td3(actor) => {
                 // TD3 has no per-region values to explain; its critics stay with the trainer.
                 let (actions, _points) = actor.act(&inputs, epsilon, &mut rng);
-                return Some(to_u32(actions).map(|actions| LearnedDecision { actions, q_values: Vec::new(), attention: None, version: loaded.version.clone() }));
+                return Some(to_u32(actions).map(|actions| LearnedDecision {
+                    actions,
+                    q_values: Vec::new(),
+                    attention: None,
+                    version: loaded.version.clone(),
+                }));
             }
         };
         let (actions, q) = act(nets, &inputs, None, epsilon, &mut rng);
         let result = (|| {
             let actions = to_u32(actions)?;
             if !explain {
-                return Ok(LearnedDecision { actions, q_values: Vec::new(), attention: None, version: loaded.version.clone() });
+                return Ok(LearnedDecision {
+                    actions,
+                    q_values: Vec::new(),
+                    attention: None,
+                    version: loaded.version.clone(),
+                });
             }
             let flat = Vec::<f32>::try_from(q.reshape([-1])).map_err(|e| e.to_string())?;
             let q_values = flat.chunks(self.regions).map(<[f32]>::to_vec).collect();
@@ -144,7 +216,12 @@ impl LearnedPolicies {
             let attention = tch::no_grad(|| nets.weights(&inputs.unsqueeze(0), &state, &mask))
                 .map(|w| Vec::<f32>::try_from(w.reshape([-1])).map_err(|e| e.to_string()))
                 .transpose()?;
-            Ok(LearnedDecision { actions, q_values, attention, version: loaded.version.clone() })
+            Ok(LearnedDecision {
+                actions,
+                q_values,
+                attention,
+                version: loaded.version.clone(),
+            })
         })();
         Some(result)
     }

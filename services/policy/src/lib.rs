@@ -111,7 +111,9 @@ impl Rebalancer {
     }
 
     fn invalid(field: String, subject: &str, reason: String) -> Status {
-        d::ValidationError::new(field, reason).with_subject(subject).into_status()
+        d::ValidationError::new(field, reason)
+            .with_subject(subject)
+            .into_status()
     }
 
     /// Validates against the network and decides.
@@ -119,7 +121,11 @@ impl Rebalancer {
         let name = query.policy.as_deref().unwrap_or(DEFAULT_POLICY);
         let heuristic = Heuristic::parse(name);
         if heuristic.is_none() && !self.is_learned(name) {
-            return Err(d::ValidationError::new("policy", format!("unknown policy '{name}' (available: {})", self.available())).into_status());
+            return Err(d::ValidationError::new(
+                "policy",
+                format!("unknown policy '{name}' (available: {})", self.available()),
+            )
+            .into_status());
         }
         let k = self.regions.count();
         let mut here: Vec<(EdgeIdx, RegionId)> = Vec::with_capacity(query.vehicles.len());
@@ -130,7 +136,14 @@ impl Rebalancer {
                 .locate(v.position.edge.as_str(), v.position.offset_m)
                 .map_err(|e| Self::invalid(field.clone(), v.vehicle.as_str(), e.to_string()))?;
             let region = self.regions.of_edge(edge).ok_or_else(|| {
-                Self::invalid(field, v.vehicle.as_str(), format!("edge '{}' is outside the network's strongly connected part", v.position.edge))
+                Self::invalid(
+                    field,
+                    v.vehicle.as_str(),
+                    format!(
+                        "edge '{}' is outside the network's strongly connected part",
+                        v.position.edge
+                    ),
+                )
             })?;
             here.push((edge, region));
         }
@@ -146,20 +159,32 @@ impl Rebalancer {
         if let Some(f) = &query.forecast
             && f.volumes.len() != k
         {
-            return Err(d::ValidationError::new("forecast.volumes", format!("has {} values for {k} regions", f.volumes.len())).into_status());
+            return Err(d::ValidationError::new(
+                "forecast.volumes",
+                format!("has {} values for {k} regions", f.volumes.len()),
+            )
+            .into_status());
         }
-        let Some(policy) = heuristic else { return self.learned_plan(name, query, &here) };
+        let Some(policy) = heuristic else {
+            return self.learned_plan(name, query, &here);
+        };
         let targets: Vec<RegionId> = match policy {
             Heuristic::None => here.iter().map(|(_, r)| *r).collect(),
             Heuristic::Random => {
                 let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(query.seed);
-                here.iter().map(|_| RegionId(rng.random_range(0..k as u32))).collect()
+                here.iter()
+                    .map(|_| RegionId(rng.random_range(0..k as u32)))
+                    .collect()
             }
             Heuristic::HistoricalAverage => {
                 let average = self.average_volumes(query).ok_or_else(|| {
-                    Status::failed_precondition("policy 'ha' needs recent_volumes (or a forecast) to rank regions")
+                    Status::failed_precondition(
+                        "policy 'ha' needs recent_volumes (or a forecast) to rank regions",
+                    )
                 })?;
-                here.iter().map(|(edge, _)| self.least_congested(&average, *edge)).collect()
+                here.iter()
+                    .map(|(edge, _)| self.least_congested(&average, *edge))
+                    .collect()
             }
         };
         let decisions = query
@@ -168,7 +193,11 @@ impl Rebalancer {
             .zip(&here)
             .zip(targets)
             .map(|((v, (edge, own)), target)| {
-                let target_edge = if target == *own && policy == Heuristic::None { *edge } else { self.regions.representative_edge(target) };
+                let target_edge = if target == *own && policy == Heuristic::None {
+                    *edge
+                } else {
+                    self.regions.representative_edge(target)
+                };
                 d::RebalanceDecision {
                     vehicle: v.vehicle.clone(),
                     target_region: target.0,
@@ -178,57 +207,106 @@ impl Rebalancer {
                 }
             })
             .collect();
-        Ok(d::RebalancePlan { decisions, policy: policy.name().to_owned(), model_version: HEURISTIC_VERSION.to_owned() })
+        Ok(d::RebalancePlan {
+            decisions,
+            policy: policy.name().to_owned(),
+            model_version: HEURISTIC_VERSION.to_owned(),
+        })
     }
 
     /// o_v per vehicle: the caller's (checked against the vehicles), or built here.
     pub fn observations(&self, query: &d::RebalanceQuery) -> Result<Vec<d::Observation>, Status> {
         let dim = observation::observation_dim(self.observation_params.nearest_requests);
         if query.observations.is_empty() {
-            let open = self.frame.prepare(&query.open_requests.iter().collect::<Vec<_>>());
+            let open = self
+                .frame
+                .prepare(&query.open_requests.iter().collect::<Vec<_>>());
             return Ok(query
                 .vehicles
                 .iter()
-                .map(|v| self.frame.observe(&self.observation_params, query.now_s, &v.vehicle, &v.position, v.idle_time_s, v.onboard_count, &open))
+                .map(|v| {
+                    self.frame.observe(
+                        &self.observation_params,
+                        query.now_s,
+                        &v.vehicle,
+                        &v.position,
+                        v.idle_time_s,
+                        v.onboard_count,
+                        &open,
+                    )
+                })
                 .collect());
         }
         if query.observations.len() != query.vehicles.len() {
             return Err(d::ValidationError::new(
                 "observations",
-                format!("has {} entries for {} vehicles (send one per vehicle, or none)", query.observations.len(), query.vehicles.len()),
+                format!(
+                    "has {} entries for {} vehicles (send one per vehicle, or none)",
+                    query.observations.len(),
+                    query.vehicles.len()
+                ),
             )
             .into_status());
         }
         for (i, (o, v)) in query.observations.iter().zip(&query.vehicles).enumerate() {
             if o.vehicle != v.vehicle {
-                return Err(Self::invalid(format!("observations[{i}].vehicle_id"), o.vehicle.as_str(), format!("is not vehicles[{i}] ('{}')", v.vehicle)));
+                return Err(Self::invalid(
+                    format!("observations[{i}].vehicle_id"),
+                    o.vehicle.as_str(),
+                    format!("is not vehicles[{i}] ('{}')", v.vehicle),
+                ));
             }
             if o.features.len() != dim || o.features.iter().any(|f| !f.is_finite()) {
-                return Err(Self::invalid(format!("observations[{i}].features"), o.vehicle.as_str(), format!("need {dim} finite values, got {}", o.features.len())));
+                return Err(Self::invalid(
+                    format!("observations[{i}].features"),
+                    o.vehicle.as_str(),
+                    format!("need {dim} finite values, got {}", o.features.len()),
+                ));
             }
         }
         Ok(query.observations.clone())
     }
 
     #[cfg(not(feature = "torch"))]
-    fn learned_plan(&self, name: &str, _query: &d::RebalanceQuery, _here: &[(EdgeIdx, RegionId)]) -> Result<d::RebalancePlan, Status> {
-        Err(Status::unimplemented(format!("policy '{name}' needs a build with the torch feature")))
+    fn learned_plan(
+        &self,
+        name: &str,
+        _query: &d::RebalanceQuery,
+        _here: &[(EdgeIdx, RegionId)],
+    ) -> Result<d::RebalancePlan, Status> {
+        Err(Status::unimplemented(format!(
+            "policy '{name}' needs a build with the torch feature"
+        )))
     }
 
     #[cfg(feature = "torch")]
-    fn learned_plan(&self, name: &str, query: &d::RebalanceQuery, here: &[(EdgeIdx, RegionId)]) -> Result<d::RebalancePlan, Status> {
-        let learned = self.learned.as_ref().ok_or_else(|| Status::unimplemented(format!("policy '{name}' is not loaded")))?;
+    fn learned_plan(
+        &self,
+        name: &str,
+        query: &d::RebalanceQuery,
+        here: &[(EdgeIdx, RegionId)],
+    ) -> Result<d::RebalancePlan, Status> {
+        let learned = self
+            .learned
+            .as_ref()
+            .ok_or_else(|| Status::unimplemented(format!("policy '{name}' is not loaded")))?;
         let forecast = match (&query.forecast, query.recent_volumes.last()) {
             (Some(f), _) => f.volumes.clone(),
             (None, Some(h)) => h.volumes.clone(),
             (None, None) => {
-                return Err(Status::failed_precondition(format!("policy '{name}' needs a forecast or recent_volumes (or a forecaster behind this service)")));
+                return Err(Status::failed_precondition(format!(
+                    "policy '{name}' needs a forecast or recent_volumes (or a forecaster behind this service)"
+                )));
             }
         };
         let observations = self.observations(query)?;
         if observations.is_empty() {
             let version = learned.version(name).unwrap_or_default();
-            return Ok(d::RebalancePlan { decisions: Vec::new(), policy: name.to_owned(), model_version: version });
+            return Ok(d::RebalancePlan {
+                decisions: Vec::new(),
+                policy: name.to_owned(),
+                model_version: version,
+            });
         }
         let features: Vec<&[f32]> = observations.iter().map(|o| o.features.as_slice()).collect();
         let decision = learned
@@ -242,7 +320,11 @@ impl Rebalancer {
             .enumerate()
             .map(|(i, (v, (edge, own)))| {
                 let target = RegionId(decision.actions[i].min(self.regions.count() as u32 - 1));
-                let target_edge = if target == *own { *edge } else { self.regions.representative_edge(target) };
+                let target_edge = if target == *own {
+                    *edge
+                } else {
+                    self.regions.representative_edge(target)
+                };
                 d::RebalanceDecision {
                     vehicle: v.vehicle.clone(),
                     target_region: target.0,
@@ -252,7 +334,11 @@ impl Rebalancer {
                 }
             })
             .collect();
-        Ok(d::RebalancePlan { decisions, policy: name.to_owned(), model_version: decision.version })
+        Ok(d::RebalancePlan {
+            decisions,
+            policy: name.to_owned(),
+            model_version: decision.version,
+        })
     }
 
     /// Mean volume per region over the recent steps, or the forecast when no history is given.
@@ -278,7 +364,11 @@ impl Rebalancer {
         };
         self.regions
             .iter()
-            .min_by(|a, b| average[a.0 as usize].total_cmp(&average[b.0 as usize]).then(distance(*a).total_cmp(&distance(*b))))
+            .min_by(|a, b| {
+                average[a.0 as usize]
+                    .total_cmp(&average[b.0 as usize])
+                    .then(distance(*a).total_cmp(&distance(*b)))
+            })
             .expect("at least one region")
     }
 }
@@ -292,11 +382,17 @@ pub struct PolicyService {
 
 impl PolicyService {
     pub fn new(inner: Arc<Rebalancer>) -> Self {
-        Self { inner, forecast: None }
+        Self {
+            inner,
+            forecast: None,
+        }
     }
 
     /// Asks this forecaster for ĥ_t when a learned policy's request carries no forecast.
-    pub fn with_forecaster(mut self, client: pb::forecast_client::ForecastClient<tonic::transport::Channel>) -> Self {
+    pub fn with_forecaster(
+        mut self,
+        client: pb::forecast_client::ForecastClient<tonic::transport::Channel>,
+    ) -> Self {
         self.forecast = Some(client);
         self
     }
@@ -309,19 +405,41 @@ impl PolicyService {
 #[tonic::async_trait]
 impl pb::rebalancing_policy_server::RebalancingPolicy for PolicyService {
     #[tracing::instrument(skip_all, fields(vehicles = request.get_ref().vehicles.len(), policy = %request.get_ref().policy))]
-    async fn rebalance(&self, request: Request<pb::RebalanceRequest>) -> Result<Response<pb::RebalanceResponse>, Status> {
-        let mut query = d::RebalanceQuery::try_from(request.into_inner()).map_err(IntoStatus::into_status)?;
-        let name = query.policy.clone().unwrap_or_else(|| DEFAULT_POLICY.to_owned());
-        if let (None, Some(client), true) = (&query.forecast, &self.forecast, self.inner.is_learned(&name))
-            && !query.recent_volumes.is_empty()
+    async fn rebalance(
+        &self,
+        request: Request<pb::RebalanceRequest>,
+    ) -> Result<Response<pb::RebalanceResponse>, Status> {
+        let mut query =
+            d::RebalanceQuery::try_from(request.into_inner()).map_err(IntoStatus::into_status)?;
+        let name = query
+            .policy
+            .clone()
+            .unwrap_or_else(|| DEFAULT_POLICY.to_owned());
+        if let (None, Some(client), true) = (
+            &query.forecast,
+            &self.forecast,
+            self.inner.is_learned(&name),
+        ) && !query.recent_volumes.is_empty()
         {
-            let predict = d::PredictQuery { run: query.run.clone(), history: query.recent_volumes.clone(), horizon_steps: Some(1) };
-            match client.clone().predict(pb::PredictRequest::from(predict)).await {
+            let predict = d::PredictQuery {
+                run: query.run.clone(),
+                history: query.recent_volumes.clone(),
+                horizon_steps: Some(1),
+            };
+            match client
+                .clone()
+                .predict(pb::PredictRequest::from(predict))
+                .await
+            {
                 Ok(reply) => match d::Forecast::try_from(reply.into_inner()) {
                     Ok(f) => query.forecast = f.steps.into_iter().next(),
-                    Err(e) => tracing::warn!(error = %e, "the forecaster answered an invalid forecast; using the last observed volumes"),
+                    Err(e) => {
+                        tracing::warn!(error = %e, "the forecaster answered an invalid forecast; using the last observed volumes")
+                    }
                 },
-                Err(status) => tracing::warn!(error = %status.message(), "Forecast/Predict failed; using the last observed volumes"),
+                Err(status) => {
+                    tracing::warn!(error = %status.message(), "Forecast/Predict failed; using the last observed volumes")
+                }
             }
         }
         let plan = self.inner.rebalance(&query)?;

@@ -31,7 +31,11 @@ pub struct ObservationParams {
 impl Default for ObservationParams {
     fn default() -> Self {
         let params = d::StarParameters::default();
-        Self { idle_threshold_s: params.rebalance_idle_threshold_s, max_wait_s: params.limits.max_wait_s, nearest_requests: params.nearest_requests as usize }
+        Self {
+            idle_threshold_s: params.rebalance_idle_threshold_s,
+            max_wait_s: params.limits.max_wait_s,
+            nearest_requests: params.nearest_requests as usize,
+        }
     }
 }
 
@@ -53,8 +57,14 @@ pub struct ObservationFrame {
 
 impl ObservationFrame {
     pub fn new(net: Arc<RoadNetwork>) -> Self {
-        let mut lo = Point { x: f64::INFINITY, y: f64::INFINITY };
-        let mut hi = Point { x: f64::NEG_INFINITY, y: f64::NEG_INFINITY };
+        let mut lo = Point {
+            x: f64::INFINITY,
+            y: f64::INFINITY,
+        };
+        let mut hi = Point {
+            x: f64::NEG_INFINITY,
+            y: f64::NEG_INFINITY,
+        };
         for edge in net.edges().iter().filter(|e| e.in_main_component) {
             let p = edge.midpoint();
             (lo.x, lo.y, hi.x, hi.y) = (lo.x.min(p.x), lo.y.min(p.y), hi.x.max(p.x), hi.y.max(p.y));
@@ -64,27 +74,39 @@ impl ObservationFrame {
 
     /// An edge's midpoint; the origin for an edge the network does not have.
     pub fn point_of(&self, p: &d::Position) -> Point {
-        self.net.edge_idx(p.edge.as_str()).map_or(Point { x: 0.0, y: 0.0 }, |e| self.net.edge(e).midpoint())
+        self.net
+            .edge_idx(p.edge.as_str())
+            .map_or(Point { x: 0.0, y: 0.0 }, |e| self.net.edge(e).midpoint())
     }
 
     pub fn normalised(&self, p: Point) -> (f32, f32) {
         let span = |a: f64, b: f64| if b > a { b - a } else { 1.0 };
-        (((p.x - self.lo.x) / span(self.lo.x, self.hi.x)) as f32, ((p.y - self.lo.y) / span(self.lo.y, self.hi.y)) as f32)
+        (
+            ((p.x - self.lo.x) / span(self.lo.x, self.hi.x)) as f32,
+            ((p.y - self.lo.y) / span(self.lo.y, self.hi.y)) as f32,
+        )
     }
 
     /// Each region's centroid in this frame (what TD3's target points are mapped to).
     pub fn region_points(&self, regions: &star_roadnet::Regions) -> Vec<[f32; 2]> {
-        regions.iter().map(|r| {
-            let (x, y) = self.normalised(regions.centroid(r));
-            [x, y]
-        }).collect()
+        regions
+            .iter()
+            .map(|r| {
+                let (x, y) = self.normalised(regions.centroid(r));
+                [x, y]
+            })
+            .collect()
     }
 
     /// The open requests' pickup and drop-off points, once per decision step rather than once
     /// per vehicle (a midpoint walks the edge's shape).
     pub fn prepare(&self, open: &[&d::Request]) -> Vec<OpenRequest> {
         open.iter()
-            .map(|r| OpenRequest { request_time_s: r.request_time_s, pickup: self.point_of(&r.pickup), dropoff: self.point_of(&r.dropoff) })
+            .map(|r| OpenRequest {
+                request_time_s: r.request_time_s,
+                pickup: self.point_of(&r.pickup),
+                dropoff: self.point_of(&r.dropoff),
+            })
             .collect()
     }
 
@@ -102,11 +124,21 @@ impl ObservationFrame {
         let here = self.point_of(position);
         let (x, y) = self.normalised(here);
         let mut features = Vec::with_capacity(observation_dim(params.nearest_requests));
-        features.extend([x, y, (idle_time_s / params.idle_threshold_s) as f32, onboard as f32]);
+        features.extend([
+            x,
+            y,
+            (idle_time_s / params.idle_threshold_s) as f32,
+            onboard as f32,
+        ]);
         // Nearest first, ties in request order: the first k of a stable sort, without sorting all.
-        let mut nearest: Vec<(f64, usize, &OpenRequest)> =
-            open.iter().enumerate().map(|(i, r)| ((r.pickup.x - here.x).hypot(r.pickup.y - here.y), i, r)).collect();
-        let order = |a: &(f64, usize, &OpenRequest), b: &(f64, usize, &OpenRequest)| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1));
+        let mut nearest: Vec<(f64, usize, &OpenRequest)> = open
+            .iter()
+            .enumerate()
+            .map(|(i, r)| ((r.pickup.x - here.x).hypot(r.pickup.y - here.y), i, r))
+            .collect();
+        let order = |a: &(f64, usize, &OpenRequest), b: &(f64, usize, &OpenRequest)| {
+            a.0.total_cmp(&b.0).then(a.1.cmp(&b.1))
+        };
         let k = params.nearest_requests.min(nearest.len());
         if k > 0 && k < nearest.len() {
             nearest.select_nth_unstable_by(k - 1, order);
@@ -117,12 +149,21 @@ impl ObservationFrame {
                 Some((_, _, r)) => {
                     let (px, py) = self.normalised(r.pickup);
                     let (dx, dy) = self.normalised(r.dropoff);
-                    features.extend([((now_s - r.request_time_s) / params.max_wait_s) as f32, px, py, dx, dy]);
+                    features.extend([
+                        ((now_s - r.request_time_s) / params.max_wait_s) as f32,
+                        px,
+                        py,
+                        dx,
+                        dy,
+                    ]);
                 }
                 None => features.extend([0.0; REQUEST_FEATURES]),
             }
         }
-        d::Observation { vehicle: vehicle.clone(), features }
+        d::Observation {
+            vehicle: vehicle.clone(),
+            features,
+        }
     }
 }
 
@@ -145,21 +186,50 @@ mod tests {
     }
 
     fn request(id: &str, t: f64, pickup: &str, dropoff: &str) -> d::Request {
-        d::Request { id: d::RequestId(id.into()), request_time_s: t, pickup: d::Position::new(pickup, 1.0), dropoff: d::Position::new(dropoff, 1.0), passengers: 1 }
+        d::Request {
+            id: d::RequestId(id.into()),
+            request_time_s: t,
+            pickup: d::Position::new(pickup, 1.0),
+            dropoff: d::Position::new(dropoff, 1.0),
+            passengers: 1,
+        }
     }
 
     #[test]
     fn observation_lists_the_nearest_requests_first_and_pads_the_rest() {
         let frame = ObservationFrame::new(net());
-        let params = ObservationParams { idle_threshold_s: 100.0, max_wait_s: 200.0, nearest_requests: 3 };
-        let open = [request("far", 0.0, "b", "a"), request("near", 50.0, "a", "b")];
+        let params = ObservationParams {
+            idle_threshold_s: 100.0,
+            max_wait_s: 200.0,
+            nearest_requests: 3,
+        };
+        let open = [
+            request("far", 0.0, "b", "a"),
+            request("near", 50.0, "a", "b"),
+        ];
         let prepared = frame.prepare(&open.iter().collect::<Vec<_>>());
-        let o = frame.observe(&params, 100.0, &d::VehicleId("v".into()), &d::Position::new("a", 1.0), 50.0, 2, &prepared);
+        let o = frame.observe(
+            &params,
+            100.0,
+            &d::VehicleId("v".into()),
+            &d::Position::new("a", 1.0),
+            50.0,
+            2,
+            &prepared,
+        );
         assert_eq!(o.features.len(), observation_dim(3));
         // Midpoints: a at x = 50, b at x = 150; the bounding box spans 50..150.
         assert_eq!(&o.features[..4], &[0.0, 0.0, 0.5, 2.0]);
-        assert_eq!(&o.features[4..9], &[0.25, 0.0, 0.0, 1.0, 0.0], "the request at the vehicle's edge comes first");
+        assert_eq!(
+            &o.features[4..9],
+            &[0.25, 0.0, 0.0, 1.0, 0.0],
+            "the request at the vehicle's edge comes first"
+        );
         assert_eq!(&o.features[9..14], &[0.5, 1.0, 0.0, 0.0, 0.0]);
-        assert_eq!(&o.features[14..], &[0.0; 5], "a missing third request is zeros");
+        assert_eq!(
+            &o.features[14..],
+            &[0.0; 5],
+            "a missing third request is zeros"
+        );
     }
 }

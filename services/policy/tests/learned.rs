@@ -23,7 +23,16 @@ struct Fixture {
 fn fixture() -> Fixture {
     let dir = tempfile::tempdir().unwrap();
     let sumo = SumoInstall::from_env().expect("SUMO_HOME (scripts/bootstrap.sh sumo)");
-    let s = Scenario::default_grid(&sumo, &GridSpec { avenues: 5, streets: 6, ..GridSpec::default() }, dir.path()).unwrap();
+    let s = Scenario::default_grid(
+        &sumo,
+        &GridSpec {
+            avenues: 5,
+            streets: 6,
+            ..GridSpec::default()
+        },
+        dir.path(),
+    )
+    .unwrap();
     let net = Arc::new(s.network);
     let regions = Arc::new(Regions::kmeans(&net, K, 3).unwrap());
     Fixture { net, regions, dir }
@@ -33,10 +42,19 @@ fn write_policy(stem: &std::path::Path, kind: PolicyKind, seed: i64, version: &s
     write_policy_with(stem, kind, seed, version, Vec::new());
 }
 
-fn write_policy_with(stem: &std::path::Path, kind: PolicyKind, seed: i64, version: &str, region_points: Vec<[f32; 2]>) {
+fn write_policy_with(
+    stem: &std::path::Path,
+    kind: PolicyKind,
+    seed: i64,
+    version: &str,
+    region_points: Vec<[f32; 2]>,
+) {
     tch::manual_seed(seed);
     let vs = tch::nn::VarStore::new(tch::Device::Cpu);
-    let config = PolicyConfig { region_points, ..PolicyConfig::new(observation_dim(3) as i64, K as i64, kind.mixer()) };
+    let config = PolicyConfig {
+        region_points,
+        ..PolicyConfig::new(observation_dim(3) as i64, K as i64, kind.mixer())
+    };
     if kind == PolicyKind::Td3 {
         let _actor = Td3Actor::new(&vs.root(), config.clone()).unwrap();
     } else {
@@ -76,7 +94,11 @@ fn query(f: &Fixture, policy: &str, vehicles: usize) -> d::RebalanceQuery {
             passengers: 1,
         }],
         observations: vec![],
-        forecast: Some(d::RegionVolumes { step: 10, time_s: 900.0, volumes: vec![3.0, 9.0, 1.0, 5.0] }),
+        forecast: Some(d::RegionVolumes {
+            step: 10,
+            time_s: 900.0,
+            volumes: vec![3.0, 9.0, 1.0, 5.0],
+        }),
         explain: true,
         seed: 1,
         recent_volumes: vec![],
@@ -93,27 +115,68 @@ fn star_decides_each_vehicle_by_its_best_q_value_and_explains() {
     let stem = f.dir.path().join("star");
     write_policy(&stem, PolicyKind::Star, 1, "star-v1");
     let learned = Arc::new(LearnedPolicies::new(K, 3));
-    assert_eq!(learned.load(&stem).unwrap(), ("star".to_owned(), "star-v1".to_owned()));
-    let plan = rebalancer(&f, &learned).rebalance(&query(&f, "star", 6)).unwrap();
-    assert_eq!((plan.policy.as_str(), plan.model_version.as_str(), plan.decisions.len()), ("star", "star-v1", 6));
-    let alpha: f32 = plan.decisions.iter().map(|d| d.attention_weight.unwrap()).sum();
-    assert!((alpha - 1.0).abs() < 1e-5, "attention weights sum to 1, got {alpha}");
+    assert_eq!(
+        learned.load(&stem).unwrap(),
+        ("star".to_owned(), "star-v1".to_owned())
+    );
+    let plan = rebalancer(&f, &learned)
+        .rebalance(&query(&f, "star", 6))
+        .unwrap();
+    assert_eq!(
+        (
+            plan.policy.as_str(),
+            plan.model_version.as_str(),
+            plan.decisions.len()
+        ),
+        ("star", "star-v1", 6)
+    );
+    let alpha: f32 = plan
+        .decisions
+        .iter()
+        .map(|d| d.attention_weight.unwrap())
+        .sum();
+    assert!(
+        (alpha - 1.0).abs() < 1e-5,
+        "attention weights sum to 1, got {alpha}"
+    );
     for decision in &plan.decisions {
         assert_eq!(decision.q_values.len(), K);
-        let best = decision.q_values.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).unwrap().0;
+        let best = decision
+            .q_values
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(b.1))
+            .unwrap()
+            .0;
         assert_eq!(decision.target_region as usize, best, "greedy with ε = 0");
         let edge = f.net.edge_idx(decision.target_edge.as_str()).unwrap();
-        assert_eq!(f.regions.of_edge(edge).unwrap().0, decision.target_region, "the target edge lies in the target region");
+        assert_eq!(
+            f.regions.of_edge(edge).unwrap().0,
+            decision.target_region,
+            "the target edge lies in the target region"
+        );
     }
     // The observations the service builds are what the bridge would send: same answer.
     let q = query(&f, "star", 6);
     let observations = rebalancer(&f, &learned).observations(&q).unwrap();
     assert_eq!(observations[0].features.len(), observation_dim(3));
-    let with_observations = rebalancer(&f, &learned).rebalance(&d::RebalanceQuery { observations, ..q }).unwrap();
+    let with_observations = rebalancer(&f, &learned)
+        .rebalance(&d::RebalanceQuery { observations, ..q })
+        .unwrap();
     assert_eq!(with_observations, plan);
     // Without explain, no Q-values or weights.
-    let quiet = rebalancer(&f, &learned).rebalance(&d::RebalanceQuery { explain: false, ..query(&f, "star", 6) }).unwrap();
-    assert!(quiet.decisions.iter().all(|d| d.q_values.is_empty() && d.attention_weight.is_none()));
+    let quiet = rebalancer(&f, &learned)
+        .rebalance(&d::RebalanceQuery {
+            explain: false,
+            ..query(&f, "star", 6)
+        })
+        .unwrap();
+    assert!(
+        quiet
+            .decisions
+            .iter()
+            .all(|d| d.q_values.is_empty() && d.attention_weight.is_none())
+    );
 }
 
 #[test]
@@ -121,38 +184,81 @@ fn td3_and_deeppool_are_served_beside_star() {
     let f = fixture();
     let frame = ObservationFrame::new(Arc::clone(&f.net));
     let centroids = frame.region_points(&f.regions);
-    write_policy_with(&f.dir.path().join("td3"), PolicyKind::Td3, 3, "td3-v1", centroids.clone());
-    write_policy(&f.dir.path().join("deeppool"), PolicyKind::DeepPool, 4, "deeppool-v1");
+    write_policy_with(
+        &f.dir.path().join("td3"),
+        PolicyKind::Td3,
+        3,
+        "td3-v1",
+        centroids.clone(),
+    );
+    write_policy(
+        &f.dir.path().join("deeppool"),
+        PolicyKind::DeepPool,
+        4,
+        "deeppool-v1",
+    );
     let learned = Arc::new(LearnedPolicies::new(K, 3));
     assert_eq!(learned.load(&f.dir.path().join("td3")).unwrap().0, "td3");
-    assert_eq!(learned.load(&f.dir.path().join("deeppool")).unwrap().0, "deeppool");
+    assert_eq!(
+        learned.load(&f.dir.path().join("deeppool")).unwrap().0,
+        "deeppool"
+    );
     assert_eq!(learned.names(), ["deeppool", "td3"]);
     let r = rebalancer(&f, &learned);
 
     // TD3: each vehicle goes to the region whose centroid is nearest its actor's point.
     let q = query(&f, "td3", 8);
     let plan = r.rebalance(&q).unwrap();
-    assert_eq!((plan.policy.as_str(), plan.model_version.as_str(), plan.decisions.len()), ("td3", "td3-v1", 8));
+    assert_eq!(
+        (
+            plan.policy.as_str(),
+            plan.model_version.as_str(),
+            plan.decisions.len()
+        ),
+        ("td3", "td3-v1", 8)
+    );
     let checkpoint = star_marl::PolicyCheckpoint::load(&f.dir.path().join("td3")).unwrap();
-    let star_marl::AgentNets::Td3(actor) = &checkpoint.nets else { panic!("td3 checkpoint") };
+    let star_marl::AgentNets::Td3(actor) = &checkpoint.nets else {
+        panic!("td3 checkpoint")
+    };
     let observations = r.observations(&q).unwrap();
     let relative = star_marl::features::relative_forecast(&q.forecast.as_ref().unwrap().volumes);
     for (decision, o) in plan.decisions.iter().zip(&observations) {
         let input = star_marl::features::agent_input(&o.features, &relative);
-        let point: Vec<f32> = Vec::try_from(actor.points(&tch::Tensor::from_slice(&input))).unwrap();
+        let point: Vec<f32> =
+            Vec::try_from(actor.points(&tch::Tensor::from_slice(&input))).unwrap();
         let distance = |c: &[f32; 2]| (c[0] - point[0]).powi(2) + (c[1] - point[1]).powi(2);
-        let nearest = (0..K).min_by(|a, b| distance(&centroids[*a]).total_cmp(&distance(&centroids[*b]))).unwrap();
-        assert_eq!(decision.target_region as usize, nearest, "{} pointed at {point:?}", decision.vehicle);
-        assert!(decision.q_values.is_empty() && decision.attention_weight.is_none(), "td3 has no values to explain");
+        let nearest = (0..K)
+            .min_by(|a, b| distance(&centroids[*a]).total_cmp(&distance(&centroids[*b])))
+            .unwrap();
+        assert_eq!(
+            decision.target_region as usize, nearest,
+            "{} pointed at {point:?}",
+            decision.vehicle
+        );
+        assert!(
+            decision.q_values.is_empty() && decision.attention_weight.is_none(),
+            "td3 has no values to explain"
+        );
     }
 
     // DeepPool: the argmax of its independently trained Q-network; no mixer, no attention.
     let plan = r.rebalance(&query(&f, "deeppool", 5)).unwrap();
     assert_eq!(plan.model_version, "deeppool-v1");
     for decision in &plan.decisions {
-        let best = decision.q_values.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).unwrap().0;
+        let best = decision
+            .q_values
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(b.1))
+            .unwrap()
+            .0;
         assert_eq!(decision.target_region as usize, best);
-        assert_eq!(decision.attention_weight, Some(1.0 / 5.0), "uniform weights");
+        assert_eq!(
+            decision.attention_weight,
+            Some(1.0 / 5.0),
+            "uniform weights"
+        );
     }
 }
 
@@ -165,18 +271,47 @@ fn learned_requests_are_validated_like_the_others() {
     learned.load(&stem).unwrap();
     let r = rebalancer(&f, &learned);
     let status = r.rebalance(&query(&f, "star", 2)).unwrap_err();
-    assert!(status.code() == tonic::Code::InvalidArgument && status.message().contains("dqn"), "{status:?}");
+    assert!(
+        status.code() == tonic::Code::InvalidArgument && status.message().contains("dqn"),
+        "{status:?}"
+    );
     let mut q = query(&f, "dqn", 2);
-    q.observations = vec![d::Observation { vehicle: d::VehicleId("v0".into()), features: vec![0.0; 3] }];
+    q.observations = vec![d::Observation {
+        vehicle: d::VehicleId("v0".into()),
+        features: vec![0.0; 3],
+    }];
     let status = r.rebalance(&q).unwrap_err();
-    assert!(status.code() == tonic::Code::InvalidArgument && status.message().contains("observations"), "{status:?}");
-    q.observations = (0..2).map(|i| d::Observation { vehicle: d::VehicleId(format!("v{i}")), features: vec![0.0; 3] }).collect();
+    assert!(
+        status.code() == tonic::Code::InvalidArgument && status.message().contains("observations"),
+        "{status:?}"
+    );
+    q.observations = (0..2)
+        .map(|i| d::Observation {
+            vehicle: d::VehicleId(format!("v{i}")),
+            features: vec![0.0; 3],
+        })
+        .collect();
     let status = r.rebalance(&q).unwrap_err();
-    assert!(status.message().contains("observations[0].features"), "{status:?}");
-    let status = r.rebalance(&d::RebalanceQuery { forecast: None, ..query(&f, "dqn", 2) }).unwrap_err();
-    assert_eq!(status.code(), tonic::Code::FailedPrecondition, "no forecast and no volumes");
+    assert!(
+        status.message().contains("observations[0].features"),
+        "{status:?}"
+    );
+    let status = r
+        .rebalance(&d::RebalanceQuery {
+            forecast: None,
+            ..query(&f, "dqn", 2)
+        })
+        .unwrap_err();
+    assert_eq!(
+        status.code(),
+        tonic::Code::FailedPrecondition,
+        "no forecast and no volumes"
+    );
     let other = LearnedPolicies::new(K + 1, 3);
-    assert!(other.load(&stem).unwrap_err().contains("K = 4"), "a checkpoint for another region count is refused");
+    assert!(
+        other.load(&stem).unwrap_err().contains("K = 4"),
+        "a checkpoint for another region count is refused"
+    );
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -186,24 +321,43 @@ async fn a_new_checkpoint_is_served_under_load_without_losing_a_request() {
     write_policy(&stem, PolicyKind::Star, 1, "v1");
     let learned = Arc::new(LearnedPolicies::new(K, 3));
     learned.load(&stem).unwrap();
-    let routes = tonic::service::Routes::new(PolicyService::new(Arc::new(rebalancer(&f, &learned))).into_server());
-    let server = star_runtime::spawn_test_server(routes, &[SERVICE_NAME], star_runtime::ServerSettings::default()).await.unwrap();
+    let routes = tonic::service::Routes::new(
+        PolicyService::new(Arc::new(rebalancer(&f, &learned))).into_server(),
+    );
+    let server = star_runtime::spawn_test_server(
+        routes,
+        &[SERVICE_NAME],
+        star_runtime::ServerSettings::default(),
+    )
+    .await
+    .unwrap();
     let channel = server.channel().await.unwrap();
     let reload = Arc::new(tokio::sync::Notify::new());
     let watched = Arc::clone(&learned);
     let watch_stem = stem.clone();
-    let watcher = tokio::spawn(star_runtime::watch_and_reload(stem.with_extension("json"), std::time::Duration::from_millis(50), reload, move || {
-        watched.load(&watch_stem).map(|(_, v)| v)
-    }));
+    let watcher = tokio::spawn(star_runtime::watch_and_reload(
+        stem.with_extension("json"),
+        std::time::Duration::from_millis(50),
+        reload,
+        move || watched.load(&watch_stem).map(|(_, v)| v),
+    ));
     let stop = Arc::new(std::sync::atomic::AtomicBool::new(false));
     let request = pb::RebalanceRequest::from(query(&f, "star", 20));
     let clients: Vec<_> = (0..8)
         .map(|_| {
-            let (mut client, stop, request) = (pb::rebalancing_policy_client::RebalancingPolicyClient::new(channel.clone()), Arc::clone(&stop), request.clone());
+            let (mut client, stop, request) = (
+                pb::rebalancing_policy_client::RebalancingPolicyClient::new(channel.clone()),
+                Arc::clone(&stop),
+                request.clone(),
+            );
             tokio::spawn(async move {
                 let mut versions = Vec::new();
                 while !stop.load(std::sync::atomic::Ordering::Relaxed) {
-                    let plan = client.rebalance(request.clone()).await.expect("no request fails during a reload").into_inner();
+                    let plan = client
+                        .rebalance(request.clone())
+                        .await
+                        .expect("no request fails during a reload")
+                        .into_inner();
                     assert_eq!(plan.decisions.len(), 20);
                     versions.push(plan.model_version);
                 }
@@ -222,8 +376,15 @@ async fn a_new_checkpoint_is_served_under_load_without_losing_a_request() {
     stop.store(true, std::sync::atomic::Ordering::Relaxed);
     for client in clients {
         let versions = client.await.unwrap();
-        let switch = versions.iter().position(|v| v == "v2").expect("every client ends on v2");
-        assert!(versions[..switch].iter().all(|v| v == "v1") && versions[switch..].iter().all(|v| v == "v2"), "{versions:?}");
+        let switch = versions
+            .iter()
+            .position(|v| v == "v2")
+            .expect("every client ends on v2");
+        assert!(
+            versions[..switch].iter().all(|v| v == "v1")
+                && versions[switch..].iter().all(|v| v == "v2"),
+            "{versions:?}"
+        );
     }
     watcher.abort();
 }

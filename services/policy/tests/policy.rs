@@ -17,10 +17,23 @@ fn fixture() -> &'static Fixture {
     F.get_or_init(|| {
         let dir = tempfile::tempdir().unwrap();
         let sumo = SumoInstall::from_env().expect("SUMO_HOME (scripts/bootstrap.sh sumo)");
-        let s = Scenario::default_grid(&sumo, &GridSpec { avenues: 5, streets: 6, ..GridSpec::default() }, dir.path()).unwrap();
+        let s = Scenario::default_grid(
+            &sumo,
+            &GridSpec {
+                avenues: 5,
+                streets: 6,
+                ..GridSpec::default()
+            },
+            dir.path(),
+        )
+        .unwrap();
         let net = Arc::new(s.network);
         let regions = Arc::new(Regions::kmeans(&net, 4, 3).unwrap());
-        Fixture { net, regions, _dir: dir }
+        Fixture {
+            net,
+            regions,
+            _dir: dir,
+        }
     })
 }
 
@@ -56,7 +69,11 @@ fn query(policy: &str, vehicles: usize) -> d::RebalanceQuery {
 }
 
 fn volumes(step: u64, v: [f64; 4]) -> d::RegionVolumes {
-    d::RegionVolumes { step, time_s: step as f64 * 90.0, volumes: v.to_vec() }
+    d::RegionVolumes {
+        step,
+        time_s: step as f64 * 90.0,
+        volumes: v.to_vec(),
+    }
 }
 
 #[test]
@@ -66,7 +83,10 @@ fn none_stays_where_it_is() {
     assert_eq!(plan.policy, "none");
     for (v, decision) in q.vehicles.iter().zip(&plan.decisions) {
         assert_eq!(decision.target_edge, v.position.edge);
-        let own = fixture().regions.of_edge(fixture().net.edge_idx(v.position.edge.as_str()).unwrap()).unwrap();
+        let own = fixture()
+            .regions
+            .of_edge(fixture().net.edge_idx(v.position.edge.as_str()).unwrap())
+            .unwrap();
         assert_eq!(decision.target_region, own.0);
     }
 }
@@ -75,12 +95,24 @@ fn none_stays_where_it_is() {
 fn ha_sends_everyone_to_the_least_congested_region_on_average() {
     let mut q = query("ha", 6);
     // Region 2 is busiest now but quietest on average over the window.
-    q.recent_volumes = vec![volumes(1, [5.0, 6.0, 0.0, 4.0]), volumes(2, [5.0, 6.0, 1.0, 4.0]), volumes(3, [1.0, 1.0, 9.0, 4.0])];
+    q.recent_volumes = vec![
+        volumes(1, [5.0, 6.0, 0.0, 4.0]),
+        volumes(2, [5.0, 6.0, 1.0, 4.0]),
+        volumes(3, [1.0, 1.0, 9.0, 4.0]),
+    ];
     let plan = rebalancer().rebalance(&q).unwrap();
     let f = fixture();
     for decision in &plan.decisions {
-        assert_eq!(decision.target_region, 2, "average volumes are 3.67, 4.33, 3.33, 4");
-        assert_eq!(decision.target_edge.as_str(), f.net.edge(f.regions.representative_edge(star_roadnet::RegionId(2))).id);
+        assert_eq!(
+            decision.target_region, 2,
+            "average volumes are 3.67, 4.33, 3.33, 4"
+        );
+        assert_eq!(
+            decision.target_edge.as_str(),
+            f.net
+                .edge(f.regions.representative_edge(star_roadnet::RegionId(2)))
+                .id
+        );
     }
     // Without history or forecast HA cannot rank regions.
     let status = rebalancer().rebalance(&query("ha", 1)).unwrap_err();
@@ -92,10 +124,16 @@ fn random_is_reproducible_from_the_seed() {
     let a = rebalancer().rebalance(&query("random", 20)).unwrap();
     let b = rebalancer().rebalance(&query("random", 20)).unwrap();
     assert_eq!(a, b);
-    let other = rebalancer().rebalance(&d::RebalanceQuery { seed: 2, ..query("random", 20) }).unwrap();
+    let other = rebalancer()
+        .rebalance(&d::RebalanceQuery {
+            seed: 2,
+            ..query("random", 20)
+        })
+        .unwrap();
     assert_ne!(a, other);
     assert!(a.decisions.iter().all(|d| d.target_region < 4));
-    let distinct: std::collections::HashSet<u32> = a.decisions.iter().map(|d| d.target_region).collect();
+    let distinct: std::collections::HashSet<u32> =
+        a.decisions.iter().map(|d| d.target_region).collect();
     assert!(distinct.len() > 1, "20 random draws over 4 regions");
 }
 
@@ -103,17 +141,34 @@ fn random_is_reproducible_from_the_seed() {
 fn bad_input_names_the_field() {
     let status = rebalancer().rebalance(&query("teleport", 1)).unwrap_err();
     assert_eq!(status.code(), tonic::Code::InvalidArgument);
-    assert!(status.message().contains("`policy`") && status.message().contains("teleport"), "{}", status.message());
+    assert!(
+        status.message().contains("`policy`") && status.message().contains("teleport"),
+        "{}",
+        status.message()
+    );
 
     let mut q = query("none", 2);
     q.vehicles[1].position.edge = d::EdgeId("nowhere".into());
     let status = rebalancer().rebalance(&q).unwrap_err();
-    assert!(status.message().contains("`vehicles[1].position.edge_id` (id 'v1')"), "{}", status.message());
+    assert!(
+        status
+            .message()
+            .contains("`vehicles[1].position.edge_id` (id 'v1')"),
+        "{}",
+        status.message()
+    );
 
     let mut q = query("ha", 1);
-    q.recent_volumes = vec![d::RegionVolumes { step: 1, time_s: 0.0, volumes: vec![1.0; 3] }];
+    q.recent_volumes = vec![d::RegionVolumes {
+        step: 1,
+        time_s: 0.0,
+        volumes: vec![1.0; 3],
+    }];
     let status = rebalancer().rebalance(&q).unwrap_err();
-    assert!(status.message().contains("`recent_volumes[0].volumes`") && status.message().contains("3 values for 4 regions"));
+    assert!(
+        status.message().contains("`recent_volumes[0].volumes`")
+            && status.message().contains("3 values for 4 regions")
+    );
 }
 
 #[tokio::test]
@@ -126,13 +181,22 @@ async fn grpc_rebalance_end_to_end() {
     )
     .await
     .unwrap();
-    let mut client = pb::rebalancing_policy_client::RebalancingPolicyClient::new(server.channel().await.unwrap());
+    let mut client = pb::rebalancing_policy_client::RebalancingPolicyClient::new(
+        server.channel().await.unwrap(),
+    );
     let mut q = query("ha", 3);
     q.forecast = Some(volumes(4, [2.0, 0.5, 3.0, 1.0]));
-    let reply = client.rebalance(pb::RebalanceRequest::from(q)).await.unwrap().into_inner();
+    let reply = client
+        .rebalance(pb::RebalanceRequest::from(q))
+        .await
+        .unwrap()
+        .into_inner();
     let plan = d::RebalancePlan::try_from(reply).unwrap();
     assert_eq!(plan.decisions.len(), 3);
-    assert!(plan.decisions.iter().all(|d| d.target_region == 1), "the forecast ranks region 1 lowest");
+    assert!(
+        plan.decisions.iter().all(|d| d.target_region == 1),
+        "the forecast ranks region 1 lowest"
+    );
     let mut bad: pb::RebalanceRequest = query("none", 1).into();
     bad.vehicles[0].idle_time_s = -1.0;
     let status = client.rebalance(bad).await.unwrap_err();

@@ -3,9 +3,9 @@ use std::path::PathBuf;
 
 /// `$STAR_DATA_DIR`, else `../shared/data` beside the checkout.
 pub fn data_dir() -> PathBuf {
-    std::env::var_os("STAR_DATA_DIR").map(PathBuf::from).unwrap_or_else(|| {
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data")
-    })
+    std::env::var_os("STAR_DATA_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data"))
 }
 
 /// A file that may be absent on a user's machine. CI sets `STAR_REQUIRE_DATA=1`, which turns
@@ -14,18 +14,33 @@ pub fn optional_file(path: PathBuf, what: &str) -> Option<PathBuf> {
     if path.exists() {
         return Some(path);
     }
-    assert!(std::env::var_os("STAR_REQUIRE_DATA").is_none(), "{what} not found at {}", path.display());
-    eprintln!("skipping: {what} not found at {} (set STAR_DATA_DIR / SUMO_HOME)", path.display());
+    assert!(
+        std::env::var_os("STAR_REQUIRE_DATA").is_none(),
+        "{what} not found at {}",
+        path.display()
+    );
+    eprintln!(
+        "skipping: {what} not found at {} (set STAR_DATA_DIR / SUMO_HOME)",
+        path.display()
+    );
     None
 }
 
 pub fn lower_manhattan() -> Option<PathBuf> {
-    optional_file(data_dir().join("lower-manhattan/osm.net.xml.gz"), "the Lower Manhattan network")
+    optional_file(
+        data_dir().join("lower-manhattan/osm.net.xml.gz"),
+        "the Lower Manhattan network",
+    )
 }
 
 pub fn berlin() -> Option<PathBuf> {
-    let sumo_home = std::env::var_os("SUMO_HOME").map(PathBuf::from).unwrap_or_default();
-    optional_file(sumo_home.join("tools/game/DRT/osm.net.xml"), "SUMO's Berlin DRT network ($SUMO_HOME)")
+    let sumo_home = std::env::var_os("SUMO_HOME")
+        .map(PathBuf::from)
+        .unwrap_or_default();
+    optional_file(
+        sumo_home.join("tools/game/DRT/osm.net.xml"),
+        "SUMO's Berlin DRT network ($SUMO_HOME)",
+    )
 }
 
 /// A hand-made `rows × cols` grid: two-way edges between neighbouring junctions, every turn
@@ -54,7 +69,12 @@ pub fn grid_net(rows: usize, cols: usize, via: bool) -> String {
         let key = (a.0.min(b.0) * 7 + a.1.min(b.1) * 3 + usize::from(a.0 != b.0)) % 5;
         let length = 80.0 + 30.0 * key as f64;
         let speed = 8.0 + key as f64;
-        let (x0, y0, x1, y1) = (a.1 as f64 * 100.0, a.0 as f64 * 100.0, b.1 as f64 * 100.0, b.0 as f64 * 100.0);
+        let (x0, y0, x1, y1) = (
+            a.1 as f64 * 100.0,
+            a.0 as f64 * 100.0,
+            b.1 as f64 * 100.0,
+            b.0 as f64 * 100.0,
+        );
         xml.push_str(&format!(
             "    <edge id=\"E{i}\" from=\"{from}\" to=\"{to}\">\n        <lane id=\"E{i}_0\" index=\"0\" speed=\"{speed}\" length=\"{length}\" shape=\"{x0},{y0} {x1},{y1}\"/>\n    </edge>\n"
         ));

@@ -19,11 +19,21 @@ pub fn grid() -> &'static Grid {
     GRID.get_or_init(|| {
         let dir = tempfile::tempdir().unwrap();
         let sumo = SumoInstall::from_env().expect("SUMO_HOME (scripts/bootstrap.sh sumo)");
-        let spec = GridSpec { avenues: 6, streets: 8, avenue_spacing_m: 200.0, street_spacing_m: 100.0, ..GridSpec::default() };
+        let spec = GridSpec {
+            avenues: 6,
+            streets: 8,
+            avenue_spacing_m: 200.0,
+            street_spacing_m: 100.0,
+            ..GridSpec::default()
+        };
         let scenario = Scenario::default_grid(&sumo, &spec, dir.path()).unwrap();
         let net = Arc::new(scenario.network);
         let table = TravelTimeTable::build(&net, net.free_flow()).unwrap();
-        Grid { net, table, _dir: dir }
+        Grid {
+            net,
+            table,
+            _dir: dir,
+        }
     })
 }
 
@@ -37,7 +47,9 @@ fn locate(net: &RoadNetwork, p: &d::Position) -> (EdgeIdx, f64) {
 }
 
 pub fn time(g: &Grid, a: &d::Position, b: &d::Position) -> f64 {
-    g.net.travel_time(&g.table, locate(&g.net, a), locate(&g.net, b)).expect("grid is strongly connected")
+    g.net
+        .travel_time(&g.table, locate(&g.net, a), locate(&g.net, b))
+        .expect("grid is strongly connected")
 }
 
 /// Re-checks every plan from scratch: capacity, pickup before drop-off, wait ≤ W,
@@ -46,14 +58,22 @@ pub fn time(g: &Grid, a: &d::Position, b: &d::Position) -> f64 {
 pub fn check(g: &Grid, problem: &d::DispatchProblem, outcome: &d::DispatchOutcome) -> usize {
     const EPS: f64 = 1e-3;
     let limits = problem.limits;
-    let new: HashMap<&d::RequestId, &d::Request> = problem.requests.iter().map(|r| (&r.id, r)).collect();
+    let new: HashMap<&d::RequestId, &d::Request> =
+        problem.requests.iter().map(|r| (&r.id, r)).collect();
     let mut served_new: HashMap<d::RequestId, d::VehicleId> = HashMap::new();
-    assert_eq!(outcome.plans.len(), problem.vehicles.len(), "one plan per vehicle");
+    assert_eq!(
+        outcome.plans.len(),
+        problem.vehicles.len(),
+        "one plan per vehicle"
+    );
     for (v, plan) in problem.vehicles.iter().zip(&outcome.plans) {
         assert_eq!(v.id, plan.vehicle);
         let mut load: u32 = v.onboard.iter().map(|o| o.request.passengers).sum();
-        let mut picked: HashMap<d::RequestId, f64> =
-            v.onboard.iter().map(|o| (o.request.id.clone(), o.pickup_time_s)).collect();
+        let mut picked: HashMap<d::RequestId, f64> = v
+            .onboard
+            .iter()
+            .map(|o| (o.request.id.clone(), o.pickup_time_s))
+            .collect();
         let mut dropped: HashSet<d::RequestId> = HashSet::new();
         let known: HashMap<&d::RequestId, &d::Request> = v
             .onboard
@@ -64,27 +84,49 @@ pub fn check(g: &Grid, problem: &d::DispatchProblem, outcome: &d::DispatchOutcom
             .collect();
         let (mut pos, mut t) = (v.position.clone(), problem.now_s);
         for stop in &plan.stops {
-            let r = known.get(&stop.request).unwrap_or_else(|| panic!("{}: unknown request {}", v.id, stop.request));
+            let r = known
+                .get(&stop.request)
+                .unwrap_or_else(|| panic!("{}: unknown request {}", v.id, stop.request));
             t += time(g, &pos, &stop.position);
             let planned = stop.planned_arrival_s.expect("planned arrival");
-            assert!((planned - t).abs() < 0.05, "{}: planned {planned} vs recomputed {t}", v.id);
+            assert!(
+                (planned - t).abs() < 0.05,
+                "{}: planned {planned} vs recomputed {t}",
+                v.id
+            );
             match stop.kind {
                 d::StopKind::Pickup => {
                     assert_eq!(stop.position, r.pickup);
                     assert!(!picked.contains_key(&r.id), "{} picked twice", r.id);
-                    assert!(t - r.request_time_s <= limits.max_wait_s + EPS, "{}: wait {} > W", r.id, t - r.request_time_s);
+                    assert!(
+                        t - r.request_time_s <= limits.max_wait_s + EPS,
+                        "{}: wait {} > W",
+                        r.id,
+                        t - r.request_time_s
+                    );
                     load += r.passengers;
                     assert!(load <= v.capacity, "{}: load {load} > capacity", v.id);
                     picked.insert(r.id.clone(), t);
                     if new.contains_key(&r.id) {
-                        assert!(served_new.insert(r.id.clone(), v.id.clone()).is_none(), "{} served twice", r.id);
+                        assert!(
+                            served_new.insert(r.id.clone(), v.id.clone()).is_none(),
+                            "{} served twice",
+                            r.id
+                        );
                     }
                 }
                 d::StopKind::Dropoff => {
                     assert_eq!(stop.position, r.dropoff);
-                    let at = *picked.get(&r.id).unwrap_or_else(|| panic!("{} dropped before pickup", r.id));
+                    let at = *picked
+                        .get(&r.id)
+                        .unwrap_or_else(|| panic!("{} dropped before pickup", r.id));
                     let direct = time(g, &r.pickup, &r.dropoff);
-                    assert!(t - at <= direct + limits.max_detour_s + EPS, "{}: ride {} > direct {direct} + T", r.id, t - at);
+                    assert!(
+                        t - at <= direct + limits.max_detour_s + EPS,
+                        "{}: ride {} > direct {direct} + T",
+                        r.id,
+                        t - at
+                    );
                     load -= r.passengers;
                     dropped.insert(r.id.clone());
                 }
@@ -92,20 +134,38 @@ pub fn check(g: &Grid, problem: &d::DispatchProblem, outcome: &d::DispatchOutcom
             pos = stop.position.clone();
         }
         for o in &v.onboard {
-            assert!(dropped.contains(&o.request.id), "{}: on-board {} not dropped", v.id, o.request.id);
+            assert!(
+                dropped.contains(&o.request.id),
+                "{}: on-board {} not dropped",
+                v.id,
+                o.request.id
+            );
         }
         for a in &v.assigned {
-            assert!(picked.contains_key(&a.id) && dropped.contains(&a.id), "{}: commitment {} dropped", v.id, a.id);
+            assert!(
+                picked.contains_key(&a.id) && dropped.contains(&a.id),
+                "{}: commitment {} dropped",
+                v.id,
+                a.id
+            );
         }
         for id in picked.keys() {
-            assert!(dropped.contains(id), "{}: {id} picked but never dropped", v.id);
+            assert!(
+                dropped.contains(id),
+                "{}: {id} picked but never dropped",
+                v.id
+            );
         }
     }
     assert_eq!(outcome.assignments.len(), problem.requests.len());
     for a in &outcome.assignments {
         match &a.outcome {
-            d::AssignmentOutcome::Assigned(v) => assert_eq!(served_new.get(&a.request), Some(v), "{}", a.request),
-            d::AssignmentOutcome::Unassigned(_) => assert!(!served_new.contains_key(&a.request), "{}", a.request),
+            d::AssignmentOutcome::Assigned(v) => {
+                assert_eq!(served_new.get(&a.request), Some(v), "{}", a.request)
+            }
+            d::AssignmentOutcome::Unassigned(_) => {
+                assert!(!served_new.contains_key(&a.request), "{}", a.request)
+            }
         }
     }
     assert_eq!(outcome.stats.requests_served as usize, served_new.len());
@@ -114,7 +174,13 @@ pub fn check(g: &Grid, problem: &d::DispatchProblem, outcome: &d::DispatchOutcom
 
 /// A random instance: vehicles spread over the grid, some with a passenger on board, and
 /// requests made during the last 150 s.
-pub fn instance(g: &Grid, seed: u64, vehicles: usize, requests: usize, method: d::DispatchMethod) -> d::DispatchProblem {
+pub fn instance(
+    g: &Grid,
+    seed: u64,
+    vehicles: usize,
+    requests: usize,
+    method: d::DispatchMethod,
+) -> d::DispatchProblem {
     use rand::{Rng, SeedableRng};
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
     let n = g.net.edges().len() as u32;
@@ -128,7 +194,11 @@ pub fn instance(g: &Grid, seed: u64, vehicles: usize, requests: usize, method: d
                         id: d::RequestId(format!("on{i}")),
                         request_time_s: now - 60.0,
                         pickup: position.clone(),
-                        dropoff: self::position(&g.net, rng.random_range(0..n), rng.random_range(0.0..1.0)),
+                        dropoff: self::position(
+                            &g.net,
+                            rng.random_range(0..n),
+                            rng.random_range(0.0..1.0),
+                        ),
                         passengers: 1,
                     },
                     pickup_time_s: now,
@@ -191,7 +261,8 @@ pub fn brute_force_served(g: &Grid, problem: &d::DispatchProblem) -> usize {
             continue;
         }
         let ok = sets.iter().enumerate().all(|(vi, set)| {
-            set.len() <= problem.vehicles[vi].capacity as usize && any_feasible_order(g, problem, &problem.vehicles[vi], set)
+            set.len() <= problem.vehicles[vi].capacity as usize
+                && any_feasible_order(g, problem, &problem.vehicles[vi], set)
         });
         if ok {
             best = served;
@@ -200,19 +271,35 @@ pub fn brute_force_served(g: &Grid, problem: &d::DispatchProblem) -> usize {
     best
 }
 
-fn any_feasible_order(g: &Grid, problem: &d::DispatchProblem, v: &d::Vehicle, set: &[&d::Request]) -> bool {
+fn any_feasible_order(
+    g: &Grid,
+    problem: &d::DispatchProblem,
+    v: &d::Vehicle,
+    set: &[&d::Request],
+) -> bool {
     // Stops: on-board drop-offs, then (pickup, drop-off) of each new request.
     #[derive(Clone)]
     struct S<'a> {
         r: &'a d::Request,
         pickup: bool,
     }
-    let mut stops: Vec<S> = v.onboard.iter().map(|o| S { r: &o.request, pickup: false }).collect();
+    let mut stops: Vec<S> = v
+        .onboard
+        .iter()
+        .map(|o| S {
+            r: &o.request,
+            pickup: false,
+        })
+        .collect();
     for r in set {
         stops.push(S { r, pickup: true });
         stops.push(S { r, pickup: false });
     }
-    let onboard: HashMap<&d::RequestId, f64> = v.onboard.iter().map(|o| (&o.request.id, o.pickup_time_s)).collect();
+    let onboard: HashMap<&d::RequestId, f64> = v
+        .onboard
+        .iter()
+        .map(|o| (&o.request.id, o.pickup_time_s))
+        .collect();
     fn rec(
         g: &Grid,
         problem: &d::DispatchProblem,
@@ -232,28 +319,55 @@ fn any_feasible_order(g: &Grid, problem: &d::DispatchProblem, v: &d::Vehicle, se
                 continue;
             }
             let s = &stops[i];
-            let target = if s.pickup { s.r.pickup.clone() } else { s.r.dropoff.clone() };
+            let target = if s.pickup {
+                s.r.pickup.clone()
+            } else {
+                s.r.dropoff.clone()
+            };
             let arrival = t + time(g, &pos, &target);
             let limits = problem.limits;
             if s.pickup {
-                if load + 1 > v.capacity || arrival - s.r.request_time_s > limits.max_wait_s + 1e-6 {
+                if load + 1 > v.capacity || arrival - s.r.request_time_s > limits.max_wait_s + 1e-6
+                {
                     continue;
                 }
                 used[i] = true;
                 picked.insert(s.r.id.clone(), arrival);
-                let ok = rec(g, problem, v, stops, used, picked, target, arrival, load + 1);
+                let ok = rec(
+                    g,
+                    problem,
+                    v,
+                    stops,
+                    used,
+                    picked,
+                    target,
+                    arrival,
+                    load + 1,
+                );
                 picked.remove(&s.r.id);
                 used[i] = false;
                 if ok {
                     return true;
                 }
             } else {
-                let Some(at) = picked.get(&s.r.id).copied() else { continue };
+                let Some(at) = picked.get(&s.r.id).copied() else {
+                    continue;
+                };
                 if arrival - at > time(g, &s.r.pickup, &s.r.dropoff) + limits.max_detour_s + 1e-6 {
                     continue;
                 }
                 used[i] = true;
-                let ok = rec(g, problem, v, stops, used, picked, target, arrival, load - 1);
+                let ok = rec(
+                    g,
+                    problem,
+                    v,
+                    stops,
+                    used,
+                    picked,
+                    target,
+                    arrival,
+                    load - 1,
+                );
                 used[i] = false;
                 if ok {
                     return true;
@@ -262,9 +376,20 @@ fn any_feasible_order(g: &Grid, problem: &d::DispatchProblem, v: &d::Vehicle, se
         }
         false
     }
-    let mut picked: HashMap<d::RequestId, f64> = onboard.iter().map(|(k, t)| ((*k).clone(), *t)).collect();
+    let mut picked: HashMap<d::RequestId, f64> =
+        onboard.iter().map(|(k, t)| ((*k).clone(), *t)).collect();
     let mut used = vec![false; stops.len()];
-    rec(g, problem, v, &stops, &mut used, &mut picked, v.position.clone(), problem.now_s, v.onboard.len() as u32)
+    rec(
+        g,
+        problem,
+        v,
+        &stops,
+        &mut used,
+        &mut picked,
+        v.position.clone(),
+        problem.now_s,
+        v.onboard.len() as u32,
+    )
 }
 
 pub fn oracle_time(g: &Grid, a: EdgeIdx, b: EdgeIdx) -> Option<f32> {
