@@ -29,6 +29,9 @@ pub struct EvalArgs {
     /// First seed; keep it away from the training episodes' seeds.
     #[arg(long, default_value_t = 1000)]
     pub seed_base: u64,
+    /// Simulations run at once (each is one SUMO process and about one core).
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
     /// Directory of learned checkpoints, one stem per kind (DIR/star, DIR/qmix, DIR/dqn,
     /// DIR/td3, DIR/deeppool).
     #[arg(long)]
@@ -88,13 +91,10 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
     }
     std::fs::create_dir_all(&args.sim.out)
         .with_context(|| format!("cannot create {}", args.sim.out.display()))?;
-    let mut results: Vec<(usize, String, Vec<Metrics>)> = Vec::new();
-    let total = args.fleets.len() * args.policies.len() * args.seeds as usize;
-    let started = std::time::Instant::now();
-    let mut done = 0;
+    anyhow::ensure!(args.jobs > 0, "--jobs: need at least one");
+    let mut runs: Vec<(usize, String, SimArgs)> = Vec::new();
     for &fleet in &args.fleets {
         for policy in &args.policies {
-            let mut runs = Vec::new();
             for seed in args.seed_base..args.seed_base + args.seeds {
                 let mut sim = args.sim.clone();
                 sim.fleet = fleet;
@@ -102,33 +102,46 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                 sim.seed = seed;
                 // STAR's runs also record its attention weights (the paper's Fig. 5).
                 sim.explain = policy == "star";
-                sim.out = args
-                    .sim
-                    .out
-                    .join(format!("fleet-{fleet}"))
-                    .join(policy)
-                    .join(format!("seed-{seed}"));
+                sim.out = args.sim.out.join(format!("fleet-{fleet}")).join(policy).join(format!("seed-{seed}"));
                 sim.policy_checkpoint = match (&args.checkpoints, policy.as_str()) {
-                    (Some(dir), learned) if crate::sim::LEARNED_POLICIES.contains(&learned) => {
-                        Some(dir.join(policy))
-                    }
-                    _ => args
-                        .sim
-                        .policy_checkpoint
-                        .clone()
-                        .filter(|_| policy == &args.sim.policy),
+                    (Some(dir), learned) if crate::sim::LEARNED_POLICIES.contains(&learned) => Some(dir.join(policy)),
+                    _ => args.sim.policy_checkpoint.clone().filter(|_| policy == &args.sim.policy),
                 };
-                done += 1;
-                println!(
-                    "== run {done}/{total}: fleet {fleet}, policy {policy}, seed {seed} ({:.0} s elapsed)",
-                    started.elapsed().as_secs_f64()
-                );
-                let report = crate::sim::simulate(sim, None)
-                    .with_context(|| format!("fleet {fleet}, policy {policy}, seed {seed}"))?
-                    .context("no report")?;
-                runs.push(report.metrics);
+                runs.push((fleet, policy.clone(), sim));
             }
-            results.push((fleet, policy.clone(), runs));
+        }
+    }
+    let total = runs.len();
+    let started = std::time::Instant::now();
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let outcomes: Vec<std::sync::Mutex<Option<anyhow::Result<Metrics>>>> = (0..total).map(|_| std::sync::Mutex::new(None)).collect();
+    std::thread::scope(|scope| {
+        for _ in 0..args.jobs.min(total) {
+            scope.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let Some((fleet, policy, sim)) = runs.get(i) else { break };
+                    println!("== run {}/{total}: fleet {fleet}, policy {policy}, seed {} ({:.0} s elapsed)", i + 1, sim.seed, started.elapsed().as_secs_f64());
+                    let outcome = crate::sim::simulate(sim.clone(), None)
+                        .and_then(|r| r.context("no report"))
+                        .map(|r| r.metrics)
+                        .with_context(|| format!("fleet {fleet}, policy {policy}, seed {}", sim.seed));
+                    let failed = outcome.is_err();
+                    *outcomes[i].lock().unwrap_or_else(std::sync::PoisonError::into_inner) = Some(outcome);
+                    if failed {
+                        // The others stop taking runs; the first error is reported below.
+                        next.store(total, std::sync::atomic::Ordering::Relaxed);
+                    }
+                }
+            });
+        }
+    });
+    let mut results: Vec<(usize, String, Vec<Metrics>)> = Vec::new();
+    for ((fleet, policy, _), outcome) in runs.iter().zip(outcomes) {
+        let metrics = outcome.into_inner().unwrap_or_else(std::sync::PoisonError::into_inner).context("a run was not started after an earlier failure")??;
+        match results.last_mut() {
+            Some((f, p, list)) if f == fleet && p == policy => list.push(metrics),
+            _ => results.push((*fleet, policy.clone(), vec![metrics])),
         }
     }
     write_tables(&args.sim.out, &results, args.seeds)?;

@@ -168,6 +168,8 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         "2,4",
         "--seeds",
         "2",
+        "--jobs",
+        "2",
         "--checkpoints",
         ckpts.to_str().unwrap(),
     ];
