@@ -115,6 +115,9 @@ pub struct TrainForecastArgs {
 pub enum TrainerCommand {
     /// Train the STGCN forecaster on logged region volumes.
     Forecast(TrainForecastArgs),
+    /// Train a learned rebalancing policy on logged transitions (`--follow`: keep learning
+    /// from new runs and publishing checkpoints).
+    Policy(crate::trainer_policy::TrainPolicyArgs),
 }
 
 pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {

@@ -16,6 +16,8 @@ mod scenario;
 mod sim;
 #[cfg(feature = "torch")]
 mod train;
+#[cfg(feature = "torch")]
+mod trainer_policy;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -45,13 +47,14 @@ enum Command {
     /// Serve the Forecast gRPC service (STGCN; built with --features torch), or `collect`
     /// simulated days of region volumes for its training.
     Forecast(ForecastCommand),
-    /// Train a learned rebalancing policy (star, qmix, dqn) over simulation episodes (built
-    /// with --features torch).
+    /// Train a learned rebalancing policy (star, qmix, dqn, td3, deeppool) over simulation
+    /// episodes (built with --features torch).
     #[cfg(feature = "torch")]
     Train(Box<train::TrainArgs>),
     /// Every policy × fleet size × seed on a scenario: the Table 3 and Table 6 analogues.
     Eval(Box<eval::EvalArgs>),
-    /// Train models from logged runs (built with --features torch).
+    /// Train models from logged runs: the STGCN forecaster, or a rebalancing policy (built
+    /// with --features torch).
     #[cfg(feature = "torch")]
     #[command(subcommand)]
     Trainer(forecast::TrainerCommand),
@@ -134,6 +137,10 @@ fn main() {
         #[cfg(feature = "torch")]
         Command::Trainer(forecast::TrainerCommand::Forecast(args)) => {
             tokio_main(forecast::train_forecast(args))
+        }
+        #[cfg(feature = "torch")]
+        Command::Trainer(forecast::TrainerCommand::Policy(args)) => {
+            tokio_main(trainer_policy::run(args))
         }
     };
     if let Err(e) = result {

@@ -598,7 +598,8 @@ fn parse_grid(text: &str) -> Result<(usize, usize), String> {
 }
 
 /// A database URL without its password, for printing.
-fn redact(url: &str) -> String {
+/// A database URL with its password hidden, for printing.
+pub(crate) fn redact(url: &str) -> String {
     match (url.find("://"), url.rfind('@')) {
         (Some(scheme), Some(at)) if at > scheme => {
             let credentials = &url[scheme + 3..at];

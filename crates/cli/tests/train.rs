@@ -96,6 +96,35 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         "20 steps after each episode"
     );
 
+    // The separate trainer learns another kind from the same logged runs…
+    let db = format!("sqlite://{}", out.join("star.sqlite").display());
+    let offline = dir.path().join("ckpt/offline-dqn");
+    let printed = run(&[
+        "trainer", "policy", "--database-url", &db, "--scenario", "grid-5x8", "--policy", "dqn",
+        "--gradient-steps", "20", "--checkpoint", offline.to_str().unwrap(),
+    ]);
+    assert!(printed.contains("dqn-grid-5x8-r2-g20: 2 new runs"), "{printed}");
+    let meta: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(offline.with_extension("json")).unwrap()).unwrap();
+    assert_eq!((meta["kind"].as_str(), meta["metrics"]["runs"].as_u64()), (Some("dqn"), Some(2)));
+    assert!(meta["metrics"]["samples"].as_u64().unwrap() > 0);
+    let err = fails(&["trainer", "policy", "--database-url", &db, "--scenario", "nowhere", "--checkpoint", offline.to_str().unwrap()]);
+    assert!(err.contains("--scenario nowhere: no usable runs"), "{err}");
+    // …and with --follow publishes a checkpoint once the runs it finds stop growing.
+    let followed = dir.path().join("ckpt/followed");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["trainer", "policy", "--follow", "--poll-ms", "200", "--database-url", &db, "--scenario", "grid-5x8"])
+        .args(["--gradient-steps", "5", "--checkpoint", followed.to_str().unwrap()])
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(30);
+    while !followed.with_extension("json").exists() {
+        assert!(std::time::Instant::now() < deadline, "--follow published nothing");
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+
     // The checkpoint drives a simulation; its decisions are logged as transitions.
     let sim_out = dir.path().join("sim");
     let mut args = vec![
