@@ -37,15 +37,8 @@ pub struct TrainArgs {
     /// Continue from this checkpoint's weights instead of fresh ones.
     #[arg(long)]
     pub resume: Option<PathBuf>,
-    #[arg(long, default_value_t = LearnerSettings::default().replay_capacity)]
-    pub replay_capacity: usize,
-    #[arg(long, default_value_t = LearnerSettings::default().batch_size)]
-    pub batch_size: usize,
-    /// Discount per 90 s decision step.
-    #[arg(long, default_value_t = LearnerSettings::default().gamma)]
-    pub gamma: f64,
-    #[arg(long, default_value_t = LearnerSettings::default().learning_rate)]
-    pub learning_rate: f64,
+    #[command(flatten)]
+    pub learner: LearnerArgs,
     #[arg(long, default_value_t = LearnerSettings::default().epsilon_start)]
     pub epsilon_start: f64,
     #[arg(long, default_value_t = LearnerSettings::default().epsilon_end)]
@@ -76,6 +69,34 @@ pub struct TrainArgs {
     /// --out holds the episodes (OUT/episode-EE) and, by default, the database OUT/star.sqlite.
     #[command(flatten)]
     pub sim: SimArgs,
+}
+
+/// The learner's settings both trainers take (`star train`, `star trainer policy`).
+#[derive(Debug, clap::Args)]
+pub struct LearnerArgs {
+    #[arg(long, default_value_t = LearnerSettings::default().replay_capacity)]
+    pub replay_capacity: usize,
+    #[arg(long, default_value_t = LearnerSettings::default().batch_size)]
+    pub batch_size: usize,
+    /// Discount per 90 s decision step.
+    #[arg(long, default_value_t = LearnerSettings::default().gamma)]
+    pub gamma: f64,
+    #[arg(long, default_value_t = LearnerSettings::default().learning_rate)]
+    pub learning_rate: f64,
+}
+
+impl LearnerArgs {
+    /// Settings with these values and the defaults for the rest.
+    pub fn settings(&self, seed: u64) -> LearnerSettings {
+        LearnerSettings {
+            gamma: self.gamma,
+            learning_rate: self.learning_rate,
+            batch_size: self.batch_size,
+            replay_capacity: self.replay_capacity,
+            seed,
+            ..LearnerSettings::default()
+        }
+    }
 }
 
 /// One row of the learning curve.
@@ -141,17 +162,10 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         config.region_points = crate::sim::region_points(&args.sim)?;
     }
     let settings = LearnerSettings {
-        gamma: args.gamma,
-        learning_rate: args.learning_rate,
-        batch_size: args.batch_size,
-        replay_capacity: args.replay_capacity,
         epsilon_start: args.epsilon_start,
         epsilon_end: args.epsilon_end,
-        epsilon_decay_episodes: args
-            .epsilon_decay_episodes
-            .unwrap_or((args.episodes * 3).div_ceil(5)),
-        seed: args.sim.seed,
-        ..LearnerSettings::default()
+        epsilon_decay_episodes: args.epsilon_decay_episodes.unwrap_or((args.episodes * 3).div_ceil(5)),
+        ..args.learner.settings(args.sim.seed)
     };
     let mut learner =
         PolicyLearner::new(kind, config.clone(), settings.clone()).map_err(anyhow::Error::msg)?;

@@ -7,7 +7,7 @@
 //! and a half-read run would end its last sample early).
 use anyhow::Context as _;
 use star_domain as d;
-use star_marl::{LearnerSettings, PolicyCheckpoint, PolicyConfig, PolicyKind, PolicyLearner, PolicyMeta};
+use star_marl::{PolicyCheckpoint, PolicyConfig, PolicyKind, PolicyLearner, PolicyMeta};
 use star_policy::observation::{ObservationFrame, observation_dim};
 use star_storage::Store;
 use std::collections::HashMap;
@@ -40,14 +40,8 @@ pub struct TrainPolicyArgs {
     /// How often `--follow` looks for new runs, milliseconds.
     #[arg(long, default_value_t = 10_000)]
     pub poll_ms: u64,
-    #[arg(long, default_value_t = LearnerSettings::default().replay_capacity)]
-    pub replay_capacity: usize,
-    #[arg(long, default_value_t = LearnerSettings::default().batch_size)]
-    pub batch_size: usize,
-    #[arg(long, default_value_t = LearnerSettings::default().gamma)]
-    pub gamma: f64,
-    #[arg(long, default_value_t = LearnerSettings::default().learning_rate)]
-    pub learning_rate: f64,
+    #[command(flatten)]
+    pub learner: crate::train::LearnerArgs,
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// The network and regions the runs used (TD3 maps its points to their centroids).
@@ -65,14 +59,7 @@ pub async fn run(args: TrainPolicyArgs) -> anyhow::Result<()> {
         let (net, regions) = args.graph.load()?;
         config.region_points = ObservationFrame::new(Arc::new(net)).region_points(&regions);
     }
-    let settings = LearnerSettings {
-        gamma: args.gamma,
-        learning_rate: args.learning_rate,
-        batch_size: args.batch_size,
-        replay_capacity: args.replay_capacity,
-        seed: args.seed,
-        ..LearnerSettings::default()
-    };
+    let settings = args.learner.settings(args.seed);
     let mut learner = PolicyLearner::new(kind, config, settings.clone()).map_err(anyhow::Error::msg)?;
     if let Some(stem) = &args.resume {
         let checkpoint = PolicyCheckpoint::load(stem)?;

@@ -73,26 +73,7 @@ pub fn samples_from_run(
     gamma: f64,
     observation_dim: usize,
 ) -> Result<Vec<Sample>, String> {
-    let mut sorted: Vec<&d::Transition> = transitions.iter().collect();
-    sorted.sort_by_key(|t| t.step);
-    for t in &sorted {
-        for o in t
-            .state
-            .observations
-            .iter()
-            .chain(&t.next_state.observations)
-        {
-            if o.features.len() != observation_dim {
-                return Err(format!(
-                    "run {} step {}: observation of {} has {} features, the policy {observation_dim}",
-                    t.run,
-                    t.step,
-                    o.vehicle,
-                    o.features.len()
-                ));
-            }
-        }
-    }
+    let sorted = sorted_and_checked(transitions, observation_dim)?;
     let mut samples = Vec::new();
     for (i, t) in sorted.iter().enumerate() {
         if t.actions.is_empty() {
@@ -158,8 +139,7 @@ pub fn independent_samples_from_run(
     gamma: f64,
     observation_dim: usize,
 ) -> Result<Vec<Sample>, String> {
-    let mut sorted: Vec<&d::Transition> = transitions.iter().collect();
-    sorted.sort_by_key(|t| t.step);
+    let sorted = sorted_and_checked(transitions, observation_dim)?;
     if sorted.iter().any(|t| !t.actions.is_empty())
         && sorted.iter().all(|t| t.vehicle_rewards.is_empty())
     {
@@ -167,24 +147,6 @@ pub fn independent_samples_from_run(
         return Err(format!(
             "run {run} has no per-vehicle rewards (logged before they were recorded); independent learners need them"
         ));
-    }
-    for t in &sorted {
-        for o in t
-            .state
-            .observations
-            .iter()
-            .chain(&t.next_state.observations)
-        {
-            if o.features.len() != observation_dim {
-                return Err(format!(
-                    "run {} step {}: observation of {} has {} features, the policy {observation_dim}",
-                    t.run,
-                    t.step,
-                    o.vehicle,
-                    o.features.len()
-                ));
-            }
-        }
     }
     let own_reward = |t: &d::Transition, v: &d::VehicleId| {
         t.vehicle_rewards
@@ -242,6 +204,38 @@ pub fn independent_samples_from_run(
         }
     }
     Ok(samples)
+}
+
+/// θ⁻ ← (1 − τ) θ⁻ + τ θ, variable by variable.
+pub(crate) fn soft_update(target: &mut nn::VarStore, online: &nn::VarStore, tau: f64) {
+    tch::no_grad(|| {
+        let online = online.variables();
+        for (name, mut t) in target.variables() {
+            if let Some(o) = online.get(&name) {
+                t.copy_(&(&t * (1.0 - tau) + o * tau));
+            }
+        }
+    });
+}
+
+/// The transitions in step order, if every observation has `observation_dim` features.
+fn sorted_and_checked(transitions: &[d::Transition], observation_dim: usize) -> Result<Vec<&d::Transition>, String> {
+    let mut sorted: Vec<&d::Transition> = transitions.iter().collect();
+    sorted.sort_by_key(|t| t.step);
+    for t in &sorted {
+        for o in t.state.observations.iter().chain(&t.next_state.observations) {
+            if o.features.len() != observation_dim {
+                return Err(format!(
+                    "run {} step {}: observation of {} has {} features, the policy {observation_dim}",
+                    t.run,
+                    t.step,
+                    o.vehicle,
+                    o.features.len()
+                ));
+            }
+        }
+    }
+    Ok(sorted)
 }
 
 /// A transition logged at step t holds s_{t−1} (made from the volumes up to t − 1) and s_t.
@@ -497,15 +491,7 @@ impl Learner {
     pub fn apply_gradients(&mut self) {
         self.opt.clip_grad_norm(self.settings.grad_clip);
         self.opt.step();
-        let tau = self.settings.tau;
-        tch::no_grad(|| {
-            let online = self.vs.variables();
-            for (name, mut t) in self.target_vs.variables() {
-                if let Some(o) = online.get(&name) {
-                    t.copy_(&(&t * (1.0 - tau) + o * tau));
-                }
-            }
-        });
+        soft_update(&mut self.target_vs, &self.vs, self.settings.tau);
         self.gradient_steps += 1;
     }
 

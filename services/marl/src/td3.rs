@@ -10,7 +10,7 @@
 //! Actor and critics live in two var stores with their own optimisers; a checkpoint holds the
 //! actor in `NAME.safetensors` (all that serving needs) and the critics in
 //! `NAME.critic.safetensors` (for resuming training).
-use crate::learner::{LearnerSettings, Sample, pad};
+use crate::learner::{LearnerSettings, Sample, pad, soft_update};
 use crate::nets::{Mlp, PolicyConfig};
 use rand::{Rng as _, SeedableRng as _};
 use std::collections::VecDeque;
@@ -139,16 +139,6 @@ fn agent_mean(values: &Tensor, mask: &Tensor) -> Tensor {
         / mask.sum_dim_intlist(1, false, Kind::Float).clamp_min(1.0)
 }
 
-fn soft_update(target: &mut nn::VarStore, online: &nn::VarStore, tau: f64) {
-    tch::no_grad(|| {
-        let online = online.variables();
-        for (name, mut t) in target.variables() {
-            if let Some(o) = online.get(&name) {
-                t.copy_(&(&t * (1.0 - tau) + o * tau));
-            }
-        }
-    });
-}
 
 /// The TD3 learner: actor, twin critics, their targets, two optimisers and the replay.
 #[derive(Debug)]
