@@ -256,6 +256,8 @@ struct Taxi {
     rebalanced_at_s: Option<f64>,
     /// Passengers picked up since the last decision step (its own reward, for DeepPool).
     pickups_this_step: u32,
+    /// `co2_g` at the last decision step (the step's emissions are the difference).
+    co2_at_last_step_g: f64,
 }
 
 impl Taxi {
@@ -378,6 +380,7 @@ impl<'a> Episode<'a> {
                 rebalancing_to: None,
                 rebalanced_at_s: None,
                 pickups_this_step: 0,
+                co2_at_last_step_g: 0.0,
             })
             .collect();
         let taxi_index = inputs
@@ -734,7 +737,8 @@ impl<'a> Episode<'a> {
                 .all(|(x, y)| x.request == y.request && x.kind == y.kind)
     }
 
-    fn reward(&self, now_s: f64) -> d::Reward {
+    /// r_t, with the fleet's CO2 of the step (`co2_kg`, priced by w3).
+    fn reward(&self, now_s: f64, co2_kg: f64) -> d::Reward {
         let idle: f64 = self
             .taxis
             .iter()
@@ -756,15 +760,18 @@ impl<'a> Episode<'a> {
             self.cfg.params.service_rate_reward_weight,
         );
         d::Reward {
-            total: w1 * -idle + w2 * service_rate,
+            total: w1 * -idle + w2 * service_rate - self.cfg.params.co2_reward_weight_per_kg * co2_kg,
             idle: -idle,
             service_rate,
         }
     }
 
-    /// Each vehicle's own reward for the step ending now (see [`d::VehicleReward`]), and the
-    /// pickup counters restarted for the next one.
-    fn vehicle_rewards(&mut self, now_s: f64) -> Vec<d::VehicleReward> {
+    /// Each vehicle's own reward for the step ending now (see [`d::VehicleReward`]; w3 prices
+    /// its own CO2 of the step) and the fleet's CO2 of the step, kg; the per-step counters
+    /// restart for the next one.
+    fn vehicle_rewards(&mut self, now_s: f64) -> (Vec<d::VehicleReward>, f64) {
+        let w3 = self.cfg.params.co2_reward_weight_per_kg;
+        let mut fleet_co2_kg = 0.0;
         let (w1, w2) = (
             self.cfg.params.idle_reward_weight,
             self.cfg.params.service_rate_reward_weight,
@@ -780,16 +787,14 @@ impl<'a> Episode<'a> {
                 _ => 0.0,
             };
             let pickups = std::mem::take(&mut taxi.pickups_this_step);
-            if idle != 0.0 || pickups > 0 {
-                rewards.push(d::VehicleReward {
-                    vehicle: taxi.id.clone(),
-                    total: w1 * idle + w2 * f64::from(pickups),
-                    idle,
-                    pickups,
-                });
+            let co2_kg = (taxi.co2_g - std::mem::replace(&mut taxi.co2_at_last_step_g, taxi.co2_g)) / 1000.0;
+            fleet_co2_kg += co2_kg;
+            let total = w1 * idle + w2 * f64::from(pickups) - w3 * co2_kg;
+            if total != 0.0 || pickups > 0 {
+                rewards.push(d::VehicleReward { vehicle: taxi.id.clone(), total, idle, pickups });
             }
         }
-        rewards
+        (rewards, fleet_co2_kg)
     }
 }
 
@@ -1253,8 +1258,8 @@ async fn decision_step(
 
     // 5. Reward, transition, records.
     let t = Instant::now();
-    let reward = ep.reward(now_s);
-    let vehicle_rewards = ep.vehicle_rewards(now_s);
+    let (vehicle_rewards, step_co2_kg) = ep.vehicle_rewards(now_s);
+    let reward = ep.reward(now_s, step_co2_kg);
     let state = d::GlobalState {
         forecast: forecast.map_or_else(|| h_t.volumes.clone(), |f| f.volumes),
         observations,

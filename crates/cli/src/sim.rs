@@ -97,6 +97,9 @@ pub struct SimArgs {
     /// Maximum travel delay (T), seconds.
     #[arg(long, default_value_t = d::ServiceLimits::DEFAULT_MAX_DETOUR_S)]
     pub max_delay: f64,
+    /// Reward per kg of fleet CO2 in a step, subtracted from r_t (w3; 0 is the paper's reward).
+    #[arg(long, default_value_t = 0.0)]
+    pub co2_reward_weight: f64,
     /// Idle time after which a vehicle is rebalanced (N), seconds.
     #[arg(long, default_value_t = 180.0)]
     pub idle_threshold: f64,
@@ -136,6 +139,11 @@ impl SimArgs {
         );
         anyhow::ensure!(self.fleet > 0, "--fleet: need at least one vehicle");
         anyhow::ensure!(self.capacity > 0, "--capacity: need at least one seat");
+        anyhow::ensure!(
+            self.co2_reward_weight.is_finite() && self.co2_reward_weight >= 0.0,
+            "--co2-reward-weight: need a non-negative number, got {}",
+            self.co2_reward_weight
+        );
         for (flag, v) in [
             ("--max-wait", self.max_wait),
             ("--max-delay", self.max_delay),
@@ -552,6 +560,7 @@ pub fn simulate(args: SimArgs, learned: Learned) -> anyhow::Result<Option<RunRep
         let mut cfg = LoopConfig::new(FleetPolicy::parse(&args.policy), args.begin, args.end, args.seed);
         cfg.params.limits = d::ServiceLimits { capacity: args.capacity, max_wait_s: args.max_wait, max_detour_s: args.max_delay };
         cfg.params.rebalance_idle_threshold_s = args.idle_threshold;
+        cfg.params.co2_reward_weight_per_kg = args.co2_reward_weight;
         cfg.params.regions = args.regions as u32;
         cfg.idle_reward_delta_s = args.idle_threshold;
         cfg.dispatch_budget = budget;

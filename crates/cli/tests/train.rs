@@ -403,3 +403,43 @@ fn collect_logs_one_run_per_day_with_its_region_volumes() {
     });
     assert!(fails(&["forecast", "collect", "--days", "0"]).contains("--days"));
 }
+
+#[test]
+fn a_co2_price_in_the_reward_charges_each_step_for_what_the_fleet_emitted() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sim");
+    let mut args = vec!["sim", "--policy", "ha", "--co2-reward-weight", "2", "--idle-threshold", "90"];
+    args.extend(TINY);
+    args.extend(["--out", out.to_str().unwrap()]);
+    run(&args);
+    // steps.csv: the fleet's cumulative CO2 (kg, 4 decimals) and the reward of every step.
+    let steps: Vec<(u64, f64)> = std::fs::read_to_string(out.join("steps.csv"))
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            (f[0].parse().unwrap(), f[8].parse().unwrap())
+        })
+        .collect();
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    let transitions = rt.block_on(async {
+        let store = star_storage::Store::connect(&format!("sqlite://{}", out.join("star.sqlite").display())).await.unwrap();
+        let runs = store.runs_of_scenario("grid-5x8").await.unwrap();
+        store.transitions(&runs[0]).await.unwrap()
+    });
+    assert!(transitions.len() > 5);
+    let mut charged = 0.0;
+    for t in &transitions {
+        let at = steps.iter().position(|(s, _)| *s == t.step).unwrap();
+        let emitted = steps[at].1 - steps[at - 1].1;
+        let expected = 0.5 * t.reward.idle + 0.5 * t.reward.service_rate - 2.0 * emitted;
+        assert!((t.reward.total - expected).abs() < 2e-3, "step {}: reward {} vs {expected}", t.step, t.reward.total);
+        let own: f64 = t.vehicle_rewards.iter().map(|r| r.total - 0.5 * r.idle - 0.5 * f64::from(r.pickups)).sum();
+        assert!((own + 2.0 * emitted).abs() < 2e-3, "step {}: the vehicles' own CO2 charges add up to the fleet's", t.step);
+        charged += emitted;
+    }
+    assert!(charged > 0.0, "the fleet drove");
+    let bad = fails(&["sim", "--co2-reward-weight=-1", "--out", dir.path().join("bad").to_str().unwrap()]);
+    assert!(bad.contains("--co2-reward-weight: need a non-negative number"), "{bad}");
+}

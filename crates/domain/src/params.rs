@@ -56,6 +56,10 @@ pub struct StarParameters {
     pub idle_reward_weight: f64,
     /// Reward weight of the service-rate term (w2).
     pub service_rate_reward_weight: f64,
+    /// Our addition, 0 in the paper: reward per kg of CO2 the fleet emitted during the step,
+    /// subtracted (r_t = w1·r_idle + w2·r_sr − w3·ΔCO2), so that driving has a price.
+    #[serde(default)]
+    pub co2_reward_weight_per_kg: f64,
 }
 
 impl Default for StarParameters {
@@ -70,6 +74,7 @@ impl Default for StarParameters {
             nearest_requests: 3,
             idle_reward_weight: 0.5,
             service_rate_reward_weight: 0.5,
+            co2_reward_weight_per_kg: 0.0,
         }
     }
 }
