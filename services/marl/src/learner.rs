@@ -83,17 +83,7 @@ pub fn samples_from_run(
         let mut inputs = Vec::with_capacity(t.actions.len());
         let mut actions = Vec::with_capacity(t.actions.len());
         for a in &t.actions {
-            let Some(at) = t
-                .state
-                .observations
-                .iter()
-                .position(|o| o.vehicle == a.vehicle)
-            else {
-                return Err(format!(
-                    "run {} step {}: action for {} without its observation",
-                    t.run, t.step, a.vehicle
-                ));
-            };
+            let at = observation_of(t, a)?;
             inputs.push(all_inputs[at].clone());
             actions.push(i64::from(a.region));
         }
@@ -158,17 +148,7 @@ pub fn independent_samples_from_run(
     for (i, t) in sorted.iter().enumerate() {
         let (all_inputs, state) = encode_state(&t.state, observation_dim);
         for a in &t.actions {
-            let Some(at) = t
-                .state
-                .observations
-                .iter()
-                .position(|o| o.vehicle == a.vehicle)
-            else {
-                return Err(format!(
-                    "run {} step {}: action for {} without its observation",
-                    t.run, t.step, a.vehicle
-                ));
-            };
+            let at = observation_of(t, a)?;
             let (mut reward, mut factor) = (0.0, 1.0);
             let mut next = None;
             for later in &sorted[i..] {
@@ -206,6 +186,20 @@ pub fn independent_samples_from_run(
     Ok(samples)
 }
 
+/// Where the acting vehicle's observation is in the transition's state.
+fn observation_of(t: &d::Transition, a: &d::AgentAction) -> Result<usize, String> {
+    t.state
+        .observations
+        .iter()
+        .position(|o| o.vehicle == a.vehicle)
+        .ok_or_else(|| {
+            format!(
+                "run {} step {}: action for {} without its observation",
+                t.run, t.step, a.vehicle
+            )
+        })
+}
+
 /// θ⁻ ← (1 − τ) θ⁻ + τ θ, variable by variable.
 pub(crate) fn soft_update(target: &mut nn::VarStore, online: &nn::VarStore, tau: f64) {
     tch::no_grad(|| {
@@ -219,11 +213,19 @@ pub(crate) fn soft_update(target: &mut nn::VarStore, online: &nn::VarStore, tau:
 }
 
 /// The transitions in step order, if every observation has `observation_dim` features.
-fn sorted_and_checked(transitions: &[d::Transition], observation_dim: usize) -> Result<Vec<&d::Transition>, String> {
+fn sorted_and_checked(
+    transitions: &[d::Transition],
+    observation_dim: usize,
+) -> Result<Vec<&d::Transition>, String> {
     let mut sorted: Vec<&d::Transition> = transitions.iter().collect();
     sorted.sort_by_key(|t| t.step);
     for t in &sorted {
-        for o in t.state.observations.iter().chain(&t.next_state.observations) {
+        for o in t
+            .state
+            .observations
+            .iter()
+            .chain(&t.next_state.observations)
+        {
             if o.features.len() != observation_dim {
                 return Err(format!(
                     "run {} step {}: observation of {} has {} features, the policy {observation_dim}",

@@ -139,7 +139,6 @@ fn agent_mean(values: &Tensor, mask: &Tensor) -> Tensor {
         / mask.sum_dim_intlist(1, false, Kind::Float).clamp_min(1.0)
 }
 
-
 /// The TD3 learner: actor, twin critics, their targets, two optimisers and the replay.
 #[derive(Debug)]
 pub struct Td3Learner {
