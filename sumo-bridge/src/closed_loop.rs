@@ -737,18 +737,10 @@ impl<'a> Episode<'a> {
                 .all(|(x, y)| x.request == y.request && x.kind == y.kind)
     }
 
-    /// r_t, with the fleet's CO2 of the step (`co2_kg`, priced by w3).
-    fn reward(&self, now_s: f64, co2_kg: f64) -> d::Reward {
-        let idle: f64 = self
-            .taxis
-            .iter()
-            .filter(|t| t.subscribed && t.idle_since_s.is_some())
-            .map(|t| {
-                (self.cfg.idle_reward_gamma_per_s
-                    * (t.idle_time_s(now_s) - self.cfg.idle_reward_delta_s))
-                    .tanh()
-            })
-            .sum();
+    /// r_t from the step's per-vehicle parts (their idle terms sum to r_idle) and the fleet's
+    /// CO2 of the step (`co2_kg`, priced by w3).
+    fn reward(&self, vehicle_rewards: &[d::VehicleReward], co2_kg: f64) -> d::Reward {
+        let idle: f64 = vehicle_rewards.iter().map(|r| r.idle).sum();
         let served = self.served_count as f64;
         let service_rate = if self.received == 0 {
             0.0
@@ -760,8 +752,9 @@ impl<'a> Episode<'a> {
             self.cfg.params.service_rate_reward_weight,
         );
         d::Reward {
-            total: w1 * -idle + w2 * service_rate - self.cfg.params.co2_reward_weight_per_kg * co2_kg,
-            idle: -idle,
+            total: w1 * idle + w2 * service_rate
+                - self.cfg.params.co2_reward_weight_per_kg * co2_kg,
+            idle,
             service_rate,
         }
     }
@@ -787,11 +780,18 @@ impl<'a> Episode<'a> {
                 _ => 0.0,
             };
             let pickups = std::mem::take(&mut taxi.pickups_this_step);
-            let co2_kg = (taxi.co2_g - std::mem::replace(&mut taxi.co2_at_last_step_g, taxi.co2_g)) / 1000.0;
+            let co2_kg =
+                (taxi.co2_g - std::mem::replace(&mut taxi.co2_at_last_step_g, taxi.co2_g)) / 1000.0;
             fleet_co2_kg += co2_kg;
             let total = w1 * idle + w2 * f64::from(pickups) - w3 * co2_kg;
-            if total != 0.0 || pickups > 0 {
-                rewards.push(d::VehicleReward { vehicle: taxi.id.clone(), total, idle, pickups });
+            // Every vehicle with an idle term is kept: r_t's idle part is their sum.
+            if idle != 0.0 || pickups > 0 || total != 0.0 {
+                rewards.push(d::VehicleReward {
+                    vehicle: taxi.id.clone(),
+                    total,
+                    idle,
+                    pickups,
+                });
             }
         }
         (rewards, fleet_co2_kg)
@@ -1259,7 +1259,7 @@ async fn decision_step(
     // 5. Reward, transition, records.
     let t = Instant::now();
     let (vehicle_rewards, step_co2_kg) = ep.vehicle_rewards(now_s);
-    let reward = ep.reward(now_s, step_co2_kg);
+    let reward = ep.reward(&vehicle_rewards, step_co2_kg);
     let state = d::GlobalState {
         forecast: forecast.map_or_else(|| h_t.volumes.clone(), |f| f.volumes),
         observations,

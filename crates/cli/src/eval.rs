@@ -102,10 +102,21 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                 sim.seed = seed;
                 // STAR's runs also record its attention weights (the paper's Fig. 5).
                 sim.explain = policy == "star";
-                sim.out = args.sim.out.join(format!("fleet-{fleet}")).join(policy).join(format!("seed-{seed}"));
+                sim.out = args
+                    .sim
+                    .out
+                    .join(format!("fleet-{fleet}"))
+                    .join(policy)
+                    .join(format!("seed-{seed}"));
                 sim.policy_checkpoint = match (&args.checkpoints, policy.as_str()) {
-                    (Some(dir), learned) if crate::sim::LEARNED_POLICIES.contains(&learned) => Some(dir.join(policy)),
-                    _ => args.sim.policy_checkpoint.clone().filter(|_| policy == &args.sim.policy),
+                    (Some(dir), learned) if crate::sim::LEARNED_POLICIES.contains(&learned) => {
+                        Some(dir.join(policy))
+                    }
+                    _ => args
+                        .sim
+                        .policy_checkpoint
+                        .clone()
+                        .filter(|_| policy == &args.sim.policy),
                 };
                 runs.push((fleet, policy.clone(), sim));
             }
@@ -114,7 +125,8 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
     let total = runs.len();
     let started = std::time::Instant::now();
     let next = std::sync::atomic::AtomicUsize::new(0);
-    let outcomes: Vec<std::sync::Mutex<Option<anyhow::Result<Metrics>>>> = (0..total).map(|_| std::sync::Mutex::new(None)).collect();
+    let outcomes: Vec<std::sync::Mutex<Option<anyhow::Result<Metrics>>>> =
+        (0..total).map(|_| std::sync::Mutex::new(None)).collect();
     std::thread::scope(|scope| {
         for _ in 0..args.jobs.min(total) {
             scope.spawn(|| {
@@ -138,7 +150,10 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
     });
     let mut results: Vec<(usize, String, Vec<Metrics>)> = Vec::new();
     for ((fleet, policy, _), outcome) in runs.iter().zip(outcomes) {
-        let metrics = outcome.into_inner().unwrap_or_else(std::sync::PoisonError::into_inner).context("a run was not started after an earlier failure")??;
+        let metrics = outcome
+            .into_inner()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .context("a run was not started after an earlier failure")??;
         match results.last_mut() {
             Some((f, p, list)) if f == fleet && p == policy => list.push(metrics),
             _ => results.push((*fleet, policy.clone(), vec![metrics])),

@@ -67,9 +67,12 @@ impl Encoder {
         grad_clip: f64,
     ) -> anyhow::Result<Self> {
         let basis = chebyshev_basis(&scaled_laplacian(&region_weights(net, regions)?)?, MAX_KS)?;
-        let (_, _, meta) = star_forecast::load_model(checkpoint, &basis)
-            .with_context(|| format!("--forecast-checkpoint {}", checkpoint.display()))?;
-        let history = meta.config.history as usize;
+        // The service's window must be the checkpoint's N_h; the model is loaded (and
+        // checked against the graph) by the service itself.
+        let history = star_forecast::read_meta(checkpoint)
+            .with_context(|| format!("--forecast-checkpoint {}", checkpoint.display()))?
+            .config
+            .history as usize;
         let forecaster = Arc::new(Forecaster::new(basis.clone(), history));
         forecaster
             .load_checkpoint(checkpoint)
@@ -137,7 +140,13 @@ impl Encoder {
     /// Relative forecasts `[batch, K]` of the samples' states (`next`: of their next states):
     /// the encoder's where the window is complete (with gradients unless `next`), else the
     /// logged one. Also the MAE windows of the states, and how many rows the encoder made.
-    fn forecasts(&self, tuner: &FineTuner, batch: &[&Sample], regions: usize, next: bool) -> (Tensor, Vec<Window>, usize) {
+    fn forecasts(
+        &self,
+        tuner: &FineTuner,
+        batch: &[&Sample],
+        regions: usize,
+        next: bool,
+    ) -> (Tensor, Vec<Window>, usize) {
         let mut logged_rows: Vec<Tensor> = Vec::with_capacity(batch.len());
         let mut encoded_at = Vec::new();
         let mut inputs: Vec<f32> = Vec::new();
@@ -145,12 +154,26 @@ impl Encoder {
         for (row, s) in batch.iter().enumerate() {
             let logged = if next { &s.next_state } else { &s.state };
             logged_rows.push(Tensor::from_slice(&logged[..regions]));
-            let at = s.origin.as_ref().and_then(|o| if next { o.next_volumes_step.map(|step| (&o.run, step)) } else { Some((&o.run, o.volumes_step)) });
-            let Some((run, step, input)) = at.and_then(|(run, step)| self.window(run, step).map(|w| (run, step, w))) else { continue };
+            let at = s.origin.as_ref().and_then(|o| {
+                if next {
+                    o.next_volumes_step.map(|step| (&o.run, step))
+                } else {
+                    Some((&o.run, o.volumes_step))
+                }
+            });
+            let Some((run, step, input)) =
+                at.and_then(|(run, step)| self.window(run, step).map(|w| (run, step, w)))
+            else {
+                continue;
+            };
             encoded_at.push(row as i64);
             inputs.extend(input.iter().flatten().map(|v| *v as f32));
             if let (false, Some(target)) = (next, self.observed(run, step + 1)) {
-                windows.push(Window { input, target: vec![target], target_step_of_day: 0 });
+                windows.push(Window {
+                    input,
+                    target: vec![target],
+                    target_step_of_day: 0,
+                });
             }
         }
         let logged = Tensor::stack(&logged_rows, 0);
@@ -158,13 +181,25 @@ impl Encoder {
             return (logged, windows, 0);
         }
         // One forward pass for every row with a complete window.
-        let x = Tensor::from_slice(&inputs).reshape([encoded_at.len() as i64, self.history as i64, regions as i64]);
-        let forecast = if next { tch::no_grad(|| tuner.model.forward(&x)) } else { tuner.model.forward(&x) };
+        let x = Tensor::from_slice(&inputs).reshape([
+            encoded_at.len() as i64,
+            self.history as i64,
+            regions as i64,
+        ]);
+        let forecast = if next {
+            tch::no_grad(|| tuner.model.forward(&x))
+        } else {
+            tuner.model.forward(&x)
+        };
         let h = forecast.select(1, 0).clamp_min(0.0);
         // ĥ / (mean ĥ + 1), as star_marl::features::relative_forecast.
         let relative = &h / (h.mean_dim(1, true, Kind::Float) + 1.0);
         let rows = Tensor::from_slice(&encoded_at);
-        (logged.index_copy(0, &rows, &relative), windows, encoded_at.len())
+        (
+            logged.index_copy(0, &rows, &relative),
+            windows,
+            encoded_at.len(),
+        )
     }
 
     /// One joint gradient step of the decoder and the encoder; None while the replay is empty.

@@ -203,13 +203,6 @@ pub fn scenario_regions(
     Ok((net, regions))
 }
 
-/// The regions' centroids in the observation frame of the run's network (TD3's targets).
-#[cfg(feature = "torch")]
-pub fn region_points(args: &SimArgs) -> anyhow::Result<Vec<[f32; 2]>> {
-    let (net, regions) = scenario_regions(args)?;
-    Ok(star_policy::observation::ObservationFrame::new(net).region_points(&regions))
-}
-
 /// The learned policies `star sim` can serve (with --features torch).
 pub const LEARNED_POLICIES: [&str; 5] = ["star", "qmix", "dqn", "td3", "deeppool"];
 

@@ -13,7 +13,7 @@ use star_marl::{
     LearnerSettings, PolicyCheckpoint, PolicyConfig, PolicyKind, PolicyLearner, PolicyMeta,
 };
 use star_policy::learned::LearnedPolicies;
-use star_policy::observation::observation_dim;
+use star_policy::observation::{ObservationFrame, observation_dim};
 use star_storage::Store;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -158,13 +158,20 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         regions as i64,
         kind.mixer(),
     );
-    if kind == PolicyKind::Td3 {
-        config.region_points = crate::sim::region_points(&args.sim)?;
+    // The scenario's network and regions, built once, for whoever needs them up front: TD3
+    // (region centroids) and the in-process forecaster (its graph).
+    let network = (kind == PolicyKind::Td3 || args.forecast_checkpoint.is_some())
+        .then(|| crate::sim::scenario_regions(&args.sim))
+        .transpose()?;
+    if let (PolicyKind::Td3, Some((net, regions))) = (kind, &network) {
+        config.region_points = ObservationFrame::new(Arc::clone(net)).region_points(regions);
     }
     let settings = LearnerSettings {
         epsilon_start: args.epsilon_start,
         epsilon_end: args.epsilon_end,
-        epsilon_decay_episodes: args.epsilon_decay_episodes.unwrap_or((args.episodes * 3).div_ceil(5)),
+        epsilon_decay_episodes: args
+            .epsilon_decay_episodes
+            .unwrap_or((args.episodes * 3).div_ceil(5)),
         ..args.learner.settings(args.sim.seed)
     };
     let mut learner =
@@ -194,9 +201,8 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
             format!("grid-{}x{}", grid.avenues, grid.streets)
         }
     };
-    let mut encoder = match &args.forecast_checkpoint {
-        Some(stem) => {
-            let (net, regions) = crate::sim::scenario_regions(&args.sim)?;
+    let mut encoder = match (&args.forecast_checkpoint, &network) {
+        (Some(stem), Some((net, regions))) => {
             let tuned = args.tuned_forecast.clone().unwrap_or_else(|| {
                 let name = args
                     .checkpoint
@@ -206,14 +212,14 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
             });
             let joint = joint.then_some((tuned, args.encoder_learning_rate, args.mae_weight));
             Some(crate::joint::Encoder::start(
-                &net,
-                &regions,
+                net,
+                regions,
                 stem,
                 joint,
                 settings.grad_clip,
             )?)
         }
-        None => None,
+        _ => None,
     };
     let learned = Arc::new(LearnedPolicies::new(regions, nearest));
     let save = |learner: &PolicyLearner,

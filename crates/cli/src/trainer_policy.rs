@@ -50,21 +50,41 @@ pub struct TrainPolicyArgs {
 }
 
 pub async fn run(args: TrainPolicyArgs) -> anyhow::Result<()> {
-    let kind = PolicyKind::parse(&args.policy).with_context(|| format!("--policy {}: learns star, qmix, dqn, td3 or deeppool", args.policy))?;
-    anyhow::ensure!(args.gradient_steps > 0, "--gradient-steps: need at least one");
+    let kind = PolicyKind::parse(&args.policy).with_context(|| {
+        format!(
+            "--policy {}: learns star, qmix, dqn, td3 or deeppool",
+            args.policy
+        )
+    })?;
+    anyhow::ensure!(
+        args.gradient_steps > 0,
+        "--gradient-steps: need at least one"
+    );
     let nearest = d::StarParameters::default().nearest_requests as usize;
     let observation_len = observation_dim(nearest);
-    let mut config = PolicyConfig::new(observation_len as i64, args.graph.regions as i64, kind.mixer());
+    let mut config = PolicyConfig::new(
+        observation_len as i64,
+        args.graph.regions as i64,
+        kind.mixer(),
+    );
     if kind == PolicyKind::Td3 {
         let (net, regions) = args.graph.load()?;
         config.region_points = ObservationFrame::new(Arc::new(net)).region_points(&regions);
     }
     let settings = args.learner.settings(args.seed);
-    let mut learner = PolicyLearner::new(kind, config, settings.clone()).map_err(anyhow::Error::msg)?;
+    let mut learner =
+        PolicyLearner::new(kind, config, settings.clone()).map_err(anyhow::Error::msg)?;
     if let Some(stem) = &args.resume {
         let checkpoint = PolicyCheckpoint::load(stem)?;
-        anyhow::ensure!(checkpoint.kind == kind, "--resume {}: a '{}' checkpoint, not '{kind}'", stem.display(), checkpoint.kind);
-        learner.resume(&checkpoint, stem).map_err(|e| anyhow::anyhow!("--resume {e}"))?;
+        anyhow::ensure!(
+            checkpoint.kind == kind,
+            "--resume {}: a '{}' checkpoint, not '{kind}'",
+            stem.display(),
+            checkpoint.kind
+        );
+        learner
+            .resume(&checkpoint, stem)
+            .map_err(|e| anyhow::anyhow!("--resume {e}"))?;
     }
     let store = Store::connect(&args.database_url).await?;
     // Runs read so far, and runs seen growing at the last poll (with their row counts).
@@ -78,7 +98,9 @@ pub async fn run(args: TrainPolicyArgs) -> anyhow::Result<()> {
                 continue;
             }
             let transitions = store.transitions(&run).await?;
-            if args.follow && pending.insert(run.clone(), transitions.len()) != Some(transitions.len()) {
+            if args.follow
+                && pending.insert(run.clone(), transitions.len()) != Some(transitions.len())
+            {
                 continue; // new, or still growing: read it at a later poll
             }
             pending.remove(&run);
@@ -97,9 +119,16 @@ pub async fn run(args: TrainPolicyArgs) -> anyhow::Result<()> {
             }
         }
         if fresh > 0 {
-            let losses: Vec<f64> = (0..args.gradient_steps).filter_map(|_| learner.train_step()).collect();
-            let mean_loss = (!losses.is_empty()).then(|| losses.iter().sum::<f64>() / losses.len() as f64);
-            let version = format!("{kind}-{}-r{runs_used}-g{}", args.scenario, learner.gradient_steps());
+            let losses: Vec<f64> = (0..args.gradient_steps)
+                .filter_map(|_| learner.train_step())
+                .collect();
+            let mean_loss =
+                (!losses.is_empty()).then(|| losses.iter().sum::<f64>() / losses.len() as f64);
+            let version = format!(
+                "{kind}-{}-r{runs_used}-g{}",
+                args.scenario,
+                learner.gradient_steps()
+            );
             let meta = PolicyMeta {
                 version: version.clone(),
                 kind: kind.name().into(),
@@ -110,10 +139,19 @@ pub async fn run(args: TrainPolicyArgs) -> anyhow::Result<()> {
                 config: learner.config().clone(),
             };
             learner.save(&meta, &args.checkpoint)?;
-            println!("{version}: {fresh} new runs, {samples_used} samples in all, mean loss {} → {}", mean_loss.map_or("-".into(), |l| format!("{l:.4}")), args.checkpoint.display());
+            println!(
+                "{version}: {fresh} new runs, {samples_used} samples in all, mean loss {} → {}",
+                mean_loss.map_or("-".into(), |l| format!("{l:.4}")),
+                args.checkpoint.display()
+            );
         }
         if !args.follow {
-            anyhow::ensure!(runs_used > 0, "--scenario {}: no usable runs in {} ({skipped} skipped)", args.scenario, crate::sim::redact(&args.database_url));
+            anyhow::ensure!(
+                runs_used > 0,
+                "--scenario {}: no usable runs in {} ({skipped} skipped)",
+                args.scenario,
+                crate::sim::redact(&args.database_url)
+            );
             return Ok(());
         }
         tokio::select! {

@@ -1,20 +1,9 @@
 //! `star trainer forecast` on runs logged by `star sim`, and `star forecast` serving the
 //! checkpoint (built with `--features torch`).
 #![cfg(feature = "torch")]
+mod common;
+use common::{fails, run};
 use std::process::Command;
-
-fn run(args: &[&str]) -> String {
-    let output = Command::new(env!("CARGO_BIN_EXE_star"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "star {args:?}: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    String::from_utf8_lossy(&output.stdout).into_owned()
-}
 
 #[test]
 fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
@@ -172,13 +161,7 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         stem.to_str().unwrap(),
     ];
     frozen.extend(["--grid", "5x8", "--out", train_out.to_str().unwrap()]);
-    let output = Command::new(env!("CARGO_BIN_EXE_star"))
-        .args(&frozen)
-        .output()
-        .unwrap();
-    assert!(
-        !output.status.success() && String::from_utf8_lossy(&output.stderr).contains("not td3")
-    );
+    assert!(fails(&frozen).contains("not td3"));
 
     // The service starts with that checkpoint and says where it listens.
     use std::io::BufRead as _;

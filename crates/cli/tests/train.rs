@@ -2,29 +2,9 @@
 //! checkpoint it wrote and the shipped one, `star eval` tabulating policies, and
 //! `star forecast collect` logging days (built with `--features torch`).
 #![cfg(feature = "torch")]
+mod common;
+use common::{fails, run};
 use std::process::Command;
-
-fn run(args: &[&str]) -> String {
-    let output = Command::new(env!("CARGO_BIN_EXE_star"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "star {args:?}: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    String::from_utf8_lossy(&output.stdout).into_owned()
-}
-
-fn fails(args: &[&str]) -> String {
-    let output = Command::new(env!("CARGO_BIN_EXE_star"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(!output.status.success(), "star {args:?} should fail");
-    String::from_utf8_lossy(&output.stderr).into_owned()
-}
 
 const TINY: [&str; 10] = [
     "--grid",
@@ -100,26 +80,71 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
     let db = format!("sqlite://{}", out.join("star.sqlite").display());
     let offline = dir.path().join("ckpt/offline-dqn");
     let printed = run(&[
-        "trainer", "policy", "--database-url", &db, "--scenario", "grid-5x8", "--policy", "dqn",
-        "--gradient-steps", "20", "--checkpoint", offline.to_str().unwrap(),
+        "trainer",
+        "policy",
+        "--database-url",
+        &db,
+        "--scenario",
+        "grid-5x8",
+        "--policy",
+        "dqn",
+        "--gradient-steps",
+        "20",
+        "--checkpoint",
+        offline.to_str().unwrap(),
     ]);
-    assert!(printed.contains("dqn-grid-5x8-r2-g20: 2 new runs"), "{printed}");
-    let meta: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(offline.with_extension("json")).unwrap()).unwrap();
-    assert_eq!((meta["kind"].as_str(), meta["metrics"]["runs"].as_u64()), (Some("dqn"), Some(2)));
+    assert!(
+        printed.contains("dqn-grid-5x8-r2-g20: 2 new runs"),
+        "{printed}"
+    );
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(offline.with_extension("json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        (meta["kind"].as_str(), meta["metrics"]["runs"].as_u64()),
+        (Some("dqn"), Some(2))
+    );
     assert!(meta["metrics"]["samples"].as_u64().unwrap() > 0);
-    let err = fails(&["trainer", "policy", "--database-url", &db, "--scenario", "nowhere", "--checkpoint", offline.to_str().unwrap()]);
+    let err = fails(&[
+        "trainer",
+        "policy",
+        "--database-url",
+        &db,
+        "--scenario",
+        "nowhere",
+        "--checkpoint",
+        offline.to_str().unwrap(),
+    ]);
     assert!(err.contains("--scenario nowhere: no usable runs"), "{err}");
     // …and with --follow publishes a checkpoint once the runs it finds stop growing.
     let followed = dir.path().join("ckpt/followed");
     let mut child = Command::new(env!("CARGO_BIN_EXE_star"))
-        .args(["trainer", "policy", "--follow", "--poll-ms", "200", "--database-url", &db, "--scenario", "grid-5x8"])
-        .args(["--gradient-steps", "5", "--checkpoint", followed.to_str().unwrap()])
+        .args([
+            "trainer",
+            "policy",
+            "--follow",
+            "--poll-ms",
+            "200",
+            "--database-url",
+            &db,
+            "--scenario",
+            "grid-5x8",
+        ])
+        .args([
+            "--gradient-steps",
+            "5",
+            "--checkpoint",
+            followed.to_str().unwrap(),
+        ])
         .stdout(std::process::Stdio::null())
         .spawn()
         .unwrap();
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(30);
     while !followed.with_extension("json").exists() {
-        assert!(std::time::Instant::now() < deadline, "--follow published nothing");
+        assert!(
+            std::time::Instant::now() < deadline,
+            "--follow published nothing"
+        );
         std::thread::sleep(std::time::Duration::from_millis(100));
     }
     let _ = child.kill();
@@ -408,7 +433,15 @@ fn collect_logs_one_run_per_day_with_its_region_volumes() {
 fn a_co2_price_in_the_reward_charges_each_step_for_what_the_fleet_emitted() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("sim");
-    let mut args = vec!["sim", "--policy", "ha", "--co2-reward-weight", "2", "--idle-threshold", "90"];
+    let mut args = vec![
+        "sim",
+        "--policy",
+        "ha",
+        "--co2-reward-weight",
+        "2",
+        "--idle-threshold",
+        "90",
+    ];
     args.extend(TINY);
     args.extend(["--out", out.to_str().unwrap()]);
     run(&args);
@@ -424,7 +457,12 @@ fn a_co2_price_in_the_reward_charges_each_step_for_what_the_fleet_emitted() {
         .collect();
     let rt = tokio::runtime::Runtime::new().unwrap();
     let transitions = rt.block_on(async {
-        let store = star_storage::Store::connect(&format!("sqlite://{}", out.join("star.sqlite").display())).await.unwrap();
+        let store = star_storage::Store::connect(&format!(
+            "sqlite://{}",
+            out.join("star.sqlite").display()
+        ))
+        .await
+        .unwrap();
         let runs = store.runs_of_scenario("grid-5x8").await.unwrap();
         store.transitions(&runs[0]).await.unwrap()
     });
@@ -434,12 +472,33 @@ fn a_co2_price_in_the_reward_charges_each_step_for_what_the_fleet_emitted() {
         let at = steps.iter().position(|(s, _)| *s == t.step).unwrap();
         let emitted = steps[at].1 - steps[at - 1].1;
         let expected = 0.5 * t.reward.idle + 0.5 * t.reward.service_rate - 2.0 * emitted;
-        assert!((t.reward.total - expected).abs() < 2e-3, "step {}: reward {} vs {expected}", t.step, t.reward.total);
-        let own: f64 = t.vehicle_rewards.iter().map(|r| r.total - 0.5 * r.idle - 0.5 * f64::from(r.pickups)).sum();
-        assert!((own + 2.0 * emitted).abs() < 2e-3, "step {}: the vehicles' own CO2 charges add up to the fleet's", t.step);
+        assert!(
+            (t.reward.total - expected).abs() < 2e-3,
+            "step {}: reward {} vs {expected}",
+            t.step,
+            t.reward.total
+        );
+        let own: f64 = t
+            .vehicle_rewards
+            .iter()
+            .map(|r| r.total - 0.5 * r.idle - 0.5 * f64::from(r.pickups))
+            .sum();
+        assert!(
+            (own + 2.0 * emitted).abs() < 2e-3,
+            "step {}: the vehicles' own CO2 charges add up to the fleet's",
+            t.step
+        );
         charged += emitted;
     }
     assert!(charged > 0.0, "the fleet drove");
-    let bad = fails(&["sim", "--co2-reward-weight=-1", "--out", dir.path().join("bad").to_str().unwrap()]);
-    assert!(bad.contains("--co2-reward-weight: need a non-negative number"), "{bad}");
+    let bad = fails(&[
+        "sim",
+        "--co2-reward-weight=-1",
+        "--out",
+        dir.path().join("bad").to_str().unwrap(),
+    ]);
+    assert!(
+        bad.contains("--co2-reward-weight: need a non-negative number"),
+        "{bad}"
+    );
 }

@@ -22,5 +22,5 @@ pub use graph::{GraphError, Matrix, chebyshev_basis, region_weights, scaled_lapl
 pub use model::{Stgcn, StgcnConfig};
 pub use service::{
     CheckpointError, CheckpointMeta, ForecastService, Forecaster, SERVICE_NAME, load_model,
-    save_checkpoint,
+    read_meta, save_checkpoint,
 };

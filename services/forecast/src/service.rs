@@ -68,6 +68,17 @@ pub fn save_checkpoint(
 
 /// Reads a checkpoint into a fresh var store, over the first Ks matrices of `basis` (the
 /// Chebyshev basis of the region graph, whose size fixes K).
+/// A checkpoint's JSON side file alone (its version and configuration), without the weights.
+pub fn read_meta(stem: &Path) -> Result<CheckpointMeta, CheckpointError> {
+    let meta_file = stem.with_extension("json");
+    let file_error = |e: &dyn std::fmt::Display| CheckpointError::File {
+        file: meta_file.display().to_string(),
+        message: e.to_string(),
+    };
+    let text = std::fs::read_to_string(&meta_file).map_err(|e| file_error(&e))?;
+    serde_json::from_str(&text).map_err(|e| file_error(&e))
+}
+
 pub fn load_model(
     stem: &Path,
     basis: &[Matrix],
@@ -76,10 +87,7 @@ pub fn load_model(
         file: file.display().to_string(),
         message: e.to_string(),
     };
-    let meta_file = stem.with_extension("json");
-    let text = std::fs::read_to_string(&meta_file).map_err(|e| file_error(&meta_file, &e))?;
-    let meta: CheckpointMeta =
-        serde_json::from_str(&text).map_err(|e| file_error(&meta_file, &e))?;
+    let meta = read_meta(stem)?;
     let mismatch = |message: String| CheckpointError::Mismatch {
         version: meta.version.clone(),
         message,

@@ -48,11 +48,6 @@ impl PolicyKind {
     pub fn independent(self) -> bool {
         self == Self::DeepPool
     }
-
-    /// The decoder ablations of the paper's Table 6.
-    pub fn is_ablation(self) -> bool {
-        matches!(self, Self::Star | Self::Qmix | Self::Dqn | Self::Td3)
-    }
 }
 
 impl std::fmt::Display for PolicyKind {

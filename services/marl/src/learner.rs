@@ -294,6 +294,52 @@ impl LearnerSettings {
     }
 }
 
+/// A bounded replay of samples, oldest dropped first, sampled uniformly with replacement.
+#[derive(Debug)]
+pub(crate) struct Replay {
+    samples: VecDeque<Sample>,
+    capacity: usize,
+    rng: rand_chacha::ChaCha8Rng,
+}
+
+impl Replay {
+    pub(crate) fn new(capacity: usize, seed: u64) -> Self {
+        Self {
+            samples: VecDeque::new(),
+            capacity: capacity.max(1),
+            rng: rand_chacha::ChaCha8Rng::seed_from_u64(seed),
+        }
+    }
+
+    pub(crate) fn push(&mut self, sample: Sample) {
+        self.samples.push_back(sample);
+        while self.samples.len() > self.capacity {
+            self.samples.pop_front();
+        }
+    }
+
+    pub(crate) fn len(&self) -> usize {
+        self.samples.len()
+    }
+
+    /// Indices of `size` (at least one) samples; None while the replay is empty.
+    pub(crate) fn sample_indices(&mut self, size: usize) -> Option<Vec<usize>> {
+        if self.samples.is_empty() {
+            return None;
+        }
+        let len = self.samples.len();
+        Some(
+            (0..size.max(1))
+                .map(|_| self.rng.random_range(0..len))
+                .collect(),
+        )
+    }
+
+    pub(crate) fn get(&self, index: usize) -> &Sample {
+        &self.samples[index]
+    }
+}
+
 /// The online and target networks, the optimiser and the replay.
 #[derive(Debug)]
 pub struct Learner {
@@ -302,8 +348,7 @@ pub struct Learner {
     target_vs: nn::VarStore,
     target: PolicyNets,
     opt: nn::Optimizer,
-    replay: VecDeque<Sample>,
-    rng: rand_chacha::ChaCha8Rng,
+    replay: Replay,
     pub settings: LearnerSettings,
     pub gradient_steps: u64,
 }
@@ -352,15 +397,13 @@ impl Learner {
         let opt = nn::Adam::default()
             .build(&vs, settings.learning_rate)
             .map_err(|e| e.to_string())?;
-        let rng = rand_chacha::ChaCha8Rng::seed_from_u64(settings.seed);
         Ok(Self {
             vs,
             nets,
             target_vs,
             target,
             opt,
-            replay: VecDeque::new(),
-            rng,
+            replay: Replay::new(settings.replay_capacity, settings.seed),
             settings,
             gradient_steps: 0,
         })
@@ -384,10 +427,7 @@ impl Learner {
             s.inputs.truncate(max_agents);
             s.actions.truncate(max_agents);
             s.next_inputs.truncate(max_agents);
-            self.replay.push_back(s);
-            while self.replay.len() > self.settings.replay_capacity.max(1) {
-                self.replay.pop_front();
-            }
+            self.replay.push(s);
         }
     }
 
@@ -470,19 +510,11 @@ impl Learner {
 
     /// Indices of a uniformly sampled batch of the replay; None while it is empty.
     pub fn sample_batch(&mut self) -> Option<Vec<usize>> {
-        if self.replay.is_empty() {
-            return None;
-        }
-        let size = self.settings.batch_size.max(1);
-        Some(
-            (0..size)
-                .map(|_| self.rng.random_range(0..self.replay.len()))
-                .collect(),
-        )
+        self.replay.sample_indices(self.settings.batch_size)
     }
 
     pub fn replay_sample(&self, index: usize) -> &Sample {
-        &self.replay[index]
+        self.replay.get(index)
     }
 
     pub fn zero_grad(&mut self) {
@@ -500,7 +532,7 @@ impl Learner {
     /// One gradient step on a uniformly sampled batch; None while the replay is empty.
     pub fn train_step(&mut self) -> Option<f64> {
         let picks = self.sample_batch()?;
-        let batch: Vec<&Sample> = picks.iter().map(|i| &self.replay[*i]).collect();
+        let batch: Vec<&Sample> = picks.iter().map(|i| self.replay.get(*i)).collect();
         let loss = self.loss(&batch);
         let value = loss.double_value(&[]);
         self.zero_grad();
@@ -773,7 +805,12 @@ mod tests {
         learner.push((0..5).map(|i| sample(f64::from(i))));
         assert_eq!(learner.replay_len(), 3);
         assert_eq!(
-            learner.replay.iter().map(|s| s.reward).collect::<Vec<_>>(),
+            learner
+                .replay
+                .samples
+                .iter()
+                .map(|s| s.reward)
+                .collect::<Vec<_>>(),
             [2.0, 3.0, 4.0]
         );
         assert!(learner.train_step().unwrap().is_finite());

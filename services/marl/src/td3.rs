@@ -10,10 +10,8 @@
 //! Actor and critics live in two var stores with their own optimisers; a checkpoint holds the
 //! actor in `NAME.safetensors` (all that serving needs) and the critics in
 //! `NAME.critic.safetensors` (for resuming training).
-use crate::learner::{LearnerSettings, Sample, pad, soft_update};
+use crate::learner::{LearnerSettings, Replay, Sample, pad, soft_update};
 use crate::nets::{Mlp, PolicyConfig};
-use rand::{Rng as _, SeedableRng as _};
-use std::collections::VecDeque;
 use tch::nn::{self, OptimizerConfig as _};
 use tch::{Device, Kind, Reduction, Tensor};
 
@@ -152,8 +150,7 @@ pub struct Td3Learner {
     target_critics: Critics,
     actor_opt: nn::Optimizer,
     critic_opt: nn::Optimizer,
-    replay: VecDeque<Sample>,
-    rng: rand_chacha::ChaCha8Rng,
+    replay: Replay,
     pub settings: LearnerSettings,
     pub gradient_steps: u64,
 }
@@ -179,7 +176,6 @@ impl Td3Learner {
         let critic_opt = nn::Adam::default()
             .build(&critic_vs, settings.learning_rate)
             .map_err(|e| e.to_string())?;
-        let rng = rand_chacha::ChaCha8Rng::seed_from_u64(settings.seed);
         Ok(Self {
             actor_vs,
             actor,
@@ -191,8 +187,7 @@ impl Td3Learner {
             target_critics,
             actor_opt,
             critic_opt,
-            replay: VecDeque::new(),
-            rng,
+            replay: Replay::new(settings.replay_capacity, settings.seed),
             settings,
             gradient_steps: 0,
         })
@@ -221,16 +216,9 @@ impl Td3Learner {
         vs
     }
 
-    pub fn replay_len(&self) -> usize {
-        self.replay.len()
-    }
-
     pub fn push(&mut self, samples: impl IntoIterator<Item = Sample>) {
         for s in samples {
-            self.replay.push_back(s);
-            while self.replay.len() > self.settings.replay_capacity.max(1) {
-                self.replay.pop_front();
-            }
+            self.replay.push(s);
         }
     }
 
@@ -248,7 +236,7 @@ impl Td3Learner {
     }
 
     /// The critics' loss on `batch` (sum of both critics' Huber losses).
-    pub fn critic_loss(&self, batch: &[&Sample]) -> Tensor {
+    fn critic_loss(&self, batch: &[&Sample]) -> Tensor {
         let d = self.actor.config.agent_input_dim();
         let (inputs, mask) = pad(&batch.iter().map(|s| &s.inputs).collect::<Vec<_>>(), d);
         let points = self.action_points(batch, inputs.size()[1] as usize);
@@ -292,14 +280,8 @@ impl Td3Learner {
     /// actor step and the soft target updates); returns the critic loss, None while the
     /// replay is empty.
     pub fn train_step(&mut self) -> Option<f64> {
-        if self.replay.is_empty() {
-            return None;
-        }
-        let size = self.settings.batch_size.max(1);
-        let picks: Vec<usize> = (0..size)
-            .map(|_| self.rng.random_range(0..self.replay.len()))
-            .collect();
-        let batch: Vec<&Sample> = picks.iter().map(|i| &self.replay[*i]).collect();
+        let picks = self.replay.sample_indices(self.settings.batch_size)?;
+        let batch: Vec<&Sample> = picks.iter().map(|i| self.replay.get(*i)).collect();
         let loss = self.critic_loss(&batch);
         let value = loss.double_value(&[]);
         self.critic_opt.zero_grad();
@@ -324,6 +306,7 @@ impl Td3Learner {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::SeedableRng as _;
 
     fn config() -> PolicyConfig {
         PolicyConfig {
