@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The run command of the README: installs SUMO (and cmake/libclang for HiGHS) if missing, builds, runs `star sim` on the
 # built-in default scenario (extra arguments go to `star sim`). STAR_FEATURES=torch also
-# fetches libtorch and builds the learned policies (--policy star|qmix|dqn).
+# fetches libtorch and builds the learned policies (--policy star|qmix|dqn|td3|deeppool).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
