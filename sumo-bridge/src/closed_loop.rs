@@ -6,15 +6,26 @@
 //!
 //! 1. rejects requests still unassigned after W (and removes their persons from SUMO);
 //! 2. reads live edge travel times and per-edge vehicle counts in one round trip each, and
-//!    aggregates the counts per region (h_t);
+//!    aggregates the background counts (the fleet's own moving vehicles taken out) per
+//!    region, per km of the region's road (h_t);
 //! 3. calls `Dispatch` and applies every changed plan with `dispatchTaxi`;
 //! 4. calls `Rebalance` for vehicles unmatched and idle longer than N, and sends each one to its
-//!    target edge (`changeTarget` + a parking stop);
+//!    target edge (`changeTarget` + a parking stop), or leaves it where it is when the policy
+//!    keeps it in its region;
 //! 5. computes the reward r_t (Eq. 14–16), logs (s_{t-1}, a_{t-1}, r_t, s_t) and h_t to the
 //!    store, and publishes events.
 //!
+//! Between decision steps the dispatcher also runs every `dispatch_interval_s` (steps 1–3
+//! only), so a request waits at most that long before it is first planned.
+//!
+//! **When a vehicle is offered to the policy.** Unmatched, with no stops, not on a
+//! rebalancing trip, idle at least N since it last became idle and at least N since its last
+//! rebalancing decision took effect (it reached the target, or it was told to stay), and only
+//! if the open requests changed since that decision (one arrived, was assigned or was lost):
+//! a vehicle that has just arrived is not sent on again unless something changed.
+//!
 //! All per-episode state lives in [`Episode`], built fresh for each run.
-use crate::metrics::{Measurements, Metrics, ServedTrip, StepRecord};
+use crate::metrics::{MechanicsMeasurements, Measurements, Metrics, ServedTrip, StepRecord};
 use crate::traci::{Reservation, SubscriptionResult, TraciClient, Value, ids};
 use crate::{SumoInstall, TraciError};
 use anyhow::Context as _;
@@ -74,7 +85,14 @@ pub struct LoopConfig {
     /// Ask the policy to explain its decisions and record the STAR attention weights
     /// ([`RunReport::attention`]).
     pub explain: bool,
+    /// Seconds between dispatches (a multiple of SUMO's 1 s step, at most Δt); rebalancing
+    /// and logging stay at Δt.
+    pub dispatch_interval_s: f64,
 }
+
+/// Dispatch every 30 s: a request waits 15 s on average before it is first planned, not Δt/2
+/// = 45 s of its 180 s wait limit.
+pub const DEFAULT_DISPATCH_INTERVAL_S: f64 = 30.0;
 
 impl LoopConfig {
     pub fn new(policy: FleetPolicy, begin_s: f64, end_s: f64, seed: u64) -> Self {
@@ -91,6 +109,7 @@ impl LoopConfig {
             idle_reward_gamma_per_s: 1.0 / 60.0,
             idle_reward_delta_s: delta,
             explain: false,
+            dispatch_interval_s: DEFAULT_DISPATCH_INTERVAL_S,
         }
     }
 }
@@ -232,6 +251,8 @@ const FLEET_VARIABLES: [u8; 6] = [
 ];
 /// SUMO's step length the loop runs at, seconds.
 const STEP_S: f64 = 1.0;
+/// A standstill off a stop up to this long is a red light, not a stuck vehicle.
+const STANDSTILL_GRACE_S: f64 = 60.0;
 /// A queue at a red light makes SUMO report an edge's travel time as length / (almost 0);
 /// capped at this multiple of free flow so one stalled edge does not cut the graph.
 const MAX_SLOWDOWN: f64 = 10.0;
@@ -256,6 +277,10 @@ struct Taxi {
     rebalanced_at_s: Option<f64>,
     /// Passengers picked up since the last decision step (its own reward, for DeepPool).
     pickups_this_step: u32,
+    /// `Episode::open_version` when the policy last decided for this vehicle.
+    decided_at_version: Option<u64>,
+    /// Seconds stood still off a stop, in a row.
+    standstill_s: f64,
     /// `co2_g` at the last decision step (the step's emissions are the difference).
     co2_at_last_step_g: f64,
 }
@@ -290,12 +315,15 @@ impl Taxi {
         self.idle_since_s.map_or(0.0, |t| now_s - t)
     }
 
-    /// Idle, not on its way anywhere, and waiting at least N since it last became idle or
-    /// reached a rebalancing target.
-    fn due_for_rebalancing(&self, now_s: f64, threshold_s: f64) -> bool {
+    /// Idle, not on its way anywhere, waiting at least N since it last became idle or its
+    /// last rebalancing decision took effect, and the open requests changed since then.
+    fn due_for_rebalancing(&self, now_s: f64, threshold_s: f64, open_version: u64) -> bool {
         let Some(idle_since) = self.idle_since_s else {
             return false;
         };
+        if self.decided_at_version == Some(open_version) {
+            return false;
+        }
         let waiting_since = self
             .rebalanced_at_s
             .map_or(idle_since, |t| t.max(idle_since));
@@ -313,6 +341,9 @@ struct Passenger {
     vehicle: Option<usize>,
     /// Pickup − request time as planned when the request was assigned.
     planned_wait_s: Option<f64>,
+    /// When it was assigned, and the pickup time planned then.
+    assigned_at_s: Option<f64>,
+    planned_pickup_s: Option<f64>,
     pickup_s: Option<f64>,
     finished: bool,
 }
@@ -346,7 +377,14 @@ struct Episode<'a> {
     rejected_still_in_sumo: HashSet<String>,
     edge_ids: Vec<String>,
     edge_idx: Vec<EdgeIdx>,
+    /// Position of each routable edge in `edge_ids`.
+    edge_slot: HashMap<String, usize>,
+    /// Road length of each region, km (h_t is per km).
+    region_km: Vec<f64>,
     frame: ObservationFrame,
+    /// Bumped whenever the set of open requests changes (arrival, assignment, loss).
+    open_version: u64,
+    mechanics: MechanicsMeasurements,
 }
 
 fn routable_edges(net: &RoadNetwork) -> Vec<EdgeIdx> {
@@ -359,9 +397,27 @@ fn routable_edges(net: &RoadNetwork) -> Vec<EdgeIdx> {
 impl<'a> Episode<'a> {
     fn new(inputs: &'a SimulationInputs, cfg: &'a LoopConfig, run: d::RunId) -> Self {
         let edge_idx = routable_edges(&inputs.net);
-        let edge_ids = edge_idx
+        let edge_ids: Vec<String> = edge_idx
             .iter()
             .map(|e| inputs.net.edge(*e).id.clone())
+            .collect();
+        let edge_slot = edge_ids
+            .iter()
+            .enumerate()
+            .map(|(i, id)| (id.clone(), i))
+            .collect();
+        let region_km = inputs
+            .regions
+            .iter()
+            .map(|r| {
+                let m: f64 = inputs
+                    .regions
+                    .members(r)
+                    .iter()
+                    .map(|e| inputs.net.edge(*e).length_m)
+                    .sum();
+                (m / 1000.0).max(1e-3)
+            })
             .collect();
         let taxis: Vec<Taxi> = inputs
             .fleet
@@ -381,6 +437,8 @@ impl<'a> Episode<'a> {
                 rebalanced_at_s: None,
                 pickups_this_step: 0,
                 co2_at_last_step_g: 0.0,
+                decided_at_version: None,
+                standstill_s: 0.0,
             })
             .collect();
         let taxi_index = inputs
@@ -414,7 +472,11 @@ impl<'a> Episode<'a> {
             rejected_still_in_sumo: HashSet::new(),
             edge_ids,
             edge_idx,
+            edge_slot,
+            region_km,
             frame: ObservationFrame::new(Arc::clone(&inputs.net)),
+            open_version: 0,
+            mechanics: MechanicsMeasurements::default(),
         }
     }
 
@@ -457,6 +519,7 @@ impl<'a> Episode<'a> {
     ) -> anyhow::Result<()> {
         self.finish(person);
         self.rejected += 1;
+        self.open_version += 1;
         match traci.remove_person(person) {
             Ok(()) => {}
             // Already gone (e.g. SUMO removed it itself): nothing left to remove.
@@ -524,10 +587,13 @@ impl<'a> Episode<'a> {
                         direct_s: direct_s.unwrap_or(0.0),
                         vehicle: None,
                         planned_wait_s: None,
+                        assigned_at_s: None,
+                        planned_pickup_s: None,
                         pickup_s: None,
                         finished: false,
                     },
                 );
+                self.open_version += 1;
                 self.emit(now_s, d::EventPayload::RequestCreated(request));
                 if direct_s.is_none() || passengers > limits.capacity {
                     // Off the routable network, unreachable, or larger than a vehicle.
@@ -578,6 +644,12 @@ impl<'a> Episode<'a> {
         p.pickup_s = Some(now_s);
         tracing::debug!(person, now_s, "picked up");
         let wait_s = now_s - p.request.request_time_s;
+        if let (Some(assigned), Some(planned)) = (p.assigned_at_s, p.planned_pickup_s) {
+            let (planned, actual) = (planned - assigned, now_s - assigned);
+            if actual >= 30.0 && planned >= 30.0 {
+                self.mechanics.planned_over_actual_pickup.push(planned / actual);
+            }
+        }
         let Some(v) = p.vehicle else {
             tracing::warn!(person, "picked up by a vehicle the bridge did not assign");
             return;
@@ -645,12 +717,24 @@ impl<'a> Episode<'a> {
         Ok(self.position(&taxi.road, taxi.lane_pos_m).map(|p| p.0))
     }
 
+    /// h_t: background vehicles per km of road in each region. SUMO's per-edge counts
+    /// include the fleet's moving vehicles (parked ones are off the road); they are taken
+    /// out, so moving the fleet never makes its destination look congested.
     fn region_volumes(&self, step: u64, now_s: f64, counts: &[f64]) -> d::RegionVolumes {
+        let mut background = counts.to_vec();
+        for taxi in self.taxis.iter().filter(|t| t.subscribed && !t.is_parked()) {
+            if let Some(&slot) = self.edge_slot.get(&taxi.road) {
+                background[slot] = (background[slot] - 1.0).max(0.0);
+            }
+        }
         let mut volumes = vec![0.0; self.inputs.regions.count()];
-        for (e, n) in self.edge_idx.iter().zip(counts) {
+        for (e, n) in self.edge_idx.iter().zip(&background) {
             if let Some(r) = self.inputs.regions.of_edge(*e) {
                 volumes[r.0 as usize] += n;
             }
+        }
+        for (v, km) in volumes.iter_mut().zip(&self.region_km) {
+            *v /= km;
         }
         d::RegionVolumes {
             step,
@@ -863,6 +947,13 @@ pub async fn run_episode(
     let mut episode = Episode::new(inputs, cfg, run.clone());
     let mut pending: HashSet<String> = inputs.fleet.iter().cloned().collect();
     let step_s = cfg.params.step_s.round() as u64;
+    anyhow::ensure!(
+        cfg.dispatch_interval_s >= 1.0 && cfg.dispatch_interval_s <= cfg.params.step_s,
+        "the dispatch interval must be between 1 s and the decision step ({} s), got {}",
+        cfg.params.step_s,
+        cfg.dispatch_interval_s
+    );
+    let dispatch_every = cfg.dispatch_interval_s.round() as u64;
     let total = (cfg.end_s - cfg.begin_s).floor() as u64;
     let mut step_index = 0u64;
     for second in 1..=total {
@@ -874,8 +965,28 @@ pub async fn run_episode(
         let mut reported = vec![false; episode.taxis.len()];
         for r in &results {
             if let Some(&v) = episode.taxi_index.get(&r.object) {
-                episode.taxis[v].update(r);
+                let taxi = &mut episode.taxis[v];
+                let (distance_m, co2_g) = (taxi.distance_m, taxi.co2_g);
+                taxi.update(r);
                 reported[v] = true;
+                if taxi.rebalancing_to.is_some() {
+                    episode.mechanics.rebalancing_distance_m += taxi.distance_m - distance_m;
+                    episode.mechanics.rebalancing_co2_g += taxi.co2_g - co2_g;
+                }
+                if !taxi.is_parked() && taxi.speed_mps < 0.1 {
+                    taxi.standstill_s += STEP_S;
+                    if taxi.standstill_s > STANDSTILL_GRACE_S {
+                        episode.mechanics.stuck_vehicle_s += STEP_S;
+                    }
+                } else {
+                    taxi.standstill_s = 0.0;
+                }
+            }
+        }
+        for id in traci.teleporting()? {
+            if episode.taxi_index.contains_key(&id) {
+                tracing::warn!(vehicle = %id, now_s, "fleet vehicle teleported");
+                episode.mechanics.teleports += 1;
             }
         }
         // SUMO stops reporting a vehicle that left the simulation (arrived or teleported out).
@@ -909,6 +1020,15 @@ pub async fn run_episode(
         let reservations = traci.taxi_reservations(false)?;
         episode.track(&mut traci, now_s, reservations)?;
         episode.timing.traci_reads_s += t.elapsed().as_secs_f64();
+        if second % step_s != 0 && second % dispatch_every == 0 {
+            let t = Instant::now();
+            let live = episode.live_travel_times(&mut traci)?;
+            let positions = episode.fleet_positions(&mut traci)?;
+            episode.timing.traci_reads_s += t.elapsed().as_secs_f64();
+            let version = format!("{}-t{second}", episode.run);
+            dispatch_phase(&mut episode, &mut traci, clients, now_s, &positions, live, version)
+                .await?;
+        }
         if second % step_s == 0 {
             step_index += 1;
             decision_step(&mut episode, &mut traci, clients, sinks, step_index, now_s).await?;
@@ -948,6 +1068,7 @@ pub async fn run_episode(
         served: served.iter().map(|(_, t)| *t).collect(),
         fleet_co2_g: episode.taxis.iter().map(|t| t.co2_g).sum(),
         fleet_distance_m: episode.taxis.iter().map(|t| t.distance_m).collect(),
+        mechanics: std::mem::take(&mut episode.mechanics),
     };
     let _ = traci.close();
     episode.timing.total_s = started.elapsed().as_secs_f64();
@@ -968,17 +1089,89 @@ pub async fn run_episode(
     })
 }
 
-async fn decision_step(
+impl Episode<'_> {
+    /// SUMO's live edge times (clamped to [free flow, 10× free flow]); empty when the run
+    /// plans with free-flow times.
+    fn live_travel_times(
+        &self,
+        traci: &mut TraciClient,
+    ) -> anyhow::Result<Vec<d::EdgeTravelTime>> {
+        if !self.cfg.live_travel_times {
+            return Ok(Vec::new());
+        }
+        let edge_refs: Vec<&str> = self.edge_ids.iter().map(String::as_str).collect();
+        let times = traci.get_many_f64(
+            ids::CMD_GET_EDGE_VARIABLE,
+            ids::VAR_CURRENT_TRAVELTIME,
+            &edge_refs,
+        )?;
+        Ok(self
+            .edge_idx
+            .iter()
+            .zip(times)
+            .map(|(e, time)| {
+                let free = self.inputs.net.edge(*e).free_flow_time_s();
+                let time = if time.is_finite() {
+                    time.clamp(free, free * MAX_SLOWDOWN)
+                } else {
+                    free * MAX_SLOWDOWN
+                };
+                d::EdgeTravelTime {
+                    edge: d::EdgeId(self.inputs.net.edge(*e).id.clone()),
+                    travel_time_s: time,
+                }
+            })
+            .collect())
+    }
+
+    fn fleet_positions(&self, traci: &mut TraciClient) -> anyhow::Result<Vec<Option<d::Position>>> {
+        let mut positions = Vec::with_capacity(self.taxis.len());
+        for v in 0..self.taxis.len() {
+            positions.push(self.taxi_position(traci, v)?);
+        }
+        Ok(positions)
+    }
+
+    /// Distinct edges holding a fleet vehicle, and the most idle vehicles parked at or
+    /// heading to one edge.
+    fn occupancy(&self) -> (usize, usize) {
+        let located = self.taxis.iter().filter(|t| t.subscribed);
+        let distinct: HashSet<&str> = located.clone().map(|t| t.road.as_str()).collect();
+        let mut idle_at: HashMap<&str, usize> = HashMap::new();
+        for t in located.filter(|t| t.stops.is_empty()) {
+            let edge = t.rebalancing_to.as_deref().unwrap_or(t.road.as_str());
+            *idle_at.entry(edge).or_default() += 1;
+        }
+        (distinct.len(), idle_at.values().copied().max().unwrap_or(0))
+    }
+
+    /// Straight-line distance from `request`'s pickup to the nearest located fleet vehicle.
+    fn nearest_vehicle_m(&self, request: &d::Request, positions: &[Option<d::Position>]) -> Option<f64> {
+        let pickup = self.frame.point_of(&request.pickup);
+        positions
+            .iter()
+            .flatten()
+            .map(|p| {
+                let q = self.frame.point_of(p);
+                (q.x - pickup.x).hypot(q.y - pickup.y)
+            })
+            .min_by(f64::total_cmp)
+    }
+}
+
+/// Steps 1 and 3 of the loop: requests unassigned after W are lost, then `Dispatch` and its
+/// plans applied. Returns the solver's time, ms.
+async fn dispatch_phase(
     ep: &mut Episode<'_>,
     traci: &mut TraciClient,
     clients: &mut ServiceClients,
-    sinks: &Sinks,
-    step: u64,
     now_s: f64,
-) -> anyhow::Result<()> {
+    positions: &[Option<d::Position>],
+    live: Vec<d::EdgeTravelTime>,
+    travel_time_version: String,
+) -> anyhow::Result<f64> {
     let cfg = ep.cfg;
     let limits = cfg.params.limits;
-    let t = Instant::now();
     // 1. Requests nobody picked up within W, and that no vehicle is on its way to, are lost.
     let expired: Vec<String> = ep
         .active()
@@ -986,47 +1179,11 @@ async fn decision_step(
         .map(|p| p.request.id.0.clone())
         .collect();
     for person in expired {
+        if let Some(m) = ep.nearest_vehicle_m(&ep.passengers[&person].request, positions) {
+            ep.mechanics.unserved_nearest_vehicle_m.push(m);
+        }
         ep.reject(traci, now_s, &person, d::RejectionReason::WaitExceeded)?;
     }
-    // 2. Live edge times and vehicle counts, one round trip each.
-    let edge_refs: Vec<&str> = ep.edge_ids.iter().map(String::as_str).collect();
-    let counts = traci.get_many_f64(
-        ids::CMD_GET_EDGE_VARIABLE,
-        ids::LAST_STEP_VEHICLE_NUMBER,
-        &edge_refs,
-    )?;
-    let live = if cfg.live_travel_times {
-        let times = traci.get_many_f64(
-            ids::CMD_GET_EDGE_VARIABLE,
-            ids::VAR_CURRENT_TRAVELTIME,
-            &edge_refs,
-        )?;
-        ep.edge_idx
-            .iter()
-            .zip(times)
-            .map(|(e, time)| {
-                let free = ep.inputs.net.edge(*e).free_flow_time_s();
-                let time = if time.is_finite() {
-                    time.clamp(free, free * MAX_SLOWDOWN)
-                } else {
-                    free * MAX_SLOWDOWN
-                };
-                d::EdgeTravelTime {
-                    edge: d::EdgeId(ep.inputs.net.edge(*e).id.clone()),
-                    travel_time_s: time,
-                }
-            })
-            .collect()
-    } else {
-        Vec::new()
-    };
-    let h_t = ep.region_volumes(step, now_s, &counts);
-    let mut positions: Vec<Option<d::Position>> = Vec::with_capacity(ep.taxis.len());
-    for v in 0..ep.taxis.len() {
-        positions.push(ep.taxi_position(traci, v)?);
-    }
-    ep.timing.traci_reads_s += t.elapsed().as_secs_f64();
-
     // 3. Dispatch.
     let t = Instant::now();
     let open: Vec<d::Request> = ep
@@ -1052,7 +1209,7 @@ async fn decision_step(
         method,
         tie_break: d::TieBreak::Co2,
         edge_travel_times: live,
-        travel_time_version: cfg.live_travel_times.then(|| format!("{}-{step}", ep.run)),
+        travel_time_version: cfg.live_travel_times.then_some(travel_time_version),
     };
     let mut dispatch_ms = 0.0;
     if !open.is_empty()
@@ -1072,15 +1229,50 @@ async fn decision_step(
             }
             // A bad request is the bridge's bug: stop rather than run on with wrong state.
             Err(status) if status.code() == tonic::Code::InvalidArgument => {
-                anyhow::bail!("the dispatcher rejected step {step}: {}", status.message())
+                anyhow::bail!("the dispatcher rejected the dispatch at {now_s} s: {}", status.message())
             }
             Err(status) => {
                 ep.dispatch_failures += 1;
-                tracing::warn!(step, code = ?status.code(), message = status.message(), "dispatch failed; plans unchanged this step");
+                tracing::warn!(now_s, code = ?status.code(), message = status.message(), "dispatch failed; plans unchanged this step");
             }
         }
     }
     ep.timing.dispatch_s += t.elapsed().as_secs_f64();
+    Ok(dispatch_ms)
+}
+
+async fn decision_step(
+    ep: &mut Episode<'_>,
+    traci: &mut TraciClient,
+    clients: &mut ServiceClients,
+    sinks: &Sinks,
+    step: u64,
+    now_s: f64,
+) -> anyhow::Result<()> {
+    let cfg = ep.cfg;
+    // 2. Live edge times and vehicle counts, one round trip each.
+    let t = Instant::now();
+    let edge_refs: Vec<&str> = ep.edge_ids.iter().map(String::as_str).collect();
+    let counts = traci.get_many_f64(
+        ids::CMD_GET_EDGE_VARIABLE,
+        ids::LAST_STEP_VEHICLE_NUMBER,
+        &edge_refs,
+    )?;
+    let live = ep.live_travel_times(traci)?;
+    let h_t = ep.region_volumes(step, now_s, &counts);
+    let positions = ep.fleet_positions(traci)?;
+    ep.timing.traci_reads_s += t.elapsed().as_secs_f64();
+    // 1 and 3: expiry and dispatch.
+    let dispatch_ms = dispatch_phase(
+        ep,
+        traci,
+        clients,
+        now_s,
+        &positions,
+        live,
+        format!("{}-{step}", ep.run),
+    )
+    .await?;
 
     // ĥ_t: the forecaster sees h_t, then predicts the next step from its window.
     let t = Instant::now();
@@ -1136,7 +1328,11 @@ async fn decision_step(
         .filter(|v| {
             let taxi = &ep.taxis[*v];
             positions[*v].is_some()
-                && taxi.due_for_rebalancing(now_s, cfg.params.rebalance_idle_threshold_s)
+                && taxi.due_for_rebalancing(
+                    now_s,
+                    cfg.params.rebalance_idle_threshold_s,
+                    ep.open_version,
+                )
         })
         .collect();
     let observations: Vec<d::Observation> = {
@@ -1237,11 +1433,14 @@ async fn decision_step(
                 decision.target_region,
                 decision.target_edge.clone(),
             ));
+            ep.taxis[v].decided_at_version = Some(ep.open_version);
             if positions[v]
                 .as_ref()
                 .is_some_and(|p| p.edge == decision.target_edge)
             {
-                continue; // already there
+                // Staying: the decision has taken effect.
+                ep.taxis[v].rebalanced_at_s = Some(now_s);
+                continue;
             }
             send_to(ep, traci, v, decision.target_edge.as_str())?;
         }
@@ -1304,6 +1503,10 @@ async fn decision_step(
         sinks.bus.publish(&event).await?;
     }
     ep.volumes.push(h_t);
+    let (distinct_edges, max_vehicles_per_edge) = ep.occupancy();
+    ep.mechanics.distinct_edges_per_step.push(distinct_edges);
+    ep.mechanics.max_vehicles_per_target_edge =
+        ep.mechanics.max_vehicles_per_target_edge.max(max_vehicles_per_edge);
     let served = ep.served_count;
     let record = StepRecord {
         step,
@@ -1321,6 +1524,9 @@ async fn decision_step(
         fleet_co2_kg: ep.taxis.iter().map(|t| t.co2_g).sum::<f64>() / 1000.0,
         reward: reward.total,
         dispatch_ms,
+        distinct_edges,
+        max_vehicles_per_edge,
+        rebalancing_moves: ep.mechanics.rebalancing_moves,
     };
     ep.steps.push(record);
     ep.timing.records_s += t.elapsed().as_secs_f64();
@@ -1375,6 +1581,9 @@ fn apply_plans(
                 p.vehicle = Some(v);
                 let planned_pickup_s = stop.planned_arrival_s.unwrap_or(now_s);
                 p.planned_wait_s = Some(planned_pickup_s - p.request.request_time_s);
+                p.assigned_at_s = Some(now_s);
+                p.planned_pickup_s = Some(planned_pickup_s);
+                ep.open_version += 1;
                 let (request, vehicle) = (p.request.id.clone(), plan.vehicle.clone());
                 ep.emit(
                     now_s,
@@ -1391,6 +1600,7 @@ fn apply_plans(
         taxi.idle_since_s = None;
         taxi.rebalancing_to = None;
         taxi.rebalanced_at_s = None;
+        taxi.decided_at_version = None;
     }
     Ok(())
 }
@@ -1431,7 +1641,10 @@ fn send_to(
         Ok(())
     })();
     match result {
-        Ok(()) => ep.taxis[v].rebalancing_to = Some(edge.to_owned()),
+        Ok(()) => {
+            ep.taxis[v].rebalancing_to = Some(edge.to_owned());
+            ep.mechanics.rebalancing_moves += 1;
+        }
         Err(TraciError::Sumo { message, .. }) => {
             tracing::warn!(vehicle = %taxi_id, edge, %message, "could not rebalance")
         }

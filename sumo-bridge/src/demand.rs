@@ -220,6 +220,20 @@ pub struct FleetSpec {
     pub capacity: u32,
     pub depart_s: f64,
     pub seed: u64,
+    /// Where demand is known to appear (one entry per pickup, so busy edges repeat): each
+    /// taxi starts on one drawn uniformly from the usable ones, i.e. in proportion to
+    /// pickups. Empty: uniform over the usable main-component edges.
+    pub start_edges: Vec<EdgeIdx>,
+}
+
+/// Whether a taxi can start and stop on `edge`: main component, a lane taxis may use, and at
+/// least [`star_roadnet::Regions::MIN_TARGET_EDGE_M`] long (SUMO removes a taxi whose start
+/// edge is too short to stop on).
+pub fn can_stop_on(net: &RoadNetwork, edge: EdgeIdx) -> bool {
+    let e = net.edge(edge);
+    e.in_main_component
+        && e.length_m >= star_roadnet::Regions::MIN_TARGET_EDGE_M
+        && e.lanes.iter().any(|l| l.permissions.allows(net.routing_class()))
 }
 
 /// Vehicle ids of the fleet, `taxi0 … taxi{n-1}`.
@@ -238,7 +252,27 @@ pub fn write_fleet_file(
     spec: &FleetSpec,
 ) -> Result<Vec<String>, ScenarioError> {
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed.wrapping_add(2));
-    let edges = main_edges(net);
+    let mut edges: Vec<EdgeIdx> = spec
+        .start_edges
+        .iter()
+        .copied()
+        .filter(|e| can_stop_on(net, *e))
+        .collect();
+    if edges.is_empty() {
+        edges = main_edges(net)
+            .into_iter()
+            .filter(|e| can_stop_on(net, *e))
+            .collect();
+    }
+    if edges.is_empty() {
+        return Err(ScenarioError::File {
+            file: path.to_owned(),
+            message: format!(
+                "network {} has no edge a taxi can stop on",
+                net.source().display()
+            ),
+        });
+    }
     let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
     let _ = writeln!(
         xml,

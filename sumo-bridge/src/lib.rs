@@ -3,13 +3,16 @@
 //! Finding the SUMO installation, building scenarios, a TraCI client, and the closed decision
 //! loop (Algorithm 1) with the paper's metrics.
 
+pub mod catalog;
 pub mod closed_loop;
 pub mod demand;
 pub mod metrics;
+pub mod od_demand;
 pub mod requests;
 pub mod scenario;
 pub mod sumo;
 pub mod traci;
+pub mod zones;
 
 pub use requests::{RideRequest, load_person_requests};
 pub use scenario::{GridSpec, Scenario, ScenarioError};

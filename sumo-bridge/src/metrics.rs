@@ -27,6 +27,83 @@ pub struct Measurements {
     pub fleet_co2_g: f64,
     /// Odometer of each fleet vehicle at the end, metres.
     pub fleet_distance_m: Vec<f64>,
+    pub mechanics: MechanicsMeasurements,
+}
+
+/// What shows whether the fleet's mechanics are healthy, as measured during a run.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct MechanicsMeasurements {
+    /// Rebalancing trips started (a vehicle sent to a target edge other than its own).
+    pub rebalancing_moves: u64,
+    /// Distance and CO2 driven while on a rebalancing trip.
+    pub rebalancing_distance_m: f64,
+    pub rebalancing_co2_g: f64,
+    /// Distinct edges holding a fleet vehicle, at each decision step.
+    pub distinct_edges_per_step: Vec<usize>,
+    /// Most idle fleet vehicles parked at or heading to one edge at any decision step.
+    pub max_vehicles_per_target_edge: usize,
+    /// Fleet vehicles SUMO teleported (stuck past its time-to-teleport).
+    pub teleports: u64,
+    /// Seconds fleet vehicles stood still off a stop for more than a minute in a row (the
+    /// first minute of each standstill, a long red light, is not counted).
+    pub stuck_vehicle_s: f64,
+    /// For each request lost to the wait limit: straight-line distance from its pickup to
+    /// the nearest fleet vehicle when it was lost, metres.
+    pub unserved_nearest_vehicle_m: Vec<f64>,
+    /// For each pickup: planned / actual time from assignment to pickup (both ≥ 30 s).
+    pub planned_over_actual_pickup: Vec<f64>,
+}
+
+/// The mechanics figures `metrics.json` carries beside the five metrics.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct MechanicsHealth {
+    pub rebalancing_moves_per_vehicle: f64,
+    pub rebalancing_km_per_vehicle: f64,
+    /// Share of the fleet's CO2 emitted on rebalancing trips.
+    pub rebalancing_co2_share: f64,
+    /// Median over decision steps of the distinct edges holding a fleet vehicle.
+    pub distinct_edges_occupied: f64,
+    pub max_vehicles_per_target_edge: usize,
+    pub teleports: u64,
+    pub stuck_vehicle_s: f64,
+    /// Median distance from a lost request to the nearest fleet vehicle, metres.
+    pub unserved_nearest_vehicle_median_m: Option<f64>,
+    pub planned_over_actual_pickup_median: Option<f64>,
+    pub planned_over_actual_pickup_p90: Option<f64>,
+}
+
+/// The `q`-quantile (0–1) by the nearest-rank method; `None` for no values.
+pub fn quantile(values: &[f64], q: f64) -> Option<f64> {
+    let mut sorted: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
+    if sorted.is_empty() {
+        return None;
+    }
+    sorted.sort_by(f64::total_cmp);
+    let rank = (q.clamp(0.0, 1.0) * sorted.len() as f64).ceil() as usize;
+    Some(sorted[rank.clamp(1, sorted.len()) - 1])
+}
+
+impl MechanicsHealth {
+    pub fn compute(m: &MechanicsMeasurements, fleet_size: usize, fleet_co2_g: f64) -> Self {
+        let per_vehicle = |x: f64| if fleet_size == 0 { 0.0 } else { x / fleet_size as f64 };
+        let steps: Vec<f64> = m.distinct_edges_per_step.iter().map(|n| *n as f64).collect();
+        Self {
+            rebalancing_moves_per_vehicle: per_vehicle(m.rebalancing_moves as f64),
+            rebalancing_km_per_vehicle: per_vehicle(m.rebalancing_distance_m / 1000.0),
+            rebalancing_co2_share: if fleet_co2_g > 0.0 {
+                m.rebalancing_co2_g / fleet_co2_g
+            } else {
+                0.0
+            },
+            distinct_edges_occupied: quantile(&steps, 0.5).unwrap_or(0.0),
+            max_vehicles_per_target_edge: m.max_vehicles_per_target_edge,
+            teleports: m.teleports,
+            stuck_vehicle_s: m.stuck_vehicle_s,
+            unserved_nearest_vehicle_median_m: quantile(&m.unserved_nearest_vehicle_m, 0.5),
+            planned_over_actual_pickup_median: quantile(&m.planned_over_actual_pickup, 0.5),
+            planned_over_actual_pickup_p90: quantile(&m.planned_over_actual_pickup, 0.9),
+        }
+    }
 }
 
 /// The five metrics and their counts, with the names `metrics.json` uses.
@@ -49,6 +126,8 @@ pub struct Metrics {
     pub passengers_delivered: u64,
     pub fleet_co2_kg: f64,
     pub fleet_size: usize,
+    #[serde(flatten, default)]
+    pub mechanics: MechanicsHealth,
 }
 
 fn mean(values: impl Iterator<Item = f64>) -> Option<f64> {
@@ -80,6 +159,7 @@ impl Metrics {
             passengers_delivered: m.served.iter().filter(|t| t.ride_s.is_some()).count() as u64,
             fleet_co2_kg,
             fleet_size: m.fleet_distance_m.len(),
+            mechanics: MechanicsHealth::compute(&m.mechanics, m.fleet_distance_m.len(), m.fleet_co2_g),
         }
     }
 
@@ -106,6 +186,18 @@ impl Metrics {
             ("requests served", self.requests_served.to_string()),
             ("requests rejected", self.requests_rejected.to_string()),
             ("fleet CO2 (kg)", format!("{:.3}", self.fleet_co2_kg)),
+            (
+                "rebalancing moves / km per vehicle",
+                format!(
+                    "{:.1} / {:.2}",
+                    self.mechanics.rebalancing_moves_per_vehicle,
+                    self.mechanics.rebalancing_km_per_vehicle
+                ),
+            ),
+            (
+                "planned/actual pickup (median)",
+                opt(self.mechanics.planned_over_actual_pickup_median, 3),
+            ),
         ];
         let width = rows.iter().map(|(k, _)| k.len()).max().unwrap_or(0);
         let mut out = String::new();
@@ -130,14 +222,20 @@ pub struct StepRecord {
     pub fleet_co2_kg: f64,
     pub reward: f64,
     pub dispatch_ms: f64,
+    /// Distinct edges holding a fleet vehicle.
+    pub distinct_edges: usize,
+    /// Most idle vehicles parked at or heading to one edge.
+    pub max_vehicles_per_edge: usize,
+    /// Rebalancing trips started so far.
+    pub rebalancing_moves: u64,
 }
 
 impl StepRecord {
-    pub const CSV_HEADER: &'static str = "step,time_s,requests_received,requests_served,requests_rejected,open_requests,idle_vehicles,rebalanced,fleet_co2_kg,reward,dispatch_ms";
+    pub const CSV_HEADER: &'static str = "step,time_s,requests_received,requests_served,requests_rejected,open_requests,idle_vehicles,rebalanced,fleet_co2_kg,reward,dispatch_ms,distinct_edges,max_vehicles_per_edge,rebalancing_moves";
 
     pub fn csv_row(&self) -> String {
         format!(
-            "{},{:.0},{},{},{},{},{},{},{:.4},{:.4},{:.1}",
+            "{},{:.0},{},{},{},{},{},{},{:.4},{:.4},{:.1},{},{},{}",
             self.step,
             self.time_s,
             self.requests_received,
@@ -148,7 +246,10 @@ impl StepRecord {
             self.rebalanced,
             self.fleet_co2_kg,
             self.reward,
-            self.dispatch_ms
+            self.dispatch_ms,
+            self.distinct_edges,
+            self.max_vehicles_per_edge,
+            self.rebalancing_moves
         )
     }
 }

@@ -32,6 +32,7 @@ pub mod ids {
     pub const VAR_TIME: u8 = 0x66;
     pub const VAR_DEPARTED_VEHICLES_IDS: u8 = 0x74;
     pub const VAR_ARRIVED_VEHICLES_IDS: u8 = 0x7a;
+    pub const VAR_TELEPORT_STARTING_VEHICLES_IDS: u8 = 0x76;
     pub const CMD_SET_VEHICLE_VARIABLE: u8 = 0xc4;
     pub const CMD_TAXI_DISPATCH: u8 = 0x21;
     pub const CMD_CHANGETARGET: u8 = 0x31;
@@ -743,6 +744,11 @@ impl TraciClient {
     /// Vehicles that arrived in the last step.
     pub fn arrived(&mut self) -> Result<Vec<String>> {
         self.sim_list(ids::VAR_ARRIVED_VEHICLES_IDS)
+    }
+
+    /// Vehicles SUMO started teleporting in the last step (stuck past `--time-to-teleport`).
+    pub fn teleporting(&mut self) -> Result<Vec<String>> {
+        self.sim_list(ids::VAR_TELEPORT_STARTING_VEHICLES_IDS)
     }
 
     /// Subscribes to `variables` of `vehicle`; returns the current values, which SUMO sends

@@ -13,8 +13,10 @@ use star_policy::{PolicyService, Rebalancer};
 use star_roadnet::Regions;
 use star_runtime::{LoopbackServer, ServerSettings, spawn_loopback_server};
 use star_storage::Store;
+use star_sumo_bridge::catalog::{self, CatalogPaths, Split};
 use star_sumo_bridge::closed_loop::{
-    FleetPolicy, LoopConfig, RunReport, ServiceClients, SimulationInputs, Sinks, run_episode,
+    DEFAULT_DISPATCH_INTERVAL_S, FleetPolicy, LoopConfig, RunReport, ServiceClients,
+    SimulationInputs, Sinks, run_episode,
 };
 use star_sumo_bridge::demand::{self, DemandSpec, FleetSpec};
 use star_sumo_bridge::{GridSpec, RideRequest, Scenario, SumoInstall, load_person_requests};
@@ -27,12 +29,29 @@ const EVENT_STREAM_MAX_LEN: usize = 100_000;
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct SimArgs {
+    /// A named scenario (`star scenario list`): its network, demand split and background;
+    /// files are generated on first use into $STAR_CACHE_DIR/scenarios.
+    #[arg(long, conflicts_with_all = ["net", "requests", "grid"])]
+    pub scenario: Option<String>,
+    /// The named scenario's demand split: train or test days (they never overlap).
+    #[arg(long, default_value = "train", value_parser = Split::parse, requires = "scenario")]
+    pub split: Split,
     /// A SUMO network to run on instead of the built-in grid.
     #[arg(long, requires = "requests")]
     pub net: Option<PathBuf>,
     /// Ride requests: a SUMO person file (`<person depart><ride from to lines="taxi"/>`).
     #[arg(long, requires = "net")]
     pub requests: Option<PathBuf>,
+    /// Background traffic: a SUMO route file (e.g. the `.background.rou.xml` of `star
+    /// scenario demand`) instead of the generated --background-per-hour.
+    #[arg(long)]
+    pub background_file: Option<PathBuf>,
+    /// Where regions come from: `demand` (k-means over the pickups of the demand before the
+    /// window, or the train split's), `network` (k-means over edge midpoints), or `auto`
+    /// (demand for request files and named scenarios, network for the built-in grid, whose
+    /// hot spots change with the seed).
+    #[arg(long, default_value = "auto", value_parser = ["auto", "demand", "network"])]
+    pub regions_from: String,
     /// Size of the built-in grid, AVENUESxSTREETS (default 8x24, about 1.9 × 1.8 km).
     #[arg(long, value_parser = parse_grid)]
     pub grid: Option<(usize, usize)>,
@@ -106,6 +125,9 @@ pub struct SimArgs {
     /// Solver budget per decision step, milliseconds.
     #[arg(long, default_value_t = 1_000)]
     pub dispatch_budget_ms: u64,
+    /// Seconds between dispatches (1 s … Δt = 90 s); rebalancing stays at Δt.
+    #[arg(long, default_value_t = DEFAULT_DISPATCH_INTERVAL_S)]
+    pub dispatch_interval: f64,
     /// Plan with free-flow travel times instead of SUMO's live ones.
     #[arg(long)]
     pub free_flow: bool,
@@ -158,6 +180,13 @@ impl SimArgs {
             self.background_per_hour.is_finite() && self.background_per_hour >= 0.0,
             "--background-per-hour: need a non-negative rate"
         );
+        anyhow::ensure!(
+            self.dispatch_interval.is_finite()
+                && (1.0..=d::StarParameters::default().step_s).contains(&self.dispatch_interval),
+            "--dispatch-interval: need 1 to {} seconds, got {}",
+            d::StarParameters::default().step_s,
+            self.dispatch_interval
+        );
         Ok(())
     }
 }
@@ -169,14 +198,35 @@ struct PreparedScenario {
     background: usize,
 }
 
-/// The road network of a run (`--net`, or the grid built into `dir`).
+/// The files of a named scenario for this run (`None` without `--scenario`).
+fn named_scenario(args: &SimArgs) -> anyhow::Result<Option<catalog::ResolvedScenario>> {
+    let Some(name) = &args.scenario else {
+        return Ok(None);
+    };
+    let resolved = catalog::resolve(
+        &CatalogPaths::from_env(),
+        name,
+        args.split,
+        args.seed,
+        args.begin,
+        args.end,
+    )
+    .with_context(|| format!("--scenario {name}"))?;
+    Ok(Some(resolved))
+}
+
+/// The road network of a run (`--net`, a named scenario's, or the grid built into `dir`).
 fn scenario_network(
     args: &SimArgs,
     sumo: Option<&SumoInstall>,
     dir: &Path,
 ) -> anyhow::Result<Scenario> {
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    match &args.net {
+    let named = match &args.scenario {
+        Some(_) => named_scenario(args)?.map(|s| s.net),
+        None => None,
+    };
+    match named.as_ref().or(args.net.as_ref()) {
         Some(net) => Ok(Scenario::from_network_file(net)?),
         None => {
             let sumo = sumo.context("the built-in scenario needs SUMO's netgenerate")?;
@@ -198,9 +248,70 @@ pub fn scenario_regions(
 ) -> anyhow::Result<(Arc<star_roadnet::RoadNetwork>, Regions)> {
     let sumo = SumoInstall::from_env()?;
     let scenario = scenario_network(args, Some(&sumo), &args.out.join("scenario"))?;
-    let net = Arc::new(scenario.network);
-    let regions = Regions::kmeans(&net, args.regions, args.region_seed)?;
-    Ok((net, regions))
+    let named = named_scenario(args)?;
+    let requests = match (&named, &args.requests) {
+        (Some(n), _) => Some(load_person_requests(&n.requests, Some((args.begin, args.end)))?),
+        (None, Some(file)) => Some(load_person_requests(file, Some((args.begin, args.end)))?),
+        (None, None) => None,
+    };
+    let history = known_pickups(args, &scenario.network, named.as_ref(), requests.as_deref())?;
+    let regions = build_regions(args, &scenario.network, &history, named.is_some())?;
+    Ok((Arc::new(scenario.network), regions))
+}
+
+/// Where demand is known to appear before the run, as pickup edges: a named scenario's train
+/// split; else the requests of `--requests` that depart before the window (the history an
+/// operator has), or the window's own when the file has none before it; for the built-in
+/// grid the hour before the window of the same seed's demand.
+fn known_pickups(
+    args: &SimArgs,
+    net: &star_roadnet::RoadNetwork,
+    named: Option<&catalog::ResolvedScenario>,
+    window: Option<&[RideRequest]>,
+) -> anyhow::Result<Vec<star_roadnet::EdgeIdx>> {
+    let edges: Vec<String> = match (named, &args.requests) {
+        (Some(n), _) => n.region_pickups.clone(),
+        (None, Some(file)) => {
+            let before = load_person_requests(file, Some((0.0, args.begin)))?;
+            if before.is_empty() {
+                window.unwrap_or_default().iter().map(|r| r.from_edge.clone()).collect()
+            } else {
+                before.into_iter().map(|r| r.from_edge).collect()
+            }
+        }
+        (None, None) => {
+            let spec = DemandSpec {
+                seed: args.seed,
+                requests_per_hour: args.requests_per_hour,
+                ..DemandSpec::default()
+            };
+            demand::generate_requests(net, &spec, (args.begin - 3600.0).max(0.0), args.begin)
+                .into_iter()
+                .map(|r| r.from_edge)
+                .collect()
+        }
+    };
+    Ok(edges.iter().filter_map(|e| net.edge_idx(e).ok()).collect())
+}
+
+/// The run's regions (`--regions-from`), knowing where demand appears.
+fn build_regions(
+    args: &SimArgs,
+    net: &star_roadnet::RoadNetwork,
+    pickups: &[star_roadnet::EdgeIdx],
+    named: bool,
+) -> anyhow::Result<Regions> {
+    let from_demand = match args.regions_from.as_str() {
+        "demand" => true,
+        "network" => false,
+        _ => named || args.requests.is_some(),
+    };
+    if from_demand {
+        Regions::from_demand(net, pickups, args.regions, args.region_seed)
+            .context("--regions-from demand")
+    } else {
+        Ok(Regions::kmeans(net, args.regions, args.region_seed)?.with_demand(net, pickups))
+    }
 }
 
 /// The learned policies `star sim` can serve (with --features torch).
@@ -209,19 +320,38 @@ pub const LEARNED_POLICIES: [&str; 5] = ["star", "qmix", "dqn", "td3", "deeppool
 fn prepare(args: &SimArgs, sumo: Option<&SumoInstall>) -> anyhow::Result<PreparedScenario> {
     let dir = args.out.join("scenario");
     let scenario = scenario_network(args, sumo, &dir)?;
+    let named = named_scenario(args)?;
+    if let Some(n) = &named {
+        println!(
+            "scenario {} ({} split, day {}): {}",
+            n.name,
+            args.split.name(),
+            n.day,
+            n.requests.display()
+        );
+    }
     let spec = DemandSpec {
         seed: args.seed,
         requests_per_hour: args.requests_per_hour,
         background_per_hour: args.background_per_hour,
         ..DemandSpec::default()
     };
-    let mut requests: Vec<RideRequest> = match &args.requests {
+    let request_file = named.as_ref().map(|n| &n.requests).or(args.requests.as_ref());
+    let mut requests: Vec<RideRequest> = match request_file {
         Some(file) => load_person_requests(file, Some((args.begin, args.end)))?,
         None => demand::generate_requests(&scenario.network, &spec, args.begin, args.end),
     };
     // SUMO reads route files in departure order.
     requests.sort_by(|a, b| a.depart_s.total_cmp(&b.depart_s));
-    let background = demand::generate_background(&scenario.network, &spec, args.begin, args.end);
+    let background_file = args
+        .background_file
+        .clone()
+        .or_else(|| named.as_ref().and_then(|n| n.background.clone()));
+    let background = match &background_file {
+        Some(_) => Vec::new(),
+        None => demand::generate_background(&scenario.network, &spec, args.begin, args.end),
+    };
+    let pickups = known_pickups(args, &scenario.network, named.as_ref(), Some(&requests))?;
     let fleet_file = dir.join("fleet.rou.xml");
     demand::write_fleet_file(
         &fleet_file,
@@ -231,9 +361,15 @@ fn prepare(args: &SimArgs, sumo: Option<&SumoInstall>) -> anyhow::Result<Prepare
             capacity: args.capacity,
             depart_s: args.begin,
             seed: args.seed,
+            start_edges: pickups.clone(),
         },
     )?;
     let mut route_files = vec![fleet_file];
+    let mut background_count = background.len();
+    if let Some(file) = &background_file {
+        background_count = count_background_vehicles(file, args.begin, args.end)?;
+        route_files.push(file.clone());
+    }
     if !background.is_empty() {
         let file = dir.join("background.rou.xml");
         demand::write_background_file(&file, &background)?;
@@ -242,8 +378,8 @@ fn prepare(args: &SimArgs, sumo: Option<&SumoInstall>) -> anyhow::Result<Prepare
     let person_file = dir.join("requests.person.xml");
     demand::write_person_file(&person_file, &requests)?;
     route_files.push(person_file);
+    let regions = Arc::new(build_regions(args, &scenario.network, &pickups, named.is_some())?);
     let net = Arc::new(scenario.network);
-    let regions = Arc::new(Regions::kmeans(&net, args.regions, args.region_seed)?);
     Ok(PreparedScenario {
         inputs: SimulationInputs {
             net,
@@ -251,11 +387,43 @@ fn prepare(args: &SimArgs, sumo: Option<&SumoInstall>) -> anyhow::Result<Prepare
             net_file: scenario.net_file,
             route_files,
             fleet: demand::fleet_ids(args.fleet),
-            scenario_name: scenario.name,
+            scenario_name: named.map_or(scenario.name, |n| n.name),
         },
         requests: requests.len(),
-        background: background.len(),
+        background: background_count,
     })
+}
+
+/// Vehicles and trips of a route file departing in [begin, end) (for the run's summary).
+fn count_background_vehicles(file: &Path, begin: f64, end: f64) -> anyhow::Result<usize> {
+    let text = std::fs::read_to_string(file)
+        .with_context(|| format!("--background-file {}: cannot read", file.display()))?;
+    let mut reader = quick_xml::Reader::from_str(&text);
+    let mut count = 0;
+    loop {
+        match reader.read_event() {
+            Ok(quick_xml::events::Event::Start(e) | quick_xml::events::Event::Empty(e))
+                if matches!(e.name().as_ref(), b"trip" | b"vehicle") =>
+            {
+                let depart = e
+                    .try_get_attribute("depart")
+                    .ok()
+                    .flatten()
+                    .and_then(|a| String::from_utf8_lossy(&a.value).parse::<f64>().ok());
+                if depart.is_some_and(|t| (begin..end).contains(&t)) {
+                    count += 1;
+                }
+            }
+            Ok(quick_xml::events::Event::Eof) => break,
+            Ok(_) => {}
+            Err(e) => anyhow::bail!(
+                "--background-file {}: position {}: {e}",
+                file.display(),
+                reader.error_position()
+            ),
+        }
+    }
+    Ok(count)
 }
 
 /// The dispatcher and policy on loopback gRPC, as separate services would be.
@@ -557,6 +725,7 @@ pub fn simulate(args: SimArgs, learned: Learned) -> anyhow::Result<Option<RunRep
         cfg.params.regions = args.regions as u32;
         cfg.idle_reward_delta_s = args.idle_threshold;
         cfg.dispatch_budget = budget;
+        cfg.dispatch_interval_s = args.dispatch_interval;
         cfg.live_travel_times = !args.free_flow;
         cfg.explain = args.explain;
         let run = run_id(&args, &inputs.scenario_name);

@@ -282,6 +282,13 @@ impl RoadNetwork {
 
     /// The main-component edge nearest to `p`, and the offset along it of the closest point.
     pub fn nearest_edge(&self, p: Point) -> Option<(EdgeIdx, f64)> {
+        self.spatial
+            .nearest(&self.edges, p)
+            .map(|(edge, offset, _)| (edge, offset))
+    }
+
+    /// [`nearest_edge`](Self::nearest_edge) and the distance from `p` to it, metres.
+    pub fn nearest_edge_with_distance(&self, p: Point) -> Option<(EdgeIdx, f64, f64)> {
         self.spatial.nearest(&self.edges, p)
     }
 

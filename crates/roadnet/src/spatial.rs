@@ -35,8 +35,9 @@ impl EdgeIndex {
         }
     }
 
-    /// The nearest edge and the offset (in edge length, metres) of the closest point on it.
-    pub fn nearest(&self, edges: &[Edge], p: Point) -> Option<(EdgeIdx, f64)> {
+    /// The nearest edge, the offset (in edge length, metres) of the closest point on it, and
+    /// the straight-line distance to that point (metres).
+    pub fn nearest(&self, edges: &[Edge], p: Point) -> Option<(EdgeIdx, f64, f64)> {
         let seg = self.tree.nearest_neighbor(&[p.x, p.y])?;
         let (idx, along) = seg.data;
         let line = seg.geom();
@@ -57,8 +58,8 @@ impl EdgeIndex {
         } else {
             0.0
         };
-        debug_assert!(seg.distance_2(&[p.x, p.y]).is_finite());
-        Some((idx, offset.clamp(0.0, edge.length_m)))
+        let distance_m = seg.distance_2(&[p.x, p.y]).sqrt();
+        Some((idx, offset.clamp(0.0, edge.length_m), distance_m))
     }
 }
 

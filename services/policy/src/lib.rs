@@ -4,13 +4,19 @@
 //!
 //! - `none`: stay (target = the vehicle's own region and edge);
 //! - `random`: a uniformly random region, reproducible from the request's seed;
-//! - `ha`: every idle vehicle goes to the least congested region by average volume over the
-//!   request's `recent_volumes` (the last N_h steps); ties go to the nearer region centroid;
+//! - `ha`: vehicles go toward the least congested regions by average volume over the
+//!   request's `recent_volumes` (the last N_h steps) among the regions where requests
+//!   appear; a vehicle already in such a region no more congested than their median stays,
+//!   and each region takes only as many vehicles as its target edges hold;
 //! - learned (feature `torch`): `star`, `qmix`, `dqn` from checkpoints ([`learned`]). They
 //!   read o_v per vehicle — the caller's `observations`, or built here from the raw fleet
 //!   state ([`observation`]) — and ĥ_t: the request's forecast, else `Forecast/Predict` on
 //!   the recent volumes when a forecaster is configured, else the last observed volumes.
-//!   A vehicle whose chosen region is its own stays where it is.
+//!
+//! Every policy may keep a vehicle where it is: choosing its own region is staying (its own
+//! edge is the target). A vehicle sent elsewhere goes to the nearest of the region's target
+//! edges ([`Regions::targets`]) that holds fewer than [`Regions::VEHICLES_PER_TARGET_EDGE`]
+//! vehicles of this call, so a region never draws the whole fleet onto one edge.
 #[cfg(feature = "torch")]
 pub mod learned;
 pub mod observation;
@@ -19,6 +25,7 @@ use rand::{Rng, SeedableRng};
 use star_domain as d;
 use star_proto::{IntoStatus, pb};
 use star_roadnet::{EdgeIdx, RegionId, Regions, RoadNetwork};
+use std::collections::HashMap;
 use std::sync::Arc;
 use tonic::{Request, Response, Status};
 
@@ -182,22 +189,17 @@ impl Rebalancer {
                         "policy 'ha' needs recent_volumes (or a forecast) to rank regions",
                     )
                 })?;
-                here.iter()
-                    .map(|(edge, _)| self.least_congested(&average, *edge))
-                    .collect()
+                self.historical_average_targets(&average, &here)
             }
         };
+        let mut spreader = self.spreader(&here);
         let decisions = query
             .vehicles
             .iter()
             .zip(&here)
             .zip(targets)
             .map(|((v, (edge, own)), target)| {
-                let target_edge = if target == *own && policy == Heuristic::None {
-                    *edge
-                } else {
-                    self.regions.representative_edge(target)
-                };
+                let target_edge = spreader.edge(target, *own, *edge);
                 d::RebalanceDecision {
                     vehicle: v.vehicle.clone(),
                     target_region: target.0,
@@ -313,6 +315,7 @@ impl Rebalancer {
             .decide(name, &features, &forecast, query.explain, query.seed)
             .ok_or_else(|| Status::unavailable(format!("policy '{name}' was unloaded")))?
             .map_err(|e| Status::internal(format!("policy '{name}': {e}")))?;
+        let mut spreader = self.spreader(here);
         let decisions = query
             .vehicles
             .iter()
@@ -320,11 +323,7 @@ impl Rebalancer {
             .enumerate()
             .map(|(i, (v, (edge, own)))| {
                 let target = RegionId(decision.actions[i].min(self.regions.count() as u32 - 1));
-                let target_edge = if target == *own {
-                    *edge
-                } else {
-                    self.regions.representative_edge(target)
-                };
+                let target_edge = spreader.edge(target, *own, *edge);
                 d::RebalanceDecision {
                     vehicle: v.vehicle.clone(),
                     target_region: target.0,
@@ -356,20 +355,102 @@ impl Rebalancer {
         Some(sum.into_iter().map(|s| s / n).collect())
     }
 
-    fn least_congested(&self, average: &[f64], from: EdgeIdx) -> RegionId {
-        let origin = self.net.edge(from).midpoint();
-        let distance = |r: RegionId| {
-            let c = self.regions.centroid(r);
-            (c.x - origin.x).hypot(c.y - origin.y)
-        };
-        self.regions
+    /// HA's region per vehicle. Candidates are the regions where requests appear (all, when
+    /// the regions know no demand). A vehicle in a candidate region no more congested than
+    /// the candidates' median stays; the others go to the least congested candidates, each
+    /// region taking as many vehicles as its target edges hold
+    /// ([`Regions::VEHICLES_PER_TARGET_EDGE`] each) before the next one is used, nearer
+    /// regions first among equals.
+    fn historical_average_targets(&self, average: &[f64], here: &[(EdgeIdx, RegionId)]) -> Vec<RegionId> {
+        let mut candidates: Vec<RegionId> =
+            self.regions.iter().filter(|r| self.regions.has_demand(*r)).collect();
+        if candidates.is_empty() {
+            candidates = self.regions.iter().collect();
+        }
+        let mut by_volume: Vec<f64> = candidates.iter().map(|r| average[r.0 as usize]).collect();
+        by_volume.sort_by(f64::total_cmp);
+        let median = by_volume[by_volume.len() / 2];
+        let mut room: Vec<usize> = self
+            .regions
             .iter()
-            .min_by(|a, b| {
-                average[a.0 as usize]
-                    .total_cmp(&average[b.0 as usize])
-                    .then(distance(*a).total_cmp(&distance(*b)))
+            .map(|r| self.regions.targets(r).len() * Regions::VEHICLES_PER_TARGET_EDGE)
+            .collect();
+        here.iter()
+            .map(|(edge, own)| {
+                if candidates.contains(own) && average[own.0 as usize] <= median {
+                    return *own;
+                }
+                let origin = self.net.edge(*edge).midpoint();
+                let distance = |r: RegionId| {
+                    let c = self.regions.centroid(r);
+                    (c.x - origin.x).hypot(c.y - origin.y)
+                };
+                let best = candidates
+                    .iter()
+                    .copied()
+                    .filter(|r| room[r.0 as usize] > 0)
+                    .min_by(|a, b| {
+                        average[a.0 as usize]
+                            .total_cmp(&average[b.0 as usize])
+                            .then(distance(*a).total_cmp(&distance(*b)))
+                    })
+                    .unwrap_or(*own);
+                if best != *own {
+                    room[best.0 as usize] = room[best.0 as usize].saturating_sub(1);
+                }
+                best
             })
-            .expect("at least one region")
+            .collect()
+    }
+
+    /// Hands out target edges for one call: vehicles already standing on a target count
+    /// towards its cap.
+    fn spreader(&self, here: &[(EdgeIdx, RegionId)]) -> TargetSpreader<'_> {
+        let mut load = HashMap::new();
+        for (edge, _) in here {
+            *load.entry(*edge).or_default() += 1;
+        }
+        TargetSpreader {
+            net: &self.net,
+            regions: &self.regions,
+            load,
+        }
+    }
+}
+
+/// Target edges of one `Rebalance` call, nearest-free-first with
+/// [`Regions::VEHICLES_PER_TARGET_EDGE`] vehicles per edge.
+struct TargetSpreader<'a> {
+    net: &'a RoadNetwork,
+    regions: &'a Regions,
+    load: HashMap<EdgeIdx, usize>,
+}
+
+impl TargetSpreader<'_> {
+    /// The edge a vehicle on `edge` (in region `own`) is sent to for region `target`: its own
+    /// edge when it stays in its region, else the nearest target edge with room (when every
+    /// one is full, the least loaded).
+    fn edge(&mut self, target: RegionId, own: RegionId, edge: EdgeIdx) -> EdgeIdx {
+        if target == own {
+            return edge;
+        }
+        let from = self.net.edge(edge).midpoint();
+        let chosen = self
+            .regions
+            .pick_target(self.net, target, from, &self.load, Regions::VEHICLES_PER_TARGET_EDGE)
+            .unwrap_or_else(|| {
+                *self
+                    .regions
+                    .targets(target)
+                    .iter()
+                    .min_by_key(|e| self.load.get(e).copied().unwrap_or(0))
+                    .expect("every region has a target")
+            });
+        *self.load.entry(chosen).or_default() += 1;
+        if let Some(n) = self.load.get_mut(&edge) {
+            *n = n.saturating_sub(1);
+        }
+        chosen
     }
 }
 
