@@ -286,6 +286,28 @@ struct Taxi {
 }
 
 impl Taxi {
+    /// A fleet vehicle not yet in the simulation, idle from `begin_s`.
+    fn new(id: &str, begin_s: f64) -> Self {
+        Self {
+            id: d::VehicleId(id.to_owned()),
+            subscribed: false,
+            road: String::new(),
+            lane_pos_m: 0.0,
+            speed_mps: 0.0,
+            stop_state: 0,
+            co2_g: 0.0,
+            distance_m: 0.0,
+            stops: Vec::new(),
+            idle_since_s: Some(begin_s),
+            rebalancing_to: None,
+            rebalanced_at_s: None,
+            pickups_this_step: 0,
+            co2_at_last_step_g: 0.0,
+            decided_at_version: None,
+            standstill_s: 0.0,
+        }
+    }
+
     fn update(&mut self, r: &SubscriptionResult) {
         for (variable, value) in &r.values {
             match (*variable, value) {
@@ -422,24 +444,7 @@ impl<'a> Episode<'a> {
         let taxis: Vec<Taxi> = inputs
             .fleet
             .iter()
-            .map(|id| Taxi {
-                id: d::VehicleId(id.clone()),
-                subscribed: false,
-                road: String::new(),
-                lane_pos_m: 0.0,
-                speed_mps: 0.0,
-                stop_state: 0,
-                co2_g: 0.0,
-                distance_m: 0.0,
-                stops: Vec::new(),
-                idle_since_s: Some(cfg.begin_s),
-                rebalancing_to: None,
-                rebalanced_at_s: None,
-                pickups_this_step: 0,
-                co2_at_last_step_g: 0.0,
-                decided_at_version: None,
-                standstill_s: 0.0,
-            })
+            .map(|id| Taxi::new(id, cfg.begin_s))
             .collect();
         let taxi_index = inputs
             .fleet
@@ -721,12 +726,12 @@ impl<'a> Episode<'a> {
     /// include the fleet's moving vehicles (parked ones are off the road); they are taken
     /// out, so moving the fleet never makes its destination look congested.
     fn region_volumes(&self, step: u64, now_s: f64, counts: &[f64]) -> d::RegionVolumes {
-        let mut background = counts.to_vec();
-        for taxi in self.taxis.iter().filter(|t| t.subscribed && !t.is_parked()) {
-            if let Some(&slot) = self.edge_slot.get(&taxi.road) {
-                background[slot] = (background[slot] - 1.0).max(0.0);
-            }
-        }
+        let moving_fleet = self
+            .taxis
+            .iter()
+            .filter(|t| t.subscribed && !t.is_parked())
+            .filter_map(|t| self.edge_slot.get(&t.road).copied());
+        let background = background_counts(counts, moving_fleet);
         let mut volumes = vec![0.0; self.inputs.regions.count()];
         for (e, n) in self.edge_idx.iter().zip(&background) {
             if let Some(r) = self.inputs.regions.of_edge(*e) {
@@ -1087,6 +1092,18 @@ pub async fn run_episode(
         attention: std::mem::take(&mut episode.attention),
         trips: served,
     })
+}
+
+/// SUMO's per-edge vehicle counts without the fleet's own moving vehicles (one entry of
+/// `fleet_slots` per vehicle, naming the edge it is on).
+fn background_counts(counts: &[f64], fleet_slots: impl Iterator<Item = usize>) -> Vec<f64> {
+    let mut background = counts.to_vec();
+    for slot in fleet_slots {
+        if let Some(n) = background.get_mut(slot) {
+            *n = (*n - 1.0).max(0.0);
+        }
+    }
+    background
 }
 
 impl Episode<'_> {
@@ -1651,4 +1668,49 @@ fn send_to(
         Err(e) => return Err(e.into()),
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn idle_taxi(idle_since_s: f64) -> Taxi {
+        let mut t = Taxi::new("taxi0", idle_since_s);
+        t.subscribed = true;
+        t
+    }
+
+    #[test]
+    fn a_vehicle_is_offered_after_n_idle_and_not_again_until_something_changes() {
+        let n = 180.0;
+        let t = idle_taxi(0.0);
+        assert!(!t.due_for_rebalancing(179.0, n, 0), "idle less than N");
+        assert!(t.due_for_rebalancing(180.0, n, 0));
+
+        // Told to stay (or arrived) at 200 s with the open requests at version 7.
+        let mut t = idle_taxi(0.0);
+        t.decided_at_version = Some(7);
+        t.rebalanced_at_s = Some(200.0);
+        assert!(!t.due_for_rebalancing(379.0, n, 8), "N must pass after the decision took effect");
+        assert!(!t.due_for_rebalancing(1_000.0, n, 7), "nothing changed since the decision");
+        assert!(t.due_for_rebalancing(380.0, n, 8), "N passed and the open requests changed");
+
+        let mut t = idle_taxi(0.0);
+        t.rebalancing_to = Some("E1".into());
+        assert!(!t.due_for_rebalancing(1_000.0, n, 1), "on its way");
+        let mut t = idle_taxi(0.0);
+        t.idle_since_s = None;
+        assert!(!t.due_for_rebalancing(1_000.0, n, 1), "serving");
+    }
+
+    #[test]
+    fn the_fleets_own_vehicles_are_not_background_traffic() {
+        let counts = [3.0, 1.0, 0.0, 5.0];
+        // Two taxis on edge 0, one on edge 1, one on edge 2 (SUMO counted none: never negative).
+        assert_eq!(
+            background_counts(&counts, [0, 0, 1, 2].into_iter()),
+            vec![1.0, 0.0, 0.0, 5.0]
+        );
+        assert_eq!(background_counts(&counts, std::iter::empty()), counts.to_vec());
+    }
 }

@@ -270,6 +270,34 @@ mod tests {
     use super::*;
 
     #[test]
+    fn mechanics_figures_are_per_vehicle_shares_and_nearest_rank_quantiles() {
+        let m = MechanicsMeasurements {
+            rebalancing_moves: 6,
+            rebalancing_distance_m: 3_000.0,
+            rebalancing_co2_g: 250.0,
+            distinct_edges_per_step: vec![4, 1, 3, 2, 5],
+            max_vehicles_per_target_edge: 2,
+            teleports: 1,
+            stuck_vehicle_s: 12.0,
+            unserved_nearest_vehicle_m: vec![100.0, 300.0],
+            planned_over_actual_pickup: (1..=10).map(|i| f64::from(i) / 10.0).collect(),
+        };
+        let h = MechanicsHealth::compute(&m, 3, 1_000.0);
+        assert_eq!(h.rebalancing_moves_per_vehicle, 2.0);
+        assert_eq!(h.rebalancing_km_per_vehicle, 1.0);
+        assert_eq!(h.rebalancing_co2_share, 0.25);
+        assert_eq!(h.distinct_edges_occupied, 3.0);
+        assert_eq!(h.unserved_nearest_vehicle_median_m, Some(100.0));
+        assert_eq!(h.planned_over_actual_pickup_median, Some(0.5));
+        assert_eq!(h.planned_over_actual_pickup_p90, Some(0.9));
+        assert_eq!((h.teleports, h.max_vehicles_per_target_edge), (1, 2));
+        assert_eq!(quantile(&[], 0.5), None);
+        assert_eq!(quantile(&[f64::NAN, 2.0], 0.5), Some(2.0));
+        let empty = MechanicsHealth::compute(&MechanicsMeasurements::default(), 0, 0.0);
+        assert_eq!(empty.rebalancing_co2_share, 0.0);
+    }
+
+    #[test]
     fn metrics_follow_the_papers_definitions() {
         let m = Measurements {
             requests_received: 4,
@@ -296,6 +324,7 @@ mod tests {
             ],
             fleet_co2_g: 1500.0,
             fleet_distance_m: vec![10_000.0, 20_000.0],
+            mechanics: MechanicsMeasurements::default(),
         };
         let metrics = Metrics::compute(&m);
         assert_eq!(metrics.co2_per_passenger_kg, Some(0.5));

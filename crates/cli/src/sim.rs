@@ -36,6 +36,10 @@ pub struct SimArgs {
     /// The named scenario's demand split: train or test days (they never overlap).
     #[arg(long, default_value = "train", value_parser = Split::parse, requires = "scenario")]
     pub split: Split,
+    /// The operator's share of the real flow in `lower-manhattan-weekday` (default 0.10;
+    /// the rest drives as background traffic).
+    #[arg(long, requires = "scenario")]
+    pub market_share: Option<f64>,
     /// A SUMO network to run on instead of the built-in grid.
     #[arg(long, requires = "requests")]
     pub net: Option<PathBuf>,
@@ -210,6 +214,7 @@ fn named_scenario(args: &SimArgs) -> anyhow::Result<Option<catalog::ResolvedScen
         args.seed,
         args.begin,
         args.end,
+        args.market_share,
     )
     .with_context(|| format!("--scenario {name}"))?;
     Ok(Some(resolved))

@@ -18,7 +18,7 @@ use ndarray::Array2;
 pub struct RegionId(pub u32);
 
 /// A partition of the main-component edges into K non-empty regions.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Regions {
     /// Region of each edge; `None` for edges outside the main component.
     of_edge: Vec<Option<RegionId>>,

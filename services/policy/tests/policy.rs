@@ -91,9 +91,17 @@ fn none_stays_where_it_is() {
     }
 }
 
+fn own_region(position: &d::Position) -> u32 {
+    let f = fixture();
+    f.regions
+        .of_edge(f.net.edge_idx(position.edge.as_str()).unwrap())
+        .unwrap()
+        .0
+}
+
 #[test]
-fn ha_sends_everyone_to_the_least_congested_region_on_average() {
-    let mut q = query("ha", 6);
+fn ha_moves_vehicles_out_of_congested_regions_to_the_quietest_and_keeps_the_rest() {
+    let mut q = query("ha", 40);
     // Region 2 is busiest now but quietest on average over the window.
     q.recent_volumes = vec![
         volumes(1, [5.0, 6.0, 0.0, 4.0]),
@@ -102,21 +110,104 @@ fn ha_sends_everyone_to_the_least_congested_region_on_average() {
     ];
     let plan = rebalancer().rebalance(&q).unwrap();
     let f = fixture();
-    for decision in &plan.decisions {
-        assert_eq!(
-            decision.target_region, 2,
-            "average volumes are 3.67, 4.33, 3.33, 4"
-        );
-        assert_eq!(
-            decision.target_edge.as_str(),
-            f.net
-                .edge(f.regions.representative_edge(star_roadnet::RegionId(2)))
-                .id
-        );
+    let targets_of_2: Vec<String> = f
+        .regions
+        .targets(star_roadnet::RegionId(2))
+        .iter()
+        .map(|e| f.net.edge(*e).id.clone())
+        .collect();
+    let mut moved = 0;
+    for (v, decision) in q.vehicles.iter().zip(&plan.decisions) {
+        let own = own_region(&v.position);
+        // Averages 3.67, 4.33, 3.33, 4: regions 0, 2, 3 are at or below the median (4).
+        if own == 1 {
+            moved += 1;
+            assert_eq!(decision.target_region, 2, "to the quietest region");
+            assert!(targets_of_2.contains(&decision.target_edge.0), "{decision:?}");
+        } else {
+            assert_eq!(decision.target_region, own, "stays: its region is not congested");
+            assert_eq!(decision.target_edge, v.position.edge, "stays where it is");
+        }
     }
+    assert!(moved > 0, "some of 40 vehicles start in region 1");
     // Without history or forecast HA cannot rank regions.
     let status = rebalancer().rebalance(&query("ha", 1)).unwrap_err();
     assert_eq!(status.code(), tonic::Code::FailedPrecondition);
+}
+
+#[test]
+fn rebalanced_vehicles_are_spread_over_target_edges_with_a_cap() {
+    let f = fixture();
+    // 60 vehicles, all on edges of the most congested region.
+    let congested = star_roadnet::RegionId(1);
+    let members = f.regions.members(congested);
+    let mut q = query("ha", 60);
+    for (i, v) in q.vehicles.iter_mut().enumerate() {
+        let e = f.net.edge(members[i % members.len()]);
+        v.position = d::Position::new(e.id.clone(), e.length_m / 2.0);
+    }
+    q.recent_volumes = vec![volumes(1, [1.0, 9.0, 2.0, 3.0])];
+    let plan = rebalancer().rebalance(&q).unwrap();
+    let mut load: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
+    let mut per_region = [0usize; 4];
+    for decision in plan.decisions.iter().filter(|d| d.target_region != congested.0) {
+        *load.entry(decision.target_edge.as_str()).or_default() += 1;
+        per_region[decision.target_region as usize] += 1;
+    }
+    let cap = Regions::VEHICLES_PER_TARGET_EDGE;
+    assert!(load.values().all(|n| *n <= cap), "no target edge over {cap}: {load:?}");
+    // The quietest region fills first, up to what its targets hold, then the next one.
+    let room = |r: u32| f.regions.targets(star_roadnet::RegionId(r)).len() * cap;
+    assert_eq!(per_region[0], room(0).min(60));
+    assert!(per_region[2] > 0, "the overflow goes to the next quietest region");
+    // Random moves are spread the same way (20 vehicles: no region's targets fill up).
+    let q = query("random", 20);
+    let plan = rebalancer().rebalance(&q).unwrap();
+    let mut occupancy: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
+    let mut moved = 0;
+    for (v, decision) in q.vehicles.iter().zip(&plan.decisions) {
+        moved += usize::from(decision.target_edge != v.position.edge);
+        *occupancy.entry(decision.target_edge.as_str()).or_default() += 1;
+    }
+    assert!(moved > 10);
+    assert!(occupancy.values().all(|n| *n <= cap), "{occupancy:?}");
+}
+
+#[test]
+fn target_edges_are_where_demand_is_and_long_enough_to_stop() {
+    let f = fixture();
+    let net = &f.net;
+    // Pickups: 5 on one edge of region 0, 1 on another.
+    let members = f.regions.members(star_roadnet::RegionId(0));
+    let long: Vec<EdgeIdx> = members
+        .iter()
+        .copied()
+        .filter(|e| net.edge(*e).length_m >= Regions::MIN_TARGET_EDGE_M)
+        .collect();
+    let (busy, quiet) = (long[0], long[1]);
+    let pickups: Vec<EdgeIdx> = std::iter::repeat_n(busy, 5).chain([quiet]).collect();
+    let regions = Regions::kmeans(net, 4, 3).unwrap().with_demand(net, &pickups);
+    let targets = regions.targets(star_roadnet::RegionId(0));
+    assert_eq!(&targets[..2], &[busy, quiet], "busiest pickup edges first");
+    assert_eq!(regions.demand_share(star_roadnet::RegionId(0)), Some(1.0));
+    assert!(!regions.has_demand(star_roadnet::RegionId(1)));
+    for r in regions.iter() {
+        assert!(!regions.targets(r).is_empty() && regions.targets(r).len() <= Regions::TARGETS_PER_REGION);
+        for e in regions.targets(r) {
+            assert_eq!(regions.of_edge(*e), Some(r));
+            assert!(net.edge(*e).length_m >= Regions::MIN_TARGET_EDGE_M);
+        }
+    }
+    // Demand-based regions: k-means over the pickups, so every region has demand.
+    let spread: Vec<EdgeIdx> = (0..net.edges().len() as u32)
+        .map(EdgeIdx)
+        .filter(|e| net.edge(*e).in_main_component)
+        .step_by(3)
+        .collect();
+    let by_demand = Regions::from_demand(net, &spread, 4, 1).unwrap();
+    assert!(by_demand.iter().all(|r| by_demand.has_demand(r)));
+    assert_eq!(by_demand, Regions::from_demand(net, &spread, 4, 1).unwrap(), "deterministic");
+    assert!(Regions::from_demand(net, &spread[..2], 4, 1).is_err(), "fewer pickups than regions");
 }
 
 #[test]
