@@ -12,6 +12,7 @@ pub mod requests;
 pub mod scenario;
 pub mod sumo;
 pub mod traci;
+pub mod trip_records;
 pub mod zones;
 
 pub use requests::{RideRequest, load_person_requests};

@@ -214,3 +214,47 @@ fn clock_weekday_and_count_days_parse_with_clear_errors() {
     assert_eq!(CountDays::parse("20").unwrap().days(3), 20.0);
     assert!(CountDays::parse("-1").is_err());
 }
+
+#[test]
+fn tlc_trip_records_become_requests_in_seconds_since_the_first_day() {
+    use std::io::Write as _;
+    let dir = tempfile::tempdir().unwrap();
+    let net = network(dir.path());
+    let ll = |x: f64, y: f64| net.to_lon_lat(Point { x, y }).unwrap();
+    let (a, b, far) = (ll(100.0, 100.0), ll(900.0, 400.0), ll(5_000.0, 5_000.0));
+    let csv = format!(
+        "VendorID,tpep_pickup_datetime,passenger_count,pickup_longitude,pickup_latitude,dropoff_longitude,dropoff_latitude\n\
+         1,2016-01-05 08:10:00,2,{},{},{},{}\n\
+         1,2016-01-05 07:59:59,1,{},{},{},{}\n\
+         1,2016-01-05 08:20:30,1,{},{},{},{}\n\
+         1,2016-01-06 08:05:00,1,{},{},{},{}\n",
+        a.lon, a.lat, b.lon, b.lat, a.lon, a.lat, b.lon, b.lat, a.lon, a.lat, far.lon, far.lat, b.lon, b.lat, a.lon, a.lat
+    );
+    let gz = dir.path().join("trips.csv.gz");
+    let mut encoder = flate2::write::GzEncoder::new(std::fs::File::create(&gz).unwrap(), flate2::Compression::fast());
+    encoder.write_all(csv.as_bytes()).unwrap();
+    encoder.finish().unwrap();
+    let window = Some((8.0 * 3600.0, 9.0 * 3600.0));
+    let (requests, m) = star_sumo_bridge::trip_records::import_trips(&gz, &net, None, window, 0).unwrap();
+    assert_eq!((m.rows, m.outside_window, m.off_network), (4, 1, 1));
+    assert_eq!(m.day, "2016-01-05");
+    let departs: Vec<f64> = requests.iter().map(|r| r.depart_s).collect();
+    assert_eq!(departs, vec![29_400.0, 86_400.0 + 29_100.0], "seconds since the first day's midnight");
+    let from = net.edge(net.edge_idx(&requests[0].from_edge).unwrap()).midpoint();
+    assert!(from.x < 300.0 && from.y < 300.0, "snapped near the pickup: {from:?}");
+    assert!((m.mean_passengers - 1.5).abs() < 1e-9);
+
+    // Zone ids need zones; bad times name the line.
+    let zoned = dir.path().join("zoned.csv");
+    std::fs::write(&zoned, "lpep_pickup_datetime,PULocationID,DOLocationID\n2019-03-01 08:00:00,1,2\n2019-03-01 08:01:00,1,3\n").unwrap();
+    let e = star_sumo_bridge::trip_records::import_trips(&zoned, &net, None, None, 0).unwrap_err();
+    assert!(e.to_string().contains("--zones"), "{e}");
+    write_geojson(&dir.path().join("zones.geojson"), &zone_rings(&net));
+    let zones = ZoneMap::load(&dir.path().join("zones.geojson"), None, &net).unwrap();
+    let (requests, m) = star_sumo_bridge::trip_records::import_trips(&zoned, &net, Some(&zones), None, 0).unwrap();
+    assert_eq!((requests.len(), m.off_network), (1, 1), "zone 3 is off the network");
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "pickup_datetime,PULocationID,DOLocationID\n2019-03-01 08:00,1,2\n").unwrap();
+    let e = star_sumo_bridge::trip_records::import_trips(&bad, &net, Some(&zones), None, 0).unwrap_err();
+    assert!(e.to_string().contains("bad.csv") && e.to_string().contains("line 2"), "{e}");
+}

@@ -25,6 +25,10 @@ pub struct DispatcherArgs {
     /// Solver budget for calls that do not set time_budget_ms.
     #[arg(long, env = "STAR_DISPATCH_BUDGET_MS", default_value_t = DEFAULT_TIME_BUDGET_MS)]
     pub default_budget_ms: u64,
+    /// Multiplies every expected signal wait the planner adds (the bridge's
+    /// --signal-delay-scale: both must plan with the same times).
+    #[arg(long, default_value_t = 1.0)]
+    pub signal_delay_scale: f64,
     #[command(flatten)]
     pub server: ServerSettings,
 }
@@ -44,14 +48,29 @@ pub struct NetworkRegionArgs {
     /// Seed of the k-means partition; must match the bridge's.
     #[arg(long, default_value_t = 0)]
     pub region_seed: u64,
+    /// Regions from the pickups of this SUMO person file (k-means over demand, as the
+    /// bridge's `--regions-from demand`); default: k-means over the network's edges.
+    #[arg(long)]
+    pub region_pickups: Option<PathBuf>,
 }
 
 impl NetworkRegionArgs {
     pub fn load(&self) -> anyhow::Result<(star_roadnet::RoadNetwork, star_roadnet::Regions)> {
         let scenario = load_scenario(self.net.as_deref(), &self.scenario_dir)?;
-        let regions =
-            star_roadnet::Regions::kmeans(&scenario.network, self.regions, self.region_seed)?;
-        Ok((scenario.network, regions))
+        let net = scenario.network;
+        let regions = match &self.region_pickups {
+            Some(file) => {
+                let pickups: Vec<star_roadnet::EdgeIdx> =
+                    star_sumo_bridge::load_person_requests(file, None)?
+                        .iter()
+                        .filter_map(|r| net.edge_idx(&r.from_edge).ok())
+                        .collect();
+                star_roadnet::Regions::from_demand(&net, &pickups, self.regions, self.region_seed)
+                    .with_context(|| format!("--region-pickups {}", file.display()))?
+            }
+            None => star_roadnet::Regions::kmeans(&net, self.regions, self.region_seed)?,
+        };
+        Ok((net, regions))
     }
 }
 
@@ -75,7 +94,7 @@ pub async fn run(args: DispatcherArgs) -> anyhow::Result<()> {
     let scenario = load_scenario(args.net.as_deref(), &args.scenario_dir)?;
     tracing::info!(network = %scenario.net_file.display(), summary = %scenario.network.summary(), "network loaded");
     let dispatcher = Dispatcher::new(
-        Arc::new(scenario.network),
+        Arc::new(scenario.network.with_signal_delay_scale(args.signal_delay_scale)),
         SolverConfig::default(),
         Duration::from_millis(args.default_budget_ms),
     );

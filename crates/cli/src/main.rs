@@ -36,7 +36,7 @@ struct Cli {
 enum Command {
     /// Run the simulation on a scenario (default: the built-in Manhattan-like grid).
     Sim(sim::SimArgs),
-    /// Build scenario inputs from users' files (`import-osm`).
+    /// Build scenario inputs from users' files (import-osm, demand, import-trips) and list the named scenarios.
     Scenario(scenario::ScenarioArgs),
     /// Load a SUMO network and print what the router, regions and projection see.
     Network(network::NetworkArgs),

@@ -36,7 +36,7 @@ pub struct SimArgs {
     /// The named scenario's demand split: train or test days (they never overlap).
     #[arg(long, default_value = "train", value_parser = Split::parse, requires = "scenario")]
     pub split: Split,
-    /// The operator's share of the real flow in `lower-manhattan-weekday` (default 0.10;
+    /// The operator's share of the real flow in `lower-manhattan-weekday` (default 0.15;
     /// the rest drives as background traffic).
     #[arg(long, requires = "scenario")]
     pub market_share: Option<f64>,
@@ -129,6 +129,11 @@ pub struct SimArgs {
     /// Solver budget per decision step, milliseconds.
     #[arg(long, default_value_t = 1_000)]
     pub dispatch_budget_ms: u64,
+    /// Multiplies every expected signal wait the planner adds to a signalised turn (1: the
+    /// static programs' waits; actuated lights serve waiting vehicles sooner). A running
+    /// dispatcher must be started with the same value.
+    #[arg(long, default_value_t = 1.0)]
+    pub signal_delay_scale: f64,
     /// Seconds between dispatches (1 s … Δt = 90 s); rebalancing stays at Δt.
     #[arg(long, default_value_t = DEFAULT_DISPATCH_INTERVAL_S)]
     pub dispatch_interval: f64,
@@ -185,6 +190,11 @@ impl SimArgs {
             "--background-per-hour: need a non-negative rate"
         );
         anyhow::ensure!(
+            self.signal_delay_scale.is_finite() && self.signal_delay_scale >= 0.0,
+            "--signal-delay-scale: need a non-negative factor, got {}",
+            self.signal_delay_scale
+        );
+        anyhow::ensure!(
             self.dispatch_interval.is_finite()
                 && (1.0..=d::StarParameters::default().step_s).contains(&self.dispatch_interval),
             "--dispatch-interval: need 1 to {} seconds, got {}",
@@ -231,7 +241,18 @@ fn scenario_network(
         Some(_) => named_scenario(args)?.map(|s| s.net),
         None => None,
     };
-    match named.as_ref().or(args.net.as_ref()) {
+    let mut scenario = scenario_files(args, named.as_ref(), sumo, dir)?;
+    scenario.network = scenario.network.with_signal_delay_scale(args.signal_delay_scale);
+    Ok(scenario)
+}
+
+fn scenario_files(
+    args: &SimArgs,
+    named: Option<&PathBuf>,
+    sumo: Option<&SumoInstall>,
+    dir: &Path,
+) -> anyhow::Result<Scenario> {
+    match named.or(args.net.as_ref()) {
         Some(net) => Ok(Scenario::from_network_file(net)?),
         None => {
             let sumo = sumo.context("the built-in scenario needs SUMO's netgenerate")?;

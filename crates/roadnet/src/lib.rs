@@ -137,6 +137,9 @@ pub struct RoadNetwork {
     arcs: Vec<Arc>,
     projection: Option<Projection>,
     spatial: spatial::EdgeIndex,
+    /// Mean expected signal wait over the connections leaving each edge (after scaling).
+    signal_wait_out_s: Vec<f64>,
+    signal_delay_scale: f64,
 }
 
 impl RoadNetwork {
@@ -183,9 +186,10 @@ impl RoadNetwork {
             .enumerate()
             .map(|(i, e)| (e.id.clone(), EdgeIdx(i as u32)))
             .collect();
-        let (first_arc, arcs) = routing::build_arcs(&edges, &connections);
+        let (first_arc, arcs) = routing::build_arcs(&edges, &connections, 1.0);
         routing::mark_main_component(&mut edges, &first_arc, &arcs);
         let spatial = spatial::EdgeIndex::build(&edges);
+        let signal_wait_out_s = routing::mean_signal_wait_out(&edges, &connections, 1.0);
         Ok(Self {
             source,
             routing_class,
@@ -197,7 +201,31 @@ impl RoadNetwork {
             arcs,
             projection,
             spatial,
+            signal_wait_out_s,
+            signal_delay_scale: 1.0,
         })
+    }
+
+    /// The same network with every expected signal wait multiplied by `scale` (≥ 0): the
+    /// calibration of planned to simulated times where the lights are actuated and serve a
+    /// waiting vehicle sooner than their static program says. Connectivity is unchanged.
+    pub fn with_signal_delay_scale(mut self, scale: f64) -> Self {
+        let scale = if scale.is_finite() { scale.max(0.0) } else { 1.0 };
+        let (first_arc, arcs) = routing::build_arcs(&self.edges, &self.connections, scale);
+        self.first_arc = first_arc;
+        self.arcs = arcs;
+        self.signal_wait_out_s = routing::mean_signal_wait_out(&self.edges, &self.connections, scale);
+        self.signal_delay_scale = scale;
+        self
+    }
+
+    pub fn signal_delay_scale(&self) -> f64 {
+        self.signal_delay_scale
+    }
+
+    /// Mean expected signal wait of the connections leaving `edge`, seconds.
+    pub fn signal_wait_out_s(&self, edge: EdgeIdx) -> f64 {
+        self.signal_wait_out_s[edge.index()]
     }
 
     pub fn source(&self) -> &Path {

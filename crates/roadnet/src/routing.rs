@@ -10,7 +10,26 @@ use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 use std::sync::OnceLock;
 
-pub(crate) fn build_arcs(edges: &[Edge], connections: &[Connection]) -> (Vec<u32>, Vec<Arc>) {
+/// Mean of `scale` × the signal wait over the routable connections leaving each edge.
+pub(crate) fn mean_signal_wait_out(edges: &[Edge], connections: &[Connection], scale: f64) -> Vec<f64> {
+    let mut sum = vec![(0.0, 0usize); edges.len()];
+    for c in connections {
+        if edges[c.from.index()].routable && edges[c.to.index()].routable {
+            let s = &mut sum[c.from.index()];
+            s.0 += c.signal_delay_s * scale;
+            s.1 += 1;
+        }
+    }
+    sum.into_iter()
+        .map(|(total, n)| if n == 0 { 0.0 } else { total / n as f64 })
+        .collect()
+}
+
+pub(crate) fn build_arcs(
+    edges: &[Edge],
+    connections: &[Connection],
+    signal_delay_scale: f64,
+) -> (Vec<u32>, Vec<Arc>) {
     let co2 = Hbefa3Co2::default();
     let mut per_edge: Vec<Vec<Arc>> = vec![Vec::new(); edges.len()];
     for c in connections {
@@ -19,7 +38,7 @@ pub(crate) fn build_arcs(edges: &[Edge], connections: &[Connection]) -> (Vec<u32
         }
         let (length, speed) = c.via.unwrap_or((0.0, 1.0));
         let drive = if speed > 0.0 { length / speed } else { 0.0 };
-        let time = drive + c.signal_delay_s;
+        let time = drive + c.signal_delay_s * signal_delay_scale;
         let arcs = &mut per_edge[c.from.index()];
         // Lane-level connections collapse to one arc per edge pair: keep the fastest.
         match arcs.iter_mut().find(|a| a.to == c.to) {
@@ -102,6 +121,12 @@ impl EdgeWeights {
     }
 
     /// Free-flow weights with live travel times for some edges (e.g. SUMO's current ones).
+    ///
+    /// SUMO's current travel time of an edge is its length over the mean speed of the
+    /// vehicles on it, so a queue at the light that ends the edge is already in it; the
+    /// junction arcs add the expected wait at that light too. Where a live time exceeds free
+    /// flow, that expected wait is taken out of it (never below free flow), so a signal is
+    /// not counted twice.
     pub fn with_live_times(net: &RoadNetwork, live: &[(EdgeIdx, f64)]) -> Result<Self, QueryError> {
         let co2 = Hbefa3Co2::default();
         let mut w = Self::free_flow(net);
@@ -116,6 +141,12 @@ impl EdgeWeights {
                     e.id
                 )));
             }
+            let free = e.free_flow_time_s();
+            let time = if time > free {
+                (time - net.signal_wait_out_s(edge)).max(free)
+            } else {
+                time
+            };
             w.time_s[edge.index()] = time as f32;
             w.co2_g[edge.index()] = co2.grams_for(e.length_m, time) as f32;
         }
