@@ -1074,6 +1074,7 @@ pub async fn run_episode(
         fleet_co2_g: episode.taxis.iter().map(|t| t.co2_g).sum(),
         fleet_distance_m: episode.taxis.iter().map(|t| t.distance_m).collect(),
         mechanics: std::mem::take(&mut episode.mechanics),
+        max_wait_s: cfg.params.limits.max_wait_s,
     };
     let _ = traci.close();
     episode.timing.total_s = started.elapsed().as_secs_f64();

@@ -28,6 +28,8 @@ pub struct Measurements {
     /// Odometer of each fleet vehicle at the end, metres.
     pub fleet_distance_m: Vec<f64>,
     pub mechanics: MechanicsMeasurements,
+    /// The wait limit W the run promised, seconds (pickups later than this are late).
+    pub max_wait_s: f64,
 }
 
 /// What shows whether the fleet's mechanics are healthy, as measured during a run.
@@ -126,6 +128,13 @@ pub struct Metrics {
     pub passengers_delivered: u64,
     pub fleet_co2_kg: f64,
     pub fleet_size: usize,
+    /// Requests picked up within W / requests received: the promise kept. A pickup after W
+    /// (the plan was too optimistic about traffic) counts in `service_rate` but not here.
+    #[serde(default)]
+    pub service_rate_within_wait: Option<f64>,
+    /// Pickups later than W.
+    #[serde(default)]
+    pub late_pickups: u64,
     #[serde(flatten, default)]
     pub mechanics: MechanicsHealth,
 }
@@ -159,6 +168,11 @@ impl Metrics {
             passengers_delivered: m.served.iter().filter(|t| t.ride_s.is_some()).count() as u64,
             fleet_co2_kg,
             fleet_size: m.fleet_distance_m.len(),
+            service_rate_within_wait: (m.requests_received > 0).then(|| {
+                m.served.iter().filter(|t| t.wait_s <= m.max_wait_s).count() as f64
+                    / m.requests_received as f64
+            }),
+            late_pickups: m.served.iter().filter(|t| t.wait_s > m.max_wait_s).count() as u64,
             mechanics: MechanicsHealth::compute(&m.mechanics, m.fleet_distance_m.len(), m.fleet_co2_g),
         }
     }
@@ -170,6 +184,7 @@ impl Metrics {
         let rows = [
             ("CO2 per passenger (kg)", opt(self.co2_per_passenger_kg, 3)),
             ("service rate", opt(self.service_rate, 3)),
+            ("service rate within W", opt(self.service_rate_within_wait, 3)),
             (
                 "average travel distance (km)",
                 format!("{:.2}", self.average_travel_distance_km),
@@ -325,8 +340,12 @@ mod tests {
             fleet_co2_g: 1500.0,
             fleet_distance_m: vec![10_000.0, 20_000.0],
             mechanics: MechanicsMeasurements::default(),
+            max_wait_s: 100.0,
         };
         let metrics = Metrics::compute(&m);
+        // The 120 s wait broke the 100 s limit: served, but not within W.
+        assert_eq!(metrics.late_pickups, 1);
+        assert_eq!(metrics.service_rate_within_wait, Some(0.5));
         assert_eq!(metrics.co2_per_passenger_kg, Some(0.5));
         assert_eq!(metrics.service_rate, Some(0.75));
         assert_eq!(metrics.average_travel_distance_km, 15.0);

@@ -39,7 +39,7 @@ enum Command {
     /// Build scenario inputs from users' files (import-osm, demand, import-trips) and list the named scenarios.
     Scenario(scenario::ScenarioArgs),
     /// Load a SUMO network and print what the router, regions and projection see.
-    Network(network::NetworkArgs),
+    Network(network::NetworkCommand),
     /// Serve the Dispatcher gRPC service.
     Dispatcher(dispatcher::DispatcherArgs),
     /// Serve the RebalancingPolicy gRPC service (heuristic policies none, random, ha).
@@ -106,6 +106,9 @@ fn main() {
     };
     // `star sim` shows a progress bar and a table; its in-process services log only problems.
     let quiet = match &cli.command {
+        Command::Network(network::NetworkCommand {
+            action: Some(_), ..
+        }) => true,
         Command::Sim(_)
         | Command::Eval(_)
         | Command::Forecast(ForecastCommand {

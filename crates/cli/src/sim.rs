@@ -130,10 +130,11 @@ pub struct SimArgs {
     #[arg(long, default_value_t = 1_000)]
     pub dispatch_budget_ms: u64,
     /// Multiplies every expected signal wait the planner adds to a signalised turn (1: the
-    /// static programs' waits; actuated lights serve waiting vehicles sooner). A running
-    /// dispatcher must be started with the same value.
-    #[arg(long, default_value_t = 1.0)]
-    pub signal_delay_scale: f64,
+    /// static programs' waits; actuated lights serve waiting vehicles sooner). Default: a
+    /// named scenario's calibration (`star network calibrate --scenario NAME`, else its
+    /// shipped value), 1 otherwise. A running dispatcher must be started with the same value.
+    #[arg(long)]
+    pub signal_delay_scale: Option<f64>,
     /// Seconds between dispatches (1 s … Δt = 90 s); rebalancing stays at Δt.
     #[arg(long, default_value_t = DEFAULT_DISPATCH_INTERVAL_S)]
     pub dispatch_interval: f64,
@@ -189,11 +190,12 @@ impl SimArgs {
             self.background_per_hour.is_finite() && self.background_per_hour >= 0.0,
             "--background-per-hour: need a non-negative rate"
         );
-        anyhow::ensure!(
-            self.signal_delay_scale.is_finite() && self.signal_delay_scale >= 0.0,
-            "--signal-delay-scale: need a non-negative factor, got {}",
-            self.signal_delay_scale
-        );
+        if let Some(scale) = self.signal_delay_scale {
+            anyhow::ensure!(
+                scale.is_finite() && scale >= 0.0,
+                "--signal-delay-scale: need a non-negative factor, got {scale}"
+            );
+        }
         anyhow::ensure!(
             self.dispatch_interval.is_finite()
                 && (1.0..=d::StarParameters::default().step_s).contains(&self.dispatch_interval),
@@ -242,8 +244,19 @@ fn scenario_network(
         None => None,
     };
     let mut scenario = scenario_files(args, named.as_ref(), sumo, dir)?;
-    scenario.network = scenario.network.with_signal_delay_scale(args.signal_delay_scale);
+    scenario.network = scenario.network.with_signal_delay_scale(signal_delay_scale(args)?);
     Ok(scenario)
+}
+
+/// `--signal-delay-scale`, else the named scenario's calibrated one, else 1.
+pub fn signal_delay_scale(args: &SimArgs) -> anyhow::Result<f64> {
+    if let Some(scale) = args.signal_delay_scale {
+        return Ok(scale);
+    }
+    match &args.scenario {
+        Some(name) => Ok(catalog::signal_delay_scale(&CatalogPaths::from_env(), name)?),
+        None => Ok(1.0),
+    }
 }
 
 fn scenario_files(
