@@ -1150,6 +1150,33 @@ impl Episode<'_> {
         Ok(positions)
     }
 
+    /// `edge` if fewer than [`Regions::VEHICLES_PER_TARGET_EDGE`] idle vehicles (other than
+    /// `v`) are parked at or heading to it, else the nearest free target of its region.
+    fn free_target(&self, v: usize, edge: &str) -> Option<String> {
+        let net = &self.inputs.net;
+        let mut load: HashMap<EdgeIdx, usize> = HashMap::new();
+        for (i, t) in self.taxis.iter().enumerate() {
+            if i == v || !t.subscribed || !t.stops.is_empty() {
+                continue;
+            }
+            let at = t.rebalancing_to.as_deref().unwrap_or(t.road.as_str());
+            if let Ok(e) = net.edge_idx(at) {
+                *load.entry(e).or_default() += 1;
+            }
+        }
+        let cap = star_roadnet::Regions::VEHICLES_PER_TARGET_EDGE;
+        let idx = net.edge_idx(edge).ok()?;
+        if load.get(&idx).copied().unwrap_or(0) < cap {
+            return Some(edge.to_owned());
+        }
+        let region = self.inputs.regions.of_edge(idx)?;
+        let from = self.frame.point_of(&d::Position::new(self.taxis[v].road.clone(), 0.0));
+        self.inputs
+            .regions
+            .pick_target(net, region, from, &load, cap)
+            .map(|e| net.edge(e).id.clone())
+    }
+
     /// Distinct edges holding a fleet vehicle, and the most idle vehicles parked at or
     /// heading to one edge.
     fn occupancy(&self) -> (usize, usize) {
@@ -1460,7 +1487,14 @@ async fn decision_step(
                 ep.taxis[v].rebalanced_at_s = Some(now_s);
                 continue;
             }
-            send_to(ep, traci, v, decision.target_edge.as_str())?;
+            // The policy spreads one call's vehicles; vehicles sent earlier count here too,
+            // so no target edge holds more than the cap (else the next free target of the
+            // region, else the vehicle stays).
+            let Some(target) = ep.free_target(v, decision.target_edge.as_str()) else {
+                ep.taxis[v].rebalanced_at_s = Some(now_s);
+                continue;
+            };
+            send_to(ep, traci, v, &target)?;
         }
         ep.emit(
             now_s,

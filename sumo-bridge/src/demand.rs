@@ -284,8 +284,20 @@ pub fn write_fleet_file(
     xml.push_str("        <param key=\"device.taxi.dropOffDuration\" value=\"0\"/>\n");
     xml.push_str("    </vType>\n");
     let mut starts = Vec::with_capacity(spec.size);
+    // At most this many taxis start on one edge (redrawn a bounded number of times), so a
+    // busy pickup edge does not start half the fleet in one queue.
+    const STARTS_PER_EDGE: usize = 2;
+    let mut started: std::collections::HashMap<EdgeIdx, usize> = std::collections::HashMap::new();
     for id in fleet_ids(spec.size) {
-        let edge = &net.edge(edges[rng.random_range(0..edges.len())]).id;
+        let mut choice = edges[rng.random_range(0..edges.len())];
+        for _ in 0..20 {
+            if started.get(&choice).copied().unwrap_or(0) < STARTS_PER_EDGE {
+                break;
+            }
+            choice = edges[rng.random_range(0..edges.len())];
+        }
+        *started.entry(choice).or_default() += 1;
+        let edge = &net.edge(choice).id;
         let _ = writeln!(
             xml,
             "    <vehicle id=\"{id}\" type=\"star-taxi\" depart=\"{:.2}\" line=\"taxi\"><route edges=\"{edge}\"/></vehicle>",

@@ -12,6 +12,7 @@ pub mod requests;
 pub mod scenario;
 pub mod sumo;
 pub mod traci;
+pub mod tripinfo;
 pub mod trip_records;
 pub mod zones;
 

@@ -145,10 +145,14 @@ pub struct SimArgs {
     /// against congestion and distance to the nearest request (attention.csv, attention.svg).
     #[arg(long)]
     pub explain: bool,
-    /// Run bare SUMO on the same scenario (its own greedy taxi dispatch, no TraCI) and report
-    /// its wall time: the baseline of the bridge's overhead.
+    /// Run bare SUMO on the same scenario (its own taxi dispatch, no TraCI): the baseline of
+    /// the bridge's overhead, and of dispatching. Writes metrics.json from SUMO's tripinfo.
     #[arg(long)]
     pub bare: bool,
+    /// SUMO's dispatch algorithm for --bare (no wait limit: it also drives to passengers who
+    /// waited longer than W; the service rate within W counts only the promise kept).
+    #[arg(long, default_value = "greedy", value_parser = ["greedy", "greedyClosest", "greedyShared", "routeExtension"])]
+    pub bare_dispatch: String,
 }
 
 impl SimArgs {
@@ -210,7 +214,7 @@ impl SimArgs {
 /// The scenario files of a run, written into `OUT/scenario`.
 struct PreparedScenario {
     inputs: SimulationInputs,
-    requests: usize,
+    requests: Vec<RideRequest>,
     background: usize,
 }
 
@@ -428,7 +432,7 @@ fn prepare(args: &SimArgs, sumo: Option<&SumoInstall>) -> anyhow::Result<Prepare
             fleet: demand::fleet_ids(args.fleet),
             scenario_name: named.map_or(scenario.name, |n| n.name),
         },
-        requests: requests.len(),
+        requests,
         background: background_count,
     })
 }
@@ -645,7 +649,9 @@ fn write_outputs(out: &Path, report: &RunReport) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn bare_sumo(sumo: &SumoInstall, inputs: &SimulationInputs, args: &SimArgs) -> anyhow::Result<()> {
+fn bare_sumo(sumo: &SumoInstall, prepared: &PreparedScenario, args: &SimArgs) -> anyhow::Result<RunReport> {
+    let inputs = &prepared.inputs;
+    let tripinfo = args.out.join("bare-tripinfo.xml");
     let routes = inputs
         .route_files
         .iter()
@@ -673,7 +679,13 @@ fn bare_sumo(sumo: &SumoInstall, inputs: &SimulationInputs, args: &SimArgs) -> a
             "--seed",
             &(args.seed % i32::MAX as u64).to_string(),
             "--device.taxi.dispatch-algorithm",
-            "greedy",
+            &args.bare_dispatch,
+            "--device.emissions.explicit",
+            &inputs.fleet.join(","),
+            "--tripinfo-output",
+            &tripinfo.display().to_string(),
+            "--tripinfo-output.write-unfinished",
+            "true",
         ])
         .args([
             "--ignore-route-errors",
@@ -699,7 +711,38 @@ fn bare_sumo(sumo: &SumoInstall, inputs: &SimulationInputs, args: &SimArgs) -> a
         args.out.join("bare.json"),
         format!("{{\"wall_s\": {wall:.3}, \"simulated_h\": {hours:.4}}}\n"),
     )?;
-    Ok(())
+    // Direct ride times as the bridge computes them (free flow), for the travel delay.
+    let free_flow = star_roadnet::LazyTravelTimes::new(Arc::clone(&inputs.net), inputs.net.free_flow());
+    let direct: std::collections::HashMap<String, f64> = prepared
+        .requests
+        .iter()
+        .filter_map(|r| {
+            let from = inputs.net.edge_idx(&r.from_edge).ok()?;
+            let to = inputs.net.edge_idx(&r.to_edge).ok()?;
+            let t = inputs.net.travel_time(&free_flow, (from, r.depart_pos_m), (to, 0.0))?;
+            Some((r.id.clone(), t))
+        })
+        .collect();
+    let measurements = star_sumo_bridge::tripinfo::measurements(&tripinfo, &inputs.fleet, &direct, args.max_wait)?;
+    Ok(RunReport {
+        run: format!("bare-{}-s{}", args.bare_dispatch, args.seed),
+        scenario: inputs.scenario_name.clone(),
+        policy: format!("sumo-{}", args.bare_dispatch),
+        seed: args.seed,
+        begin_s: args.begin,
+        end_s: args.end,
+        metrics: star_sumo_bridge::metrics::Metrics::compute(&measurements),
+        timing: star_sumo_bridge::closed_loop::LoopTiming {
+            total_s: wall,
+            sumo_step_s: wall,
+            ..Default::default()
+        },
+        dispatch_failures: 0,
+        rejected_still_in_sumo: 0,
+        steps: Vec::new(),
+        trips: Vec::new(),
+        attention: Vec::new(),
+    })
 }
 
 pub fn run(args: SimArgs) -> anyhow::Result<()> {
@@ -721,10 +764,14 @@ pub fn simulate(args: SimArgs, learned: Learned) -> anyhow::Result<Option<RunRep
     crate::network::print_network(&inputs.net, &inputs.regions)?;
     println!(
         "demand {:.0}-{:.0} s: {} ride requests, {} background vehicles, fleet of {} (policy {})",
-        args.begin, args.end, prepared.requests, prepared.background, args.fleet, args.policy
+        args.begin, args.end, prepared.requests.len(), prepared.background, args.fleet, args.policy
     );
     if args.bare {
-        return bare_sumo(&sumo, inputs, &args).map(|()| None);
+        let report = bare_sumo(&sumo, &prepared, &args)?;
+        write_outputs(&args.out, &report)?;
+        println!("{}", report.metrics.table());
+        println!("metrics: {}", args.out.join("metrics.json").display());
+        return Ok(Some(report));
     }
     let learned = match learned {
         Some(learned) => Some(learned),
