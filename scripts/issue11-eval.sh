@@ -31,5 +31,7 @@ for fleet in 10 100; do for policy in none gr ha; do for seed in 0 1 2; do
         jobs+=("$STAR sim --scenario lower-manhattan-weekday --split test --fleet $fleet --policy $policy --seed $seed --dispatch-interval 90 --out $OUT/interval90/weekday-$policy-f$fleet-s$seed") ;;
   esac
 done; done; done
-printf '%s\n' "${jobs[@]}" | xargs -P 2 -I CMD bash -c 'o=$(echo "CMD" | sed "s/.*--out //"); [ -f "$o/metrics.json" ] || { mkdir -p "$o"; CMD > "$o.log" 2>&1 || echo "FAILED: CMD"; }'
+# REVERSE=1 takes the jobs last first: a second invocation then works towards the first one.
+order=cat; [ "${REVERSE:-0}" = 1 ] && order=tac
+printf '%s\n' "${jobs[@]}" | $order | xargs -P "${JOBS:-2}" -I CMD bash -c 'o=$(echo "CMD" | sed "s/.*--out //"); [ -f "$o/metrics.json" ] || { mkdir -p "$o"; CMD > "$o.log" 2>&1 || echo "FAILED: CMD"; }'
 echo "done: $KIND"

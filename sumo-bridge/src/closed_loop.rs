@@ -1108,6 +1108,12 @@ fn background_counts(counts: &[f64], fleet_slots: impl Iterator<Item = usize>) -
 }
 
 impl Episode<'_> {
+    /// One edge variable of every routable edge, in one round trip.
+    fn edge_values(&self, traci: &mut TraciClient, variable: u8) -> anyhow::Result<Vec<f64>> {
+        let edge_refs: Vec<&str> = self.edge_ids.iter().map(String::as_str).collect();
+        Ok(traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, variable, &edge_refs)?)
+    }
+
     /// SUMO's live edge times (clamped to [free flow, 10× free flow]); empty when the run
     /// plans with free-flow times.
     fn live_travel_times(
@@ -1117,12 +1123,7 @@ impl Episode<'_> {
         if !self.cfg.live_travel_times {
             return Ok(Vec::new());
         }
-        let edge_refs: Vec<&str> = self.edge_ids.iter().map(String::as_str).collect();
-        let times = traci.get_many_f64(
-            ids::CMD_GET_EDGE_VARIABLE,
-            ids::VAR_CURRENT_TRAVELTIME,
-            &edge_refs,
-        )?;
+        let times = self.edge_values(traci, ids::VAR_CURRENT_TRAVELTIME)?;
         Ok(self
             .edge_idx
             .iter()
@@ -1297,12 +1298,7 @@ async fn decision_step(
     let cfg = ep.cfg;
     // 2. Live edge times and vehicle counts, one round trip each.
     let t = Instant::now();
-    let edge_refs: Vec<&str> = ep.edge_ids.iter().map(String::as_str).collect();
-    let counts = traci.get_many_f64(
-        ids::CMD_GET_EDGE_VARIABLE,
-        ids::LAST_STEP_VEHICLE_NUMBER,
-        &edge_refs,
-    )?;
+    let counts = ep.edge_values(traci, ids::LAST_STEP_VEHICLE_NUMBER)?;
     let live = ep.live_travel_times(traci)?;
     let h_t = ep.region_volumes(step, now_s, &counts);
     let positions = ep.fleet_positions(traci)?;
