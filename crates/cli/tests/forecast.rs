@@ -125,16 +125,15 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         std::fs::read(stem.with_extension("safetensors")).unwrap(),
         "the encoder moved"
     );
+    // An episode whose samples all lack a full N_h window of volumes leaves the column empty
+    // (a busy fleet may decide rarely); some episode must have tuned the encoder.
     let curve = std::fs::read_to_string(train_out.join("learning.csv")).unwrap();
     let mae: f64 = curve
         .lines()
-        .nth(1)
-        .unwrap()
-        .split(',')
-        .nth(7)
-        .unwrap()
-        .parse()
-        .unwrap();
+        .skip(1)
+        .filter_map(|line| line.split(',').nth(7)?.parse().ok())
+        .next()
+        .unwrap_or_else(|| panic!("no episode reports the forecast MAE: {curve}"));
     assert!(
         mae > 0.0,
         "the forecast MAE is part of the objective: {curve}"

@@ -1,5 +1,7 @@
 //! `star sim` end to end: real SUMO on a tiny generated grid, the dispatcher and policy on
 //! loopback gRPC, transitions in SQLite and Postgres, events on a real Redis stream.
+mod common;
+
 use star_domain as d;
 use star_storage::Store;
 use std::path::Path;
@@ -443,4 +445,32 @@ fn the_bridge_drives_separately_running_services() {
     let m = &report(&out)["metrics"];
     assert!(m["requests_served"].as_u64().unwrap() > 0, "{m}");
     assert_eq!(report(&out)["dispatch_failures"].as_u64(), Some(0));
+}
+
+/// `star network calibrate` searches the signal-wait scale on the run's own scenario and
+/// keeps the run whose planned/actual pickup ratio is nearest 1.
+#[test]
+fn calibration_fits_the_signal_wait_scale_to_simulated_pickups() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("calib");
+    let stdout = common::run(&[
+        "network", "calibrate", "--grid", "5x8", "--fleet", "4", "--requests-per-hour", "90",
+        "--begin", "28800", "--end", "30600", "--max-runs", "3", "--out", out.to_str().unwrap(),
+    ]);
+    assert!(stdout.contains("signal delay scale"), "{stdout}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("calibration.json")).unwrap()).unwrap();
+    let runs = json["runs"].as_array().unwrap();
+    assert!((1..=3).contains(&runs.len()));
+    let distance = |r: &serde_json::Value| (r["planned_over_actual_pickup_median"].as_f64().unwrap() - 1.0).abs();
+    let best = runs.iter().map(distance).fold(f64::INFINITY, f64::min);
+    let chosen = json["signal_delay_scale"].as_f64().unwrap();
+    let chosen_run = runs.iter().find(|r| r["signal_delay_scale"].as_f64() == Some(chosen)).unwrap();
+    assert_eq!(distance(chosen_run), best, "the run nearest 1 is kept");
+    assert_eq!(runs[0]["signal_delay_scale"].as_f64(), Some(1.0), "the search starts from the static programs");
+    if runs.len() > 1 {
+        assert!(distance(chosen_run) <= distance(&runs[0]), "the search never ends worse than it began");
+    }
+    // Each run is a real simulation with its own outputs.
+    assert!(out.join("scale-1.000/metrics.json").is_file());
 }
