@@ -29,12 +29,18 @@ pub struct CollectArgs {
     pub sim: SimArgs,
 }
 
-/// The simulation settings of day `day`.
+/// The simulation settings of day `day`. A named scenario keeps its window (seconds since
+/// midnight) and lets the day's seed pick the day of its split; other scenarios shift the
+/// window by whole days.
 pub fn day_args(args: &CollectArgs, day: u32) -> SimArgs {
     let mut rng =
         rand::rngs::StdRng::seed_from_u64(args.sim.seed ^ (u64::from(day) << 32) ^ 0x5eed_da75);
     let factor = 1.0 + args.day_variation * rng.random_range(-1.0..=1.0);
-    let shift = SECONDS_PER_DAY * f64::from(day);
+    let shift = if args.sim.scenario.is_some() {
+        0.0
+    } else {
+        SECONDS_PER_DAY * f64::from(day)
+    };
     let mut sim = args.sim.clone();
     sim.begin += shift;
     sim.end += shift;
@@ -120,5 +126,12 @@ mod tests {
             days[1].background_per_hour,
             "and are reproducible"
         );
+        // A named scenario keeps its window: the day's seed picks the day of its split.
+        let named = Cli::parse_from([
+            "collect", "--days", "3", "--scenario", "lower-manhattan-weekday", "--seed", "7",
+        ]);
+        let day2 = day_args(&named.collect, 2);
+        assert_eq!((day2.begin, day2.end), (named.collect.sim.begin, named.collect.sim.end));
+        assert_eq!(day2.seed, 9);
     }
 }
