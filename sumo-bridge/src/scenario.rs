@@ -26,6 +26,16 @@ pub enum ScenarioError {
     Grid(String),
 }
 
+impl ScenarioError {
+    /// An error about `file`.
+    pub fn file(file: &Path, message: impl Into<String>) -> Self {
+        Self::File {
+            file: file.to_owned(),
+            message: message.into(),
+        }
+    }
+}
+
 /// Shape of the default grid.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GridSpec {

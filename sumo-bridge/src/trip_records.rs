@@ -38,15 +38,9 @@ pub struct TripImportManifest {
     pub mean_passengers: f64,
 }
 
-fn file_error(path: &Path, message: impl Into<String>) -> ScenarioError {
-    ScenarioError::File {
-        file: path.to_owned(),
-        message: message.into(),
-    }
-}
 
 fn open(path: &Path) -> Result<Box<dyn Read>, ScenarioError> {
-    let file = std::fs::File::open(path).map_err(|e| file_error(path, format!("cannot read: {e}")))?;
+    let file = std::fs::File::open(path).map_err(|e| ScenarioError::file(path, format!("cannot read: {e}")))?;
     let gz = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("gz"));
     Ok(if gz {
         Box::new(flate2::read::GzDecoder::new(file))
@@ -78,7 +72,7 @@ pub fn import_trips(
         .from_reader(open(path)?);
     let headers = reader
         .headers()
-        .map_err(|e| file_error(path, format!("line 1: {e}")))?
+        .map_err(|e| ScenarioError::file(path, format!("line 1: {e}")))?
         .clone();
     let column = |names: &[&str]| {
         names
@@ -86,7 +80,7 @@ pub fn import_trips(
             .find_map(|n| headers.iter().position(|h| h.eq_ignore_ascii_case(n)))
     };
     let time_col = column(&TIME_COLUMNS).ok_or_else(|| {
-        file_error(path, format!("line 1: no pickup time column ({})", TIME_COLUMNS.join(", ")))
+        ScenarioError::file(path, format!("line 1: no pickup time column ({})", TIME_COLUMNS.join(", ")))
     })?;
     let passengers_col = column(&["passenger_count"]);
     let coordinates = [
@@ -104,20 +98,20 @@ pub fn import_trips(
         ([Some(a), Some(b), Some(c), Some(d)], _) => Ends::Coordinates([a, b, c, d]),
         (_, (Some(pu), Some(dz))) if zones.is_some() => Ends::Zones(pu, dz),
         (_, (Some(_), Some(_))) => {
-            return Err(file_error(
+            return Err(ScenarioError::file(
                 path,
                 "line 1: trips are given by PULocationID/DOLocationID: pass the zones with --zones",
             ));
         }
         _ => {
-            return Err(file_error(
+            return Err(ScenarioError::file(
                 path,
                 "line 1: need pickup_/dropoff_longitude and _latitude, or PULocationID and DOLocationID",
             ));
         }
     };
     if net.projection().is_none() {
-        return Err(file_error(
+        return Err(ScenarioError::file(
             net.source(),
             "the network has no geo-reference (projParameter), so trips cannot be placed on it",
         ));
@@ -140,11 +134,11 @@ pub fn import_trips(
     };
     for (i, record) in reader.records().enumerate() {
         let line = i + 2;
-        let record = record.map_err(|e| file_error(path, format!("line {line}: {e}")))?;
+        let record = record.map_err(|e| ScenarioError::file(path, format!("line {line}: {e}")))?;
         manifest.rows += 1;
         let field = |col: usize| record.get(col).unwrap_or("");
         let time = parse_time(field(time_col)).ok_or_else(|| {
-            file_error(
+            ScenarioError::file(
                 path,
                 format!("line {line}: '{}' is not a date and time (YYYY-MM-DD HH:MM:SS)", field(time_col)),
             )
@@ -162,7 +156,7 @@ pub fn import_trips(
                 .parse::<f64>()
                 .ok()
                 .filter(|v| v.is_finite())
-                .ok_or_else(|| file_error(path, format!("line {line}: {what} '{}' is not a number", field(col))))
+                .ok_or_else(|| ScenarioError::file(path, format!("line {line}: {what} '{}' is not a number", field(col))))
         };
         let placed = match &ends {
             Ends::Coordinates([a, b, c, d]) => {
@@ -174,7 +168,7 @@ pub fn import_trips(
                 let zones = zones.expect("checked above");
                 let zone = |col: usize, what: &str| -> Result<u32, ScenarioError> {
                     field(col).parse::<u32>().map_err(|_| {
-                        file_error(path, format!("line {line}: {what} '{}' is not a zone id", field(col)))
+                        ScenarioError::file(path, format!("line {line}: {what} '{}' is not a zone id", field(col)))
                     })
                 };
                 let (o, d) = (zone(*pu, "PULocationID")?, zone(*dz, "DOLocationID")?);

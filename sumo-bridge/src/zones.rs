@@ -40,12 +40,6 @@ pub struct SnappedPoint {
     pub offset_m: f64,
 }
 
-fn file_error(path: &Path, message: impl Into<String>) -> ScenarioError {
-    ScenarioError::File {
-        file: path.to_owned(),
-        message: message.into(),
-    }
-}
 
 /// A PROJ definition from what a user may write: `EPSG:2263`, a bare code, or a PROJ string.
 pub fn resolve_crs(spec: &str) -> Result<String, String> {
@@ -149,14 +143,14 @@ const NAME_FIELDS: [&str; 2] = ["zone", "zone_name"];
 
 fn read_shapefile(path: &Path) -> Result<(Vec<RawZone>, Option<String>), ScenarioError> {
     let mut reader =
-        shapefile::Reader::from_path(path).map_err(|e| file_error(path, format!("cannot read: {e}")))?;
+        shapefile::Reader::from_path(path).map_err(|e| ScenarioError::file(path, format!("cannot read: {e}")))?;
     let mut zones = Vec::new();
     for (i, item) in reader
         .iter_shapes_and_records_as::<shapefile::Polygon, shapefile::dbase::Record>()
         .enumerate()
     {
         let (shape, record) =
-            item.map_err(|e| file_error(path, format!("record {}: {e}", i + 1)))?;
+            item.map_err(|e| ScenarioError::file(path, format!("record {}: {e}", i + 1)))?;
         let id = ID_FIELDS
             .iter()
             .find_map(|f| match record.get(f) {
@@ -167,7 +161,7 @@ fn read_shapefile(path: &Path) -> Result<(Vec<RawZone>, Option<String>), Scenari
             })
             .filter(|v| v.fract() == 0.0 && *v >= 0.0 && *v <= f64::from(u32::MAX))
             .ok_or_else(|| {
-                file_error(
+                ScenarioError::file(
                     path,
                     format!(
                         "record {}: no integer zone id in fields {}",
@@ -210,9 +204,9 @@ fn multipolygon_from_rings(rings: &[shapefile::PolygonRing<shapefile::Point>]) -
 
 fn read_geojson(path: &Path) -> Result<(Vec<RawZone>, Option<String>), ScenarioError> {
     let text =
-        std::fs::read_to_string(path).map_err(|e| file_error(path, format!("cannot read: {e}")))?;
+        std::fs::read_to_string(path).map_err(|e| ScenarioError::file(path, format!("cannot read: {e}")))?;
     let json: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| file_error(path, format!("not JSON: {e}")))?;
+        serde_json::from_str(&text).map_err(|e| ScenarioError::file(path, format!("not JSON: {e}")))?;
     // The pre-RFC 7946 `crs` member, e.g. {"type":"name","properties":{"name":"EPSG:2263"}}.
     let crs = json
         .pointer("/crs/properties/name")
@@ -224,9 +218,9 @@ fn read_geojson(path: &Path) -> Result<(Vec<RawZone>, Option<String>), ScenarioE
         });
     let collection = geojson::FeatureCollection::try_from(
         text.parse::<geojson::GeoJson>()
-            .map_err(|e| file_error(path, format!("not GeoJSON: {e}")))?,
+            .map_err(|e| ScenarioError::file(path, format!("not GeoJSON: {e}")))?,
     )
-    .map_err(|e| file_error(path, format!("not a FeatureCollection: {e}")))?;
+    .map_err(|e| ScenarioError::file(path, format!("not a FeatureCollection: {e}")))?;
     let mut zones = Vec::new();
     for (i, feature) in collection.features.iter().enumerate() {
         let what = || format!("feature {}", i + 1);
@@ -241,7 +235,7 @@ fn read_geojson(path: &Path) -> Result<(Vec<RawZone>, Option<String>), ScenarioE
             })
             .and_then(|v| u32::try_from(v).ok())
             .ok_or_else(|| {
-                file_error(
+                ScenarioError::file(
                     path,
                     format!("{}: no integer zone id in properties {}", what(), ID_FIELDS.join(", ")),
                 )
@@ -252,14 +246,14 @@ fn read_geojson(path: &Path) -> Result<(Vec<RawZone>, Option<String>), ScenarioE
         let geometry = feature
             .geometry
             .clone()
-            .ok_or_else(|| file_error(path, format!("{}: no geometry", what())))?;
+            .ok_or_else(|| ScenarioError::file(path, format!("{}: no geometry", what())))?;
         let shape = match geo::Geometry::<f64>::try_from(geometry)
-            .map_err(|e| file_error(path, format!("{}: {e}", what())))?
+            .map_err(|e| ScenarioError::file(path, format!("{}: {e}", what())))?
         {
             geo::Geometry::Polygon(p) => MultiPolygon::new(vec![p]),
             geo::Geometry::MultiPolygon(m) => m,
             _ => {
-                return Err(file_error(
+                return Err(ScenarioError::file(
                     path,
                     format!("{}: a zone must be a Polygon or MultiPolygon", what()),
                 ));
@@ -289,31 +283,31 @@ impl ZoneMap {
             Some("shp") => read_shapefile(path)?,
             Some("geojson" | "json") => read_geojson(path)?,
             _ => {
-                return Err(file_error(
+                return Err(ScenarioError::file(
                     path,
                     "zones must be a shapefile (.shp) or GeoJSON (.geojson, .json)",
                 ));
             }
         };
         let definition = match (crs, file_crs) {
-            (Some(spec), _) => resolve_crs(spec).map_err(|e| file_error(path, format!("--zones-crs: {e}")))?,
-            (None, Some(spec)) => resolve_crs(&spec).map_err(|e| file_error(path, format!("its CRS: {e}")))?,
+            (Some(spec), _) => resolve_crs(spec).map_err(|e| ScenarioError::file(path, format!("--zones-crs: {e}")))?,
+            (None, Some(spec)) => resolve_crs(&spec).map_err(|e| ScenarioError::file(path, format!("its CRS: {e}")))?,
             (None, None) if extension.as_deref() == Some("shp") => {
-                return Err(file_error(
+                return Err(ScenarioError::file(
                     path,
                     "no .prj beside the shapefile: give its CRS with --zones-crs",
                 ));
             }
             (None, None) => WGS84.to_owned(),
         };
-        let reproject = Reprojector::new(&definition, net).map_err(|e| file_error(path, e))?;
+        let reproject = Reprojector::new(&definition, net).map_err(|e| ScenarioError::file(path, e))?;
         // One zone may come in several records (the TLC file lists LocationIDs 56 and 103
         // more than once, one part each): their parts make one zone.
         let mut parts: BTreeMap<u32, (Option<String>, Vec<Polygon<f64>>)> = BTreeMap::new();
         for (id, name, shape) in raw {
             let shape = reproject
                 .multipolygon(&shape)
-                .map_err(|e| file_error(path, format!("zone {id}: {e}")))?;
+                .map_err(|e| ScenarioError::file(path, format!("zone {id}: {e}")))?;
             let entry = parts.entry(id).or_insert_with(|| (name, Vec::new()));
             entry.1.extend(shape);
         }
@@ -326,7 +320,7 @@ impl ZoneMap {
             })
             .collect();
         if zones.values().all(|z| z.coverage == 0.0) {
-            return Err(file_error(
+            return Err(ScenarioError::file(
                 path,
                 format!(
                     "no zone overlaps network {} (wrong CRS? read as '{definition}')",

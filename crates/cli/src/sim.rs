@@ -239,15 +239,12 @@ fn named_scenario(args: &SimArgs) -> anyhow::Result<Option<catalog::ResolvedScen
 /// The road network of a run (`--net`, a named scenario's, or the grid built into `dir`).
 fn scenario_network(
     args: &SimArgs,
+    named: Option<&catalog::ResolvedScenario>,
     sumo: Option<&SumoInstall>,
     dir: &Path,
 ) -> anyhow::Result<Scenario> {
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let named = match &args.scenario {
-        Some(_) => named_scenario(args)?.map(|s| s.net),
-        None => None,
-    };
-    let mut scenario = scenario_files(args, named.as_ref(), sumo, dir)?;
+    let mut scenario = scenario_files(args, named.map(|n| &n.net), sumo, dir)?;
     scenario.network = scenario.network.with_signal_delay_scale(signal_delay_scale(args)?);
     Ok(scenario)
 }
@@ -290,8 +287,8 @@ pub fn scenario_regions(
     args: &SimArgs,
 ) -> anyhow::Result<(Arc<star_roadnet::RoadNetwork>, Regions)> {
     let sumo = SumoInstall::from_env()?;
-    let scenario = scenario_network(args, Some(&sumo), &args.out.join("scenario"))?;
     let named = named_scenario(args)?;
+    let scenario = scenario_network(args, named.as_ref(), Some(&sumo), &args.out.join("scenario"))?;
     let requests = match (&named, &args.requests) {
         (Some(n), _) => Some(load_person_requests(&n.requests, Some((args.begin, args.end)))?),
         (None, Some(file)) => Some(load_person_requests(file, Some((args.begin, args.end)))?),
@@ -362,8 +359,8 @@ pub const LEARNED_POLICIES: [&str; 5] = ["star", "qmix", "dqn", "td3", "deeppool
 
 fn prepare(args: &SimArgs, sumo: Option<&SumoInstall>) -> anyhow::Result<PreparedScenario> {
     let dir = args.out.join("scenario");
-    let scenario = scenario_network(args, sumo, &dir)?;
     let named = named_scenario(args)?;
+    let scenario = scenario_network(args, named.as_ref(), sumo, &dir)?;
     if let Some(n) = &named {
         println!(
             "scenario {} ({} split, day {}): {}",
