@@ -666,7 +666,40 @@ impl TryFrom<pb::RebalanceRequest> for d::RebalanceQuery {
                 |_| String::new(),
                 d::RegionVolumes::try_from,
             )?,
+            observation_params: r
+                .observation_params
+                .map(d::ObservationParams::try_from)
+                .transpose()
+                .map_err(|e| e.within("observation_params"))?,
         })
+    }
+}
+
+impl TryFrom<pb::ObservationParams> for d::ObservationParams {
+    type Error = ValidationError;
+    fn try_from(p: pb::ObservationParams) -> Result<Self> {
+        let k = p.nearest_requests as usize;
+        if !(1..=d::ObservationParams::MAX_NEAREST_REQUESTS).contains(&k) {
+            return Err(ValidationError::new(
+                "nearest_requests",
+                format!("must be 1..={}, got {k}", d::ObservationParams::MAX_NEAREST_REQUESTS),
+            ));
+        }
+        Ok(Self {
+            idle_threshold_s: positive(p.idle_threshold_s, "idle_threshold_s")?,
+            max_wait_s: positive(p.max_wait_s, "max_wait_s")?,
+            nearest_requests: k,
+        })
+    }
+}
+
+impl From<d::ObservationParams> for pb::ObservationParams {
+    fn from(p: d::ObservationParams) -> Self {
+        Self {
+            idle_threshold_s: p.idle_threshold_s,
+            max_wait_s: p.max_wait_s,
+            nearest_requests: p.nearest_requests as u32,
+        }
     }
 }
 
@@ -699,6 +732,7 @@ impl From<d::RebalanceQuery> for pb::RebalanceRequest {
             explain: q.explain,
             seed: q.seed,
             recent_volumes: q.recent_volumes.into_iter().map(Into::into).collect(),
+            observation_params: q.observation_params.map(Into::into),
         }
     }
 }

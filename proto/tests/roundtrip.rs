@@ -173,6 +173,11 @@ fn rebalance_messages_roundtrip() {
             time_s: 810.0,
             volumes: vec![2.0; 13],
         }],
+        observation_params: Some(d::ObservationParams {
+            idle_threshold_s: 120.0,
+            max_wait_s: 300.0,
+            nearest_requests: 4,
+        }),
     };
     assert_eq!(roundtrip::<_, pb::RebalanceRequest>(query.clone()), query);
     let plan = d::RebalancePlan {
@@ -409,6 +414,20 @@ fn bad_forecast_and_rebalance_fields_are_named() {
         .unwrap_err()
         .to_string();
     assert!(err.contains("`vehicles[0].idle_time_s` (id 'a')"), "{err}");
+    for (params, field) in [
+        (pb::ObservationParams { idle_threshold_s: 90.0, max_wait_s: 180.0, nearest_requests: 0 }, "nearest_requests"),
+        (pb::ObservationParams { idle_threshold_s: 90.0, max_wait_s: 180.0, nearest_requests: 65 }, "nearest_requests"),
+        (pb::ObservationParams { idle_threshold_s: 90.0, max_wait_s: 0.0, nearest_requests: 3 }, "max_wait_s"),
+        (pb::ObservationParams { idle_threshold_s: f64::NAN, max_wait_s: 180.0, nearest_requests: 3 }, "idle_threshold_s"),
+    ] {
+        let err = d::RebalanceQuery::try_from(pb::RebalanceRequest {
+            observation_params: Some(params),
+            ..rebalance(vec![vehicle("a", 1.0)])
+        })
+        .unwrap_err()
+        .to_string();
+        assert!(err.contains(&format!("`observation_params.{field}`")), "{err}");
+    }
 }
 
 #[test]

@@ -31,7 +31,8 @@ use crate::{SumoInstall, TraciError};
 use anyhow::Context as _;
 use star_domain as d;
 use star_events::EventBus;
-use star_policy::observation::{ObservationFrame, ObservationParams, OpenRequest};
+use star_features::ObservationParams;
+use star_features::observation::{ObservationFrame, OpenRequest};
 use star_proto::pb;
 use star_roadnet::{EdgeIdx, LazyTravelTimes, Regions, RoadNetwork};
 use star_storage::{RunInfo, Store};
@@ -359,7 +360,10 @@ impl Taxi {
 struct Passenger {
     request: d::Request,
     reservation: String,
+    /// SUMO's own estimate of the direct trip at request time (the delay's reference);
+    /// the free-flow time where SUMO found no route.
     direct_s: f64,
+    direct_free_flow_s: f64,
     vehicle: Option<usize>,
     /// Pickup − request time as planned when the request was assigned.
     planned_wait_s: Option<f64>,
@@ -515,6 +519,30 @@ impl<'a> Episode<'a> {
             .then(|| (d::Position::new(edge, offset_m.clamp(0.0, e.length_m)), idx))
     }
 
+    /// SUMO's own route estimate from `from` to `to` under the current traffic
+    /// (`simulation.findRoute`, aggregated travel times), less the free-flow time of the
+    /// parts of the first and last edges before the pickup and after the drop-off (SUMO
+    /// routes whole edges). `None` when SUMO finds no route or refuses the query.
+    fn sumo_direct_time(
+        &self,
+        traci: &mut TraciClient,
+        from: (EdgeIdx, f64),
+        to: (EdgeIdx, f64),
+    ) -> Option<f64> {
+        let net = &self.inputs.net;
+        let (first, last) = (net.edge(from.0), net.edge(to.0));
+        let whole = match traci.find_route_time(&first.id, &last.id, crate::demand::TAXI_VTYPE) {
+            Ok(t) => t?,
+            Err(e) => {
+                tracing::debug!(error = %e, from = %first.id, to = %last.id, "findRoute failed");
+                return None;
+            }
+        };
+        let before_pickup = from.1 / first.speed_mps.max(0.1);
+        let after_dropoff = (last.length_m - to.1).max(0.0) / last.speed_mps.max(0.1);
+        Some((whole - before_pickup - after_dropoff).max(0.0))
+    }
+
     fn reject(
         &mut self,
         traci: &mut TraciClient,
@@ -582,6 +610,12 @@ impl<'a> Episode<'a> {
                     ),
                     _ => None,
                 };
+                let sumo_direct_s = match (&pickup, &dropoff, direct_s) {
+                    (Some((pp, pe)), Some((dp, de)), Some(_)) => {
+                        self.sumo_direct_time(traci, (*pe, pp.offset_m), (*de, dp.offset_m))
+                    }
+                    _ => None,
+                };
                 self.by_reservation.insert(r.id.clone(), person.clone());
                 self.unfinished.insert(person.clone());
                 self.passengers.insert(
@@ -589,7 +623,8 @@ impl<'a> Episode<'a> {
                     Passenger {
                         request: request.clone(),
                         reservation: r.id.clone(),
-                        direct_s: direct_s.unwrap_or(0.0),
+                        direct_s: sumo_direct_s.or(direct_s).unwrap_or(0.0),
+                        direct_free_flow_s: direct_s.unwrap_or(0.0),
                         vehicle: None,
                         planned_wait_s: None,
                         assigned_at_s: None,
@@ -684,6 +719,7 @@ impl<'a> Episode<'a> {
             planned_wait_s: p.planned_wait_s,
             ride_s: Some(now_s - pickup_s),
             direct_s: p.direct_s,
+            direct_free_flow_s: p.direct_free_flow_s,
         };
         self.served.push((person.to_owned(), trip));
         let Some(v) = p.vehicle else { return };
@@ -748,7 +784,7 @@ impl<'a> Episode<'a> {
         }
     }
 
-    /// o_v as the policy service defines it ([`star_policy::observation`]).
+    /// o_v as the policy service defines it ([`star_features::observation`]).
     fn observation(
         &self,
         now_s: f64,
@@ -762,11 +798,7 @@ impl<'a> Episode<'a> {
             .active()
             .filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some())
             .count() as u32;
-        let observation_params = ObservationParams {
-            idle_threshold_s: params.rebalance_idle_threshold_s,
-            max_wait_s: params.limits.max_wait_s,
-            nearest_requests: params.nearest_requests as usize,
-        };
+        let observation_params = ObservationParams::from(params);
         self.frame.observe(
             &observation_params,
             now_s,
@@ -1063,6 +1095,7 @@ pub async fn run_episode(
                     planned_wait_s: p.planned_wait_s,
                     ride_s: None,
                     direct_s: p.direct_s,
+                    direct_free_flow_s: p.direct_free_flow_s,
                 },
             ));
         }
@@ -1412,6 +1445,7 @@ async fn decision_step(
             explain: cfg.explain,
             seed: cfg.seed.wrapping_mul(1_000_003).wrapping_add(step),
             recent_volumes: recent.clone(),
+            observation_params: Some(ObservationParams::from(&cfg.params)),
         };
         let plan = clients
             .policy

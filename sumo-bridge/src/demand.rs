@@ -236,6 +236,9 @@ pub fn can_stop_on(net: &RoadNetwork, edge: EdgeIdx) -> bool {
         && e.lanes.iter().any(|l| l.permissions.allows(net.routing_class()))
 }
 
+/// The vehicle type of the fleet's taxis (also what SUMO is asked to route for).
+pub const TAXI_VTYPE: &str = "star-taxi";
+
 /// Vehicle ids of the fleet, `taxi0 … taxi{n-1}`.
 pub fn fleet_ids(size: usize) -> Vec<String> {
     (0..size).map(|i| format!("taxi{i}")).collect()
@@ -276,7 +279,7 @@ pub fn write_fleet_file(
     let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
     let _ = writeln!(
         xml,
-        "    <vType id=\"star-taxi\" vClass=\"taxi\" personCapacity=\"{}\" emissionClass=\"HBEFA3/PC_G_EU4\" speedFactor=\"1\">",
+        "    <vType id=\"{TAXI_VTYPE}\" vClass=\"taxi\" personCapacity=\"{}\" emissionClass=\"HBEFA3/PC_G_EU4\" speedFactor=\"1\">",
         spec.capacity
     );
     xml.push_str("        <param key=\"has.taxi.device\" value=\"true\"/>\n");
@@ -298,9 +301,11 @@ pub fn write_fleet_file(
         }
         *started.entry(choice).or_default() += 1;
         let edge = &net.edge(choice).id;
+        // Standing at the start: SUMO's default depart speed is the lane's, and a taxi doing
+        // 20 m/s on a 24 m link cannot stop before its end and leaves the simulation.
         let _ = writeln!(
             xml,
-            "    <vehicle id=\"{id}\" type=\"star-taxi\" depart=\"{:.2}\" line=\"taxi\"><route edges=\"{edge}\"/></vehicle>",
+            "    <vehicle id=\"{id}\" type=\"{TAXI_VTYPE}\" depart=\"{:.2}\" departSpeed=\"0\" line=\"taxi\"><route edges=\"{edge}\"/></vehicle>",
             spec.depart_s
         );
         starts.push(edge.clone());

@@ -13,8 +13,12 @@ pub struct ServedTrip {
     pub planned_wait_s: Option<f64>,
     /// Drop-off time − pickup time; `None` while still on board at the end of the run.
     pub ride_s: Option<f64>,
-    /// Free-flow shortest-path time from pickup to drop-off.
+    /// The direct trip's time, the travel delay's reference: SUMO's own route estimate at
+    /// request time under the traffic of that moment (the free-flow time where SUMO gave
+    /// none, and in bare SUMO runs, which have no TraCI to ask).
     pub direct_s: f64,
+    /// The free-flow shortest-path time from pickup to drop-off (the planner's network).
+    pub direct_free_flow_s: f64,
 }
 
 /// Everything the metrics are computed from.
@@ -323,18 +327,21 @@ mod tests {
                     planned_wait_s: None,
                     ride_s: Some(400.0),
                     direct_s: 300.0,
+                    direct_free_flow_s: 300.0,
                 },
                 ServedTrip {
                     wait_s: 120.0,
                     planned_wait_s: None,
                     ride_s: Some(250.0),
                     direct_s: 250.0,
+                    direct_free_flow_s: 250.0,
                 },
                 ServedTrip {
                     wait_s: 30.0,
                     planned_wait_s: None,
                     ride_s: None,
                     direct_s: 100.0,
+                    direct_free_flow_s: 100.0,
                 },
             ],
             fleet_co2_g: 1500.0,

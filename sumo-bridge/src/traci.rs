@@ -50,6 +50,9 @@ pub mod ids {
     pub const VAR_EDGES: u8 = 0x54;
     pub const VAR_ROUTE_INDEX: u8 = 0x69;
     pub const LAST_STEP_VEHICLE_NUMBER: u8 = 0x10;
+    pub const FIND_ROUTE: u8 = 0x86;
+    /// Route with the travel times the rerouting device measures (smoothed, live traffic).
+    pub const ROUTING_MODE_AGGREGATED: i32 = 1;
     pub const INVALID_DOUBLE: f64 = -1_073_741_824.0;
     pub const RTYPE_OK: u8 = 0x00;
     pub const RTYPE_NOTIMPLEMENTED: u8 = 0x01;
@@ -715,6 +718,29 @@ impl TraciClient {
         )?
         .as_f64()
         .ok_or_else(|| TraciError::Protocol("edge travel time is not a number".into()))
+    }
+
+    /// SUMO's own estimate of the fastest trip from the start of `from` to the end of `to`
+    /// for a vehicle of `vtype` leaving now, seconds, with the live (aggregated) travel
+    /// times its rerouting device keeps; `None` when SUMO finds no route.
+    pub fn find_route_time(&mut self, from: &str, to: &str, vtype: &str) -> Result<Option<f64>> {
+        let parameter = Payload::default()
+            .compound(5)
+            .typed_string(from)
+            .typed_string(to)
+            .typed_string(vtype)
+            .typed_double(-1.0)
+            .typed_int(ids::ROUTING_MODE_AGGREGATED);
+        // The answer is a stage: type, vType, line, destStop, edges, travelTime, cost, …
+        match self.get_with(ids::CMD_GET_SIM_VARIABLE, ids::FIND_ROUTE, "", parameter)? {
+            Value::Compound(items) => match (items.get(4), items.get(5)) {
+                (Some(Value::StringList(edges)), Some(Value::Double(t))) => {
+                    Ok((!edges.is_empty() && t.is_finite() && *t >= 0.0).then_some(*t))
+                }
+                _ => Err(TraciError::Protocol(format!("findRoute answered {items:?}"))),
+            },
+            other => Err(TraciError::Protocol(format!("findRoute answered {other:?}"))),
+        }
     }
 
     pub fn vehicle_variable(&mut self, vehicle: &str, variable: u8) -> Result<Value> {

@@ -3,7 +3,8 @@
 //! `tpep_pickup_datetime` or `lpep_pickup_datetime`; ends either as coordinates
 //! (`pickup_longitude`, `pickup_latitude`, `dropoff_longitude`, `dropoff_latitude`: the
 //! 2009–2016 files) or as taxi zones (`PULocationID`, `DOLocationID`: later files, placed
-//! with a [`ZoneMap`]). Each trip becomes one ride request, depart in seconds since
+//! with a [`ZoneMap`]). Parquet files (the TLC's format since 2022) are read the same way.
+//! Each trip becomes one ride request, depart in seconds since
 //! midnight of the first trip's day.
 use crate::requests::RideRequest;
 use crate::scenario::ScenarioError;
@@ -39,13 +40,117 @@ pub struct TripImportManifest {
 }
 
 
-fn open(path: &Path) -> Result<Box<dyn Read>, ScenarioError> {
-    let file = std::fs::File::open(path).map_err(|e| ScenarioError::file(path, format!("cannot read: {e}")))?;
+/// A trip table read row by row, every value as text: CSV (optionally gzip-compressed) or
+/// Parquet (told apart by Parquet's `PAR1` magic bytes, whatever the file is called).
+struct TripTable {
+    headers: Vec<String>,
+    /// (where the row is, for errors: "line N" or "row N"; its values in header order).
+    rows: Box<dyn Iterator<Item = Result<(String, Vec<String>), ScenarioError>>>,
+}
+
+fn open(path: &Path) -> Result<TripTable, ScenarioError> {
+    let cannot_read = |e: std::io::Error| ScenarioError::file(path, format!("cannot read: {e}"));
+    let mut magic = [0u8; 4];
+    let mut file = std::fs::File::open(path).map_err(cannot_read)?;
+    let is_parquet = file.read_exact(&mut magic).is_ok() && &magic == b"PAR1";
+    if is_parquet {
+        return open_parquet(path);
+    }
+    let file = std::fs::File::open(path).map_err(cannot_read)?;
     let gz = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("gz"));
-    Ok(if gz {
+    let reader: Box<dyn Read> = if gz {
         Box::new(flate2::read::GzDecoder::new(file))
     } else {
         Box::new(file)
+    };
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .flexible(true)
+        .from_reader(reader);
+    let headers = reader
+        .headers()
+        .map_err(|e| ScenarioError::file(path, format!("line 1: {e}")))?
+        .iter()
+        .map(str::to_owned)
+        .collect();
+    let owned = path.to_owned();
+    let rows = reader.into_records().enumerate().map(move |(i, record)| {
+        let line = format!("line {}", i + 2);
+        let record = record.map_err(|e| ScenarioError::file(&owned, format!("{line}: {e}")))?;
+        Ok((line, record.iter().map(str::to_owned).collect()))
+    });
+    Ok(TripTable {
+        headers,
+        rows: Box::new(rows),
+    })
+}
+
+/// Parquet rows as text in the CSV's shape: timestamps (milli-, micro- or nanoseconds, as
+/// pandas and the TLC write them) become `YYYY-MM-DD HH:MM:SS`, numbers their decimal form.
+fn open_parquet(path: &Path) -> Result<TripTable, ScenarioError> {
+    use parquet::basic::{LogicalType, TimeUnit};
+    use parquet::file::reader::{FileReader, SerializedFileReader};
+    use parquet::record::Field;
+    let not_parquet = |e: parquet::errors::ParquetError| ScenarioError::file(path, format!("not a readable Parquet file: {e}"));
+    let file = std::fs::File::open(path).map_err(|e| ScenarioError::file(path, format!("cannot read: {e}")))?;
+    let reader = SerializedFileReader::new(file).map_err(not_parquet)?;
+    let schema = reader.metadata().file_metadata().schema_descr_ptr();
+    let headers: Vec<String> = schema.columns().iter().map(|c| c.name().to_owned()).collect();
+    // INT64 nanosecond timestamps carry no converted type, so the row reader hands them
+    // over as plain integers: the schema says which columns they are.
+    let nanos: Vec<bool> = schema
+        .columns()
+        .iter()
+        .map(|c| {
+            matches!(
+                c.logical_type_ref(),
+                Some(LogicalType::Timestamp(t)) if matches!(t.unit, TimeUnit::NANOS)
+            )
+        })
+        .collect();
+    let owned = path.to_owned();
+    let clock = |t: Option<chrono::DateTime<chrono::Utc>>| {
+        t.map_or_else(String::new, |t| t.naive_utc().format("%Y-%m-%d %H:%M:%S").to_string())
+    };
+    let rows = reader.into_iter().enumerate().map(move |(i, row)| {
+        let at = format!("row {}", i + 1);
+        let row = row.map_err(|e| ScenarioError::file(&owned, format!("{at}: {e}")))?;
+        let mut values = Vec::with_capacity(row.len());
+        for (c, (name, field)) in row.get_column_iter().enumerate() {
+            values.push(match field {
+                Field::Null => String::new(),
+                Field::Str(s) => s.clone(),
+                Field::Long(v) if nanos.get(c).copied().unwrap_or(false) => {
+                    clock(Some(chrono::DateTime::from_timestamp_nanos(*v)))
+                }
+                Field::TimestampMillis(v) => clock(chrono::DateTime::from_timestamp_millis(*v)),
+                Field::TimestampMicros(v) => clock(chrono::DateTime::from_timestamp_micros(*v)),
+                Field::Date(days) => clock(chrono::DateTime::from_timestamp(i64::from(*days) * 86_400, 0)),
+                Field::Bool(_)
+                | Field::Byte(_)
+                | Field::Short(_)
+                | Field::Int(_)
+                | Field::Long(_)
+                | Field::UByte(_)
+                | Field::UShort(_)
+                | Field::UInt(_)
+                | Field::ULong(_)
+                | Field::Float(_)
+                | Field::Double(_)
+                | Field::Decimal(_) => field.to_string(),
+                other => {
+                    return Err(ScenarioError::file(
+                        &owned,
+                        format!("{at}: column {name} holds a {other:?}, not a number, text or time"),
+                    ));
+                }
+            });
+        }
+        Ok((at, values))
+    });
+    Ok(TripTable {
+        headers,
+        rows: Box::new(rows),
     })
 }
 
@@ -56,9 +161,18 @@ fn parse_time(text: &str) -> Option<NaiveDateTime> {
         .find_map(|f| NaiveDateTime::parse_from_str(text, f).ok())
 }
 
-/// Reads `path`, places the trips on `net` (coordinates snapped to the nearest taxi lane
-/// within [`ZoneMap::SNAP_RADIUS_M`], or zone ids sampled inside `zones` with `seed`) and
-/// keeps those whose pickup time of day lies in `[begin_s, end_s)` when a window is given.
+/// A TLC zone id; Parquet files written through pandas may hold them as floats (`132.0`).
+fn parse_zone(text: &str) -> Option<u32> {
+    text.parse::<u32>().ok().or_else(|| {
+        let v = text.parse::<f64>().ok()?;
+        (v.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&v)).then_some(v as u32)
+    })
+}
+
+/// Reads `path` (CSV, gzip CSV or Parquet), places the trips on `net` (coordinates snapped to
+/// the nearest taxi lane within [`ZoneMap::SNAP_RADIUS_M`], or zone ids sampled inside
+/// `zones` with `seed`) and keeps those whose pickup time of day lies in `[begin_s, end_s)`
+/// when a window is given.
 pub fn import_trips(
     path: &Path,
     net: &RoadNetwork,
@@ -66,14 +180,7 @@ pub fn import_trips(
     window: Option<(f64, f64)>,
     seed: u64,
 ) -> Result<(Vec<RideRequest>, TripImportManifest), ScenarioError> {
-    let mut reader = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .flexible(true)
-        .from_reader(open(path)?);
-    let headers = reader
-        .headers()
-        .map_err(|e| ScenarioError::file(path, format!("line 1: {e}")))?
-        .clone();
+    let TripTable { headers, rows } = open(path)?;
     let column = |names: &[&str]| {
         names
             .iter()
@@ -132,15 +239,14 @@ pub fn import_trips(
         let (edge, offset, distance) = net.nearest_edge_with_distance(p)?;
         (distance <= ZoneMap::SNAP_RADIUS_M).then_some((edge, offset))
     };
-    for (i, record) in reader.records().enumerate() {
-        let line = i + 2;
-        let record = record.map_err(|e| ScenarioError::file(path, format!("line {line}: {e}")))?;
+    for row in rows {
+        let (line, record) = row?;
         manifest.rows += 1;
-        let field = |col: usize| record.get(col).unwrap_or("");
+        let field = |col: usize| record.get(col).map_or("", String::as_str);
         let time = parse_time(field(time_col)).ok_or_else(|| {
             ScenarioError::file(
                 path,
-                format!("line {line}: '{}' is not a date and time (YYYY-MM-DD HH:MM:SS)", field(time_col)),
+                format!("{line}: '{}' is not a date and time (YYYY-MM-DD HH:MM:SS)", field(time_col)),
             )
         })?;
         let day = *first_day.get_or_insert(time.date());
@@ -156,7 +262,7 @@ pub fn import_trips(
                 .parse::<f64>()
                 .ok()
                 .filter(|v| v.is_finite())
-                .ok_or_else(|| ScenarioError::file(path, format!("line {line}: {what} '{}' is not a number", field(col))))
+                .ok_or_else(|| ScenarioError::file(path, format!("{line}: {what} '{}' is not a number", field(col))))
         };
         let placed = match &ends {
             Ends::Coordinates([a, b, c, d]) => {
@@ -167,8 +273,8 @@ pub fn import_trips(
             Ends::Zones(pu, dz) => {
                 let zones = zones.expect("checked above");
                 let zone = |col: usize, what: &str| -> Result<u32, ScenarioError> {
-                    field(col).parse::<u32>().map_err(|_| {
-                        ScenarioError::file(path, format!("line {line}: {what} '{}' is not a zone id", field(col)))
+                    parse_zone(field(col)).ok_or_else(|| {
+                        ScenarioError::file(path, format!("{line}: {what} '{}' is not a zone id", field(col)))
                     })
                 };
                 let (o, d) = (zone(*pu, "PULocationID")?, zone(*dz, "DOLocationID")?);

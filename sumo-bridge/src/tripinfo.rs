@@ -73,6 +73,7 @@ pub fn measurements(
                             // A ride's duration is from boarding to arrival (its wait is apart).
                             ride_s: arrived.then(|| number(&e, "duration").unwrap_or(0.0)),
                             direct_s: direct_s[id],
+                            direct_free_flow_s: direct_s[id],
                         });
                     }
                     person = None;

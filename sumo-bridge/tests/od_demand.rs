@@ -258,3 +258,75 @@ fn tlc_trip_records_become_requests_in_seconds_since_the_first_day() {
     let e = star_sumo_bridge::trip_records::import_trips(&bad, &net, Some(&zones), None, 0).unwrap_err();
     assert!(e.to_string().contains("bad.csv") && e.to_string().contains("line 2"), "{e}");
 }
+
+/// A TLC-shaped Parquet file (zone ids, snappy-compressed) with its pickup times in `unit`.
+fn write_trips_parquet(path: &Path, unit: &str, rows: &[(i64, f64, i64, i64)]) {
+    use parquet::basic::Compression;
+    use parquet::data_type::{DoubleType, Int64Type};
+    use parquet::file::properties::WriterProperties;
+    use parquet::file::writer::SerializedFileWriter;
+    use std::sync::Arc;
+    let message = format!(
+        "message trips {{ REQUIRED INT64 tpep_pickup_datetime (TIMESTAMP({unit},false)); \
+         REQUIRED DOUBLE passenger_count; REQUIRED INT64 PULocationID; REQUIRED INT64 DOLocationID; }}"
+    );
+    let schema = Arc::new(parquet::schema::parser::parse_message_type(&message).unwrap());
+    let props = Arc::new(WriterProperties::builder().set_compression(Compression::SNAPPY).build());
+    let mut writer = SerializedFileWriter::new(std::fs::File::create(path).unwrap(), schema, props).unwrap();
+    let mut group = writer.next_row_group().unwrap();
+    let mut index = 0;
+    while let Some(mut column) = group.next_column().unwrap() {
+        match index {
+            1 => {
+                let values: Vec<f64> = rows.iter().map(|r| r.1).collect();
+                column.typed::<DoubleType>().write_batch(&values, None, None).unwrap();
+            }
+            _ => {
+                let values: Vec<i64> = rows.iter().map(|r| [r.0, 0, r.2, r.3][index]).collect();
+                column.typed::<Int64Type>().write_batch(&values, None, None).unwrap();
+            }
+        }
+        column.close().unwrap();
+        index += 1;
+    }
+    group.close().unwrap();
+    writer.close().unwrap();
+}
+
+#[test]
+fn tlc_parquet_trip_records_import_like_their_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let net = network(dir.path());
+    write_geojson(&dir.path().join("zones.geojson"), &zone_rings(&net));
+    let zones = ZoneMap::load(&dir.path().join("zones.geojson"), None, &net).unwrap();
+    // 2023-01-03 08:10:00, 07:59:59 (outside the window), 08:20:30 to zone 3 (off the network).
+    let midnight_s = 1_672_704_000_i64;
+    let trips = [
+        (midnight_s + 29_400, 2.0, 1, 2),
+        (midnight_s + 28_799, 1.0, 2, 1),
+        (midnight_s + 30_630, 1.0, 1, 3),
+        (midnight_s + 86_400 + 29_100, 1.0, 2, 1),
+    ];
+    let window = Some((8.0 * 3600.0, 9.0 * 3600.0));
+    for (unit, per_s) in [("MICROS", 1_000_000), ("NANOS", 1_000_000_000), ("MILLIS", 1_000)] {
+        // Named without .parquet: the magic bytes decide.
+        let file = dir.path().join(format!("yellow_tripdata_{unit}.bin"));
+        let rows: Vec<_> = trips.iter().map(|t| (t.0 * per_s, t.1, t.2, t.3)).collect();
+        write_trips_parquet(&file, unit, &rows);
+        let (requests, m) =
+            star_sumo_bridge::trip_records::import_trips(&file, &net, Some(&zones), window, 7).unwrap();
+        assert_eq!((m.rows, m.outside_window, m.off_network), (4, 1, 1), "{unit}");
+        assert_eq!(m.day, "2023-01-03", "{unit}");
+        let departs: Vec<f64> = requests.iter().map(|r| r.depart_s).collect();
+        assert_eq!(departs, vec![29_400.0, 86_400.0 + 29_100.0], "{unit}");
+        assert!((m.mean_passengers - 1.5).abs() < 1e-9, "{unit}");
+        let west = |edge: &str| net.edge(net.edge_idx(edge).unwrap()).midpoint().x < 500.0;
+        assert!(west(&requests[0].from_edge) && !west(&requests[0].to_edge), "zone 1 → zone 2");
+    }
+    // A truncated Parquet file is named in the error, not a panic.
+    let broken = dir.path().join("broken.parquet");
+    let bytes = std::fs::read(dir.path().join("yellow_tripdata_MICROS.bin")).unwrap();
+    std::fs::write(&broken, &bytes[..bytes.len() / 2]).unwrap();
+    let e = star_sumo_bridge::trip_records::import_trips(&broken, &net, Some(&zones), None, 0).unwrap_err();
+    assert!(e.to_string().contains("broken.parquet") && e.to_string().contains("Parquet"), "{e}");
+}

@@ -13,7 +13,8 @@ use std::path::{Path, PathBuf};
 
 #[derive(Debug, clap::Args)]
 pub struct EvalArgs {
-    /// Policies to compare.
+    /// Policies to compare; `sumo-greedy`, `sumo-greedyClosest`, `sumo-greedyShared` and
+    /// `sumo-routeExtension` are SUMO's own dispatchers on the same scenario (bare SUMO).
     #[arg(
         long,
         value_delimiter = ',',
@@ -40,6 +41,15 @@ pub struct EvalArgs {
     /// the evaluation's directory).
     #[command(flatten)]
     pub sim: SimArgs,
+}
+
+/// SUMO's own taxi dispatchers (`star sim --bare --bare-dispatch ALGO`), compared as policy
+/// `sumo-ALGO`: they dispatch and never rebalance.
+pub const SUMO_DISPATCHERS: [&str; 4] = ["greedy", "greedyClosest", "greedyShared", "routeExtension"];
+
+fn sumo_dispatcher(policy: &str) -> Option<&'static str> {
+    let algo = policy.strip_prefix("sumo-")?;
+    SUMO_DISPATCHERS.iter().copied().find(|a| *a == algo)
 }
 
 const METRICS: [(&str, &str); 5] = [
@@ -85,8 +95,11 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
     for p in &args.policies {
         anyhow::ensure!(
             ["none", "ha", "random", "gr"].contains(&p.as_str())
-                || crate::sim::LEARNED_POLICIES.contains(&p.as_str()),
-            "--policies: unknown policy '{p}'"
+                || crate::sim::LEARNED_POLICIES.contains(&p.as_str())
+                || sumo_dispatcher(p).is_some(),
+            "--policies: unknown policy '{p}' (none, ha, random, gr, {}, or sumo-ALGO with ALGO one of {})",
+            crate::sim::LEARNED_POLICIES.join(", "),
+            SUMO_DISPATCHERS.join(", ")
         );
     }
     std::fs::create_dir_all(&args.sim.out)
@@ -100,6 +113,12 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                 sim.fleet = fleet;
                 sim.policy = policy.clone();
                 sim.seed = seed;
+                if let Some(algo) = sumo_dispatcher(policy) {
+                    // Bare SUMO with its own dispatcher on the same scenario, starts and seed.
+                    sim.bare = true;
+                    sim.bare_dispatch = algo.to_owned();
+                    sim.policy = "none".to_owned();
+                }
                 // STAR's runs also record its attention weights (the paper's Fig. 5).
                 sim.explain = policy == "star";
                 sim.out = args
@@ -343,5 +362,13 @@ mod tests {
         assert!((s - std::f64::consts::SQRT_2).abs() < 1e-12);
         assert_eq!(mean_std(&[None]), None);
         assert_eq!(mean_std(&[Some(4.0)]), Some((4.0, 0.0, 1)));
+    }
+
+    #[test]
+    fn sumo_dispatchers_are_policies_by_name() {
+        assert_eq!(sumo_dispatcher("sumo-greedyClosest"), Some("greedyClosest"));
+        assert_eq!(sumo_dispatcher("sumo-greedy"), Some("greedy"));
+        assert_eq!(sumo_dispatcher("sumo-fastest"), None);
+        assert_eq!(sumo_dispatcher("greedy"), None);
     }
 }

@@ -192,7 +192,7 @@ impl Encoder {
             tuner.model.forward(&x)
         };
         let h = forecast.select(1, 0).clamp_min(0.0);
-        // ĥ / (mean ĥ + 1), as star_marl::features::relative_forecast.
+        // ĥ / (mean ĥ + 1), as star_features::agent_input::relative_forecast.
         let relative = &h / (h.mean_dim(1, true, Kind::Float) + 1.0);
         let rows = Tensor::from_slice(&encoded_at);
         (

@@ -585,7 +585,7 @@ fn write_outputs(out: &Path, report: &RunReport) -> anyhow::Result<()> {
     std::fs::write(out.join("metrics.json"), json + "\n")
         .with_context(|| format!("cannot write {}", out.join("metrics.json").display()))?;
     star_sumo_bridge::metrics::write_steps_csv(out, &report.steps)?;
-    let mut trips = String::from("request,wait_s,planned_wait_s,ride_s,direct_s,delay_s\n");
+    let mut trips = String::from("request,wait_s,planned_wait_s,ride_s,direct_s,direct_free_flow_s,delay_s\n");
     for (id, t) in &report.trips {
         let ride = t.ride_s.map_or(String::new(), |r| format!("{r:.1}"));
         let delay = t
@@ -595,8 +595,8 @@ fn write_outputs(out: &Path, report: &RunReport) -> anyhow::Result<()> {
             .planned_wait_s
             .map_or(String::new(), |w| format!("{w:.1}"));
         trips.push_str(&format!(
-            "{id},{:.1},{planned},{ride},{:.1},{delay}\n",
-            t.wait_s, t.direct_s
+            "{id},{:.1},{planned},{ride},{:.1},{:.1},{delay}\n",
+            t.wait_s, t.direct_s, t.direct_free_flow_s
         ));
     }
     std::fs::write(out.join("trips.csv"), trips)?;

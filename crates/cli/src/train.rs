@@ -13,7 +13,7 @@ use star_marl::{
     LearnerSettings, PolicyCheckpoint, PolicyConfig, PolicyKind, PolicyLearner, PolicyMeta,
 };
 use star_policy::learned::LearnedPolicies;
-use star_policy::observation::{ObservationFrame, observation_dim};
+use star_features::observation::{ObservationFrame, observation_dim};
 use star_storage::Store;
 use std::path::PathBuf;
 use std::sync::Arc;

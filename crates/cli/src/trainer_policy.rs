@@ -8,7 +8,7 @@
 use anyhow::Context as _;
 use star_domain as d;
 use star_marl::{PolicyCheckpoint, PolicyConfig, PolicyKind, PolicyLearner, PolicyMeta};
-use star_policy::observation::{ObservationFrame, observation_dim};
+use star_features::observation::{ObservationFrame, observation_dim};
 use star_storage::Store;
 use std::collections::HashMap;
 use std::path::PathBuf;

@@ -39,7 +39,9 @@ fn report(out: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap()
 }
 
-/// (request, wait, planned wait, ride, direct, delay) rows of trips.csv.
+/// (request, wait, planned wait, ride, direct, detour) rows of trips.csv, the detour being
+/// ride − the free-flow direct time the dispatcher's limit T is planned against (trips.csv's
+/// own delay column is against SUMO's direct-trip estimate).
 fn trips(out: &Path) -> Vec<(String, f64, Option<f64>, Option<f64>, f64, Option<f64>)> {
     let text = std::fs::read_to_string(out.join("trips.csv")).unwrap();
     let number = |s: &str| (!s.is_empty()).then(|| s.parse::<f64>().unwrap());
@@ -53,7 +55,7 @@ fn trips(out: &Path) -> Vec<(String, f64, Option<f64>, Option<f64>, f64, Option<
                 number(f[2]),
                 number(f[3]),
                 f[4].parse().unwrap(),
-                number(f[5]),
+                number(f[3]).map(|ride| ride - f[5].parse::<f64>().unwrap()),
             )
         })
         .collect()

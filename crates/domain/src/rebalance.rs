@@ -10,6 +10,40 @@ pub struct IdleVehicle {
     pub onboard_count: u32,
 }
 
+/// What shapes an observation o_v (its normalisation and length): N, W and k. They travel
+/// with each Rebalance call, so a service that builds observations normalises them as the
+/// run that logs them does.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ObservationParams {
+    /// N: the idle time after which a vehicle is rebalanced, seconds.
+    pub idle_threshold_s: f64,
+    /// W: the maximum wait, seconds.
+    pub max_wait_s: f64,
+    /// k: request slots.
+    pub nearest_requests: usize,
+}
+
+impl ObservationParams {
+    /// The most request slots an observation may have (bounds the work per call).
+    pub const MAX_NEAREST_REQUESTS: usize = 64;
+}
+
+impl From<&crate::StarParameters> for ObservationParams {
+    fn from(params: &crate::StarParameters) -> Self {
+        Self {
+            idle_threshold_s: params.rebalance_idle_threshold_s,
+            max_wait_s: params.limits.max_wait_s,
+            nearest_requests: params.nearest_requests as usize,
+        }
+    }
+}
+
+impl Default for ObservationParams {
+    fn default() -> Self {
+        Self::from(&crate::StarParameters::default())
+    }
+}
+
 /// A local observation o_v built by the caller.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Observation {
@@ -31,6 +65,8 @@ pub struct RebalanceQuery {
     pub seed: u64,
     /// Observed volumes of the last N_h steps, oldest first.
     pub recent_volumes: Vec<RegionVolumes>,
+    /// N, W and k of the caller's run; `None`: the service's own.
+    pub observation_params: Option<ObservationParams>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -2,8 +2,8 @@
 //! combine their values during centralised training, and the baselines trained the same way.
 //!
 //! - [`kind`]: the learned policies by name (star, qmix, dqn, deeppool, td3);
-//! - [`features`]: an agent's input (its observation o_v and the forecast ĥ_t) and the global
-//!   state s_t the mixers condition on;
+//! - an agent's input (its observation o_v and the forecast ĥ_t) and the global state s_t the
+//!   mixers condition on come from [`star_features::agent_input`];
 //! - [`nets`]: the agent network Q_v(o_v, ·) over the K regions (parameters shared across
 //!   vehicles, so one model serves any fleet size), the STAR attention mixer, the QMIX
 //!   hypernetwork mixer, and the uniform "no mixer" ablation (DQN);
@@ -14,7 +14,6 @@
 //! - [`trainer`]: one learner interface over all kinds;
 //! - [`checkpoint`]: versioned safetensors + JSON checkpoints.
 pub mod checkpoint;
-pub mod features;
 pub mod kind;
 pub mod learner;
 pub mod nets;

@@ -6,7 +6,7 @@
 //! and its own position. Trained off-policy from uniformly random joint actions, the greedy
 //! decentralised policy must be the optimum in every configuration.
 use rand::{Rng as _, SeedableRng as _};
-use star_marl::features::{agent_input, global_state, relative_forecast};
+use star_features::agent_input::{agent_input, global_state, relative_forecast};
 use star_marl::learner::act;
 use star_marl::{Learner, LearnerSettings, MixerKind, PolicyConfig, Sample};
 use tch::Tensor;

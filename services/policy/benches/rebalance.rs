@@ -7,7 +7,7 @@
 use star_domain as d;
 use star_marl::{MixerKind, PolicyConfig, PolicyMeta, PolicyNets};
 use star_policy::learned::LearnedPolicies;
-use star_policy::observation::observation_dim;
+use star_features::observation::observation_dim;
 use star_policy::{PolicyService, Rebalancer, SERVICE_NAME};
 use star_proto::pb;
 use star_roadnet::{EdgeIdx, Regions};
@@ -107,6 +107,7 @@ fn main() {
         explain: false,
         seed: 1,
         recent_volumes: vec![],
+        observation_params: None,
     };
     // In process, without gRPC: where a learned decision's time goes.
     let in_process =

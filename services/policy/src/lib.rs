@@ -10,7 +10,7 @@
 //!   and each region takes only as many vehicles as its target edges hold;
 //! - learned (feature `torch`): `star`, `qmix`, `dqn` from checkpoints ([`learned`]). They
 //!   read o_v per vehicle — the caller's `observations`, or built here from the raw fleet
-//!   state ([`observation`]) — and ĥ_t: the request's forecast, else `Forecast/Predict` on
+//!   state ([`star_features::observation`]) — and ĥ_t: the request's forecast, else `Forecast/Predict` on
 //!   the recent volumes when a forecaster is configured, else the last observed volumes.
 //!
 //! Every policy may keep a vehicle where it is: choosing its own region is staying (its own
@@ -19,7 +19,6 @@
 //! vehicles of this call, so a region never draws the whole fleet onto one edge.
 #[cfg(feature = "torch")]
 pub mod learned;
-pub mod observation;
 
 use rand::{Rng, SeedableRng};
 use star_domain as d;
@@ -65,20 +64,20 @@ impl Heuristic {
 pub struct Rebalancer {
     net: Arc<RoadNetwork>,
     regions: Arc<Regions>,
-    frame: observation::ObservationFrame,
-    observation_params: observation::ObservationParams,
+    frame: star_features::observation::ObservationFrame,
+    observation_params: star_features::ObservationParams,
     #[cfg(feature = "torch")]
     learned: Option<Arc<learned::LearnedPolicies>>,
 }
 
 impl Rebalancer {
     pub fn new(net: Arc<RoadNetwork>, regions: Arc<Regions>) -> Self {
-        let frame = observation::ObservationFrame::new(Arc::clone(&net));
+        let frame = star_features::observation::ObservationFrame::new(Arc::clone(&net));
         Self {
             net,
             regions,
             frame,
-            observation_params: observation::ObservationParams::default(),
+            observation_params: star_features::ObservationParams::default(),
             #[cfg(feature = "torch")]
             learned: None,
         }
@@ -91,8 +90,9 @@ impl Rebalancer {
         self
     }
 
-    /// The normalisation of observations built here (N, W, k); must match the bridge's.
-    pub fn with_observation_params(mut self, params: observation::ObservationParams) -> Self {
+    /// The normalisation of observations built here (N, W, k) for calls that do not send
+    /// their own `observation_params`.
+    pub fn with_observation_params(mut self, params: star_features::ObservationParams) -> Self {
         self.observation_params = params;
         self
     }
@@ -216,9 +216,11 @@ impl Rebalancer {
         })
     }
 
-    /// o_v per vehicle: the caller's (checked against the vehicles), or built here.
+    /// o_v per vehicle: the caller's (checked against the vehicles), or built here, shaped
+    /// by the call's N, W and k when it sends them (else this service's).
     pub fn observations(&self, query: &d::RebalanceQuery) -> Result<Vec<d::Observation>, Status> {
-        let dim = observation::observation_dim(self.observation_params.nearest_requests);
+        let params = query.observation_params.unwrap_or(self.observation_params);
+        let dim = star_features::observation::observation_dim(params.nearest_requests);
         if query.observations.is_empty() {
             let open = self
                 .frame
@@ -228,7 +230,7 @@ impl Rebalancer {
                 .iter()
                 .map(|v| {
                     self.frame.observe(
-                        &self.observation_params,
+                        &params,
                         query.now_s,
                         &v.vehicle,
                         &v.position,

@@ -5,7 +5,7 @@ use star_domain as d;
 use star_marl::td3::Td3Actor;
 use star_marl::{PolicyConfig, PolicyKind, PolicyMeta, PolicyNets};
 use star_policy::learned::LearnedPolicies;
-use star_policy::observation::{ObservationFrame, observation_dim};
+use star_features::observation::{ObservationFrame, observation_dim};
 use star_policy::{PolicyService, Rebalancer, SERVICE_NAME};
 use star_proto::pb;
 use star_roadnet::{EdgeIdx, Regions, RoadNetwork};
@@ -102,6 +102,7 @@ fn query(f: &Fixture, policy: &str, vehicles: usize) -> d::RebalanceQuery {
         explain: true,
         seed: 1,
         recent_volumes: vec![],
+        observation_params: None,
     }
 }
 
@@ -222,9 +223,9 @@ fn td3_and_deeppool_are_served_beside_star() {
         panic!("td3 checkpoint")
     };
     let observations = r.observations(&q).unwrap();
-    let relative = star_marl::features::relative_forecast(&q.forecast.as_ref().unwrap().volumes);
+    let relative = star_features::agent_input::relative_forecast(&q.forecast.as_ref().unwrap().volumes);
     for (decision, o) in plan.decisions.iter().zip(&observations) {
-        let input = star_marl::features::agent_input(&o.features, &relative);
+        let input = star_features::agent_input::agent_input(&o.features, &relative);
         let point: Vec<f32> =
             Vec::try_from(actor.points(&tch::Tensor::from_slice(&input))).unwrap();
         let distance = |c: &[f32; 2]| (c[0] - point[0]).powi(2) + (c[1] - point[1]).powi(2);

@@ -65,6 +65,7 @@ fn query(policy: &str, vehicles: usize) -> d::RebalanceQuery {
         explain: false,
         seed: 1,
         recent_volumes: vec![],
+        observation_params: None,
     }
 }
 
@@ -260,6 +261,44 @@ fn bad_input_names_the_field() {
         status.message().contains("`recent_volumes[0].volumes`")
             && status.message().contains("3 values for 4 regions")
     );
+}
+
+/// Observations built by the service are normalised by the call's W, N and k, so a run with
+/// `--max-wait 300` and the service agree (they used the service's defaults before).
+#[test]
+fn observations_follow_the_calls_parameters() {
+    let net = &fixture().net;
+    let e = net.edge(EdgeIdx(3));
+    let mut q = query("none", 1);
+    q.open_requests = vec![d::Request {
+        id: d::RequestId("r".into()),
+        request_time_s: 840.0,
+        pickup: d::Position::new(e.id.clone(), 1.0),
+        dropoff: d::Position::new(net.edge(EdgeIdx(5)).id.clone(), 1.0),
+        passengers: 1,
+    }];
+    let defaults = rebalancer().observations(&q).unwrap();
+    let dim = |k: usize| star_features::observation::observation_dim(k);
+    assert_eq!(defaults[0].features.len(), dim(3));
+    // τ_v / N and the request's age / W: 240 / 180 and 60 / 180 by default.
+    let vehicle = star_features::observation::VEHICLE_FEATURES;
+    assert!((defaults[0].features[2] - 240.0 / 180.0).abs() < 1e-6);
+    assert!((defaults[0].features[vehicle] - 60.0 / 180.0).abs() < 1e-6);
+    q.observation_params = Some(d::ObservationParams {
+        idle_threshold_s: 120.0,
+        max_wait_s: 300.0,
+        nearest_requests: 5,
+    });
+    let given = rebalancer().observations(&q).unwrap();
+    assert_eq!(given[0].features.len(), dim(5));
+    assert!((given[0].features[2] - 240.0 / 120.0).abs() < 1e-6);
+    assert!((given[0].features[vehicle] - 60.0 / 300.0).abs() < 1e-6);
+    // Observations the caller built are checked against the call's k, not the service's.
+    q.observations = given;
+    assert_eq!(rebalancer().observations(&q).unwrap(), q.observations);
+    q.observation_params = None;
+    let status = rebalancer().observations(&q).unwrap_err();
+    assert!(status.message().contains(&format!("need {} finite values", dim(3))), "{}", status.message());
 }
 
 #[tokio::test]

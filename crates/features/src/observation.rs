@@ -1,9 +1,10 @@
 //! The local observation o_v, built the same way by the bridge (for the transitions it logs)
-//! and by this service (when an operator sends raw fleet state): the vehicle's location
+//! and by the policy service (when an operator sends raw fleet state): the vehicle's location
 //! normalised to the network's bounding box, τ_v / N, its on-board count, then for each of
 //! the k nearest open requests (straight-line distance to the pickup) its age / W and its
 //! normalised pickup and drop-off, zero-padded.
 use star_domain as d;
+use star_domain::ObservationParams;
 use star_roadnet::{Point, RoadNetwork};
 use std::sync::Arc;
 
@@ -15,28 +16,6 @@ pub const VEHICLE_FEATURES: usize = 4;
 /// Length of o_v for `nearest_requests` slots.
 pub fn observation_dim(nearest_requests: usize) -> usize {
     VEHICLE_FEATURES + REQUEST_FEATURES * nearest_requests
-}
-
-/// The normalisation constants of o_v.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ObservationParams {
-    /// N: the idle time after which a vehicle is rebalanced, seconds.
-    pub idle_threshold_s: f64,
-    /// W: the maximum wait, seconds.
-    pub max_wait_s: f64,
-    /// k: request slots.
-    pub nearest_requests: usize,
-}
-
-impl Default for ObservationParams {
-    fn default() -> Self {
-        let params = d::StarParameters::default();
-        Self {
-            idle_threshold_s: params.rebalance_idle_threshold_s,
-            max_wait_s: params.limits.max_wait_s,
-            nearest_requests: params.nearest_requests as usize,
-        }
-    }
 }
 
 /// An open request as observations need it.
