@@ -40,6 +40,8 @@ use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
+use star_runtime::{TracedChannel, traced};
+use tracing::Instrument as _;
 use tonic::transport::Channel;
 
 /// How the fleet is dispatched and rebalanced.
@@ -130,10 +132,10 @@ pub struct SimulationInputs {
 /// The services a run talks to.
 #[derive(Debug, Clone)]
 pub struct ServiceClients {
-    pub dispatcher: pb::dispatcher_client::DispatcherClient<Channel>,
-    pub policy: pb::rebalancing_policy_client::RebalancingPolicyClient<Channel>,
+    pub dispatcher: pb::dispatcher_client::DispatcherClient<TracedChannel>,
+    pub policy: pb::rebalancing_policy_client::RebalancingPolicyClient<TracedChannel>,
     /// The congestion forecaster; without it the state's ĥ_t is the observed h_t.
-    pub forecast: Option<pb::forecast_client::ForecastClient<Channel>>,
+    pub forecast: Option<pb::forecast_client::ForecastClient<TracedChannel>>,
 }
 
 impl ServiceClients {
@@ -145,19 +147,19 @@ impl ServiceClients {
         let dispatcher_channel = Self::channel(dispatcher, "dispatcher").await?;
         let policy_channel = Self::channel(policy, "policy service").await?;
         Ok(Self {
-            dispatcher: pb::dispatcher_client::DispatcherClient::new(dispatcher_channel)
+            dispatcher: pb::dispatcher_client::DispatcherClient::new(traced(dispatcher_channel))
                 .max_decoding_message_size(64 << 20)
                 .max_encoding_message_size(64 << 20),
-            policy: pb::rebalancing_policy_client::RebalancingPolicyClient::new(policy_channel),
+            policy: pb::rebalancing_policy_client::RebalancingPolicyClient::new(traced(policy_channel)),
             forecast: None,
         })
     }
 
     /// Adds the forecaster at `url` (the bridge then sends it every h_t and asks for ĥ_t).
     pub async fn with_forecast(mut self, url: &str) -> anyhow::Result<Self> {
-        self.forecast = Some(pb::forecast_client::ForecastClient::new(
+        self.forecast = Some(pb::forecast_client::ForecastClient::new(traced(
             Self::channel(url, "forecast service").await?,
-        ));
+        )));
         Ok(self)
     }
 
@@ -1063,12 +1065,19 @@ pub async fn run_episode(
             let positions = episode.fleet_positions(&mut traci)?;
             episode.timing.traci_reads_s += t.elapsed().as_secs_f64();
             let version = format!("{}-t{second}", episode.run);
+            // One trace per phase: its Dispatch call carries this span's context.
+            let span = tracing::info_span!("dispatch_phase", run = %episode.run, time_s = now_s);
             dispatch_phase(&mut episode, &mut traci, clients, now_s, &positions, live, version)
+                .instrument(span)
                 .await?;
         }
         if second % step_s == 0 {
             step_index += 1;
-            decision_step(&mut episode, &mut traci, clients, sinks, step_index, now_s).await?;
+            // One trace per decision step: bridge → Dispatch, bridge → Rebalance → Predict.
+            let span = tracing::info_span!("decision_step", run = %episode.run, step = step_index, time_s = now_s);
+            decision_step(&mut episode, &mut traci, clients, sinks, step_index, now_s)
+                .instrument(span)
+                .await?;
             if let Some(bar) = progress {
                 let served = episode.served_count;
                 let rate = if episode.received == 0 {

@@ -179,6 +179,28 @@ pub fn inject_trace_context(metadata: &mut tonic::metadata::MetadataMap) {
     });
 }
 
+/// The client side of trace propagation: every call made through a [`TracedChannel`]
+/// carries the calling span's W3C `traceparent`, so the server's RPC span joins the caller's
+/// trace (one trace per decision step: bridge → Dispatch, bridge → Rebalance → Predict).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct TraceContextInterceptor;
+
+impl tonic::service::Interceptor for TraceContextInterceptor {
+    fn call(&mut self, mut request: tonic::Request<()>) -> Result<tonic::Request<()>, tonic::Status> {
+        inject_trace_context(request.metadata_mut());
+        Ok(request)
+    }
+}
+
+/// A channel whose calls carry the caller's trace context.
+pub type TracedChannel =
+    tonic::service::interceptor::InterceptedService<tonic::transport::Channel, TraceContextInterceptor>;
+
+/// `channel` with trace propagation: pass it to a generated client's `new`.
+pub fn traced(channel: tonic::transport::Channel) -> TracedChannel {
+    tonic::service::interceptor::InterceptedService::new(channel, TraceContextInterceptor)
+}
+
 /// One span per RPC, parented on the caller's `traceparent`, and one structured event with
 /// the method, gRPC status and duration when it ends: the per-RPC rate/error/latency record.
 #[derive(Debug, Clone, Default)]

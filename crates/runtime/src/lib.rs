@@ -8,7 +8,9 @@ mod server;
 mod shutdown;
 mod telemetry;
 
-pub use layers::{DeadlineLayer, GrpcErrorLayer, RpcTraceLayer, inject_trace_context};
+pub use layers::{
+    DeadlineLayer, GrpcErrorLayer, RpcTraceLayer, TraceContextInterceptor, TracedChannel, inject_trace_context, traced,
+};
 pub use reload::{reload_on_hangup, watch_and_reload};
 pub use server::{
     GrpcServer, LoopbackServer, ServerSettings, TestServer, spawn_loopback_server,

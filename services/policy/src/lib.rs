@@ -460,7 +460,7 @@ impl TargetSpreader<'_> {
 #[derive(Debug, Clone)]
 pub struct PolicyService {
     inner: Arc<Rebalancer>,
-    forecast: Option<pb::forecast_client::ForecastClient<tonic::transport::Channel>>,
+    forecast: Option<pb::forecast_client::ForecastClient<star_runtime::TracedChannel>>,
 }
 
 impl PolicyService {
@@ -474,7 +474,7 @@ impl PolicyService {
     /// Asks this forecaster for ĥ_t when a learned policy's request carries no forecast.
     pub fn with_forecaster(
         mut self,
-        client: pb::forecast_client::ForecastClient<tonic::transport::Channel>,
+        client: pb::forecast_client::ForecastClient<star_runtime::TracedChannel>,
     ) -> Self {
         self.forecast = Some(client);
         self

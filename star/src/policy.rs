@@ -64,7 +64,7 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
     if let Some(url) = &args.forecast_addr {
         let channel = tonic::transport::Endpoint::from_shared(url.clone())?.connect_lazy();
         service = service.with_forecaster(star_proto::pb::forecast_client::ForecastClient::new(
-            channel,
+            star_runtime::traced(channel),
         ));
     }
     let server = GrpcServer::bind(args.listen, args.server).await?;

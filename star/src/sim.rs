@@ -490,7 +490,7 @@ fn shipped_star_checkpoint() -> PathBuf {
         return here;
     }
     Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
+        .join("..")
         .join(SHIPPED_STAR_CHECKPOINT)
 }
 

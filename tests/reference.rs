@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn reference_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/reference")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/reference")
 }
 
 /// What a run must reproduce: its outputs with everything that depends on the clock or the
@@ -108,7 +108,7 @@ fn a_fixed_seed_run_on_the_grid_reproduces_its_reference() {
 fn a_fixed_seed_run_on_lower_manhattan_reproduces_its_reference() {
     let data = std::env::var_os("STAR_DATA_DIR")
         .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data"));
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data"));
     let net = data.join("lower-manhattan/osm.net.xml.gz");
     let requests = data.join("lower-manhattan/requests-days00-20.person.xml");
     if !net.exists() || !requests.exists() {
