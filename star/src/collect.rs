@@ -6,6 +6,7 @@
 //! draws new demand. Background traffic varies between days by a seeded factor, as real days
 //! do (weather, events).
 use crate::sim::SimArgs;
+use star_sumo_bridge::SimulationSpec;
 use anyhow::Context as _;
 use rand::{Rng as _, SeedableRng as _};
 
@@ -32,7 +33,7 @@ pub struct CollectArgs {
 /// The simulation settings of day `day`. A named scenario keeps its window (seconds since
 /// midnight) and lets the day's seed pick the day of its split; other scenarios shift the
 /// window by whole days.
-pub fn day_args(args: &CollectArgs, day: u32) -> SimArgs {
+pub fn day_args(args: &CollectArgs, day: u32) -> SimulationSpec {
     let mut rng =
         rand::rngs::StdRng::seed_from_u64(args.sim.seed ^ (u64::from(day) << 32) ^ 0x5eed_da75);
     let factor = 1.0 + args.day_variation * rng.random_range(-1.0..=1.0);
@@ -41,11 +42,11 @@ pub fn day_args(args: &CollectArgs, day: u32) -> SimArgs {
     } else {
         SECONDS_PER_DAY * f64::from(day)
     };
-    let mut sim = args.sim.clone();
-    sim.begin += shift;
-    sim.end += shift;
+    let mut sim = args.sim.spec();
+    sim.begin_s += shift;
+    sim.end_s += shift;
     sim.seed = args.sim.seed + u64::from(day);
-    sim.background_per_hour *= factor;
+    sim.demand.background_per_hour *= factor;
     sim.out = args.sim.out.join(format!("day-{day:02}"));
     sim.database_url = Some(args.sim.database_url_or_default());
     sim
@@ -71,13 +72,14 @@ pub fn run(args: CollectArgs) -> anyhow::Result<()> {
             "== day {day} ({}/{}): {:.0}-{:.0} s, seed {}, background {:.0}/h, {:.0} s elapsed",
             i + 1,
             args.days,
-            sim.begin,
-            sim.end,
+            sim.begin_s,
+            sim.end_s,
             sim.seed,
-            sim.background_per_hour,
+            sim.demand.background_per_hour,
             started.elapsed().as_secs_f64()
         );
-        crate::sim::run(sim).with_context(|| format!("day {day}"))?;
+        crate::sim::simulate(sim, args.sim.policy_checkpoint.as_deref(), None)
+            .with_context(|| format!("day {day}"))?;
     }
     let database = args.sim.database_url_or_default();
     println!(
@@ -104,26 +106,26 @@ mod tests {
         let cli = Cli::parse_from([
             "collect", "--days", "3", "--out", "o", "--begin", "100", "--end", "200", "--seed", "7",
         ]);
-        let days: Vec<SimArgs> = (0..3).map(|d| day_args(&cli.collect, d)).collect();
+        let days: Vec<SimulationSpec> = (0..3).map(|d| day_args(&cli.collect, d)).collect();
         for (d, sim) in days.iter().enumerate() {
-            assert_eq!(sim.begin, 100.0 + 86_400.0 * d as f64);
-            assert_eq!(sim.end - sim.begin, 100.0);
+            assert_eq!(sim.begin_s, 100.0 + 86_400.0 * d as f64);
+            assert_eq!(sim.end_s - sim.begin_s, 100.0);
             assert_eq!(sim.seed, 7 + d as u64);
             assert_eq!(
                 sim.out,
                 std::path::Path::new("o").join(format!("day-{d:02}"))
             );
             assert_eq!(sim.database_url.as_deref(), Some("sqlite://o/star.sqlite"));
-            let factor = sim.background_per_hour / cli.collect.sim.background_per_hour;
+            let factor = sim.demand.background_per_hour / cli.collect.sim.background_per_hour;
             assert!((0.8..=1.2).contains(&factor), "day {d}: factor {factor}");
         }
         assert_ne!(
-            days[0].background_per_hour, days[1].background_per_hour,
+            days[0].demand.background_per_hour, days[1].demand.background_per_hour,
             "days differ"
         );
         assert_eq!(
-            day_args(&cli.collect, 1).background_per_hour,
-            days[1].background_per_hour,
+            day_args(&cli.collect, 1).demand.background_per_hour,
+            days[1].demand.background_per_hour,
             "and are reproducible"
         );
         // A named scenario keeps its window: the day's seed picks the day of its split.
@@ -131,7 +133,7 @@ mod tests {
             "collect", "--days", "3", "--scenario", "lower-manhattan-weekday", "--seed", "7",
         ]);
         let day2 = day_args(&named.collect, 2);
-        assert_eq!((day2.begin, day2.end), (named.collect.sim.begin, named.collect.sim.end));
+        assert_eq!((day2.begin_s, day2.end_s), (named.collect.sim.begin, named.collect.sim.end));
         assert_eq!(day2.seed, 9);
     }
 }

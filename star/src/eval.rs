@@ -5,6 +5,7 @@
 //! Learned policies (star, qmix, dqn, td3, deeppool) load `CHECKPOINTS/KIND` (`star` defaults to the shipped checkpoint); the
 //! agent network is shared across vehicles, so one checkpoint serves every fleet size.
 use crate::sim::SimArgs;
+use star_sumo_bridge::SimulationSpec;
 use anyhow::Context as _;
 use plotters::prelude::*;
 use star_sumo_bridge::metrics::Metrics;
@@ -105,18 +106,17 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
     std::fs::create_dir_all(&args.sim.out)
         .with_context(|| format!("cannot create {}", args.sim.out.display()))?;
     anyhow::ensure!(args.jobs > 0, "--jobs: need at least one");
-    let mut runs: Vec<(usize, String, SimArgs)> = Vec::new();
+    let mut runs: Vec<(usize, String, SimulationSpec, Option<PathBuf>)> = Vec::new();
     for &fleet in &args.fleets {
         for policy in &args.policies {
             for seed in args.seed_base..args.seed_base + args.seeds {
-                let mut sim = args.sim.clone();
+                let mut sim = args.sim.spec();
                 sim.fleet = fleet;
                 sim.policy = policy.clone();
                 sim.seed = seed;
                 if let Some(algo) = sumo_dispatcher(policy) {
                     // Bare SUMO with its own dispatcher on the same scenario, starts and seed.
-                    sim.bare = true;
-                    sim.bare_dispatch = algo.to_owned();
+                    sim.bare_dispatch = Some(algo.to_owned());
                     sim.policy = "none".to_owned();
                 }
                 // STAR's runs also record its attention weights (the paper's Fig. 5).
@@ -127,7 +127,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                     .join(format!("fleet-{fleet}"))
                     .join(policy)
                     .join(format!("seed-{seed}"));
-                sim.policy_checkpoint = match (&args.checkpoints, policy.as_str()) {
+                let checkpoint = match (&args.checkpoints, policy.as_str()) {
                     (Some(dir), learned) if crate::sim::LEARNED_POLICIES.contains(&learned) => {
                         Some(dir.join(policy))
                     }
@@ -137,7 +137,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                         .clone()
                         .filter(|_| policy == &args.sim.policy),
                 };
-                runs.push((fleet, policy.clone(), sim));
+                runs.push((fleet, policy.clone(), sim, checkpoint));
             }
         }
     }
@@ -151,10 +151,9 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
             scope.spawn(|| {
                 loop {
                     let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    let Some((fleet, policy, sim)) = runs.get(i) else { break };
+                    let Some((fleet, policy, sim, checkpoint)) = runs.get(i) else { break };
                     println!("== run {}/{total}: fleet {fleet}, policy {policy}, seed {} ({:.0} s elapsed)", i + 1, sim.seed, started.elapsed().as_secs_f64());
-                    let outcome = crate::sim::simulate(sim.clone(), None)
-                        .and_then(|r| r.context("no report"))
+                    let outcome = crate::sim::simulate(sim.clone(), checkpoint.as_deref(), None)
                         .map(|r| r.metrics)
                         .with_context(|| format!("fleet {fleet}, policy {policy}, seed {}", sim.seed));
                     let failed = outcome.is_err();
@@ -168,7 +167,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
         }
     });
     let mut results: Vec<(usize, String, Vec<Metrics>)> = Vec::new();
-    for ((fleet, policy, _), outcome) in runs.iter().zip(outcomes) {
+    for ((fleet, policy, _, _), outcome) in runs.iter().zip(outcomes) {
         let metrics = outcome
             .into_inner()
             .unwrap_or_else(std::sync::PoisonError::into_inner)

@@ -69,11 +69,14 @@ fn calibrate(args: CalibrateArgs) -> anyhow::Result<()> {
     let mut runs: Vec<CalibrationRun> = Vec::new();
     let mut scale = 1.0;
     for i in 0..args.max_runs.max(2) {
-        let mut sim = args.sim.clone();
-        sim.policy = "none".into();
-        sim.signal_delay_scale = Some(scale);
-        sim.out = out.join(format!("scale-{scale:.3}"));
-        let report = crate::sim::simulate(sim, None)?.context("calibration needs the bridge, not --bare")?;
+        anyhow::ensure!(!args.sim.bare, "calibration needs the bridge, not --bare");
+        let spec = star_sumo_bridge::SimulationSpec {
+            policy: "none".into(),
+            signal_delay_scale: Some(scale),
+            out: out.join(format!("scale-{scale:.3}")),
+            ..args.sim.spec()
+        };
+        let report = crate::sim::simulate(spec, None, None)?;
         let m = &report.metrics.mechanics;
         let median = m.planned_over_actual_pickup_median.context(
             "no pickup to calibrate on (more fleet, demand or a longer window)",

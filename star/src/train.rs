@@ -161,7 +161,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
     // The scenario's network and regions, built once, for whoever needs them up front: TD3
     // (region centroids) and the in-process forecaster (its graph).
     let network = (kind == PolicyKind::Td3 || args.forecast_checkpoint.is_some())
-        .then(|| crate::sim::scenario_regions(&args.sim))
+        .then(|| args.sim.spec().network_and_regions())
         .transpose()?;
     if let (PolicyKind::Td3, Some((net, regions))) = (kind, &network) {
         config.region_points = ObservationFrame::new(Arc::clone(net)).region_points(regions);
@@ -262,7 +262,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
     for episode in 0..args.episodes {
         let epsilon = settings.epsilon(episode);
         learned.set_epsilon(epsilon);
-        let mut sim = args.sim.clone();
+        let mut sim = args.sim.spec();
         sim.seed = args.sim.seed + episode as u64;
         if !args.fleets.is_empty() {
             sim.fleet = args.fleets[episode % args.fleets.len()];
@@ -270,7 +270,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         sim.out = args.sim.out.join(format!("episode-{episode:02}"));
         sim.database_url = Some(database_url.clone());
         if let Some(encoder) = &encoder {
-            sim.forecast_addr = Some(encoder.url());
+            sim.services.forecast = Some(encoder.url());
         }
         let started = std::time::Instant::now();
         bar.suspend(|| {
@@ -281,8 +281,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         });
         let sim_fleet = sim.fleet;
         let report = bar
-            .suspend(|| crate::sim::simulate(sim, Some(Arc::clone(&learned))))?
-            .context("no report")?;
+            .suspend(|| crate::sim::simulate(sim, None, Some(Arc::clone(&learned))))?;
         let simulate_s = started.elapsed().as_secs_f64();
         let run = star_domain::RunId(report.run.clone());
         let transitions = store_runtime.block_on(store.transitions(&run))?;

@@ -150,7 +150,7 @@ pub async fn run(args: TrainPolicyArgs) -> anyhow::Result<()> {
                 runs_used > 0,
                 "--scenario {}: no usable runs in {} ({skipped} skipped)",
                 args.scenario,
-                crate::sim::redact(&args.database_url)
+                star_sumo_bridge::simulation::redact(&args.database_url)
             );
             return Ok(());
         }

@@ -1,7 +1,8 @@
 //! The bridge to the SUMO traffic simulator.
 //!
-//! Finding the SUMO installation, building scenarios, a TraCI client, and the closed decision
-//! loop (Algorithm 1) with the paper's metrics.
+//! Finding the SUMO installation, building scenarios, a TraCI client, the closed decision
+//! loop (Algorithm 1) with the paper's metrics, and the simulation harness that runs it with
+//! the services in the loop ([`simulation`]).
 
 pub mod catalog;
 pub mod closed_loop;
@@ -10,6 +11,7 @@ pub mod metrics;
 pub mod od_demand;
 pub mod requests;
 pub mod scenario;
+pub mod simulation;
 pub mod sumo;
 pub mod traci;
 pub mod tripinfo;
@@ -18,5 +20,6 @@ pub mod zones;
 
 pub use requests::{RideRequest, load_person_requests};
 pub use scenario::{GridSpec, Scenario, ScenarioError};
+pub use simulation::{ScenarioSource, Simulation, SimulationSpec};
 pub use sumo::{SumoError, SumoInstall};
 pub use traci::{Reservation, SubscriptionResult, TraciClient, TraciError, Value};
