@@ -7,8 +7,6 @@ mod dispatcher;
 mod eval;
 #[cfg(feature = "torch")]
 mod forecast;
-#[cfg(feature = "torch")]
-mod joint;
 mod network;
 mod plot;
 mod policy;

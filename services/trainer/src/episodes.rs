@@ -1,0 +1,280 @@
+//! Episode training: simulation episodes through the bridge with the learned policy
+//! exploring (ε-greedy) and the learner training between episodes on everything logged so
+//! far. After each episode its transitions go into the replay (team samples, or each
+//! vehicle's own for DeepPool), the learner takes `gradient_steps` steps (double DQN; TD3:
+//! critic steps, the actor every second), a new checkpoint is written and the in-process
+//! policy service reloads it. Writes the checkpoint (NAME.safetensors + NAME.json) and
+//! OUT/learning.csv (reward, service rate and CO2 per passenger per episode).
+use crate::joint::Encoder;
+use crate::model;
+use anyhow::Context as _;
+use star_features::observation::ObservationFrame;
+use star_marl::{LearnerSettings, PolicyKind, PolicyLearner};
+use star_policy::learned::LearnedPolicies;
+use star_storage::Store;
+use star_sumo_bridge::closed_loop::RunReport;
+use star_sumo_bridge::{ScenarioSource, SimulationSpec};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// The STGCN the episodes' forecasts come from (served in-process) and, for joint training,
+/// how it is tuned.
+#[derive(Debug, Clone)]
+pub struct EncoderTraining {
+    pub checkpoint: PathBuf,
+    /// Joint training: where the tuned STGCN is written, its learning rate and λ of
+    /// L_RL + λ · MAE. `None`: frozen (ĥ_t as the checkpoint forecasts it).
+    pub joint: Option<(PathBuf, f64, f64)>,
+}
+
+/// One training job.
+#[derive(Debug, Clone)]
+pub struct EpisodeTraining {
+    pub kind: PolicyKind,
+    pub episodes: usize,
+    pub gradient_steps: usize,
+    /// Checkpoint stem written after every episode.
+    pub checkpoint: PathBuf,
+    /// Fleet sizes the episodes cycle through (empty: the simulation's fleet for all).
+    pub fleets: Vec<usize>,
+    pub resume: Option<PathBuf>,
+    /// The learner's settings, ε schedule included.
+    pub settings: LearnerSettings,
+    pub encoder: Option<EncoderTraining>,
+    /// The simulation of every episode (seed, fleet and output directory vary per episode;
+    /// the runs share its database, by default `OUT/star.sqlite`).
+    pub simulation: SimulationSpec,
+}
+
+/// One row of the learning curve.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct EpisodeRecord {
+    pub episode: usize,
+    pub fleet: usize,
+    pub epsilon: f64,
+    pub reward: f64,
+    pub service_rate: Option<f64>,
+    pub co2_per_passenger_kg: Option<f64>,
+    pub samples: usize,
+    pub mean_loss: Option<f64>,
+    /// Joint training: the encoder's mean MAE (normalised scale) over the episode's steps.
+    pub mean_forecast_mae: Option<f64>,
+    /// Joint training: sampled states whose ĥ the encoder recomputed (the others, with fewer
+    /// than N_h logged steps before them, kept the logged forecast).
+    pub encoded_states: Option<usize>,
+    /// The forecast checkpoint the next episode acts on.
+    pub encoder_version: Option<String>,
+    pub simulate_s: f64,
+    pub learn_s: f64,
+}
+
+/// The scenario name a checkpoint records: the named scenario, the network file, or the grid.
+pub fn scenario_name(spec: &SimulationSpec) -> String {
+    match &spec.scenario {
+        ScenarioSource::Named { name, .. } => name.clone(),
+        ScenarioSource::Files { net, .. } => {
+            net.file_name().map_or_else(|| "network".into(), |n| n.to_string_lossy().into_owned())
+        }
+        ScenarioSource::Grid { size } => {
+            let grid = star_sumo_bridge::GridSpec::default();
+            let (a, s) = size.unwrap_or((grid.avenues, grid.streets));
+            format!("grid-{a}x{s}")
+        }
+    }
+}
+
+/// Runs the episodes. `simulate` runs one episode's simulation with the learned policies the
+/// in-process policy service must serve; `progress` sees the learning curve after each
+/// episode (the CLI plots it).
+pub fn train(
+    job: &EpisodeTraining,
+    mut simulate: impl FnMut(SimulationSpec, Arc<LearnedPolicies>) -> anyhow::Result<RunReport>,
+    mut progress: impl FnMut(&[EpisodeRecord]) -> anyhow::Result<()>,
+) -> anyhow::Result<Vec<EpisodeRecord>> {
+    let kind = job.kind;
+    anyhow::ensure!(job.episodes > 0, "--episodes: need at least one");
+    anyhow::ensure!(job.fleets.iter().all(|f| *f > 0), "--fleets: every fleet needs at least one vehicle");
+    anyhow::ensure!(job.simulation.bare_dispatch.is_none(), "--bare: training needs the closed loop");
+    anyhow::ensure!(
+        job.encoder.as_ref().is_none_or(|e| e.joint.is_none()) || kind != PolicyKind::Td3,
+        "--encoder joint: supported for the Q-learners (star, qmix, dqn, deeppool), not td3"
+    );
+    anyhow::ensure!(
+        job.encoder.is_none() || job.simulation.services.forecast.is_none(),
+        "--forecast-checkpoint and --forecast-addr: give one"
+    );
+    let sim = &job.simulation;
+    let regions = sim.regions;
+    let nearest = star_domain::StarParameters::default().nearest_requests as usize;
+    // The scenario's network and regions, built once, for whoever needs them up front: TD3
+    // (region centroids) and the in-process forecaster (its graph).
+    let network = (kind == PolicyKind::Td3 || job.encoder.is_some())
+        .then(|| sim.network_and_regions())
+        .transpose()?;
+    let region_points = match (kind, &network) {
+        (PolicyKind::Td3, Some((net, regions))) => {
+            Some(ObservationFrame::new(Arc::clone(net)).region_points(regions))
+        }
+        _ => None,
+    };
+    let config = model::policy_config(kind, regions, region_points);
+    let settings = job.settings.clone();
+    let mut learner = model::learner(kind, config.clone(), settings.clone(), job.resume.as_deref())?;
+    std::fs::create_dir_all(&sim.out).with_context(|| format!("cannot create {}", sim.out.display()))?;
+    let database_url = sim.database_url_or_default();
+    let scenario = scenario_name(sim);
+    let mut encoder = match (&job.encoder, &network) {
+        (Some(e), Some((net, regions))) => Some(Encoder::start(
+            net,
+            regions,
+            &e.checkpoint,
+            e.joint.clone(),
+            settings.grad_clip,
+        )?),
+        _ => None,
+    };
+    let learned = Arc::new(LearnedPolicies::new(regions, nearest));
+    let save = |learner: &PolicyLearner, episodes: usize, metrics: serde_json::Value| -> anyhow::Result<String> {
+        let version = format!("{kind}-{scenario}-e{episodes}-g{}", learner.gradient_steps());
+        model::save_checkpoint(learner, kind, &version, &scenario, episodes, metrics, &job.checkpoint)?;
+        learned.load(&job.checkpoint).map_err(anyhow::Error::msg)?;
+        Ok(version)
+    };
+    save(&learner, 0, serde_json::Value::Null)?;
+    // One runtime for every store call: a connection pool stays bound to the runtime it was
+    // opened on (each episode's simulation runs on its own).
+    let store_runtime = tokio::runtime::Builder::new_current_thread().enable_all().build()?;
+    let store = store_runtime.block_on(Store::connect(&database_url))?;
+    let observation_len = config.observation_dim as usize;
+    let mut records: Vec<EpisodeRecord> = Vec::new();
+    for episode in 0..job.episodes {
+        let epsilon = settings.epsilon(episode);
+        learned.set_epsilon(epsilon);
+        let mut spec = sim.clone();
+        spec.seed = sim.seed + episode as u64;
+        if !job.fleets.is_empty() {
+            spec.fleet = job.fleets[episode % job.fleets.len()];
+        }
+        spec.out = sim.out.join(format!("episode-{episode:02}"));
+        spec.database_url = Some(database_url.clone());
+        if let Some(encoder) = &encoder {
+            spec.services.forecast = Some(encoder.url());
+        }
+        let started = std::time::Instant::now();
+        println!("== episode {episode}: ε = {epsilon:.2}, seed {}, fleet {}", spec.seed, spec.fleet);
+        let fleet = spec.fleet;
+        let report = simulate(spec, Arc::clone(&learned))?;
+        let simulate_s = started.elapsed().as_secs_f64();
+        let run = star_domain::RunId(report.run.clone());
+        let transitions = store_runtime.block_on(store.transitions(&run))?;
+        let samples = PolicyLearner::samples(kind, &transitions, settings.gamma, observation_len)
+            .map_err(anyhow::Error::msg)?;
+        let sample_count = samples.len();
+        learner.push(samples);
+        let started = std::time::Instant::now();
+        let (losses, maes, encoded): (Vec<f64>, Vec<f64>, Option<usize>) = match (&mut encoder, &mut learner) {
+            (Some(encoder), PolicyLearner::Q(q)) if encoder.is_joint() => {
+                encoder.add_run(&run, store_runtime.block_on(store.region_volumes(&run))?);
+                let steps: Vec<_> = (0..job.gradient_steps).filter_map(|_| encoder.joint_step(q)).collect();
+                (
+                    steps.iter().map(|s| s.rl).collect(),
+                    steps.iter().filter_map(|s| s.mae).collect(),
+                    Some(steps.iter().map(|s| s.encoded).sum()),
+                )
+            }
+            (_, learner) => ((0..job.gradient_steps).filter_map(|_| learner.train_step()).collect(), Vec::new(), None),
+        };
+        let encoder_version = encoder.as_ref().map(Encoder::publish).transpose()?;
+        let learn_s = started.elapsed().as_secs_f64();
+        let mean = |v: &[f64]| (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64);
+        let record = EpisodeRecord {
+            episode,
+            fleet,
+            epsilon,
+            reward: report.steps.iter().map(|s| s.reward).sum(),
+            service_rate: report.metrics.service_rate,
+            co2_per_passenger_kg: report.metrics.co2_per_passenger_kg,
+            samples: sample_count,
+            mean_loss: mean(&losses),
+            mean_forecast_mae: mean(&maes),
+            encoded_states: encoded,
+            encoder_version,
+            simulate_s,
+            learn_s,
+        };
+        let version = save(&learner, episode + 1, serde_json::to_value(&record)?)?;
+        println!(
+            "episode {episode}: reward {:.1}  service {}  loss {}  → {version}",
+            record.reward,
+            record.service_rate.map_or("-".into(), |v| format!("{v:.3}")),
+            record.mean_loss.map_or("-".into(), |v| format!("{v:.4}"))
+        );
+        records.push(record);
+        write_learning_csv(&sim.out, &records)?;
+        progress(&records)?;
+    }
+    if let Some(encoder) = encoder {
+        if encoder.is_joint() {
+            println!(
+                "tuned encoder: {} (serve it with star forecast --checkpoint)",
+                encoder.tuned_stem().display()
+            );
+        }
+        encoder.stop()?;
+    }
+    Ok(records)
+}
+
+/// OUT/learning.csv, one row per episode.
+fn write_learning_csv(out: &Path, records: &[EpisodeRecord]) -> anyhow::Result<()> {
+    let mut csv = String::from(
+        "episode,epsilon,reward,service_rate,co2_per_passenger_kg,samples,mean_loss,mean_forecast_mae,simulate_s,learn_s,fleet\n",
+    );
+    let opt = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:.6}"));
+    for r in records {
+        csv.push_str(&format!(
+            "{},{:.4},{:.4},{},{},{},{},{},{:.2},{:.2},{}\n",
+            r.episode,
+            r.epsilon,
+            r.reward,
+            opt(r.service_rate),
+            opt(r.co2_per_passenger_kg),
+            r.samples,
+            opt(r.mean_loss),
+            opt(r.mean_forecast_mae),
+            r.simulate_s,
+            r.learn_s,
+            r.fleet
+        ));
+    }
+    std::fs::write(out.join("learning.csv"), csv)?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn checkpoints_name_their_scenario() {
+        let out = "out/t";
+        let named = SimulationSpec::new(
+            ScenarioSource::Named {
+                name: "lower-manhattan-weekday".into(),
+                split: star_sumo_bridge::catalog::Split::Train,
+                market_share: None,
+            },
+            out,
+        );
+        assert_eq!(scenario_name(&named), "lower-manhattan-weekday");
+        let grid = SimulationSpec::new(ScenarioSource::Grid { size: Some((5, 8)) }, out);
+        assert_eq!(scenario_name(&grid), "grid-5x8");
+        let default = SimulationSpec::new(ScenarioSource::Grid { size: None }, out);
+        assert_eq!(scenario_name(&default), "grid-8x24");
+        let files = SimulationSpec::new(
+            ScenarioSource::Files { net: "d/osm.net.xml.gz".into(), requests: "r.xml".into() },
+            out,
+        );
+        assert_eq!(scenario_name(&files), "osm.net.xml.gz");
+    }
+}
