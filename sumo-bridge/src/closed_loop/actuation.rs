@@ -1,0 +1,127 @@
+//! Applying decisions in SUMO: changed plans to `dispatchTaxi`, rebalancing targets to
+//! `changeTarget` and a parking stop.
+use crate::traci::TraciClient;
+use crate::TraciError;
+use star_domain as d;
+use std::collections::HashMap;
+
+use super::episode::*;
+/// Sends every vehicle whose plan changed its new stop list.
+pub(super) fn apply_plans(
+    ep: &mut Episode<'_>,
+    traci: &mut TraciClient,
+    now_s: f64,
+    vehicles: &[(usize, d::Vehicle)],
+    outcome: d::DispatchOutcome,
+) -> anyhow::Result<()> {
+    let by_id: HashMap<&str, usize> = vehicles
+        .iter()
+        .map(|(v, veh)| (veh.id.as_str(), *v))
+        .collect();
+    for plan in outcome.plans {
+        let Some(&v) = by_id.get(plan.vehicle.as_str()) else {
+            anyhow::bail!(
+                "the dispatcher planned for unknown vehicle '{}'",
+                plan.vehicle
+            );
+        };
+        if Episode::same_plan(&ep.taxis[v].stops, &plan.stops) || plan.stops.is_empty() {
+            continue;
+        }
+        let sequence = ep.reservation_sequence(&plan.stops);
+        tracing::debug!(
+            vehicle = %plan.vehicle,
+            now_s,
+            stops = ?plan.stops.iter().map(|s| (s.request.as_str(), s.kind, s.planned_arrival_s.map(|t| t.round()))).collect::<Vec<_>>(),
+            "applying plan"
+        );
+        let refs: Vec<&str> = sequence.iter().map(String::as_str).collect();
+        match traci.dispatch_taxi(ep.taxis[v].id.as_str(), &refs) {
+            Ok(()) => {}
+            Err(TraciError::Sumo { message, .. }) => {
+                // SUMO refuses a plan it cannot follow any more (e.g. a stop it is already
+                // past); the vehicle keeps its old plan and the new requests stay open.
+                tracing::warn!(vehicle = %plan.vehicle, %message, "SUMO refused the plan");
+                continue;
+            }
+            Err(e) => return Err(e.into()),
+        }
+        for stop in &plan.stops {
+            let Some(p) = ep.passengers.get_mut(stop.request.as_str()) else {
+                continue;
+            };
+            if p.vehicle.is_none() && stop.kind == d::StopKind::Pickup {
+                p.vehicle = Some(v);
+                let planned_pickup_s = stop.planned_arrival_s.unwrap_or(now_s);
+                p.planned_wait_s = Some(planned_pickup_s - p.request.request_time_s);
+                p.assigned_at_s = Some(now_s);
+                p.planned_pickup_s = Some(planned_pickup_s);
+                ep.open_version += 1;
+                let (request, vehicle) = (p.request.id.clone(), plan.vehicle.clone());
+                ep.emit(
+                    now_s,
+                    d::EventPayload::RequestAssigned {
+                        request,
+                        vehicle,
+                        planned_pickup_s,
+                    },
+                );
+            }
+        }
+        let taxi = &mut ep.taxis[v];
+        taxi.stops = plan.stops;
+        taxi.idle_since_s = None;
+        taxi.rebalancing_to = None;
+        taxi.rebalanced_at_s = None;
+        taxi.decided_at_version = None;
+    }
+    Ok(())
+}
+
+/// Rebalancing: route to `edge` and park there until dispatched (`dispatchTaxi` replaces the
+/// stop). The stop is set before the idling stop is resumed, so SUMO's idle algorithm does not
+/// park the vehicle again where it stands.
+pub(super) fn send_to(
+    ep: &mut Episode<'_>,
+    traci: &mut TraciClient,
+    v: usize,
+    edge: &str,
+) -> anyhow::Result<()> {
+    let net = &ep.inputs.net;
+    let Ok(idx) = net.edge_idx(edge) else {
+        tracing::warn!(edge, "rebalancing target is not on the network");
+        return Ok(());
+    };
+    let e = net.edge(idx);
+    let lane_ok = e
+        .lanes
+        .first()
+        .is_some_and(|l| l.permissions.allows(net.routing_class()));
+    let taxi_id = ep.taxis[v].id.clone();
+    let result = (|| -> Result<(), TraciError> {
+        traci.change_target(taxi_id.as_str(), edge)?;
+        if lane_ok {
+            traci.set_parking_stop(
+                taxi_id.as_str(),
+                edge,
+                (e.length_m * 0.5).max(0.1),
+                86_400.0,
+            )?;
+        }
+        if ep.taxis[v].is_parked() {
+            traci.resume(taxi_id.as_str())?;
+        }
+        Ok(())
+    })();
+    match result {
+        Ok(()) => {
+            ep.taxis[v].rebalancing_to = Some(edge.to_owned());
+            ep.mechanics.rebalancing_moves += 1;
+        }
+        Err(TraciError::Sumo { message, .. }) => {
+            tracing::warn!(vehicle = %taxi_id, edge, %message, "could not rebalance")
+        }
+        Err(e) => return Err(e.into()),
+    }
+    Ok(())
+}

@@ -1,0 +1,820 @@
+//! Episode state: the taxis, the passengers and everything one run counts, built fresh for
+//! each run, with the reads and bookkeeping each step needs.
+use crate::metrics::{MechanicsMeasurements, ServedTrip, StepRecord};
+use crate::traci::{Reservation, SubscriptionResult, TraciClient, Value, ids};
+use crate::TraciError;
+use star_domain as d;
+use star_features::ObservationParams;
+use star_features::observation::{ObservationFrame, OpenRequest};
+use star_roadnet::{EdgeIdx, LazyTravelTimes, RoadNetwork};
+use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
+use std::sync::Arc;
+
+use super::*;
+use super::reward::RewardWeights;
+pub(super) const FLEET_VARIABLES: [u8; 6] = [
+    ids::VAR_ROAD_ID,
+    ids::VAR_LANEPOSITION,
+    ids::VAR_SPEED,
+    ids::VAR_CO2EMISSION,
+    ids::VAR_DISTANCE,
+    ids::VAR_STOPSTATE,
+];
+/// SUMO's step length the loop runs at, seconds.
+pub(super) const STEP_S: f64 = 1.0;
+/// A standstill off a stop up to this long is a red light, not a stuck vehicle.
+pub(super) const STANDSTILL_GRACE_S: f64 = 60.0;
+/// A queue at a red light makes SUMO report an edge's travel time as length / (almost 0);
+/// capped at this multiple of free flow so one stalled edge does not cut the graph.
+pub(super) const MAX_SLOWDOWN: f64 = 10.0;
+
+#[derive(Debug)]
+pub(super) struct Taxi {
+    pub(super) id: d::VehicleId,
+    pub(super) subscribed: bool,
+    pub(super) road: String,
+    pub(super) lane_pos_m: f64,
+    pub(super) speed_mps: f64,
+    pub(super) stop_state: i32,
+    pub(super) co2_g: f64,
+    pub(super) distance_m: f64,
+    /// The remaining plan as last sent to SUMO.
+    pub(super) stops: Vec<d::Stop>,
+    /// Since when the vehicle has had no request; `None` while serving.
+    pub(super) idle_since_s: Option<f64>,
+    pub(super) rebalancing_to: Option<String>,
+    /// When the vehicle last reached a rebalancing target: it waits N there before the next
+    /// rebalancing (else an idle vehicle would be sent on every step, forever).
+    pub(super) rebalanced_at_s: Option<f64>,
+    /// Passengers picked up since the last decision step (its own reward, for DeepPool).
+    pub(super) pickups_this_step: u32,
+    /// `Episode::open_version` when the policy last decided for this vehicle.
+    pub(super) decided_at_version: Option<u64>,
+    /// Seconds stood still off a stop, in a row.
+    pub(super) standstill_s: f64,
+    /// `co2_g` at the last decision step (the step's emissions are the difference).
+    pub(super) co2_at_last_step_g: f64,
+}
+
+impl Taxi {
+    /// A fleet vehicle not yet in the simulation, idle from `begin_s`.
+    pub(super) fn new(id: &str, begin_s: f64) -> Self {
+        Self {
+            id: d::VehicleId(id.to_owned()),
+            subscribed: false,
+            road: String::new(),
+            lane_pos_m: 0.0,
+            speed_mps: 0.0,
+            stop_state: 0,
+            co2_g: 0.0,
+            distance_m: 0.0,
+            stops: Vec::new(),
+            idle_since_s: Some(begin_s),
+            rebalancing_to: None,
+            rebalanced_at_s: None,
+            pickups_this_step: 0,
+            co2_at_last_step_g: 0.0,
+            decided_at_version: None,
+            standstill_s: 0.0,
+        }
+    }
+
+    pub(super) fn update(&mut self, r: &SubscriptionResult) {
+        for (variable, value) in &r.values {
+            match (*variable, value) {
+                (ids::VAR_ROAD_ID, Value::String(s)) => self.road.clone_from(s),
+                (ids::VAR_LANEPOSITION, v) => {
+                    self.lane_pos_m = v.as_f64().unwrap_or(self.lane_pos_m)
+                }
+                (ids::VAR_SPEED, v) => self.speed_mps = v.as_f64().unwrap_or(0.0),
+                // mg/s over one step.
+                (ids::VAR_CO2EMISSION, v) => {
+                    self.co2_g += v.as_f64().unwrap_or(0.0).max(0.0) * STEP_S / 1000.0
+                }
+                (ids::VAR_DISTANCE, v) => {
+                    self.distance_m = v.as_f64().unwrap_or(self.distance_m).max(self.distance_m)
+                }
+                (ids::VAR_STOPSTATE, Value::Int(s)) => self.stop_state = *s,
+                _ => {}
+            }
+        }
+    }
+
+    pub(super) fn is_parked(&self) -> bool {
+        self.stop_state & 1 == 1
+    }
+
+    pub(super) fn idle_time_s(&self, now_s: f64) -> f64 {
+        self.idle_since_s.map_or(0.0, |t| now_s - t)
+    }
+
+    /// Idle, not on its way anywhere, waiting at least N since it last became idle or its
+    /// last rebalancing decision took effect, and the open requests changed since then.
+    pub(super) fn due_for_rebalancing(&self, now_s: f64, threshold_s: f64, open_version: u64) -> bool {
+        let Some(idle_since) = self.idle_since_s else {
+            return false;
+        };
+        if self.decided_at_version == Some(open_version) {
+            return false;
+        }
+        let waiting_since = self
+            .rebalanced_at_s
+            .map_or(idle_since, |t| t.max(idle_since));
+        self.stops.is_empty()
+            && self.rebalancing_to.is_none()
+            && now_s - waiting_since >= threshold_s
+    }
+}
+
+#[derive(Debug)]
+pub(super) struct Passenger {
+    pub(super) request: d::Request,
+    pub(super) reservation: String,
+    /// SUMO's own estimate of the direct trip at request time (the delay's reference);
+    /// the free-flow time where SUMO found no route.
+    pub(super) direct_s: f64,
+    pub(super) direct_free_flow_s: f64,
+    pub(super) vehicle: Option<usize>,
+    /// Pickup − request time as planned when the request was assigned.
+    pub(super) planned_wait_s: Option<f64>,
+    /// When it was assigned, and the pickup time planned then.
+    pub(super) assigned_at_s: Option<f64>,
+    pub(super) planned_pickup_s: Option<f64>,
+    pub(super) pickup_s: Option<f64>,
+    pub(super) finished: bool,
+}
+
+/// Everything one episode accumulates; nothing carries over between runs.
+pub(super) struct Episode<'a> {
+    pub(super) inputs: &'a SimulationInputs,
+    pub(super) cfg: &'a LoopConfig,
+    pub(super) run: d::RunId,
+    pub(super) free_flow: LazyTravelTimes,
+    pub(super) taxis: Vec<Taxi>,
+    pub(super) taxi_index: HashMap<String, usize>,
+    pub(super) passengers: BTreeMap<String, Passenger>,
+    /// Ids of the passengers not yet delivered or rejected: what every per-second and
+    /// per-step scan walks (sorted, so the dispatcher sees requests in a stable order).
+    pub(super) unfinished: BTreeSet<String>,
+    /// Passengers picked up so far (served).
+    pub(super) served_count: u64,
+    pub(super) by_reservation: HashMap<String, String>,
+    pub(super) received: u64,
+    pub(super) rejected: u64,
+    pub(super) served: Vec<(String, ServedTrip)>,
+    pub(super) volumes: Vec<d::RegionVolumes>,
+    pub(super) previous: Option<(d::GlobalState, Vec<d::AgentAction>)>,
+    pub(super) sequence: u64,
+    pub(super) events: Vec<d::Event>,
+    pub(super) steps: Vec<StepRecord>,
+    pub(super) attention: Vec<AttentionRecord>,
+    pub(super) timing: LoopTiming,
+    pub(super) dispatch_failures: u64,
+    pub(super) rejected_still_in_sumo: HashSet<String>,
+    pub(super) edge_ids: Vec<String>,
+    pub(super) edge_idx: Vec<EdgeIdx>,
+    /// Position of each routable edge in `edge_ids`.
+    pub(super) edge_slot: HashMap<String, usize>,
+    /// Road length of each region, km (h_t is per km).
+    pub(super) region_km: Vec<f64>,
+    pub(super) frame: ObservationFrame,
+    /// Bumped whenever the set of open requests changes (arrival, assignment, loss).
+    pub(super) open_version: u64,
+    pub(super) mechanics: MechanicsMeasurements,
+}
+
+pub(super) fn routable_edges(net: &RoadNetwork) -> Vec<EdgeIdx> {
+    (0..net.edges().len() as u32)
+        .map(EdgeIdx)
+        .filter(|e| net.edge(*e).in_main_component)
+        .collect()
+}
+
+impl<'a> Episode<'a> {
+    pub(super) fn new(inputs: &'a SimulationInputs, cfg: &'a LoopConfig, run: d::RunId) -> Self {
+        let edge_idx = routable_edges(&inputs.net);
+        let edge_ids: Vec<String> = edge_idx
+            .iter()
+            .map(|e| inputs.net.edge(*e).id.clone())
+            .collect();
+        let edge_slot = edge_ids
+            .iter()
+            .enumerate()
+            .map(|(i, id)| (id.clone(), i))
+            .collect();
+        let region_km = inputs
+            .regions
+            .iter()
+            .map(|r| {
+                let m: f64 = inputs
+                    .regions
+                    .members(r)
+                    .iter()
+                    .map(|e| inputs.net.edge(*e).length_m)
+                    .sum();
+                (m / 1000.0).max(1e-3)
+            })
+            .collect();
+        let taxis: Vec<Taxi> = inputs
+            .fleet
+            .iter()
+            .map(|id| Taxi::new(id, cfg.begin_s))
+            .collect();
+        let taxi_index = inputs
+            .fleet
+            .iter()
+            .enumerate()
+            .map(|(i, id)| (id.clone(), i))
+            .collect();
+        Self {
+            inputs,
+            cfg,
+            run,
+            free_flow: LazyTravelTimes::new(Arc::clone(&inputs.net), inputs.net.free_flow()),
+            taxis,
+            taxi_index,
+            passengers: BTreeMap::new(),
+            unfinished: BTreeSet::new(),
+            served_count: 0,
+            by_reservation: HashMap::new(),
+            received: 0,
+            rejected: 0,
+            served: Vec::new(),
+            volumes: Vec::new(),
+            previous: None,
+            sequence: 0,
+            events: Vec::new(),
+            steps: Vec::new(),
+            attention: Vec::new(),
+            timing: LoopTiming::default(),
+            dispatch_failures: 0,
+            rejected_still_in_sumo: HashSet::new(),
+            edge_ids,
+            edge_idx,
+            edge_slot,
+            region_km,
+            frame: ObservationFrame::new(Arc::clone(&inputs.net)),
+            open_version: 0,
+            mechanics: MechanicsMeasurements::default(),
+        }
+    }
+
+    /// The passengers still waiting or riding.
+    pub(super) fn active(&self) -> impl Iterator<Item = &Passenger> {
+        self.unfinished.iter().map(|id| &self.passengers[id])
+    }
+
+    pub(super) fn finish(&mut self, person: &str) {
+        if let Some(p) = self.passengers.get_mut(person) {
+            p.finished = true;
+        }
+        self.unfinished.remove(person);
+    }
+
+    pub(super) fn emit(&mut self, now_s: f64, payload: d::EventPayload) {
+        self.sequence += 1;
+        self.events.push(d::Event {
+            run: self.run.clone(),
+            sequence: self.sequence,
+            sim_time_s: now_s,
+            payload,
+        });
+    }
+
+    /// A position on the network's routable part, or `None` when it is not on it.
+    pub(super) fn position(&self, edge: &str, offset_m: f64) -> Option<(d::Position, EdgeIdx)> {
+        let idx = self.inputs.net.edge_idx(edge).ok()?;
+        let e = self.inputs.net.edge(idx);
+        e.in_main_component
+            .then(|| (d::Position::new(edge, offset_m.clamp(0.0, e.length_m)), idx))
+    }
+
+    /// SUMO's own route estimate from `from` to `to` under the current traffic
+    /// (`simulation.findRoute`, aggregated travel times), less the free-flow time of the
+    /// parts of the first and last edges before the pickup and after the drop-off (SUMO
+    /// routes whole edges). `None` when SUMO finds no route or refuses the query.
+    pub(super) fn sumo_direct_time(
+        &self,
+        traci: &mut TraciClient,
+        from: (EdgeIdx, f64),
+        to: (EdgeIdx, f64),
+    ) -> Option<f64> {
+        let net = &self.inputs.net;
+        let (first, last) = (net.edge(from.0), net.edge(to.0));
+        let whole = match traci.find_route_time(&first.id, &last.id, crate::demand::TAXI_VTYPE) {
+            Ok(t) => t?,
+            Err(e) => {
+                tracing::debug!(error = %e, from = %first.id, to = %last.id, "findRoute failed");
+                return None;
+            }
+        };
+        let before_pickup = from.1 / first.speed_mps.max(0.1);
+        let after_dropoff = (last.length_m - to.1).max(0.0) / last.speed_mps.max(0.1);
+        Some((whole - before_pickup - after_dropoff).max(0.0))
+    }
+
+    pub(super) fn reject(
+        &mut self,
+        traci: &mut TraciClient,
+        now_s: f64,
+        person: &str,
+        reason: d::RejectionReason,
+    ) -> anyhow::Result<()> {
+        self.finish(person);
+        self.rejected += 1;
+        self.open_version += 1;
+        match traci.remove_person(person) {
+            Ok(()) => {}
+            // Already gone (e.g. SUMO removed it itself): nothing left to remove.
+            Err(TraciError::Sumo { message, .. }) => {
+                tracing::debug!(person, %message, "person already removed")
+            }
+            Err(e) => return Err(e.into()),
+        }
+        self.emit(
+            now_s,
+            d::EventPayload::RequestRejected {
+                request: d::RequestId(person.to_owned()),
+                reason,
+            },
+        );
+        Ok(())
+    }
+
+    /// Follows the reservations second by second: new requests, pickups and drop-offs.
+    pub(super) fn track(
+        &mut self,
+        traci: &mut TraciClient,
+        now_s: f64,
+        reservations: Vec<Reservation>,
+    ) -> anyhow::Result<()> {
+        let limits = self.cfg.params.limits;
+        let mut present = HashSet::with_capacity(reservations.len());
+        for r in reservations {
+            let Some(person) = r.persons.first().cloned() else {
+                continue;
+            };
+            present.insert(person.clone());
+            if !self.passengers.contains_key(&person) {
+                self.received += 1;
+                let pickup = self.position(&r.from_edge, r.depart_pos_m);
+                let dropoff = self.position(&r.to_edge, r.arrival_pos_m.max(0.0));
+                let passengers = r.persons.len() as u32;
+                let request = d::Request {
+                    id: d::RequestId(person.clone()),
+                    request_time_s: r.depart_s.min(now_s),
+                    pickup: pickup.as_ref().map_or_else(
+                        || d::Position::new(r.from_edge.clone(), 0.0),
+                        |p| p.0.clone(),
+                    ),
+                    dropoff: dropoff
+                        .as_ref()
+                        .map_or_else(|| d::Position::new(r.to_edge.clone(), 0.0), |p| p.0.clone()),
+                    passengers,
+                };
+                let direct_s = match (&pickup, &dropoff) {
+                    (Some((pp, pe)), Some((dp, de))) => self.inputs.net.travel_time(
+                        &self.free_flow,
+                        (*pe, pp.offset_m),
+                        (*de, dp.offset_m),
+                    ),
+                    _ => None,
+                };
+                let sumo_direct_s = match (&pickup, &dropoff, direct_s) {
+                    (Some((pp, pe)), Some((dp, de)), Some(_)) => {
+                        self.sumo_direct_time(traci, (*pe, pp.offset_m), (*de, dp.offset_m))
+                    }
+                    _ => None,
+                };
+                self.by_reservation.insert(r.id.clone(), person.clone());
+                self.unfinished.insert(person.clone());
+                self.passengers.insert(
+                    person.clone(),
+                    Passenger {
+                        request: request.clone(),
+                        reservation: r.id.clone(),
+                        direct_s: sumo_direct_s.or(direct_s).unwrap_or(0.0),
+                        direct_free_flow_s: direct_s.unwrap_or(0.0),
+                        vehicle: None,
+                        planned_wait_s: None,
+                        assigned_at_s: None,
+                        planned_pickup_s: None,
+                        pickup_s: None,
+                        finished: false,
+                    },
+                );
+                self.open_version += 1;
+                self.emit(now_s, d::EventPayload::RequestCreated(request));
+                if direct_s.is_none() || passengers > limits.capacity {
+                    // Off the routable network, unreachable, or larger than a vehicle.
+                    self.reject(traci, now_s, &person, d::RejectionReason::Infeasible)?;
+                    continue;
+                }
+            }
+            let p = &self.passengers[&person];
+            if p.finished && p.pickup_s.is_none() {
+                self.rejected_still_in_sumo.insert(person);
+                continue;
+            }
+            if r.state & 8 != 0 && p.pickup_s.is_none() && !p.finished {
+                self.picked_up(now_s, &person);
+            }
+        }
+        // Reservations SUMO no longer lists have been delivered.
+        let gone: Vec<String> = self
+            .unfinished
+            .iter()
+            .filter(|id| !present.contains(*id))
+            .cloned()
+            .collect();
+        for person in gone {
+            if self.passengers[&person].pickup_s.is_none() {
+                // Picked up and delivered within one second is impossible: the person left
+                // SUMO some other way. Counted as rejected so nothing is lost silently.
+                tracing::warn!(person, "reservation vanished before pickup");
+                self.finish(&person);
+                self.rejected += 1;
+                self.emit(
+                    now_s,
+                    d::EventPayload::RequestRejected {
+                        request: d::RequestId(person),
+                        reason: d::RejectionReason::Infeasible,
+                    },
+                );
+                continue;
+            }
+            self.dropped_off(now_s, &person);
+        }
+        Ok(())
+    }
+
+    pub(super) fn picked_up(&mut self, now_s: f64, person: &str) {
+        self.served_count += 1;
+        let p = self.passengers.get_mut(person).expect("known passenger");
+        p.pickup_s = Some(now_s);
+        tracing::debug!(person, now_s, "picked up");
+        let wait_s = now_s - p.request.request_time_s;
+        if let (Some(assigned), Some(planned)) = (p.assigned_at_s, p.planned_pickup_s) {
+            let (planned, actual) = (planned - assigned, now_s - assigned);
+            if actual >= 30.0 && planned >= 30.0 {
+                self.mechanics.planned_over_actual_pickup.push(planned / actual);
+            }
+        }
+        let Some(v) = p.vehicle else {
+            tracing::warn!(person, "picked up by a vehicle the bridge did not assign");
+            return;
+        };
+        let taxi = &mut self.taxis[v];
+        taxi.pickups_this_step += 1;
+        taxi.stops
+            .retain(|s| !(s.request.as_str() == person && s.kind == d::StopKind::Pickup));
+        let vehicle = taxi.id.clone();
+        self.emit(
+            now_s,
+            d::EventPayload::RequestPickedUp {
+                request: d::RequestId(person.to_owned()),
+                vehicle,
+                wait_s,
+            },
+        );
+    }
+
+    pub(super) fn dropped_off(&mut self, now_s: f64, person: &str) {
+        self.finish(person);
+        let p = &self.passengers[person];
+        let pickup_s = p.pickup_s.expect("picked up");
+        tracing::debug!(person, now_s, "dropped off");
+        let trip = ServedTrip {
+            wait_s: pickup_s - p.request.request_time_s,
+            planned_wait_s: p.planned_wait_s,
+            ride_s: Some(now_s - pickup_s),
+            direct_s: p.direct_s,
+            direct_free_flow_s: p.direct_free_flow_s,
+        };
+        self.served.push((person.to_owned(), trip));
+        let Some(v) = p.vehicle else { return };
+        let taxi = &mut self.taxis[v];
+        taxi.stops.retain(|s| s.request.as_str() != person);
+        if taxi.stops.is_empty() {
+            taxi.idle_since_s = Some(now_s);
+        }
+        let vehicle = taxi.id.clone();
+        self.emit(
+            now_s,
+            d::EventPayload::RequestDroppedOff {
+                request: d::RequestId(person.to_owned()),
+                vehicle,
+                ride_time_s: trip.ride_s.unwrap_or(0.0),
+                direct_time_s: trip.direct_s,
+            },
+        );
+    }
+
+    /// Where a taxi is, as the dispatcher needs it: on a junction, the next edge of its route.
+    pub(super) fn taxi_position(
+        &self,
+        traci: &mut TraciClient,
+        v: usize,
+    ) -> anyhow::Result<Option<d::Position>> {
+        let taxi = &self.taxis[v];
+        if !taxi.subscribed {
+            return Ok(None);
+        }
+        if taxi.road.starts_with(':') {
+            let (route, index) = traci.route(taxi.id.as_str())?;
+            let next = route.get(index + 1).or(route.get(index));
+            return Ok(next.and_then(|e| self.position(e, 0.0)).map(|p| p.0));
+        }
+        Ok(self.position(&taxi.road, taxi.lane_pos_m).map(|p| p.0))
+    }
+
+    /// h_t: background vehicles per km of road in each region. SUMO's per-edge counts
+    /// include the fleet's moving vehicles (parked ones are off the road); they are taken
+    /// out, so moving the fleet never makes its destination look congested.
+    pub(super) fn region_volumes(&self, step: u64, now_s: f64, counts: &[f64]) -> d::RegionVolumes {
+        let moving_fleet = self
+            .taxis
+            .iter()
+            .filter(|t| t.subscribed && !t.is_parked())
+            .filter_map(|t| self.edge_slot.get(&t.road).copied());
+        let background = background_counts(counts, moving_fleet);
+        let mut volumes = vec![0.0; self.inputs.regions.count()];
+        for (e, n) in self.edge_idx.iter().zip(&background) {
+            if let Some(r) = self.inputs.regions.of_edge(*e) {
+                volumes[r.0 as usize] += n;
+            }
+        }
+        for (v, km) in volumes.iter_mut().zip(&self.region_km) {
+            *v /= km;
+        }
+        d::RegionVolumes {
+            step,
+            time_s: now_s,
+            volumes,
+        }
+    }
+
+    /// o_v as the policy service defines it ([`star_features::observation`]).
+    pub(super) fn observation(
+        &self,
+        now_s: f64,
+        v: usize,
+        position: &d::Position,
+        open: &[OpenRequest],
+    ) -> d::Observation {
+        let params = &self.cfg.params;
+        let taxi = &self.taxis[v];
+        let onboard = self
+            .active()
+            .filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some())
+            .count() as u32;
+        let observation_params = ObservationParams::from(params);
+        self.frame.observe(
+            &observation_params,
+            now_s,
+            &taxi.id,
+            position,
+            taxi.idle_time_s(now_s),
+            onboard,
+            open,
+        )
+    }
+
+    pub(super) fn dispatcher_vehicle(&self, v: usize, position: d::Position) -> d::Vehicle {
+        let mut onboard = Vec::new();
+        let mut assigned = Vec::new();
+        for p in self.active().filter(|p| p.vehicle == Some(v)) {
+            match p.pickup_s {
+                Some(t) => onboard.push(d::OnboardRequest {
+                    request: p.request.clone(),
+                    pickup_time_s: t,
+                }),
+                None => assigned.push(p.request.clone()),
+            }
+        }
+        let taxi = &self.taxis[v];
+        d::Vehicle {
+            id: taxi.id.clone(),
+            position,
+            capacity: self.cfg.params.limits.capacity,
+            onboard,
+            assigned,
+            planned_stops: taxi.stops.clone(),
+        }
+    }
+
+    /// The reservation list `dispatchTaxi` takes for a plan: one entry per stop (a request on
+    /// board only has its drop-off left); a lone request is named once.
+    pub(super) fn reservation_sequence(&self, stops: &[d::Stop]) -> Vec<String> {
+        let ids: Vec<String> = stops
+            .iter()
+            .filter_map(|s| {
+                self.passengers
+                    .get(s.request.as_str())
+                    .map(|p| p.reservation.clone())
+            })
+            .collect();
+        if ids.len() == 2 && ids[0] == ids[1] {
+            vec![ids[0].clone()]
+        } else {
+            ids
+        }
+    }
+
+    pub(super) fn same_plan(a: &[d::Stop], b: &[d::Stop]) -> bool {
+        a.len() == b.len()
+            && a.iter()
+                .zip(b)
+                .all(|(x, y)| x.request == y.request && x.kind == y.kind)
+    }
+
+    /// r_t from the step's per-vehicle parts (their idle terms sum to r_idle) and the fleet's
+    /// CO2 of the step (`co2_kg`, priced by w3).
+    pub(super) fn reward(&self, vehicle_rewards: &[d::VehicleReward], co2_kg: f64) -> d::Reward {
+        RewardWeights::of(self.cfg).team(vehicle_rewards, self.served_count, self.received, co2_kg)
+    }
+
+    /// Each vehicle's own reward for the step ending now (see [`d::VehicleReward`]; w3 prices
+    /// its own CO2 of the step) and the fleet's CO2 of the step, kg; the per-step counters
+    /// restart for the next one.
+    pub(super) fn vehicle_rewards(&mut self, now_s: f64) -> (Vec<d::VehicleReward>, f64) {
+        let weights = RewardWeights::of(self.cfg);
+        let mut fleet_co2_kg = 0.0;
+        let mut rewards = Vec::new();
+        for taxi in &mut self.taxis {
+            let idling = taxi.idle_since_s.is_some() && taxi.subscribed;
+            let idle = weights.idle_term(idling.then(|| taxi.idle_time_s(now_s)));
+            let pickups = std::mem::take(&mut taxi.pickups_this_step);
+            let co2_kg =
+                (taxi.co2_g - std::mem::replace(&mut taxi.co2_at_last_step_g, taxi.co2_g)) / 1000.0;
+            fleet_co2_kg += co2_kg;
+            let total = weights.vehicle(idle, pickups, co2_kg);
+            // Every vehicle with an idle term is kept: r_t's idle part is their sum.
+            if idle != 0.0 || pickups > 0 || total != 0.0 {
+                rewards.push(d::VehicleReward {
+                    vehicle: taxi.id.clone(),
+                    total,
+                    idle,
+                    pickups,
+                });
+            }
+        }
+        (rewards, fleet_co2_kg)
+    }
+}
+
+/// SUMO's per-edge vehicle counts without the fleet's own moving vehicles (one entry of
+/// `fleet_slots` per vehicle, naming the edge it is on).
+pub(super) fn background_counts(counts: &[f64], fleet_slots: impl Iterator<Item = usize>) -> Vec<f64> {
+    let mut background = counts.to_vec();
+    for slot in fleet_slots {
+        if let Some(n) = background.get_mut(slot) {
+            *n = (*n - 1.0).max(0.0);
+        }
+    }
+    background
+}
+
+impl Episode<'_> {
+    /// One edge variable of every routable edge, in one round trip.
+    pub(super) fn edge_values(&self, traci: &mut TraciClient, variable: u8) -> anyhow::Result<Vec<f64>> {
+        let edge_refs: Vec<&str> = self.edge_ids.iter().map(String::as_str).collect();
+        Ok(traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, variable, &edge_refs)?)
+    }
+
+    /// SUMO's live edge times (clamped to [free flow, 10× free flow]); empty when the run
+    /// plans with free-flow times.
+    pub(super) fn live_travel_times(
+        &self,
+        traci: &mut TraciClient,
+    ) -> anyhow::Result<Vec<d::EdgeTravelTime>> {
+        if !self.cfg.live_travel_times {
+            return Ok(Vec::new());
+        }
+        let times = self.edge_values(traci, ids::VAR_CURRENT_TRAVELTIME)?;
+        Ok(self
+            .edge_idx
+            .iter()
+            .zip(times)
+            .map(|(e, time)| {
+                let free = self.inputs.net.edge(*e).free_flow_time_s();
+                let time = if time.is_finite() {
+                    time.clamp(free, free * MAX_SLOWDOWN)
+                } else {
+                    free * MAX_SLOWDOWN
+                };
+                d::EdgeTravelTime {
+                    edge: d::EdgeId(self.inputs.net.edge(*e).id.clone()),
+                    travel_time_s: time,
+                }
+            })
+            .collect())
+    }
+
+    pub(super) fn fleet_positions(&self, traci: &mut TraciClient) -> anyhow::Result<Vec<Option<d::Position>>> {
+        let mut positions = Vec::with_capacity(self.taxis.len());
+        for v in 0..self.taxis.len() {
+            positions.push(self.taxi_position(traci, v)?);
+        }
+        Ok(positions)
+    }
+
+    /// `edge` if fewer than [`Regions::VEHICLES_PER_TARGET_EDGE`] idle vehicles (other than
+    /// `v`) are parked at or heading to it, else the nearest free target of its region.
+    pub(super) fn free_target(&self, v: usize, edge: &str) -> Option<String> {
+        let net = &self.inputs.net;
+        let mut load: HashMap<EdgeIdx, usize> = HashMap::new();
+        for (i, t) in self.taxis.iter().enumerate() {
+            if i == v || !t.subscribed || !t.stops.is_empty() {
+                continue;
+            }
+            let at = t.rebalancing_to.as_deref().unwrap_or(t.road.as_str());
+            if let Ok(e) = net.edge_idx(at) {
+                *load.entry(e).or_default() += 1;
+            }
+        }
+        let cap = star_roadnet::Regions::VEHICLES_PER_TARGET_EDGE;
+        let idx = net.edge_idx(edge).ok()?;
+        if load.get(&idx).copied().unwrap_or(0) < cap {
+            return Some(edge.to_owned());
+        }
+        let region = self.inputs.regions.of_edge(idx)?;
+        let from = self.frame.point_of(&d::Position::new(self.taxis[v].road.clone(), 0.0));
+        self.inputs
+            .regions
+            .pick_target(net, region, from, &load, cap)
+            .map(|e| net.edge(e).id.clone())
+    }
+
+    /// Distinct edges holding a fleet vehicle, and the most idle vehicles parked at or
+    /// heading to one edge.
+    pub(super) fn occupancy(&self) -> (usize, usize) {
+        let located = self.taxis.iter().filter(|t| t.subscribed);
+        let distinct: HashSet<&str> = located.clone().map(|t| t.road.as_str()).collect();
+        let mut idle_at: HashMap<&str, usize> = HashMap::new();
+        for t in located.filter(|t| t.stops.is_empty()) {
+            let edge = t.rebalancing_to.as_deref().unwrap_or(t.road.as_str());
+            *idle_at.entry(edge).or_default() += 1;
+        }
+        (distinct.len(), idle_at.values().copied().max().unwrap_or(0))
+    }
+
+    /// Straight-line distance from `request`'s pickup to the nearest located fleet vehicle.
+    pub(super) fn nearest_vehicle_m(&self, request: &d::Request, positions: &[Option<d::Position>]) -> Option<f64> {
+        let pickup = self.frame.point_of(&request.pickup);
+        positions
+            .iter()
+            .flatten()
+            .map(|p| {
+                let q = self.frame.point_of(p);
+                (q.x - pickup.x).hypot(q.y - pickup.y)
+            })
+            .min_by(f64::total_cmp)
+    }
+}
+
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn idle_taxi(idle_since_s: f64) -> Taxi {
+        let mut t = Taxi::new("taxi0", idle_since_s);
+        t.subscribed = true;
+        t
+    }
+
+    #[test]
+    fn a_vehicle_is_offered_after_n_idle_and_not_again_until_something_changes() {
+        let n = 180.0;
+        let t = idle_taxi(0.0);
+        assert!(!t.due_for_rebalancing(179.0, n, 0), "idle less than N");
+        assert!(t.due_for_rebalancing(180.0, n, 0));
+
+        // Told to stay (or arrived) at 200 s with the open requests at version 7.
+        let mut t = idle_taxi(0.0);
+        t.decided_at_version = Some(7);
+        t.rebalanced_at_s = Some(200.0);
+        assert!(!t.due_for_rebalancing(379.0, n, 8), "N must pass after the decision took effect");
+        assert!(!t.due_for_rebalancing(1_000.0, n, 7), "nothing changed since the decision");
+        assert!(t.due_for_rebalancing(380.0, n, 8), "N passed and the open requests changed");
+
+        let mut t = idle_taxi(0.0);
+        t.rebalancing_to = Some("E1".into());
+        assert!(!t.due_for_rebalancing(1_000.0, n, 1), "on its way");
+        let mut t = idle_taxi(0.0);
+        t.idle_since_s = None;
+        assert!(!t.due_for_rebalancing(1_000.0, n, 1), "serving");
+    }
+
+    #[test]
+    fn the_fleets_own_vehicles_are_not_background_traffic() {
+        let counts = [3.0, 1.0, 0.0, 5.0];
+        // Two taxis on edge 0, one on edge 1, one on edge 2 (SUMO counted none: never negative).
+        assert_eq!(
+            background_counts(&counts, [0, 0, 1, 2].into_iter()),
+            vec![1.0, 0.0, 0.0, 5.0]
+        );
+        assert_eq!(background_counts(&counts, std::iter::empty()), counts.to_vec());
+    }
+}

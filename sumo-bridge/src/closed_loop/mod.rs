@@ -1,0 +1,269 @@
+//! The decision loop of Algorithm 1 on a running SUMO.
+//!
+//! SUMO advances one second at a time. Every second the bridge reads the fleet by
+//! subscription (never polling background vehicles) and the open taxi reservations, so pickup
+//! and drop-off times are measured to the second. Every Δt it:
+//!
+//! 1. rejects requests still unassigned after W (and removes their persons from SUMO);
+//! 2. reads live edge travel times and per-edge vehicle counts in one round trip each, and
+//!    aggregates the background counts (the fleet's own moving vehicles taken out) per
+//!    region, per km of the region's road (h_t);
+//! 3. calls `Dispatch` and applies every changed plan with `dispatchTaxi`;
+//! 4. calls `Rebalance` for vehicles unmatched and idle longer than N, and sends each one to its
+//!    target edge (`changeTarget` + a parking stop), or leaves it where it is when the policy
+//!    keeps it in its region;
+//! 5. computes the reward r_t (Eq. 14–16), logs (s_{t-1}, a_{t-1}, r_t, s_t) and h_t to the
+//!    store, and publishes events.
+//!
+//! Between decision steps the dispatcher also runs every `dispatch_interval_s` (steps 1–3
+//! only), so a request waits at most that long before it is first planned.
+//!
+//! **When a vehicle is offered to the policy.** Unmatched, with no stops, not on a
+//! rebalancing trip, idle at least N since it last became idle and at least N since its last
+//! rebalancing decision took effect (it reached the target, or it was told to stay), and only
+//! if the open requests changed since that decision (one arrived, was assigned or was lost):
+//! a vehicle that has just arrived is not sent on again unless something changed.
+//!
+//! All per-episode state lives in [`Episode`], built fresh for each run.
+//!
+//! Code map, along the data flow: `run` (what a run is given and returns), `clients` (the gRPC
+//! services, with trace propagation), `episode` (taxis, passengers, the reads and counters of
+//! one run), `step` (a dispatch phase, and a decision step as the numbered steps above),
+//! `reward` (Eq. 14–16 as pure functions), `actuation` (plans and targets into SUMO); this
+//! module's [`run_episode`] steps SUMO and calls them.
+mod actuation;
+mod clients;
+mod episode;
+mod reward;
+mod run;
+mod step;
+
+pub use clients::ServiceClients;
+pub use run::*;
+
+use episode::*;
+use step::{decision_step, dispatch_phase};
+use crate::metrics::{Measurements, Metrics, ServedTrip};
+use crate::traci::TraciClient;
+use crate::SumoInstall;
+use star_domain as d;
+use star_storage::RunInfo;
+use std::collections::HashSet;
+use std::time::Instant;
+use tracing::Instrument as _;
+
+/// Runs one episode on SUMO and returns its metrics. `progress` (if any) is advanced in
+/// simulated seconds.
+pub async fn run_episode(
+    sumo: &SumoInstall,
+    inputs: &SimulationInputs,
+    cfg: &LoopConfig,
+    clients: &mut ServiceClients,
+    sinks: &Sinks,
+    run: d::RunId,
+    progress: Option<&indicatif::ProgressBar>,
+) -> anyhow::Result<RunReport> {
+    anyhow::ensure!(cfg.end_s > cfg.begin_s, "the run must end after it begins");
+    anyhow::ensure!(
+        cfg.params.step_s >= 1.0,
+        "the decision step must be at least one second"
+    );
+    let started = Instant::now();
+    sinks
+        .store
+        .create_run(&RunInfo {
+            run: run.clone(),
+            scenario: inputs.scenario_name.clone(),
+            policy: cfg.policy.name().to_owned(),
+            seed: cfg.seed,
+            parameters: serde_json::to_value(&cfg.params)?,
+        })
+        .await?;
+    let mut args = vec![
+        "--net-file".to_owned(),
+        inputs.net_file.display().to_string(),
+        "--route-files".to_owned(),
+        inputs
+            .route_files
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect::<Vec<_>>()
+            .join(","),
+        "--begin".to_owned(),
+        format!("{}", cfg.begin_s),
+        "--end".to_owned(),
+        format!("{}", cfg.end_s),
+        "--step-length".to_owned(),
+        format!("{STEP_S}"),
+        "--seed".to_owned(),
+        (cfg.seed % (i32::MAX as u64)).to_string(),
+    ];
+    args.extend(
+        [
+            "--device.taxi.dispatch-algorithm",
+            "traci",
+            "--device.taxi.idle-algorithm",
+            "stop",
+            "--ignore-route-errors",
+            "true",
+            "--no-warnings",
+            "true",
+            "--duration-log.disable",
+            "true",
+        ]
+        .map(str::to_owned),
+    );
+    let mut traci = TraciClient::launch(sumo, &args)?;
+    let mut episode = Episode::new(inputs, cfg, run.clone());
+    let mut pending: HashSet<String> = inputs.fleet.iter().cloned().collect();
+    let step_s = cfg.params.step_s.round() as u64;
+    anyhow::ensure!(
+        cfg.dispatch_interval_s >= 1.0 && cfg.dispatch_interval_s <= cfg.params.step_s,
+        "the dispatch interval must be between 1 s and the decision step ({} s), got {}",
+        cfg.params.step_s,
+        cfg.dispatch_interval_s
+    );
+    let dispatch_every = cfg.dispatch_interval_s.round() as u64;
+    let total = (cfg.end_s - cfg.begin_s).floor() as u64;
+    let mut step_index = 0u64;
+    for second in 1..=total {
+        let now_s = cfg.begin_s + second as f64 * STEP_S;
+        let t = Instant::now();
+        let results = traci.step(now_s)?;
+        episode.timing.sumo_step_s += t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let mut reported = vec![false; episode.taxis.len()];
+        for r in &results {
+            if let Some(&v) = episode.taxi_index.get(&r.object) {
+                let taxi = &mut episode.taxis[v];
+                let (distance_m, co2_g) = (taxi.distance_m, taxi.co2_g);
+                taxi.update(r);
+                reported[v] = true;
+                if taxi.rebalancing_to.is_some() {
+                    episode.mechanics.rebalancing_distance_m += taxi.distance_m - distance_m;
+                    episode.mechanics.rebalancing_co2_g += taxi.co2_g - co2_g;
+                }
+                if !taxi.is_parked() && taxi.speed_mps < 0.1 {
+                    taxi.standstill_s += STEP_S;
+                    if taxi.standstill_s > STANDSTILL_GRACE_S {
+                        episode.mechanics.stuck_vehicle_s += STEP_S;
+                    }
+                } else {
+                    taxi.standstill_s = 0.0;
+                }
+            }
+        }
+        for id in traci.teleporting()? {
+            if episode.taxi_index.contains_key(&id) {
+                tracing::warn!(vehicle = %id, now_s, "fleet vehicle teleported");
+                episode.mechanics.teleports += 1;
+            }
+        }
+        // SUMO stops reporting a vehicle that left the simulation (arrived or teleported out).
+        for (taxi, seen) in episode.taxis.iter_mut().zip(reported) {
+            if taxi.subscribed && !seen {
+                tracing::warn!(vehicle = %taxi.id, now_s, "fleet vehicle left the simulation");
+                taxi.subscribed = false;
+            }
+        }
+        if !pending.is_empty() {
+            for id in traci.departed()? {
+                if pending.remove(&id) {
+                    let first = traci.subscribe_vehicle(&id, &FLEET_VARIABLES)?;
+                    let v = episode.taxi_index[&id];
+                    episode.taxis[v].update(&first);
+                    episode.taxis[v].subscribed = true;
+                }
+            }
+        }
+        for taxi in &mut episode.taxis {
+            if taxi
+                .rebalancing_to
+                .as_deref()
+                .is_some_and(|e| e == taxi.road)
+                && taxi.is_parked()
+            {
+                taxi.rebalancing_to = None;
+                taxi.rebalanced_at_s = Some(now_s);
+            }
+        }
+        let reservations = traci.taxi_reservations(false)?;
+        episode.track(&mut traci, now_s, reservations)?;
+        episode.timing.traci_reads_s += t.elapsed().as_secs_f64();
+        if second % step_s != 0 && second % dispatch_every == 0 {
+            let t = Instant::now();
+            let live = episode.live_travel_times(&mut traci)?;
+            let positions = episode.fleet_positions(&mut traci)?;
+            episode.timing.traci_reads_s += t.elapsed().as_secs_f64();
+            let version = format!("{}-t{second}", episode.run);
+            // One trace per phase: its Dispatch call carries this span's context.
+            let span = tracing::info_span!("dispatch_phase", run = %episode.run, time_s = now_s);
+            dispatch_phase(&mut episode, &mut traci, clients, now_s, &positions, live, version)
+                .instrument(span)
+                .await?;
+        }
+        if second % step_s == 0 {
+            step_index += 1;
+            // One trace per decision step: bridge → Dispatch, bridge → Rebalance → Predict.
+            let span = tracing::info_span!("decision_step", run = %episode.run, step = step_index, time_s = now_s);
+            decision_step(&mut episode, &mut traci, clients, sinks, step_index, now_s)
+                .instrument(span)
+                .await?;
+            if let Some(bar) = progress {
+                let served = episode.served_count;
+                let rate = if episode.received == 0 {
+                    0.0
+                } else {
+                    served as f64 / episode.received as f64
+                };
+                bar.set_message(format!("served {served}/{} ({rate:.3})", episode.received));
+            }
+        }
+        if let Some(bar) = progress {
+            bar.set_position(second);
+        }
+    }
+    // Passengers on board when the run ends were served (picked up within W), not delivered.
+    let mut served: Vec<(String, ServedTrip)> = std::mem::take(&mut episode.served);
+    for (id, p) in &episode.passengers {
+        if let (Some(pickup_s), false) = (p.pickup_s, p.finished) {
+            let wait_s = pickup_s - p.request.request_time_s;
+            served.push((
+                id.clone(),
+                ServedTrip {
+                    wait_s,
+                    planned_wait_s: p.planned_wait_s,
+                    ride_s: None,
+                    direct_s: p.direct_s,
+                    direct_free_flow_s: p.direct_free_flow_s,
+                },
+            ));
+        }
+    }
+    let measurements = Measurements {
+        requests_received: episode.received,
+        requests_rejected: episode.rejected,
+        served: served.iter().map(|(_, t)| *t).collect(),
+        fleet_co2_g: episode.taxis.iter().map(|t| t.co2_g).sum(),
+        fleet_distance_m: episode.taxis.iter().map(|t| t.distance_m).collect(),
+        mechanics: std::mem::take(&mut episode.mechanics),
+        max_wait_s: cfg.params.limits.max_wait_s,
+    };
+    let _ = traci.close();
+    episode.timing.total_s = started.elapsed().as_secs_f64();
+    Ok(RunReport {
+        run: run.0,
+        scenario: inputs.scenario_name.clone(),
+        policy: cfg.policy.name().to_owned(),
+        seed: cfg.seed,
+        begin_s: cfg.begin_s,
+        end_s: cfg.end_s,
+        metrics: Metrics::compute(&measurements),
+        timing: episode.timing.clone(),
+        dispatch_failures: episode.dispatch_failures,
+        rejected_still_in_sumo: episode.rejected_still_in_sumo.len() as u64,
+        steps: std::mem::take(&mut episode.steps),
+        attention: std::mem::take(&mut episode.attention),
+        trips: served,
+    })
+}

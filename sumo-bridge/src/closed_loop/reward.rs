@@ -1,0 +1,92 @@
+//! The reward of a decision step (Eq. 14–16), as pure functions of what the step measured:
+//! r_t = w1·r_idle + w2·r_sr − w3·ΔCO2, with r_idle = Σ_v −tanh(γ(τ_v − δ)) over idling
+//! vehicles, r_sr = picked up / received so far and ΔCO2 the fleet's kg in the step (w3 = 0 is
+//! the paper's reward). Each vehicle's own part is r_v = w1·r_idle,v + w2·pickups_v − w3·CO2_v.
+use super::LoopConfig;
+use star_domain as d;
+
+/// The reward's weights and the idle term's shape.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct RewardWeights {
+    pub(super) idle: f64,
+    pub(super) service_rate: f64,
+    pub(super) co2_per_kg: f64,
+    pub(super) gamma_per_s: f64,
+    pub(super) delta_s: f64,
+}
+
+impl RewardWeights {
+    pub(super) fn of(cfg: &LoopConfig) -> Self {
+        Self {
+            idle: cfg.params.idle_reward_weight,
+            service_rate: cfg.params.service_rate_reward_weight,
+            co2_per_kg: cfg.params.co2_reward_weight_per_kg,
+            gamma_per_s: cfg.idle_reward_gamma_per_s,
+            delta_s: cfg.idle_reward_delta_s,
+        }
+    }
+
+    /// −tanh(γ(τ − δ)) of a vehicle idle for `idle_time_s` (None: not idling, 0).
+    pub(super) fn idle_term(&self, idle_time_s: Option<f64>) -> f64 {
+        idle_time_s.map_or(0.0, |tau| -(self.gamma_per_s * (tau - self.delta_s)).tanh())
+    }
+
+    /// r_v of one vehicle's idle term, pickups and CO2 (kg) in the step.
+    pub(super) fn vehicle(&self, idle: f64, pickups: u32, co2_kg: f64) -> f64 {
+        self.idle * idle + self.service_rate * f64::from(pickups) - self.co2_per_kg * co2_kg
+    }
+
+    /// r_t from the vehicles' parts, the pickups and requests so far and the fleet's CO2 (kg).
+    pub(super) fn team(&self, vehicles: &[d::VehicleReward], served: u64, received: u64, co2_kg: f64) -> d::Reward {
+        let idle: f64 = vehicles.iter().map(|r| r.idle).sum();
+        let service_rate = if received == 0 { 0.0 } else { served as f64 / received as f64 };
+        d::Reward {
+            total: self.idle * idle + self.service_rate * service_rate - self.co2_per_kg * co2_kg,
+            idle,
+            service_rate,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn weights(co2_per_kg: f64) -> RewardWeights {
+        RewardWeights { idle: 0.5, service_rate: 0.5, co2_per_kg, gamma_per_s: 1.0 / 60.0, delta_s: 180.0 }
+    }
+
+    #[test]
+    fn idling_costs_past_delta_and_pays_before_it() {
+        let w = weights(0.0);
+        assert_eq!(w.idle_term(None), 0.0);
+        assert_eq!(w.idle_term(Some(180.0)), 0.0);
+        assert!((w.idle_term(Some(240.0)) + 1f64.tanh()).abs() < 1e-12);
+        assert!(w.idle_term(Some(60.0)) > 0.0);
+        assert!(w.idle_term(Some(1e6)) >= -1.0);
+    }
+
+    #[test]
+    fn the_team_reward_is_the_papers_without_a_co2_price() {
+        let w = weights(0.0);
+        let v = |idle: f64| d::VehicleReward { vehicle: d::VehicleId("v".into()), total: 0.0, idle, pickups: 0 };
+        let r = w.team(&[v(-0.5), v(-0.25)], 3, 4, 2.0);
+        assert_eq!(r.idle, -0.75);
+        assert_eq!(r.service_rate, 0.75);
+        assert!((r.total - (0.5 * -0.75 + 0.5 * 0.75)).abs() < 1e-12);
+        assert_eq!(w.team(&[], 0, 0, 0.0).service_rate, 0.0, "no request yet: rate 0, not NaN");
+    }
+
+    #[test]
+    fn a_co2_price_charges_each_vehicle_its_own_and_the_team_the_fleets() {
+        let w = weights(0.2);
+        let (a, b) = (w.vehicle(0.0, 1, 0.3), w.vehicle(-0.5, 0, 0.1));
+        assert!((a - (0.5 - 0.2 * 0.3)).abs() < 1e-12);
+        assert!((b - (0.5 * -0.5 - 0.2 * 0.1)).abs() < 1e-12);
+        let team = w.team(&[], 1, 1, 0.4);
+        assert!((team.total - (0.5 - 0.2 * 0.4)).abs() < 1e-12);
+        // The vehicles' CO2 prices add up to the team's.
+        let priced = |f: &dyn Fn(f64) -> f64| f(0.3) + f(0.1) - f(0.4);
+        assert!(priced(&|kg| w.co2_per_kg * kg).abs() < 1e-12);
+    }
+}

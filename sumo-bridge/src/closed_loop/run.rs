@@ -1,0 +1,154 @@
+//! The run's types: how the fleet is driven, the loop's configuration, its inputs, sinks and
+//! the report it returns.
+use crate::metrics::{Metrics, ServedTrip, StepRecord};
+use star_domain as d;
+use star_events::EventBus;
+use star_roadnet::{Regions, RoadNetwork};
+use star_storage::Store;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Duration;
+
+
+/// How the fleet is dispatched and rebalanced.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum FleetPolicy {
+    /// The exact dispatcher, then `Rebalance` with this policy name (`none`, `ha`, `random`, …).
+    Rebalance(String),
+    /// The paper's GR baseline: the dispatcher's greedy mode, whose second phase sends idle
+    /// vehicles to unserved requests; no separate rebalancing.
+    Greedy,
+}
+
+impl FleetPolicy {
+    pub fn parse(name: &str) -> Self {
+        match name {
+            "gr" => Self::Greedy,
+            other => Self::Rebalance(other.to_owned()),
+        }
+    }
+
+    pub fn name(&self) -> &str {
+        match self {
+            Self::Rebalance(name) => name,
+            Self::Greedy => "gr",
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct LoopConfig {
+    pub params: d::StarParameters,
+    pub policy: FleetPolicy,
+    pub begin_s: f64,
+    pub end_s: f64,
+    pub seed: u64,
+    /// Solver budget per `Dispatch` call.
+    pub dispatch_budget: Duration,
+    /// Send SUMO's live edge travel times with each `Dispatch` (else free-flow times).
+    pub live_travel_times: bool,
+    /// γ of r_idle = −Σ tanh(γ(τ_v − δ)), per second.
+    pub idle_reward_gamma_per_s: f64,
+    /// δ of r_idle, seconds: idling shorter than this is rewarded, longer penalised.
+    pub idle_reward_delta_s: f64,
+    /// Ask the policy to explain its decisions and record the STAR attention weights
+    /// ([`RunReport::attention`]).
+    pub explain: bool,
+    /// Seconds between dispatches (a multiple of SUMO's 1 s step, at most Δt); rebalancing
+    /// and logging stay at Δt.
+    pub dispatch_interval_s: f64,
+}
+
+/// Dispatch every 30 s: a request waits 15 s on average before it is first planned, not Δt/2
+/// = 45 s of its 180 s wait limit.
+pub const DEFAULT_DISPATCH_INTERVAL_S: f64 = 30.0;
+
+impl LoopConfig {
+    pub fn new(policy: FleetPolicy, begin_s: f64, end_s: f64, seed: u64) -> Self {
+        let params = d::StarParameters::default();
+        let delta = params.rebalance_idle_threshold_s;
+        Self {
+            params,
+            policy,
+            begin_s,
+            end_s,
+            seed,
+            dispatch_budget: Duration::from_millis(1_000),
+            live_travel_times: true,
+            idle_reward_gamma_per_s: 1.0 / 60.0,
+            idle_reward_delta_s: delta,
+            explain: false,
+            dispatch_interval_s: DEFAULT_DISPATCH_INTERVAL_S,
+        }
+    }
+}
+
+/// The SUMO side of a run: the network and the files SUMO loads.
+#[derive(Debug, Clone)]
+pub struct SimulationInputs {
+    pub net: Arc<RoadNetwork>,
+    pub regions: Arc<Regions>,
+    pub net_file: PathBuf,
+    /// Fleet, background traffic and persons (requests), in that order.
+    pub route_files: Vec<PathBuf>,
+    pub fleet: Vec<String>,
+    pub scenario_name: String,
+}
+
+/// Where a run's records go.
+#[derive(Debug, Clone)]
+pub struct Sinks {
+    pub store: Store,
+    pub bus: Arc<dyn EventBus>,
+}
+
+/// Wall time spent in each part of the loop, seconds.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+pub struct LoopTiming {
+    pub total_s: f64,
+    pub sumo_step_s: f64,
+    pub traci_reads_s: f64,
+    pub dispatch_s: f64,
+    pub forecast_s: f64,
+    pub rebalance_s: f64,
+    pub records_s: f64,
+}
+
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct RunReport {
+    pub run: String,
+    pub scenario: String,
+    pub policy: String,
+    pub seed: u64,
+    pub begin_s: f64,
+    pub end_s: f64,
+    pub metrics: Metrics,
+    pub timing: LoopTiming,
+    pub dispatch_failures: u64,
+    /// Rejected requests whose person SUMO still listed a second later (0 unless removal failed).
+    pub rejected_still_in_sumo: u64,
+    #[serde(skip)]
+    pub steps: Vec<StepRecord>,
+    /// Every served passenger's measured wait and ride, for checks against W and T.
+    #[serde(skip)]
+    pub trips: Vec<(String, ServedTrip)>,
+    /// With `LoopConfig::explain` and a policy that has attention: one record per decision.
+    #[serde(skip)]
+    pub attention: Vec<AttentionRecord>,
+}
+
+/// One vehicle's STAR attention weight at a decision step, with what the paper relates it to
+/// (its Fig. 5): the congestion of the vehicle's region and its distance to the nearest open
+/// request.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct AttentionRecord {
+    pub step: u64,
+    pub vehicle: String,
+    /// α_v × the number of agents deciding: 1 is a uniform share.
+    pub relative_weight: f64,
+    pub agents: usize,
+    /// ĥ of the vehicle's region over the mean ĥ.
+    pub relative_congestion: f64,
+    /// Straight-line distance to the nearest open request's pickup, metres (None: no request).
+    pub nearest_request_m: Option<f64>,
+}

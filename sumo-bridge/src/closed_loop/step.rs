@@ -1,0 +1,387 @@
+//! A dispatch phase (steps 1 and 3 of the module doc) and a whole decision step (1–5).
+use crate::metrics::StepRecord;
+use crate::traci::{TraciClient, ids};
+use star_domain as d;
+use star_features::ObservationParams;
+use star_proto::pb;
+use std::time::{Duration, Instant};
+
+use super::*;
+use super::episode::*;
+use super::actuation::*;
+/// Steps 1 and 3 of the loop: requests unassigned after W are lost, then `Dispatch` and its
+/// plans applied. Returns the solver's time, ms.
+pub(super) async fn dispatch_phase(
+    ep: &mut Episode<'_>,
+    traci: &mut TraciClient,
+    clients: &mut ServiceClients,
+    now_s: f64,
+    positions: &[Option<d::Position>],
+    live: Vec<d::EdgeTravelTime>,
+    travel_time_version: String,
+) -> anyhow::Result<f64> {
+    let cfg = ep.cfg;
+    let limits = cfg.params.limits;
+    // 1. Requests nobody picked up within W, and that no vehicle is on its way to, are lost.
+    let expired: Vec<String> = ep
+        .active()
+        .filter(|p| p.vehicle.is_none() && now_s - p.request.request_time_s > limits.max_wait_s)
+        .map(|p| p.request.id.0.clone())
+        .collect();
+    for person in expired {
+        if let Some(m) = ep.nearest_vehicle_m(&ep.passengers[&person].request, positions) {
+            ep.mechanics.unserved_nearest_vehicle_m.push(m);
+        }
+        ep.reject(traci, now_s, &person, d::RejectionReason::WaitExceeded)?;
+    }
+    // 3. Dispatch.
+    let t = Instant::now();
+    let open: Vec<d::Request> = ep
+        .active()
+        .filter(|p| p.vehicle.is_none())
+        .map(|p| p.request.clone())
+        .collect();
+    let vehicles: Vec<(usize, d::Vehicle)> = positions
+        .iter()
+        .enumerate()
+        .filter_map(|(v, p)| p.clone().map(|p| (v, ep.dispatcher_vehicle(v, p))))
+        .collect();
+    let method = match cfg.policy {
+        FleetPolicy::Greedy => d::DispatchMethod::Greedy,
+        FleetPolicy::Rebalance(_) => d::DispatchMethod::Exact,
+    };
+    let problem = d::DispatchProblem {
+        now_s,
+        vehicles: vehicles.iter().map(|(_, v)| v.clone()).collect(),
+        requests: open.clone(),
+        limits,
+        time_budget: Some(cfg.dispatch_budget),
+        method,
+        tie_break: d::TieBreak::Co2,
+        edge_travel_times: live,
+        travel_time_version: cfg.live_travel_times.then_some(travel_time_version),
+    };
+    let mut dispatch_ms = 0.0;
+    if !open.is_empty()
+        || vehicles
+            .iter()
+            .any(|(_, v)| !v.assigned.is_empty() || !v.onboard.is_empty())
+    {
+        let mut request = tonic::Request::new(pb::DispatchRequest::from(problem));
+        request.set_timeout(cfg.dispatch_budget + Duration::from_secs(5));
+        match clients.dispatcher.dispatch(request).await {
+            Ok(response) => {
+                let outcome = d::DispatchOutcome::try_from(response.into_inner()).map_err(|e| {
+                    anyhow::anyhow!("the dispatcher answered an invalid response: {e}")
+                })?;
+                dispatch_ms = outcome.stats.solve_time_ms;
+                apply_plans(ep, traci, now_s, &vehicles, outcome)?;
+            }
+            // A bad request is the bridge's bug: stop rather than run on with wrong state.
+            Err(status) if status.code() == tonic::Code::InvalidArgument => {
+                anyhow::bail!("the dispatcher rejected the dispatch at {now_s} s: {}", status.message())
+            }
+            Err(status) => {
+                ep.dispatch_failures += 1;
+                tracing::warn!(now_s, code = ?status.code(), message = status.message(), "dispatch failed; plans unchanged this step");
+            }
+        }
+    }
+    ep.timing.dispatch_s += t.elapsed().as_secs_f64();
+    Ok(dispatch_ms)
+}
+
+pub(super) async fn decision_step(
+    ep: &mut Episode<'_>,
+    traci: &mut TraciClient,
+    clients: &mut ServiceClients,
+    sinks: &Sinks,
+    step: u64,
+    now_s: f64,
+) -> anyhow::Result<()> {
+    let cfg = ep.cfg;
+    // 2. Live edge times and vehicle counts, one round trip each.
+    let t = Instant::now();
+    let counts = ep.edge_values(traci, ids::LAST_STEP_VEHICLE_NUMBER)?;
+    let live = ep.live_travel_times(traci)?;
+    let h_t = ep.region_volumes(step, now_s, &counts);
+    let positions = ep.fleet_positions(traci)?;
+    ep.timing.traci_reads_s += t.elapsed().as_secs_f64();
+    // 1 and 3: expiry and dispatch.
+    let dispatch_ms = dispatch_phase(
+        ep,
+        traci,
+        clients,
+        now_s,
+        &positions,
+        live,
+        format!("{}-{step}", ep.run),
+    )
+    .await?;
+
+    // ĥ_t: the forecaster sees h_t, then predicts the next step from its window.
+    let t = Instant::now();
+    let forecast = match clients.forecast.as_mut() {
+        Some(client) => {
+            let observation = d::VolumeObservation {
+                run: ep.run.clone(),
+                observed: h_t.clone(),
+            };
+            client
+                .observe_volumes(pb::ObserveVolumesRequest::from(observation))
+                .await
+                .map_err(|s| {
+                    anyhow::anyhow!(
+                        "ObserveVolumes failed at step {step}: {} ({:?})",
+                        s.message(),
+                        s.code()
+                    )
+                })?;
+            let query = d::PredictQuery {
+                run: ep.run.clone(),
+                history: Vec::new(),
+                horizon_steps: Some(1),
+            };
+            let response = client
+                .predict(pb::PredictRequest::from(query))
+                .await
+                .map_err(|s| {
+                    anyhow::anyhow!(
+                        "Predict failed at step {step}: {} ({:?})",
+                        s.message(),
+                        s.code()
+                    )
+                })?
+                .into_inner();
+            let f = d::Forecast::try_from(response)
+                .map_err(|e| anyhow::anyhow!("the forecaster answered an invalid forecast: {e}"))?;
+            f.steps.into_iter().next()
+        }
+        None => None,
+    };
+    ep.timing.forecast_s += t.elapsed().as_secs_f64();
+
+    // 4. Rebalance vehicles unmatched and idle longer than N.
+    let t = Instant::now();
+    let still_open: Vec<d::Request> = ep
+        .active()
+        .filter(|p| p.vehicle.is_none())
+        .map(|p| p.request.clone())
+        .collect();
+    let open_refs: Vec<&d::Request> = still_open.iter().collect();
+    let idle: Vec<usize> = (0..ep.taxis.len())
+        .filter(|v| {
+            let taxi = &ep.taxis[*v];
+            positions[*v].is_some()
+                && taxi.due_for_rebalancing(
+                    now_s,
+                    cfg.params.rebalance_idle_threshold_s,
+                    ep.open_version,
+                )
+        })
+        .collect();
+    let observations: Vec<d::Observation> = {
+        let open = ep.frame.prepare(&open_refs);
+        idle.iter()
+            .map(|v| ep.observation(now_s, *v, positions[*v].as_ref().expect("located"), &open))
+            .collect()
+    };
+    let history_from = ep
+        .volumes
+        .len()
+        .saturating_sub(cfg.params.history_steps as usize);
+    let mut recent: Vec<d::RegionVolumes> = ep.volumes[history_from..].to_vec();
+    recent.push(h_t.clone());
+    if recent.len() > cfg.params.history_steps as usize {
+        recent.remove(0);
+    }
+    let mut actions = Vec::new();
+    if let (FleetPolicy::Rebalance(policy), false) = (&cfg.policy, idle.is_empty()) {
+        let query = d::RebalanceQuery {
+            run: ep.run.clone(),
+            now_s,
+            policy: Some(policy.clone()),
+            vehicles: idle
+                .iter()
+                .map(|v| d::IdleVehicle {
+                    vehicle: ep.taxis[*v].id.clone(),
+                    position: positions[*v].clone().expect("located"),
+                    idle_time_s: ep.taxis[*v].idle_time_s(now_s),
+                    onboard_count: 0,
+                })
+                .collect(),
+            open_requests: still_open.clone(),
+            observations: observations.clone(),
+            forecast: forecast.clone(),
+            explain: cfg.explain,
+            seed: cfg.seed.wrapping_mul(1_000_003).wrapping_add(step),
+            recent_volumes: recent.clone(),
+            observation_params: Some(ObservationParams::from(&cfg.params)),
+        };
+        let plan = clients
+            .policy
+            .rebalance(pb::RebalanceRequest::from(query))
+            .await
+            .map_err(|s| {
+                anyhow::anyhow!(
+                    "Rebalance failed at step {step}: {} ({:?})",
+                    s.message(),
+                    s.code()
+                )
+            })?
+            .into_inner();
+        let plan = d::RebalancePlan::try_from(plan)
+            .map_err(|e| anyhow::anyhow!("the policy answered an invalid plan: {e}"))?;
+        let mut decided = Vec::new();
+        let state_forecast = forecast.as_ref().map_or(&h_t.volumes, |f| &f.volumes);
+        let mean_forecast = state_forecast.iter().sum::<f64>() / state_forecast.len().max(1) as f64;
+        for decision in &plan.decisions {
+            if let (Some(alpha), Some(&v)) = (
+                decision.attention_weight,
+                ep.taxi_index.get(decision.vehicle.as_str()),
+            ) && let Some(position) = positions[v].as_ref()
+            {
+                let here = ep.frame.point_of(position);
+                let region = ep
+                    .inputs
+                    .net
+                    .edge_idx(position.edge.as_str())
+                    .ok()
+                    .and_then(|e| ep.inputs.regions.of_edge(e));
+                let congestion = region.map_or(f64::NAN, |r| {
+                    state_forecast[r.0 as usize] / (mean_forecast + 1e-9)
+                });
+                let nearest = still_open
+                    .iter()
+                    .map(|r| {
+                        let p = ep.frame.point_of(&r.pickup);
+                        (p.x - here.x).hypot(p.y - here.y)
+                    })
+                    .min_by(f64::total_cmp);
+                ep.attention.push(AttentionRecord {
+                    step,
+                    vehicle: decision.vehicle.as_str().to_owned(),
+                    relative_weight: f64::from(alpha) * plan.decisions.len() as f64,
+                    agents: plan.decisions.len(),
+                    relative_congestion: congestion,
+                    nearest_request_m: nearest,
+                });
+            }
+            let Some(&v) = ep.taxi_index.get(decision.vehicle.as_str()) else {
+                continue;
+            };
+            actions.push(d::AgentAction {
+                vehicle: decision.vehicle.clone(),
+                region: decision.target_region,
+            });
+            decided.push((
+                decision.vehicle.clone(),
+                decision.target_region,
+                decision.target_edge.clone(),
+            ));
+            ep.taxis[v].decided_at_version = Some(ep.open_version);
+            if positions[v]
+                .as_ref()
+                .is_some_and(|p| p.edge == decision.target_edge)
+            {
+                // Staying: the decision has taken effect.
+                ep.taxis[v].rebalanced_at_s = Some(now_s);
+                continue;
+            }
+            // The policy spreads one call's vehicles; vehicles sent earlier count here too,
+            // so no target edge holds more than the cap (else the next free target of the
+            // region, else the vehicle stays).
+            let Some(target) = ep.free_target(v, decision.target_edge.as_str()) else {
+                ep.taxis[v].rebalanced_at_s = Some(now_s);
+                continue;
+            };
+            send_to(ep, traci, v, &target)?;
+        }
+        ep.emit(
+            now_s,
+            d::EventPayload::RebalanceDecided {
+                policy: plan.policy,
+                model_version: plan.model_version,
+                decisions: decided,
+            },
+        );
+    }
+    ep.timing.rebalance_s += t.elapsed().as_secs_f64();
+
+    // 5. Reward, transition, records.
+    let t = Instant::now();
+    let (vehicle_rewards, step_co2_kg) = ep.vehicle_rewards(now_s);
+    let reward = ep.reward(&vehicle_rewards, step_co2_kg);
+    let state = d::GlobalState {
+        forecast: forecast.map_or_else(|| h_t.volumes.clone(), |f| f.volumes),
+        observations,
+    };
+    if let Some((previous_state, previous_actions)) = ep.previous.take() {
+        sinks
+            .store
+            .log_transition(&d::Transition {
+                run: ep.run.clone(),
+                step,
+                state: previous_state,
+                actions: previous_actions,
+                reward,
+                vehicle_rewards,
+                next_state: state.clone(),
+            })
+            .await?;
+    }
+    ep.previous = Some((state, actions.clone()));
+    sinks.store.log_region_volumes(&ep.run, &h_t).await?;
+    ep.emit(now_s, d::EventPayload::RegionVolumes(h_t.clone()));
+    for v in 0..ep.taxis.len() {
+        if let Some(position) = positions[v].clone() {
+            let onboard_count = ep
+                .active()
+                .filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some())
+                .count() as u32;
+            let taxi = &ep.taxis[v];
+            let payload = d::EventPayload::VehicleState {
+                vehicle: taxi.id.clone(),
+                position,
+                speed_mps: taxi.speed_mps,
+                onboard_count,
+                idle_time_s: taxi.idle_time_s(now_s),
+                co2_g: taxi.co2_g,
+                distance_m: taxi.distance_m,
+            };
+            ep.emit(now_s, payload);
+        }
+    }
+    for event in std::mem::take(&mut ep.events) {
+        sinks.bus.publish(&event).await?;
+    }
+    ep.volumes.push(h_t);
+    let (distinct_edges, max_vehicles_per_edge) = ep.occupancy();
+    ep.mechanics.distinct_edges_per_step.push(distinct_edges);
+    ep.mechanics.max_vehicles_per_target_edge =
+        ep.mechanics.max_vehicles_per_target_edge.max(max_vehicles_per_edge);
+    let served = ep.served_count;
+    let record = StepRecord {
+        step,
+        time_s: now_s,
+        requests_received: ep.received,
+        requests_served: served,
+        requests_rejected: ep.rejected,
+        open_requests: ep.active().filter(|p| p.vehicle.is_none()).count(),
+        idle_vehicles: ep
+            .taxis
+            .iter()
+            .filter(|t| t.subscribed && t.stops.is_empty())
+            .count(),
+        rebalanced: actions.len(),
+        fleet_co2_kg: ep.taxis.iter().map(|t| t.co2_g).sum::<f64>() / 1000.0,
+        reward: reward.total,
+        dispatch_ms,
+        distinct_edges,
+        max_vehicles_per_edge,
+        rebalancing_moves: ep.mechanics.rebalancing_moves,
+    };
+    ep.steps.push(record);
+    ep.timing.records_s += t.elapsed().as_secs_f64();
+    Ok(())
+}
