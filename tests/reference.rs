@@ -75,11 +75,14 @@ fn check(name: &str, args: &[&str]) {
         std::fs::write(&file, &text).unwrap();
         return;
     }
-    let want: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(&file)
-            .unwrap_or_else(|e| panic!("{}: {e} (write it with STAR_UPDATE_REFERENCE=1)", file.display())),
-    )
-    .unwrap();
+    let want: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&file).unwrap_or_else(|e| {
+            panic!(
+                "{}: {e} (write it with STAR_UPDATE_REFERENCE=1)",
+                file.display()
+            )
+        }))
+        .unwrap();
     let actual = std::env::temp_dir().join(format!("star-reference-{name}.actual.json"));
     for part in ["metrics", "trips", "steps", "transitions"] {
         if got[part] != want[part] {
@@ -90,8 +93,16 @@ fn check(name: &str, args: &[&str]) {
             "{name}: {part} differs from {} (this run: {})\n got: {}\nwant: {}",
             file.display(),
             actual.display(),
-            &serde_json::to_string(&got[part]).unwrap().chars().take(2000).collect::<String>(),
-            &serde_json::to_string(&want[part]).unwrap().chars().take(2000).collect::<String>()
+            &serde_json::to_string(&got[part])
+                .unwrap()
+                .chars()
+                .take(2000)
+                .collect::<String>(),
+            &serde_json::to_string(&want[part])
+                .unwrap()
+                .chars()
+                .take(2000)
+                .collect::<String>()
         );
     }
 }
@@ -100,7 +111,10 @@ fn check(name: &str, args: &[&str]) {
 fn a_fixed_seed_run_on_the_grid_reproduces_its_reference() {
     check(
         "grid-ha-f10-s7",
-        &["--grid", "5x8", "--begin", "28800", "--end", "30600", "--fleet", "10", "--policy", "ha", "--seed", "7"],
+        &[
+            "--grid", "5x8", "--begin", "28800", "--end", "30600", "--fleet", "10", "--policy",
+            "ha", "--seed", "7",
+        ],
     );
 }
 
@@ -118,6 +132,21 @@ fn a_fixed_seed_run_on_lower_manhattan_reproduces_its_reference() {
     let (net, requests) = (net.display().to_string(), requests.display().to_string());
     check(
         "lower-manhattan-gr-f10-s3",
-        &["--net", &net, "--requests", &requests, "--begin", "806400", "--end", "810000", "--fleet", "10", "--policy", "gr", "--seed", "3"],
+        &[
+            "--net",
+            &net,
+            "--requests",
+            &requests,
+            "--begin",
+            "806400",
+            "--end",
+            "810000",
+            "--fleet",
+            "10",
+            "--policy",
+            "gr",
+            "--seed",
+            "3",
+        ],
     );
 }

@@ -682,7 +682,10 @@ impl TryFrom<pb::ObservationParams> for d::ObservationParams {
         if !(1..=d::ObservationParams::MAX_NEAREST_REQUESTS).contains(&k) {
             return Err(ValidationError::new(
                 "nearest_requests",
-                format!("must be 1..={}, got {k}", d::ObservationParams::MAX_NEAREST_REQUESTS),
+                format!(
+                    "must be 1..={}, got {k}",
+                    d::ObservationParams::MAX_NEAREST_REQUESTS
+                ),
             ));
         }
         Ok(Self {

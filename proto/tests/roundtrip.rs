@@ -415,10 +415,38 @@ fn bad_forecast_and_rebalance_fields_are_named() {
         .to_string();
     assert!(err.contains("`vehicles[0].idle_time_s` (id 'a')"), "{err}");
     for (params, field) in [
-        (pb::ObservationParams { idle_threshold_s: 90.0, max_wait_s: 180.0, nearest_requests: 0 }, "nearest_requests"),
-        (pb::ObservationParams { idle_threshold_s: 90.0, max_wait_s: 180.0, nearest_requests: 65 }, "nearest_requests"),
-        (pb::ObservationParams { idle_threshold_s: 90.0, max_wait_s: 0.0, nearest_requests: 3 }, "max_wait_s"),
-        (pb::ObservationParams { idle_threshold_s: f64::NAN, max_wait_s: 180.0, nearest_requests: 3 }, "idle_threshold_s"),
+        (
+            pb::ObservationParams {
+                idle_threshold_s: 90.0,
+                max_wait_s: 180.0,
+                nearest_requests: 0,
+            },
+            "nearest_requests",
+        ),
+        (
+            pb::ObservationParams {
+                idle_threshold_s: 90.0,
+                max_wait_s: 180.0,
+                nearest_requests: 65,
+            },
+            "nearest_requests",
+        ),
+        (
+            pb::ObservationParams {
+                idle_threshold_s: 90.0,
+                max_wait_s: 0.0,
+                nearest_requests: 3,
+            },
+            "max_wait_s",
+        ),
+        (
+            pb::ObservationParams {
+                idle_threshold_s: f64::NAN,
+                max_wait_s: 180.0,
+                nearest_requests: 3,
+            },
+            "idle_threshold_s",
+        ),
     ] {
         let err = d::RebalanceQuery::try_from(pb::RebalanceRequest {
             observation_params: Some(params),
@@ -426,7 +454,10 @@ fn bad_forecast_and_rebalance_fields_are_named() {
         })
         .unwrap_err()
         .to_string();
-        assert!(err.contains(&format!("`observation_params.{field}`")), "{err}");
+        assert!(
+            err.contains(&format!("`observation_params.{field}`")),
+            "{err}"
+        );
     }
 }
 

@@ -6,9 +6,9 @@
 //! draws new demand. Background traffic varies between days by a seeded factor, as real days
 //! do (weather, events).
 use crate::sim::SimArgs;
-use star_sumo_bridge::SimulationSpec;
 use anyhow::Context as _;
 use rand::{Rng as _, SeedableRng as _};
+use star_sumo_bridge::SimulationSpec;
 
 pub const SECONDS_PER_DAY: f64 = 86_400.0;
 
@@ -130,10 +130,19 @@ mod tests {
         );
         // A named scenario keeps its window: the day's seed picks the day of its split.
         let named = Cli::parse_from([
-            "collect", "--days", "3", "--scenario", "lower-manhattan-weekday", "--seed", "7",
+            "collect",
+            "--days",
+            "3",
+            "--scenario",
+            "lower-manhattan-weekday",
+            "--seed",
+            "7",
         ]);
         let day2 = day_args(&named.collect, 2);
-        assert_eq!((day2.begin_s, day2.end_s), (named.collect.sim.begin, named.collect.sim.end));
+        assert_eq!(
+            (day2.begin_s, day2.end_s),
+            (named.collect.sim.begin, named.collect.sim.end)
+        );
         assert_eq!(day2.seed, 9);
     }
 }

@@ -94,7 +94,11 @@ pub async fn run(args: DispatcherArgs) -> anyhow::Result<()> {
     let scenario = load_scenario(args.net.as_deref(), &args.scenario_dir)?;
     tracing::info!(network = %scenario.net_file.display(), summary = %scenario.network.summary(), "network loaded");
     let dispatcher = Dispatcher::new(
-        Arc::new(scenario.network.with_signal_delay_scale(args.signal_delay_scale)),
+        Arc::new(
+            scenario
+                .network
+                .with_signal_delay_scale(args.signal_delay_scale),
+        ),
         SolverConfig::default(),
         Duration::from_millis(args.default_budget_ms),
     );

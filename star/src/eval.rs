@@ -5,9 +5,9 @@
 //! Learned policies (star, qmix, dqn, td3, deeppool) load `CHECKPOINTS/KIND` (`star` defaults to the shipped checkpoint); the
 //! agent network is shared across vehicles, so one checkpoint serves every fleet size.
 use crate::sim::SimArgs;
-use star_sumo_bridge::SimulationSpec;
 use anyhow::Context as _;
 use plotters::prelude::*;
+use star_sumo_bridge::SimulationSpec;
 use star_sumo_bridge::metrics::Metrics;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -46,7 +46,8 @@ pub struct EvalArgs {
 
 /// SUMO's own taxi dispatchers (`star sim --bare --bare-dispatch ALGO`), compared as policy
 /// `sumo-ALGO`: they dispatch and never rebalance.
-pub const SUMO_DISPATCHERS: [&str; 4] = ["greedy", "greedyClosest", "greedyShared", "routeExtension"];
+pub const SUMO_DISPATCHERS: [&str; 4] =
+    ["greedy", "greedyClosest", "greedyShared", "routeExtension"];
 
 fn sumo_dispatcher(policy: &str) -> Option<&'static str> {
     let algo = policy.strip_prefix("sumo-")?;

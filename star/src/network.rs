@@ -78,10 +78,13 @@ fn calibrate(args: CalibrateArgs) -> anyhow::Result<()> {
         };
         let report = crate::sim::simulate(spec, None, None)?;
         let m = &report.metrics.mechanics;
-        let median = m.planned_over_actual_pickup_median.context(
-            "no pickup to calibrate on (more fleet, demand or a longer window)",
-        )?;
-        println!("calibration run {}: scale {scale:.3} → planned/actual median {median:.3}", i + 1);
+        let median = m
+            .planned_over_actual_pickup_median
+            .context("no pickup to calibrate on (more fleet, demand or a longer window)")?;
+        println!(
+            "calibration run {}: scale {scale:.3} → planned/actual median {median:.3}",
+            i + 1
+        );
         runs.push(CalibrationRun {
             signal_delay_scale: scale,
             planned_over_actual_pickup_median: median,
@@ -92,12 +95,24 @@ fn calibrate(args: CalibrateArgs) -> anyhow::Result<()> {
             break;
         }
         scale = match runs.as_slice() {
-            [.., a, b] if (b.planned_over_actual_pickup_median - a.planned_over_actual_pickup_median).abs() > 1e-6 => {
-                let slope = (b.planned_over_actual_pickup_median - a.planned_over_actual_pickup_median)
+            [.., a, b]
+                if (b.planned_over_actual_pickup_median - a.planned_over_actual_pickup_median)
+                    .abs()
+                    > 1e-6 =>
+            {
+                let slope = (b.planned_over_actual_pickup_median
+                    - a.planned_over_actual_pickup_median)
                     / (b.signal_delay_scale - a.signal_delay_scale);
-                (b.signal_delay_scale + (1.0 - b.planned_over_actual_pickup_median) / slope).clamp(0.0, 3.0)
+                (b.signal_delay_scale + (1.0 - b.planned_over_actual_pickup_median) / slope)
+                    .clamp(0.0, 3.0)
             }
-            [only] => if only.planned_over_actual_pickup_median > 1.0 { 0.5 } else { 1.5 },
+            [only] => {
+                if only.planned_over_actual_pickup_median > 1.0 {
+                    0.5
+                } else {
+                    1.5
+                }
+            }
             _ => break,
         };
     }

@@ -158,8 +158,11 @@ pub fn run(args: ScenarioArgs) -> anyhow::Result<()> {
             write_parent(&args.output)?;
             star_sumo_bridge::demand::write_person_file(&args.output, &requests)?;
             let manifest_file = od_demand::sibling(&args.output, ".manifest.json");
-            std::fs::write(&manifest_file, serde_json::to_string_pretty(&manifest)? + "\n")
-                .with_context(|| format!("cannot write {}", manifest_file.display()))?;
+            std::fs::write(
+                &manifest_file,
+                serde_json::to_string_pretty(&manifest)? + "\n",
+            )
+            .with_context(|| format!("cannot write {}", manifest_file.display()))?;
             println!(
                 "{}: {} requests from {} rows ({} outside the window, {} with an end off the network, {} on one edge)",
                 args.output.display(),
@@ -215,10 +218,16 @@ fn list() -> anyhow::Result<()> {
         for file in manifests {
             let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&file)?)
                 .with_context(|| format!("{}: not JSON", file.display()))?;
-            let number = |key: &str| json.get(key).and_then(serde_json::Value::as_f64).unwrap_or(f64::NAN);
+            let number = |key: &str| {
+                json.get(key)
+                    .and_then(serde_json::Value::as_f64)
+                    .unwrap_or(f64::NAN)
+            };
             println!(
                 "    {}: {:.0} requests/h, {:.0} background vehicles/h (share {}, weekday {})",
-                file.parent().and_then(|p| p.file_name()).map_or(String::new(), |n| n.to_string_lossy().into_owned()),
+                file.parent()
+                    .and_then(|p| p.file_name())
+                    .map_or(String::new(), |n| n.to_string_lossy().into_owned()),
                 number("requests_per_hour"),
                 number("background_per_hour"),
                 number("share"),

@@ -246,7 +246,11 @@ fn is_learned(policy: &str) -> bool {
 }
 
 #[cfg(feature = "torch")]
-fn learned_policies(policy: &str, checkpoint: Option<&Path>, regions: usize) -> anyhow::Result<Learned> {
+fn learned_policies(
+    policy: &str,
+    checkpoint: Option<&Path>,
+    regions: usize,
+) -> anyhow::Result<Learned> {
     if !is_learned(policy) {
         return Ok(None);
     }
@@ -275,7 +279,11 @@ fn learned_policies(policy: &str, checkpoint: Option<&Path>, regions: usize) -> 
 }
 
 #[cfg(not(feature = "torch"))]
-fn learned_policies(policy: &str, _checkpoint: Option<&Path>, _regions: usize) -> anyhow::Result<Learned> {
+fn learned_policies(
+    policy: &str,
+    _checkpoint: Option<&Path>,
+    _regions: usize,
+) -> anyhow::Result<Learned> {
     anyhow::ensure!(
         !is_learned(policy),
         "--policy {policy}: learned policies need a build with --features torch",
@@ -337,7 +345,11 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
 
 /// Runs one simulation, prints its summary and writes its outputs and plots; `learned`
 /// replaces the policies loaded from `checkpoint` (a trainer's).
-pub fn simulate(spec: SimulationSpec, checkpoint: Option<&Path>, learned: Learned) -> anyhow::Result<RunReport> {
+pub fn simulate(
+    spec: SimulationSpec,
+    checkpoint: Option<&Path>,
+    learned: Learned,
+) -> anyhow::Result<RunReport> {
     let simulation = Simulation::build(spec)?;
     let (spec, inputs) = (simulation.spec(), simulation.inputs());
     println!(
@@ -355,7 +367,11 @@ pub fn simulate(spec: SimulationSpec, checkpoint: Option<&Path>, learned: Learne
         spec.fleet,
         spec.policy
     );
-    let (out, hours, bare) = (spec.out.clone(), (spec.end_s - spec.begin_s) / 3600.0, spec.bare_dispatch.is_some());
+    let (out, hours, bare) = (
+        spec.out.clone(),
+        (spec.end_s - spec.begin_s) / 3600.0,
+        spec.bare_dispatch.is_some(),
+    );
     let learned = match (learned, bare) {
         (_, true) => None,
         (Some(learned), false) => Some(learned),

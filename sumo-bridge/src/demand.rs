@@ -233,7 +233,9 @@ pub fn can_stop_on(net: &RoadNetwork, edge: EdgeIdx) -> bool {
     let e = net.edge(edge);
     e.in_main_component
         && e.length_m >= star_roadnet::Regions::MIN_TARGET_EDGE_M
-        && e.lanes.iter().any(|l| l.permissions.allows(net.routing_class()))
+        && e.lanes
+            .iter()
+            .any(|l| l.permissions.allows(net.routing_class()))
 }
 
 /// The vehicle type of the fleet's taxis (also what SUMO is asked to route for).

@@ -14,8 +14,8 @@ pub mod scenario;
 pub mod simulation;
 pub mod sumo;
 pub mod traci;
-pub mod tripinfo;
 pub mod trip_records;
+pub mod tripinfo;
 pub mod zones;
 
 pub use requests::{RideRequest, load_person_requests};

@@ -91,8 +91,18 @@ pub fn quantile(values: &[f64], q: f64) -> Option<f64> {
 
 impl MechanicsHealth {
     pub fn compute(m: &MechanicsMeasurements, fleet_size: usize, fleet_co2_g: f64) -> Self {
-        let per_vehicle = |x: f64| if fleet_size == 0 { 0.0 } else { x / fleet_size as f64 };
-        let steps: Vec<f64> = m.distinct_edges_per_step.iter().map(|n| *n as f64).collect();
+        let per_vehicle = |x: f64| {
+            if fleet_size == 0 {
+                0.0
+            } else {
+                x / fleet_size as f64
+            }
+        };
+        let steps: Vec<f64> = m
+            .distinct_edges_per_step
+            .iter()
+            .map(|n| *n as f64)
+            .collect();
         Self {
             rebalancing_moves_per_vehicle: per_vehicle(m.rebalancing_moves as f64),
             rebalancing_km_per_vehicle: per_vehicle(m.rebalancing_distance_m / 1000.0),
@@ -177,7 +187,11 @@ impl Metrics {
                     / m.requests_received as f64
             }),
             late_pickups: m.served.iter().filter(|t| t.wait_s > m.max_wait_s).count() as u64,
-            mechanics: MechanicsHealth::compute(&m.mechanics, m.fleet_distance_m.len(), m.fleet_co2_g),
+            mechanics: MechanicsHealth::compute(
+                &m.mechanics,
+                m.fleet_distance_m.len(),
+                m.fleet_co2_g,
+            ),
         }
     }
 
@@ -188,7 +202,10 @@ impl Metrics {
         let rows = [
             ("CO2 per passenger (kg)", opt(self.co2_per_passenger_kg, 3)),
             ("service rate", opt(self.service_rate, 3)),
-            ("service rate within W", opt(self.service_rate_within_wait, 3)),
+            (
+                "service rate within W",
+                opt(self.service_rate_within_wait, 3),
+            ),
             (
                 "average travel distance (km)",
                 format!("{:.2}", self.average_travel_distance_km),

@@ -38,7 +38,11 @@ pub enum ScenarioSource {
     /// A user's SUMO network and person file of ride requests.
     Files { net: PathBuf, requests: PathBuf },
     /// A named scenario of the catalog (`star scenario list`), generated on first use.
-    Named { name: String, split: Split, market_share: Option<f64> },
+    Named {
+        name: String,
+        split: Split,
+        market_share: Option<f64>,
+    },
 }
 
 /// Where regions come from.
@@ -169,7 +173,10 @@ impl SimulationSpec {
     /// Checks the spec; errors name the `star sim` flag of the offending field.
     pub fn validate(&self) -> anyhow::Result<()> {
         anyhow::ensure!(
-            self.begin_s.is_finite() && self.end_s.is_finite() && 0.0 <= self.begin_s && self.begin_s < self.end_s,
+            self.begin_s.is_finite()
+                && self.end_s.is_finite()
+                && 0.0 <= self.begin_s
+                && self.begin_s < self.end_s,
             "--begin/--end: need 0 <= begin < end, got {} and {}",
             self.begin_s,
             self.end_s
@@ -187,7 +194,10 @@ impl SimulationSpec {
             ("--max-delay", limits.max_detour_s),
             ("--idle-threshold", self.params.rebalance_idle_threshold_s),
         ] {
-            anyhow::ensure!(v.is_finite() && v >= 0.0, "{flag}: need a non-negative number of seconds, got {v}");
+            anyhow::ensure!(
+                v.is_finite() && v >= 0.0,
+                "{flag}: need a non-negative number of seconds, got {v}"
+            );
         }
         anyhow::ensure!(
             self.demand.background_per_hour.is_finite() && self.demand.background_per_hour >= 0.0,
@@ -201,7 +211,8 @@ impl SimulationSpec {
         }
         let step_s = self.params.step_s;
         anyhow::ensure!(
-            self.dispatch_interval_s.is_finite() && (1.0..=step_s).contains(&self.dispatch_interval_s),
+            self.dispatch_interval_s.is_finite()
+                && (1.0..=step_s).contains(&self.dispatch_interval_s),
             "--dispatch-interval: need 1 to {step_s} seconds, got {}",
             self.dispatch_interval_s
         );
@@ -215,14 +226,22 @@ impl SimulationSpec {
             return Ok(scale);
         }
         match self.named() {
-            Some(name) => Ok(catalog::signal_delay_scale(&CatalogPaths::from_env(), name)?),
+            Some(name) => Ok(catalog::signal_delay_scale(
+                &CatalogPaths::from_env(),
+                name,
+            )?),
             None => Ok(1.0),
         }
     }
 
     /// The files of a named scenario for this run (`None` for the others).
     fn resolve_named(&self) -> anyhow::Result<Option<ResolvedScenario>> {
-        let ScenarioSource::Named { name, split, market_share } = &self.scenario else {
+        let ScenarioSource::Named {
+            name,
+            split,
+            market_share,
+        } = &self.scenario
+        else {
             return Ok(None);
         };
         let resolved = catalog::resolve(
@@ -256,14 +275,20 @@ impl SimulationSpec {
             None => {
                 let sumo = sumo.context("the built-in scenario needs SUMO's netgenerate")?;
                 let mut grid = GridSpec::default();
-                if let ScenarioSource::Grid { size: Some((avenues, streets)) } = self.scenario {
+                if let ScenarioSource::Grid {
+                    size: Some((avenues, streets)),
+                } = self.scenario
+                {
                     (grid.avenues, grid.streets) = (avenues, streets);
                 }
-                Scenario::default_grid(sumo, &grid, dir)
-                    .with_context(|| format!("failed to build the default scenario in {}", dir.display()))?
+                Scenario::default_grid(sumo, &grid, dir).with_context(|| {
+                    format!("failed to build the default scenario in {}", dir.display())
+                })?
             }
         };
-        scenario.network = scenario.network.with_signal_delay_scale(self.signal_delay_scale()?);
+        scenario.network = scenario
+            .network
+            .with_signal_delay_scale(self.signal_delay_scale()?);
         Ok(scenario)
     }
 
@@ -282,17 +307,29 @@ impl SimulationSpec {
             (None, Some(file)) => {
                 let before = load_person_requests(file, Some((0.0, self.begin_s)))?;
                 if before.is_empty() {
-                    window.unwrap_or_default().iter().map(|r| r.from_edge.clone()).collect()
+                    window
+                        .unwrap_or_default()
+                        .iter()
+                        .map(|r| r.from_edge.clone())
+                        .collect()
                 } else {
                     before.into_iter().map(|r| r.from_edge).collect()
                 }
             }
             (None, None) => {
-                let spec = DemandSpec { seed: self.seed, ..self.demand.clone() };
-                demand::generate_requests(net, &spec, (self.begin_s - 3600.0).max(0.0), self.begin_s)
-                    .into_iter()
-                    .map(|r| r.from_edge)
-                    .collect()
+                let spec = DemandSpec {
+                    seed: self.seed,
+                    ..self.demand.clone()
+                };
+                demand::generate_requests(
+                    net,
+                    &spec,
+                    (self.begin_s - 3600.0).max(0.0),
+                    self.begin_s,
+                )
+                .into_iter()
+                .map(|r| r.from_edge)
+                .collect()
             }
         };
         Ok(edges.iter().filter_map(|e| net.edge_idx(e).ok()).collect())
@@ -306,7 +343,8 @@ impl SimulationSpec {
             RegionsFrom::Auto => !matches!(self.scenario, ScenarioSource::Grid { .. }),
         };
         if from_demand {
-            Regions::from_demand(net, pickups, self.regions, self.region_seed).context("--regions-from demand")
+            Regions::from_demand(net, pickups, self.regions, self.region_seed)
+                .context("--regions-from demand")
         } else {
             Ok(Regions::kmeans(net, self.regions, self.region_seed)?.with_demand(net, pickups))
         }
@@ -352,9 +390,18 @@ impl Simulation {
         let named = spec.resolve_named()?;
         let scenario = spec.network(named.as_ref(), Some(&sumo), &dir)?;
         if let (Some(n), ScenarioSource::Named { split, .. }) = (&named, &spec.scenario) {
-            println!("scenario {} ({} split, day {}): {}", n.name, split.name(), n.day, n.requests.display());
+            println!(
+                "scenario {} ({} split, day {}): {}",
+                n.name,
+                split.name(),
+                n.day,
+                n.requests.display()
+            );
         }
-        let demand_spec = DemandSpec { seed: spec.seed, ..spec.demand.clone() };
+        let demand_spec = DemandSpec {
+            seed: spec.seed,
+            ..spec.demand.clone()
+        };
         let window = (spec.begin_s, spec.end_s);
         let request_file = named.as_ref().map(|n| &n.requests).or(spec.request_file());
         let mut requests: Vec<RideRequest> = match request_file {
@@ -369,7 +416,9 @@ impl Simulation {
             .or_else(|| named.as_ref().and_then(|n| n.background.clone()));
         let background = match &background_file {
             Some(_) => Vec::new(),
-            None => demand::generate_background(&scenario.network, &demand_spec, window.0, window.1),
+            None => {
+                demand::generate_background(&scenario.network, &demand_spec, window.0, window.1)
+            }
         };
         let pickups = spec.known_pickups(&scenario.network, named.as_ref(), Some(&requests))?;
         let fleet_file = dir.join("fleet.rou.xml");
@@ -408,7 +457,12 @@ impl Simulation {
             fleet: demand::fleet_ids(spec.fleet),
             scenario_name: named.map_or(scenario.name, |n| n.name),
         };
-        Ok(Self { spec, inputs, requests, background: background_count })
+        Ok(Self {
+            spec,
+            inputs,
+            requests,
+            background: background_count,
+        })
     }
 
     pub fn spec(&self) -> &SimulationSpec {
@@ -442,10 +496,16 @@ impl Simulation {
         Ok(report)
     }
 
-    fn closed_loop(&self, sumo: &SumoInstall, hook: Option<PolicyHook>) -> anyhow::Result<RunReport> {
+    fn closed_loop(
+        &self,
+        sumo: &SumoInstall,
+        hook: Option<PolicyHook>,
+    ) -> anyhow::Result<RunReport> {
         let spec = &self.spec;
         let inputs = &self.inputs;
-        let runtime = tokio::runtime::Builder::new_multi_thread().enable_all().build()?;
+        let runtime = tokio::runtime::Builder::new_multi_thread()
+            .enable_all()
+            .build()?;
         // The loop itself runs on this thread (its TraCI calls block); the services and
         // clients run on the runtime's workers.
         runtime.block_on(async {
@@ -504,12 +564,29 @@ impl Simulation {
         let spec = &self.spec;
         let inputs = &self.inputs;
         let tripinfo = spec.out.join("bare-tripinfo.xml");
-        let routes = inputs.route_files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(",");
+        let routes = inputs
+            .route_files
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect::<Vec<_>>()
+            .join(",");
         let started = Instant::now();
         let status = sumo
             .command("sumo")
-            .args(["--net-file", &inputs.net_file.display().to_string(), "--route-files", &routes])
-            .args(["--begin", &spec.begin_s.to_string(), "--end", &spec.end_s.to_string(), "--step-length", "1"])
+            .args([
+                "--net-file",
+                &inputs.net_file.display().to_string(),
+                "--route-files",
+                &routes,
+            ])
+            .args([
+                "--begin",
+                &spec.begin_s.to_string(),
+                "--end",
+                &spec.end_s.to_string(),
+                "--step-length",
+                "1",
+            ])
             .args([
                 "--seed",
                 &(spec.seed % i32::MAX as u64).to_string(),
@@ -538,26 +615,36 @@ impl Simulation {
         anyhow::ensure!(status.success(), "bare sumo failed: {status}");
         let wall = started.elapsed().as_secs_f64();
         let hours = (spec.end_s - spec.begin_s) / 3600.0;
-        println!("bare sumo: {wall:.2} s wall for {hours:.2} simulated h ({:.2} s per simulated hour)", wall / hours);
+        println!(
+            "bare sumo: {wall:.2} s wall for {hours:.2} simulated h ({:.2} s per simulated hour)",
+            wall / hours
+        );
         std::fs::write(
             spec.out.join("bare.json"),
             format!("{{\"wall_s\": {wall:.3}, \"simulated_h\": {hours:.4}}}\n"),
         )?;
         // Direct ride times as the bridge computes them (free flow): bare SUMO has no TraCI
         // to ask for its own estimate.
-        let free_flow = star_roadnet::LazyTravelTimes::new(Arc::clone(&inputs.net), inputs.net.free_flow());
+        let free_flow =
+            star_roadnet::LazyTravelTimes::new(Arc::clone(&inputs.net), inputs.net.free_flow());
         let direct: std::collections::HashMap<String, f64> = self
             .requests
             .iter()
             .filter_map(|r| {
                 let from = inputs.net.edge_idx(&r.from_edge).ok()?;
                 let to = inputs.net.edge_idx(&r.to_edge).ok()?;
-                let t = inputs.net.travel_time(&free_flow, (from, r.depart_pos_m), (to, 0.0))?;
+                let t = inputs
+                    .net
+                    .travel_time(&free_flow, (from, r.depart_pos_m), (to, 0.0))?;
                 Some((r.id.clone(), t))
             })
             .collect();
-        let measurements =
-            crate::tripinfo::measurements(&tripinfo, &inputs.fleet, &direct, spec.params.limits.max_wait_s)?;
+        let measurements = crate::tripinfo::measurements(
+            &tripinfo,
+            &inputs.fleet,
+            &direct,
+            spec.params.limits.max_wait_s,
+        )?;
         Ok(RunReport {
             run: format!("bare-{algo}-s{}", spec.seed),
             scenario: inputs.scenario_name.clone(),
@@ -566,7 +653,11 @@ impl Simulation {
             begin_s: spec.begin_s,
             end_s: spec.end_s,
             metrics: crate::metrics::Metrics::compute(&measurements),
-            timing: LoopTiming { total_s: wall, sumo_step_s: wall, ..Default::default() },
+            timing: LoopTiming {
+                total_s: wall,
+                sumo_step_s: wall,
+                ..Default::default()
+            },
             dispatch_failures: 0,
             rejected_still_in_sumo: 0,
             steps: Vec::new(),
@@ -598,7 +689,11 @@ fn count_background_vehicles(file: &Path, begin: f64, end: f64) -> anyhow::Resul
             }
             Ok(quick_xml::events::Event::Eof) => break,
             Ok(_) => {}
-            Err(e) => anyhow::bail!("--background-file {}: position {}: {e}", file.display(), reader.error_position()),
+            Err(e) => anyhow::bail!(
+                "--background-file {}: position {}: {e}",
+                file.display(),
+                reader.error_position()
+            ),
         }
     }
     Ok(count)
@@ -635,7 +730,12 @@ fn run_id(spec: &SimulationSpec, scenario: &str) -> d::RunId {
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_millis());
     // Milliseconds plus the process id keep concurrent runs apart.
-    d::RunId(format!("{scenario}-{}-s{}-{millis}-{}", spec.policy, spec.seed, std::process::id()))
+    d::RunId(format!(
+        "{scenario}-{}-s{}-{millis}-{}",
+        spec.policy,
+        spec.seed,
+        std::process::id()
+    ))
 }
 
 /// metrics.json, steps.csv, trips.csv and (with attention records) attention.csv.
@@ -644,11 +744,16 @@ fn write_outputs(out: &Path, report: &RunReport) -> anyhow::Result<()> {
     std::fs::write(out.join("metrics.json"), json + "\n")
         .with_context(|| format!("cannot write {}", out.join("metrics.json").display()))?;
     crate::metrics::write_steps_csv(out, &report.steps)?;
-    let mut trips = String::from("request,wait_s,planned_wait_s,ride_s,direct_s,direct_free_flow_s,delay_s\n");
+    let mut trips =
+        String::from("request,wait_s,planned_wait_s,ride_s,direct_s,direct_free_flow_s,delay_s\n");
     for (id, t) in &report.trips {
         let ride = t.ride_s.map_or(String::new(), |r| format!("{r:.1}"));
-        let delay = t.ride_s.map_or(String::new(), |r| format!("{:.1}", r - t.direct_s));
-        let planned = t.planned_wait_s.map_or(String::new(), |w| format!("{w:.1}"));
+        let delay = t
+            .ride_s
+            .map_or(String::new(), |r| format!("{:.1}", r - t.direct_s));
+        let planned = t
+            .planned_wait_s
+            .map_or(String::new(), |w| format!("{w:.1}"));
         trips.push_str(&format!(
             "{id},{:.1},{planned},{ride},{:.1},{:.1},{delay}\n",
             t.wait_s, t.direct_s, t.direct_free_flow_s
@@ -656,9 +761,13 @@ fn write_outputs(out: &Path, report: &RunReport) -> anyhow::Result<()> {
     }
     std::fs::write(out.join("trips.csv"), trips)?;
     if !report.attention.is_empty() {
-        let mut csv = String::from("step,vehicle,relative_weight,agents,relative_congestion,nearest_request_m\n");
+        let mut csv = String::from(
+            "step,vehicle,relative_weight,agents,relative_congestion,nearest_request_m\n",
+        );
         for a in &report.attention {
-            let nearest = a.nearest_request_m.map_or(String::new(), |m| format!("{m:.1}"));
+            let nearest = a
+                .nearest_request_m
+                .map_or(String::new(), |m| format!("{m:.1}"));
             csv.push_str(&format!(
                 "{},{},{:.5},{},{:.5},{nearest}\n",
                 a.step, a.vehicle, a.relative_weight, a.agents, a.relative_congestion

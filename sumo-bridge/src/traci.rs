@@ -737,9 +737,13 @@ impl TraciClient {
                 (Some(Value::StringList(edges)), Some(Value::Double(t))) => {
                     Ok((!edges.is_empty() && t.is_finite() && *t >= 0.0).then_some(*t))
                 }
-                _ => Err(TraciError::Protocol(format!("findRoute answered {items:?}"))),
+                _ => Err(TraciError::Protocol(format!(
+                    "findRoute answered {items:?}"
+                ))),
             },
-            other => Err(TraciError::Protocol(format!("findRoute answered {other:?}"))),
+            other => Err(TraciError::Protocol(format!(
+                "findRoute answered {other:?}"
+            ))),
         }
     }
 

@@ -16,8 +16,16 @@ use star_roadnet::{LonLat, RoadNetwork};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-const TIME_COLUMNS: [&str; 3] = ["pickup_datetime", "tpep_pickup_datetime", "lpep_pickup_datetime"];
-const TIME_FORMATS: [&str; 3] = ["%Y-%m-%d %H:%M:%S", "%Y-%m-%dT%H:%M:%S", "%m/%d/%Y %I:%M:%S %p"];
+const TIME_COLUMNS: [&str; 3] = [
+    "pickup_datetime",
+    "tpep_pickup_datetime",
+    "lpep_pickup_datetime",
+];
+const TIME_FORMATS: [&str; 3] = [
+    "%Y-%m-%d %H:%M:%S",
+    "%Y-%m-%dT%H:%M:%S",
+    "%m/%d/%Y %I:%M:%S %p",
+];
 
 /// What an import read, skipped and wrote (`OUT.manifest.json`).
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
@@ -39,7 +47,6 @@ pub struct TripImportManifest {
     pub mean_passengers: f64,
 }
 
-
 /// A trip table read row by row, every value as text: CSV (optionally gzip-compressed) or
 /// Parquet (told apart by Parquet's `PAR1` magic bytes, whatever the file is called).
 struct TripTable {
@@ -57,7 +64,9 @@ fn open(path: &Path) -> Result<TripTable, ScenarioError> {
         return open_parquet(path);
     }
     let file = std::fs::File::open(path).map_err(cannot_read)?;
-    let gz = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("gz"));
+    let gz = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("gz"));
     let reader: Box<dyn Read> = if gz {
         Box::new(flate2::read::GzDecoder::new(file))
     } else {
@@ -91,11 +100,18 @@ fn open_parquet(path: &Path) -> Result<TripTable, ScenarioError> {
     use parquet::basic::{LogicalType, TimeUnit};
     use parquet::file::reader::{FileReader, SerializedFileReader};
     use parquet::record::Field;
-    let not_parquet = |e: parquet::errors::ParquetError| ScenarioError::file(path, format!("not a readable Parquet file: {e}"));
-    let file = std::fs::File::open(path).map_err(|e| ScenarioError::file(path, format!("cannot read: {e}")))?;
+    let not_parquet = |e: parquet::errors::ParquetError| {
+        ScenarioError::file(path, format!("not a readable Parquet file: {e}"))
+    };
+    let file = std::fs::File::open(path)
+        .map_err(|e| ScenarioError::file(path, format!("cannot read: {e}")))?;
     let reader = SerializedFileReader::new(file).map_err(not_parquet)?;
     let schema = reader.metadata().file_metadata().schema_descr_ptr();
-    let headers: Vec<String> = schema.columns().iter().map(|c| c.name().to_owned()).collect();
+    let headers: Vec<String> = schema
+        .columns()
+        .iter()
+        .map(|c| c.name().to_owned())
+        .collect();
     // INT64 nanosecond timestamps carry no converted type, so the row reader hands them
     // over as plain integers: the schema says which columns they are.
     let nanos: Vec<bool> = schema
@@ -110,7 +126,9 @@ fn open_parquet(path: &Path) -> Result<TripTable, ScenarioError> {
         .collect();
     let owned = path.to_owned();
     let clock = |t: Option<chrono::DateTime<chrono::Utc>>| {
-        t.map_or_else(String::new, |t| t.naive_utc().format("%Y-%m-%d %H:%M:%S").to_string())
+        t.map_or_else(String::new, |t| {
+            t.naive_utc().format("%Y-%m-%d %H:%M:%S").to_string()
+        })
     };
     let rows = reader.into_iter().enumerate().map(move |(i, row)| {
         let at = format!("row {}", i + 1);
@@ -125,7 +143,10 @@ fn open_parquet(path: &Path) -> Result<TripTable, ScenarioError> {
                 }
                 Field::TimestampMillis(v) => clock(chrono::DateTime::from_timestamp_millis(*v)),
                 Field::TimestampMicros(v) => clock(chrono::DateTime::from_timestamp_micros(*v)),
-                Field::Date(days) => clock(chrono::DateTime::from_timestamp(i64::from(*days) * 86_400, 0)),
+                Field::Date(days) => clock(chrono::DateTime::from_timestamp(
+                    i64::from(*days) * 86_400,
+                    0,
+                )),
                 Field::Bool(_)
                 | Field::Byte(_)
                 | Field::Short(_)
@@ -141,7 +162,9 @@ fn open_parquet(path: &Path) -> Result<TripTable, ScenarioError> {
                 other => {
                     return Err(ScenarioError::file(
                         &owned,
-                        format!("{at}: column {name} holds a {other:?}, not a number, text or time"),
+                        format!(
+                            "{at}: column {name} holds a {other:?}, not a number, text or time"
+                        ),
                     ));
                 }
             });
@@ -187,7 +210,13 @@ pub fn import_trips(
             .find_map(|n| headers.iter().position(|h| h.eq_ignore_ascii_case(n)))
     };
     let time_col = column(&TIME_COLUMNS).ok_or_else(|| {
-        ScenarioError::file(path, format!("line 1: no pickup time column ({})", TIME_COLUMNS.join(", ")))
+        ScenarioError::file(
+            path,
+            format!(
+                "line 1: no pickup time column ({})",
+                TIME_COLUMNS.join(", ")
+            ),
+        )
     })?;
     let passengers_col = column(&["passenger_count"]);
     let coordinates = [
@@ -246,11 +275,16 @@ pub fn import_trips(
         let time = parse_time(field(time_col)).ok_or_else(|| {
             ScenarioError::file(
                 path,
-                format!("{line}: '{}' is not a date and time (YYYY-MM-DD HH:MM:SS)", field(time_col)),
+                format!(
+                    "{line}: '{}' is not a date and time (YYYY-MM-DD HH:MM:SS)",
+                    field(time_col)
+                ),
             )
         })?;
         let day = *first_day.get_or_insert(time.date());
-        let depart_s = (time - day.and_hms_opt(0, 0, 0).expect("midnight exists")).num_milliseconds() as f64 / 1000.0;
+        let depart_s = (time - day.and_hms_opt(0, 0, 0).expect("midnight exists"))
+            .num_milliseconds() as f64
+            / 1000.0;
         if let Some((begin, end)) = window
             && !(begin..end).contains(&depart_s.rem_euclid(86_400.0))
         {
@@ -262,19 +296,33 @@ pub fn import_trips(
                 .parse::<f64>()
                 .ok()
                 .filter(|v| v.is_finite())
-                .ok_or_else(|| ScenarioError::file(path, format!("{line}: {what} '{}' is not a number", field(col))))
+                .ok_or_else(|| {
+                    ScenarioError::file(
+                        path,
+                        format!("{line}: {what} '{}' is not a number", field(col)),
+                    )
+                })
         };
         let placed = match &ends {
             Ends::Coordinates([a, b, c, d]) => {
-                let (plon, plat) = (number(*a, "pickup_longitude")?, number(*b, "pickup_latitude")?);
-                let (dlon, dlat) = (number(*c, "dropoff_longitude")?, number(*d, "dropoff_latitude")?);
+                let (plon, plat) = (
+                    number(*a, "pickup_longitude")?,
+                    number(*b, "pickup_latitude")?,
+                );
+                let (dlon, dlat) = (
+                    number(*c, "dropoff_longitude")?,
+                    number(*d, "dropoff_latitude")?,
+                );
                 snap(plon, plat).zip(snap(dlon, dlat))
             }
             Ends::Zones(pu, dz) => {
                 let zones = zones.expect("checked above");
                 let zone = |col: usize, what: &str| -> Result<u32, ScenarioError> {
                     parse_zone(field(col)).ok_or_else(|| {
-                        ScenarioError::file(path, format!("{line}: {what} '{}' is not a zone id", field(col)))
+                        ScenarioError::file(
+                            path,
+                            format!("{line}: {what} '{}' is not a zone id", field(col)),
+                        )
                     })
                 };
                 let (o, d) = (zone(*pu, "PULocationID")?, zone(*dz, "DOLocationID")?);

@@ -19,7 +19,10 @@ fn attribute(e: &BytesStart<'_>, key: &str) -> Option<String> {
 }
 
 fn number(e: &BytesStart<'_>, key: &str) -> Option<f64> {
-    attribute(e, key)?.parse().ok().filter(|v: &f64| v.is_finite())
+    attribute(e, key)?
+        .parse()
+        .ok()
+        .filter(|v: &f64| v.is_finite())
 }
 
 /// Measurements of the fleet `fleet` and the requests `direct_s` (person id → direct ride
@@ -63,7 +66,8 @@ pub fn measurements(
                 }
                 b"ride" => {
                     let Some(id) = &person else { continue };
-                    let picked_up = attribute(&e, "vehicle").is_some_and(|v| fleet_set.contains(v.as_str()));
+                    let picked_up =
+                        attribute(&e, "vehicle").is_some_and(|v| fleet_set.contains(v.as_str()));
                     let wait = number(&e, "waitingTime");
                     if let (true, Some(wait_s)) = (picked_up, wait) {
                         let arrived = number(&e, "arrival").is_some_and(|a| a >= 0.0);
@@ -91,7 +95,10 @@ pub fn measurements(
         requests_rejected: received - served.len() as u64,
         served,
         fleet_co2_g: co2_mg / 1000.0,
-        fleet_distance_m: fleet.iter().map(|id| distance.get(id).copied().unwrap_or(0.0)).collect(),
+        fleet_distance_m: fleet
+            .iter()
+            .map(|id| distance.get(id).copied().unwrap_or(0.0))
+            .collect(),
         mechanics: Default::default(),
         max_wait_s,
     })
@@ -124,7 +131,10 @@ mod tests {
             .map(|(k, v)| (k.to_owned(), v))
             .collect();
         let m = measurements(&file, &fleet, &direct, 180.0).unwrap();
-        assert_eq!(m.requests_received, 3, "persons outside the run's requests are not counted");
+        assert_eq!(
+            m.requests_received, 3,
+            "persons outside the run's requests are not counted"
+        );
         assert_eq!(m.served.len(), 2);
         assert_eq!(m.requests_rejected, 1);
         assert_eq!(m.fleet_co2_g, 3000.0, "the fleet's CO2 only, mg → g");

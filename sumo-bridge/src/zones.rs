@@ -40,7 +40,6 @@ pub struct SnappedPoint {
     pub offset_m: f64,
 }
 
-
 /// A PROJ definition from what a user may write: `EPSG:2263`, a bare code, or a PROJ string.
 pub fn resolve_crs(spec: &str) -> Result<String, String> {
     let spec = spec.trim();
@@ -142,8 +141,8 @@ const ID_FIELDS: [&str; 4] = ["LocationID", "location_id", "locationid", "zone_i
 const NAME_FIELDS: [&str; 2] = ["zone", "zone_name"];
 
 fn read_shapefile(path: &Path) -> Result<(Vec<RawZone>, Option<String>), ScenarioError> {
-    let mut reader =
-        shapefile::Reader::from_path(path).map_err(|e| ScenarioError::file(path, format!("cannot read: {e}")))?;
+    let mut reader = shapefile::Reader::from_path(path)
+        .map_err(|e| ScenarioError::file(path, format!("cannot read: {e}")))?;
     let mut zones = Vec::new();
     for (i, item) in reader
         .iter_shapes_and_records_as::<shapefile::Polygon, shapefile::dbase::Record>()
@@ -182,7 +181,9 @@ fn read_shapefile(path: &Path) -> Result<(Vec<RawZone>, Option<String>), Scenari
 }
 
 /// Shapefile polygons list outer rings, each followed by its holes.
-fn multipolygon_from_rings(rings: &[shapefile::PolygonRing<shapefile::Point>]) -> MultiPolygon<f64> {
+fn multipolygon_from_rings(
+    rings: &[shapefile::PolygonRing<shapefile::Point>],
+) -> MultiPolygon<f64> {
     let line = |points: &[shapefile::Point]| {
         LineString::new(points.iter().map(|p| Coord { x: p.x, y: p.y }).collect())
     };
@@ -203,10 +204,10 @@ fn multipolygon_from_rings(rings: &[shapefile::PolygonRing<shapefile::Point>]) -
 }
 
 fn read_geojson(path: &Path) -> Result<(Vec<RawZone>, Option<String>), ScenarioError> {
-    let text =
-        std::fs::read_to_string(path).map_err(|e| ScenarioError::file(path, format!("cannot read: {e}")))?;
-    let json: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| ScenarioError::file(path, format!("not JSON: {e}")))?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| ScenarioError::file(path, format!("cannot read: {e}")))?;
+    let json: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| ScenarioError::file(path, format!("not JSON: {e}")))?;
     // The pre-RFC 7946 `crs` member, e.g. {"type":"name","properties":{"name":"EPSG:2263"}}.
     let crs = json
         .pointer("/crs/properties/name")
@@ -237,12 +238,19 @@ fn read_geojson(path: &Path) -> Result<(Vec<RawZone>, Option<String>), ScenarioE
             .ok_or_else(|| {
                 ScenarioError::file(
                     path,
-                    format!("{}: no integer zone id in properties {}", what(), ID_FIELDS.join(", ")),
+                    format!(
+                        "{}: no integer zone id in properties {}",
+                        what(),
+                        ID_FIELDS.join(", ")
+                    ),
                 )
             })?;
-        let name = NAME_FIELDS
-            .iter()
-            .find_map(|f| feature.property(f).and_then(|v| v.as_str()).map(str::to_owned));
+        let name = NAME_FIELDS.iter().find_map(|f| {
+            feature
+                .property(f)
+                .and_then(|v| v.as_str())
+                .map(str::to_owned)
+        });
         let geometry = feature
             .geometry
             .clone()
@@ -290,8 +298,10 @@ impl ZoneMap {
             }
         };
         let definition = match (crs, file_crs) {
-            (Some(spec), _) => resolve_crs(spec).map_err(|e| ScenarioError::file(path, format!("--zones-crs: {e}")))?,
-            (None, Some(spec)) => resolve_crs(&spec).map_err(|e| ScenarioError::file(path, format!("its CRS: {e}")))?,
+            (Some(spec), _) => resolve_crs(spec)
+                .map_err(|e| ScenarioError::file(path, format!("--zones-crs: {e}")))?,
+            (None, Some(spec)) => resolve_crs(&spec)
+                .map_err(|e| ScenarioError::file(path, format!("its CRS: {e}")))?,
             (None, None) if extension.as_deref() == Some("shp") => {
                 return Err(ScenarioError::file(
                     path,
@@ -300,7 +310,8 @@ impl ZoneMap {
             }
             (None, None) => WGS84.to_owned(),
         };
-        let reproject = Reprojector::new(&definition, net).map_err(|e| ScenarioError::file(path, e))?;
+        let reproject =
+            Reprojector::new(&definition, net).map_err(|e| ScenarioError::file(path, e))?;
         // One zone may come in several records (the TLC file lists LocationIDs 56 and 103
         // more than once, one part each): their parts make one zone.
         let mut parts: BTreeMap<u32, (Option<String>, Vec<Polygon<f64>>)> = BTreeMap::new();
@@ -316,7 +327,15 @@ impl ZoneMap {
             .map(|(id, (name, polygons))| {
                 let shape = MultiPolygon::new(polygons);
                 let coverage = coverage(net, &shape, id);
-                (id, Zone { id, name, shape, coverage })
+                (
+                    id,
+                    Zone {
+                        id,
+                        name,
+                        shape,
+                        coverage,
+                    },
+                )
             })
             .collect();
         if zones.values().all(|z| z.coverage == 0.0) {

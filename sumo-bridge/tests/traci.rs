@@ -351,26 +351,48 @@ fn find_route_gives_sumos_travel_time_close_to_the_free_flow_path() {
     let scenario = Scenario::default_grid(&sumo(), &spec, dir.path()).unwrap();
     let routes = dir.path().join("empty.rou.xml");
     std::fs::write(&routes, "<routes/>\n").unwrap();
-    let args: Vec<String> = ["--net-file", &scenario.net_file.display().to_string(), "--route-files", &routes.display().to_string()]
-        .iter()
-        .map(|s| (*s).to_owned())
-        .collect();
+    let args: Vec<String> = [
+        "--net-file",
+        &scenario.net_file.display().to_string(),
+        "--route-files",
+        &routes.display().to_string(),
+    ]
+    .iter()
+    .map(|s| (*s).to_owned())
+    .collect();
     let mut traci = TraciClient::launch(&sumo(), &args).unwrap();
     traci.step(1.0).unwrap();
     let net = std::sync::Arc::new(star_roadnet::RoadNetwork::load(&scenario.net_file).unwrap());
-    let free_flow = star_roadnet::LazyTravelTimes::new(std::sync::Arc::clone(&net), net.free_flow());
+    let free_flow =
+        star_roadnet::LazyTravelTimes::new(std::sync::Arc::clone(&net), net.free_flow());
     let (from, to) = (0, net.edges().len() - 1);
     let ours = net
-        .travel_time(&free_flow, (star_roadnet::EdgeIdx(from as u32), 0.0), (star_roadnet::EdgeIdx(to as u32), net.edges()[to].length_m))
+        .travel_time(
+            &free_flow,
+            (star_roadnet::EdgeIdx(from as u32), 0.0),
+            (star_roadnet::EdgeIdx(to as u32), net.edges()[to].length_m),
+        )
         .expect("the grid is strongly connected");
     let sumo_s = traci
-        .find_route_time(&net.edges()[from].id, &net.edges()[to].id, "DEFAULT_VEHTYPE")
+        .find_route_time(
+            &net.edges()[from].id,
+            &net.edges()[to].id,
+            "DEFAULT_VEHTYPE",
+        )
         .unwrap()
         .expect("a route");
     // An empty network: SUMO's estimate is a free-flow time too (ours adds expected signal
     // waits, SUMO's its internal junction lanes), so the two are of one size, not equal.
-    assert!(sumo_s >= 0.5 * ours && sumo_s <= 1.6 * ours, "SUMO {sumo_s} s, ours {ours} s");
-    let err = traci.find_route_time("no-such-edge", &net.edges()[to].id, "DEFAULT_VEHTYPE").unwrap_err();
-    assert!(matches!(&err, TraciError::Sumo { message, .. } if message.contains("no-such-edge")), "{err}");
+    assert!(
+        sumo_s >= 0.5 * ours && sumo_s <= 1.6 * ours,
+        "SUMO {sumo_s} s, ours {ours} s"
+    );
+    let err = traci
+        .find_route_time("no-such-edge", &net.edges()[to].id, "DEFAULT_VEHTYPE")
+        .unwrap_err();
+    assert!(
+        matches!(&err, TraciError::Sumo { message, .. } if message.contains("no-such-edge")),
+        "{err}"
+    );
     traci.close().unwrap();
 }

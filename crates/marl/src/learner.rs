@@ -5,10 +5,10 @@
 //! vehicle has idled past N. A [`Sample`] therefore runs from one decision step to the next
 //! (a semi-Markov step): the rewards in between are summed with discount, and the target
 //! bootstraps from the next step that has agents, discounted by γ^m for the m steps taken.
-use star_features::agent_input::{agent_input, global_state, relative_forecast};
 use crate::nets::{PolicyConfig, PolicyNets};
 use rand::{Rng as _, SeedableRng as _};
 use star_domain as d;
+use star_features::agent_input::{agent_input, global_state, relative_forecast};
 use std::collections::VecDeque;
 use tch::nn::{self, OptimizerConfig as _};
 use tch::{Device, Kind, Reduction, Tensor};

@@ -210,11 +210,16 @@ impl RoadNetwork {
     /// calibration of planned to simulated times where the lights are actuated and serve a
     /// waiting vehicle sooner than their static program says. Connectivity is unchanged.
     pub fn with_signal_delay_scale(mut self, scale: f64) -> Self {
-        let scale = if scale.is_finite() { scale.max(0.0) } else { 1.0 };
+        let scale = if scale.is_finite() {
+            scale.max(0.0)
+        } else {
+            1.0
+        };
         let (first_arc, arcs) = routing::build_arcs(&self.edges, &self.connections, scale);
         self.first_arc = first_arc;
         self.arcs = arcs;
-        self.signal_wait_out_s = routing::mean_signal_wait_out(&self.edges, &self.connections, scale);
+        self.signal_wait_out_s =
+            routing::mean_signal_wait_out(&self.edges, &self.connections, scale);
         self.signal_delay_scale = scale;
         self
     }

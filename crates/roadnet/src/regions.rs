@@ -7,11 +7,11 @@
 //! centroid; only edges long enough to stop on ([`Regions::MIN_TARGET_EDGE_M`]) qualify.
 //! [`Regions::pick_target`] hands them out nearest-free-first with a cap per edge.
 use crate::{EdgeIdx, Point, QueryError, RoadNetwork};
-use std::collections::HashMap;
 use linfa::DatasetBase;
 use linfa::traits::Fit;
 use linfa_clustering::KMeans;
 use ndarray::Array2;
+use std::collections::HashMap;
 
 /// Index of a region, 0..K.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -176,7 +176,12 @@ impl Regions {
         if total == 0 {
             return self;
         }
-        self.demand_share = Some(per_region.iter().map(|n| *n as f64 / total as f64).collect());
+        self.demand_share = Some(
+            per_region
+                .iter()
+                .map(|n| *n as f64 / total as f64)
+                .collect(),
+        );
         self.targets = self
             .iter()
             .map(|r| self.ranked_targets(net, r, &per_edge))
@@ -208,9 +213,13 @@ impl Regions {
             return vec![self.representative_edge(region)];
         }
         candidates.sort_by(|a, b| {
-            let (na, nb) = (pickups.get(a).copied().unwrap_or(0), pickups.get(b).copied().unwrap_or(0));
+            let (na, nb) = (
+                pickups.get(a).copied().unwrap_or(0),
+                pickups.get(b).copied().unwrap_or(0),
+            );
             nb.cmp(&na).then(
-                distance2(net.edge(*a).midpoint(), c).total_cmp(&distance2(net.edge(*b).midpoint(), c)),
+                distance2(net.edge(*a).midpoint(), c)
+                    .total_cmp(&distance2(net.edge(*b).midpoint(), c)),
             )
         });
         candidates.truncate(Self::TARGETS_PER_REGION);

@@ -11,7 +11,11 @@ use std::collections::BinaryHeap;
 use std::sync::OnceLock;
 
 /// Mean of `scale` × the signal wait over the routable connections leaving each edge.
-pub(crate) fn mean_signal_wait_out(edges: &[Edge], connections: &[Connection], scale: f64) -> Vec<f64> {
+pub(crate) fn mean_signal_wait_out(
+    edges: &[Edge],
+    connections: &[Connection],
+    scale: f64,
+) -> Vec<f64> {
     let mut sum = vec![(0.0, 0usize); edges.len()];
     for c in connections {
         if edges[c.from.index()].routable && edges[c.to.index()].routable {

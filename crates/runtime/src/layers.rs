@@ -186,15 +186,20 @@ pub fn inject_trace_context(metadata: &mut tonic::metadata::MetadataMap) {
 pub struct TraceContextInterceptor;
 
 impl tonic::service::Interceptor for TraceContextInterceptor {
-    fn call(&mut self, mut request: tonic::Request<()>) -> Result<tonic::Request<()>, tonic::Status> {
+    fn call(
+        &mut self,
+        mut request: tonic::Request<()>,
+    ) -> Result<tonic::Request<()>, tonic::Status> {
         inject_trace_context(request.metadata_mut());
         Ok(request)
     }
 }
 
 /// A channel whose calls carry the caller's trace context.
-pub type TracedChannel =
-    tonic::service::interceptor::InterceptedService<tonic::transport::Channel, TraceContextInterceptor>;
+pub type TracedChannel = tonic::service::interceptor::InterceptedService<
+    tonic::transport::Channel,
+    TraceContextInterceptor,
+>;
 
 /// `channel` with trace propagation: pass it to a generated client's `new`.
 pub fn traced(channel: tonic::transport::Channel) -> TracedChannel {

@@ -9,7 +9,8 @@ mod shutdown;
 mod telemetry;
 
 pub use layers::{
-    DeadlineLayer, GrpcErrorLayer, RpcTraceLayer, TraceContextInterceptor, TracedChannel, inject_trace_context, traced,
+    DeadlineLayer, GrpcErrorLayer, RpcTraceLayer, TraceContextInterceptor, TracedChannel,
+    inject_trace_context, traced,
 };
 pub use reload::{reload_on_hangup, watch_and_reload};
 pub use server::{

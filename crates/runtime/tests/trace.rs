@@ -24,8 +24,14 @@ struct RecordingForecast {
 
 #[tonic::async_trait]
 impl Forecast for RecordingForecast {
-    async fn predict(&self, _: Request<pb::PredictRequest>) -> Result<Response<pb::PredictResponse>, Status> {
-        self.seen.lock().unwrap().push(trace_id(&tracing::Span::current()));
+    async fn predict(
+        &self,
+        _: Request<pb::PredictRequest>,
+    ) -> Result<Response<pb::PredictResponse>, Status> {
+        self.seen
+            .lock()
+            .unwrap()
+            .push(trace_id(&tracing::Span::current()));
         Ok(Response::new(pb::PredictResponse::default()))
     }
 
@@ -39,7 +45,9 @@ impl Forecast for RecordingForecast {
 
 #[tokio::test]
 async fn a_traced_client_call_continues_the_callers_trace_on_the_server() {
-    opentelemetry::global::set_text_map_propagator(opentelemetry_sdk::propagation::TraceContextPropagator::new());
+    opentelemetry::global::set_text_map_propagator(
+        opentelemetry_sdk::propagation::TraceContextPropagator::new(),
+    );
     let provider = opentelemetry_sdk::trace::SdkTracerProvider::builder().build();
     let subscriber = tracing_subscriber::registry()
         .with(tracing_opentelemetry::layer().with_tracer(provider.tracer("test")));
@@ -59,10 +67,18 @@ async fn a_traced_client_call_continues_the_callers_trace_on_the_server() {
     let caller = trace_id(&step);
     assert_ne!(caller, opentelemetry::trace::TraceId::INVALID);
     let mut client = ForecastClient::new(traced(channel.clone()));
-    client.predict(pb::PredictRequest::default()).instrument(step.clone()).await.unwrap();
+    client
+        .predict(pb::PredictRequest::default())
+        .instrument(step.clone())
+        .await
+        .unwrap();
     // A plain channel carries nothing: the server starts a trace of its own.
     let mut untraced = ForecastClient::new(channel);
-    untraced.predict(pb::PredictRequest::default()).instrument(step).await.unwrap();
+    untraced
+        .predict(pb::PredictRequest::default())
+        .instrument(step)
+        .await
+        .unwrap();
 
     let seen = service.seen.lock().unwrap().clone();
     assert_eq!(seen.len(), 2);

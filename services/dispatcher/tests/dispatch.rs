@@ -323,24 +323,32 @@ fn gr_pairs_idle_vehicles_and_requests_by_minimum_total_time() {
     let now = 1_000.0;
     // Search the grid deterministically for two vehicles and two requests where the
     // nearest-first choice and the minimum-total pairing disagree, all within W.
-    let found = (0..n).flat_map(|a| (0..n).map(move |b| (a, b))).find_map(|(a, b)| {
-        let (va, vb) = (common::position(&g.net, a, 0.5), common::position(&g.net, a * 7 + 3, 0.5));
-        let (ra, rb) = (common::position(&g.net, b, 0.5), common::position(&g.net, b * 5 + 11, 0.5));
-        let t = |v: &d::Position, r: &d::Position| common::time(g, v, r);
-        let straight = t(&va, &ra) + t(&vb, &rb);
-        let crossed = t(&va, &rb) + t(&vb, &ra);
-        let all = [t(&va, &ra), t(&vb, &rb), t(&va, &rb), t(&vb, &ra)];
-        // Nearest-first: the globally closest pair first, then the rest.
-        let min = all.iter().copied().fold(f64::INFINITY, f64::min);
-        let nearest_first_straight = min == all[0] || min == all[1];
-        let optimal_straight = straight < crossed;
-        (all.iter().all(|x| *x < 150.0)
-            && (straight - crossed).abs() > 5.0
-            && nearest_first_straight != optimal_straight
-            && va.edge != vb.edge
-            && ra.edge != rb.edge)
-            .then_some((va, vb, ra, rb, optimal_straight))
-    });
+    let found = (0..n)
+        .flat_map(|a| (0..n).map(move |b| (a, b)))
+        .find_map(|(a, b)| {
+            let (va, vb) = (
+                common::position(&g.net, a, 0.5),
+                common::position(&g.net, a * 7 + 3, 0.5),
+            );
+            let (ra, rb) = (
+                common::position(&g.net, b, 0.5),
+                common::position(&g.net, b * 5 + 11, 0.5),
+            );
+            let t = |v: &d::Position, r: &d::Position| common::time(g, v, r);
+            let straight = t(&va, &ra) + t(&vb, &rb);
+            let crossed = t(&va, &rb) + t(&vb, &ra);
+            let all = [t(&va, &ra), t(&vb, &rb), t(&va, &rb), t(&vb, &ra)];
+            // Nearest-first: the globally closest pair first, then the rest.
+            let min = all.iter().copied().fold(f64::INFINITY, f64::min);
+            let nearest_first_straight = min == all[0] || min == all[1];
+            let optimal_straight = straight < crossed;
+            (all.iter().all(|x| *x < 150.0)
+                && (straight - crossed).abs() > 5.0
+                && nearest_first_straight != optimal_straight
+                && va.edge != vb.edge
+                && ra.edge != rb.edge)
+                .then_some((va, vb, ra, rb, optimal_straight))
+        });
     let (va, vb, ra, rb, optimal_straight) = found.expect("the grid has such an instance");
     let vehicle = |id: &str, position: d::Position| d::Vehicle {
         id: d::VehicleId(id.into()),
@@ -381,7 +389,11 @@ fn gr_pairs_idle_vehicles_and_requests_by_minimum_total_time() {
             .and_then(|p| p.stops.first())
             .map(|s| s.request.as_str().to_owned())
     };
-    let expected = if optimal_straight { ("ra", "rb") } else { ("rb", "ra") };
+    let expected = if optimal_straight {
+        ("ra", "rb")
+    } else {
+        ("rb", "ra")
+    };
     assert_eq!(served_by("va").as_deref(), Some(expected.0));
     assert_eq!(served_by("vb").as_deref(), Some(expected.1));
 }

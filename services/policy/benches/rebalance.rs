@@ -5,9 +5,9 @@
 //!
 //! `cargo bench -p star-policy --features torch --bench rebalance [-- REQUESTS_PER_CLIENT]`
 use star_domain as d;
+use star_features::observation::observation_dim;
 use star_marl::{MixerKind, PolicyConfig, PolicyMeta, PolicyNets};
 use star_policy::learned::LearnedPolicies;
-use star_features::observation::observation_dim;
 use star_policy::{PolicyService, Rebalancer, SERVICE_NAME};
 use star_proto::pb;
 use star_roadnet::{EdgeIdx, Regions};

@@ -3,9 +3,9 @@
 //! with the shared agent network — decentralised execution — from o_v and the forecast ĥ_t
 //! (argmax of its Q-values; TD3: the region nearest to its actor's point); the mixer is only
 //! asked for the attention weights α_v when the caller wants an explanation.
-use star_features::observation::observation_dim;
 use rand::SeedableRng as _;
 use star_features::agent_input::{agent_input, global_state, relative_forecast};
+use star_features::observation::observation_dim;
 use star_marl::{AgentNets, PolicyCheckpoint, learner::act};
 use std::collections::HashMap;
 use std::path::Path;

@@ -363,9 +363,16 @@ impl Rebalancer {
     /// region taking as many vehicles as its target edges hold
     /// ([`Regions::VEHICLES_PER_TARGET_EDGE`] each) before the next one is used, nearer
     /// regions first among equals.
-    fn historical_average_targets(&self, average: &[f64], here: &[(EdgeIdx, RegionId)]) -> Vec<RegionId> {
-        let mut candidates: Vec<RegionId> =
-            self.regions.iter().filter(|r| self.regions.has_demand(*r)).collect();
+    fn historical_average_targets(
+        &self,
+        average: &[f64],
+        here: &[(EdgeIdx, RegionId)],
+    ) -> Vec<RegionId> {
+        let mut candidates: Vec<RegionId> = self
+            .regions
+            .iter()
+            .filter(|r| self.regions.has_demand(*r))
+            .collect();
         if candidates.is_empty() {
             candidates = self.regions.iter().collect();
         }
@@ -439,7 +446,13 @@ impl TargetSpreader<'_> {
         let from = self.net.edge(edge).midpoint();
         let chosen = self
             .regions
-            .pick_target(self.net, target, from, &self.load, Regions::VEHICLES_PER_TARGET_EDGE)
+            .pick_target(
+                self.net,
+                target,
+                from,
+                &self.load,
+                Regions::VEHICLES_PER_TARGET_EDGE,
+            )
             .unwrap_or_else(|| {
                 *self
                     .regions

@@ -2,10 +2,10 @@
 //! shared agent network out, explanations on request, input checked, checkpoints hot-reloaded
 //! under concurrent requests without losing one.
 use star_domain as d;
+use star_features::observation::{ObservationFrame, observation_dim};
 use star_marl::td3::Td3Actor;
 use star_marl::{PolicyConfig, PolicyKind, PolicyMeta, PolicyNets};
 use star_policy::learned::LearnedPolicies;
-use star_features::observation::{ObservationFrame, observation_dim};
 use star_policy::{PolicyService, Rebalancer, SERVICE_NAME};
 use star_proto::pb;
 use star_roadnet::{EdgeIdx, Regions, RoadNetwork};
@@ -223,7 +223,8 @@ fn td3_and_deeppool_are_served_beside_star() {
         panic!("td3 checkpoint")
     };
     let observations = r.observations(&q).unwrap();
-    let relative = star_features::agent_input::relative_forecast(&q.forecast.as_ref().unwrap().volumes);
+    let relative =
+        star_features::agent_input::relative_forecast(&q.forecast.as_ref().unwrap().volumes);
     for (decision, o) in plan.decisions.iter().zip(&observations) {
         let input = star_features::agent_input::agent_input(&o.features, &relative);
         let point: Vec<f32> =

@@ -124,9 +124,15 @@ fn ha_moves_vehicles_out_of_congested_regions_to_the_quietest_and_keeps_the_rest
         if own == 1 {
             moved += 1;
             assert_eq!(decision.target_region, 2, "to the quietest region");
-            assert!(targets_of_2.contains(&decision.target_edge.0), "{decision:?}");
+            assert!(
+                targets_of_2.contains(&decision.target_edge.0),
+                "{decision:?}"
+            );
         } else {
-            assert_eq!(decision.target_region, own, "stays: its region is not congested");
+            assert_eq!(
+                decision.target_region, own,
+                "stays: its region is not congested"
+            );
             assert_eq!(decision.target_edge, v.position.edge, "stays where it is");
         }
     }
@@ -151,16 +157,26 @@ fn rebalanced_vehicles_are_spread_over_target_edges_with_a_cap() {
     let plan = rebalancer().rebalance(&q).unwrap();
     let mut load: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
     let mut per_region = [0usize; 4];
-    for decision in plan.decisions.iter().filter(|d| d.target_region != congested.0) {
+    for decision in plan
+        .decisions
+        .iter()
+        .filter(|d| d.target_region != congested.0)
+    {
         *load.entry(decision.target_edge.as_str()).or_default() += 1;
         per_region[decision.target_region as usize] += 1;
     }
     let cap = Regions::VEHICLES_PER_TARGET_EDGE;
-    assert!(load.values().all(|n| *n <= cap), "no target edge over {cap}: {load:?}");
+    assert!(
+        load.values().all(|n| *n <= cap),
+        "no target edge over {cap}: {load:?}"
+    );
     // The quietest region fills first, up to what its targets hold, then the next one.
     let room = |r: u32| f.regions.targets(star_roadnet::RegionId(r)).len() * cap;
     assert_eq!(per_region[0], room(0).min(60));
-    assert!(per_region[2] > 0, "the overflow goes to the next quietest region");
+    assert!(
+        per_region[2] > 0,
+        "the overflow goes to the next quietest region"
+    );
     // Random moves are spread the same way (20 vehicles: no region's targets fill up).
     let q = query("random", 20);
     let plan = rebalancer().rebalance(&q).unwrap();
@@ -187,13 +203,18 @@ fn target_edges_are_where_demand_is_and_long_enough_to_stop() {
         .collect();
     let (busy, quiet) = (long[0], long[1]);
     let pickups: Vec<EdgeIdx> = std::iter::repeat_n(busy, 5).chain([quiet]).collect();
-    let regions = Regions::kmeans(net, 4, 3).unwrap().with_demand(net, &pickups);
+    let regions = Regions::kmeans(net, 4, 3)
+        .unwrap()
+        .with_demand(net, &pickups);
     let targets = regions.targets(star_roadnet::RegionId(0));
     assert_eq!(&targets[..2], &[busy, quiet], "busiest pickup edges first");
     assert_eq!(regions.demand_share(star_roadnet::RegionId(0)), Some(1.0));
     assert!(!regions.has_demand(star_roadnet::RegionId(1)));
     for r in regions.iter() {
-        assert!(!regions.targets(r).is_empty() && regions.targets(r).len() <= Regions::TARGETS_PER_REGION);
+        assert!(
+            !regions.targets(r).is_empty()
+                && regions.targets(r).len() <= Regions::TARGETS_PER_REGION
+        );
         for e in regions.targets(r) {
             assert_eq!(regions.of_edge(*e), Some(r));
             assert!(net.edge(*e).length_m >= Regions::MIN_TARGET_EDGE_M);
@@ -207,8 +228,15 @@ fn target_edges_are_where_demand_is_and_long_enough_to_stop() {
         .collect();
     let by_demand = Regions::from_demand(net, &spread, 4, 1).unwrap();
     assert!(by_demand.iter().all(|r| by_demand.has_demand(r)));
-    assert_eq!(by_demand, Regions::from_demand(net, &spread, 4, 1).unwrap(), "deterministic");
-    assert!(Regions::from_demand(net, &spread[..2], 4, 1).is_err(), "fewer pickups than regions");
+    assert_eq!(
+        by_demand,
+        Regions::from_demand(net, &spread, 4, 1).unwrap(),
+        "deterministic"
+    );
+    assert!(
+        Regions::from_demand(net, &spread[..2], 4, 1).is_err(),
+        "fewer pickups than regions"
+    );
 }
 
 #[test]
@@ -298,7 +326,13 @@ fn observations_follow_the_calls_parameters() {
     assert_eq!(rebalancer().observations(&q).unwrap(), q.observations);
     q.observation_params = None;
     let status = rebalancer().observations(&q).unwrap_err();
-    assert!(status.message().contains(&format!("need {} finite values", dim(3))), "{}", status.message());
+    assert!(
+        status
+            .message()
+            .contains(&format!("need {} finite values", dim(3))),
+        "{}",
+        status.message()
+    );
 }
 
 #[tokio::test]

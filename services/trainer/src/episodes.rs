@@ -72,9 +72,9 @@ pub struct EpisodeRecord {
 pub fn scenario_name(spec: &SimulationSpec) -> String {
     match &spec.scenario {
         ScenarioSource::Named { name, .. } => name.clone(),
-        ScenarioSource::Files { net, .. } => {
-            net.file_name().map_or_else(|| "network".into(), |n| n.to_string_lossy().into_owned())
-        }
+        ScenarioSource::Files { net, .. } => net
+            .file_name()
+            .map_or_else(|| "network".into(), |n| n.to_string_lossy().into_owned()),
         ScenarioSource::Grid { size } => {
             let grid = star_sumo_bridge::GridSpec::default();
             let (a, s) = size.unwrap_or((grid.avenues, grid.streets));
@@ -93,8 +93,14 @@ pub fn train(
 ) -> anyhow::Result<Vec<EpisodeRecord>> {
     let kind = job.kind;
     anyhow::ensure!(job.episodes > 0, "--episodes: need at least one");
-    anyhow::ensure!(job.fleets.iter().all(|f| *f > 0), "--fleets: every fleet needs at least one vehicle");
-    anyhow::ensure!(job.simulation.bare_dispatch.is_none(), "--bare: training needs the closed loop");
+    anyhow::ensure!(
+        job.fleets.iter().all(|f| *f > 0),
+        "--fleets: every fleet needs at least one vehicle"
+    );
+    anyhow::ensure!(
+        job.simulation.bare_dispatch.is_none(),
+        "--bare: training needs the closed loop"
+    );
     anyhow::ensure!(
         job.encoder.as_ref().is_none_or(|e| e.joint.is_none()) || kind != PolicyKind::Td3,
         "--encoder joint: supported for the Q-learners (star, qmix, dqn, deeppool), not td3"
@@ -119,8 +125,14 @@ pub fn train(
     };
     let config = model::policy_config(kind, regions, region_points);
     let settings = job.settings.clone();
-    let mut learner = model::learner(kind, config.clone(), settings.clone(), job.resume.as_deref())?;
-    std::fs::create_dir_all(&sim.out).with_context(|| format!("cannot create {}", sim.out.display()))?;
+    let mut learner = model::learner(
+        kind,
+        config.clone(),
+        settings.clone(),
+        job.resume.as_deref(),
+    )?;
+    std::fs::create_dir_all(&sim.out)
+        .with_context(|| format!("cannot create {}", sim.out.display()))?;
     let database_url = sim.database_url_or_default();
     let scenario = scenario_name(sim);
     let mut encoder = match (&job.encoder, &network) {
@@ -134,16 +146,32 @@ pub fn train(
         _ => None,
     };
     let learned = Arc::new(LearnedPolicies::new(regions, nearest));
-    let save = |learner: &PolicyLearner, episodes: usize, metrics: serde_json::Value| -> anyhow::Result<String> {
-        let version = format!("{kind}-{scenario}-e{episodes}-g{}", learner.gradient_steps());
-        model::save_checkpoint(learner, kind, &version, &scenario, episodes, metrics, &job.checkpoint)?;
+    let save = |learner: &PolicyLearner,
+                episodes: usize,
+                metrics: serde_json::Value|
+     -> anyhow::Result<String> {
+        let version = format!(
+            "{kind}-{scenario}-e{episodes}-g{}",
+            learner.gradient_steps()
+        );
+        model::save_checkpoint(
+            learner,
+            kind,
+            &version,
+            &scenario,
+            episodes,
+            metrics,
+            &job.checkpoint,
+        )?;
         learned.load(&job.checkpoint).map_err(anyhow::Error::msg)?;
         Ok(version)
     };
     save(&learner, 0, serde_json::Value::Null)?;
     // One runtime for every store call: a connection pool stays bound to the runtime it was
     // opened on (each episode's simulation runs on its own).
-    let store_runtime = tokio::runtime::Builder::new_current_thread().enable_all().build()?;
+    let store_runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()?;
     let store = store_runtime.block_on(Store::connect(&database_url))?;
     let observation_len = config.observation_dim as usize;
     let mut records: Vec<EpisodeRecord> = Vec::new();
@@ -161,7 +189,10 @@ pub fn train(
             spec.services.forecast = Some(encoder.url());
         }
         let started = std::time::Instant::now();
-        println!("== episode {episode}: ε = {epsilon:.2}, seed {}, fleet {}", spec.seed, spec.fleet);
+        println!(
+            "== episode {episode}: ε = {epsilon:.2}, seed {}, fleet {}",
+            spec.seed, spec.fleet
+        );
         let fleet = spec.fleet;
         let report = simulate(spec, Arc::clone(&learned))?;
         let simulate_s = started.elapsed().as_secs_f64();
@@ -172,18 +203,27 @@ pub fn train(
         let sample_count = samples.len();
         learner.push(samples);
         let started = std::time::Instant::now();
-        let (losses, maes, encoded): (Vec<f64>, Vec<f64>, Option<usize>) = match (&mut encoder, &mut learner) {
-            (Some(encoder), PolicyLearner::Q(q)) if encoder.is_joint() => {
-                encoder.add_run(&run, store_runtime.block_on(store.region_volumes(&run))?);
-                let steps: Vec<_> = (0..job.gradient_steps).filter_map(|_| encoder.joint_step(q)).collect();
-                (
-                    steps.iter().map(|s| s.rl).collect(),
-                    steps.iter().filter_map(|s| s.mae).collect(),
-                    Some(steps.iter().map(|s| s.encoded).sum()),
-                )
-            }
-            (_, learner) => ((0..job.gradient_steps).filter_map(|_| learner.train_step()).collect(), Vec::new(), None),
-        };
+        let (losses, maes, encoded): (Vec<f64>, Vec<f64>, Option<usize>) =
+            match (&mut encoder, &mut learner) {
+                (Some(encoder), PolicyLearner::Q(q)) if encoder.is_joint() => {
+                    encoder.add_run(&run, store_runtime.block_on(store.region_volumes(&run))?);
+                    let steps: Vec<_> = (0..job.gradient_steps)
+                        .filter_map(|_| encoder.joint_step(q))
+                        .collect();
+                    (
+                        steps.iter().map(|s| s.rl).collect(),
+                        steps.iter().filter_map(|s| s.mae).collect(),
+                        Some(steps.iter().map(|s| s.encoded).sum()),
+                    )
+                }
+                (_, learner) => (
+                    (0..job.gradient_steps)
+                        .filter_map(|_| learner.train_step())
+                        .collect(),
+                    Vec::new(),
+                    None,
+                ),
+            };
         let encoder_version = encoder.as_ref().map(Encoder::publish).transpose()?;
         let learn_s = started.elapsed().as_secs_f64();
         let mean = |v: &[f64]| (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64);
@@ -206,7 +246,9 @@ pub fn train(
         println!(
             "episode {episode}: reward {:.1}  service {}  loss {}  → {version}",
             record.reward,
-            record.service_rate.map_or("-".into(), |v| format!("{v:.3}")),
+            record
+                .service_rate
+                .map_or("-".into(), |v| format!("{v:.3}")),
             record.mean_loss.map_or("-".into(), |v| format!("{v:.4}"))
         );
         records.push(record);
@@ -272,7 +314,10 @@ mod tests {
         let default = SimulationSpec::new(ScenarioSource::Grid { size: None }, out);
         assert_eq!(scenario_name(&default), "grid-8x24");
         let files = SimulationSpec::new(
-            ScenarioSource::Files { net: "d/osm.net.xml.gz".into(), requests: "r.xml".into() },
+            ScenarioSource::Files {
+                net: "d/osm.net.xml.gz".into(),
+                requests: "r.xml".into(),
+            },
             out,
         );
         assert_eq!(scenario_name(&files), "osm.net.xml.gz");

@@ -34,11 +34,22 @@ pub struct FollowTraining {
 }
 
 /// Trains until the runs are used up (or, with `follow`, until `stop` resolves).
-pub async fn run(spec: FollowTraining, stop: impl std::future::Future<Output = ()>) -> anyhow::Result<()> {
-    anyhow::ensure!(spec.gradient_steps > 0, "--gradient-steps: need at least one");
+pub async fn run(
+    spec: FollowTraining,
+    stop: impl std::future::Future<Output = ()>,
+) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        spec.gradient_steps > 0,
+        "--gradient-steps: need at least one"
+    );
     let config = model::policy_config(spec.kind, spec.regions, spec.region_points.clone());
     let observation_len = config.observation_dim as usize;
-    let mut learner: PolicyLearner = model::learner(spec.kind, config, spec.settings.clone(), spec.resume.as_deref())?;
+    let mut learner: PolicyLearner = model::learner(
+        spec.kind,
+        config,
+        spec.settings.clone(),
+        spec.resume.as_deref(),
+    )?;
     let store = Store::connect(&spec.database_url).await?;
     // Runs read so far, and runs seen growing at the last poll (with their row counts).
     let mut done: HashSet<d::RunId> = HashSet::new();
@@ -52,12 +63,19 @@ pub async fn run(spec: FollowTraining, stop: impl std::future::Future<Output = (
                 continue;
             }
             let transitions = store.transitions(&run).await?;
-            if spec.follow && pending.insert(run.clone(), transitions.len()) != Some(transitions.len()) {
+            if spec.follow
+                && pending.insert(run.clone(), transitions.len()) != Some(transitions.len())
+            {
                 continue; // new, or still growing: read it at a later poll
             }
             pending.remove(&run);
             done.insert(run.clone());
-            match PolicyLearner::samples(spec.kind, &transitions, spec.settings.gamma, observation_len) {
+            match PolicyLearner::samples(
+                spec.kind,
+                &transitions,
+                spec.settings.gamma,
+                observation_len,
+            ) {
                 Ok(samples) => {
                     samples_used += samples.len();
                     runs_used += 1;
@@ -71,9 +89,17 @@ pub async fn run(spec: FollowTraining, stop: impl std::future::Future<Output = (
             }
         }
         if fresh > 0 {
-            let losses: Vec<f64> = (0..spec.gradient_steps).filter_map(|_| learner.train_step()).collect();
-            let mean_loss = (!losses.is_empty()).then(|| losses.iter().sum::<f64>() / losses.len() as f64);
-            let version = format!("{}-{}-r{runs_used}-g{}", spec.kind, spec.scenario, learner.gradient_steps());
+            let losses: Vec<f64> = (0..spec.gradient_steps)
+                .filter_map(|_| learner.train_step())
+                .collect();
+            let mean_loss =
+                (!losses.is_empty()).then(|| losses.iter().sum::<f64>() / losses.len() as f64);
+            let version = format!(
+                "{}-{}-r{runs_used}-g{}",
+                spec.kind,
+                spec.scenario,
+                learner.gradient_steps()
+            );
             model::save_checkpoint(
                 &learner,
                 spec.kind,

@@ -1,7 +1,9 @@
 //! What both trainers share: parsing the learned kind, building its learner (fresh or resumed
 //! from a checkpoint of the same kind) and saving a versioned checkpoint.
 use star_features::observation::observation_dim;
-use star_marl::{LearnerSettings, PolicyCheckpoint, PolicyConfig, PolicyKind, PolicyLearner, PolicyMeta};
+use star_marl::{
+    LearnerSettings, PolicyCheckpoint, PolicyConfig, PolicyKind, PolicyLearner, PolicyMeta,
+};
 use std::path::Path;
 
 /// The learned kind named `name` (`--policy`).
@@ -12,9 +14,17 @@ pub fn parse_kind(name: &str) -> anyhow::Result<PolicyKind> {
 
 /// The network shape of `kind` over `regions` (TD3 also needs the regions' points, which
 /// map its actor's target to the nearest region).
-pub fn policy_config(kind: PolicyKind, regions: usize, region_points: Option<Vec<[f32; 2]>>) -> PolicyConfig {
+pub fn policy_config(
+    kind: PolicyKind,
+    regions: usize,
+    region_points: Option<Vec<[f32; 2]>>,
+) -> PolicyConfig {
     let nearest = star_domain::StarParameters::default().nearest_requests as usize;
-    let mut config = PolicyConfig::new(observation_dim(nearest) as i64, regions as i64, kind.mixer());
+    let mut config = PolicyConfig::new(
+        observation_dim(nearest) as i64,
+        regions as i64,
+        kind.mixer(),
+    );
     if let Some(points) = region_points {
         config.region_points = points;
     }
@@ -37,7 +47,9 @@ pub fn learner(
             stem.display(),
             checkpoint.kind
         );
-        learner.resume(&checkpoint, stem).map_err(|e| anyhow::anyhow!("--resume {e}"))?;
+        learner
+            .resume(&checkpoint, stem)
+            .map_err(|e| anyhow::anyhow!("--resume {e}"))?;
     }
     Ok(learner)
 }
@@ -83,12 +95,40 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let stem = dir.path().join("dqn");
         let config = policy_config(PolicyKind::Dqn, 4, None);
-        let dqn = learner(PolicyKind::Dqn, config.clone(), LearnerSettings::default(), None).unwrap();
-        save_checkpoint(&dqn, PolicyKind::Dqn, "dqn-test", "toy", 0, serde_json::Value::Null, &stem).unwrap();
-        let resumed = learner(PolicyKind::Dqn, config, LearnerSettings::default(), Some(&stem)).unwrap();
+        let dqn = learner(
+            PolicyKind::Dqn,
+            config.clone(),
+            LearnerSettings::default(),
+            None,
+        )
+        .unwrap();
+        save_checkpoint(
+            &dqn,
+            PolicyKind::Dqn,
+            "dqn-test",
+            "toy",
+            0,
+            serde_json::Value::Null,
+            &stem,
+        )
+        .unwrap();
+        let resumed = learner(
+            PolicyKind::Dqn,
+            config,
+            LearnerSettings::default(),
+            Some(&stem),
+        )
+        .unwrap();
         assert_eq!(resumed.gradient_steps(), 0);
         let star = policy_config(PolicyKind::Star, 4, None);
-        let e = learner(PolicyKind::Star, star, LearnerSettings::default(), Some(&stem)).unwrap_err().to_string();
+        let e = learner(
+            PolicyKind::Star,
+            star,
+            LearnerSettings::default(),
+            Some(&stem),
+        )
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("a 'dqn' checkpoint, not 'star'"), "{e}");
     }
 }

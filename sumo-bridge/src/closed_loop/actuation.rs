@@ -1,7 +1,7 @@
 //! Applying decisions in SUMO: changed plans to `dispatchTaxi`, rebalancing targets to
 //! `changeTarget` and a parking stop.
-use crate::traci::TraciClient;
 use crate::TraciError;
+use crate::traci::TraciClient;
 use star_domain as d;
 use std::collections::HashMap;
 

@@ -2,10 +2,9 @@
 //! (with trace propagation).
 use anyhow::Context as _;
 use star_proto::pb;
-use std::time::{Duration, Instant};
 use star_runtime::{TracedChannel, traced};
+use std::time::{Duration, Instant};
 use tonic::transport::Channel;
-
 
 /// The services a run talks to.
 #[derive(Debug, Clone)]
@@ -28,7 +27,9 @@ impl ServiceClients {
             dispatcher: pb::dispatcher_client::DispatcherClient::new(traced(dispatcher_channel))
                 .max_decoding_message_size(64 << 20)
                 .max_encoding_message_size(64 << 20),
-            policy: pb::rebalancing_policy_client::RebalancingPolicyClient::new(traced(policy_channel)),
+            policy: pb::rebalancing_policy_client::RebalancingPolicyClient::new(traced(
+                policy_channel,
+            )),
             forecast: None,
         })
     }

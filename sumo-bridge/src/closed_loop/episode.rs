@@ -1,8 +1,8 @@
 //! Episode state: the taxis, the passengers and everything one run counts, built fresh for
 //! each run, with the reads and bookkeeping each step needs.
+use crate::TraciError;
 use crate::metrics::{MechanicsMeasurements, ServedTrip, StepRecord};
 use crate::traci::{Reservation, SubscriptionResult, TraciClient, Value, ids};
-use crate::TraciError;
 use star_domain as d;
 use star_features::ObservationParams;
 use star_features::observation::{ObservationFrame, OpenRequest};
@@ -10,8 +10,8 @@ use star_roadnet::{EdgeIdx, LazyTravelTimes, RoadNetwork};
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 use std::sync::Arc;
 
-use super::*;
 use super::reward::RewardWeights;
+use super::*;
 pub(super) const FLEET_VARIABLES: [u8; 6] = [
     ids::VAR_ROAD_ID,
     ids::VAR_LANEPOSITION,
@@ -110,7 +110,12 @@ impl Taxi {
 
     /// Idle, not on its way anywhere, waiting at least N since it last became idle or its
     /// last rebalancing decision took effect, and the open requests changed since then.
-    pub(super) fn due_for_rebalancing(&self, now_s: f64, threshold_s: f64, open_version: u64) -> bool {
+    pub(super) fn due_for_rebalancing(
+        &self,
+        now_s: f64,
+        threshold_s: f64,
+        open_version: u64,
+    ) -> bool {
         let Some(idle_since) = self.idle_since_s else {
             return false;
         };
@@ -457,7 +462,9 @@ impl<'a> Episode<'a> {
         if let (Some(assigned), Some(planned)) = (p.assigned_at_s, p.planned_pickup_s) {
             let (planned, actual) = (planned - assigned, now_s - assigned);
             if actual >= 30.0 && planned >= 30.0 {
-                self.mechanics.planned_over_actual_pickup.push(planned / actual);
+                self.mechanics
+                    .planned_over_actual_pickup
+                    .push(planned / actual);
             }
         }
         let Some(v) = p.vehicle else {
@@ -665,7 +672,10 @@ impl<'a> Episode<'a> {
 
 /// SUMO's per-edge vehicle counts without the fleet's own moving vehicles (one entry of
 /// `fleet_slots` per vehicle, naming the edge it is on).
-pub(super) fn background_counts(counts: &[f64], fleet_slots: impl Iterator<Item = usize>) -> Vec<f64> {
+pub(super) fn background_counts(
+    counts: &[f64],
+    fleet_slots: impl Iterator<Item = usize>,
+) -> Vec<f64> {
     let mut background = counts.to_vec();
     for slot in fleet_slots {
         if let Some(n) = background.get_mut(slot) {
@@ -677,7 +687,11 @@ pub(super) fn background_counts(counts: &[f64], fleet_slots: impl Iterator<Item 
 
 impl Episode<'_> {
     /// One edge variable of every routable edge, in one round trip.
-    pub(super) fn edge_values(&self, traci: &mut TraciClient, variable: u8) -> anyhow::Result<Vec<f64>> {
+    pub(super) fn edge_values(
+        &self,
+        traci: &mut TraciClient,
+        variable: u8,
+    ) -> anyhow::Result<Vec<f64>> {
         let edge_refs: Vec<&str> = self.edge_ids.iter().map(String::as_str).collect();
         Ok(traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, variable, &edge_refs)?)
     }
@@ -711,7 +725,10 @@ impl Episode<'_> {
             .collect())
     }
 
-    pub(super) fn fleet_positions(&self, traci: &mut TraciClient) -> anyhow::Result<Vec<Option<d::Position>>> {
+    pub(super) fn fleet_positions(
+        &self,
+        traci: &mut TraciClient,
+    ) -> anyhow::Result<Vec<Option<d::Position>>> {
         let mut positions = Vec::with_capacity(self.taxis.len());
         for v in 0..self.taxis.len() {
             positions.push(self.taxi_position(traci, v)?);
@@ -739,7 +756,9 @@ impl Episode<'_> {
             return Some(edge.to_owned());
         }
         let region = self.inputs.regions.of_edge(idx)?;
-        let from = self.frame.point_of(&d::Position::new(self.taxis[v].road.clone(), 0.0));
+        let from = self
+            .frame
+            .point_of(&d::Position::new(self.taxis[v].road.clone(), 0.0));
         self.inputs
             .regions
             .pick_target(net, region, from, &load, cap)
@@ -760,7 +779,11 @@ impl Episode<'_> {
     }
 
     /// Straight-line distance from `request`'s pickup to the nearest located fleet vehicle.
-    pub(super) fn nearest_vehicle_m(&self, request: &d::Request, positions: &[Option<d::Position>]) -> Option<f64> {
+    pub(super) fn nearest_vehicle_m(
+        &self,
+        request: &d::Request,
+        positions: &[Option<d::Position>],
+    ) -> Option<f64> {
         let pickup = self.frame.point_of(&request.pickup);
         positions
             .iter()
@@ -772,7 +795,6 @@ impl Episode<'_> {
             .min_by(f64::total_cmp)
     }
 }
-
 
 #[cfg(test)]
 mod tests {
@@ -795,9 +817,18 @@ mod tests {
         let mut t = idle_taxi(0.0);
         t.decided_at_version = Some(7);
         t.rebalanced_at_s = Some(200.0);
-        assert!(!t.due_for_rebalancing(379.0, n, 8), "N must pass after the decision took effect");
-        assert!(!t.due_for_rebalancing(1_000.0, n, 7), "nothing changed since the decision");
-        assert!(t.due_for_rebalancing(380.0, n, 8), "N passed and the open requests changed");
+        assert!(
+            !t.due_for_rebalancing(379.0, n, 8),
+            "N must pass after the decision took effect"
+        );
+        assert!(
+            !t.due_for_rebalancing(1_000.0, n, 7),
+            "nothing changed since the decision"
+        );
+        assert!(
+            t.due_for_rebalancing(380.0, n, 8),
+            "N passed and the open requests changed"
+        );
 
         let mut t = idle_taxi(0.0);
         t.rebalancing_to = Some("E1".into());
@@ -815,6 +846,9 @@ mod tests {
             background_counts(&counts, [0, 0, 1, 2].into_iter()),
             vec![1.0, 0.0, 0.0, 5.0]
         );
-        assert_eq!(background_counts(&counts, std::iter::empty()), counts.to_vec());
+        assert_eq!(
+            background_counts(&counts, std::iter::empty()),
+            counts.to_vec()
+        );
     }
 }

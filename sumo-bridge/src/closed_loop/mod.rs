@@ -41,15 +41,15 @@ mod step;
 pub use clients::ServiceClients;
 pub use run::*;
 
-use episode::*;
-use step::{decision_step, dispatch_phase};
+use crate::SumoInstall;
 use crate::metrics::{Measurements, Metrics, ServedTrip};
 use crate::traci::TraciClient;
-use crate::SumoInstall;
+use episode::*;
 use star_domain as d;
 use star_storage::RunInfo;
 use std::collections::HashSet;
 use std::time::Instant;
+use step::{decision_step, dispatch_phase};
 use tracing::Instrument as _;
 
 /// Runs one episode on SUMO and returns its metrics. `progress` (if any) is advanced in
@@ -198,9 +198,17 @@ pub async fn run_episode(
             let version = format!("{}-t{second}", episode.run);
             // One trace per phase: its Dispatch call carries this span's context.
             let span = tracing::info_span!("dispatch_phase", run = %episode.run, time_s = now_s);
-            dispatch_phase(&mut episode, &mut traci, clients, now_s, &positions, live, version)
-                .instrument(span)
-                .await?;
+            dispatch_phase(
+                &mut episode,
+                &mut traci,
+                clients,
+                now_s,
+                &positions,
+                live,
+                version,
+            )
+            .instrument(span)
+            .await?;
         }
         if second % step_s == 0 {
             step_index += 1;

@@ -37,9 +37,19 @@ impl RewardWeights {
     }
 
     /// r_t from the vehicles' parts, the pickups and requests so far and the fleet's CO2 (kg).
-    pub(super) fn team(&self, vehicles: &[d::VehicleReward], served: u64, received: u64, co2_kg: f64) -> d::Reward {
+    pub(super) fn team(
+        &self,
+        vehicles: &[d::VehicleReward],
+        served: u64,
+        received: u64,
+        co2_kg: f64,
+    ) -> d::Reward {
         let idle: f64 = vehicles.iter().map(|r| r.idle).sum();
-        let service_rate = if received == 0 { 0.0 } else { served as f64 / received as f64 };
+        let service_rate = if received == 0 {
+            0.0
+        } else {
+            served as f64 / received as f64
+        };
         d::Reward {
             total: self.idle * idle + self.service_rate * service_rate - self.co2_per_kg * co2_kg,
             idle,
@@ -53,7 +63,13 @@ mod tests {
     use super::*;
 
     fn weights(co2_per_kg: f64) -> RewardWeights {
-        RewardWeights { idle: 0.5, service_rate: 0.5, co2_per_kg, gamma_per_s: 1.0 / 60.0, delta_s: 180.0 }
+        RewardWeights {
+            idle: 0.5,
+            service_rate: 0.5,
+            co2_per_kg,
+            gamma_per_s: 1.0 / 60.0,
+            delta_s: 180.0,
+        }
     }
 
     #[test]
@@ -69,12 +85,21 @@ mod tests {
     #[test]
     fn the_team_reward_is_the_papers_without_a_co2_price() {
         let w = weights(0.0);
-        let v = |idle: f64| d::VehicleReward { vehicle: d::VehicleId("v".into()), total: 0.0, idle, pickups: 0 };
+        let v = |idle: f64| d::VehicleReward {
+            vehicle: d::VehicleId("v".into()),
+            total: 0.0,
+            idle,
+            pickups: 0,
+        };
         let r = w.team(&[v(-0.5), v(-0.25)], 3, 4, 2.0);
         assert_eq!(r.idle, -0.75);
         assert_eq!(r.service_rate, 0.75);
         assert!((r.total - (0.5 * -0.75 + 0.5 * 0.75)).abs() < 1e-12);
-        assert_eq!(w.team(&[], 0, 0, 0.0).service_rate, 0.0, "no request yet: rate 0, not NaN");
+        assert_eq!(
+            w.team(&[], 0, 0, 0.0).service_rate,
+            0.0,
+            "no request yet: rate 0, not NaN"
+        );
     }
 
     #[test]

@@ -9,7 +9,6 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Duration;
 
-
 /// How the fleet is dispatched and rebalanced.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum FleetPolicy {

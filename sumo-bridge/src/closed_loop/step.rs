@@ -6,9 +6,9 @@ use star_features::ObservationParams;
 use star_proto::pb;
 use std::time::{Duration, Instant};
 
-use super::*;
-use super::episode::*;
 use super::actuation::*;
+use super::episode::*;
+use super::*;
 /// Steps 1 and 3 of the loop: requests unassigned after W are lost, then `Dispatch` and its
 /// plans applied. Returns the solver's time, ms.
 pub(super) async fn dispatch_phase(
@@ -79,7 +79,10 @@ pub(super) async fn dispatch_phase(
             }
             // A bad request is the bridge's bug: stop rather than run on with wrong state.
             Err(status) if status.code() == tonic::Code::InvalidArgument => {
-                anyhow::bail!("the dispatcher rejected the dispatch at {now_s} s: {}", status.message())
+                anyhow::bail!(
+                    "the dispatcher rejected the dispatch at {now_s} s: {}",
+                    status.message()
+                )
             }
             Err(status) => {
                 ep.dispatch_failures += 1;
@@ -358,8 +361,10 @@ pub(super) async fn decision_step(
     ep.volumes.push(h_t);
     let (distinct_edges, max_vehicles_per_edge) = ep.occupancy();
     ep.mechanics.distinct_edges_per_step.push(distinct_edges);
-    ep.mechanics.max_vehicles_per_target_edge =
-        ep.mechanics.max_vehicles_per_target_edge.max(max_vehicles_per_edge);
+    ep.mechanics.max_vehicles_per_target_edge = ep
+        .mechanics
+        .max_vehicles_per_target_edge
+        .max(max_vehicles_per_edge);
     let served = ep.served_count;
     let record = StepRecord {
         step,
