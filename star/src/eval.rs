@@ -73,6 +73,60 @@ fn metric(m: &Metrics, name: &str) -> Option<f64> {
     }
 }
 
+/// t_{0.975, df}: the two-sided 95 % quantile of Student's t (df ≥ 1; 1.96 beyond 30).
+pub fn t_975(df: usize) -> f64 {
+    const TABLE: [f64; 30] = [
+        12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
+        2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+        2.060, 2.056, 2.052, 2.048, 2.045, 2.042,
+    ];
+    match df {
+        0 => f64::NAN,
+        1..=30 => TABLE[df - 1],
+        _ => 1.96,
+    }
+}
+
+/// Half-width of the 95 % confidence interval of a mean of `n` values with sample standard
+/// deviation `std` (NaN for one value).
+pub fn ci95_half_width(std: f64, n: usize) -> f64 {
+    if n < 2 {
+        return f64::NAN;
+    }
+    t_975(n - 1) * std / (n as f64).sqrt()
+}
+
+/// A policy against a baseline on the same seeds (same demand, starts and background): the
+/// mean of the per-seed differences (policy − baseline), their standard deviation, the 95 %
+/// interval of that mean, and the seeds that had both values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Paired {
+    pub mean: f64,
+    pub std: f64,
+    pub low: f64,
+    pub high: f64,
+    pub n: usize,
+}
+
+impl Paired {
+    /// `policy[i]` and `baseline[i]` are the same seed's values.
+    pub fn of(policy: &[Option<f64>], baseline: &[Option<f64>]) -> Option<Self> {
+        let diffs: Vec<Option<f64>> = policy
+            .iter()
+            .zip(baseline)
+            .map(|(a, b)| Some((*a)? - (*b)?))
+            .collect();
+        let (mean, std, n) = mean_std(&diffs)?;
+        let half = ci95_half_width(std, n);
+        Some(Self { mean, std, low: mean - half, high: mean + half, n })
+    }
+
+    /// Whether the interval excludes 0 (the difference is not chance at the 5 % level).
+    pub fn significant(&self) -> bool {
+        self.low > 0.0 || self.high < 0.0
+    }
+}
+
 /// Mean and sample standard deviation of the defined values (None without any).
 pub fn mean_std(values: &[Option<f64>]) -> Option<(f64, f64, usize)> {
     let known: Vec<f64> = values.iter().flatten().copied().collect();
@@ -185,7 +239,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
         std::fs::read_to_string(args.sim.out.join("table3.md"))?
     );
     println!(
-        "tables: {0}/table3.md, {0}/table6.md (and .csv); chart: {0}/eval.svg",
+        "tables: {0}/table3.md, {0}/table6.md, {0}/paired.md (and .csv); chart: {0}/eval.svg",
         args.sim.out.display()
     );
     Ok(())
@@ -204,7 +258,7 @@ fn write_tables(
             .map_or("—".to_owned(), |(m, s, _)| format!("{m:.3} ± {s:.3}"))
     };
     let mut md = format!("Mean ± standard deviation over {seeds} seeds.\n\n| fleet | policy |");
-    let mut csv = String::from("fleet,policy,metric,mean,std,runs\n");
+    let mut csv = String::from("fleet,policy,metric,mean,std,runs,ci95_low,ci95_high\n");
     let mut csv6 = csv.clone();
     for (_, title) in METRICS {
         write!(md, " {title} |")?;
@@ -219,7 +273,12 @@ fn write_tables(
             if let Some((m, s, n)) =
                 mean_std(&runs.iter().map(|r| metric(r, name)).collect::<Vec<_>>())
             {
-                let row = format!("{fleet},{policy},{name},{m:.6},{s:.6},{n}\n");
+                let half = ci95_half_width(s, n);
+                let row = format!(
+                    "{fleet},{policy},{name},{m:.6},{s:.6},{n},{:.6},{:.6}\n",
+                    m - half,
+                    m + half
+                );
                 if TABLE6_DECODERS.contains(&policy.as_str())
                     && ["co2_per_passenger_kg", "service_rate"].contains(&name)
                 {
@@ -249,6 +308,50 @@ fn write_tables(
     }
     std::fs::write(out.join("table6.md"), md6)?;
     std::fs::write(out.join("table6.csv"), csv6)?;
+    write_paired(out, results)
+}
+
+/// paired.md / paired.csv: every policy against `none` and `gr` of the same fleet, seed by
+/// seed, with the 95 % interval of the mean difference (the 95 % CI of each mean is in
+/// table3.csv).
+fn write_paired(out: &Path, results: &[(usize, String, Vec<Metrics>)]) -> anyhow::Result<()> {
+    let mut md = String::from(
+        "Paired differences (policy − baseline) on the same seeds: mean [95 % CI], n seeds; \
+         * where the interval excludes 0.\n\n| fleet | policy | baseline |",
+    );
+    for (_, title) in METRICS {
+        write!(md, " {title} |")?;
+    }
+    md.push_str("\n|---|---|---|");
+    md.push_str(&"---|".repeat(METRICS.len()));
+    md.push('\n');
+    let mut csv = String::from("fleet,policy,baseline,metric,mean_difference,std,ci95_low,ci95_high,seeds\n");
+    for baseline in ["none", "gr"] {
+        for (fleet, policy, runs) in results.iter().filter(|(_, p, _)| p != baseline) {
+            let Some((_, _, base)) = results.iter().find(|(f, p, _)| f == fleet && p == baseline) else {
+                continue;
+            };
+            write!(md, "| {fleet} | {policy} | {baseline} |")?;
+            for (name, _) in METRICS {
+                let values = |runs: &[Metrics]| runs.iter().map(|m| metric(m, name)).collect::<Vec<_>>();
+                match Paired::of(&values(runs), &values(base)) {
+                    Some(p) => {
+                        let star = if p.significant() { "*" } else { "" };
+                        write!(md, " {:+.3} [{:+.3}, {:+.3}]{star} n={} |", p.mean, p.low, p.high, p.n)?;
+                        writeln!(
+                            csv,
+                            "{fleet},{policy},{baseline},{name},{:.6},{:.6},{:.6},{:.6},{}",
+                            p.mean, p.std, p.low, p.high, p.n
+                        )?;
+                    }
+                    None => md.push_str(" — |"),
+                }
+            }
+            md.push('\n');
+        }
+    }
+    std::fs::write(out.join("paired.md"), md)?;
+    std::fs::write(out.join("paired.csv"), csv)?;
     Ok(())
 }
 
@@ -362,6 +465,32 @@ mod tests {
         assert!((s - std::f64::consts::SQRT_2).abs() < 1e-12);
         assert_eq!(mean_std(&[None]), None);
         assert_eq!(mean_std(&[Some(4.0)]), Some((4.0, 0.0, 1)));
+    }
+
+    #[test]
+    fn a_paired_comparison_is_the_interval_of_the_per_seed_differences() {
+        // Differences 1, 2, 3 (one seed lacks the baseline): mean 2, sd 1, t(2) = 4.303.
+        let policy = [Some(11.0), Some(12.0), Some(13.0), Some(99.0)];
+        let baseline = [Some(10.0), Some(10.0), Some(10.0), None];
+        let p = Paired::of(&policy, &baseline).unwrap();
+        assert_eq!((p.mean, p.std, p.n), (2.0, 1.0, 3));
+        let half = 4.303 / 3f64.sqrt();
+        assert!((p.low - (2.0 - half)).abs() < 1e-9 && (p.high - (2.0 + half)).abs() < 1e-9);
+        assert!(p.significant());
+        // Same means seed by seed, but noise around them: not significant.
+        let q = Paired::of(&[Some(1.0), Some(-1.0)], &[Some(0.0), Some(0.0)]).unwrap();
+        assert_eq!(q.mean, 0.0);
+        assert!(!q.significant());
+        // Pairing matters: a constant offset on noisy seeds is significant paired.
+        let noisy = [Some(5.0), Some(9.0), Some(2.0), Some(7.0)];
+        let shifted: Vec<Option<f64>> = noisy.iter().map(|v| v.map(|x| x + 0.5)).collect();
+        let r = Paired::of(&shifted, &noisy).unwrap();
+        assert_eq!((r.mean, r.std), (0.5, 0.0));
+        assert!(r.significant());
+        assert_eq!(Paired::of(&[None], &[Some(1.0)]), None);
+        assert_eq!(t_975(10), 2.228);
+        assert_eq!(t_975(100), 1.96);
+        assert!(ci95_half_width(1.0, 1).is_nan());
     }
 
     #[test]
