@@ -159,6 +159,15 @@ fn requests_are_served_within_the_limits_and_logged_to_sqlite() {
     let t = &transitions[5];
     assert!(t.reward.service_rate > 0.0 && t.reward.service_rate <= 1.0);
     assert!((t.reward.total - (0.5 * t.reward.idle + 0.5 * t.reward.service_rate)).abs() < 1e-9);
+    // The fleet's own vehicles are logged per region apart from h_t (which leaves them out).
+    for t in &transitions {
+        assert_eq!(t.state.fleet_per_km.len(), 13, "step {}", t.step);
+        assert!(t.state.fleet_per_km.iter().all(|d| d.is_finite() && *d >= 0.0));
+    }
+    assert!(
+        transitions.iter().any(|t| t.state.fleet_per_km.iter().sum::<f64>() > 0.0),
+        "the fleet is somewhere"
+    );
     // Every action names a vehicle observed in the state it was taken in.
     for t in &transitions {
         for a in &t.actions {

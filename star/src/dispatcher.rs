@@ -26,9 +26,10 @@ pub struct DispatcherArgs {
     #[arg(long, env = "STAR_DISPATCH_BUDGET_MS", default_value_t = DEFAULT_TIME_BUDGET_MS)]
     pub default_budget_ms: u64,
     /// Multiplies every expected signal wait the planner adds (the bridge's
-    /// --signal-delay-scale: both must plan with the same times).
-    #[arg(long, default_value_t = 1.0)]
-    pub signal_delay_scale: f64,
+    /// --signal-delay-scale: both must plan with the same times). Default: the built-in
+    /// grid's calibrated scale without --net, else 1.
+    #[arg(long)]
+    pub signal_delay_scale: Option<f64>,
     #[command(flatten)]
     pub server: ServerSettings,
 }
@@ -97,7 +98,9 @@ pub async fn run(args: DispatcherArgs) -> anyhow::Result<()> {
         Arc::new(
             scenario
                 .network
-                .with_signal_delay_scale(args.signal_delay_scale),
+                .with_signal_delay_scale(args.signal_delay_scale.unwrap_or(
+                    if args.net.is_some() { 1.0 } else { GridSpec::SIGNAL_DELAY_SCALE },
+                )),
         ),
         SolverConfig::default(),
         Duration::from_millis(args.default_budget_ms),

@@ -65,6 +65,12 @@ impl Default for GridSpec {
 }
 
 impl GridSpec {
+    /// The planner's signal-wait scale on the built-in grid: `star network calibrate --fleet
+    /// 20` on the default 8x24 grid fitted 1.337 (median planned/actual pickup 0.866 at scale
+    /// 1, 0.997 at 1.337); its fixed-time lights make vehicles wait longer than the expected
+    /// red²/2·cycle of the static program.
+    pub const SIGNAL_DELAY_SCALE: f64 = 1.34;
+
     fn validate(&self) -> Result<(), ScenarioError> {
         if self.avenues < 3 || self.streets < 3 {
             return Err(ScenarioError::Grid(format!(

@@ -156,13 +156,6 @@ impl SimulationSpec {
             .unwrap_or_else(|| format!("sqlite://{}", self.out.join("star.sqlite").display()))
     }
 
-    fn named(&self) -> Option<&str> {
-        match &self.scenario {
-            ScenarioSource::Named { name, .. } => Some(name),
-            _ => None,
-        }
-    }
-
     fn request_file(&self) -> Option<&PathBuf> {
         match &self.scenario {
             ScenarioSource::Files { requests, .. } => Some(requests),
@@ -220,17 +213,17 @@ impl SimulationSpec {
     }
 
     /// The signal-wait scale of the run: the spec's, else the named scenario's calibrated
-    /// one, else 1.
+    /// one, the built-in grid's ([`GridSpec::SIGNAL_DELAY_SCALE`]), or 1 for a user's network.
     pub fn signal_delay_scale(&self) -> anyhow::Result<f64> {
         if let Some(scale) = self.signal_delay_scale {
             return Ok(scale);
         }
-        match self.named() {
-            Some(name) => Ok(catalog::signal_delay_scale(
-                &CatalogPaths::from_env(),
-                name,
-            )?),
-            None => Ok(1.0),
+        match &self.scenario {
+            ScenarioSource::Named { name, .. } => {
+                Ok(catalog::signal_delay_scale(&CatalogPaths::from_env(), name)?)
+            }
+            ScenarioSource::Grid { .. } => Ok(GridSpec::SIGNAL_DELAY_SCALE),
+            ScenarioSource::Files { .. } => Ok(1.0),
         }
     }
 

@@ -8,6 +8,11 @@ pub struct GlobalState {
     pub forecast: Vec<f64>,
     /// Local observations of the vehicles that acted.
     pub observations: Vec<Observation>,
+    /// The operator's own vehicles (moving or parked) per km of road in each region, kept
+    /// apart from the background volumes h_t that `forecast` and the forecaster see. Empty in
+    /// transitions logged before it existed; no learner reads it yet.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub fleet_per_km: Vec<f64>,
 }
 
 /// One agent's decision: drive to `region`.

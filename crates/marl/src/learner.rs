@@ -597,6 +597,7 @@ mod tests {
         let state = |vs: &[&str]| d::GlobalState {
             forecast: vec![1.0, 2.0],
             observations: vs.iter().map(|v| obs(v, 0.5)).collect(),
+            fleet_per_km: Vec::new(),
         };
         d::Transition {
             run: d::RunId("r".into()),

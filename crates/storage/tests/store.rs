@@ -22,6 +22,7 @@ fn transition(run: &str, step: u64) -> d::Transition {
             vehicle: d::VehicleId("v1".into()),
             features: vec![x as f32, 1.0],
         }],
+        fleet_per_km: vec![x / 2.0; 13],
     };
     d::Transition {
         run: d::RunId(run.into()),

@@ -765,6 +765,19 @@ impl Episode<'_> {
             .map(|e| net.edge(e).id.clone())
     }
 
+    /// The fleet's own vehicles (moving or parked) per km of road in each region: the part of
+    /// the state h_t leaves out.
+    pub(super) fn fleet_per_km(&self) -> Vec<f64> {
+        let mut counts = vec![0.0; self.inputs.regions.count()];
+        for taxi in self.taxis.iter().filter(|t| t.subscribed) {
+            let region = self.inputs.net.edge_idx(&taxi.road).ok().and_then(|e| self.inputs.regions.of_edge(e));
+            if let Some(r) = region {
+                counts[r.0 as usize] += 1.0;
+            }
+        }
+        counts.iter().zip(&self.region_km).map(|(n, km)| n / km).collect()
+    }
+
     /// Distinct edges holding a fleet vehicle, and the most idle vehicles parked at or
     /// heading to one edge.
     pub(super) fn occupancy(&self) -> (usize, usize) {

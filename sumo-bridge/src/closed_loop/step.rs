@@ -316,6 +316,7 @@ pub(super) async fn decision_step(
     let (vehicle_rewards, step_co2_kg) = ep.vehicle_rewards(now_s);
     let reward = ep.reward(&vehicle_rewards, step_co2_kg);
     let state = d::GlobalState {
+        fleet_per_km: ep.fleet_per_km(),
         forecast: forecast.map_or_else(|| h_t.volumes.clone(), |f| f.volumes),
         observations,
     };
