@@ -150,8 +150,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
     );
     for p in &args.policies {
         anyhow::ensure!(
-            ["none", "ha", "random", "gr"].contains(&p.as_str())
-                || crate::sim::LEARNED_POLICIES.contains(&p.as_str())
+            star_domain::ALL_POLICIES.contains(&p.as_str())
                 || sumo_dispatcher(p).is_some(),
             "--policies: unknown policy '{p}' (none, ha, random, gr, {}, or sumo-ALGO with ALGO one of {})",
             crate::sim::LEARNED_POLICIES.join(", "),

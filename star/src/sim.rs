@@ -60,7 +60,7 @@ pub struct SimArgs {
     /// baseline), or a learned one — star, qmix, dqn, td3, deeppool — from
     /// --policy-checkpoint (built with --features torch; star defaults to the shipped
     /// checkpoint of the default scenario).
-    #[arg(long, default_value = "ha", value_parser = ["none", "ha", "random", "gr", "star", "qmix", "dqn", "td3", "deeppool"])]
+    #[arg(long, default_value = "ha", value_parser = clap::builder::PossibleValuesParser::new(d::ALL_POLICIES))]
     pub policy: String,
     /// Checkpoint stem (NAME for NAME.safetensors + NAME.json) of the learned policy.
     #[arg(long)]
@@ -212,7 +212,7 @@ impl SimArgs {
 }
 
 /// The learned policies `star sim` can serve (with --features torch).
-pub const LEARNED_POLICIES: [&str; 5] = ["star", "qmix", "dqn", "td3", "deeppool"];
+pub use star_domain::LEARNED_POLICIES;
 
 /// Learned policies the in-process policy service serves (a trainer passes its own, whose
 /// checkpoint and exploration it updates between episodes).

@@ -1,6 +1,16 @@
 use crate::{EdgeId, Position, RegionVolumes, Request, RunId, VehicleId};
 use serde::{Deserialize, Serialize};
 
+/// The policies, named once: the heuristics the policy service always serves, the learned
+/// kinds (`star-marl`; served with the `torch` feature) and greedy rebalancing `gr` (the
+/// dispatcher's greedy assignment plus idle vehicles sent to unserved requests, run by the
+/// bridge).
+pub const HEURISTIC_POLICIES: [&str; 3] = ["none", "random", "ha"];
+pub const LEARNED_POLICIES: [&str; 5] = ["star", "qmix", "dqn", "td3", "deeppool"];
+pub const GREEDY_REBALANCING: &str = "gr";
+/// Every policy `star sim --policy` takes.
+pub const ALL_POLICIES: [&str; 9] = ["none", "random", "ha", "gr", "star", "qmix", "dqn", "td3", "deeppool"];
+
 /// An idle vehicle's part of the rebalancing state: ξ_v = (location, τ_v, b_v).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct IdleVehicle {

@@ -68,4 +68,13 @@ mod tests {
         assert_eq!(PolicyKind::parse("uniform"), None);
         assert_eq!(PolicyKind::parse("STAR"), None);
     }
+
+    #[test]
+    fn the_kinds_are_the_domains_learned_policies() {
+        let mut kinds: Vec<&str> = PolicyKind::ALL.iter().map(|k| k.name()).collect();
+        let mut named = star_domain::LEARNED_POLICIES.to_vec();
+        kinds.sort_unstable();
+        named.sort_unstable();
+        assert_eq!(kinds, named);
+    }
 }

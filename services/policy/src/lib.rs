@@ -41,6 +41,7 @@ pub enum Heuristic {
 }
 
 impl Heuristic {
+    /// One of [`d::HEURISTIC_POLICIES`].
     pub fn parse(name: &str) -> Option<Self> {
         match name {
             "none" => Some(Self::None),
@@ -99,7 +100,7 @@ impl Rebalancer {
 
     fn available(&self) -> String {
         #[allow(unused_mut)]
-        let mut names = vec!["none".to_owned(), "random".into(), "ha".into()];
+        let mut names: Vec<String> = d::HEURISTIC_POLICIES.iter().map(|n| (*n).to_owned()).collect();
         #[cfg(feature = "torch")]
         if let Some(learned) = &self.learned {
             names.extend(learned.names());

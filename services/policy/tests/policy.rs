@@ -368,3 +368,14 @@ async fn grpc_rebalance_end_to_end() {
     assert!(status.message().contains("vehicles[0].idle_time_s"));
     server.stop().await.unwrap();
 }
+
+#[test]
+fn every_heuristic_name_is_served() {
+    for name in star_domain::HEURISTIC_POLICIES {
+        let h = star_policy::Heuristic::parse(name).expect(name);
+        assert_eq!(h.name(), name);
+        let mut q = query(name, 1);
+        q.recent_volumes = vec![volumes(1, [1.0, 2.0, 3.0, 4.0])]; // ha ranks regions by them
+        assert!(rebalancer().rebalance(&q).is_ok(), "{name}");
+    }
+}

@@ -22,7 +22,7 @@ pub enum FleetPolicy {
 impl FleetPolicy {
     pub fn parse(name: &str) -> Self {
         match name {
-            "gr" => Self::Greedy,
+            d::GREEDY_REBALANCING => Self::Greedy,
             other => Self::Rebalance(other.to_owned()),
         }
     }
@@ -30,7 +30,7 @@ impl FleetPolicy {
     pub fn name(&self) -> &str {
         match self {
             Self::Rebalance(name) => name,
-            Self::Greedy => "gr",
+            Self::Greedy => d::GREEDY_REBALANCING,
         }
     }
 }
