@@ -66,10 +66,12 @@ impl Default for GridSpec {
 
 impl GridSpec {
     /// The planner's signal-wait scale on the built-in grid: `star network calibrate --fleet
-    /// 20` on the default 8x24 grid fitted 1.337 (median planned/actual pickup 0.866 at scale
-    /// 1, 0.997 at 1.337); its fixed-time lights make vehicles wait longer than the expected
-    /// red²/2·cycle of the static program.
-    pub const SIGNAL_DELAY_SCALE: f64 = 1.34;
+    /// 20` on the default 8x24 grid fitted 1.311 (median planned/actual pickup 0.865 at scale
+    /// 1, 1.002 at 1.311); its fixed-time lights make vehicles wait longer than the expected
+    /// red²/2·cycle of the static program. The median moves by several per cent between
+    /// nearby scales and seeds (about 70 pickups an hour), so this is a fit, not a constant
+    /// of nature.
+    pub const SIGNAL_DELAY_SCALE: f64 = 1.31;
 
     fn validate(&self) -> Result<(), ScenarioError> {
         if self.avenues < 3 || self.streets < 3 {
