@@ -54,9 +54,11 @@ fn sumo_dispatcher(policy: &str) -> Option<&'static str> {
     SUMO_DISPATCHERS.iter().copied().find(|a| *a == algo)
 }
 
-const METRICS: [(&str, &str); 5] = [
+const METRICS: [(&str, &str); 6] = [
     ("co2_per_passenger_kg", "CO2 / passenger (kg)"),
     ("service_rate", "service rate"),
+    // The promise kept: SUMO's own dispatchers also pick up passengers who waited beyond W.
+    ("service_rate_within_wait", "service rate within W"),
     ("average_travel_distance_km", "distance / vehicle (km)"),
     ("average_travel_delay_s", "travel delay (s)"),
     ("average_waiting_time_s", "waiting time (s)"),
@@ -66,6 +68,7 @@ fn metric(m: &Metrics, name: &str) -> Option<f64> {
     match name {
         "co2_per_passenger_kg" => m.co2_per_passenger_kg,
         "service_rate" => m.service_rate,
+        "service_rate_within_wait" => m.service_rate_within_wait,
         "average_travel_distance_km" => Some(m.average_travel_distance_km),
         "average_travel_delay_s" => m.average_travel_delay_s,
         "average_waiting_time_s" => m.average_waiting_time_s,
