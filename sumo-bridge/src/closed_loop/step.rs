@@ -133,13 +133,7 @@ pub(super) async fn decision_step(
             client
                 .observe_volumes(pb::ObserveVolumesRequest::from(observation))
                 .await
-                .map_err(|s| {
-                    anyhow::anyhow!(
-                        "ObserveVolumes failed at step {step}: {} ({:?})",
-                        s.message(),
-                        s.code()
-                    )
-                })?;
+                .map_err(|s| rpc_failed("ObserveVolumes", step, &s))?;
             let query = d::PredictQuery {
                 run: ep.run.clone(),
                 history: Vec::new(),
@@ -148,13 +142,7 @@ pub(super) async fn decision_step(
             let response = client
                 .predict(pb::PredictRequest::from(query))
                 .await
-                .map_err(|s| {
-                    anyhow::anyhow!(
-                        "Predict failed at step {step}: {} ({:?})",
-                        s.message(),
-                        s.code()
-                    )
-                })?
+                .map_err(|s| rpc_failed("Predict", step, &s))?
                 .into_inner();
             let f = d::Forecast::try_from(response)
                 .map_err(|e| anyhow::anyhow!("the forecaster answered an invalid forecast: {e}"))?;
@@ -225,13 +213,7 @@ pub(super) async fn decision_step(
             .policy
             .rebalance(pb::RebalanceRequest::from(query))
             .await
-            .map_err(|s| {
-                anyhow::anyhow!(
-                    "Rebalance failed at step {step}: {} ({:?})",
-                    s.message(),
-                    s.code()
-                )
-            })?
+            .map_err(|s| rpc_failed("Rebalance", step, &s))?
             .into_inner();
         let plan = d::RebalancePlan::try_from(plan)
             .map_err(|e| anyhow::anyhow!("the policy answered an invalid plan: {e}"))?;
@@ -390,4 +372,9 @@ pub(super) async fn decision_step(
     ep.steps.push(record);
     ep.timing.records_s += t.elapsed().as_secs_f64();
     Ok(())
+}
+
+/// A failed call of the step, naming the RPC, the step and the service's status.
+fn rpc_failed(rpc: &str, step: u64, status: &tonic::Status) -> anyhow::Error {
+    anyhow::anyhow!("{rpc} failed at step {step}: {} ({:?})", status.message(), status.code())
 }
