@@ -7,7 +7,24 @@
 //! on loopback gRPC (unless the spec names running services), steps SUMO through the closed
 //! loop and writes `metrics.json`, `steps.csv`, `trips.csv` (and `attention.csv` with
 //! `explain`) into `OUT`. `star sim`, `train`, `eval`, `collect` and `network calibrate` are
-//! this call with a spec built from their flags; an operator can embed it without the CLI.
+//! this call with a spec built from their flags; an operator can embed it without the CLI:
+//!
+//! ```no_run
+//! use star_sumo_bridge::catalog::Split;
+//! use star_sumo_bridge::{ScenarioSource, Simulation, SimulationSpec};
+//!
+//! let scenario = ScenarioSource::Named {
+//!     name: "lower-manhattan-weekday".into(),
+//!     split: Split::Test,
+//!     market_share: None,
+//! };
+//! let mut spec = SimulationSpec::new(scenario, "out/embedded");
+//! spec.fleet = 100;
+//! spec.policy = "none".into();
+//! let report = Simulation::build(spec)?.run(None)?;
+//! println!("service rate {:?}", report.metrics.service_rate);
+//! # Ok::<(), anyhow::Error>(())
+//! ```
 use crate::catalog::{self, CatalogPaths, ResolvedScenario, Split};
 use crate::closed_loop::{
     DEFAULT_DISPATCH_INTERVAL_S, FleetPolicy, LoopConfig, LoopTiming, RunReport, ServiceClients,
