@@ -12,11 +12,7 @@ pub fn write_steps_svg(path: &Path, steps: &[StepRecord], title: &str) -> anyhow
     let hours = |t: f64| (t - start) / 3600.0;
     let span = hours(steps.last().map_or(first.time_s, |s| s.time_s)).max(1e-3);
     let rate = |s: &StepRecord| {
-        if s.requests_received == 0 {
-            0.0
-        } else {
-            s.requests_served as f64 / s.requests_received as f64
-        }
+        star_domain::service_rate(s.requests_served, s.requests_received).unwrap_or(0.0)
     };
     let co2_max = steps
         .iter()

@@ -1,6 +1,7 @@
 //! The paper's evaluation metrics (DESIGN.md §2, paper Table 3), computed from what the
 //! simulation measured, and their outputs: `metrics.json`, a printed table and a per-step CSV.
 use serde::{Deserialize, Serialize};
+use star_domain as d;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -166,8 +167,7 @@ impl Metrics {
         let fleet_co2_kg = m.fleet_co2_g / 1000.0;
         Self {
             co2_per_passenger_kg: (served > 0).then(|| fleet_co2_kg / served as f64),
-            service_rate: (m.requests_received > 0)
-                .then(|| served as f64 / m.requests_received as f64),
+            service_rate: d::service_rate(served, m.requests_received),
             average_travel_distance_km: mean(m.fleet_distance_m.iter().copied()).unwrap_or(0.0)
                 / 1000.0,
             average_travel_delay_s: mean(

@@ -30,6 +30,12 @@ pub struct Reward {
     pub service_rate: f64,
 }
 
+/// The service rate: requests picked up / requests received; `None` before any request. The
+/// metric, the reward's r_sr and the progress displays all use this one formula.
+pub fn service_rate(served: u64, received: u64) -> Option<f64> {
+    (received > 0).then(|| served as f64 / received as f64)
+}
+
 /// One vehicle's own part of r_t, for learners that reward each vehicle alone (DeepPool):
 /// r_v = w1·r_idle,v + w2·pickups_v, where r_idle,v = −tanh(γ(τ_v − δ)) while it idles and
 /// pickups_v counts the passengers it picked up during the step (minus w3 · its CO2 of the

@@ -1,6 +1,8 @@
-//! The services a run talks to over gRPC: the one place the loop's calls get their channel
-//! (with trace propagation).
+//! The services a run talks to: the loop's domain-typed port ([`FleetServices`]) and its gRPC
+//! implementation ([`ServiceClients`]: traced channels, deadlines, status codes mapped to
+//! [`ServiceError`]).
 use anyhow::Context as _;
+use star_domain as d;
 use star_proto::pb;
 use star_runtime::{TracedChannel, traced};
 use std::time::{Duration, Instant};
@@ -62,5 +64,96 @@ impl ServiceClients {
                 }
             }
         }
+    }
+}
+
+/// How long a Rebalance, Predict or ObserveVolumes call may take before the loop gives up on
+/// it (Dispatch gets its solver budget plus [`DISPATCH_SLACK`]).
+pub const RPC_DEADLINE: Duration = Duration::from_secs(30);
+/// What a Dispatch call may take beyond the solver's budget (network, encoding, queueing).
+pub const DISPATCH_SLACK: Duration = Duration::from_secs(5);
+
+/// Why a service call of the loop failed.
+#[derive(Debug, thiserror::Error)]
+pub enum ServiceError {
+    /// The service found the loop's request invalid: the bridge's bug, so the run stops.
+    #[error("{rpc}: the service rejected the request: {message}")]
+    Rejected { rpc: &'static str, message: String },
+    /// Anything else the service or the connection answered (unavailable, deadline, …).
+    #[error("{rpc} failed ({code}): {message}")]
+    Failed { rpc: &'static str, code: String, message: String },
+    /// The service answered something that is not a valid reply.
+    #[error("{rpc}: invalid reply: {message}")]
+    BadReply { rpc: &'static str, message: String },
+}
+
+impl ServiceError {
+    fn from_status(rpc: &'static str, status: &tonic::Status) -> Self {
+        let message = status.message().to_owned();
+        match status.code() {
+            tonic::Code::InvalidArgument => Self::Rejected { rpc, message },
+            code => Self::Failed { rpc, code: format!("{code:?}"), message },
+        }
+    }
+
+    fn bad_reply(rpc: &'static str, e: impl std::fmt::Display) -> Self {
+        Self::BadReply { rpc, message: e.to_string() }
+    }
+}
+
+/// The services as the loop sees them: domain types in and out. The gRPC implementation
+/// ([`ServiceClients`]) is the one place that sets deadlines, carries trace context (its
+/// channels are traced) and maps status codes.
+#[allow(async_fn_in_trait)] // used through generics in this crate, never as `dyn`
+pub trait FleetServices {
+    async fn dispatch(&mut self, problem: d::DispatchProblem) -> Result<d::DispatchOutcome, ServiceError>;
+    async fn rebalance(&mut self, query: d::RebalanceQuery) -> Result<d::RebalancePlan, ServiceError>;
+    /// Whether a forecaster is connected (without one the state's ĥ_t is the observed h_t).
+    fn forecasts(&self) -> bool;
+    /// Sends h_t to the forecaster's window.
+    async fn observe_volumes(&mut self, observation: d::VolumeObservation) -> Result<(), ServiceError>;
+    /// ĥ for the next step (`None` without a forecaster or a forecast).
+    async fn predict(&mut self, query: d::PredictQuery) -> Result<Option<d::RegionVolumes>, ServiceError>;
+}
+
+impl FleetServices for ServiceClients {
+    async fn dispatch(&mut self, problem: d::DispatchProblem) -> Result<d::DispatchOutcome, ServiceError> {
+        const RPC: &str = "Dispatch";
+        let budget = problem.time_budget.unwrap_or_default();
+        let mut request = tonic::Request::new(pb::DispatchRequest::from(problem));
+        request.set_timeout(budget + DISPATCH_SLACK);
+        let response = self.dispatcher.dispatch(request).await.map_err(|s| ServiceError::from_status(RPC, &s))?;
+        d::DispatchOutcome::try_from(response.into_inner()).map_err(|e| ServiceError::bad_reply(RPC, e))
+    }
+
+    async fn rebalance(&mut self, query: d::RebalanceQuery) -> Result<d::RebalancePlan, ServiceError> {
+        const RPC: &str = "Rebalance";
+        let mut request = tonic::Request::new(pb::RebalanceRequest::from(query));
+        request.set_timeout(RPC_DEADLINE);
+        let response = self.policy.rebalance(request).await.map_err(|s| ServiceError::from_status(RPC, &s))?;
+        d::RebalancePlan::try_from(response.into_inner()).map_err(|e| ServiceError::bad_reply(RPC, e))
+    }
+
+    fn forecasts(&self) -> bool {
+        self.forecast.is_some()
+    }
+
+    async fn observe_volumes(&mut self, observation: d::VolumeObservation) -> Result<(), ServiceError> {
+        const RPC: &str = "ObserveVolumes";
+        let Some(client) = self.forecast.as_mut() else { return Ok(()) };
+        let mut request = tonic::Request::new(pb::ObserveVolumesRequest::from(observation));
+        request.set_timeout(RPC_DEADLINE);
+        client.observe_volumes(request).await.map_err(|s| ServiceError::from_status(RPC, &s))?;
+        Ok(())
+    }
+
+    async fn predict(&mut self, query: d::PredictQuery) -> Result<Option<d::RegionVolumes>, ServiceError> {
+        const RPC: &str = "Predict";
+        let Some(client) = self.forecast.as_mut() else { return Ok(None) };
+        let mut request = tonic::Request::new(pb::PredictRequest::from(query));
+        request.set_timeout(RPC_DEADLINE);
+        let response = client.predict(request).await.map_err(|s| ServiceError::from_status(RPC, &s))?;
+        let forecast = d::Forecast::try_from(response.into_inner()).map_err(|e| ServiceError::bad_reply(RPC, e))?;
+        Ok(forecast.steps.into_iter().next())
     }
 }

@@ -21,7 +21,7 @@ pub(super) const FLEET_VARIABLES: [u8; 6] = [
     ids::VAR_STOPSTATE,
 ];
 /// SUMO's step length the loop runs at, seconds.
-pub(super) const STEP_S: f64 = 1.0;
+pub(super) const SUMO_STEP_S: f64 = 1.0;
 /// A standstill off a stop up to this long is a red light, not a stuck vehicle.
 pub(super) const STANDSTILL_GRACE_S: f64 = 60.0;
 /// A queue at a red light makes SUMO report an edge's travel time as length / (almost 0);
@@ -89,7 +89,7 @@ impl Taxi {
                 (ids::VAR_SPEED, v) => self.speed_mps = v.as_f64().unwrap_or(0.0),
                 // mg/s over one step.
                 (ids::VAR_CO2EMISSION, v) => {
-                    self.co2_g += v.as_f64().unwrap_or(0.0).max(0.0) * STEP_S / 1000.0
+                    self.co2_g += v.as_f64().unwrap_or(0.0).max(0.0) * SUMO_STEP_S / 1000.0
                 }
                 (ids::VAR_DISTANCE, v) => {
                     self.distance_m = v.as_f64().unwrap_or(self.distance_m).max(self.distance_m)

@@ -38,7 +38,7 @@ mod reward;
 mod run;
 mod step;
 
-pub use clients::ServiceClients;
+pub use clients::{DISPATCH_SLACK, FleetServices, RPC_DEADLINE, ServiceClients, ServiceError};
 pub use run::*;
 
 use crate::SumoInstall;
@@ -58,7 +58,7 @@ pub async fn run_episode(
     sumo: &SumoInstall,
     inputs: &SimulationInputs,
     cfg: &LoopConfig,
-    clients: &mut ServiceClients,
+    clients: &mut impl FleetServices,
     sinks: &Sinks,
     run: d::RunId,
     progress: Option<&indicatif::ProgressBar>,
@@ -94,7 +94,7 @@ pub async fn run_episode(
         "--end".to_owned(),
         format!("{}", cfg.end_s),
         "--step-length".to_owned(),
-        format!("{STEP_S}"),
+        format!("{SUMO_STEP_S}"),
         "--seed".to_owned(),
         (cfg.seed % (i32::MAX as u64)).to_string(),
     ];
@@ -127,7 +127,7 @@ pub async fn run_episode(
     let total = (cfg.end_s - cfg.begin_s).floor() as u64;
     let mut step_index = 0u64;
     for second in 1..=total {
-        let now_s = cfg.begin_s + second as f64 * STEP_S;
+        let now_s = cfg.begin_s + second as f64 * SUMO_STEP_S;
         let t = Instant::now();
         let results = traci.step(now_s)?;
         episode.timing.sumo_step_s += t.elapsed().as_secs_f64();
@@ -144,9 +144,9 @@ pub async fn run_episode(
                     episode.mechanics.rebalancing_co2_g += taxi.co2_g - co2_g;
                 }
                 if !taxi.is_parked() && taxi.speed_mps < 0.1 {
-                    taxi.standstill_s += STEP_S;
+                    taxi.standstill_s += SUMO_STEP_S;
                     if taxi.standstill_s > STANDSTILL_GRACE_S {
-                        episode.mechanics.stuck_vehicle_s += STEP_S;
+                        episode.mechanics.stuck_vehicle_s += SUMO_STEP_S;
                     }
                 } else {
                     taxi.standstill_s = 0.0;
@@ -219,11 +219,7 @@ pub async fn run_episode(
                 .await?;
             if let Some(bar) = progress {
                 let served = episode.served_count;
-                let rate = if episode.received == 0 {
-                    0.0
-                } else {
-                    served as f64 / episode.received as f64
-                };
+                let rate = d::service_rate(served, episode.received).unwrap_or(0.0);
                 bar.set_message(format!("served {served}/{} ({rate:.3})", episode.received));
             }
         }

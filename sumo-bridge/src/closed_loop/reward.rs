@@ -45,11 +45,7 @@ impl RewardWeights {
         co2_kg: f64,
     ) -> d::Reward {
         let idle: f64 = vehicles.iter().map(|r| r.idle).sum();
-        let service_rate = if received == 0 {
-            0.0
-        } else {
-            served as f64 / received as f64
-        };
+        let service_rate = d::service_rate(served, received).unwrap_or(0.0);
         d::Reward {
             total: self.idle * idle + self.service_rate * service_rate - self.co2_per_kg * co2_kg,
             idle,

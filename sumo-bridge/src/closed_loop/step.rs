@@ -3,8 +3,7 @@ use crate::metrics::StepRecord;
 use crate::traci::{TraciClient, ids};
 use star_domain as d;
 use star_features::ObservationParams;
-use star_proto::pb;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use super::actuation::*;
 use super::episode::*;
@@ -14,7 +13,7 @@ use super::*;
 pub(super) async fn dispatch_phase(
     ep: &mut Episode<'_>,
     traci: &mut TraciClient,
-    clients: &mut ServiceClients,
+    clients: &mut impl FleetServices,
     now_s: f64,
     positions: &[Option<d::Position>],
     live: Vec<d::EdgeTravelTime>,
@@ -67,26 +66,19 @@ pub(super) async fn dispatch_phase(
             .iter()
             .any(|(_, v)| !v.assigned.is_empty() || !v.onboard.is_empty())
     {
-        let mut request = tonic::Request::new(pb::DispatchRequest::from(problem));
-        request.set_timeout(cfg.dispatch_budget + Duration::from_secs(5));
-        match clients.dispatcher.dispatch(request).await {
-            Ok(response) => {
-                let outcome = d::DispatchOutcome::try_from(response.into_inner()).map_err(|e| {
-                    anyhow::anyhow!("the dispatcher answered an invalid response: {e}")
-                })?;
+        match clients.dispatch(problem).await {
+            Ok(outcome) => {
                 dispatch_ms = outcome.stats.solve_time_ms;
                 apply_plans(ep, traci, now_s, &vehicles, outcome)?;
             }
-            // A bad request is the bridge's bug: stop rather than run on with wrong state.
-            Err(status) if status.code() == tonic::Code::InvalidArgument => {
-                anyhow::bail!(
-                    "the dispatcher rejected the dispatch at {now_s} s: {}",
-                    status.message()
-                )
+            // A bad request is the bridge's bug (and a bad reply the service's): stop rather
+            // than run on with wrong state.
+            Err(e @ (ServiceError::Rejected { .. } | ServiceError::BadReply { .. })) => {
+                anyhow::bail!("dispatch at {now_s} s: {e}")
             }
-            Err(status) => {
+            Err(e @ ServiceError::Failed { .. }) => {
                 ep.dispatch_failures += 1;
-                tracing::warn!(now_s, code = ?status.code(), message = status.message(), "dispatch failed; plans unchanged this step");
+                tracing::warn!(now_s, error = %e, "dispatch failed; plans unchanged this step");
             }
         }
     }
@@ -97,7 +89,7 @@ pub(super) async fn dispatch_phase(
 pub(super) async fn decision_step(
     ep: &mut Episode<'_>,
     traci: &mut TraciClient,
-    clients: &mut ServiceClients,
+    clients: &mut impl FleetServices,
     sinks: &Sinks,
     step: u64,
     now_s: f64,
@@ -124,31 +116,20 @@ pub(super) async fn decision_step(
 
     // ĥ_t: the forecaster sees h_t, then predicts the next step from its window.
     let t = Instant::now();
-    let forecast = match clients.forecast.as_mut() {
-        Some(client) => {
-            let observation = d::VolumeObservation {
-                run: ep.run.clone(),
-                observed: h_t.clone(),
-            };
-            client
-                .observe_volumes(pb::ObserveVolumesRequest::from(observation))
-                .await
-                .map_err(|s| rpc_failed("ObserveVolumes", step, &s))?;
-            let query = d::PredictQuery {
-                run: ep.run.clone(),
-                history: Vec::new(),
-                horizon_steps: Some(1),
-            };
-            let response = client
-                .predict(pb::PredictRequest::from(query))
-                .await
-                .map_err(|s| rpc_failed("Predict", step, &s))?
-                .into_inner();
-            let f = d::Forecast::try_from(response)
-                .map_err(|e| anyhow::anyhow!("the forecaster answered an invalid forecast: {e}"))?;
-            f.steps.into_iter().next()
-        }
-        None => None,
+    let forecast = if clients.forecasts() {
+        let observation = d::VolumeObservation {
+            run: ep.run.clone(),
+            observed: h_t.clone(),
+        };
+        clients.observe_volumes(observation).await.map_err(|e| at_step(step, e))?;
+        let query = d::PredictQuery {
+            run: ep.run.clone(),
+            history: Vec::new(),
+            horizon_steps: Some(1),
+        };
+        clients.predict(query).await.map_err(|e| at_step(step, e))?
+    } else {
+        None
     };
     ep.timing.forecast_s += t.elapsed().as_secs_f64();
 
@@ -209,14 +190,7 @@ pub(super) async fn decision_step(
             recent_volumes: recent.clone(),
             observation_params: Some(ObservationParams::from(&cfg.params)),
         };
-        let plan = clients
-            .policy
-            .rebalance(pb::RebalanceRequest::from(query))
-            .await
-            .map_err(|s| rpc_failed("Rebalance", step, &s))?
-            .into_inner();
-        let plan = d::RebalancePlan::try_from(plan)
-            .map_err(|e| anyhow::anyhow!("the policy answered an invalid plan: {e}"))?;
+        let plan = clients.rebalance(query).await.map_err(|e| at_step(step, e))?;
         let mut decided = Vec::new();
         let state_forecast = forecast.as_ref().map_or(&h_t.volumes, |f| &f.volumes);
         let mean_forecast = state_forecast.iter().sum::<f64>() / state_forecast.len().max(1) as f64;
@@ -374,7 +348,7 @@ pub(super) async fn decision_step(
     Ok(())
 }
 
-/// A failed call of the step, naming the RPC, the step and the service's status.
-fn rpc_failed(rpc: &str, step: u64, status: &tonic::Status) -> anyhow::Error {
-    anyhow::anyhow!("{rpc} failed at step {step}: {} ({:?})", status.message(), status.code())
+/// A failed call of the step, naming the step.
+fn at_step(step: u64, e: ServiceError) -> anyhow::Error {
+    anyhow::Error::new(e).context(format!("decision step {step}"))
 }
