@@ -471,14 +471,17 @@ mod tests {
 
     #[test]
     fn a_paired_comparison_is_the_interval_of_the_per_seed_differences() {
-        // Differences 1, 2, 3 (one seed lacks the baseline): mean 2, sd 1, t(2) = 4.303.
-        let policy = [Some(11.0), Some(12.0), Some(13.0), Some(99.0)];
+        // Differences 2, 2.5, 3 (one seed lacks the baseline): mean 2.5, sd 0.5, t(2) = 4.303.
+        let policy = [Some(12.0), Some(12.5), Some(13.0), Some(99.0)];
         let baseline = [Some(10.0), Some(10.0), Some(10.0), None];
         let p = Paired::of(&policy, &baseline).unwrap();
-        assert_eq!((p.mean, p.std, p.n), (2.0, 1.0, 3));
-        let half = 4.303 / 3f64.sqrt();
-        assert!((p.low - (2.0 - half)).abs() < 1e-9 && (p.high - (2.0 + half)).abs() < 1e-9);
+        assert_eq!((p.mean, p.std, p.n), (2.5, 0.5, 3));
+        let half = 4.303 * 0.5 / 3f64.sqrt();
+        assert!((p.low - (2.5 - half)).abs() < 1e-9 && (p.high - (2.5 + half)).abs() < 1e-9);
         assert!(p.significant());
+        // Differences 1, 2, 3: mean 2 but sd 1 over three seeds, so the interval spans 0.
+        let wide = Paired::of(&[Some(11.0), Some(12.0), Some(13.0)], &[Some(10.0); 3]).unwrap();
+        assert!(wide.low < 0.0 && !wide.significant());
         // Same means seed by seed, but noise around them: not significant.
         let q = Paired::of(&[Some(1.0), Some(-1.0)], &[Some(0.0), Some(0.0)]).unwrap();
         assert_eq!(q.mean, 0.0);
