@@ -386,6 +386,7 @@ pub type PolicyHook = Box<dyn FnOnce(Rebalancer) -> Rebalancer + Send>;
 #[derive(Debug)]
 pub struct Simulation {
     spec: SimulationSpec,
+    sumo: SumoInstall,
     inputs: SimulationInputs,
     requests: Vec<RideRequest>,
     background: usize,
@@ -469,6 +470,7 @@ impl Simulation {
         };
         Ok(Self {
             spec,
+            sumo,
             inputs,
             requests,
             background: background_count,
@@ -497,10 +499,9 @@ impl Simulation {
     /// Runs the closed loop (or bare SUMO with `bare_dispatch`) and writes the outputs.
     /// `hook` customises the in-process policy service (e.g. adds learned policies).
     pub fn run(self, hook: Option<PolicyHook>) -> anyhow::Result<RunReport> {
-        let sumo = SumoInstall::from_env()?;
         let report = match &self.spec.bare_dispatch {
-            Some(algo) => self.bare_sumo(&sumo, algo)?,
-            None => self.closed_loop(&sumo, hook)?,
+            Some(algo) => self.bare_sumo(&self.sumo, algo)?,
+            None => self.closed_loop(&self.sumo, hook)?,
         };
         write_outputs(&self.spec.out, &report)?;
         Ok(report)

@@ -60,10 +60,10 @@ fn open(path: &Path) -> Result<TripTable, ScenarioError> {
     let mut magic = [0u8; 4];
     let mut file = std::fs::File::open(path).map_err(cannot_read)?;
     let is_parquet = file.read_exact(&mut magic).is_ok() && &magic == b"PAR1";
+    std::io::Seek::rewind(&mut file).map_err(cannot_read)?;
     if is_parquet {
-        return open_parquet(path);
+        return open_parquet(path, file);
     }
-    let file = std::fs::File::open(path).map_err(cannot_read)?;
     let gz = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("gz"));
@@ -96,15 +96,13 @@ fn open(path: &Path) -> Result<TripTable, ScenarioError> {
 
 /// Parquet rows as text in the CSV's shape: timestamps (milli-, micro- or nanoseconds, as
 /// pandas and the TLC write them) become `YYYY-MM-DD HH:MM:SS`, numbers their decimal form.
-fn open_parquet(path: &Path) -> Result<TripTable, ScenarioError> {
+fn open_parquet(path: &Path, file: std::fs::File) -> Result<TripTable, ScenarioError> {
     use parquet::basic::{LogicalType, TimeUnit};
     use parquet::file::reader::{FileReader, SerializedFileReader};
     use parquet::record::Field;
     let not_parquet = |e: parquet::errors::ParquetError| {
         ScenarioError::file(path, format!("not a readable Parquet file: {e}"))
     };
-    let file = std::fs::File::open(path)
-        .map_err(|e| ScenarioError::file(path, format!("cannot read: {e}")))?;
     let reader = SerializedFileReader::new(file).map_err(not_parquet)?;
     let schema = reader.metadata().file_metadata().schema_descr_ptr();
     let headers: Vec<String> = schema
