@@ -4,7 +4,7 @@
 # 08:00–09:00), two simulations at a time. BEFORE names a `star` binary built from the commit
 # before the change (its runs use the same request files; it cannot read background files).
 #
-#   scripts/issue11-eval.sh after|before|interval [OUT=out/issue11]
+#   [FLEETS="10 100"] scripts/issue11-eval.sh after|before|interval [OUT=out/issue11]
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -17,7 +17,7 @@ BEFORE="${BEFORE:-out/star-before}"
 D="$STAR_DATA_DIR/lower-manhattan"
 CACHE="${STAR_CACHE_DIR:-$HOME/.cache/star}/scenarios/lower-manhattan-weekday"
 jobs=()
-for fleet in 10 100; do for policy in none gr ha; do for seed in 0 1 2; do
+for fleet in ${FLEETS:-10 100}; do for policy in none gr ha; do for seed in 0 1 2; do
   case "$KIND" in
     after)
       jobs+=("$STAR sim --scenario lower-manhattan-paper --split test --begin 28800 --end 39600 --fleet $fleet --policy $policy --seed $seed --out $OUT/after/paper-$policy-f$fleet-s$seed")

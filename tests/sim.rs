@@ -162,10 +162,17 @@ fn requests_are_served_within_the_limits_and_logged_to_sqlite() {
     // The fleet's own vehicles are logged per region apart from h_t (which leaves them out).
     for t in &transitions {
         assert_eq!(t.state.fleet_per_km.len(), 13, "step {}", t.step);
-        assert!(t.state.fleet_per_km.iter().all(|d| d.is_finite() && *d >= 0.0));
+        assert!(
+            t.state
+                .fleet_per_km
+                .iter()
+                .all(|d| d.is_finite() && *d >= 0.0)
+        );
     }
     assert!(
-        transitions.iter().any(|t| t.state.fleet_per_km.iter().sum::<f64>() > 0.0),
+        transitions
+            .iter()
+            .any(|t| t.state.fleet_per_km.iter().sum::<f64>() > 0.0),
         "the fleet is somewhere"
     );
     // Every action names a vehicle observed in the state it was taken in.

@@ -42,7 +42,16 @@ impl TryFrom<pb::Request> for d::Request {
             request_time_s: non_negative(r.request_time_s, "request_time_s").map_err(tag)?,
             pickup: position(r.pickup, "pickup").map_err(tag)?,
             dropoff: position(r.dropoff, "dropoff").map_err(tag)?,
-            passengers: r.passengers.max(1),
+            passengers: match r.passengers {
+                None => 1,
+                Some(0) => {
+                    return Err(tag(ValidationError::new(
+                        "passengers",
+                        "must be at least 1 (leave unset for 1)",
+                    )));
+                }
+                Some(n) => n,
+            },
             id,
         })
     }
@@ -55,7 +64,7 @@ impl From<d::Request> for pb::Request {
             request_time_s: r.request_time_s,
             pickup: Some(r.pickup.into()),
             dropoff: Some(r.dropoff.into()),
-            passengers: r.passengers,
+            passengers: Some(r.passengers),
         }
     }
 }
@@ -112,10 +121,10 @@ impl TryFrom<pb::Stop> for d::Stop {
             request: d::RequestId(non_empty(s.request_id, "request_id")?),
             kind,
             position: position(s.position, "position")?,
-            planned_arrival_s: match s.planned_arrival_s {
-                0.0 => None,
-                t => Some(non_negative(t, "planned_arrival_s")?),
-            },
+            planned_arrival_s: s
+                .planned_arrival_s
+                .map(|t| non_negative(t, "planned_arrival_s"))
+                .transpose()?,
         })
     }
 }
@@ -129,7 +138,7 @@ impl From<d::Stop> for pb::Stop {
                 d::StopKind::Dropoff => pb::StopKind::Dropoff,
             } as i32,
             position: Some(s.position.into()),
-            planned_arrival_s: s.planned_arrival_s.unwrap_or(0.0),
+            planned_arrival_s: s.planned_arrival_s,
         }
     }
 }
@@ -226,8 +235,16 @@ impl TryFrom<pb::DispatchRequest> for d::DispatchProblem {
             vehicles,
             requests,
             limits,
-            time_budget: (r.time_budget_ms > 0)
-                .then(|| Duration::from_millis(r.time_budget_ms.into())),
+            time_budget: match r.time_budget_ms {
+                None => None,
+                Some(0) => {
+                    return Err(ValidationError::new(
+                        "time_budget_ms",
+                        "must be at least 1 ms (leave unset for the server default)",
+                    ));
+                }
+                Some(ms) => Some(Duration::from_millis(ms.into())),
+            },
             method: match enum_value::<pb::DispatchMethod>(r.method, "method")? {
                 pb::DispatchMethod::Unspecified | pb::DispatchMethod::Exact => {
                     d::DispatchMethod::Exact
@@ -240,8 +257,10 @@ impl TryFrom<pb::DispatchRequest> for d::DispatchProblem {
                 pb::DispatchTieBreak::TravelTime => d::TieBreak::TravelTime,
             },
             edge_travel_times,
-            travel_time_version: (!r.travel_time_version.is_empty())
-                .then_some(r.travel_time_version),
+            travel_time_version: r
+                .travel_time_version
+                .map(|v| non_empty(v, "travel_time_version"))
+                .transpose()?,
         })
     }
 }
@@ -322,7 +341,7 @@ impl From<d::DispatchProblem> for pb::DispatchRequest {
             limits: Some(p.limits.into()),
             time_budget_ms: p
                 .time_budget
-                .map_or(0, |b| u32::try_from(b.as_millis()).unwrap_or(u32::MAX)),
+                .map(|b| u32::try_from(b.as_millis()).unwrap_or(u32::MAX).max(1)),
             method: pb::DispatchMethod::from(p.method) as i32,
             tie_break: match p.tie_break {
                 d::TieBreak::Co2 => pb::DispatchTieBreak::Co2,
@@ -336,7 +355,7 @@ impl From<d::DispatchProblem> for pb::DispatchRequest {
                     travel_time_s: e.travel_time_s,
                 })
                 .collect(),
-            travel_time_version: p.travel_time_version.unwrap_or_default(),
+            travel_time_version: p.travel_time_version,
         }
     }
 }
@@ -385,7 +404,7 @@ impl From<d::DispatchOutcome> for pb::DispatchResponse {
                 solve_time_ms: s.solve_time_ms,
                 optimal: s.optimal,
                 timed_out: s.timed_out,
-                optimality_gap: s.optimality_gap.unwrap_or(f64::NAN),
+                optimality_gap: s.optimality_gap,
                 shareable_pairs: s.shareable_pairs,
                 trips_enumerated: s.trips_enumerated,
                 requests_served: s.requests_served,
@@ -462,7 +481,7 @@ impl TryFrom<pb::DispatchResponse> for d::DispatchOutcome {
                 solve_time_ms: non_negative(s.solve_time_ms, "stats.solve_time_ms")?,
                 optimal: s.optimal,
                 timed_out: s.timed_out,
-                optimality_gap: (!s.optimality_gap.is_nan()).then_some(s.optimality_gap),
+                optimality_gap: s.optimality_gap.filter(|g| !g.is_nan()),
                 shareable_pairs: s.shareable_pairs,
                 trips_enumerated: s.trips_enumerated,
                 requests_served: s.requests_served,
@@ -503,7 +522,15 @@ impl TryFrom<pb::PredictRequest> for d::PredictQuery {
         Ok(Self {
             run: d::RunId(non_empty(r.run_id, "run_id")?),
             history,
-            horizon_steps: (r.horizon_steps > 0).then_some(r.horizon_steps),
+            horizon_steps: match r.horizon_steps {
+                Some(0) => {
+                    return Err(ValidationError::new(
+                        "horizon_steps",
+                        "must be at least 1 (leave unset for the model's horizon)",
+                    ));
+                }
+                h => h,
+            },
         })
     }
 }
@@ -513,7 +540,7 @@ impl From<d::PredictQuery> for pb::PredictRequest {
         Self {
             run_id: q.run.0,
             history: q.history.into_iter().map(Into::into).collect(),
-            horizon_steps: q.horizon_steps.unwrap_or(0),
+            horizon_steps: q.horizon_steps,
         }
     }
 }
@@ -527,7 +554,7 @@ impl From<d::Forecast> for pb::PredictResponse {
                 d::ForecastSource::Model => pb::ForecastSource::Model,
                 d::ForecastSource::HistoricalAverage => pb::ForecastSource::HistoricalAverage,
             } as i32,
-            fallback_reason: f.fallback_reason.unwrap_or_default(),
+            fallback_reason: f.fallback_reason,
         }
     }
 }
@@ -550,7 +577,7 @@ impl TryFrom<pb::PredictResponse> for d::Forecast {
                     return Err(ValidationError::new("source", "must be set"));
                 }
             },
-            fallback_reason: (!r.fallback_reason.is_empty()).then_some(r.fallback_reason),
+            fallback_reason: r.fallback_reason,
         })
     }
 }
@@ -649,7 +676,7 @@ impl TryFrom<pb::RebalanceRequest> for d::RebalanceQuery {
         Ok(Self {
             run: d::RunId(non_empty(r.run_id, "run_id")?),
             now_s: non_negative(r.now_s, "now_s")?,
-            policy: (!r.policy.is_empty()).then_some(r.policy),
+            policy: r.policy.map(|p| non_empty(p, "policy")).transpose()?,
             vehicles,
             open_requests,
             observations,
@@ -711,7 +738,7 @@ impl From<d::RebalanceQuery> for pb::RebalanceRequest {
         Self {
             run_id: q.run.0,
             now_s: q.now_s,
-            policy: q.policy.unwrap_or_default(),
+            policy: q.policy,
             vehicles: q
                 .vehicles
                 .into_iter()
@@ -751,7 +778,7 @@ impl From<d::RebalancePlan> for pb::RebalanceResponse {
                     target_region: d.target_region,
                     target_edge_id: d.target_edge.0,
                     q_values: d.q_values,
-                    attention_weight: d.attention_weight.unwrap_or(0.0),
+                    attention_weight: d.attention_weight,
                 })
                 .collect(),
             policy: p.policy,
@@ -775,7 +802,7 @@ impl TryFrom<pb::RebalanceResponse> for d::RebalancePlan {
                         target_edge: d::EdgeId(non_empty(x.target_edge_id, "target_edge_id")?),
                         q_values: x.q_values,
                         // The mixer's weights are strictly positive, so 0 means "not reported".
-                        attention_weight: (x.attention_weight > 0.0).then_some(x.attention_weight),
+                        attention_weight: x.attention_weight,
                     })
                 },
             )?,

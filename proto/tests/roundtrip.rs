@@ -290,7 +290,7 @@ fn bad_dispatch_fields_are_named() {
                     .request
                     .as_mut()
                     .unwrap()
-                    .passengers = 2;
+                    .passengers = Some(2);
             }),
             "`vehicles[0].onboard` (id 'v1'): 2 passengers on board exceed the capacity of 1",
         ),
@@ -342,13 +342,76 @@ fn defaults_apply_to_unset_limits_and_capacity() {
     let mut wire: pb::DispatchRequest = problem().into();
     wire.limits = None;
     wire.vehicles[0].capacity = None;
-    wire.time_budget_ms = 0;
-    wire.travel_time_version = String::new();
+    wire.time_budget_ms = None;
+    wire.travel_time_version = None;
+    wire.requests[0].passengers = None;
+    wire.vehicles[0].planned_stops[0].planned_arrival_s = None;
     let p = d::DispatchProblem::try_from(wire).unwrap();
     assert_eq!(p.limits, d::ServiceLimits::default());
     assert_eq!(p.vehicles[0].capacity, d::ServiceLimits::DEFAULT_CAPACITY);
     assert_eq!(p.time_budget, None);
     assert_eq!(p.travel_time_version, None);
+    assert_eq!(p.requests[0].passengers, 1);
+    assert_eq!(p.vehicles[0].planned_stops[0].planned_arrival_s, None);
+}
+
+/// "Absent" is only ever an unset `optional` field: the scalars that used to stand for it
+/// (0, "", NaN) are values, checked like any other.
+#[test]
+fn absent_is_unset_and_zero_is_a_value() {
+    let zero_budget = dispatch_error(|w| w.time_budget_ms = Some(0));
+    assert!(zero_budget.contains("`time_budget_ms`"), "{zero_budget}");
+    let empty_version = dispatch_error(|w| w.travel_time_version = Some(String::new()));
+    assert!(
+        empty_version.contains("`travel_time_version`"),
+        "{empty_version}"
+    );
+    let no_seats = dispatch_error(|w| w.requests[0].passengers = Some(0));
+    assert!(no_seats.contains("passengers` (id 'r1')"), "{no_seats}");
+    let mut arrival_zero: pb::DispatchRequest = problem().into();
+    arrival_zero.vehicles[0].planned_stops[0].planned_arrival_s = Some(0.0);
+    let p = d::DispatchProblem::try_from(arrival_zero).unwrap();
+    assert_eq!(
+        p.vehicles[0].planned_stops[0].planned_arrival_s,
+        Some(0.0),
+        "a stop planned at t = 0 is planned"
+    );
+
+    let zero_horizon = d::PredictQuery::try_from(pb::PredictRequest {
+        run_id: "r".into(),
+        history: vec![],
+        horizon_steps: Some(0),
+    })
+    .unwrap_err();
+    assert!(
+        zero_horizon.to_string().contains("`horizon_steps`"),
+        "{zero_horizon}"
+    );
+
+    let mut rebalance: pb::RebalanceRequest = d::RebalanceQuery {
+        run: d::RunId("r".into()),
+        now_s: 0.0,
+        policy: None,
+        vehicles: vec![],
+        open_requests: vec![],
+        observations: vec![],
+        forecast: None,
+        explain: false,
+        seed: 0,
+        recent_volumes: vec![],
+        observation_params: None,
+    }
+    .into();
+    assert_eq!(
+        rebalance.policy, None,
+        "no policy named: the server's default"
+    );
+    rebalance.policy = Some(" ".into());
+    let empty_policy = d::RebalanceQuery::try_from(rebalance).unwrap_err();
+    assert!(
+        empty_policy.to_string().contains("`policy`"),
+        "{empty_policy}"
+    );
 }
 
 #[test]
@@ -372,7 +435,7 @@ fn bad_forecast_and_rebalance_fields_are_named() {
     let err = d::PredictQuery::try_from(pb::PredictRequest {
         run_id: "r".into(),
         history,
-        horizon_steps: 0,
+        horizon_steps: None,
     })
     .unwrap_err();
     assert!(err.to_string().contains("`history[1].volumes`"), "{err}");

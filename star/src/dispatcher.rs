@@ -1,7 +1,5 @@
 use anyhow::Context as _;
-use star_dispatcher::{
-    DEFAULT_TIME_BUDGET_MS, Dispatcher, DispatcherService, SERVICE_NAME, SolverConfig,
-};
+use star_dispatcher::{Dispatcher, DispatcherService, SERVICE_NAME, SolverConfig};
 use star_runtime::{GrpcServer, ServerSettings, shutdown_signal};
 use star_sumo_bridge::{GridSpec, Scenario, SumoInstall};
 use std::net::SocketAddr;
@@ -23,7 +21,7 @@ pub struct DispatcherArgs {
     #[arg(long, default_value = "out/scenario")]
     pub scenario_dir: PathBuf,
     /// Solver budget for calls that do not set time_budget_ms.
-    #[arg(long, env = "STAR_DISPATCH_BUDGET_MS", default_value_t = DEFAULT_TIME_BUDGET_MS)]
+    #[arg(long, env = "STAR_DISPATCH_BUDGET_MS", default_value_t = star_domain::StarParameters::DEFAULT_DISPATCH_BUDGET_MS)]
     pub default_budget_ms: u64,
     /// Multiplies every expected signal wait the planner adds (the bridge's
     /// --signal-delay-scale: both must plan with the same times). Default: the built-in
@@ -99,7 +97,11 @@ pub async fn run(args: DispatcherArgs) -> anyhow::Result<()> {
             scenario
                 .network
                 .with_signal_delay_scale(args.signal_delay_scale.unwrap_or(
-                    if args.net.is_some() { 1.0 } else { GridSpec::SIGNAL_DELAY_SCALE },
+                    if args.net.is_some() {
+                        1.0
+                    } else {
+                        GridSpec::SIGNAL_DELAY_SCALE
+                    },
                 )),
         ),
         SolverConfig::default(),

@@ -79,9 +79,9 @@ fn metric(m: &Metrics, name: &str) -> Option<f64> {
 /// t_{0.975, df}: the two-sided 95 % quantile of Student's t (df ≥ 1; 1.96 beyond 30).
 pub fn t_975(df: usize) -> f64 {
     const TABLE: [f64; 30] = [
-        12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
-        2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
-        2.060, 2.056, 2.052, 2.048, 2.045, 2.042,
+        12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160,
+        2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056,
+        2.052, 2.048, 2.045, 2.042,
     ];
     match df {
         0 => f64::NAN,
@@ -121,7 +121,13 @@ impl Paired {
             .collect();
         let (mean, std, n) = mean_std(&diffs)?;
         let half = ci95_half_width(std, n);
-        Some(Self { mean, std, low: mean - half, high: mean + half, n })
+        Some(Self {
+            mean,
+            std,
+            low: mean - half,
+            high: mean + half,
+            n,
+        })
     }
 
     /// Whether the interval excludes 0 (the difference is not chance at the 5 % level).
@@ -153,8 +159,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
     );
     for p in &args.policies {
         anyhow::ensure!(
-            star_domain::ALL_POLICIES.contains(&p.as_str())
-                || sumo_dispatcher(p).is_some(),
+            star_domain::ALL_POLICIES.contains(&p.as_str()) || sumo_dispatcher(p).is_some(),
             "--policies: unknown policy '{p}' (none, ha, random, gr, {}, or sumo-ALGO with ALGO one of {})",
             crate::sim::LEARNED_POLICIES.join(", "),
             SUMO_DISPATCHERS.join(", ")
@@ -327,19 +332,26 @@ fn write_paired(out: &Path, results: &[(usize, String, Vec<Metrics>)]) -> anyhow
     md.push_str("\n|---|---|---|");
     md.push_str(&"---|".repeat(METRICS.len()));
     md.push('\n');
-    let mut csv = String::from("fleet,policy,baseline,metric,mean_difference,std,ci95_low,ci95_high,seeds\n");
+    let mut csv =
+        String::from("fleet,policy,baseline,metric,mean_difference,std,ci95_low,ci95_high,seeds\n");
     for baseline in ["none", "gr"] {
         for (fleet, policy, runs) in results.iter().filter(|(_, p, _)| p != baseline) {
-            let Some((_, _, base)) = results.iter().find(|(f, p, _)| f == fleet && p == baseline) else {
+            let Some((_, _, base)) = results.iter().find(|(f, p, _)| f == fleet && p == baseline)
+            else {
                 continue;
             };
             write!(md, "| {fleet} | {policy} | {baseline} |")?;
             for (name, _) in METRICS {
-                let values = |runs: &[Metrics]| runs.iter().map(|m| metric(m, name)).collect::<Vec<_>>();
+                let values =
+                    |runs: &[Metrics]| runs.iter().map(|m| metric(m, name)).collect::<Vec<_>>();
                 match Paired::of(&values(runs), &values(base)) {
                     Some(p) => {
                         let star = if p.significant() { "*" } else { "" };
-                        write!(md, " {:+.3} [{:+.3}, {:+.3}]{star} n={} |", p.mean, p.low, p.high, p.n)?;
+                        write!(
+                            md,
+                            " {:+.3} [{:+.3}, {:+.3}]{star} n={} |",
+                            p.mean, p.low, p.high, p.n
+                        )?;
                         writeln!(
                             csv,
                             "{fleet},{policy},{baseline},{name},{:.6},{:.6},{:.6},{:.6},{}",

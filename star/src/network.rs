@@ -43,6 +43,10 @@ pub struct NetworkArgs {
     /// Seed of the k-means partition.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Print only what a learned checkpoint records of this network and partition (its
+    /// `serves_on`: the network's fingerprint and the region centroids), as JSON.
+    #[arg(long)]
+    pub serves_on: bool,
 }
 
 pub fn run(command: NetworkCommand) -> anyhow::Result<()> {
@@ -165,12 +169,32 @@ fn show(args: NetworkArgs) -> anyhow::Result<()> {
         started.elapsed().as_secs_f64()
     );
     let regions = Regions::kmeans(&net, args.regions, args.seed)?;
+    if args.serves_on {
+        let centroids: Vec<[f64; 2]> = regions
+            .iter()
+            .map(|r| {
+                let c = regions.centroid(r);
+                [c.x, c.y]
+            })
+            .collect();
+        let json = serde_json::json!({
+            "network": net.fingerprint(),
+            "region_centroids": centroids,
+        });
+        println!("{}", serde_json::to_string_pretty(&json)?);
+        return Ok(());
+    }
     print_network(&net, &regions)
 }
 
 /// The summary `star network` and `star sim` print.
 pub fn print_network(net: &RoadNetwork, partition: &Regions) -> anyhow::Result<()> {
     println!("network: {}", net.summary());
+    println!(
+        "fingerprints: network {}, regions {}",
+        net.fingerprint(),
+        partition.fingerprint(net)
+    );
     if let Some(projection) = net.projection() {
         println!("projection: {}", projection.definition());
     }

@@ -21,6 +21,17 @@ pub struct PolicyArgs {
     /// A forecast service to ask for ĥ_t when a learned policy's request carries none.
     #[arg(long)]
     pub forecast_addr: Option<String>,
+    /// N, seconds: how the service normalises idle time in the observations it builds for
+    /// calls that do not send their own `observation_params`.
+    #[arg(long, default_value_t = star_domain::StarParameters::DEFAULT_REBALANCE_IDLE_THRESHOLD_S)]
+    pub idle_threshold: f64,
+    /// W, seconds: likewise, for request ages.
+    #[arg(long, default_value_t = star_domain::ServiceLimits::DEFAULT_MAX_WAIT_S)]
+    pub max_wait: f64,
+    /// k: request slots per observation, for calls without `observation_params`; learned
+    /// checkpoints must have been trained with it.
+    #[arg(long, default_value_t = star_domain::StarParameters::DEFAULT_NEAREST_REQUESTS as usize)]
+    pub nearest_requests: usize,
     #[command(flatten)]
     pub network: crate::dispatcher::NetworkRegionArgs,
     #[command(flatten)]
@@ -28,18 +39,37 @@ pub struct PolicyArgs {
 }
 
 pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
+    let observation_params = star_domain::ObservationParams {
+        idle_threshold_s: args.idle_threshold,
+        max_wait_s: args.max_wait,
+        nearest_requests: args.nearest_requests,
+    };
+    anyhow::ensure!(
+        observation_params.idle_threshold_s.is_finite()
+            && observation_params.idle_threshold_s > 0.0,
+        "--idle-threshold: need a positive number of seconds"
+    );
+    anyhow::ensure!(
+        observation_params.max_wait_s.is_finite() && observation_params.max_wait_s > 0.0,
+        "--max-wait: need a positive number of seconds"
+    );
+    anyhow::ensure!(
+        (1..=star_domain::ObservationParams::MAX_NEAREST_REQUESTS).contains(&args.nearest_requests),
+        "--nearest-requests: need 1 to {}",
+        star_domain::ObservationParams::MAX_NEAREST_REQUESTS
+    );
     let (net, regions) = args.network.load()?;
     let (net, regions) = (Arc::new(net), Arc::new(regions));
-    let rebalancer = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions));
+    let rebalancer = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions))
+        .with_observation_params(observation_params);
     #[cfg(feature = "torch")]
     let rebalancer = if args.checkpoint.is_empty() {
         rebalancer
     } else {
-        let nearest = star_domain::StarParameters::default().nearest_requests as usize;
-        let learned = Arc::new(star_policy::learned::LearnedPolicies::new(
-            regions.count(),
-            nearest,
-        ));
+        let learned = Arc::new(
+            star_policy::learned::LearnedPolicies::new(regions.count(), args.nearest_requests)
+                .on(&net, &regions),
+        );
         let reload = star_runtime::reload_on_hangup()?;
         for stem in &args.checkpoint {
             let (kind, version) = learned.load(stem).map_err(anyhow::Error::msg)?;

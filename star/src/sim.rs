@@ -12,14 +12,13 @@ use anyhow::Context as _;
 use star_domain as d;
 use star_roadnet::Regions;
 use star_sumo_bridge::catalog::Split;
-use star_sumo_bridge::closed_loop::{DEFAULT_DISPATCH_INTERVAL_S, RunReport};
+use star_sumo_bridge::closed_loop::RunReport;
 use star_sumo_bridge::demand::DemandSpec;
 use star_sumo_bridge::simulation::{PolicyHook, RegionsFrom, ServiceAddrs};
 use star_sumo_bridge::{ScenarioSource, Simulation, SimulationSpec};
 use std::path::{Path, PathBuf};
 #[cfg(feature = "torch")]
 use std::sync::Arc;
-use std::time::Duration;
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct SimArgs {
@@ -117,11 +116,11 @@ pub struct SimArgs {
     /// Reward per kg of fleet CO2 in a step, subtracted from r_t (w3; 0 is the paper's reward).
     #[arg(long, default_value_t = 0.0)]
     pub co2_reward_weight: f64,
-    /// Idle time after which a vehicle is rebalanced (N), seconds.
-    #[arg(long, default_value_t = 180.0)]
+    /// Idle time after which a vehicle is rebalanced (N), seconds; also δ of the idle reward.
+    #[arg(long, default_value_t = d::StarParameters::DEFAULT_REBALANCE_IDLE_THRESHOLD_S)]
     pub idle_threshold: f64,
-    /// Solver budget per decision step, milliseconds.
-    #[arg(long, default_value_t = 1_000)]
+    /// Solver budget per dispatch, milliseconds.
+    #[arg(long, default_value_t = d::StarParameters::DEFAULT_DISPATCH_BUDGET_MS)]
     pub dispatch_budget_ms: u64,
     /// Multiplies every expected signal wait the planner adds to a signalised turn (1: the
     /// static programs' waits; actuated lights serve waiting vehicles sooner). Default: a
@@ -130,7 +129,7 @@ pub struct SimArgs {
     #[arg(long)]
     pub signal_delay_scale: Option<f64>,
     /// Seconds between dispatches (1 s … Δt = 90 s); rebalancing stays at Δt.
-    #[arg(long, default_value_t = DEFAULT_DISPATCH_INTERVAL_S)]
+    #[arg(long, default_value_t = d::StarParameters::DEFAULT_DISPATCH_INTERVAL_S)]
     pub dispatch_interval: f64,
     /// Plan with free-flow travel times instead of SUMO's live ones.
     #[arg(long)]
@@ -176,6 +175,9 @@ impl SimArgs {
             max_detour_s: self.max_delay,
         };
         params.rebalance_idle_threshold_s = self.idle_threshold;
+        params.idle_reward_delta_s = self.idle_threshold;
+        params.dispatch_budget_ms = self.dispatch_budget_ms;
+        params.dispatch_interval_s = self.dispatch_interval;
         params.co2_reward_weight_per_kg = self.co2_reward_weight;
         SimulationSpec {
             background_file: self.background_file.clone(),
@@ -200,8 +202,6 @@ impl SimArgs {
                 ..DemandSpec::default()
             },
             params,
-            dispatch_budget: Duration::from_millis(self.dispatch_budget_ms),
-            dispatch_interval_s: self.dispatch_interval,
             signal_delay_scale: self.signal_delay_scale,
             free_flow: self.free_flow,
             explain: self.explain,
@@ -249,22 +249,16 @@ fn is_learned(policy: &str) -> bool {
 fn learned_policies(
     policy: &str,
     checkpoint: Option<&Path>,
-    regions: usize,
+    inputs: &star_sumo_bridge::closed_loop::SimulationInputs,
+    nearest_requests: usize,
 ) -> anyhow::Result<Learned> {
-    if !is_learned(policy) {
+    let Some(stem) = checkpoint_stem(policy, checkpoint)? else {
         return Ok(None);
-    }
-    let stem = match (checkpoint, policy) {
-        (Some(stem), _) => stem.to_owned(),
-        (None, "star") => shipped_star_checkpoint(),
-        (None, other) => {
-            anyhow::bail!("--policy {other}: give its checkpoint with --policy-checkpoint")
-        }
     };
-    let learned = Arc::new(star_policy::learned::LearnedPolicies::new(
-        regions,
-        d::StarParameters::default().nearest_requests as usize,
-    ));
+    let learned = Arc::new(
+        star_policy::learned::LearnedPolicies::new(inputs.regions.count(), nearest_requests)
+            .on(&inputs.net, &inputs.regions),
+    );
     let (kind, version) = learned
         .load(&stem)
         .map_err(anyhow::Error::msg)
@@ -278,11 +272,51 @@ fn learned_policies(
     Ok(Some(learned))
 }
 
+/// The checkpoint a learned `policy` is served from: `checkpoint`, or the shipped STAR one
+/// (None for a heuristic policy).
+#[cfg(feature = "torch")]
+fn checkpoint_stem(policy: &str, checkpoint: Option<&Path>) -> anyhow::Result<Option<PathBuf>> {
+    if !is_learned(policy) {
+        return Ok(None);
+    }
+    Ok(Some(match (checkpoint, policy) {
+        (Some(stem), _) => stem.to_owned(),
+        (None, "star") => shipped_star_checkpoint(),
+        (None, other) => {
+            anyhow::bail!("--policy {other}: give its checkpoint with --policy-checkpoint")
+        }
+    }))
+}
+
+/// The region centroids a learned policy's checkpoint was trained on (None: a heuristic
+/// policy, or a checkpoint that does not record them).
+#[cfg(feature = "torch")]
+fn checkpoint_regions(
+    policy: &str,
+    checkpoint: Option<&Path>,
+) -> anyhow::Result<Option<Vec<[f64; 2]>>> {
+    let Some(stem) = checkpoint_stem(policy, checkpoint)? else {
+        return Ok(None);
+    };
+    let meta = star_marl::PolicyMeta::read(&stem)
+        .with_context(|| format!("--policy-checkpoint {}", stem.display()))?;
+    Ok(meta.serves_on.map(|s| s.region_centroids))
+}
+
+#[cfg(not(feature = "torch"))]
+fn checkpoint_regions(
+    _policy: &str,
+    _checkpoint: Option<&Path>,
+) -> anyhow::Result<Option<Vec<[f64; 2]>>> {
+    Ok(None)
+}
+
 #[cfg(not(feature = "torch"))]
 fn learned_policies(
     policy: &str,
     _checkpoint: Option<&Path>,
-    _regions: usize,
+    _inputs: &star_sumo_bridge::closed_loop::SimulationInputs,
+    _nearest_requests: usize,
 ) -> anyhow::Result<Learned> {
     anyhow::ensure!(
         !is_learned(policy),
@@ -346,10 +380,14 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
 /// Runs one simulation, prints its summary and writes its outputs and plots; `learned`
 /// replaces the policies loaded from `checkpoint` (a trainer's).
 pub fn simulate(
-    spec: SimulationSpec,
+    mut spec: SimulationSpec,
     checkpoint: Option<&Path>,
     learned: Learned,
 ) -> anyhow::Result<RunReport> {
+    if learned.is_none() && spec.bare_dispatch.is_none() && spec.region_centroids.is_none() {
+        // A checkpoint's actions are its regions: rebuild them on this run's demand.
+        spec.region_centroids = checkpoint_regions(&spec.policy, checkpoint)?;
+    }
     let simulation = Simulation::build(spec)?;
     let (spec, inputs) = (simulation.spec(), simulation.inputs());
     println!(
@@ -375,7 +413,12 @@ pub fn simulate(
     let learned = match (learned, bare) {
         (_, true) => None,
         (Some(learned), false) => Some(learned),
-        (None, false) => learned_policies(&spec.policy, checkpoint, inputs.regions.count())?,
+        (None, false) => learned_policies(
+            &spec.policy,
+            checkpoint,
+            inputs,
+            spec.params.nearest_requests as usize,
+        )?,
     };
     let report = simulation.run(serve_learned(learned))?;
     write_plots(&out, &report)?;

@@ -35,25 +35,26 @@ pub struct TrainPolicyArgs {
     pub learner: crate::train::LearnerArgs,
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// The network and regions the runs used (TD3 maps its points to their centroids).
+    /// The network and regions the runs used: recorded in the checkpoint (which services
+    /// on another network or other regions then refuse); TD3 maps its points to their
+    /// centroids.
     #[command(flatten)]
     pub graph: crate::dispatcher::NetworkRegionArgs,
 }
 
 pub async fn run(args: TrainPolicyArgs) -> anyhow::Result<()> {
     let kind = star_trainer::model::parse_kind(&args.policy)?;
-    let region_points = if kind == PolicyKind::Td3 {
-        let (net, regions) = args.graph.load()?;
-        Some(ObservationFrame::new(Arc::new(net)).region_points(&regions))
-    } else {
-        None
-    };
+    let (net, regions) = args.graph.load()?;
+    let serves_on = star_policy::learned::serves_on(&net, &regions);
+    let region_points = (kind == PolicyKind::Td3)
+        .then(|| ObservationFrame::new(Arc::new(net)).region_points(&regions));
     let spec = star_trainer::follow::FollowTraining {
         database_url: args.database_url,
         scenario: args.scenario,
         kind,
         regions: args.graph.regions,
         region_points,
+        serves_on: Some(serves_on),
         settings: args.learner.settings(args.seed),
         checkpoint: args.checkpoint,
         resume: args.resume,

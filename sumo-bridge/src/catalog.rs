@@ -290,7 +290,7 @@ fn weekday(
                     generate(weekday, 0, 7.0 * 3600.0, 10.0 * 3600.0, share, 0.0)?.requests,
                 );
             }
-            write_atomically(&regions_file, |tmp| {
+            star_runtime::write_by_rename(&regions_file, |tmp| {
                 crate::demand::write_person_file(tmp, &pickups)
             })?;
         }
@@ -306,7 +306,7 @@ fn weekday(
                 }
             })?;
             // Written last: its presence says the other files are complete.
-            write_atomically(&manifest, |tmp| {
+            star_runtime::write_by_rename(&manifest, |tmp| {
                 std::fs::write(tmp, json + "\n").map_err(|e| ScenarioError::File {
                     file: tmp.to_owned(),
                     message: e.to_string(),
@@ -372,7 +372,7 @@ fn paper(
             })
             .collect();
         create_dir(&dir)?;
-        write_atomically(&requests, |tmp| {
+        star_runtime::write_by_rename(&requests, |tmp| {
             crate::demand::write_person_file(tmp, &shifted)
         })?;
     }
@@ -396,22 +396,5 @@ fn create_dir(dir: &Path) -> Result<(), ScenarioError> {
     std::fs::create_dir_all(dir).map_err(|e| ScenarioError::File {
         file: dir.to_owned(),
         message: format!("cannot create: {e}"),
-    })
-}
-
-/// Writes through a temporary file and renames it into place, so a run stopped halfway never
-/// leaves a file that looks complete (concurrent runs may generate the same file).
-fn write_atomically(
-    path: &Path,
-    write: impl FnOnce(&Path) -> Result<(), ScenarioError>,
-) -> Result<(), ScenarioError> {
-    if let Some(dir) = path.parent() {
-        create_dir(dir)?;
-    }
-    let tmp = path.with_extension(format!("tmp{}", std::process::id()));
-    write(&tmp)?;
-    std::fs::rename(&tmp, path).map_err(|e| ScenarioError::File {
-        file: path.to_owned(),
-        message: format!("cannot move into place: {e}"),
     })
 }

@@ -26,6 +26,15 @@ pub enum ScenarioError {
     Grid(String),
 }
 
+impl From<star_runtime::WriteError> for ScenarioError {
+    fn from(e: star_runtime::WriteError) -> Self {
+        Self::File {
+            file: e.file,
+            message: e.message,
+        }
+    }
+}
+
 impl ScenarioError {
     /// An error about `file`.
     pub fn file(file: &Path, message: impl Into<String>) -> Self {

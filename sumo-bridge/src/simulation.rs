@@ -27,8 +27,8 @@
 //! ```
 use crate::catalog::{self, CatalogPaths, ResolvedScenario, Split};
 use crate::closed_loop::{
-    DEFAULT_DISPATCH_INTERVAL_S, FleetPolicy, LoopConfig, LoopTiming, RunReport, ServiceClients,
-    SimulationInputs, Sinks, run_episode,
+    FleetPolicy, LoopConfig, LoopTiming, RunReport, ServiceClients, SimulationInputs, Sinks,
+    run_episode,
 };
 use crate::demand::{self, DemandSpec, FleetSpec};
 use crate::{GridSpec, RideRequest, Scenario, SumoInstall, load_person_requests};
@@ -102,6 +102,10 @@ pub struct SimulationSpec {
     pub background_file: Option<PathBuf>,
     pub regions_from: RegionsFrom,
     pub regions: usize,
+    /// Regions around these centroids (network coordinates; every edge in the nearest),
+    /// instead of deriving them: the partition a learned checkpoint was trained on, so it
+    /// means the same on any demand. Overrides `regions_from` and `regions`.
+    pub region_centroids: Option<Vec<[f64; 2]>>,
     pub region_seed: u64,
     pub fleet: usize,
     /// none, ha, random, gr, or a learned kind served through the [`PolicyHook`].
@@ -119,11 +123,8 @@ pub struct SimulationSpec {
     pub services: ServiceAddrs,
     /// Synthetic demand of the built-in grid (requests and background per hour).
     pub demand: DemandSpec,
-    /// C, W, T, N and the reward's CO2 price.
+    /// C, W, T, N, Δt, the dispatch interval (1 s … Δt) and budget, and the reward's weights.
     pub params: d::StarParameters,
-    pub dispatch_budget: Duration,
-    /// Seconds between dispatches (1 s … Δt).
-    pub dispatch_interval_s: f64,
     /// Scales the planner's expected signal waits; `None`: the named scenario's calibration,
     /// else 1.
     pub signal_delay_scale: Option<f64>,
@@ -145,6 +146,7 @@ impl SimulationSpec {
             background_file: None,
             regions_from: RegionsFrom::Auto,
             regions: Regions::DEFAULT_COUNT,
+            region_centroids: None,
             region_seed: 0,
             fleet: 10,
             policy: "ha".to_owned(),
@@ -157,8 +159,6 @@ impl SimulationSpec {
             services: ServiceAddrs::default(),
             demand: DemandSpec::default(),
             params,
-            dispatch_budget: Duration::from_millis(1_000),
-            dispatch_interval_s: DEFAULT_DISPATCH_INTERVAL_S,
             signal_delay_scale: None,
             free_flow: false,
             explain: false,
@@ -221,10 +221,10 @@ impl SimulationSpec {
         }
         let step_s = self.params.step_s;
         anyhow::ensure!(
-            self.dispatch_interval_s.is_finite()
-                && (1.0..=step_s).contains(&self.dispatch_interval_s),
+            self.params.dispatch_interval_s.is_finite()
+                && (1.0..=step_s).contains(&self.params.dispatch_interval_s),
             "--dispatch-interval: need 1 to {step_s} seconds, got {}",
-            self.dispatch_interval_s
+            self.params.dispatch_interval_s
         );
         Ok(())
     }
@@ -236,9 +236,10 @@ impl SimulationSpec {
             return Ok(scale);
         }
         match &self.scenario {
-            ScenarioSource::Named { name, .. } => {
-                Ok(catalog::signal_delay_scale(&CatalogPaths::from_env(), name)?)
-            }
+            ScenarioSource::Named { name, .. } => Ok(catalog::signal_delay_scale(
+                &CatalogPaths::from_env(),
+                name,
+            )?),
             ScenarioSource::Grid { .. } => Ok(GridSpec::SIGNAL_DELAY_SCALE),
             ScenarioSource::Files { .. } => Ok(1.0),
         }
@@ -347,6 +348,15 @@ impl SimulationSpec {
 
     /// The run's regions, knowing where demand appears.
     fn build_regions(&self, net: &RoadNetwork, pickups: &[EdgeIdx]) -> anyhow::Result<Regions> {
+        if let Some(centroids) = &self.region_centroids {
+            let points: Vec<star_roadnet::Point> = centroids
+                .iter()
+                .map(|c| star_roadnet::Point { x: c[0], y: c[1] })
+                .collect();
+            return Ok(Regions::around(net, &points)
+                .context("the checkpoint's region centroids")?
+                .with_demand(net, pickups));
+        }
         let from_demand = match self.regions_from {
             RegionsFrom::Demand => true,
             RegionsFrom::Network => false,
@@ -524,7 +534,7 @@ impl Simulation {
                 match (&spec.services.dispatcher, &spec.services.policy) {
                     (Some(d), Some(p)) => (None, (d.clone(), p.clone())),
                     (None, None) => {
-                        let (d, p) = loopback_services(inputs, spec.dispatch_budget, hook).await?;
+                        let (d, p) = loopback_services(inputs, spec.params.dispatch_budget(), hook).await?;
                         let urls = (d.url(), p.url());
                         (Some((d, p)), urls)
                     }
@@ -545,10 +555,6 @@ impl Simulation {
             let sinks = Sinks { store, bus };
             let mut cfg = LoopConfig::new(FleetPolicy::parse(&spec.policy), spec.begin_s, spec.end_s, spec.seed);
             cfg.params = spec.params.clone();
-            cfg.params.regions = spec.regions as u32;
-            cfg.idle_reward_delta_s = spec.params.rebalance_idle_threshold_s;
-            cfg.dispatch_budget = spec.dispatch_budget;
-            cfg.dispatch_interval_s = spec.dispatch_interval_s;
             cfg.live_travel_times = !spec.free_flow;
             cfg.explain = spec.explain;
             let run = run_id(spec, &inputs.scenario_name);
@@ -567,7 +573,7 @@ impl Simulation {
                 d.stop().await?;
                 p.stop().await?;
             }
-            report
+            Ok(report?)
         })
     }
 
@@ -819,7 +825,7 @@ mod tests {
         assert!(bad(&|s| s.end_s = s.begin_s).contains("--begin/--end"));
         assert!(bad(&|s| s.fleet = 0).contains("--fleet"));
         assert!(bad(&|s| s.params.limits.max_wait_s = f64::NAN).contains("--max-wait"));
-        assert!(bad(&|s| s.dispatch_interval_s = 91.0).contains("--dispatch-interval"));
+        assert!(bad(&|s| s.params.dispatch_interval_s = 91.0).contains("--dispatch-interval"));
         assert!(bad(&|s| s.signal_delay_scale = Some(-1.0)).contains("--signal-delay-scale"));
     }
 

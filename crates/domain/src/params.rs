@@ -36,44 +36,70 @@ impl Default for ServiceLimits {
     }
 }
 
-/// Parameters of the STAR decision loop (paper Table 4). Configuration, not constants.
+/// Parameters of the STAR decision loop (paper Table 4). Configuration, not constants: each
+/// has one named default here, and the whole struct is logged with every run (fields added
+/// later read as their defaults from older runs).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
 pub struct StarParameters {
     pub limits: ServiceLimits,
     /// A vehicle idle longer than this is rebalanced (N), seconds.
     pub rebalance_idle_threshold_s: f64,
-    /// Decision step Δt, seconds.
+    /// Decision step Δt, seconds (rebalancing and logging; not SUMO's 1 s step).
     pub step_s: f64,
+    /// Seconds between dispatches, a multiple of SUMO's step and at most Δt.
+    pub dispatch_interval_s: f64,
+    /// Solver budget per `Dispatch` call, milliseconds.
+    pub dispatch_budget_ms: u64,
     /// Steps of history the forecaster reads (N_h).
     pub history_steps: u32,
-    /// Steps the forecaster predicts (N_p).
-    pub horizon_steps: u32,
-    /// Regions (K).
-    pub regions: u32,
     /// Nearest unassigned requests in an observation (k).
     pub nearest_requests: u32,
     /// Reward weight of the idle term (w1).
     pub idle_reward_weight: f64,
     /// Reward weight of the service-rate term (w2).
     pub service_rate_reward_weight: f64,
+    /// γ of r_idle = −Σ tanh(γ(τ_v − δ)), per second.
+    pub idle_reward_gamma_per_s: f64,
+    /// δ of r_idle, seconds: idling shorter than this is rewarded, longer penalised.
+    pub idle_reward_delta_s: f64,
     /// Our addition, 0 in the paper: reward per kg of CO2 the fleet emitted during the step,
     /// subtracted (r_t = w1·r_idle + w2·r_sr − w3·ΔCO2), so that driving has a price.
-    #[serde(default)]
     pub co2_reward_weight_per_kg: f64,
+}
+
+impl StarParameters {
+    pub const DEFAULT_REBALANCE_IDLE_THRESHOLD_S: f64 = 180.0;
+    pub const DEFAULT_STEP_S: f64 = 90.0;
+    /// Dispatch every 30 s: a request waits 15 s on average before it is first planned, not
+    /// Δt/2 = 45 s of its 180 s wait limit.
+    pub const DEFAULT_DISPATCH_INTERVAL_S: f64 = 30.0;
+    pub const DEFAULT_DISPATCH_BUDGET_MS: u64 = 1_000;
+    pub const DEFAULT_HISTORY_STEPS: u32 = 12;
+    pub const DEFAULT_NEAREST_REQUESTS: u32 = 3;
+    pub const DEFAULT_IDLE_REWARD_GAMMA_PER_S: f64 = 1.0 / 60.0;
+
+    /// The dispatch budget as a duration.
+    pub fn dispatch_budget(&self) -> std::time::Duration {
+        std::time::Duration::from_millis(self.dispatch_budget_ms)
+    }
 }
 
 impl Default for StarParameters {
     fn default() -> Self {
         Self {
             limits: ServiceLimits::default(),
-            rebalance_idle_threshold_s: 180.0,
-            step_s: 90.0,
-            history_steps: 12,
-            horizon_steps: 1,
-            regions: 13,
-            nearest_requests: 3,
+            rebalance_idle_threshold_s: Self::DEFAULT_REBALANCE_IDLE_THRESHOLD_S,
+            step_s: Self::DEFAULT_STEP_S,
+            dispatch_interval_s: Self::DEFAULT_DISPATCH_INTERVAL_S,
+            dispatch_budget_ms: Self::DEFAULT_DISPATCH_BUDGET_MS,
+            history_steps: Self::DEFAULT_HISTORY_STEPS,
+            nearest_requests: Self::DEFAULT_NEAREST_REQUESTS,
             idle_reward_weight: 0.5,
             service_rate_reward_weight: 0.5,
+            idle_reward_gamma_per_s: Self::DEFAULT_IDLE_REWARD_GAMMA_PER_S,
+            // δ = N: a vehicle is paid to idle until it is due for rebalancing.
+            idle_reward_delta_s: Self::DEFAULT_REBALANCE_IDLE_THRESHOLD_S,
             co2_reward_weight_per_kg: 0.0,
         }
     }
@@ -85,6 +111,7 @@ impl StarParameters {
         Self {
             limits: ServiceLimits::relaxed(),
             rebalance_idle_threshold_s: 300.0,
+            idle_reward_delta_s: 300.0,
             ..Self::default()
         }
     }

@@ -9,7 +9,9 @@ pub const HEURISTIC_POLICIES: [&str; 3] = ["none", "random", "ha"];
 pub const LEARNED_POLICIES: [&str; 5] = ["star", "qmix", "dqn", "td3", "deeppool"];
 pub const GREEDY_REBALANCING: &str = "gr";
 /// Every policy `star sim --policy` takes.
-pub const ALL_POLICIES: [&str; 9] = ["none", "random", "ha", "gr", "star", "qmix", "dqn", "td3", "deeppool"];
+pub const ALL_POLICIES: [&str; 9] = [
+    "none", "random", "ha", "gr", "star", "qmix", "dqn", "td3", "deeppool",
+];
 
 /// An idle vehicle's part of the rebalancing state: ξ_v = (location, τ_v, b_v).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

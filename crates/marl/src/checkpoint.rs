@@ -8,6 +8,52 @@ use crate::nets::{PolicyConfig, PolicyNets};
 use crate::td3::{Td3Actor, Td3Learner};
 use std::path::Path;
 
+/// What a checkpoint's actions mean: the network it was trained on (its
+/// `RoadNetwork::fingerprint`) and the centroids of its K regions (network coordinates; each
+/// edge belongs to the nearest). A service refuses the checkpoint on another network or
+/// other regions, and a simulation that serves it rebuilds these regions on whatever demand
+/// it runs.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ServesOn {
+    pub network: String,
+    pub region_centroids: Vec<[f64; 2]>,
+}
+
+impl ServesOn {
+    /// Centroids further apart than this (metres) are other regions.
+    pub const CENTROID_TOLERANCE_M: f64 = 0.01;
+
+    /// Why a service on `other` cannot serve a checkpoint made for `self` (None: it can).
+    pub fn mismatch(&self, other: &ServesOn) -> Option<String> {
+        if self.network != other.network {
+            return Some(format!(
+                "it was trained on network {}, this service runs network {}",
+                self.network, other.network
+            ));
+        }
+        if self.region_centroids.len() != other.region_centroids.len() {
+            return Some(format!(
+                "it has K = {} regions, this service K = {}",
+                self.region_centroids.len(),
+                other.region_centroids.len()
+            ));
+        }
+        let moved = self
+            .region_centroids
+            .iter()
+            .zip(&other.region_centroids)
+            .position(|(a, b)| (a[0] - b[0]).hypot(a[1] - b[1]) > Self::CENTROID_TOLERANCE_M)?;
+        Some(format!(
+            "its region {moved} is centred at ({:.1}, {:.1}), this service's at ({:.1}, {:.1}): \
+             the regions were derived from other demand, seed or K",
+            self.region_centroids[moved][0],
+            self.region_centroids[moved][1],
+            other.region_centroids[moved][0],
+            other.region_centroids[moved][1]
+        ))
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PolicyMeta {
     pub version: String,
@@ -19,6 +65,10 @@ pub struct PolicyMeta {
     /// Whatever the trainer measured (reward, service rate, CO2 per passenger, …).
     pub metrics: serde_json::Value,
     pub config: PolicyConfig,
+    /// The network and regions it was trained on (absent in checkpoints written before it
+    /// was recorded: those are served anywhere their shape fits, with a warning).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub serves_on: Option<ServesOn>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -54,17 +104,19 @@ pub struct PolicyCheckpoint {
     pub meta: PolicyMeta,
 }
 
-fn partial(stem: &Path, extension: &str) -> std::path::PathBuf {
-    let name = stem
-        .file_name()
-        .map_or_else(|| "policy".into(), |n| n.to_string_lossy().into_owned());
-    stem.with_file_name(format!(".{name}.partial.{extension}"))
-}
-
 fn file_error(file: &Path, e: &dyn std::fmt::Display) -> CheckpointError {
     CheckpointError::File {
         file: file.display().to_string(),
         message: e.to_string(),
+    }
+}
+
+impl From<star_runtime::WriteError> for CheckpointError {
+    fn from(e: star_runtime::WriteError) -> Self {
+        Self::File {
+            file: e.file.display().to_string(),
+            message: e.message,
+        }
     }
 }
 
@@ -73,14 +125,9 @@ fn write_weights(
     stem: &Path,
     extension: &str,
 ) -> Result<(), CheckpointError> {
-    if let Some(parent) = stem.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent).map_err(|e| file_error(parent, &e))?;
-    }
-    let weights = stem.with_extension(extension);
-    let weights_partial = partial(stem, extension);
-    vs.save(&weights_partial)
-        .map_err(|e| file_error(&weights_partial, &e))?;
-    std::fs::rename(&weights_partial, &weights).map_err(|e| file_error(&weights, &e))
+    star_runtime::write_by_rename(&stem.with_extension(extension), |p| {
+        vs.save(p).map_err(|e| file_error(p, &e))
+    })
 }
 
 /// TD3's critics, `NAME.critic.safetensors`; written before [`save`] so the JSON stays last.
@@ -91,10 +138,18 @@ pub fn save_critics(vs: &tch::nn::VarStore, stem: &Path) -> Result<(), Checkpoin
 pub fn save(vs: &tch::nn::VarStore, meta: &PolicyMeta, stem: &Path) -> Result<(), CheckpointError> {
     write_weights(vs, stem, "safetensors")?;
     let json = serde_json::to_string_pretty(meta).expect("plain data");
-    let meta_file = stem.with_extension("json");
-    let meta_partial = partial(stem, "json");
-    std::fs::write(&meta_partial, json + "\n").map_err(|e| file_error(&meta_partial, &e))?;
-    std::fs::rename(&meta_partial, &meta_file).map_err(|e| file_error(&meta_file, &e))
+    star_runtime::write_by_rename(&stem.with_extension("json"), |p| {
+        std::fs::write(p, json + "\n").map_err(|e| file_error(p, &e))
+    })
+}
+
+impl PolicyMeta {
+    /// Reads `NAME.json` alone (no weights).
+    pub fn read(stem: &Path) -> Result<Self, CheckpointError> {
+        let file = stem.with_extension("json");
+        let text = std::fs::read_to_string(&file).map_err(|e| file_error(&file, &e))?;
+        serde_json::from_str(&text).map_err(|e| file_error(&file, &e))
+    }
 }
 
 impl PolicyCheckpoint {
@@ -155,6 +210,10 @@ mod tests {
             gradient_steps: 7,
             metrics: serde_json::json!({ "reward": -1.5 }),
             config,
+            serves_on: Some(ServesOn {
+                network: "sha256:0123456789abcdef".into(),
+                region_centroids: vec![[1.0, 2.0]; 5],
+            }),
         };
         let dir = tempfile::tempdir().unwrap();
         let stem = dir.path().join("sub").join("policy");
@@ -193,6 +252,30 @@ mod tests {
     }
 
     #[test]
+    fn another_network_or_other_regions_are_named() {
+        let own = ServesOn {
+            network: "sha256:aaaa".into(),
+            region_centroids: vec![[0.0, 0.0], [100.0, 0.0]],
+        };
+        assert_eq!(own.mismatch(&own.clone()), None);
+        let other_net = ServesOn {
+            network: "sha256:bbbb".into(),
+            ..own.clone()
+        };
+        assert!(own.mismatch(&other_net).unwrap().contains("sha256:bbbb"));
+        let fewer = ServesOn {
+            region_centroids: vec![[0.0, 0.0]],
+            ..own.clone()
+        };
+        assert!(own.mismatch(&fewer).unwrap().contains("K = 2"));
+        let moved = ServesOn {
+            region_centroids: vec![[0.0, 0.0], [100.0, 5.0]],
+            ..own.clone()
+        };
+        assert!(own.mismatch(&moved).unwrap().contains("region 1"));
+    }
+
+    #[test]
     fn td3_checkpoints_keep_actor_and_critics() {
         let config = PolicyConfig {
             region_points: vec![[0.0, 0.0], [1.0, 1.0]],
@@ -207,6 +290,7 @@ mod tests {
             gradient_steps: 0,
             metrics: serde_json::Value::Null,
             config,
+            serves_on: None,
         };
         let dir = tempfile::tempdir().unwrap();
         let stem = dir.path().join("td3");

@@ -20,7 +20,7 @@ pub mod nets;
 pub mod td3;
 pub mod trainer;
 
-pub use checkpoint::{AgentNets, CheckpointError, PolicyCheckpoint, PolicyMeta};
+pub use checkpoint::{AgentNets, CheckpointError, PolicyCheckpoint, PolicyMeta, ServesOn};
 pub use kind::PolicyKind;
 pub use learner::{Learner, LearnerSettings, Sample};
 pub use nets::{MixerKind, PolicyConfig, PolicyNets};

@@ -14,6 +14,7 @@
 
 mod emissions;
 mod error;
+mod fingerprint;
 mod parse;
 mod projection;
 mod regions;
@@ -239,6 +240,21 @@ impl RoadNetwork {
 
     pub fn routing_class(&self) -> VehicleClass {
         self.routing_class
+    }
+
+    /// Names this network's routable part: `sha256:` and 16 hex digits over the main
+    /// component's edge ids and lengths (to the decimetre), in id order. Two loads of the
+    /// same file agree; another network (or the same one re-converted with other lanes)
+    /// does not. A checkpoint records it so it is never served on another network.
+    pub fn fingerprint(&self) -> String {
+        let mut main: Vec<&Edge> = self.edges.iter().filter(|e| e.in_main_component).collect();
+        main.sort_by(|a, b| a.id.cmp(&b.id));
+        let mut hash = fingerprint::Hasher::new();
+        for edge in main {
+            hash.text(&edge.id);
+            hash.number((edge.length_m * 10.0).round() as i64);
+        }
+        hash.finish()
     }
 
     pub fn edges(&self) -> &[Edge] {

@@ -111,6 +111,16 @@ impl Regions {
         Ok(Self::from_centroids(net, &edges, centroids)?.with_demand(net, pickups))
     }
 
+    /// Regions around given centroids (network coordinates), every main-component edge in the
+    /// nearest: the partition a checkpoint was trained on, rebuilt on any demand. Errors when
+    /// none are given or one is left without edges.
+    pub fn around(net: &RoadNetwork, centroids: &[Point]) -> Result<Self, QueryError> {
+        if centroids.is_empty() {
+            return Err(QueryError::Regions("no region centroids given".into()));
+        }
+        Self::from_centroids(net, &main_edges(net), centroids.to_vec())
+    }
+
     /// Every edge joins the nearest centroid (the assignment k-means itself makes).
     fn from_centroids(
         net: &RoadNetwork,
@@ -259,6 +269,33 @@ impl Regions {
                 distance2(net.edge(*a).midpoint(), from)
                     .total_cmp(&distance2(net.edge(*b).midpoint(), from))
             })
+    }
+
+    /// Names the partition over `net` (which must be the network it was built on): each
+    /// main-component edge's region and each region's target edges, by edge id. Regions
+    /// derived from other demand, seed or K differ; a checkpoint records it, since its
+    /// actions are these regions.
+    pub fn fingerprint(&self, net: &RoadNetwork) -> String {
+        let mut assigned: Vec<(&str, u32)> = self
+            .of_edge
+            .iter()
+            .enumerate()
+            .filter_map(|(e, r)| r.map(|r| (net.edge(EdgeIdx(e as u32)).id.as_str(), r.0)))
+            .collect();
+        assigned.sort_unstable();
+        let mut hash = crate::fingerprint::Hasher::new();
+        hash.number(self.count() as i64);
+        for (edge, region) in assigned {
+            hash.text(edge);
+            hash.number(i64::from(region));
+        }
+        for targets in &self.targets {
+            hash.number(targets.len() as i64);
+            for t in targets {
+                hash.text(&net.edge(*t).id);
+            }
+        }
+        hash.finish()
     }
 
     pub fn count(&self) -> usize {

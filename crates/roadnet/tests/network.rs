@@ -239,6 +239,33 @@ fn regions_partition_the_grid_deterministically() {
     assert!(Regions::kmeans(&net, 10_000, 7).is_err());
 }
 
+/// A checkpoint names its network and regions by fingerprint and centroids: the same load
+/// agrees with itself, regions rebuilt around their own centroids are the same partition,
+/// and another seed or network differs.
+#[test]
+fn fingerprints_tell_networks_and_partitions_apart() {
+    let net = load_grid(false);
+    assert_eq!(net.fingerprint(), load_grid(false).fingerprint());
+    assert!(net.fingerprint().starts_with("sha256:"));
+    let regions = Regions::kmeans(&net, 4, 7).unwrap();
+    let centroids: Vec<Point> = regions.iter().map(|r| regions.centroid(r)).collect();
+    let again = Regions::around(&net, &centroids).unwrap();
+    assert_eq!(again.fingerprint(&net), regions.fingerprint(&net));
+    for r in regions.iter() {
+        assert_eq!(again.members(r), regions.members(r));
+    }
+    let other_seed = Regions::kmeans(&net, 4, 8).unwrap();
+    assert_ne!(other_seed.fingerprint(&net), regions.fingerprint(&net));
+    assert!(Regions::around(&net, &[]).is_err());
+    let wider = RoadNetwork::from_xml(
+        "wider.net.xml",
+        &common::grid_net(3, 5, false),
+        VehicleClass::TAXI,
+    )
+    .unwrap();
+    assert_ne!(wider.fingerprint(), net.fingerprint(), "another network");
+}
+
 fn check_real_network(net: &std::sync::Arc<RoadNetwork>, orig_boundary: [f64; 4]) {
     let summary = net.summary();
     assert!(

@@ -29,60 +29,96 @@ pub(crate) fn parse_grpc_timeout(value: &str) -> Option<Duration> {
     })
 }
 
-/// Bounds each call by the earlier of the client's `grpc-timeout` and the server default,
-/// answering DEADLINE_EXCEEDED when it passes.
-#[derive(Debug, Clone)]
-pub struct DeadlineLayer {
-    default: Duration,
+/// The boxed answer of one call, as every layer of this stack returns it.
+pub type CallFuture = BoxFuture<'static, Result<HttpResponse, BoxError>>;
+
+/// What one layer of the stack does around a call: it may look at the request, must pass it
+/// on through `next` (the services below), and shapes the answer. The layers differ only in
+/// this; [`CallLayer`] and [`CallService`] are the tower plumbing they share.
+pub trait AroundCall: Clone {
+    fn around<B>(
+        &self,
+        req: http::Request<B>,
+        next: impl FnOnce(http::Request<B>) -> CallFuture,
+    ) -> CallFuture;
 }
 
-impl DeadlineLayer {
-    pub fn new(default: Duration) -> Self {
-        Self { default }
-    }
-}
+/// A tower layer that runs `A` around every call.
+#[derive(Debug, Clone, Default)]
+pub struct CallLayer<A>(A);
 
-impl<S> Layer<S> for DeadlineLayer {
-    type Service = Deadline<S>;
+impl<S, A: AroundCall> Layer<S> for CallLayer<A> {
+    type Service = CallService<S, A>;
     fn layer(&self, inner: S) -> Self::Service {
-        Deadline {
+        CallService {
             inner,
-            default: self.default,
+            around: self.0.clone(),
         }
     }
 }
 
 #[derive(Debug, Clone)]
-pub struct Deadline<S> {
+pub struct CallService<S, A> {
     inner: S,
-    default: Duration,
+    around: A,
 }
 
-impl<S, B> Service<http::Request<B>> for Deadline<S>
+impl<S, B, A> Service<http::Request<B>> for CallService<S, A>
 where
     S: Service<http::Request<B>, Response = HttpResponse>,
     S::Error: Into<BoxError>,
     S::Future: Send + 'static,
+    A: AroundCall,
 {
     type Response = HttpResponse;
     type Error = BoxError;
-    type Future = BoxFuture<'static, Result<HttpResponse, BoxError>>;
+    type Future = CallFuture;
 
     fn poll_ready(&mut self, cx: &mut Context<'_>) -> Poll<Result<(), Self::Error>> {
+        // Readiness errors surface from `call` (load shedding reports them there).
         self.inner.poll_ready(cx).map_err(Into::into)
     }
 
     fn call(&mut self, req: http::Request<B>) -> Self::Future {
+        let inner = &mut self.inner;
+        self.around.around(req, |req| {
+            let fut = inner.call(req);
+            Box::pin(async move { fut.await.map_err(Into::into) })
+        })
+    }
+}
+
+/// Bounds each call by the earlier of the client's `grpc-timeout` and the server default,
+/// answering DEADLINE_EXCEEDED when it passes.
+#[derive(Debug, Clone)]
+pub struct Deadline {
+    default: Duration,
+}
+
+pub type DeadlineLayer = CallLayer<Deadline>;
+
+impl DeadlineLayer {
+    pub fn new(default: Duration) -> Self {
+        CallLayer(Deadline { default })
+    }
+}
+
+impl AroundCall for Deadline {
+    fn around<B>(
+        &self,
+        req: http::Request<B>,
+        next: impl FnOnce(http::Request<B>) -> CallFuture,
+    ) -> CallFuture {
         let client = req
             .headers()
             .get("grpc-timeout")
             .and_then(|v| v.to_str().ok())
             .and_then(parse_grpc_timeout);
         let limit = client.map_or(self.default, |c| c.min(self.default));
-        let fut = self.inner.call(req);
+        let fut = next(req);
         Box::pin(async move {
             match tokio::time::timeout(limit, fut).await {
-                Ok(result) => result.map_err(Into::into),
+                Ok(result) => result,
                 Err(_) => Ok(tonic::Status::deadline_exceeded(format!(
                     "deadline of {limit:?} exceeded"
                 ))
@@ -94,53 +130,31 @@ where
 
 /// Turns errors of the layers below into gRPC statuses: load shedding becomes
 /// RESOURCE_EXHAUSTED, anything else INTERNAL with the cause logged, not sent.
-#[derive(Debug, Clone, Default)]
-pub struct GrpcErrorLayer;
+#[derive(Debug, Clone, Copy, Default)]
+pub struct GrpcErrors;
 
-impl<S> Layer<S> for GrpcErrorLayer {
-    type Service = GrpcError<S>;
-    fn layer(&self, inner: S) -> Self::Service {
-        GrpcError { inner }
-    }
-}
+pub type GrpcErrorLayer = CallLayer<GrpcErrors>;
 
-#[derive(Debug, Clone)]
-pub struct GrpcError<S> {
-    inner: S,
-}
-
-impl<S, B> Service<http::Request<B>> for GrpcError<S>
-where
-    S: Service<http::Request<B>, Response = HttpResponse>,
-    S::Error: Into<BoxError>,
-    S::Future: Send + 'static,
-{
-    type Response = HttpResponse;
-    type Error = BoxError;
-    type Future = BoxFuture<'static, Result<HttpResponse, BoxError>>;
-
-    fn poll_ready(&mut self, cx: &mut Context<'_>) -> Poll<Result<(), Self::Error>> {
-        // Readiness errors surface from `call` (load shedding reports them there).
-        self.inner.poll_ready(cx).map_err(Into::into)
-    }
-
-    fn call(&mut self, req: http::Request<B>) -> Self::Future {
-        let fut = self.inner.call(req);
+impl AroundCall for GrpcErrors {
+    fn around<B>(
+        &self,
+        req: http::Request<B>,
+        next: impl FnOnce(http::Request<B>) -> CallFuture,
+    ) -> CallFuture {
+        let fut = next(req);
         Box::pin(async move {
             match fut.await {
                 Ok(response) => Ok(response),
+                Err(e) if e.is::<tower::load_shed::error::Overloaded>() => {
+                    tracing::warn!("request shed: concurrency limit reached");
+                    Ok(
+                        tonic::Status::resource_exhausted("server overloaded; retry with backoff")
+                            .into_http(),
+                    )
+                }
                 Err(e) => {
-                    let e: BoxError = e.into();
-                    if e.is::<tower::load_shed::error::Overloaded>() {
-                        tracing::warn!("request shed: concurrency limit reached");
-                        Ok(tonic::Status::resource_exhausted(
-                            "server overloaded; retry with backoff",
-                        )
-                        .into_http())
-                    } else {
-                        tracing::error!(error = %e, "request failed inside the server stack");
-                        Ok(tonic::Status::internal("internal error").into_http())
-                    }
+                    tracing::error!(error = %e, "request failed inside the server stack");
+                    Ok(tonic::Status::internal("internal error").into_http())
                 }
             }
         })
@@ -208,36 +222,17 @@ pub fn traced(channel: tonic::transport::Channel) -> TracedChannel {
 
 /// One span per RPC, parented on the caller's `traceparent`, and one structured event with
 /// the method, gRPC status and duration when it ends: the per-RPC rate/error/latency record.
-#[derive(Debug, Clone, Default)]
-pub struct RpcTraceLayer;
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RpcTrace;
 
-impl<S> Layer<S> for RpcTraceLayer {
-    type Service = RpcTrace<S>;
-    fn layer(&self, inner: S) -> Self::Service {
-        RpcTrace { inner }
-    }
-}
+pub type RpcTraceLayer = CallLayer<RpcTrace>;
 
-#[derive(Debug, Clone)]
-pub struct RpcTrace<S> {
-    inner: S,
-}
-
-impl<S, B> Service<http::Request<B>> for RpcTrace<S>
-where
-    S: Service<http::Request<B>, Response = HttpResponse>,
-    S::Error: Into<BoxError>,
-    S::Future: Send + 'static,
-{
-    type Response = HttpResponse;
-    type Error = BoxError;
-    type Future = BoxFuture<'static, Result<HttpResponse, BoxError>>;
-
-    fn poll_ready(&mut self, cx: &mut Context<'_>) -> Poll<Result<(), Self::Error>> {
-        self.inner.poll_ready(cx).map_err(Into::into)
-    }
-
-    fn call(&mut self, req: http::Request<B>) -> Self::Future {
+impl AroundCall for RpcTrace {
+    fn around<B>(
+        &self,
+        req: http::Request<B>,
+        next: impl FnOnce(http::Request<B>) -> CallFuture,
+    ) -> CallFuture {
         let method = req.uri().path().to_owned();
         let parent = opentelemetry::global::get_text_map_propagator(|p| {
             p.extract(&HeaderExtractor(req.headers()))
@@ -245,10 +240,10 @@ where
         let span = tracing::info_span!("rpc", rpc.method = %method, otel.kind = "server");
         let _ = span.set_parent(parent);
         let started = Instant::now();
-        let fut = self.inner.call(req);
+        let fut = next(req);
         Box::pin(
             async move {
-                let result = fut.await.map_err(Into::into);
+                let result = fut.await;
                 // Errors answered before any message carry grpc-status in the headers; a
                 // successful unary reply carries it in the trailers, i.e. OK.
                 let status = match &result {
@@ -288,8 +283,9 @@ mod tests {
     /// A handler that never answers, behind the deadline layer.
     fn never_answers(
         default: Duration,
-    ) -> Deadline<
+    ) -> CallService<
         impl Service<http::Request<()>, Response = HttpResponse, Error = BoxError, Future = impl Send>,
+        Deadline,
     > {
         DeadlineLayer::new(default).layer(tower::service_fn(|_req: http::Request<()>| async {
             std::future::pending::<Result<HttpResponse, BoxError>>().await
@@ -331,7 +327,7 @@ mod tests {
         let failing = tower::service_fn(|_req: http::Request<()>| async {
             Err::<HttpResponse, BoxError>(Box::new(tower::load_shed::error::Overloaded::new()))
         });
-        let response = GrpcErrorLayer
+        let response = GrpcErrorLayer::default()
             .layer(failing)
             .oneshot(http::Request::new(()))
             .await
@@ -340,7 +336,7 @@ mod tests {
         let failing = tower::service_fn(|_req: http::Request<()>| async {
             Err::<HttpResponse, BoxError>("boom".into())
         });
-        let response = GrpcErrorLayer
+        let response = GrpcErrorLayer::default()
             .layer(failing)
             .oneshot(http::Request::new(()))
             .await

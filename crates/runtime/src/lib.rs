@@ -9,10 +9,10 @@ mod shutdown;
 mod telemetry;
 
 pub use layers::{
-    DeadlineLayer, GrpcErrorLayer, RpcTraceLayer, TraceContextInterceptor, TracedChannel,
-    inject_trace_context, traced,
+    AroundCall, CallFuture, CallLayer, CallService, DeadlineLayer, GrpcErrorLayer, RpcTraceLayer,
+    TraceContextInterceptor, TracedChannel, inject_trace_context, traced,
 };
-pub use reload::{reload_on_hangup, watch_and_reload};
+pub use reload::{WriteError, reload_on_hangup, watch_and_reload, write_by_rename};
 pub use server::{
     GrpcServer, LoopbackServer, ServerSettings, TestServer, spawn_loopback_server,
     spawn_test_server,

@@ -1,6 +1,6 @@
 //! Hot reload of a model checkpoint: a service calls its loader again when the checkpoint's
 //! metadata file changes or when told to (SIGHUP).
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::{Duration, SystemTime};
 use tokio::sync::Notify;
@@ -49,6 +49,48 @@ where
     }
 }
 
+/// A file that could not be written into place.
+#[derive(Debug, thiserror::Error)]
+#[error("{}: {message}", file.display())]
+pub struct WriteError {
+    pub file: PathBuf,
+    pub message: String,
+}
+
+/// Writes `path` by having `write` fill a hidden partial file beside it
+/// (`.STEM.partialPID.EXT`: same extension, for writers that pick a format from it), then
+/// renaming it into place, so that no reader — [`watch_and_reload`] above all — ever sees a
+/// half-written file, and two processes writing the same file do not mix. Creates the parent
+/// directory. `write`'s own errors come back as they are (the partial file removed); the
+/// directory and the rename fail as a [`WriteError`]. A checkpoint writes its watched
+/// metadata file last.
+pub fn write_by_rename<E: From<WriteError>>(
+    path: &Path,
+    write: impl FnOnce(&Path) -> Result<(), E>,
+) -> Result<(), E> {
+    let error = |file: &Path, message: String| WriteError {
+        file: file.to_owned(),
+        message,
+    };
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| error(dir, format!("cannot create: {e}")))?;
+    }
+    let stem = path
+        .file_stem()
+        .map_or_else(|| "file".into(), |n| n.to_string_lossy().into_owned());
+    let extension = path
+        .extension()
+        .map(|e| format!(".{}", e.to_string_lossy()))
+        .unwrap_or_default();
+    let partial = path.with_file_name(format!(".{stem}.partial{}{extension}", std::process::id()));
+    if let Err(e) = write(&partial) {
+        let _ = std::fs::remove_file(&partial);
+        return Err(e);
+    }
+    std::fs::rename(&partial, path)
+        .map_err(|e| error(path, format!("cannot move into place: {e}")).into())
+}
+
 /// A `Notify` that SIGHUP triggers, for [`watch_and_reload`].
 pub fn reload_on_hangup() -> std::io::Result<Arc<Notify>> {
     let reload = Arc::new(Notify::new());
@@ -62,4 +104,46 @@ pub fn reload_on_hangup() -> std::io::Result<Arc<Notify>> {
         }
     });
     Ok(reload)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_file_appears_whole_or_not_at_all() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("sub").join("model.json");
+        write_by_rename(&path, |p| {
+            assert_eq!(
+                p.extension().unwrap(),
+                "json",
+                "the partial keeps the extension"
+            );
+            assert!(!path.exists(), "nothing in place while writing");
+            std::fs::write(p, "{}").map_err(|e| WriteError {
+                file: p.to_owned(),
+                message: e.to_string(),
+            })
+        })
+        .unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "{}");
+
+        let failed = write_by_rename(&path, |p| {
+            std::fs::write(p, "half").unwrap();
+            Err(WriteError {
+                file: p.to_owned(),
+                message: "disk full".into(),
+            })
+        })
+        .unwrap_err();
+        assert!(failed.to_string().contains("disk full"), "{failed}");
+        assert_eq!(
+            std::fs::read_to_string(&path).unwrap(),
+            "{}",
+            "the old file stays"
+        );
+        let left: Vec<_> = std::fs::read_dir(path.parent().unwrap()).unwrap().collect();
+        assert_eq!(left.len(), 1, "no partial file is left behind");
+    }
 }

@@ -97,8 +97,8 @@ impl GrpcServer {
             .context("failed to build the reflection service")?;
         let routes = routes.add_service(health_service).add_service(reflection);
         let stack = ServiceBuilder::new()
-            .layer(RpcTraceLayer)
-            .layer(GrpcErrorLayer)
+            .layer(RpcTraceLayer::default())
+            .layer(GrpcErrorLayer::default())
             .layer(LoadShedLayer::new())
             .layer(GlobalConcurrencyLimitLayer::new(
                 self.settings.max_concurrent_requests,

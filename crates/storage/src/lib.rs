@@ -6,6 +6,7 @@
 //! `AlreadyExists`, so re-running never overwrites another run's rows.
 use sqlx::postgres::{PgConnectOptions, PgPoolOptions};
 use sqlx::sqlite::{SqliteConnectOptions, SqlitePoolOptions};
+use sqlx::types::Json;
 use sqlx::{PgPool, Row as _, SqlitePool};
 use star_domain::{RegionVolumes, RunId, Transition};
 use std::str::FromStr as _;
@@ -65,12 +66,54 @@ pub enum Store {
 
 const CONNECT_TIMEOUT: Duration = Duration::from_secs(10);
 
-fn json<T: serde::Serialize>(value: &T) -> String {
-    serde_json::to_string(value).expect("domain types serialise")
+/// Evaluates `$body` with `$pool` bound to this store's pool, whichever backend it is: each
+/// statement is written once, in the dialect both accept (`$N` placeholders; JSON bound and
+/// read as [`Json`], which is `jsonb` in Postgres and TEXT in SQLite).
+macro_rules! on_pool {
+    ($store:expr, |$pool:ident| $body:expr) => {
+        match $store {
+            Store::Postgres($pool) => $body,
+            Store::Sqlite($pool) => $body,
+        }
+    };
 }
 
-fn parse<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, StoreError> {
-    serde_json::from_str(text).map_err(|e| StoreError::Corrupt(e.to_string()))
+/// The rows `$sql` selects for `$run` (its one parameter), each made a value by `$make`.
+macro_rules! rows_of_run {
+    ($store:expr, $sql:expr, $run:expr, |$row:ident| $make:expr) => {
+        on_pool!($store, |pool| {
+            sqlx::query($sql)
+                .bind($run.as_str())
+                .fetch_all(pool)
+                .await
+                .map_err(read_error($run))?
+                .iter()
+                .map(|$row| $make)
+                .collect::<Result<Vec<_>, StoreError>>()?
+        })
+    };
+}
+
+fn step_key(step: u64) -> Result<i64, StoreError> {
+    i64::try_from(step).map_err(|_| StoreError::Corrupt("step above i64::MAX".into()))
+}
+
+fn read_error(run: &RunId) -> impl Fn(sqlx::Error) -> StoreError + '_ {
+    move |e| StoreError::from_sqlx(e, run, || "read".into())
+}
+
+/// A JSON column's value, or `Corrupt` when it does not decode as `T`.
+fn json_column<T: serde::de::DeserializeOwned, R: sqlx::Row>(
+    row: &R,
+    index: usize,
+) -> Result<T, StoreError>
+where
+    usize: sqlx::ColumnIndex<R>,
+    for<'r> Json<T>: sqlx::Decode<'r, R::Database> + sqlx::Type<R::Database>,
+{
+    row.try_get::<Json<T>, _>(index)
+        .map(|j| j.0)
+        .map_err(|e| StoreError::Corrupt(e.to_string()))
 }
 
 impl Store {
@@ -123,72 +166,67 @@ impl Store {
     }
 
     pub async fn create_run(&self, info: &RunInfo) -> Result<(), StoreError> {
-        let what = || format!("run '{}'", info.run);
         let seed = i64::try_from(info.seed)
             .map_err(|_| StoreError::Corrupt("seed above i64::MAX".into()))?;
-        let parameters = info.parameters.to_string();
-        macro_rules! insert {
-            ($pool:expr, $sql:expr) => {
-                sqlx::query($sql)
-                    .bind(info.run.as_str())
-                    .bind(&info.scenario)
-                    .bind(&info.policy)
-                    .bind(seed)
-                    .bind(parameters)
-                    .execute($pool)
-                    .await
-                    .map(drop)
-            };
-        }
-        let result = match self {
-            Self::Postgres(pool) => insert!(
-                pool,
-                "INSERT INTO runs (run_id, scenario, policy, seed, parameters) VALUES ($1, $2, $3, $4, $5::jsonb)"
-            ),
-            Self::Sqlite(pool) => {
-                insert!(
-                    pool,
-                    "INSERT INTO runs (run_id, scenario, policy, seed, parameters) VALUES (?, ?, ?, ?, ?)"
-                )
+        let result = on_pool!(self, |pool| {
+            sqlx::query(
+                "INSERT INTO runs (run_id, scenario, policy, seed, parameters) VALUES ($1, $2, $3, $4, $5)",
+            )
+            .bind(info.run.as_str())
+            .bind(&info.scenario)
+            .bind(&info.policy)
+            .bind(seed)
+            .bind(Json(&info.parameters))
+            .execute(pool)
+            .await
+            .map(drop)
+        });
+        result.map_err(|e| StoreError::from_sqlx(e, &info.run, || format!("run '{}'", info.run)))
+    }
+
+    /// What `run` was recorded as when it started.
+    pub async fn run_info(&self, run: &RunId) -> Result<RunInfo, StoreError> {
+        const SQL: &str = "SELECT scenario, policy, seed, parameters FROM runs WHERE run_id = $1";
+        let info = on_pool!(self, |pool| {
+            let row = sqlx::query(SQL)
+                .bind(run.as_str())
+                .fetch_optional(pool)
+                .await
+                .map_err(read_error(run))?
+                .ok_or_else(|| StoreError::UnknownRun(run.to_string()))?;
+            let seed: i64 = row.get(2);
+            RunInfo {
+                run: run.clone(),
+                scenario: row.get(0),
+                policy: row.get(1),
+                seed: u64::try_from(seed)
+                    .map_err(|_| StoreError::Corrupt(format!("run '{run}': negative seed")))?,
+                parameters: json_column(&row, 3)?,
             }
-        };
-        result.map_err(|e| StoreError::from_sqlx(e, &info.run, what))
+        });
+        Ok(info)
     }
 
     pub async fn log_transition(&self, t: &Transition) -> Result<(), StoreError> {
-        let step =
-            i64::try_from(t.step).map_err(|_| StoreError::Corrupt("step above i64::MAX".into()))?;
-        let (state, actions, next) = (json(&t.state), json(&t.actions), json(&t.next_state));
-        let vehicle_rewards = json(&t.vehicle_rewards);
-        macro_rules! insert {
-            ($pool:expr, $sql:expr) => {
-                sqlx::query($sql)
-                    .bind(t.run.as_str())
-                    .bind(step)
-                    .bind(state)
-                    .bind(actions)
-                    .bind(t.reward.total)
-                    .bind(t.reward.idle)
-                    .bind(t.reward.service_rate)
-                    .bind(next)
-                    .bind(vehicle_rewards)
-                    .execute($pool)
-                    .await
-                    .map(drop)
-            };
-        }
-        let result = match self {
-            Self::Postgres(pool) => insert!(
-                pool,
+        let step = step_key(t.step)?;
+        let result = on_pool!(self, |pool| {
+            sqlx::query(
                 "INSERT INTO transitions (run_id, step, state, actions, reward, reward_idle, reward_service_rate, next_state, vehicle_rewards) \
-                 VALUES ($1, $2, $3::jsonb, $4::jsonb, $5, $6, $7, $8::jsonb, $9::jsonb)"
-            ),
-            Self::Sqlite(pool) => insert!(
-                pool,
-                "INSERT INTO transitions (run_id, step, state, actions, reward, reward_idle, reward_service_rate, next_state, vehicle_rewards) \
-                 VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"
-            ),
-        };
+                 VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9)",
+            )
+            .bind(t.run.as_str())
+            .bind(step)
+            .bind(Json(&t.state))
+            .bind(Json(&t.actions))
+            .bind(t.reward.total)
+            .bind(t.reward.idle)
+            .bind(t.reward.service_rate)
+            .bind(Json(&t.next_state))
+            .bind(Json(&t.vehicle_rewards))
+            .execute(pool)
+            .await
+            .map(drop)
+        });
         result.map_err(|e| {
             StoreError::from_sqlx(e, &t.run, || {
                 format!("transition of run '{}' step {}", t.run, t.step)
@@ -201,33 +239,19 @@ impl Store {
         run: &RunId,
         v: &RegionVolumes,
     ) -> Result<(), StoreError> {
-        let step =
-            i64::try_from(v.step).map_err(|_| StoreError::Corrupt("step above i64::MAX".into()))?;
-        let volumes = json(&v.volumes);
-        macro_rules! insert {
-            ($pool:expr, $sql:expr) => {
-                sqlx::query($sql)
-                    .bind(run.as_str())
-                    .bind(step)
-                    .bind(v.time_s)
-                    .bind(volumes)
-                    .execute($pool)
-                    .await
-                    .map(drop)
-            };
-        }
-        let result = match self {
-            Self::Postgres(pool) => {
-                insert!(
-                    pool,
-                    "INSERT INTO region_volumes (run_id, step, time_s, volumes) VALUES ($1, $2, $3, $4::jsonb)"
-                )
-            }
-            Self::Sqlite(pool) => insert!(
-                pool,
-                "INSERT INTO region_volumes (run_id, step, time_s, volumes) VALUES (?, ?, ?, ?)"
-            ),
-        };
+        let step = step_key(v.step)?;
+        let result = on_pool!(self, |pool| {
+            sqlx::query(
+                "INSERT INTO region_volumes (run_id, step, time_s, volumes) VALUES ($1, $2, $3, $4)",
+            )
+            .bind(run.as_str())
+            .bind(step)
+            .bind(v.time_s)
+            .bind(Json(&v.volumes))
+            .execute(pool)
+            .await
+            .map(drop)
+        });
         result.map_err(|e| {
             StoreError::from_sqlx(e, run, || {
                 format!("region volumes of run '{run}' step {}", v.step)
@@ -237,114 +261,51 @@ impl Store {
 
     /// A run's transitions in step order (the trainer samples its replay from these).
     pub async fn transitions(&self, run: &RunId) -> Result<Vec<Transition>, StoreError> {
-        let read_error = |e: sqlx::Error| StoreError::from_sqlx(e, run, || "read".into());
-        let rows: Vec<(i64, String, String, f64, f64, f64, String, String)> = match self {
-            Self::Postgres(pool) => sqlx::query(
-                "SELECT step, state::text, actions::text, reward, reward_idle, reward_service_rate, next_state::text, vehicle_rewards::text \
-                 FROM transitions WHERE run_id = $1 ORDER BY step",
-            )
-            .bind(run.as_str())
-            .fetch_all(pool)
-            .await
-            .map_err(read_error)?
-            .into_iter()
-            .map(|r| (r.get(0), r.get(1), r.get(2), r.get(3), r.get(4), r.get(5), r.get(6), r.get(7)))
-            .collect(),
-            Self::Sqlite(pool) => sqlx::query(
-                "SELECT step, state, actions, reward, reward_idle, reward_service_rate, next_state, vehicle_rewards \
-                 FROM transitions WHERE run_id = ? ORDER BY step",
-            )
-                .bind(run.as_str())
-                .fetch_all(pool)
-                .await
-                .map_err(read_error)?
-                .into_iter()
-                .map(|r| (r.get(0), r.get(1), r.get(2), r.get(3), r.get(4), r.get(5), r.get(6), r.get(7)))
-                .collect(),
-        };
-        rows.into_iter()
-            .map(
-                |(step, state, actions, total, idle, service_rate, next, vehicle_rewards)| {
-                    Ok(Transition {
-                        run: run.clone(),
-                        step: step as u64,
-                        state: parse(&state)?,
-                        actions: parse(&actions)?,
-                        reward: star_domain::Reward {
-                            total,
-                            idle,
-                            service_rate,
-                        },
-                        vehicle_rewards: parse(&vehicle_rewards)?,
-                        next_state: parse(&next)?,
-                    })
+        const SQL: &str = "SELECT step, state, actions, reward, reward_idle, reward_service_rate, next_state, vehicle_rewards \
+                           FROM transitions WHERE run_id = $1 ORDER BY step";
+        let transitions = rows_of_run!(self, SQL, run, |row| {
+            Ok(Transition {
+                run: run.clone(),
+                step: row.get::<i64, _>(0) as u64,
+                state: json_column(row, 1)?,
+                actions: json_column(row, 2)?,
+                reward: star_domain::Reward {
+                    total: row.get(3),
+                    idle: row.get(4),
+                    service_rate: row.get(5),
                 },
-            )
-            .collect()
+                next_state: json_column(row, 6)?,
+                vehicle_rewards: json_column(row, 7)?,
+            })
+        });
+        Ok(transitions)
     }
 
     /// A run's observed region volumes in step order.
     pub async fn region_volumes(&self, run: &RunId) -> Result<Vec<RegionVolumes>, StoreError> {
-        let read_error = |e: sqlx::Error| StoreError::from_sqlx(e, run, || "read".into());
-        let rows: Vec<(i64, f64, String)> = match self {
-            Self::Postgres(pool) => {
-                sqlx::query("SELECT step, time_s, volumes::text FROM region_volumes WHERE run_id = $1 ORDER BY step")
-                    .bind(run.as_str())
-                    .fetch_all(pool)
-                    .await
-                    .map_err(read_error)?
-                    .into_iter()
-                    .map(|r| (r.get(0), r.get(1), r.get(2)))
-                    .collect()
-            }
-            Self::Sqlite(pool) => {
-                sqlx::query("SELECT step, time_s, volumes FROM region_volumes WHERE run_id = ? ORDER BY step")
-                    .bind(run.as_str())
-                    .fetch_all(pool)
-                    .await
-                    .map_err(read_error)?
-                    .into_iter()
-                    .map(|r| (r.get(0), r.get(1), r.get(2)))
-                    .collect()
-            }
-        };
-        rows.into_iter()
-            .map(|(step, time_s, volumes)| {
-                Ok(RegionVolumes {
-                    step: step as u64,
-                    time_s,
-                    volumes: parse(&volumes)?,
-                })
+        const SQL: &str =
+            "SELECT step, time_s, volumes FROM region_volumes WHERE run_id = $1 ORDER BY step";
+        let volumes = rows_of_run!(self, SQL, run, |row| {
+            Ok(RegionVolumes {
+                step: row.get::<i64, _>(0) as u64,
+                time_s: row.get(1),
+                volumes: json_column(row, 2)?,
             })
-            .collect()
+        });
+        Ok(volumes)
     }
 
     /// Ids of the runs of `scenario`, oldest first (what the trainer reads as days).
     pub async fn runs_of_scenario(&self, scenario: &str) -> Result<Vec<RunId>, StoreError> {
-        let map =
-            |e: sqlx::Error| StoreError::from_sqlx(e, &RunId(String::new()), || "read".into());
-        macro_rules! ids {
-            ($pool:expr, $sql:expr) => {
-                sqlx::query($sql)
-                    .bind(scenario)
-                    .fetch_all($pool)
-                    .await
-                    .map_err(map)?
-                    .into_iter()
-                    .map(|r| r.get(0))
-                    .collect()
-            };
-        }
-        let ids: Vec<String> = match self {
-            Self::Postgres(pool) => ids!(
-                pool,
-                "SELECT run_id FROM runs WHERE scenario = $1 ORDER BY created_at, run_id"
-            ),
-            Self::Sqlite(pool) => ids!(
-                pool,
-                "SELECT run_id FROM runs WHERE scenario = ? ORDER BY created_at, run_id"
-            ),
-        };
+        const SQL: &str = "SELECT run_id FROM runs WHERE scenario = $1 ORDER BY created_at, run_id";
+        let no_run = RunId(String::new());
+        let ids: Vec<String> = on_pool!(self, |pool| {
+            sqlx::query_scalar(SQL)
+                .bind(scenario)
+                .fetch_all(pool)
+                .await
+                .map_err(read_error(&no_run))?
+        });
         Ok(ids.into_iter().map(RunId).collect())
     }
 }

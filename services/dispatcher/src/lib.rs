@@ -10,4 +10,4 @@ pub mod solve;
 pub use solve::{Solution, SolverConfig, solve};
 pub mod service;
 
-pub use service::{DEFAULT_TIME_BUDGET_MS, Dispatcher, DispatcherService, SERVICE_NAME};
+pub use service::{DispatchError, Dispatcher, DispatcherService, SERVICE_NAME};

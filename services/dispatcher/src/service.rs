@@ -6,15 +6,40 @@ use crate::schedule::Kind;
 use crate::solve::{Solution, SolverConfig, solve};
 use star_domain as d;
 use star_proto::{IntoStatus, pb};
-use star_roadnet::{EdgeWeights, LazyTravelTimes, RoadNetwork, TravelTimeOracle};
+use star_roadnet::{EdgeWeights, LazyTravelTimes, QueryError, RoadNetwork, TravelTimeOracle};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use tonic::{Request, Response, Status};
 
-pub const DEFAULT_TIME_BUDGET_MS: u64 = 1_000;
-
 /// Fully qualified service name, for health reporting.
 pub const SERVICE_NAME: &str = "star.v1.Dispatcher";
+
+/// Why a dispatch was refused or failed; mapped to a gRPC status in one place (below).
+#[derive(Debug, thiserror::Error)]
+pub enum DispatchError {
+    /// The problem does not fit the network or breaks a rule of the wire contract.
+    #[error(transparent)]
+    Invalid(#[from] d::ValidationError),
+    /// The live travel times could not be applied to the network.
+    #[error("edge_travel_times: {0}")]
+    TravelTimes(#[from] QueryError),
+    /// The solve itself failed (a bug: logged, not echoed).
+    #[error("dispatch task failed: {0}")]
+    Internal(String),
+}
+
+impl From<DispatchError> for Status {
+    fn from(e: DispatchError) -> Self {
+        match e {
+            DispatchError::Invalid(e) => e.into_status(),
+            DispatchError::TravelTimes(_) => Status::invalid_argument(e.to_string()),
+            DispatchError::Internal(message) => {
+                tracing::error!(error = %message, "dispatch failed");
+                Status::internal("internal error")
+            }
+        }
+    }
+}
 
 #[derive(Debug)]
 pub struct Dispatcher {
@@ -42,11 +67,14 @@ impl Dispatcher {
         &self.net
     }
 
-    fn oracle_for(&self, problem: &d::DispatchProblem) -> Result<Arc<LazyTravelTimes>, Status> {
+    fn oracle_for(
+        &self,
+        problem: &d::DispatchProblem,
+    ) -> Result<Arc<LazyTravelTimes>, DispatchError> {
         if problem.edge_travel_times.is_empty() {
             return Ok(Arc::clone(&self.free_flow));
         }
-        let times = live_times(problem, &self.net).map_err(IntoStatus::into_status)?;
+        let times = live_times(problem, &self.net)?;
         let mut cache = self
             .live
             .lock()
@@ -57,8 +85,7 @@ impl Dispatcher {
         {
             return Ok(Arc::clone(oracle));
         }
-        let weights = EdgeWeights::with_live_times(&self.net, &times)
-            .map_err(|e| Status::invalid_argument(e.to_string()))?;
+        let weights = EdgeWeights::with_live_times(&self.net, &times)?;
         let oracle = Arc::new(LazyTravelTimes::new(Arc::clone(&self.net), weights));
         if let Some(version) = &problem.travel_time_version {
             *cache = Some((version.clone(), Arc::clone(&oracle)));
@@ -67,14 +94,17 @@ impl Dispatcher {
     }
 
     /// Validates against the network and solves: the whole call minus the wire conversion.
-    pub fn dispatch(&self, problem: &d::DispatchProblem) -> Result<d::DispatchOutcome, Status> {
+    pub fn dispatch(
+        &self,
+        problem: &d::DispatchProblem,
+    ) -> Result<d::DispatchOutcome, DispatchError> {
         let started = Instant::now();
         let oracle = self.oracle_for(problem)?;
         let travel = Travel {
             net: &self.net,
             oracle: oracle.as_ref() as &dyn TravelTimeOracle,
         };
-        let instance = resolve(problem, &self.net, &travel).map_err(IntoStatus::into_status)?;
+        let instance = resolve(problem, &self.net, &travel)?;
         let budget = problem.time_budget.unwrap_or(self.default_budget);
         let open: Vec<d::RequestId> = instance
             .open
@@ -206,14 +236,11 @@ impl pb::dispatcher_server::Dispatcher for DispatcherService {
         request: Request<pb::DispatchRequest>,
     ) -> Result<Response<pb::DispatchResponse>, Status> {
         let problem =
-            d::DispatchProblem::try_from(request.into_inner()).map_err(IntoStatus::into_status)?;
+            d::DispatchProblem::try_from(request.into_inner()).map_err(DispatchError::Invalid)?;
         let inner = Arc::clone(&self.inner);
         let outcome = tokio::task::spawn_blocking(move || inner.dispatch(&problem))
             .await
-            .map_err(|e| {
-                tracing::error!(error = %e, "dispatch task failed");
-                Status::internal("internal error")
-            })??;
+            .map_err(|e| DispatchError::Internal(e.to_string()))??;
         tracing::info!(
             served = outcome.stats.requests_served,
             solve_ms = outcome.stats.solve_time_ms,

@@ -164,7 +164,7 @@ fn live_travel_times_slow_the_plans_down() {
 }
 
 fn invalid(problem: &d::DispatchProblem) -> String {
-    let status = dispatcher().dispatch(problem).unwrap_err();
+    let status = tonic::Status::from(dispatcher().dispatch(problem).unwrap_err());
     assert_eq!(status.code(), tonic::Code::InvalidArgument, "{status:?}");
     status.message().to_owned()
 }
@@ -243,9 +243,11 @@ fn an_unreachable_dropoff_is_invalid_on_a_real_network() {
         edge_travel_times: vec![],
         travel_time_version: None,
     };
-    let status = Dispatcher::new(net, SolverConfig::default(), Duration::from_secs(1))
-        .dispatch(&problem)
-        .unwrap_err();
+    let status: tonic::Status =
+        Dispatcher::new(net, SolverConfig::default(), Duration::from_secs(1))
+            .dispatch(&problem)
+            .unwrap_err()
+            .into();
     assert_eq!(status.code(), tonic::Code::InvalidArgument);
     assert!(
         status

@@ -99,7 +99,7 @@ fn main() {
                                     let request = pb::PredictRequest {
                                         run_id: "bench".into(),
                                         history: vec![],
-                                        horizon_steps: 0,
+                                        horizon_steps: None,
                                     };
                                     let f = client.predict(request).await.unwrap().into_inner();
                                     assert_eq!(f.source, pb::ForecastSource::Model as i32);

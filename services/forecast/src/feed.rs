@@ -33,8 +33,8 @@ pub async fn follow_volumes(
                             run: event.run,
                             observed,
                         };
-                        if let Err(status) = forecaster.observe(&observation) {
-                            tracing::warn!(run = %observation.run, position = %position.0, error = %status.message(), "volume event skipped");
+                        if let Err(error) = forecaster.observe(&observation) {
+                            tracing::warn!(run = %observation.run, position = %position.0, %error, "volume event skipped");
                         }
                     }
                 }

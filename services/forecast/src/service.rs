@@ -31,6 +31,42 @@ pub enum CheckpointError {
     Mismatch { version: String, message: String },
 }
 
+/// Why a `Predict` or `ObserveVolumes` call was refused or failed; mapped to a gRPC status in
+/// one place.
+#[derive(Debug, thiserror::Error)]
+pub enum ForecastError {
+    /// The call breaks the wire contract or does not fit the region graph (INVALID_ARGUMENT).
+    #[error(transparent)]
+    Invalid(#[from] d::ValidationError),
+    /// Nothing to predict from yet (FAILED_PRECONDITION).
+    #[error("no volumes known for run '{0}': send history or ObserveVolumes first")]
+    NoHistory(d::RunId),
+    /// The model thread stopped or the model failed (INTERNAL).
+    #[error("{0}")]
+    Model(String),
+}
+
+impl From<ForecastError> for Status {
+    fn from(e: ForecastError) -> Self {
+        match e {
+            ForecastError::Invalid(e) => e.into_status(),
+            ForecastError::NoHistory(_) => Status::failed_precondition(e.to_string()),
+            ForecastError::Model(m) => Status::internal(m),
+        }
+    }
+}
+
+const MODEL_THREAD_STOPPED: &str = "the model thread has stopped";
+
+impl From<star_runtime::WriteError> for CheckpointError {
+    fn from(e: star_runtime::WriteError) -> Self {
+        Self::File {
+            file: e.file.display().to_string(),
+            message: e.message,
+        }
+    }
+}
+
 /// Writes `NAME.safetensors` and `NAME.json` for `model` (whose weights live in `vs`). Each
 /// file is written beside its place and renamed into it, the JSON last: a service watching
 /// the JSON never loads a half-written checkpoint.
@@ -44,26 +80,17 @@ pub fn save_checkpoint(
         file: file.display().to_string(),
         message: e.to_string(),
     };
-    let partial = |extension: &str| {
-        let name = stem
-            .file_name()
-            .map_or_else(|| "checkpoint".into(), |n| n.to_string_lossy().into_owned());
-        stem.with_file_name(format!(".{name}.partial.{extension}"))
-    };
-    let weights = stem.with_extension("safetensors");
-    let weights_partial = partial("safetensors");
-    vs.save(&weights_partial)
-        .map_err(|e| file_error(&weights_partial, &e))?;
-    std::fs::rename(&weights_partial, &weights).map_err(|e| file_error(&weights, &e))?;
-    let meta = stem.with_extension("json");
-    let meta_partial = partial("json");
+    star_runtime::write_by_rename(&stem.with_extension("safetensors"), |p| {
+        vs.save(p).map_err(|e| file_error(p, &e))
+    })?;
     let meta_json = CheckpointMeta {
         version: version.to_owned(),
         config: model.config.clone(),
     };
     let json = serde_json::to_string_pretty(&meta_json).expect("plain data");
-    std::fs::write(&meta_partial, json).map_err(|e| file_error(&meta_partial, &e))?;
-    std::fs::rename(&meta_partial, &meta).map_err(|e| file_error(&meta, &e))
+    star_runtime::write_by_rename(&stem.with_extension("json"), |p| {
+        std::fs::write(p, json).map_err(|e| file_error(p, &e))
+    })
 }
 
 /// Reads a checkpoint into a fresh var store, over the first Ks matrices of `basis` (the
@@ -273,13 +300,13 @@ impl Forecaster {
             .map(|m| m.version.clone())
     }
 
-    fn send(&self, job: Job) -> Result<(), Status> {
+    fn send(&self, job: Job) -> Result<(), ForecastError> {
         let jobs = self
             .jobs
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
         jobs.send(job)
-            .map_err(|_| Status::internal("the model thread has stopped"))
+            .map_err(|_| ForecastError::Model(MODEL_THREAD_STOPPED.into()))
     }
 
     /// Loads `NAME.safetensors` + `NAME.json` and makes it the model; returns its version.
@@ -313,12 +340,12 @@ impl Forecaster {
         self.send(Job::Swap(loaded))
             .map_err(|e| CheckpointError::Mismatch {
                 version: version.clone(),
-                message: e.message().to_owned(),
+                message: e.to_string(),
             })?;
         Ok(version)
     }
 
-    fn check_regions(&self, v: &d::RegionVolumes, field: &str) -> Result<(), Status> {
+    fn check_regions(&self, v: &d::RegionVolumes, field: &str) -> Result<(), ForecastError> {
         if v.volumes.len() != self.regions {
             return Err(d::ValidationError::new(
                 format!("{field}.volumes"),
@@ -328,13 +355,13 @@ impl Forecaster {
                     self.regions
                 ),
             )
-            .into_status());
+            .into());
         }
         Ok(())
     }
 
     /// Adds (or, for a step already held, replaces) an observation; returns the window length.
-    pub fn observe(&self, o: &d::VolumeObservation) -> Result<usize, Status> {
+    pub fn observe(&self, o: &d::VolumeObservation) -> Result<usize, ForecastError> {
         self.check_regions(&o.observed, "observed")?;
         let mut windows = self
             .windows
@@ -357,7 +384,7 @@ impl Forecaster {
             .map_or(0, BTreeMap::len)
     }
 
-    pub async fn predict(&self, q: &d::PredictQuery) -> Result<d::Forecast, Status> {
+    pub async fn predict(&self, q: &d::PredictQuery) -> Result<d::Forecast, ForecastError> {
         let history: Vec<d::RegionVolumes> = if q.history.is_empty() {
             let windows = self
                 .windows
@@ -374,10 +401,7 @@ impl Forecaster {
             q.history.clone()
         };
         let Some(last) = history.last() else {
-            return Err(Status::failed_precondition(format!(
-                "no volumes known for run '{}': send history or ObserveVolumes first",
-                q.run
-            )));
+            return Err(ForecastError::NoHistory(q.run.clone()));
         };
         let info = self
             .model_info
@@ -419,7 +443,7 @@ impl Forecaster {
                 "horizon_steps",
                 format!("the model predicts at most {} steps", info.horizon),
             )
-            .into_status());
+            .into());
         }
         let recent = &history[history.len() - self.history_steps..];
         let input: Vec<f32> = recent
@@ -430,8 +454,8 @@ impl Forecaster {
         self.send(Job::Predict { input, reply })?;
         let (values, version) = answer
             .await
-            .map_err(|_| Status::internal("the model thread has stopped"))?
-            .map_err(Status::internal)?;
+            .map_err(|_| ForecastError::Model(MODEL_THREAD_STOPPED.into()))?
+            .map_err(ForecastError::Model)?;
         let steps = values
             .chunks(self.regions)
             .take(horizon)
@@ -472,7 +496,7 @@ impl pb::forecast_server::Forecast for ForecastService {
         request: Request<pb::PredictRequest>,
     ) -> Result<Response<pb::PredictResponse>, Status> {
         let query =
-            d::PredictQuery::try_from(request.into_inner()).map_err(IntoStatus::into_status)?;
+            d::PredictQuery::try_from(request.into_inner()).map_err(ForecastError::Invalid)?;
         Ok(Response::new(self.inner.predict(&query).await?.into()))
     }
 
@@ -480,8 +504,8 @@ impl pb::forecast_server::Forecast for ForecastService {
         &self,
         request: Request<pb::ObserveVolumesRequest>,
     ) -> Result<Response<pb::ObserveVolumesResponse>, Status> {
-        let observation = d::VolumeObservation::try_from(request.into_inner())
-            .map_err(IntoStatus::into_status)?;
+        let observation =
+            d::VolumeObservation::try_from(request.into_inner()).map_err(ForecastError::Invalid)?;
         let window_len = self.inner.observe(&observation)?;
         Ok(Response::new(pb::ObserveVolumesResponse {
             window_len: window_len as u32,

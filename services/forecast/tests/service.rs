@@ -54,7 +54,7 @@ fn predict(run: &str) -> pb::PredictRequest {
     pb::PredictRequest {
         run_id: run.into(),
         history: vec![],
-        horizon_steps: 0,
+        horizon_steps: None,
     }
 }
 
@@ -71,8 +71,10 @@ async fn without_a_checkpoint_the_forecast_is_the_stated_average() {
     let f = c.predict(predict("r")).await.unwrap().into_inner();
     assert_eq!(f.source, pb::ForecastSource::HistoricalAverage as i32);
     assert!(
-        f.fallback_reason.contains("no checkpoint"),
-        "{}",
+        f.fallback_reason
+            .as_deref()
+            .is_some_and(|m| m.contains("no checkpoint")),
+        "{:?}",
         f.fallback_reason
     );
     assert_eq!(f.forecast.len(), 1);
@@ -138,8 +140,10 @@ async fn a_loaded_checkpoint_forecasts_once_the_window_is_full() {
         "11 of 12 steps is not enough"
     );
     assert!(
-        f.fallback_reason.contains("11 of N_h = 12"),
-        "{}",
+        f.fallback_reason
+            .as_deref()
+            .is_some_and(|m| m.contains("11 of N_h = 12")),
+        "{:?}",
         f.fallback_reason
     );
 
@@ -168,7 +172,7 @@ async fn a_loaded_checkpoint_forecasts_once_the_window_is_full() {
     }
     let err = c
         .predict(pb::PredictRequest {
-            horizon_steps: 2,
+            horizon_steps: Some(2),
             ..predict("r")
         })
         .await

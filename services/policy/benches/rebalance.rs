@@ -48,6 +48,7 @@ fn main() {
         gradient_steps: 0,
         metrics: serde_json::Value::Null,
         config: config.clone(),
+        serves_on: None,
     };
     star_marl::checkpoint::save(&vs, &meta, &stem).unwrap();
     let learned = Arc::new(LearnedPolicies::new(K, 3));

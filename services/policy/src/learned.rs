@@ -6,7 +6,8 @@
 use rand::SeedableRng as _;
 use star_features::agent_input::{agent_input, global_state, relative_forecast};
 use star_features::observation::observation_dim;
-use star_marl::{AgentNets, PolicyCheckpoint, learner::act};
+use star_marl::{AgentNets, PolicyCheckpoint, ServesOn, learner::act};
+use star_roadnet::{Regions, RoadNetwork};
 use std::collections::HashMap;
 use std::path::Path;
 use std::sync::{Arc, Mutex, RwLock};
@@ -27,6 +28,21 @@ fn one_torch_thread() {
             set.set(true);
         }
     });
+}
+
+/// The network and regions a service on `net` with `regions` serves: what a checkpoint
+/// trained there records, and what a service checks a checkpoint against.
+pub fn serves_on(net: &RoadNetwork, regions: &Regions) -> ServesOn {
+    ServesOn {
+        network: net.fingerprint(),
+        region_centroids: regions
+            .iter()
+            .map(|r| {
+                let c = regions.centroid(r);
+                [c.x, c.y]
+            })
+            .collect(),
+    }
 }
 
 /// What one learned decision step returns.
@@ -50,6 +66,9 @@ struct Loaded {
 pub struct LearnedPolicies {
     regions: usize,
     observation_dim: usize,
+    /// This service's network and regions, when it knows them: a checkpoint made for others
+    /// is refused.
+    serves_on: Option<ServesOn>,
     // tch tensors are not Sync: each model is used under its own lock. A decision for 100
     // vehicles is one small forward pass (tens of microseconds).
     models: RwLock<HashMap<String, Arc<Mutex<Loaded>>>>,
@@ -69,9 +88,16 @@ impl LearnedPolicies {
         Self {
             regions,
             observation_dim: observation_dim(nearest_requests),
+            serves_on: None,
             models: RwLock::new(HashMap::new()),
             epsilon_bits: 0f64.to_bits().into(),
         }
+    }
+
+    /// Checks every checkpoint against this network and these regions (its `serves_on`).
+    pub fn on(mut self, net: &RoadNetwork, regions: &Regions) -> Self {
+        self.serves_on = Some(serves_on(net, regions));
+        self
     }
 
     pub fn names(&self) -> Vec<String> {
@@ -133,6 +159,22 @@ impl LearnedPolicies {
                 self.regions,
                 self.observation_dim
             ));
+        }
+        match (&checkpoint.meta.serves_on, &self.serves_on) {
+            (Some(made_for), Some(here)) => {
+                if let Some(reason) = made_for.mismatch(here) {
+                    return Err(format!(
+                        "checkpoint {} ({}) cannot be served here: {reason}",
+                        checkpoint.meta.version,
+                        stem.display()
+                    ));
+                }
+            }
+            (None, Some(_)) => tracing::warn!(
+                version = %checkpoint.meta.version,
+                "the checkpoint does not record its network and regions; serving it on this service's"
+            ),
+            (_, None) => {}
         }
         let kind = checkpoint.meta.kind.clone();
         let version = checkpoint.meta.version.clone();

@@ -60,6 +60,38 @@ impl Heuristic {
     }
 }
 
+/// Why a `Rebalance` call was refused or failed; mapped to a gRPC status in one place.
+#[derive(Debug, thiserror::Error)]
+pub enum RebalanceError {
+    /// The query breaks the wire contract or does not fit the network (INVALID_ARGUMENT).
+    #[error(transparent)]
+    Invalid(#[from] d::ValidationError),
+    /// The policy needs congestion data the call did not bring (FAILED_PRECONDITION).
+    #[error("{0}")]
+    NeedsVolumes(String),
+    /// The policy exists but this service cannot serve it (UNIMPLEMENTED).
+    #[error("{0}")]
+    NotServed(String),
+    /// The policy's model went away while the call ran (UNAVAILABLE: try again).
+    #[error("policy '{0}' was unloaded")]
+    Unloaded(String),
+    /// The model failed on valid input (INTERNAL).
+    #[error("policy '{name}': {message}")]
+    Model { name: String, message: String },
+}
+
+impl From<RebalanceError> for Status {
+    fn from(e: RebalanceError) -> Self {
+        match e {
+            RebalanceError::Invalid(e) => e.into_status(),
+            RebalanceError::NeedsVolumes(m) => Status::failed_precondition(m),
+            RebalanceError::NotServed(m) => Status::unimplemented(m),
+            RebalanceError::Unloaded(_) => Status::unavailable(e.to_string()),
+            RebalanceError::Model { .. } => Status::internal(e.to_string()),
+        }
+    }
+}
+
 /// The policy engine over one network and its regions.
 #[derive(Debug)]
 pub struct Rebalancer {
@@ -100,7 +132,10 @@ impl Rebalancer {
 
     fn available(&self) -> String {
         #[allow(unused_mut)]
-        let mut names: Vec<String> = d::HEURISTIC_POLICIES.iter().map(|n| (*n).to_owned()).collect();
+        let mut names: Vec<String> = d::HEURISTIC_POLICIES
+            .iter()
+            .map(|n| (*n).to_owned())
+            .collect();
         #[cfg(feature = "torch")]
         if let Some(learned) = &self.learned {
             names.extend(learned.names());
@@ -118,14 +153,14 @@ impl Rebalancer {
         false
     }
 
-    fn invalid(field: String, subject: &str, reason: String) -> Status {
+    fn invalid(field: String, subject: &str, reason: String) -> RebalanceError {
         d::ValidationError::new(field, reason)
             .with_subject(subject)
-            .into_status()
+            .into()
     }
 
     /// Validates against the network and decides.
-    pub fn rebalance(&self, query: &d::RebalanceQuery) -> Result<d::RebalancePlan, Status> {
+    pub fn rebalance(&self, query: &d::RebalanceQuery) -> Result<d::RebalancePlan, RebalanceError> {
         let name = query.policy.as_deref().unwrap_or(DEFAULT_POLICY);
         let heuristic = Heuristic::parse(name);
         if heuristic.is_none() && !self.is_learned(name) {
@@ -133,7 +168,7 @@ impl Rebalancer {
                 "policy",
                 format!("unknown policy '{name}' (available: {})", self.available()),
             )
-            .into_status());
+            .into());
         }
         let k = self.regions.count();
         let mut here: Vec<(EdgeIdx, RegionId)> = Vec::with_capacity(query.vehicles.len());
@@ -161,7 +196,7 @@ impl Rebalancer {
                     format!("recent_volumes[{i}].volumes"),
                     format!("has {} values for {k} regions", h.volumes.len()),
                 )
-                .into_status());
+                .into());
             }
         }
         if let Some(f) = &query.forecast
@@ -171,7 +206,7 @@ impl Rebalancer {
                 "forecast.volumes",
                 format!("has {} values for {k} regions", f.volumes.len()),
             )
-            .into_status());
+            .into());
         }
         let Some(policy) = heuristic else {
             return self.learned_plan(name, query, &here);
@@ -186,8 +221,8 @@ impl Rebalancer {
             }
             Heuristic::HistoricalAverage => {
                 let average = self.average_volumes(query).ok_or_else(|| {
-                    Status::failed_precondition(
-                        "policy 'ha' needs recent_volumes (or a forecast) to rank regions",
+                    RebalanceError::NeedsVolumes(
+                        "policy 'ha' needs recent_volumes (or a forecast) to rank regions".into(),
                     )
                 })?;
                 self.historical_average_targets(&average, &here)
@@ -219,7 +254,10 @@ impl Rebalancer {
 
     /// o_v per vehicle: the caller's (checked against the vehicles), or built here, shaped
     /// by the call's N, W and k when it sends them (else this service's).
-    pub fn observations(&self, query: &d::RebalanceQuery) -> Result<Vec<d::Observation>, Status> {
+    pub fn observations(
+        &self,
+        query: &d::RebalanceQuery,
+    ) -> Result<Vec<d::Observation>, RebalanceError> {
         let params = query.observation_params.unwrap_or(self.observation_params);
         let dim = star_features::observation::observation_dim(params.nearest_requests);
         if query.observations.is_empty() {
@@ -251,7 +289,7 @@ impl Rebalancer {
                     query.vehicles.len()
                 ),
             )
-            .into_status());
+            .into());
         }
         for (i, (o, v)) in query.observations.iter().zip(&query.vehicles).enumerate() {
             if o.vehicle != v.vehicle {
@@ -278,8 +316,8 @@ impl Rebalancer {
         name: &str,
         _query: &d::RebalanceQuery,
         _here: &[(EdgeIdx, RegionId)],
-    ) -> Result<d::RebalancePlan, Status> {
-        Err(Status::unimplemented(format!(
+    ) -> Result<d::RebalancePlan, RebalanceError> {
+        Err(RebalanceError::NotServed(format!(
             "policy '{name}' needs a build with the torch feature"
         )))
     }
@@ -290,16 +328,16 @@ impl Rebalancer {
         name: &str,
         query: &d::RebalanceQuery,
         here: &[(EdgeIdx, RegionId)],
-    ) -> Result<d::RebalancePlan, Status> {
+    ) -> Result<d::RebalancePlan, RebalanceError> {
         let learned = self
             .learned
             .as_ref()
-            .ok_or_else(|| Status::unimplemented(format!("policy '{name}' is not loaded")))?;
+            .ok_or_else(|| RebalanceError::NotServed(format!("policy '{name}' is not loaded")))?;
         let forecast = match (&query.forecast, query.recent_volumes.last()) {
             (Some(f), _) => f.volumes.clone(),
             (None, Some(h)) => h.volumes.clone(),
             (None, None) => {
-                return Err(Status::failed_precondition(format!(
+                return Err(RebalanceError::NeedsVolumes(format!(
                     "policy '{name}' needs a forecast or recent_volumes (or a forecaster behind this service)"
                 )));
             }
@@ -316,8 +354,11 @@ impl Rebalancer {
         let features: Vec<&[f32]> = observations.iter().map(|o| o.features.as_slice()).collect();
         let decision = learned
             .decide(name, &features, &forecast, query.explain, query.seed)
-            .ok_or_else(|| Status::unavailable(format!("policy '{name}' was unloaded")))?
-            .map_err(|e| Status::internal(format!("policy '{name}': {e}")))?;
+            .ok_or_else(|| RebalanceError::Unloaded(name.to_owned()))?
+            .map_err(|e| RebalanceError::Model {
+                name: name.to_owned(),
+                message: e.to_string(),
+            })?;
         let mut spreader = self.spreader(here);
         let decisions = query
             .vehicles
@@ -501,13 +542,13 @@ impl PolicyService {
 
 #[tonic::async_trait]
 impl pb::rebalancing_policy_server::RebalancingPolicy for PolicyService {
-    #[tracing::instrument(skip_all, fields(vehicles = request.get_ref().vehicles.len(), policy = %request.get_ref().policy))]
+    #[tracing::instrument(skip_all, fields(vehicles = request.get_ref().vehicles.len(), policy = request.get_ref().policy.as_deref().unwrap_or(DEFAULT_POLICY)))]
     async fn rebalance(
         &self,
         request: Request<pb::RebalanceRequest>,
     ) -> Result<Response<pb::RebalanceResponse>, Status> {
         let mut query =
-            d::RebalanceQuery::try_from(request.into_inner()).map_err(IntoStatus::into_status)?;
+            d::RebalanceQuery::try_from(request.into_inner()).map_err(RebalanceError::Invalid)?;
         let name = query
             .policy
             .clone()

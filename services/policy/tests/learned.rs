@@ -68,6 +68,7 @@ fn write_policy_with(
         gradient_steps: 0,
         metrics: serde_json::Value::Null,
         config,
+        serves_on: None,
     };
     star_marl::checkpoint::save(&vs, &meta, stem).unwrap();
 }
@@ -272,7 +273,7 @@ fn learned_requests_are_validated_like_the_others() {
     let learned = Arc::new(LearnedPolicies::new(K, 3));
     learned.load(&stem).unwrap();
     let r = rebalancer(&f, &learned);
-    let status = r.rebalance(&query(&f, "star", 2)).unwrap_err();
+    let status = tonic::Status::from(r.rebalance(&query(&f, "star", 2)).unwrap_err());
     assert!(
         status.code() == tonic::Code::InvalidArgument && status.message().contains("dqn"),
         "{status:?}"
@@ -282,7 +283,7 @@ fn learned_requests_are_validated_like_the_others() {
         vehicle: d::VehicleId("v0".into()),
         features: vec![0.0; 3],
     }];
-    let status = r.rebalance(&q).unwrap_err();
+    let status = tonic::Status::from(r.rebalance(&q).unwrap_err());
     assert!(
         status.code() == tonic::Code::InvalidArgument && status.message().contains("observations"),
         "{status:?}"
@@ -293,17 +294,18 @@ fn learned_requests_are_validated_like_the_others() {
             features: vec![0.0; 3],
         })
         .collect();
-    let status = r.rebalance(&q).unwrap_err();
+    let status = tonic::Status::from(r.rebalance(&q).unwrap_err());
     assert!(
         status.message().contains("observations[0].features"),
         "{status:?}"
     );
-    let status = r
+    let status: tonic::Status = r
         .rebalance(&d::RebalanceQuery {
             forecast: None,
             ..query(&f, "dqn", 2)
         })
-        .unwrap_err();
+        .unwrap_err()
+        .into();
     assert_eq!(
         status.code(),
         tonic::Code::FailedPrecondition,
@@ -314,6 +316,55 @@ fn learned_requests_are_validated_like_the_others() {
         other.load(&stem).unwrap_err().contains("K = 4"),
         "a checkpoint for another region count is refused"
     );
+}
+
+/// A checkpoint records the network and regions it was trained on; a service on another
+/// network or with other regions refuses it with a message saying which, and a checkpoint
+/// that records none is still served (older checkpoints).
+#[test]
+fn a_checkpoint_is_refused_on_another_network_or_other_regions() {
+    let f = fixture();
+    let stem = f.dir.path().join("dqn");
+    write_policy(&stem, PolicyKind::Dqn, 2, "dqn-v1");
+    let mut meta: PolicyMeta =
+        serde_json::from_str(&std::fs::read_to_string(stem.with_extension("json")).unwrap())
+            .unwrap();
+    let here = star_policy::learned::serves_on(&f.net, &f.regions);
+    let on_this_service = || LearnedPolicies::new(K, 3).on(&f.net, &f.regions);
+    on_this_service()
+        .load(&stem)
+        .expect("a checkpoint without serves_on is served");
+
+    let rewrite = |meta: &PolicyMeta| {
+        std::fs::write(
+            stem.with_extension("json"),
+            serde_json::to_string(meta).unwrap(),
+        )
+        .unwrap()
+    };
+    meta.serves_on = Some(here.clone());
+    rewrite(&meta);
+    on_this_service()
+        .load(&stem)
+        .expect("its own network and regions");
+
+    let mut moved = here.clone();
+    moved.region_centroids[1][0] += 50.0;
+    meta.serves_on = Some(moved);
+    rewrite(&meta);
+    let refused = on_this_service().load(&stem).unwrap_err();
+    assert!(
+        refused.contains("cannot be served here") && refused.contains("region 1"),
+        "{refused}"
+    );
+
+    meta.serves_on = Some(star_marl::ServesOn {
+        network: "sha256:0000000000000000".into(),
+        ..here
+    });
+    rewrite(&meta);
+    let refused = on_this_service().load(&stem).unwrap_err();
+    assert!(refused.contains("sha256:0000000000000000"), "{refused}");
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

@@ -138,7 +138,7 @@ fn ha_moves_vehicles_out_of_congested_regions_to_the_quietest_and_keeps_the_rest
     }
     assert!(moved > 0, "some of 40 vehicles start in region 1");
     // Without history or forecast HA cannot rank regions.
-    let status = rebalancer().rebalance(&query("ha", 1)).unwrap_err();
+    let status = tonic::Status::from(rebalancer().rebalance(&query("ha", 1)).unwrap_err());
     assert_eq!(status.code(), tonic::Code::FailedPrecondition);
 }
 
@@ -259,7 +259,7 @@ fn random_is_reproducible_from_the_seed() {
 
 #[test]
 fn bad_input_names_the_field() {
-    let status = rebalancer().rebalance(&query("teleport", 1)).unwrap_err();
+    let status = tonic::Status::from(rebalancer().rebalance(&query("teleport", 1)).unwrap_err());
     assert_eq!(status.code(), tonic::Code::InvalidArgument);
     assert!(
         status.message().contains("`policy`") && status.message().contains("teleport"),
@@ -269,7 +269,7 @@ fn bad_input_names_the_field() {
 
     let mut q = query("none", 2);
     q.vehicles[1].position.edge = d::EdgeId("nowhere".into());
-    let status = rebalancer().rebalance(&q).unwrap_err();
+    let status = tonic::Status::from(rebalancer().rebalance(&q).unwrap_err());
     assert!(
         status
             .message()
@@ -284,7 +284,7 @@ fn bad_input_names_the_field() {
         time_s: 0.0,
         volumes: vec![1.0; 3],
     }];
-    let status = rebalancer().rebalance(&q).unwrap_err();
+    let status = tonic::Status::from(rebalancer().rebalance(&q).unwrap_err());
     assert!(
         status.message().contains("`recent_volumes[0].volumes`")
             && status.message().contains("3 values for 4 regions")
@@ -325,7 +325,7 @@ fn observations_follow_the_calls_parameters() {
     q.observations = given;
     assert_eq!(rebalancer().observations(&q).unwrap(), q.observations);
     q.observation_params = None;
-    let status = rebalancer().observations(&q).unwrap_err();
+    let status = tonic::Status::from(rebalancer().observations(&q).unwrap_err());
     assert!(
         status
             .message()

@@ -111,19 +111,15 @@ pub fn train(
     );
     let sim = &job.simulation;
     let regions = sim.regions;
-    let nearest = star_domain::StarParameters::default().nearest_requests as usize;
-    // The scenario's network and regions, built once, for whoever needs them up front: TD3
-    // (region centroids) and the in-process forecaster (its graph).
-    let network = (kind == PolicyKind::Td3 || job.encoder.is_some())
-        .then(|| sim.network_and_regions())
-        .transpose()?;
-    let region_points = match (kind, &network) {
-        (PolicyKind::Td3, Some((net, regions))) => {
-            Some(ObservationFrame::new(Arc::clone(net)).region_points(regions))
-        }
-        _ => None,
-    };
-    let config = model::policy_config(kind, regions, region_points);
+    let nearest = sim.params.nearest_requests as usize;
+    // The scenario's network and regions, built once up front: the checkpoint records them
+    // (what its actions mean), TD3 needs the region centroids and the in-process forecaster
+    // the region graph.
+    let (net, net_regions) = sim.network_and_regions()?;
+    let serves_on = star_policy::learned::serves_on(&net, &net_regions);
+    let region_points = (kind == PolicyKind::Td3)
+        .then(|| ObservationFrame::new(Arc::clone(&net)).region_points(&net_regions));
+    let config = model::policy_config(kind, regions, nearest, region_points);
     let settings = job.settings.clone();
     let mut learner = model::learner(
         kind,
@@ -135,17 +131,17 @@ pub fn train(
         .with_context(|| format!("cannot create {}", sim.out.display()))?;
     let database_url = sim.database_url_or_default();
     let scenario = scenario_name(sim);
-    let mut encoder = match (&job.encoder, &network) {
-        (Some(e), Some((net, regions))) => Some(Encoder::start(
-            net,
-            regions,
+    let mut encoder = match &job.encoder {
+        Some(e) => Some(Encoder::start(
+            &net,
+            &net_regions,
             &e.checkpoint,
             e.joint.clone(),
             settings.grad_clip,
         )?),
-        _ => None,
+        None => None,
     };
-    let learned = Arc::new(LearnedPolicies::new(regions, nearest));
+    let learned = Arc::new(LearnedPolicies::new(regions, nearest).on(&net, &net_regions));
     let save = |learner: &PolicyLearner,
                 episodes: usize,
                 metrics: serde_json::Value|
@@ -161,6 +157,7 @@ pub fn train(
             &scenario,
             episodes,
             metrics,
+            Some(serves_on.clone()),
             &job.checkpoint,
         )?;
         learned.load(&job.checkpoint).map_err(anyhow::Error::msg)?;

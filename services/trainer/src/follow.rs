@@ -4,6 +4,9 @@
 //! `follow` it keeps polling for new runs and publishes a new version after each batch of
 //! them; a run is read once its transitions have stopped growing for one poll interval (the
 //! table has no "finished" flag, and a half-read run would end its last sample early).
+//!
+//! The observation's shape (k request slots) is the logged runs': the learner is built for
+//! the first usable run's k, and a later run logged with another k is skipped (counted).
 use crate::model;
 use star_domain as d;
 use star_marl::{LearnerSettings, PolicyKind, PolicyLearner};
@@ -22,6 +25,8 @@ pub struct FollowTraining {
     pub regions: usize,
     /// TD3's region points (None for the Q-learners).
     pub region_points: Option<Vec<[f32; 2]>>,
+    /// The network and regions the runs used, recorded in the checkpoint.
+    pub serves_on: Option<star_marl::ServesOn>,
     pub settings: LearnerSettings,
     /// Checkpoint stem written after each round.
     pub checkpoint: PathBuf,
@@ -42,14 +47,8 @@ pub async fn run(
         spec.gradient_steps > 0,
         "--gradient-steps: need at least one"
     );
-    let config = model::policy_config(spec.kind, spec.regions, spec.region_points.clone());
-    let observation_len = config.observation_dim as usize;
-    let mut learner: PolicyLearner = model::learner(
-        spec.kind,
-        config,
-        spec.settings.clone(),
-        spec.resume.as_deref(),
-    )?;
+    // Built at the first usable run, for its k (a resumed checkpoint must fit it).
+    let mut learner: Option<(usize, PolicyLearner)> = None;
     let store = Store::connect(&spec.database_url).await?;
     // Runs read so far, and runs seen growing at the last poll (with their row counts).
     let mut done: HashSet<d::RunId> = HashSet::new();
@@ -70,6 +69,31 @@ pub async fn run(
             }
             pending.remove(&run);
             done.insert(run.clone());
+            let k = logged_nearest_requests(&store, &run).await?;
+            let (learner_k, learner) = match &mut learner {
+                Some(built) => built,
+                None => {
+                    let config = model::policy_config(
+                        spec.kind,
+                        spec.regions,
+                        k,
+                        spec.region_points.clone(),
+                    );
+                    let built = model::learner(
+                        spec.kind,
+                        config,
+                        spec.settings.clone(),
+                        spec.resume.as_deref(),
+                    )?;
+                    learner.insert((k, built))
+                }
+            };
+            if k != *learner_k {
+                skipped += 1;
+                tracing::warn!(%run, k, learner_k = *learner_k, "run skipped: logged with another number of request slots");
+                continue;
+            }
+            let observation_len = learner.config().observation_dim as usize;
             match PolicyLearner::samples(
                 spec.kind,
                 &transitions,
@@ -88,7 +112,7 @@ pub async fn run(
                 }
             }
         }
-        if fresh > 0 {
+        if let (true, Some((_, learner))) = (fresh > 0, &mut learner) {
             let losses: Vec<f64> = (0..spec.gradient_steps)
                 .filter_map(|_| learner.train_step())
                 .collect();
@@ -101,12 +125,13 @@ pub async fn run(
                 learner.gradient_steps()
             );
             model::save_checkpoint(
-                &learner,
+                learner,
                 spec.kind,
                 &version,
                 &spec.scenario,
                 runs_used,
                 serde_json::json!({ "runs": runs_used, "samples": samples_used, "skipped_runs": skipped, "mean_loss": mean_loss }),
+                spec.serves_on.clone(),
                 &spec.checkpoint,
             )?;
             println!(
@@ -129,4 +154,13 @@ pub async fn run(
             () = &mut stop => return Ok(()),
         }
     }
+}
+
+/// k of the observations `run` logged (its recorded parameters; runs recorded before k was
+/// logged used the default).
+async fn logged_nearest_requests(store: &Store, run: &d::RunId) -> anyhow::Result<usize> {
+    let info = store.run_info(run).await?;
+    let params: d::StarParameters = serde_json::from_value(info.parameters)
+        .map_err(|e| anyhow::anyhow!("run '{run}': unreadable parameters: {e}"))?;
+    Ok(params.nearest_requests as usize)
 }

@@ -3,6 +3,7 @@
 use star_features::observation::observation_dim;
 use star_marl::{
     LearnerSettings, PolicyCheckpoint, PolicyConfig, PolicyKind, PolicyLearner, PolicyMeta,
+    ServesOn,
 };
 use std::path::Path;
 
@@ -12,16 +13,17 @@ pub fn parse_kind(name: &str) -> anyhow::Result<PolicyKind> {
         .ok_or_else(|| anyhow::anyhow!("--policy {name}: learns star, qmix, dqn, td3 or deeppool"))
 }
 
-/// The network shape of `kind` over `regions` (TD3 also needs the regions' points, which
-/// map its actor's target to the nearest region).
+/// The network shape of `kind` over `regions`, for observations of `nearest_requests` (k)
+/// request slots (TD3 also needs the regions' points, which map its actor's target to the
+/// nearest region).
 pub fn policy_config(
     kind: PolicyKind,
     regions: usize,
+    nearest_requests: usize,
     region_points: Option<Vec<[f32; 2]>>,
 ) -> PolicyConfig {
-    let nearest = star_domain::StarParameters::default().nearest_requests as usize;
     let mut config = PolicyConfig::new(
-        observation_dim(nearest) as i64,
+        observation_dim(nearest_requests) as i64,
         regions as i64,
         kind.mixer(),
     );
@@ -56,7 +58,9 @@ pub fn learner(
 
 /// Writes `learner` to `stem` (NAME.safetensors, then NAME.json by rename, which is what a
 /// running service watches) as version `version` of `scenario`, after `episodes` episodes or
-/// runs; `metrics` go into the JSON.
+/// runs; `metrics` go into the JSON, and `serves_on` the network and regions it was trained
+/// on (None when the trainer does not know them).
+#[allow(clippy::too_many_arguments)]
 pub fn save_checkpoint(
     learner: &PolicyLearner,
     kind: PolicyKind,
@@ -64,6 +68,7 @@ pub fn save_checkpoint(
     scenario: &str,
     episodes: usize,
     metrics: serde_json::Value,
+    serves_on: Option<ServesOn>,
     stem: &Path,
 ) -> anyhow::Result<()> {
     let meta = PolicyMeta {
@@ -74,6 +79,7 @@ pub fn save_checkpoint(
         gradient_steps: learner.gradient_steps(),
         metrics,
         config: learner.config().clone(),
+        serves_on,
     };
     learner.save(&meta, stem)?;
     Ok(())
@@ -94,7 +100,7 @@ mod tests {
     fn a_checkpoint_of_another_kind_is_refused_on_resume() {
         let dir = tempfile::tempdir().unwrap();
         let stem = dir.path().join("dqn");
-        let config = policy_config(PolicyKind::Dqn, 4, None);
+        let config = policy_config(PolicyKind::Dqn, 4, 3, None);
         let dqn = learner(
             PolicyKind::Dqn,
             config.clone(),
@@ -109,6 +115,7 @@ mod tests {
             "toy",
             0,
             serde_json::Value::Null,
+            None,
             &stem,
         )
         .unwrap();
@@ -120,7 +127,7 @@ mod tests {
         )
         .unwrap();
         assert_eq!(resumed.gradient_steps(), 0);
-        let star = policy_config(PolicyKind::Star, 4, None);
+        let star = policy_config(PolicyKind::Star, 4, 3, None);
         let e = learner(
             PolicyKind::Star,
             star,

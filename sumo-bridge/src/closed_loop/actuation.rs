@@ -5,6 +5,7 @@ use crate::traci::TraciClient;
 use star_domain as d;
 use std::collections::HashMap;
 
+use super::LoopError;
 use super::episode::*;
 /// Sends every vehicle whose plan changed its new stop list.
 pub(super) fn apply_plans(
@@ -13,17 +14,14 @@ pub(super) fn apply_plans(
     now_s: f64,
     vehicles: &[(usize, d::Vehicle)],
     outcome: d::DispatchOutcome,
-) -> anyhow::Result<()> {
+) -> Result<(), LoopError> {
     let by_id: HashMap<&str, usize> = vehicles
         .iter()
         .map(|(v, veh)| (veh.id.as_str(), *v))
         .collect();
     for plan in outcome.plans {
         let Some(&v) = by_id.get(plan.vehicle.as_str()) else {
-            anyhow::bail!(
-                "the dispatcher planned for unknown vehicle '{}'",
-                plan.vehicle
-            );
+            return Err(LoopError::UnknownVehicle(plan.vehicle.0));
         };
         if Episode::same_plan(&ep.taxis[v].stops, &plan.stops) || plan.stops.is_empty() {
             continue;
@@ -86,7 +84,7 @@ pub(super) fn send_to(
     traci: &mut TraciClient,
     v: usize,
     edge: &str,
-) -> anyhow::Result<()> {
+) -> Result<(), LoopError> {
     let net = &ep.inputs.net;
     let Ok(idx) = net.edge_idx(edge) else {
         tracing::warn!(edge, "rebalancing target is not on the network");

@@ -81,7 +81,11 @@ pub enum ServiceError {
     Rejected { rpc: &'static str, message: String },
     /// Anything else the service or the connection answered (unavailable, deadline, …).
     #[error("{rpc} failed ({code}): {message}")]
-    Failed { rpc: &'static str, code: String, message: String },
+    Failed {
+        rpc: &'static str,
+        code: String,
+        message: String,
+    },
     /// The service answered something that is not a valid reply.
     #[error("{rpc}: invalid reply: {message}")]
     BadReply { rpc: &'static str, message: String },
@@ -92,12 +96,19 @@ impl ServiceError {
         let message = status.message().to_owned();
         match status.code() {
             tonic::Code::InvalidArgument => Self::Rejected { rpc, message },
-            code => Self::Failed { rpc, code: format!("{code:?}"), message },
+            code => Self::Failed {
+                rpc,
+                code: format!("{code:?}"),
+                message,
+            },
         }
     }
 
     fn bad_reply(rpc: &'static str, e: impl std::fmt::Display) -> Self {
-        Self::BadReply { rpc, message: e.to_string() }
+        Self::BadReply {
+            rpc,
+            message: e.to_string(),
+        }
     }
 }
 
@@ -106,54 +117,99 @@ impl ServiceError {
 /// channels are traced) and maps status codes.
 #[allow(async_fn_in_trait)] // used through generics in this crate, never as `dyn`
 pub trait FleetServices {
-    async fn dispatch(&mut self, problem: d::DispatchProblem) -> Result<d::DispatchOutcome, ServiceError>;
-    async fn rebalance(&mut self, query: d::RebalanceQuery) -> Result<d::RebalancePlan, ServiceError>;
+    async fn dispatch(
+        &mut self,
+        problem: d::DispatchProblem,
+    ) -> Result<d::DispatchOutcome, ServiceError>;
+    async fn rebalance(
+        &mut self,
+        query: d::RebalanceQuery,
+    ) -> Result<d::RebalancePlan, ServiceError>;
     /// Whether a forecaster is connected (without one the state's ĥ_t is the observed h_t).
     fn forecasts(&self) -> bool;
     /// Sends h_t to the forecaster's window.
-    async fn observe_volumes(&mut self, observation: d::VolumeObservation) -> Result<(), ServiceError>;
+    async fn observe_volumes(
+        &mut self,
+        observation: d::VolumeObservation,
+    ) -> Result<(), ServiceError>;
     /// ĥ for the next step (`None` without a forecaster or a forecast).
-    async fn predict(&mut self, query: d::PredictQuery) -> Result<Option<d::RegionVolumes>, ServiceError>;
+    async fn predict(
+        &mut self,
+        query: d::PredictQuery,
+    ) -> Result<Option<d::RegionVolumes>, ServiceError>;
 }
 
 impl FleetServices for ServiceClients {
-    async fn dispatch(&mut self, problem: d::DispatchProblem) -> Result<d::DispatchOutcome, ServiceError> {
+    async fn dispatch(
+        &mut self,
+        problem: d::DispatchProblem,
+    ) -> Result<d::DispatchOutcome, ServiceError> {
         const RPC: &str = "Dispatch";
         let budget = problem.time_budget.unwrap_or_default();
         let mut request = tonic::Request::new(pb::DispatchRequest::from(problem));
         request.set_timeout(budget + DISPATCH_SLACK);
-        let response = self.dispatcher.dispatch(request).await.map_err(|s| ServiceError::from_status(RPC, &s))?;
-        d::DispatchOutcome::try_from(response.into_inner()).map_err(|e| ServiceError::bad_reply(RPC, e))
+        let response = self
+            .dispatcher
+            .dispatch(request)
+            .await
+            .map_err(|s| ServiceError::from_status(RPC, &s))?;
+        d::DispatchOutcome::try_from(response.into_inner())
+            .map_err(|e| ServiceError::bad_reply(RPC, e))
     }
 
-    async fn rebalance(&mut self, query: d::RebalanceQuery) -> Result<d::RebalancePlan, ServiceError> {
+    async fn rebalance(
+        &mut self,
+        query: d::RebalanceQuery,
+    ) -> Result<d::RebalancePlan, ServiceError> {
         const RPC: &str = "Rebalance";
         let mut request = tonic::Request::new(pb::RebalanceRequest::from(query));
         request.set_timeout(RPC_DEADLINE);
-        let response = self.policy.rebalance(request).await.map_err(|s| ServiceError::from_status(RPC, &s))?;
-        d::RebalancePlan::try_from(response.into_inner()).map_err(|e| ServiceError::bad_reply(RPC, e))
+        let response = self
+            .policy
+            .rebalance(request)
+            .await
+            .map_err(|s| ServiceError::from_status(RPC, &s))?;
+        d::RebalancePlan::try_from(response.into_inner())
+            .map_err(|e| ServiceError::bad_reply(RPC, e))
     }
 
     fn forecasts(&self) -> bool {
         self.forecast.is_some()
     }
 
-    async fn observe_volumes(&mut self, observation: d::VolumeObservation) -> Result<(), ServiceError> {
+    async fn observe_volumes(
+        &mut self,
+        observation: d::VolumeObservation,
+    ) -> Result<(), ServiceError> {
         const RPC: &str = "ObserveVolumes";
-        let Some(client) = self.forecast.as_mut() else { return Ok(()) };
+        let Some(client) = self.forecast.as_mut() else {
+            return Ok(());
+        };
         let mut request = tonic::Request::new(pb::ObserveVolumesRequest::from(observation));
         request.set_timeout(RPC_DEADLINE);
-        client.observe_volumes(request).await.map_err(|s| ServiceError::from_status(RPC, &s))?;
+        client
+            .observe_volumes(request)
+            .await
+            .map_err(|s| ServiceError::from_status(RPC, &s))?;
         Ok(())
     }
 
-    async fn predict(&mut self, query: d::PredictQuery) -> Result<Option<d::RegionVolumes>, ServiceError> {
+    async fn predict(
+        &mut self,
+        query: d::PredictQuery,
+    ) -> Result<Option<d::RegionVolumes>, ServiceError> {
         const RPC: &str = "Predict";
-        let Some(client) = self.forecast.as_mut() else { return Ok(None) };
+        let Some(client) = self.forecast.as_mut() else {
+            return Ok(None);
+        };
         let mut request = tonic::Request::new(pb::PredictRequest::from(query));
         request.set_timeout(RPC_DEADLINE);
-        let response = client.predict(request).await.map_err(|s| ServiceError::from_status(RPC, &s))?;
-        let forecast = d::Forecast::try_from(response.into_inner()).map_err(|e| ServiceError::bad_reply(RPC, e))?;
+        let response = client
+            .predict(request)
+            .await
+            .map_err(|s| ServiceError::from_status(RPC, &s))?;
+        let forecast = d::Forecast::try_from(response.into_inner())
+            .map_err(|e| ServiceError::bad_reply(RPC, e))?;
         Ok(forecast.steps.into_iter().next())
     }
 }

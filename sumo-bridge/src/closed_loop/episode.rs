@@ -324,7 +324,7 @@ impl<'a> Episode<'a> {
         now_s: f64,
         person: &str,
         reason: d::RejectionReason,
-    ) -> anyhow::Result<()> {
+    ) -> Result<(), LoopError> {
         self.finish(person);
         self.rejected += 1;
         self.open_version += 1;
@@ -352,7 +352,7 @@ impl<'a> Episode<'a> {
         traci: &mut TraciClient,
         now_s: f64,
         reservations: Vec<Reservation>,
-    ) -> anyhow::Result<()> {
+    ) -> Result<(), LoopError> {
         let limits = self.cfg.params.limits;
         let mut present = HashSet::with_capacity(reservations.len());
         for r in reservations {
@@ -522,7 +522,7 @@ impl<'a> Episode<'a> {
         &self,
         traci: &mut TraciClient,
         v: usize,
-    ) -> anyhow::Result<Option<d::Position>> {
+    ) -> Result<Option<d::Position>, LoopError> {
         let taxi = &self.taxis[v];
         if !taxi.subscribed {
             return Ok(None);
@@ -691,7 +691,7 @@ impl Episode<'_> {
         &self,
         traci: &mut TraciClient,
         variable: u8,
-    ) -> anyhow::Result<Vec<f64>> {
+    ) -> Result<Vec<f64>, LoopError> {
         let edge_refs: Vec<&str> = self.edge_ids.iter().map(String::as_str).collect();
         Ok(traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, variable, &edge_refs)?)
     }
@@ -701,7 +701,7 @@ impl Episode<'_> {
     pub(super) fn live_travel_times(
         &self,
         traci: &mut TraciClient,
-    ) -> anyhow::Result<Vec<d::EdgeTravelTime>> {
+    ) -> Result<Vec<d::EdgeTravelTime>, LoopError> {
         if !self.cfg.live_travel_times {
             return Ok(Vec::new());
         }
@@ -728,7 +728,7 @@ impl Episode<'_> {
     pub(super) fn fleet_positions(
         &self,
         traci: &mut TraciClient,
-    ) -> anyhow::Result<Vec<Option<d::Position>>> {
+    ) -> Result<Vec<Option<d::Position>>, LoopError> {
         let mut positions = Vec::with_capacity(self.taxis.len());
         for v in 0..self.taxis.len() {
             positions.push(self.taxi_position(traci, v)?);
@@ -770,12 +770,21 @@ impl Episode<'_> {
     pub(super) fn fleet_per_km(&self) -> Vec<f64> {
         let mut counts = vec![0.0; self.inputs.regions.count()];
         for taxi in self.taxis.iter().filter(|t| t.subscribed) {
-            let region = self.inputs.net.edge_idx(&taxi.road).ok().and_then(|e| self.inputs.regions.of_edge(e));
+            let region = self
+                .inputs
+                .net
+                .edge_idx(&taxi.road)
+                .ok()
+                .and_then(|e| self.inputs.regions.of_edge(e));
             if let Some(r) = region {
                 counts[r.0 as usize] += 1.0;
             }
         }
-        counts.iter().zip(&self.region_km).map(|(n, km)| n / km).collect()
+        counts
+            .iter()
+            .zip(&self.region_km)
+            .map(|(n, km)| n / km)
+            .collect()
     }
 
     /// Distinct edges holding a fleet vehicle, and the most idle vehicles parked at or

@@ -62,12 +62,22 @@ pub async fn run_episode(
     sinks: &Sinks,
     run: d::RunId,
     progress: Option<&indicatif::ProgressBar>,
-) -> anyhow::Result<RunReport> {
-    anyhow::ensure!(cfg.end_s > cfg.begin_s, "the run must end after it begins");
-    anyhow::ensure!(
-        cfg.params.step_s >= 1.0,
-        "the decision step must be at least one second"
-    );
+) -> Result<RunReport, LoopError> {
+    if cfg.end_s <= cfg.begin_s {
+        return Err(LoopError::Config("the run must end after it begins".into()));
+    }
+    if cfg.params.step_s < 1.0 {
+        return Err(LoopError::Config(
+            "the decision step must be at least one second".into(),
+        ));
+    }
+    let interval_s = cfg.params.dispatch_interval_s;
+    if !(1.0..=cfg.params.step_s).contains(&interval_s) {
+        return Err(LoopError::Config(format!(
+            "the dispatch interval must be between 1 s and the decision step ({} s), got {interval_s}",
+            cfg.params.step_s
+        )));
+    }
     let started = Instant::now();
     sinks
         .store
@@ -76,7 +86,7 @@ pub async fn run_episode(
             scenario: inputs.scenario_name.clone(),
             policy: cfg.policy.name().to_owned(),
             seed: cfg.seed,
-            parameters: serde_json::to_value(&cfg.params)?,
+            parameters: serde_json::to_value(&cfg.params).expect("plain data"),
         })
         .await?;
     let mut args = vec![
@@ -117,13 +127,7 @@ pub async fn run_episode(
     let mut episode = Episode::new(inputs, cfg, run.clone());
     let mut pending: HashSet<String> = inputs.fleet.iter().cloned().collect();
     let step_s = cfg.params.step_s.round() as u64;
-    anyhow::ensure!(
-        cfg.dispatch_interval_s >= 1.0 && cfg.dispatch_interval_s <= cfg.params.step_s,
-        "the dispatch interval must be between 1 s and the decision step ({} s), got {}",
-        cfg.params.step_s,
-        cfg.dispatch_interval_s
-    );
-    let dispatch_every = cfg.dispatch_interval_s.round() as u64;
+    let dispatch_every = interval_s.round() as u64;
     let total = (cfg.end_s - cfg.begin_s).floor() as u64;
     let mut step_index = 0u64;
     for second in 1..=total {

@@ -21,8 +21,8 @@ impl RewardWeights {
             idle: cfg.params.idle_reward_weight,
             service_rate: cfg.params.service_rate_reward_weight,
             co2_per_kg: cfg.params.co2_reward_weight_per_kg,
-            gamma_per_s: cfg.idle_reward_gamma_per_s,
-            delta_s: cfg.idle_reward_delta_s,
+            gamma_per_s: cfg.params.idle_reward_gamma_per_s,
+            delta_s: cfg.params.idle_reward_delta_s,
         }
     }
 

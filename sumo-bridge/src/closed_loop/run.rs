@@ -7,7 +7,35 @@ use star_roadnet::{Regions, RoadNetwork};
 use star_storage::Store;
 use std::path::PathBuf;
 use std::sync::Arc;
-use std::time::Duration;
+
+/// Why a run stopped. The loop stops on what would leave it running with wrong state; a
+/// failed `Dispatch` (the service overloaded or away) is counted and the step goes on.
+#[derive(Debug, thiserror::Error)]
+pub enum LoopError {
+    #[error("bad loop configuration: {0}")]
+    Config(String),
+    #[error("SUMO: {0}")]
+    Sumo(#[from] crate::TraciError),
+    #[error("store: {0}")]
+    Store(#[from] star_storage::StoreError),
+    #[error(transparent)]
+    Events(#[from] star_events::BusError),
+    /// A call of a decision step failed.
+    #[error("decision step {step}: {source}")]
+    Service {
+        step: u64,
+        source: super::ServiceError,
+    },
+    /// `Dispatch` refused the bridge's request (the bridge's bug) or answered nonsense.
+    #[error("dispatch at {now_s} s: {source}")]
+    Dispatch {
+        now_s: f64,
+        source: super::ServiceError,
+    },
+    /// The dispatcher planned for a vehicle the bridge did not send.
+    #[error("the dispatcher planned for unknown vehicle '{0}'")]
+    UnknownVehicle(String),
+}
 
 /// How the fleet is dispatched and rebalanced.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -37,47 +65,29 @@ impl FleetPolicy {
 
 #[derive(Debug, Clone)]
 pub struct LoopConfig {
+    /// C, W, T, N, Δt, the dispatch interval and budget, and the reward's weights.
     pub params: d::StarParameters,
     pub policy: FleetPolicy,
     pub begin_s: f64,
     pub end_s: f64,
     pub seed: u64,
-    /// Solver budget per `Dispatch` call.
-    pub dispatch_budget: Duration,
     /// Send SUMO's live edge travel times with each `Dispatch` (else free-flow times).
     pub live_travel_times: bool,
-    /// γ of r_idle = −Σ tanh(γ(τ_v − δ)), per second.
-    pub idle_reward_gamma_per_s: f64,
-    /// δ of r_idle, seconds: idling shorter than this is rewarded, longer penalised.
-    pub idle_reward_delta_s: f64,
     /// Ask the policy to explain its decisions and record the STAR attention weights
     /// ([`RunReport::attention`]).
     pub explain: bool,
-    /// Seconds between dispatches (a multiple of SUMO's 1 s step, at most Δt); rebalancing
-    /// and logging stay at Δt.
-    pub dispatch_interval_s: f64,
 }
-
-/// Dispatch every 30 s: a request waits 15 s on average before it is first planned, not Δt/2
-/// = 45 s of its 180 s wait limit.
-pub const DEFAULT_DISPATCH_INTERVAL_S: f64 = 30.0;
 
 impl LoopConfig {
     pub fn new(policy: FleetPolicy, begin_s: f64, end_s: f64, seed: u64) -> Self {
-        let params = d::StarParameters::default();
-        let delta = params.rebalance_idle_threshold_s;
         Self {
-            params,
+            params: d::StarParameters::default(),
             policy,
             begin_s,
             end_s,
             seed,
-            dispatch_budget: Duration::from_millis(1_000),
             live_travel_times: true,
-            idle_reward_gamma_per_s: 1.0 / 60.0,
-            idle_reward_delta_s: delta,
             explain: false,
-            dispatch_interval_s: DEFAULT_DISPATCH_INTERVAL_S,
         }
     }
 }

@@ -18,7 +18,7 @@ pub(super) async fn dispatch_phase(
     positions: &[Option<d::Position>],
     live: Vec<d::EdgeTravelTime>,
     travel_time_version: String,
-) -> anyhow::Result<f64> {
+) -> Result<f64, LoopError> {
     let cfg = ep.cfg;
     let limits = cfg.params.limits;
     // 1. Requests nobody picked up within W, and that no vehicle is on its way to, are lost.
@@ -54,7 +54,7 @@ pub(super) async fn dispatch_phase(
         vehicles: vehicles.iter().map(|(_, v)| v.clone()).collect(),
         requests: open.clone(),
         limits,
-        time_budget: Some(cfg.dispatch_budget),
+        time_budget: Some(cfg.params.dispatch_budget()),
         method,
         tie_break: d::TieBreak::Co2,
         edge_travel_times: live,
@@ -73,8 +73,8 @@ pub(super) async fn dispatch_phase(
             }
             // A bad request is the bridge's bug (and a bad reply the service's): stop rather
             // than run on with wrong state.
-            Err(e @ (ServiceError::Rejected { .. } | ServiceError::BadReply { .. })) => {
-                anyhow::bail!("dispatch at {now_s} s: {e}")
+            Err(source @ (ServiceError::Rejected { .. } | ServiceError::BadReply { .. })) => {
+                return Err(LoopError::Dispatch { now_s, source });
             }
             Err(e @ ServiceError::Failed { .. }) => {
                 ep.dispatch_failures += 1;
@@ -86,6 +86,13 @@ pub(super) async fn dispatch_phase(
     Ok(dispatch_ms)
 }
 
+/// Step 2's reads: per-edge counts turned into h_t, and where each vehicle is.
+struct TrafficReads {
+    h_t: d::RegionVolumes,
+    positions: Vec<Option<d::Position>>,
+}
+
+/// One decision step: the module doc's numbered steps, one call each.
 pub(super) async fn decision_step(
     ep: &mut Episode<'_>,
     traci: &mut TraciClient,
@@ -93,47 +100,90 @@ pub(super) async fn decision_step(
     sinks: &Sinks,
     step: u64,
     now_s: f64,
-) -> anyhow::Result<()> {
-    let cfg = ep.cfg;
+) -> Result<(), LoopError> {
     // 2. Live edge times and vehicle counts, one round trip each.
     let t = Instant::now();
     let counts = ep.edge_values(traci, ids::LAST_STEP_VEHICLE_NUMBER)?;
     let live = ep.live_travel_times(traci)?;
-    let h_t = ep.region_volumes(step, now_s, &counts);
-    let positions = ep.fleet_positions(traci)?;
+    let reads = TrafficReads {
+        h_t: ep.region_volumes(step, now_s, &counts),
+        positions: ep.fleet_positions(traci)?,
+    };
     ep.timing.traci_reads_s += t.elapsed().as_secs_f64();
     // 1 and 3: expiry and dispatch.
-    let dispatch_ms = dispatch_phase(
-        ep,
-        traci,
-        clients,
-        now_s,
-        &positions,
-        live,
-        format!("{}-{step}", ep.run),
-    )
-    .await?;
-
-    // ĥ_t: the forecaster sees h_t, then predicts the next step from its window.
-    let t = Instant::now();
-    let forecast = if clients.forecasts() {
-        let observation = d::VolumeObservation {
-            run: ep.run.clone(),
-            observed: h_t.clone(),
-        };
-        clients.observe_volumes(observation).await.map_err(|e| at_step(step, e))?;
-        let query = d::PredictQuery {
-            run: ep.run.clone(),
-            history: Vec::new(),
-            horizon_steps: Some(1),
-        };
-        clients.predict(query).await.map_err(|e| at_step(step, e))?
-    } else {
-        None
-    };
-    ep.timing.forecast_s += t.elapsed().as_secs_f64();
-
+    let version = format!("{}-{step}", ep.run);
+    let dispatch_ms =
+        dispatch_phase(ep, traci, clients, now_s, &reads.positions, live, version).await?;
+    // ĥ_t, the input of step 4.
+    let forecast = forecast(ep, clients, &reads.h_t, step).await?;
     // 4. Rebalance vehicles unmatched and idle longer than N.
+    let decided = rebalance(ep, traci, clients, &reads, forecast.as_ref(), step, now_s).await?;
+    // 5. Reward, transition, records.
+    record(
+        ep,
+        sinks,
+        reads,
+        forecast,
+        decided,
+        dispatch_ms,
+        step,
+        now_s,
+    )
+    .await
+}
+
+/// ĥ_t: the forecaster sees h_t, then predicts the next step from its window (None without
+/// a forecaster).
+async fn forecast(
+    ep: &mut Episode<'_>,
+    clients: &mut impl FleetServices,
+    h_t: &d::RegionVolumes,
+    step: u64,
+) -> Result<Option<d::RegionVolumes>, LoopError> {
+    if !clients.forecasts() {
+        return Ok(None);
+    }
+    let t = Instant::now();
+    let at_step = |source| LoopError::Service { step, source };
+    let observation = d::VolumeObservation {
+        run: ep.run.clone(),
+        observed: h_t.clone(),
+    };
+    clients
+        .observe_volumes(observation)
+        .await
+        .map_err(at_step)?;
+    let query = d::PredictQuery {
+        run: ep.run.clone(),
+        history: Vec::new(),
+        horizon_steps: Some(1),
+    };
+    let forecast = clients.predict(query).await.map_err(at_step)?;
+    ep.timing.forecast_s += t.elapsed().as_secs_f64();
+    Ok(forecast)
+}
+
+/// What step 4 decided: the agents' observations and actions (the state and action of the
+/// transition step 5 logs).
+struct Decided {
+    observations: Vec<d::Observation>,
+    actions: Vec<d::AgentAction>,
+}
+
+/// Step 4: the vehicles due for rebalancing are offered to the policy, and each decision is
+/// carried out (a move to its target edge, or staying).
+async fn rebalance(
+    ep: &mut Episode<'_>,
+    traci: &mut TraciClient,
+    clients: &mut impl FleetServices,
+    reads: &TrafficReads,
+    forecast: Option<&d::RegionVolumes>,
+    step: u64,
+    now_s: f64,
+) -> Result<Decided, LoopError> {
+    let cfg = ep.cfg;
+    let positions = &reads.positions;
+    let h_t = &reads.h_t;
     let t = Instant::now();
     let still_open: Vec<d::Request> = ep
         .active()
@@ -184,48 +234,20 @@ pub(super) async fn decision_step(
                 .collect(),
             open_requests: still_open.clone(),
             observations: observations.clone(),
-            forecast: forecast.clone(),
+            forecast: forecast.cloned(),
             explain: cfg.explain,
             seed: cfg.seed.wrapping_mul(1_000_003).wrapping_add(step),
-            recent_volumes: recent.clone(),
+            recent_volumes: recent,
             observation_params: Some(ObservationParams::from(&cfg.params)),
         };
-        let plan = clients.rebalance(query).await.map_err(|e| at_step(step, e))?;
+        let plan = clients
+            .rebalance(query)
+            .await
+            .map_err(|source| LoopError::Service { step, source })?;
+        let state_forecast = forecast.map_or(&h_t.volumes, |f| &f.volumes);
+        record_attention(ep, &plan, positions, state_forecast, &still_open, step);
         let mut decided = Vec::new();
-        let state_forecast = forecast.as_ref().map_or(&h_t.volumes, |f| &f.volumes);
-        let mean_forecast = state_forecast.iter().sum::<f64>() / state_forecast.len().max(1) as f64;
         for decision in &plan.decisions {
-            if let (Some(alpha), Some(&v)) = (
-                decision.attention_weight,
-                ep.taxi_index.get(decision.vehicle.as_str()),
-            ) && let Some(position) = positions[v].as_ref()
-            {
-                let here = ep.frame.point_of(position);
-                let region = ep
-                    .inputs
-                    .net
-                    .edge_idx(position.edge.as_str())
-                    .ok()
-                    .and_then(|e| ep.inputs.regions.of_edge(e));
-                let congestion = region.map_or(f64::NAN, |r| {
-                    state_forecast[r.0 as usize] / (mean_forecast + 1e-9)
-                });
-                let nearest = still_open
-                    .iter()
-                    .map(|r| {
-                        let p = ep.frame.point_of(&r.pickup);
-                        (p.x - here.x).hypot(p.y - here.y)
-                    })
-                    .min_by(f64::total_cmp);
-                ep.attention.push(AttentionRecord {
-                    step,
-                    vehicle: decision.vehicle.as_str().to_owned(),
-                    relative_weight: f64::from(alpha) * plan.decisions.len() as f64,
-                    agents: plan.decisions.len(),
-                    relative_congestion: congestion,
-                    nearest_request_m: nearest,
-                });
-            }
             let Some(&v) = ep.taxi_index.get(decision.vehicle.as_str()) else {
                 continue;
             };
@@ -266,8 +288,79 @@ pub(super) async fn decision_step(
         );
     }
     ep.timing.rebalance_s += t.elapsed().as_secs_f64();
+    Ok(Decided {
+        observations,
+        actions,
+    })
+}
 
-    // 5. Reward, transition, records.
+/// With `--explain`: each explained decision's attention weight beside its vehicle's regional
+/// congestion (relative to the mean) and distance to the nearest open request.
+fn record_attention(
+    ep: &mut Episode<'_>,
+    plan: &d::RebalancePlan,
+    positions: &[Option<d::Position>],
+    state_forecast: &[f64],
+    still_open: &[d::Request],
+    step: u64,
+) {
+    let mean_forecast = state_forecast.iter().sum::<f64>() / state_forecast.len().max(1) as f64;
+    for decision in &plan.decisions {
+        let (Some(alpha), Some(&v)) = (
+            decision.attention_weight,
+            ep.taxi_index.get(decision.vehicle.as_str()),
+        ) else {
+            continue;
+        };
+        let Some(position) = positions[v].as_ref() else {
+            continue;
+        };
+        let here = ep.frame.point_of(position);
+        let region = ep
+            .inputs
+            .net
+            .edge_idx(position.edge.as_str())
+            .ok()
+            .and_then(|e| ep.inputs.regions.of_edge(e));
+        let congestion = region.map_or(f64::NAN, |r| {
+            state_forecast[r.0 as usize] / (mean_forecast + 1e-9)
+        });
+        let nearest = still_open
+            .iter()
+            .map(|r| {
+                let p = ep.frame.point_of(&r.pickup);
+                (p.x - here.x).hypot(p.y - here.y)
+            })
+            .min_by(f64::total_cmp);
+        ep.attention.push(AttentionRecord {
+            step,
+            vehicle: decision.vehicle.as_str().to_owned(),
+            relative_weight: f64::from(alpha) * plan.decisions.len() as f64,
+            agents: plan.decisions.len(),
+            relative_congestion: congestion,
+            nearest_request_m: nearest,
+        });
+    }
+}
+
+/// Step 5: r_t, the transition (s_{t-1}, a_{t-1}, r_t, s_t) and h_t to the store, the step's
+/// events to the bus, and the step's record and health counters.
+#[allow(clippy::too_many_arguments)]
+async fn record(
+    ep: &mut Episode<'_>,
+    sinks: &Sinks,
+    reads: TrafficReads,
+    forecast: Option<d::RegionVolumes>,
+    decided: Decided,
+    dispatch_ms: f64,
+    step: u64,
+    now_s: f64,
+) -> Result<(), LoopError> {
+    let TrafficReads { h_t, positions } = reads;
+    let Decided {
+        observations,
+        actions,
+    } = decided;
     let t = Instant::now();
     let (vehicle_rewards, step_co2_kg) = ep.vehicle_rewards(now_s);
     let reward = ep.reward(&vehicle_rewards, step_co2_kg);
@@ -290,7 +383,8 @@ pub(super) async fn decision_step(
             })
             .await?;
     }
-    ep.previous = Some((state, actions.clone()));
+    let rebalanced = actions.len();
+    ep.previous = Some((state, actions));
     sinks.store.log_region_volumes(&ep.run, &h_t).await?;
     ep.emit(now_s, d::EventPayload::RegionVolumes(h_t.clone()));
     for v in 0..ep.taxis.len() {
@@ -335,7 +429,7 @@ pub(super) async fn decision_step(
             .iter()
             .filter(|t| t.subscribed && t.stops.is_empty())
             .count(),
-        rebalanced: actions.len(),
+        rebalanced,
         fleet_co2_kg: ep.taxis.iter().map(|t| t.co2_g).sum::<f64>() / 1000.0,
         reward: reward.total,
         dispatch_ms,
@@ -346,9 +440,4 @@ pub(super) async fn decision_step(
     ep.steps.push(record);
     ep.timing.records_s += t.elapsed().as_secs_f64();
     Ok(())
-}
-
-/// A failed call of the step, naming the step.
-fn at_step(step: u64, e: ServiceError) -> anyhow::Error {
-    anyhow::Error::new(e).context(format!("decision step {step}"))
 }
