@@ -36,7 +36,14 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         "90",
     ];
     args.extend(TINY);
-    args.extend(["--fleets", "2,4"]);
+    args.extend([
+        "--fleets",
+        "2,4",
+        "--validate-every",
+        "1",
+        "--validation-seeds",
+        "1",
+    ]);
     args.extend([
         "--out",
         out.to_str().unwrap(),
@@ -44,6 +51,18 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         stem.to_str().unwrap(),
     ]);
     run(&args);
+    // Validated after each episode on held-out seeds (their own stores, never training
+    // data); the best checkpoint is kept beside the last.
+    let validation = std::fs::read_to_string(out.join("validation.csv")).unwrap();
+    let rows: Vec<&str> = validation.lines().skip(1).collect();
+    assert_eq!(rows.len(), 2, "{validation}");
+    assert!(
+        rows[0].ends_with(",true"),
+        "the first validation is the best so far: {validation}"
+    );
+    assert!(dir.path().join("ckpt/star-best.json").is_file());
+    assert!(dir.path().join("ckpt/star-best.safetensors").is_file());
+    assert!(out.join("validation-after-00-s0/star.sqlite").is_file());
     let curve = std::fs::read_to_string(out.join("learning.csv")).unwrap();
     assert_eq!(
         curve.lines().count(),
@@ -394,6 +413,24 @@ fn the_shipped_star_checkpoint_runs_the_default_scenario_out_of_the_box() {
     assert!(
         printed.contains("policy star: checkpoint star-grid-8x24"),
         "{printed}"
+    );
+    // Its actions are the default grid's regions: on another network it is refused, naming
+    // both networks, before anything is simulated.
+    let refused = fails(&[
+        "sim",
+        "--policy",
+        "star",
+        "--grid",
+        "5x8",
+        "--end",
+        "28890",
+        "--out",
+        dir.path().join("other").to_str().unwrap(),
+    ]);
+    assert!(
+        refused.contains("trained on network sha256:")
+            && refused.contains("this scenario's network is sha256:"),
+        "{refused}"
     );
 }
 

@@ -163,11 +163,6 @@ fn show(args: NetworkArgs) -> anyhow::Result<()> {
         .with_context(|| format!("--vclass: unknown SUMO vehicle class '{}'", args.vclass))?;
     let started = Instant::now();
     let net = RoadNetwork::load_for(&file, class)?;
-    println!(
-        "{}: loaded in {:.2} s",
-        file.display(),
-        started.elapsed().as_secs_f64()
-    );
     let regions = Regions::kmeans(&net, args.regions, args.seed)?;
     if args.serves_on {
         let centroids: Vec<[f64; 2]> = regions
@@ -184,6 +179,11 @@ fn show(args: NetworkArgs) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&json)?);
         return Ok(());
     }
+    println!(
+        "{}: loaded in {:.2} s",
+        file.display(),
+        started.elapsed().as_secs_f64()
+    );
     print_network(&net, &regions)
 }
 

@@ -14,7 +14,7 @@ use star_roadnet::Regions;
 use star_sumo_bridge::catalog::Split;
 use star_sumo_bridge::closed_loop::RunReport;
 use star_sumo_bridge::demand::DemandSpec;
-use star_sumo_bridge::simulation::{PolicyHook, RegionsFrom, ServiceAddrs};
+use star_sumo_bridge::simulation::{CheckpointRegions, PolicyHook, RegionsFrom, ServiceAddrs};
 use star_sumo_bridge::{ScenarioSource, Simulation, SimulationSpec};
 use std::path::{Path, PathBuf};
 #[cfg(feature = "torch")]
@@ -288,26 +288,29 @@ fn checkpoint_stem(policy: &str, checkpoint: Option<&Path>) -> anyhow::Result<Op
     }))
 }
 
-/// The region centroids a learned policy's checkpoint was trained on (None: a heuristic
+/// The network and regions a learned policy's checkpoint was trained on (None: a heuristic
 /// policy, or a checkpoint that does not record them).
 #[cfg(feature = "torch")]
 fn checkpoint_regions(
     policy: &str,
     checkpoint: Option<&Path>,
-) -> anyhow::Result<Option<Vec<[f64; 2]>>> {
+) -> anyhow::Result<Option<CheckpointRegions>> {
     let Some(stem) = checkpoint_stem(policy, checkpoint)? else {
         return Ok(None);
     };
     let meta = star_marl::PolicyMeta::read(&stem)
         .with_context(|| format!("--policy-checkpoint {}", stem.display()))?;
-    Ok(meta.serves_on.map(|s| s.region_centroids))
+    Ok(meta.serves_on.map(|s| CheckpointRegions {
+        network: s.network,
+        centroids: s.region_centroids,
+    }))
 }
 
 #[cfg(not(feature = "torch"))]
 fn checkpoint_regions(
     _policy: &str,
     _checkpoint: Option<&Path>,
-) -> anyhow::Result<Option<Vec<[f64; 2]>>> {
+) -> anyhow::Result<Option<CheckpointRegions>> {
     Ok(None)
 }
 
@@ -384,9 +387,9 @@ pub fn simulate(
     checkpoint: Option<&Path>,
     learned: Learned,
 ) -> anyhow::Result<RunReport> {
-    if learned.is_none() && spec.bare_dispatch.is_none() && spec.region_centroids.is_none() {
+    if learned.is_none() && spec.bare_dispatch.is_none() && spec.checkpoint_regions.is_none() {
         // A checkpoint's actions are its regions: rebuild them on this run's demand.
-        spec.region_centroids = checkpoint_regions(&spec.policy, checkpoint)?;
+        spec.checkpoint_regions = checkpoint_regions(&spec.policy, checkpoint)?;
     }
     let simulation = Simulation::build(spec)?;
     let (spec, inputs) = (simulation.spec(), simulation.inputs());

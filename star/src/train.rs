@@ -27,6 +27,15 @@ pub struct TrainArgs {
     /// Continue from this checkpoint's weights instead of fresh ones.
     #[arg(long)]
     pub resume: Option<PathBuf>,
+    /// Validate every N episodes (and after the last): the current policy, greedy, on
+    /// `--validation-seeds` runs of the validation split (named scenarios; elsewhere seeds
+    /// from 2^32, which no episode uses); the best mean reward is kept as CHECKPOINT-best and
+    /// the curve written to OUT/validation.csv. 0: no validation (the last checkpoint).
+    #[arg(long, default_value_t = 0)]
+    pub validate_every: usize,
+    /// Runs per validation (with --validate-every).
+    #[arg(long, default_value_t = 3)]
+    pub validation_seeds: usize,
     #[command(flatten)]
     pub learner: LearnerArgs,
     #[arg(long, default_value_t = LearnerSettings::default().epsilon_start)]
@@ -129,6 +138,10 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
             ..args.learner.settings(args.sim.seed)
         },
         encoder,
+        validation: (args.validate_every > 0).then_some(star_trainer::episodes::Validation {
+            every: args.validate_every,
+            seeds: args.validation_seeds,
+        }),
         simulation: args.sim.spec(),
     };
     let out = job.simulation.out.clone();

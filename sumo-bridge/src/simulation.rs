@@ -102,10 +102,9 @@ pub struct SimulationSpec {
     pub background_file: Option<PathBuf>,
     pub regions_from: RegionsFrom,
     pub regions: usize,
-    /// Regions around these centroids (network coordinates; every edge in the nearest),
-    /// instead of deriving them: the partition a learned checkpoint was trained on, so it
-    /// means the same on any demand. Overrides `regions_from` and `regions`.
-    pub region_centroids: Option<Vec<[f64; 2]>>,
+    /// The regions a learned checkpoint was trained on, instead of deriving them, so that
+    /// it means the same on any demand. Overrides `regions_from` and `regions`.
+    pub checkpoint_regions: Option<CheckpointRegions>,
     pub region_seed: u64,
     pub fleet: usize,
     /// none, ha, random, gr, or a learned kind served through the [`PolicyHook`].
@@ -146,7 +145,7 @@ impl SimulationSpec {
             background_file: None,
             regions_from: RegionsFrom::Auto,
             regions: Regions::DEFAULT_COUNT,
-            region_centroids: None,
+            checkpoint_regions: None,
             region_seed: 0,
             fleet: 10,
             policy: "ha".to_owned(),
@@ -348,13 +347,21 @@ impl SimulationSpec {
 
     /// The run's regions, knowing where demand appears.
     fn build_regions(&self, net: &RoadNetwork, pickups: &[EdgeIdx]) -> anyhow::Result<Regions> {
-        if let Some(centroids) = &self.region_centroids {
-            let points: Vec<star_roadnet::Point> = centroids
+        if let Some(given) = &self.checkpoint_regions {
+            anyhow::ensure!(
+                given.network == net.fingerprint(),
+                "--policy-checkpoint: trained on network {}, but this scenario's network is {} \
+                 (a checkpoint serves the network it was trained on)",
+                given.network,
+                net.fingerprint()
+            );
+            let points: Vec<star_roadnet::Point> = given
+                .centroids
                 .iter()
                 .map(|c| star_roadnet::Point { x: c[0], y: c[1] })
                 .collect();
             return Ok(Regions::around(net, &points)
-                .context("the checkpoint's region centroids")?
+                .context("--policy-checkpoint: its region centroids")?
                 .with_demand(net, pickups));
         }
         let from_demand = match self.regions_from {
@@ -386,6 +393,14 @@ impl SimulationSpec {
         let regions = self.build_regions(&scenario.network, &history)?;
         Ok((Arc::new(scenario.network), regions))
     }
+}
+
+/// The network (its fingerprint) and the region centroids a learned checkpoint was trained
+/// on (`PolicyMeta::serves_on`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CheckpointRegions {
+    pub network: String,
+    pub centroids: Vec<[f64; 2]>,
 }
 
 /// Customises the in-process policy service before it starts (a caller adds the learned

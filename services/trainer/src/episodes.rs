@@ -5,6 +5,11 @@
 //! critic steps, the actor every second), a new checkpoint is written and the in-process
 //! policy service reloads it. Writes the checkpoint (NAME.safetensors + NAME.json) and
 //! OUT/learning.csv (reward, service rate and CO2 per passenger per episode).
+//!
+//! With [`Validation`], every few episodes the current policy also runs greedily on held-out
+//! demand (a named scenario's validation split, else seeds no episode uses); the checkpoint
+//! with the best mean validation reward is kept as `CHECKPOINT-best` and the curve goes to
+//! OUT/validation.csv. The test split is never touched in training.
 use crate::joint::Encoder;
 use crate::model;
 use anyhow::Context as _;
@@ -27,6 +32,49 @@ pub struct EncoderTraining {
     pub joint: Option<(PathBuf, f64, f64)>,
 }
 
+/// Choosing the checkpoint on held-out demand.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Validation {
+    /// Validate after every `every` episodes (and after the last).
+    pub every: usize,
+    /// Simulations per validation, seeds 0..seeds of the validation split.
+    pub seeds: usize,
+}
+
+/// Seeds of validation runs outside named scenarios (where a seed is all that makes demand
+/// differ): above any episode's seed.
+pub const VALIDATION_SEED_BASE: u64 = 1 << 32;
+
+/// The simulation of validation run `i` after episode `episode`: the validation split of a
+/// named scenario (else a seed from [`VALIDATION_SEED_BASE`]), in its own directory and its
+/// own SQLite store, so that validation runs are never training data.
+pub fn validation_spec(sim: &SimulationSpec, episode: usize, i: usize) -> SimulationSpec {
+    let mut spec = sim.clone();
+    match &mut spec.scenario {
+        ScenarioSource::Named { split, .. } => {
+            *split = star_sumo_bridge::catalog::Split::Validation;
+            spec.seed = i as u64;
+        }
+        _ => spec.seed = VALIDATION_SEED_BASE + i as u64,
+    }
+    spec.out = sim.out.join(format!("validation-after-{episode:02}-s{i}"));
+    spec.database_url = None;
+    spec
+}
+
+/// One validation of the curve: means over its runs.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct ValidationRecord {
+    /// Episodes trained before it.
+    pub episodes: usize,
+    pub runs: usize,
+    pub reward: f64,
+    pub service_rate: Option<f64>,
+    pub co2_per_passenger_kg: Option<f64>,
+    /// The best so far: its checkpoint was copied to `CHECKPOINT-best`.
+    pub best: bool,
+}
+
 /// One training job.
 #[derive(Debug, Clone)]
 pub struct EpisodeTraining {
@@ -41,6 +89,8 @@ pub struct EpisodeTraining {
     /// The learner's settings, ε schedule included.
     pub settings: LearnerSettings,
     pub encoder: Option<EncoderTraining>,
+    /// Validation on held-out demand and keeping the best checkpoint (None: the last one).
+    pub validation: Option<Validation>,
     /// The simulation of every episode (seed, fleet and output directory vary per episode;
     /// the runs share its database, by default `OUT/star.sqlite`).
     pub simulation: SimulationSpec,
@@ -172,6 +222,13 @@ pub fn train(
     let store = store_runtime.block_on(Store::connect(&database_url))?;
     let observation_len = config.observation_dim as usize;
     let mut records: Vec<EpisodeRecord> = Vec::new();
+    let mut validations: Vec<ValidationRecord> = Vec::new();
+    if let Some(v) = &job.validation {
+        anyhow::ensure!(
+            v.every > 0 && v.seeds > 0,
+            "--validate-every and --validation-seeds: need at least one"
+        );
+    }
     for episode in 0..job.episodes {
         let epsilon = settings.epsilon(episode);
         learned.set_epsilon(epsilon);
@@ -251,6 +308,35 @@ pub fn train(
         records.push(record);
         write_learning_csv(&sim.out, &records)?;
         progress(&records)?;
+        if let Some(v) = &job.validation {
+            let trained = episode + 1;
+            if trained % v.every == 0 || trained == job.episodes {
+                learned.set_epsilon(0.0);
+                let mut runs = Vec::with_capacity(v.seeds);
+                for i in 0..v.seeds {
+                    let mut spec = validation_spec(sim, episode, i);
+                    if let Some(encoder) = &encoder {
+                        spec.services.forecast = Some(encoder.url());
+                    }
+                    println!(
+                        "== validation after episode {episode}: run {i} (seed {})",
+                        spec.seed
+                    );
+                    runs.push(simulate(spec, Arc::clone(&learned))?);
+                }
+                let record = validation_record(trained, &runs, &validations);
+                if record.best {
+                    copy_checkpoint(&job.checkpoint, &best_stem(&job.checkpoint))?;
+                }
+                println!(
+                    "validation after {trained} episodes: reward {:.1}{}",
+                    record.reward,
+                    if record.best { " (best so far)" } else { "" }
+                );
+                validations.push(record);
+                write_validation_csv(&sim.out, &validations)?;
+            }
+        }
     }
     if let Some(encoder) = encoder {
         if encoder.is_joint() {
@@ -262,6 +348,82 @@ pub fn train(
         encoder.stop()?;
     }
     Ok(records)
+}
+
+/// Where the best validated checkpoint is kept: `STEM-best`.
+pub fn best_stem(stem: &Path) -> PathBuf {
+    let name = stem
+        .file_name()
+        .map_or_else(|| "policy".into(), |n| n.to_string_lossy().into_owned());
+    stem.with_file_name(format!("{name}-best"))
+}
+
+/// Means of one validation's runs, `best` when its reward beats every earlier validation's.
+fn validation_record(
+    episodes: usize,
+    runs: &[RunReport],
+    earlier: &[ValidationRecord],
+) -> ValidationRecord {
+    let n = runs.len() as f64;
+    let mean = |values: Vec<Option<f64>>| -> Option<f64> {
+        let known: Vec<f64> = values.into_iter().flatten().collect();
+        (!known.is_empty()).then(|| known.iter().sum::<f64>() / known.len() as f64)
+    };
+    let reward = runs
+        .iter()
+        .map(|r| r.steps.iter().map(|s| s.reward).sum::<f64>())
+        .sum::<f64>()
+        / n;
+    ValidationRecord {
+        episodes,
+        runs: runs.len(),
+        reward,
+        service_rate: mean(runs.iter().map(|r| r.metrics.service_rate).collect()),
+        co2_per_passenger_kg: mean(
+            runs.iter()
+                .map(|r| r.metrics.co2_per_passenger_kg)
+                .collect(),
+        ),
+        best: earlier.iter().all(|e| reward > e.reward),
+    }
+}
+
+/// Copies a checkpoint's files to `to` (weights first, the JSON a service watches last,
+/// each by rename).
+fn copy_checkpoint(from: &Path, to: &Path) -> anyhow::Result<()> {
+    for extension in ["safetensors", "critic.safetensors", "json"] {
+        let source = from.with_extension(extension);
+        if source.exists() {
+            star_runtime::write_by_rename(&to.with_extension(extension), |partial| {
+                std::fs::copy(&source, partial)
+                    .map(drop)
+                    .map_err(|e| star_runtime::WriteError {
+                        file: source.clone(),
+                        message: e.to_string(),
+                    })
+            })?;
+        }
+    }
+    Ok(())
+}
+
+/// OUT/validation.csv, one row per validation.
+fn write_validation_csv(out: &Path, records: &[ValidationRecord]) -> anyhow::Result<()> {
+    let mut csv = String::from("episodes,runs,reward,service_rate,co2_per_passenger_kg,best\n");
+    let opt = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:.6}"));
+    for r in records {
+        csv.push_str(&format!(
+            "{},{},{:.4},{},{},{}\n",
+            r.episodes,
+            r.runs,
+            r.reward,
+            opt(r.service_rate),
+            opt(r.co2_per_passenger_kg),
+            r.best
+        ));
+    }
+    std::fs::write(out.join("validation.csv"), csv)?;
+    Ok(())
 }
 
 /// OUT/learning.csv, one row per episode.
