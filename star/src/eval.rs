@@ -458,11 +458,7 @@ fn write_bars(path: &Path, results: &[(usize, String, Vec<Metrics>)]) -> anyhow:
                     Rectangle::new([(x, y - 5), (x + 10, y + 5)], color.filled())
                 });
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
+        crate::plot::draw_legend(&mut chart)?;
     }
     root.present()?;
     Ok(())

@@ -3,6 +3,18 @@ use plotters::prelude::*;
 use star_sumo_bridge::metrics::StepRecord;
 use std::path::Path;
 
+/// The legend of every chart here: its labelled series on a translucent white box.
+pub fn draw_legend<'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, SVGBackend<'a>, CT>,
+) -> anyhow::Result<()> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
+
 /// Writes an SVG with two panels sharing the time axis (simulated hours since the start).
 pub fn write_steps_svg(path: &Path, steps: &[StepRecord], title: &str) -> anyhow::Result<()> {
     let Some(first) = steps.first() else {
@@ -112,11 +124,7 @@ pub fn write_lines_svg<const N: usize>(
             .label(*name)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()?;
+    draw_legend(&mut chart)?;
     root.present()?;
     Ok(())
 }
