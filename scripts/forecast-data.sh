@@ -10,7 +10,7 @@ cd "$ROOT"
 scripts/bootstrap.sh sumo libtorch build-deps
 # shellcheck source=/dev/null
 source .star-env
-cargo build --release --locked --features torch --bin star
+cargo build --release --locked -p star-cli --features torch --bin star
 STAR=target/release/star
 EPOCHS="${EPOCHS:-60}"
 collect_and_train() { # NAME SCENARIO DAYS COLLECT-ARGS...

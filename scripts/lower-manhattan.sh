@@ -11,7 +11,7 @@ DATA="${STAR_DATA_DIR:-$ROOT/../shared/data}/lower-manhattan"
 scripts/bootstrap.sh sumo build-deps
 # shellcheck source=/dev/null
 source .star-env
-cargo build --release --locked --bin star
+cargo build --release --locked -p star-cli --bin star
 STAR=target/release/star
 OUT=out/lower-manhattan
 mkdir -p "$OUT"

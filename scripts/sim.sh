@@ -14,4 +14,6 @@ else
 fi
 # shellcheck source=/dev/null
 source .star-env
-cargo run --release --locked "${FEATURES[@]}" --bin star -- sim "$@"
+# -p star-cli: from the workspace root every member is built with its features unified, and
+# the trainer's own libtorch dependency would pull libtorch into a build without the feature.
+cargo run --release --locked -p star-cli "${FEATURES[@]}" --bin star -- sim "$@"

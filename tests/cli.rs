@@ -85,3 +85,51 @@ fn sim_builds_and_summarises_the_default_scenario() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--begin/--end"));
 }
+
+/// The README's run command builds `star` without the `torch` feature on a machine without
+/// libtorch: nothing in that build may depend on tch (from the workspace root the trainer's
+/// own tch dependency once pulled it in, and the build failed looking for libtorch).
+#[test]
+fn the_default_build_does_not_link_libtorch() {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let tree = |features: &[&str]| {
+        Command::new(&cargo)
+            .args([
+                "tree",
+                "--locked",
+                "--offline",
+                "-p",
+                "star-cli",
+                "-e",
+                "normal",
+            ])
+            .args(features)
+            .args(["-i", "tch"])
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap()
+    };
+    let default = tree(&[]);
+    let printed = String::from_utf8_lossy(&default.stdout);
+    assert!(
+        !printed.contains("tch v"),
+        "the default build links tch through: {printed}"
+    );
+    // …and the run command builds that package alone, not the workspace (whose members'
+    // features would unify).
+    let script = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scripts/sim.sh"),
+    )
+    .unwrap();
+    let build = script
+        .lines()
+        .find(|l| l.starts_with("cargo run"))
+        .expect("sim.sh runs cargo");
+    assert!(build.contains("-p star-cli"), "{build}");
+    let torch = tree(&["--features", "torch"]);
+    assert!(
+        String::from_utf8_lossy(&torch.stdout).contains("tch v"),
+        "with the feature it does (the check itself works): {}",
+        String::from_utf8_lossy(&torch.stderr)
+    );
+}
