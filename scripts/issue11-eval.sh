@@ -6,13 +6,9 @@
 #
 #   [FLEETS="10 100"] scripts/issue11-eval.sh after|before|interval [OUT=out/issue11]
 set -euo pipefail
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$ROOT"
-source .star-env
-export STAR_DATA_DIR="${STAR_DATA_DIR:-$ROOT/../shared/data}"
+source "$(dirname "${BASH_SOURCE[0]}")/experiment-env.sh"
 KIND="${1:?after, before or interval}"
 OUT="${2:-out/issue11}"
-STAR="${STAR:-target/release/star}"
 BEFORE="${BEFORE:-out/star-before}"
 D="$STAR_DATA_DIR/lower-manhattan"
 CACHE="${STAR_CACHE_DIR:-$HOME/.cache/star}/scenarios/lower-manhattan-weekday"

@@ -5,14 +5,12 @@
 # over 10 seeds, paired. 30-minute windows (08:00–08:30) and fleet 10 keep it to about an
 # hour on two cores; the budget is far from what the issue asks (curves that flatten).
 #
-#   scripts/issue13-first.sh [OUT=out/issue13-first]
+# Needs a torch build: `cargo build --release -p star-cli --features torch --bin star`.
+#
+#   [EPISODES=16 SEEDS=10] scripts/issue13-first.sh [OUT=out/issue13-first]
 set -euo pipefail
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$ROOT"
-source .star-env
-export STAR_DATA_DIR="${STAR_DATA_DIR:-$ROOT/../shared/data}"
+source "$(dirname "${BASH_SOURCE[0]}")/experiment-env.sh"
 OUT="${1:-out/issue13-first}"
-STAR="${STAR:-target/release/star}"
 WINDOW=(--scenario lower-manhattan-weekday --begin 28800 --end 30600 --fleet 10)
 "$STAR" train --policy star "${WINDOW[@]}" --split train --episodes "${EPISODES:-16}" \
     --gradient-steps 300 --validate-every 4 --validation-seeds 2 \
