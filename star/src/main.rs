@@ -31,6 +31,7 @@ struct Cli {
 }
 
 #[derive(Debug, Subcommand)]
+#[allow(clippy::large_enum_variant)] // parsed once per process: its size does not matter
 enum Command {
     /// Run the simulation on a scenario (default: the built-in Manhattan-like grid).
     Sim(sim::SimArgs),

@@ -199,8 +199,8 @@ pub fn print_network(net: &RoadNetwork, partition: &Regions) -> anyhow::Result<(
         println!("projection: {}", projection.definition());
     }
     println!(
-        "{:>6} {:>7} {:>9} {:>11}  {}",
-        "region", "edges", "km", "centroid", "rebalancing target"
+        "{:>6} {:>7} {:>9} {:>11}  rebalancing target",
+        "region", "edges", "km", "centroid"
     );
     for r in partition.iter() {
         let members = partition.members(r);

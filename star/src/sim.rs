@@ -168,17 +168,19 @@ impl SimArgs {
             },
             _ => ScenarioSource::Grid { size: self.grid },
         };
-        let mut params = d::StarParameters::default();
-        params.limits = d::ServiceLimits {
-            capacity: self.capacity,
-            max_wait_s: self.max_wait,
-            max_detour_s: self.max_delay,
+        let params = d::StarParameters {
+            limits: d::ServiceLimits {
+                capacity: self.capacity,
+                max_wait_s: self.max_wait,
+                max_detour_s: self.max_delay,
+            },
+            rebalance_idle_threshold_s: self.idle_threshold,
+            idle_reward_delta_s: self.idle_threshold,
+            dispatch_budget_ms: self.dispatch_budget_ms,
+            dispatch_interval_s: self.dispatch_interval,
+            co2_reward_weight_per_kg: self.co2_reward_weight,
+            ..d::StarParameters::default()
         };
-        params.rebalance_idle_threshold_s = self.idle_threshold;
-        params.idle_reward_delta_s = self.idle_threshold;
-        params.dispatch_budget_ms = self.dispatch_budget_ms;
-        params.dispatch_interval_s = self.dispatch_interval;
-        params.co2_reward_weight_per_kg = self.co2_reward_weight;
         SimulationSpec {
             background_file: self.background_file.clone(),
             regions_from: self.regions_from,

@@ -92,7 +92,7 @@ fn distance(a: Point, b: Point) -> f64 {
 
 /// The hot spot centres a seed gives: midpoints of random main-component edges.
 pub fn hot_spot_centres(net: &RoadNetwork, spec: &DemandSpec) -> Vec<Point> {
-    let mut rng = ChaCha8Rng::seed_from_u64(spec.seed ^ 0x5eed_0f_5907);
+    let mut rng = ChaCha8Rng::seed_from_u64(spec.seed ^ 0x5e_ed0f_5907);
     let edges = main_edges(net);
     (0..spec.hot_spots)
         .map(|_| net.edge(edges[rng.random_range(0..edges.len())]).midpoint())

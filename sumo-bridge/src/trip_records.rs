@@ -47,12 +47,15 @@ pub struct TripImportManifest {
     pub mean_passengers: f64,
 }
 
+/// A row of a trip table: where it is, for errors ("line N" or "row N"), and its values in
+/// header order.
+type Row = (String, Vec<String>);
+
 /// A trip table read row by row, every value as text: CSV (optionally gzip-compressed) or
 /// Parquet (told apart by Parquet's `PAR1` magic bytes, whatever the file is called).
 struct TripTable {
     headers: Vec<String>,
-    /// (where the row is, for errors: "line N" or "row N"; its values in header order).
-    rows: Box<dyn Iterator<Item = Result<(String, Vec<String>), ScenarioError>>>,
+    rows: Box<dyn Iterator<Item = Result<Row, ScenarioError>>>,
 }
 
 fn open(path: &Path) -> Result<TripTable, ScenarioError> {

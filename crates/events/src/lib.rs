@@ -221,12 +221,15 @@ impl RedisBus {
     }
 }
 
+/// One bounded stream: the offset of its first kept entry and the (offset, event) entries.
+type BoundedStream = (u64, std::collections::VecDeque<(u64, Vec<u8>)>);
+
 /// The embedded default: per-run bounded buffers in memory; positions are offsets.
 #[derive(Debug, Default)]
 pub struct InProcessBus {
     max_len: usize,
-    streams: Mutex<HashMap<RunId, (u64, std::collections::VecDeque<(u64, Vec<u8>)>)>>,
-    volumes: Mutex<(u64, std::collections::VecDeque<(u64, Vec<u8>)>)>,
+    streams: Mutex<HashMap<RunId, BoundedStream>>,
+    volumes: Mutex<BoundedStream>,
     published: Notify,
 }
 

@@ -289,7 +289,7 @@ impl Td3Learner {
         self.critic_opt.clip_grad_norm(self.settings.grad_clip);
         self.critic_opt.step();
         self.gradient_steps += 1;
-        if self.gradient_steps % POLICY_DELAY == 0 {
+        if self.gradient_steps.is_multiple_of(POLICY_DELAY) {
             let loss = self.actor_loss(&batch);
             self.actor_opt.zero_grad();
             loss.backward();

@@ -167,7 +167,9 @@ pub fn scaled_laplacian(w: &Matrix) -> Result<Matrix, GraphError> {
     }
     for i in 0..n {
         for j in 0..n {
-            if !(w.get(i, j) >= 0.0) || (w.get(i, j) - w.get(j, i)).abs() > 1e-12 {
+            // NaN is refused too: it is neither negative nor non-negative.
+            let weight = w.get(i, j);
+            if weight.is_nan() || weight < 0.0 || (weight - w.get(j, i)).abs() > 1e-12 {
                 return Err(GraphError::BadWeights(n));
             }
         }

@@ -387,8 +387,8 @@ async fn record(
     ep.previous = Some((state, actions));
     sinks.store.log_region_volumes(&ep.run, &h_t).await?;
     ep.emit(now_s, d::EventPayload::RegionVolumes(h_t.clone()));
-    for v in 0..ep.taxis.len() {
-        if let Some(position) = positions[v].clone() {
+    for (v, position) in positions.iter().enumerate() {
+        if let Some(position) = position.clone() {
             let onboard_count = ep
                 .active()
                 .filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some())
