@@ -160,13 +160,14 @@ pub fn train(
         "--forecast-checkpoint and --forecast-addr: give one"
     );
     let sim = &job.simulation;
-    let regions = sim.regions;
     let nearest = sim.params.nearest_requests as usize;
     // The scenario's network and regions, built once up front: the checkpoint records them
     // (what its actions mean), TD3 needs the region centroids and the in-process forecaster
     // the region graph.
     let (net, net_regions) = sim.network_and_regions()?;
     let serves_on = star_policy::learned::serves_on(&net, &net_regions);
+    // K as the scenario's regions have it (one source: the spec's count only asks for it).
+    let regions = net_regions.count();
     let region_points = (kind == PolicyKind::Td3)
         .then(|| ObservationFrame::new(Arc::clone(&net)).region_points(&net_regions));
     let config = model::policy_config(kind, regions, nearest, region_points);
