@@ -142,7 +142,8 @@ ensure_redis() {
     command -v redis-server >/dev/null || apt_install redis-server
     log "starting Redis"
     mkdir -p /tmp/star-redis
-    redis-server --daemonize yes --bind 127.0.0.1 --port 6379 --save "" --appendonly no \
+    # AOF persistence, fsync on every write: the event streams survive a Redis crash whole.
+    redis-server --daemonize yes --bind 127.0.0.1 --port 6379 --save "" --appendonly yes --appendfsync always \
         --dir /tmp/star-redis --logfile /tmp/star-redis/redis.log
     for _ in $(seq 1 30); do redis_ping && return 0; sleep 0.5; done
     log "Redis did not come up on 127.0.0.1:6379"; exit 1

@@ -400,9 +400,14 @@ struct Service(std::process::Child, String);
 impl Service {
     /// Starts `star <name> --listen 127.0.0.1:0` and reads the address it prints.
     fn start(name: &str, scenario_dir: &Path) -> Self {
+        Self::start_at(name, "127.0.0.1:0", scenario_dir)
+    }
+
+    /// Starts `star <name> --listen LISTEN` and reads the address it prints.
+    fn start_at(name: &str, listen: &str, scenario_dir: &Path) -> Self {
         use std::io::BufRead as _;
         let mut child = Command::new(env!("CARGO_BIN_EXE_star"))
-            .args([name, "--listen", "127.0.0.1:0", "--scenario-dir"])
+            .args([name, "--listen", listen, "--scenario-dir"])
             .arg(scenario_dir)
             .stdout(std::process::Stdio::piped())
             .stderr(std::process::Stdio::null())
@@ -463,6 +468,226 @@ fn the_bridge_drives_separately_running_services() {
     let m = &report(&out)["metrics"];
     assert!(m["requests_served"].as_u64().unwrap() > 0, "{m}");
     assert_eq!(report(&out)["dispatch_failures"].as_u64(), Some(0));
+}
+
+/// Whether some client holds an established TCP connection to 127.0.0.1:`port` (read from
+/// /proc/net/tcp: local address 0100007F:PORT, state 01).
+fn connected_to(port: u16) -> bool {
+    let table = std::fs::read_to_string("/proc/net/tcp").unwrap_or_default();
+    let local = format!("0100007F:{port:04X}");
+    table.lines().skip(1).any(|l| {
+        let f: Vec<&str> = l.split_whitespace().collect();
+        f.len() > 3 && f[1] == local && f[3] == "01"
+    })
+}
+
+#[test]
+fn killed_services_fall_back_and_a_restarted_dispatcher_is_found_again() {
+    let dir = tempfile::tempdir().unwrap();
+    let dispatcher = Service::start("dispatcher", &dir.path().join("dispatcher"));
+    let mut policy = Service::start("policy", &dir.path().join("policy"));
+    let port: u16 = policy.1.rsplit(':').next().unwrap().parse().unwrap();
+    let out = dir.path().join("sim");
+    let sim = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["sim", "--begin", "28800", "--end", "30600", "--fleet", "5"])
+        .args([
+            "--background-per-hour",
+            "0",
+            "--policy",
+            "ha",
+            "--idle-threshold",
+            "90",
+        ])
+        .args([
+            "--dispatcher-addr",
+            &dispatcher.1,
+            "--policy-addr",
+            &policy.1,
+            "--out",
+        ])
+        .arg(&out)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Once the bridge has connected, the policy dies without a goodbye (kill -9).
+    let waited = std::time::Instant::now();
+    while !connected_to(port) {
+        assert!(
+            waited.elapsed() < std::time::Duration::from_secs(120),
+            "the bridge never connected"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    policy.0.kill().unwrap();
+    let _ = policy.0.wait();
+    // The dispatcher dies too, and comes back on the same port two seconds later.
+    let mut dispatcher = dispatcher;
+    dispatcher.0.kill().unwrap();
+    let _ = dispatcher.0.wait();
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    let listen = dispatcher.1.trim_start_matches("http://").to_owned();
+    let _restarted = Service::start_at("dispatcher", &listen, &dir.path().join("dispatcher"));
+    let output = sim.wait_with_output().unwrap();
+    assert!(
+        output.status.success(),
+        "the run goes on without its policy: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let report = report(&out);
+    let fallbacks = report["rebalance_fallbacks"].as_u64().unwrap();
+    assert!(
+        fallbacks > 0,
+        "every due rebalance after the kill fell back: {report}"
+    );
+    assert_eq!(
+        report["forecast_fallbacks"].as_u64(),
+        Some(0),
+        "no forecaster in this run"
+    );
+    assert!(
+        report["dispatch_failures"].as_u64().unwrap() > 0,
+        "dispatches failed while it was down: {report}"
+    );
+    assert!(report["metrics"]["requests_served"].as_u64().unwrap() > 0);
+}
+
+/// A loopback port nobody listens on (bound and released).
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
+/// A private Redis with AOF persistence (fsync on every write) in `dir`; killed when dropped.
+struct PrivateRedis(std::process::Child);
+
+impl PrivateRedis {
+    fn start(dir: &Path, port: u16) -> Self {
+        let child = Command::new("redis-server")
+            .args([
+                "--port",
+                &port.to_string(),
+                "--bind",
+                "127.0.0.1",
+                "--save",
+                "",
+            ])
+            .args(["--appendonly", "yes", "--appendfsync", "always", "--dir"])
+            .arg(dir)
+            .stdout(std::process::Stdio::null())
+            .spawn()
+            .expect("redis-server (scripts/bootstrap.sh installs it)");
+        let waited = std::time::Instant::now();
+        while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
+            assert!(
+                waited.elapsed() < std::time::Duration::from_secs(30),
+                "redis did not start"
+            );
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        }
+        Self(child)
+    }
+
+    fn kill(mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+impl Drop for PrivateRedis {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+#[test]
+fn redis_killed_and_restarted_mid_run_loses_no_event() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("redis");
+    std::fs::create_dir_all(&data).unwrap();
+    let port = free_port();
+    let url = format!("redis://127.0.0.1:{port}");
+    let redis = PrivateRedis::start(&data, port);
+    let out = dir.path().join("sim");
+    let sim = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["sim", "--begin", "28800", "--end", "32400", "--fleet", "5"])
+        .args([
+            "--background-per-hour",
+            "0",
+            "--policy",
+            "ha",
+            "--redis-url",
+            &url,
+            "--out",
+        ])
+        .arg(&out)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let waited = std::time::Instant::now();
+    while !connected_to(port) {
+        assert!(
+            waited.elapsed() < std::time::Duration::from_secs(120),
+            "the bridge never connected"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    // Some events out, then Redis dies (kill -9) and comes back from its AOF a while later.
+    std::thread::sleep(std::time::Duration::from_secs(1));
+    redis.kill();
+    std::thread::sleep(std::time::Duration::from_secs(4));
+    let _redis = PrivateRedis::start(&data, port);
+    let output = sim.wait_with_output().unwrap();
+    assert!(
+        output.status.success(),
+        "the run outlives the outage: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let r = report(&out);
+    assert!(
+        r["failed_write_attempts"].as_u64().unwrap() > 0,
+        "the outage was hit: {r}"
+    );
+    let run = d::RunId(r["run"].as_str().unwrap().to_owned());
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    let events = rt.block_on(async {
+        use star_events::EventBus as _;
+        let bus = star_events::RedisBus::connect(&url, 100_000).await.unwrap();
+        bus.read(
+            &run,
+            &star_events::StreamPosition::start(),
+            100_000,
+            std::time::Duration::ZERO,
+        )
+        .await
+        .unwrap()
+    });
+    // At least once: every sequence number from the first to the last, duplicates allowed.
+    let mut sequences: Vec<u64> = events.iter().map(|(_, e)| e.sequence).collect();
+    sequences.sort_unstable();
+    sequences.dedup();
+    assert!(sequences.len() > 50, "{} events", sequences.len());
+    assert_eq!(sequences.first(), Some(&1));
+    assert_eq!(
+        sequences.last().copied(),
+        Some(sequences.len() as u64),
+        "no event is missing"
+    );
+    let store = rt
+        .block_on(star_storage::Store::connect(&format!(
+            "sqlite://{}",
+            out.join("star.sqlite").display()
+        )))
+        .unwrap();
+    assert!(
+        rt.block_on(store.completed(&run)).unwrap(),
+        "the run is recorded as completed"
+    );
 }
 
 /// `star network calibrate` searches the signal-wait scale on the run's own scenario and
@@ -640,4 +865,81 @@ fn the_weekday_scenario_is_generated_once_split_by_day_and_runs() {
         dir.path().join("train").to_str().unwrap(),
     ]);
     assert!(stdout.contains("(train split, day 2)"), "{stdout}");
+}
+
+#[test]
+fn loadtest_reports_latency_percentiles_and_statuses_and_health_probes_answer() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = dir.path().join("policy");
+    let policy = Service::start("policy", &scenario);
+    let out = dir.path().join("load");
+    let run = |extra: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_star"))
+            .args([
+                "loadtest",
+                "--target",
+                &policy.1,
+                "--rpc",
+                "rebalance",
+                "--fleet",
+                "10",
+            ])
+            .args(["--duration", "2s", "--scenario-dir"])
+            .arg(&scenario)
+            .arg("--out")
+            .arg(&out)
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let open = run(&["--rate", "50"]);
+    assert!(
+        open.status.success(),
+        "{}",
+        String::from_utf8_lossy(&open.stderr)
+    );
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
+    let load = &report["loads"][0];
+    // 50/s for 2 s on schedule: 100 calls, all answered OK.
+    assert_eq!(load["answered"].as_u64(), Some(100), "{report}");
+    assert_eq!(load["statuses"]["OK"].as_u64(), Some(100), "{report}");
+    let (p50, p99, max) = (
+        load["p50_ms"].as_f64().unwrap(),
+        load["p99_ms"].as_f64().unwrap(),
+        load["max_ms"].as_f64().unwrap(),
+    );
+    assert!(0.0 < p50 && p50 <= p99 && p99 <= max, "{load}");
+    assert!(out.join("seconds.csv").exists() && out.join("latency.svg").exists());
+    let closed = run(&["--concurrency", "2"]);
+    assert!(
+        closed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&closed.stderr)
+    );
+    let bad = run(&["--rate", "0"]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--rate"));
+
+    let health = |target: &str| {
+        Command::new(env!("CARGO_BIN_EXE_star"))
+            .args([
+                "health",
+                "--target",
+                target,
+                "--service",
+                "star.v1.RebalancingPolicy",
+            ])
+            .output()
+            .unwrap()
+    };
+    let up = health(&policy.1);
+    assert!(
+        up.status.success(),
+        "{}",
+        String::from_utf8_lossy(&up.stderr)
+    );
+    assert!(String::from_utf8_lossy(&up.stdout).contains("Serving"));
+    let down = health(&format!("http://127.0.0.1:{}", free_port()));
+    assert!(!down.status.success(), "nobody listens there");
 }

@@ -288,6 +288,16 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
             .unwrap()
             .contains("| 4 | STAR |")
     );
+    assert!(eval_out.join("tradeoff.svg").exists());
+    // --resume reuses every finished run: the same tables, and nothing simulated again.
+    let before = std::fs::read_to_string(eval_out.join("table3.csv")).unwrap();
+    args.push("--resume");
+    let resumed = run(&args);
+    assert_eq!(resumed.matches("reused").count(), 8, "{resumed}");
+    assert_eq!(
+        std::fs::read_to_string(eval_out.join("table3.csv")).unwrap(),
+        before
+    );
 }
 
 #[test]
@@ -467,15 +477,17 @@ fn collect_logs_one_run_per_day_with_its_region_volumes() {
 }
 
 #[test]
-fn a_co2_price_in_the_reward_charges_each_step_for_what_the_fleet_emitted() {
+fn the_eco_reward_charges_each_step_for_what_the_fleet_emitted_and_the_vehicles_parts_sum_to_it() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("sim");
     let mut args = vec![
         "sim",
         "--policy",
         "ha",
-        "--co2-reward-weight",
-        "2",
+        "--reward",
+        "eco",
+        "--eco-weight",
+        "0.4",
         "--idle-threshold",
         "90",
     ];
@@ -493,7 +505,7 @@ fn a_co2_price_in_the_reward_charges_each_step_for_what_the_fleet_emitted() {
         })
         .collect();
     let rt = tokio::runtime::Runtime::new().unwrap();
-    let transitions = rt.block_on(async {
+    let (parameters, transitions) = rt.block_on(async {
         let store = star_storage::Store::connect(&format!(
             "sqlite://{}",
             out.join("star.sqlite").display()
@@ -501,14 +513,19 @@ fn a_co2_price_in_the_reward_charges_each_step_for_what_the_fleet_emitted() {
         .await
         .unwrap();
         let runs = store.runs_of_scenario("grid-5x8").await.unwrap();
-        store.transitions(&runs[0]).await.unwrap()
+        let info = store.run_info(&runs[0]).await.unwrap();
+        (info.parameters, store.transitions(&runs[0]).await.unwrap())
     });
+    // w3 is the eco weight per reference vehicle-step: 90 s at 20 km/h, HBEFA3 PC_G_EU4.
+    let reference_kg = star_roadnet::Hbefa3Co2::default().grams_for(500.0, 90.0) / 1000.0;
+    let w3 = parameters["co2_reward_weight_per_kg"].as_f64().unwrap();
+    assert!((w3 * reference_kg - 0.4).abs() < 1e-9, "w3 = {w3} per kg");
     assert!(transitions.len() > 5);
     let mut charged = 0.0;
     for t in &transitions {
         let at = steps.iter().position(|(s, _)| *s == t.step).unwrap();
         let emitted = steps[at].1 - steps[at - 1].1;
-        let expected = 0.5 * t.reward.idle + 0.5 * t.reward.service_rate - 2.0 * emitted;
+        let expected = 0.5 * t.reward.idle + 0.5 * t.reward.service_rate - w3 * emitted;
         assert!(
             (t.reward.total - expected).abs() < 2e-3,
             "step {}: reward {} vs {expected}",
@@ -521,7 +538,7 @@ fn a_co2_price_in_the_reward_charges_each_step_for_what_the_fleet_emitted() {
             .map(|r| r.total - 0.5 * r.idle - 0.5 * f64::from(r.pickups))
             .sum();
         assert!(
-            (own + 2.0 * emitted).abs() < 2e-3,
+            (own + w3 * emitted).abs() < 2e-3,
             "step {}: the vehicles' own CO2 charges add up to the fleet's",
             t.step
         );
@@ -530,12 +547,14 @@ fn a_co2_price_in_the_reward_charges_each_step_for_what_the_fleet_emitted() {
     assert!(charged > 0.0, "the fleet drove");
     let bad = fails(&[
         "sim",
-        "--co2-reward-weight=-1",
+        "--reward",
+        "eco",
+        "--eco-weight=-1",
         "--out",
         dir.path().join("bad").to_str().unwrap(),
     ]);
     assert!(
-        bad.contains("--co2-reward-weight: need a non-negative number"),
+        bad.contains("--eco-weight): need a non-negative number"),
         "{bad}"
     );
 }

@@ -1,7 +1,7 @@
 //! `TryFrom<pb::X> for domain::X` (validating) and `From<domain::X> for pb::X`.
 use crate::pb;
 use crate::validate::{
-    Result, each, enum_value, non_empty, non_negative, positive, required, unique,
+    Result, each, enum_value, limit_s, non_empty, non_negative, positive, required, seats, unique,
 };
 use star_domain as d;
 use star_domain::ValidationError;
@@ -44,13 +44,13 @@ impl TryFrom<pb::Request> for d::Request {
             dropoff: position(r.dropoff, "dropoff").map_err(tag)?,
             passengers: match r.passengers {
                 None => 1,
-                Some(0) => {
-                    return Err(tag(ValidationError::new(
-                        "passengers",
-                        "must be at least 1 (leave unset for 1)",
-                    )));
-                }
-                Some(n) => n,
+                Some(n) => seats(
+                    n,
+                    d::Request::MAX_PASSENGERS,
+                    "passengers",
+                    " (leave unset for 1)",
+                )
+                .map_err(tag)?,
             },
             id,
         })
@@ -77,20 +77,22 @@ impl TryFrom<pb::ServiceLimits> for d::ServiceLimits {
     type Error = ValidationError;
     fn try_from(l: pb::ServiceLimits) -> Result<Self> {
         let defaults = d::ServiceLimits::default();
-        let capacity = l.capacity.unwrap_or(defaults.capacity);
-        if capacity == 0 {
-            return Err(ValidationError::new("capacity", "must be at least 1"));
-        }
+        let capacity = seats(
+            l.capacity.unwrap_or(defaults.capacity),
+            d::Vehicle::MAX_CAPACITY,
+            "capacity",
+            "",
+        )?;
         Ok(Self {
             capacity,
             max_wait_s: l
                 .max_wait_s
-                .map(|w| non_negative(w, "max_wait_s"))
+                .map(|w| limit_s(w, "max_wait_s", false))
                 .transpose()?
                 .unwrap_or(defaults.max_wait_s),
             max_detour_s: l
                 .max_detour_s
-                .map(|t| non_negative(t, "max_detour_s"))
+                .map(|t| limit_s(t, "max_detour_s", false))
                 .transpose()?
                 .unwrap_or(defaults.max_detour_s),
         })
@@ -266,10 +268,12 @@ impl TryFrom<pb::DispatchRequest> for d::DispatchProblem {
 }
 
 fn vehicle(v: pb::Vehicle, limits: &d::ServiceLimits) -> Result<d::Vehicle> {
-    let capacity = v.capacity.unwrap_or(limits.capacity);
-    if capacity == 0 {
-        return Err(ValidationError::new("capacity", "must be at least 1"));
-    }
+    let capacity = seats(
+        v.capacity.unwrap_or(limits.capacity),
+        d::Vehicle::MAX_CAPACITY,
+        "capacity",
+        "",
+    )?;
     let onboard = each(
         v.onboard,
         "onboard",
@@ -290,7 +294,22 @@ fn vehicle(v: pb::Vehicle, limits: &d::ServiceLimits) -> Result<d::Vehicle> {
         assigned: requests(v.assigned, "assigned")?,
         planned_stops: stops(v.planned_stops, "planned_stops")?,
     };
-    if vehicle.seats_taken() > capacity {
+    if let Some((j, a)) = vehicle
+        .assigned
+        .iter()
+        .enumerate()
+        .find(|(_, a)| a.passengers > capacity)
+    {
+        return Err(ValidationError::new(
+            format!("assigned[{j}].passengers"),
+            format!(
+                "{} passengers exceed the capacity of {capacity}",
+                a.passengers
+            ),
+        )
+        .with_subject(a.id.0.clone()));
+    }
+    if vehicle.seats_taken() > u64::from(capacity) {
         return Err(ValidationError::new(
             "onboard",
             format!(
@@ -716,8 +735,8 @@ impl TryFrom<pb::ObservationParams> for d::ObservationParams {
             ));
         }
         Ok(Self {
-            idle_threshold_s: positive(p.idle_threshold_s, "idle_threshold_s")?,
-            max_wait_s: positive(p.max_wait_s, "max_wait_s")?,
+            idle_threshold_s: limit_s(p.idle_threshold_s, "idle_threshold_s", true)?,
+            max_wait_s: limit_s(p.max_wait_s, "max_wait_s", true)?,
             nearest_requests: k,
         })
     }

@@ -14,24 +14,60 @@ pub(crate) fn non_empty(value: String, field: &str) -> Result<String> {
     Ok(value)
 }
 
+/// The largest magnitude of any quantity on the wire (seconds: 31 years; metres: a million
+/// km; grams: a thousand tonnes): anything beyond is a unit error, and bounding it keeps
+/// every sum of such values finite.
+pub const MAX_MAGNITUDE: f64 = 1e9;
+
+/// The longest service limit (wait, detour, idle threshold): a day.
+pub const MAX_LIMIT_S: f64 = 86_400.0;
+
 pub(crate) fn non_negative(value: f64, field: &str) -> Result<f64> {
-    if !value.is_finite() || value < 0.0 {
+    if !value.is_finite() || !(0.0..=MAX_MAGNITUDE).contains(&value) {
         return Err(ValidationError::new(
             field,
-            format!("must be a finite number >= 0, got {value}"),
+            format!("must be a finite number in [0, {MAX_MAGNITUDE:e}], got {value}"),
         ));
     }
     Ok(value)
 }
 
 pub(crate) fn positive(value: f64, field: &str) -> Result<f64> {
-    if !value.is_finite() || value <= 0.0 {
+    if !value.is_finite() || value <= 0.0 || value > MAX_MAGNITUDE {
         return Err(ValidationError::new(
             field,
-            format!("must be a finite number > 0, got {value}"),
+            format!("must be a finite number in (0, {MAX_MAGNITUDE:e}], got {value}"),
         ));
     }
     Ok(value)
+}
+
+/// A service limit in seconds: >= 0 (or > 0 when `positive`) and at most [`MAX_LIMIT_S`].
+pub(crate) fn limit_s(value: f64, field: &str, positive: bool) -> Result<f64> {
+    let low_ok = if positive { value > 0.0 } else { value >= 0.0 };
+    if !value.is_finite() || !low_ok || value > MAX_LIMIT_S {
+        let low = if positive { "(0" } else { "[0" };
+        return Err(ValidationError::new(
+            field,
+            format!("must be a number of seconds in {low}, {MAX_LIMIT_S}], got {value}"),
+        ));
+    }
+    Ok(value)
+}
+
+/// A seat count: 1 ..= `max` (0 is refused with `zero_hint`).
+pub(crate) fn seats(value: u32, max: u32, field: &str, zero_hint: &str) -> Result<u32> {
+    match value {
+        0 => Err(ValidationError::new(
+            field,
+            format!("must be at least 1{zero_hint}"),
+        )),
+        n if n > max => Err(ValidationError::new(
+            field,
+            format!("must be at most {max}, got {n}"),
+        )),
+        n => Ok(n),
+    }
 }
 
 /// Converts each item, prefixing errors with `field[i]` and the item's id.

@@ -338,6 +338,70 @@ fn bad_dispatch_fields_are_named() {
 }
 
 #[test]
+fn seat_counts_and_magnitudes_that_would_overflow_are_refused() {
+    const HUGE: u32 = 1 << 31;
+    let cases: Vec<(Box<dyn FnOnce(&mut pb::DispatchRequest)>, &str)> = vec![
+        // Two on-board requests of 2^31 seats each: their u32 sum wraps to 0.
+        (
+            Box::new(|r| {
+                let on = r.vehicles[0].onboard[0].clone();
+                r.vehicles[0].onboard.push(pb::OnboardRequest {
+                    request: Some(pb::Request {
+                        id: "second".into(),
+                        ..on.request.clone().unwrap()
+                    }),
+                    ..on
+                });
+                for o in &mut r.vehicles[0].onboard {
+                    o.request.as_mut().unwrap().passengers = Some(HUGE);
+                }
+            }),
+            "passengers` (id 'v1-on'): must be at most 64, got 2147483648",
+        ),
+        // Two open requests of 2^31 seats: they could be pooled into one vehicle.
+        (
+            Box::new(|r| {
+                r.requests[0].passengers = Some(HUGE);
+                r.requests[1].passengers = Some(HUGE);
+            }),
+            "`requests[0].passengers` (id 'r1'): must be at most 64",
+        ),
+        (
+            Box::new(|r| r.vehicles[0].capacity = Some(u32::MAX)),
+            "`vehicles[0].capacity` (id 'v1'): must be at most 64",
+        ),
+        (
+            Box::new(|r| r.vehicles[0].assigned[0].passengers = Some(4)),
+            "`vehicles[0].assigned[0].passengers` (id 'v1-as'): 4 passengers exceed the capacity of 3",
+        ),
+        (
+            Box::new(|r| r.limits.as_mut().unwrap().max_wait_s = Some(1e308)),
+            "`limits.max_wait_s`: must be a number of seconds in [0, 86400]",
+        ),
+        (
+            Box::new(|r| r.limits.as_mut().unwrap().max_detour_s = Some(f64::INFINITY)),
+            "`limits.max_detour_s`",
+        ),
+        (
+            Box::new(|r| r.now_s = 1e308),
+            "`now_s`: must be a finite number in [0, 1e9]",
+        ),
+        (
+            Box::new(|r| r.requests[0].request_time_s = 1e300),
+            "`requests[0].request_time_s` (id 'r1')",
+        ),
+        (
+            Box::new(|r| r.edge_travel_times[0].travel_time_s = 1e308),
+            "`edge_travel_times[0].travel_time_s` (id 'e1')",
+        ),
+    ];
+    for (mutate, expected) in cases {
+        let err = dispatch_error(mutate);
+        assert!(err.contains(expected), "expected {expected:?} in {err:?}");
+    }
+}
+
+#[test]
 fn defaults_apply_to_unset_limits_and_capacity() {
     let mut wire: pb::DispatchRequest = problem().into();
     wire.limits = None;

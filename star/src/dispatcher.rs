@@ -33,7 +33,7 @@ pub struct DispatcherArgs {
 }
 
 /// The network and regions a region-aware service (policy, forecast) runs on.
-#[derive(Debug, clap::Args)]
+#[derive(Debug, Clone, clap::Args)]
 pub struct NetworkRegionArgs {
     /// SUMO network the fleet drives on; default: the built-in grid scenario.
     #[arg(long, env = "STAR_NET_FILE")]
@@ -107,10 +107,14 @@ pub async fn run(args: DispatcherArgs) -> anyhow::Result<()> {
         SolverConfig::default(),
         Duration::from_millis(args.default_budget_ms),
     );
+    let limits = args.server.limits.clone();
     let server = GrpcServer::bind(args.listen, args.server).await?;
     println!("dispatcher listening on {}", server.local_addr());
-    let routes =
-        tonic::service::Routes::new(DispatcherService::new(Arc::new(dispatcher)).into_server());
+    let routes = tonic::service::Routes::new(
+        DispatcherService::new(Arc::new(dispatcher))
+            .with_limits(limits)
+            .into_server(),
+    );
     server
         .serve(routes, &[SERVICE_NAME], shutdown_signal())
         .await

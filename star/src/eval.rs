@@ -16,6 +16,8 @@ use std::path::{Path, PathBuf};
 pub struct EvalArgs {
     /// Policies to compare; `sumo-greedy`, `sumo-greedyClosest`, `sumo-greedyShared` and
     /// `sumo-routeExtension` are SUMO's own dispatchers on the same scenario (bare SUMO).
+    /// `KIND@VARIANT` (e.g. `star@eco`) is a second checkpoint of a learned kind, loaded from
+    /// `CHECKPOINTS/KIND@VARIANT` and reported under that name.
     #[arg(
         long,
         value_delimiter = ',',
@@ -34,6 +36,10 @@ pub struct EvalArgs {
     /// Simulations run at once (each is one SUMO process and about one core).
     #[arg(long, default_value_t = 1)]
     pub jobs: usize,
+    /// Reuse every run that already wrote its metrics.json under --out (an interrupted
+    /// evaluation goes on where it stopped; a finished one is re-tabulated without running).
+    #[arg(long)]
+    pub resume: bool,
     /// Directory of learned checkpoints, one stem per kind (DIR/star, DIR/qmix, DIR/dqn,
     /// DIR/td3, DIR/deeppool).
     #[arg(long)]
@@ -158,8 +164,11 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
         "need at least one seed, fleet size and policy"
     );
     for p in &args.policies {
+        let kind = policy_kind(p);
         anyhow::ensure!(
-            star_domain::ALL_POLICIES.contains(&p.as_str()) || sumo_dispatcher(p).is_some(),
+            (star_domain::ALL_POLICIES.contains(&kind)
+                && (kind == p.as_str() || crate::sim::LEARNED_POLICIES.contains(&kind)))
+                || sumo_dispatcher(p).is_some(),
             "--policies: unknown policy '{p}' (none, ha, random, gr, {}, or sumo-ALGO with ALGO one of {})",
             crate::sim::LEARNED_POLICIES.join(", "),
             SUMO_DISPATCHERS.join(", ")
@@ -174,7 +183,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
             for seed in args.seed_base..args.seed_base + args.seeds {
                 let mut sim = args.sim.spec();
                 sim.fleet = fleet;
-                sim.policy = policy.clone();
+                sim.policy = policy_kind(policy).to_owned();
                 sim.seed = seed;
                 if let Some(algo) = sumo_dispatcher(policy) {
                     // Bare SUMO with its own dispatcher on the same scenario, starts and seed.
@@ -182,14 +191,14 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                     sim.policy = "none".to_owned();
                 }
                 // STAR's runs also record its attention weights (the paper's Fig. 5).
-                sim.explain = policy == "star";
+                sim.explain = sim.policy == "star";
                 sim.out = args
                     .sim
                     .out
                     .join(format!("fleet-{fleet}"))
                     .join(policy)
                     .join(format!("seed-{seed}"));
-                let checkpoint = match (&args.checkpoints, policy.as_str()) {
+                let checkpoint = match (&args.checkpoints, policy_kind(policy)) {
                     (Some(dir), learned) if crate::sim::LEARNED_POLICIES.contains(&learned) => {
                         Some(dir.join(policy))
                     }
@@ -214,10 +223,15 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                 loop {
                     let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                     let Some((fleet, policy, sim, checkpoint)) = runs.get(i) else { break };
-                    println!("== run {}/{total}: fleet {fleet}, policy {policy}, seed {} ({:.0} s elapsed)", i + 1, sim.seed, started.elapsed().as_secs_f64());
-                    let outcome = crate::sim::simulate(sim.clone(), checkpoint.as_deref(), None)
-                        .map(|r| r.metrics)
-                        .with_context(|| format!("fleet {fleet}, policy {policy}, seed {}", sim.seed));
+                    let done = sim.out.join("metrics.json");
+                    let outcome = if args.resume && done.exists() {
+                        println!("== run {}/{total}: fleet {fleet}, policy {policy}, seed {}: reused {}", i + 1, sim.seed, done.display());
+                        finished_run(&done)
+                    } else {
+                        println!("== run {}/{total}: fleet {fleet}, policy {policy}, seed {} ({:.0} s elapsed)", i + 1, sim.seed, started.elapsed().as_secs_f64());
+                        crate::sim::simulate(sim.clone(), checkpoint.as_deref(), None).map(|r| r.metrics)
+                    }
+                    .with_context(|| format!("fleet {fleet}, policy {policy}, seed {}", sim.seed));
                     let failed = outcome.is_err();
                     *outcomes[i].lock().unwrap_or_else(std::sync::PoisonError::into_inner) = Some(outcome);
                     if failed {
@@ -241,15 +255,35 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
     }
     write_tables(&args.sim.out, &results, args.seeds)?;
     write_bars(&args.sim.out.join("eval.svg"), &results)?;
+    write_tradeoff(&args.sim.out.join("tradeoff.svg"), &results)?;
     println!(
         "{}",
         std::fs::read_to_string(args.sim.out.join("table3.md"))?
     );
     println!(
-        "tables: {0}/table3.md, {0}/table6.md, {0}/paired.md (and .csv); chart: {0}/eval.svg",
+        "tables: {0}/table3.md, {0}/table6.md, {0}/paired.md (and .csv); charts: {0}/eval.svg, {0}/tradeoff.svg",
         args.sim.out.display()
     );
     Ok(())
+}
+
+/// The metrics a finished run wrote (its metrics.json).
+fn finished_run(path: &Path) -> anyhow::Result<Metrics> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let report: serde_json::Value =
+        serde_json::from_str(&text).with_context(|| format!("{}: not JSON", path.display()))?;
+    serde_json::from_value(report["metrics"].clone())
+        .with_context(|| format!("{}: no readable \"metrics\"", path.display()))
+}
+
+/// What every policy is compared with, seed by seed: doing nothing, the greedy and
+/// heuristic rebalancers, and the learned single-agent baseline (the bar).
+pub const PAIRED_BASELINES: [&str; 4] = ["none", "gr", "ha", "deeppool"];
+
+/// The policy kind a `--policies` entry runs: `star` of `star@eco`, the entry itself otherwise.
+pub fn policy_kind(entry: &str) -> &str {
+    entry.split_once('@').map_or(entry, |(kind, _)| kind)
 }
 
 /// The decoders of the paper's Table 6.
@@ -286,7 +320,7 @@ fn write_tables(
                     m - half,
                     m + half
                 );
-                if TABLE6_DECODERS.contains(&policy.as_str())
+                if TABLE6_DECODERS.contains(&policy_kind(policy))
                     && ["co2_per_passenger_kg", "service_rate"].contains(&name)
                 {
                     csv6.push_str(&row);
@@ -303,7 +337,7 @@ fn write_tables(
     );
     for (fleet, policy, runs) in results
         .iter()
-        .filter(|(_, p, _)| TABLE6_DECODERS.contains(&p.as_str()))
+        .filter(|(_, p, _)| TABLE6_DECODERS.contains(&policy_kind(p)))
     {
         writeln!(
             md6,
@@ -318,8 +352,8 @@ fn write_tables(
     write_paired(out, results)
 }
 
-/// paired.md / paired.csv: every policy against `none` and `gr` of the same fleet, seed by
-/// seed, with the 95 % interval of the mean difference (the 95 % CI of each mean is in
+/// paired.md / paired.csv: every policy against each baseline of [`PAIRED_BASELINES`] that
+/// ran at the same fleet, seed by seed, with the 95 % interval of the mean difference (the 95 % CI of each mean is in
 /// table3.csv).
 fn write_paired(out: &Path, results: &[(usize, String, Vec<Metrics>)]) -> anyhow::Result<()> {
     let mut md = String::from(
@@ -334,7 +368,7 @@ fn write_paired(out: &Path, results: &[(usize, String, Vec<Metrics>)]) -> anyhow
     md.push('\n');
     let mut csv =
         String::from("fleet,policy,baseline,metric,mean_difference,std,ci95_low,ci95_high,seeds\n");
-    for baseline in ["none", "gr"] {
+    for baseline in PAIRED_BASELINES {
         for (fleet, policy, runs) in results.iter().filter(|(_, p, _)| p != baseline) {
             let Some((_, _, base)) = results.iter().find(|(f, p, _)| f == fleet && p == baseline)
             else {
@@ -464,6 +498,78 @@ fn write_bars(path: &Path, results: &[(usize, String, Vec<Metrics>)]) -> anyhow:
     Ok(())
 }
 
+/// The trade-off: each policy × fleet as one point, service rate against CO2 per passenger,
+/// with ±1 std bars both ways (down and right is better). An eco-weight sweep run as
+/// `star@eco-W` variants shows as a curve of points beside the baselines.
+fn write_tradeoff(path: &Path, results: &[(usize, String, Vec<Metrics>)]) -> anyhow::Result<()> {
+    let points: Vec<(String, f64, f64, f64, f64)> = results
+        .iter()
+        .filter_map(|(fleet, policy, runs)| {
+            let of = |name| mean_std(&runs.iter().map(|r| metric(r, name)).collect::<Vec<_>>());
+            let (sr, sr_std, _) = of("service_rate")?;
+            let (co2, co2_std, _) = of("co2_per_passenger_kg")?;
+            Some((
+                format!("{policy} (fleet {fleet})"),
+                sr,
+                sr_std,
+                co2,
+                co2_std,
+            ))
+        })
+        .collect();
+    if points.is_empty() {
+        return Ok(());
+    }
+    let span = |lo: f64, hi: f64| {
+        let pad = ((hi - lo) * 0.1).max(1e-3);
+        (lo - pad)..(hi + pad)
+    };
+    let (x_lo, x_hi) = points
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p.1 - p.2), hi.max(p.1 + p.2))
+        });
+    let (y_lo, y_hi) = points
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p.3 - p.4), hi.max(p.3 + p.4))
+        });
+    let root = SVGBackend::new(path, (900, 650)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            "CO2 per passenger against service rate (mean ± std over seeds)",
+            ("sans-serif", 18),
+        )
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(span(x_lo, x_hi), span(y_lo, y_hi))?;
+    chart
+        .configure_mesh()
+        .x_desc("service rate")
+        .y_desc("CO2 per passenger (kg)")
+        .draw()?;
+    for (i, (label, sr, sr_std, co2, co2_std)) in points.iter().enumerate() {
+        let color = Palette99::pick(i).to_rgba();
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(sr - sr_std, *co2), (sr + sr_std, *co2)],
+            color,
+        )))?;
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(*sr, co2 - co2_std), (*sr, co2 + co2_std)],
+            color,
+        )))?;
+        chart
+            .draw_series(std::iter::once(Circle::new((*sr, *co2), 5, color.filled())))?
+            .label(label.as_str())
+            .legend(move |(x, y)| Circle::new((x + 5, y), 4, color.filled()));
+    }
+    crate::plot::draw_legend(&mut chart)?;
+    root.present()?;
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -504,6 +610,25 @@ mod tests {
         assert_eq!(t_975(10), 2.228);
         assert_eq!(t_975(100), 1.96);
         assert!(ci95_half_width(1.0, 1).is_nan());
+    }
+
+    #[test]
+    fn a_variant_runs_its_kind_under_its_own_name() {
+        assert_eq!(policy_kind("star@eco"), "star");
+        assert_eq!(policy_kind("star"), "star");
+        assert_eq!(policy_kind("sumo-greedy"), "sumo-greedy");
+        let args = |policies: &str| {
+            use clap::Parser as _;
+            #[derive(clap::Parser)]
+            struct Cli {
+                #[command(flatten)]
+                eval: EvalArgs,
+            }
+            Cli::parse_from(["eval", "--policies", policies, "--out", "/nonexistent/x"]).eval
+        };
+        // A variant of a rule-based policy means nothing: refused before anything runs.
+        let e = run(args("none,ha@fast")).unwrap_err().to_string();
+        assert!(e.contains("unknown policy 'ha@fast'"), "{e}");
     }
 
     #[test]

@@ -80,9 +80,14 @@ pub async fn serve(args: ForecastArgs) -> anyhow::Result<()> {
         ));
         tracing::info!("following region volumes on the event bus");
     }
+    let limits = args.server.limits.clone();
     let server = GrpcServer::bind(args.listen, args.server).await?;
     println!("forecast listening on {}", server.local_addr());
-    let routes = tonic::service::Routes::new(ForecastService::new(forecaster).into_server());
+    let routes = tonic::service::Routes::new(
+        ForecastService::new(forecaster)
+            .with_limits(limits)
+            .into_server(),
+    );
     server
         .serve(routes, &[star_forecast::SERVICE_NAME], shutdown_signal())
         .await

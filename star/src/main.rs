@@ -7,6 +7,7 @@ mod dispatcher;
 mod eval;
 #[cfg(feature = "torch")]
 mod forecast;
+mod loadtest;
 mod network;
 mod plot;
 mod policy;
@@ -50,6 +51,12 @@ enum Command {
     /// episodes (built with --features torch).
     #[cfg(feature = "torch")]
     Train(Box<train::TrainArgs>),
+    /// Ask a running service's gRPC health: exits 0 when SERVING (a probe for compose,
+    /// Kubernetes and scripts).
+    Health(loadtest::HealthArgs),
+    /// Decision latency of a running service under load (open loop at --rate, or closed
+    /// loop at --concurrency): HDR percentiles, throughput, statuses, a report and a plot.
+    Loadtest(Box<loadtest::LoadtestArgs>),
     /// Every policy × fleet size × seed on a scenario: the Table 3 and Table 6 analogues.
     Eval(Box<eval::EvalArgs>),
     /// Train models from logged runs: the STGCN forecaster, or a rebalancing policy (built
@@ -110,6 +117,7 @@ fn main() {
         }) => true,
         Command::Sim(_)
         | Command::Eval(_)
+        | Command::Loadtest(_)
         | Command::Forecast(ForecastCommand {
             action: Some(ForecastAction::Collect(_)),
             ..
@@ -134,6 +142,8 @@ fn main() {
         Command::Policy(args) => tokio_main(policy::run(args)),
         Command::Forecast(command) => forecast_main(command),
         Command::Eval(args) => eval::run(*args),
+        Command::Loadtest(args) => loadtest::run(*args),
+        Command::Health(args) => tokio_main(loadtest::health(args)),
         #[cfg(feature = "torch")]
         Command::Train(args) => train::run(*args),
         #[cfg(feature = "torch")]

@@ -90,9 +90,10 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
         args.checkpoint.is_empty(),
         "--checkpoint: learned policies need a build with --features torch"
     );
-    let mut service = PolicyService::new(Arc::new(rebalancer));
+    let mut service =
+        PolicyService::new(Arc::new(rebalancer)).with_limits(args.server.limits.clone());
     if let Some(url) = &args.forecast_addr {
-        let channel = tonic::transport::Endpoint::from_shared(url.clone())?.connect_lazy();
+        let channel = star_runtime::client_endpoint(url)?.connect_lazy();
         service = service.with_forecaster(star_proto::pb::forecast_client::ForecastClient::new(
             star_runtime::traced(channel),
         ));

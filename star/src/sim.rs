@@ -113,9 +113,19 @@ pub struct SimArgs {
     /// Maximum travel delay (T), seconds.
     #[arg(long, default_value_t = d::ServiceLimits::DEFAULT_MAX_DETOUR_S)]
     pub max_delay: f64,
-    /// Reward per kg of fleet CO2 in a step, subtracted from r_t (w3; 0 is the paper's reward).
-    #[arg(long, default_value_t = 0.0)]
-    pub co2_reward_weight: f64,
+    /// The reward: `paper` (Eq. 14–16: idle time is the only CO2 proxy, driving is free) or
+    /// `eco` (the paper's plus a price on the fleet's CO2 of each step, --eco-weight per
+    /// vehicle-step of driving; see [`RewardChoice`]).
+    #[arg(long, default_value = "paper", value_parser = RewardChoice::parse)]
+    pub reward: RewardChoice,
+    /// With `--reward eco`: what one vehicle driving through a whole decision step at urban
+    /// speed costs, in the units of the idle term (whose range per vehicle is ±w1 = ±0.5).
+    #[arg(long, default_value_t = RewardChoice::DEFAULT_ECO_WEIGHT)]
+    pub eco_weight: f64,
+    /// Reward per kg of fleet CO2 in a step, subtracted from r_t (w3), given raw; overrides
+    /// what --reward sets (0 with `paper`).
+    #[arg(long)]
+    pub co2_reward_weight: Option<f64>,
     /// Idle time after which a vehicle is rebalanced (N), seconds; also δ of the idle reward.
     #[arg(long, default_value_t = d::StarParameters::DEFAULT_REBALANCE_IDLE_THRESHOLD_S)]
     pub idle_threshold: f64,
@@ -148,6 +158,46 @@ pub struct SimArgs {
     pub bare_dispatch: String,
 }
 
+/// `--reward`: which reward the closed loop logs (and so what a learner optimises).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RewardChoice {
+    Paper,
+    Eco,
+}
+
+impl RewardChoice {
+    /// Driving a whole step costs as much as idling far past δ (−tanh → −1) times w1 = 0.5:
+    /// neither negligible beside the idle and service terms nor dominating them.
+    pub const DEFAULT_ECO_WEIGHT: f64 = 0.5;
+    /// The urban speed of the reference vehicle-step: about Manhattan's mean taxi speed.
+    pub const REFERENCE_SPEED_KMH: f64 = 20.0;
+
+    pub fn parse(s: &str) -> Result<Self, String> {
+        match s {
+            "paper" => Ok(Self::Paper),
+            "eco" => Ok(Self::Eco),
+            _ => Err(format!("unknown reward '{s}': paper or eco")),
+        }
+    }
+
+    /// kg of CO2 the fleet's emission class emits driving one decision step of `step_s`
+    /// at [`Self::REFERENCE_SPEED_KMH`] (HBEFA3 PC_G_EU4, as SUMO computes it): 0.19 kg at 90 s.
+    pub fn reference_step_kg(step_s: f64) -> f64 {
+        let speed = Self::REFERENCE_SPEED_KMH / 3.6;
+        star_roadnet::Hbefa3Co2::default().grams_for(speed * step_s, step_s) / 1000.0
+    }
+
+    /// w3 per kg: 0 for the paper's reward; for eco, `eco_weight` per reference vehicle-step,
+    /// so the price is in the idle term's units whatever the step length or fleet size (each
+    /// vehicle is charged its own CO2; the team's charge is their sum).
+    pub fn co2_weight_per_kg(self, eco_weight: f64, step_s: f64) -> f64 {
+        match self {
+            Self::Paper => 0.0,
+            Self::Eco => eco_weight / Self::reference_step_kg(step_s),
+        }
+    }
+}
+
 impl SimArgs {
     /// `--database-url`, else SQLite in `--out`.
     pub fn database_url_or_default(&self) -> String {
@@ -178,7 +228,10 @@ impl SimArgs {
             idle_reward_delta_s: self.idle_threshold,
             dispatch_budget_ms: self.dispatch_budget_ms,
             dispatch_interval_s: self.dispatch_interval,
-            co2_reward_weight_per_kg: self.co2_reward_weight,
+            co2_reward_weight_per_kg: self.co2_reward_weight.unwrap_or_else(|| {
+                self.reward
+                    .co2_weight_per_kg(self.eco_weight, d::StarParameters::DEFAULT_STEP_S)
+            }),
             ..d::StarParameters::default()
         };
         SimulationSpec {

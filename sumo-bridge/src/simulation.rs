@@ -196,7 +196,7 @@ impl SimulationSpec {
         let co2 = self.params.co2_reward_weight_per_kg;
         anyhow::ensure!(
             co2.is_finite() && co2 >= 0.0,
-            "--co2-reward-weight: need a non-negative number, got {co2}"
+            "--co2-reward-weight (or --eco-weight): need a non-negative number, got {co2}"
         );
         for (flag, v) in [
             ("--max-wait", limits.max_wait_s),
@@ -691,6 +691,10 @@ impl Simulation {
                 ..Default::default()
             },
             dispatch_failures: 0,
+            rebalance_fallbacks: 0,
+            forecast_fallbacks: 0,
+            held_back_writes_max: 0,
+            failed_write_attempts: 0,
             rejected_still_in_sumo: 0,
             steps: Vec::new(),
             trips: Vec::new(),
@@ -812,16 +816,7 @@ fn write_outputs(out: &Path, report: &RunReport) -> anyhow::Result<()> {
 
 /// A database URL with its password hidden, for printing.
 pub fn redact(url: &str) -> String {
-    match (url.find("://"), url.rfind('@')) {
-        (Some(scheme), Some(at)) if at > scheme => {
-            let credentials = &url[scheme + 3..at];
-            match credentials.split_once(':') {
-                Some((user, _)) => format!("{}{user}:***{}", &url[..scheme + 3], &url[at..]),
-                None => url.to_owned(),
-            }
-        }
-        _ => url.to_owned(),
-    }
+    star_domain::redact_url(url)
 }
 
 #[cfg(test)]

@@ -23,6 +23,51 @@ pub use params::*;
 pub use rebalance::*;
 pub use trip::*;
 
+/// The most characters of a caller's string that an error message quotes.
+pub const ECHO_MAX_CHARS: usize = 64;
+
+/// `value` cut to [`ECHO_MAX_CHARS`] characters, with its length said when cut.
+pub fn echo_cap(value: &str) -> String {
+    match value.char_indices().nth(ECHO_MAX_CHARS) {
+        None => value.to_owned(),
+        Some((end, _)) => format!("{}… ({} bytes)", &value[..end], value.len()),
+    }
+}
+
+/// `url` with any password hidden, for messages and logs: the userinfo's password
+/// (`scheme://user:***@host`) and `password=`/`passwd=` query values.
+pub fn redact_url(url: &str) -> String {
+    let mut out = url.to_owned();
+    if let Some(scheme) = out.find("://") {
+        let authority_end = out[scheme + 3..]
+            .find(['/', '?', '#'])
+            .map_or(out.len(), |i| scheme + 3 + i);
+        if let Some(at) = out[..authority_end].rfind('@')
+            && at > scheme
+            && let Some(colon) = out[scheme + 3..at].find(':')
+        {
+            out.replace_range(scheme + 3 + colon + 1..at, "***");
+        }
+    }
+    if let Some(query) = out.find('?') {
+        let (head, tail) = out.split_at(query + 1);
+        let hidden: Vec<String> = tail
+            .split('&')
+            .map(|pair| match pair.split_once('=') {
+                Some((key, _))
+                    if ["password", "passwd", "pass"]
+                        .contains(&key.to_ascii_lowercase().as_str()) =>
+                {
+                    format!("{key}=***")
+                }
+                _ => pair.to_owned(),
+            })
+            .collect();
+        out = format!("{head}{}", hidden.join("&"));
+    }
+    out
+}
+
 /// A field of an incoming message that failed validation.
 ///
 /// `field` is the path of the field in the message (`vehicles[2].capacity`), and
@@ -44,8 +89,10 @@ impl ValidationError {
         }
     }
 
+    /// The offending item's id, cut to [`ECHO_MAX_CHARS`] characters: an error quotes what
+    /// the caller sent, but never sends a megabyte back.
     pub fn with_subject(mut self, subject: impl Into<String>) -> Self {
-        self.subject = Some(subject.into());
+        self.subject = Some(echo_cap(&subject.into()));
         self
     }
 
@@ -53,5 +100,51 @@ impl ValidationError {
     pub fn within(mut self, parent: &str) -> Self {
         self.field = format!("{parent}.{}", self.field);
         self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn passwords_never_appear_in_a_redacted_url() {
+        assert_eq!(
+            redact_url("postgres://u:secret@h/db"),
+            "postgres://u:***@h/db"
+        );
+        assert_eq!(
+            redact_url("postgress://star:p@ss:w@rd@db.example:5432/star"),
+            "postgress://star:***@db.example:5432/star"
+        );
+        assert_eq!(
+            redact_url("redis://:hunter2@localhost:6379/0"),
+            "redis://:***@localhost:6379/0"
+        );
+        assert_eq!(
+            redact_url("postgres://h/db?user=u&password=secret&sslmode=require"),
+            "postgres://h/db?user=u&password=***&sslmode=require"
+        );
+        assert_eq!(redact_url("sqlite://out/x.sqlite"), "sqlite://out/x.sqlite");
+        assert_eq!(redact_url("postgres://u@h/db"), "postgres://u@h/db");
+        // An '@' in the path is not userinfo.
+        assert_eq!(
+            redact_url("sqlite://out/a@b.sqlite"),
+            "sqlite://out/a@b.sqlite"
+        );
+    }
+
+    #[test]
+    fn a_quoted_subject_is_capped() {
+        let e = ValidationError::new("id", "duplicate id").with_subject("x".repeat(1 << 20));
+        let shown = e.to_string();
+        assert!(shown.len() < 200, "{} bytes", shown.len());
+        assert!(shown.contains("(1048576 bytes)"), "{shown}");
+        assert_eq!(echo_cap("short"), "short");
+        let long = echo_cap(&"é".repeat(100));
+        assert!(
+            long.starts_with(&"é".repeat(64)) && long.ends_with("… (200 bytes)"),
+            "{long}"
+        );
     }
 }

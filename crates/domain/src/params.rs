@@ -79,6 +79,15 @@ impl StarParameters {
     pub const DEFAULT_NEAREST_REQUESTS: u32 = 3;
     pub const DEFAULT_IDLE_REWARD_GAMMA_PER_S: f64 = 1.0 / 60.0;
 
+    /// How runs and checkpoints name the reward these parameters log: `paper` (no CO2
+    /// price, Eq. 14–16) or `eco` with its price w3.
+    pub fn reward_name(&self) -> String {
+        match self.co2_reward_weight_per_kg {
+            w3 if w3 == 0.0 => "paper".into(),
+            w3 => format!("eco (w3 = {w3:.4} per kg CO2)"),
+        }
+    }
+
     /// The dispatch budget as a duration.
     pub fn dispatch_budget(&self) -> std::time::Duration {
         std::time::Duration::from_millis(self.dispatch_budget_ms)

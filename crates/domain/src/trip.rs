@@ -24,8 +24,13 @@ pub struct Request {
     pub request_time_s: f64,
     pub pickup: Position,
     pub dropoff: Position,
-    /// Seats needed, at least 1.
+    /// Seats needed, 1 ..= [`Request::MAX_PASSENGERS`].
     pub passengers: u32,
+}
+
+impl Request {
+    /// The most seats one request may ask for: a bus, not a number that overflows a sum.
+    pub const MAX_PASSENGERS: u32 = 64;
 }
 
 /// A request already in a vehicle.
@@ -64,8 +69,14 @@ pub struct Vehicle {
 }
 
 impl Vehicle {
-    /// Seats taken by passengers on board.
-    pub fn seats_taken(&self) -> u32 {
-        self.onboard.iter().map(|o| o.request.passengers).sum()
+    /// The most seats a vehicle may have (a bus).
+    pub const MAX_CAPACITY: u32 = 64;
+
+    /// Seats taken by passengers on board, summed without overflow whatever they claim.
+    pub fn seats_taken(&self) -> u64 {
+        self.onboard
+            .iter()
+            .map(|o| u64::from(o.request.passengers))
+            .sum()
     }
 }

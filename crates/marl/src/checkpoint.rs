@@ -69,6 +69,20 @@ pub struct PolicyMeta {
     /// was recorded: those are served anywhere their shape fits, with a warning).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub serves_on: Option<ServesOn>,
+    /// How it was trained (absent in checkpoints written before it was recorded).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trained_with: Option<TrainedWith>,
+}
+
+/// What a checkpoint's JSON says about its training, so a reader can reproduce it.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct TrainedWith {
+    /// `paper` or `eco (w3 = … per kg CO2)` ([`star_domain::StarParameters::reward_name`]).
+    pub reward: String,
+    /// The command line that trained it.
+    pub command: String,
+    /// The trainer's package version.
+    pub software: String,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -214,6 +228,11 @@ mod tests {
                 network: "sha256:0123456789abcdef".into(),
                 region_centroids: vec![[1.0, 2.0]; 5],
             }),
+            trained_with: Some(TrainedWith {
+                reward: "paper".into(),
+                command: "star train --episodes 2".into(),
+                software: "0.1.0".into(),
+            }),
         };
         let dir = tempfile::tempdir().unwrap();
         let stem = dir.path().join("sub").join("policy");
@@ -291,6 +310,7 @@ mod tests {
             metrics: serde_json::Value::Null,
             config,
             serves_on: None,
+            trained_with: None,
         };
         let dir = tempfile::tempdir().unwrap();
         let stem = dir.path().join("td3");

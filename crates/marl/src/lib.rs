@@ -20,7 +20,9 @@ pub mod nets;
 pub mod td3;
 pub mod trainer;
 
-pub use checkpoint::{AgentNets, CheckpointError, PolicyCheckpoint, PolicyMeta, ServesOn};
+pub use checkpoint::{
+    AgentNets, CheckpointError, PolicyCheckpoint, PolicyMeta, ServesOn, TrainedWith,
+};
 pub use kind::PolicyKind;
 pub use learner::{Learner, LearnerSettings, Sample};
 pub use nets::{MixerKind, PolicyConfig, PolicyNets};

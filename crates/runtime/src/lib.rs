@@ -2,16 +2,22 @@
 //! bootstrap (health, reflection, deadlines, load shedding, graceful shutdown) and a test
 //! helper that runs a service on `127.0.0.1:0`.
 
+mod auth;
 mod layers;
+mod limits;
 mod reload;
 mod server;
 mod shutdown;
 mod telemetry;
+mod tls;
 
+pub use auth::{AuthSettings, BearerAuthLayer, Secret, TOKEN_ENV, TOKEN_FILE_ENV, client_token};
 pub use layers::{
-    AroundCall, CallFuture, CallLayer, CallService, DeadlineLayer, GrpcErrorLayer, RpcTraceLayer,
-    TraceContextInterceptor, TracedChannel, inject_trace_context, traced,
+    AdmissionLayer, AroundCall, CallFuture, CallLayer, CallService, DeadlineLayer, GrpcErrorLayer,
+    MAX_STATUS_MESSAGE_BYTES, RateLimitedLog, RpcTraceLayer, TraceContextInterceptor,
+    TracedChannel, inject_trace_context, traced, truncate_message,
 };
+pub use limits::CallLimits;
 pub use reload::{WriteError, reload_on_hangup, watch_and_reload, write_by_rename};
 pub use server::{
     GrpcServer, LoopbackServer, ServerSettings, TestServer, spawn_loopback_server,
@@ -19,6 +25,7 @@ pub use server::{
 };
 pub use shutdown::shutdown_signal;
 pub use telemetry::{LogFormat, TelemetryGuard, TelemetrySettings, init_telemetry};
+pub use tls::{CLIENT_CA_ENV, CLIENT_CERT_ENV, CLIENT_KEY_ENV, TlsSettings, client_endpoint};
 
 /// Exit code for bad configuration (sysexits EX_USAGE / EX_CONFIG family).
 pub const EXIT_BAD_CONFIG: i32 = 64;

@@ -1,5 +1,5 @@
 //! The gRPC server every service runs: health, reflection, the tower stack, graceful drain.
-use crate::layers::{DeadlineLayer, GrpcErrorLayer, RpcTraceLayer};
+use crate::layers::{AdmissionLayer, DeadlineLayer, GrpcErrorLayer, RpcTraceLayer};
 use anyhow::Context as _;
 use std::future::Future;
 use std::net::SocketAddr;
@@ -11,11 +11,14 @@ use tonic::transport::Server;
 use tonic_health::ServingStatus;
 use tonic_health::server::HealthReporter;
 use tower::ServiceBuilder;
-use tower::limit::GlobalConcurrencyLimitLayer;
-use tower::load_shed::LoadShedLayer;
 
 pub const DEFAULT_REQUEST_TIMEOUT_MS: u64 = 5_000;
-pub const DEFAULT_MAX_CONCURRENT_REQUESTS: usize = 256;
+/// The default limit of calls in flight: twice the cores. The services' calls are CPU-bound
+/// (a solve, a forward pass), so more at once only makes each later; twice keeps every
+/// core busy while replies are written.
+pub fn default_max_concurrent_requests() -> usize {
+    2 * std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+}
 pub const DEFAULT_SHUTDOWN_GRACE_MS: u64 = 10_000;
 
 /// Limits of the server stack, shared by every service.
@@ -24,20 +27,33 @@ pub struct ServerSettings {
     /// Deadline for a call without its own `grpc-timeout` (and upper bound for those with one).
     #[arg(long, env = "STAR_REQUEST_TIMEOUT_MS", default_value_t = DEFAULT_REQUEST_TIMEOUT_MS)]
     pub request_timeout_ms: u64,
-    /// Calls handled at once across all connections; more are shed with RESOURCE_EXHAUSTED.
-    #[arg(long, env = "STAR_MAX_CONCURRENT_REQUESTS", default_value_t = DEFAULT_MAX_CONCURRENT_REQUESTS)]
+    /// Calls handled at once across all connections (default: twice the cores); more are
+    /// shed with RESOURCE_EXHAUSTED. Health and reflection calls are never counted or shed.
+    #[arg(long, env = "STAR_MAX_CONCURRENT_REQUESTS", default_value_t = default_max_concurrent_requests())]
     pub max_concurrent_requests: usize,
     /// Time in-flight calls get to finish after SIGTERM/SIGINT.
     #[arg(long, env = "STAR_SHUTDOWN_GRACE_MS", default_value_t = DEFAULT_SHUTDOWN_GRACE_MS)]
     pub shutdown_grace_ms: u64,
+    /// What one call may ask for (the services check it before any work).
+    #[command(flatten)]
+    pub limits: crate::CallLimits,
+    /// Who may call (a bearer token; required beyond loopback).
+    #[command(flatten)]
+    pub auth: crate::AuthSettings,
+    /// TLS, and mutual TLS with a client CA.
+    #[command(flatten)]
+    pub tls: crate::TlsSettings,
 }
 
 impl Default for ServerSettings {
     fn default() -> Self {
         Self {
             request_timeout_ms: DEFAULT_REQUEST_TIMEOUT_MS,
-            max_concurrent_requests: DEFAULT_MAX_CONCURRENT_REQUESTS,
+            max_concurrent_requests: default_max_concurrent_requests(),
             shutdown_grace_ms: DEFAULT_SHUTDOWN_GRACE_MS,
+            limits: crate::CallLimits::default(),
+            auth: crate::AuthSettings::default(),
+            tls: crate::TlsSettings::default(),
         }
     }
 }
@@ -52,7 +68,7 @@ impl ServerSettings {
             self.max_concurrent_requests > 0,
             "--max-concurrent-requests must be > 0"
         );
-        Ok(())
+        self.limits.validate()
     }
 }
 
@@ -62,15 +78,27 @@ impl ServerSettings {
 pub struct GrpcServer {
     listener: TcpListener,
     settings: ServerSettings,
+    token: Option<crate::Secret>,
 }
 
 impl GrpcServer {
+    /// Binds `addr`; refuses a non-loopback address without a token unless
+    /// `--allow-unauthenticated`.
     pub async fn bind(addr: SocketAddr, settings: ServerSettings) -> anyhow::Result<Self> {
         settings.validate()?;
+        let token = settings.auth.token()?;
+        settings.tls.server_config()?; // bad TLS files fail here, before the port is taken
+        settings
+            .auth
+            .check_bind(addr, token.as_ref(), settings.tls.mutual())?;
         let listener = TcpListener::bind(addr)
             .await
             .with_context(|| format!("failed to bind {addr}"))?;
-        Ok(Self { listener, settings })
+        Ok(Self {
+            listener,
+            settings,
+            token,
+        })
     }
 
     pub fn local_addr(&self) -> SocketAddr {
@@ -90,19 +118,34 @@ impl GrpcServer {
     ) -> anyhow::Result<()> {
         let (reporter, health_service) = tonic_health::server::health_reporter();
         set_status(&reporter, service_names, ServingStatus::Serving).await;
-        let reflection = tonic_reflection::server::Builder::configure()
-            .register_encoded_file_descriptor_set(star_proto::FILE_DESCRIPTOR_SET)
-            .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+        // Reflection in both versions clients speak (v1alpha: Python's grpcio-reflection,
+        // older grpcurl), listing what this server serves, not every service of the protos.
+        let reflection = || {
+            let mut builder = tonic_reflection::server::Builder::configure()
+                .register_encoded_file_descriptor_set(star_proto::FILE_DESCRIPTOR_SET)
+                .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+                .with_service_name("grpc.health.v1.Health");
+            for name in service_names {
+                builder = builder.with_service_name(*name);
+            }
+            builder
+        };
+        let reflection_v1 = reflection()
             .build_v1()
             .context("failed to build the reflection service")?;
-        let routes = routes.add_service(health_service).add_service(reflection);
+        let reflection_v1alpha = reflection()
+            .build_v1alpha()
+            .context("failed to build the reflection service (v1alpha)")?;
+        let routes = routes
+            .add_service(health_service)
+            .add_service(reflection_v1)
+            .add_service(reflection_v1alpha);
+        let auth = self.token.as_ref().map(crate::BearerAuthLayer::new);
         let stack = ServiceBuilder::new()
             .layer(RpcTraceLayer::default())
             .layer(GrpcErrorLayer::default())
-            .layer(LoadShedLayer::new())
-            .layer(GlobalConcurrencyLimitLayer::new(
-                self.settings.max_concurrent_requests,
-            ))
+            .option_layer(auth)
+            .layer(AdmissionLayer::new(self.settings.max_concurrent_requests))
             .layer(DeadlineLayer::new(Duration::from_millis(
                 self.settings.request_timeout_ms,
             )));
@@ -118,8 +161,14 @@ impl GrpcServer {
             tracing::info!("draining in-flight calls");
             let _ = draining_tx.send(());
         };
-        tracing::info!(%addr, services = ?service_names, "serving gRPC");
-        let server = Server::builder()
+        tracing::info!(%addr, services = ?service_names, authenticated = self.token.is_some() || self.settings.tls.mutual(), tls = self.settings.tls.tls_cert.is_some(), "serving gRPC");
+        let mut builder = Server::builder();
+        if let Some(tls) = self.settings.tls.server_config()? {
+            builder = builder
+                .tls_config(tls)
+                .context("cannot configure TLS for the server")?;
+        }
+        let server = builder
             .layer(stack)
             .add_routes(routes)
             .serve_with_incoming_shutdown(

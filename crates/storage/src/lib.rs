@@ -119,8 +119,9 @@ where
 impl Store {
     /// Connects and applies the migrations. `postgres://…` or `sqlite://FILE` (created if absent).
     pub async fn connect(url: &str) -> Result<Self, StoreError> {
+        // The URL may carry a password: errors quote it redacted.
         let bad = |message: String| StoreError::BadUrl {
-            url: url.to_owned(),
+            url: star_domain::redact_url(url),
             message,
         };
         let store = if url.starts_with("postgres://") || url.starts_with("postgresql://") {
@@ -293,6 +294,36 @@ impl Store {
             })
         });
         Ok(volumes)
+    }
+
+    /// Records that `run` finished with everything it logged delivered.
+    pub async fn mark_completed(&self, run: &RunId) -> Result<(), StoreError> {
+        const SQL: &str = "UPDATE runs SET completed_at = CURRENT_TIMESTAMP WHERE run_id = $1";
+        let updated = on_pool!(self, |pool| {
+            sqlx::query(SQL)
+                .bind(run.as_str())
+                .execute(pool)
+                .await
+                .map_err(read_error(run))?
+                .rows_affected()
+        });
+        if updated == 0 {
+            return Err(StoreError::UnknownRun(run.to_string()));
+        }
+        Ok(())
+    }
+
+    /// Whether `run` was marked completed.
+    pub async fn completed(&self, run: &RunId) -> Result<bool, StoreError> {
+        const SQL: &str = "SELECT completed_at IS NOT NULL FROM runs WHERE run_id = $1";
+        let done: Option<bool> = on_pool!(self, |pool| {
+            sqlx::query_scalar(SQL)
+                .bind(run.as_str())
+                .fetch_optional(pool)
+                .await
+                .map_err(read_error(run))?
+        });
+        done.ok_or_else(|| StoreError::UnknownRun(run.to_string()))
     }
 
     /// Ids of the runs of `scenario`, oldest first (what the trainer reads as days).

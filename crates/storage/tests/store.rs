@@ -65,6 +65,17 @@ async fn behaves(store: &Store) {
             .is_empty()
     );
 
+    // A run is not completed until it says so.
+    let a = d::RunId("a".into());
+    assert!(!store.completed(&a).await.unwrap());
+    store.mark_completed(&a).await.unwrap();
+    assert!(store.completed(&a).await.unwrap());
+    assert!(!store.completed(&d::RunId("b".into())).await.unwrap());
+    assert!(matches!(
+        store.mark_completed(&d::RunId("nope".into())).await,
+        Err(StoreError::UnknownRun(_))
+    ));
+
     for step in 1..=3 {
         store.log_transition(&transition("a", step)).await.unwrap();
     }
@@ -192,4 +203,14 @@ async fn bad_urls_and_absent_servers_are_clear_errors() {
         .await
         .unwrap_err();
     assert!(matches!(err, StoreError::Unavailable(_)), "{err}");
+    // A mistyped scheme or a malformed URL never prints the password it carries.
+    for url in [
+        "postgress://star:s3cret-pw@db.internal/star",
+        "postgres://star:s3cret-pw@db.internal:notaport/star",
+        "postgres://star:s3cret-pw@127.0.0.1:1/star",
+    ] {
+        let err = Store::connect(url).await.unwrap_err();
+        let shown = format!("{err} {err:?}");
+        assert!(!shown.contains("s3cret-pw"), "{url}: {shown}");
+    }
 }

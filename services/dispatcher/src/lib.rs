@@ -7,7 +7,7 @@ pub mod resolve;
 pub mod schedule;
 pub mod solve;
 
-pub use solve::{Solution, SolverConfig, solve};
+pub use solve::{CancelOnDrop, Cutoff, Solution, SolverConfig, solve};
 pub mod service;
 
 pub use service::{DispatchError, Dispatcher, DispatcherService, SERVICE_NAME};

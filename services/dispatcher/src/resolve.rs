@@ -17,7 +17,10 @@ fn locate(
     let edge = net
         .locate(p.edge.as_str(), p.offset_m)
         .map_err(|e| match e {
-            QueryError::UnknownEdge(_) => err(format!("unknown edge '{}'", p.edge)),
+            QueryError::UnknownEdge(_) => err(format!(
+                "unknown edge '{}'",
+                star_domain::echo_cap(p.edge.as_str())
+            )),
             other => err(other.to_string()),
         })?;
     if !net.edge(edge).in_main_component {
@@ -170,7 +173,7 @@ pub fn live_times(
             let edge = net.edge_idx(e.edge.as_str()).map_err(|_| {
                 ValidationError::new(
                     format!("edge_travel_times[{i}].edge_id"),
-                    format!("unknown edge '{}'", e.edge),
+                    format!("unknown edge '{}'", star_domain::echo_cap(e.edge.as_str())),
                 )
                 .with_subject(e.edge.as_str())
             })?;

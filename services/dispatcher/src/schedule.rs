@@ -134,12 +134,15 @@ impl Search<'_> {
                 continue;
             }
             let r = &self.inst.requests[task.req];
+            // Checked: a seat sum that overflows is over capacity, never a small number.
             let new_load = match task.kind {
-                Kind::Pickup if load + r.passengers > self.capacity => continue,
-                Kind::Pickup => load + r.passengers,
+                Kind::Pickup => match load.checked_add(r.passengers) {
+                    Some(l) if l <= self.capacity => l,
+                    _ => continue,
+                },
                 // A drop-off waits for its own pickup.
                 Kind::Dropoff if self.picked_at(task.req).is_none() => continue,
-                Kind::Dropoff => load - r.passengers,
+                Kind::Dropoff => load.saturating_sub(r.passengers),
             };
             let target = self.stop_position(&task);
             let (Some(leg), Some(leg_co2)) =
@@ -226,7 +229,7 @@ fn plan_with(
             done: false,
         });
     }
-    let load = v.onboard.iter().map(|r| inst.requests[*r].passengers).sum();
+    let load = seats_on_board(inst, v);
     let mut search = Search {
         inst,
         travel,
@@ -256,7 +259,7 @@ pub fn evaluate_order(
         .iter()
         .map(|r| (*r, inst.requests[*r].picked_up_at_s.unwrap_or(inst.now_s)))
         .collect();
-    let mut load: u32 = v.onboard.iter().map(|r| inst.requests[*r].passengers).sum();
+    let mut load = seats_on_board(inst, v);
     let (mut pos, mut time, mut co2) = (v.position, inst.now_s, 0.0);
     let mut stops = Vec::with_capacity(order.len());
     for &(req, kind) in order {
@@ -269,7 +272,7 @@ pub fn evaluate_order(
         co2 += travel.co2(pos, target)?;
         match kind {
             Kind::Pickup => {
-                load += r.passengers;
+                load = load.checked_add(r.passengers)?;
                 if load > v.capacity || time > r.latest_pickup_s + 1e-6 {
                     return None;
                 }
@@ -280,7 +283,7 @@ pub fn evaluate_order(
                 if time - at > r.max_ride_s + 1e-6 {
                     return None;
                 }
-                load -= r.passengers;
+                load = load.saturating_sub(r.passengers);
             }
         }
         stops.push(PlannedStop {
@@ -294,5 +297,13 @@ pub fn evaluate_order(
         stops,
         co2_g: co2,
         duration_s: time - inst.now_s,
+    })
+}
+
+/// Seats taken on board `v`, saturating: validation bounds each request's seats, and a sum
+/// past u32 is over any capacity anyway.
+fn seats_on_board(inst: &Instance, v: &Veh) -> u32 {
+    v.onboard.iter().fold(0u32, |sum, r| {
+        sum.saturating_add(inst.requests[*r].passengers)
     })
 }

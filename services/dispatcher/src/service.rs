@@ -3,10 +3,11 @@
 use crate::model::Travel;
 use crate::resolve::{live_times, resolve};
 use crate::schedule::Kind;
-use crate::solve::{Solution, SolverConfig, solve};
+use crate::solve::{Cutoff, Solution, SolverConfig, solve};
 use star_domain as d;
 use star_proto::{IntoStatus, pb};
 use star_roadnet::{EdgeWeights, LazyTravelTimes, QueryError, RoadNetwork, TravelTimeOracle};
+use star_runtime::CallLimits;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use tonic::{Request, Response, Status};
@@ -23,6 +24,9 @@ pub enum DispatchError {
     /// The live travel times could not be applied to the network.
     #[error("edge_travel_times: {0}")]
     TravelTimes(#[from] QueryError),
+    /// The caller went away (deadline passed, client gone, server draining) before the solve.
+    #[error("dispatch cancelled: the call ended before the solve")]
+    Cancelled,
     /// The solve itself failed (a bug: logged, not echoed).
     #[error("dispatch task failed: {0}")]
     Internal(String),
@@ -33,6 +37,7 @@ impl From<DispatchError> for Status {
         match e {
             DispatchError::Invalid(e) => e.into_status(),
             DispatchError::TravelTimes(_) => Status::invalid_argument(e.to_string()),
+            DispatchError::Cancelled => Status::cancelled(e.to_string()),
             DispatchError::Internal(message) => {
                 tracing::error!(error = %message, "dispatch failed");
                 Status::internal("internal error")
@@ -99,6 +104,18 @@ impl Dispatcher {
         problem: &d::DispatchProblem,
     ) -> Result<d::DispatchOutcome, DispatchError> {
         let started = Instant::now();
+        let budget = problem.time_budget.unwrap_or(self.default_budget);
+        self.dispatch_until(problem, started, &Cutoff::new(started + budget))
+    }
+
+    /// [`Self::dispatch`], stopping every phase at `cutoff` (the budget's end, or the call
+    /// cancelled).
+    pub fn dispatch_until(
+        &self,
+        problem: &d::DispatchProblem,
+        started: Instant,
+        cutoff: &Cutoff,
+    ) -> Result<d::DispatchOutcome, DispatchError> {
         let oracle = self.oracle_for(problem)?;
         let travel = Travel {
             net: &self.net,
@@ -106,6 +123,9 @@ impl Dispatcher {
         };
         let instance = resolve(problem, &self.net, &travel)?;
         let budget = problem.time_budget.unwrap_or(self.default_budget);
+        if cutoff.cancelled() {
+            return Err(DispatchError::Cancelled);
+        }
         let open: Vec<d::RequestId> = instance
             .open
             .iter()
@@ -119,6 +139,7 @@ impl Dispatcher {
             started,
             budget,
             &self.config,
+            cutoff,
         );
         if !solution.late_commitments.is_empty() {
             // Expected under traffic noise (a simulated taxi runs late); the plan keeps the
@@ -216,15 +237,26 @@ fn outcome(
 #[derive(Debug, Clone)]
 pub struct DispatcherService {
     inner: Arc<Dispatcher>,
+    limits: CallLimits,
 }
 
 impl DispatcherService {
     pub fn new(inner: Arc<Dispatcher>) -> Self {
-        Self { inner }
+        Self {
+            inner,
+            limits: CallLimits::default(),
+        }
+    }
+
+    /// What one call may ask for (default [`CallLimits::default`]).
+    pub fn with_limits(mut self, limits: CallLimits) -> Self {
+        self.limits = limits;
+        self
     }
 
     pub fn into_server(self) -> pb::dispatcher_server::DispatcherServer<Self> {
-        pb::dispatcher_server::DispatcherServer::new(self)
+        let max = self.limits.max_message_bytes;
+        pb::dispatcher_server::DispatcherServer::new(self).max_decoding_message_size(max)
     }
 }
 
@@ -235,12 +267,19 @@ impl pb::dispatcher_server::Dispatcher for DispatcherService {
         &self,
         request: Request<pb::DispatchRequest>,
     ) -> Result<Response<pb::DispatchResponse>, Status> {
+        self.limits.check_dispatch(request.get_ref())?;
         let problem =
             d::DispatchProblem::try_from(request.into_inner()).map_err(DispatchError::Invalid)?;
         let inner = Arc::clone(&self.inner);
-        let outcome = tokio::task::spawn_blocking(move || inner.dispatch(&problem))
-            .await
-            .map_err(|e| DispatchError::Internal(e.to_string()))??;
+        let started = Instant::now();
+        let budget = problem.time_budget.unwrap_or(self.inner.default_budget);
+        let cutoff = Cutoff::new(started + budget);
+        // Dropped with this future (deadline, client gone, drain): the solve stops too.
+        let _cancel = cutoff.cancel_on_drop();
+        let outcome =
+            tokio::task::spawn_blocking(move || inner.dispatch_until(&problem, started, &cutoff))
+                .await
+                .map_err(|e| DispatchError::Internal(e.to_string()))??;
         tracing::info!(
             served = outcome.stats.requests_served,
             solve_ms = outcome.stats.solve_time_ms,

@@ -19,7 +19,51 @@ use good_lp::{
 use rayon::prelude::*;
 use star_domain::{DispatchMethod, TieBreak, UnassignedReason};
 use std::collections::{HashMap, HashSet};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
+
+/// When a solve must stop: its budget's end, or the caller gone (the call's deadline passed,
+/// the client hung up, the server is draining). Every phase checks it and returns the best
+/// it has, so no solve outlives its call.
+#[derive(Debug, Clone)]
+pub struct Cutoff {
+    deadline: Instant,
+    cancelled: Arc<AtomicBool>,
+}
+
+impl Cutoff {
+    pub fn new(deadline: Instant) -> Self {
+        Self {
+            deadline,
+            cancelled: Arc::new(AtomicBool::new(false)),
+        }
+    }
+
+    /// A guard that cancels this solve when dropped (with the call's future), unless the
+    /// solve finished first.
+    pub fn cancel_on_drop(&self) -> CancelOnDrop {
+        CancelOnDrop(Arc::clone(&self.cancelled))
+    }
+
+    pub fn cancelled(&self) -> bool {
+        self.cancelled.load(Ordering::Relaxed)
+    }
+
+    pub fn passed(&self) -> bool {
+        self.cancelled() || Instant::now() >= self.deadline
+    }
+}
+
+/// Cancels a [`Cutoff`] when dropped.
+#[derive(Debug)]
+pub struct CancelOnDrop(Arc<AtomicBool>);
+
+impl Drop for CancelOnDrop {
+    fn drop(&mut self) {
+        self.0.store(true, Ordering::Relaxed);
+    }
+}
 
 /// Tuning of the exact method.
 #[derive(Debug, Clone)]
@@ -30,6 +74,9 @@ pub struct SolverConfig {
     pub trips_per_vehicle: usize,
     /// Share of the budget trip enumeration may use before the ILP gets the rest.
     pub enumeration_share: f64,
+    /// Nearest (by pickup time) open requests a vehicle's trips are built from: bounds the
+    /// pairs per vehicle (and so memory) whatever the number of open requests.
+    pub requests_per_vehicle: usize,
 }
 
 impl Default for SolverConfig {
@@ -38,6 +85,7 @@ impl Default for SolverConfig {
             vehicles_per_request: 30,
             trips_per_vehicle: 60,
             enumeration_share: 0.5,
+            requests_per_vehicle: 40,
         }
     }
 }
@@ -84,6 +132,8 @@ struct Context<'a> {
 impl<'a> Context<'a> {
     /// Plans each vehicle's commitments; where traffic already broke a deadline, that
     /// commitment's limit is relaxed to the earliest time it can still be met.
+    /// Not cut off: commitments are planned whatever the budget (a vehicle's plan is
+    /// bounded by the stops limit, and a quicker order could break a deadline it can keep).
     fn new(mut inst: Instance, travel: &'a Travel<'a>) -> Self {
         let tie = inst.tie_break;
         let mut base = Vec::with_capacity(inst.vehicles.len());
@@ -143,12 +193,16 @@ impl<'a> Context<'a> {
         (plan.cost(self.tie) - self.base[v].cost(self.tie)).max(0.0)
     }
 
-    /// Vehicles that can reach each open request's pickup in time, nearest first.
-    fn reachable_vehicles(&self, limit: usize) -> Vec<Vec<usize>> {
+    /// Vehicles that can reach each open request's pickup in time, nearest first (none for
+    /// the requests still unexamined at the cutoff).
+    fn reachable_vehicles(&self, limit: usize, cutoff: &Cutoff) -> Vec<Vec<usize>> {
         self.inst
             .open
             .par_iter()
             .map(|&r| {
+                if cutoff.passed() {
+                    return Vec::new();
+                }
                 let req = &self.inst.requests[r];
                 let slack = req.latest_pickup_s - self.inst.now_s;
                 let mut near: Vec<(f64, usize)> = self
@@ -220,6 +274,7 @@ impl<'a> Context<'a> {
 /// cost rises least. `eligible` limits the vehicles (GR's first phase uses busy ones only).
 fn insertion(
     ctx: &Context<'_>,
+    cutoff: &Cutoff,
     candidates: &[Vec<usize>],
     eligible: impl Fn(usize) -> bool,
     trips: &mut [Vec<Rq>],
@@ -233,6 +288,9 @@ fn insertion(
         ra.request_time_s.total_cmp(&rb.request_time_s)
     });
     for i in order {
+        if cutoff.passed() {
+            break;
+        }
         let r = ctx.inst.open[i];
         let best = candidates[i]
             .iter()
@@ -272,22 +330,38 @@ fn columns_from(ctx: &Context<'_>, trips: Vec<Vec<Rq>>, plans: Vec<Plan>) -> Vec
 
 fn greedy_columns(
     ctx: &Context<'_>,
+    cutoff: &Cutoff,
     candidates: &[Vec<usize>],
     feasible: &mut [bool],
 ) -> Vec<Column> {
     let mut trips = vec![Vec::new(); ctx.inst.vehicles.len()];
     let mut plans = ctx.base.clone();
-    insertion(ctx, candidates, |_| true, &mut trips, &mut plans, feasible);
+    insertion(
+        ctx,
+        cutoff,
+        candidates,
+        |_| true,
+        &mut trips,
+        &mut plans,
+        feasible,
+    );
     columns_from(ctx, trips, plans)
 }
 
 /// The paper's GR baseline.
-fn gr_columns(ctx: &Context<'_>, candidates: &[Vec<usize>], feasible: &mut [bool]) -> Vec<Column> {
+fn gr_columns(
+    ctx: &Context<'_>,
+    cutoff: &Cutoff,
+    candidates: &[Vec<usize>],
+    feasible: &mut [bool],
+) -> Vec<Column> {
     let n = ctx.inst.vehicles.len();
     let busy = |v: usize| !ctx.base[v].stops.is_empty();
     let mut trips = vec![Vec::new(); n];
     let mut plans = ctx.base.clone();
-    insertion(ctx, candidates, busy, &mut trips, &mut plans, feasible);
+    insertion(
+        ctx, cutoff, candidates, busy, &mut trips, &mut plans, feasible,
+    );
     // Idle vehicles ↔ unserved requests, minimum total pickup time, until nothing changes.
     let served: HashSet<Rq> = trips.iter().flatten().copied().collect();
     let mut unserved: Vec<usize> = (0..ctx.inst.open.len())
@@ -298,7 +372,7 @@ fn gr_columns(ctx: &Context<'_>, candidates: &[Vec<usize>], feasible: &mut [bool
         .collect();
     const INFEASIBLE: i64 = i64::MAX / 1_000_000;
     loop {
-        if idle.is_empty() || unserved.is_empty() {
+        if idle.is_empty() || unserved.is_empty() || cutoff.passed() {
             break;
         }
         // Feasible pairs only; pickup time in milliseconds as the weight.
@@ -365,6 +439,7 @@ fn gr_columns(ctx: &Context<'_>, candidates: &[Vec<usize>], feasible: &mut [bool
 /// The public reference heuristic.
 fn reference_columns(
     ctx: &Context<'_>,
+    cutoff: &Cutoff,
     candidates: &[Vec<usize>],
     feasible: &mut [bool],
 ) -> Vec<Column> {
@@ -372,6 +447,9 @@ fn reference_columns(
     let mut taken = vec![false; n];
     let mut columns = Vec::new();
     for (i, &r) in ctx.inst.open.iter().enumerate() {
+        if cutoff.passed() {
+            break;
+        }
         let best = candidates[i]
             .iter()
             .filter(|v| !taken[**v])
@@ -428,7 +506,8 @@ fn better(a: (usize, f64), b: (usize, f64)) -> bool {
 }
 
 /// Solves `inst` with `method` within `budget`, counted from `started` (the call's arrival,
-/// so validation and table lookups are inside the budget).
+/// so validation and table lookups are inside the budget), and stops early at `cutoff`
+/// (whose deadline is at most the budget's end).
 pub fn solve(
     inst: Instance,
     travel: &Travel<'_>,
@@ -436,6 +515,7 @@ pub fn solve(
     started: Instant,
     budget: Duration,
     config: &SolverConfig,
+    cutoff: &Cutoff,
 ) -> Solution {
     let ctx = Context::new(inst, travel);
     let n_open = ctx.inst.open.len();
@@ -447,22 +527,24 @@ pub fn solve(
             &vec![true; n_open],
         );
     }
-    let candidates = ctx.reachable_vehicles(config.vehicles_per_request);
+    let candidates = ctx.reachable_vehicles(config.vehicles_per_request, cutoff);
     let mut feasible = vec![false; n_open];
     let considered = vec![true; n_open];
-    match method {
+    let mut solution = match method {
         DispatchMethod::Greedy => {
-            let columns = gr_columns(&ctx, &candidates, &mut feasible);
+            let columns = gr_columns(&ctx, cutoff, &candidates, &mut feasible);
             let chosen = (0..columns.len()).collect();
             ctx.finish(columns, chosen, &feasible, &considered)
         }
         DispatchMethod::Reference => {
-            let columns = reference_columns(&ctx, &candidates, &mut feasible);
+            let columns = reference_columns(&ctx, cutoff, &candidates, &mut feasible);
             let chosen = (0..columns.len()).collect();
             ctx.finish(columns, chosen, &feasible, &considered)
         }
-        DispatchMethod::Exact => exact(ctx, &candidates, feasible, started, budget, config),
-    }
+        DispatchMethod::Exact => exact(ctx, &candidates, feasible, started, budget, config, cutoff),
+    };
+    solution.timed_out |= cutoff.passed();
+    solution
 }
 
 fn exact(
@@ -472,15 +554,17 @@ fn exact(
     started: Instant,
     budget: Duration,
     config: &SolverConfig,
+    cutoff: &Cutoff,
 ) -> Solution {
     let n_open = ctx.inst.open.len();
     let enumeration_deadline = started + budget.mul_f64(config.enumeration_share);
+    let enumeration_over = || cutoff.passed() || Instant::now() > enumeration_deadline;
     let mut timed_out = false;
 
     // The incumbents: greedy insertion and GR; the ILP can only improve on the better one.
     let mut scratch = vec![false; n_open];
-    let greedy = greedy_columns(&ctx, candidates, &mut feasible);
-    let gr = gr_columns(&ctx, candidates, &mut scratch);
+    let greedy = greedy_columns(&ctx, cutoff, candidates, &mut feasible);
+    let gr = gr_columns(&ctx, cutoff, candidates, &mut scratch);
     let incumbent = if better(score(&ctx, &gr), score(&ctx, &greedy)) {
         gr
     } else {
@@ -488,19 +572,34 @@ fn exact(
     };
 
     // Request–vehicle edges: single-request trips per vehicle.
-    let mut per_vehicle: Vec<Vec<usize>> = vec![Vec::new(); ctx.inst.vehicles.len()];
+    // Each vehicle keeps its nearest `requests_per_vehicle` requests (candidates are ranked
+    // nearest first per request, so rank is a proxy for pickup time): pairs per vehicle stay
+    // bounded however many requests are open.
+    let mut per_vehicle: Vec<Vec<(usize, usize)>> = vec![Vec::new(); ctx.inst.vehicles.len()];
     for (i, vs) in candidates.iter().enumerate() {
-        for &v in vs {
-            per_vehicle[v].push(i);
+        for (rank, &v) in vs.iter().enumerate() {
+            per_vehicle[v].push((rank, i));
+        }
+    }
+    for reqs in &mut per_vehicle {
+        if reqs.len() > config.requests_per_vehicle {
+            reqs.sort_unstable();
+            reqs.truncate(config.requests_per_vehicle);
         }
     }
     let singles: Vec<Vec<(usize, Plan)>> = per_vehicle
         .par_iter()
         .enumerate()
         .map(|(v, reqs)| {
-            reqs.iter()
-                .filter_map(|&i| Some((i, ctx.plan(v, &[ctx.inst.open[i]])?)))
-                .collect()
+            if enumeration_over() {
+                return Vec::new();
+            }
+            let mut list: Vec<(usize, Plan)> = reqs
+                .iter()
+                .filter_map(|&(_, i)| Some((i, ctx.plan(v, &[ctx.inst.open[i]])?)))
+                .collect();
+            list.sort_unstable_by_key(|(i, _)| *i);
+            list
         })
         .collect();
     for list in &singles {
@@ -523,6 +622,9 @@ fn exact(
     let shareable: HashSet<(usize, usize)> = pair_keys
         .par_iter()
         .filter(|(i, j)| {
+            if enumeration_over() {
+                return false;
+            }
             let (ri, rj) = (ctx.inst.open[*i], ctx.inst.open[*j]);
             [ri, rj].iter().any(|&start| {
                 let virtual_vehicle = Veh {
@@ -556,7 +658,7 @@ fn exact(
             let mut feasible_sets: HashSet<Vec<usize>> = level.iter().cloned().collect();
             let singles: Vec<usize> = list.iter().map(|(i, _)| *i).collect();
             for _size in 2..=capacity {
-                if Instant::now() > enumeration_deadline {
+                if enumeration_over() {
                     break;
                 }
                 let mut next = Vec::new();
@@ -609,7 +711,7 @@ fn exact(
             columns
         })
         .collect();
-    if Instant::now() > enumeration_deadline {
+    if enumeration_over() {
         timed_out = true;
     }
     let mut columns: Vec<Column> = enumerated.into_iter().flatten().collect();
@@ -643,8 +745,12 @@ fn exact(
     let remaining = budget
         .saturating_sub(started.elapsed())
         .saturating_sub(reserve);
-    let (chosen, optimal, ilp_timed_out, gap) = match ilp(&ctx, &columns, &incumbent_ids, remaining)
-    {
+    let solved = if cutoff.passed() || remaining.is_zero() {
+        None
+    } else {
+        ilp(&ctx, &columns, &incumbent_ids, remaining)
+    };
+    let (chosen, optimal, ilp_timed_out, gap) = match solved {
         Some((chosen, optimal, hit_limit)) => {
             let chosen_score = score(
                 &ctx,

@@ -127,6 +127,98 @@ fn a_tiny_budget_still_returns_feasible_schedules() {
 }
 
 #[test]
+fn a_cancelled_call_stops_its_solve_and_a_passed_cutoff_ends_every_phase() {
+    let g = grid();
+    let dispatcher = dispatcher();
+    let problem = instance(g, 5, 10, 400, d::DispatchMethod::Exact);
+    // The caller went away before the solve: nothing is solved.
+    let cutoff = star_dispatcher::Cutoff::new(std::time::Instant::now() + Duration::from_secs(60));
+    drop(cutoff.cancel_on_drop());
+    let err = dispatcher
+        .dispatch_until(&problem, std::time::Instant::now(), &cutoff)
+        .unwrap_err();
+    assert!(
+        matches!(err, star_dispatcher::DispatchError::Cancelled),
+        "{err}"
+    );
+    assert_eq!(tonic::Status::from(err).code(), tonic::Code::Cancelled);
+    // The budget is gone on arrival (a large instance, every method): each phase stops at
+    // once and still answers with schedules that keep every commitment and limit.
+    for method in [
+        d::DispatchMethod::Exact,
+        d::DispatchMethod::Greedy,
+        d::DispatchMethod::Reference,
+    ] {
+        let mut problem = instance(g, 6, 10, 400, method);
+        problem.time_budget = Some(Duration::from_millis(1));
+        let started = std::time::Instant::now();
+        let cutoff = star_dispatcher::Cutoff::new(started);
+        let outcome = dispatcher
+            .dispatch_until(&problem, started, &cutoff)
+            .unwrap();
+        check(g, &problem, &outcome);
+        assert!(outcome.stats.timed_out, "{method:?}: {:?}", outcome.stats);
+        assert!(!outcome.stats.optimal);
+    }
+}
+
+#[tokio::test]
+async fn a_call_over_a_limit_is_resource_exhausted_naming_it() {
+    let g = grid();
+    let limits = star_runtime::CallLimits {
+        max_vehicles: 3,
+        ..star_runtime::CallLimits::default()
+    };
+    let service = DispatcherService::new(Arc::new(dispatcher())).with_limits(limits);
+    let server = star_runtime::spawn_test_server(
+        tonic::service::Routes::new(service.into_server()),
+        &[SERVICE_NAME],
+        star_runtime::ServerSettings::default(),
+    )
+    .await
+    .unwrap();
+    let mut client = pb::dispatcher_client::DispatcherClient::new(server.channel().await.unwrap());
+    let problem = instance(g, 42, 5, 6, d::DispatchMethod::Exact);
+    let status = client
+        .dispatch(pb::DispatchRequest::from(problem.clone()))
+        .await
+        .unwrap_err();
+    assert_eq!(status.code(), tonic::Code::ResourceExhausted);
+    assert!(
+        status
+            .message()
+            .contains("vehicles: 5 exceed this server's limit of 3 per call (--max-vehicles)"),
+        "{}",
+        status.message()
+    );
+    // A body over the message limit is refused before it is decoded.
+    let small = star_runtime::CallLimits {
+        max_message_bytes: 1_000,
+        ..star_runtime::CallLimits::default()
+    };
+    let service = DispatcherService::new(Arc::new(dispatcher())).with_limits(small);
+    let server = star_runtime::spawn_test_server(
+        tonic::service::Routes::new(service.into_server()),
+        &[SERVICE_NAME],
+        star_runtime::ServerSettings::default(),
+    )
+    .await
+    .unwrap();
+    let mut client = pb::dispatcher_client::DispatcherClient::new(server.channel().await.unwrap());
+    let big = instance(g, 42, 5, 60, d::DispatchMethod::Exact);
+    let status = client
+        .dispatch(pb::DispatchRequest::from(big))
+        .await
+        .unwrap_err();
+    assert_eq!(status.code(), tonic::Code::ResourceExhausted, "{status:?}");
+    assert!(
+        status.message().contains("--max-message-bytes"),
+        "{}",
+        status.message()
+    );
+}
+
+#[test]
 fn live_travel_times_slow_the_plans_down() {
     let g = grid();
     let dispatcher = dispatcher();

@@ -477,15 +477,26 @@ impl Forecaster {
 #[derive(Debug, Clone)]
 pub struct ForecastService {
     inner: Arc<Forecaster>,
+    limits: star_runtime::CallLimits,
 }
 
 impl ForecastService {
     pub fn new(inner: Arc<Forecaster>) -> Self {
-        Self { inner }
+        Self {
+            inner,
+            limits: star_runtime::CallLimits::default(),
+        }
+    }
+
+    /// What one call may ask for (default [`star_runtime::CallLimits::default`]).
+    pub fn with_limits(mut self, limits: star_runtime::CallLimits) -> Self {
+        self.limits = limits;
+        self
     }
 
     pub fn into_server(self) -> pb::forecast_server::ForecastServer<Self> {
-        pb::forecast_server::ForecastServer::new(self)
+        let max = self.limits.max_message_bytes;
+        pb::forecast_server::ForecastServer::new(self).max_decoding_message_size(max)
     }
 }
 
@@ -495,6 +506,7 @@ impl pb::forecast_server::Forecast for ForecastService {
         &self,
         request: Request<pb::PredictRequest>,
     ) -> Result<Response<pb::PredictResponse>, Status> {
+        self.limits.check_predict(request.get_ref())?;
         let query =
             d::PredictQuery::try_from(request.into_inner()).map_err(ForecastError::Invalid)?;
         Ok(Response::new(self.inner.predict(&query).await?.into()))
@@ -504,6 +516,7 @@ impl pb::forecast_server::Forecast for ForecastService {
         &self,
         request: Request<pb::ObserveVolumesRequest>,
     ) -> Result<Response<pb::ObserveVolumesResponse>, Status> {
+        self.limits.check_observe(request.get_ref())?;
         let observation =
             d::VolumeObservation::try_from(request.into_inner()).map_err(ForecastError::Invalid)?;
         let window_len = self.inner.observe(&observation)?;

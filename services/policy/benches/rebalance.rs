@@ -49,6 +49,7 @@ fn main() {
         metrics: serde_json::Value::Null,
         config: config.clone(),
         serves_on: None,
+        trained_with: None,
     };
     star_marl::checkpoint::save(&vs, &meta, &stem).unwrap();
     let learned = Arc::new(LearnedPolicies::new(K, 3));

@@ -166,7 +166,11 @@ impl Rebalancer {
         if heuristic.is_none() && !self.is_learned(name) {
             return Err(d::ValidationError::new(
                 "policy",
-                format!("unknown policy '{name}' (available: {})", self.available()),
+                format!(
+                    "unknown policy '{}' (available: {})",
+                    d::echo_cap(name),
+                    self.available()
+                ),
             )
             .into());
         }
@@ -516,6 +520,7 @@ impl TargetSpreader<'_> {
 pub struct PolicyService {
     inner: Arc<Rebalancer>,
     forecast: Option<pb::forecast_client::ForecastClient<star_runtime::TracedChannel>>,
+    limits: star_runtime::CallLimits,
 }
 
 impl PolicyService {
@@ -523,7 +528,14 @@ impl PolicyService {
         Self {
             inner,
             forecast: None,
+            limits: star_runtime::CallLimits::default(),
         }
+    }
+
+    /// What one call may ask for (default [`star_runtime::CallLimits::default`]).
+    pub fn with_limits(mut self, limits: star_runtime::CallLimits) -> Self {
+        self.limits = limits;
+        self
     }
 
     /// Asks this forecaster for ĥ_t when a learned policy's request carries no forecast.
@@ -536,7 +548,9 @@ impl PolicyService {
     }
 
     pub fn into_server(self) -> pb::rebalancing_policy_server::RebalancingPolicyServer<Self> {
+        let max = self.limits.max_message_bytes;
         pb::rebalancing_policy_server::RebalancingPolicyServer::new(self)
+            .max_decoding_message_size(max)
     }
 }
 
@@ -547,6 +561,7 @@ impl pb::rebalancing_policy_server::RebalancingPolicy for PolicyService {
         &self,
         request: Request<pb::RebalanceRequest>,
     ) -> Result<Response<pb::RebalanceResponse>, Status> {
+        self.limits.check_rebalance(request.get_ref())?;
         let mut query =
             d::RebalanceQuery::try_from(request.into_inner()).map_err(RebalanceError::Invalid)?;
         let name = query

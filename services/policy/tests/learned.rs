@@ -69,6 +69,7 @@ fn write_policy_with(
         metrics: serde_json::Value::Null,
         config,
         serves_on: None,
+        trained_with: None,
     };
     star_marl::checkpoint::save(&vs, &meta, stem).unwrap();
 }

@@ -209,6 +209,7 @@ pub fn train(
             episodes,
             metrics,
             Some(serves_on.clone()),
+            model::trained_with(sim.params.reward_name()),
             &job.checkpoint,
         )?;
         learned.load(&job.checkpoint).map_err(anyhow::Error::msg)?;

@@ -54,6 +54,7 @@ pub async fn run(
     let mut done: HashSet<d::RunId> = HashSet::new();
     let mut pending: HashMap<d::RunId, usize> = HashMap::new();
     let (mut runs_used, mut samples_used, mut skipped) = (0usize, 0usize, 0usize);
+    let mut rewards: std::collections::BTreeSet<String> = Default::default();
     tokio::pin!(stop);
     loop {
         let mut fresh = 0;
@@ -69,7 +70,8 @@ pub async fn run(
             }
             pending.remove(&run);
             done.insert(run.clone());
-            let k = logged_nearest_requests(&store, &run).await?;
+            let logged = logged_parameters(&store, &run).await?;
+            let k = logged.nearest_requests as usize;
             let (learner_k, learner) = match &mut learner {
                 Some(built) => built,
                 None => {
@@ -101,6 +103,7 @@ pub async fn run(
                 observation_len,
             ) {
                 Ok(samples) => {
+                    rewards.insert(logged.reward_name());
                     samples_used += samples.len();
                     runs_used += 1;
                     fresh += 1;
@@ -132,6 +135,8 @@ pub async fn run(
                 runs_used,
                 serde_json::json!({ "runs": runs_used, "samples": samples_used, "skipped_runs": skipped, "mean_loss": mean_loss }),
                 spec.serves_on.clone(),
+                // The rewards of the runs it learned from (one, unless runs were mixed).
+                model::trained_with(rewards.iter().cloned().collect::<Vec<_>>().join("; ")),
                 &spec.checkpoint,
             )?;
             println!(
@@ -156,11 +161,10 @@ pub async fn run(
     }
 }
 
-/// k of the observations `run` logged (its recorded parameters; runs recorded before k was
-/// logged used the default).
-async fn logged_nearest_requests(store: &Store, run: &d::RunId) -> anyhow::Result<usize> {
+/// The parameters `run` logged (k of its observations, its reward; fields recorded later
+/// read as their defaults from older runs).
+async fn logged_parameters(store: &Store, run: &d::RunId) -> anyhow::Result<d::StarParameters> {
     let info = store.run_info(run).await?;
-    let params: d::StarParameters = serde_json::from_value(info.parameters)
-        .map_err(|e| anyhow::anyhow!("run '{run}': unreadable parameters: {e}"))?;
-    Ok(params.nearest_requests as usize)
+    serde_json::from_value(info.parameters)
+        .map_err(|e| anyhow::anyhow!("run '{run}': unreadable parameters: {e}"))
 }

@@ -3,7 +3,7 @@
 use star_features::observation::observation_dim;
 use star_marl::{
     LearnerSettings, PolicyCheckpoint, PolicyConfig, PolicyKind, PolicyLearner, PolicyMeta,
-    ServesOn,
+    ServesOn, TrainedWith,
 };
 use std::path::Path;
 
@@ -59,7 +59,27 @@ pub fn learner(
 /// Writes `learner` to `stem` (NAME.safetensors, then NAME.json by rename, which is what a
 /// running service watches) as version `version` of `scenario`, after `episodes` episodes or
 /// runs; `metrics` go into the JSON, and `serves_on` the network and regions it was trained
-/// on (None when the trainer does not know them).
+/// on (None when the trainer does not know them), `trained_with` how.
+/// [`TrainedWith`] of this process: `reward` ([`star_domain::StarParameters::reward_name`]),
+/// its command line (arguments with spaces quoted) and the trainer's version.
+pub fn trained_with(reward: String) -> TrainedWith {
+    let command = std::env::args()
+        .map(|a| {
+            if a.contains(char::is_whitespace) {
+                format!("'{a}'")
+            } else {
+                a
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" ");
+    TrainedWith {
+        reward,
+        command,
+        software: format!("star-trainer {}", env!("CARGO_PKG_VERSION")),
+    }
+}
+
 #[allow(clippy::too_many_arguments)]
 pub fn save_checkpoint(
     learner: &PolicyLearner,
@@ -69,6 +89,7 @@ pub fn save_checkpoint(
     episodes: usize,
     metrics: serde_json::Value,
     serves_on: Option<ServesOn>,
+    trained_with: TrainedWith,
     stem: &Path,
 ) -> anyhow::Result<()> {
     let meta = PolicyMeta {
@@ -80,6 +101,7 @@ pub fn save_checkpoint(
         metrics,
         config: learner.config().clone(),
         serves_on,
+        trained_with: Some(trained_with),
     };
     learner.save(&meta, stem)?;
     Ok(())
@@ -116,6 +138,7 @@ mod tests {
             0,
             serde_json::Value::Null,
             None,
+            trained_with("paper".into()),
             &stem,
         )
         .unwrap();

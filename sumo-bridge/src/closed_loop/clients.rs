@@ -45,20 +45,22 @@ impl ServiceClients {
     }
 
     async fn channel(url: &str, what: &str) -> anyhow::Result<Channel> {
-        let endpoint = tonic::transport::Endpoint::from_shared(url.to_owned())
-            .with_context(|| format!("bad {what} address '{url}'"))?
+        // https:// addresses get TLS from STAR_TLS_CA (and a client certificate for mutual TLS).
+        let endpoint = star_runtime::client_endpoint(url)
+            .with_context(|| format!("the {what}"))?
             .connect_timeout(Duration::from_secs(5));
         let deadline = Instant::now() + Self::CONNECT_PATIENCE;
         loop {
             match endpoint.connect().await {
                 Ok(channel) => return Ok(channel),
                 Err(e) if Instant::now() < deadline => {
-                    tracing::info!(url, error = %e, "waiting for the {what}");
+                    tracing::info!(url = %star_domain::redact_url(url), error = %e, "waiting for the {what}");
                     tokio::time::sleep(Duration::from_millis(500)).await;
                 }
                 Err(e) => {
                     return Err(anyhow::anyhow!(
-                        "cannot reach the {what} at {url} after {:?}: {e}",
+                        "cannot reach the {what} at {} after {:?}: {e}",
+                        star_domain::redact_url(url),
                         Self::CONNECT_PATIENCE
                     ));
                 }
@@ -68,8 +70,9 @@ impl ServiceClients {
 }
 
 /// How long a Rebalance, Predict or ObserveVolumes call may take before the loop gives up on
-/// it (Dispatch gets its solver budget plus [`DISPATCH_SLACK`]).
-pub const RPC_DEADLINE: Duration = Duration::from_secs(30);
+/// it and falls back (Dispatch gets its solver budget plus [`DISPATCH_SLACK`]): these answer
+/// in milliseconds, so a stopped service costs a step at most this.
+pub const RPC_DEADLINE: Duration = Duration::from_secs(5);
 /// What a Dispatch call may take beyond the solver's budget (network, encoding, queueing).
 pub const DISPATCH_SLACK: Duration = Duration::from_secs(5);
 

@@ -175,6 +175,12 @@ pub(super) struct Episode<'a> {
     pub(super) attention: Vec<AttentionRecord>,
     pub(super) timing: LoopTiming,
     pub(super) dispatch_failures: u64,
+    pub(super) rebalance_fallbacks: u64,
+    pub(super) forecast_fallbacks: u64,
+    /// The last forecast the forecaster gave: ĥ_t when it fails.
+    pub(super) last_forecast: Option<d::RegionVolumes>,
+    /// Store and bus writes not yet delivered.
+    pub(super) outbox: super::outbox::Outbox,
     pub(super) rejected_still_in_sumo: HashSet<String>,
     pub(super) edge_ids: Vec<String>,
     pub(super) edge_idx: Vec<EdgeIdx>,
@@ -253,6 +259,10 @@ impl<'a> Episode<'a> {
             attention: Vec::new(),
             timing: LoopTiming::default(),
             dispatch_failures: 0,
+            rebalance_fallbacks: 0,
+            forecast_fallbacks: 0,
+            last_forecast: None,
+            outbox: Default::default(),
             rejected_still_in_sumo: HashSet::new(),
             edge_ids,
             edge_idx,

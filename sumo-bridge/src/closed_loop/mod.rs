@@ -13,7 +13,8 @@
 //!    target edge (`changeTarget` + a parking stop), or leaves it where it is when the policy
 //!    keeps it in its region;
 //! 5. computes the reward r_t (Eq. 14–16), logs (s_{t-1}, a_{t-1}, r_t, s_t) and h_t to the
-//!    store, and publishes events.
+//!    store, and publishes events — through the `outbox`, which holds them back (bounded)
+//!    while Postgres or Redis is away and delivers them when it returns.
 //!
 //! Between decision steps the dispatcher also runs every `dispatch_interval_s` (steps 1–3
 //! only), so a request waits at most that long before it is first planned.
@@ -28,12 +29,13 @@
 //!
 //! Code map, along the data flow: `run` (what a run is given and returns), `clients` (the gRPC
 //! services, with trace propagation), `episode` (taxis, passengers, the reads and counters of
-//! one run), `step` (a dispatch phase, and a decision step as the numbered steps above),
+//! one run), `outbox` (store and bus writes, held through outages), `step` (a dispatch phase, and a decision step as the numbered steps above),
 //! `reward` (Eq. 14–16 as pure functions), `actuation` (plans and targets into SUMO); this
 //! module's [`run_episode`] steps SUMO and calls them.
 mod actuation;
 mod clients;
 mod episode;
+mod outbox;
 mod reward;
 mod run;
 mod step;
@@ -231,6 +233,13 @@ pub async fn run_episode(
             bar.set_position(second);
         }
     }
+    // Events since the last decision step, then what an outage held back, go out now (or
+    // the run says what could not be delivered).
+    for event in std::mem::take(&mut episode.events) {
+        episode.outbox.push(outbox::Write::Event(Box::new(event)));
+    }
+    episode.outbox.drain(sinks).await?;
+    sinks.store.mark_completed(&episode.run).await?;
     // Passengers on board when the run ends were served (picked up within W), not delivered.
     let mut served: Vec<(String, ServedTrip)> = std::mem::take(&mut episode.served);
     for (id, p) in &episode.passengers {
@@ -269,6 +278,10 @@ pub async fn run_episode(
         metrics: Metrics::compute(&measurements),
         timing: episode.timing.clone(),
         dispatch_failures: episode.dispatch_failures,
+        rebalance_fallbacks: episode.rebalance_fallbacks,
+        forecast_fallbacks: episode.forecast_fallbacks,
+        held_back_writes_max: episode.outbox.max_pending as u64,
+        failed_write_attempts: episode.outbox.failed_attempts,
         rejected_still_in_sumo: episode.rejected_still_in_sumo.len() as u64,
         steps: std::mem::take(&mut episode.steps),
         attention: std::mem::take(&mut episode.attention),

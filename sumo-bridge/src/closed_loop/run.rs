@@ -134,6 +134,14 @@ pub struct RunReport {
     pub metrics: Metrics,
     pub timing: LoopTiming,
     pub dispatch_failures: u64,
+    /// Steps whose Rebalance failed (policy down, deadline): no vehicle moved (policy `none`).
+    pub rebalance_fallbacks: u64,
+    /// Steps whose ObserveVolumes or Predict failed: the last forecast stood in for ĥ_t.
+    pub forecast_fallbacks: u64,
+    /// The most store and bus writes an outage held back at once (0: none was ever late).
+    pub held_back_writes_max: u64,
+    /// Write attempts that found the store or bus unavailable (retried later).
+    pub failed_write_attempts: u64,
     /// Rejected requests whose person SUMO still listed a second later (0 unless removal failed).
     pub rejected_still_in_sumo: u64,
     #[serde(skip)]

@@ -7,6 +7,7 @@ use std::time::Instant;
 
 use super::actuation::*;
 use super::episode::*;
+use super::outbox::Write;
 use super::*;
 /// Steps 1 and 3 of the loop: requests unassigned after W are lost, then `Dispatch` and its
 /// plans applied. Returns the solver's time, ms.
@@ -144,21 +145,32 @@ async fn forecast(
         return Ok(None);
     }
     let t = Instant::now();
-    let at_step = |source| LoopError::Service { step, source };
     let observation = d::VolumeObservation {
         run: ep.run.clone(),
         observed: h_t.clone(),
     };
-    clients
-        .observe_volumes(observation)
-        .await
-        .map_err(at_step)?;
     let query = d::PredictQuery {
         run: ep.run.clone(),
         history: Vec::new(),
         horizon_steps: Some(1),
     };
-    let forecast = clients.predict(query).await.map_err(at_step)?;
+    let answered = match clients.observe_volumes(observation).await {
+        Ok(()) => clients.predict(query).await,
+        Err(e) => Err(e),
+    };
+    let forecast = match answered {
+        Ok(forecast) => {
+            ep.last_forecast.clone_from(&forecast);
+            forecast
+        }
+        // A lost forecaster is not a reason to stop the fleet: the last forecast stands in.
+        Err(e @ ServiceError::Failed { .. }) => {
+            ep.forecast_fallbacks += 1;
+            tracing::warn!(step, error = %e, "forecast failed; the last forecast stands in");
+            ep.last_forecast.clone()
+        }
+        Err(source) => return Err(LoopError::Service { step, source }),
+    };
     ep.timing.forecast_s += t.elapsed().as_secs_f64();
     Ok(forecast)
 }
@@ -240,10 +252,21 @@ async fn rebalance(
             recent_volumes: recent,
             observation_params: Some(ObservationParams::from(&cfg.params)),
         };
-        let plan = clients
-            .rebalance(query)
-            .await
-            .map_err(|source| LoopError::Service { step, source })?;
+        let plan = match clients.rebalance(query).await {
+            Ok(plan) => plan,
+            // A lost policy leaves the fleet where it is (policy `none`) for this step; the
+            // channel reconnects for the next.
+            Err(e @ ServiceError::Failed { .. }) => {
+                ep.rebalance_fallbacks += 1;
+                tracing::warn!(step, error = %e, "rebalance failed; no vehicle moves this step");
+                d::RebalancePlan {
+                    decisions: Vec::new(),
+                    policy: "none (fallback)".into(),
+                    model_version: String::new(),
+                }
+            }
+            Err(source) => return Err(LoopError::Service { step, source }),
+        };
         let state_forecast = forecast.map_or(&h_t.volumes, |f| &f.volumes);
         record_attention(ep, &plan, positions, state_forecast, &still_open, step);
         let mut decided = Vec::new();
@@ -370,22 +393,19 @@ async fn record(
         observations,
     };
     if let Some((previous_state, previous_actions)) = ep.previous.take() {
-        sinks
-            .store
-            .log_transition(&d::Transition {
-                run: ep.run.clone(),
-                step,
-                state: previous_state,
-                actions: previous_actions,
-                reward,
-                vehicle_rewards,
-                next_state: state.clone(),
-            })
-            .await?;
+        ep.outbox.push(Write::Transition(Box::new(d::Transition {
+            run: ep.run.clone(),
+            step,
+            state: previous_state,
+            actions: previous_actions,
+            reward,
+            vehicle_rewards,
+            next_state: state.clone(),
+        })));
     }
     let rebalanced = actions.len();
     ep.previous = Some((state, actions));
-    sinks.store.log_region_volumes(&ep.run, &h_t).await?;
+    ep.outbox.push(Write::Volumes(ep.run.clone(), h_t.clone()));
     ep.emit(now_s, d::EventPayload::RegionVolumes(h_t.clone()));
     for (v, position) in positions.iter().enumerate() {
         if let Some(position) = position.clone() {
@@ -407,8 +427,9 @@ async fn record(
         }
     }
     for event in std::mem::take(&mut ep.events) {
-        sinks.bus.publish(&event).await?;
+        ep.outbox.push(Write::Event(Box::new(event)));
     }
+    ep.outbox.flush(sinks).await?;
     ep.volumes.push(h_t);
     let (distinct_edges, max_vehicles_per_edge) = ep.occupancy();
     ep.mechanics.distinct_edges_per_step.push(distinct_edges);
