@@ -158,7 +158,14 @@ fn payload(args: &LoadtestArgs) -> anyhow::Result<Payload> {
                 forecast: None,
                 explain: false,
                 seed: args.seed,
-                recent_volumes: Vec::new(),
+                // The last step's region volumes: what `ha` and the learned policies read.
+                recent_volumes: vec![d::RegionVolumes {
+                    step: 0,
+                    time_s: now,
+                    volumes: (0..regions.count())
+                        .map(|_| rng.random_range(0.0..20.0))
+                        .collect(),
+                }],
                 observation_params: Some(d::ObservationParams::from(&d::StarParameters::default())),
             }
             .into(),
