@@ -77,7 +77,7 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
             let (watched, stem) = (Arc::clone(&learned), stem.clone());
             let interval = std::time::Duration::from_millis(args.reload_poll_ms.max(10));
             tokio::spawn(star_runtime::watch_and_reload(
-                stem.with_extension("json"),
+                star_runtime::stem_file(&stem, "json"),
                 interval,
                 Arc::clone(&reload),
                 move || watched.load(&stem).map(|(_, version)| version),

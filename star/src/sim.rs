@@ -288,7 +288,7 @@ fn shipped_star_checkpoint() -> PathBuf {
         return PathBuf::from(stem);
     }
     let here = PathBuf::from(SHIPPED_STAR_CHECKPOINT);
-    if here.with_extension("json").exists() {
+    if star_runtime::stem_file(&here, "json").exists() {
         return here;
     }
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -18,7 +18,7 @@ pub use layers::{
     TracedChannel, inject_trace_context, traced, truncate_message,
 };
 pub use limits::CallLimits;
-pub use reload::{WriteError, reload_on_hangup, watch_and_reload, write_by_rename};
+pub use reload::{WriteError, reload_on_hangup, stem_file, watch_and_reload, write_by_rename};
 pub use server::{
     GrpcServer, LoopbackServer, ServerSettings, TestServer, spawn_loopback_server,
     spawn_test_server,

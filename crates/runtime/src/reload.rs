@@ -10,6 +10,15 @@ fn stamp(file: &std::path::Path) -> Option<(SystemTime, u64)> {
     Some((meta.modified().ok()?, meta.len()))
 }
 
+/// `stem` with `.extension` appended to its whole file name: a checkpoint stem such as
+/// `models/star@eco-0.25` keeps its dots (`Path::with_extension` would make it `star@eco-0.json`).
+pub fn stem_file(stem: &Path, extension: &str) -> PathBuf {
+    let mut name = stem.as_os_str().to_owned();
+    name.push(".");
+    name.push(extension);
+    PathBuf::from(name)
+}
+
 /// Calls `load` (on a blocking thread) whenever `file` changes — its modification time and
 /// size are looked at every `interval`: a stat poll works on every filesystem, container
 /// volumes included, where change notifications do not — or when `reload` is notified. A
@@ -145,5 +154,16 @@ mod tests {
         );
         let left: Vec<_> = std::fs::read_dir(path.parent().unwrap()).unwrap().collect();
         assert_eq!(left.len(), 1, "no partial file is left behind");
+    }
+}
+
+#[cfg(test)]
+mod stem_tests {
+    #[test]
+    fn a_stem_keeps_its_dots() {
+        let p = super::stem_file(std::path::Path::new("models/star@eco-0.25"), "json");
+        assert_eq!(p, std::path::Path::new("models/star@eco-0.25.json"));
+        let p = super::stem_file(std::path::Path::new("out/policy"), "critic.safetensors");
+        assert_eq!(p, std::path::Path::new("out/policy.critic.safetensors"));
     }
 }
