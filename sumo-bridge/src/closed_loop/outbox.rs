@@ -25,7 +25,7 @@ pub(super) struct Outbox {
     pending: VecDeque<Write>,
     /// Delivery attempts that failed because a service was unavailable.
     pub(super) failed_attempts: u64,
-    /// The most writes held back at once.
+    /// The most writes an outage held back at once (what a flush could not deliver).
     pub(super) max_pending: usize,
 }
 
@@ -45,7 +45,6 @@ impl Outbox {
 
     pub(super) fn push(&mut self, write: Write) {
         self.pending.push_back(write);
-        self.max_pending = self.max_pending.max(self.pending.len());
     }
 
     /// Delivers in order until a service is unavailable; errors only for a write that can
@@ -58,6 +57,7 @@ impl Outbox {
                 }
                 Delivery::Unavailable(why) => {
                     self.failed_attempts += 1;
+                    self.max_pending = self.max_pending.max(self.pending.len());
                     if self.pending.len() > Self::CAPACITY {
                         return Err(LoopError::Config(format!(
                             "{} writes held back by an outage ({why}): more than the outbox holds",
