@@ -378,13 +378,14 @@ async fn a_new_checkpoint_is_served_under_load_without_losing_a_request() {
     let routes = tonic::service::Routes::new(
         PolicyService::new(Arc::new(rebalancer(&f, &learned))).into_server(),
     );
-    let server = star_runtime::spawn_test_server(
-        routes,
-        &[SERVICE_NAME],
-        star_runtime::ServerSettings::default(),
-    )
-    .await
-    .unwrap();
+    // Eight callers at once: room for all of them (the default limit is twice the cores).
+    let settings = star_runtime::ServerSettings {
+        max_concurrent_requests: 16,
+        ..star_runtime::ServerSettings::default()
+    };
+    let server = star_runtime::spawn_test_server(routes, &[SERVICE_NAME], settings)
+        .await
+        .unwrap();
     let channel = server.channel().await.unwrap();
     let reload = Arc::new(tokio::sync::Notify::new());
     let watched = Arc::clone(&learned);
