@@ -573,7 +573,10 @@ impl Simulation {
             cfg.live_travel_times = !spec.free_flow;
             cfg.explain = spec.explain;
             let run = run_id(spec, &inputs.scenario_name);
-            println!("run {run}: transitions to {}", redact(&database_url));
+            println!(
+                "run {run}: transitions to {}",
+                star_domain::redact_url(&database_url)
+            );
             let bar = indicatif::ProgressBar::new((spec.end_s - spec.begin_s) as u64);
             bar.set_style(
                 indicatif::ProgressStyle::with_template(
@@ -814,11 +817,6 @@ fn write_outputs(out: &Path, report: &RunReport) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// A database URL with its password hidden, for printing.
-pub fn redact(url: &str) -> String {
-    star_domain::redact_url(url)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -843,11 +841,5 @@ mod tests {
     fn regions_come_from_demand_except_on_the_grid_by_default() {
         assert_eq!(RegionsFrom::parse("auto"), Ok(RegionsFrom::Auto));
         assert!(RegionsFrom::parse("zones").is_err());
-    }
-
-    #[test]
-    fn passwords_are_hidden() {
-        assert_eq!(redact("postgres://u:secret@h/db"), "postgres://u:***@h/db");
-        assert_eq!(redact("sqlite://out/x.sqlite"), "sqlite://out/x.sqlite");
     }
 }

@@ -104,8 +104,16 @@ impl Dispatcher {
         problem: &d::DispatchProblem,
     ) -> Result<d::DispatchOutcome, DispatchError> {
         let started = Instant::now();
-        let budget = problem.time_budget.unwrap_or(self.default_budget);
-        self.dispatch_until(problem, started, &Cutoff::new(started + budget))
+        self.dispatch_until(
+            problem,
+            started,
+            &Cutoff::new(started + self.budget(problem)),
+        )
+    }
+
+    /// The solver budget of `problem`: its own, else the service default.
+    pub fn budget(&self, problem: &d::DispatchProblem) -> Duration {
+        problem.time_budget.unwrap_or(self.default_budget)
     }
 
     /// [`Self::dispatch`], stopping every phase at `cutoff` (the budget's end, or the call
@@ -122,7 +130,7 @@ impl Dispatcher {
             oracle: oracle.as_ref() as &dyn TravelTimeOracle,
         };
         let instance = resolve(problem, &self.net, &travel)?;
-        let budget = problem.time_budget.unwrap_or(self.default_budget);
+        let budget = self.budget(problem);
         if cutoff.cancelled() {
             return Err(DispatchError::Cancelled);
         }
@@ -272,8 +280,7 @@ impl pb::dispatcher_server::Dispatcher for DispatcherService {
             d::DispatchProblem::try_from(request.into_inner()).map_err(DispatchError::Invalid)?;
         let inner = Arc::clone(&self.inner);
         let started = Instant::now();
-        let budget = problem.time_budget.unwrap_or(self.inner.default_budget);
-        let cutoff = Cutoff::new(started + budget);
+        let cutoff = Cutoff::new(started + self.inner.budget(&problem));
         // Dropped with this future (deadline, client gone, drain): the solve stops too.
         let _cancel = cutoff.cancel_on_drop();
         let outcome =

@@ -150,7 +150,7 @@ pub async fn run(
                 runs_used > 0,
                 "--scenario {}: no usable runs in {} ({skipped} skipped)",
                 spec.scenario,
-                star_sumo_bridge::simulation::redact(&spec.database_url)
+                star_domain::redact_url(&spec.database_url)
             );
             return Ok(());
         }

@@ -59,7 +59,7 @@ impl Outbox {
                     self.failed_attempts += 1;
                     self.max_pending = self.max_pending.max(self.pending.len());
                     if self.pending.len() > Self::CAPACITY {
-                        return Err(LoopError::Config(format!(
+                        return Err(LoopError::Undelivered(format!(
                             "{} writes held back by an outage ({why}): more than the outbox holds",
                             self.pending.len()
                         )));
@@ -82,7 +82,7 @@ impl Outbox {
                 return Ok(());
             }
             if Instant::now() >= deadline {
-                return Err(LoopError::Config(format!(
+                return Err(LoopError::Undelivered(format!(
                     "{} writes could not be delivered: the store or bus stayed unavailable for {:?} after the run",
                     self.pending.len(),
                     Self::FINAL_PATIENCE

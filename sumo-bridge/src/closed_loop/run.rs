@@ -20,6 +20,9 @@ pub enum LoopError {
     Store(#[from] star_storage::StoreError),
     #[error(transparent)]
     Events(#[from] star_events::BusError),
+    /// Store or bus writes an outage held back past what the outbox holds or waits for.
+    #[error("store/bus: {0}")]
+    Undelivered(String),
     /// A call of a decision step failed.
     #[error("decision step {step}: {source}")]
     Service {
