@@ -11,4 +11,5 @@ source .star-env
 export STAR_DATA_DIR="${STAR_DATA_DIR:-$ROOT/../shared/data}"
 export DATABASE_URL="${DATABASE_URL:-postgres://$(id -un)@127.0.0.1:5432/postgres}"
 export REDIS_URL="${REDIS_URL:-redis://127.0.0.1:6379}"
+scripts/validate-k8s.sh
 cargo test --workspace --locked --all-features "$@"

@@ -2,7 +2,7 @@
 //! checkpoint (built with `--features torch`).
 #![cfg(feature = "torch")]
 mod common;
-use common::{fails, run};
+use common::{connected_to, fails, run};
 use std::process::Command;
 
 #[test]
@@ -163,31 +163,8 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
     assert!(fails(&frozen).contains("not td3"));
 
     // The service starts with that checkpoint and says where it listens.
-    use std::io::BufRead as _;
-    let mut child = Command::new(env!("CARGO_BIN_EXE_star"))
-        .args([
-            "forecast",
-            "--listen",
-            "127.0.0.1:0",
-            "--net",
-            net.to_str().unwrap(),
-            "--checkpoint",
-            stem.to_str().unwrap(),
-        ])
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::null())
-        .spawn()
-        .unwrap();
-    let line = std::io::BufReader::new(child.stdout.take().unwrap())
-        .lines()
-        .next()
-        .unwrap()
-        .unwrap();
-    assert!(
-        line.starts_with("forecast listening on 127.0.0.1:"),
-        "{line}"
-    );
-    let url = format!("http://{}", line.rsplit(' ').next().unwrap());
+    let metrics = format!("127.0.0.1:{}", common::free_port());
+    let (mut child, url) = start_forecast("127.0.0.1:0", &net, &stem, &["--metrics-listen", &metrics]);
 
     // The bridge feeds it h_t and puts its ĥ_t into the logged state.
     let db2 = format!(
@@ -216,8 +193,18 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    let _ = child.kill();
-    let _ = child.wait();
+    // Every Predict ran in a forward-pass batch, counted on the service's /metrics.
+    let scraped = common::scrape(&metrics);
+    let predicts = common::sample(
+        &scraped,
+        "star_rpc_requests_total{method=\"/star.v1.Forecast/Predict\",status=\"0\"}",
+    );
+    assert!(predicts.is_some_and(|n| n >= 20.0), "{scraped}");
+    let batches = common::sample(&scraped, "star_forecast_batch_size_count").unwrap_or(0.0);
+    assert!(
+        batches >= 1.0 && Some(batches) <= predicts,
+        "{scraped}"
+    );
     let metrics: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     assert!(metrics["timing"]["forecast_s"].as_f64().unwrap() > 0.0);
@@ -242,6 +229,129 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         "the state carries the forecaster's ĥ_t, not the observed h_t"
     );
 
+    // kill -9 of the forecaster mid-run, restarted on its address two seconds later: the
+    // steps in between fall back to the last forecast (counted), the bridge reconnects and
+    // the run logs every step.
+    let port: u16 = url.rsplit(':').next().unwrap().parse().unwrap();
+    let db3 = format!("sqlite://{}", dir.path().join("killed.sqlite").display());
+    let out = dir.path().join("forecaster-killed");
+    let sim = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["sim", "--grid", "5x8", "--begin", "28800", "--end", "36000"])
+        .args(["--fleet", "3", "--policy", "ha", "--background-per-hour", "800"])
+        .args(["--forecast-addr", &url, "--database-url", &db3, "--out"])
+        .arg(&out)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let waited = std::time::Instant::now();
+    while !connected_to(port) {
+        assert!(
+            waited.elapsed() < std::time::Duration::from_secs(120),
+            "the bridge never connected to the forecaster"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    std::thread::sleep(std::time::Duration::from_secs(1));
+    child.kill().unwrap();
+    let _ = child.wait();
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    let (mut restarted, _) = start_forecast(&format!("127.0.0.1:{port}"), &net, &stem, &[]);
+    let output = sim.wait_with_output().unwrap();
+    let _ = restarted.kill();
+    let _ = restarted.wait();
+    assert!(
+        output.status.success(),
+        "the run outlives its forecaster: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    assert!(
+        metrics["forecast_fallbacks"].as_u64().unwrap() > 0,
+        "the steps without a forecaster fell back: {metrics}"
+    );
+    let steps = std::fs::read_to_string(out.join("steps.csv")).unwrap().lines().count() - 1;
+    assert_eq!(steps, 80);
+    assert!(
+        metrics["forecast_fallbacks"].as_u64().unwrap() < 40,
+        "the restarted forecaster was found again: {metrics}"
+    );
+    let run_id = star_domain::RunId(metrics["run"].as_str().unwrap().to_owned());
+    let (transitions, observed) = rt.block_on(async {
+        let store = star_storage::Store::connect(&db3).await.unwrap();
+        (
+            store.transitions(&run_id).await.unwrap(),
+            store.region_volumes(&run_id).await.unwrap(),
+        )
+    });
+    assert_eq!(observed.iter().map(|v| v.step).collect::<Vec<_>>(), (1..=80).collect::<Vec<u64>>());
+    assert_eq!(transitions.iter().map(|t| t.step).collect::<Vec<_>>(), (2..=80).collect::<Vec<u64>>());
+    let forecast_after_restart = transitions.iter().rev().take(10).any(|t| {
+        let h = &observed.iter().find(|v| v.step == t.step).unwrap().volumes;
+        t.next_state.forecast != *h
+    });
+    assert!(forecast_after_restart, "the last steps carry forecasts again");
+
+    // --checkpoint-optional: a forecaster started before its trainer has written the
+    // checkpoint serves the fallback, then loads the checkpoint when it appears. Without the
+    // flag a missing checkpoint is an error naming it.
+    let later = dir.path().join("later/stgcn");
+    let refused = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["forecast", "--listen", "127.0.0.1:0", "--net"])
+        .arg(&net)
+        .arg("--checkpoint")
+        .arg(&later)
+        .output()
+        .unwrap();
+    assert!(!refused.status.success());
+    assert!(
+        String::from_utf8_lossy(&refused.stderr).contains("later"),
+        "{}",
+        String::from_utf8_lossy(&refused.stderr)
+    );
+    let (mut waiting, waiting_url) = start_forecast(
+        "127.0.0.1:0",
+        &net,
+        &later,
+        &["--checkpoint-optional", "--reload-poll-ms", "50"],
+    );
+    let history = observed[..12].to_vec();
+    let version = |url: String| {
+        let history = history.clone();
+        rt.block_on(async move {
+            let mut client = star_proto::pb::forecast_client::ForecastClient::connect(url)
+                .await
+                .unwrap();
+            let query = star_domain::PredictQuery {
+                run: star_domain::RunId("optional".into()),
+                history,
+                horizon_steps: Some(1),
+            };
+            client
+                .predict(star_proto::pb::PredictRequest::from(query))
+                .await
+                .unwrap()
+                .into_inner()
+                .model_version
+        })
+    };
+    assert_eq!(version(waiting_url.clone()), "historical-average");
+    std::fs::create_dir_all(later.parent().unwrap()).unwrap();
+    std::fs::copy(stem.with_extension("safetensors"), later.with_extension("safetensors")).unwrap();
+    std::fs::copy(stem.with_extension("json"), later.with_extension("json")).unwrap();
+    let trained = base["version"].as_str().unwrap().to_owned();
+    let waited = std::time::Instant::now();
+    while version(waiting_url.clone()) != trained {
+        assert!(
+            waited.elapsed() < std::time::Duration::from_secs(30),
+            "the checkpoint written later was never loaded"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    let _ = waiting.kill();
+    let _ = waiting.wait();
+
     let err = Command::new(env!("CARGO_BIN_EXE_star"))
         .args([
             "trainer",
@@ -257,4 +367,34 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         .unwrap();
     assert!(!err.status.success());
     assert!(String::from_utf8_lossy(&err.stderr).contains("0 runs of 'nowhere'"));
+}
+
+/// Starts `star forecast` on `listen` with the checkpoint `stem`; returns it and its URL.
+fn start_forecast(
+    listen: &str,
+    net: &std::path::Path,
+    stem: &std::path::Path,
+    extra: &[&str],
+) -> (std::process::Child, String) {
+    use std::io::BufRead as _;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["forecast", "--listen", listen, "--net"])
+        .arg(net)
+        .arg("--checkpoint")
+        .arg(stem)
+        .args(extra)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let line = std::io::BufReader::new(child.stdout.take().unwrap())
+        .lines()
+        .next()
+        .unwrap()
+        .unwrap();
+    assert!(
+        line.starts_with("forecast listening on 127.0.0.1:"),
+        "{line}"
+    );
+    (child, format!("http://{}", line.rsplit(' ').next().unwrap()))
 }

@@ -1,6 +1,7 @@
 //! `star sim` end to end: real SUMO on a tiny generated grid, the dispatcher and policy on
 //! loopback gRPC, transitions in SQLite and Postgres, events on a real Redis stream.
 mod common;
+use common::{connected_to, free_port};
 
 use star_domain as d;
 use star_storage::Store;
@@ -405,10 +406,16 @@ impl Service {
 
     /// Starts `star <name> --listen LISTEN` and reads the address it prints.
     fn start_at(name: &str, listen: &str, scenario_dir: &Path) -> Self {
+        Self::start_with(name, listen, scenario_dir, &[])
+    }
+
+    /// [`Self::start_at`] with more options.
+    fn start_with(name: &str, listen: &str, scenario_dir: &Path, extra: &[&str]) -> Self {
         use std::io::BufRead as _;
         let mut child = Command::new(env!("CARGO_BIN_EXE_star"))
             .args([name, "--listen", listen, "--scenario-dir"])
             .arg(scenario_dir)
+            .args(extra)
             .stdout(std::process::Stdio::piped())
             .stderr(std::process::Stdio::null())
             .spawn()
@@ -434,11 +441,18 @@ impl Drop for Service {
 #[test]
 fn the_bridge_drives_separately_running_services() {
     let dir = tempfile::tempdir().unwrap();
-    // Both services build the same default grid the sim builds.
-    let dispatcher = Service::start("dispatcher", &dir.path().join("dispatcher"));
+    // Both services build the same default grid the sim builds; each serves /metrics.
+    let dispatcher_metrics = format!("127.0.0.1:{}", free_port());
+    let dispatcher = Service::start_with(
+        "dispatcher",
+        "127.0.0.1:0",
+        &dir.path().join("dispatcher"),
+        &["--metrics-listen", &dispatcher_metrics],
+    );
     let policy = Service::start("policy", &dir.path().join("policy"));
     let out = dir.path().join("sim");
-    let output = Command::new(env!("CARGO_BIN_EXE_star"))
+    let sim_metrics = format!("127.0.0.1:{}", free_port());
+    let sim = Command::new(env!("CARGO_BIN_EXE_star"))
         .args([
             "sim",
             "--begin",
@@ -455,11 +469,37 @@ fn the_bridge_drives_separately_running_services() {
             &dispatcher.1,
             "--policy-addr",
             &policy.1,
+            "--metrics-listen",
+            &sim_metrics,
             "--out",
         ])
         .arg(&out)
-        .output()
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
         .unwrap();
+    // The bridge's own metrics while it runs: decision steps and SUMO's step time.
+    let waited = std::time::Instant::now();
+    let scraped = loop {
+        let body = std::net::TcpStream::connect(&sim_metrics)
+            .is_ok()
+            .then(|| common::scrape(&sim_metrics));
+        if let Some(body) = body
+            && common::sample(&body, "star_bridge_decision_steps_total").is_some_and(|n| n >= 2.0)
+        {
+            break body;
+        }
+        assert!(
+            waited.elapsed() < std::time::Duration::from_secs(120),
+            "the bridge's metrics never showed two decision steps"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    };
+    assert!(
+        common::sample(&scraped, "star_bridge_sumo_step_seconds_count").is_some_and(|n| n >= 180.0),
+        "{scraped}"
+    );
+    let output = sim.wait_with_output().unwrap();
     assert!(
         output.status.success(),
         "{}",
@@ -468,28 +508,39 @@ fn the_bridge_drives_separately_running_services() {
     let m = &report(&out)["metrics"];
     assert!(m["requests_served"].as_u64().unwrap() > 0, "{m}");
     assert_eq!(report(&out)["dispatch_failures"].as_u64(), Some(0));
+    // The dispatcher counted every solve by status and timed it.
+    let scraped = common::scrape(&dispatcher_metrics);
+    let solves: f64 = scraped
+        .lines()
+        .filter(|l| l.starts_with("star_dispatch_solves_total{method=\"exact\""))
+        .map(|l| l.rsplit(' ').next().unwrap().parse::<f64>().unwrap())
+        .sum();
+    assert!(solves >= 10.0, "{scraped}");
+    assert_eq!(
+        common::sample(&scraped, "star_dispatch_solve_seconds_count{method=\"exact\"}"),
+        Some(solves),
+        "{scraped}"
+    );
 }
 
-/// Whether some client holds an established TCP connection to 127.0.0.1:`port` (read from
-/// /proc/net/tcp: local address 0100007F:PORT, state 01).
-fn connected_to(port: u16) -> bool {
-    let table = std::fs::read_to_string("/proc/net/tcp").unwrap_or_default();
-    let local = format!("0100007F:{port:04X}");
-    table.lines().skip(1).any(|l| {
-        let f: Vec<&str> = l.split_whitespace().collect();
-        f.len() > 3 && f[1] == local && f[3] == "01"
-    })
-}
-
+/// kill -9 of the policy and of the dispatcher mid-run, each restarted on its address: the
+/// run finishes, the steps without a policy fall back to `none` (counted) and those without
+/// a dispatcher count failures, the bridge finds both again, and every step's rows and
+/// every event are there, once.
 #[test]
-fn killed_services_fall_back_and_a_restarted_dispatcher_is_found_again() {
+fn killed_services_fall_back_and_restarted_ones_are_found_again() {
     let dir = tempfile::tempdir().unwrap();
-    let dispatcher = Service::start("dispatcher", &dir.path().join("dispatcher"));
+    let redis_dir = dir.path().join("redis");
+    std::fs::create_dir_all(&redis_dir).unwrap();
+    let redis_port = free_port();
+    let redis_url = format!("redis://127.0.0.1:{redis_port}");
+    let _redis = PrivateRedis::start(&redis_dir, redis_port);
+    let mut dispatcher = Service::start("dispatcher", &dir.path().join("dispatcher"));
     let mut policy = Service::start("policy", &dir.path().join("policy"));
     let port: u16 = policy.1.rsplit(':').next().unwrap().parse().unwrap();
     let out = dir.path().join("sim");
     let sim = Command::new(env!("CARGO_BIN_EXE_star"))
-        // Three simulated hours: the run outlasts the outage and the restart by far.
+        // Three simulated hours: the run outlasts the outages and the restarts by far.
         .args(["sim", "--begin", "28800", "--end", "39600", "--fleet", "5"])
         .args([
             "--background-per-hour",
@@ -504,6 +555,8 @@ fn killed_services_fall_back_and_a_restarted_dispatcher_is_found_again() {
             &dispatcher.1,
             "--policy-addr",
             &policy.1,
+            "--redis-url",
+            &redis_url,
             "--out",
         ])
         .arg(&out)
@@ -524,24 +577,49 @@ fn killed_services_fall_back_and_a_restarted_dispatcher_is_found_again() {
     policy.0.kill().unwrap();
     let _ = policy.0.wait();
     // The dispatcher dies too, and is started again on the same port at once (it needs
-    // about a second to load its network, while the run's dispatches fail).
-    let mut dispatcher = dispatcher;
+    // about a second to load its network, while the run's dispatches fail); the policy
+    // comes back two seconds later.
     dispatcher.0.kill().unwrap();
     let _ = dispatcher.0.wait();
     let listen = dispatcher.1.trim_start_matches("http://").to_owned();
-    let _restarted = Service::start_at("dispatcher", &listen, &dir.path().join("dispatcher"));
+    let _dispatcher = Service::start_at("dispatcher", &listen, &dir.path().join("dispatcher"));
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    let listen = policy.1.trim_start_matches("http://").to_owned();
+    let _policy = Service::start_at("policy", &listen, &dir.path().join("policy"));
     let output = sim.wait_with_output().unwrap();
     assert!(
         output.status.success(),
-        "the run goes on without its policy: {}",
+        "the run goes on without its services: {}",
         String::from_utf8_lossy(&output.stderr)
     );
     let report = report(&out);
+    let steps = std::fs::read_to_string(out.join("steps.csv"))
+        .unwrap()
+        .lines()
+        .count() as u64
+        - 1;
     let fallbacks = report["rebalance_fallbacks"].as_u64().unwrap();
     assert!(
         fallbacks > 0,
-        "every due rebalance after the kill fell back: {report}"
+        "every due rebalance while the policy was away fell back: {report}"
     );
+    // The restarted policy was found again: rebalancing is due at most steps, and fell
+    // back for only a few of them.
+    assert!(
+        fallbacks < steps / 4,
+        "{fallbacks} fallbacks in {steps} steps: {report}"
+    );
+    let moves: u64 = std::fs::read_to_string(out.join("steps.csv"))
+        .unwrap()
+        .lines()
+        .skip(1)
+        .collect::<Vec<_>>()
+        .into_iter()
+        .rev()
+        .take(40)
+        .map(|l| l.split(',').nth(7).unwrap().parse::<u64>().unwrap())
+        .sum();
+    assert!(moves > 0, "the last 40 steps were rebalanced by the policy again");
     assert_eq!(
         report["forecast_fallbacks"].as_u64(),
         Some(0),
@@ -555,15 +633,16 @@ fn killed_services_fall_back_and_a_restarted_dispatcher_is_found_again() {
     // one on the same address (the first second of the run alone serves hardly anyone).
     let served = report["metrics"]["requests_served"].as_u64().unwrap();
     assert!(served > 20, "{report}");
-}
-
-/// A loopback port nobody listens on (bound and released).
-fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
+    let run = d::RunId(report["run"].as_str().unwrap().to_owned());
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    let store = rt
+        .block_on(Store::connect(&format!(
+            "sqlite://{}",
+            out.join("star.sqlite").display()
+        )))
+        .unwrap();
+    assert_one_row_per_step(&store, &rt, &out, &run);
+    assert_events_complete(&redis_url, &rt, &run);
 }
 
 /// A private Redis with AOF persistence (fsync on every write) in `dir`; killed when dropped.
@@ -609,44 +688,217 @@ impl Drop for PrivateRedis {
     }
 }
 
+/// A private PostgreSQL cluster in `dir` (initdb on first start, trust auth on loopback),
+/// run with `pg_ctl` as the `postgres` user when the tests run as root (Postgres refuses
+/// root); stopped when dropped.
+struct PrivatePostgres {
+    bin: std::path::PathBuf,
+    data: std::path::PathBuf,
+    port: u16,
+    user: Option<(u32, u32)>,
+}
+
+impl PrivatePostgres {
+    fn start(dir: &Path, port: u16) -> Self {
+        let bin = std::fs::read_dir("/usr/lib/postgresql")
+            .expect("PostgreSQL server binaries (scripts/bootstrap.sh installs them)")
+            .filter_map(|e| Some(e.ok()?.path().join("bin")))
+            .filter(|b| b.join("initdb").is_file())
+            .max()
+            .expect("an initdb under /usr/lib/postgresql/*/bin");
+        let user = running_as_root().then(|| user_ids("postgres"));
+        let data = dir.join("pgdata");
+        std::fs::create_dir_all(&data).unwrap();
+        if let Some((uid, gid)) = user {
+            // The cluster's own user must reach and own its directory.
+            use std::os::unix::fs::PermissionsExt as _;
+            std::fs::set_permissions(dir, std::fs::Permissions::from_mode(0o755)).unwrap();
+            std::os::unix::fs::chown(&data, Some(uid), Some(gid)).unwrap();
+        }
+        let this = Self {
+            bin,
+            data,
+            port,
+            user,
+        };
+        let init = this
+            .command("initdb")
+            .args(["--auth=trust", "--username=postgres", "--no-sync", "-D"])
+            .arg(&this.data)
+            .output()
+            .unwrap();
+        assert!(init.status.success(), "initdb: {}", String::from_utf8_lossy(&init.stderr));
+        this.resume();
+        this
+    }
+
+    fn command(&self, program: &str) -> Command {
+        let mut command = Command::new(self.bin.join(program));
+        if let Some((uid, gid)) = self.user {
+            use std::os::unix::process::CommandExt as _;
+            command.uid(uid).gid(gid);
+        }
+        command.stdout(std::process::Stdio::null());
+        command
+    }
+
+    fn url(&self) -> String {
+        format!("postgres://postgres@127.0.0.1:{}/postgres", self.port)
+    }
+
+    /// Starts the server and waits until it accepts connections.
+    fn resume(&self) {
+        let options = format!(
+            "-p {} -c listen_addresses=127.0.0.1 -c unix_socket_directories=''",
+            self.port
+        );
+        let started = self
+            .command("pg_ctl")
+            .args(["start", "-w", "-t", "60", "-l"])
+            .arg(self.data.join("log"))
+            .args(["-o", &options, "-D"])
+            .arg(&self.data)
+            .output()
+            .unwrap();
+        assert!(
+            started.status.success(),
+            "pg_ctl start: {}",
+            String::from_utf8_lossy(&started.stderr)
+        );
+    }
+
+    /// Stops the server at once, as a crash would (`-m immediate`: no checkpoint, every
+    /// connection cut).
+    fn crash(&self) {
+        let _ = self
+            .command("pg_ctl")
+            .args(["stop", "-m", "immediate", "-D"])
+            .arg(&self.data)
+            .output();
+    }
+}
+
+impl Drop for PrivatePostgres {
+    fn drop(&mut self) {
+        self.crash();
+    }
+}
+
+fn running_as_root() -> bool {
+    std::fs::read_to_string("/proc/self/status")
+        .unwrap_or_default()
+        .lines()
+        .find_map(|l| l.strip_prefix("Uid:"))
+        .and_then(|ids| ids.split_whitespace().nth(1).map(|e| e == "0"))
+        .unwrap_or(false)
+}
+
+/// (uid, gid) of `name` in /etc/passwd.
+fn user_ids(name: &str) -> (u32, u32) {
+    let passwd = std::fs::read_to_string("/etc/passwd").unwrap();
+    passwd
+        .lines()
+        .map(|l| l.split(':').collect::<Vec<_>>())
+        .find(|f| f.len() > 3 && f[0] == name)
+        .map(|f| (f[2].parse().unwrap(), f[3].parse().unwrap()))
+        .unwrap_or_else(|| panic!("no user '{name}' (the PostgreSQL package creates it)"))
+}
+
+/// Every decision step of the run in `out` has exactly one region-volume row, and every
+/// step after the first exactly one transition (the first step has no predecessor): the
+/// rows are keyed by (run, step), so a retried write cannot duplicate one; this checks
+/// none was lost.
+fn assert_one_row_per_step(store: &Store, rt: &tokio::runtime::Runtime, out: &Path, run: &d::RunId) {
+    let steps_csv = std::fs::read_to_string(out.join("steps.csv")).unwrap();
+    let steps: Vec<u64> = steps_csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert!(steps.len() > 10, "{} steps", steps.len());
+    let volume_steps: Vec<u64> = rt
+        .block_on(store.region_volumes(run))
+        .unwrap()
+        .iter()
+        .map(|v| v.step)
+        .collect();
+    assert_eq!(volume_steps, steps, "one volume row per decision step");
+    let transition_steps: Vec<u64> = rt
+        .block_on(store.transitions(run))
+        .unwrap()
+        .iter()
+        .map(|t| t.step)
+        .collect();
+    assert_eq!(
+        transition_steps,
+        steps[1..].to_vec(),
+        "one transition per decision step after the first"
+    );
+}
+
+/// The run's events on the bus at `url`: every sequence number from 1 to the last, each once
+/// and in order (delivery is retried after an outage, and a retry of a publish that had
+/// landed is a no-op on the bus).
+fn assert_events_complete(url: &str, rt: &tokio::runtime::Runtime, run: &d::RunId) {
+    let events = rt.block_on(async {
+        use star_events::EventBus as _;
+        let bus = star_events::RedisBus::connect(url, 100_000).await.unwrap();
+        bus.read(
+            run,
+            &star_events::StreamPosition::start(),
+            100_000,
+            std::time::Duration::ZERO,
+        )
+        .await
+        .unwrap()
+    });
+    let sequences: Vec<u64> = events.iter().map(|(_, e)| e.sequence).collect();
+    assert!(sequences.len() > 50, "{} events", sequences.len());
+    assert!(
+        sequences.iter().copied().eq(1..=sequences.len() as u64),
+        "every event once, in order: {sequences:?}"
+    );
+}
+
+/// Postgres and Redis both go away for 30 s in the middle of a run — Postgres stopped as by
+/// a crash, Redis killed with -9 — and come back: the run finishes, every step's rows and
+/// every event are there, and the run is recorded as completed.
 #[test]
-fn redis_killed_and_restarted_mid_run_loses_no_event() {
+fn store_and_bus_stopped_for_30_s_mid_run_lose_nothing() {
+    const OUTAGE: std::time::Duration = std::time::Duration::from_secs(30);
     let dir = tempfile::tempdir().unwrap();
-    let data = dir.path().join("redis");
-    std::fs::create_dir_all(&data).unwrap();
-    let port = free_port();
-    let url = format!("redis://127.0.0.1:{port}");
-    let redis = PrivateRedis::start(&data, port);
+    let redis_dir = dir.path().join("redis");
+    std::fs::create_dir_all(&redis_dir).unwrap();
+    let redis_port = free_port();
+    let redis_url = format!("redis://127.0.0.1:{redis_port}");
+    let redis = PrivateRedis::start(&redis_dir, redis_port);
+    let postgres = PrivatePostgres::start(&dir.path().join("postgres"), free_port());
     let out = dir.path().join("sim");
     let sim = Command::new(env!("CARGO_BIN_EXE_star"))
         .args(["sim", "--begin", "28800", "--end", "32400", "--fleet", "5"])
-        .args([
-            "--background-per-hour",
-            "0",
-            "--policy",
-            "ha",
-            "--redis-url",
-            &url,
-            "--out",
-        ])
+        .args(["--background-per-hour", "0", "--policy", "ha"])
+        .args(["--database-url", &postgres.url(), "--redis-url", &redis_url])
+        .arg("--out")
         .arg(&out)
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
     let waited = std::time::Instant::now();
-    while !connected_to(port) {
+    while !connected_to(redis_port) {
         assert!(
             waited.elapsed() < std::time::Duration::from_secs(120),
             "the bridge never connected"
         );
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
-    // Some events out, then Redis dies (kill -9) and comes back from its AOF a while later.
+    // Some steps out, then both die and stay away for the outage.
     std::thread::sleep(std::time::Duration::from_secs(1));
+    postgres.crash();
     redis.kill();
-    std::thread::sleep(std::time::Duration::from_secs(4));
-    let _redis = PrivateRedis::start(&data, port);
+    std::thread::sleep(OUTAGE);
+    postgres.resume();
+    let _redis = PrivateRedis::start(&redis_dir, redis_port);
     let output = sim.wait_with_output().unwrap();
     assert!(
         output.status.success(),
@@ -655,40 +907,14 @@ fn redis_killed_and_restarted_mid_run_loses_no_event() {
     );
     let r = report(&out);
     assert!(
-        r["failed_write_attempts"].as_u64().unwrap() > 0,
+        r["failed_write_attempts"].as_u64().unwrap() > 0 && r["held_back_writes_max"].as_u64().unwrap() > 0,
         "the outage was hit: {r}"
     );
     let run = d::RunId(r["run"].as_str().unwrap().to_owned());
     let rt = tokio::runtime::Runtime::new().unwrap();
-    let events = rt.block_on(async {
-        use star_events::EventBus as _;
-        let bus = star_events::RedisBus::connect(&url, 100_000).await.unwrap();
-        bus.read(
-            &run,
-            &star_events::StreamPosition::start(),
-            100_000,
-            std::time::Duration::ZERO,
-        )
-        .await
-        .unwrap()
-    });
-    // At least once: every sequence number from the first to the last, duplicates allowed.
-    let mut sequences: Vec<u64> = events.iter().map(|(_, e)| e.sequence).collect();
-    sequences.sort_unstable();
-    sequences.dedup();
-    assert!(sequences.len() > 50, "{} events", sequences.len());
-    assert_eq!(sequences.first(), Some(&1));
-    assert_eq!(
-        sequences.last().copied(),
-        Some(sequences.len() as u64),
-        "no event is missing"
-    );
-    let store = rt
-        .block_on(star_storage::Store::connect(&format!(
-            "sqlite://{}",
-            out.join("star.sqlite").display()
-        )))
-        .unwrap();
+    let store = rt.block_on(Store::connect(&postgres.url())).unwrap();
+    assert_one_row_per_step(&store, &rt, &out, &run);
+    assert_events_complete(&redis_url, &rt, &run);
     assert!(
         rt.block_on(store.completed(&run)).unwrap(),
         "the run is recorded as completed"
@@ -876,7 +1102,13 @@ fn the_weekday_scenario_is_generated_once_split_by_day_and_runs() {
 fn loadtest_reports_latency_percentiles_and_statuses_and_health_probes_answer() {
     let dir = tempfile::tempdir().unwrap();
     let scenario = dir.path().join("policy");
-    let policy = Service::start("policy", &scenario);
+    let metrics = format!("127.0.0.1:{}", free_port());
+    let policy = Service::start_with(
+        "policy",
+        "127.0.0.1:0",
+        &scenario,
+        &["--metrics-listen", &metrics],
+    );
     let out = dir.path().join("load");
     let run = |extra: &[&str]| {
         Command::new(env!("CARGO_BIN_EXE_star"))
@@ -916,6 +1148,20 @@ fn loadtest_reports_latency_percentiles_and_statuses_and_health_probes_answer() 
     );
     assert!(0.0 < p50 && p50 <= p99 && p99 <= max, "{load}");
     assert!(out.join("seconds.csv").exists() && out.join("latency.svg").exists());
+    // The service's own count agrees with the client's, and its latency is a histogram.
+    let scraped = common::scrape(&metrics);
+    let rebalance = "method=\"/star.v1.RebalancingPolicy/Rebalance\"";
+    let ok = common::sample(
+        &scraped,
+        &format!("star_rpc_requests_total{{{rebalance},status=\"0\"}}"),
+    );
+    assert!(ok.is_some_and(|n| n >= 100.0), "{scraped}");
+    let timed = common::sample(
+        &scraped,
+        &format!("star_rpc_duration_seconds_bucket{{{rebalance},le=\"+Inf\"}}"),
+    );
+    assert_eq!(timed, ok, "every answered call is timed: {scraped}");
+    assert!(scraped.contains("star_rpc_in_flight"), "{scraped}");
     let closed = run(&["--concurrency", "2"]);
     assert!(
         closed.status.success(),
@@ -1033,5 +1279,267 @@ fn the_shipped_lower_manhattan_checkpoint_serves_test_days_and_only_its_network(
         String::from_utf8_lossy(&refused.stderr).contains("trained on network"),
         "{}",
         String::from_utf8_lossy(&refused.stderr)
+    );
+}
+
+/// A host of its own: a network namespace joined to this one by a veth pair on a /30 of
+/// 10.201.0.0/16, so that cutting its link partitions it (packets dropped, no reset: what a
+/// lost switch port or a hung host looks like). Removed when dropped.
+struct NamespacedHost {
+    name: String,
+    inside: String,
+}
+
+impl NamespacedHost {
+    fn create() -> Self {
+        // A subnet of this process's own, so parallel test runs do not collide.
+        let n = std::process::id() % 16_000;
+        let (third, fourth) = (n / 64, (n % 64) * 4);
+        let name = format!("star-test-{}", std::process::id());
+        let outside = format!("10.201.{third}.{}", fourth + 1);
+        let inside = format!("10.201.{third}.{}", fourth + 2);
+        let host = Self {
+            name: name.clone(),
+            inside: inside.clone(),
+        };
+        let (veth_out, veth_in) = host.veths();
+        for args in [
+            vec!["netns", "add", &name],
+            vec![
+                "link", "add", &veth_out, "type", "veth", "peer", "name", &veth_in, "netns", &name,
+            ],
+            vec!["addr", "add", &format!("{outside}/30"), "dev", &veth_out],
+            vec!["link", "set", &veth_out, "up"],
+            vec!["-n", &name, "addr", "add", &format!("{inside}/30"), "dev", &veth_in],
+            vec!["-n", &name, "link", "set", &veth_in, "up"],
+            vec!["-n", &name, "link", "set", "lo", "up"],
+        ] {
+            ip(&args);
+        }
+        host
+    }
+
+    fn veths(&self) -> (String, String) {
+        let id = std::process::id();
+        (format!("stv{id}o"), format!("stv{id}i"))
+    }
+
+    /// Whether a client here holds an established TCP connection to the host's `port` (this
+    /// namespace's /proc/net/tcp: remote address in network byte order, state 01).
+    fn has_a_connection_on(&self, port: u16) -> bool {
+        let octets: Vec<u8> = self.inside.split('.').map(|o| o.parse().unwrap()).collect();
+        let remote = format!(
+            "{:02X}{:02X}{:02X}{:02X}:{port:04X}",
+            octets[3], octets[2], octets[1], octets[0]
+        );
+        std::fs::read_to_string("/proc/net/tcp")
+            .unwrap_or_default()
+            .lines()
+            .skip(1)
+            .any(|l| {
+                let f: Vec<&str> = l.split_whitespace().collect();
+                f.len() > 3 && f[2] == remote && f[3] == "01"
+            })
+    }
+
+    /// Cuts (`false`) or restores (`true`) the host's only link.
+    fn link(&self, up: bool) {
+        let (_, veth_in) = self.veths();
+        ip(&["-n", &self.name, "link", "set", &veth_in, if up { "up" } else { "down" }]);
+    }
+}
+
+impl Drop for NamespacedHost {
+    fn drop(&mut self) {
+        let _ = Command::new("ip").args(["netns", "del", &self.name]).status();
+    }
+}
+
+fn ip(args: &[&str]) {
+    let out = Command::new("ip").args(args).output().expect("ip (iproute2)");
+    assert!(
+        out.status.success(),
+        "ip {}: {}",
+        args.join(" "),
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// The dispatcher runs on a host of its own (a network namespace) behind a bearer token, and
+/// that host is cut off for 12 s mid-run: the calls in flight hit their deadline instead of
+/// hanging the loop, the steps in between count dispatch failures, and once the link is
+/// back the run is served again and logs every step. Needs root (network namespaces);
+/// elsewhere it says so and checks nothing.
+#[test]
+fn a_dispatcher_on_a_host_that_is_cut_off_mid_run_is_survived() {
+    if !running_as_root() {
+        eprintln!("skipped: creating network namespaces needs root");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let host = NamespacedHost::create();
+    let token = dir.path().join("token");
+    std::fs::write(&token, "partition-test-token\n").unwrap();
+    let listen = format!("{}:50051", host.inside);
+    let dispatcher = {
+        use std::io::BufRead as _;
+        let mut child = Command::new("ip")
+            .args(["netns", "exec", &host.name, env!("CARGO_BIN_EXE_star")])
+            .args(["dispatcher", "--listen", &listen, "--scenario-dir"])
+            .arg(dir.path().join("dispatcher"))
+            .arg("--auth-token-file")
+            .arg(&token)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        let line = std::io::BufReader::new(child.stdout.take().unwrap())
+            .lines()
+            .next()
+            .expect("the dispatcher prints its address")
+            .unwrap();
+        assert!(line.ends_with(&listen), "{line}");
+        Service(child, format!("http://{listen}"))
+    };
+    let out = dir.path().join("sim");
+    let sim = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["sim", "--begin", "28800", "--end", "36000", "--fleet", "5"])
+        .args(["--background-per-hour", "0", "--policy", "ha"])
+        .args(["--dispatcher-addr", &dispatcher.1, "--out"])
+        .arg(&out)
+        .env("STAR_AUTH_TOKEN_FILE", &token)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Served for a while, then the host drops off the network.
+    let waited = std::time::Instant::now();
+    while !host.has_a_connection_on(50051) {
+        assert!(
+            waited.elapsed() < std::time::Duration::from_secs(120),
+            "the bridge never connected to the dispatcher"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    host.link(false);
+    std::thread::sleep(std::time::Duration::from_secs(12));
+    host.link(true);
+    let output = sim.wait_with_output().unwrap();
+    assert!(
+        output.status.success(),
+        "the run outlives the partition: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let r = report(&out);
+    let failures = r["dispatch_failures"].as_u64().unwrap();
+    assert!(failures > 0, "the partition was hit: {r}");
+    let steps = std::fs::read_to_string(out.join("steps.csv")).unwrap().lines().count() as u64 - 1;
+    assert!(failures < steps / 2, "dispatches resumed after the link came back: {r}");
+    assert!(r["metrics"]["requests_served"].as_u64().unwrap() > 20, "{r}");
+    let run = d::RunId(r["run"].as_str().unwrap().to_owned());
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    let store = rt
+        .block_on(Store::connect(&format!(
+            "sqlite://{}",
+            out.join("star.sqlite").display()
+        )))
+        .unwrap();
+    assert_one_row_per_step(&store, &rt, &out, &run);
+}
+
+/// An unmodified outside client — Python, grpcio, stubs generated from `proto/` — calls
+/// Rebalance on a running `star policy` with its vehicles and requests by GPS: the service
+/// map-matches them onto Lower Manhattan and answers each target as an edge and a WGS84
+/// point; a point in the harbour is INVALID_ARGUMENT naming the field and the distance.
+#[test]
+fn a_python_client_rebalances_a_fleet_given_by_gps() {
+    let Some((data, _)) = real_data() else { return };
+    let python = std::env::var("STAR_PYTHON")
+        .expect("STAR_PYTHON: the .venv python with grpcio (scripts/bootstrap.sh python-client)");
+    let dir = tempfile::tempdir().unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let stubs = dir.path().join("stubs");
+    std::fs::create_dir_all(&stubs).unwrap();
+    let protos: Vec<_> = std::fs::read_dir(root.join("proto/proto/star/v1"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    let generated = Command::new(&python)
+        .args(["-m", "grpc_tools.protoc", "-I"])
+        .arg(root.join("proto/proto"))
+        .arg(format!("--python_out={}", stubs.display()))
+        .arg(format!("--grpc_python_out={}", stubs.display()))
+        .args(&protos)
+        .output()
+        .unwrap();
+    assert!(
+        generated.status.success(),
+        "{}",
+        String::from_utf8_lossy(&generated.stderr)
+    );
+    let net_file = data.join("lower-manhattan/osm.net.xml.gz");
+    let policy = Service::start_with(
+        "policy",
+        "127.0.0.1:0",
+        &dir.path().join("policy"),
+        &["--net", net_file.to_str().unwrap()],
+    );
+    // Points where the operator's vehicles are: the midpoints of three drivable edges.
+    let net = star_roadnet::RoadNetwork::load(&net_file).unwrap();
+    let drivable: Vec<&star_roadnet::Edge> = net
+        .edges()
+        .iter()
+        .filter(|e| e.in_main_component && e.length_m > 50.0)
+        .collect();
+    let gps = |i: usize| net.lat_lon_on_edge(&drivable[i * 97 % drivable.len()].id, None).unwrap();
+    let at = |(lat, lon): (f64, f64)| format!("{lat:.7},{lon:.7}");
+    let client = |args: &[String]| {
+        Command::new(&python)
+            .arg(root.join("examples/python/rebalance_gps.py"))
+            .args(["--target", policy.1.trim_start_matches("http://")])
+            .args(args)
+            .env("PYTHONPATH", &stubs)
+            .output()
+            .unwrap()
+    };
+    let answered = client(&[
+        "--vehicle".into(),
+        format!("taxi1,{}", at(gps(1))),
+        "--vehicle".into(),
+        format!("taxi2,{},90", at(gps(2))),
+        "--request".into(),
+        format!("r1,{},{}", at(gps(3)), at(gps(4))),
+        "--policy".into(),
+        "random".into(),
+    ]);
+    assert!(
+        answered.status.success(),
+        "{}",
+        String::from_utf8_lossy(&answered.stderr)
+    );
+    let decisions: Vec<serde_json::Value> = String::from_utf8_lossy(&answered.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(decisions.len(), 2, "{decisions:?}");
+    for d in &decisions {
+        let edge = d["target_edge"].as_str().unwrap();
+        let (lat, lon) = net.lat_lon_on_edge(edge, None).expect("a target edge of this network");
+        assert!(
+            (d["target_lat"].as_f64().unwrap() - lat).abs() < 1e-6
+                && (d["target_lon"].as_f64().unwrap() - lon).abs() < 1e-6,
+            "the target's point is its edge's midpoint: {d}"
+        );
+    }
+    // In the Upper Bay, a kilometre and more from any street.
+    let refused = client(&["--vehicle".into(), "lost,40.6900,-74.0450".into()]);
+    assert_eq!(refused.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        stderr.contains("INVALID_ARGUMENT")
+            && stderr.contains("vehicles[0].position.point")
+            && stderr.contains("m from the nearest drivable edge"),
+        "{stderr}"
     );
 }

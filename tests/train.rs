@@ -298,6 +298,60 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         std::fs::read_to_string(eval_out.join("table3.csv")).unwrap(),
         before
     );
+
+    // The same kind of sweep split into cells (as an Indexed Job runs it), each recording
+    // its runs in one database; the tables are built from the database once every cell is in.
+    let sweep = dir.path().join("sweep");
+    let db = format!("sqlite://{}", dir.path().join("sweep.sqlite").display());
+    let sweep_args = |extra: &[&str]| {
+        let mut args = vec![
+            "eval",
+            "--policies",
+            "none,star",
+            "--fleets",
+            "2",
+            "--seeds",
+            "2",
+            "--checkpoints",
+            ckpts.to_str().unwrap(),
+            "--database-url",
+            &db,
+            "--evaluation",
+            "cells",
+        ];
+        args.extend(TINY);
+        args.extend(["--out", sweep.to_str().unwrap()]);
+        args.extend(extra);
+        args.into_iter().map(str::to_owned).collect::<Vec<_>>()
+    };
+    fn refs(a: &[String]) -> Vec<&str> {
+        a.iter().map(String::as_str).collect()
+    }
+    for cell in ["0", "1"] {
+        let args = sweep_args(&["--cell", cell, "--of", "3"]);
+        let out = run(&refs(&args));
+        assert!(out.contains(&format!("cell {cell} of 3")), "{out}");
+    }
+    let early = fails(&refs(&sweep_args(&["--aggregate"])));
+    assert!(
+        early.contains("1 of 4 runs have no result yet (fleet 2, policy star, seed 1000)"),
+        "{early}"
+    );
+    assert!(!sweep.join("table3.md").exists(), "no table from a partial sweep");
+    run(&refs(&sweep_args(&["--cell", "2", "--of", "3"])));
+    run(&refs(&sweep_args(&["--aggregate"])));
+    let from_db = std::fs::read_to_string(sweep.join("table3.csv")).unwrap();
+    assert!(from_db.contains("2,star,service_rate,"), "{from_db}");
+    // The database holds what each run wrote: the files give the same tables.
+    let mut files_args = sweep_args(&["--aggregate"]);
+    let at = files_args.iter().position(|a| a == "--database-url").unwrap();
+    files_args.drain(at..at + 2);
+    run(&refs(&files_args));
+    assert_eq!(
+        std::fs::read_to_string(sweep.join("table3.csv")).unwrap(),
+        from_db
+    );
+    assert!(fails(&refs(&sweep_args(&["--cell", "3", "--of", "3"]))).contains("0 <= CELL < OF"));
 }
 
 #[test]

@@ -11,7 +11,19 @@ use std::time::Duration;
 
 impl TryFrom<pb::Position> for d::Position {
     type Error = ValidationError;
+    /// An edge position. A WGS84 `point` must have been map-matched onto the service's
+    /// network first (`star_roadnet::geo`, which replaces it with the edge it lies on).
     fn try_from(p: pb::Position) -> Result<Self> {
+        if p.point.is_some() {
+            return Err(ValidationError::new(
+                "point",
+                if p.edge_id.is_empty() {
+                    "a WGS84 point is not accepted here: give edge_id and offset_m"
+                } else {
+                    "set edge_id or point, not both"
+                },
+            ));
+        }
         Ok(Self {
             edge: d::EdgeId(non_empty(p.edge_id, "edge_id")?),
             offset_m: non_negative(p.offset_m, "offset_m")?,
@@ -24,6 +36,7 @@ impl From<d::Position> for pb::Position {
         Self {
             edge_id: p.edge.0,
             offset_m: p.offset_m,
+            point: None,
         }
     }
 }
@@ -798,6 +811,7 @@ impl From<d::RebalancePlan> for pb::RebalanceResponse {
                     target_edge_id: d.target_edge.0,
                     q_values: d.q_values,
                     attention_weight: d.attention_weight,
+                    target_point: None,
                 })
                 .collect(),
             policy: p.policy,

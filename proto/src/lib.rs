@@ -11,6 +11,7 @@ pub mod pb {
 }
 
 mod convert;
+pub mod geo;
 mod validate;
 
 pub use validate::IntoStatus;

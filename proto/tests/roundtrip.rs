@@ -521,6 +521,7 @@ fn bad_forecast_and_rebalance_fields_are_named() {
         position: Some(pb::Position {
             edge_id: "e".into(),
             offset_m: 0.0,
+            point: None,
         }),
         idle_time_s: idle,
         onboard_count: 0,

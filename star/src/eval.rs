@@ -40,6 +40,23 @@ pub struct EvalArgs {
     /// evaluation goes on where it stopped; a finished one is re-tabulated without running).
     #[arg(long)]
     pub resume: bool,
+    /// Run only this cell of the sweep: the runs whose index (fleet, then policy, then seed
+    /// order) is CELL modulo --of. Tables are left to `--aggregate`; with --database-url
+    /// each finished run is recorded there. In a Kubernetes Indexed Job it defaults to the
+    /// pod's JOB_COMPLETION_INDEX.
+    #[arg(long, env = "JOB_COMPLETION_INDEX", requires = "of")]
+    pub cell: Option<usize>,
+    /// How many cells the sweep is split into (with --cell).
+    #[arg(long, requires = "cell")]
+    pub of: Option<usize>,
+    /// Build the tables from the recorded results of every run (the database's with
+    /// --database-url, else the metrics.json files under --out) and run nothing; names the
+    /// runs that have no result yet.
+    #[arg(long, conflicts_with_all = ["cell", "resume"])]
+    pub aggregate: bool,
+    /// The evaluation's name in the database (default: the name of --out's directory).
+    #[arg(long)]
+    pub evaluation: Option<String>,
     /// Directory of learned checkpoints, one stem per kind (DIR/star, DIR/qmix, DIR/dqn,
     /// DIR/td3, DIR/deeppool).
     #[arg(long)]
@@ -177,7 +194,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
     std::fs::create_dir_all(&args.sim.out)
         .with_context(|| format!("cannot create {}", args.sim.out.display()))?;
     anyhow::ensure!(args.jobs > 0, "--jobs: need at least one");
-    let mut runs: Vec<(usize, String, SimulationSpec, Option<PathBuf>)> = Vec::new();
+    let mut runs: Vec<Run> = Vec::new();
     for &fleet in &args.fleets {
         for policy in &args.policies {
             for seed in args.seed_base..args.seed_base + args.seeds {
@@ -212,6 +229,123 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
             }
         }
     }
+    let evaluation = match &args.evaluation {
+        Some(name) => name.clone(),
+        None => args
+            .sim
+            .out
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .context("--evaluation: --out has no directory name to default to")?,
+    };
+    let results = Results::open(args.sim.database_url.as_deref(), evaluation)?;
+    if args.aggregate {
+        let metrics = results.of_every(&runs)?;
+        return write_outputs(&args, &runs, metrics.into_iter().map(Ok).collect());
+    }
+    if let (Some(cell), Some(of)) = (args.cell, args.of) {
+        anyhow::ensure!(of > 0 && cell < of, "--cell {cell} --of {of}: need 0 <= CELL < OF");
+        let mine: Vec<_> = runs.into_iter().enumerate().filter(|(i, _)| i % of == cell).map(|(_, r)| r).collect();
+        println!("cell {cell} of {of}: {} runs", mine.len());
+        let outcomes = run_all(&args, &mine, &results);
+        for ((fleet, policy, sim, _), outcome) in mine.iter().zip(outcomes) {
+            outcome.with_context(|| format!("fleet {fleet}, policy {policy}, seed {}", sim.seed))?;
+        }
+        println!(
+            "cell {cell} of {of} done; when every cell is, `star eval --aggregate` (same options) writes the tables"
+        );
+        return Ok(());
+    }
+    let outcomes = run_all(&args, &runs, &results);
+    write_outputs(&args, &runs, outcomes)
+}
+
+/// One run of the sweep: fleet, `--policies` entry, its simulation, its checkpoint.
+type Run = (usize, String, SimulationSpec, Option<PathBuf>);
+
+/// Where finished runs are recorded for `--aggregate`: the database's `eval_results` (with
+/// --database-url), always also each run's metrics.json under --out.
+struct Results {
+    store: Option<(star_storage::Store, tokio::runtime::Runtime)>,
+    evaluation: String,
+}
+
+impl Results {
+    fn open(database_url: Option<&str>, evaluation: String) -> anyhow::Result<Self> {
+        let store = match database_url {
+            Some(url) => {
+                let runtime = tokio::runtime::Builder::new_multi_thread()
+                    .worker_threads(1)
+                    .enable_all()
+                    .build()?;
+                let store = runtime
+                    .block_on(star_storage::Store::connect(url))
+                    .with_context(|| format!("cannot open {}", star_domain::redact_url(url)))?;
+                Some((store, runtime))
+            }
+            None => None,
+        };
+        Ok(Self { store, evaluation })
+    }
+
+    fn record(&self, run: &Run, metrics: &Metrics) -> anyhow::Result<()> {
+        let Some((store, runtime)) = &self.store else {
+            return Ok(()); // metrics.json under --out is the record
+        };
+        let (fleet, policy, sim, _) = run;
+        let cell = star_storage::EvalCell {
+            fleet: *fleet as u64,
+            policy: policy.clone(),
+            seed: sim.seed,
+        };
+        runtime
+            .block_on(store.record_eval_result(&self.evaluation, &cell, &serde_json::to_value(metrics)?))
+            .with_context(|| format!("cannot record {cell:?} of evaluation '{}'", self.evaluation))
+    }
+
+    /// The recorded metrics of every run, in order; an error naming the runs without one.
+    fn of_every(&self, runs: &[Run]) -> anyhow::Result<Vec<Metrics>> {
+        let found: Vec<Option<Metrics>> = match &self.store {
+            Some((store, runtime)) => {
+                let rows = runtime.block_on(store.eval_results(&self.evaluation))?;
+                let by_cell: std::collections::HashMap<_, _> = rows.into_iter().collect();
+                runs.iter()
+                    .map(|(fleet, policy, sim, _)| {
+                        let cell = star_storage::EvalCell { fleet: *fleet as u64, policy: policy.clone(), seed: sim.seed };
+                        by_cell.get(&cell).map(|m| serde_json::from_value(m.clone())).transpose()
+                    })
+                    .collect::<Result<_, _>>()
+                    .with_context(|| format!("evaluation '{}': a recorded result is unreadable", self.evaluation))?
+            }
+            None => runs
+                .iter()
+                .map(|(_, _, sim, _)| {
+                    let done = sim.out.join("metrics.json");
+                    done.exists().then(|| finished_run(&done)).transpose()
+                })
+                .collect::<anyhow::Result<_>>()?,
+        };
+        let missing: Vec<String> = runs
+            .iter()
+            .zip(&found)
+            .filter(|(_, m)| m.is_none())
+            .map(|((fleet, policy, sim, _), _)| format!("fleet {fleet}, policy {policy}, seed {}", sim.seed))
+            .collect();
+        anyhow::ensure!(
+            missing.is_empty(),
+            "evaluation '{}': {} of {} runs have no result yet ({}{}); wait for every cell to finish",
+            self.evaluation,
+            missing.len(),
+            runs.len(),
+            missing[..missing.len().min(3)].join("; "),
+            if missing.len() > 3 { "; …" } else { "" }
+        );
+        Ok(found.into_iter().flatten().collect())
+    }
+}
+
+/// Runs `runs` on --jobs threads (reusing finished ones with --resume), recording each.
+fn run_all(args: &EvalArgs, runs: &[Run], results: &Results) -> Vec<anyhow::Result<Metrics>> {
     let total = runs.len();
     let started = std::time::Instant::now();
     let next = std::sync::atomic::AtomicUsize::new(0);
@@ -231,6 +365,10 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                         println!("== run {}/{total}: fleet {fleet}, policy {policy}, seed {} ({:.0} s elapsed)", i + 1, sim.seed, started.elapsed().as_secs_f64());
                         crate::sim::simulate(sim.clone(), checkpoint.as_deref(), None).map(|r| r.metrics)
                     }
+                    .and_then(|metrics| {
+                        results.record(&runs[i], &metrics)?;
+                        Ok(metrics)
+                    })
                     .with_context(|| format!("fleet {fleet}, policy {policy}, seed {}", sim.seed));
                     let failed = outcome.is_err();
                     *outcomes[i].lock().unwrap_or_else(std::sync::PoisonError::into_inner) = Some(outcome);
@@ -242,12 +380,25 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
             });
         }
     });
+    outcomes
+        .into_iter()
+        .map(|o| {
+            o.into_inner()
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+                .context("a run was not started after an earlier failure")?
+        })
+        .collect()
+}
+
+/// The tables and charts of the whole sweep, from every run's outcome in order.
+fn write_outputs(
+    args: &EvalArgs,
+    runs: &[Run],
+    outcomes: Vec<anyhow::Result<Metrics>>,
+) -> anyhow::Result<()> {
     let mut results: Vec<(usize, String, Vec<Metrics>)> = Vec::new();
     for ((fleet, policy, _, _), outcome) in runs.iter().zip(outcomes) {
-        let metrics = outcome
-            .into_inner()
-            .unwrap_or_else(std::sync::PoisonError::into_inner)
-            .context("a run was not started after an earlier failure")??;
+        let metrics = outcome?;
         match results.last_mut() {
             Some((f, p, list)) if f == fleet && p == policy => list.push(metrics),
             _ => results.push((*fleet, policy.clone(), vec![metrics])),

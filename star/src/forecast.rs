@@ -33,6 +33,10 @@ pub struct ForecastArgs {
     /// Checkpoint stem (NAME for NAME.safetensors + NAME.json); without it, the fallback.
     #[arg(long)]
     pub checkpoint: Option<PathBuf>,
+    /// Start even when --checkpoint does not exist yet (serving the fallback), and load it
+    /// when it appears: a trainer that publishes it later (Kubernetes, compose).
+    #[arg(long, requires = "checkpoint")]
+    pub checkpoint_optional: bool,
     /// Steps of history (N_h).
     #[arg(long, default_value_t = 12)]
     pub history: usize,
@@ -59,8 +63,12 @@ pub async fn serve(args: ForecastArgs) -> anyhow::Result<()> {
     let forecaster = Arc::new(Forecaster::new(region_basis(&args.graph)?, args.history));
     let mut background = tokio::task::JoinSet::new();
     if let Some(stem) = &args.checkpoint {
-        let version = forecaster.load_checkpoint(stem)?;
-        tracing::info!(%version, "checkpoint loaded");
+        if args.checkpoint_optional && !star_runtime::stem_file(stem, "json").exists() {
+            tracing::warn!(checkpoint = %stem.display(), "no checkpoint yet: serving the fallback until one is written");
+        } else {
+            let version = forecaster.load_checkpoint(stem)?;
+            tracing::info!(%version, "checkpoint loaded");
+        }
         let reload = star_runtime::reload_on_hangup()?;
         let interval = std::time::Duration::from_millis(args.reload_poll_ms.max(10));
         background.spawn(star_forecast::feed::watch_checkpoint(

@@ -93,7 +93,12 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
     let mut service =
         PolicyService::new(Arc::new(rebalancer)).with_limits(args.server.limits.clone());
     if let Some(url) = &args.forecast_addr {
-        let channel = star_runtime::client_endpoint(url)?.connect_lazy();
+        // dns:///HOST:PORT balances over every forecast replica HOST resolves to.
+        let channel = if star_runtime::is_dns_target(url) {
+            star_runtime::dns_balanced_channel(url).await?
+        } else {
+            star_runtime::client_endpoint(url)?.connect_lazy()
+        };
         service = service.with_forecaster(star_proto::pb::forecast_client::ForecastClient::new(
             star_runtime::traced(channel),
         ));

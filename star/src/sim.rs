@@ -82,7 +82,9 @@ pub struct SimArgs {
     /// Redis URL for the event streams (default: an in-process bus).
     #[arg(long, env = "STAR_REDIS_URL")]
     pub redis_url: Option<String>,
-    /// A running dispatcher (default: one in-process on loopback).
+    /// A running dispatcher (default: one in-process on loopback): http://HOST:PORT,
+    /// https://… (TLS), or dns:///HOST:PORT to balance over every address HOST resolves to
+    /// (replicas behind a headless Service; likewise for the other services).
     #[arg(long)]
     pub dispatcher_addr: Option<String>,
     /// A running policy service (default: one in-process on loopback).
@@ -156,6 +158,10 @@ pub struct SimArgs {
     /// waited longer than W; the service rate within W counts only the promise kept).
     #[arg(long, default_value = "greedy", value_parser = ["greedy", "greedyClosest", "greedyShared", "routeExtension"])]
     pub bare_dispatch: String,
+    /// Prometheus metrics of the run (`star sim` only): bridge steps, SUMO step time,
+    /// fallbacks, and the RPCs of in-process services.
+    #[command(flatten)]
+    pub metrics: star_runtime::MetricsSettings,
 }
 
 /// `--reward`: which reward the closed loop logs (and so what a learner optimises).
@@ -432,6 +438,8 @@ fn write_plots(out: &Path, report: &RunReport) -> anyhow::Result<()> {
 }
 
 pub fn run(args: SimArgs) -> anyhow::Result<()> {
+    // Scraped for the bridge's steps, SUMO step time and the in-process services' RPCs.
+    let _metrics = args.metrics.serve_in_background()?;
     simulate(args.spec(), args.policy_checkpoint.as_deref(), None).map(|_| ())
 }
 

@@ -25,3 +25,49 @@ pub fn fails(args: &[&str]) -> String {
     assert!(!output.status.success(), "star {args:?} should fail");
     String::from_utf8_lossy(&output.stderr).into_owned()
 }
+
+/// Whether some client holds an established TCP connection to 127.0.0.1:`port` (read from
+/// /proc/net/tcp: local address 0100007F:PORT, state 01).
+#[allow(dead_code)] // not every test file kills services
+pub fn connected_to(port: u16) -> bool {
+    let table = std::fs::read_to_string("/proc/net/tcp").unwrap_or_default();
+    let local = format!("0100007F:{port:04X}");
+    table.lines().skip(1).any(|l| {
+        let f: Vec<&str> = l.split_whitespace().collect();
+        f.len() > 3 && f[1] == local && f[3] == "01"
+    })
+}
+
+/// A loopback port nobody listens on (bound and released).
+#[allow(dead_code)]
+pub fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
+
+/// GET http://`addr`/metrics (Prometheus text format); the body.
+#[allow(dead_code)]
+pub fn scrape(addr: &str) -> String {
+    use std::io::{Read as _, Write as _};
+    let mut stream = std::net::TcpStream::connect(addr).unwrap();
+    stream
+        .write_all(b"GET /metrics HTTP/1.1\r\nHost: star\r\nConnection: close\r\n\r\n")
+        .unwrap();
+    let mut response = String::new();
+    stream.read_to_string(&mut response).unwrap();
+    assert!(response.starts_with("HTTP/1.1 200"), "{response}");
+    response
+        .split_once("\r\n\r\n")
+        .map_or_else(String::new, |(_, body)| body.to_owned())
+}
+
+/// The value of the sample `series` (name and labels exactly as rendered) in a scrape.
+#[allow(dead_code)]
+pub fn sample(body: &str, series: &str) -> Option<f64> {
+    body.lines()
+        .find_map(|l| l.strip_prefix(series)?.strip_prefix(' ')?.trim().parse().ok())
+}

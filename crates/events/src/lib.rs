@@ -2,7 +2,9 @@
 //! `star.v1.Event` protobuf. Two implementations behind [`EventBus`]: [`RedisBus`] (Redis
 //! Streams, bounded with MAXLEN) for production, [`InProcessBus`] as the embedded default and
 //! for unit tests. Readers poll with a position, so a consumer that restarts resumes where it
-//! left off and duplicates are recognisable by `Event::sequence`.
+//! left off. A run's events carry increasing sequence numbers, and publishing one at or below
+//! the highest already published is a no-op: a publisher may retry (at-least-once delivery)
+//! and each sequence number is still on the stream exactly once.
 //!
 //! Region-volume events also go to one shared stream ([`EventBus::read_volumes`]), so the
 //! forecaster follows every run with one read instead of discovering run streams.
@@ -111,6 +113,12 @@ impl RedisBus {
         format!("star:events:{run}")
     }
 
+    /// The highest sequence number of `run` on its stream: what makes a retried publish a
+    /// no-op.
+    pub fn published_key(run: &RunId) -> String {
+        format!("star:events:{run}:published")
+    }
+
     /// The shared stream of every run's region volumes.
     pub const VOLUMES_KEY: &'static str = "star:volumes";
 
@@ -124,34 +132,44 @@ impl RedisBus {
     }
 }
 
+/// Appends an event unless its sequence number is already on the run's stream, atomically
+/// (a script runs whole, and AOF logs it whole): a publish retried after its answer was lost
+/// is a no-op, so each sequence number is on the stream once. Region volumes also go to the
+/// shared stream (KEYS[3]) in the same step, so a forecaster never sees volumes the run's
+/// stream lacks. Returns 1 when appended, 0 when already there.
+static PUBLISH_ONCE: std::sync::LazyLock<redis::Script> = std::sync::LazyLock::new(|| {
+    redis::Script::new(
+        r"
+        local last = tonumber(redis.call('GET', KEYS[2]) or '0')
+        if tonumber(ARGV[1]) <= last then return 0 end
+        redis.call('XADD', KEYS[1], 'MAXLEN', ARGV[2], '*', 'event', ARGV[3])
+        if KEYS[3] then
+            redis.call('XADD', KEYS[3], 'MAXLEN', '~', ARGV[4], '*', 'event', ARGV[3])
+        end
+        redis.call('SET', KEYS[2], ARGV[1])
+        return 1
+        ",
+    )
+});
+
 #[async_trait::async_trait]
 impl EventBus for RedisBus {
     async fn publish(&self, event: &Event) -> Result<(), BusError> {
         let mut conn = self.conn.clone();
         let bytes = encode(event);
-        let mut pipe = redis::pipe();
-        // Both entries or neither: a forecaster never sees volumes the run's stream lacks.
-        pipe.atomic()
-            .cmd("XADD")
-            .arg(Self::stream_key(&event.run))
-            .arg("MAXLEN")
+        let volumes_key = is_volumes(event).then_some(Self::VOLUMES_KEY);
+        let mut invocation = PUBLISH_ONCE.prepare_invoke();
+        invocation
+            .key(Self::stream_key(&event.run))
+            .key(Self::published_key(&event.run))
+            .arg(event.sequence)
             .arg(self.max_len)
-            .arg("*")
-            .arg("event")
             .arg(&bytes)
-            .ignore();
-        if is_volumes(event) {
-            pipe.cmd("XADD")
-                .arg(Self::VOLUMES_KEY)
-                .arg("MAXLEN")
-                .arg("~")
-                .arg(VOLUMES_MAX_LEN)
-                .arg("*")
-                .arg("event")
-                .arg(&bytes)
-                .ignore();
+            .arg(VOLUMES_MAX_LEN);
+        if let Some(key) = volumes_key {
+            invocation.key(key);
         }
-        let () = pipe.query_async(&mut conn).await?;
+        let _added: i64 = invocation.invoke_async(&mut conn).await?;
         Ok(())
     }
 
@@ -230,6 +248,8 @@ pub struct InProcessBus {
     max_len: usize,
     streams: Mutex<HashMap<RunId, BoundedStream>>,
     volumes: Mutex<BoundedStream>,
+    /// The highest sequence number published per run (a retry at or below it is a no-op).
+    sequences: Mutex<HashMap<RunId, u64>>,
     published: Notify,
 }
 
@@ -239,6 +259,7 @@ impl InProcessBus {
             max_len: max_len.max(1),
             streams: Mutex::default(),
             volumes: Mutex::default(),
+            sequences: Mutex::default(),
             published: Notify::new(),
         }
     }
@@ -321,6 +342,17 @@ fn push_bounded(
 #[async_trait::async_trait]
 impl EventBus for InProcessBus {
     async fn publish(&self, event: &Event) -> Result<(), BusError> {
+        {
+            let mut sequences = self
+                .sequences
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            let last = sequences.entry(event.run.clone()).or_default();
+            if event.sequence <= *last {
+                return Ok(()); // already on the stream, as on Redis
+            }
+            *last = event.sequence;
+        }
         let bytes = encode(event);
         if is_volumes(event) {
             push_bounded(

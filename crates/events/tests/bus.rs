@@ -215,3 +215,39 @@ async fn redis_volumes_of_all_runs_share_one_stream() {
     volumes_of_all_runs_share_one_stream(&RedisBus::connect(&redis_url(), 100).await.unwrap())
         .await;
 }
+
+/// A publish retried (its answer lost, or replayed after an outage) is on the stream once.
+async fn a_retried_publish_is_on_the_stream_once(bus: &dyn EventBus) {
+    let run = unique_run("retried");
+    for s in [1, 2, 2, 1, 3, 3] {
+        bus.publish(&event(&run, s)).await.unwrap();
+    }
+    let kept = bus
+        .read(&run, &StreamPosition::start(), 100, Duration::ZERO)
+        .await
+        .unwrap();
+    assert_eq!(
+        kept.iter().map(|(_, e)| e.sequence).collect::<Vec<_>>(),
+        [1, 2, 3]
+    );
+    let volumes = bus
+        .read_volumes(&StreamPosition::start(), 100_000, Duration::ZERO)
+        .await
+        .unwrap();
+    assert_eq!(
+        volumes.iter().filter(|(_, e)| e.run == run).count(),
+        3,
+        "the shared volumes stream has each once too"
+    );
+}
+
+#[tokio::test]
+async fn in_process_retried_publish_is_on_the_stream_once() {
+    a_retried_publish_is_on_the_stream_once(&InProcessBus::new(100)).await;
+}
+
+#[tokio::test]
+async fn redis_retried_publish_is_on_the_stream_once() {
+    a_retried_publish_is_on_the_stream_once(&RedisBus::connect(&redis_url(), 100).await.unwrap())
+        .await;
+}

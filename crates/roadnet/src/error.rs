@@ -42,6 +42,8 @@ pub enum QueryError {
     },
     #[error("the network has no projection (its <location> has no projParameter)")]
     NoProjection,
+    #[error("the network has no drivable edge to match a point to")]
+    NoEdges,
     #[error("projection failed: {0}")]
     Projection(String),
     #[error("{0}")]

@@ -93,6 +93,16 @@ impl Edge {
     }
 }
 
+/// Where a WGS84 point lies on the network ([`RoadNetwork::match_point`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MatchedPoint {
+    pub edge: EdgeIdx,
+    /// Metres along the edge.
+    pub offset_m: f64,
+    /// Straight-line distance from the point to the edge, metres.
+    pub distance_m: f64,
+}
+
 #[derive(Debug, Clone)]
 pub struct Junction {
     pub id: String,
@@ -339,6 +349,83 @@ impl RoadNetwork {
     /// [`nearest_edge`](Self::nearest_edge) and the distance from `p` to it, metres.
     pub fn nearest_edge_with_distance(&self, p: Point) -> Option<(EdgeIdx, f64, f64)> {
         self.spatial.nearest(&self.edges, p)
+    }
+
+    /// A WGS84 point (with the vehicle's compass heading when known) on this network: the
+    /// nearest main-component edge — running in the heading's direction when one does
+    /// within [`Self::HEADING_RADIUS_M`] of the nearest — the offset along it and the
+    /// distance to it, metres.
+    pub fn match_point(
+        &self,
+        point: LonLat,
+        heading_deg: Option<f64>,
+    ) -> Result<MatchedPoint, QueryError> {
+        let p = self.from_lon_lat(point)?;
+        let found = match heading_deg {
+            Some(h) => self
+                .spatial
+                .nearest_heading(&self.edges, p, h, Self::HEADING_RADIUS_M),
+            None => self.spatial.nearest(&self.edges, p),
+        };
+        let (edge, offset_m, distance_m) = found.ok_or(QueryError::NoEdges)?;
+        Ok(MatchedPoint {
+            edge,
+            offset_m,
+            distance_m,
+        })
+    }
+
+    /// How much farther than the nearest edge an edge in the heading's direction may be and
+    /// still be chosen by [`Self::match_point`]: a street's width.
+    pub const HEADING_RADIUS_M: f64 = 15.0;
+
+    /// [`Self::match_point`] for the wire: (edge id, offset) of the WGS84 point (`lat`,
+    /// `lon`, compass `heading_deg`), or a sentence for the caller when the network is not
+    /// geo-referenced or the point lies more than `max_distance_m` from every drivable edge.
+    pub fn match_to_edge(
+        &self,
+        lat: f64,
+        lon: f64,
+        heading_deg: Option<f64>,
+        max_distance_m: f64,
+    ) -> Result<(String, f64), String> {
+        let matched = self
+            .match_point(LonLat { lon, lat }, heading_deg)
+            .map_err(|e| match e {
+                QueryError::NoProjection => {
+                    "this service's network is not geo-referenced: send edge_id and offset_m"
+                        .to_owned()
+                }
+                e => e.to_string(),
+            })?;
+        let edge = self.edge(matched.edge);
+        if matched.distance_m > max_distance_m {
+            return Err(format!(
+                "{:.0} m from the nearest drivable edge ('{}'); at most {max_distance_m:.0} m is matched (--max-match-distance-m)",
+                matched.distance_m, edge.id
+            ));
+        }
+        Ok((edge.id.clone(), matched.offset_m))
+    }
+
+    /// The WGS84 (lat, lon) `offset_m` along the edge `edge_id` (its midpoint for `None`);
+    /// `None` for an unknown edge or a network without a geo-reference.
+    pub fn lat_lon_on_edge(&self, edge_id: &str, offset_m: Option<f64>) -> Option<(f64, f64)> {
+        let edge = self.edge_idx(edge_id).ok()?;
+        let offset = offset_m.unwrap_or(self.edge(edge).length_m / 2.0);
+        let ll = self.lon_lat_at(edge, offset).ok()?;
+        Some((ll.lat, ll.lon))
+    }
+
+    /// The WGS84 point `offset_m` along `edge` (on its shape, scaled to the edge length).
+    pub fn lon_lat_at(&self, edge: EdgeIdx, offset_m: f64) -> Result<LonLat, QueryError> {
+        let e = self.edge(edge);
+        let fraction = if e.length_m > 0.0 {
+            offset_m / e.length_m
+        } else {
+            0.0
+        };
+        self.to_lon_lat(spatial::point_along(e.shape(), fraction))
     }
 
     /// Free-flow weights of every edge.

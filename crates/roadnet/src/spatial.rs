@@ -39,6 +39,39 @@ impl EdgeIndex {
     /// the straight-line distance to that point (metres).
     pub fn nearest(&self, edges: &[Edge], p: Point) -> Option<(EdgeIdx, f64, f64)> {
         let seg = self.tree.nearest_neighbor(&[p.x, p.y])?;
+        Some(Self::on_segment(edges, seg, p))
+    }
+
+    /// Like [`Self::nearest`], preferring an edge that runs in the direction `heading_deg`
+    /// (compass degrees, clockwise from north): among the segments within `radius_m` of the
+    /// nearest one's distance, the nearest whose direction is within 90° of the heading (a
+    /// two-way street's two edges lie on top of each other; the heading tells them apart).
+    pub fn nearest_heading(
+        &self,
+        edges: &[Edge],
+        p: Point,
+        heading_deg: f64,
+        radius_m: f64,
+    ) -> Option<(EdgeIdx, f64, f64)> {
+        let mut candidates = self.tree.nearest_neighbor_iter_with_distance_2(&[p.x, p.y]);
+        let (nearest, nearest_d2) = candidates.next()?;
+        let reach = nearest_d2.sqrt() + radius_m;
+        let along_heading = |seg: &Segment| {
+            let line = seg.geom();
+            let (dx, dy) = (line.to[0] - line.from[0], line.to[1] - line.from[1]);
+            let direction = dx.atan2(dy).to_degrees(); // network x east, y north
+            let diff = (direction - heading_deg).rem_euclid(360.0);
+            diff.min(360.0 - diff) <= 90.0
+        };
+        let best = std::iter::once((nearest, nearest_d2))
+            .chain(candidates)
+            .take_while(|(_, d2)| d2.sqrt() <= reach)
+            .find(|(seg, _)| along_heading(seg))
+            .map_or(nearest, |(seg, _)| seg);
+        Some(Self::on_segment(edges, best, p))
+    }
+
+    fn on_segment(edges: &[Edge], seg: &Segment, p: Point) -> (EdgeIdx, f64, f64) {
         let (idx, along) = seg.data;
         let line = seg.geom();
         let (a, b) = (line.from, line.to);
@@ -59,7 +92,7 @@ impl EdgeIndex {
             0.0
         };
         let distance_m = seg.distance_2(&[p.x, p.y]).sqrt();
-        Some((idx, offset.clamp(0.0, edge.length_m), distance_m))
+        (idx, offset.clamp(0.0, edge.length_m), distance_m)
     }
 }
 

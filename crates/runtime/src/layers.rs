@@ -212,14 +212,19 @@ impl AroundCall for Admission {
         match std::sync::Arc::clone(&self.permits).try_acquire_owned() {
             Ok(permit) => {
                 let fut = next(req);
+                let in_flight = metrics::gauge!("star_rpc_in_flight");
+                in_flight.increment(1.0);
                 Box::pin(async move {
                     let result = fut.await;
                     drop(permit);
+                    in_flight.decrement(1.0);
                     result
                 })
             }
             Err(_) => {
                 SHED.note(req.uri().path());
+                metrics::counter!("star_rpc_shed_total", "method" => req.uri().path().to_owned())
+                    .increment(1);
                 let limit = self.limit;
                 Box::pin(async move {
                     Ok(tonic::Status::resource_exhausted(format!(
@@ -429,12 +434,20 @@ impl AroundCall for RpcTrace {
                         .to_owned(),
                     Err(_) => "transport".to_owned(),
                 };
+                let elapsed = started.elapsed();
                 tracing::debug!(
                     rpc.method = %method,
                     grpc.status = %status,
-                    duration_ms = started.elapsed().as_secs_f64() * 1e3,
+                    duration_ms = elapsed.as_secs_f64() * 1e3,
                     "rpc finished"
                 );
+                // A path no service serves (UNIMPLEMENTED) is labelled "other": a caller's
+                // made-up paths must not grow the label set without bound.
+                let label = if status == "12" { "other".to_owned() } else { method };
+                metrics::histogram!("star_rpc_duration_seconds", "method" => label.clone())
+                    .record(elapsed.as_secs_f64());
+                metrics::counter!("star_rpc_requests_total", "method" => label, "status" => status)
+                    .increment(1);
                 result
             }
             .instrument(span),

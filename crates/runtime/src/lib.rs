@@ -3,8 +3,10 @@
 //! helper that runs a service on `127.0.0.1:0`.
 
 mod auth;
+mod balance;
 mod layers;
 mod limits;
+mod prometheus;
 mod reload;
 mod server;
 mod shutdown;
@@ -17,7 +19,9 @@ pub use layers::{
     MAX_STATUS_MESSAGE_BYTES, RateLimitedLog, RpcTraceLayer, TraceContextInterceptor,
     TracedChannel, inject_trace_context, traced, truncate_message,
 };
+pub use balance::{DNS_SCHEME, RERESOLVE_EVERY, balanced_channel, dns_balanced_channel, is_dns_target};
 pub use limits::CallLimits;
+pub use prometheus::{BackgroundMetrics, MetricsEndpoint, MetricsSettings, serve_metrics};
 pub use reload::{WriteError, reload_on_hangup, stem_file, watch_and_reload, write_by_rename};
 pub use server::{
     GrpcServer, LoopbackServer, ServerSettings, TestServer, spawn_loopback_server,

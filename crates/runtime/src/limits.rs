@@ -25,6 +25,10 @@ pub struct CallLimits {
     /// Largest request message, bytes (larger ones are refused before they are decoded).
     #[arg(long, env = "STAR_MAX_MESSAGE_BYTES", default_value_t = CallLimits::DEFAULT_MAX_MESSAGE_BYTES)]
     pub max_message_bytes: usize,
+    /// How far a WGS84 point may lie from the nearest drivable edge and still be matched to
+    /// it, metres (farther is INVALID_ARGUMENT naming the field and the distance).
+    #[arg(long, env = "STAR_MAX_MATCH_DISTANCE_M", default_value_t = CallLimits::DEFAULT_MAX_MATCH_DISTANCE_M)]
+    pub max_match_distance_m: u32,
 }
 
 impl CallLimits {
@@ -38,6 +42,8 @@ impl CallLimits {
     pub const DEFAULT_MAX_HISTORY_STEPS: usize = 960;
     /// tonic's own default (4 MiB).
     pub const DEFAULT_MAX_MESSAGE_BYTES: usize = 4 * 1024 * 1024;
+    /// A consumer GPS fix is good to a few metres in the open and tens between high-rises.
+    pub const DEFAULT_MAX_MATCH_DISTANCE_M: u32 = 50;
 
     /// RESOURCE_EXHAUSTED when `count` of `field` is over `limit` (whose flag is `flag`).
     pub fn check(field: &str, count: usize, limit: usize, flag: &str) -> Result<(), tonic::Status> {
@@ -145,6 +151,7 @@ impl Default for CallLimits {
             max_regions: Self::DEFAULT_MAX_REGIONS,
             max_history_steps: Self::DEFAULT_MAX_HISTORY_STEPS,
             max_message_bytes: Self::DEFAULT_MAX_MESSAGE_BYTES,
+            max_match_distance_m: Self::DEFAULT_MAX_MATCH_DISTANCE_M,
         }
     }
 }

@@ -43,6 +43,9 @@ pub struct ServerSettings {
     /// TLS, and mutual TLS with a client CA.
     #[command(flatten)]
     pub tls: crate::TlsSettings,
+    /// Prometheus metrics on a second listener.
+    #[command(flatten)]
+    pub metrics: crate::MetricsSettings,
 }
 
 impl Default for ServerSettings {
@@ -54,6 +57,7 @@ impl Default for ServerSettings {
             limits: crate::CallLimits::default(),
             auth: crate::AuthSettings::default(),
             tls: crate::TlsSettings::default(),
+            metrics: crate::MetricsSettings::default(),
         }
     }
 }
@@ -151,6 +155,8 @@ impl GrpcServer {
             )));
 
         let addr = self.local_addr();
+        // Lives as long as the server: scraped while it drains too.
+        let _metrics = self.settings.metrics.serve().await?;
         let (draining_tx, draining_rx) = oneshot::channel::<()>();
         let names: Vec<String> = service_names.iter().map(|s| (*s).to_owned()).collect();
         let health = reporter.clone();

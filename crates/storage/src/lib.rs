@@ -39,11 +39,26 @@ impl StoreError {
             sqlx::Error::Database(db) if db.is_foreign_key_violation() => {
                 Self::UnknownRun(run.to_string())
             }
-            sqlx::Error::PoolTimedOut | sqlx::Error::Io(_) | sqlx::Error::PoolClosed => {
-                Self::Unavailable(e.to_string())
-            }
+            _ if is_outage(&e) => Self::Unavailable(e.to_string()),
             _ => Self::Database(e),
         }
+    }
+}
+
+/// Whether `e` says the database is away (stopped, restarting, unreachable) rather than that
+/// the statement is wrong: the former is worth retrying once it returns.
+fn is_outage(e: &sqlx::Error) -> bool {
+    match e {
+        sqlx::Error::PoolTimedOut
+        | sqlx::Error::Io(_)
+        | sqlx::Error::PoolClosed
+        | sqlx::Error::WorkerCrashed => true,
+        // SQLSTATE class 08 (connection exception) and 57P01–57P03 (admin shutdown, crash
+        // shutdown, cannot connect now): what a stopping or starting Postgres answers.
+        sqlx::Error::Database(db) => db
+            .code()
+            .is_some_and(|code| code.starts_with("08") || code.starts_with("57P0")),
+        _ => false,
     }
 }
 
@@ -56,6 +71,19 @@ pub struct RunInfo {
     pub seed: u64,
     /// The run's parameters as JSON (e.g. serialised `StarParameters`).
     pub parameters: serde_json::Value,
+}
+
+/// One run of an evaluation sweep: a fleet size, a policy (as `star eval --policies`
+/// names it) and a seed.
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct EvalCell {
+    pub fleet: u64,
+    pub policy: String,
+    pub seed: u64,
+}
+
+fn cell_key(n: u64) -> Result<i64, StoreError> {
+    i64::try_from(n).map_err(|_| StoreError::Corrupt("fleet or seed above i64::MAX".into()))
 }
 
 #[derive(Debug, Clone)]
@@ -324,6 +352,65 @@ impl Store {
                 .map_err(read_error(run))?
         });
         done.ok_or_else(|| StoreError::UnknownRun(run.to_string()))
+    }
+
+    /// Records the metrics of one finished run of evaluation `evaluation`; a cell that runs
+    /// again (a retried job) replaces its row.
+    pub async fn record_eval_result(
+        &self,
+        evaluation: &str,
+        cell: &EvalCell,
+        metrics: &serde_json::Value,
+    ) -> Result<(), StoreError> {
+        const SQL: &str = "INSERT INTO eval_results (evaluation, fleet, policy, seed, metrics) \
+             VALUES ($1, $2, $3, $4, $5) \
+             ON CONFLICT (evaluation, fleet, policy, seed) \
+             DO UPDATE SET metrics = excluded.metrics, recorded_at = CURRENT_TIMESTAMP";
+        let (fleet, seed) = (cell_key(cell.fleet)?, cell_key(cell.seed)?);
+        let no_run = RunId(String::new());
+        on_pool!(self, |pool| {
+            sqlx::query(SQL)
+                .bind(evaluation)
+                .bind(fleet)
+                .bind(&cell.policy)
+                .bind(seed)
+                .bind(Json(metrics))
+                .execute(pool)
+                .await
+                .map(drop)
+                .map_err(|e| {
+                    StoreError::from_sqlx(e, &no_run, || format!("result of {cell:?}"))
+                })?
+        });
+        Ok(())
+    }
+
+    /// Every recorded run of evaluation `evaluation`, by fleet, policy and seed.
+    pub async fn eval_results(
+        &self,
+        evaluation: &str,
+    ) -> Result<Vec<(EvalCell, serde_json::Value)>, StoreError> {
+        const SQL: &str = "SELECT fleet, policy, seed, metrics FROM eval_results \
+             WHERE evaluation = $1 ORDER BY fleet, policy, seed";
+        let no_run = RunId(String::new());
+        let rows = on_pool!(self, |pool| {
+            sqlx::query(SQL)
+                .bind(evaluation)
+                .fetch_all(pool)
+                .await
+                .map_err(read_error(&no_run))?
+                .iter()
+                .map(|row| {
+                    let cell = EvalCell {
+                        fleet: row.get::<i64, _>(0) as u64,
+                        policy: row.get(1),
+                        seed: row.get::<i64, _>(2) as u64,
+                    };
+                    Ok((cell, json_column(row, 3)?))
+                })
+                .collect::<Result<Vec<_>, StoreError>>()?
+        });
+        Ok(rows)
     }
 
     /// Ids of the runs of `scenario`, oldest first (what the trainer reads as days).

@@ -2,7 +2,7 @@
 //! a real SQLite file.
 use sqlx::postgres::PgConnectOptions;
 use star_domain as d;
-use star_storage::{RunInfo, Store, StoreError};
+use star_storage::{EvalCell, RunInfo, Store, StoreError};
 use std::str::FromStr as _;
 
 fn run_info(id: &str) -> RunInfo {
@@ -143,6 +143,39 @@ async fn behaves(store: &Store) {
             .unwrap()
             .is_empty()
     );
+
+    // Evaluation cells: one row per (fleet, policy, seed); a cell run again replaces its
+    // own row and no other evaluation's.
+    let cell = |fleet, policy: &str, seed| EvalCell {
+        fleet,
+        policy: policy.into(),
+        seed,
+    };
+    let metrics = |co2: f64| serde_json::json!({ "co2_per_passenger_kg": co2 });
+    store
+        .record_eval_result("sweep", &cell(10, "star@eco", 1001), &metrics(0.9))
+        .await
+        .unwrap();
+    store
+        .record_eval_result("sweep", &cell(10, "none", 1001), &metrics(0.8))
+        .await
+        .unwrap();
+    store
+        .record_eval_result("sweep", &cell(10, "star@eco", 1001), &metrics(0.7))
+        .await
+        .unwrap();
+    store
+        .record_eval_result("other", &cell(10, "none", 1001), &metrics(5.0))
+        .await
+        .unwrap();
+    assert_eq!(
+        store.eval_results("sweep").await.unwrap(),
+        vec![
+            (cell(10, "none", 1001), metrics(0.8)),
+            (cell(10, "star@eco", 1001), metrics(0.7)),
+        ]
+    );
+    assert!(store.eval_results("nothing").await.unwrap().is_empty());
 }
 
 #[tokio::test]

@@ -270,14 +270,20 @@ impl DispatcherService {
 
 #[tonic::async_trait]
 impl pb::dispatcher_server::Dispatcher for DispatcherService {
-    #[tracing::instrument(skip_all, fields(vehicles = request.get_ref().vehicles.len(), requests = request.get_ref().requests.len()))]
+    #[tracing::instrument(skip_all, fields(vehicles = request.get_ref().vehicles.len(), requests = request.get_ref().requests.len(), served, solver_status))]
     async fn dispatch(
         &self,
         request: Request<pb::DispatchRequest>,
     ) -> Result<Response<pb::DispatchResponse>, Status> {
         self.limits.check_dispatch(request.get_ref())?;
-        let problem =
-            d::DispatchProblem::try_from(request.into_inner()).map_err(DispatchError::Invalid)?;
+        let mut request = request.into_inner();
+        let net = self.inner.network();
+        let max_distance = f64::from(self.limits.max_match_distance_m);
+        star_proto::geo::match_dispatch_points(&mut request, &mut |lat, lon, heading| {
+            net.match_to_edge(lat, lon, heading, max_distance)
+        })
+        .map_err(DispatchError::Invalid)?;
+        let problem = d::DispatchProblem::try_from(request).map_err(DispatchError::Invalid)?;
         let inner = Arc::clone(&self.inner);
         let started = Instant::now();
         let cutoff = Cutoff::new(started + self.inner.budget(&problem));
@@ -287,11 +293,41 @@ impl pb::dispatcher_server::Dispatcher for DispatcherService {
             tokio::task::spawn_blocking(move || inner.dispatch_until(&problem, started, &cutoff))
                 .await
                 .map_err(|e| DispatchError::Internal(e.to_string()))??;
+        let stats = &outcome.stats;
+        let status = if stats.timed_out {
+            "timed_out"
+        } else if stats.optimal {
+            "optimal"
+        } else {
+            "feasible"
+        };
+        let span = tracing::Span::current();
+        span.record("served", stats.requests_served);
+        span.record("solver_status", status);
+        let method = format!("{:?}", stats.method).to_lowercase();
+        metrics::histogram!("star_dispatch_solve_seconds", "method" => method.clone())
+            .record(stats.solve_time_ms / 1e3);
+        metrics::counter!("star_dispatch_solves_total", "method" => method, "status" => status)
+            .increment(1);
+        if let Some(gap) = stats.optimality_gap {
+            metrics::gauge!("star_dispatch_optimality_gap").set(gap);
+        }
         tracing::info!(
-            served = outcome.stats.requests_served,
-            solve_ms = outcome.stats.solve_time_ms,
+            served = stats.requests_served,
+            solve_ms = stats.solve_time_ms,
+            status,
             "dispatched"
         );
-        Ok(Response::new(outcome.into()))
+        let mut reply = pb::DispatchResponse::from(outcome);
+        // Every stop also as a WGS84 point, on a geo-referenced network.
+        star_proto::geo::locate_dispatch_reply(&mut reply, &|edge, offset| {
+            let (lat, lon) = self.inner.network().lat_lon_on_edge(edge, offset)?;
+            Some(pb::GeoPoint {
+                lat,
+                lon,
+                heading_deg: None,
+            })
+        });
+        Ok(Response::new(reply))
     }
 }

@@ -218,6 +218,7 @@ fn run_batch(
         }
         return;
     };
+    metrics::histogram!("star_forecast_batch_size").record(batch.len() as f64);
     let flat: Vec<f32> = batch
         .iter()
         .flat_map(|(input, _)| input.iter().copied())

@@ -183,10 +183,24 @@ impl LearnedPolicies {
             nets: checkpoint.nets,
             version: version.clone(),
         }));
-        self.models
+        let replaced = self
+            .models
             .write()
             .unwrap_or_else(std::sync::PoisonError::into_inner)
             .insert(kind.clone(), loaded);
+        // The version served per kind, as an info-style gauge (1 = served now, 0 = replaced).
+        if let Some(old) = replaced {
+            let old = old
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+                .version
+                .clone();
+            metrics::gauge!("star_policy_model_info", "kind" => kind.clone(), "version" => old)
+                .set(0.0);
+        }
+        metrics::counter!("star_policy_model_loads_total", "kind" => kind.clone()).increment(1);
+        metrics::gauge!("star_policy_model_info", "kind" => kind.clone(), "version" => version.clone())
+            .set(1.0);
         Ok((kind, version))
     }
 

@@ -104,6 +104,11 @@ pub struct Rebalancer {
 }
 
 impl Rebalancer {
+    /// The network this policy's positions and targets are on.
+    pub fn network(&self) -> &RoadNetwork {
+        &self.net
+    }
+
     pub fn new(net: Arc<RoadNetwork>, regions: Arc<Regions>) -> Self {
         let frame = star_features::observation::ObservationFrame::new(Arc::clone(&net));
         Self {
@@ -562,8 +567,14 @@ impl pb::rebalancing_policy_server::RebalancingPolicy for PolicyService {
         request: Request<pb::RebalanceRequest>,
     ) -> Result<Response<pb::RebalanceResponse>, Status> {
         self.limits.check_rebalance(request.get_ref())?;
-        let mut query =
-            d::RebalanceQuery::try_from(request.into_inner()).map_err(RebalanceError::Invalid)?;
+        let mut request = request.into_inner();
+        let net = self.inner.network();
+        let max_distance = f64::from(self.limits.max_match_distance_m);
+        star_proto::geo::match_rebalance_points(&mut request, &mut |lat, lon, heading| {
+            net.match_to_edge(lat, lon, heading, max_distance)
+        })
+        .map_err(RebalanceError::Invalid)?;
+        let mut query = d::RebalanceQuery::try_from(request).map_err(RebalanceError::Invalid)?;
         let name = query
             .policy
             .clone()
@@ -596,6 +607,16 @@ impl pb::rebalancing_policy_server::RebalancingPolicy for PolicyService {
             }
         }
         let plan = self.inner.rebalance(&query)?;
-        Ok(Response::new(plan.into()))
+        let mut reply = pb::RebalanceResponse::from(plan);
+        // Every target also as a WGS84 point, on a geo-referenced network.
+        star_proto::geo::locate_rebalance_reply(&mut reply, &|edge, offset| {
+            let (lat, lon) = net.lat_lon_on_edge(edge, offset)?;
+            Some(pb::GeoPoint {
+                lat,
+                lon,
+                heading_deg: None,
+            })
+        });
+        Ok(Response::new(reply))
     }
 }

@@ -370,9 +370,13 @@ fn a_checkpoint_is_refused_on_another_network_or_other_regions() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_new_checkpoint_is_served_under_load_without_losing_a_request() {
+    // The process's /metrics: the served version is visible there.
+    let metrics = star_runtime::serve_metrics("127.0.0.1:0".parse().unwrap())
+        .await
+        .unwrap();
     let f = fixture();
     let stem = f.dir.path().join("policy");
-    write_policy(&stem, PolicyKind::Star, 1, "v1");
+    write_policy(&stem, PolicyKind::Star, 1, "reload-v1");
     let learned = Arc::new(LearnedPolicies::new(K, 3));
     learned.load(&stem).unwrap();
     let routes = tonic::service::Routes::new(
@@ -421,9 +425,9 @@ async fn a_new_checkpoint_is_served_under_load_without_losing_a_request() {
         })
         .collect();
     tokio::time::sleep(std::time::Duration::from_millis(150)).await;
-    write_policy(&stem, PolicyKind::Star, 2, "v2");
+    write_policy(&stem, PolicyKind::Star, 2, "reload-v2");
     let deadline = tokio::time::Instant::now() + std::time::Duration::from_secs(10);
-    while learned.version("star").as_deref() != Some("v2") {
+    while learned.version("star").as_deref() != Some("reload-v2") {
         assert!(tokio::time::Instant::now() < deadline, "not reloaded");
         tokio::time::sleep(std::time::Duration::from_millis(20)).await;
     }
@@ -433,13 +437,31 @@ async fn a_new_checkpoint_is_served_under_load_without_losing_a_request() {
         let versions = client.await.unwrap();
         let switch = versions
             .iter()
-            .position(|v| v == "v2")
+            .position(|v| v == "reload-v2")
             .expect("every client ends on v2");
         assert!(
-            versions[..switch].iter().all(|v| v == "v1")
-                && versions[switch..].iter().all(|v| v == "v2"),
+            versions[..switch].iter().all(|v| v == "reload-v1")
+                && versions[switch..].iter().all(|v| v == "reload-v2"),
             "{versions:?}"
         );
     }
+    let scraped = scrape(metrics.addr).await;
+    for (version, served) in [("reload-v1", 0), ("reload-v2", 1)] {
+        let series = format!("star_policy_model_info{{kind=\"star\",version=\"{version}\"}} {served}");
+        assert!(scraped.contains(&series), "{series} in {scraped}");
+    }
     watcher.abort();
+}
+
+/// GET /metrics from `addr`; the whole response.
+async fn scrape(addr: std::net::SocketAddr) -> String {
+    use tokio::io::{AsyncReadExt as _, AsyncWriteExt as _};
+    let mut stream = tokio::net::TcpStream::connect(addr).await.unwrap();
+    stream
+        .write_all(b"GET /metrics HTTP/1.1\r\nHost: test\r\nConnection: close\r\n\r\n")
+        .await
+        .unwrap();
+    let mut response = String::new();
+    stream.read_to_string(&mut response).await.unwrap();
+    response
 }

@@ -45,6 +45,13 @@ impl ServiceClients {
     }
 
     async fn channel(url: &str, what: &str) -> anyhow::Result<Channel> {
+        if star_runtime::is_dns_target(url) {
+            // Every replica HOST resolves to (a headless Service), balanced and followed;
+            // connects lazily, so replicas still starting are simply not ready yet.
+            return star_runtime::dns_balanced_channel(url)
+                .await
+                .with_context(|| format!("the {what}"));
+        }
         // https:// addresses get TLS from STAR_TLS_CA (and a client certificate for mutual TLS).
         let endpoint = star_runtime::client_endpoint(url)
             .with_context(|| format!("the {what}"))?

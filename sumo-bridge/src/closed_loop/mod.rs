@@ -136,7 +136,10 @@ pub async fn run_episode(
         let now_s = cfg.begin_s + second as f64 * SUMO_STEP_S;
         let t = Instant::now();
         let results = traci.step(now_s)?;
-        episode.timing.sumo_step_s += t.elapsed().as_secs_f64();
+        let sumo_step = t.elapsed().as_secs_f64();
+        episode.timing.sumo_step_s += sumo_step;
+        metrics::histogram!("star_bridge_sumo_step_seconds").record(sumo_step);
+        metrics::counter!("star_bridge_simulated_seconds_total").increment(1);
         let t = Instant::now();
         let mut reported = vec![false; episode.taxis.len()];
         for r in &results {
@@ -223,6 +226,7 @@ pub async fn run_episode(
             decision_step(&mut episode, &mut traci, clients, sinks, step_index, now_s)
                 .instrument(span)
                 .await?;
+            metrics::counter!("star_bridge_decision_steps_total").increment(1);
             if let Some(bar) = progress {
                 let served = episode.served_count;
                 let rate = d::service_rate(served, episode.received).unwrap_or(0.0);

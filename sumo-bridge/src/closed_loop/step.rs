@@ -79,6 +79,7 @@ pub(super) async fn dispatch_phase(
             }
             Err(e @ ServiceError::Failed { .. }) => {
                 ep.dispatch_failures += 1;
+                metrics::counter!("star_bridge_dispatch_failures_total").increment(1);
                 tracing::warn!(now_s, error = %e, "dispatch failed; plans unchanged this step");
             }
         }
@@ -166,6 +167,7 @@ async fn forecast(
         // A lost forecaster is not a reason to stop the fleet: the last forecast stands in.
         Err(e @ ServiceError::Failed { .. }) => {
             ep.forecast_fallbacks += 1;
+            metrics::counter!("star_bridge_forecast_fallbacks_total").increment(1);
             tracing::warn!(step, error = %e, "forecast failed; the last forecast stands in");
             ep.last_forecast.clone()
         }
@@ -258,6 +260,7 @@ async fn rebalance(
             // channel reconnects for the next.
             Err(e @ ServiceError::Failed { .. }) => {
                 ep.rebalance_fallbacks += 1;
+                metrics::counter!("star_bridge_rebalance_fallbacks_total").increment(1);
                 tracing::warn!(step, error = %e, "rebalance failed; no vehicle moves this step");
                 d::RebalancePlan {
                     decisions: Vec::new(),
