@@ -11,17 +11,14 @@ use std::time::Duration;
 
 impl TryFrom<pb::Position> for d::Position {
     type Error = ValidationError;
-    /// An edge position. A WGS84 `point` must have been map-matched onto the service's
-    /// network first (`star_roadnet::geo`, which replaces it with the edge it lies on).
+    /// An edge position. A WGS84 `point` alone must have been map-matched onto the
+    /// service's network first ([`crate::geo`], which refuses both at once in a request);
+    /// beside an edge, as replies carry it, the point is informational.
     fn try_from(p: pb::Position) -> Result<Self> {
-        if p.point.is_some() {
+        if p.point.is_some() && p.edge_id.is_empty() {
             return Err(ValidationError::new(
                 "point",
-                if p.edge_id.is_empty() {
-                    "a WGS84 point is not accepted here: give edge_id and offset_m"
-                } else {
-                    "set edge_id or point, not both"
-                },
+                "a WGS84 point is not accepted here: give edge_id and offset_m",
             ));
         }
         Ok(Self {

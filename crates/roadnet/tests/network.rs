@@ -341,3 +341,56 @@ proptest! {
         prop_assert!((route.time_s - f64::from(table.edge_to_edge_s(a, b).unwrap())).abs() < 1e-3);
     }
 }
+
+/// A geo-referenced two-way street in Lower Manhattan's UTM zone: eastbound `a` on the
+/// south side, westbound `-a` on the north side, 3.2 m apart.
+fn two_way_street(projected: bool) -> RoadNetwork {
+    let location = if projected {
+        r#"<location netOffset="-583000.00,-4507000.00" convBoundary="0,0,100,5" origBoundary="-74.02,40.70,-74.01,40.71" projParameter="+proj=utm +zone=18 +ellps=WGS84 +datum=WGS84 +units=m +no_defs"/>"#
+    } else {
+        r#"<location netOffset="0,0" convBoundary="0,0,100,5" origBoundary="0,0,100,5" projParameter="!"/>"#
+    };
+    let xml = format!(
+        r#"<net>{location}
+  <edge id="a" from="j0" to="j1"><lane id="a_0" index="0" speed="10" length="100" shape="0,-1.6 100,-1.6"/></edge>
+  <edge id="-a" from="j1" to="j0"><lane id="-a_0" index="0" speed="10" length="100" shape="100,1.6 0,1.6"/></edge>
+  <junction id="j0" type="priority" x="0" y="0"/><junction id="j1" type="priority" x="100" y="0"/>
+  <connection from="a" to="-a" fromLane="0" toLane="0"/><connection from="-a" to="a" fromLane="0" toLane="0"/>
+</net>"#
+    );
+    RoadNetwork::from_xml("street.net.xml", &xml, VehicleClass::TAXI).unwrap()
+}
+
+#[test]
+fn gps_points_match_the_edge_in_their_heading_and_far_ones_are_refused() {
+    let net = two_way_street(true);
+    // 0.5 m north of the centre line: nearer the westbound lane, but heading east.
+    let (lat, lon) = {
+        let ll = net
+            .to_lon_lat(star_roadnet::Point { x: 40.0, y: 0.5 })
+            .unwrap();
+        (ll.lat, ll.lon)
+    };
+    assert!((40.6..40.8).contains(&lat) && (-74.1..-73.9).contains(&lon), "{lat}, {lon}");
+    let (edge, offset) = net.match_to_edge(lat, lon, Some(90.0), 50.0).unwrap();
+    assert_eq!(edge, "a", "eastbound for a vehicle heading east");
+    assert!((offset - 40.0).abs() < 0.5, "{offset}");
+    let (edge, offset) = net.match_to_edge(lat, lon, Some(275.0), 50.0).unwrap();
+    assert_eq!(edge, "-a", "westbound for a vehicle heading west");
+    assert!((offset - 60.0).abs() < 0.5, "{offset}");
+    assert_eq!(net.match_to_edge(lat, lon, None, 50.0).unwrap().0, "-a", "the nearest");
+    // An edge's point comes back to the same place on it.
+    let (lat, lon) = net.lat_lon_on_edge("a", Some(25.0)).unwrap();
+    let (edge, offset) = net.match_to_edge(lat, lon, Some(90.0), 50.0).unwrap();
+    assert_eq!(edge, "a");
+    assert!((offset - 25.0).abs() < 0.01, "{offset}");
+    let far = net
+        .to_lon_lat(star_roadnet::Point { x: 50.0, y: 300.0 })
+        .unwrap();
+    let err = net.match_to_edge(far.lat, far.lon, None, 50.0).unwrap_err();
+    assert!(err.contains("298 m from the nearest drivable edge"), "{err}");
+    let flat = two_way_street(false);
+    let err = flat.match_to_edge(lat, lon, None, 50.0).unwrap_err();
+    assert!(err.contains("not geo-referenced"), "{err}");
+    assert_eq!(flat.lat_lon_on_edge("a", None), None);
+}

@@ -491,3 +491,106 @@ fn gr_pairs_idle_vehicles_and_requests_by_minimum_total_time() {
     assert_eq!(served_by("va").as_deref(), Some(expected.0));
     assert_eq!(served_by("vb").as_deref(), Some(expected.1));
 }
+
+/// Dispatch with its vehicle and request given by GPS on Lower Manhattan: the points are
+/// map-matched (the plan serves the request from the edges they lie on), every stop of the
+/// reply carries its WGS84 point, and a point in the harbour is INVALID_ARGUMENT naming the
+/// field and the distance.
+#[tokio::test]
+async fn grpc_dispatch_takes_and_gives_wgs84_points_on_a_geo_referenced_network() {
+    let path = std::env::var_os("STAR_DATA_DIR")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| {
+            std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data")
+        })
+        .join("lower-manhattan/osm.net.xml.gz");
+    if !path.exists() {
+        assert!(
+            std::env::var_os("STAR_REQUIRE_DATA").is_none(),
+            "missing {}",
+            path.display()
+        );
+        eprintln!("skipping: {} not found", path.display());
+        return;
+    }
+    let net = Arc::new(star_roadnet::RoadNetwork::load(&path).unwrap());
+    let long: Vec<&star_roadnet::Edge> = net
+        .edges()
+        .iter()
+        .filter(|e| e.in_main_component && e.length_m > 80.0)
+        .collect();
+    let point = |i: usize| {
+        let (lat, lon) = net.lat_lon_on_edge(&long[i].id, None).unwrap();
+        Some(pb::Position {
+            point: Some(pb::GeoPoint {
+                lat,
+                lon,
+                heading_deg: None,
+            }),
+            ..pb::Position::default()
+        })
+    };
+    // A vehicle where its passenger waits, going to another street.
+    let request = pb::DispatchRequest {
+        now_s: 10.0,
+        vehicles: vec![pb::Vehicle {
+            id: "taxi".into(),
+            position: point(10),
+            ..pb::Vehicle::default()
+        }],
+        requests: vec![pb::Request {
+            id: "r".into(),
+            request_time_s: 5.0,
+            pickup: point(10),
+            dropoff: point(11),
+            passengers: Some(1),
+        }],
+        ..pb::DispatchRequest::default()
+    };
+    let service = DispatcherService::new(Arc::new(Dispatcher::new(
+        Arc::clone(&net),
+        SolverConfig::default(),
+        Duration::from_secs(2),
+    )));
+    let server = star_runtime::spawn_test_server(
+        tonic::service::Routes::new(service.into_server()),
+        &[SERVICE_NAME],
+        star_runtime::ServerSettings::default(),
+    )
+    .await
+    .unwrap();
+    let mut client = pb::dispatcher_client::DispatcherClient::new(server.channel().await.unwrap());
+    let reply = client.dispatch(request.clone()).await.unwrap().into_inner();
+    let stops: Vec<&pb::Stop> = reply.plans.iter().flat_map(|p| &p.stops).collect();
+    assert!(!stops.is_empty(), "the request is planned: {reply:?}");
+    for stop in &stops {
+        let p = stop.position.as_ref().unwrap();
+        let expected = if stop.kind == pb::StopKind::Pickup as i32 {
+            &long[10].id
+        } else {
+            &long[11].id
+        };
+        assert_eq!(&p.edge_id, expected, "matched onto the edge the point lies on");
+        let (lat, lon) = net.lat_lon_on_edge(&p.edge_id, Some(p.offset_m)).unwrap();
+        let g = p.point.as_ref().expect("each stop with its WGS84 point");
+        assert!((g.lat - lat).abs() < 1e-9 && (g.lon - lon).abs() < 1e-9);
+    }
+    let mut lost = request;
+    lost.vehicles[0].position = Some(pb::Position {
+        point: Some(pb::GeoPoint {
+            lat: 40.6900,
+            lon: -74.0450,
+            heading_deg: None,
+        }),
+        ..pb::Position::default()
+    });
+    let status = client.dispatch(lost).await.unwrap_err();
+    assert_eq!(status.code(), tonic::Code::InvalidArgument);
+    assert!(
+        status.message().contains("vehicles[0].position.point")
+            && status.message().contains("m from the nearest drivable edge"),
+        "{}",
+        status.message()
+    );
+    server.stop().await.unwrap();
+}
