@@ -2,7 +2,7 @@
 //! checkpoint (built with `--features torch`).
 #![cfg(feature = "torch")]
 mod common;
-use common::{connected_to, fails, run};
+use common::{fails, run, wait_until_connected};
 use std::process::Command;
 
 #[test]
@@ -234,24 +234,19 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
     // the run logs every step.
     let port: u16 = url.rsplit(':').next().unwrap().parse().unwrap();
     let db3 = format!("sqlite://{}", dir.path().join("killed.sqlite").display());
+    let redis_url =
+        std::env::var("REDIS_URL").unwrap_or_else(|_| "redis://127.0.0.1:6379".to_owned());
     let out = dir.path().join("forecaster-killed");
     let sim = Command::new(env!("CARGO_BIN_EXE_star"))
         .args(["sim", "--grid", "5x8", "--begin", "28800", "--end", "36000"])
         .args(["--fleet", "3", "--policy", "ha", "--background-per-hour", "800"])
-        .args(["--forecast-addr", &url, "--database-url", &db3, "--out"])
+        .args(["--forecast-addr", &url, "--database-url", &db3, "--redis-url", &redis_url, "--out"])
         .arg(&out)
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    let waited = std::time::Instant::now();
-    while !connected_to(port) {
-        assert!(
-            waited.elapsed() < std::time::Duration::from_secs(120),
-            "the bridge never connected to the forecaster"
-        );
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
+    wait_until_connected(port);
     std::thread::sleep(std::time::Duration::from_secs(1));
     child.kill().unwrap();
     let _ = child.wait();
@@ -287,6 +282,25 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
     });
     assert_eq!(observed.iter().map(|v| v.step).collect::<Vec<_>>(), (1..=80).collect::<Vec<u64>>());
     assert_eq!(transitions.iter().map(|t| t.step).collect::<Vec<_>>(), (2..=80).collect::<Vec<u64>>());
+    // Every event on the bus, once and in order.
+    let events = rt.block_on(async {
+        use star_events::EventBus as _;
+        let bus = star_events::RedisBus::connect(&redis_url, 100_000).await.unwrap();
+        bus.read(
+            &run_id,
+            &star_events::StreamPosition::start(),
+            100_000,
+            std::time::Duration::ZERO,
+        )
+        .await
+        .unwrap()
+    });
+    let sequences: Vec<u64> = events.iter().map(|(_, e)| e.sequence).collect();
+    assert!(
+        sequences.len() > 80 && sequences.iter().copied().eq(1..=sequences.len() as u64),
+        "every event once, in order: {} events",
+        sequences.len()
+    );
     let forecast_after_restart = transitions.iter().rev().take(10).any(|t| {
         let h = &observed.iter().find(|v| v.step == t.step).unwrap().volumes;
         t.next_state.forecast != *h

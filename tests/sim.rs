@@ -1,7 +1,7 @@
 //! `star sim` end to end: real SUMO on a tiny generated grid, the dispatcher and policy on
 //! loopback gRPC, transitions in SQLite and Postgres, events on a real Redis stream.
 mod common;
-use common::{connected_to, free_port};
+use common::{free_port, wait_until_connected};
 
 use star_domain as d;
 use star_storage::Store;
@@ -565,14 +565,7 @@ fn killed_services_fall_back_and_restarted_ones_are_found_again() {
         .spawn()
         .unwrap();
     // Once the bridge has connected, the policy dies without a goodbye (kill -9).
-    let waited = std::time::Instant::now();
-    while !connected_to(port) {
-        assert!(
-            waited.elapsed() < std::time::Duration::from_secs(120),
-            "the bridge never connected"
-        );
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
+    wait_until_connected(port);
     std::thread::sleep(std::time::Duration::from_secs(1));
     policy.0.kill().unwrap();
     let _ = policy.0.wait();
@@ -635,12 +628,7 @@ fn killed_services_fall_back_and_restarted_ones_are_found_again() {
     assert!(served > 20, "{report}");
     let run = d::RunId(report["run"].as_str().unwrap().to_owned());
     let rt = tokio::runtime::Runtime::new().unwrap();
-    let store = rt
-        .block_on(Store::connect(&format!(
-            "sqlite://{}",
-            out.join("star.sqlite").display()
-        )))
-        .unwrap();
+    let store = run_store(&out, &rt);
     assert_one_row_per_step(&store, &rt, &out, &run);
     assert_events_complete(&redis_url, &rt, &run);
 }
@@ -884,14 +872,7 @@ fn store_and_bus_stopped_for_30_s_mid_run_lose_nothing() {
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    let waited = std::time::Instant::now();
-    while !connected_to(redis_port) {
-        assert!(
-            waited.elapsed() < std::time::Duration::from_secs(120),
-            "the bridge never connected"
-        );
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
+    wait_until_connected(redis_port);
     // Some steps out, then both die and stay away for the outage.
     std::thread::sleep(std::time::Duration::from_secs(1));
     postgres.crash();
@@ -1451,12 +1432,7 @@ fn a_dispatcher_on_a_host_that_is_cut_off_mid_run_is_survived() {
     assert!(r["metrics"]["requests_served"].as_u64().unwrap() > 20, "{r}");
     let run = d::RunId(r["run"].as_str().unwrap().to_owned());
     let rt = tokio::runtime::Runtime::new().unwrap();
-    let store = rt
-        .block_on(Store::connect(&format!(
-            "sqlite://{}",
-            out.join("star.sqlite").display()
-        )))
-        .unwrap();
+    let store = run_store(&out, &rt);
     assert_one_row_per_step(&store, &rt, &out, &run);
 }
 
@@ -1554,4 +1530,13 @@ fn a_python_client_rebalances_a_fleet_given_by_gps() {
             && stderr.contains("m from the nearest drivable edge"),
         "{stderr}"
     );
+}
+
+/// The SQLite store `star sim` wrote in `out` (its default).
+fn run_store(out: &Path, rt: &tokio::runtime::Runtime) -> Store {
+    rt.block_on(Store::connect(&format!(
+        "sqlite://{}",
+        out.join("star.sqlite").display()
+    )))
+    .unwrap()
 }

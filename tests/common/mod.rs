@@ -71,3 +71,17 @@ pub fn sample(body: &str, series: &str) -> Option<f64> {
     body.lines()
         .find_map(|l| l.strip_prefix(series)?.strip_prefix(' ')?.trim().parse().ok())
 }
+
+/// Waits (at most 2 minutes) until a client holds a connection to 127.0.0.1:`port`: the run
+/// under test has reached the service whose fault comes next.
+#[allow(dead_code)]
+pub fn wait_until_connected(port: u16) {
+    let waited = std::time::Instant::now();
+    while !connected_to(port) {
+        assert!(
+            waited.elapsed() < std::time::Duration::from_secs(120),
+            "nothing connected to port {port} in two minutes"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}

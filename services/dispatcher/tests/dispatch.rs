@@ -296,22 +296,7 @@ fn network_checks_name_the_field_and_id() {
 
 #[test]
 fn an_unreachable_dropoff_is_invalid_on_a_real_network() {
-    let path = std::env::var_os("STAR_DATA_DIR")
-        .map(std::path::PathBuf::from)
-        .unwrap_or_else(|| {
-            std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data")
-        })
-        .join("lower-manhattan/osm.net.xml.gz");
-    if !path.exists() {
-        assert!(
-            std::env::var_os("STAR_REQUIRE_DATA").is_none(),
-            "missing {}",
-            path.display()
-        );
-        eprintln!("skipping: {} not found", path.display());
-        return;
-    }
-    let net = Arc::new(star_roadnet::RoadNetwork::load(&path).unwrap());
+    let Some(net) = lower_manhattan() else { return };
     let island = net
         .edges()
         .iter()
@@ -498,22 +483,7 @@ fn gr_pairs_idle_vehicles_and_requests_by_minimum_total_time() {
 /// field and the distance.
 #[tokio::test]
 async fn grpc_dispatch_takes_and_gives_wgs84_points_on_a_geo_referenced_network() {
-    let path = std::env::var_os("STAR_DATA_DIR")
-        .map(std::path::PathBuf::from)
-        .unwrap_or_else(|| {
-            std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data")
-        })
-        .join("lower-manhattan/osm.net.xml.gz");
-    if !path.exists() {
-        assert!(
-            std::env::var_os("STAR_REQUIRE_DATA").is_none(),
-            "missing {}",
-            path.display()
-        );
-        eprintln!("skipping: {} not found", path.display());
-        return;
-    }
-    let net = Arc::new(star_roadnet::RoadNetwork::load(&path).unwrap());
+    let Some(net) = lower_manhattan() else { return };
     let long: Vec<&star_roadnet::Edge> = net
         .edges()
         .iter()
@@ -593,4 +563,25 @@ async fn grpc_dispatch_takes_and_gives_wgs84_points_on_a_geo_referenced_network(
         status.message()
     );
     server.stop().await.unwrap();
+}
+
+/// The Lower Manhattan network of the shared data (`$STAR_DATA_DIR`); `None` (the test
+/// skips) when it is absent, a failure when STAR_REQUIRE_DATA is set.
+fn lower_manhattan() -> Option<Arc<star_roadnet::RoadNetwork>> {
+    let path = std::env::var_os("STAR_DATA_DIR")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| {
+            std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data")
+        })
+        .join("lower-manhattan/osm.net.xml.gz");
+    if !path.exists() {
+        assert!(
+            std::env::var_os("STAR_REQUIRE_DATA").is_none(),
+            "missing {}",
+            path.display()
+        );
+        eprintln!("skipping: {} not found", path.display());
+        return None;
+    }
+    Some(Arc::new(star_roadnet::RoadNetwork::load(&path).unwrap()))
 }
