@@ -283,24 +283,7 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
     assert_eq!(observed.iter().map(|v| v.step).collect::<Vec<_>>(), (1..=80).collect::<Vec<u64>>());
     assert_eq!(transitions.iter().map(|t| t.step).collect::<Vec<_>>(), (2..=80).collect::<Vec<u64>>());
     // Every event on the bus, once and in order.
-    let events = rt.block_on(async {
-        use star_events::EventBus as _;
-        let bus = star_events::RedisBus::connect(&redis_url, 100_000).await.unwrap();
-        bus.read(
-            &run_id,
-            &star_events::StreamPosition::start(),
-            100_000,
-            std::time::Duration::ZERO,
-        )
-        .await
-        .unwrap()
-    });
-    let sequences: Vec<u64> = events.iter().map(|(_, e)| e.sequence).collect();
-    assert!(
-        sequences.len() > 80 && sequences.iter().copied().eq(1..=sequences.len() as u64),
-        "every event once, in order: {} events",
-        sequences.len()
-    );
+    common::assert_events_complete(&redis_url, &rt, &run_id);
     let forecast_after_restart = transitions.iter().rev().take(10).any(|t| {
         let h = &observed.iter().find(|v| v.step == t.step).unwrap().volumes;
         t.next_state.forecast != *h

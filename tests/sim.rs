@@ -1,7 +1,7 @@
 //! `star sim` end to end: real SUMO on a tiny generated grid, the dispatcher and policy on
 //! loopback gRPC, transitions in SQLite and Postgres, events on a real Redis stream.
 mod common;
-use common::{free_port, wait_until_connected};
+use common::{assert_events_complete, free_port, wait_until_connected};
 
 use star_domain as d;
 use star_storage::Store;
@@ -821,30 +821,6 @@ fn assert_one_row_per_step(store: &Store, rt: &tokio::runtime::Runtime, out: &Pa
         transition_steps,
         steps[1..].to_vec(),
         "one transition per decision step after the first"
-    );
-}
-
-/// The run's events on the bus at `url`: every sequence number from 1 to the last, each once
-/// and in order (delivery is retried after an outage, and a retry of a publish that had
-/// landed is a no-op on the bus).
-fn assert_events_complete(url: &str, rt: &tokio::runtime::Runtime, run: &d::RunId) {
-    let events = rt.block_on(async {
-        use star_events::EventBus as _;
-        let bus = star_events::RedisBus::connect(url, 100_000).await.unwrap();
-        bus.read(
-            run,
-            &star_events::StreamPosition::start(),
-            100_000,
-            std::time::Duration::ZERO,
-        )
-        .await
-        .unwrap()
-    });
-    let sequences: Vec<u64> = events.iter().map(|(_, e)| e.sequence).collect();
-    assert!(sequences.len() > 50, "{} events", sequences.len());
-    assert!(
-        sequences.iter().copied().eq(1..=sequences.len() as u64),
-        "every event once, in order: {sequences:?}"
     );
 }
 

@@ -85,3 +85,28 @@ pub fn wait_until_connected(port: u16) {
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
 }
+
+/// The run's events on the bus at `url`: every sequence number from 1 to the last, each once
+/// and in order (delivery is retried after an outage, and a retry of a publish that had
+/// landed is a no-op on the bus).
+#[allow(dead_code)]
+pub fn assert_events_complete(url: &str, rt: &tokio::runtime::Runtime, run: &star_domain::RunId) {
+    let events = rt.block_on(async {
+        use star_events::EventBus as _;
+        let bus = star_events::RedisBus::connect(url, 100_000).await.unwrap();
+        bus.read(
+            run,
+            &star_events::StreamPosition::start(),
+            100_000,
+            std::time::Duration::ZERO,
+        )
+        .await
+        .unwrap()
+    });
+    let sequences: Vec<u64> = events.iter().map(|(_, e)| e.sequence).collect();
+    assert!(sequences.len() > 50, "{} events", sequences.len());
+    assert!(
+        sequences.iter().copied().eq(1..=sequences.len() as u64),
+        "every event once, in order: {sequences:?}"
+    );
+}
