@@ -1248,7 +1248,8 @@ struct NamespacedHost {
 }
 
 impl NamespacedHost {
-    fn create() -> Self {
+    /// `None` when this sandbox may not create network namespaces (no CAP_NET_ADMIN).
+    fn create() -> Option<Self> {
         // A subnet of this process's own, so parallel test runs do not collide.
         let n = std::process::id() % 16_000;
         let (third, fourth) = (n / 64, (n % 64) * 4);
@@ -1260,8 +1261,19 @@ impl NamespacedHost {
             inside: inside.clone(),
         };
         let (veth_out, veth_in) = host.veths();
+        let probe = Command::new("ip")
+            .args(["netns", "add", &name])
+            .output()
+            .expect("ip (iproute2)");
+        if !probe.status.success() {
+            eprintln!(
+                "cannot create a network namespace here: {}",
+                String::from_utf8_lossy(&probe.stderr).trim()
+            );
+            std::mem::forget(host); // nothing to delete
+            return None;
+        }
         for args in [
-            vec!["netns", "add", &name],
             vec![
                 "link", "add", &veth_out, "type", "veth", "peer", "name", &veth_in, "netns", &name,
             ],
@@ -1273,7 +1285,7 @@ impl NamespacedHost {
         ] {
             ip(&args);
         }
-        host
+        Some(host)
     }
 
     fn veths(&self) -> (String, String) {
@@ -1325,8 +1337,8 @@ fn ip(args: &[&str]) {
 /// The dispatcher runs on a host of its own (a network namespace) behind a bearer token, and
 /// that host is cut off for 12 s mid-run: the calls in flight hit their deadline instead of
 /// hanging the loop, the steps in between count dispatch failures, and once the link is
-/// back the run is served again and logs every step. Needs root (network namespaces);
-/// elsewhere it says so and checks nothing.
+/// back the run is served again and logs every step. Needs root with CAP_NET_ADMIN
+/// (network namespaces); elsewhere it says so and checks nothing.
 #[test]
 fn a_dispatcher_on_a_host_that_is_cut_off_mid_run_is_survived() {
     if !running_as_root() {
@@ -1334,7 +1346,10 @@ fn a_dispatcher_on_a_host_that_is_cut_off_mid_run_is_survived() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
-    let host = NamespacedHost::create();
+    let Some(host) = NamespacedHost::create() else {
+        eprintln!("skipped: this sandbox cannot create network namespaces");
+        return;
+    };
     let token = dir.path().join("token");
     std::fs::write(&token, "partition-test-token\n").unwrap();
     let listen = format!("{}:50051", host.inside);
