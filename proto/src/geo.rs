@@ -31,10 +31,14 @@ fn checked(p: &pb::GeoPoint) -> Result<(), String> {
     Ok(())
 }
 
+/// A field path, built only when an error names it: most calls carry no point at all, and a
+/// call of thousands of vehicles should not format thousands of paths to find that out.
+type Field<'a> = &'a dyn Fn() -> String;
+
 /// Replaces `position`'s point by the edge it lies on (the field path names it in errors).
 fn match_one(
     position: &mut Option<pb::Position>,
-    field: &str,
+    field: Field<'_>,
     matcher: &mut Matcher<'_>,
 ) -> Result<usize, ValidationError> {
     let Some(p) = position.as_mut() else {
@@ -43,15 +47,12 @@ fn match_one(
     let Some(point) = p.point.take() else {
         return Ok(0);
     };
+    let invalid = |why: String| ValidationError::new(format!("{}.point", field()), why);
     if !p.edge_id.is_empty() {
-        return Err(ValidationError::new(
-            format!("{field}.point"),
-            "set edge_id or point, not both",
-        ));
+        return Err(invalid("set edge_id or point, not both".into()));
     }
-    checked(&point).map_err(|why| ValidationError::new(format!("{field}.point"), why))?;
-    let (edge, offset) = matcher(point.lat, point.lon, point.heading_deg)
-        .map_err(|why| ValidationError::new(format!("{field}.point"), why))?;
+    checked(&point).map_err(invalid)?;
+    let (edge, offset) = matcher(point.lat, point.lon, point.heading_deg).map_err(invalid)?;
     p.edge_id = edge;
     p.offset_m = offset;
     Ok(1)
@@ -59,11 +60,13 @@ fn match_one(
 
 fn match_request(
     r: &mut pb::Request,
-    field: &str,
+    field: Field<'_>,
     matcher: &mut Matcher<'_>,
 ) -> Result<usize, ValidationError> {
-    Ok(match_one(&mut r.pickup, &format!("{field}.pickup"), matcher)?
-        + match_one(&mut r.dropoff, &format!("{field}.dropoff"), matcher)?)
+    Ok(
+        match_one(&mut r.pickup, &|| format!("{}.pickup", field()), matcher)?
+            + match_one(&mut r.dropoff, &|| format!("{}.dropoff", field()), matcher)?,
+    )
 }
 
 /// Map-matches every WGS84 point of a Dispatch call; returns how many there were.
@@ -73,26 +76,24 @@ pub fn match_dispatch_points(
 ) -> Result<usize, ValidationError> {
     let mut matched = 0;
     for (i, v) in request.vehicles.iter_mut().enumerate() {
-        let field = format!("vehicles[{i}]");
-        matched += match_one(&mut v.position, &format!("{field}.position"), matcher)?;
+        let vehicle = || format!("vehicles[{i}]");
+        matched += match_one(&mut v.position, &|| format!("{}.position", vehicle()), matcher)?;
         for (j, o) in v.onboard.iter_mut().enumerate() {
             if let Some(r) = o.request.as_mut() {
-                matched += match_request(r, &format!("{field}.onboard[{j}].request"), matcher)?;
+                let field = || format!("{}.onboard[{j}].request", vehicle());
+                matched += match_request(r, &field, matcher)?;
             }
         }
         for (j, r) in v.assigned.iter_mut().enumerate() {
-            matched += match_request(r, &format!("{field}.assigned[{j}]"), matcher)?;
+            matched += match_request(r, &|| format!("{}.assigned[{j}]", vehicle()), matcher)?;
         }
         for (j, s) in v.planned_stops.iter_mut().enumerate() {
-            matched += match_one(
-                &mut s.position,
-                &format!("{field}.planned_stops[{j}].position"),
-                matcher,
-            )?;
+            let field = || format!("{}.planned_stops[{j}].position", vehicle());
+            matched += match_one(&mut s.position, &field, matcher)?;
         }
     }
     for (i, r) in request.requests.iter_mut().enumerate() {
-        matched += match_request(r, &format!("requests[{i}]"), matcher)?;
+        matched += match_request(r, &|| format!("requests[{i}]"), matcher)?;
     }
     Ok(matched)
 }
@@ -104,12 +105,21 @@ pub fn match_rebalance_points(
 ) -> Result<usize, ValidationError> {
     let mut matched = 0;
     for (i, v) in request.vehicles.iter_mut().enumerate() {
-        matched += match_one(&mut v.position, &format!("vehicles[{i}].position"), matcher)?;
+        matched += match_one(&mut v.position, &|| format!("vehicles[{i}].position"), matcher)?;
     }
     for (i, r) in request.open_requests.iter_mut().enumerate() {
-        matched += match_request(r, &format!("open_requests[{i}]"), matcher)?;
+        matched += match_request(r, &|| format!("open_requests[{i}]"), matcher)?;
     }
     Ok(matched)
+}
+
+/// A reply's WGS84 point from (lat, lon) (no heading: it names a place, not a vehicle).
+pub fn point((lat, lon): (f64, f64)) -> pb::GeoPoint {
+    pb::GeoPoint {
+        lat,
+        lon,
+        heading_deg: None,
+    }
 }
 
 /// Adds the WGS84 point of every stop of a Dispatch reply.

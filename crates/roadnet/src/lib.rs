@@ -411,6 +411,9 @@ impl RoadNetwork {
     /// The WGS84 (lat, lon) `offset_m` along the edge `edge_id` (its midpoint for `None`);
     /// `None` for an unknown edge or a network without a geo-reference.
     pub fn lat_lon_on_edge(&self, edge_id: &str, offset_m: Option<f64>) -> Option<(f64, f64)> {
+        // Replies locate every stop: on a network without a geo-reference (the built-in
+        // grid, every `star sim` step) that must cost nothing.
+        self.projection.as_ref()?;
         let edge = self.edge_idx(edge_id).ok()?;
         let offset = offset_m.unwrap_or(self.edge(edge).length_m / 2.0);
         let ll = self.lon_lat_at(edge, offset).ok()?;

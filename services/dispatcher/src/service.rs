@@ -321,12 +321,7 @@ impl pb::dispatcher_server::Dispatcher for DispatcherService {
         let mut reply = pb::DispatchResponse::from(outcome);
         // Every stop also as a WGS84 point, on a geo-referenced network.
         star_proto::geo::locate_dispatch_reply(&mut reply, &|edge, offset| {
-            let (lat, lon) = self.inner.network().lat_lon_on_edge(edge, offset)?;
-            Some(pb::GeoPoint {
-                lat,
-                lon,
-                heading_deg: None,
-            })
+            net.lat_lon_on_edge(edge, offset).map(star_proto::geo::point)
         });
         Ok(Response::new(reply))
     }

@@ -610,12 +610,7 @@ impl pb::rebalancing_policy_server::RebalancingPolicy for PolicyService {
         let mut reply = pb::RebalanceResponse::from(plan);
         // Every target also as a WGS84 point, on a geo-referenced network.
         star_proto::geo::locate_rebalance_reply(&mut reply, &|edge, offset| {
-            let (lat, lon) = net.lat_lon_on_edge(edge, offset)?;
-            Some(pb::GeoPoint {
-                lat,
-                lon,
-                heading_deg: None,
-            })
+            net.lat_lon_on_edge(edge, offset).map(star_proto::geo::point)
         });
         Ok(Response::new(reply))
     }
