@@ -1,68 +1,213 @@
-# The full simulation in containers: `docker compose up`.
-# The dispatcher and policy run as their own services (each builds the same default grid);
-# the sim (bridge) drives SUMO and calls them over gRPC, logs transitions to Postgres and
-# publishes events to Redis Streams; traces go to the OpenTelemetry collector.
-# The services listen on compose's private network (no port is published to the host), so
-# they run without a bearer token by default; set STAR_AUTH_TOKEN (same value for every
-# service and the sim) and STAR_ALLOW_UNAUTHENTICATED=false to require one.
-x-star-auth: &star-auth
+# The full simulation in containers. Build the images first (no registry needed: Debian
+# packages and this checkout only), then start it:
+#
+#   scripts/docker-images.sh      # debian base if missing, star (release, torch), postgres, redis
+#   docker compose up             # or docker-compose up
+#
+# It starts Postgres and Redis; the dispatcher, the forecaster (STGCN), the policy (the
+# shipped STAR checkpoint, hot-reloaded from the trainer's volume); the trainer (learning
+# from the sim's transitions in Postgres, publishing checkpoints); the trace store (OTLP in,
+# span trees at http://127.0.0.1:16686); and the sim, which drives SUMO and calls the
+# dispatcher and the policy over gRPC (the policy asks the forecaster for ĥ_t, which follows
+# the run's volumes on Redis), STAR_RUNS times (seeds 1..N), writing each run under
+# ./out/compose/.
+# The sim exits when done; `docker compose down -v` removes every container and volume.
+#
+# What runs is set by environment variables (or an .env file beside this one):
+#   STAR_FLEET (10), STAR_POLICY (star), STAR_BEGIN_S / STAR_END_S (08:00–08:30),
+#   STAR_RUNS (2: the second run meets the trainer's first checkpoint), STAR_SCENARIO_ARGS
+#   (extra `star sim` arguments, e.g. "--grid 6x12"; the services build the same built-in
+#   grid), STAR_TRAINER_GRADIENT_STEPS (500), STAR_TRACES_PORT (16686).
+# The services listen on compose's private network (no gRPC port is published to the
+# host), so they run without a bearer token by default; set STAR_AUTH_TOKEN (one value for
+# every service and the sim) and STAR_ALLOW_UNAUTHENTICATED=false to require one.
+x-star-env: &star-env
   STAR_AUTH_TOKEN: ${STAR_AUTH_TOKEN:-}
   STAR_ALLOW_UNAUTHENTICATED: ${STAR_ALLOW_UNAUTHENTICATED:-true}
+  OTEL_EXPORTER_OTLP_ENDPOINT: http://traces:4317
+  STAR_CACHE_DIR: /srv/star/cache
+x-star-image: &star-image
+  image: star:latest
+  build:
+    context: .
+    dockerfile: deploy/Dockerfile
+    network: host
+x-grpc-health: &grpc-health
+  interval: 2s
+  timeout: 3s
+  retries: 90
 services:
   postgres:
-    image: postgres:15
-    environment:
-      POSTGRES_HOST_AUTH_METHOD: trust
+    image: star-postgres:15
+    build:
+      context: .
+      dockerfile: deploy/postgres.Dockerfile
+      network: host
+    volumes:
+      - postgres-data:/var/lib/star-postgres
     healthcheck:
-      test: ["CMD", "pg_isready", "-U", "postgres"]
+      test: ["CMD", "pg_isready", "-h", "127.0.0.1", "-U", "postgres"]
       interval: 2s
       retries: 30
   redis:
-    image: redis:7
-    # AOF persistence, fsync on every write: the run's event streams survive a Redis crash whole.
-    command: ["redis-server", "--save", "", "--appendonly", "yes", "--appendfsync", "always"]
-  otel-collector:
-    image: otel/opentelemetry-collector:latest
-    command: ["--config=/etc/otel-collector.yaml"]
-    volumes:
-      - ./deploy/otel-collector.yaml:/etc/otel-collector.yaml:ro
-  dispatcher:
+    image: star-redis:7
     build:
       context: .
-      dockerfile: deploy/Dockerfile
+      dockerfile: deploy/redis.Dockerfile
+      network: host
+    volumes:
+      - redis-data:/data
+    healthcheck:
+      test: ["CMD", "redis-cli", "ping"]
+      interval: 2s
+      retries: 30
+  traces:
+    <<: *star-image
+    command:
+      ["traces", "--otlp-listen", "0.0.0.0:4317", "--http-listen", "0.0.0.0:16686",
+       "--spans-out", "/srv/star/out/traces/spans.jsonl"]
+    environment:
+      <<: *star-env
+    ports:
+      - "127.0.0.1:${STAR_TRACES_PORT:-16686}:16686"
+    volumes:
+      - ./out/compose:/srv/star/out
+    healthcheck:
+      <<: *grpc-health
+      test: ["CMD", "star", "health", "--target", "http://127.0.0.1:4317"]
+  dispatcher:
+    <<: *star-image
     command: ["dispatcher", "--listen", "0.0.0.0:50051", "--scenario-dir", "/tmp/scenario"]
     environment:
-      <<: *star-auth
-      OTEL_EXPORTER_OTLP_ENDPOINT: http://otel-collector:4317
-  policy:
-    build:
-      context: .
-      dockerfile: deploy/Dockerfile
-    command: ["policy", "--listen", "0.0.0.0:50053", "--scenario-dir", "/tmp/scenario"]
-    environment:
-      <<: *star-auth
-      OTEL_EXPORTER_OTLP_ENDPOINT: http://otel-collector:4317
-  sim:
-    build:
-      context: .
-      dockerfile: deploy/Dockerfile
+      <<: *star-env
+    healthcheck:
+      <<: *grpc-health
+      test: ["CMD", "star", "health", "--target", "http://127.0.0.1:50051"]
+    depends_on:
+      traces:
+        condition: service_healthy
+  forecast:
+    <<: *star-image
+    # The STGCN of the trainer's volume when one is published there, else the fallback
+    # (the last observed volumes) until it appears; it follows every run's volumes on Redis.
     command:
-      ["sim", "--out", "/srv/star/out", "--dispatcher-addr", "http://dispatcher:50051", "--policy-addr", "http://policy:50053"]
+      ["forecast", "--listen", "0.0.0.0:50052", "--scenario-dir", "/tmp/scenario",
+       "--checkpoint", "/srv/star/shared-models/stgcn", "--checkpoint-optional",
+       "--redis-url", "redis://redis:6379"]
     environment:
-      <<: *star-auth
-      OTEL_EXPORTER_OTLP_ENDPOINT: http://otel-collector:4317
+      <<: *star-env
+    volumes:
+      - models:/srv/star/shared-models
+    healthcheck:
+      <<: *grpc-health
+      test: ["CMD", "star", "health", "--target", "http://127.0.0.1:50052"]
+    depends_on:
+      redis:
+        condition: service_healthy
+      traces:
+        condition: service_healthy
+  trainer:
+    <<: *star-image
+    # Seeds the shared volume with the shipped checkpoint (once), then learns from every
+    # finished run in Postgres and publishes a new version after each round.
+    entrypoint: ["/bin/sh", "-c"]
+    command:
+      - >-
+        [ -f /srv/star/shared-models/star.json ] ||
+        { cp /srv/star/models/star-grid-8x24.safetensors /srv/star/shared-models/star.safetensors &&
+          cp /srv/star/models/star-grid-8x24.json /srv/star/shared-models/star.json; } &&
+        exec star trainer policy --follow --poll-ms 2000 --scenario grid-8x24
+        --database-url postgres://postgres@postgres:5432/postgres --scenario-dir /tmp/scenario
+        --resume /srv/star/shared-models/star --checkpoint /srv/star/shared-models/star
+        --gradient-steps ${STAR_TRAINER_GRADIENT_STEPS:-500}
+    environment:
+      <<: *star-env
+    volumes:
+      - models:/srv/star/shared-models
+    healthcheck:
+      test: ["CMD", "test", "-f", "/srv/star/shared-models/star.json"]
+      interval: 1s
+      retries: 60
+    depends_on:
+      postgres:
+        condition: service_healthy
+  policy:
+    <<: *star-image
+    command:
+      ["policy", "--listen", "0.0.0.0:50053", "--scenario-dir", "/tmp/scenario",
+       "--checkpoint", "/srv/star/shared-models/star", "--forecast-addr", "http://forecast:50052"]
+    environment:
+      <<: *star-env
+    volumes:
+      - models:/srv/star/shared-models
+    healthcheck:
+      <<: *grpc-health
+      test: ["CMD", "star", "health", "--target", "http://127.0.0.1:50053"]
+    depends_on:
+      trainer:
+        condition: service_healthy
+      forecast:
+        condition: service_healthy
+  sim:
+    <<: *star-image
+    entrypoint: ["/bin/sh", "-c"]
+    command:
+      - >-
+        for seed in $$(seq 1 ${STAR_RUNS:-2}); do
+        star sim --out /srv/star/out/sim-$$seed --seed $$seed
+        --fleet ${STAR_FLEET:-10} --policy ${STAR_POLICY:-star}
+        --begin ${STAR_BEGIN_S:-28800} --end ${STAR_END_S:-30600} ${STAR_SCENARIO_ARGS:-}
+        --dispatcher-addr http://dispatcher:50051 --policy-addr http://policy:50053 || exit 1;
+        done
+    environment:
+      <<: *star-env
       STAR_DATABASE_URL: postgres://postgres@postgres:5432/postgres
       STAR_REDIS_URL: redis://redis:6379
+      # The bridge says when the policy's model version changes (a reloaded checkpoint).
+      RUST_LOG: warn,star_sumo_bridge=info
     volumes:
-      - ./out:/srv/star/out
+      - ./out/compose:/srv/star/out
     depends_on:
       dispatcher:
-        condition: service_started
+        condition: service_healthy
       policy:
-        condition: service_started
+        condition: service_healthy
       postgres:
         condition: service_healthy
       redis:
-        condition: service_started
-      otel-collector:
-        condition: service_started
+        condition: service_healthy
+  # A `star eval` sweep as several containers sharing the Postgres container, as the
+  # Kubernetes Indexed Job runs it (profile "eval"): one cell per container, then the tables
+  # from the database.
+  #   docker compose --profile eval run --rm -e JOB_COMPLETION_INDEX=0 eval-cell   # … to STAR_EVAL_CELLS − 1
+  #   docker compose --profile eval run --rm eval-aggregate    # out/compose/eval/table3.md, paired.md, …
+  eval-cell:
+    <<: *star-image
+    profiles: ["eval"]
+    entrypoint: ["/bin/sh", "-c"]
+    command: ["exec star eval $$STAR_EVAL_ARGS --of $$STAR_EVAL_CELLS --checkpoints /srv/star/models-by-kind"]
+    environment: &eval-env
+      <<: *star-env
+      STAR_EVAL_ARGS: ${STAR_EVAL_ARGS:---policies none,gr,star --fleets 5 --seeds 2 --begin 28800 --end 29700 --out /srv/star/out/eval}
+      STAR_EVAL_CELLS: ${STAR_EVAL_CELLS:-2}
+      STAR_DATABASE_URL: postgres://postgres@postgres:5432/postgres
+    volumes:
+      - ./out/compose:/srv/star/out
+    depends_on:
+      postgres:
+        condition: service_healthy
+  eval-aggregate:
+    <<: *star-image
+    profiles: ["eval"]
+    entrypoint: ["/bin/sh", "-c"]
+    command: ["exec star eval $$STAR_EVAL_ARGS --aggregate"]
+    environment: *eval-env
+    volumes:
+      - ./out/compose:/srv/star/out
+    depends_on:
+      postgres:
+        condition: service_healthy
+volumes:
+  postgres-data:
+  redis-data:
+  models:

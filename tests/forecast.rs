@@ -395,3 +395,157 @@ fn start_forecast(
     );
     (child, format!("http://{}", line.rsplit(' ').next().unwrap()))
 }
+
+/// Starts `star ARGS` exporting spans to `otlp`; returns it with the address it prints on
+/// its first line ("… listening on ADDR").
+fn start_traced(args: &[&str], otlp: &str) -> std::process::Child {
+    Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(args)
+        .env("OTEL_EXPORTER_OTLP_ENDPOINT", otlp)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap()
+}
+
+fn listening_on(child: &mut std::process::Child) -> String {
+    use std::io::BufRead as _;
+    let line = std::io::BufReader::new(child.stdout.take().unwrap())
+        .lines()
+        .next()
+        .expect("the service prints its address")
+        .unwrap();
+    format!("http://{}", line.rsplit(' ').next().unwrap())
+}
+
+/// Kills the processes it holds when the test ends, passed or not.
+struct Processes(Vec<std::process::Child>);
+
+impl Drop for Processes {
+    fn drop(&mut self) {
+        for child in &mut self.0 {
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+    }
+}
+
+#[test]
+fn a_decision_step_is_one_trace_across_sim_dispatcher_policy_and_forecast() {
+    let dir = tempfile::tempdir().unwrap();
+    let (otlp_port, http_port) = (common::free_port(), common::free_port());
+    let otlp = format!("http://127.0.0.1:{otlp_port}");
+    let view = format!("127.0.0.1:{http_port}");
+    let mut processes = Processes(vec![
+        Command::new(env!("CARGO_BIN_EXE_star"))
+            .args(["traces", "--otlp-listen", &format!("127.0.0.1:{otlp_port}")])
+            .args(["--http-listen", &view, "--spans-out"])
+            .arg(dir.path().join("spans.jsonl"))
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap(),
+    ]);
+    let waited = std::time::Instant::now();
+    while std::net::TcpStream::connect(&view).is_err() {
+        assert!(waited.elapsed().as_secs() < 30, "star traces did not start");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    // Each service builds the default grid the sim builds; the policy serves the shipped STAR
+    // checkpoint and asks the forecaster for ĥ_t (the sim sends none: it has no forecaster).
+    let scenario = |name: &str| dir.path().join(name).to_str().unwrap().to_owned();
+    let mut dispatcher = start_traced(
+        &["dispatcher", "--listen", "127.0.0.1:0", "--scenario-dir", &scenario("d")],
+        &otlp,
+    );
+    let dispatcher_addr = listening_on(&mut dispatcher);
+    processes.0.push(dispatcher);
+    let mut forecast = start_traced(
+        &["forecast", "--listen", "127.0.0.1:0", "--scenario-dir", &scenario("f")],
+        &otlp,
+    );
+    let forecast_addr = listening_on(&mut forecast);
+    processes.0.push(forecast);
+    let checkpoint = concat!(env!("CARGO_MANIFEST_DIR"), "/../models/star-grid-8x24");
+    let mut policy = start_traced(
+        &[
+            "policy", "--listen", "127.0.0.1:0", "--scenario-dir", &scenario("p"),
+            "--checkpoint", checkpoint, "--forecast-addr", &forecast_addr,
+        ],
+        &otlp,
+    );
+    let policy_addr = listening_on(&mut policy);
+    processes.0.push(policy);
+    let out = dir.path().join("sim");
+    let sim = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["sim", "--begin", "28800", "--end", "29700", "--fleet", "4"])
+        .args(["--policy", "star", "--background-per-hour", "0"])
+        .args(["--dispatcher-addr", &dispatcher_addr, "--policy-addr", &policy_addr])
+        .arg("--out")
+        .arg(&out)
+        .env("OTEL_EXPORTER_OTLP_ENDPOINT", &otlp)
+        .output()
+        .unwrap();
+    assert!(sim.status.success(), "{}", String::from_utf8_lossy(&sim.stderr));
+
+    // The sim flushed its spans on exit; the services' batches go out within 5 s.
+    let waited = std::time::Instant::now();
+    let trace = loop {
+        let (status, body) = common::http_get(&view, "/api/traces?service=star-sim&limit=1000");
+        assert_eq!(status, 200, "{body}");
+        let traces: serde_json::Value = serde_json::from_str(&body).unwrap();
+        let found = traces["traces"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|t| crosses_every_service(t))
+            .cloned();
+        if let Some(trace) = found {
+            break trace;
+        }
+        assert!(
+            waited.elapsed().as_secs() < 30,
+            "no trace spans sim → dispatcher and sim → policy → forecast: {body:.2000}"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(500));
+    };
+    let spans = trace["spans"].as_array().unwrap();
+    let step = spans
+        .iter()
+        .find(|s| s["name"] == "decision_step")
+        .expect("the trace is a decision step's");
+    assert_eq!(step["service"], "star-sim");
+    assert!(step["attributes"]["step"].as_i64().unwrap() >= 1, "{step}");
+    assert!(step["attributes"]["run"].is_string(), "{step}");
+    // The same trace by its id, and the spans file holds its spans too.
+    let id = trace["trace_id"].as_str().unwrap();
+    let (status, one) = common::http_get(&view, &format!("/api/traces/{id}"));
+    assert_eq!(status, 200);
+    let one: serde_json::Value = serde_json::from_str(&one).unwrap();
+    assert_eq!(one["spans"].as_array().unwrap().len(), spans.len());
+    let (status, _) = common::http_get(&view, &format!("/api/traces/{}", "0".repeat(32)));
+    assert_eq!(status, 404);
+    let file = std::fs::read_to_string(dir.path().join("spans.jsonl")).unwrap();
+    assert!(file.lines().filter(|l| l.contains(id)).count() >= spans.len());
+}
+
+/// Whether `trace` (the trace store's JSON) has a dispatcher and a policy RPC called from the
+/// sim, and a forecast RPC called from the policy.
+fn crosses_every_service(trace: &serde_json::Value) -> bool {
+    let spans = trace["spans"].as_array().unwrap();
+    let service_of = |id: &serde_json::Value| {
+        spans
+            .iter()
+            .find(|s| &s["span_id"] == id)
+            .map(|s| s["service"].as_str().unwrap_or_default().to_owned())
+    };
+    let called = |service: &str, caller: &str| {
+        spans.iter().any(|s| {
+            s["name"] == "rpc"
+                && s["service"] == service
+                && service_of(&s["parent_span_id"]).as_deref() == Some(caller)
+        })
+    };
+    called("star-dispatcher", "star-sim")
+        && called("star-policy", "star-sim")
+        && called("star-forecast", "star-policy")
+}

@@ -13,6 +13,7 @@ mod plot;
 mod policy;
 mod scenario;
 mod sim;
+mod traces;
 #[cfg(feature = "torch")]
 mod train;
 #[cfg(feature = "torch")]
@@ -57,6 +58,9 @@ enum Command {
     /// Decision latency of a running service under load (open loop at --rate, or closed
     /// loop at --concurrency): HDR percentiles, throughput, statuses, a report and a plot.
     Loadtest(Box<loadtest::LoadtestArgs>),
+    /// Receive OpenTelemetry traces over OTLP/gRPC and show them (span trees at /, JSON at
+    /// /api/traces): the trace store `docker compose up` runs.
+    Traces(Box<traces::TracesArgs>),
     /// Every policy × fleet size × seed on a scenario: the Table 3 and Table 6 analogues.
     Eval(Box<eval::EvalArgs>),
     /// Train models from logged runs: the STGCN forecaster, or a rebalancing policy (built
@@ -64,6 +68,32 @@ enum Command {
     #[cfg(feature = "torch")]
     #[command(subcommand)]
     Trainer(forecast::TrainerCommand),
+}
+
+impl Command {
+    /// The `service.name` its exported spans carry: one per process kind, so a trace shows
+    /// which process each span ran in.
+    fn service_name(&self) -> &'static str {
+        match self {
+            Command::Sim(_) => "star-sim",
+            Command::Scenario(_) | Command::Network(_) => "star-tools",
+            Command::Dispatcher(_) => "star-dispatcher",
+            Command::Policy(_) => "star-policy",
+            Command::Forecast(ForecastCommand {
+                action: Some(ForecastAction::Collect(_)),
+                ..
+            }) => "star-collect",
+            Command::Forecast(_) => "star-forecast",
+            #[cfg(feature = "torch")]
+            Command::Train(_) => "star-train",
+            Command::Health(_) => "star-health",
+            Command::Loadtest(_) => "star-loadtest",
+            Command::Traces(_) => "star-traces",
+            Command::Eval(_) => "star-eval",
+            #[cfg(feature = "torch")]
+            Command::Trainer(_) => "star-trainer",
+        }
+    }
 }
 
 #[derive(Debug, clap::Args)]
@@ -102,7 +132,7 @@ fn tokio_main(
 }
 
 fn main() {
-    let cli = match Cli::try_parse() {
+    let mut cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) if e.use_stderr() => {
             let _ = e.print();
@@ -127,7 +157,11 @@ fn main() {
         _ => false,
     };
     let default_filter = if quiet { "warn" } else { "info" };
-    let _telemetry = match init_telemetry(&cli.telemetry, "star", default_filter) {
+    if matches!(cli.command, Command::Traces(_)) {
+        // Its own spans (one per export received) would come back to it without end.
+        cli.telemetry.otlp_endpoint = None;
+    }
+    let _telemetry = match init_telemetry(&cli.telemetry, cli.command.service_name(), default_filter) {
         Ok(guard) => guard,
         Err(e) => {
             eprintln!("error: {e:#}");
@@ -144,6 +178,7 @@ fn main() {
         Command::Eval(args) => eval::run(*args),
         Command::Loadtest(args) => loadtest::run(*args),
         Command::Health(args) => tokio_main(loadtest::health(args)),
+        Command::Traces(args) => tokio_main(traces::run(*args)),
         #[cfg(feature = "torch")]
         Command::Train(args) => train::run(*args),
         #[cfg(feature = "torch")]

@@ -52,17 +52,32 @@ pub fn free_port() -> u16 {
 /// GET http://`addr`/metrics (Prometheus text format); the body.
 #[allow(dead_code)]
 pub fn scrape(addr: &str) -> String {
+    let (status, body) = http_get(addr, "/metrics");
+    assert_eq!(status, 200, "{body}");
+    body
+}
+
+/// GET http://`addr``path`: the status code and the body.
+#[allow(dead_code)]
+pub fn http_get(addr: &str, path: &str) -> (u16, String) {
     use std::io::{Read as _, Write as _};
     let mut stream = std::net::TcpStream::connect(addr).unwrap();
-    stream
-        .write_all(b"GET /metrics HTTP/1.1\r\nHost: star\r\nConnection: close\r\n\r\n")
-        .unwrap();
+    write!(
+        stream,
+        "GET {path} HTTP/1.1\r\nHost: star\r\nConnection: close\r\n\r\n"
+    )
+    .unwrap();
     let mut response = String::new();
     stream.read_to_string(&mut response).unwrap();
-    assert!(response.starts_with("HTTP/1.1 200"), "{response}");
-    response
+    let status = response
+        .split(' ')
+        .nth(1)
+        .and_then(|code| code.parse().ok())
+        .unwrap_or(0);
+    let body = response
         .split_once("\r\n\r\n")
-        .map_or_else(String::new, |(_, body)| body.to_owned())
+        .map_or_else(String::new, |(_, body)| body.to_owned());
+    (status, body)
 }
 
 /// The value of the sample `series` (name and labels exactly as rendered) in a scrape.

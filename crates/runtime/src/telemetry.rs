@@ -2,7 +2,7 @@
 //! when (and only when) an endpoint is configured.
 use anyhow::Context as _;
 use opentelemetry::trace::TracerProvider as _;
-use opentelemetry_otlp::WithExportConfig as _;
+use opentelemetry_otlp::{WithExportConfig as _, WithTonicConfig as _};
 use opentelemetry_sdk::propagation::TraceContextPropagator;
 use opentelemetry_sdk::trace::SdkTracerProvider;
 use tracing_subscriber::layer::SubscriberExt as _;
@@ -43,6 +43,16 @@ impl Drop for TelemetryGuard {
     }
 }
 
+/// The process's bearer token, when it has one, goes with its span exports too: a trace
+/// store that is a `star` service (`star traces`) asks for it like every other.
+fn exporter_metadata() -> tonic::metadata::MetadataMap {
+    let mut metadata = tonic::metadata::MetadataMap::new();
+    if let Some(token) = crate::auth::client_token() {
+        metadata.insert("authorization", token.clone());
+    }
+    metadata
+}
+
 /// Installs the global subscriber. `service_name` labels exported spans; `default_filter`
 /// applies when `RUST_LOG` is not set (`info` for services, quieter for interactive tools).
 pub fn init_telemetry(
@@ -68,6 +78,7 @@ pub fn init_telemetry(
             let exporter = opentelemetry_otlp::SpanExporter::builder()
                 .with_tonic()
                 .with_endpoint(endpoint.clone())
+                .with_metadata(exporter_metadata())
                 .build()
                 .context("failed to build the OTLP span exporter")?;
             let provider = SdkTracerProvider::builder()

@@ -192,6 +192,9 @@ pub(super) struct Episode<'a> {
     /// Bumped whenever the set of open requests changes (arrival, assignment, loss).
     pub(super) open_version: u64,
     pub(super) mechanics: MechanicsMeasurements,
+    /// The model version the policy answered with last (logged when it changes: a trainer's
+    /// new checkpoint, hot-reloaded by the policy service).
+    pub(super) policy_model_version: String,
 }
 
 pub(super) fn routable_edges(net: &RoadNetwork) -> Vec<EdgeIdx> {
@@ -271,6 +274,7 @@ impl<'a> Episode<'a> {
             frame: ObservationFrame::new(Arc::clone(&inputs.net)),
             open_version: 0,
             mechanics: MechanicsMeasurements::default(),
+            policy_model_version: String::new(),
         }
     }
 

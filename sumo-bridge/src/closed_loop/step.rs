@@ -304,6 +304,10 @@ async fn rebalance(
             };
             send_to(ep, traci, v, &target)?;
         }
+        if plan.model_version != ep.policy_model_version {
+            tracing::info!(run = %ep.run, policy = %plan.policy, model_version = %plan.model_version, "the policy answers with a new model version");
+            ep.policy_model_version.clone_from(&plan.model_version);
+        }
         ep.emit(
             now_s,
             d::EventPayload::RebalanceDecided {

@@ -1,0 +1,154 @@
+#!/usr/bin/env bash
+# The full simulation in containers, checked end to end on the Docker engine: builds every
+# image (scripts/docker-images.sh), runs the same docker-compose.yml a user runs for a short
+# window, and asserts what `docker compose up` promises:
+#   - each sim run wrote its metrics.json under out/compose/;
+#   - the sim's transitions are in the Postgres container;
+#   - the trainer published a checkpoint and the policy reloaded it: the sim saw the
+#     policy's model version change;
+#   - one decision step's trace spans sim → dispatcher and sim → policy → forecast in the
+#     trace store;
+#   - `docker compose down -v` leaves no container, volume or network of the project.
+# Prints timings, the trace id, the model versions and the image sizes, and writes them to
+# out/compose-test/summary.md.
+#
+#   scripts/compose-test.sh            (STAR_DIST_PROFILE=debug: stage the tests' debug build)
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+export COMPOSE_PROJECT_NAME="${COMPOSE_PROJECT_NAME:-star-compose-test}"
+export STAR_RUNS="${STAR_RUNS:-2}" STAR_FLEET="${STAR_FLEET:-10}"
+export STAR_BEGIN_S="${STAR_BEGIN_S:-28800}" STAR_END_S="${STAR_END_S:-30600}"
+export STAR_TRAINER_GRADIENT_STEPS="${STAR_TRAINER_GRADIENT_STEPS:-200}"
+export STAR_TRACES_PORT="${STAR_TRACES_PORT:-16686}"
+TIMEOUT_S="${STAR_COMPOSE_TIMEOUT_S:-1200}"
+SUMMARY_DIR="$ROOT/out/compose-test"
+
+log() { printf '\033[1mcompose-test:\033[0m %s\n' "$*" >&2; }
+fail() { log "FAILED: $*"; compose ps >&2 || true; compose logs --tail 40 >&2 || true; exit 1; }
+# GET a URL to a file (python3: a fresh Debian has no curl).
+fetch() { python3 -c 'import sys, urllib.request; open(sys.argv[2], "wb").write(urllib.request.urlopen(sys.argv[1], timeout=10).read())' "$1" "$2"; }
+compose() {
+    if docker compose version >/dev/null 2>&1; then docker compose "$@"; else docker-compose "$@"; fi
+}
+cleanup() { compose --profile eval down -v --remove-orphans >/dev/null 2>&1 || true; }
+trap cleanup EXIT
+
+t0=$(date +%s)
+scripts/docker-images.sh
+t_images=$(( $(date +%s) - t0 ))
+
+cleanup
+rm -rf out/compose "$SUMMARY_DIR"
+# The services run as uid 10001: the bind-mounted output folder must be theirs to write.
+mkdir -p out/compose "$SUMMARY_DIR"
+chmod 0777 out/compose
+
+t1=$(date +%s)
+log "docker compose up (runs=$STAR_RUNS fleet=$STAR_FLEET window=$STAR_BEGIN_S..$STAR_END_S s)"
+compose up -d
+sim="$(compose ps -q sim)"
+[ -n "$sim" ] || fail "no sim container"
+t_started=$(( $(date +%s) - t1 ))
+# The sim exits when its runs are done; bounded in time like every test here.
+code="$(timeout "$TIMEOUT_S" docker wait "$sim" || echo timeout)"
+t_sim=$(( $(date +%s) - t1 ))
+compose logs --no-color sim > "$SUMMARY_DIR/sim.log" 2>&1 || true
+compose logs --no-color policy > "$SUMMARY_DIR/policy.log" 2>&1 || true
+compose logs --no-color trainer > "$SUMMARY_DIR/trainer.log" 2>&1 || true
+[ "$code" = 0 ] || fail "the sim exited with $code after ${t_sim}s (log: $SUMMARY_DIR/sim.log)"
+
+for seed in $(seq 1 "$STAR_RUNS"); do
+    [ -s "out/compose/sim-$seed/metrics.json" ] || fail "run $seed wrote no out/compose/sim-$seed/metrics.json"
+done
+transitions="$(compose exec -T postgres psql -U postgres -tAc 'SELECT count(*) FROM transitions')"
+runs="$(compose exec -T postgres psql -U postgres -tAc 'SELECT count(*) FROM runs WHERE completed_at IS NOT NULL')"
+[ "${transitions:-0}" -gt 0 ] || fail "no transitions in the Postgres container"
+[ "${runs:-0}" -eq "$STAR_RUNS" ] || fail "$runs completed runs in Postgres, expected $STAR_RUNS"
+
+# The model versions the sim met, in order (the bridge logs each change).
+versions="$(sed -n 's/.*model_version=\([^ ]*\).*/\1/p' "$SUMMARY_DIR/sim.log" | awk '!seen[$0]++')"
+published="$(grep -c 'publish\|checkpoint written\|new runs' "$SUMMARY_DIR/trainer.log" || true)"
+[ "$(printf '%s\n' "$versions" | grep -c .)" -ge 2 ] \
+    || fail "the sim met one model version only ($versions); trainer said: $(tail -3 "$SUMMARY_DIR/trainer.log")"
+
+# One decision step's trace: sim → dispatcher, sim → policy → forecast.
+sleep 6 # the services' span batches go out every 5 s
+traces_json="$SUMMARY_DIR/traces.json"
+fetch "http://127.0.0.1:$STAR_TRACES_PORT/api/traces?service=star-sim&limit=1000" "$traces_json" \
+    || fail "the trace store did not answer"
+trace_id="$(python3 - "$traces_json" <<'PY'
+import json, sys
+traces = json.load(open(sys.argv[1]))["traces"]
+for trace in traces:
+    spans = {s["span_id"]: s for s in trace["spans"]}
+    def parent_service(span):
+        parent = spans.get(span.get("parent_span_id") or "")
+        return parent and parent["service"]
+    # Server spans: the rpc span of each service, parented on its caller's span.
+    rpc = [s for s in trace["spans"] if s["name"] == "rpc"]
+    dispatch = any(s["service"] == "star-dispatcher" and parent_service(s) == "star-sim" for s in rpc)
+    policy = any(s["service"] == "star-policy" and parent_service(s) == "star-sim" for s in rpc)
+    forecast = any(s["service"] == "star-forecast" and parent_service(s) == "star-policy" for s in rpc)
+    if dispatch and policy and forecast:
+        print(trace["trace_id"]); break
+PY
+)"
+[ -n "$trace_id" ] || fail "no trace spans sim → dispatcher and sim → policy → forecast (of $(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["traces"]))' "$traces_json") traces; $traces_json)"
+fetch "http://127.0.0.1:$STAR_TRACES_PORT/api/traces/$trace_id" "$SUMMARY_DIR/trace.json"
+
+# The eval sweep as containers sharing the Postgres container (the Kubernetes Indexed Job's
+# way): every cell at once, then the tables from the database.
+t_eval0=$(date +%s)
+cells="${STAR_EVAL_CELLS:-2}"
+pids=()
+for i in $(seq 0 $((cells - 1))); do
+    compose --profile eval run --rm -T -e JOB_COMPLETION_INDEX="$i" eval-cell \
+        > "$SUMMARY_DIR/eval-cell-$i.log" 2>&1 &
+    pids+=($!)
+done
+for i in "${!pids[@]}"; do
+    wait "${pids[$i]}" || fail "eval cell $i failed: $(tail -5 "$SUMMARY_DIR/eval-cell-$i.log")"
+done
+compose --profile eval run --rm -T eval-aggregate > "$SUMMARY_DIR/eval-aggregate.log" 2>&1 \
+    || fail "the eval aggregate failed: $(tail -5 "$SUMMARY_DIR/eval-aggregate.log")"
+[ -s out/compose/eval/table3.md ] || fail "the aggregate wrote no out/compose/eval/table3.md"
+eval_rows="$(compose exec -T postgres psql -U postgres -tAc "SELECT count(*) FROM eval_results WHERE evaluation = 'eval'")"
+t_eval=$(( $(date +%s) - t_eval0 ))
+cp out/compose/eval/table3.md "$SUMMARY_DIR/eval-table3.md"
+
+images="$(docker images --format '{{.Repository}}:{{.Tag}} {{.Size}}' | grep -E '^(star|star-postgres|star-redis|debian):' | sort)"
+t2=$(date +%s)
+cleanup
+left="$(docker ps -a --filter "label=com.docker.compose.project=$COMPOSE_PROJECT_NAME" -q | wc -l) containers, $(docker volume ls --filter "label=com.docker.compose.project=$COMPOSE_PROJECT_NAME" -q | wc -l) volumes, $(docker network ls --filter "label=com.docker.compose.project=$COMPOSE_PROJECT_NAME" -q | wc -l) networks"
+[ "$left" = "0 containers, 0 volumes, 0 networks" ] || fail "docker compose down -v left $left"
+t_down=$(( $(date +%s) - t2 ))
+
+{
+    echo "# docker compose test ($(date -u +%FT%TZ))"
+    echo
+    echo "Command: \`scripts/compose-test.sh\` (runs=$STAR_RUNS, fleet=$STAR_FLEET, window $STAR_BEGIN_S–$STAR_END_S s, trainer gradient steps $STAR_TRAINER_GRADIENT_STEPS)."
+    echo
+    echo "| step | seconds |"
+    echo "|---|---|"
+    echo "| build the images (scripts/docker-images.sh) | $t_images |"
+    echo "| compose up -d until every service started | $t_started |"
+    echo "| until the sim exited (all runs) | $t_sim |"
+    echo "| eval sweep: $cells cell containers at once + aggregate | $t_eval |"
+    echo "| compose down -v | $t_down |"
+    echo
+    echo "- metrics.json of runs 1..$STAR_RUNS written; $transitions transitions and $runs completed runs in the Postgres container."
+    echo "- trainer rounds logged: $published; model versions the sim met, in order: $(printf '%s ' $versions)"
+    echo "- trace $trace_id spans sim → dispatcher and sim → policy → forecast ($(python3 -c 'import json,sys; t=json.load(open(sys.argv[1])); print(len(t["spans"]), "spans:", ", ".join(t["services"]))' "$SUMMARY_DIR/trace.json"))."
+    echo "- eval sweep: $eval_rows runs recorded in the Postgres container by $cells cell containers; the aggregate's Table 3 from the database:"
+    echo
+    sed 's/^/    /' "$SUMMARY_DIR/eval-table3.md"
+    echo
+    echo "- after \`docker compose down -v\`: $left."
+    echo
+    echo "Images:"
+    echo
+    printf '%s\n' "$images" | sed 's/^/    /'
+} > "$SUMMARY_DIR/summary.md"
+cat "$SUMMARY_DIR/summary.md"
+log "passed"
