@@ -26,6 +26,8 @@ x-star-env: &star-env
   STAR_ALLOW_UNAUTHENTICATED: ${STAR_ALLOW_UNAUTHENTICATED:-true}
   OTEL_EXPORTER_OTLP_ENDPOINT: http://traces:4317
   STAR_CACHE_DIR: /srv/star/cache
+  # Plain logs (`docker compose logs`), no terminal colours.
+  NO_COLOR: "1"
 x-star-image: &star-image
   image: star:latest
   build:

@@ -67,7 +67,7 @@ runs="$(compose exec -T postgres psql -U postgres -tAc 'SELECT count(*) FROM run
 [ "${runs:-0}" -eq "$STAR_RUNS" ] || fail "$runs completed runs in Postgres, expected $STAR_RUNS"
 
 # The model versions the sim met, in order (the bridge logs each change).
-versions="$(sed -n 's/.*model_version=\([^ ]*\).*/\1/p' "$SUMMARY_DIR/sim.log" | awk '!seen[$0]++')"
+versions="$(sed -e 's/\x1b\[[0-9;]*m//g' -n -e 's/.*model_version=\([^ ]*\).*/\1/p' "$SUMMARY_DIR/sim.log" | awk '!seen[$0]++')"
 published="$(grep -c 'publish\|checkpoint written\|new runs' "$SUMMARY_DIR/trainer.log" || true)"
 [ "$(printf '%s\n' "$versions" | grep -c .)" -ge 2 ] \
     || fail "the sim met one model version only ($versions); trainer said: $(tail -3 "$SUMMARY_DIR/trainer.log")"

@@ -164,7 +164,8 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
 
     // The service starts with that checkpoint and says where it listens.
     let metrics = format!("127.0.0.1:{}", common::free_port());
-    let (mut child, url) = start_forecast("127.0.0.1:0", &net, &stem, &["--metrics-listen", &metrics]);
+    let (mut child, url) =
+        start_forecast("127.0.0.1:0", &net, &stem, &["--metrics-listen", &metrics]);
 
     // The bridge feeds it h_t and puts its ĥ_t into the logged state.
     let db2 = format!(
@@ -201,10 +202,7 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
     );
     assert!(predicts.is_some_and(|n| n >= 20.0), "{scraped}");
     let batches = common::sample(&scraped, "star_forecast_batch_size_count").unwrap_or(0.0);
-    assert!(
-        batches >= 1.0 && Some(batches) <= predicts,
-        "{scraped}"
-    );
+    assert!(batches >= 1.0 && Some(batches) <= predicts, "{scraped}");
     let metrics: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     assert!(metrics["timing"]["forecast_s"].as_f64().unwrap() > 0.0);
@@ -239,8 +237,23 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
     let out = dir.path().join("forecaster-killed");
     let sim = Command::new(env!("CARGO_BIN_EXE_star"))
         .args(["sim", "--grid", "5x8", "--begin", "28800", "--end", "36000"])
-        .args(["--fleet", "3", "--policy", "ha", "--background-per-hour", "800"])
-        .args(["--forecast-addr", &url, "--database-url", &db3, "--redis-url", &redis_url, "--out"])
+        .args([
+            "--fleet",
+            "3",
+            "--policy",
+            "ha",
+            "--background-per-hour",
+            "800",
+        ])
+        .args([
+            "--forecast-addr",
+            &url,
+            "--database-url",
+            &db3,
+            "--redis-url",
+            &redis_url,
+            "--out",
+        ])
         .arg(&out)
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::piped())
@@ -266,7 +279,11 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         metrics["forecast_fallbacks"].as_u64().unwrap() > 0,
         "the steps without a forecaster fell back: {metrics}"
     );
-    let steps = std::fs::read_to_string(out.join("steps.csv")).unwrap().lines().count() - 1;
+    let steps = std::fs::read_to_string(out.join("steps.csv"))
+        .unwrap()
+        .lines()
+        .count()
+        - 1;
     assert_eq!(steps, 80);
     assert!(
         metrics["forecast_fallbacks"].as_u64().unwrap() < 40,
@@ -280,15 +297,24 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
             store.region_volumes(&run_id).await.unwrap(),
         )
     });
-    assert_eq!(observed.iter().map(|v| v.step).collect::<Vec<_>>(), (1..=80).collect::<Vec<u64>>());
-    assert_eq!(transitions.iter().map(|t| t.step).collect::<Vec<_>>(), (2..=80).collect::<Vec<u64>>());
+    assert_eq!(
+        observed.iter().map(|v| v.step).collect::<Vec<_>>(),
+        (1..=80).collect::<Vec<u64>>()
+    );
+    assert_eq!(
+        transitions.iter().map(|t| t.step).collect::<Vec<_>>(),
+        (2..=80).collect::<Vec<u64>>()
+    );
     // Every event on the bus, once and in order.
     common::assert_events_complete(&redis_url, &rt, &run_id);
     let forecast_after_restart = transitions.iter().rev().take(10).any(|t| {
         let h = &observed.iter().find(|v| v.step == t.step).unwrap().volumes;
         t.next_state.forecast != *h
     });
-    assert!(forecast_after_restart, "the last steps carry forecasts again");
+    assert!(
+        forecast_after_restart,
+        "the last steps carry forecasts again"
+    );
 
     // --checkpoint-optional: a forecaster started before its trainer has written the
     // checkpoint serves the fallback, then loads the checkpoint when it appears. Without the
@@ -335,7 +361,11 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
     };
     assert_eq!(version(waiting_url.clone()), "historical-average");
     std::fs::create_dir_all(later.parent().unwrap()).unwrap();
-    std::fs::copy(stem.with_extension("safetensors"), later.with_extension("safetensors")).unwrap();
+    std::fs::copy(
+        stem.with_extension("safetensors"),
+        later.with_extension("safetensors"),
+    )
+    .unwrap();
     std::fs::copy(stem.with_extension("json"), later.with_extension("json")).unwrap();
     let trained = base["version"].as_str().unwrap().to_owned();
     let waited = std::time::Instant::now();
@@ -393,7 +423,10 @@ fn start_forecast(
         line.starts_with("forecast listening on 127.0.0.1:"),
         "{line}"
     );
-    (child, format!("http://{}", line.rsplit(' ').next().unwrap()))
+    (
+        child,
+        format!("http://{}", line.rsplit(' ').next().unwrap()),
+    )
 }
 
 /// Starts `star ARGS` exporting spans to `otlp`; returns it with the address it prints on
@@ -454,13 +487,25 @@ fn a_decision_step_is_one_trace_across_sim_dispatcher_policy_and_forecast() {
     // checkpoint and asks the forecaster for ĥ_t (the sim sends none: it has no forecaster).
     let scenario = |name: &str| dir.path().join(name).to_str().unwrap().to_owned();
     let mut dispatcher = start_traced(
-        &["dispatcher", "--listen", "127.0.0.1:0", "--scenario-dir", &scenario("d")],
+        &[
+            "dispatcher",
+            "--listen",
+            "127.0.0.1:0",
+            "--scenario-dir",
+            &scenario("d"),
+        ],
         &otlp,
     );
     let dispatcher_addr = listening_on(&mut dispatcher);
     processes.0.push(dispatcher);
     let mut forecast = start_traced(
-        &["forecast", "--listen", "127.0.0.1:0", "--scenario-dir", &scenario("f")],
+        &[
+            "forecast",
+            "--listen",
+            "127.0.0.1:0",
+            "--scenario-dir",
+            &scenario("f"),
+        ],
         &otlp,
     );
     let forecast_addr = listening_on(&mut forecast);
@@ -468,8 +513,15 @@ fn a_decision_step_is_one_trace_across_sim_dispatcher_policy_and_forecast() {
     let checkpoint = concat!(env!("CARGO_MANIFEST_DIR"), "/../models/star-grid-8x24");
     let mut policy = start_traced(
         &[
-            "policy", "--listen", "127.0.0.1:0", "--scenario-dir", &scenario("p"),
-            "--checkpoint", checkpoint, "--forecast-addr", &forecast_addr,
+            "policy",
+            "--listen",
+            "127.0.0.1:0",
+            "--scenario-dir",
+            &scenario("p"),
+            "--checkpoint",
+            checkpoint,
+            "--forecast-addr",
+            &forecast_addr,
         ],
         &otlp,
     );
@@ -479,13 +531,22 @@ fn a_decision_step_is_one_trace_across_sim_dispatcher_policy_and_forecast() {
     let sim = Command::new(env!("CARGO_BIN_EXE_star"))
         .args(["sim", "--begin", "28800", "--end", "29700", "--fleet", "4"])
         .args(["--policy", "star", "--background-per-hour", "0"])
-        .args(["--dispatcher-addr", &dispatcher_addr, "--policy-addr", &policy_addr])
+        .args([
+            "--dispatcher-addr",
+            &dispatcher_addr,
+            "--policy-addr",
+            &policy_addr,
+        ])
         .arg("--out")
         .arg(&out)
         .env("OTEL_EXPORTER_OTLP_ENDPOINT", &otlp)
         .output()
         .unwrap();
-    assert!(sim.status.success(), "{}", String::from_utf8_lossy(&sim.stderr));
+    assert!(
+        sim.status.success(),
+        "{}",
+        String::from_utf8_lossy(&sim.stderr)
+    );
 
     // The sim flushed its spans on exit; the services' batches go out within 5 s.
     let waited = std::time::Instant::now();
@@ -514,7 +575,11 @@ fn a_decision_step_is_one_trace_across_sim_dispatcher_policy_and_forecast() {
         .find(|s| s["name"] == "decision_step")
         .expect("the trace is a decision step's");
     assert_eq!(step["service"], "star-sim");
-    assert!(step["attributes"]["step"].as_i64().unwrap() >= 1, "{step}");
+    let step_index = &step["attributes"]["step"];
+    let step_index = step_index
+        .as_i64()
+        .or_else(|| step_index.as_str().and_then(|s| s.parse().ok()));
+    assert!(step_index.is_some_and(|i| i >= 1), "{step}");
     assert!(step["attributes"]["run"].is_string(), "{step}");
     // The same trace by its id, and the spans file holds its spans too.
     let id = trace["trace_id"].as_str().unwrap();

@@ -517,7 +517,10 @@ fn the_bridge_drives_separately_running_services() {
         .sum();
     assert!(solves >= 10.0, "{scraped}");
     assert_eq!(
-        common::sample(&scraped, "star_dispatch_solve_seconds_count{method=\"exact\"}"),
+        common::sample(
+            &scraped,
+            "star_dispatch_solve_seconds_count{method=\"exact\"}"
+        ),
         Some(solves),
         "{scraped}"
     );
@@ -612,7 +615,10 @@ fn killed_services_fall_back_and_restarted_ones_are_found_again() {
         .take(40)
         .map(|l| l.split(',').nth(7).unwrap().parse::<u64>().unwrap())
         .sum();
-    assert!(moves > 0, "the last 40 steps were rebalanced by the policy again");
+    assert!(
+        moves > 0,
+        "the last 40 steps were rebalanced by the policy again"
+    );
     assert_eq!(
         report["forecast_fallbacks"].as_u64(),
         Some(0),
@@ -715,7 +721,11 @@ impl PrivatePostgres {
             .arg(&this.data)
             .output()
             .unwrap();
-        assert!(init.status.success(), "initdb: {}", String::from_utf8_lossy(&init.stderr));
+        assert!(
+            init.status.success(),
+            "initdb: {}",
+            String::from_utf8_lossy(&init.stderr)
+        );
         this.resume();
         this
     }
@@ -796,7 +806,12 @@ fn user_ids(name: &str) -> (u32, u32) {
 /// step after the first exactly one transition (the first step has no predecessor): the
 /// rows are keyed by (run, step), so a retried write cannot duplicate one; this checks
 /// none was lost.
-fn assert_one_row_per_step(store: &Store, rt: &tokio::runtime::Runtime, out: &Path, run: &d::RunId) {
+fn assert_one_row_per_step(
+    store: &Store,
+    rt: &tokio::runtime::Runtime,
+    out: &Path,
+    run: &d::RunId,
+) {
     let steps_csv = std::fs::read_to_string(out.join("steps.csv")).unwrap();
     let steps: Vec<u64> = steps_csv
         .lines()
@@ -864,7 +879,8 @@ fn store_and_bus_stopped_for_30_s_mid_run_lose_nothing() {
     );
     let r = report(&out);
     assert!(
-        r["failed_write_attempts"].as_u64().unwrap() > 0 && r["held_back_writes_max"].as_u64().unwrap() > 0,
+        r["failed_write_attempts"].as_u64().unwrap() > 0
+            && r["held_back_writes_max"].as_u64().unwrap() > 0,
         "the outage was hit: {r}"
     );
     let run = d::RunId(r["run"].as_str().unwrap().to_owned());
@@ -1279,7 +1295,15 @@ impl NamespacedHost {
             ],
             vec!["addr", "add", &format!("{outside}/30"), "dev", &veth_out],
             vec!["link", "set", &veth_out, "up"],
-            vec!["-n", &name, "addr", "add", &format!("{inside}/30"), "dev", &veth_in],
+            vec![
+                "-n",
+                &name,
+                "addr",
+                "add",
+                &format!("{inside}/30"),
+                "dev",
+                &veth_in,
+            ],
             vec!["-n", &name, "link", "set", &veth_in, "up"],
             vec!["-n", &name, "link", "set", "lo", "up"],
         ] {
@@ -1314,18 +1338,30 @@ impl NamespacedHost {
     /// Cuts (`false`) or restores (`true`) the host's only link.
     fn link(&self, up: bool) {
         let (_, veth_in) = self.veths();
-        ip(&["-n", &self.name, "link", "set", &veth_in, if up { "up" } else { "down" }]);
+        ip(&[
+            "-n",
+            &self.name,
+            "link",
+            "set",
+            &veth_in,
+            if up { "up" } else { "down" },
+        ]);
     }
 }
 
 impl Drop for NamespacedHost {
     fn drop(&mut self) {
-        let _ = Command::new("ip").args(["netns", "del", &self.name]).status();
+        let _ = Command::new("ip")
+            .args(["netns", "del", &self.name])
+            .status();
     }
 }
 
 fn ip(args: &[&str]) {
-    let out = Command::new("ip").args(args).output().expect("ip (iproute2)");
+    let out = Command::new("ip")
+        .args(args)
+        .output()
+        .expect("ip (iproute2)");
     assert!(
         out.status.success(),
         "ip {}: {}",
@@ -1384,7 +1420,13 @@ fn a_dispatcher_on_a_host_that_is_cut_off_mid_run_is_survived() {
     let mut sim = Command::new(env!("CARGO_BIN_EXE_star"))
         .args(["sim", "--begin", "28800", "--end", "36000", "--fleet", "5"])
         .args(["--background-per-hour", "0", "--policy", "ha"])
-        .args(["--dispatcher-addr", &dispatcher.1, "--policy-addr", &policy.1, "--out"])
+        .args([
+            "--dispatcher-addr",
+            &dispatcher.1,
+            "--policy-addr",
+            &policy.1,
+            "--out",
+        ])
         .arg(&out)
         .env("STAR_AUTH_TOKEN_FILE", &token)
         .stdout(std::process::Stdio::null())
@@ -1418,9 +1460,19 @@ fn a_dispatcher_on_a_host_that_is_cut_off_mid_run_is_survived() {
     let r = report(&out);
     let failures = r["dispatch_failures"].as_u64().unwrap();
     assert!(failures > 0, "the partition was hit: {r}");
-    let steps = std::fs::read_to_string(out.join("steps.csv")).unwrap().lines().count() as u64 - 1;
-    assert!(failures < steps / 2, "dispatches resumed after the link came back: {r}");
-    assert!(r["metrics"]["requests_served"].as_u64().unwrap() > 20, "{r}");
+    let steps = std::fs::read_to_string(out.join("steps.csv"))
+        .unwrap()
+        .lines()
+        .count() as u64
+        - 1;
+    assert!(
+        failures < steps / 2,
+        "dispatches resumed after the link came back: {r}"
+    );
+    assert!(
+        r["metrics"]["requests_served"].as_u64().unwrap() > 20,
+        "{r}"
+    );
     let run = d::RunId(r["run"].as_str().unwrap().to_owned());
     let rt = tokio::runtime::Runtime::new().unwrap();
     let store = run_store(&out, &rt);
@@ -1471,7 +1523,10 @@ fn a_python_client_rebalances_a_fleet_given_by_gps() {
         .iter()
         .filter(|e| e.in_main_component && e.length_m > 50.0)
         .collect();
-    let gps = |i: usize| net.lat_lon_on_edge(&drivable[i * 97 % drivable.len()].id, None).unwrap();
+    let gps = |i: usize| {
+        net.lat_lon_on_edge(&drivable[i * 97 % drivable.len()].id, None)
+            .unwrap()
+    };
     let at = |(lat, lon): (f64, f64)| format!("{lat:.7},{lon:.7}");
     let client = |args: &[String]| {
         Command::new(&python)
@@ -1504,7 +1559,9 @@ fn a_python_client_rebalances_a_fleet_given_by_gps() {
     assert_eq!(decisions.len(), 2, "{decisions:?}");
     for d in &decisions {
         let edge = d["target_edge"].as_str().unwrap();
-        let (lat, lon) = net.lat_lon_on_edge(edge, None).expect("a target edge of this network");
+        let (lat, lon) = net
+            .lat_lon_on_edge(edge, None)
+            .expect("a target edge of this network");
         assert!(
             (d["target_lat"].as_f64().unwrap() - lat).abs() < 1e-6
                 && (d["target_lon"].as_f64().unwrap() - lon).abs() < 1e-6,

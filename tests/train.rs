@@ -337,14 +337,20 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         early.contains("1 of 4 runs have no result yet (fleet 2, policy star, seed 1000)"),
         "{early}"
     );
-    assert!(!sweep.join("table3.md").exists(), "no table from a partial sweep");
+    assert!(
+        !sweep.join("table3.md").exists(),
+        "no table from a partial sweep"
+    );
     run(&refs(&sweep_args(&["--cell", "2", "--of", "3"])));
     run(&refs(&sweep_args(&["--aggregate"])));
     let from_db = std::fs::read_to_string(sweep.join("table3.csv")).unwrap();
     assert!(from_db.contains("2,star,service_rate,"), "{from_db}");
     // The database holds what each run wrote: the files give the same tables.
     let mut files_args = sweep_args(&["--aggregate"]);
-    let at = files_args.iter().position(|a| a == "--database-url").unwrap();
+    let at = files_args
+        .iter()
+        .position(|a| a == "--database-url")
+        .unwrap();
     files_args.drain(at..at + 2);
     run(&refs(&files_args));
     assert_eq!(

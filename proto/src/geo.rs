@@ -21,7 +21,10 @@ fn checked(p: &pb::GeoPoint) -> Result<(), String> {
         return Err(format!("lat must be within -90..90 degrees, got {}", p.lat));
     }
     if !(p.lon.is_finite() && (-180.0..=180.0).contains(&p.lon)) {
-        return Err(format!("lon must be within -180..180 degrees, got {}", p.lon));
+        return Err(format!(
+            "lon must be within -180..180 degrees, got {}",
+            p.lon
+        ));
     }
     if let Some(h) = p.heading_deg
         && !(h.is_finite() && (0.0..360.0).contains(&h))
@@ -77,7 +80,11 @@ pub fn match_dispatch_points(
     let mut matched = 0;
     for (i, v) in request.vehicles.iter_mut().enumerate() {
         let vehicle = || format!("vehicles[{i}]");
-        matched += match_one(&mut v.position, &|| format!("{}.position", vehicle()), matcher)?;
+        matched += match_one(
+            &mut v.position,
+            &|| format!("{}.position", vehicle()),
+            matcher,
+        )?;
         for (j, o) in v.onboard.iter_mut().enumerate() {
             if let Some(r) = o.request.as_mut() {
                 let field = || format!("{}.onboard[{j}].request", vehicle());
@@ -105,7 +112,11 @@ pub fn match_rebalance_points(
 ) -> Result<usize, ValidationError> {
     let mut matched = 0;
     for (i, v) in request.vehicles.iter_mut().enumerate() {
-        matched += match_one(&mut v.position, &|| format!("vehicles[{i}].position"), matcher)?;
+        matched += match_one(
+            &mut v.position,
+            &|| format!("vehicles[{i}].position"),
+            matcher,
+        )?;
     }
     for (i, r) in request.open_requests.iter_mut().enumerate() {
         matched += match_request(r, &|| format!("open_requests[{i}]"), matcher)?;
@@ -196,17 +207,24 @@ mod tests {
         assert_eq!(matched, 3);
         assert_eq!(seen, [(40.7, -74.0), (40.71, -74.01), (40.72, -74.0)]);
         let v1 = request.vehicles[1].position.as_ref().unwrap();
-        assert_eq!((v1.edge_id.as_str(), v1.offset_m, v1.point), ("edge-40.7", 1.5, None));
+        assert_eq!(
+            (v1.edge_id.as_str(), v1.offset_m, v1.point),
+            ("edge-40.7", 1.5, None)
+        );
         assert_eq!(request.vehicles[0].position.as_ref().unwrap().edge_id, "e0");
 
         let mut bad = rebalance();
         let mut any = |_: f64, _: f64, _: Option<f64>| Ok(("e".to_owned(), 0.0));
         let err = match_rebalance_points(&mut bad, &mut any).unwrap_err();
         assert_eq!(err.field, "open_requests[0].dropoff.point");
-        assert!(err.to_string().contains("lat must be within -90..90"), "{err}");
+        assert!(
+            err.to_string().contains("lat must be within -90..90"),
+            "{err}"
+        );
 
         let mut far = rebalance();
-        let mut too_far = |_: f64, _: f64, _: Option<f64>| Err("212 m from the nearest drivable edge".to_owned());
+        let mut too_far =
+            |_: f64, _: f64, _: Option<f64>| Err("212 m from the nearest drivable edge".to_owned());
         let err = match_rebalance_points(&mut far, &mut too_far).unwrap_err();
         assert_eq!(err.field, "vehicles[1].position.point");
         assert!(err.to_string().contains("212 m"), "{err}");

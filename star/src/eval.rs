@@ -244,12 +244,21 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
         return write_outputs(&args, &runs, metrics.into_iter().map(Ok).collect());
     }
     if let (Some(cell), Some(of)) = (args.cell, args.of) {
-        anyhow::ensure!(of > 0 && cell < of, "--cell {cell} --of {of}: need 0 <= CELL < OF");
-        let mine: Vec<_> = runs.into_iter().enumerate().filter(|(i, _)| i % of == cell).map(|(_, r)| r).collect();
+        anyhow::ensure!(
+            of > 0 && cell < of,
+            "--cell {cell} --of {of}: need 0 <= CELL < OF"
+        );
+        let mine: Vec<_> = runs
+            .into_iter()
+            .enumerate()
+            .filter(|(i, _)| i % of == cell)
+            .map(|(_, r)| r)
+            .collect();
         println!("cell {cell} of {of}: {} runs", mine.len());
         let outcomes = run_all(&args, &mine, &results);
         for ((fleet, policy, sim, _), outcome) in mine.iter().zip(outcomes) {
-            outcome.with_context(|| format!("fleet {fleet}, policy {policy}, seed {}", sim.seed))?;
+            outcome
+                .with_context(|| format!("fleet {fleet}, policy {policy}, seed {}", sim.seed))?;
         }
         println!(
             "cell {cell} of {of} done; when every cell is, `star eval --aggregate` (same options) writes the tables"
@@ -299,7 +308,11 @@ impl Results {
             seed: sim.seed,
         };
         runtime
-            .block_on(store.record_eval_result(&self.evaluation, &cell, &serde_json::to_value(metrics)?))
+            .block_on(store.record_eval_result(
+                &self.evaluation,
+                &cell,
+                &serde_json::to_value(metrics)?,
+            ))
             .with_context(|| format!("cannot record {cell:?} of evaluation '{}'", self.evaluation))
     }
 
@@ -311,11 +324,23 @@ impl Results {
                 let by_cell: std::collections::HashMap<_, _> = rows.into_iter().collect();
                 runs.iter()
                     .map(|(fleet, policy, sim, _)| {
-                        let cell = star_storage::EvalCell { fleet: *fleet as u64, policy: policy.clone(), seed: sim.seed };
-                        by_cell.get(&cell).map(|m| serde_json::from_value(m.clone())).transpose()
+                        let cell = star_storage::EvalCell {
+                            fleet: *fleet as u64,
+                            policy: policy.clone(),
+                            seed: sim.seed,
+                        };
+                        by_cell
+                            .get(&cell)
+                            .map(|m| serde_json::from_value(m.clone()))
+                            .transpose()
                     })
                     .collect::<Result<_, _>>()
-                    .with_context(|| format!("evaluation '{}': a recorded result is unreadable", self.evaluation))?
+                    .with_context(|| {
+                        format!(
+                            "evaluation '{}': a recorded result is unreadable",
+                            self.evaluation
+                        )
+                    })?
             }
             None => runs
                 .iter()
@@ -329,7 +354,9 @@ impl Results {
             .iter()
             .zip(&found)
             .filter(|(_, m)| m.is_none())
-            .map(|((fleet, policy, sim, _), _)| format!("fleet {fleet}, policy {policy}, seed {}", sim.seed))
+            .map(|((fleet, policy, sim, _), _)| {
+                format!("fleet {fleet}, policy {policy}, seed {}", sim.seed)
+            })
             .collect();
         anyhow::ensure!(
             missing.is_empty(),

@@ -161,13 +161,14 @@ fn main() {
         // Its own spans (one per export received) would come back to it without end.
         cli.telemetry.otlp_endpoint = None;
     }
-    let _telemetry = match init_telemetry(&cli.telemetry, cli.command.service_name(), default_filter) {
-        Ok(guard) => guard,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            std::process::exit(EXIT_BAD_CONFIG);
-        }
-    };
+    let _telemetry =
+        match init_telemetry(&cli.telemetry, cli.command.service_name(), default_filter) {
+            Ok(guard) => guard,
+            Err(e) => {
+                eprintln!("error: {e:#}");
+                std::process::exit(EXIT_BAD_CONFIG);
+            }
+        };
     let result = match cli.command {
         Command::Sim(args) => sim::run(args),
         Command::Network(args) => network::run(args),

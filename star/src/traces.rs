@@ -30,10 +30,18 @@ pub const SERVICE_NAME: &str = "opentelemetry.proto.collector.trace.v1.TraceServ
 pub struct TracesArgs {
     /// Where OTLP/gRPC exports are received (what the services' OTEL_EXPORTER_OTLP_ENDPOINT
     /// names).
-    #[arg(long, env = "STAR_TRACES_OTLP_LISTEN", default_value = "127.0.0.1:4317")]
+    #[arg(
+        long,
+        env = "STAR_TRACES_OTLP_LISTEN",
+        default_value = "127.0.0.1:4317"
+    )]
     pub otlp_listen: SocketAddr,
     /// Where the trace view (`/`) and its JSON API (`/api/traces`) are served.
-    #[arg(long, env = "STAR_TRACES_HTTP_LISTEN", default_value = "127.0.0.1:16686")]
+    #[arg(
+        long,
+        env = "STAR_TRACES_HTTP_LISTEN",
+        default_value = "127.0.0.1:16686"
+    )]
     pub http_listen: SocketAddr,
     /// Traces kept in memory; the oldest is dropped first.
     #[arg(long, default_value_t = 10_000)]
@@ -104,7 +112,9 @@ impl TraceStore {
     }
 
     pub fn get(&self, trace_id: &str) -> Option<TraceRecord> {
-        self.traces.get(trace_id).map(|spans| record(trace_id, spans))
+        self.traces
+            .get(trace_id)
+            .map(|spans| record(trace_id, spans))
     }
 
     /// Newest first; with `service`, only traces that have a span of it.
@@ -132,10 +142,12 @@ fn record(trace_id: &str, spans: &[SpanRecord]) -> TraceRecord {
 }
 
 fn hex(bytes: &[u8]) -> String {
-    bytes.iter().fold(String::with_capacity(2 * bytes.len()), |mut s, b| {
-        let _ = write!(s, "{b:02x}");
-        s
-    })
+    bytes
+        .iter()
+        .fold(String::with_capacity(2 * bytes.len()), |mut s, b| {
+            let _ = write!(s, "{b:02x}");
+            s
+        })
 }
 
 fn json_value(value: Option<&AnyValue>) -> serde_json::Value {
@@ -226,7 +238,9 @@ impl TraceService for Receiver {
                 lines.push(b'\n');
             }
             // Written before the export is acknowledged: an OK means the spans are on disk.
-            let mut file = file.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+            let mut file = file
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
             file.write_all(&lines)
                 .and_then(|()| file.flush())
                 .map_err(|e| tonic::Status::unavailable(format!("cannot write spans: {e}")))?;
@@ -268,7 +282,9 @@ fn list(store: &TraceStore, query: &ListQuery) -> Result<Vec<TraceRecord>, Respo
     if limit == 0 || limit > MAX_LIST {
         return Err((
             StatusCode::BAD_REQUEST,
-            Json(serde_json::json!({"error": format!("limit must be 1..={MAX_LIST}, got {limit}")})),
+            Json(
+                serde_json::json!({"error": format!("limit must be 1..={MAX_LIST}, got {limit}")}),
+            ),
         )
             .into_response());
     }
@@ -433,6 +449,7 @@ mod tests {
         KeyValue {
             key: key.to_owned(),
             value: Some(AnyValue { value: Some(value) }),
+            ..Default::default()
         }
     }
 
@@ -482,7 +499,9 @@ mod tests {
                 name: "rpc".into(),
                 start_unix_nano: 1_000,
                 duration_ns: 2_500,
-                attributes: [("step".to_owned(), serde_json::json!(7))].into_iter().collect(),
+                attributes: [("step".to_owned(), serde_json::json!(7))]
+                    .into_iter()
+                    .collect(),
                 status_code: 0,
             }]
         );
@@ -509,7 +528,10 @@ mod tests {
             let (spans, _) = spans_of(&export(service, vec![span(trace, id, None, "s")]));
             spans.into_iter().for_each(|s| store.insert(s));
         }
-        assert!(store.get(&"01".repeat(16)).is_none(), "trace 1 was the oldest of three");
+        assert!(
+            store.get(&"01".repeat(16)).is_none(),
+            "trace 1 was the oldest of three"
+        );
         let newest = store.newest(10, None);
         let ids: Vec<&str> = newest.iter().map(|t| t.trace_id.as_str()).collect();
         assert_eq!(ids, vec!["03".repeat(16), "02".repeat(16)]);
@@ -541,6 +563,9 @@ mod tests {
         assert!(html.contains("root&lt;step&gt;"));
         let root = html.find("root&lt;").unwrap();
         let child = html.find("  <span class=svc>svc</span> child").unwrap();
-        assert!(child > root, "the child is indented below its parent: {html}");
+        assert!(
+            child > root,
+            "the child is indented below its parent: {html}"
+        );
     }
 }

@@ -48,7 +48,6 @@ pub fn free_port() -> u16 {
         .port()
 }
 
-
 /// GET http://`addr`/metrics (Prometheus text format); the body.
 #[allow(dead_code)]
 pub fn scrape(addr: &str) -> String {
@@ -83,8 +82,13 @@ pub fn http_get(addr: &str, path: &str) -> (u16, String) {
 /// The value of the sample `series` (name and labels exactly as rendered) in a scrape.
 #[allow(dead_code)]
 pub fn sample(body: &str, series: &str) -> Option<f64> {
-    body.lines()
-        .find_map(|l| l.strip_prefix(series)?.strip_prefix(' ')?.trim().parse().ok())
+    body.lines().find_map(|l| {
+        l.strip_prefix(series)?
+            .strip_prefix(' ')?
+            .trim()
+            .parse()
+            .ok()
+    })
 }
 
 /// Waits (at most 2 minutes) until a client holds a connection to 127.0.0.1:`port`: the run

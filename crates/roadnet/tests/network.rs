@@ -371,14 +371,21 @@ fn gps_points_match_the_edge_in_their_heading_and_far_ones_are_refused() {
             .unwrap();
         (ll.lat, ll.lon)
     };
-    assert!((40.6..40.8).contains(&lat) && (-74.1..-73.9).contains(&lon), "{lat}, {lon}");
+    assert!(
+        (40.6..40.8).contains(&lat) && (-74.1..-73.9).contains(&lon),
+        "{lat}, {lon}"
+    );
     let (edge, offset) = net.match_to_edge(lat, lon, Some(90.0), 50.0).unwrap();
     assert_eq!(edge, "a", "eastbound for a vehicle heading east");
     assert!((offset - 40.0).abs() < 0.5, "{offset}");
     let (edge, offset) = net.match_to_edge(lat, lon, Some(275.0), 50.0).unwrap();
     assert_eq!(edge, "-a", "westbound for a vehicle heading west");
     assert!((offset - 60.0).abs() < 0.5, "{offset}");
-    assert_eq!(net.match_to_edge(lat, lon, None, 50.0).unwrap().0, "-a", "the nearest");
+    assert_eq!(
+        net.match_to_edge(lat, lon, None, 50.0).unwrap().0,
+        "-a",
+        "the nearest"
+    );
     // An edge's point comes back to the same place on it.
     let (lat, lon) = net.lat_lon_on_edge("a", Some(25.0)).unwrap();
     let (edge, offset) = net.match_to_edge(lat, lon, Some(90.0), 50.0).unwrap();
@@ -388,7 +395,10 @@ fn gps_points_match_the_edge_in_their_heading_and_far_ones_are_refused() {
         .to_lon_lat(star_roadnet::Point { x: 50.0, y: 300.0 })
         .unwrap();
     let err = net.match_to_edge(far.lat, far.lon, None, 50.0).unwrap_err();
-    assert!(err.contains("298 m from the nearest drivable edge"), "{err}");
+    assert!(
+        err.contains("298 m from the nearest drivable edge"),
+        "{err}"
+    );
     let flat = two_way_street(false);
     let err = flat.match_to_edge(lat, lon, None, 50.0).unwrap_err();
     assert!(err.contains("not geo-referenced"), "{err}");

@@ -27,13 +27,19 @@ pub fn is_dns_target(url: &str) -> bool {
 /// that resolves to nothing.
 pub async fn dns_balanced_channel(url: &str) -> anyhow::Result<Channel> {
     balanced_channel(url, RERESOLVE_EVERY, |host, port| async move {
-        Ok(tokio::net::lookup_host((host.as_str(), port)).await?.collect())
+        Ok(tokio::net::lookup_host((host.as_str(), port))
+            .await?
+            .collect())
     })
     .await
 }
 
 /// [`dns_balanced_channel`] with its resolver and re-resolution period given (tests).
-pub async fn balanced_channel<R, F>(url: &str, every: Duration, resolve: R) -> anyhow::Result<Channel>
+pub async fn balanced_channel<R, F>(
+    url: &str,
+    every: Duration,
+    resolve: R,
+) -> anyhow::Result<Channel>
 where
     R: Fn(String, u16) -> F + Send + 'static,
     F: std::future::Future<Output = std::io::Result<HashSet<SocketAddr>>> + Send,
@@ -64,8 +70,10 @@ where
     };
     // Inserts for new addresses, removals for those gone.
     let diff = move |now: HashSet<SocketAddr>, known: &mut HashSet<SocketAddr>| {
-        let mut changes: Vec<Change<SocketAddr, tonic::transport::Endpoint>> =
-            known.difference(&now).map(|gone| Change::Remove(*gone)).collect();
+        let mut changes: Vec<Change<SocketAddr, tonic::transport::Endpoint>> = known
+            .difference(&now)
+            .map(|gone| Change::Remove(*gone))
+            .collect();
         for new in now.difference(known) {
             match endpoint(*new) {
                 Ok(e) => changes.push(Change::Insert(*new, e)),
@@ -100,7 +108,9 @@ where
                     }
                 }
                 Ok(_) => tracing::warn!(%host, "no address; keeping the last ones"),
-                Err(e) => tracing::warn!(%host, error = %e, "lookup failed; keeping the last addresses"),
+                Err(e) => {
+                    tracing::warn!(%host, error = %e, "lookup failed; keeping the last addresses")
+                }
             }
         }
     });
@@ -113,7 +123,13 @@ mod tests {
 
     #[tokio::test]
     async fn malformed_targets_are_clear_errors() {
-        for bad in ["dns:///", "dns:///host", "dns:///host:port", "dns:///:50051", "http://x:1"] {
+        for bad in [
+            "dns:///",
+            "dns:///host",
+            "dns:///host:port",
+            "dns:///:50051",
+            "http://x:1",
+        ] {
             let err = dns_balanced_channel(bad).await.unwrap_err().to_string();
             assert!(err.contains("HOST:PORT"), "{bad}: {err}");
         }

@@ -443,7 +443,11 @@ impl AroundCall for RpcTrace {
                 );
                 // A path no service serves (UNIMPLEMENTED) is labelled "other": a caller's
                 // made-up paths must not grow the label set without bound.
-                let label = if status == "12" { "other".to_owned() } else { method };
+                let label = if status == "12" {
+                    "other".to_owned()
+                } else {
+                    method
+                };
                 metrics::histogram!("star_rpc_duration_seconds", "method" => label.clone())
                     .record(elapsed.as_secs_f64());
                 metrics::counter!("star_rpc_requests_total", "method" => label, "status" => status)

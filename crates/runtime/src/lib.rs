@@ -14,12 +14,14 @@ mod telemetry;
 mod tls;
 
 pub use auth::{AuthSettings, BearerAuthLayer, Secret, TOKEN_ENV, TOKEN_FILE_ENV, client_token};
+pub use balance::{
+    DNS_SCHEME, RERESOLVE_EVERY, balanced_channel, dns_balanced_channel, is_dns_target,
+};
 pub use layers::{
     AdmissionLayer, AroundCall, CallFuture, CallLayer, CallService, DeadlineLayer, GrpcErrorLayer,
     MAX_STATUS_MESSAGE_BYTES, RateLimitedLog, RpcTraceLayer, TraceContextInterceptor,
     TracedChannel, inject_trace_context, traced, truncate_message,
 };
-pub use balance::{DNS_SCHEME, RERESOLVE_EVERY, balanced_channel, dns_balanced_channel, is_dns_target};
 pub use limits::CallLimits;
 pub use prometheus::{BackgroundMetrics, MetricsEndpoint, MetricsSettings, serve_metrics};
 pub use reload::{WriteError, reload_on_hangup, stem_file, watch_and_reload, write_by_rename};

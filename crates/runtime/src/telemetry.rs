@@ -31,6 +31,10 @@ pub struct TelemetrySettings {
 #[derive(Debug)]
 pub struct TelemetryGuard {
     provider: Option<SdkTracerProvider>,
+    /// Where the OTLP exporter's gRPC channel runs: a runtime of its own, since spans are
+    /// exported from the SDK's batch thread, in synchronous commands (`star sim`) as in
+    /// services, and outlive any runtime a command builds. Dropped after the flush.
+    _export_runtime: Option<tokio::runtime::Runtime>,
 }
 
 impl Drop for TelemetryGuard {
@@ -54,7 +58,10 @@ fn exporter_metadata() -> tonic::metadata::MetadataMap {
 }
 
 /// Installs the global subscriber. `service_name` labels exported spans; `default_filter`
-/// applies when `RUST_LOG` is not set (`info` for services, quieter for interactive tools).
+/// applies to the logs when `RUST_LOG` is not set (`info` for services, quieter for
+/// interactive tools). Exported spans have a filter of their own (`STAR_TRACE_FILTER`,
+/// default `info`): a quiet `star sim` still exports its `decision_step` spans, whose
+/// context every call of the step carries.
 pub fn init_telemetry(
     settings: &TelemetrySettings,
     service_name: &str,
@@ -73,14 +80,24 @@ pub fn init_telemetry(
     };
     // W3C traceparent in gRPC metadata, whether or not spans are exported.
     opentelemetry::global::set_text_map_propagator(TraceContextPropagator::new());
-    let (otel, provider) = match &settings.otlp_endpoint {
+    let (otel, provider, export_runtime) = match &settings.otlp_endpoint {
         Some(endpoint) => {
-            let exporter = opentelemetry_otlp::SpanExporter::builder()
-                .with_tonic()
-                .with_endpoint(endpoint.clone())
-                .with_metadata(exporter_metadata())
+            let runtime = tokio::runtime::Builder::new_multi_thread()
+                .worker_threads(1)
+                .thread_name("otlp-export")
+                .enable_all()
                 .build()
-                .context("failed to build the OTLP span exporter")?;
+                .context("failed to start the OTLP export runtime")?;
+            // The channel's connection tasks are spawned on the runtime entered here.
+            let exporter = {
+                let _entered = runtime.enter();
+                opentelemetry_otlp::SpanExporter::builder()
+                    .with_tonic()
+                    .with_endpoint(endpoint.clone())
+                    .with_metadata(exporter_metadata())
+                    .build()
+                    .context("failed to build the OTLP span exporter")?
+            };
             let provider = SdkTracerProvider::builder()
                 .with_batch_exporter(exporter)
                 .with_resource(
@@ -91,18 +108,27 @@ pub fn init_telemetry(
                 .build();
             let tracer = provider.tracer(service_name.to_owned());
             opentelemetry::global::set_tracer_provider(provider.clone());
+            let spans = EnvFilter::try_from_env("STAR_TRACE_FILTER")
+                .unwrap_or_else(|_| EnvFilter::new("info"));
             (
-                Some(tracing_opentelemetry::layer().with_tracer(tracer)),
+                Some(
+                    tracing_opentelemetry::layer()
+                        .with_tracer(tracer)
+                        .with_filter(spans),
+                ),
                 Some(provider),
+                Some(runtime),
             )
         }
-        None => (None, None),
+        None => (None, None, None),
     };
     tracing_subscriber::registry()
-        .with(filter)
-        .with(fmt)
+        .with(fmt.with_filter(filter))
         .with(otel)
         .try_init()
         .context("failed to install the tracing subscriber")?;
-    Ok(TelemetryGuard { provider })
+    Ok(TelemetryGuard {
+        provider,
+        _export_runtime: export_runtime,
+    })
 }

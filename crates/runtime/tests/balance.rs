@@ -35,7 +35,9 @@ impl Forecast for Replica {
 }
 
 async fn serve(addr: SocketAddr, replica: u32) -> (SocketAddr, tokio::sync::oneshot::Sender<()>) {
-    let server = GrpcServer::bind(addr, ServerSettings::default()).await.unwrap();
+    let server = GrpcServer::bind(addr, ServerSettings::default())
+        .await
+        .unwrap();
     let bound = server.local_addr();
     let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
     tokio::spawn(server.serve(
@@ -48,7 +50,10 @@ async fn serve(addr: SocketAddr, replica: u32) -> (SocketAddr, tokio::sync::ones
     (bound, stop)
 }
 
-async fn replicas_answering(client: &mut ForecastClient<tonic::transport::Channel>, calls: usize) -> HashSet<u32> {
+async fn replicas_answering(
+    client: &mut ForecastClient<tonic::transport::Channel>,
+    calls: usize,
+) -> HashSet<u32> {
     let mut seen = HashSet::new();
     for _ in 0..calls {
         let reply = client
@@ -90,9 +95,15 @@ async fn calls_are_spread_over_every_address_and_follow_them_as_they_change() {
     // first answers.
     addresses.lock().unwrap().remove(&second);
     tokio::time::sleep(Duration::from_millis(500)).await;
-    assert_eq!(replicas_answering(&mut client, 30).await, HashSet::from([1]));
+    assert_eq!(
+        replicas_answering(&mut client, 30).await,
+        HashSet::from([1])
+    );
     // A lookup that finds nothing keeps the last addresses.
     addresses.lock().unwrap().clear();
     tokio::time::sleep(Duration::from_millis(300)).await;
-    assert_eq!(replicas_answering(&mut client, 10).await, HashSet::from([1]));
+    assert_eq!(
+        replicas_answering(&mut client, 10).await,
+        HashSet::from([1])
+    );
 }

@@ -378,9 +378,7 @@ impl Store {
                 .execute(pool)
                 .await
                 .map(drop)
-                .map_err(|e| {
-                    StoreError::from_sqlx(e, &no_run, || format!("result of {cell:?}"))
-                })?
+                .map_err(|e| StoreError::from_sqlx(e, &no_run, || format!("result of {cell:?}")))?
         });
         Ok(())
     }

@@ -321,7 +321,8 @@ impl pb::dispatcher_server::Dispatcher for DispatcherService {
         let mut reply = pb::DispatchResponse::from(outcome);
         // Every stop also as a WGS84 point, on a geo-referenced network.
         star_proto::geo::locate_dispatch_reply(&mut reply, &|edge, offset| {
-            net.lat_lon_on_edge(edge, offset).map(star_proto::geo::point)
+            net.lat_lon_on_edge(edge, offset)
+                .map(star_proto::geo::point)
         });
         Ok(Response::new(reply))
     }

@@ -540,7 +540,10 @@ async fn grpc_dispatch_takes_and_gives_wgs84_points_on_a_geo_referenced_network(
         } else {
             &long[11].id
         };
-        assert_eq!(&p.edge_id, expected, "matched onto the edge the point lies on");
+        assert_eq!(
+            &p.edge_id, expected,
+            "matched onto the edge the point lies on"
+        );
         let (lat, lon) = net.lat_lon_on_edge(&p.edge_id, Some(p.offset_m)).unwrap();
         let g = p.point.as_ref().expect("each stop with its WGS84 point");
         assert!((g.lat - lat).abs() < 1e-9 && (g.lon - lon).abs() < 1e-9);
@@ -558,7 +561,9 @@ async fn grpc_dispatch_takes_and_gives_wgs84_points_on_a_geo_referenced_network(
     assert_eq!(status.code(), tonic::Code::InvalidArgument);
     assert!(
         status.message().contains("vehicles[0].position.point")
-            && status.message().contains("m from the nearest drivable edge"),
+            && status
+                .message()
+                .contains("m from the nearest drivable edge"),
         "{}",
         status.message()
     );

@@ -610,7 +610,8 @@ impl pb::rebalancing_policy_server::RebalancingPolicy for PolicyService {
         let mut reply = pb::RebalanceResponse::from(plan);
         // Every target also as a WGS84 point, on a geo-referenced network.
         star_proto::geo::locate_rebalance_reply(&mut reply, &|edge, offset| {
-            net.lat_lon_on_edge(edge, offset).map(star_proto::geo::point)
+            net.lat_lon_on_edge(edge, offset)
+                .map(star_proto::geo::point)
         });
         Ok(Response::new(reply))
     }

@@ -447,7 +447,8 @@ async fn a_new_checkpoint_is_served_under_load_without_losing_a_request() {
     }
     let scraped = scrape(metrics.addr).await;
     for (version, served) in [("reload-v1", 0), ("reload-v2", 1)] {
-        let series = format!("star_policy_model_info{{kind=\"star\",version=\"{version}\"}} {served}");
+        let series =
+            format!("star_policy_model_info{{kind=\"star\",version=\"{version}\"}} {served}");
         assert!(scraped.contains(&series), "{series} in {scraped}");
     }
     watcher.abort();
