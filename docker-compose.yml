@@ -9,15 +9,20 @@
 # from the sim's transitions in Postgres, publishing checkpoints); the trace store (OTLP in,
 # span trees at http://127.0.0.1:16686); and the sim, which drives SUMO and calls the
 # dispatcher and the policy over gRPC (the policy asks the forecaster for ĥ_t, which follows
-# the run's volumes on Redis), STAR_RUNS times (seeds 1..N), writing each run under
-# ./out/compose/.
-# The sim exits when done; `docker compose down -v` removes every container and volume.
+# the run's volumes on Redis), STAR_RUNS times (seeds STAR_FIRST_SEED..), writing each run
+# under ./out/compose/sim-SEED/, then exits while the services stay up. Once the trainer
+# has learned from a finished run (`docker compose logs trainer`), the next run meets its
+# checkpoint, hot-reloaded by the policy:
+#
+#   STAR_FIRST_SEED=2 docker compose run --rm sim
+#
+# `docker compose down -v` removes every container and volume.
 #
 # What runs is set by environment variables (or an .env file beside this one):
 #   STAR_FLEET (10), STAR_POLICY (star), STAR_BEGIN_S / STAR_END_S (08:00–08:30),
-#   STAR_RUNS (2: the second run meets the trainer's first checkpoint), STAR_SCENARIO_ARGS
-#   (extra `star sim` arguments, e.g. "--grid 6x12"; the services build the same built-in
-#   grid), STAR_TRAINER_GRADIENT_STEPS (500), STAR_TRACES_PORT (16686).
+#   STAR_RUNS (1), STAR_FIRST_SEED (1), STAR_SCENARIO_ARGS (extra `star sim` arguments,
+#   e.g. "--requests-per-hour 120"), STAR_TRAINER_GRADIENT_STEPS (500), STAR_TRACES_PORT
+#   (16686).
 # The services listen on compose's private network (no gRPC port is published to the
 # host), so they run without a bearer token by default; set STAR_AUTH_TOKEN (one value for
 # every service and the sim) and STAR_ALLOW_UNAUTHENTICATED=false to require one.
@@ -155,7 +160,7 @@ services:
     entrypoint: ["/bin/sh", "-c"]
     command:
       - >-
-        for seed in $$(seq 1 ${STAR_RUNS:-2}); do
+        for seed in $$(seq ${STAR_FIRST_SEED:-1} $$((${STAR_FIRST_SEED:-1} + ${STAR_RUNS:-1} - 1))); do
         star sim --out /srv/star/out/sim-$$seed --seed $$seed
         --fleet ${STAR_FLEET:-10} --policy ${STAR_POLICY:-star}
         --begin ${STAR_BEGIN_S:-28800} --end ${STAR_END_S:-30600} ${STAR_SCENARIO_ARGS:-}

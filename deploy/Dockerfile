@@ -4,12 +4,19 @@
 # so the image needs no toolchain and no registry beyond its Debian base. SUMO comes from
 # PyPI (eclipse-sumo), as the bootstrap installs it natively.
 FROM debian:bookworm-slim
+# The libraries SUMO's wheel links but does not bundle (libatomic, and the X/GL ones its
+# binaries name even when they never open a window).
 RUN apt-get update -qq \
     && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
         python3 python3-venv ca-certificates libgomp1 \
-    && rm -rf /var/lib/apt/lists/* \
-    && python3 -m venv /opt/sumo \
-    && /opt/sumo/bin/pip install -q --no-cache-dir eclipse-sumo==1.28.0
+        libatomic1 libgl1 libx11-6 libxext6 libxrender1 \
+    && rm -rf /var/lib/apt/lists/*
+# The SUMO wheel was fetched on the host (where pip is set up for its network), so the
+# build needs no PyPI access of its own.
+COPY deploy/dist/wheels /tmp/wheels
+RUN python3 -m venv /opt/sumo \
+    && /opt/sumo/bin/pip install -q --no-cache-dir --no-index --find-links /tmp/wheels eclipse-sumo==1.28.0 \
+    && rm -rf /tmp/wheels
 ENV SUMO_HOME=/opt/sumo/lib/python3.11/site-packages/sumo \
     LD_LIBRARY_PATH=/opt/star/lib
 COPY deploy/dist/lib /opt/star/lib
@@ -22,7 +29,8 @@ RUN mkdir -p /srv/star/models-by-kind /srv/star/out /srv/star/shared-models \
     && ln -s ../models/star-grid-8x24.json /srv/star/models-by-kind/star.json \
     && useradd --uid 10001 --create-home star \
     && chown -R star /srv/star \
-    && star --help >/dev/null
+    && star --help >/dev/null \
+    && "$SUMO_HOME/bin/sumo" --version >/dev/null && "$SUMO_HOME/bin/netgenerate" --version >/dev/null
 USER 10001
 WORKDIR /srv/star
 ENTRYPOINT ["star"]

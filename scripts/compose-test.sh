@@ -17,7 +17,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 export COMPOSE_PROJECT_NAME="${COMPOSE_PROJECT_NAME:-star-compose-test}"
-export STAR_RUNS="${STAR_RUNS:-2}" STAR_FLEET="${STAR_FLEET:-10}"
+export STAR_FLEET="${STAR_FLEET:-10}"
 export STAR_BEGIN_S="${STAR_BEGIN_S:-28800}" STAR_END_S="${STAR_END_S:-30600}"
 export STAR_TRAINER_GRADIENT_STEPS="${STAR_TRAINER_GRADIENT_STEPS:-200}"
 export STAR_TRACES_PORT="${STAR_TRACES_PORT:-16686}"
@@ -45,32 +45,48 @@ mkdir -p out/compose "$SUMMARY_DIR"
 chmod 0777 out/compose
 
 t1=$(date +%s)
-log "docker compose up (runs=$STAR_RUNS fleet=$STAR_FLEET window=$STAR_BEGIN_S..$STAR_END_S s)"
-compose up -d
+log "docker compose up (fleet=$STAR_FLEET window=$STAR_BEGIN_S..$STAR_END_S s)"
+compose up -d || fail "docker compose up"
 sim="$(compose ps -q sim)"
 [ -n "$sim" ] || fail "no sim container"
 t_started=$(( $(date +%s) - t1 ))
-# The sim exits when its runs are done; bounded in time like every test here.
+# The sim exits when its run is done; bounded in time like every test here.
 code="$(timeout "$TIMEOUT_S" docker wait "$sim" || echo timeout)"
 t_sim=$(( $(date +%s) - t1 ))
-compose logs --no-color sim > "$SUMMARY_DIR/sim.log" 2>&1 || true
+compose logs --no-color sim > "$SUMMARY_DIR/sim-1.log" 2>&1 || true
+[ "$code" = 0 ] || fail "the sim exited with $code after ${t_sim}s (log: $SUMMARY_DIR/sim-1.log)"
+
+# The trainer learns from the finished run and publishes; the policy reloads it.
+t2=$(date +%s)
+waited=0
+until compose logs --no-color policy 2>&1 | grep -q 'checkpoint reloaded'; do
+    [ "$waited" -lt 300 ] || fail "no checkpoint reloaded by the policy in 300 s (trainer: $(compose logs --no-color --tail 3 trainer 2>&1 | tr '\n' ' '))"
+    sleep 2
+    waited=$((waited + 2))
+done
+t_reload=$(( $(date +%s) - t2 ))
+# The user's next run meets it.
+STAR_FIRST_SEED=2 STAR_RUNS=1 compose run --rm -T sim > "$SUMMARY_DIR/sim-2.log" 2>&1 \
+    || fail "the second run failed: $(tail -5 "$SUMMARY_DIR/sim-2.log")"
+t_sim2=$(( $(date +%s) - t2 - t_reload ))
 compose logs --no-color policy > "$SUMMARY_DIR/policy.log" 2>&1 || true
 compose logs --no-color trainer > "$SUMMARY_DIR/trainer.log" 2>&1 || true
-[ "$code" = 0 ] || fail "the sim exited with $code after ${t_sim}s (log: $SUMMARY_DIR/sim.log)"
 
-for seed in $(seq 1 "$STAR_RUNS"); do
+for seed in 1 2; do
     [ -s "out/compose/sim-$seed/metrics.json" ] || fail "run $seed wrote no out/compose/sim-$seed/metrics.json"
 done
 transitions="$(compose exec -T postgres psql -U postgres -tAc 'SELECT count(*) FROM transitions')"
 runs="$(compose exec -T postgres psql -U postgres -tAc 'SELECT count(*) FROM runs WHERE completed_at IS NOT NULL')"
 [ "${transitions:-0}" -gt 0 ] || fail "no transitions in the Postgres container"
-[ "${runs:-0}" -eq "$STAR_RUNS" ] || fail "$runs completed runs in Postgres, expected $STAR_RUNS"
+[ "${runs:-0}" -eq 2 ] || fail "$runs completed runs in Postgres, expected 2"
 
-# The model versions the sim met, in order (the bridge logs each change).
-versions="$(sed -e 's/\x1b\[[0-9;]*m//g' -n -e 's/.*model_version=\([^ ]*\).*/\1/p' "$SUMMARY_DIR/sim.log" | awk '!seen[$0]++')"
-published="$(grep -c 'publish\|checkpoint written\|new runs' "$SUMMARY_DIR/trainer.log" || true)"
-[ "$(printf '%s\n' "$versions" | grep -c .)" -ge 2 ] \
-    || fail "the sim met one model version only ($versions); trainer said: $(tail -3 "$SUMMARY_DIR/trainer.log")"
+# The model version each run met (the bridge logs it when it changes).
+version_of() { sed -e 's/\x1b\[[0-9;]*m//g' -n -e 's/.*model_version=\([^ ]*\).*/\1/p' "$1" | tail -n1; }
+first_version="$(version_of "$SUMMARY_DIR/sim-1.log")"
+second_version="$(version_of "$SUMMARY_DIR/sim-2.log")"
+published="$(grep -a 'new runs' "$SUMMARY_DIR/trainer.log" | sed 's/^[^|]*| //' | head -n1)"
+[ -n "$first_version" ] && [ -n "$second_version" ] && [ "$first_version" != "$second_version" ] \
+    || fail "the runs met model versions '$first_version' and '$second_version': no reload seen"
 
 # One decision step's trace: sim → dispatcher, sim → policy → forecast.
 sleep 6 # the services' span batches go out every 5 s
@@ -118,27 +134,29 @@ t_eval=$(( $(date +%s) - t_eval0 ))
 cp out/compose/eval/table3.md "$SUMMARY_DIR/eval-table3.md"
 
 images="$(docker images --format '{{.Repository}}:{{.Tag}} {{.Size}}' | grep -E '^(star|star-postgres|star-redis|debian):' | sort)"
-t2=$(date +%s)
+t3=$(date +%s)
 cleanup
 left="$(docker ps -a --filter "label=com.docker.compose.project=$COMPOSE_PROJECT_NAME" -q | wc -l) containers, $(docker volume ls --filter "label=com.docker.compose.project=$COMPOSE_PROJECT_NAME" -q | wc -l) volumes, $(docker network ls --filter "label=com.docker.compose.project=$COMPOSE_PROJECT_NAME" -q | wc -l) networks"
 [ "$left" = "0 containers, 0 volumes, 0 networks" ] || fail "docker compose down -v left $left"
-t_down=$(( $(date +%s) - t2 ))
+t_down=$(( $(date +%s) - t3 ))
 
 {
     echo "# docker compose test ($(date -u +%FT%TZ))"
     echo
-    echo "Command: \`scripts/compose-test.sh\` (runs=$STAR_RUNS, fleet=$STAR_FLEET, window $STAR_BEGIN_S–$STAR_END_S s, trainer gradient steps $STAR_TRAINER_GRADIENT_STEPS)."
+    echo "Command: \`scripts/compose-test.sh\` (fleet $STAR_FLEET, window $STAR_BEGIN_S–$STAR_END_S s, trainer gradient steps $STAR_TRAINER_GRADIENT_STEPS, binary: ${STAR_DIST_PROFILE:-release} build)."
     echo
     echo "| step | seconds |"
     echo "|---|---|"
     echo "| build the images (scripts/docker-images.sh) | $t_images |"
-    echo "| compose up -d until every service started | $t_started |"
-    echo "| until the sim exited (all runs) | $t_sim |"
+    echo "| compose up -d until every service started (health-gated) | $t_started |"
+    echo "| until the first run's sim exited | $t_sim |"
+    echo "| until the trainer's checkpoint was reloaded by the policy | $t_reload |"
+    echo "| second run (\`STAR_FIRST_SEED=2 docker compose run --rm sim\`) | $t_sim2 |"
     echo "| eval sweep: $cells cell containers at once + aggregate | $t_eval |"
     echo "| compose down -v | $t_down |"
     echo
-    echo "- metrics.json of runs 1..$STAR_RUNS written; $transitions transitions and $runs completed runs in the Postgres container."
-    echo "- trainer rounds logged: $published; model versions the sim met, in order: $(printf '%s ' $versions)"
+    echo "- metrics.json of runs 1 and 2 written; $transitions transitions and $runs completed runs in the Postgres container."
+    echo "- the trainer published: \`$published\`; run 1 met model version \`$first_version\`, run 2 \`$second_version\`."
     echo "- trace $trace_id spans sim → dispatcher and sim → policy → forecast ($(python3 -c 'import json,sys; t=json.load(open(sys.argv[1])); print(len(t["spans"]), "spans:", ", ".join(t["services"]))' "$SUMMARY_DIR/trace.json"))."
     echo "- eval sweep: $eval_rows runs recorded in the Postgres container by $cells cell containers; the aggregate's Table 3 from the database:"
     echo

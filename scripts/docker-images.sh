@@ -8,7 +8,7 @@
 #          debootstrap from the apt mirror this machine already uses, then `docker import`ed
 #          under that tag (where a registry is reachable, a pulled image serves the same).
 #   dist   the `star` binary, built natively (release, --features torch), with the libtorch
-#          libraries it links, staged in deploy/dist/ for deploy/Dockerfile to copy.
+#          libraries it links and SUMO's wheel, staged in deploy/dist/ for deploy/Dockerfile.
 #   build  `docker compose build`: the star image, and the postgres and redis images made
 #          from Debian's packages (deploy/postgres.Dockerfile, deploy/redis.Dockerfile).
 #
@@ -19,6 +19,8 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 BASE_TAG="debian:bookworm-slim"
 SUITE="bookworm"
+# The SUMO the bootstrap installs natively (and deploy/Dockerfile names).
+SUMO_VERSION="1.28.0"
 
 log() { printf '\033[1mdocker-images:\033[0m %s\n' "$*" >&2; }
 
@@ -85,6 +87,8 @@ build_dist() {
     LD_LIBRARY_PATH="$LIBTORCH/lib" ldd "$bin" | awk '/=>/ {print $3}' | while read -r lib; do
         case "$lib" in "$LIBTORCH"/*|"$(dirname "$LIBTORCH")"/*) cp -L "$lib" deploy/dist/lib/ ;; esac
     done
+    # SUMO's wheel, for the image's venv (the build itself then needs no PyPI access).
+    python3 -m pip download -q -d deploy/dist/wheels "eclipse-sumo==$SUMO_VERSION"
     log "staged deploy/dist ($(du -sh deploy/dist | cut -f1))"
 }
 

@@ -13,3 +13,8 @@ export DATABASE_URL="${DATABASE_URL:-postgres://$(id -un)@127.0.0.1:5432/postgre
 export REDIS_URL="${REDIS_URL:-redis://127.0.0.1:6379}"
 scripts/validate-k8s.sh
 cargo test --workspace --locked --all-features "$@"
+# The containers end to end (docker-compose.yml on images built here), on the test build's
+# binary; opt-in: with the image builds it does not fit CI's budget.
+if [ "${STAR_TEST_COMPOSE:-0}" = 1 ]; then
+    STAR_DIST_PROFILE=debug scripts/compose-test.sh
+fi
