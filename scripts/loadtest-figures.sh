@@ -6,8 +6,9 @@
 #
 #   1. Rebalance, policy star (the shipped checkpoint), 100 idle vehicles: --ramp from
 #      50/s ×1.5 until p99 passes 5 ms, then one load at twice the last sustained rate.
-#   2. Dispatch with 100 and with 1,000 vehicles (20 and 200 open requests): --ramp from
-#      2/s ×1.5 until p99 passes 250 ms, then twice the last sustained rate.
+#   2. Dispatch with 100 vehicles and 20 open requests: --ramp from 2/s ×1.5 until p99
+#      passes 250 ms; with 1,000 vehicles and 200 requests (each solve takes about its
+#      1 s budget): from 1/s until p99 passes 2.5 s; each then at twice the sustained rate.
 # Every load lasts LOAD_S seconds (default 10). Reports land in out/loadtest/*; the table in
 # out/loadtest/summary.md.
 set -euo pipefail
@@ -51,11 +52,13 @@ ramp() {
         --duration "${LOAD_S}s" --scenario-dir "$OUT/scenario-loadtest" --out "$OUT/$name" "$@" \
         | tee "$OUT/$name.txt" >&2
     local sustained
-    sustained="$(sed -n 's/^highest rate .*: \([0-9]*\)\/s$/\1/p' "$OUT/$name.txt")"
+    local sustained twice
+    sustained="$(sed -n 's/^highest rate .*: \([0-9.]*\)\/s$/\1/p' "$OUT/$name.txt")"
     if [ -n "$sustained" ]; then
-        echo "== $name: twice the sustained rate, $((2 * sustained))/s" >&2
+        twice="$(awk -v r="$sustained" 'BEGIN { print 2 * r }')"
+        echo "== $name: twice the sustained rate, $twice/s" >&2
         "$STAR" loadtest --target "$target" --rpc "$rpc" --fleet "$fleet" --requests "$requests" \
-            --rate "$((2 * sustained))" --duration "${LOAD_S}s" \
+            --rate "$twice" --duration "${LOAD_S}s" \
             --scenario-dir "$OUT/scenario-loadtest" --out "$OUT/$name-overload" "$@" \
             | tee "$OUT/$name-overload.txt" >&2
     fi
@@ -65,7 +68,7 @@ policy="$(serve policy --checkpoint "$ROOT/models/star-grid-8x24")"
 ramp rebalance-star-100 "$policy" rebalance 100 20 5 50 --policy star
 dispatcher="$(serve dispatcher)"
 ramp dispatch-100 "$dispatcher" dispatch 100 20 250 2
-ramp dispatch-1000 "$dispatcher" dispatch 1000 200 250 2
+ramp dispatch-1000 "$dispatcher" dispatch 1000 200 2500 1
 
 python3 - "$OUT" <<'PY' | tee "$OUT/summary.md"
 import json, os, sys
@@ -81,7 +84,7 @@ for name in ["rebalance-star-100", "rebalance-star-100-overload", "dispatch-100"
         statuses = ", ".join(f"{k} {v}" for k, v in sorted(load["statuses"].items()))
         if load.get("client_overloaded"):
             statuses += f", {load['client_overloaded']} not sent (client overloaded)"
-        print(f"| {name} | {load['rate_per_s']:.0f} | {load['throughput_per_s']:.0f} | {load['p50_ms']:.2f} | "
+        print(f"| {name} | {load['rate_per_s']:.4g} | {load['throughput_per_s']:.4g} | {load['p50_ms']:.2f} | "
               f"{load['p90_ms']:.2f} | {load['p99_ms']:.2f} | {load['p999_ms']:.2f} | {load['max_ms']:.2f} | {statuses} |")
 for name in ["rebalance-star-100", "dispatch-100", "dispatch-1000"]:
     txt = open(os.path.join(out, name + ".txt")).read()

@@ -468,7 +468,7 @@ pub fn run(args: LoadtestArgs) -> anyhow::Result<()> {
             while rate <= args.ramp_max {
                 let (s, recorder) = run_load(&caller, Some(rate), None, args.duration).await;
                 println!(
-                    "rate {rate:.0}/s: p99 {:.2} ms, throughput {:.0}/s, {:?}",
+                    "rate {rate:.1}/s: p99 {:.2} ms, throughput {:.0}/s, {:?}",
                     s.p99_ms, s.throughput_per_s, s.statuses
                 );
                 let ok = s.p99_ms <= args.p99_bound_ms
@@ -486,7 +486,7 @@ pub fn run(args: LoadtestArgs) -> anyhow::Result<()> {
                 "highest rate with p99 <= {} ms and every call OK: {}",
                 args.p99_bound_ms,
                 sustained.map_or("none (even the first rate failed)".into(), |r| format!(
-                    "{r:.0}/s"
+                    "{r:.1}/s"
                 ))
             );
         } else {
