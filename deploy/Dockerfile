@@ -3,7 +3,7 @@
 # links are built natively and staged in deploy/dist/ by `scripts/docker-images.sh dist`,
 # so the image needs no toolchain and no registry beyond its Debian base. SUMO comes from
 # PyPI (eclipse-sumo), as the bootstrap installs it natively.
-FROM debian:bookworm-slim
+FROM debian:bookworm-slim AS runtime
 # The libraries SUMO's wheel links but does not bundle (libatomic, and the X/GL ones its
 # binaries name even when they never open a window).
 RUN apt-get update -qq \
@@ -11,12 +11,16 @@ RUN apt-get update -qq \
         python3 python3-venv ca-certificates libgomp1 \
         libatomic1 libgl1 libx11-6 libxext6 libxrender1 \
     && rm -rf /var/lib/apt/lists/*
-# The SUMO wheel was fetched on the host (where pip is set up for its network), so the
-# build needs no PyPI access of its own.
+
+# SUMO's venv, from the wheels fetched on the host (where pip is set up for its network),
+# so the build needs no PyPI access; a stage of its own keeps the wheels out of the image.
+FROM runtime AS sumo
 COPY deploy/dist/wheels /tmp/wheels
 RUN python3 -m venv /opt/sumo \
-    && /opt/sumo/bin/pip install -q --no-cache-dir --no-index --find-links /tmp/wheels eclipse-sumo==1.28.0 \
-    && rm -rf /tmp/wheels
+    && /opt/sumo/bin/pip install -q --no-cache-dir --no-index --find-links /tmp/wheels eclipse-sumo==1.28.0
+
+FROM runtime
+COPY --from=sumo /opt/sumo /opt/sumo
 ENV SUMO_HOME=/opt/sumo/lib/python3.11/site-packages/sumo \
     LD_LIBRARY_PATH=/opt/star/lib
 COPY deploy/dist/lib /opt/star/lib

@@ -81,7 +81,8 @@ build_dist() {
     local bin="$target/$profile/star"
     rm -rf deploy/dist
     mkdir -p deploy/dist/lib
-    cp "$bin" deploy/dist/star
+    # Line tables kept for backtraces, compressed (a third of the size).
+    objcopy --compress-debug-sections "$bin" deploy/dist/star
     # The shared libraries it links from libtorch's folder (and the CUDA runtime pieces
     # libtorch_cpu itself links); the rest comes from Debian in the image.
     LD_LIBRARY_PATH="$LIBTORCH/lib" ldd "$bin" | awk '/=>/ {print $3}' | while read -r lib; do

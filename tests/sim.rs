@@ -1145,6 +1145,39 @@ fn loadtest_reports_latency_percentiles_and_statuses_and_health_probes_answer() 
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--rate"));
 
+    // Payloads recorded from a run: its network, a stretch of its demand as the open
+    // requests, the vehicles at its drop-offs.
+    let recorded_run = dir.path().join("recorded");
+    let sim = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["sim", "--begin", "28800", "--end", "29400", "--fleet", "2"])
+        .args(["--policy", "none", "--background-per-hour", "0", "--out"])
+        .arg(&recorded_run)
+        .output()
+        .unwrap();
+    assert!(sim.status.success(), "{}", String::from_utf8_lossy(&sim.stderr));
+    let recorded = run(&["--rate", "20", "--payload-from", recorded_run.to_str().unwrap()]);
+    assert!(
+        recorded.status.success(),
+        "{}",
+        String::from_utf8_lossy(&recorded.stderr)
+    );
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
+    let load = &report["loads"][0];
+    assert_eq!(load["statuses"]["OK"], load["answered"], "{report}");
+    assert!(load["answered"].as_u64() > Some(0), "{report}");
+    let nowhere = dir.path().join("nowhere");
+    let missing = run(&["--rate", "20", "--payload-from", nowhere.to_str().unwrap()]);
+    assert!(!missing.status.success());
+    let err = String::from_utf8_lossy(&missing.stderr);
+    assert!(err.contains("--payload-from") && err.contains("nowhere"), "{err}");
+    let empty = dir.path().join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let no_net = run(&["--rate", "20", "--payload-from", empty.to_str().unwrap()]);
+    assert!(!no_net.status.success());
+    let err = String::from_utf8_lossy(&no_net.stderr);
+    assert!(err.contains("no *.net.xml"), "{err}");
+
     let health = |target: &str| {
         Command::new(env!("CARGO_BIN_EXE_star"))
             .args([

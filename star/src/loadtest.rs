@@ -49,8 +49,11 @@ pub struct LoadtestArgs {
     /// Rebalance: the policy to ask for (none, random, ha, star, …).
     #[arg(long, default_value = "ha")]
     pub policy: String,
-    /// Payloads on the network and demand of this `star sim` output directory (its
-    /// `*.net.xml` and `*.rou.xml`/person file); default: the built-in grid.
+    /// Payloads recorded from this `star sim` output directory: its network (the newest
+    /// `*.net.xml` there or in its `scenario/`, unless --net names one), `--requests`
+    /// consecutive requests of its demand (`*.person.xml`) as the open requests, and the
+    /// vehicles at the drop-offs of its other requests (where a fleet waits); default:
+    /// random positions on the built-in grid (or --net).
     #[arg(long)]
     pub payload_from: Option<PathBuf>,
     /// Ramp: start at --rate (default 50/s), multiply by --ramp-factor after each
@@ -107,36 +110,20 @@ enum Payload {
 }
 
 fn payload(args: &LoadtestArgs) -> anyhow::Result<Payload> {
-    let (net, regions) = match &args.payload_from {
-        Some(dir) => {
-            let net = find_file(dir, ".net.xml")?;
-            NetworkRegionArgs {
-                net: Some(net),
-                ..args.network.clone()
-            }
-            .load()?
+    let (net, regions) = match (&args.payload_from, &args.network.net) {
+        (Some(dir), None) => NetworkRegionArgs {
+            net: Some(newest_file(dir, ".net.xml")?),
+            ..args.network.clone()
         }
-        None => args.network.load()?,
+        .load()?,
+        _ => args.network.load()?,
     };
     let mut rng = rand::rngs::StdRng::seed_from_u64(args.seed);
-    let edges: Vec<&star_roadnet::Edge> =
-        net.edges().iter().filter(|e| e.in_main_component).collect();
-    anyhow::ensure!(!edges.is_empty(), "the network has no routable edge");
-    let mut position = || {
-        let e = edges[rng.random_range(0..edges.len())];
-        d::Position::new(e.id.clone(), rng.random_range(0.0..1.0) * e.length_m)
-    };
     let now = 30_000.0;
-    let requests: Vec<d::Request> = (0..args.requests)
-        .map(|i| d::Request {
-            id: d::RequestId(format!("load-r{i}")),
-            request_time_s: now - 30.0,
-            pickup: position(),
-            dropoff: position(),
-            passengers: 1,
-        })
-        .collect();
-    let positions: Vec<d::Position> = (0..args.fleet).map(|_| position()).collect();
+    let (requests, positions) = match &args.payload_from {
+        Some(dir) => recorded_moment(dir, &net, args, now, &mut rng)?,
+        None => random_moment(&net, args, now, &mut rng)?,
+    };
     Ok(match args.rpc {
         Rpc::Rebalance => Payload::Rebalance(
             d::RebalanceQuery {
@@ -214,19 +201,121 @@ fn payload(args: &LoadtestArgs) -> anyhow::Result<Payload> {
     })
 }
 
-fn find_file(dir: &std::path::Path, suffix: &str) -> anyhow::Result<PathBuf> {
-    let entries =
-        std::fs::read_dir(dir).with_context(|| format!("--payload-from {}", dir.display()))?;
-    for entry in entries.flatten() {
-        let name = entry.file_name().to_string_lossy().into_owned();
-        if name.ends_with(suffix) || name.ends_with(&format!("{suffix}.gz")) {
-            return Ok(entry.path());
+/// Open requests and vehicle positions drawn at random on the network.
+fn random_moment(
+    net: &star_roadnet::RoadNetwork,
+    args: &LoadtestArgs,
+    now: f64,
+    rng: &mut rand::rngs::StdRng,
+) -> anyhow::Result<(Vec<d::Request>, Vec<d::Position>)> {
+    let edges: Vec<&star_roadnet::Edge> =
+        net.edges().iter().filter(|e| e.in_main_component).collect();
+    anyhow::ensure!(!edges.is_empty(), "the network has no routable edge");
+    let mut position = || {
+        let e = edges[rng.random_range(0..edges.len())];
+        d::Position::new(e.id.clone(), rng.random_range(0.0..1.0) * e.length_m)
+    };
+    let requests = (0..args.requests)
+        .map(|i| d::Request {
+            id: d::RequestId(format!("load-r{i}")),
+            request_time_s: now - 30.0,
+            pickup: position(),
+            dropoff: position(),
+            passengers: 1,
+        })
+        .collect();
+    let positions = (0..args.fleet).map(|_| position()).collect();
+    Ok((requests, positions))
+}
+
+/// A moment of a recorded run: `--requests` consecutive requests of its demand (from a
+/// seeded start) open at once, and `--fleet` vehicles at the drop-offs of its requests.
+fn recorded_moment(
+    dir: &std::path::Path,
+    net: &star_roadnet::RoadNetwork,
+    args: &LoadtestArgs,
+    now: f64,
+    rng: &mut rand::rngs::StdRng,
+) -> anyhow::Result<(Vec<d::Request>, Vec<d::Position>)> {
+    let file = newest_file(dir, ".person.xml")?;
+    let on_network = |edge: &str| {
+        net.edge_idx(edge)
+            .ok()
+            .filter(|&e| net.edge(e).in_main_component)
+            .map(|e| net.edge(e))
+    };
+    let demand: Vec<(&star_roadnet::Edge, f64, &star_roadnet::Edge)> =
+        star_sumo_bridge::load_person_requests(&file, None)?
+            .iter()
+            .filter_map(|r| {
+                Some((
+                    on_network(&r.from_edge)?,
+                    r.depart_pos_m,
+                    on_network(&r.to_edge)?,
+                ))
+            })
+            .collect();
+    anyhow::ensure!(
+        !demand.is_empty(),
+        "--payload-from {}: none of its requests is on the network's main component",
+        file.display()
+    );
+    let start = rng.random_range(0..demand.len());
+    let requests = (0..args.requests)
+        .map(|i| {
+            let (from, offset, to) = demand[(start + i) % demand.len()];
+            d::Request {
+                id: d::RequestId(format!("load-r{i}")),
+                request_time_s: now - 30.0,
+                pickup: d::Position::new(from.id.clone(), offset.clamp(0.0, from.length_m)),
+                dropoff: d::Position::new(to.id.clone(), to.length_m / 2.0),
+                passengers: 1,
+            }
+        })
+        .collect();
+    let positions = (0..args.fleet)
+        .map(|_| {
+            let (_, _, to) = demand[rng.random_range(0..demand.len())];
+            d::Position::new(to.id.clone(), rng.random_range(0.0..1.0) * to.length_m)
+        })
+        .collect();
+    Ok((requests, positions))
+}
+
+/// The newest `*SUFFIX` (or `*SUFFIX.gz`) file in `dir` or `dir/scenario` (a `star sim`
+/// output directory keeps its scenario there; the network it ran on is written last).
+fn newest_file(dir: &std::path::Path, suffix: &str) -> anyhow::Result<PathBuf> {
+    anyhow::ensure!(
+        dir.is_dir(),
+        "--payload-from {}: not a directory",
+        dir.display()
+    );
+    let mut found: Vec<(std::time::SystemTime, PathBuf)> = Vec::new();
+    for folder in [dir.to_owned(), dir.join("scenario")] {
+        let Ok(entries) = std::fs::read_dir(&folder) else {
+            continue;
+        };
+        for entry in entries.flatten() {
+            let name = entry.file_name().to_string_lossy().into_owned();
+            if name.ends_with(suffix) || name.ends_with(&format!("{suffix}.gz")) {
+                let modified = entry
+                    .metadata()
+                    .and_then(|m| m.modified())
+                    .unwrap_or(std::time::UNIX_EPOCH);
+                found.push((modified, entry.path()));
+            }
         }
     }
-    anyhow::bail!(
-        "--payload-from {}: no *{suffix} file (a `star sim` output directory has one)",
-        dir.display()
-    )
+    found
+        .into_iter()
+        .max()
+        .map(|(_, path)| path)
+        .with_context(|| {
+            format!(
+                "--payload-from {}: no *{suffix} file there or in its scenario/ (a `star sim` output directory has one)",
+                dir.display()
+            )
+        })
 }
 
 /// The client of one kind of call.
