@@ -1154,8 +1154,17 @@ fn loadtest_reports_latency_percentiles_and_statuses_and_health_probes_answer() 
         .arg(&recorded_run)
         .output()
         .unwrap();
-    assert!(sim.status.success(), "{}", String::from_utf8_lossy(&sim.stderr));
-    let recorded = run(&["--rate", "20", "--payload-from", recorded_run.to_str().unwrap()]);
+    assert!(
+        sim.status.success(),
+        "{}",
+        String::from_utf8_lossy(&sim.stderr)
+    );
+    let recorded = run(&[
+        "--rate",
+        "20",
+        "--payload-from",
+        recorded_run.to_str().unwrap(),
+    ]);
     assert!(
         recorded.status.success(),
         "{}",
@@ -1170,7 +1179,10 @@ fn loadtest_reports_latency_percentiles_and_statuses_and_health_probes_answer() 
     let missing = run(&["--rate", "20", "--payload-from", nowhere.to_str().unwrap()]);
     assert!(!missing.status.success());
     let err = String::from_utf8_lossy(&missing.stderr);
-    assert!(err.contains("--payload-from") && err.contains("nowhere"), "{err}");
+    assert!(
+        err.contains("--payload-from") && err.contains("nowhere"),
+        "{err}"
+    );
     let empty = dir.path().join("empty");
     std::fs::create_dir_all(&empty).unwrap();
     let no_net = run(&["--rate", "20", "--payload-from", empty.to_str().unwrap()]);

@@ -82,9 +82,11 @@ impl StarParameters {
     /// How runs and checkpoints name the reward these parameters log: `paper` (no CO2
     /// price, Eq. 14–16) or `eco` with its price w3.
     pub fn reward_name(&self) -> String {
-        match self.co2_reward_weight_per_kg {
-            w3 if w3 == 0.0 => "paper".into(),
-            w3 => format!("eco (w3 = {w3:.4} per kg CO2)"),
+        let w3 = self.co2_reward_weight_per_kg;
+        if w3 == 0.0 {
+            "paper".into()
+        } else {
+            format!("eco (w3 = {w3:.4} per kg CO2)")
         }
     }
 

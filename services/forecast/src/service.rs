@@ -80,7 +80,7 @@ pub fn save_checkpoint(
         file: file.display().to_string(),
         message: e.to_string(),
     };
-    star_runtime::write_by_rename(&star_runtime::stem_file(&stem, "safetensors"), |p| {
+    star_runtime::write_by_rename(&star_runtime::stem_file(stem, "safetensors"), |p| {
         vs.save(p).map_err(|e| file_error(p, &e))
     })?;
     let meta_json = CheckpointMeta {
@@ -88,7 +88,7 @@ pub fn save_checkpoint(
         config: model.config.clone(),
     };
     let json = serde_json::to_string_pretty(&meta_json).expect("plain data");
-    star_runtime::write_by_rename(&star_runtime::stem_file(&stem, "json"), |p| {
+    star_runtime::write_by_rename(&star_runtime::stem_file(stem, "json"), |p| {
         std::fs::write(p, json).map_err(|e| file_error(p, &e))
     })
 }
@@ -97,7 +97,7 @@ pub fn save_checkpoint(
 /// Chebyshev basis of the region graph, whose size fixes K).
 /// A checkpoint's JSON side file alone (its version and configuration), without the weights.
 pub fn read_meta(stem: &Path) -> Result<CheckpointMeta, CheckpointError> {
-    let meta_file = star_runtime::stem_file(&stem, "json");
+    let meta_file = star_runtime::stem_file(stem, "json");
     let file_error = |e: &dyn std::fmt::Display| CheckpointError::File {
         file: meta_file.display().to_string(),
         message: e.to_string(),
@@ -137,7 +137,7 @@ pub fn load_model(
     }
     let mut vs = tch::nn::VarStore::new(tch::Device::Cpu);
     let model = Stgcn::new(&vs.root(), config.clone(), &basis[..ks]).map_err(mismatch)?;
-    let weights = star_runtime::stem_file(&stem, "safetensors");
+    let weights = star_runtime::stem_file(stem, "safetensors");
     vs.load(&weights).map_err(|e| file_error(&weights, &e))?;
     Ok((vs, model, meta))
 }

@@ -394,9 +394,9 @@ fn validation_record(
 /// each by rename).
 fn copy_checkpoint(from: &Path, to: &Path) -> anyhow::Result<()> {
     for extension in ["safetensors", "critic.safetensors", "json"] {
-        let source = star_runtime::stem_file(&from, extension);
+        let source = star_runtime::stem_file(from, extension);
         if source.exists() {
-            star_runtime::write_by_rename(&star_runtime::stem_file(&to, extension), |partial| {
+            star_runtime::write_by_rename(&star_runtime::stem_file(to, extension), |partial| {
                 std::fs::copy(&source, partial)
                     .map(drop)
                     .map_err(|e| star_runtime::WriteError {
