@@ -4,7 +4,7 @@
 #   scripts/docker-images.sh      # debian base if missing, star (release, torch), postgres, redis
 #   docker compose up             # or docker-compose up
 #
-# It starts Postgres and Redis; the dispatcher, the forecaster (STGCN), the policy (the
+# It starts Postgres and Redis; the dispatcher, the forecaster (the shipped STGCN), the policy (the
 # shipped STAR checkpoint, hot-reloaded from the trainer's volume); the trainer (learning
 # from the sim's transitions in Postgres, publishing checkpoints); the trace store (OTLP in,
 # span trees at http://127.0.0.1:16686); and the sim, which drives SUMO and calls the
@@ -95,12 +95,11 @@ services:
         condition: service_healthy
   forecast:
     <<: *star-image
-    # The STGCN of the trainer's volume when one is published there, else the fallback
-    # (the last observed volumes) until it appears; it follows every run's volumes on Redis.
+    # The shipped STGCN of the built-in grid (models/stgcn-grid-8x24, reloaded when the file
+    # changes); it follows every run's region volumes on Redis.
     command:
       ["forecast", "--listen", "0.0.0.0:50052", "--scenario-dir", "/tmp/scenario",
-       "--checkpoint", "/srv/star/shared-models/stgcn", "--checkpoint-optional",
-       "--redis-url", "redis://redis:6379"]
+       "--checkpoint", "/srv/star/models/stgcn-grid-8x24", "--redis-url", "redis://redis:6379"]
     environment:
       <<: *star-env
     volumes:
