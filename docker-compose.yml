@@ -20,9 +20,9 @@
 #
 # What runs is set by environment variables (or an .env file beside this one):
 #   STAR_FLEET (10), STAR_POLICY (star), STAR_BEGIN_S / STAR_END_S (08:00–08:30),
-#   STAR_RUNS (1), STAR_FIRST_SEED (1), STAR_SCENARIO_ARGS (extra `star sim` arguments,
-#   e.g. "--requests-per-hour 120"), STAR_TRAINER_GRADIENT_STEPS (500), STAR_TRACES_PORT
-#   (16686).
+#   STAR_RUNS (1), STAR_FIRST_SEED (1), STAR_SCENARIO_ARGS (extra `star sim` arguments
+#   that keep the built-in grid's network, e.g. "--requests-per-hour 120": the services
+#   build that grid themselves), STAR_TRAINER_GRADIENT_STEPS (500), STAR_TRACES_PORT (16686).
 # The services listen on compose's private network (no gRPC port is published to the
 # host), so they run without a bearer token by default; set STAR_AUTH_TOKEN (one value for
 # every service and the sim) and STAR_ALLOW_UNAUTHENTICATED=false to require one.

@@ -9,8 +9,9 @@
 #   2. Dispatch with 100 vehicles and 20 open requests: --ramp from 2/s ×1.5 until p99
 #      passes 250 ms; with 1,000 vehicles and 200 requests (each solve takes about its
 #      1 s budget): from 1/s until p99 passes 2.5 s; each then at twice the sustained rate.
-# Every load lasts LOAD_S seconds (default 10). Reports land in out/loadtest/*; the table in
-# out/loadtest/summary.md.
+# Every load lasts LOAD_S seconds (default 10). PAYLOAD_FROM=RUN_DIR loads a moment of that
+# `star sim` run (`star loadtest --payload-from`) instead of random grid positions. Reports
+# land in out/loadtest/*; the table in out/loadtest/summary.md.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -21,6 +22,8 @@ LOAD_S="${LOAD_S:-10}"
 OUT="$ROOT/out/loadtest"
 rm -rf "$OUT"
 mkdir -p "$OUT"
+PAYLOAD=()
+[ -n "${PAYLOAD_FROM:-}" ] && PAYLOAD=(--payload-from "$PAYLOAD_FROM")
 PIDS=()
 trap 'kill "${PIDS[@]}" 2>/dev/null || true' EXIT
 
@@ -49,7 +52,8 @@ ramp() {
     echo "== $name: --ramp from $start/s, p99 bound $bound ms" >&2
     "$STAR" loadtest --target "$target" --rpc "$rpc" --fleet "$fleet" --requests "$requests" \
         --ramp --rate "$start" --ramp-factor 1.5 --p99-bound-ms "$bound" \
-        --duration "${LOAD_S}s" --scenario-dir "$OUT/scenario-loadtest" --out "$OUT/$name" "$@" \
+        --duration "${LOAD_S}s" --scenario-dir "$OUT/scenario-loadtest" --out "$OUT/$name" \
+        "${PAYLOAD[@]}" "$@" \
         | tee "$OUT/$name.txt" >&2
     local sustained
     local sustained twice
@@ -59,7 +63,7 @@ ramp() {
         echo "== $name: twice the sustained rate, $twice/s" >&2
         "$STAR" loadtest --target "$target" --rpc "$rpc" --fleet "$fleet" --requests "$requests" \
             --rate "$twice" --duration "${LOAD_S}s" \
-            --scenario-dir "$OUT/scenario-loadtest" --out "$OUT/$name-overload" "$@" \
+            --scenario-dir "$OUT/scenario-loadtest" --out "$OUT/$name-overload" "${PAYLOAD[@]}" "$@" \
             | tee "$OUT/$name-overload.txt" >&2
     fi
 }

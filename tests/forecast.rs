@@ -484,7 +484,8 @@ fn a_decision_step_is_one_trace_across_sim_dispatcher_policy_and_forecast() {
         std::thread::sleep(std::time::Duration::from_millis(50));
     }
     // Each service builds the default grid the sim builds; the policy serves the shipped STAR
-    // checkpoint and asks the forecaster for ĥ_t (the sim sends none: it has no forecaster).
+    // checkpoint and asks the forecaster (the shipped STGCN) for ĥ_t (the sim sends none: it
+    // has no forecaster).
     let scenario = |name: &str| dir.path().join(name).to_str().unwrap().to_owned();
     let mut dispatcher = start_traced(
         &[
@@ -498,6 +499,8 @@ fn a_decision_step_is_one_trace_across_sim_dispatcher_policy_and_forecast() {
     );
     let dispatcher_addr = listening_on(&mut dispatcher);
     processes.0.push(dispatcher);
+    // The STGCN shipped for the default grid (what compose serves).
+    let stgcn = concat!(env!("CARGO_MANIFEST_DIR"), "/../models/stgcn-grid-8x24");
     let mut forecast = start_traced(
         &[
             "forecast",
@@ -505,6 +508,8 @@ fn a_decision_step_is_one_trace_across_sim_dispatcher_policy_and_forecast() {
             "127.0.0.1:0",
             "--scenario-dir",
             &scenario("f"),
+            "--checkpoint",
+            stgcn,
         ],
         &otlp,
     );
