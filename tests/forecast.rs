@@ -429,30 +429,38 @@ fn start_forecast(
     )
 }
 
-/// Starts `star ARGS` exporting spans to `otlp`; returns it with the address it prints on
-/// its first line ("… listening on ADDR").
-fn start_traced(args: &[&str], otlp: &str) -> std::process::Child {
-    Command::new(env!("CARGO_BIN_EXE_star"))
-        .args(args)
-        .env("OTEL_EXPORTER_OTLP_ENDPOINT", otlp)
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::null())
-        .spawn()
-        .unwrap()
-}
-
-fn listening_on(child: &mut std::process::Child) -> String {
-    use std::io::BufRead as _;
-    let line = std::io::BufReader::new(child.stdout.take().unwrap())
-        .lines()
-        .next()
-        .expect("the service prints its address")
-        .unwrap();
-    format!("http://{}", line.rsplit(' ').next().unwrap())
-}
-
 /// Kills the processes it holds when the test ends, passed or not.
 struct Processes(Vec<std::process::Child>);
+
+impl Processes {
+    /// Starts `star NAME --listen 127.0.0.1:0 --scenario-dir DIR EXTRA…` exporting spans to
+    /// `otlp`, keeps it, and returns the URL it prints on its first line ("… listening on ADDR").
+    fn start_service(
+        &mut self,
+        name: &str,
+        scenario_dir: &std::path::Path,
+        extra: &[&str],
+        otlp: &str,
+    ) -> String {
+        use std::io::BufRead as _;
+        let mut child = Command::new(env!("CARGO_BIN_EXE_star"))
+            .args([name, "--listen", "127.0.0.1:0", "--scenario-dir"])
+            .arg(scenario_dir)
+            .args(extra)
+            .env("OTEL_EXPORTER_OTLP_ENDPOINT", otlp)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        let line = std::io::BufReader::new(child.stdout.take().unwrap())
+            .lines()
+            .next()
+            .expect("the service prints its address")
+            .unwrap();
+        self.0.push(child);
+        format!("http://{}", line.rsplit(' ').next().unwrap())
+    }
+}
 
 impl Drop for Processes {
     fn drop(&mut self) {
@@ -486,43 +494,20 @@ fn a_decision_step_is_one_trace_across_sim_dispatcher_policy_and_forecast() {
     // Each service builds the default grid the sim builds; the policy serves the shipped STAR
     // checkpoint and asks the forecaster (the shipped STGCN) for ĥ_t (the sim sends none: it
     // has no forecaster).
-    let scenario = |name: &str| dir.path().join(name).to_str().unwrap().to_owned();
-    let mut dispatcher = start_traced(
-        &[
-            "dispatcher",
-            "--listen",
-            "127.0.0.1:0",
-            "--scenario-dir",
-            &scenario("d"),
-        ],
-        &otlp,
-    );
-    let dispatcher_addr = listening_on(&mut dispatcher);
-    processes.0.push(dispatcher);
+    let dispatcher_addr = processes.start_service("dispatcher", &dir.path().join("d"), &[], &otlp);
     // The STGCN shipped for the default grid (what compose serves).
     let stgcn = concat!(env!("CARGO_MANIFEST_DIR"), "/../models/stgcn-grid-8x24");
-    let mut forecast = start_traced(
-        &[
-            "forecast",
-            "--listen",
-            "127.0.0.1:0",
-            "--scenario-dir",
-            &scenario("f"),
-            "--checkpoint",
-            stgcn,
-        ],
+    let forecast_addr = processes.start_service(
+        "forecast",
+        &dir.path().join("f"),
+        &["--checkpoint", stgcn],
         &otlp,
     );
-    let forecast_addr = listening_on(&mut forecast);
-    processes.0.push(forecast);
     let checkpoint = concat!(env!("CARGO_MANIFEST_DIR"), "/../models/star-grid-8x24");
-    let mut policy = start_traced(
+    let policy_addr = processes.start_service(
+        "policy",
+        &dir.path().join("p"),
         &[
-            "policy",
-            "--listen",
-            "127.0.0.1:0",
-            "--scenario-dir",
-            &scenario("p"),
             "--checkpoint",
             checkpoint,
             "--forecast-addr",
@@ -530,8 +515,6 @@ fn a_decision_step_is_one_trace_across_sim_dispatcher_policy_and_forecast() {
         ],
         &otlp,
     );
-    let policy_addr = listening_on(&mut policy);
-    processes.0.push(policy);
     let out = dir.path().join("sim");
     let sim = Command::new(env!("CARGO_BIN_EXE_star"))
         .args(["sim", "--begin", "28800", "--end", "29700", "--fleet", "4"])

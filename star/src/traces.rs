@@ -247,10 +247,7 @@ impl TraceService for Receiver {
         }
         metrics::counter!("star_traces_spans_received_total").increment(spans.len() as u64);
         {
-            let mut store = self
-                .store
-                .lock()
-                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            let mut store = locked(&self.store);
             for span in spans {
                 store.insert(span);
             }
@@ -291,13 +288,20 @@ fn list(store: &TraceStore, query: &ListQuery) -> Result<Vec<TraceRecord>, Respo
     Ok(store.newest(limit, query.service.as_deref()))
 }
 
+/// The store, also after a panic elsewhere: each insert is whole, so it stays consistent.
+fn locked(store: &Mutex<TraceStore>) -> std::sync::MutexGuard<'_, TraceStore> {
+    store
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
 fn http_app(store: Arc<Mutex<TraceStore>>) -> axum::Router {
     axum::Router::new()
         .route(
             "/api/traces",
             axum::routing::get(
                 |State(store): State<Arc<Mutex<TraceStore>>>, Query(query): Query<ListQuery>| async move {
-                    let store = store.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+                    let store = locked(&store);
                     match list(&store, &query) {
                         Ok(traces) => Json(serde_json::json!({ "traces": traces })).into_response(),
                         Err(response) => response,
@@ -309,7 +313,7 @@ fn http_app(store: Arc<Mutex<TraceStore>>) -> axum::Router {
             "/api/traces/{trace_id}",
             axum::routing::get(
                 |State(store): State<Arc<Mutex<TraceStore>>>, UrlPath(trace_id): UrlPath<String>| async move {
-                    let store = store.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+                    let store = locked(&store);
                     match store.get(&trace_id.to_ascii_lowercase()) {
                         Some(trace) => Json(trace).into_response(),
                         None => (
@@ -325,7 +329,7 @@ fn http_app(store: Arc<Mutex<TraceStore>>) -> axum::Router {
             "/",
             axum::routing::get(
                 |State(store): State<Arc<Mutex<TraceStore>>>, Query(query): Query<ListQuery>| async move {
-                    let store = store.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+                    let store = locked(&store);
                     match list(&store, &query) {
                         Ok(traces) => Html(render_html(&traces)).into_response(),
                         Err(response) => response,
@@ -358,6 +362,12 @@ pub fn render_html(traces: &[TraceRecord]) -> String {
             trace.spans.len(),
             escape(&trace.services.join(", "))
         );
+        let mut children: HashMap<&str, Vec<&SpanRecord>> = HashMap::new();
+        for span in &trace.spans {
+            if let Some(parent) = span.parent_span_id.as_deref() {
+                children.entry(parent).or_default().push(span);
+            }
+        }
         let ids: std::collections::HashSet<&str> =
             trace.spans.iter().map(|s| s.span_id.as_str()).collect();
         // Roots: no parent, or a parent not (yet) received.
@@ -384,13 +394,9 @@ pub fn render_html(traces: &[TraceRecord]) -> String {
                 span.duration_ns as f64 / 1e6,
                 escape(&attrs.join(" "))
             );
-            let mut children: Vec<&SpanRecord> = trace
-                .spans
-                .iter()
-                .filter(|c| c.parent_span_id.as_deref() == Some(span.span_id.as_str()))
-                .collect();
-            children.sort_by_key(|c| std::cmp::Reverse(c.start_unix_nano));
-            stack.extend(children.into_iter().map(|c| (c, depth + 1)));
+            let mut kids = children.remove(span.span_id.as_str()).unwrap_or_default();
+            kids.sort_by_key(|c| std::cmp::Reverse(c.start_unix_nano));
+            stack.extend(kids.into_iter().map(|c| (c, depth + 1)));
         }
         html.push_str("</pre></details>");
     }
