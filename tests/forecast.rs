@@ -396,20 +396,11 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
     assert!(String::from_utf8_lossy(&err.stderr).contains("0 runs of 'nowhere'"));
 }
 
-/// Starts `star forecast` on `listen` with the checkpoint `stem`; returns it and its URL.
-fn start_forecast(
-    listen: &str,
-    net: &std::path::Path,
-    stem: &std::path::Path,
-    extra: &[&str],
-) -> (std::process::Child, String) {
+/// Spawns `command` (a `star` service) and reads the first line it prints ("NAME listening
+/// on ADDR"); returns the child and that line.
+fn spawn_listening(command: &mut Command) -> (std::process::Child, String) {
     use std::io::BufRead as _;
-    let mut child = Command::new(env!("CARGO_BIN_EXE_star"))
-        .args(["forecast", "--listen", listen, "--net"])
-        .arg(net)
-        .arg("--checkpoint")
-        .arg(stem)
-        .args(extra)
+    let mut child = command
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::null())
         .spawn()
@@ -417,8 +408,26 @@ fn start_forecast(
     let line = std::io::BufReader::new(child.stdout.take().unwrap())
         .lines()
         .next()
-        .unwrap()
+        .expect("the service prints its address")
         .unwrap();
+    (child, line)
+}
+
+/// Starts `star forecast` on `listen` with the checkpoint `stem`; returns it and its URL.
+fn start_forecast(
+    listen: &str,
+    net: &std::path::Path,
+    stem: &std::path::Path,
+    extra: &[&str],
+) -> (std::process::Child, String) {
+    let (child, line) = spawn_listening(
+        Command::new(env!("CARGO_BIN_EXE_star"))
+            .args(["forecast", "--listen", listen, "--net"])
+            .arg(net)
+            .arg("--checkpoint")
+            .arg(stem)
+            .args(extra),
+    );
     assert!(
         line.starts_with("forecast listening on 127.0.0.1:"),
         "{line}"
@@ -442,21 +451,13 @@ impl Processes {
         extra: &[&str],
         otlp: &str,
     ) -> String {
-        use std::io::BufRead as _;
-        let mut child = Command::new(env!("CARGO_BIN_EXE_star"))
-            .args([name, "--listen", "127.0.0.1:0", "--scenario-dir"])
-            .arg(scenario_dir)
-            .args(extra)
-            .env("OTEL_EXPORTER_OTLP_ENDPOINT", otlp)
-            .stdout(std::process::Stdio::piped())
-            .stderr(std::process::Stdio::null())
-            .spawn()
-            .unwrap();
-        let line = std::io::BufReader::new(child.stdout.take().unwrap())
-            .lines()
-            .next()
-            .expect("the service prints its address")
-            .unwrap();
+        let (child, line) = spawn_listening(
+            Command::new(env!("CARGO_BIN_EXE_star"))
+                .args([name, "--listen", "127.0.0.1:0", "--scenario-dir"])
+                .arg(scenario_dir)
+                .args(extra)
+                .env("OTEL_EXPORTER_OTLP_ENDPOINT", otlp),
+        );
         self.0.push(child);
         format!("http://{}", line.rsplit(' ').next().unwrap())
     }
