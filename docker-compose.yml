@@ -20,9 +20,22 @@
 #
 # What runs is set by environment variables (or an .env file beside this one):
 #   STAR_FLEET (10), STAR_POLICY (star), STAR_BEGIN_S / STAR_END_S (08:00–08:30),
-#   STAR_RUNS (1), STAR_FIRST_SEED (1), STAR_SCENARIO_ARGS (extra `star sim` arguments
-#   that keep the built-in grid's network, e.g. "--requests-per-hour 120": the services
-#   build that grid themselves), STAR_TRAINER_GRADIENT_STEPS (500), STAR_TRACES_PORT (16686).
+#   STAR_RUNS (1), STAR_FIRST_SEED (1), STAR_TRAINER_GRADIENT_STEPS (500),
+#   STAR_TRACES_PORT (16686), and the scenario:
+#   STAR_SCENARIO_ARGS  `star sim` scenario flags (default: the built-in 8×24 grid), e.g.
+#                       "--grid 6x12 --requests-per-hour 120", or "--scenario
+#                       lower-manhattan-weekday --split test" (with STAR_DATA_DIR). The
+#                       one-shot `scenario` service materializes them (`star scenario
+#                       materialize`) into a volume that the dispatcher, forecaster, policy
+#                       and trainer serve from, so every service has the sim's network and
+#                       regions.
+#   STAR_DATA_DIR       host folder holding lower-manhattan/ (e.g. ../shared/data), mounted
+#                       read-only for the named scenarios (default: deploy/data, empty).
+#   STAR_POLICY_MODEL   the shipped STAR checkpoint the policy starts from (models/; default
+#                       star-grid-8x24; star-lower-manhattan-weekday for that scenario). A
+#                       checkpoint of another network or regions is refused at start.
+#   STAR_FORECAST_MODEL the shipped STGCN the forecaster serves (default stgcn-grid-8x24;
+#                       "none": no checkpoint, the forecaster answers with the last volumes).
 # The services listen on compose's private network (no gRPC port is published to the
 # host), so they run without a bearer token by default; set STAR_AUTH_TOKEN (one value for
 # every service and the sim) and STAR_ALLOW_UNAUTHENTICATED=false to require one.
@@ -31,6 +44,7 @@ x-star-env: &star-env
   STAR_ALLOW_UNAUTHENTICATED: ${STAR_ALLOW_UNAUTHENTICATED:-true}
   OTEL_EXPORTER_OTLP_ENDPOINT: http://traces:4317
   STAR_CACHE_DIR: /srv/star/cache
+  STAR_DATA_DIR: /srv/star/data
   # Plain logs (`docker compose logs`), no terminal colours.
   NO_COLOR: "1"
 x-star-image: &star-image
@@ -39,6 +53,10 @@ x-star-image: &star-image
     context: .
     dockerfile: deploy/Dockerfile
     network: host
+# Every service that needs the scenario serves the one the `scenario` service wrote.
+x-scenario-volumes: &scenario-volumes
+  - scenario:/srv/star/scenario
+  - models:/srv/star/shared-models
 x-grpc-health: &grpc-health
   interval: 2s
   timeout: 3s
@@ -82,28 +100,50 @@ services:
     healthcheck:
       <<: *grpc-health
       test: ["CMD", "star", "health", "--target", "http://127.0.0.1:4317"]
-  dispatcher:
+  # One-shot: the network, regions and the pickups they come from, as the sim's flags give
+  # them (the same STAR_SCENARIO_ARGS and window), into the `scenario` volume.
+  scenario:
     <<: *star-image
-    command: ["dispatcher", "--listen", "0.0.0.0:50051", "--scenario-dir", "/tmp/scenario"]
+    entrypoint: ["/bin/sh", "-c"]
+    command:
+      - >-
+        exec star scenario materialize --out /srv/star/scenario
+        --begin ${STAR_BEGIN_S:-28800} --end ${STAR_END_S:-30600} ${STAR_SCENARIO_ARGS:-}
     environment:
       <<: *star-env
+    volumes:
+      - scenario:/srv/star/scenario
+      - ${STAR_DATA_DIR:-./deploy/data}:/srv/star/data:ro
+      - scenario-cache:/srv/star/cache
+  dispatcher:
+    <<: *star-image
+    command: ["dispatcher", "--listen", "0.0.0.0:50051", "--scenario-from", "/srv/star/scenario"]
+    environment:
+      <<: *star-env
+    volumes:
+      - scenario:/srv/star/scenario
     healthcheck:
       <<: *grpc-health
       test: ["CMD", "star", "health", "--target", "http://127.0.0.1:50051"]
     depends_on:
+      scenario:
+        condition: service_completed_successfully
       traces:
         condition: service_healthy
   forecast:
     <<: *star-image
-    # The shipped STGCN of the built-in grid (models/stgcn-grid-8x24, reloaded when the file
-    # changes); it follows every run's region volumes on Redis.
+    # A shipped STGCN (STAR_FORECAST_MODEL, reloaded when the file changes); it follows
+    # every run's region volumes on Redis.
+    entrypoint: ["/bin/sh", "-c"]
     command:
-      ["forecast", "--listen", "0.0.0.0:50052", "--scenario-dir", "/tmp/scenario",
-       "--checkpoint", "/srv/star/models/stgcn-grid-8x24", "--redis-url", "redis://redis:6379"]
+      - >-
+        if [ "$$STAR_FORECAST_MODEL" = none ]; then set --; else set -- --checkpoint "/srv/star/models/$$STAR_FORECAST_MODEL"; fi;
+        exec star forecast --listen 0.0.0.0:50052 --scenario-from /srv/star/scenario
+        --redis-url redis://redis:6379 "$$@"
     environment:
       <<: *star-env
-    volumes:
-      - models:/srv/star/shared-models
+      STAR_FORECAST_MODEL: ${STAR_FORECAST_MODEL:-stgcn-grid-8x24}
+    volumes: *scenario-volumes
     healthcheck:
       <<: *grpc-health
       test: ["CMD", "star", "health", "--target", "http://127.0.0.1:50052"]
@@ -112,6 +152,8 @@ services:
         condition: service_healthy
       traces:
         condition: service_healthy
+      scenario:
+        condition: service_completed_successfully
   trainer:
     <<: *star-image
     # Seeds the shared volume with the shipped checkpoint (once), then learns from every
@@ -120,16 +162,16 @@ services:
     command:
       - >-
         [ -f /srv/star/shared-models/star.json ] ||
-        { cp /srv/star/models/star-grid-8x24.safetensors /srv/star/shared-models/star.safetensors &&
-          cp /srv/star/models/star-grid-8x24.json /srv/star/shared-models/star.json; } &&
-        exec star trainer policy --follow --poll-ms 2000 --scenario grid-8x24
-        --database-url postgres://postgres@postgres:5432/postgres --scenario-dir /tmp/scenario
+        { cp "/srv/star/models/$$STAR_POLICY_MODEL.safetensors" /srv/star/shared-models/star.safetensors &&
+          cp "/srv/star/models/$$STAR_POLICY_MODEL.json" /srv/star/shared-models/star.json; } &&
+        exec star trainer policy --follow --poll-ms 2000
+        --database-url postgres://postgres@postgres:5432/postgres --scenario-from /srv/star/scenario
         --resume /srv/star/shared-models/star --checkpoint /srv/star/shared-models/star
         --gradient-steps ${STAR_TRAINER_GRADIENT_STEPS:-500}
     environment:
       <<: *star-env
-    volumes:
-      - models:/srv/star/shared-models
+      STAR_POLICY_MODEL: ${STAR_POLICY_MODEL:-star-grid-8x24}
+    volumes: *scenario-volumes
     healthcheck:
       test: ["CMD", "test", "-f", "/srv/star/shared-models/star.json"]
       interval: 1s
@@ -137,15 +179,16 @@ services:
     depends_on:
       postgres:
         condition: service_healthy
+      scenario:
+        condition: service_completed_successfully
   policy:
     <<: *star-image
     command:
-      ["policy", "--listen", "0.0.0.0:50053", "--scenario-dir", "/tmp/scenario",
+      ["policy", "--listen", "0.0.0.0:50053", "--scenario-from", "/srv/star/scenario",
        "--checkpoint", "/srv/star/shared-models/star", "--forecast-addr", "http://forecast:50052"]
     environment:
       <<: *star-env
-    volumes:
-      - models:/srv/star/shared-models
+    volumes: *scenario-volumes
     healthcheck:
       <<: *grpc-health
       test: ["CMD", "star", "health", "--target", "http://127.0.0.1:50053"]
@@ -173,6 +216,8 @@ services:
       RUST_LOG: warn,star_sumo_bridge=info
     volumes:
       - ./out/compose:/srv/star/out
+      - ${STAR_DATA_DIR:-./deploy/data}:/srv/star/data:ro
+      - scenario-cache:/srv/star/cache
     depends_on:
       dispatcher:
         condition: service_healthy
@@ -217,3 +262,6 @@ volumes:
   postgres-data:
   redis-data:
   models:
+  scenario:
+  # Named scenarios' generated demand (the scenario service and the sim share it).
+  scenario-cache:

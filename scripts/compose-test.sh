@@ -8,7 +8,11 @@
 #     policy's model version change;
 #   - one decision step's trace spans sim → dispatcher and sim → policy → forecast in the
 #     trace store;
-#   - `docker compose down -v` leaves no container, volume or network of the project.
+#   - `docker compose down -v` leaves no container, volume or network of the project;
+#   - with the shared data (STAR_DATA_DIR, default ../shared/data), a second scenario picked
+#     by the environment alone: lower-manhattan-weekday's test split, its shipped STAR
+#     checkpoint, every service on the network and regions the `scenario` service
+#     materialized — the run finishes with no failed dispatch and no rebalancing fallback.
 # Prints timings, the trace id, the model versions and the image sizes, and writes them to
 # out/compose-test/summary.md.
 #
@@ -133,6 +137,48 @@ eval_rows="$(compose exec -T postgres psql -U postgres -tAc "SELECT count(*) FRO
 t_eval=$(( $(date +%s) - t_eval0 ))
 cp out/compose/eval/table3.md "$SUMMARY_DIR/eval-table3.md"
 
+# A second scenario, picked by the environment as a user picks it.
+data_dir="${STAR_DATA_DIR:-$ROOT/../shared/data}"
+scenario2="skipped: no $data_dir/lower-manhattan/osm.net.xml.gz"
+if [ -f "$data_dir/lower-manhattan/osm.net.xml.gz" ]; then
+    cleanup
+    t4=$(date +%s)
+    log "docker compose up on lower-manhattan-weekday (test split)"
+    STAR_DATA_DIR="$data_dir" STAR_SCENARIO_ARGS="--scenario lower-manhattan-weekday --split test" \
+        STAR_POLICY_MODEL=star-lower-manhattan-weekday STAR_FORECAST_MODEL=none \
+        STAR_FIRST_SEED=1000 compose up -d || fail "docker compose up (lower-manhattan-weekday)"
+    sim="$(compose ps -q sim)"
+    code="$(timeout "$TIMEOUT_S" docker wait "$sim" || echo timeout)"
+    t_lm=$(( $(date +%s) - t4 ))
+    compose logs --no-color sim > "$SUMMARY_DIR/sim-lm.log" 2>&1 || true
+    compose logs --no-color scenario > "$SUMMARY_DIR/scenario-lm.log" 2>&1 || true
+    [ "$code" = 0 ] || fail "the lower-manhattan-weekday sim exited with $code (log: $SUMMARY_DIR/sim-lm.log)"
+    metrics=out/compose/sim-1000/metrics.json
+    [ -s "$metrics" ] || fail "the lower-manhattan-weekday run wrote no $metrics"
+    scenario2="$(python3 - "$metrics" "$(version_of "$SUMMARY_DIR/sim-lm.log")" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1]))
+def find(d, key):
+    if isinstance(d, dict):
+        for k, v in d.items():
+            if k == key:
+                return v
+            found = find(v, key)
+            if found is not None:
+                return found
+    return None
+failures, fallbacks = find(m, "dispatch_failures"), find(m, "rebalance_fallbacks")
+if failures != 0 or fallbacks != 0:
+    sys.exit(f"dispatch_failures={failures} rebalance_fallbacks={fallbacks}: services and sim disagree")
+print(f"scenario {find(m, 'scenario')}, model version {sys.argv[2]}, service rate "
+      f"{find(m, 'service_rate'):.3f}, CO2/passenger {find(m, 'co2_per_passenger_kg'):.3f} kg, "
+      f"0 failed dispatches, 0 rebalancing fallbacks")
+PY
+)" || fail "lower-manhattan-weekday: $scenario2"
+    scenario2="$scenario2; up to the sim's exit ${t_lm} s; $(tail -n1 "$SUMMARY_DIR/scenario-lm.log" | sed 's/^[^|]*| //')"
+    log "lower-manhattan-weekday: $scenario2"
+fi
+
 images="$(docker images --format '{{.Repository}}:{{.Tag}} {{.Size}}' | grep -E '^(star|star-postgres|star-redis|debian):' | sort)"
 t3=$(date +%s)
 cleanup
@@ -163,6 +209,7 @@ t_down=$(( $(date +%s) - t3 ))
     sed 's/^/    /' "$SUMMARY_DIR/eval-table3.md"
     echo
     echo "- after \`docker compose down -v\`: $left."
+    echo "- second scenario (\`STAR_SCENARIO_ARGS=\"--scenario lower-manhattan-weekday --split test\" STAR_POLICY_MODEL=star-lower-manhattan-weekday STAR_FORECAST_MODEL=none\`, seed 1000): $scenario2."
     echo
     echo "Images:"
     echo

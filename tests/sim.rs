@@ -526,6 +526,105 @@ fn the_bridge_drives_separately_running_services() {
     );
 }
 
+/// `star scenario materialize` writes a scenario once; a dispatcher and a policy started
+/// from it (`--scenario-from`, as compose and Kubernetes start them) serve the network and
+/// regions the sim has for the same flags — here a grid other than the default, which a
+/// service building its own default would not know — and a manifest whose files changed
+/// is refused, naming it.
+#[test]
+fn services_started_from_a_materialized_scenario_serve_the_sims_network_and_regions() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = dir.path().join("scenario");
+    let scenario_flags = ["--grid", "5x8", "--begin", "28800", "--end", "29700"];
+    let materialized = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["scenario", "materialize", "--out"])
+        .arg(&scenario)
+        .args(scenario_flags)
+        .args(["--fleet", "5"]) // a run's flag, accepted and ignored
+        .output()
+        .unwrap();
+    assert!(
+        materialized.status.success(),
+        "{}",
+        String::from_utf8_lossy(&materialized.stderr)
+    );
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(scenario.join("scenario.json")).unwrap())
+            .unwrap();
+    assert_eq!(manifest["name"], "grid-5x8", "{manifest}");
+    assert_eq!(manifest["regions_from_demand"], false, "{manifest}");
+    assert!(scenario.join(manifest["net"].as_str().unwrap()).exists());
+    assert!(String::from_utf8_lossy(&materialized.stdout).contains("grid-5x8"));
+
+    let from = ["--scenario-from", scenario.to_str().unwrap()];
+    let dispatcher = Service::start_with("dispatcher", "127.0.0.1:0", &dir.path().join("d"), &from);
+    let policy = Service::start_with("policy", "127.0.0.1:0", &dir.path().join("p"), &from);
+    let out = dir.path().join("sim");
+    let sim = Command::new(env!("CARGO_BIN_EXE_star"))
+        .arg("sim")
+        .args(scenario_flags)
+        .args([
+            "--fleet",
+            "5",
+            "--policy",
+            "ha",
+            "--background-per-hour",
+            "0",
+        ])
+        .args([
+            "--dispatcher-addr",
+            &dispatcher.1,
+            "--policy-addr",
+            &policy.1,
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        sim.status.success(),
+        "{}",
+        String::from_utf8_lossy(&sim.stderr)
+    );
+    let run = report(&out);
+    assert_eq!(run["scenario"], "grid-5x8");
+    assert_eq!(run["network"], manifest["network_fingerprint"], "{run}");
+    assert_eq!(run["regions"], manifest["regions_fingerprint"], "{run}");
+    assert_eq!(run["dispatch_failures"].as_u64(), Some(0), "{run}");
+    assert_eq!(run["rebalance_fallbacks"].as_u64(), Some(0), "{run}");
+    assert!(
+        run["metrics"]["requests_served"].as_u64().unwrap() > 0,
+        "{run}"
+    );
+    drop((dispatcher, policy));
+
+    // A manifest that no longer describes its files is an error at start, naming the file.
+    let mut changed = manifest.clone();
+    changed["regions"] = serde_json::json!(manifest["regions"].as_u64().unwrap() - 1);
+    std::fs::write(scenario.join("scenario.json"), changed.to_string()).unwrap();
+    let refused = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["policy", "--listen", "127.0.0.1:0"])
+        .args(from)
+        .output()
+        .unwrap();
+    assert!(!refused.status.success());
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        stderr.contains("--scenario-from") && stderr.contains("scenario.json"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("its regions came out as"), "{stderr}");
+    // And a folder without one says how to write it.
+    let missing = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["dispatcher", "--listen", "127.0.0.1:0", "--scenario-from"])
+        .arg(dir.path().join("nowhere"))
+        .output()
+        .unwrap();
+    assert!(!missing.status.success());
+    let stderr = String::from_utf8_lossy(&missing.stderr);
+    assert!(stderr.contains("star scenario materialize"), "{stderr}");
+}
+
 /// kill -9 of the policy and of the dispatcher mid-run, each restarted on its address: the
 /// run finishes, the steps without a policy fall back to `none` (counted) and those without
 /// a dispatcher count failures, the bridge finds both again, and every step's rows and

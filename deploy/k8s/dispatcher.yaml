@@ -44,10 +44,22 @@ spec:
         runAsNonRoot: true
         runAsUser: 10001
       terminationGracePeriodSeconds: 20
+      initContainers:
+        # The scenario the runs have (STAR_SCENARIO_ARGS: `star sim`'s scenario flags),
+        # written into the pod; the service serves exactly its network and regions.
+        - name: scenario
+          image: star
+          command: ["/bin/sh", "-c", "exec star scenario materialize --out /tmp/scenario $STAR_SCENARIO_ARGS"]
+          envFrom:
+            - configMapRef:
+                name: star-config
+          volumeMounts:
+            - name: scenario
+              mountPath: /tmp/scenario
       containers:
         - name: dispatcher
           image: star
-          args: ["dispatcher", "--listen", "0.0.0.0:50051", "--scenario-dir", "/tmp/scenario", "--shutdown-grace-ms", "10000"]
+          args: ["dispatcher", "--listen", "0.0.0.0:50051", "--scenario-from", "/tmp/scenario", "--shutdown-grace-ms", "10000"]
           envFrom:
             - configMapRef:
                 name: star-config

@@ -43,10 +43,22 @@ spec:
       securityContext:
         runAsNonRoot: true
         runAsUser: 10001
+      initContainers:
+        # The scenario the runs have (STAR_SCENARIO_ARGS: `star sim`'s scenario flags),
+        # written into the pod; the service serves exactly its network and regions.
+        - name: scenario
+          image: star
+          command: ["/bin/sh", "-c", "exec star scenario materialize --out /tmp/scenario $STAR_SCENARIO_ARGS"]
+          envFrom:
+            - configMapRef:
+                name: star-config
+          volumeMounts:
+            - name: scenario
+              mountPath: /tmp/scenario
       containers:
         - name: forecast
           image: star
-          args: ["forecast", "--listen", "0.0.0.0:50052", "--scenario-dir", "/tmp/scenario", "--checkpoint", "/checkpoints/stgcn", "--checkpoint-optional"]
+          args: ["forecast", "--listen", "0.0.0.0:50052", "--scenario-from", "/tmp/scenario", "--checkpoint", "/checkpoints/stgcn", "--checkpoint-optional"]
           envFrom:
             - configMapRef:
                 name: star-config

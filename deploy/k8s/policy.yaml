@@ -59,10 +59,22 @@ spec:
           volumeMounts:
             - name: checkpoints
               mountPath: /checkpoints
+      initContainers:
+        # The scenario the runs have (STAR_SCENARIO_ARGS: `star sim`'s scenario flags),
+        # written into the pod; the service serves exactly its network and regions.
+        - name: scenario
+          image: star
+          command: ["/bin/sh", "-c", "exec star scenario materialize --out /tmp/scenario $STAR_SCENARIO_ARGS"]
+          envFrom:
+            - configMapRef:
+                name: star-config
+          volumeMounts:
+            - name: scenario
+              mountPath: /tmp/scenario
       containers:
         - name: policy
           image: star
-          args: ["policy", "--listen", "0.0.0.0:50053", "--scenario-dir", "/tmp/scenario", "--checkpoint", "/checkpoints/star", "--forecast-addr", "dns:///forecast:50052"]
+          args: ["policy", "--listen", "0.0.0.0:50053", "--scenario-from", "/tmp/scenario", "--checkpoint", "/checkpoints/star", "--forecast-addr", "dns:///forecast:50052"]
           envFrom:
             - configMapRef:
                 name: star-config

@@ -25,10 +25,22 @@ spec:
         runAsNonRoot: true
         runAsUser: 10001
         fsGroup: 10001
+      initContainers:
+        # The scenario the runs have (STAR_SCENARIO_ARGS: `star sim`'s scenario flags),
+        # written into the pod; the service serves exactly its network and regions.
+        - name: scenario
+          image: star
+          command: ["/bin/sh", "-c", "exec star scenario materialize --out /tmp/scenario $STAR_SCENARIO_ARGS"]
+          envFrom:
+            - configMapRef:
+                name: star-config
+          volumeMounts:
+            - name: scenario
+              mountPath: /tmp/scenario
       containers:
         - name: trainer
           image: star
-          args: ["trainer", "policy", "--follow", "--scenario", "grid-8x24", "--scenario-dir", "/tmp/scenario", "--checkpoint", "/checkpoints/star", "--resume", "/checkpoints/star"]
+          args: ["trainer", "policy", "--follow", "--scenario-from", "/tmp/scenario", "--checkpoint", "/checkpoints/star", "--resume", "/checkpoints/star"]
           envFrom:
             - configMapRef:
                 name: star-config

@@ -1,7 +1,7 @@
 use anyhow::Context as _;
 use star_dispatcher::{Dispatcher, DispatcherService, SERVICE_NAME, SolverConfig};
 use star_runtime::{GrpcServer, ServerSettings, shutdown_signal};
-use star_sumo_bridge::{GridSpec, Scenario, SumoInstall};
+use star_sumo_bridge::{GridSpec, Scenario, ScenarioManifest, SumoInstall};
 use std::net::SocketAddr;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -15,8 +15,16 @@ pub struct DispatcherArgs {
     #[arg(long, env = "STAR_DISPATCHER_LISTEN", default_value = DEFAULT_LISTEN)]
     pub listen: SocketAddr,
     /// SUMO network the fleet drives on; default: the built-in grid scenario.
-    #[arg(long, env = "STAR_NET_FILE")]
+    #[arg(long, env = "STAR_NET_FILE", conflicts_with = "scenario_from")]
     pub net: Option<PathBuf>,
+    /// A scenario written by `star scenario materialize`: its network and the signal-wait
+    /// scale its runs plan with.
+    #[arg(
+        long,
+        env = "STAR_SCENARIO_FROM",
+        conflicts_with = "signal_delay_scale"
+    )]
+    pub scenario_from: Option<PathBuf>,
     /// Where the built-in scenario is written when --net is not given.
     #[arg(long, default_value = "out/scenario")]
     pub scenario_dir: PathBuf,
@@ -36,8 +44,13 @@ pub struct DispatcherArgs {
 #[derive(Debug, Clone, clap::Args)]
 pub struct NetworkRegionArgs {
     /// SUMO network the fleet drives on; default: the built-in grid scenario.
-    #[arg(long, env = "STAR_NET_FILE")]
+    #[arg(long, env = "STAR_NET_FILE", conflicts_with = "scenario_from")]
     pub net: Option<PathBuf>,
+    /// A scenario written by `star scenario materialize` (the same scenario flags as the
+    /// runs'): its network and regions, exactly as its runs have them. Overrides --regions,
+    /// --region-seed and --region-pickups.
+    #[arg(long, env = "STAR_SCENARIO_FROM", conflicts_with = "region_pickups")]
+    pub scenario_from: Option<PathBuf>,
     /// Where the built-in scenario is written when --net is not given.
     #[arg(long, default_value = "out/scenario")]
     pub scenario_dir: PathBuf,
@@ -55,6 +68,10 @@ pub struct NetworkRegionArgs {
 
 impl NetworkRegionArgs {
     pub fn load(&self) -> anyhow::Result<(star_roadnet::RoadNetwork, star_roadnet::Regions)> {
+        if let Some(dir) = &self.scenario_from {
+            let manifest = ScenarioManifest::read(dir).context("--scenario-from")?;
+            return manifest.load(dir).context("--scenario-from");
+        }
         let scenario = load_scenario(self.net.as_deref(), &self.scenario_dir)?;
         let net = scenario.network;
         let regions = match &self.region_pickups {
@@ -90,20 +107,27 @@ pub fn load_scenario(
 }
 
 pub async fn run(args: DispatcherArgs) -> anyhow::Result<()> {
-    let scenario = load_scenario(args.net.as_deref(), &args.scenario_dir)?;
-    tracing::info!(network = %scenario.net_file.display(), summary = %scenario.network.summary(), "network loaded");
-    let dispatcher = Dispatcher::new(
-        Arc::new(
+    let network = match &args.scenario_from {
+        Some(dir) => {
+            let manifest = ScenarioManifest::read(dir).context("--scenario-from")?;
+            let (network, _) = manifest.load(dir).context("--scenario-from")?;
+            tracing::info!(scenario = %manifest.name, summary = %network.summary(), "network loaded");
+            network
+        }
+        None => {
+            let scenario = load_scenario(args.net.as_deref(), &args.scenario_dir)?;
+            tracing::info!(network = %scenario.net_file.display(), summary = %scenario.network.summary(), "network loaded");
             scenario
                 .network
-                .with_signal_delay_scale(args.signal_delay_scale.unwrap_or(
-                    if args.net.is_some() {
-                        1.0
-                    } else {
-                        GridSpec::SIGNAL_DELAY_SCALE
-                    },
-                )),
-        ),
+                .with_signal_delay_scale(args.signal_delay_scale.unwrap_or(if args.net.is_some() {
+                    1.0
+                } else {
+                    GridSpec::SIGNAL_DELAY_SCALE
+                }))
+        }
+    };
+    let dispatcher = Dispatcher::new(
+        Arc::new(network),
         SolverConfig::default(),
         Duration::from_millis(args.default_budget_ms),
     );

@@ -27,6 +27,11 @@ pub enum ScenarioCommand {
     ImportTrips(Box<ImportTripsArgs>),
     /// The named scenarios `--scenario` takes, with their demand and background per hour.
     List,
+    /// Write what services need of a scenario into --out: its network, the pickups its
+    /// regions come from, and scenario.json, which `star dispatcher|policy|forecast|trainer
+    /// policy --scenario-from DIR` serve from. Takes `star sim`'s scenario flags (the others
+    /// are accepted and ignored), so the same flags give the runs and their services.
+    Materialize(Box<crate::sim::SimArgs>),
 }
 
 #[derive(Debug, clap::Args)]
@@ -175,6 +180,25 @@ pub fn run(args: ScenarioArgs) -> anyhow::Result<()> {
             Ok(())
         }
         ScenarioCommand::List => list(),
+        ScenarioCommand::Materialize(sim) => {
+            let manifest = sim.spec().materialize(&sim.out)?;
+            println!(
+                "{}: {} (network {}), {} regions ({}), signal-wait scale {}",
+                sim.out
+                    .join(star_sumo_bridge::ScenarioManifest::FILE)
+                    .display(),
+                manifest.name,
+                manifest.network_fingerprint,
+                manifest.regions,
+                if manifest.regions_from_demand {
+                    "from demand"
+                } else {
+                    "from the network"
+                },
+                manifest.signal_delay_scale
+            );
+            Ok(())
+        }
         ScenarioCommand::Demand(args) => {
             let m = write_demand(&args)?;
             println!(

@@ -10,9 +10,10 @@ pub struct TrainPolicyArgs {
     /// Where the runs were logged (`star sim --database-url`).
     #[arg(long, env = "STAR_DATABASE_URL")]
     pub database_url: String,
-    /// The scenario whose runs to learn from (as `star sim` names it, e.g. grid-8x24).
-    #[arg(long)]
-    pub scenario: String,
+    /// The scenario whose runs to learn from (as `star sim` names it, e.g. grid-8x24);
+    /// default with --scenario-from: the manifest's.
+    #[arg(long, required_unless_present = "scenario_from")]
+    pub scenario: Option<String>,
     /// The kind to train: star, qmix, dqn, td3 or deeppool.
     #[arg(long, default_value = "star")]
     pub policy: String,
@@ -45,12 +46,17 @@ pub struct TrainPolicyArgs {
 pub async fn run(args: TrainPolicyArgs) -> anyhow::Result<()> {
     let kind = star_trainer::model::parse_kind(&args.policy)?;
     let (net, regions) = args.graph.load()?;
+    let scenario = match (args.scenario, &args.graph.scenario_from) {
+        (Some(name), _) => name,
+        (None, Some(dir)) => star_sumo_bridge::ScenarioManifest::read(dir)?.name,
+        (None, None) => anyhow::bail!("--scenario: name the scenario whose runs to learn from"),
+    };
     let serves_on = star_policy::learned::serves_on(&net, &regions);
     let region_points = (kind == PolicyKind::Td3)
         .then(|| ObservationFrame::new(Arc::new(net)).region_points(&regions));
     let spec = star_trainer::follow::FollowTraining {
         database_url: args.database_url,
-        scenario: args.scenario,
+        scenario,
         kind,
         regions: args.graph.regions,
         region_points,

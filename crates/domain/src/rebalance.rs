@@ -8,9 +8,12 @@ use serde::{Deserialize, Serialize};
 pub const HEURISTIC_POLICIES: [&str; 3] = ["none", "random", "ha"];
 pub const LEARNED_POLICIES: [&str; 5] = ["star", "qmix", "dqn", "td3", "deeppool"];
 pub const GREEDY_REBALANCING: &str = "gr";
+/// The bridge's yardstick that knows every request before it is made (evaluation only:
+/// how much rebalancing can buy at all; `star_sumo_bridge::closed_loop::oracle`).
+pub const ORACLE_REBALANCING: &str = "oracle";
 /// Every policy `star sim --policy` takes.
-pub const ALL_POLICIES: [&str; 9] = [
-    "none", "random", "ha", "gr", "star", "qmix", "dqn", "td3", "deeppool",
+pub const ALL_POLICIES: [&str; 10] = [
+    "none", "random", "ha", "gr", "oracle", "star", "qmix", "dqn", "td3", "deeppool",
 ];
 
 /// An idle vehicle's part of the rebalancing state: ξ_v = (location, τ_v, b_v).

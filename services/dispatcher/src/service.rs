@@ -130,6 +130,7 @@ impl Dispatcher {
             oracle: oracle.as_ref() as &dyn TravelTimeOracle,
         };
         let instance = resolve(problem, &self.net, &travel)?;
+        let resolve_ms = started.elapsed().as_secs_f64() * 1e3;
         let budget = self.budget(problem);
         if cutoff.cancelled() {
             return Err(DispatchError::Cancelled);
@@ -149,6 +150,13 @@ impl Dispatcher {
             &self.config,
             cutoff,
         );
+        // Where the budget went (`star_dispatch_phase_seconds{phase}`; debug log per call).
+        metrics::histogram!("star_dispatch_phase_seconds", "phase" => "resolve")
+            .record(resolve_ms / 1e3);
+        for (phase, ms) in &solution.phases_ms {
+            metrics::histogram!("star_dispatch_phase_seconds", "phase" => *phase).record(ms / 1e3);
+        }
+        tracing::debug!(resolve_ms, phases_ms = ?solution.phases_ms, "dispatch phases");
         if !solution.late_commitments.is_empty() {
             // Expected under traffic noise (a simulated taxi runs late); the plan keeps the
             // passengers and serves them as early as still possible.

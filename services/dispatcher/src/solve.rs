@@ -53,6 +53,10 @@ impl Cutoff {
     pub fn passed(&self) -> bool {
         self.cancelled() || Instant::now() >= self.deadline
     }
+
+    pub fn deadline(&self) -> Instant {
+        self.deadline
+    }
 }
 
 /// Cancels a [`Cutoff`] when dropped.
@@ -105,6 +109,9 @@ pub struct Solution {
     pub trips_enumerated: u64,
     /// Commitments whose deadlines traffic had already broken: planned as early as possible.
     pub late_commitments: Vec<Rq>,
+    /// Wall time of each phase, ms, in order (candidates, incumbents, enumeration, ilp_build,
+    /// ilp_solve, finish): where a budget went.
+    pub phases_ms: Vec<(&'static str, f64)>,
 }
 
 impl Solution {
@@ -266,6 +273,7 @@ impl<'a> Context<'a> {
             shareable_pairs: 0,
             trips_enumerated: 0,
             late_commitments: self.late,
+            phases_ms: Vec::new(),
         }
     }
 }
@@ -527,7 +535,9 @@ pub fn solve(
             &vec![true; n_open],
         );
     }
+    let phase = Instant::now();
     let candidates = ctx.reachable_vehicles(config.vehicles_per_request, cutoff);
+    let candidates_ms = ms(phase);
     let mut feasible = vec![false; n_open];
     let considered = vec![true; n_open];
     let mut solution = match method {
@@ -543,8 +553,13 @@ pub fn solve(
         }
         DispatchMethod::Exact => exact(ctx, &candidates, feasible, started, budget, config, cutoff),
     };
+    solution.phases_ms.insert(0, ("candidates", candidates_ms));
     solution.timed_out |= cutoff.passed();
     solution
+}
+
+fn ms(since: Instant) -> f64 {
+    since.elapsed().as_secs_f64() * 1e3
 }
 
 fn exact(
@@ -562,6 +577,8 @@ fn exact(
     let mut timed_out = false;
 
     // The incumbents: greedy insertion and GR; the ILP can only improve on the better one.
+    let mut phases_ms = Vec::new();
+    let phase = Instant::now();
     let mut scratch = vec![false; n_open];
     let greedy = greedy_columns(&ctx, cutoff, candidates, &mut feasible);
     let gr = gr_columns(&ctx, cutoff, candidates, &mut scratch);
@@ -570,6 +587,9 @@ fn exact(
     } else {
         greedy
     };
+
+    phases_ms.push(("incumbents", ms(phase)));
+    let phase = Instant::now();
 
     // Request–vehicle edges: single-request trips per vehicle.
     // Each vehicle keeps its nearest `requests_per_vehicle` requests (candidates are ranked
@@ -716,6 +736,7 @@ fn exact(
     }
     let mut columns: Vec<Column> = enumerated.into_iter().flatten().collect();
     let trips_enumerated = columns.len() as u64;
+    phases_ms.push(("enumeration", ms(phase)));
 
     // The incumbent's columns must be in the model so that its solution is feasible there.
     let mut index: HashMap<(usize, Vec<Rq>), usize> = columns
@@ -740,16 +761,19 @@ fn exact(
             .collect::<Vec<_>>(),
     );
 
-    // Keep a reserve for reading the solution and building the reply.
+    // Keep a reserve for reading the solution and building the reply; the solver's time
+    // limit is what is left once its model is built.
     let reserve = Duration::from_millis(20) + budget.mul_f64(0.03);
-    let remaining = budget
-        .saturating_sub(started.elapsed())
-        .saturating_sub(reserve);
-    let solved = if cutoff.passed() || remaining.is_zero() {
+    let solve_by = (started + budget)
+        .checked_sub(reserve)
+        .unwrap_or(started)
+        .min(cutoff.deadline());
+    let solved = if cutoff.passed() || Instant::now() >= solve_by {
         None
     } else {
-        ilp(&ctx, &columns, &incumbent_ids, remaining)
+        ilp(&ctx, &columns, &incumbent_ids, solve_by, &mut phases_ms)
     };
+    let phase = Instant::now();
     let (chosen, optimal, ilp_timed_out, gap) = match solved {
         Some((chosen, optimal, hit_limit)) => {
             let chosen_score = score(
@@ -773,24 +797,27 @@ fn exact(
     solution.gap = if solution.optimal { gap } else { None };
     solution.shareable_pairs = shareable.len() as u64;
     solution.trips_enumerated = trips_enumerated;
+    phases_ms.push(("finish", ms(phase)));
+    solution.phases_ms = phases_ms;
     solution
 }
 
 /// Maximises served requests, then minimises the added cost, over (vehicle, trip) columns:
 /// at most one column per vehicle, each request at most once. Returns the chosen columns,
-/// whether optimality was proven, and whether the time limit stopped the solver.
+/// whether optimality was proven, and whether the time limit stopped the solver. The
+/// solver gets the time left before `solve_by` once the model is built (building it for
+/// thousands of columns takes a share of the budget too).
 fn ilp(
     ctx: &Context<'_>,
     columns: &[Column],
     start: &[usize],
-    time_left: Duration,
+    solve_by: Instant,
+    phases_ms: &mut Vec<(&'static str, f64)>,
 ) -> Option<(Vec<usize>, bool, bool)> {
     if columns.is_empty() {
         return Some((Vec::new(), true, false));
     }
-    if time_left < Duration::from_millis(5) {
-        return None;
-    }
+    let phase = Instant::now();
     // One more served request must outweigh any possible cost saving.
     let mut worst_per_vehicle: HashMap<usize, f64> = HashMap::new();
     for c in columns {
@@ -819,7 +846,6 @@ fn ilp(
     let mut model = vars
         .maximise(objective)
         .using(good_lp::solvers::highs::highs)
-        .set_time_limit(time_left.as_secs_f64())
         .set_threads(1)
         .with_initial_solution(initial);
     model.set_verbose(false);
@@ -837,7 +863,15 @@ fn ilp(
     for (_, e) in by_request {
         model = model.with(e.leq(1));
     }
-    let solution = match model.solve() {
+    let time_left = solve_by.saturating_duration_since(Instant::now());
+    phases_ms.push(("ilp_build", ms(phase)));
+    if time_left < Duration::from_millis(5) {
+        return None;
+    }
+    let phase = Instant::now();
+    let solved = model.set_time_limit(time_left.as_secs_f64()).solve();
+    phases_ms.push(("ilp_solve", ms(phase)));
+    let solution = match solved {
         Ok(s) => s,
         Err(e) => {
             tracing::warn!(error = %e, "ILP gave no solution; keeping the heuristic incumbent");

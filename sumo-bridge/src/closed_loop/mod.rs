@@ -35,6 +35,7 @@
 mod actuation;
 mod clients;
 mod episode;
+pub mod oracle;
 mod outbox;
 mod reward;
 mod run;
@@ -275,6 +276,8 @@ pub async fn run_episode(
     Ok(RunReport {
         run: run.0,
         scenario: inputs.scenario_name.clone(),
+        network: inputs.net.fingerprint(),
+        regions: inputs.regions.fingerprint(&inputs.net),
         policy: cfg.policy.name().to_owned(),
         seed: cfg.seed,
         begin_s: cfg.begin_s,

@@ -48,12 +48,16 @@ pub enum FleetPolicy {
     /// The paper's GR baseline: the dispatcher's greedy mode, whose second phase sends idle
     /// vehicles to unserved requests; no separate rebalancing.
     Greedy,
+    /// The exact dispatcher, and the bridge's [`super::oracle`] (told the run's requests in
+    /// advance, `LoopConfig::upcoming_requests`) instead of a policy service.
+    Oracle,
 }
 
 impl FleetPolicy {
     pub fn parse(name: &str) -> Self {
         match name {
             d::GREEDY_REBALANCING => Self::Greedy,
+            d::ORACLE_REBALANCING => Self::Oracle,
             other => Self::Rebalance(other.to_owned()),
         }
     }
@@ -62,6 +66,7 @@ impl FleetPolicy {
         match self {
             Self::Rebalance(name) => name,
             Self::Greedy => d::GREEDY_REBALANCING,
+            Self::Oracle => d::ORACLE_REBALANCING,
         }
     }
 }
@@ -79,6 +84,9 @@ pub struct LoopConfig {
     /// Ask the policy to explain its decisions and record the STAR attention weights
     /// ([`RunReport::attention`]).
     pub explain: bool,
+    /// The run's requests by departure, for [`FleetPolicy::Oracle`] only (empty otherwise:
+    /// no other policy may know the future).
+    pub upcoming_requests: Vec<super::oracle::UpcomingRequest>,
 }
 
 impl LoopConfig {
@@ -91,6 +99,7 @@ impl LoopConfig {
             seed,
             live_travel_times: true,
             explain: false,
+            upcoming_requests: Vec::new(),
         }
     }
 }
@@ -130,6 +139,10 @@ pub struct LoopTiming {
 pub struct RunReport {
     pub run: String,
     pub scenario: String,
+    /// Fingerprints of the network and of the regions the run had (what a service started
+    /// with `--scenario-from` checks its own against).
+    pub network: String,
+    pub regions: String,
     pub policy: String,
     pub seed: u64,
     pub begin_s: f64,

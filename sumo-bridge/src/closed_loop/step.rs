@@ -48,7 +48,7 @@ pub(super) async fn dispatch_phase(
         .collect();
     let method = match cfg.policy {
         FleetPolicy::Greedy => d::DispatchMethod::Greedy,
-        FleetPolicy::Rebalance(_) => d::DispatchMethod::Exact,
+        FleetPolicy::Rebalance(_) | FleetPolicy::Oracle => d::DispatchMethod::Exact,
     };
     let problem = d::DispatchProblem {
         now_s,
@@ -232,44 +232,51 @@ async fn rebalance(
         recent.remove(0);
     }
     let mut actions = Vec::new();
-    if let (FleetPolicy::Rebalance(policy), false) = (&cfg.policy, idle.is_empty()) {
-        let query = d::RebalanceQuery {
-            run: ep.run.clone(),
-            now_s,
-            policy: Some(policy.clone()),
-            vehicles: idle
-                .iter()
-                .map(|v| d::IdleVehicle {
-                    vehicle: ep.taxis[*v].id.clone(),
-                    position: positions[*v].clone().expect("located"),
-                    idle_time_s: ep.taxis[*v].idle_time_s(now_s),
-                    onboard_count: 0,
-                })
-                .collect(),
-            open_requests: still_open.clone(),
-            observations: observations.clone(),
-            forecast: forecast.cloned(),
-            explain: cfg.explain,
-            seed: cfg.seed.wrapping_mul(1_000_003).wrapping_add(step),
-            recent_volumes: recent,
-            observation_params: Some(ObservationParams::from(&cfg.params)),
-        };
-        let plan = match clients.rebalance(query).await {
-            Ok(plan) => plan,
-            // A lost policy leaves the fleet where it is (policy `none`) for this step; the
-            // channel reconnects for the next.
-            Err(e @ ServiceError::Failed { .. }) => {
-                ep.rebalance_fallbacks += 1;
-                metrics::counter!("star_bridge_rebalance_fallbacks_total").increment(1);
-                tracing::warn!(step, error = %e, "rebalance failed; no vehicle moves this step");
-                d::RebalancePlan {
-                    decisions: Vec::new(),
-                    policy: "none (fallback)".into(),
-                    model_version: String::new(),
+    let plan = match (&cfg.policy, idle.is_empty()) {
+        (FleetPolicy::Rebalance(policy), false) => {
+            let query = d::RebalanceQuery {
+                run: ep.run.clone(),
+                now_s,
+                policy: Some(policy.clone()),
+                vehicles: idle
+                    .iter()
+                    .map(|v| d::IdleVehicle {
+                        vehicle: ep.taxis[*v].id.clone(),
+                        position: positions[*v].clone().expect("located"),
+                        idle_time_s: ep.taxis[*v].idle_time_s(now_s),
+                        onboard_count: 0,
+                    })
+                    .collect(),
+                open_requests: still_open.clone(),
+                observations: observations.clone(),
+                forecast: forecast.cloned(),
+                explain: cfg.explain,
+                seed: cfg.seed.wrapping_mul(1_000_003).wrapping_add(step),
+                recent_volumes: recent,
+                observation_params: Some(ObservationParams::from(&cfg.params)),
+            };
+            let plan = match clients.rebalance(query).await {
+                Ok(plan) => plan,
+                // A lost policy leaves the fleet where it is (policy `none`) for this step; the
+                // channel reconnects for the next.
+                Err(e @ ServiceError::Failed { .. }) => {
+                    ep.rebalance_fallbacks += 1;
+                    metrics::counter!("star_bridge_rebalance_fallbacks_total").increment(1);
+                    tracing::warn!(step, error = %e, "rebalance failed; no vehicle moves this step");
+                    d::RebalancePlan {
+                        decisions: Vec::new(),
+                        policy: "none (fallback)".into(),
+                        model_version: String::new(),
+                    }
                 }
-            }
-            Err(source) => return Err(LoopError::Service { step, source }),
-        };
+                Err(source) => return Err(LoopError::Service { step, source }),
+            };
+            Some(plan)
+        }
+        (FleetPolicy::Oracle, false) => Some(oracle_plan(ep, positions, &idle, now_s)),
+        _ => None,
+    };
+    if let Some(plan) = plan {
         let state_forecast = forecast.map_or(&h_t.volumes, |f| &f.volumes);
         record_attention(ep, &plan, positions, state_forecast, &still_open, step);
         let mut decided = Vec::new();
@@ -322,6 +329,55 @@ async fn rebalance(
         observations,
         actions,
     })
+}
+
+/// The oracle's moves as a plan: each moved vehicle's target is the pickup edge it goes to.
+fn oracle_plan(
+    ep: &Episode<'_>,
+    positions: &[Option<d::Position>],
+    due: &[usize],
+    now_s: f64,
+) -> d::RebalancePlan {
+    let net = &ep.inputs.net;
+    let idle: Vec<super::oracle::IdleVehicle> = ep
+        .taxis
+        .iter()
+        .enumerate()
+        .filter(|(_, t)| t.subscribed && t.idle_since_s.is_some() && t.stops.is_empty())
+        .filter_map(|(v, _)| {
+            let at = net.edge_idx(positions[v].as_ref()?.edge.as_str()).ok()?;
+            Some(super::oracle::IdleVehicle {
+                vehicle: v,
+                at,
+                movable: due.contains(&v),
+            })
+        })
+        .collect();
+    let step_s = ep.cfg.params.step_s;
+    let moves = super::oracle::moves(
+        now_s,
+        super::oracle::HORIZON_STEPS * step_s,
+        ep.cfg.params.limits.max_wait_s,
+        &ep.cfg.upcoming_requests,
+        &idle,
+        &ep.free_flow,
+    );
+    d::RebalancePlan {
+        decisions: moves
+            .into_iter()
+            .filter_map(|(v, pickup)| {
+                Some(d::RebalanceDecision {
+                    vehicle: ep.taxis[v].id.clone(),
+                    target_region: ep.inputs.regions.of_edge(pickup)?.0,
+                    target_edge: d::EdgeId(net.edge(pickup).id.clone()),
+                    q_values: Vec::new(),
+                    attention_weight: None,
+                })
+            })
+            .collect(),
+        policy: d::ORACLE_REBALANCING.into(),
+        model_version: String::new(),
+    }
 }
 
 /// With `--explain`: each explained decision's attention weight beside its vehicle's regional

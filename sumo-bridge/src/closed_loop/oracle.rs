@@ -1,0 +1,153 @@
+//! `oracle`: a yardstick for rebalancing, not a policy an operator could run. It is told
+//! every ride request of the run before it is made (the run's demand file), and at each
+//! decision step moves an idle vehicle to the pickup of each request of the next
+//! [`HORIZON_STEPS`] steps that no idle vehicle could reach within W once it is made — and
+//! only those. Its result answers "how much can rebalancing buy here at all": if even
+//! perfect knowledge of where the next requests appear cannot lower CO2 per passenger
+//! below doing nothing, no learned policy can, and the cause is the world (supply, distances,
+//! what a move costs), not the learning.
+//!
+//! It is greedy (requests in the order they will be made, each served by the nearest free
+//! vehicle), so it is a strong rebalancer rather than a proven bound.
+use star_roadnet::{EdgeIdx, TravelTimeOracle};
+
+/// Requests this many decision steps ahead are looked at.
+pub const HORIZON_STEPS: f64 = 2.0;
+/// Free-flow times are optimistic in traffic: a vehicle counts as reaching a pickup within
+/// W only if its free-flow time is within this share of W.
+pub const REACH_SHARE_OF_WAIT: f64 = 0.8;
+
+/// A request of the run's demand, known to the oracle before it is made.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UpcomingRequest {
+    pub depart_s: f64,
+    pub pickup: EdgeIdx,
+}
+
+/// An idle vehicle (no stops): where it is, and whether it is due for rebalancing (only
+/// those may be moved; the others still cover requests near them).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IdleVehicle {
+    pub vehicle: usize,
+    pub at: EdgeIdx,
+    pub movable: bool,
+}
+
+/// The moves (vehicle, pickup edge) for the requests made in (now, now + horizon]:
+/// `upcoming` sorted by departure. A request that an idle vehicle reaches within W from
+/// where it stands takes that vehicle (the nearest); one that none does takes the nearest
+/// movable vehicle that can be at its pickup by the end of its wait, sent there now; a
+/// request no vehicle can reach in time moves nobody.
+pub fn moves(
+    now_s: f64,
+    horizon_s: f64,
+    max_wait_s: f64,
+    upcoming: &[UpcomingRequest],
+    idle: &[IdleVehicle],
+    travel: &impl TravelTimeOracle,
+) -> Vec<(usize, EdgeIdx)> {
+    let reach_s = REACH_SHARE_OF_WAIT * max_wait_s;
+    let first = upcoming.partition_point(|r| r.depart_s <= now_s);
+    let mut taken = vec![false; idle.len()];
+    let mut out = Vec::new();
+    let nearest = |taken: &[bool], pickup: EdgeIdx, within_s: f64, movable_only: bool| {
+        idle.iter()
+            .enumerate()
+            .filter(|(i, v)| !taken[*i] && (v.movable || !movable_only))
+            .filter_map(|(i, v)| {
+                let t = if v.at == pickup {
+                    0.0
+                } else {
+                    f64::from(travel.edge_to_edge_s(v.at, pickup)?)
+                };
+                (t <= within_s).then_some((i, t))
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(i, _)| i)
+    };
+    for r in upcoming[first..]
+        .iter()
+        .take_while(|r| r.depart_s <= now_s + horizon_s)
+    {
+        if let Some(i) = nearest(&taken, r.pickup, reach_s, false) {
+            taken[i] = true;
+            continue;
+        }
+        let lead_s = r.depart_s - now_s;
+        if let Some(i) = nearest(&taken, r.pickup, lead_s + reach_s, true) {
+            taken[i] = true;
+            out.push((idle[i].vehicle, r.pickup));
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use star_roadnet::EdgeWeights;
+
+    /// Edges on a line, 60 s apart.
+    struct Line;
+    impl TravelTimeOracle for Line {
+        fn weights(&self) -> &EdgeWeights {
+            unreachable!("not used by the oracle")
+        }
+        fn edge_to_edge_s(&self, from: EdgeIdx, to: EdgeIdx) -> Option<f32> {
+            Some(60.0 * (from.0 as f32 - to.0 as f32).abs())
+        }
+        fn edge_to_edge_co2_g(&self, _: EdgeIdx, _: EdgeIdx) -> Option<f32> {
+            None
+        }
+    }
+
+    fn request(depart_s: f64, pickup: u32) -> UpcomingRequest {
+        UpcomingRequest {
+            depart_s,
+            pickup: EdgeIdx(pickup),
+        }
+    }
+
+    fn vehicle(vehicle: usize, at: u32, movable: bool) -> IdleVehicle {
+        IdleVehicle {
+            vehicle,
+            at: EdgeIdx(at),
+            movable,
+        }
+    }
+
+    #[test]
+    fn only_requests_no_idle_vehicle_reaches_in_time_move_a_vehicle() {
+        // W = 300 s: reach within 240 s, i.e. 4 edges.
+        let upcoming = [request(10.0, 3), request(50.0, 20), request(400.0, 40)];
+        let idle = [
+            vehicle(0, 0, true),
+            vehicle(1, 15, true),
+            vehicle(2, 30, true),
+        ];
+        let moves = moves(0.0, 180.0, 300.0, &upcoming, &idle, &Line);
+        // Edge 3 is covered by vehicle 0 standing still; edge 20 is 300 s from vehicle 1,
+        // more than 240 s but within 50 + 240 s, so it goes now; the request at 400 s is
+        // beyond the horizon.
+        assert_eq!(moves, vec![(1, EdgeIdx(20))]);
+    }
+
+    #[test]
+    fn a_vehicle_serves_one_request_and_only_due_vehicles_move() {
+        let upcoming = [request(10.0, 2), request(20.0, 2), request(30.0, 9)];
+        // Vehicle 0 covers the first request but may not move; vehicle 1 is due.
+        let idle = [vehicle(0, 1, false), vehicle(1, 6, true)];
+        let moves = moves(0.0, 180.0, 300.0, &upcoming, &idle, &Line);
+        // Second request at edge 2: vehicle 0 is taken, vehicle 1 (4 edges, 240 s) covers
+        // it where it stands; the third then has nobody left.
+        assert!(moves.is_empty(), "{moves:?}");
+    }
+
+    #[test]
+    fn requests_already_made_and_unreachable_ones_move_nobody() {
+        let upcoming = [request(-5.0, 50), request(0.0, 50), request(20.0, 90)];
+        let idle = [vehicle(0, 0, true)];
+        // The first two are made already (the dispatcher has them); edge 90 is 5,400 s away.
+        assert!(moves(0.0, 180.0, 300.0, &upcoming, &idle, &Line).is_empty());
+    }
+}
