@@ -802,6 +802,10 @@ fn exact(
     solution
 }
 
+/// HiGHS presolve rules switched off: probing (bit 15) and enumeration (bit 16), the two
+/// that ignore the time limit on large models (`presolve_rule_off` is a bit mask).
+const PRESOLVE_RULES_OFF: i32 = (1 << 15) | (1 << 16);
+
 /// Maximises served requests, then minimises the added cost, over (vehicle, trip) columns:
 /// at most one column per vehicle, each request at most once. Returns the chosen columns,
 /// whether optimality was proven, and whether the time limit stopped the solver. The
@@ -848,7 +852,8 @@ fn ilp(
         .using(good_lp::solvers::highs::highs)
         .set_threads(1)
         .with_initial_solution(initial);
-    model.set_verbose(false);
+    // STAR_HIGHS_LOG=1 prints the solver's own log (where a solve's time goes).
+    model.set_verbose(std::env::var_os("STAR_HIGHS_LOG").is_some());
     let mut by_vehicle: HashMap<usize, Expression> = HashMap::new();
     let mut by_request: HashMap<Rq, Expression> = HashMap::new();
     for (c, v) in columns.iter().zip(&x) {
@@ -869,7 +874,14 @@ fn ilp(
         return None;
     }
     let phase = Instant::now();
-    let solved = model.set_time_limit(time_left.as_secs_f64()).solve();
+    // HiGHS does not look at its time limit during presolve, and its probing and enumeration
+    // rules took 0.8 s of a 1 s budget on 1,000 vehicles × 200 requests (18,700 columns),
+    // after which the limit stopped the search with nothing found beyond the incumbent: the
+    // call took 1.3–1.5 s. Without those two rules the solve ends at its limit (p50 1.05 s).
+    let solved = model
+        .set_option("presolve_rule_off", PRESOLVE_RULES_OFF)
+        .set_time_limit(time_left.as_secs_f64())
+        .solve();
     phases_ms.push(("ilp_solve", ms(phase)));
     let solution = match solved {
         Ok(s) => s,
