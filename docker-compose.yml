@@ -212,6 +212,8 @@ services:
       <<: *star-env
       STAR_DATABASE_URL: postgres://postgres@postgres:5432/postgres
       STAR_REDIS_URL: redis://redis:6379
+      # `--policy star` takes its regions from the checkpoint the policy service started from.
+      STAR_POLICY_CHECKPOINT: /srv/star/models/${STAR_POLICY_MODEL:-star-grid-8x24}
       # The bridge says when the policy's model version changes (a reloaded checkpoint).
       RUST_LOG: warn,star_sumo_bridge=info
     volumes:

@@ -146,7 +146,8 @@ if [ -f "$data_dir/lower-manhattan/osm.net.xml.gz" ]; then
     log "docker compose up on lower-manhattan-weekday (test split)"
     STAR_DATA_DIR="$data_dir" STAR_SCENARIO_ARGS="--scenario lower-manhattan-weekday --split test" \
         STAR_POLICY_MODEL=star-lower-manhattan-weekday STAR_FORECAST_MODEL=none \
-        STAR_FIRST_SEED=1000 compose up -d || fail "docker compose up (lower-manhattan-weekday)"
+        STAR_FLEET="${STAR_LM_FLEET:-50}" STAR_FIRST_SEED=1000 compose up -d \
+        || fail "docker compose up (lower-manhattan-weekday)"
     sim="$(compose ps -q sim)"
     code="$(timeout "$TIMEOUT_S" docker wait "$sim" || echo timeout)"
     t_lm=$(( $(date +%s) - t4 ))
@@ -155,7 +156,11 @@ if [ -f "$data_dir/lower-manhattan/osm.net.xml.gz" ]; then
     [ "$code" = 0 ] || fail "the lower-manhattan-weekday sim exited with $code (log: $SUMMARY_DIR/sim-lm.log)"
     metrics=out/compose/sim-1000/metrics.json
     [ -s "$metrics" ] || fail "the lower-manhattan-weekday run wrote no $metrics"
-    scenario2="$(python3 - "$metrics" "$(version_of "$SUMMARY_DIR/sim-lm.log")" <<'PY'
+    # The policy served the scenario's own shipped checkpoint, and the sim met it.
+    lm_version="$(python3 -c 'import json; print(json.load(open("models/star-lower-manhattan-weekday.json"))["version"])')"
+    met="$(version_of "$SUMMARY_DIR/sim-lm.log")"
+    [ "$met" = "$lm_version" ] || fail "the lower-manhattan-weekday run met model version '$met', not $lm_version"
+    scenario2="$(python3 - "$metrics" "$met" <<'PY'
 import json, sys
 m = json.load(open(sys.argv[1]))
 def find(d, key):
@@ -209,7 +214,7 @@ t_down=$(( $(date +%s) - t3 ))
     sed 's/^/    /' "$SUMMARY_DIR/eval-table3.md"
     echo
     echo "- after \`docker compose down -v\`: $left."
-    echo "- second scenario (\`STAR_SCENARIO_ARGS=\"--scenario lower-manhattan-weekday --split test\" STAR_POLICY_MODEL=star-lower-manhattan-weekday STAR_FORECAST_MODEL=none\`, seed 1000): $scenario2."
+    echo "- second scenario (\`STAR_SCENARIO_ARGS=\"--scenario lower-manhattan-weekday --split test\" STAR_POLICY_MODEL=star-lower-manhattan-weekday STAR_FORECAST_MODEL=none STAR_FLEET=${STAR_LM_FLEET:-50}\`, seed 1000): $scenario2."
     echo
     echo "Images:"
     echo

@@ -2,8 +2,8 @@
 //! SQLite; any policy's runs are off-policy data for the Q-learners), trains a learned kind,
 //! and writes a versioned checkpoint that a running policy service hot-reloads. With
 //! `follow` it keeps polling for new runs and publishes a new version after each batch of
-//! them; a run is read once its transitions have stopped growing for one poll interval (the
-//! table has no "finished" flag, and a half-read run would end its last sample early).
+//! them; a run is read once the bridge has marked it completed (`runs.completed_at`), so no
+//! run is learned from in part. A round that found no new transition publishes nothing.
 //!
 //! The observation's shape (k request slots) is the logged runs': the learner is built for
 //! the first usable run's k, and a later run logged with another k is skipped (counted).
@@ -11,7 +11,7 @@ use crate::model;
 use star_domain as d;
 use star_marl::{LearnerSettings, PolicyKind, PolicyLearner};
 use star_storage::Store;
-use std::collections::{HashMap, HashSet};
+use std::collections::HashSet;
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -50,25 +50,25 @@ pub async fn run(
     // Built at the first usable run, for its k (a resumed checkpoint must fit it).
     let mut learner: Option<(usize, PolicyLearner)> = None;
     let store = Store::connect(&spec.database_url).await?;
-    // Runs read so far, and runs seen growing at the last poll (with their row counts).
+    // Runs read so far.
     let mut done: HashSet<d::RunId> = HashSet::new();
-    let mut pending: HashMap<d::RunId, usize> = HashMap::new();
     let (mut runs_used, mut samples_used, mut skipped) = (0usize, 0usize, 0usize);
     let mut rewards: std::collections::BTreeSet<String> = Default::default();
     tokio::pin!(stop);
     loop {
-        let mut fresh = 0;
+        let (mut fresh, mut fresh_samples) = (0, 0);
         for run in store.runs_of_scenario(&spec.scenario).await? {
             if done.contains(&run) {
                 continue;
             }
-            let transitions = store.transitions(&run).await?;
-            if spec.follow
-                && pending.insert(run.clone(), transitions.len()) != Some(transitions.len())
-            {
-                continue; // new, or still growing: read it at a later poll
+            // Following, a run is read once the bridge marked it completed: a run whose row
+            // count merely stood still between two polls may be between slow decision steps
+            // (a busy machine, a large scenario), and read then it would be learned from in
+            // part and never again.
+            if spec.follow && !store.completed(&run).await? {
+                continue;
             }
-            pending.remove(&run);
+            let transitions = store.transitions(&run).await?;
             done.insert(run.clone());
             let logged = logged_parameters(&store, &run).await?;
             let k = logged.nearest_requests as usize;
@@ -105,6 +105,7 @@ pub async fn run(
                 Ok(samples) => {
                     rewards.insert(logged.reward_name());
                     samples_used += samples.len();
+                    fresh_samples += samples.len();
                     runs_used += 1;
                     fresh += 1;
                     learner.push(samples);
@@ -115,7 +116,8 @@ pub async fn run(
                 }
             }
         }
-        if let (true, Some((_, learner))) = (fresh > 0, &mut learner) {
+        // A round publishes only what it learned: runs without a transition add nothing.
+        if let (true, Some((_, learner))) = (fresh_samples > 0, &mut learner) {
             let losses: Vec<f64> = (0..spec.gradient_steps)
                 .filter_map(|_| learner.train_step())
                 .collect();

@@ -1,5 +1,6 @@
 //! The follow-trainer learns the observation shape (k) from the runs it reads: a run logged
 //! with k = 5 gives a checkpoint for k = 5, and a later run with another k is skipped.
+//! Following, it reads a run only once the bridge marked it completed.
 use star_domain as d;
 use star_features::observation::observation_dim;
 use star_marl::{LearnerSettings, PolicyKind, PolicyMeta};
@@ -104,4 +105,61 @@ async fn the_learner_takes_k_from_the_logged_runs() {
         "the k = 3 run does not fit: {}",
         meta.metrics
     );
+}
+
+/// A run still going (its rows standing still between slow decision steps) is not read;
+/// once marked completed it is, whole, and one version is published.
+#[tokio::test]
+async fn following_reads_a_run_only_once_it_is_completed() {
+    let dir = tempfile::tempdir().unwrap();
+    let url = format!("sqlite://{}", dir.path().join("runs.sqlite").display());
+    let store = Store::connect(&url).await.unwrap();
+    log_run(&store, "slow", 5).await;
+    let checkpoint = dir.path().join("followed");
+    let (stop_tx, stop_rx) = tokio::sync::oneshot::channel::<()>();
+    let trainer = tokio::spawn(run(
+        FollowTraining {
+            database_url: url,
+            scenario: "toy".into(),
+            kind: PolicyKind::Dqn,
+            regions: REGIONS,
+            region_points: None,
+            serves_on: None,
+            settings: LearnerSettings {
+                batch_size: 4,
+                ..LearnerSettings::default()
+            },
+            checkpoint: checkpoint.clone(),
+            resume: None,
+            gradient_steps: 2,
+            follow: true,
+            poll: Duration::from_millis(10),
+        },
+        async {
+            let _ = stop_rx.await;
+        },
+    ));
+    // Many polls with the run's rows unchanged: nothing is read, nothing published.
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let meta_file = checkpoint.with_extension("json");
+    assert!(!meta_file.exists(), "a run still going was learned from");
+    store
+        .mark_completed(&d::RunId("slow".into()))
+        .await
+        .unwrap();
+    let waited = std::time::Instant::now();
+    while !meta_file.exists() {
+        assert!(
+            waited.elapsed() < Duration::from_secs(20),
+            "the completed run was never read"
+        );
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    // The whole run: 4 transitions (the metadata file is written last).
+    let meta: PolicyMeta =
+        serde_json::from_str(&std::fs::read_to_string(&meta_file).unwrap()).unwrap();
+    assert_eq!(meta.metrics["runs"], 1, "{}", meta.metrics);
+    assert_eq!(meta.metrics["samples"], 4, "{}", meta.metrics);
+    stop_tx.send(()).unwrap();
+    trainer.await.unwrap().unwrap();
 }
