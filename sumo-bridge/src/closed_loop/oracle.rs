@@ -119,7 +119,7 @@ mod tests {
     #[test]
     fn only_requests_no_idle_vehicle_reaches_in_time_move_a_vehicle() {
         // W = 300 s: reach within 240 s, i.e. 4 edges.
-        let upcoming = [request(10.0, 3), request(50.0, 20), request(400.0, 40)];
+        let upcoming = [request(10.0, 3), request(60.0, 20), request(400.0, 40)];
         let idle = [
             vehicle(0, 0, true),
             vehicle(1, 15, true),
@@ -127,7 +127,7 @@ mod tests {
         ];
         let moves = moves(0.0, 180.0, 300.0, &upcoming, &idle, &Line);
         // Edge 3 is covered by vehicle 0 standing still; edge 20 is 300 s from vehicle 1,
-        // more than 240 s but within 50 + 240 s, so it goes now; the request at 400 s is
+        // more than 240 s but within 60 + 240 s, so it goes now; the request at 400 s is
         // beyond the horizon.
         assert_eq!(moves, vec![(1, EdgeIdx(20))]);
     }
