@@ -64,6 +64,27 @@ async fn log_run(store: &Store, run: &str, nearest_requests: u32) {
     }
 }
 
+/// DQN on the toy runs of `url`, two gradient steps a round, polling every 10 ms.
+fn training(url: String, checkpoint: &std::path::Path, follow: bool) -> FollowTraining {
+    FollowTraining {
+        database_url: url,
+        scenario: "toy".into(),
+        kind: PolicyKind::Dqn,
+        regions: REGIONS,
+        region_points: None,
+        serves_on: None,
+        settings: LearnerSettings {
+            batch_size: 4,
+            ..LearnerSettings::default()
+        },
+        checkpoint: checkpoint.to_owned(),
+        resume: None,
+        gradient_steps: 2,
+        follow,
+        poll: Duration::from_millis(10),
+    }
+}
+
 #[tokio::test]
 async fn the_learner_takes_k_from_the_logged_runs() {
     let dir = tempfile::tempdir().unwrap();
@@ -73,28 +94,9 @@ async fn the_learner_takes_k_from_the_logged_runs() {
     log_run(&store, "k5-b", 5).await;
     log_run(&store, "k3", 3).await;
     let checkpoint = dir.path().join("followed");
-    run(
-        FollowTraining {
-            database_url: url,
-            scenario: "toy".into(),
-            kind: PolicyKind::Dqn,
-            regions: REGIONS,
-            region_points: None,
-            serves_on: None,
-            settings: LearnerSettings {
-                batch_size: 4,
-                ..LearnerSettings::default()
-            },
-            checkpoint: checkpoint.clone(),
-            resume: None,
-            gradient_steps: 2,
-            follow: false,
-            poll: Duration::from_millis(10),
-        },
-        std::future::pending(),
-    )
-    .await
-    .unwrap();
+    run(training(url, &checkpoint, false), std::future::pending())
+        .await
+        .unwrap();
     let meta: PolicyMeta =
         serde_json::from_str(&std::fs::read_to_string(checkpoint.with_extension("json")).unwrap())
             .unwrap();
@@ -117,28 +119,9 @@ async fn following_reads_a_run_only_once_it_is_completed() {
     log_run(&store, "slow", 5).await;
     let checkpoint = dir.path().join("followed");
     let (stop_tx, stop_rx) = tokio::sync::oneshot::channel::<()>();
-    let trainer = tokio::spawn(run(
-        FollowTraining {
-            database_url: url,
-            scenario: "toy".into(),
-            kind: PolicyKind::Dqn,
-            regions: REGIONS,
-            region_points: None,
-            serves_on: None,
-            settings: LearnerSettings {
-                batch_size: 4,
-                ..LearnerSettings::default()
-            },
-            checkpoint: checkpoint.clone(),
-            resume: None,
-            gradient_steps: 2,
-            follow: true,
-            poll: Duration::from_millis(10),
-        },
-        async {
-            let _ = stop_rx.await;
-        },
-    ));
+    let trainer = tokio::spawn(run(training(url, &checkpoint, true), async {
+        let _ = stop_rx.await;
+    }));
     // Many polls with the run's rows unchanged: nothing is read, nothing published.
     tokio::time::sleep(Duration::from_millis(300)).await;
     let meta_file = checkpoint.with_extension("json");
