@@ -364,12 +364,7 @@ impl SimulationSpec {
                 .context("--policy-checkpoint: its region centroids")?
                 .with_demand(net, pickups));
         }
-        let from_demand = match self.regions_from {
-            RegionsFrom::Demand => true,
-            RegionsFrom::Network => false,
-            RegionsFrom::Auto => !matches!(self.scenario, ScenarioSource::Grid { .. }),
-        };
-        if from_demand {
+        if self.regions_from_demand() {
             Regions::from_demand(net, pickups, self.regions, self.region_seed)
                 .context("--regions-from demand")
         } else {
@@ -377,22 +372,53 @@ impl SimulationSpec {
         }
     }
 
+    /// K-means over the known pickups (else over the network's edges), unless a checkpoint's
+    /// regions are given.
+    fn regions_from_demand(&self) -> bool {
+        match self.regions_from {
+            RegionsFrom::Demand => true,
+            RegionsFrom::Network => false,
+            RegionsFrom::Auto => !matches!(self.scenario, ScenarioSource::Grid { .. }),
+        }
+    }
+
     /// The run's network (built into `OUT/scenario`) and its regions, as the run will have
     /// them, without writing the run's demand (what a trainer needs before its episodes).
     pub fn network_and_regions(&self) -> anyhow::Result<(Arc<RoadNetwork>, Regions)> {
+        let known = self.scenario_before_the_run(&self.out.join("scenario"))?;
+        Ok((Arc::new(known.scenario.network), known.regions))
+    }
+
+    /// The scenario's network (built into `dir` for the grid), the pickups known before the
+    /// window and the regions they give: what the run will have, without its demand.
+    fn scenario_before_the_run(&self, dir: &Path) -> anyhow::Result<KnownScenario> {
         let sumo = SumoInstall::from_env()?;
         let named = self.resolve_named()?;
-        let scenario = self.network(named.as_ref(), Some(&sumo), &self.out.join("scenario"))?;
+        let scenario = self.network(named.as_ref(), Some(&sumo), dir)?;
         let window = Some((self.begin_s, self.end_s));
         let requests = match (&named, self.request_file()) {
             (Some(n), _) => Some(load_person_requests(&n.requests, window)?),
             (None, Some(file)) => Some(load_person_requests(file, window)?),
             (None, None) => None,
         };
-        let history = self.known_pickups(&scenario.network, named.as_ref(), requests.as_deref())?;
-        let regions = self.build_regions(&scenario.network, &history)?;
-        Ok((Arc::new(scenario.network), regions))
+        let pickups = self.known_pickups(&scenario.network, named.as_ref(), requests.as_deref())?;
+        let regions = self.build_regions(&scenario.network, &pickups)?;
+        Ok(KnownScenario {
+            name: named.map_or_else(|| scenario.name.clone(), |n| n.name),
+            scenario,
+            pickups,
+            regions,
+        })
     }
+}
+
+/// [`SimulationSpec::scenario_before_the_run`]: the scenario's name as runs record it, its
+/// network, the pickups known before the window and the regions.
+struct KnownScenario {
+    name: String,
+    scenario: Scenario,
+    pickups: Vec<EdgeIdx>,
+    regions: Regions,
 }
 
 /// What the services of a run need of its scenario, written by [`SimulationSpec::materialize`]
@@ -479,9 +505,12 @@ impl SimulationSpec {
     /// manifest serves every run of the scenario and window.
     pub fn materialize(&self, dir: &Path) -> anyhow::Result<ScenarioManifest> {
         self.validate()?;
-        let sumo = SumoInstall::from_env()?;
-        let named = self.resolve_named()?;
-        let scenario = self.network(named.as_ref(), Some(&sumo), dir)?;
+        let KnownScenario {
+            name,
+            scenario,
+            pickups,
+            regions,
+        } = self.scenario_before_the_run(dir)?;
         let net_name = PathBuf::from(
             scenario
                 .net_file
@@ -510,15 +539,7 @@ impl SimulationSpec {
                 )
             })?;
         }
-        let window = Some((self.begin_s, self.end_s));
-        let requests = match (&named, self.request_file()) {
-            (Some(n), _) => Some(load_person_requests(&n.requests, window)?),
-            (None, Some(file)) => Some(load_person_requests(file, window)?),
-            (None, None) => None,
-        };
         let net = &scenario.network;
-        let pickups = self.known_pickups(net, named.as_ref(), requests.as_deref())?;
-        let regions = self.build_regions(net, &pickups)?;
         let pickup_requests: Vec<RideRequest> = pickups
             .iter()
             .enumerate()
@@ -536,17 +557,12 @@ impl SimulationSpec {
         let region_pickups = PathBuf::from("region-pickups.person.xml");
         crate::demand::write_person_file(&dir.join(&region_pickups), &pickup_requests)?;
         let manifest = ScenarioManifest {
-            name: named.map_or(scenario.name, |n| n.name),
+            name,
             net: net_name,
             signal_delay_scale: self.signal_delay_scale()?,
             regions: regions.count(),
             region_seed: self.region_seed,
-            regions_from_demand: self.checkpoint_regions.is_none()
-                && match self.regions_from {
-                    RegionsFrom::Demand => true,
-                    RegionsFrom::Network => false,
-                    RegionsFrom::Auto => !matches!(self.scenario, ScenarioSource::Grid { .. }),
-                },
+            regions_from_demand: self.checkpoint_regions.is_none() && self.regions_from_demand(),
             region_pickups,
             network_fingerprint: net.fingerprint(),
             regions_fingerprint: regions.fingerprint(net),
