@@ -467,7 +467,7 @@ impl ScenarioManifest {
     /// fingerprints it recorded (a file changed since it was written is an error).
     pub fn load(&self, dir: &Path) -> anyhow::Result<(RoadNetwork, Regions)> {
         let file = dir.join(Self::FILE);
-        let net = RoadNetwork::load(&dir.join(&self.net))?
+        let net = RoadNetwork::load(dir.join(&self.net))?
             .with_signal_delay_scale(self.signal_delay_scale);
         anyhow::ensure!(
             net.fingerprint() == self.network_fingerprint,
