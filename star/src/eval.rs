@@ -186,7 +186,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
             (star_domain::ALL_POLICIES.contains(&kind)
                 && (kind == p.as_str() || crate::sim::LEARNED_POLICIES.contains(&kind)))
                 || sumo_dispatcher(p).is_some(),
-            "--policies: unknown policy '{p}' (none, ha, random, gr, oracle, {}, or sumo-ALGO with ALGO one of {})",
+            "--policies: unknown policy '{p}' (none, ha, random, gr, oracle, oracle-eco, {}, or sumo-ALGO with ALGO one of {})",
             crate::sim::LEARNED_POLICIES.join(", "),
             SUMO_DISPATCHERS.join(", ")
         );

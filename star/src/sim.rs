@@ -57,7 +57,8 @@ pub struct SimArgs {
     pub fleet: usize,
     /// Rebalancing policy: none, ha, random (with the exact dispatcher), gr (greedy
     /// baseline), oracle (a yardstick told every request before it is made: evaluation
-    /// only), or a learned one — star, qmix, dqn, td3, deeppool — from
+    /// only), oracle-eco (the same, moving only for passengers cheaper than the run's
+    /// average CO2 per passenger), or a learned one — star, qmix, dqn, td3, deeppool — from
     /// --policy-checkpoint (built with --features torch; star defaults to the shipped
     /// checkpoint of the default scenario).
     #[arg(long, default_value = "ha", value_parser = clap::builder::PossibleValuesParser::new(d::ALL_POLICIES))]

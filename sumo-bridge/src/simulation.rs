@@ -753,7 +753,7 @@ impl Simulation {
             cfg.params = spec.params.clone();
             cfg.live_travel_times = !spec.free_flow;
             cfg.explain = spec.explain;
-            if cfg.policy == FleetPolicy::Oracle {
+            if matches!(cfg.policy, FleetPolicy::Oracle { .. }) {
                 // The yardstick alone is told the run's demand (sorted: SUMO's order).
                 cfg.upcoming_requests = self
                     .requests
@@ -762,6 +762,7 @@ impl Simulation {
                         Some(crate::closed_loop::oracle::UpcomingRequest {
                             depart_s: r.depart_s,
                             pickup: inputs.net.edge_idx(&r.from_edge).ok()?,
+                            dropoff: inputs.net.edge_idx(&r.to_edge).ok()?,
                         })
                     })
                     .collect();

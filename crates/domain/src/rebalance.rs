@@ -11,9 +11,22 @@ pub const GREEDY_REBALANCING: &str = "gr";
 /// The bridge's yardstick that knows every request before it is made (evaluation only:
 /// how much rebalancing can buy at all; `star_sumo_bridge::closed_loop::oracle`).
 pub const ORACLE_REBALANCING: &str = "oracle";
+/// The yardstick that also prices each move: it moves only for a passenger no vehicle (idle
+/// or freeing up) would serve anyway, and who costs less CO2 than the run's average so far.
+pub const ORACLE_ECO_REBALANCING: &str = "oracle-eco";
 /// Every policy `star sim --policy` takes.
-pub const ALL_POLICIES: [&str; 10] = [
-    "none", "random", "ha", "gr", "oracle", "star", "qmix", "dqn", "td3", "deeppool",
+pub const ALL_POLICIES: [&str; 11] = [
+    "none",
+    "random",
+    "ha",
+    "gr",
+    "oracle",
+    "oracle-eco",
+    "star",
+    "qmix",
+    "dqn",
+    "td3",
+    "deeppool",
 ];
 
 /// An idle vehicle's part of the rebalancing state: ξ_v = (location, τ_v, b_v).

@@ -9,7 +9,11 @@
 //!   present, Q_tot = Σ_v α_v Q_v(o_v, a_v). α > 0 does not depend on the Q-values, so Q_tot
 //!   is monotone in each Q_v and decentralised argmax is consistent with the joint argmax.
 //! - QMIX: a monotonic mixing network whose non-negative weights come from hypernetworks of
-//!   s_t (Rashid et al. 2018); it needs a fixed maximum number of agents.
+//!   s_t (Rashid et al. 2018); it needs a fixed maximum number of agents. Both layers'
+//!   weights are normalised to sum to 1 (over the agents present, over the hidden units), so
+//!   raising every Q_v by c raises Q_tot by at most c: with QMIX's free positive weights the
+//!   gain was about 30 at fleet 100, each bootstrap multiplied the values by γ × gain, and
+//!   training diverged (docs/results/issue13-budget.md, issue13-yardsticks.md).
 //! - Uniform ("DQN", no mixer): α_v = 1 / n.
 use tch::nn::{self, Module as _};
 use tch::{Kind, Tensor};
@@ -203,11 +207,14 @@ impl PolicyNets {
                     n <= *max_agents,
                     "{n} agents exceed QMIX's max_agents {max_agents}"
                 );
+                let padded_mask = mask.constant_pad_nd([0, max_agents - n]).unsqueeze(2);
                 let padded = (chosen * mask).constant_pad_nd([0, max_agents - n]);
-                let w1 = w1.forward(state).abs().reshape([b, *max_agents, *embed]);
+                let w1 = w1.forward(state).abs().reshape([b, *max_agents, *embed]) * padded_mask;
+                let w1 = &w1 / w1.sum_dim_intlist(1, true, Kind::Float).clamp_min(1e-8);
                 let hidden =
                     (padded.unsqueeze(1).bmm(&w1).squeeze_dim(1) + b1.forward(state)).elu();
                 let w2 = w2.forward(state).abs();
+                let w2 = &w2 / w2.sum_dim_intlist(1, true, Kind::Float).clamp_min(1e-8);
                 (hidden * w2).sum_dim_intlist(1, false, Kind::Float)
                     + b2.forward(state).squeeze_dim(1)
             }
@@ -305,6 +312,29 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn qmix_gain_is_at_most_one_for_any_number_of_agents() {
+        // Every agent worth 1 more: with free positive weights Q_tot rises by their product
+        // (n times more for n agents); normalised, by at most 1 for any n.
+        let (_vs, nets) = nets(MixerKind::Qmix);
+        let (inputs, state, _) = batch(1, 8, &[1; 8]);
+        let rise = |n: usize| {
+            let present: Vec<f32> = (0..8).map(|i| if i < n { 1.0 } else { 0.0 }).collect();
+            let mask = Tensor::from_slice(&present).reshape([1, 8]);
+            let zero = Tensor::zeros([1, 8], (Kind::Float, Device::Cpu));
+            let one = Tensor::ones([1, 8], (Kind::Float, Device::Cpu));
+            nets.mix(&one, &inputs, &state, &mask).double_value(&[0])
+                - nets.mix(&zero, &inputs, &state, &mask).double_value(&[0])
+        };
+        let (one, eight) = (rise(1), rise(8));
+        assert!(one > 0.0 && eight > 0.0, "monotone: {one}, {eight}");
+        // Gain at most 1: the Bellman backup through the mixer contracts with γ < 1.
+        assert!(
+            one <= 1.0 + 1e-5 && eight <= 1.0 + 1e-5,
+            "gain: {one}, {eight}"
+        );
     }
 
     #[test]

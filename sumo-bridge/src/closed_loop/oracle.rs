@@ -9,6 +9,13 @@
 //!
 //! It is greedy (requests in the order they will be made, each served by the nearest free
 //! vehicle), so it is a strong rebalancer rather than a proven bound.
+//!
+//! `oracle-eco` asks of each move what the CO2-per-passenger metric asks: does it bring a
+//! passenger who would otherwise go unserved, for less CO2 than the average passenger? It
+//! also counts the vehicles that are serving now but will be free at their last stop in
+//! time to reach the request within W ([`FreeingVehicle`]: a parked fleet serves those
+//! requests without any move), and it moves only when the move's CO2 plus the trip's
+//! (free flow, unpooled) is within the run's CO2 per passenger so far ([`Co2Budget`]).
 use star_roadnet::{EdgeIdx, TravelTimeOracle};
 
 /// Requests this many decision steps ahead are looked at.
@@ -22,6 +29,21 @@ pub const REACH_SHARE_OF_WAIT: f64 = 0.8;
 pub struct UpcomingRequest {
     pub depart_s: f64,
     pub pickup: EdgeIdx,
+    pub dropoff: EdgeIdx,
+}
+
+/// A vehicle serving now whose plan ends at `at` at about `free_at_s` (its last stop's
+/// planned arrival): it covers a request it can reach within W from there, without a move.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FreeingVehicle {
+    pub at: EdgeIdx,
+    pub free_at_s: f64,
+}
+
+/// The most an extra passenger may cost, grams of CO2: the move to the pickup plus the trip.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Co2Budget {
+    pub max_marginal_g: f64,
 }
 
 /// An idle vehicle (no stops): where it is, and whether it is due for rebalancing (only
@@ -37,44 +59,85 @@ pub struct IdleVehicle {
 /// `upcoming` sorted by departure. A request that an idle vehicle reaches within W from
 /// where it stands takes that vehicle (the nearest); one that none does takes the nearest
 /// movable vehicle that can be at its pickup by the end of its wait, sent there now; a
-/// request no vehicle can reach in time moves nobody.
+/// request no vehicle can reach in time moves nobody. With a `budget` (`oracle-eco`), a
+/// request that one of `freeing` reaches within W of its departure moves nobody either (that
+/// vehicle is then taken), nor does one whose move and trip would cost more than the budget.
+#[allow(clippy::too_many_arguments)] // the yardstick's whole view of one step
 pub fn moves(
     now_s: f64,
     horizon_s: f64,
     max_wait_s: f64,
     upcoming: &[UpcomingRequest],
     idle: &[IdleVehicle],
+    freeing: &[FreeingVehicle],
     travel: &impl TravelTimeOracle,
+    budget: Option<Co2Budget>,
 ) -> Vec<(usize, EdgeIdx)> {
     let reach_s = REACH_SHARE_OF_WAIT * max_wait_s;
     let first = upcoming.partition_point(|r| r.depart_s <= now_s);
     let mut taken = vec![false; idle.len()];
+    let mut freeing_taken = vec![false; freeing.len()];
     let mut out = Vec::new();
-    let nearest = |taken: &[bool], pickup: EdgeIdx, within_s: f64, movable_only: bool| {
-        idle.iter()
-            .enumerate()
-            .filter(|(i, v)| !taken[*i] && (v.movable || !movable_only))
-            .filter_map(|(i, v)| {
-                let t = if v.at == pickup {
-                    0.0
-                } else {
-                    f64::from(travel.edge_to_edge_s(v.at, pickup)?)
-                };
-                (t <= within_s).then_some((i, t))
-            })
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-            .map(|(i, _)| i)
-    };
+    let nearest =
+        |taken: &[bool], pickup: EdgeIdx, within_s: f64, movable_only: bool, max_move_g: f64| {
+            idle.iter()
+                .enumerate()
+                .filter(|(i, v)| !taken[*i] && (v.movable || !movable_only))
+                .filter(|(_, v)| {
+                    max_move_g.is_infinite()
+                        || travel
+                            .edge_to_edge_co2_g(v.at, pickup)
+                            .is_some_and(|g| f64::from(g) <= max_move_g)
+                })
+                .filter_map(|(i, v)| {
+                    let t = if v.at == pickup {
+                        0.0
+                    } else {
+                        f64::from(travel.edge_to_edge_s(v.at, pickup)?)
+                    };
+                    (t <= within_s).then_some((i, t))
+                })
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(i, _)| i)
+        };
     for r in upcoming[first..]
         .iter()
         .take_while(|r| r.depart_s <= now_s + horizon_s)
     {
-        if let Some(i) = nearest(&taken, r.pickup, reach_s, false) {
+        if let Some(i) = nearest(&taken, r.pickup, reach_s, false, f64::INFINITY) {
             taken[i] = true;
             continue;
         }
+        let max_move_g = match budget {
+            None => f64::INFINITY,
+            Some(b) => {
+                let covered = freeing
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, _)| !freeing_taken[*i])
+                    .find(|(_, f)| {
+                        let t = if f.at == r.pickup {
+                            Some(0.0)
+                        } else {
+                            travel.edge_to_edge_s(f.at, r.pickup).map(f64::from)
+                        };
+                        t.is_some_and(|t| f.free_at_s.max(now_s) + t <= r.depart_s + reach_s)
+                    });
+                if let Some((i, _)) = covered {
+                    freeing_taken[i] = true;
+                    continue;
+                }
+                let Some(trip_g) = travel.edge_to_edge_co2_g(r.pickup, r.dropoff) else {
+                    continue;
+                };
+                b.max_marginal_g - f64::from(trip_g)
+            }
+        };
+        if max_move_g < 0.0 {
+            continue;
+        }
         let lead_s = r.depart_s - now_s;
-        if let Some(i) = nearest(&taken, r.pickup, lead_s + reach_s, true) {
+        if let Some(i) = nearest(&taken, r.pickup, lead_s + reach_s, true, max_move_g) {
             taken[i] = true;
             out.push((idle[i].vehicle, r.pickup));
         }
@@ -96,15 +159,18 @@ mod tests {
         fn edge_to_edge_s(&self, from: EdgeIdx, to: EdgeIdx) -> Option<f32> {
             Some(60.0 * (from.0 as f32 - to.0 as f32).abs())
         }
-        fn edge_to_edge_co2_g(&self, _: EdgeIdx, _: EdgeIdx) -> Option<f32> {
-            None
+        /// 100 g per edge.
+        fn edge_to_edge_co2_g(&self, from: EdgeIdx, to: EdgeIdx) -> Option<f32> {
+            Some(100.0 * (from.0 as f32 - to.0 as f32).abs())
         }
     }
 
+    /// A request for a 2-edge trip (200 g).
     fn request(depart_s: f64, pickup: u32) -> UpcomingRequest {
         UpcomingRequest {
             depart_s,
             pickup: EdgeIdx(pickup),
+            dropoff: EdgeIdx(pickup + 2),
         }
     }
 
@@ -125,7 +191,7 @@ mod tests {
             vehicle(1, 15, true),
             vehicle(2, 30, true),
         ];
-        let moves = moves(0.0, 180.0, 300.0, &upcoming, &idle, &Line);
+        let moves = moves(0.0, 180.0, 300.0, &upcoming, &idle, &[], &Line, None);
         // Edge 3 is covered by vehicle 0 standing still; edge 20 is 300 s from vehicle 1,
         // more than 240 s but within 60 + 240 s, so it goes now; the request at 400 s is
         // beyond the horizon.
@@ -137,7 +203,7 @@ mod tests {
         let upcoming = [request(10.0, 2), request(20.0, 2), request(30.0, 9)];
         // Vehicle 0 covers the first request but may not move; vehicle 1 is due.
         let idle = [vehicle(0, 1, false), vehicle(1, 6, true)];
-        let moves = moves(0.0, 180.0, 300.0, &upcoming, &idle, &Line);
+        let moves = moves(0.0, 180.0, 300.0, &upcoming, &idle, &[], &Line, None);
         // Second request at edge 2: vehicle 0 is taken, vehicle 1 (4 edges, 240 s) covers
         // it where it stands; the third then has nobody left.
         assert!(moves.is_empty(), "{moves:?}");
@@ -148,6 +214,6 @@ mod tests {
         let upcoming = [request(-5.0, 50), request(0.0, 50), request(20.0, 90)];
         let idle = [vehicle(0, 0, true)];
         // The first two are made already (the dispatcher has them); edge 90 is 5,400 s away.
-        assert!(moves(0.0, 180.0, 300.0, &upcoming, &idle, &Line).is_empty());
+        assert!(moves(0.0, 180.0, 300.0, &upcoming, &idle, &[], &Line, None).is_empty());
     }
 }

@@ -49,15 +49,17 @@ pub enum FleetPolicy {
     /// vehicles to unserved requests; no separate rebalancing.
     Greedy,
     /// The exact dispatcher, and the bridge's [`super::oracle`] (told the run's requests in
-    /// advance, `LoopConfig::upcoming_requests`) instead of a policy service.
-    Oracle,
+    /// advance, `LoopConfig::upcoming_requests`) instead of a policy service; with `priced`,
+    /// a move must bring a passenger cheaper than the run's average (`oracle-eco`).
+    Oracle { priced: bool },
 }
 
 impl FleetPolicy {
     pub fn parse(name: &str) -> Self {
         match name {
             d::GREEDY_REBALANCING => Self::Greedy,
-            d::ORACLE_REBALANCING => Self::Oracle,
+            d::ORACLE_REBALANCING => Self::Oracle { priced: false },
+            d::ORACLE_ECO_REBALANCING => Self::Oracle { priced: true },
             other => Self::Rebalance(other.to_owned()),
         }
     }
@@ -66,7 +68,8 @@ impl FleetPolicy {
         match self {
             Self::Rebalance(name) => name,
             Self::Greedy => d::GREEDY_REBALANCING,
-            Self::Oracle => d::ORACLE_REBALANCING,
+            Self::Oracle { priced: false } => d::ORACLE_REBALANCING,
+            Self::Oracle { priced: true } => d::ORACLE_ECO_REBALANCING,
         }
     }
 }

@@ -48,7 +48,7 @@ pub(super) async fn dispatch_phase(
         .collect();
     let method = match cfg.policy {
         FleetPolicy::Greedy => d::DispatchMethod::Greedy,
-        FleetPolicy::Rebalance(_) | FleetPolicy::Oracle => d::DispatchMethod::Exact,
+        FleetPolicy::Rebalance(_) | FleetPolicy::Oracle { .. } => d::DispatchMethod::Exact,
     };
     let problem = d::DispatchProblem {
         now_s,
@@ -273,7 +273,9 @@ async fn rebalance(
             };
             Some(plan)
         }
-        (FleetPolicy::Oracle, false) => Some(oracle_plan(ep, positions, &idle, now_s)),
+        (FleetPolicy::Oracle { priced }, false) => {
+            Some(oracle_plan(ep, positions, &idle, now_s, *priced))
+        }
         _ => None,
     };
     if let Some(plan) = plan {
@@ -337,6 +339,7 @@ fn oracle_plan(
     positions: &[Option<d::Position>],
     due: &[usize],
     now_s: f64,
+    priced: bool,
 ) -> d::RebalancePlan {
     let net = &ep.inputs.net;
     let idle: Vec<super::oracle::IdleVehicle> = ep
@@ -353,14 +356,41 @@ fn oracle_plan(
             })
         })
         .collect();
+    // Priced: the vehicles serving now count where their plan ends, when it ends.
+    let freeing: Vec<super::oracle::FreeingVehicle> = if priced {
+        ep.taxis
+            .iter()
+            .filter(|t| t.subscribed)
+            .filter_map(|t| {
+                let last = t.stops.last()?;
+                Some(super::oracle::FreeingVehicle {
+                    at: net.edge_idx(last.position.edge.as_str()).ok()?,
+                    free_at_s: last.planned_arrival_s?,
+                })
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
     let step_s = ep.cfg.params.step_s;
+    // Priced: an extra passenger must cost less than the run's passengers so far did (no
+    // moves before the first pickup: nothing to compare with).
+    let budget = priced.then(|| super::oracle::Co2Budget {
+        max_marginal_g: if ep.served_count == 0 {
+            0.0
+        } else {
+            ep.taxis.iter().map(|t| t.co2_g).sum::<f64>() / ep.served_count as f64
+        },
+    });
     let moves = super::oracle::moves(
         now_s,
         super::oracle::HORIZON_STEPS * step_s,
         ep.cfg.params.limits.max_wait_s,
         &ep.cfg.upcoming_requests,
         &idle,
+        &freeing,
         &ep.free_flow,
+        budget,
     );
     d::RebalancePlan {
         decisions: moves
@@ -375,7 +405,7 @@ fn oracle_plan(
                 })
             })
             .collect(),
-        policy: d::ORACLE_REBALANCING.into(),
+        policy: ep.cfg.policy.name().into(),
         model_version: String::new(),
     }
 }
