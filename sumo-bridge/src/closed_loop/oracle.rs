@@ -60,8 +60,9 @@ pub struct IdleVehicle {
 /// where it stands takes that vehicle (the nearest); one that none does takes the nearest
 /// movable vehicle that can be at its pickup by the end of its wait, sent there now; a
 /// request no vehicle can reach in time moves nobody. With a `budget` (`oracle-eco`), a
-/// request that one of `freeing` reaches within W of its departure moves nobody either (that
-/// vehicle is then taken), nor does one whose move and trip would cost more than the budget.
+/// request is covered by a vehicle reaching it within the whole of W rather than 0.8 W, one
+/// that one of `freeing` reaches within W of its departure moves nobody either (that vehicle
+/// is then taken), nor does one whose move and trip would cost more than the budget.
 #[allow(clippy::too_many_arguments)] // the yardstick's whole view of one step
 pub fn moves(
     now_s: f64,
@@ -74,6 +75,13 @@ pub fn moves(
     budget: Option<Co2Budget>,
 ) -> Vec<(usize, EdgeIdx)> {
     let reach_s = REACH_SHARE_OF_WAIT * max_wait_s;
+    // Priced, a move that was not needed is the waste to avoid: a request counts as served
+    // without one if a vehicle can be there within the whole of W, as the dispatcher allows.
+    let cover_s = if budget.is_some() {
+        max_wait_s
+    } else {
+        reach_s
+    };
     let first = upcoming.partition_point(|r| r.depart_s <= now_s);
     let mut taken = vec![false; idle.len()];
     let mut freeing_taken = vec![false; freeing.len()];
@@ -104,7 +112,7 @@ pub fn moves(
         .iter()
         .take_while(|r| r.depart_s <= now_s + horizon_s)
     {
-        if let Some(i) = nearest(&taken, r.pickup, reach_s, false, f64::INFINITY) {
+        if let Some(i) = nearest(&taken, r.pickup, cover_s, false, f64::INFINITY) {
             taken[i] = true;
             continue;
         }
@@ -121,7 +129,7 @@ pub fn moves(
                         } else {
                             travel.edge_to_edge_s(f.at, r.pickup).map(f64::from)
                         };
-                        t.is_some_and(|t| f.free_at_s.max(now_s) + t <= r.depart_s + reach_s)
+                        t.is_some_and(|t| f.free_at_s.max(now_s) + t <= r.depart_s + cover_s)
                     });
                 if let Some((i, _)) = covered {
                     freeing_taken[i] = true;
@@ -215,5 +223,61 @@ mod tests {
         let idle = [vehicle(0, 0, true)];
         // The first two are made already (the dispatcher has them); edge 90 is 5,400 s away.
         assert!(moves(0.0, 180.0, 300.0, &upcoming, &idle, &[], &Line, None).is_empty());
+    }
+
+    #[test]
+    fn with_a_co2_budget_only_moves_whose_passenger_costs_less_than_it_go() {
+        // W = 300 s, requests at 120 s. Edge 10 is 6 edges from vehicle 0 (600 g move +
+        // 200 g trip); edge 26 is 6 edges from vehicle 1 but its trip is 5 edges long (600 g
+        // + 500 g). Both are beyond W where the vehicles stand, and within 120 + 240 s for a
+        // vehicle sent now.
+        let long_trip = UpcomingRequest {
+            dropoff: EdgeIdx(31),
+            ..request(120.0, 26)
+        };
+        let upcoming = [request(120.0, 10), long_trip];
+        let idle = [vehicle(0, 4, true), vehicle(1, 20, true)];
+        let unbudgeted = moves(0.0, 180.0, 300.0, &upcoming, &idle, &[], &Line, None);
+        assert_eq!(unbudgeted, vec![(0, EdgeIdx(10)), (1, EdgeIdx(26))]);
+        let budget = Some(Co2Budget {
+            max_marginal_g: 850.0,
+        });
+        let budgeted = moves(0.0, 180.0, 300.0, &upcoming, &idle, &[], &Line, budget);
+        assert_eq!(budgeted, vec![(0, EdgeIdx(10))]);
+        // A budget below the trip alone moves nobody.
+        let tight = Some(Co2Budget {
+            max_marginal_g: 150.0,
+        });
+        assert!(moves(0.0, 180.0, 300.0, &upcoming, &idle, &[], &Line, tight).is_empty());
+    }
+
+    #[test]
+    fn with_a_budget_requests_served_anyway_move_nobody() {
+        let budget = Some(Co2Budget {
+            max_marginal_g: 1e6,
+        });
+        // Edge 10 at 60 s, vehicle 0 at 5: 300 s, beyond 0.8 W but within W. Unpriced it
+        // is sent; priced, it counts as serving the request where it stands.
+        let upcoming = [request(60.0, 10)];
+        let near = [vehicle(0, 5, true)];
+        let unpriced = moves(0.0, 180.0, 300.0, &upcoming, &near, &[], &Line, None);
+        assert_eq!(unpriced, vec![(0, EdgeIdx(10))]);
+        assert!(moves(0.0, 180.0, 300.0, &upcoming, &near, &[], &Line, budget).is_empty());
+        // Edge 10 at 120 s, vehicle 0 at 4 (360 s, more than W) would be sent. A vehicle
+        // dropping off at edge 12 at 100 s reaches it by 220 s, within 120 + 300 s: no move.
+        // One dropping off there at 330 s arrives at 450 s, too late: the move goes.
+        let upcoming = [request(120.0, 10)];
+        let far = [vehicle(0, 4, true)];
+        let soon = [FreeingVehicle {
+            at: EdgeIdx(12),
+            free_at_s: 100.0,
+        }];
+        assert!(moves(0.0, 180.0, 300.0, &upcoming, &far, &soon, &Line, budget).is_empty());
+        let late = [FreeingVehicle {
+            at: EdgeIdx(12),
+            free_at_s: 330.0,
+        }];
+        let moved = moves(0.0, 180.0, 300.0, &upcoming, &far, &late, &Line, budget);
+        assert_eq!(moved, vec![(0, EdgeIdx(10))]);
     }
 }
