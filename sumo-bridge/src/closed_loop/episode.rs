@@ -700,6 +700,11 @@ pub(super) fn background_counts(
 }
 
 impl Episode<'_> {
+    /// The fleet's CO2 so far, grams.
+    pub(super) fn fleet_co2_g(&self) -> f64 {
+        self.taxis.iter().map(|t| t.co2_g).sum()
+    }
+
     /// One edge variable of every routable edge, in one round trip.
     pub(super) fn edge_values(
         &self,

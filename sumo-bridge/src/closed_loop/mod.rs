@@ -266,7 +266,7 @@ pub async fn run_episode(
         requests_received: episode.received,
         requests_rejected: episode.rejected,
         served: served.iter().map(|(_, t)| *t).collect(),
-        fleet_co2_g: episode.taxis.iter().map(|t| t.co2_g).sum(),
+        fleet_co2_g: episode.fleet_co2_g(),
         fleet_distance_m: episode.taxis.iter().map(|t| t.distance_m).collect(),
         mechanics: std::mem::take(&mut episode.mechanics),
         max_wait_s: cfg.params.limits.max_wait_s,

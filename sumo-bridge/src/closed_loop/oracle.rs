@@ -46,6 +46,22 @@ pub struct Co2Budget {
     pub max_marginal_g: f64,
 }
 
+/// What `oracle-eco` adds to the plain oracle's view: the vehicles freeing up, and the budget.
+#[derive(Debug, Clone, Copy)]
+pub struct Pricing<'a> {
+    pub freeing: &'a [FreeingVehicle],
+    pub budget: Co2Budget,
+}
+
+/// Free-flow seconds from `from` to `to` (0 on the same edge); `None` when unreachable.
+fn time_s(travel: &impl TravelTimeOracle, from: EdgeIdx, to: EdgeIdx) -> Option<f64> {
+    if from == to {
+        Some(0.0)
+    } else {
+        travel.edge_to_edge_s(from, to).map(f64::from)
+    }
+}
+
 /// An idle vehicle (no stops): where it is, and whether it is due for rebalancing (only
 /// those may be moved; the others still cover requests near them).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -59,32 +75,30 @@ pub struct IdleVehicle {
 /// `upcoming` sorted by departure. A request that an idle vehicle reaches within W from
 /// where it stands takes that vehicle (the nearest); one that none does takes the nearest
 /// movable vehicle that can be at its pickup by the end of its wait, sent there now; a
-/// request no vehicle can reach in time moves nobody. With a `budget` (`oracle-eco`), a
+/// request no vehicle can reach in time moves nobody. With `pricing` (`oracle-eco`), a
 /// request is covered by a vehicle reaching it within the whole of W rather than 0.8 W, one
-/// that one of `freeing` reaches within W of its departure moves nobody either (that vehicle
+/// that a freeing vehicle reaches within W of its departure moves nobody either (that vehicle
 /// is then taken), nor does one whose move and trip would cost more than the budget.
-#[allow(clippy::too_many_arguments)] // the yardstick's whole view of one step
 pub fn moves(
     now_s: f64,
     horizon_s: f64,
     max_wait_s: f64,
     upcoming: &[UpcomingRequest],
     idle: &[IdleVehicle],
-    freeing: &[FreeingVehicle],
     travel: &impl TravelTimeOracle,
-    budget: Option<Co2Budget>,
+    pricing: Option<Pricing<'_>>,
 ) -> Vec<(usize, EdgeIdx)> {
     let reach_s = REACH_SHARE_OF_WAIT * max_wait_s;
     // Priced, a move that was not needed is the waste to avoid: a request counts as served
     // without one if a vehicle can be there within the whole of W, as the dispatcher allows.
-    let cover_s = if budget.is_some() {
+    let cover_s = if pricing.is_some() {
         max_wait_s
     } else {
         reach_s
     };
     let first = upcoming.partition_point(|r| r.depart_s <= now_s);
     let mut taken = vec![false; idle.len()];
-    let mut freeing_taken = vec![false; freeing.len()];
+    let mut freeing_taken = vec![false; pricing.map_or(0, |p| p.freeing.len())];
     let mut out = Vec::new();
     let nearest =
         |taken: &[bool], pickup: EdgeIdx, within_s: f64, movable_only: bool, max_move_g: f64| {
@@ -98,11 +112,7 @@ pub fn moves(
                             .is_some_and(|g| f64::from(g) <= max_move_g)
                 })
                 .filter_map(|(i, v)| {
-                    let t = if v.at == pickup {
-                        0.0
-                    } else {
-                        f64::from(travel.edge_to_edge_s(v.at, pickup)?)
-                    };
+                    let t = time_s(travel, v.at, pickup)?;
                     (t <= within_s).then_some((i, t))
                 })
                 .min_by(|a, b| a.1.total_cmp(&b.1))
@@ -116,20 +126,17 @@ pub fn moves(
             taken[i] = true;
             continue;
         }
-        let max_move_g = match budget {
+        let max_move_g = match pricing {
             None => f64::INFINITY,
-            Some(b) => {
-                let covered = freeing
+            Some(p) => {
+                let covered = p
+                    .freeing
                     .iter()
                     .enumerate()
                     .filter(|(i, _)| !freeing_taken[*i])
                     .find(|(_, f)| {
-                        let t = if f.at == r.pickup {
-                            Some(0.0)
-                        } else {
-                            travel.edge_to_edge_s(f.at, r.pickup).map(f64::from)
-                        };
-                        t.is_some_and(|t| f.free_at_s.max(now_s) + t <= r.depart_s + cover_s)
+                        time_s(travel, f.at, r.pickup)
+                            .is_some_and(|t| f.free_at_s.max(now_s) + t <= r.depart_s + cover_s)
                     });
                 if let Some((i, _)) = covered {
                     freeing_taken[i] = true;
@@ -138,7 +145,7 @@ pub fn moves(
                 let Some(trip_g) = travel.edge_to_edge_co2_g(r.pickup, r.dropoff) else {
                     continue;
                 };
-                b.max_marginal_g - f64::from(trip_g)
+                p.budget.max_marginal_g - f64::from(trip_g)
             }
         };
         if max_move_g < 0.0 {
@@ -182,6 +189,13 @@ mod tests {
         }
     }
 
+    fn priced(freeing: &[FreeingVehicle], max_marginal_g: f64) -> Pricing<'_> {
+        Pricing {
+            freeing,
+            budget: Co2Budget { max_marginal_g },
+        }
+    }
+
     fn vehicle(vehicle: usize, at: u32, movable: bool) -> IdleVehicle {
         IdleVehicle {
             vehicle,
@@ -199,7 +213,7 @@ mod tests {
             vehicle(1, 15, true),
             vehicle(2, 30, true),
         ];
-        let moves = moves(0.0, 180.0, 300.0, &upcoming, &idle, &[], &Line, None);
+        let moves = moves(0.0, 180.0, 300.0, &upcoming, &idle, &Line, None);
         // Edge 3 is covered by vehicle 0 standing still; edge 20 is 300 s from vehicle 1,
         // more than 240 s but within 60 + 240 s, so it goes now; the request at 400 s is
         // beyond the horizon.
@@ -211,7 +225,7 @@ mod tests {
         let upcoming = [request(10.0, 2), request(20.0, 2), request(30.0, 9)];
         // Vehicle 0 covers the first request but may not move; vehicle 1 is due.
         let idle = [vehicle(0, 1, false), vehicle(1, 6, true)];
-        let moves = moves(0.0, 180.0, 300.0, &upcoming, &idle, &[], &Line, None);
+        let moves = moves(0.0, 180.0, 300.0, &upcoming, &idle, &Line, None);
         // Second request at edge 2: vehicle 0 is taken, vehicle 1 (4 edges, 240 s) covers
         // it where it stands; the third then has nobody left.
         assert!(moves.is_empty(), "{moves:?}");
@@ -222,7 +236,7 @@ mod tests {
         let upcoming = [request(-5.0, 50), request(0.0, 50), request(20.0, 90)];
         let idle = [vehicle(0, 0, true)];
         // The first two are made already (the dispatcher has them); edge 90 is 5,400 s away.
-        assert!(moves(0.0, 180.0, 300.0, &upcoming, &idle, &[], &Line, None).is_empty());
+        assert!(moves(0.0, 180.0, 300.0, &upcoming, &idle, &Line, None).is_empty());
     }
 
     #[test]
@@ -237,32 +251,26 @@ mod tests {
         };
         let upcoming = [request(120.0, 10), long_trip];
         let idle = [vehicle(0, 4, true), vehicle(1, 20, true)];
-        let unbudgeted = moves(0.0, 180.0, 300.0, &upcoming, &idle, &[], &Line, None);
+        let unbudgeted = moves(0.0, 180.0, 300.0, &upcoming, &idle, &Line, None);
         assert_eq!(unbudgeted, vec![(0, EdgeIdx(10)), (1, EdgeIdx(26))]);
-        let budget = Some(Co2Budget {
-            max_marginal_g: 850.0,
-        });
-        let budgeted = moves(0.0, 180.0, 300.0, &upcoming, &idle, &[], &Line, budget);
+        let budget = Some(priced(&[], 850.0));
+        let budgeted = moves(0.0, 180.0, 300.0, &upcoming, &idle, &Line, budget);
         assert_eq!(budgeted, vec![(0, EdgeIdx(10))]);
         // A budget below the trip alone moves nobody.
-        let tight = Some(Co2Budget {
-            max_marginal_g: 150.0,
-        });
-        assert!(moves(0.0, 180.0, 300.0, &upcoming, &idle, &[], &Line, tight).is_empty());
+        let tight = Some(priced(&[], 150.0));
+        assert!(moves(0.0, 180.0, 300.0, &upcoming, &idle, &Line, tight).is_empty());
     }
 
     #[test]
     fn with_a_budget_requests_served_anyway_move_nobody() {
-        let budget = Some(Co2Budget {
-            max_marginal_g: 1e6,
-        });
         // Edge 10 at 60 s, vehicle 0 at 5: 300 s, beyond 0.8 W but within W. Unpriced it
         // is sent; priced, it counts as serving the request where it stands.
         let upcoming = [request(60.0, 10)];
         let near = [vehicle(0, 5, true)];
-        let unpriced = moves(0.0, 180.0, 300.0, &upcoming, &near, &[], &Line, None);
+        let unpriced = moves(0.0, 180.0, 300.0, &upcoming, &near, &Line, None);
         assert_eq!(unpriced, vec![(0, EdgeIdx(10))]);
-        assert!(moves(0.0, 180.0, 300.0, &upcoming, &near, &[], &Line, budget).is_empty());
+        let budget = Some(priced(&[], 1e6));
+        assert!(moves(0.0, 180.0, 300.0, &upcoming, &near, &Line, budget).is_empty());
         // Edge 10 at 120 s, vehicle 0 at 4 (360 s, more than W) would be sent. A vehicle
         // dropping off at edge 12 at 100 s reaches it by 220 s, within 120 + 300 s: no move.
         // One dropping off there at 330 s arrives at 450 s, too late: the move goes.
@@ -272,12 +280,14 @@ mod tests {
             at: EdgeIdx(12),
             free_at_s: 100.0,
         }];
-        assert!(moves(0.0, 180.0, 300.0, &upcoming, &far, &soon, &Line, budget).is_empty());
+        let budget = Some(priced(&soon, 1e6));
+        assert!(moves(0.0, 180.0, 300.0, &upcoming, &far, &Line, budget).is_empty());
         let late = [FreeingVehicle {
             at: EdgeIdx(12),
             free_at_s: 330.0,
         }];
-        let moved = moves(0.0, 180.0, 300.0, &upcoming, &far, &late, &Line, budget);
+        let budget = Some(priced(&late, 1e6));
+        let moved = moves(0.0, 180.0, 300.0, &upcoming, &far, &Line, budget);
         assert_eq!(moved, vec![(0, EdgeIdx(10))]);
     }
 }

@@ -356,7 +356,9 @@ fn oracle_plan(
             })
         })
         .collect();
-    // Priced: the vehicles serving now count where their plan ends, when it ends.
+    // Priced: the vehicles serving now count where their plan ends, when it ends; an extra
+    // passenger must cost less than the run's passengers so far did (no moves before the
+    // first pickup: nothing to compare with).
     let freeing: Vec<super::oracle::FreeingVehicle> = if priced {
         ep.taxis
             .iter()
@@ -372,25 +374,25 @@ fn oracle_plan(
     } else {
         Vec::new()
     };
-    let step_s = ep.cfg.params.step_s;
-    // Priced: an extra passenger must cost less than the run's passengers so far did (no
-    // moves before the first pickup: nothing to compare with).
-    let budget = priced.then(|| super::oracle::Co2Budget {
-        max_marginal_g: if ep.served_count == 0 {
-            0.0
-        } else {
-            ep.taxis.iter().map(|t| t.co2_g).sum::<f64>() / ep.served_count as f64
+    let pricing = priced.then(|| super::oracle::Pricing {
+        freeing: &freeing,
+        budget: super::oracle::Co2Budget {
+            max_marginal_g: if ep.served_count == 0 {
+                0.0
+            } else {
+                ep.fleet_co2_g() / ep.served_count as f64
+            },
         },
     });
+    let step_s = ep.cfg.params.step_s;
     let moves = super::oracle::moves(
         now_s,
         super::oracle::HORIZON_STEPS * step_s,
         ep.cfg.params.limits.max_wait_s,
         &ep.cfg.upcoming_requests,
         &idle,
-        &freeing,
         &ep.free_flow,
-        budget,
+        pricing,
     );
     d::RebalancePlan {
         decisions: moves
@@ -544,7 +546,7 @@ async fn record(
             .filter(|t| t.subscribed && t.stops.is_empty())
             .count(),
         rebalanced,
-        fleet_co2_kg: ep.taxis.iter().map(|t| t.co2_g).sum::<f64>() / 1000.0,
+        fleet_co2_kg: ep.fleet_co2_g() / 1000.0,
         reward: reward.total,
         dispatch_ms,
         distinct_edges,
