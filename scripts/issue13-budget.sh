@@ -14,6 +14,8 @@
 # `oracle` (the bridge's yardstick told every request in advance) is evaluated beside them:
 # how much rebalancing can buy in this world at all. STAGES="train" or "eval" runs one half.
 #
+# KINDS entries are KIND (eco reward) or KIND:paper (the paper's reward, e.g. deeppool:paper).
+#
 #   [STAGES="train eval" KINDS="star qmix dqn" EPISODES=30 GRADIENT_STEPS=300 VALIDATE_EVERY=5 SEEDS=10 \
 #    FLEET=100 ECO_WEIGHT=1 BEGIN=28800 END=30600] scripts/issue13-budget.sh [OUT=out/issue13-budget]
 set -euo pipefail
@@ -32,13 +34,21 @@ done
 STAGES="${STAGES:-train eval}"
 pids=()
 policies="none,gr,ha,oracle,star@shipped"
-for kind in ${KINDS:-star qmix dqn}; do
-    name="$kind@eco-$WEIGHT"
+for spec in ${KINDS:-star qmix dqn}; do
+    # KIND trains with the eco reward (KIND@eco-W); KIND:paper with the paper's (KIND@paper).
+    kind="${spec%%:*}"
+    if [ "${spec#*:}" = paper ]; then
+        name="$kind@paper"
+        reward=(--reward paper)
+    else
+        name="$kind@eco-$WEIGHT"
+        reward=(--reward eco --eco-weight "$WEIGHT")
+    fi
     policies="$policies,$name"
     [[ " $STAGES " == *" train "* ]] || continue
     (
         /usr/bin/time -v "$STAR" train --policy "$kind" "${WINDOW[@]}" --fleet "$FLEET" \
-            --split train "${BUDGET[@]}" --reward eco --eco-weight "$WEIGHT" \
+            --split train "${BUDGET[@]}" "${reward[@]}" \
             --checkpoint "$OUT/train-$name/$kind" --out "$OUT/train-$name" \
             > "$OUT/train-$name.log" 2>&1
         for ext in safetensors json; do

@@ -32,6 +32,10 @@ pub struct PolicyArgs {
     /// checkpoints must have been trained with it.
     #[arg(long, default_value_t = star_domain::StarParameters::DEFAULT_NEAREST_REQUESTS as usize)]
     pub nearest_requests: usize,
+    /// Action masking for learned policies: only the vehicle's own region and those whose
+    /// nearest target edge it reaches within SECONDS at free flow. Default: every region.
+    #[arg(long, value_name = "SECONDS")]
+    pub reach_mask: Option<f64>,
     #[command(flatten)]
     pub network: crate::dispatcher::NetworkRegionArgs,
     #[command(flatten)]
@@ -58,10 +62,17 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
         "--nearest-requests: need 1 to {}",
         star_domain::ObservationParams::MAX_NEAREST_REQUESTS
     );
+    if let Some(reach) = args.reach_mask {
+        anyhow::ensure!(
+            reach.is_finite() && reach > 0.0,
+            "--reach-mask: need a positive number of seconds, got {reach}"
+        );
+    }
     let (net, regions) = args.network.load()?;
     let (net, regions) = (Arc::new(net), Arc::new(regions));
     let rebalancer = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions))
-        .with_observation_params(observation_params);
+        .with_observation_params(observation_params)
+        .with_reach_mask(args.reach_mask);
     #[cfg(feature = "torch")]
     let rebalancer = if args.checkpoint.is_empty() {
         rebalancer

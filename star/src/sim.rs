@@ -152,6 +152,11 @@ pub struct SimArgs {
     /// against congestion and distance to the nearest request (attention.csv, attention.svg).
     #[arg(long)]
     pub explain: bool,
+    /// Action masking for learned policies: a vehicle may only be sent to its own region or
+    /// to one whose nearest target edge it reaches within SECONDS at free flow (regions
+    /// farther than the demand waits cannot pay). Default: every region.
+    #[arg(long, value_name = "SECONDS")]
+    pub reach_mask: Option<f64>,
     /// Run bare SUMO on the same scenario (its own taxi dispatch, no TraCI): the baseline of
     /// the bridge's overhead, and of dispatching. Writes metrics.json from SUMO's tripinfo.
     #[arg(long)]
@@ -268,6 +273,7 @@ impl SimArgs {
             signal_delay_scale: self.signal_delay_scale,
             free_flow: self.free_flow,
             explain: self.explain,
+            reach_mask_s: self.reach_mask,
             bare_dispatch: self.bare.then(|| self.bare_dispatch.clone()),
             ..SimulationSpec::new(scenario, self.out.clone())
         }

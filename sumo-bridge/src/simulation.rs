@@ -42,7 +42,7 @@ use star_runtime::{LoopbackServer, ServerSettings, spawn_loopback_server};
 use star_storage::Store;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 /// Events kept per run stream on Redis.
 const EVENT_STREAM_MAX_LEN: usize = 100_000;
@@ -131,6 +131,9 @@ pub struct SimulationSpec {
     pub free_flow: bool,
     /// Ask the policy to explain its decisions (attention weights).
     pub explain: bool,
+    /// The in-process policy service masks learned actions to regions reachable within this
+    /// many seconds at free flow (`star_policy::Rebalancer::with_reach_mask`); `None`: all.
+    pub reach_mask_s: Option<f64>,
     /// Run bare SUMO with this taxi dispatch algorithm instead of the closed loop.
     pub bare_dispatch: Option<String>,
 }
@@ -161,6 +164,7 @@ impl SimulationSpec {
             signal_delay_scale: None,
             free_flow: false,
             explain: false,
+            reach_mask_s: None,
             bare_dispatch: None,
         }
     }
@@ -216,6 +220,12 @@ impl SimulationSpec {
             anyhow::ensure!(
                 scale.is_finite() && scale >= 0.0,
                 "--signal-delay-scale: need a non-negative factor, got {scale}"
+            );
+        }
+        if let Some(reach) = self.reach_mask_s {
+            anyhow::ensure!(
+                reach.is_finite() && reach > 0.0,
+                "--reach-mask: need a positive number of seconds, got {reach}"
             );
         }
         let step_s = self.params.step_s;
@@ -730,7 +740,7 @@ impl Simulation {
                 match (&spec.services.dispatcher, &spec.services.policy) {
                     (Some(d), Some(p)) => (None, (d.clone(), p.clone())),
                     (None, None) => {
-                        let (d, p) = loopback_services(inputs, spec.params.dispatch_budget(), hook).await?;
+                        let (d, p) = loopback_services(inputs, spec, hook).await?;
                         let urls = (d.url(), p.url());
                         (Some((d, p)), urls)
                     }
@@ -938,9 +948,10 @@ fn count_background_vehicles(file: &Path, begin: f64, end: f64) -> anyhow::Resul
 /// The dispatcher and policy on loopback gRPC, as separate services would be.
 async fn loopback_services(
     inputs: &SimulationInputs,
-    budget: Duration,
+    spec: &SimulationSpec,
     hook: Option<PolicyHook>,
 ) -> anyhow::Result<(LoopbackServer, LoopbackServer)> {
+    let budget = spec.params.dispatch_budget();
     let dispatcher = Dispatcher::new(Arc::clone(&inputs.net), SolverConfig::default(), budget);
     let dispatcher = spawn_loopback_server(
         tonic::service::Routes::new(DispatcherService::new(Arc::new(dispatcher)).into_server()),
@@ -948,7 +959,8 @@ async fn loopback_services(
         ServerSettings::default(),
     )
     .await?;
-    let mut rebalancer = Rebalancer::new(Arc::clone(&inputs.net), Arc::clone(&inputs.regions));
+    let mut rebalancer = Rebalancer::new(Arc::clone(&inputs.net), Arc::clone(&inputs.regions))
+        .with_reach_mask(spec.reach_mask_s);
     if let Some(hook) = hook {
         rebalancer = hook(rebalancer);
     }

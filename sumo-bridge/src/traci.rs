@@ -326,6 +326,29 @@ impl<'a> Cursor<'a> {
     }
 }
 
+/// How long `TraciClient::launch` waits for SUMO to open its TraCI port, in seconds.
+pub const SUMO_START_TIMEOUT_VAR: &str = "STAR_SUMO_START_TIMEOUT_S";
+/// SUMO opens the port only after it has read the network, which on a busy 2-core machine
+/// running several simulations took over 30 s for Lower Manhattan. A SUMO that exits is seen
+/// at once, so a generous wait costs nothing when the inputs are bad.
+const DEFAULT_SUMO_START_TIMEOUT: Duration = Duration::from_secs(300);
+
+fn sumo_start_timeout() -> std::result::Result<Duration, String> {
+    parse_start_timeout(std::env::var(SUMO_START_TIMEOUT_VAR).ok().as_deref())
+}
+
+fn parse_start_timeout(value: Option<&str>) -> std::result::Result<Duration, String> {
+    let Some(value) = value.map(str::trim).filter(|v| !v.is_empty()) else {
+        return Ok(DEFAULT_SUMO_START_TIMEOUT);
+    };
+    match value.parse::<f64>() {
+        Ok(secs) if secs.is_finite() && secs > 0.0 => Ok(Duration::from_secs_f64(secs)),
+        _ => Err(format!(
+            "{SUMO_START_TIMEOUT_VAR}={value:?} is not a positive number of seconds"
+        )),
+    }
+}
+
 /// A connection to one SUMO process.
 #[derive(Debug)]
 pub struct TraciClient {
@@ -354,6 +377,13 @@ impl TraciClient {
             .spawn()
             .map_err(|e| launch_error(e.to_string()))?;
         let addr: SocketAddr = ([127, 0, 0, 1], port).into();
+        let start_timeout = match sumo_start_timeout() {
+            Ok(timeout) => timeout,
+            Err(message) => {
+                let _ = child.kill();
+                return Err(launch_error(message));
+            }
+        };
         let started = Instant::now();
         loop {
             if let Some(status) = child.try_wait()? {
@@ -409,13 +439,14 @@ impl TraciClient {
                         }
                     };
                 }
-                Err(_) if started.elapsed() < Duration::from_secs(30) => {
+                Err(_) if started.elapsed() < start_timeout => {
                     std::thread::sleep(Duration::from_millis(50))
                 }
                 Err(e) => {
                     let _ = child.kill();
                     return Err(launch_error(format!(
-                        "no TraCI server on {addr} after 30 s: {e}"
+                        "no TraCI server on {addr} after {} s ({SUMO_START_TIMEOUT_VAR}): {e}",
+                        start_timeout.as_secs()
                     )));
                 }
             }
@@ -915,5 +946,19 @@ mod tests {
         .value()
         .unwrap_err();
         assert!(err.to_string().contains("unsupported value type 0x42"));
+    }
+
+    #[test]
+    fn the_sumo_start_timeout_defaults_parses_and_rejects_nonsense() {
+        assert_eq!(parse_start_timeout(None), Ok(DEFAULT_SUMO_START_TIMEOUT));
+        assert_eq!(parse_start_timeout(Some(" ")), Ok(DEFAULT_SUMO_START_TIMEOUT));
+        assert_eq!(
+            parse_start_timeout(Some("2.5")),
+            Ok(Duration::from_millis(2500))
+        );
+        for bad in ["0", "-3", "soon", "inf"] {
+            let err = parse_start_timeout(Some(bad)).unwrap_err();
+            assert!(err.contains(SUMO_START_TIMEOUT_VAR) && err.contains(bad), "{err}");
+        }
     }
 }

@@ -205,12 +205,15 @@ impl LearnedPolicies {
     }
 
     /// Decides for the agents with observations `observations` under forecast `forecast`;
-    /// None if no model is loaded under `name`.
+    /// None if no model is loaded under `name`. `allowed` (`[agents × K]`, 1 = allowed) keeps
+    /// the Q-learners' argmax and exploration to the allowed regions; TD3's actor has no
+    /// per-region values, so the caller filters its choices.
     pub fn decide(
         &self,
         name: &str,
         observations: &[&[f32]],
         forecast: &[f64],
+        allowed: Option<&[f32]>,
         explain: bool,
         seed: u64,
     ) -> Option<Result<LearnedDecision, String>> {
@@ -253,7 +256,18 @@ impl LearnedPolicies {
                 }));
             }
         };
-        let (actions, q) = act(nets, &inputs, None, epsilon, &mut rng);
+        if let Some(allowed) = allowed
+            && allowed.len() != observations.len() * self.regions
+        {
+            return Some(Err(format!(
+                "allowed regions: {} values for {} agents × {} regions",
+                allowed.len(),
+                observations.len(),
+                self.regions
+            )));
+        }
+        let valid = allowed.map(|a| Tensor::from_slice(a).reshape([n, self.regions as i64]));
+        let (actions, q) = act(nets, &inputs, valid.as_ref(), epsilon, &mut rng);
         let result = (|| {
             let actions = to_u32(actions)?;
             if !explain {

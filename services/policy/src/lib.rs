@@ -99,8 +99,19 @@ pub struct Rebalancer {
     regions: Arc<Regions>,
     frame: star_features::observation::ObservationFrame,
     observation_params: star_features::ObservationParams,
+    reach_mask: Option<ReachMask>,
     #[cfg(feature = "torch")]
     learned: Option<Arc<learned::LearnedPolicies>>,
+}
+
+/// Action masking for learned policies: a vehicle may stay in its region or go to a region
+/// whose nearest target edge it reaches within `reach_s` at free flow (the planner's
+/// junction waits included). A region farther than that cannot pay: the requests it holds
+/// now have been served or given up by the time the vehicle would arrive.
+#[derive(Debug, Clone)]
+struct ReachMask {
+    reach_s: f64,
+    weights: star_roadnet::EdgeWeights,
 }
 
 impl Rebalancer {
@@ -116,9 +127,50 @@ impl Rebalancer {
             regions,
             frame,
             observation_params: star_features::ObservationParams::default(),
+            reach_mask: None,
             #[cfg(feature = "torch")]
             learned: None,
         }
+    }
+
+    /// Masks the learned policies' actions to regions reachable within `reach_s` seconds at
+    /// free flow (see [`ReachMask`]); `None` leaves every region allowed.
+    pub fn with_reach_mask(mut self, reach_s: Option<f64>) -> Self {
+        self.reach_mask = reach_s.map(|reach_s| ReachMask {
+            reach_s,
+            weights: self.net.free_flow(),
+        });
+        self
+    }
+
+    /// Per vehicle at `here`, 1 for each region it may be sent to under the reach mask
+    /// (`[vehicles × K]`, row-major); `None` without a mask.
+    pub fn allowed_regions(&self, here: &[(EdgeIdx, RegionId)]) -> Option<Vec<f32>> {
+        let mask = self.reach_mask.as_ref()?;
+        let k = self.regions.count();
+        let mut allowed = vec![0.0f32; here.len() * k];
+        let mut by_edge: HashMap<EdgeIdx, Vec<f32>> = HashMap::new();
+        for (i, (edge, own)) in here.iter().enumerate() {
+            let row = by_edge.entry(*edge).or_insert_with(|| {
+                let (time, _) =
+                    star_roadnet::dijkstra_from(&self.net, &mask.weights, *edge);
+                self.regions
+                    .iter()
+                    .map(|r| {
+                        let nearest = self
+                            .regions
+                            .targets(r)
+                            .iter()
+                            .map(|t| if t == edge { 0.0 } else { time[t.index()] })
+                            .fold(f32::INFINITY, f32::min);
+                        f32::from(u8::from(f64::from(nearest) <= mask.reach_s))
+                    })
+                    .collect()
+            });
+            allowed[i * k..(i + 1) * k].copy_from_slice(row);
+            allowed[i * k + own.0 as usize] = 1.0;
+        }
+        Some(allowed)
     }
 
     /// Serves learned policies besides the heuristics.
@@ -361,8 +413,16 @@ impl Rebalancer {
             });
         }
         let features: Vec<&[f32]> = observations.iter().map(|o| o.features.as_slice()).collect();
+        let allowed = self.allowed_regions(here);
         let decision = learned
-            .decide(name, &features, &forecast, query.explain, query.seed)
+            .decide(
+                name,
+                &features,
+                &forecast,
+                allowed.as_deref(),
+                query.explain,
+                query.seed,
+            )
             .ok_or_else(|| RebalanceError::Unloaded(name.to_owned()))?
             .map_err(|e| RebalanceError::Model {
                 name: name.to_owned(),
@@ -375,7 +435,15 @@ impl Rebalancer {
             .zip(here)
             .enumerate()
             .map(|(i, (v, (edge, own)))| {
-                let target = RegionId(decision.actions[i].min(self.regions.count() as u32 - 1));
+                let k = self.regions.count();
+                let mut target = RegionId(decision.actions[i].min(k as u32 - 1));
+                // TD3 picks a point, not among allowed regions: a masked choice stays.
+                if allowed
+                    .as_ref()
+                    .is_some_and(|a| a[i * k + target.0 as usize] < 0.5)
+                {
+                    target = *own;
+                }
                 let target_edge = spreader.edge(target, *own, *edge);
                 d::RebalanceDecision {
                     vehicle: v.vehicle.clone(),

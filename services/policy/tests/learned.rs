@@ -466,3 +466,95 @@ async fn scrape(addr: std::net::SocketAddr) -> String {
     stream.read_to_string(&mut response).await.unwrap();
     response
 }
+
+/// `--reach-mask`: a learned policy sends a vehicle only to its own region or to one whose
+/// nearest target edge it reaches in time at free flow; Q-learners pick their best allowed
+/// region, TD3's masked choices stay.
+#[test]
+fn the_reach_mask_keeps_learned_vehicles_to_regions_they_reach_in_time() {
+    let f = fixture();
+    let frame = ObservationFrame::new(Arc::clone(&f.net));
+    write_policy(&f.dir.path().join("star"), PolicyKind::Star, 1, "star-v1");
+    write_policy_with(
+        &f.dir.path().join("td3"),
+        PolicyKind::Td3,
+        3,
+        "td3-v1",
+        frame.region_points(&f.regions),
+    );
+    let learned = Arc::new(LearnedPolicies::new(K, 3));
+    learned.load(&f.dir.path().join("star")).unwrap();
+    learned.load(&f.dir.path().join("td3")).unwrap();
+    let masked = |reach_s: Option<f64>| rebalancer(&f, &learned).with_reach_mask(reach_s);
+    let q = query(&f, "star", 12);
+    let here: Vec<(EdgeIdx, star_roadnet::RegionId)> = q
+        .vehicles
+        .iter()
+        .map(|v| {
+            let e = f.net.edge_idx(v.position.edge.as_str()).unwrap();
+            (e, f.regions.of_edge(e).unwrap())
+        })
+        .collect();
+    assert_eq!(masked(None).allowed_regions(&here), None);
+
+    // The mask, checked against routes planned edge by edge.
+    let weights = f.net.free_flow();
+    let reach_s = 60.0;
+    let allowed = masked(Some(reach_s)).allowed_regions(&here).unwrap();
+    let (mut kept, mut dropped) = (0, 0);
+    for (i, (edge, own)) in here.iter().enumerate() {
+        for r in f.regions.iter() {
+            let nearest = f
+                .regions
+                .targets(r)
+                .iter()
+                .map(|t| {
+                    if t == edge {
+                        0.0
+                    } else {
+                        f.net.route(&weights, *edge, *t).map_or(f64::INFINITY, |r| r.time_s)
+                    }
+                })
+                .fold(f64::INFINITY, f64::min);
+            let expected = r == *own || nearest <= reach_s + 1e-3;
+            assert_eq!(
+                allowed[i * K + r.0 as usize] > 0.5,
+                expected,
+                "vehicle {i} on region {} → region {}: nearest target {nearest:.1} s",
+                own.0,
+                r.0
+            );
+            if r != *own {
+                if expected { kept += 1 } else { dropped += 1 }
+            }
+        }
+    }
+    assert!(kept > 0 && dropped > 0, "60 s keeps some regions and drops others: {kept}, {dropped}");
+
+    for policy in ["star", "td3"] {
+        let q = query(&f, policy, 12);
+        // Nothing within a millisecond: every vehicle stays in its region.
+        let plan = masked(Some(1e-3)).rebalance(&q).unwrap();
+        for (decision, (_, own)) in plan.decisions.iter().zip(&here) {
+            assert_eq!(decision.target_region, own.0, "{policy}: {}", decision.vehicle);
+        }
+        // A mask everything passes changes nothing.
+        assert_eq!(
+            masked(Some(1e9)).rebalance(&q).unwrap(),
+            masked(None).rebalance(&q).unwrap(),
+            "{policy}"
+        );
+        // In between, every target is allowed; STAR takes its best allowed Q-value.
+        let plan = masked(Some(reach_s)).rebalance(&q).unwrap();
+        for (i, decision) in plan.decisions.iter().enumerate() {
+            assert!(allowed[i * K + decision.target_region as usize] > 0.5, "{policy}: {i}");
+            if policy == "star" {
+                let best = (0..K)
+                    .filter(|r| allowed[i * K + r] > 0.5)
+                    .max_by(|a, b| decision.q_values[*a].total_cmp(&decision.q_values[*b]))
+                    .unwrap();
+                assert_eq!(decision.target_region as usize, best, "{i}");
+            }
+        }
+    }
+}
