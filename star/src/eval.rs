@@ -57,6 +57,10 @@ pub struct EvalArgs {
     /// The evaluation's name in the database (default: the name of --out's directory).
     #[arg(long)]
     pub evaluation: Option<String>,
+    /// Policies every other one is compared with seed by seed in paired.md / paired.csv (any
+    /// entries of --policies; those that did not run are skipped).
+    #[arg(long, value_delimiter = ',', default_value = "none,gr,ha,deeppool")]
+    pub baselines: Vec<String>,
     /// Directory of learned checkpoints, one stem per kind (DIR/star, DIR/qmix, DIR/dqn,
     /// DIR/td3, DIR/deeppool).
     #[arg(long)]
@@ -432,6 +436,7 @@ fn write_outputs(
         }
     }
     write_tables(&args.sim.out, &results, args.seeds)?;
+    write_paired(&args.sim.out, &results, &args.baselines)?;
     write_bars(&args.sim.out.join("eval.svg"), &results)?;
     write_tradeoff(&args.sim.out.join("tradeoff.svg"), &results)?;
     println!(
@@ -454,10 +459,6 @@ fn finished_run(path: &Path) -> anyhow::Result<Metrics> {
     serde_json::from_value(report["metrics"].clone())
         .with_context(|| format!("{}: no readable \"metrics\"", path.display()))
 }
-
-/// What every policy is compared with, seed by seed: doing nothing, the greedy and
-/// heuristic rebalancers, and the learned single-agent baseline (the issue's bar).
-pub const PAIRED_BASELINES: [&str; 4] = ["none", "gr", "ha", "deeppool"];
 
 /// The policy kind a `--policies` entry runs: `star` of `star@eco`, the entry itself otherwise.
 pub fn policy_kind(entry: &str) -> &str {
@@ -527,13 +528,18 @@ fn write_tables(
     }
     std::fs::write(out.join("table6.md"), md6)?;
     std::fs::write(out.join("table6.csv"), csv6)?;
-    write_paired(out, results)
+    Ok(())
 }
 
-/// paired.md / paired.csv: every policy against each baseline of [`PAIRED_BASELINES`] that
-/// ran at the same fleet, seed by seed, with the 95 % interval of the mean difference (the 95 % CI of each mean is in
-/// table3.csv).
-fn write_paired(out: &Path, results: &[(usize, String, Vec<Metrics>)]) -> anyhow::Result<()> {
+/// paired.md / paired.csv: every policy against each of `baselines` (by default doing
+/// nothing, the greedy and heuristic rebalancers and the learned single-agent baseline, the
+/// issue's bar) that ran at the same fleet, seed by seed, with the 95 % interval of the mean
+/// difference (the 95 % CI of each mean is in table3.csv).
+fn write_paired(
+    out: &Path,
+    results: &[(usize, String, Vec<Metrics>)],
+    baselines: &[String],
+) -> anyhow::Result<()> {
     let mut md = String::from(
         "Paired differences (policy − baseline) on the same seeds: mean [95 % CI], n seeds; \
          * where the interval excludes 0.\n\n| fleet | policy | baseline |",
@@ -546,7 +552,7 @@ fn write_paired(out: &Path, results: &[(usize, String, Vec<Metrics>)]) -> anyhow
     md.push('\n');
     let mut csv =
         String::from("fleet,policy,baseline,metric,mean_difference,std,ci95_low,ci95_high,seeds\n");
-    for baseline in PAIRED_BASELINES {
+    for baseline in baselines {
         for (fleet, policy, runs) in results.iter().filter(|(_, p, _)| p != baseline) {
             let Some((_, _, base)) = results.iter().find(|(f, p, _)| f == fleet && p == baseline)
             else {
@@ -788,6 +794,47 @@ mod tests {
         assert_eq!(t_975(10), 2.228);
         assert_eq!(t_975(100), 1.96);
         assert!(ci95_half_width(1.0, 1).is_nan());
+    }
+
+    #[test]
+    fn paired_tables_compare_with_the_chosen_baselines_only() {
+        let run = |co2: f64| Metrics {
+            co2_per_passenger_kg: Some(co2),
+            service_rate: Some(0.5),
+            average_travel_distance_km: 1.0,
+            average_travel_delay_s: None,
+            average_waiting_time_s: None,
+            requests_received: 10,
+            requests_served: 5,
+            requests_rejected: 5,
+            passengers_delivered: 5,
+            fleet_co2_kg: co2 * 5.0,
+            fleet_size: 2,
+            service_rate_within_wait: Some(0.5),
+            late_pickups: 0,
+            mechanics: Default::default(),
+        };
+        let results = vec![
+            (2, "none".to_owned(), vec![run(1.0), run(2.0)]),
+            (2, "star".to_owned(), vec![run(1.5), run(2.5)]),
+            (2, "star@masked".to_owned(), vec![run(1.25), run(2.0)]),
+        ];
+        let dir = tempfile::tempdir().unwrap();
+        let baselines = ["star".to_owned(), "gr".to_owned()];
+        write_paired(dir.path(), &results, &baselines).unwrap();
+        let csv = std::fs::read_to_string(dir.path().join("paired.csv")).unwrap();
+        let co2: Vec<&str> = csv
+            .lines()
+            .filter(|l| l.contains(",co2_per_passenger_kg,"))
+            .collect();
+        // Against star only (gr did not run; none is not a chosen baseline).
+        assert_eq!(
+            co2,
+            [
+                "2,none,star,co2_per_passenger_kg,-0.500000,0.000000,-0.500000,-0.500000,2",
+                "2,star@masked,star,co2_per_passenger_kg,-0.375000,0.176777,-1.963250,1.213250,2",
+            ]
+        );
     }
 
     #[test]
