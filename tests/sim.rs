@@ -328,6 +328,16 @@ fn bad_inputs_are_clear_errors_naming_the_file() {
         .unwrap();
     assert!(!output.status.success());
     assert!(String::from_utf8_lossy(&output.stderr).contains("--fleet"));
+    for reach in ["0", "-5", "NaN"] {
+        let output = Command::new(env!("CARGO_BIN_EXE_star"))
+            .args(["sim", &format!("--reach-mask={reach}"), "--out"])
+            .arg(dir.path())
+            .output()
+            .unwrap();
+        assert!(!output.status.success());
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(stderr.contains("--reach-mask: need a positive"), "{stderr}");
+    }
 }
 
 #[test]
@@ -1382,6 +1392,41 @@ fn the_shipped_lower_manhattan_checkpoint_serves_test_days_and_only_its_network(
     let report: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     assert!(report["metrics"]["requests_received"].as_u64().unwrap() > 30);
+    assert!(report["metrics"]["rebalancing_moves_per_vehicle"].as_f64().unwrap() > 0.0);
+    assert!(report.get("reach_mask_s").is_none(), "unmasked: {report}");
+    // The same day with a reach mask nothing passes: the policy still decides, nobody moves.
+    let masked_out = dir.path().join("test-day-masked");
+    let masked = star(&[
+        "sim",
+        "--scenario",
+        "lower-manhattan-weekday",
+        "--split",
+        "test",
+        "--seed",
+        "3",
+        "--fleet",
+        "10",
+        "--policy",
+        "star",
+        "--begin",
+        "28800",
+        "--end",
+        "29400",
+        "--reach-mask",
+        "0.001",
+        "--out",
+        masked_out.to_str().unwrap(),
+    ]);
+    assert!(
+        masked.status.success(),
+        "{}",
+        String::from_utf8_lossy(&masked.stderr)
+    );
+    let masked: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(masked_out.join("metrics.json")).unwrap())
+            .unwrap();
+    assert_eq!(masked["reach_mask_s"], 0.001);
+    assert_eq!(masked["metrics"]["rebalancing_moves_per_vehicle"], 0.0, "{masked}");
     let refused = star(&[
         "sim",
         "--policy",

@@ -715,10 +715,13 @@ impl Simulation {
     /// Runs the closed loop (or bare SUMO with `bare_dispatch`) and writes the outputs.
     /// `hook` customises the in-process policy service (e.g. adds learned policies).
     pub fn run(self, hook: Option<PolicyHook>) -> anyhow::Result<RunReport> {
-        let report = match &self.spec.bare_dispatch {
+        let mut report = match &self.spec.bare_dispatch {
             Some(algo) => self.bare_sumo(&self.sumo, algo)?,
             None => self.closed_loop(&self.sumo, hook)?,
         };
+        if self.spec.services.policy.is_none() {
+            report.reach_mask_s = self.spec.reach_mask_s;
+        }
         write_outputs(&self.spec.out, &report)?;
         Ok(report)
     }
@@ -903,6 +906,7 @@ impl Simulation {
             dispatch_failures: 0,
             rebalance_fallbacks: 0,
             forecast_fallbacks: 0,
+            reach_mask_s: None,
             held_back_writes_max: 0,
             failed_write_attempts: 0,
             rejected_still_in_sumo: 0,
