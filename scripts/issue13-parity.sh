@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Issue 13: every learned kind at the same budget, and action masking
+# (docs/results/issue13-parity.md). On the test split of lower-manhattan-weekday (Tue/Fri),
+# fleet 100, 08:00-08:30, the same 10 seeds for every policy, paired:
+#   none; the shipped STAR (star@eco-1: eco weight 1, 30 episodes x 300 gradient steps,
+#   chosen on the validation split); DeepPool (its paper reward) and TD3 (eco 1) trained at
+#   that budget by `STAGES=train KINDS="deeppool:paper td3" scripts/issue13-budget.sh`
+#   (their best-on-validation checkpoints in $MODELS); and the shipped STAR served with
+#   `--reach-mask $REACH` (star@reach-$REACH: only regions reachable within $REACH s at free
+#   flow, by default W).
+# Stage `mask` evaluates none, star@eco-1 and star@reach-$REACH (the masked runs in OUT/mask,
+# with the unmasked ones linked in, so paired.md there compares the mask with no mask);
+# stage `parity` adds deeppool and td3@eco-1 to OUT/eval. DeepPool is copied in as
+# `deeppool`, the baseline name of star eval's paired tables.
+#
+#   [STAGES="mask parity" MODELS=out/issue13-budget/models REACH=300 SEEDS=10 FLEET=100] \
+#       scripts/issue13-parity.sh [OUT=out/issue13-parity]
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/experiment-env.sh"
+OUT="${1:-out/issue13-parity}"
+MODELS="${MODELS:-out/issue13-budget/models}"
+REACH="${REACH:-300}"
+FLEET="${FLEET:-100}"
+COMMON=(--scenario lower-manhattan-weekday --begin "${BEGIN:-28800}" --end "${END:-30600}"
+    --split test --fleets "$FLEET" --seeds "${SEEDS:-10}" --jobs 2 --checkpoints "$OUT/models")
+mkdir -p "$OUT/models"
+for ext in safetensors json; do
+    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@eco-1.$ext"
+    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@reach-$REACH.$ext"
+done
+STAGES="${STAGES:-mask parity}"
+
+if [[ " $STAGES " == *" mask "* ]]; then
+    "$STAR" eval --resume --policies none,star@eco-1 "${COMMON[@]}" --out "$OUT/eval" \
+        > "$OUT/eval-mask.log" 2>&1
+    mkdir -p "$OUT/mask/fleet-$FLEET"
+    for policy in none star@eco-1; do
+        ln -sfn "$(realpath "$OUT/eval/fleet-$FLEET/$policy")" "$OUT/mask/fleet-$FLEET/$policy"
+    done
+    "$STAR" eval --resume --policies "none,star@eco-1,star@reach-$REACH" --reach-mask "$REACH" \
+        --baselines none,star@eco-1 "${COMMON[@]}" --out "$OUT/mask" > "$OUT/mask.log" 2>&1
+    scripts/move-efficiency.py "$OUT/mask" "$FLEET" > "$OUT/mask/moves.md"
+    echo "mask: $OUT/mask/table3.md, paired.md, moves.md"
+fi
+
+if [[ " $STAGES " == *" parity "* ]]; then
+    for ext in safetensors json; do
+        cp "$MODELS/deeppool@paper.$ext" "$OUT/models/deeppool.$ext"
+        cp "$MODELS/td3@eco-1.$ext" "$OUT/models/td3@eco-1.$ext"
+    done
+    "$STAR" eval --resume --policies none,star@eco-1,deeppool,td3@eco-1 \
+        --baselines none,deeppool,star@eco-1 "${COMMON[@]}" --out "$OUT/eval" \
+        > "$OUT/eval.log" 2>&1
+    scripts/move-efficiency.py "$OUT/eval" "$FLEET" > "$OUT/eval/moves.md"
+    echo "parity: $OUT/eval/table3.md, paired.md, moves.md"
+fi
