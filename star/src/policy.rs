@@ -36,6 +36,10 @@ pub struct PolicyArgs {
     /// nearest target edge it reaches within SECONDS at free flow. Default: every region.
     #[arg(long, value_name = "SECONDS")]
     pub reach_mask: Option<f64>,
+    /// With --reach-mask: a vehicle whose chosen region is masked stays, instead of taking
+    /// its best allowed region.
+    #[arg(long, requires = "reach_mask")]
+    pub reach_mask_stays: bool,
     #[command(flatten)]
     pub network: crate::dispatcher::NetworkRegionArgs,
     #[command(flatten)]
@@ -72,7 +76,10 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
     let (net, regions) = (Arc::new(net), Arc::new(regions));
     let rebalancer = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions))
         .with_observation_params(observation_params)
-        .with_reach_mask(args.reach_mask);
+        .with_reach_mask(args.reach_mask.map(|reach_s| star_policy::ReachMask {
+            reach_s,
+            masked_stays: args.reach_mask_stays,
+        }));
     #[cfg(feature = "torch")]
     let rebalancer = if args.checkpoint.is_empty() {
         rebalancer

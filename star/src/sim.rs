@@ -157,6 +157,10 @@ pub struct SimArgs {
     /// farther than the demand waits cannot pay). Default: every region.
     #[arg(long, value_name = "SECONDS")]
     pub reach_mask: Option<f64>,
+    /// With --reach-mask: a vehicle whose chosen region is masked stays, instead of taking
+    /// its best allowed region.
+    #[arg(long, requires = "reach_mask")]
+    pub reach_mask_stays: bool,
     /// Run bare SUMO on the same scenario (its own taxi dispatch, no TraCI): the baseline of
     /// the bridge's overhead, and of dispatching. Writes metrics.json from SUMO's tripinfo.
     #[arg(long)]
@@ -273,7 +277,10 @@ impl SimArgs {
             signal_delay_scale: self.signal_delay_scale,
             free_flow: self.free_flow,
             explain: self.explain,
-            reach_mask_s: self.reach_mask,
+            reach_mask: self.reach_mask.map(|reach_s| star_policy::ReachMask {
+                reach_s,
+                masked_stays: self.reach_mask_stays,
+            }),
             bare_dispatch: self.bare.then(|| self.bare_dispatch.clone()),
             ..SimulationSpec::new(scenario, self.out.clone())
         }

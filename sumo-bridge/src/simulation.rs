@@ -131,9 +131,9 @@ pub struct SimulationSpec {
     pub free_flow: bool,
     /// Ask the policy to explain its decisions (attention weights).
     pub explain: bool,
-    /// The in-process policy service masks learned actions to regions reachable within this
-    /// many seconds at free flow (`star_policy::Rebalancer::with_reach_mask`); `None`: all.
-    pub reach_mask_s: Option<f64>,
+    /// The in-process policy service's action mask for learned policies
+    /// (`star_policy::Rebalancer::with_reach_mask`); `None`: every region allowed.
+    pub reach_mask: Option<star_policy::ReachMask>,
     /// Run bare SUMO with this taxi dispatch algorithm instead of the closed loop.
     pub bare_dispatch: Option<String>,
 }
@@ -164,7 +164,7 @@ impl SimulationSpec {
             signal_delay_scale: None,
             free_flow: false,
             explain: false,
-            reach_mask_s: None,
+            reach_mask: None,
             bare_dispatch: None,
         }
     }
@@ -222,7 +222,7 @@ impl SimulationSpec {
                 "--signal-delay-scale: need a non-negative factor, got {scale}"
             );
         }
-        if let Some(reach) = self.reach_mask_s {
+        if let Some(reach) = self.reach_mask.map(|m| m.reach_s) {
             anyhow::ensure!(
                 reach.is_finite() && reach > 0.0,
                 "--reach-mask: need a positive number of seconds, got {reach}"
@@ -720,7 +720,8 @@ impl Simulation {
             None => self.closed_loop(&self.sumo, hook)?,
         };
         if self.spec.services.policy.is_none() {
-            report.reach_mask_s = self.spec.reach_mask_s;
+            report.reach_mask_s = self.spec.reach_mask.map(|m| m.reach_s);
+            report.reach_mask_stays = self.spec.reach_mask.is_some_and(|m| m.masked_stays);
         }
         write_outputs(&self.spec.out, &report)?;
         Ok(report)
@@ -907,6 +908,7 @@ impl Simulation {
             rebalance_fallbacks: 0,
             forecast_fallbacks: 0,
             reach_mask_s: None,
+            reach_mask_stays: false,
             held_back_writes_max: 0,
             failed_write_attempts: 0,
             rejected_still_in_sumo: 0,
@@ -964,7 +966,7 @@ async fn loopback_services(
     )
     .await?;
     let mut rebalancer = Rebalancer::new(Arc::clone(&inputs.net), Arc::clone(&inputs.regions))
-        .with_reach_mask(spec.reach_mask_s);
+        .with_reach_mask(spec.reach_mask);
     if let Some(hook) = hook {
         rebalancer = hook(rebalancer);
     }

@@ -99,7 +99,7 @@ pub struct Rebalancer {
     regions: Arc<Regions>,
     frame: star_features::observation::ObservationFrame,
     observation_params: star_features::ObservationParams,
-    reach_mask: Option<ReachMask>,
+    reach_mask: Option<(ReachMask, star_roadnet::EdgeWeights)>,
     #[cfg(feature = "torch")]
     learned: Option<Arc<learned::LearnedPolicies>>,
 }
@@ -108,10 +108,12 @@ pub struct Rebalancer {
 /// whose nearest target edge it reaches within `reach_s` at free flow (the planner's
 /// junction waits included). A region farther than that cannot pay: the requests it holds
 /// now have been served or given up by the time the vehicle would arrive.
-#[derive(Debug, Clone)]
-struct ReachMask {
-    reach_s: f64,
-    weights: star_roadnet::EdgeWeights,
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReachMask {
+    pub reach_s: f64,
+    /// A vehicle whose chosen region is masked stays, instead of taking its best allowed
+    /// region (a veto on the policy's own choice rather than a constraint on it).
+    pub masked_stays: bool,
 }
 
 impl Rebalancer {
@@ -133,27 +135,24 @@ impl Rebalancer {
         }
     }
 
-    /// Masks the learned policies' actions to regions reachable within `reach_s` seconds at
-    /// free flow (see [`ReachMask`]); `None` leaves every region allowed.
-    pub fn with_reach_mask(mut self, reach_s: Option<f64>) -> Self {
-        self.reach_mask = reach_s.map(|reach_s| ReachMask {
-            reach_s,
-            weights: self.net.free_flow(),
-        });
+    /// Masks the learned policies' actions (see [`ReachMask`]); `None` leaves every region
+    /// allowed.
+    pub fn with_reach_mask(mut self, mask: Option<ReachMask>) -> Self {
+        self.reach_mask = mask.map(|mask| (mask, self.net.free_flow()));
         self
     }
 
     /// Per vehicle at `here`, 1 for each region it may be sent to under the reach mask
     /// (`[vehicles × K]`, row-major); `None` without a mask.
     pub fn allowed_regions(&self, here: &[(EdgeIdx, RegionId)]) -> Option<Vec<f32>> {
-        let mask = self.reach_mask.as_ref()?;
+        let (mask, weights) = self.reach_mask.as_ref()?;
         let k = self.regions.count();
         let mut allowed = vec![0.0f32; here.len() * k];
         let mut by_edge: HashMap<EdgeIdx, Vec<f32>> = HashMap::new();
         for (i, (edge, own)) in here.iter().enumerate() {
             let row = by_edge.entry(*edge).or_insert_with(|| {
                 let (time, _) =
-                    star_roadnet::dijkstra_from(&self.net, &mask.weights, *edge);
+                    star_roadnet::dijkstra_from(&self.net, weights, *edge);
                 self.regions
                     .iter()
                     .map(|r| {
@@ -414,12 +413,13 @@ impl Rebalancer {
         }
         let features: Vec<&[f32]> = observations.iter().map(|o| o.features.as_slice()).collect();
         let allowed = self.allowed_regions(here);
+        let vetoed = self.reach_mask.as_ref().is_some_and(|(m, _)| m.masked_stays);
         let decision = learned
             .decide(
                 name,
                 &features,
                 &forecast,
-                allowed.as_deref(),
+                allowed.as_deref().filter(|_| !vetoed),
                 query.explain,
                 query.seed,
             )
@@ -437,7 +437,8 @@ impl Rebalancer {
             .map(|(i, (v, (edge, own)))| {
                 let k = self.regions.count();
                 let mut target = RegionId(decision.actions[i].min(k as u32 - 1));
-                // TD3 picks a point, not among allowed regions: a masked choice stays.
+                // TD3 picks a point, not among allowed regions, and a veto lets every
+                // policy choose freely: a masked choice stays.
                 if allowed
                     .as_ref()
                     .is_some_and(|a| a[i * k + target.0 as usize] < 0.5)

@@ -469,7 +469,7 @@ async fn scrape(addr: std::net::SocketAddr) -> String {
 
 /// `--reach-mask`: a learned policy sends a vehicle only to its own region or to one whose
 /// nearest target edge it reaches in time at free flow; Q-learners pick their best allowed
-/// region, TD3's masked choices stay.
+/// region, TD3's masked choices stay, and with `--reach-mask-stays` every masked choice does.
 #[test]
 fn the_reach_mask_keeps_learned_vehicles_to_regions_they_reach_in_time() {
     let f = fixture();
@@ -485,7 +485,13 @@ fn the_reach_mask_keeps_learned_vehicles_to_regions_they_reach_in_time() {
     let learned = Arc::new(LearnedPolicies::new(K, 3));
     learned.load(&f.dir.path().join("star")).unwrap();
     learned.load(&f.dir.path().join("td3")).unwrap();
-    let masked = |reach_s: Option<f64>| rebalancer(&f, &learned).with_reach_mask(reach_s);
+    let masked_as = |reach_s: Option<f64>, masked_stays: bool| {
+        rebalancer(&f, &learned).with_reach_mask(reach_s.map(|reach_s| star_policy::ReachMask {
+            reach_s,
+            masked_stays,
+        }))
+    };
+    let masked = |reach_s: Option<f64>| masked_as(reach_s, false);
     let q = query(&f, "star", 12);
     let here: Vec<(EdgeIdx, star_roadnet::RegionId)> = q
         .vehicles
@@ -544,6 +550,20 @@ fn the_reach_mask_keeps_learned_vehicles_to_regions_they_reach_in_time() {
             masked(None).rebalance(&q).unwrap(),
             "{policy}"
         );
+        // As a veto: the unmasked choice where it is allowed, else the vehicle stays.
+        let free = masked(None).rebalance(&q).unwrap();
+        let vetoed = masked_as(Some(reach_s), true).rebalance(&q).unwrap();
+        let mut stayed = 0;
+        for (i, (v, f)) in vetoed.decisions.iter().zip(&free.decisions).enumerate() {
+            let own = here[i].1.0;
+            if allowed[i * K + f.target_region as usize] > 0.5 {
+                assert_eq!(v.target_region, f.target_region, "{policy}: {i}");
+            } else {
+                assert_eq!(v.target_region, own, "{policy}: {i}");
+                stayed += 1;
+            }
+        }
+        assert!(stayed > 0, "{policy}: the veto changed nothing at {reach_s} s");
         // In between, every target is allowed; STAR takes its best allowed Q-value.
         let plan = masked(Some(reach_s)).rebalance(&q).unwrap();
         for (i, decision) in plan.decisions.iter().enumerate() {

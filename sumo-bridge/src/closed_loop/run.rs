@@ -157,10 +157,12 @@ pub struct RunReport {
     pub rebalance_fallbacks: u64,
     /// Steps whose ObserveVolumes or Predict failed: the last forecast stood in for ĥ_t.
     pub forecast_fallbacks: u64,
-    /// The in-process policy service's action mask (`SimulationSpec::reach_mask_s`), so a
+    /// The in-process policy service's action mask (`SimulationSpec::reach_mask`), so a
     /// masked run says so in its metrics.json.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reach_mask_s: Option<f64>,
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub reach_mask_stays: bool,
     /// The most store and bus writes an outage held back at once (0: none was ever late).
     pub held_back_writes_max: u64,
     /// Write attempts that found the store or bus unavailable (retried later).
