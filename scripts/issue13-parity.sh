@@ -7,10 +7,12 @@
 #   that budget by `STAGES=train KINDS="deeppool:paper td3" scripts/issue13-budget.sh`
 #   (their best-on-validation checkpoints in $MODELS); and the shipped STAR served with
 #   `--reach-mask $REACH` (star@reach-$REACH: only regions reachable within $REACH s at free
-#   flow, by default W).
-# Stage `mask` evaluates none, star@eco-1 and star@reach-$REACH (the masked runs in OUT/mask,
-# with the unmasked ones linked in, so paired.md there compares the mask with no mask);
-# stage `parity` adds deeppool and td3@eco-1 to OUT/eval. DeepPool is copied in as
+#   flow, by default W: the Q-values pick the best allowed region) and with
+#   `--reach-mask $REACH --reach-mask-stays` (star@veto-$REACH: a vehicle whose choice is
+#   masked stays).
+# Stage `mask` evaluates none, star@eco-1, star@reach-$REACH and star@veto-$REACH (the masked
+# runs in OUT/mask and OUT/veto, with the unmasked ones linked in, so paired.md there
+# compares each mask with no mask); stage `parity` adds deeppool and td3@eco-1 to OUT/eval. DeepPool is copied in as
 # `deeppool`, the baseline name of star eval's paired tables.
 #
 #   [STAGES="mask parity" MODELS=out/issue13-budget/models REACH=300 SEEDS=10 FLEET=100] \
@@ -27,20 +29,25 @@ mkdir -p "$OUT/models"
 for ext in safetensors json; do
     cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@eco-1.$ext"
     cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@reach-$REACH.$ext"
+    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@veto-$REACH.$ext"
 done
 STAGES="${STAGES:-mask parity}"
 
 if [[ " $STAGES " == *" mask "* ]]; then
     "$STAR" eval --resume --policies none,star@eco-1 "${COMMON[@]}" --out "$OUT/eval" \
         > "$OUT/eval-mask.log" 2>&1
-    mkdir -p "$OUT/mask/fleet-$FLEET"
-    for policy in none star@eco-1; do
-        ln -sfn "$(realpath "$OUT/eval/fleet-$FLEET/$policy")" "$OUT/mask/fleet-$FLEET/$policy"
+    for variant in reach veto; do
+        mkdir -p "$OUT/$variant/fleet-$FLEET"
+        for policy in none star@eco-1; do
+            ln -sfn "$(realpath "$OUT/eval/fleet-$FLEET/$policy")" "$OUT/$variant/fleet-$FLEET/$policy"
+        done
+        flags=(--reach-mask "$REACH")
+        [ "$variant" = veto ] && flags+=(--reach-mask-stays)
+        "$STAR" eval --resume --policies "none,star@eco-1,star@$variant-$REACH" "${flags[@]}" \
+            --baselines none,star@eco-1 "${COMMON[@]}" --out "$OUT/$variant" > "$OUT/$variant.log" 2>&1
+        scripts/move-efficiency.py "$OUT/$variant" "$FLEET" > "$OUT/$variant/moves.md"
+        echo "$variant: $OUT/$variant/table3.md, paired.md, moves.md"
     done
-    "$STAR" eval --resume --policies "none,star@eco-1,star@reach-$REACH" --reach-mask "$REACH" \
-        --baselines none,star@eco-1 "${COMMON[@]}" --out "$OUT/mask" > "$OUT/mask.log" 2>&1
-    scripts/move-efficiency.py "$OUT/mask" "$FLEET" > "$OUT/mask/moves.md"
-    echo "mask: $OUT/mask/table3.md, paired.md, moves.md"
 fi
 
 if [[ " $STAGES " == *" parity "* ]]; then
