@@ -1359,72 +1359,47 @@ fn the_shipped_lower_manhattan_checkpoint_serves_test_days_and_only_its_network(
             .output()
             .unwrap()
     };
-    let out = dir.path().join("test-day");
-    let served = star(&[
-        "sim",
-        "--scenario",
-        "lower-manhattan-weekday",
-        "--split",
-        "test",
-        "--seed",
-        "3",
-        "--fleet",
-        "10",
-        "--policy",
-        "star",
-        "--begin",
-        "28800",
-        "--end",
-        "29400",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(
-        served.status.success(),
-        "{}",
-        String::from_utf8_lossy(&served.stderr)
-    );
-    let printed = String::from_utf8_lossy(&served.stdout);
+    // Seed 3 of the test split, 10 minutes, fleet 10; `extra` flags after the common ones.
+    // Returns the run's metrics.json after checking that it succeeded.
+    let test_day = |name: &str, extra: &[&str]| {
+        let out = dir.path().join(name);
+        let mut args = vec![
+            "sim",
+            "--scenario",
+            "lower-manhattan-weekday",
+            "--split",
+            "test",
+            "--seed",
+            "3",
+            "--fleet",
+            "10",
+            "--policy",
+            "star",
+            "--begin",
+            "28800",
+            "--end",
+            "29400",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let run = star(&args);
+        assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+        let report: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap())
+                .unwrap();
+        (String::from_utf8_lossy(&run.stdout).into_owned(), report)
+    };
+    let (printed, report) = test_day("test-day", &[]);
     assert!(
         printed.contains(meta["version"].as_str().unwrap()),
         "{printed}"
     );
-    let report: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     assert!(report["metrics"]["requests_received"].as_u64().unwrap() > 30);
     assert!(report["metrics"]["rebalancing_moves_per_vehicle"].as_f64().unwrap() > 0.0);
     assert!(report.get("reach_mask_s").is_none(), "unmasked: {report}");
     // The same day with a reach mask nothing passes: the policy still decides, nobody moves.
-    let masked_out = dir.path().join("test-day-masked");
-    let masked = star(&[
-        "sim",
-        "--scenario",
-        "lower-manhattan-weekday",
-        "--split",
-        "test",
-        "--seed",
-        "3",
-        "--fleet",
-        "10",
-        "--policy",
-        "star",
-        "--begin",
-        "28800",
-        "--end",
-        "29400",
-        "--reach-mask",
-        "0.001",
-        "--out",
-        masked_out.to_str().unwrap(),
-    ]);
-    assert!(
-        masked.status.success(),
-        "{}",
-        String::from_utf8_lossy(&masked.stderr)
-    );
-    let masked: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(masked_out.join("metrics.json")).unwrap())
-            .unwrap();
+    let (_, masked) = test_day("test-day-masked", &["--reach-mask", "0.001"]);
     assert_eq!(masked["reach_mask_s"], 0.001);
     assert_eq!(masked["metrics"]["rebalancing_moves_per_vehicle"], 0.0, "{masked}");
     let refused = star(&[
