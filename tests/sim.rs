@@ -1384,7 +1384,11 @@ fn the_shipped_lower_manhattan_checkpoint_serves_test_days_and_only_its_network(
         ];
         args.extend_from_slice(extra);
         let run = star(&args);
-        assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
         let report: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap())
                 .unwrap();
@@ -1396,12 +1400,20 @@ fn the_shipped_lower_manhattan_checkpoint_serves_test_days_and_only_its_network(
         "{printed}"
     );
     assert!(report["metrics"]["requests_received"].as_u64().unwrap() > 30);
-    assert!(report["metrics"]["rebalancing_moves_per_vehicle"].as_f64().unwrap() > 0.0);
+    assert!(
+        report["metrics"]["rebalancing_moves_per_vehicle"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
     assert!(report.get("reach_mask_s").is_none(), "unmasked: {report}");
     // The same day with a reach mask nothing passes: the policy still decides, nobody moves.
     let (_, masked) = test_day("test-day-masked", &["--reach-mask", "0.001"]);
     assert_eq!(masked["reach_mask_s"], 0.001);
-    assert_eq!(masked["metrics"]["rebalancing_moves_per_vehicle"], 0.0, "{masked}");
+    assert_eq!(
+        masked["metrics"]["rebalancing_moves_per_vehicle"], 0.0,
+        "{masked}"
+    );
     let refused = star(&[
         "sim",
         "--policy",

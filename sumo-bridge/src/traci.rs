@@ -951,14 +951,20 @@ mod tests {
     #[test]
     fn the_sumo_start_timeout_defaults_parses_and_rejects_nonsense() {
         assert_eq!(parse_start_timeout(None), Ok(DEFAULT_SUMO_START_TIMEOUT));
-        assert_eq!(parse_start_timeout(Some(" ")), Ok(DEFAULT_SUMO_START_TIMEOUT));
+        assert_eq!(
+            parse_start_timeout(Some(" ")),
+            Ok(DEFAULT_SUMO_START_TIMEOUT)
+        );
         assert_eq!(
             parse_start_timeout(Some("2.5")),
             Ok(Duration::from_millis(2500))
         );
         for bad in ["0", "-3", "soon", "inf"] {
             let err = parse_start_timeout(Some(bad)).unwrap_err();
-            assert!(err.contains(SUMO_START_TIMEOUT_VAR) && err.contains(bad), "{err}");
+            assert!(
+                err.contains(SUMO_START_TIMEOUT_VAR) && err.contains(bad),
+                "{err}"
+            );
         }
     }
 }

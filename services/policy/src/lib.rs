@@ -151,8 +151,7 @@ impl Rebalancer {
         let mut by_edge: HashMap<EdgeIdx, Vec<f32>> = HashMap::new();
         for (i, (edge, own)) in here.iter().enumerate() {
             let row = by_edge.entry(*edge).or_insert_with(|| {
-                let (time, _) =
-                    star_roadnet::dijkstra_from(&self.net, weights, *edge);
+                let (time, _) = star_roadnet::dijkstra_from(&self.net, weights, *edge);
                 self.regions
                     .iter()
                     .map(|r| {
@@ -413,7 +412,10 @@ impl Rebalancer {
         }
         let features: Vec<&[f32]> = observations.iter().map(|o| o.features.as_slice()).collect();
         let allowed = self.allowed_regions(here);
-        let vetoed = self.reach_mask.as_ref().is_some_and(|(m, _)| m.masked_stays);
+        let vetoed = self
+            .reach_mask
+            .as_ref()
+            .is_some_and(|(m, _)| m.masked_stays);
         let decision = learned
             .decide(
                 name,

@@ -518,7 +518,9 @@ fn the_reach_mask_keeps_learned_vehicles_to_regions_they_reach_in_time() {
                     if t == edge {
                         0.0
                     } else {
-                        f.net.route(&weights, *edge, *t).map_or(f64::INFINITY, |r| r.time_s)
+                        f.net
+                            .route(&weights, *edge, *t)
+                            .map_or(f64::INFINITY, |r| r.time_s)
                     }
                 })
                 .fold(f64::INFINITY, f64::min);
@@ -535,14 +537,21 @@ fn the_reach_mask_keeps_learned_vehicles_to_regions_they_reach_in_time() {
             }
         }
     }
-    assert!(kept > 0 && dropped > 0, "60 s keeps some regions and drops others: {kept}, {dropped}");
+    assert!(
+        kept > 0 && dropped > 0,
+        "60 s keeps some regions and drops others: {kept}, {dropped}"
+    );
 
     for policy in ["star", "td3"] {
         let q = query(&f, policy, 12);
         // Nothing within a millisecond: every vehicle stays in its region.
         let plan = masked(Some(1e-3)).rebalance(&q).unwrap();
         for (decision, (_, own)) in plan.decisions.iter().zip(&here) {
-            assert_eq!(decision.target_region, own.0, "{policy}: {}", decision.vehicle);
+            assert_eq!(
+                decision.target_region, own.0,
+                "{policy}: {}",
+                decision.vehicle
+            );
         }
         // A mask everything passes changes nothing.
         assert_eq!(
@@ -563,11 +572,17 @@ fn the_reach_mask_keeps_learned_vehicles_to_regions_they_reach_in_time() {
                 stayed += 1;
             }
         }
-        assert!(stayed > 0, "{policy}: the veto changed nothing at {reach_s} s");
+        assert!(
+            stayed > 0,
+            "{policy}: the veto changed nothing at {reach_s} s"
+        );
         // In between, every target is allowed; STAR takes its best allowed Q-value.
         let plan = masked(Some(reach_s)).rebalance(&q).unwrap();
         for (i, decision) in plan.decisions.iter().enumerate() {
-            assert!(allowed[i * K + decision.target_region as usize] > 0.5, "{policy}: {i}");
+            assert!(
+                allowed[i * K + decision.target_region as usize] > 0.5,
+                "{policy}: {i}"
+            );
             if policy == "star" {
                 let best = (0..K)
                     .filter(|r| allowed[i * K + r] > 0.5)
