@@ -1389,10 +1389,10 @@ fn the_shipped_lower_manhattan_checkpoint_serves_test_days_and_only_its_network(
             "{}",
             String::from_utf8_lossy(&run.stderr)
         );
-        let report: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap())
-                .unwrap();
-        (String::from_utf8_lossy(&run.stdout).into_owned(), report)
+        (
+            String::from_utf8_lossy(&run.stdout).into_owned(),
+            report(&out),
+        )
     };
     let (printed, report) = test_day("test-day", &[]);
     assert!(
