@@ -32,14 +32,8 @@ pub struct PolicyArgs {
     /// checkpoints must have been trained with it.
     #[arg(long, default_value_t = star_domain::StarParameters::DEFAULT_NEAREST_REQUESTS as usize)]
     pub nearest_requests: usize,
-    /// Action masking for learned policies: only the vehicle's own region and those whose
-    /// nearest target edge it reaches within SECONDS at free flow. Default: every region.
-    #[arg(long, value_name = "SECONDS")]
-    pub reach_mask: Option<f64>,
-    /// With --reach-mask: a vehicle whose chosen region is masked stays, instead of taking
-    /// its best allowed region.
-    #[arg(long, requires = "reach_mask")]
-    pub reach_mask_stays: bool,
+    #[command(flatten)]
+    pub reach: crate::sim::ReachMaskArgs,
     #[command(flatten)]
     pub network: crate::dispatcher::NetworkRegionArgs,
     #[command(flatten)]
@@ -66,20 +60,15 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
         "--nearest-requests: need 1 to {}",
         star_domain::ObservationParams::MAX_NEAREST_REQUESTS
     );
-    if let Some(reach) = args.reach_mask {
-        anyhow::ensure!(
-            reach.is_finite() && reach > 0.0,
-            "--reach-mask: need a positive number of seconds, got {reach}"
-        );
+    let reach_mask = args.reach.mask();
+    if let Some(mask) = &reach_mask {
+        mask.validate().map_err(anyhow::Error::msg)?;
     }
     let (net, regions) = args.network.load()?;
     let (net, regions) = (Arc::new(net), Arc::new(regions));
     let rebalancer = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions))
         .with_observation_params(observation_params)
-        .with_reach_mask(args.reach_mask.map(|reach_s| star_policy::ReachMask {
-            reach_s,
-            masked_stays: args.reach_mask_stays,
-        }));
+        .with_reach_mask(reach_mask);
     #[cfg(feature = "torch")]
     let rebalancer = if args.checkpoint.is_empty() {
         rebalancer

@@ -152,15 +152,8 @@ pub struct SimArgs {
     /// against congestion and distance to the nearest request (attention.csv, attention.svg).
     #[arg(long)]
     pub explain: bool,
-    /// Action masking for learned policies: a vehicle may only be sent to its own region or
-    /// to one whose nearest target edge it reaches within SECONDS at free flow (regions
-    /// farther than the demand waits cannot pay). Default: every region.
-    #[arg(long, value_name = "SECONDS")]
-    pub reach_mask: Option<f64>,
-    /// With --reach-mask: a vehicle whose chosen region is masked stays, instead of taking
-    /// its best allowed region.
-    #[arg(long, requires = "reach_mask")]
-    pub reach_mask_stays: bool,
+    #[command(flatten)]
+    pub reach: ReachMaskArgs,
     /// Run bare SUMO on the same scenario (its own taxi dispatch, no TraCI): the baseline of
     /// the bridge's overhead, and of dispatching. Writes metrics.json from SUMO's tripinfo.
     #[arg(long)]
@@ -277,13 +270,34 @@ impl SimArgs {
             signal_delay_scale: self.signal_delay_scale,
             free_flow: self.free_flow,
             explain: self.explain,
-            reach_mask: self.reach_mask.map(|reach_s| star_policy::ReachMask {
-                reach_s,
-                masked_stays: self.reach_mask_stays,
-            }),
+            reach_mask: self.reach.mask(),
             bare_dispatch: self.bare.then(|| self.bare_dispatch.clone()),
             ..SimulationSpec::new(scenario, self.out.clone())
         }
+    }
+}
+
+/// The action mask for learned policies, as `star sim` (and so train and eval) and
+/// `star policy` take it.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ReachMaskArgs {
+    /// Action masking for learned policies: a vehicle may only be sent to its own region or
+    /// to one whose nearest target edge it reaches within SECONDS at free flow (regions
+    /// farther than the demand waits cannot pay). Default: every region.
+    #[arg(long, value_name = "SECONDS")]
+    pub reach_mask: Option<f64>,
+    /// With --reach-mask: a vehicle whose chosen region is masked stays, instead of taking
+    /// its best allowed region.
+    #[arg(long, requires = "reach_mask")]
+    pub reach_mask_stays: bool,
+}
+
+impl ReachMaskArgs {
+    pub fn mask(&self) -> Option<star_policy::ReachMask> {
+        self.reach_mask.map(|reach_s| star_policy::ReachMask {
+            reach_s,
+            masked_stays: self.reach_mask_stays,
+        })
     }
 }
 

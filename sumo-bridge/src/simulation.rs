@@ -222,11 +222,8 @@ impl SimulationSpec {
                 "--signal-delay-scale: need a non-negative factor, got {scale}"
             );
         }
-        if let Some(reach) = self.reach_mask.map(|m| m.reach_s) {
-            anyhow::ensure!(
-                reach.is_finite() && reach > 0.0,
-                "--reach-mask: need a positive number of seconds, got {reach}"
-            );
+        if let Some(mask) = &self.reach_mask {
+            mask.validate().map_err(anyhow::Error::msg)?;
         }
         let step_s = self.params.step_s;
         anyhow::ensure!(

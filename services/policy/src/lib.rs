@@ -116,6 +116,20 @@ pub struct ReachMask {
     pub masked_stays: bool,
 }
 
+impl ReachMask {
+    /// The mask's time must be a positive number of seconds (named as its flag).
+    pub fn validate(&self) -> Result<(), String> {
+        if self.reach_s.is_finite() && self.reach_s > 0.0 {
+            Ok(())
+        } else {
+            Err(format!(
+                "--reach-mask: need a positive number of seconds, got {}",
+                self.reach_s
+            ))
+        }
+    }
+}
+
 impl Rebalancer {
     /// The network this policy's positions and targets are on.
     pub fn network(&self) -> &RoadNetwork {
