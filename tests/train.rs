@@ -43,6 +43,10 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         "1",
         "--validation-seeds",
         "1",
+        "--reach-mask",
+        "60",
+        "--n-step",
+        "2",
     ]);
     args.extend([
         "--out",
@@ -51,6 +55,44 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         stem.to_str().unwrap(),
     ]);
     run(&args);
+    // Under the reach mask every logged state says which regions each agent could be sent
+    // to, and every action taken is one of them (the learner bootstraps among these).
+    let transitions = logged_transitions(&out.join("star.sqlite"), "grid-5x8");
+    let (mut rows, mut narrowed) = (0, 0);
+    for t in &transitions {
+        let state = &t.state;
+        assert_eq!(
+            state.allowed_regions.len(),
+            state.observations.len(),
+            "step {}",
+            t.step
+        );
+        for a in &t.actions {
+            let at = state
+                .observations
+                .iter()
+                .position(|o| o.vehicle == a.vehicle)
+                .unwrap();
+            assert!(
+                state.allowed_regions[at].contains(&a.region),
+                "step {}: {} sent to region {} outside {:?}",
+                t.step,
+                a.vehicle,
+                a.region,
+                state.allowed_regions[at]
+            );
+        }
+        rows += state.allowed_regions.len();
+        narrowed += state
+            .allowed_regions
+            .iter()
+            .filter(|r| r.len() < meta_regions(&stem))
+            .count();
+    }
+    assert!(
+        rows > 0 && narrowed > 0,
+        "{narrowed} of {rows} agents' regions narrowed by a 60 s reach"
+    );
     // Validated after each episode on held-out seeds (their own stores, never training
     // data); the best checkpoint is kept beside the last.
     let validation = std::fs::read_to_string(out.join("validation.csv")).unwrap();
@@ -465,6 +507,26 @@ fn td3_and_deeppool_train_and_drive_simulations() {
         refused_stem.to_str().unwrap(),
     ]);
     assert!(fails(&args).contains("a 'td3' checkpoint, not 'deeppool'"));
+}
+
+/// The transitions of the first run of `scenario` logged in the SQLite store at `db`.
+fn logged_transitions(db: &std::path::Path, scenario: &str) -> Vec<star_domain::Transition> {
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let store = star_storage::Store::connect(&format!("sqlite://{}", db.display()))
+            .await
+            .unwrap();
+        let runs = store.runs_of_scenario(scenario).await.unwrap();
+        store.transitions(&runs[0]).await.unwrap()
+    })
+}
+
+/// K of the policy checkpoint at `stem`.
+fn meta_regions(stem: &std::path::Path) -> usize {
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(stem.with_extension("json")).unwrap())
+            .unwrap();
+    meta["config"]["regions"].as_u64().unwrap() as usize
 }
 
 #[test]

@@ -80,6 +80,11 @@ pub struct LearnerArgs {
     /// Discount per 90 s decision step.
     #[arg(long, default_value_t = LearnerSettings::default().gamma)]
     pub gamma: f64,
+    /// Decision steps a sample's return sums before it bootstraps (n-step returns; 1: from
+    /// the next decision step).
+    #[arg(long, default_value_t = LearnerSettings::default().n_step,
+          value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=1000))]
+    pub n_step: usize,
     #[arg(long, default_value_t = LearnerSettings::default().learning_rate)]
     pub learning_rate: f64,
 }
@@ -89,6 +94,7 @@ impl LearnerArgs {
     pub fn settings(&self, seed: u64) -> LearnerSettings {
         LearnerSettings {
             gamma: self.gamma,
+            n_step: self.n_step,
             learning_rate: self.learning_rate,
             batch_size: self.batch_size,
             replay_capacity: self.replay_capacity,

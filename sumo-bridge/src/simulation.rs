@@ -764,6 +764,7 @@ impl Simulation {
             cfg.params = spec.params.clone();
             cfg.live_travel_times = !spec.free_flow;
             cfg.explain = spec.explain;
+            cfg.reach_mask = spec.reach_mask;
             if matches!(cfg.policy, FleetPolicy::Oracle { .. }) {
                 // The yardstick alone is told the run's demand (sorted: SUMO's order).
                 cfg.upcoming_requests = self

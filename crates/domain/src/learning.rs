@@ -13,6 +13,11 @@ pub struct GlobalState {
     /// transitions logged before it existed; no learner reads it yet.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub fleet_per_km: Vec<f64>,
+    /// Under a reach mask, the regions each observation's vehicle could be sent to (in the
+    /// order of `observations`), so a learner bootstraps only from actions the policy could
+    /// take. Empty: every region was allowed.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub allowed_regions: Vec<Vec<u32>>,
 }
 
 /// One agent's decision: drive to `region`.

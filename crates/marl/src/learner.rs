@@ -5,6 +5,9 @@
 //! vehicle has idled past N. A [`Sample`] therefore runs from one decision step to the next
 //! (a semi-Markov step): the rewards in between are summed with discount, and the target
 //! bootstraps from the next step that has agents, discounted by γ^m for the m steps taken.
+//! With n-step returns the sample runs on to the n-th decision step after its own. Where the
+//! run was logged under a reach mask, the target's best action is taken among the allowed
+//! regions only.
 use crate::nets::{PolicyConfig, PolicyNets};
 use rand::{Rng as _, SeedableRng as _};
 use star_domain as d;
@@ -24,6 +27,9 @@ pub struct Sample {
     pub discount: f64,
     pub next_inputs: Vec<Vec<f32>>,
     pub next_state: Vec<f32>,
+    /// The regions each next agent could be sent to (its allowed region ids, in the order of
+    /// `next_inputs`); empty: every region.
+    pub next_allowed: Vec<Vec<u32>>,
     /// Where its states were logged, for a trainer that recomputes ĥ_t with the encoder.
     pub origin: Option<SampleOrigin>,
 }
@@ -70,7 +76,7 @@ pub fn encode_state(state: &d::GlobalState, observation_dim: usize) -> (Vec<Vec<
 /// the state does not hold, are errors: they come from another configuration.
 pub fn samples_from_run(
     transitions: &[d::Transition],
-    gamma: f64,
+    returns: Returns,
     observation_dim: usize,
 ) -> Result<Vec<Sample>, String> {
     let sorted = sorted_and_checked(transitions, observation_dim)?;
@@ -87,22 +93,18 @@ pub fn samples_from_run(
             inputs.push(all_inputs[at].clone());
             actions.push(i64::from(a.region));
         }
-        let (mut reward, mut factor) = (0.0, 1.0);
-        let mut next = None;
-        for later in &sorted[i..] {
-            reward += factor * later.reward.total;
-            factor *= gamma;
-            if !later.next_state.observations.is_empty() {
-                next = Some(*later);
-                break;
-            }
-        }
-        let (next_inputs, next_state, discount) = match next {
+        let (reward, discount, next) = returns.sum(
+            &sorted[i..],
+            |later| later.reward.total,
+            |later| (!later.next_state.observations.is_empty()).then_some(()),
+        );
+        let next = next.map(|(later, ())| later);
+        let (next_inputs, next_state, next_allowed) = match next {
             Some(later) => {
                 let (inputs, state) = encode_state(&later.next_state, observation_dim);
-                (inputs, state, factor)
+                (inputs, state, later.next_state.allowed_regions.clone())
             }
-            None => (Vec::new(), state.clone(), 0.0),
+            None => (Vec::new(), state.clone(), Vec::new()),
         };
         let origin = origin_of(t, next);
         samples.push(Sample {
@@ -113,10 +115,51 @@ pub fn samples_from_run(
             discount,
             next_inputs,
             next_state,
+            next_allowed,
             origin,
         });
     }
     Ok(samples)
+}
+
+/// How a sample's return is summed: discount γ per 90 s step, over `n_step` decision steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Returns {
+    pub gamma: f64,
+    pub n_step: usize,
+}
+
+impl Returns {
+    /// The discounted reward over `later` (from the sample's own step on) up to the
+    /// `n_step`-th step where `decides` finds the next decision, the discount γ^m of the m
+    /// steps summed, and that step with what `decides` found. A run that ends first
+    /// bootstraps from the last decision it has; with none, the return runs to the end and
+    /// the discount is 0.
+    fn sum<'t, F>(
+        &self,
+        later: &[&'t d::Transition],
+        reward_of: impl Fn(&d::Transition) -> f64,
+        decides: impl Fn(&d::Transition) -> Option<F>,
+    ) -> (f64, f64, Option<(&'t d::Transition, F)>) {
+        let (mut reward, mut factor) = (0.0, 1.0);
+        let mut last = None;
+        let mut decisions = 0;
+        for t in later {
+            reward += factor * reward_of(t);
+            factor *= self.gamma;
+            if let Some(found) = decides(t) {
+                decisions += 1;
+                last = Some((reward, factor, (*t, found)));
+                if decisions >= self.n_step.max(1) {
+                    break;
+                }
+            }
+        }
+        match last {
+            Some((reward, factor, next)) => (reward, factor, Some(next)),
+            None => (reward, 0.0, None),
+        }
+    }
 }
 
 /// DeepPool's samples: one per acting vehicle, from its decision to its own next decision
@@ -126,7 +169,7 @@ pub fn samples_from_run(
 /// rewards are refused.
 pub fn independent_samples_from_run(
     transitions: &[d::Transition],
-    gamma: f64,
+    returns: Returns,
     observation_dim: usize,
 ) -> Result<Vec<Sample>, String> {
     let sorted = sorted_and_checked(transitions, observation_dim)?;
@@ -149,27 +192,28 @@ pub fn independent_samples_from_run(
         let (all_inputs, state) = encode_state(&t.state, observation_dim);
         for a in &t.actions {
             let at = observation_of(t, a)?;
-            let (mut reward, mut factor) = (0.0, 1.0);
-            let mut next = None;
-            for later in &sorted[i..] {
-                reward += factor * own_reward(later, &a.vehicle);
-                factor *= gamma;
-                if let Some(o) = later
-                    .next_state
-                    .observations
-                    .iter()
-                    .position(|o| o.vehicle == a.vehicle)
-                {
-                    next = Some((*later, o));
-                    break;
-                }
-            }
-            let (next_inputs, next_state, discount) = match next {
+            let (reward, discount, next) = returns.sum(
+                &sorted[i..],
+                |later| own_reward(later, &a.vehicle),
+                |later| {
+                    later
+                        .next_state
+                        .observations
+                        .iter()
+                        .position(|o| o.vehicle == a.vehicle)
+                },
+            );
+            let (next_inputs, next_state, next_allowed) = match next {
                 Some((later, o)) => {
                     let (mut inputs, state) = encode_state(&later.next_state, observation_dim);
-                    (vec![inputs.swap_remove(o)], state, factor)
+                    let allowed = later.next_state.allowed_regions.get(o).cloned();
+                    (
+                        vec![inputs.swap_remove(o)],
+                        state,
+                        allowed.into_iter().collect(),
+                    )
                 }
-                None => (Vec::new(), state.clone(), 0.0),
+                None => (Vec::new(), state.clone(), Vec::new()),
             };
             samples.push(Sample {
                 inputs: vec![all_inputs[at].clone()],
@@ -179,6 +223,7 @@ pub fn independent_samples_from_run(
                 discount,
                 next_inputs,
                 next_state,
+                next_allowed,
                 origin: origin_of(t, next.map(|(later, _)| later)),
             });
         }
@@ -253,6 +298,9 @@ fn origin_of(t: &d::Transition, next: Option<&d::Transition>) -> Option<SampleOr
 pub struct LearnerSettings {
     /// Discount per 90 s step.
     pub gamma: f64,
+    /// Decision steps a sample's return runs over before it bootstraps (1: the next).
+    #[serde(default = "one_step")]
+    pub n_step: usize,
     pub learning_rate: f64,
     pub batch_size: usize,
     pub replay_capacity: usize,
@@ -270,6 +318,7 @@ impl Default for LearnerSettings {
     fn default() -> Self {
         Self {
             gamma: 0.95,
+            n_step: 1,
             learning_rate: 5e-4,
             batch_size: 32,
             replay_capacity: 100_000,
@@ -283,7 +332,18 @@ impl Default for LearnerSettings {
     }
 }
 
+fn one_step() -> usize {
+    1
+}
+
 impl LearnerSettings {
+    pub fn returns(&self) -> Returns {
+        Returns {
+            gamma: self.gamma,
+            n_step: self.n_step,
+        }
+    }
+
     pub fn epsilon(&self, episode: usize) -> f64 {
         let progress = if self.epsilon_decay_episodes == 0 {
             1.0
@@ -380,6 +440,27 @@ pub(crate) fn pad(rows: &[&Vec<Vec<f32>>], dim: i64) -> (Tensor, Tensor) {
     )
 }
 
+/// `[batch, agents, K]`: 1 where the next agent could be sent to the region (every region
+/// for a sample logged without a mask and for the padding).
+pub(crate) fn allowed_mask(batch: &[&Sample], agents: i64, regions: i64) -> Tensor {
+    let (n, k) = (agents as usize, regions as usize);
+    let mut flat = vec![1.0f32; batch.len() * n * k];
+    for (b, s) in batch.iter().enumerate() {
+        for (i, allowed) in s.next_allowed.iter().enumerate().take(n) {
+            let row = &mut flat[(b * n + i) * k..(b * n + i + 1) * k];
+            row.fill(0.0);
+            for r in allowed.iter().filter(|r| (**r as usize) < k) {
+                row[*r as usize] = 1.0;
+            }
+            if row.iter().all(|a| *a == 0.0) {
+                // No allowed region survived (a mask from another region set): no mask.
+                row.fill(1.0);
+            }
+        }
+    }
+    Tensor::from_slice(&flat).reshape([batch.len() as i64, agents, regions])
+}
+
 fn stack(rows: &[&Vec<f32>]) -> Tensor {
     let dim = rows[0].len() as i64;
     let flat: Vec<f32> = rows.iter().flat_map(|r| r.iter().copied()).collect();
@@ -427,6 +508,7 @@ impl Learner {
             s.inputs.truncate(max_agents);
             s.actions.truncate(max_agents);
             s.next_inputs.truncate(max_agents);
+            s.next_allowed.truncate(max_agents);
             self.replay.push(s);
         }
     }
@@ -458,8 +540,13 @@ impl Learner {
             .gather(2, &actions, false)
             .squeeze_dim(2);
         let q_tot = self.nets.mix(&chosen, &inputs, &state, &mask);
+        q_tot.huber_loss(&self.td_target(batch, forecast), Reduction::Mean, 1.0)
+    }
 
-        let target = tch::no_grad(|| {
+    /// r + γ^m Q_tot⁻(s', a*) per sample, a* the online network's best allowed actions.
+    fn td_target(&self, batch: &[&Sample], forecast: Option<&ForecastOverride>) -> Tensor {
+        let d = self.nets.config.agent_input_dim();
+        tch::no_grad(|| {
             let (next, next_mask) =
                 pad(&batch.iter().map(|s| &s.next_inputs).collect::<Vec<_>>(), d);
             let next_state = stack(&batch.iter().map(|s| &s.next_state).collect::<Vec<_>>());
@@ -467,8 +554,11 @@ impl Learner {
                 Some(f) => self.with_forecast(&next, &next_state, &f.next),
                 None => (next, next_state),
             };
-            // Double DQN: the online network picks, the target network evaluates.
-            let best = self.nets.q_values(&next).argmax(2, true);
+            // Double DQN: the online network picks (among the regions the policy could have
+            // chosen), the target network evaluates.
+            let valid = allowed_mask(batch, next.size()[1], self.nets.config.regions);
+            let best =
+                crate::nets::mask_invalid(&self.nets.q_values(&next), &valid).argmax(2, true);
             let value = self
                 .target
                 .q_values(&next)
@@ -483,8 +573,7 @@ impl Learner {
             let discount =
                 Tensor::from_slice(&batch.iter().map(|s| s.discount as f32).collect::<Vec<_>>());
             reward + discount * next_tot
-        });
-        q_tot.huber_loss(&target, Reduction::Mean, 1.0)
+        })
     }
 
     /// Inputs `[batch, agents, o ++ K]` and states `[batch, K ++ o]` with their relative
@@ -586,6 +675,10 @@ pub fn act(
 mod tests {
     use super::*;
 
+    fn one_step_returns(gamma: f64) -> Returns {
+        Returns { gamma, n_step: 1 }
+    }
+
     fn obs(vehicle: &str, f: f32) -> d::Observation {
         d::Observation {
             vehicle: d::VehicleId(vehicle.into()),
@@ -598,6 +691,7 @@ mod tests {
             forecast: vec![1.0, 2.0],
             observations: vs.iter().map(|v| obs(v, 0.5)).collect(),
             fleet_per_km: Vec::new(),
+            allowed_regions: Vec::new(),
         };
         d::Transition {
             run: d::RunId("r".into()),
@@ -629,7 +723,7 @@ mod tests {
             transition(2, &[], &[], -2.0),
             transition(4, &["c"], &[], -4.0),
         ];
-        let samples = samples_from_run(&run, 0.5, 2).unwrap();
+        let samples = samples_from_run(&run, one_step_returns(0.5), 2).unwrap();
         assert_eq!(samples.len(), 2);
         let first = &samples[0];
         assert_eq!(
@@ -657,14 +751,14 @@ mod tests {
         let mut bad = transition(1, &["a"], &[], 0.0);
         bad.state.observations[0].features.push(1.0);
         assert!(
-            samples_from_run(&[bad], 0.5, 2)
+            samples_from_run(&[bad], one_step_returns(0.5), 2)
                 .unwrap_err()
                 .contains("3 features")
         );
         let mut orphan = transition(1, &["a"], &[], 0.0);
         orphan.actions[0].vehicle = d::VehicleId("zz".into());
         assert!(
-            samples_from_run(&[orphan], 0.5, 2)
+            samples_from_run(&[orphan], one_step_returns(0.5), 2)
                 .unwrap_err()
                 .contains("zz")
         );
@@ -687,7 +781,7 @@ mod tests {
         run[0].vehicle_rewards = vec![own("a", 1.0), own("b", 2.0)];
         run[1].vehicle_rewards = vec![own("a", 4.0)];
         run[2].vehicle_rewards = vec![own("a", 8.0), own("b", 16.0)];
-        let samples = independent_samples_from_run(&run, 0.5, 2).unwrap();
+        let samples = independent_samples_from_run(&run, one_step_returns(0.5), 2).unwrap();
         assert_eq!(samples.len(), 4, "one per acting vehicle and step");
         let (a1, b1) = (&samples[0], &samples[1]);
         assert_eq!((a1.inputs.len(), a1.next_inputs.len()), (1, 1));
@@ -718,7 +812,7 @@ mod tests {
             })
             .collect();
         assert!(
-            independent_samples_from_run(&old, 0.5, 2)
+            independent_samples_from_run(&old, one_step_returns(0.5), 2)
                 .unwrap_err()
                 .contains("no per-vehicle rewards")
         );
@@ -732,7 +826,7 @@ mod tests {
             transition(1, &["a", "b"], &["c"], -1.0),
             transition(2, &["c"], &[], 2.0),
         ];
-        let samples = samples_from_run(&run, 0.9, 2).unwrap();
+        let samples = samples_from_run(&run, one_step_returns(0.9), 2).unwrap();
         let batch: Vec<&Sample> = samples.iter().collect();
         let logged: Vec<f32> = batch.iter().flat_map(|s| s.state[..2].to_vec()).collect();
         let logged = Tensor::from_slice(&logged).reshape([2, 2]);
@@ -770,6 +864,98 @@ mod tests {
     }
 
     #[test]
+    fn n_step_samples_run_to_the_nth_decision_step_or_the_last_one_the_run_has() {
+        // Decisions at steps 1, 2 and 4; step 3 has none.
+        let run = vec![
+            transition(1, &["a"], &["b"], 1.0),
+            transition(2, &["b"], &[], 2.0),
+            transition(3, &[], &["c"], 4.0),
+            transition(4, &["c"], &[], 8.0),
+        ];
+        let returns = Returns {
+            gamma: 0.5,
+            n_step: 2,
+        };
+        let samples = samples_from_run(&run, returns, 2).unwrap();
+        assert_eq!(samples.len(), 3);
+        // Step 1 runs past step 2's decision (b) to step 3's (c): 1 + 0.5·2 + 0.25·4.
+        assert_eq!(samples[0].reward, 3.0);
+        assert_eq!(samples[0].discount, 0.125);
+        // Step 2 finds one decision (c) before the run ends: it bootstraps from it.
+        assert_eq!((samples[1].reward, samples[1].discount), (4.0, 0.25));
+        assert_eq!(samples[1].next_inputs.len(), 1);
+        // Step 4 has no later decision: the return runs to the end, no bootstrap.
+        assert_eq!((samples[2].reward, samples[2].discount), (8.0, 0.0));
+        // One step is the semi-Markov sample of before.
+        assert_eq!(
+            samples_from_run(&run, one_step_returns(0.5), 2).unwrap()[0].reward,
+            1.0
+        );
+    }
+
+    #[test]
+    fn the_target_bootstraps_from_the_best_allowed_region_only() {
+        let config = PolicyConfig {
+            observation_dim: 2,
+            regions: 3,
+            hidden: 8,
+            mixer: crate::nets::MixerKind::Uniform,
+            mixer_hidden: 4,
+            max_agents: 4,
+            region_points: Vec::new(),
+        };
+        let learner = Learner::new(config, LearnerSettings::default()).unwrap();
+        let next_input = vec![0.3f32, -0.7, 0.2, 0.5, 0.1];
+        let sample = |allowed: Vec<Vec<u32>>| Sample {
+            inputs: vec![next_input.clone()],
+            state: vec![0.0; 5],
+            actions: vec![0],
+            reward: 1.0,
+            discount: 0.5,
+            next_inputs: vec![next_input.clone()],
+            next_state: vec![0.0; 5],
+            next_allowed: allowed,
+            origin: None,
+        };
+        let q: Vec<f32> = Vec::try_from(
+            learner
+                .nets
+                .q_values(&Tensor::from_slice(&next_input).reshape([1, 1, 5]))
+                .reshape([-1]),
+        )
+        .unwrap();
+        let by = |f: fn(&f32, &f32) -> bool| {
+            (0..3u32)
+                .reduce(|a, b| {
+                    if f(&q[b as usize], &q[a as usize]) {
+                        b
+                    } else {
+                        a
+                    }
+                })
+                .unwrap()
+        };
+        let (best, worst) = (by(|x, y| x > y), by(|x, y| x < y));
+        assert!(q[best as usize] > q[worst as usize], "{q:?}");
+        let target = |allowed| {
+            learner
+                .td_target(&[&sample(allowed)], None)
+                .double_value(&[0])
+        };
+        let unmasked = target(vec![]);
+        assert_eq!(target(vec![vec![best, worst]]), unmasked);
+        assert!(
+            target(vec![vec![worst]]) < unmasked,
+            "masking the best region lowers the target"
+        );
+        let ids_out_of_range = target(vec![vec![7]]);
+        assert_eq!(
+            ids_out_of_range, unmasked,
+            "a mask naming no region of the policy is ignored"
+        );
+    }
+
+    #[test]
     fn epsilon_decays_linearly_then_stays() {
         let s = LearnerSettings {
             epsilon_start: 1.0,
@@ -801,6 +987,7 @@ mod tests {
             discount: 0.0,
             next_inputs: vec![],
             next_state: vec![0.0; 4],
+            next_allowed: vec![],
             origin: None,
         };
         learner.push((0..5).map(|i| sample(f64::from(i))));

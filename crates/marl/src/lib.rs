@@ -24,6 +24,6 @@ pub use checkpoint::{
     AgentNets, CheckpointError, PolicyCheckpoint, PolicyMeta, ServesOn, TrainedWith,
 };
 pub use kind::PolicyKind;
-pub use learner::{Learner, LearnerSettings, Sample};
+pub use learner::{Learner, LearnerSettings, Returns, Sample};
 pub use nets::{MixerKind, PolicyConfig, PolicyNets};
 pub use trainer::PolicyLearner;

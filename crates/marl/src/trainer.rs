@@ -3,7 +3,7 @@
 use crate::checkpoint::{self, CheckpointError, PolicyCheckpoint, PolicyMeta};
 use crate::kind::PolicyKind;
 use crate::learner::{
-    Learner, LearnerSettings, Sample, independent_samples_from_run, samples_from_run,
+    Learner, LearnerSettings, Returns, Sample, independent_samples_from_run, samples_from_run,
 };
 use crate::nets::PolicyConfig;
 use crate::td3::Td3Learner;
@@ -38,13 +38,13 @@ impl PolicyLearner {
     pub fn samples(
         kind: PolicyKind,
         transitions: &[d::Transition],
-        gamma: f64,
+        returns: Returns,
         observation_dim: usize,
     ) -> Result<Vec<Sample>, String> {
         if kind.independent() {
-            independent_samples_from_run(transitions, gamma, observation_dim)
+            independent_samples_from_run(transitions, returns, observation_dim)
         } else {
-            samples_from_run(transitions, gamma, observation_dim)
+            samples_from_run(transitions, returns, observation_dim)
         }
     }
 

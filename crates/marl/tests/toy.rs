@@ -84,6 +84,7 @@ fn learns_the_optimal_joint_policy(mixer: MixerKind) {
                 reward: r,
                 discount: 0.0,
                 next_inputs: vec![],
+                next_allowed: vec![],
                 origin: None,
             }
         })
@@ -157,6 +158,7 @@ fn td3_learns_to_point_at_the_demand() {
                 reward,
                 discount: 0.0,
                 next_inputs: vec![],
+                next_allowed: vec![],
                 next_state: vec![0.0; 5],
                 origin: None,
             }

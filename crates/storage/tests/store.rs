@@ -23,6 +23,7 @@ fn transition(run: &str, step: u64) -> d::Transition {
             features: vec![x as f32, 1.0],
         }],
         fleet_per_km: vec![x / 2.0; 13],
+        allowed_regions: vec![vec![0, x as u32]],
     };
     d::Transition {
         run: d::RunId(run.into()),

@@ -99,7 +99,7 @@ pub struct Rebalancer {
     regions: Arc<Regions>,
     frame: star_features::observation::ObservationFrame,
     observation_params: star_features::ObservationParams,
-    reach_mask: Option<(ReachMask, star_roadnet::EdgeWeights)>,
+    reach_mask: Option<ReachMasker>,
     #[cfg(feature = "torch")]
     learned: Option<Arc<learned::LearnedPolicies>>,
 }
@@ -130,6 +130,76 @@ impl ReachMask {
     }
 }
 
+/// A [`ReachMask`] over one network and its regions: which regions each vehicle may be sent
+/// to. The policy that applies it and the simulator that logs it for the learner share it,
+/// so training bootstraps from exactly the actions the policy could take.
+#[derive(Debug, Clone)]
+pub struct ReachMasker {
+    net: Arc<RoadNetwork>,
+    regions: Arc<Regions>,
+    mask: ReachMask,
+    weights: star_roadnet::EdgeWeights,
+}
+
+impl ReachMasker {
+    pub fn new(net: Arc<RoadNetwork>, regions: Arc<Regions>, mask: ReachMask) -> Self {
+        let weights = net.free_flow();
+        Self {
+            net,
+            regions,
+            mask,
+            weights,
+        }
+    }
+
+    pub fn mask(&self) -> ReachMask {
+        self.mask
+    }
+
+    /// Per vehicle at `here`, 1 for each region it may be sent to (`[vehicles × K]`,
+    /// row-major): its own region, and those whose nearest target edge it reaches in time.
+    pub fn allowed(&self, here: &[(EdgeIdx, RegionId)]) -> Vec<f32> {
+        let k = self.regions.count();
+        let mut allowed = vec![0.0f32; here.len() * k];
+        let mut by_edge: HashMap<EdgeIdx, Vec<f32>> = HashMap::new();
+        for (i, (edge, own)) in here.iter().enumerate() {
+            let row = by_edge.entry(*edge).or_insert_with(|| {
+                let (time, _) = star_roadnet::dijkstra_from(&self.net, &self.weights, *edge);
+                self.regions
+                    .iter()
+                    .map(|r| {
+                        let nearest = self
+                            .regions
+                            .targets(r)
+                            .iter()
+                            .map(|t| if t == edge { 0.0 } else { time[t.index()] })
+                            .fold(f32::INFINITY, f32::min);
+                        f32::from(u8::from(f64::from(nearest) <= self.mask.reach_s))
+                    })
+                    .collect()
+            });
+            allowed[i * k..(i + 1) * k].copy_from_slice(row);
+            allowed[i * k + own.0 as usize] = 1.0;
+        }
+        allowed
+    }
+
+    /// [`Self::allowed`] as each vehicle's allowed region ids (how transitions log it).
+    pub fn allowed_ids(&self, here: &[(EdgeIdx, RegionId)]) -> Vec<Vec<u32>> {
+        let k = self.regions.count();
+        self.allowed(here)
+            .chunks(k.max(1))
+            .map(|row| {
+                row.iter()
+                    .enumerate()
+                    .filter(|(_, a)| **a > 0.5)
+                    .map(|(r, _)| r as u32)
+                    .collect()
+            })
+            .collect()
+    }
+}
+
 impl Rebalancer {
     /// The network this policy's positions and targets are on.
     pub fn network(&self) -> &RoadNetwork {
@@ -152,37 +222,15 @@ impl Rebalancer {
     /// Masks the learned policies' actions (see [`ReachMask`]); `None` leaves every region
     /// allowed.
     pub fn with_reach_mask(mut self, mask: Option<ReachMask>) -> Self {
-        self.reach_mask = mask.map(|mask| (mask, self.net.free_flow()));
+        self.reach_mask = mask
+            .map(|mask| ReachMasker::new(Arc::clone(&self.net), Arc::clone(&self.regions), mask));
         self
     }
 
     /// Per vehicle at `here`, 1 for each region it may be sent to under the reach mask
     /// (`[vehicles × K]`, row-major); `None` without a mask.
     pub fn allowed_regions(&self, here: &[(EdgeIdx, RegionId)]) -> Option<Vec<f32>> {
-        let (mask, weights) = self.reach_mask.as_ref()?;
-        let k = self.regions.count();
-        let mut allowed = vec![0.0f32; here.len() * k];
-        let mut by_edge: HashMap<EdgeIdx, Vec<f32>> = HashMap::new();
-        for (i, (edge, own)) in here.iter().enumerate() {
-            let row = by_edge.entry(*edge).or_insert_with(|| {
-                let (time, _) = star_roadnet::dijkstra_from(&self.net, weights, *edge);
-                self.regions
-                    .iter()
-                    .map(|r| {
-                        let nearest = self
-                            .regions
-                            .targets(r)
-                            .iter()
-                            .map(|t| if t == edge { 0.0 } else { time[t.index()] })
-                            .fold(f32::INFINITY, f32::min);
-                        f32::from(u8::from(f64::from(nearest) <= mask.reach_s))
-                    })
-                    .collect()
-            });
-            allowed[i * k..(i + 1) * k].copy_from_slice(row);
-            allowed[i * k + own.0 as usize] = 1.0;
-        }
-        Some(allowed)
+        Some(self.reach_mask.as_ref()?.allowed(here))
     }
 
     /// Serves learned policies besides the heuristics.
@@ -429,7 +477,7 @@ impl Rebalancer {
         let vetoed = self
             .reach_mask
             .as_ref()
-            .is_some_and(|(m, _)| m.masked_stays);
+            .is_some_and(|m| m.mask().masked_stays);
         let decision = learned
             .decide(
                 name,

@@ -254,8 +254,9 @@ pub fn train(
         let simulate_s = started.elapsed().as_secs_f64();
         let run = star_domain::RunId(report.run.clone());
         let transitions = store_runtime.block_on(store.transitions(&run))?;
-        let samples = PolicyLearner::samples(kind, &transitions, settings.gamma, observation_len)
-            .map_err(anyhow::Error::msg)?;
+        let samples =
+            PolicyLearner::samples(kind, &transitions, settings.returns(), observation_len)
+                .map_err(anyhow::Error::msg)?;
         let sample_count = samples.len();
         learner.push(samples);
         let started = std::time::Instant::now();

@@ -99,7 +99,7 @@ pub async fn run(
             match PolicyLearner::samples(
                 spec.kind,
                 &transitions,
-                spec.settings.gamma,
+                spec.settings.returns(),
                 observation_len,
             ) {
                 Ok(samples) => {

@@ -20,6 +20,7 @@ fn state(run: &str, dim: usize, step: u64) -> d::GlobalState {
             })
             .collect(),
         fleet_per_km: vec![],
+        allowed_regions: vec![],
     }
 }
 

@@ -195,6 +195,8 @@ pub(super) struct Episode<'a> {
     /// The model version the policy answered with last (logged when it changes: a trainer's
     /// new checkpoint, hot-reloaded by the policy service).
     pub(super) policy_model_version: String,
+    /// The policy's reach mask, to log each agent's allowed regions with the transition.
+    pub(super) reach_masker: Option<star_policy::ReachMasker>,
 }
 
 pub(super) fn routable_edges(net: &RoadNetwork) -> Vec<EdgeIdx> {
@@ -240,7 +242,15 @@ impl<'a> Episode<'a> {
             .enumerate()
             .map(|(i, id)| (id.clone(), i))
             .collect();
+        let reach_masker = cfg.reach_mask.map(|mask| {
+            star_policy::ReachMasker::new(
+                Arc::clone(&inputs.net),
+                Arc::clone(&inputs.regions),
+                mask,
+            )
+        });
         Self {
+            reach_masker,
             inputs,
             cfg,
             run,

@@ -90,6 +90,9 @@ pub struct LoopConfig {
     /// The run's requests by departure, for [`FleetPolicy::Oracle`] only (empty otherwise:
     /// no other policy may know the future).
     pub upcoming_requests: Vec<super::oracle::UpcomingRequest>,
+    /// The learned policy's reach mask (the policy applies it; the loop logs each agent's
+    /// allowed regions with its transitions for the learner).
+    pub reach_mask: Option<star_policy::ReachMask>,
 }
 
 impl LoopConfig {
@@ -103,6 +106,7 @@ impl LoopConfig {
             live_travel_times: true,
             explain: false,
             upcoming_requests: Vec::new(),
+            reach_mask: None,
         }
     }
 }

@@ -3,6 +3,7 @@ use crate::metrics::StepRecord;
 use crate::traci::{TraciClient, ids};
 use star_domain as d;
 use star_features::ObservationParams;
+use star_roadnet::{EdgeIdx, RegionId};
 use std::time::Instant;
 
 use super::actuation::*;
@@ -182,6 +183,8 @@ async fn forecast(
 struct Decided {
     observations: Vec<d::Observation>,
     actions: Vec<d::AgentAction>,
+    /// Under a reach mask, the regions each observed vehicle could be sent to.
+    allowed_regions: Vec<Vec<u32>>,
 }
 
 /// Step 4: the vehicles due for rebalancing are offered to the policy, and each decision is
@@ -327,10 +330,45 @@ async fn rebalance(
         );
     }
     ep.timing.rebalance_s += t.elapsed().as_secs_f64();
+    let allowed_regions = match (&ep.reach_masker, &cfg.policy) {
+        (Some(masker), FleetPolicy::Rebalance(_)) => allowed_regions(ep, masker, positions, &idle),
+        _ => Vec::new(),
+    };
     Ok(Decided {
         observations,
         actions,
+        allowed_regions,
     })
+}
+
+/// The regions each of the `idle` vehicles may be sent to under the reach mask, as the policy
+/// computes them from the same positions (a vehicle the policy could not locate either is
+/// logged with every region allowed; its call failed and it stayed).
+fn allowed_regions(
+    ep: &Episode<'_>,
+    masker: &star_policy::ReachMasker,
+    positions: &[Option<d::Position>],
+    idle: &[usize],
+) -> Vec<Vec<u32>> {
+    let net = &ep.inputs.net;
+    let regions = &ep.inputs.regions;
+    let here: Vec<Option<(EdgeIdx, RegionId)>> = idle
+        .iter()
+        .map(|v| {
+            let p = positions[*v].as_ref()?;
+            let edge = net.locate(p.edge.as_str(), p.offset_m).ok()?;
+            Some((edge, regions.of_edge(edge)?))
+        })
+        .collect();
+    let located: Vec<(EdgeIdx, RegionId)> = here.iter().flatten().copied().collect();
+    let mut rows = masker.allowed_ids(&located).into_iter();
+    let every_region: Vec<u32> = (0..regions.count() as u32).collect();
+    here.iter()
+        .map(|h| match h {
+            Some(_) => rows.next().unwrap_or_else(|| every_region.clone()),
+            None => every_region.clone(),
+        })
+        .collect()
 }
 
 /// The oracle's moves as a plan: each moved vehicle's target is the pickup edge it goes to.
@@ -478,6 +516,7 @@ async fn record(
     let Decided {
         observations,
         actions,
+        allowed_regions,
     } = decided;
     let t = Instant::now();
     let (vehicle_rewards, step_co2_kg) = ep.vehicle_rewards(now_s);
@@ -486,6 +525,7 @@ async fn record(
         fleet_per_km: ep.fleet_per_km(),
         forecast: forecast.map_or_else(|| h_t.volumes.clone(), |f| f.volumes),
         observations,
+        allowed_regions,
     };
     if let Some((previous_state, previous_actions)) = ep.previous.take() {
         ep.outbox.push(Write::Transition(Box::new(d::Transition {

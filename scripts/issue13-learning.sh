@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Issue 13: two learning changes, each against STAR trained without it at the same budget
+# (docs/results/issue13-learning.md). Both are STAR with the eco reward (weight 1) at fleet 100
+# on the train split of lower-manhattan-weekday (Mon/Wed), 08:00-08:30, $EPISODES episodes x
+# 300 gradient steps, epsilon 1 -> 0.05 over 18 episodes, greedy validation on 2 seeds of the
+# validation split (Thu) every 5 episodes, the best validation's checkpoint kept:
+#   star@mask-$REACH  trained (and served) under --reach-mask $REACH: exploration, the greedy
+#                     choice and the double-DQN target's best next action all range over the
+#                     regions a vehicle reaches within $REACH s at free flow, and its own;
+#   star@nstep-$N     --n-step $N: each sample's return runs over N decision steps.
+# The yardstick star@eco-1 is the shipped models/star-lower-manhattan-weekday, trained the same
+# way for 30 episodes with the same epsilon schedule; its best validation was after episode
+# 10, so at a budget of 20 episodes it is the same checkpoint.
+# Stage `eval`: none, star@eco-1 and star@nstep-$N on the test split (Tue/Fri), the same 10
+# seeds for every policy, paired against none and star@eco-1 (OUT/eval); star@mask-$REACH
+# served with its mask, with the same none and star@eco-1 runs linked in (OUT/mask).
+#
+#   [STAGES="train eval" EPISODES=20 REACH=300 N=3 SEEDS=10 FLEET=100] \
+#       scripts/issue13-learning.sh [OUT=out/issue13-learning]
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/experiment-env.sh"
+OUT="${1:-out/issue13-learning}"
+FLEET="${FLEET:-100}"
+REACH="${REACH:-300}"
+N="${N:-3}"
+WINDOW=(--scenario lower-manhattan-weekday --begin "${BEGIN:-28800}" --end "${END:-30600}")
+BUDGET=(--episodes "${EPISODES:-20}" --epsilon-decay-episodes 18 --gradient-steps 300
+    --validate-every 5 --validation-seeds 2 --reward eco --eco-weight 1)
+mkdir -p "$OUT/models"
+for ext in safetensors json; do
+    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@eco-1.$ext"
+done
+STAGES="${STAGES:-train eval}"
+
+train() { # NAME FLAGS...
+    local name="$1"
+    shift
+    /usr/bin/time -v "$STAR" train --policy star "${WINDOW[@]}" --fleet "$FLEET" --split train \
+        "${BUDGET[@]}" "$@" --checkpoint "$OUT/train-$name/star" --out "$OUT/train-$name" \
+        > "$OUT/train-$name.log" 2>&1
+    for ext in safetensors json; do
+        cp "$OUT/train-$name/star-best.$ext" "$OUT/models/$name.$ext"
+    done
+}
+
+if [[ " $STAGES " == *" train "* ]]; then
+    train "star@mask-$REACH" --reach-mask "$REACH" &
+    mask=$!
+    train "star@nstep-$N" --n-step "$N" &
+    nstep=$!
+    wait "$mask"
+    wait "$nstep" # a failed training stops the script
+fi
+[[ " $STAGES " == *" eval "* ]] || exit 0
+
+COMMON=("${WINDOW[@]}" --split test --fleets "$FLEET" --seeds "${SEEDS:-10}" --jobs 2
+    --checkpoints "$OUT/models" --baselines none,star@eco-1)
+"$STAR" eval --resume --policies "none,star@eco-1,star@nstep-$N" "${COMMON[@]}" \
+    --out "$OUT/eval" > "$OUT/eval.log" 2>&1
+scripts/move-efficiency.py "$OUT/eval" "$FLEET" > "$OUT/eval/moves.md"
+mkdir -p "$OUT/mask/fleet-$FLEET"
+for policy in none star@eco-1; do
+    ln -sfn "$(realpath "$OUT/eval/fleet-$FLEET/$policy")" "$OUT/mask/fleet-$FLEET/$policy"
+done
+"$STAR" eval --resume --policies "none,star@eco-1,star@mask-$REACH" --reach-mask "$REACH" \
+    "${COMMON[@]}" --out "$OUT/mask" > "$OUT/mask.log" 2>&1
+scripts/move-efficiency.py "$OUT/mask" "$FLEET" > "$OUT/mask/moves.md"
+echo "done: $OUT/eval and $OUT/mask (table3.md, paired.md, moves.md)"
