@@ -9,13 +9,12 @@
 #                     regions a vehicle reaches within $REACH s at free flow, and its own;
 #   star@nstep-$N     --n-step $N: each sample's return runs over N decision steps.
 # The yardstick star@eco-1 is the shipped models/star-lower-manhattan-weekday, trained the same
-# way for 30 episodes with the same epsilon schedule; its best validation was after episode
-# 10, so at a budget of 20 episodes it is the same checkpoint.
+# way (30 episodes, the same epsilon schedule and validations) without either change.
 # Stage `eval`: none, star@eco-1 and star@nstep-$N on the test split (Tue/Fri), the same 10
 # seeds for every policy, paired against none and star@eco-1 (OUT/eval); star@mask-$REACH
 # served with its mask, with the same none and star@eco-1 runs linked in (OUT/mask).
 #
-#   [STAGES="train eval" EPISODES=20 REACH=300 N=3 SEEDS=10 FLEET=100] \
+#   [STAGES="train eval" EPISODES=30 REACH=300 N=3 SEEDS=10 FLEET=100] \
 #       scripts/issue13-learning.sh [OUT=out/issue13-learning]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/experiment-env.sh"
@@ -24,7 +23,7 @@ FLEET="${FLEET:-100}"
 REACH="${REACH:-300}"
 N="${N:-3}"
 WINDOW=(--scenario lower-manhattan-weekday --begin "${BEGIN:-28800}" --end "${END:-30600}")
-BUDGET=(--episodes "${EPISODES:-20}" --epsilon-decay-episodes 18 --gradient-steps 300
+BUDGET=(--episodes "${EPISODES:-30}" --epsilon-decay-episodes 18 --gradient-steps 300
     --validate-every 5 --validation-seeds 2 --reward eco --eco-weight 1)
 mkdir -p "$OUT/models"
 for ext in safetensors json; do

@@ -47,6 +47,8 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         "60",
         "--n-step",
         "2",
+        "--reward-scale",
+        "0.01",
     ]);
     args.extend([
         "--out",
@@ -93,6 +95,17 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         rows > 0 && narrowed > 0,
         "{narrowed} of {rows} agents' regions narrowed by a 60 s reach"
     );
+    for (flag, value, message) in [
+        ("--n-step", "0", "0 is not in 1..=1000"),
+        ("--reward-scale", "0", "need a positive number, got 0"),
+        ("--reward-scale", "x", "invalid float literal"),
+    ] {
+        let refused = fails(&["train", flag, value]);
+        assert!(
+            refused.contains(flag) && refused.contains(message),
+            "{flag} {value}: {refused}"
+        );
+    }
     // Validated after each episode on held-out seeds (their own stores, never training
     // data); the best checkpoint is kept beside the last.
     let validation = std::fs::read_to_string(out.join("validation.csv")).unwrap();

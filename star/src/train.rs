@@ -85,6 +85,11 @@ pub struct LearnerArgs {
     #[arg(long, default_value_t = LearnerSettings::default().n_step,
           value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=1000))]
     pub n_step: usize,
+    /// What every reward is multiplied by before the learner sees it (keeps Q-values near unit
+    /// size: the team reward sums to about −100 per 90 s step at fleet 100).
+    #[arg(long, default_value_t = LearnerSettings::default().reward_scale,
+          value_parser = positive_number)]
+    pub reward_scale: f64,
     #[arg(long, default_value_t = LearnerSettings::default().learning_rate)]
     pub learning_rate: f64,
 }
@@ -95,6 +100,7 @@ impl LearnerArgs {
         LearnerSettings {
             gamma: self.gamma,
             n_step: self.n_step,
+            reward_scale: self.reward_scale,
             learning_rate: self.learning_rate,
             batch_size: self.batch_size,
             replay_capacity: self.replay_capacity,
@@ -185,4 +191,13 @@ fn write_learning_curve(out: &std::path::Path, records: &[EpisodeRecord]) -> any
             ),
         ],
     )
+}
+
+/// A flag's value that must be a positive, finite number.
+fn positive_number(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        Ok(v) => Err(format!("need a positive number, got {v}")),
+        Err(e) => Err(e.to_string()),
+    }
 }

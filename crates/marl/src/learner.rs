@@ -122,11 +122,13 @@ pub fn samples_from_run(
     Ok(samples)
 }
 
-/// How a sample's return is summed: discount γ per 90 s step, over `n_step` decision steps.
+/// How a sample's return is summed: discount γ per 90 s step, over `n_step` decision steps,
+/// each step's reward times `scale` (so Q-values stay near unit size whatever the reward's).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Returns {
     pub gamma: f64,
     pub n_step: usize,
+    pub scale: f64,
 }
 
 impl Returns {
@@ -145,7 +147,7 @@ impl Returns {
         let mut last = None;
         let mut decisions = 0;
         for t in later {
-            reward += factor * reward_of(t);
+            reward += factor * self.scale * reward_of(t);
             factor *= self.gamma;
             if let Some(found) = decides(t) {
                 decisions += 1;
@@ -301,6 +303,9 @@ pub struct LearnerSettings {
     /// Decision steps a sample's return runs over before it bootstraps (1: the next).
     #[serde(default = "one_step")]
     pub n_step: usize,
+    /// What every logged reward is multiplied by before the learner sees it.
+    #[serde(default = "unscaled")]
+    pub reward_scale: f64,
     pub learning_rate: f64,
     pub batch_size: usize,
     pub replay_capacity: usize,
@@ -319,6 +324,7 @@ impl Default for LearnerSettings {
         Self {
             gamma: 0.95,
             n_step: 1,
+            reward_scale: 1.0,
             learning_rate: 5e-4,
             batch_size: 32,
             replay_capacity: 100_000,
@@ -336,11 +342,16 @@ fn one_step() -> usize {
     1
 }
 
+fn unscaled() -> f64 {
+    1.0
+}
+
 impl LearnerSettings {
     pub fn returns(&self) -> Returns {
         Returns {
             gamma: self.gamma,
             n_step: self.n_step,
+            scale: self.reward_scale,
         }
     }
 
@@ -676,7 +687,11 @@ mod tests {
     use super::*;
 
     fn one_step_returns(gamma: f64) -> Returns {
-        Returns { gamma, n_step: 1 }
+        Returns {
+            gamma,
+            n_step: 1,
+            scale: 1.0,
+        }
     }
 
     fn obs(vehicle: &str, f: f32) -> d::Observation {
@@ -875,6 +890,7 @@ mod tests {
         let returns = Returns {
             gamma: 0.5,
             n_step: 2,
+            scale: 1.0,
         };
         let samples = samples_from_run(&run, returns, 2).unwrap();
         assert_eq!(samples.len(), 3);
@@ -891,6 +907,13 @@ mod tests {
             samples_from_run(&run, one_step_returns(0.5), 2).unwrap()[0].reward,
             1.0
         );
+        // A reward scale scales the return, not the discount.
+        let scaled = Returns {
+            scale: 0.1,
+            ..returns
+        };
+        let first = &samples_from_run(&run, scaled, 2).unwrap()[0];
+        assert!((first.reward - 0.3).abs() < 1e-12 && first.discount == 0.125);
     }
 
     #[test]
