@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 13: two learning changes, each against STAR trained without it at the same budget
+# Issue 13: three learning changes, each against STAR trained without it at the same budget
 # (docs/results/issue13-learning.md). Both are STAR with the eco reward (weight 1) at fleet 100
 # on the train split of lower-manhattan-weekday (Mon/Wed), 08:00-08:30, $EPISODES episodes x
 # 300 gradient steps, epsilon 1 -> 0.05 over 18 episodes, greedy validation on 2 seeds of the
@@ -7,14 +7,19 @@
 #   star@mask-$REACH  trained (and served) under --reach-mask $REACH: exploration, the greedy
 #                     choice and the double-DQN target's best next action all range over the
 #                     regions a vehicle reaches within $REACH s at free flow, and its own;
-#   star@nstep-$N     --n-step $N: each sample's return runs over N decision steps.
+#   star@nstep-$N     --n-step $N: each sample's return runs over N decision steps;
+#   star@scale-$SCALE --reward-scale $SCALE: every reward times SCALE before the learner sees
+#                     it (the team reward is about -100 per step, Q-values about -2,000).
 # The yardstick star@eco-1 is the shipped models/star-lower-manhattan-weekday, trained the same
-# way (30 episodes, the same epsilon schedule and validations) without either change.
-# Stage `eval`: none, star@eco-1 and star@nstep-$N on the test split (Tue/Fri), the same 10
+# way without these changes for 30 episodes; its best validation was after episode 10 (of
+# validations at 5, 10, ..., 30), so it is also its best at a budget of 20 episodes.
+# The trainings run at once (one SUMO each). Stage `eval`: none, star@eco-1, star@nstep-$N and
+# star@scale-$SCALE on the test split (Tue/Fri), the same 10
 # seeds for every policy, paired against none and star@eco-1 (OUT/eval); star@mask-$REACH
 # served with its mask, with the same none and star@eco-1 runs linked in (OUT/mask).
 #
-#   [STAGES="train eval" EPISODES=30 REACH=300 N=3 SEEDS=10 FLEET=100] \
+#   [STAGES="train eval" VARIANTS="mask nstep scale" EPISODES=20 REACH=300 N=3 SCALE=0.01 \
+#    SEEDS=10 FLEET=100] \
 #       scripts/issue13-learning.sh [OUT=out/issue13-learning]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/experiment-env.sh"
@@ -22,8 +27,9 @@ OUT="${1:-out/issue13-learning}"
 FLEET="${FLEET:-100}"
 REACH="${REACH:-300}"
 N="${N:-3}"
+SCALE="${SCALE:-0.01}"
 WINDOW=(--scenario lower-manhattan-weekday --begin "${BEGIN:-28800}" --end "${END:-30600}")
-BUDGET=(--episodes "${EPISODES:-30}" --epsilon-decay-episodes 18 --gradient-steps 300
+BUDGET=(--episodes "${EPISODES:-20}" --epsilon-decay-episodes 18 --gradient-steps 300
     --validate-every 5 --validation-seeds 2 --reward eco --eco-weight 1)
 mkdir -p "$OUT/models"
 for ext in safetensors json; do
@@ -43,18 +49,23 @@ train() { # NAME FLAGS...
 }
 
 if [[ " $STAGES " == *" train "* ]]; then
-    train "star@mask-$REACH" --reach-mask "$REACH" &
-    mask=$!
-    train "star@nstep-$N" --n-step "$N" &
-    nstep=$!
-    wait "$mask"
-    wait "$nstep" # a failed training stops the script
+    pids=()
+    for variant in ${VARIANTS:-mask nstep scale}; do
+        case "$variant" in
+        mask) train "star@mask-$REACH" --reach-mask "$REACH" & ;;
+        nstep) train "star@nstep-$N" --n-step "$N" & ;;
+        scale) train "star@scale-$SCALE" --reward-scale "$SCALE" & ;;
+        *) echo "unknown variant $variant (mask, nstep, scale)" >&2; exit 2 ;;
+        esac
+        pids+=($!)
+    done
+    for pid in "${pids[@]}"; do wait "$pid"; done # a failed training stops the script
 fi
 [[ " $STAGES " == *" eval "* ]] || exit 0
 
 COMMON=("${WINDOW[@]}" --split test --fleets "$FLEET" --seeds "${SEEDS:-10}" --jobs 2
     --checkpoints "$OUT/models" --baselines none,star@eco-1)
-"$STAR" eval --resume --policies "none,star@eco-1,star@nstep-$N" "${COMMON[@]}" \
+"$STAR" eval --resume --policies "none,star@eco-1,star@nstep-$N,star@scale-$SCALE" "${COMMON[@]}" \
     --out "$OUT/eval" > "$OUT/eval.log" 2>&1
 scripts/move-efficiency.py "$OUT/eval" "$FLEET" > "$OUT/eval/moves.md"
 mkdir -p "$OUT/mask/fleet-$FLEET"

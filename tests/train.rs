@@ -247,6 +247,12 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         serde_json::from_str(&std::fs::read_to_string(sim_out.join("metrics.json")).unwrap())
             .unwrap();
     assert_eq!(metrics["policy"], "star");
+    // Trained under a reach mask, it is served under the same mask without being told.
+    assert!(
+        printed.contains("policy star: served under the reach mask it was trained with (60 s)"),
+        "{printed}"
+    );
+    assert_eq!(metrics["reach_mask_s"].as_f64(), Some(60.0));
     // --explain: per decision α_v × agents; the weights of one step sum to one.
     let attention = std::fs::read_to_string(sim_out.join("attention.csv")).unwrap();
     let mut by_step: std::collections::BTreeMap<u64, (f64, usize)> = Default::default();

@@ -60,7 +60,10 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
         "--nearest-requests: need 1 to {}",
         star_domain::ObservationParams::MAX_NEAREST_REQUESTS
     );
-    let reach_mask = args.reach.mask();
+    let reach_mask = match args.reach.mask() {
+        Some(mask) => Some(mask),
+        None => trained_reach_mask(&args.checkpoint)?,
+    };
     if let Some(mask) = &reach_mask {
         mask.validate().map_err(anyhow::Error::msg)?;
     }
@@ -116,4 +119,36 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
     server
         .serve(routes, &[SERVICE_NAME], shutdown_signal())
         .await
+}
+
+/// The reach mask the first of `checkpoints` that was trained under one was trained with: its
+/// Q-values beyond the mask were never learned, so the service applies it unless told
+/// otherwise (`--reach-mask`).
+#[cfg(feature = "torch")]
+fn trained_reach_mask(
+    checkpoints: &[std::path::PathBuf],
+) -> anyhow::Result<Option<star_policy::ReachMask>> {
+    for stem in checkpoints {
+        let meta = star_marl::PolicyMeta::read(stem)
+            .map_err(|e| anyhow::anyhow!("--checkpoint {}: {e}", stem.display()))?;
+        if let Some((reach_s, masked_stays)) = meta
+            .trained_with
+            .and_then(|t| Some((t.reach_mask_s?, t.reach_mask_stays)))
+        {
+            let mask = star_policy::ReachMask {
+                reach_s,
+                masked_stays,
+            };
+            tracing::info!(checkpoint = %stem.display(), reach_s = mask.reach_s, "serving under the reach mask the checkpoint was trained with");
+            return Ok(Some(mask));
+        }
+    }
+    Ok(None)
+}
+
+#[cfg(not(feature = "torch"))]
+fn trained_reach_mask(
+    _checkpoints: &[std::path::PathBuf],
+) -> anyhow::Result<Option<star_policy::ReachMask>> {
+    Ok(None)
 }

@@ -378,30 +378,46 @@ fn checkpoint_stem(policy: &str, checkpoint: Option<&Path>) -> anyhow::Result<Op
     }))
 }
 
-/// The network and regions a learned policy's checkpoint was trained on (None: a heuristic
-/// policy, or a checkpoint that does not record them).
+/// What a learned policy's checkpoint says about serving it (all None for a heuristic).
+#[derive(Debug, Default)]
+struct CheckpointServing {
+    /// The network and regions it was trained on (None: not recorded).
+    regions: Option<CheckpointRegions>,
+    /// The reach mask it was trained under.
+    reach_mask: Option<star_policy::ReachMask>,
+}
+
 #[cfg(feature = "torch")]
-fn checkpoint_regions(
+fn checkpoint_serving(
     policy: &str,
     checkpoint: Option<&Path>,
-) -> anyhow::Result<Option<CheckpointRegions>> {
+) -> anyhow::Result<CheckpointServing> {
     let Some(stem) = checkpoint_stem(policy, checkpoint)? else {
-        return Ok(None);
+        return Ok(CheckpointServing::default());
     };
     let meta = star_marl::PolicyMeta::read(&stem)
         .with_context(|| format!("--policy-checkpoint {}", stem.display()))?;
-    Ok(meta.serves_on.map(|s| CheckpointRegions {
-        network: s.network,
-        centroids: s.region_centroids,
-    }))
+    let trained = meta.trained_with.as_ref();
+    Ok(CheckpointServing {
+        regions: meta.serves_on.map(|s| CheckpointRegions {
+            network: s.network,
+            centroids: s.region_centroids,
+        }),
+        reach_mask: trained.and_then(|t| {
+            Some(star_policy::ReachMask {
+                reach_s: t.reach_mask_s?,
+                masked_stays: t.reach_mask_stays,
+            })
+        }),
+    })
 }
 
 #[cfg(not(feature = "torch"))]
-fn checkpoint_regions(
+fn checkpoint_serving(
     _policy: &str,
     _checkpoint: Option<&Path>,
-) -> anyhow::Result<Option<CheckpointRegions>> {
-    Ok(None)
+) -> anyhow::Result<CheckpointServing> {
+    Ok(CheckpointServing::default())
 }
 
 #[cfg(not(feature = "torch"))]
@@ -481,7 +497,21 @@ pub fn simulate(
 ) -> anyhow::Result<RunReport> {
     if learned.is_none() && spec.bare_dispatch.is_none() && spec.checkpoint_regions.is_none() {
         // A checkpoint's actions are its regions: rebuild them on this run's demand.
-        spec.checkpoint_regions = checkpoint_regions(&spec.policy, checkpoint)?;
+        let serving = checkpoint_serving(&spec.policy, checkpoint)?;
+        spec.checkpoint_regions = serving.regions;
+        if let (None, Some(mask)) = (spec.reach_mask, serving.reach_mask) {
+            println!(
+                "policy {}: served under the reach mask it was trained with ({} s{})",
+                spec.policy,
+                mask.reach_s,
+                if mask.masked_stays {
+                    ", masked choices stay"
+                } else {
+                    ""
+                }
+            );
+            spec.reach_mask = Some(mask);
+        }
     }
     let simulation = Simulation::build(spec)?;
     let (spec, inputs) = (simulation.spec(), simulation.inputs());

@@ -83,6 +83,13 @@ pub struct TrainedWith {
     pub command: String,
     /// The trainer's package version.
     pub software: String,
+    /// The reach mask its episodes ran under, seconds (`star train --reach-mask`): it never
+    /// learned the value of a region beyond it, so it is served under the same mask.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reach_mask_s: Option<f64>,
+    /// With the mask, whether a masked choice stayed (`--reach-mask-stays`).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub reach_mask_stays: bool,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -232,6 +239,8 @@ mod tests {
                 reward: "paper".into(),
                 command: "star train --episodes 2".into(),
                 software: "0.1.0".into(),
+                reach_mask_s: Some(300.0),
+                reach_mask_stays: false,
             }),
         };
         let dir = tempfile::tempdir().unwrap();

@@ -209,7 +209,11 @@ pub fn train(
             episodes,
             metrics,
             Some(serves_on.clone()),
-            model::trained_with(sim.params.reward_name()),
+            star_marl::TrainedWith {
+                reach_mask_s: sim.reach_mask.map(|m| m.reach_s),
+                reach_mask_stays: sim.reach_mask.is_some_and(|m| m.masked_stays),
+                ..model::trained_with(sim.params.reward_name())
+            },
             &job.checkpoint,
         )?;
         learned.load(&job.checkpoint).map_err(anyhow::Error::msg)?;

@@ -77,6 +77,8 @@ pub fn trained_with(reward: String) -> TrainedWith {
         reward,
         command,
         software: format!("star-trainer {}", env!("CARGO_PKG_VERSION")),
+        reach_mask_s: None,
+        reach_mask_stays: false,
     }
 }
 
