@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Issue 13: three learning changes, each against STAR trained without it at the same budget
-# (docs/results/issue13-learning.md). Both are STAR with the eco reward (weight 1) at fleet 100
+# (docs/results/issue13-learning.md). All are STAR with the eco reward (weight 1) at fleet 100
 # on the train split of lower-manhattan-weekday (Mon/Wed), 08:00-08:30, $EPISODES episodes x
 # 300 gradient steps, epsilon 1 -> 0.05 over 18 episodes, greedy validation on 2 seeds of the
 # validation split (Thu) every 5 episodes, the best validation's checkpoint kept:
@@ -13,8 +13,8 @@
 # The yardstick star@eco-1 is the shipped models/star-lower-manhattan-weekday, trained the same
 # way without these changes for 30 episodes; its best validation was after episode 10 (of
 # validations at 5, 10, ..., 30), so it is also its best at a budget of 20 episodes.
-# The trainings run at once (one SUMO each). Stage `eval`: none, star@eco-1, star@nstep-$N and
-# star@scale-$SCALE on the test split (Tue/Fri), the same 10
+# The trainings run at once (one SUMO each). Stage `eval`: none, star@eco-1 and the unmasked
+# variants of $VARIANTS on the test split (Tue/Fri), the same 10
 # seeds for every policy, paired against none and star@eco-1 (OUT/eval); star@mask-$REACH
 # served with its mask, with the same none and star@eco-1 runs linked in (OUT/mask).
 #
@@ -65,14 +65,18 @@ fi
 
 COMMON=("${WINDOW[@]}" --split test --fleets "$FLEET" --seeds "${SEEDS:-10}" --jobs 2
     --checkpoints "$OUT/models" --baselines none,star@eco-1)
-"$STAR" eval --resume --policies "none,star@eco-1,star@nstep-$N,star@scale-$SCALE" "${COMMON[@]}" \
-    --out "$OUT/eval" > "$OUT/eval.log" 2>&1
+unmasked="none,star@eco-1"
+[[ " ${VARIANTS:-mask nstep scale} " == *" nstep "* ]] && unmasked="$unmasked,star@nstep-$N"
+[[ " ${VARIANTS:-mask nstep scale} " == *" scale "* ]] && unmasked="$unmasked,star@scale-$SCALE"
+"$STAR" eval --resume --policies "$unmasked" "${COMMON[@]}" --out "$OUT/eval" > "$OUT/eval.log" 2>&1
 scripts/move-efficiency.py "$OUT/eval" "$FLEET" > "$OUT/eval/moves.md"
-mkdir -p "$OUT/mask/fleet-$FLEET"
-for policy in none star@eco-1; do
-    ln -sfn "$(realpath "$OUT/eval/fleet-$FLEET/$policy")" "$OUT/mask/fleet-$FLEET/$policy"
-done
-"$STAR" eval --resume --policies "none,star@eco-1,star@mask-$REACH" --reach-mask "$REACH" \
-    "${COMMON[@]}" --out "$OUT/mask" > "$OUT/mask.log" 2>&1
-scripts/move-efficiency.py "$OUT/mask" "$FLEET" > "$OUT/mask/moves.md"
+if [[ " ${VARIANTS:-mask nstep scale} " == *" mask "* ]]; then
+    mkdir -p "$OUT/mask/fleet-$FLEET"
+    for policy in none star@eco-1; do
+        ln -sfn "$(realpath "$OUT/eval/fleet-$FLEET/$policy")" "$OUT/mask/fleet-$FLEET/$policy"
+    done
+    "$STAR" eval --resume --policies "none,star@eco-1,star@mask-$REACH" --reach-mask "$REACH" \
+        "${COMMON[@]}" --out "$OUT/mask" > "$OUT/mask.log" 2>&1
+    scripts/move-efficiency.py "$OUT/mask" "$FLEET" > "$OUT/mask/moves.md"
+fi
 echo "done: $OUT/eval and $OUT/mask (table3.md, paired.md, moves.md)"
