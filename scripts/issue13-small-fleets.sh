@@ -14,7 +14,7 @@
 # test split (Tue/Fri), the same $SEEDS seeds for every policy, paired against none, gr and
 # deeppool: none, gr, ha, oracle (knows the future requests: a bound, not a competitor),
 # deeppool, the shipped STAR (star@eco-1, trained at fleet 100) and the fleet-10 trainings;
-# and at fleet 100 none, gr, the shipped STAR and star@curriculum (OUT/eval-100).
+# and at fleet 100 none, the shipped STAR and star@curriculum (OUT/eval-100).
 #
 #   [STAGES="train eval" EPISODES=20 TRAIN_FLEET=10 SEEDS_TRAIN="1 2" FLEETS=5,10 SEEDS=10] \
 #       scripts/issue13-small-fleets.sh [OUT=out/issue13-small-fleets]
@@ -71,7 +71,7 @@ FLEETS="${FLEETS:-5,10}"
 for fleet in ${FLEETS//,/ }; do
     scripts/move-efficiency.py "$OUT/eval" "$fleet" >> "$OUT/eval/moves.md"
 done
-"$STAR" eval --resume --policies none,gr,star@eco-1,star@curriculum --baselines none,gr \
+"$STAR" eval --resume --policies none,star@eco-1,star@curriculum --baselines none,star@eco-1 \
     "${WINDOW[@]}" --split test --fleets 100 --seeds "${SEEDS:-10}" --jobs 2 \
     --checkpoints "$OUT/models" --out "$OUT/eval-100" > "$OUT/eval-100.log" 2>&1
 scripts/move-efficiency.py "$OUT/eval-100" 100 > "$OUT/eval-100/moves.md"
