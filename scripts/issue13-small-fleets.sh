@@ -1,22 +1,20 @@
 #!/usr/bin/env bash
 # Issue 13: the Table 3 analogue at fleets 5 and 10 (docs/results/issue13-small-fleets.md).
 # lower-manhattan-weekday, 08:00-08:30, the same budget as every fleet-100 training
-# (issue13-budget.md): $EPISODES episodes x 300 gradient steps on the train split (Mon/Wed),
-# epsilon 1 -> 0.05 over 18 episodes, greedy validation on 2 runs of the validation split
-# (Thu) every 5 episodes, the best validation's checkpoint kept. Trained at fleet $TRAIN_FLEET:
+# (issue13-budget.md), stopped after $EPISODES episodes (default 10: the shipped STAR's best
+# validation was after episode 10 of that schedule): 300 gradient steps after each episode on
+# the train split (Mon/Wed), epsilon 1 -> 0.05 over 18 episodes, greedy validation on 2 runs
+# of the validation split (Thu) every 5 episodes, the best validation's checkpoint kept.
+# Trained at fleet $TRAIN_FLEET:
 #   star@f10-eco-1-sS  STAR with the eco reward (weight 1), training seed S for S in $SEEDS_TRAIN
 #                      (one row per training: the spread between them is the training noise);
 #   star@f10-paper     STAR with the paper's reward;
-#   deeppool           DeepPool with its paper reward (the baseline name of the paired tables);
-#   star@curriculum    STAR, eco 1, a fleet curriculum: the episodes alternate fleets 10 and 100
-#                      (--fleets 10,100), validated at fleet 100.
+#   deeppool           DeepPool with its paper reward (the baseline name of the paired tables).
 # The trainings run at once (one SUMO each). Stage `eval`: at each fleet of $FLEETS, on the
 # test split (Tue/Fri), the same $SEEDS seeds for every policy, paired against none, gr and
-# deeppool: none, gr, ha, oracle (knows the future requests: a bound, not a competitor),
-# deeppool, the shipped STAR (star@eco-1, trained at fleet 100) and the fleet-10 trainings;
-# and at fleet 100 none, the shipped STAR and star@curriculum (OUT/eval-100).
+# deeppool: none, gr, ha, deeppool, the shipped STAR (star@eco-1, trained at fleet 100) and the fleet-10 trainings.
 #
-#   [STAGES="train eval" EPISODES=20 TRAIN_FLEET=10 SEEDS_TRAIN="1 2" FLEETS=5,10 SEEDS=10] \
+#   [STAGES="train eval" EPISODES=10 TRAIN_FLEET=10 SEEDS_TRAIN="1 2" FLEETS=5,10 SEEDS=10] \
 #       scripts/issue13-small-fleets.sh [OUT=out/issue13-small-fleets]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/experiment-env.sh"
@@ -24,7 +22,7 @@ OUT="${1:-out/issue13-small-fleets}"
 TRAIN_FLEET="${TRAIN_FLEET:-10}"
 SEEDS_TRAIN="${SEEDS_TRAIN:-1 2}"
 WINDOW=(--scenario lower-manhattan-weekday --begin "${BEGIN:-28800}" --end "${END:-30600}")
-BUDGET=(--episodes "${EPISODES:-20}" --epsilon-decay-episodes 18 --gradient-steps 300
+BUDGET=(--episodes "${EPISODES:-10}" --epsilon-decay-episodes 18 --gradient-steps 300
     --validate-every 5 --validation-seeds 2)
 mkdir -p "$OUT/models"
 for ext in safetensors json; do
@@ -32,7 +30,7 @@ for ext in safetensors json; do
 done
 STAGES="${STAGES:-train eval}"
 F="f$TRAIN_FLEET"
-trained="star@$F-paper,deeppool,star@curriculum"
+trained="star@$F-paper,deeppool"
 for s in $SEEDS_TRAIN; do trained="star@$F-eco-1-s$s,$trained"; done
 
 train() { # NAME KIND FLAGS...
@@ -56,14 +54,12 @@ if [[ " $STAGES " == *" train "* ]]; then
     pids+=($!)
     train deeppool deeppool --reward paper &
     pids+=($!)
-    TRAIN_FLEET=100 train star@curriculum star --reward eco --eco-weight 1 --fleets 10,100 &
-    pids+=($!)
     for pid in "${pids[@]}"; do wait "$pid"; done # a failed training stops the script
 fi
 [[ " $STAGES " == *" eval "* ]] || exit 0
 
 FLEETS="${FLEETS:-5,10}"
-"$STAR" eval --resume --policies "none,gr,ha,oracle,star@eco-1,$trained" \
+"$STAR" eval --resume --policies "none,gr,ha,star@eco-1,$trained" \
     --baselines none,gr,deeppool "${WINDOW[@]}" --split test --fleets "$FLEETS" \
     --seeds "${SEEDS:-10}" --jobs 2 --checkpoints "$OUT/models" --out "$OUT/eval" \
     > "$OUT/eval.log" 2>&1
@@ -71,8 +67,4 @@ FLEETS="${FLEETS:-5,10}"
 for fleet in ${FLEETS//,/ }; do
     scripts/move-efficiency.py "$OUT/eval" "$fleet" >> "$OUT/eval/moves.md"
 done
-"$STAR" eval --resume --policies none,star@eco-1,star@curriculum --baselines none,star@eco-1 \
-    "${WINDOW[@]}" --split test --fleets 100 --seeds "${SEEDS:-10}" --jobs 2 \
-    --checkpoints "$OUT/models" --out "$OUT/eval-100" > "$OUT/eval-100.log" 2>&1
-scripts/move-efficiency.py "$OUT/eval-100" 100 > "$OUT/eval-100/moves.md"
-echo "done: $OUT/eval and $OUT/eval-100 (table3.md, paired.md, moves.md)"
+echo "done: $OUT/eval (table3.md, paired.md, moves.md)"
