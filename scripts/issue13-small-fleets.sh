@@ -12,7 +12,8 @@
 #   deeppool           DeepPool with its paper reward (the baseline name of the paired tables).
 # The trainings run at once (one SUMO each). Stage `eval`: at each fleet of $FLEETS, on the
 # test split (Tue/Fri), the same $SEEDS seeds for every policy, paired against none, gr and
-# deeppool: none, gr, ha, deeppool, the shipped STAR (star@eco-1, trained at fleet 100) and the fleet-10 trainings.
+# deeppool: none, gr, ha, deeppool, the shipped STAR (star@eco-1, trained at fleet 100) and
+# the fleet-10 trainings.
 #
 #   [STAGES="train eval" EPISODES=10 TRAIN_FLEET=10 SEEDS_TRAIN="1 2" FLEETS=5,10 SEEDS=10] \
 #       scripts/issue13-small-fleets.sh [OUT=out/issue13-small-fleets]
