@@ -84,6 +84,10 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         "2",
         "--gradient-steps",
         "5",
+        "--validate-every",
+        "1",
+        "--validation-seeds",
+        "1",
         "--idle-threshold",
         "90",
         "--grid",
@@ -138,6 +142,78 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         mae > 0.0,
         "the forecast MAE is part of the objective: {curve}"
     );
+    // The tuned encoder against the one it started from, on the same held-out day: the
+    // starting checkpoint scores exactly what its training measured.
+    let compared = dir.path().join("compare/encoders");
+    let report = run(&[
+        "trainer",
+        "forecast",
+        "--database-url",
+        &db,
+        "--scenario",
+        "grid-5x8",
+        "--net",
+        net.to_str().unwrap(),
+        "--score-only",
+        "--compare",
+        &format!("before={}", stem.display()),
+        "--compare",
+        tuned_stem.to_str().unwrap(),
+        "--out",
+        compared.to_str().unwrap(),
+    ]);
+    let scored: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(compared.with_extension("errors.json")).unwrap(),
+    )
+    .unwrap();
+    let names: Vec<&str> = scored["errors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|row| row["forecaster"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "before",
+            "star-joint-encoder",
+            "last value",
+            "historical average",
+            "linear AR(3)"
+        ],
+        "{report}"
+    );
+    let (before, trained_mae) = (
+        scored["errors"][0]["mae"].as_f64().unwrap(),
+        errors["errors"][0]["mae"].as_f64().unwrap(),
+    );
+    assert!(
+        (before - trained_mae).abs() < 1e-6,
+        "the saved checkpoint scores {before}, its training measured {trained_mae}"
+    );
+    assert_ne!(
+        scored["errors"][1]["mae"], scored["errors"][0]["mae"],
+        "the tuned encoder forecasts differently"
+    );
+    assert!(
+        !compared.with_extension("safetensors").exists(),
+        "--score-only trains nothing"
+    );
+    let missing = format!("gone={}", dir.path().join("missing").display());
+    let err = fails(&[
+        "trainer",
+        "forecast",
+        "--database-url",
+        &db,
+        "--scenario",
+        "grid-5x8",
+        "--net",
+        net.to_str().unwrap(),
+        "--score-only",
+        "--compare",
+        &missing,
+    ]);
+    assert!(err.contains(&format!("--compare {missing}")), "{err}");
     let meta: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(policy.with_extension("json")).unwrap())
             .unwrap();
@@ -149,6 +225,20 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         meta["metrics"]["encoded_states"].as_u64().unwrap() > 0,
         "{}",
         meta["metrics"]
+    );
+    // The best validated policy keeps the encoder it was validated with.
+    let best_policy: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("ckpt/star-joint-best.json")).unwrap(),
+    )
+    .unwrap();
+    let best_encoder: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("ckpt/star-joint-encoder-best.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(
+        best_policy["metrics"]["encoder_version"], best_encoder["version"],
+        "{}",
+        best_policy["metrics"]
     );
     let mut frozen = vec![
         "train",

@@ -120,8 +120,52 @@ pub struct TrainForecastArgs {
     pub epochs: usize,
     #[arg(long, default_value_t = 0)]
     pub seed: i64,
+    /// Also score this STGCN checkpoint on the same held-out days, as a row NAME of the table
+    /// (`NAME=STEM`, or `STEM` to name it by its file): e.g. the encoder `star train --encoder
+    /// joint` tuned, against the checkpoint it started from. Repeatable.
+    #[arg(long = "compare", value_name = "NAME=STEM", value_parser = parse_compared)]
+    pub compare: Vec<(String, PathBuf)>,
+    /// Train nothing: score only the --compare checkpoints and the baselines (--out names the
+    /// table's files).
+    #[arg(long, requires = "compare")]
+    pub score_only: bool,
     #[command(flatten)]
     pub graph: NetworkRegionArgs,
+}
+
+/// `NAME=STEM` or `STEM` (named by its file name).
+fn parse_compared(value: &str) -> Result<(String, PathBuf), String> {
+    let (name, stem) = match value.split_once('=') {
+        Some((name, stem)) => (name.trim().to_owned(), PathBuf::from(stem)),
+        None => {
+            let stem = PathBuf::from(value);
+            let name = stem
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            (name, stem)
+        }
+    };
+    if name.is_empty() || stem.as_os_str().is_empty() {
+        return Err(format!("need NAME=STEM or STEM, got '{value}'"));
+    }
+    Ok((name, stem))
+}
+
+/// The first forecast step of `model` for every window, one row of K volumes per window.
+fn first_step_forecasts(
+    model: &star_forecast::Stgcn,
+    windows: &[Window],
+) -> anyhow::Result<Vec<Vec<f64>>> {
+    let (x, _) = star_forecast::train::tensors(windows);
+    let predicted = tch::no_grad(|| model.forward(&x)); // [windows, horizon, K]
+    let per_window = predicted.size()[1..].iter().product::<i64>() as usize;
+    let regions = windows[0].target[0].len();
+    let predicted: Vec<f32> = Vec::<f32>::try_from(predicted.reshape([-1]))?;
+    Ok(predicted
+        .chunks(per_window)
+        .map(|c| c[..regions].iter().map(|v| f64::from(*v)).collect())
+        .collect())
 }
 
 #[derive(Debug, clap::Subcommand)]
@@ -149,7 +193,10 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
                 args.validation_days + args.test_days + 1
             )
         })?;
-    let config = StgcnConfig::new(args.graph.regions as i64);
+    let basis = region_basis(&args.graph)?;
+    // K as the region graph has it (--scenario-from overrides --regions).
+    let regions = basis.first().map_or(0, |m| m.n);
+    let config = StgcnConfig::new(regions as i64);
     let (h, p) = (config.history as usize, config.horizon as usize);
     let windows = |set: &[Day]| {
         set.iter()
@@ -168,7 +215,169 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
         validation_w.len(),
         test_w.len()
     );
-    let basis = region_basis(&args.graph)?;
+    anyhow::ensure!(
+        !test_w.is_empty(),
+        "the {} test day(s) of '{}' have no window of {h} + {p} steps: log longer runs",
+        test_days.len(),
+        args.scenario
+    );
+    anyhow::ensure!(
+        test_w[0].target[0].len() == regions,
+        "the runs of '{}' logged {} region volumes per step, the region graph has {regions} \
+         regions: give the runs' --regions or --scenario-from",
+        args.scenario,
+        test_w[0].target[0].len()
+    );
+    if let Some(parent) = args.out.parent() {
+        std::fs::create_dir_all(parent)?;
+    }
+    let mut models: Vec<(String, Vec<Vec<f64>>)> = Vec::new();
+    let mut version = None;
+    let mut curve_file = None;
+    if !args.score_only {
+        let trained = train_stgcn(&args, config, &basis, &train_w, &validation_w, &test_w)?;
+        models.push((
+            "STGCN".to_owned(),
+            first_step_forecasts(&trained.model, &test_w)?,
+        ));
+        version = Some(trained.version);
+        curve_file = Some(trained.curve_file);
+    }
+    for (name, stem) in &args.compare {
+        let (_vs, model, meta) = star_forecast::load_model(stem, &basis)
+            .with_context(|| format!("--compare {name}={}", stem.display()))?;
+        anyhow::ensure!(
+            meta.config.history as usize == h,
+            "--compare {name}: {} has N_h = {}, the table's windows {h}",
+            meta.version,
+            meta.config.history
+        );
+        models.push((name.clone(), first_step_forecasts(&model, &test_w)?));
+    }
+
+    // Held-out days: the models against the three baselines.
+    let history_days: Vec<Vec<Vec<f64>>> = train_days.iter().map(|d| d.volumes.clone()).collect();
+    let average = HistoricalAverage::fit(&history_days);
+    let autoregressive = LinearAutoregressive::fit(&history_days, 3)
+        .context("too little data for the AR baseline")?;
+    let mut rows = models;
+    rows.extend([
+        (
+            "last value".to_owned(),
+            test_w.iter().map(|w| w.input[h - 1].clone()).collect(),
+        ),
+        (
+            "historical average".to_owned(),
+            test_w
+                .iter()
+                .map(|w| {
+                    average
+                        .predict(w.target_step_of_day)
+                        .map_or_else(|| w.input[h - 1].clone(), <[f64]>::to_vec)
+                })
+                .collect(),
+        ),
+        (
+            "linear AR(3)".to_owned(),
+            test_w
+                .iter()
+                .map(|w| autoregressive.predict(&w.input).expect("N_h >= 3"))
+                .collect(),
+        ),
+    ]);
+    let truths: Vec<Vec<f64>> = test_w.iter().map(|w| w.target[0].clone()).collect();
+    let mut measured = Vec::new();
+    for (name, forecasts) in rows {
+        let e = errors(
+            forecasts
+                .iter()
+                .zip(&truths)
+                .map(|(f, t)| (f.as_slice(), t.as_slice())),
+        )
+        .context("no test windows")?;
+        measured.push((name, e));
+    }
+    let table = errors_table(
+        &args,
+        &measured,
+        [train_days, validation_days, test_days].map(<[Day]>::len),
+        test_w.len(),
+    );
+    println!("{table}");
+    let table_file = args.out.with_extension("errors.md");
+    std::fs::write(&table_file, &table)
+        .with_context(|| format!("cannot write {}", table_file.display()))?;
+    let json_rows: Vec<serde_json::Value> = measured
+        .iter()
+        .map(|(name, e)| serde_json::json!({ "forecaster": name, "mae": e.mae, "rmse": e.rmse, "mape_percent": e.mape }))
+        .collect();
+    let json = serde_json::json!({
+        "scenario": args.scenario, "version": version,
+        "compared": args.compare.iter().map(|(name, stem)| serde_json::json!({"name": name, "checkpoint": stem})).collect::<Vec<_>>(),
+        "days": { "train": train_days.len(), "validation": validation_days.len(), "test": test_days.len() },
+        "test_windows": test_w.len(), "errors": json_rows,
+    });
+    std::fs::write(
+        args.out.with_extension("errors.json"),
+        serde_json::to_string_pretty(&json)? + "\n",
+    )?;
+    match curve_file {
+        Some(curve) => println!(
+            "table: {}  learning curve: {}",
+            table_file.display(),
+            curve.display()
+        ),
+        None => println!("table: {}", table_file.display()),
+    }
+    Ok(())
+}
+
+/// The held-out table: one row per forecaster, with the first one's MAE gain over each.
+fn errors_table(
+    args: &TrainForecastArgs,
+    measured: &[(String, star_forecast::dataset::Errors)],
+    [train, validation, test]: [usize; 3],
+    test_windows: usize,
+) -> String {
+    let reference = &measured[0];
+    let mut table = format!(
+        "Test days of '{}' ({} days: {train} train / {validation} validation / {test} test; \
+         {test_windows} test windows)\n\n| forecaster | MAE | RMSE | MAPE % | {}'s MAE gain |\n|---|---|---|---|---|\n",
+        args.scenario,
+        train + validation + test,
+        reference.0
+    );
+    for (i, (name, e)) in measured.iter().enumerate() {
+        let gain = if i == 0 {
+            "—".to_owned()
+        } else {
+            format!("{:+.1} %", 100.0 * (1.0 - reference.1.mae / e.mae))
+        };
+        table.push_str(&format!(
+            "| {name} | {:.3} | {:.3} | {:.1} | {gain} |\n",
+            e.mae, e.rmse, e.mape
+        ));
+    }
+    table
+}
+
+struct TrainedStgcn {
+    // Keeps the weights alive: the model's tensors live in this store.
+    _vs: tch::nn::VarStore,
+    model: star_forecast::Stgcn,
+    version: String,
+    curve_file: PathBuf,
+}
+
+/// Trains the STGCN, writes its checkpoint (--out) and learning curve.
+fn train_stgcn(
+    args: &TrainForecastArgs,
+    config: StgcnConfig,
+    basis: &[Matrix],
+    train_w: &[Window],
+    validation_w: &[Window],
+    test_w: &[Window],
+) -> anyhow::Result<TrainedStgcn> {
     let settings = TrainSettings {
         max_epochs: args.epochs,
         seed: args.seed,
@@ -183,10 +392,10 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
     );
     let trained = train(
         config,
-        &basis[..],
-        &train_w,
-        &validation_w,
-        &test_w,
+        basis,
+        train_w,
+        validation_w,
+        test_w,
         &settings,
         |e| {
             bar.set_position(e.epoch as u64);
@@ -207,9 +416,6 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
     )
     .map_err(anyhow::Error::msg)?;
     bar.finish_and_clear();
-    if let Some(parent) = args.out.parent() {
-        std::fs::create_dir_all(parent)?;
-    }
     let version = format!("stgcn-{}-e{}", args.scenario, trained.best_epoch);
     save_checkpoint(&trained.vs, &trained.model, &args.out, &version)?;
     println!(
@@ -232,98 +438,34 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
         &["train", "validation", "test"],
         &curve,
     )?;
+    Ok(TrainedStgcn {
+        _vs: trained.vs,
+        model: trained.model,
+        version,
+        curve_file,
+    })
+}
 
-    // Held-out days: the model against the three baselines.
-    let (x, _) = star_forecast::train::tensors(&test_w);
-    let predicted = tch::no_grad(|| trained.model.forward(&x));
-    let predicted: Vec<f32> = Vec::<f32>::try_from(predicted.reshape([-1]))?;
-    let k = args.graph.regions;
-    let model_rows: Vec<Vec<f64>> = predicted
-        .chunks(k * p)
-        .map(|c| c[..k].iter().map(|v| f64::from(*v)).collect())
-        .collect();
-    let history_days: Vec<Vec<Vec<f64>>> = train_days.iter().map(|d| d.volumes.clone()).collect();
-    let average = HistoricalAverage::fit(&history_days);
-    let autoregressive = LinearAutoregressive::fit(&history_days, 3)
-        .context("too little data for the AR baseline")?;
-    let truth = |w: &Window| w.target[0].clone();
-    let rows: Vec<(&str, Vec<Vec<f64>>)> = vec![
-        ("STGCN", model_rows),
-        (
-            "last value",
-            test_w.iter().map(|w| w.input[h - 1].clone()).collect(),
-        ),
-        (
-            "historical average",
-            test_w
-                .iter()
-                .map(|w| {
-                    average
-                        .predict(w.target_step_of_day)
-                        .map_or_else(|| w.input[h - 1].clone(), <[f64]>::to_vec)
-                })
-                .collect(),
-        ),
-        (
-            "linear AR(3)",
-            test_w
-                .iter()
-                .map(|w| autoregressive.predict(&w.input).expect("N_h >= 3"))
-                .collect(),
-        ),
-    ];
-    let truths: Vec<Vec<f64>> = test_w.iter().map(truth).collect();
-    let mut measured = Vec::new();
-    for (name, forecasts) in rows {
-        let e = errors(
-            forecasts
-                .iter()
-                .zip(&truths)
-                .map(|(f, t)| (f.as_slice(), t.as_slice())),
-        )
-        .context("no test windows")?;
-        measured.push((name, e));
+#[cfg(test)]
+mod tests {
+    use super::parse_compared;
+    use std::path::PathBuf;
+
+    #[test]
+    fn a_compared_checkpoint_is_named_or_named_by_its_file() {
+        assert_eq!(
+            parse_compared("before=out/models/stgcn"),
+            Ok(("before".to_owned(), PathBuf::from("out/models/stgcn")))
+        );
+        assert_eq!(
+            parse_compared("out/train/star-encoder"),
+            Ok((
+                "star-encoder".to_owned(),
+                PathBuf::from("out/train/star-encoder")
+            ))
+        );
+        for bad in ["", "=out/stgcn", "name="] {
+            assert!(parse_compared(bad).is_err(), "'{bad}' is refused");
+        }
     }
-    let stgcn_mae = measured[0].1.mae;
-    let mut table = format!(
-        "Test days of '{}' ({} days: {} train / {} validation / {} test; {} test windows)\n\n| forecaster | MAE | RMSE | MAPE % | STGCN's MAE gain |\n|---|---|---|---|---|\n",
-        args.scenario,
-        days.len(),
-        train_days.len(),
-        validation_days.len(),
-        test_days.len(),
-        test_w.len()
-    );
-    let mut json_rows = Vec::new();
-    for (name, e) in &measured {
-        let gain = if *name == "STGCN" {
-            "—".to_owned()
-        } else {
-            format!("{:+.1} %", 100.0 * (1.0 - stgcn_mae / e.mae))
-        };
-        table.push_str(&format!(
-            "| {name} | {:.3} | {:.3} | {:.1} | {gain} |\n",
-            e.mae, e.rmse, e.mape
-        ));
-        json_rows.push(serde_json::json!({ "forecaster": name, "mae": e.mae, "rmse": e.rmse, "mape_percent": e.mape }));
-    }
-    println!("{table}");
-    let table_file = args.out.with_extension("errors.md");
-    std::fs::write(&table_file, &table)
-        .with_context(|| format!("cannot write {}", table_file.display()))?;
-    let json = serde_json::json!({
-        "scenario": args.scenario, "version": version, "best_epoch": trained.best_epoch,
-        "days": { "train": train_days.len(), "validation": validation_days.len(), "test": test_days.len() },
-        "test_windows": test_w.len(), "errors": json_rows,
-    });
-    std::fs::write(
-        args.out.with_extension("errors.json"),
-        serde_json::to_string_pretty(&json)? + "\n",
-    )?;
-    println!(
-        "table: {}  learning curve: {}",
-        table_file.display(),
-        curve_file.display()
-    );
-    Ok(())
 }

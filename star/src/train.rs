@@ -52,7 +52,8 @@ pub struct TrainArgs {
     #[arg(long)]
     pub forecast_checkpoint: Option<PathBuf>,
     /// Where `--encoder joint` writes the tuned STGCN (default: CHECKPOINT-encoder); serve it
-    /// with `star forecast --checkpoint` beside the policy.
+    /// with `star forecast --checkpoint` beside the policy. With --validate-every, the encoder
+    /// of the best validated policy (CHECKPOINT-best) is kept as TUNED-best.
     #[arg(long)]
     pub tuned_forecast: Option<PathBuf>,
     /// λ of the joint loss L_RL + λ · MAE.

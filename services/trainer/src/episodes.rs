@@ -334,6 +334,12 @@ pub fn train(
                 let record = validation_record(trained, &runs, &validations);
                 if record.best {
                     copy_checkpoint(&job.checkpoint, &best_stem(&job.checkpoint))?;
+                    // The best policy is served with the encoder it was validated with, not
+                    // the one later episodes go on tuning.
+                    if let Some(encoder) = encoder.as_ref().filter(|e| e.is_joint()) {
+                        let tuned = encoder.tuned_stem();
+                        copy_checkpoint(tuned, &best_stem(tuned))?;
+                    }
                 }
                 println!(
                     "validation after {trained} episodes: reward {:.1}{}",
