@@ -9,21 +9,28 @@
 #   train     STAR at fleet 100 on the shipped STAR's recipe (eco reward weight 1, 10 episodes
 #             x 300 gradient steps, epsilon 1 -> 0.05 over 18 episodes, greedy validation on
 #             2 Thursday runs every 5 episodes, the best kept) with --encoder joint from that
-#             STGCN for each λ of $LAMBDAS, and once with the STGCN frozen (serving ĥ, not
-#             tuned); all at once, one SUMO each;
+#             STGCN for each entry of $LAMBDAS (λ, or λ:LR for an encoder learning rate other
+#             than 1e-4), and once with the STGCN frozen (serving ĥ, not tuned; FROZEN=0 skips
+#             it); all at once, one SUMO each;
 #   score     every tuned encoder (the best validated policy's, TUNED-best) on the same test
 #             days: the "after";
 #   eval      test split, $SEEDS seeds, 08:00-08:30 at fleet 100: none, the shipped STAR
 #             (ĥ = the observed volumes) and each new policy with its own encoder served by
 #             `star forecast`; paired against none and the shipped STAR.
 #
-#   [STAGES="collect forecast train score eval" LAMBDAS="0 1 10" TRAIN_DAYS=6 TEST_DAYS=2 \
-#    SEEDS=10] scripts/issue13-joint-encoder.sh [OUT=out/issue13-joint-encoder]
+#   [STAGES="collect forecast train score eval" LAMBDAS="0 1 10 100 10:1e-5" FROZEN=1 \
+#    TRAIN_DAYS=6 TEST_DAYS=2 SEEDS=10] scripts/issue13-joint-encoder.sh [OUT=out/issue13-joint-encoder]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/experiment-env.sh"
 OUT="${1:-out/issue13-joint-encoder}"
 STAGES="${STAGES:-collect forecast train score eval}"
-LAMBDAS="${LAMBDAS:-0 1 10}"
+LAMBDAS="${LAMBDAS:-0 1 10 100 10:1e-5}"
+FROZEN="${FROZEN:-1}"
+# The policy name of a $LAMBDAS entry: star@joint-λ, or star@joint-λ-lrLR.
+joint_name() { # λ[:LR]
+    local lambda="${1%%:*}"
+    if [[ "$1" == *:* ]]; then echo "star@joint-$lambda-lr${1#*:}"; else echo "star@joint-$lambda"; fi
+}
 TRAIN_DAYS="${TRAIN_DAYS:-6}"
 TEST_DAYS="${TEST_DAYS:-2}"
 SCENARIO=(--scenario lower-manhattan-weekday)
@@ -74,12 +81,17 @@ train() { # NAME FLAGS...
 }
 if has train; then
     pids=()
-    for lambda in $LAMBDAS; do
-        train "star@joint-$lambda" --encoder joint --mae-weight "$lambda" &
+    for entry in $LAMBDAS; do
+        rate=1e-4
+        [[ "$entry" == *:* ]] && rate="${entry#*:}"
+        train "$(joint_name "$entry")" --encoder joint --mae-weight "${entry%%:*}" \
+            --encoder-learning-rate "$rate" &
         pids+=($!)
     done
-    train star@frozen --encoder frozen &
-    pids+=($!)
+    if [ "$FROZEN" = 1 ]; then
+        train star@frozen --encoder frozen &
+        pids+=($!)
+    fi
     for pid in "${pids[@]}"; do wait "$pid"; done # a failed training stops the script
 fi
 
@@ -92,8 +104,9 @@ encoder_of() { # NAME
 }
 if has score; then
     compared=(--compare "before=$STGCN")
-    for lambda in $LAMBDAS; do
-        compared+=(--compare "λ$lambda=$(encoder_of "star@joint-$lambda")")
+    for entry in $LAMBDAS; do
+        name="$(joint_name "$entry")"
+        compared+=(--compare "${name#star@}=$(encoder_of "$name")")
     done
     forecast_table "$OUT/forecast/tuned" --score-only "${compared[@]}" > "$OUT/score.log" 2>&1
 fi
@@ -105,8 +118,9 @@ done
 EVAL=("${WINDOW[@]}" --split test --fleets 100 --seeds "${SEEDS:-10}" --jobs 2
     --checkpoints "$OUT/models" --out "$OUT/eval" --baselines none,star@eco-1)
 "$STAR" eval --resume --policies none,star@eco-1 "${EVAL[@]}" > "$OUT/eval.log" 2>&1
-new="star@frozen"
-for lambda in $LAMBDAS; do new="$new star@joint-$lambda"; done
+new=""
+[ "$FROZEN" = 1 ] && new="star@frozen"
+for entry in $LAMBDAS; do new="$new $(joint_name "$entry")"; done
 port=50070
 for name in $new; do
     port=$((port + 1))

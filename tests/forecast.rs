@@ -484,6 +484,25 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         .unwrap();
     assert!(!err.status.success());
     assert!(String::from_utf8_lossy(&err.stderr).contains("0 runs of 'nowhere'"));
+    // Runs logged with 13 regions do not train a 5-region STGCN.
+    let err = fails(&[
+        "trainer",
+        "forecast",
+        "--database-url",
+        &db,
+        "--scenario",
+        "grid-5x8",
+        "--net",
+        net.to_str().unwrap(),
+        "--regions",
+        "5",
+        "--out",
+        dir.path().join("wrong/stgcn").to_str().unwrap(),
+    ]);
+    assert!(
+        err.contains("logged 13 region volumes per step, the region graph has 5 regions"),
+        "{err}"
+    );
 }
 
 /// Spawns `command` (a `star` service) and reads the first line it prints ("NAME listening
