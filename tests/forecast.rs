@@ -35,20 +35,12 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
     }
     let net = dir.path().join("sim1/scenario/grid.net.xml");
     let stem = dir.path().join("ckpt/stgcn");
-    let report = run(&[
-        "trainer",
-        "forecast",
-        "--database-url",
+    let net_file = net.to_str().unwrap();
+    let report = run(&trainer_forecast(
         &db,
-        "--scenario",
-        "grid-5x8",
-        "--epochs",
-        "3",
-        "--net",
-        net.to_str().unwrap(),
-        "--out",
-        stem.to_str().unwrap(),
-    ]);
+        net_file,
+        &["--epochs", "3", "--out", stem.to_str().unwrap()],
+    ));
     assert!(report.contains("3 days"), "{report}");
     let table = std::fs::read_to_string(stem.with_extension("errors.md")).unwrap();
     for row in ["STGCN", "last value", "historical average", "linear AR(3)"] {
@@ -145,23 +137,20 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
     // The tuned encoder against the one it started from, on the same held-out day: the
     // starting checkpoint scores exactly what its training measured.
     let compared = dir.path().join("compare/encoders");
-    let report = run(&[
-        "trainer",
-        "forecast",
-        "--database-url",
+    let before = format!("before={}", stem.display());
+    let report = run(&trainer_forecast(
         &db,
-        "--scenario",
-        "grid-5x8",
-        "--net",
-        net.to_str().unwrap(),
-        "--score-only",
-        "--compare",
-        &format!("before={}", stem.display()),
-        "--compare",
-        tuned_stem.to_str().unwrap(),
-        "--out",
-        compared.to_str().unwrap(),
-    ]);
+        net_file,
+        &[
+            "--score-only",
+            "--compare",
+            &before,
+            "--compare",
+            tuned_stem.to_str().unwrap(),
+            "--out",
+            compared.to_str().unwrap(),
+        ],
+    ));
     let scored: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(compared.with_extension("errors.json")).unwrap(),
     )
@@ -200,19 +189,11 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         "--score-only trains nothing"
     );
     let missing = format!("gone={}", dir.path().join("missing").display());
-    let err = fails(&[
-        "trainer",
-        "forecast",
-        "--database-url",
+    let err = fails(&trainer_forecast(
         &db,
-        "--scenario",
-        "grid-5x8",
-        "--net",
-        net.to_str().unwrap(),
-        "--score-only",
-        "--compare",
-        &missing,
-    ]);
+        net_file,
+        &["--score-only", "--compare", &missing],
+    ));
     assert!(err.contains(&format!("--compare {missing}")), "{err}");
     let meta: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(policy.with_extension("json")).unwrap())
@@ -485,24 +466,32 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
     assert!(!err.status.success());
     assert!(String::from_utf8_lossy(&err.stderr).contains("0 runs of 'nowhere'"));
     // Runs logged with 13 regions do not train a 5-region STGCN.
-    let err = fails(&[
-        "trainer",
-        "forecast",
-        "--database-url",
+    let wrong = dir.path().join("wrong/stgcn");
+    let err = fails(&trainer_forecast(
         &db,
-        "--scenario",
-        "grid-5x8",
-        "--net",
-        net.to_str().unwrap(),
-        "--regions",
-        "5",
-        "--out",
-        dir.path().join("wrong/stgcn").to_str().unwrap(),
-    ]);
+        net_file,
+        &["--regions", "5", "--out", wrong.to_str().unwrap()],
+    ));
     assert!(
         err.contains("logged 13 region volumes per step, the region graph has 5 regions"),
         "{err}"
     );
+}
+
+/// `star trainer forecast` on the grid-5x8 runs of `db` over `net`, then `extra`.
+fn trainer_forecast<'a>(db: &'a str, net: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
+    let mut args = vec![
+        "trainer",
+        "forecast",
+        "--database-url",
+        db,
+        "--scenario",
+        "grid-5x8",
+        "--net",
+        net,
+    ];
+    args.extend_from_slice(extra);
+    args
 }
 
 /// Spawns `command` (a `star` service) and reads the first line it prints ("NAME listening
