@@ -231,17 +231,15 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
     if let Some(parent) = args.out.parent() {
         std::fs::create_dir_all(parent)?;
     }
+    let trained = (!args.score_only)
+        .then(|| train_stgcn(&args, config, &basis, &train_w, &validation_w, &test_w))
+        .transpose()?;
     let mut models: Vec<(String, Vec<Vec<f64>>)> = Vec::new();
-    let mut version = None;
-    let mut curve_file = None;
-    if !args.score_only {
-        let trained = train_stgcn(&args, config, &basis, &train_w, &validation_w, &test_w)?;
+    if let Some(trained) = &trained {
         models.push((
             "STGCN".to_owned(),
             first_step_forecasts(&trained.model, &test_w)?,
         ));
-        version = Some(trained.version);
-        curve_file = Some(trained.curve_file);
     }
     for (name, stem) in &args.compare {
         let (_vs, model, meta) = star_forecast::load_model(stem, &basis)
@@ -298,7 +296,7 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
         measured.push((name, e));
     }
     let table = errors_table(
-        &args,
+        &args.scenario,
         &measured,
         [train_days, validation_days, test_days].map(<[Day]>::len),
         test_w.len(),
@@ -312,7 +310,9 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
         .map(|(name, e)| serde_json::json!({ "forecaster": name, "mae": e.mae, "rmse": e.rmse, "mape_percent": e.mape }))
         .collect();
     let json = serde_json::json!({
-        "scenario": args.scenario, "version": version,
+        "scenario": args.scenario,
+        "version": trained.as_ref().map(|t| &t.version),
+        "best_epoch": trained.as_ref().map(|t| t.best_epoch),
         "compared": args.compare.iter().map(|(name, stem)| serde_json::json!({"name": name, "checkpoint": stem})).collect::<Vec<_>>(),
         "days": { "train": train_days.len(), "validation": validation_days.len(), "test": test_days.len() },
         "test_windows": test_w.len(), "errors": json_rows,
@@ -321,11 +321,11 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
         args.out.with_extension("errors.json"),
         serde_json::to_string_pretty(&json)? + "\n",
     )?;
-    match curve_file {
-        Some(curve) => println!(
+    match &trained {
+        Some(trained) => println!(
             "table: {}  learning curve: {}",
             table_file.display(),
-            curve.display()
+            trained.curve_file.display()
         ),
         None => println!("table: {}", table_file.display()),
     }
@@ -334,7 +334,7 @@ pub async fn train_forecast(args: TrainForecastArgs) -> anyhow::Result<()> {
 
 /// The held-out table: one row per forecaster, with the first one's MAE gain over each.
 fn errors_table(
-    args: &TrainForecastArgs,
+    scenario: &str,
     measured: &[(String, star_forecast::dataset::Errors)],
     [train, validation, test]: [usize; 3],
     test_windows: usize,
@@ -343,7 +343,7 @@ fn errors_table(
     let mut table = format!(
         "Test days of '{}' ({} days: {train} train / {validation} validation / {test} test; \
          {test_windows} test windows)\n\n| forecaster | MAE | RMSE | MAPE % | {}'s MAE gain |\n|---|---|---|---|---|\n",
-        args.scenario,
+        scenario,
         train + validation + test,
         reference.0
     );
@@ -366,6 +366,7 @@ struct TrainedStgcn {
     _vs: tch::nn::VarStore,
     model: star_forecast::Stgcn,
     version: String,
+    best_epoch: usize,
     curve_file: PathBuf,
 }
 
@@ -442,6 +443,7 @@ fn train_stgcn(
         _vs: trained.vs,
         model: trained.model,
         version,
+        best_epoch: trained.best_epoch,
         curve_file,
     })
 }
