@@ -9,7 +9,12 @@
 #                     regions a vehicle reaches within $REACH s at free flow, and its own;
 #   star@nstep-$N     --n-step $N: each sample's return runs over N decision steps;
 #   star@scale-$SCALE --reward-scale $SCALE: every reward times SCALE before the learner sees
-#                     it (the team reward is about -100 per step, Q-values about -2,000).
+#                     it (the team reward is about -100 per step, Q-values about -2,000);
+#   star@eco-W        (variant eco-W, e.g. eco-4) the eco reward at weight W instead of 1: the
+#                     far end of the trade-off curve (docs/results/issue13-eco-weights.md);
+#   star@credit-K     (variant credit-K, e.g. credit-0.786) eco weight 1 with --passenger-credit K:
+#                     each pickup credited K kg against the CO2 price (K: none's CO2 per
+#                     passenger on the validation split, never the test split's).
 # The yardstick star@eco-1 is the shipped models/star-lower-manhattan-weekday, trained the same
 # way without these changes for 30 episodes; its best validation was after episode 10 (of
 # validations at 5, 10, ..., 30), so it is also its best at a budget of 20 episodes.
@@ -30,18 +35,18 @@ N="${N:-3}"
 SCALE="${SCALE:-0.01}"
 WINDOW=(--scenario lower-manhattan-weekday --begin "${BEGIN:-28800}" --end "${END:-30600}")
 BUDGET=(--episodes "${EPISODES:-20}" --epsilon-decay-episodes 18 --gradient-steps 300
-    --validate-every 5 --validation-seeds 2 --reward eco --eco-weight 1)
+    --validate-every 5 --validation-seeds 2 --reward eco)
 mkdir -p "$OUT/models"
 for ext in safetensors json; do
     cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@eco-1.$ext"
 done
 STAGES="${STAGES:-train eval}"
 
-train() { # NAME FLAGS...
-    local name="$1"
-    shift
+train() { # NAME ECO_WEIGHT FLAGS...
+    local name="$1" weight="$2"
+    shift 2
     /usr/bin/time -v "$STAR" train --policy star "${WINDOW[@]}" --fleet "$FLEET" --split train \
-        "${BUDGET[@]}" "$@" --checkpoint "$OUT/train-$name/star" --out "$OUT/train-$name" \
+        "${BUDGET[@]}" --eco-weight "$weight" "$@" --checkpoint "$OUT/train-$name/star" --out "$OUT/train-$name" \
         > "$OUT/train-$name.log" 2>&1
     for ext in safetensors json; do
         cp "$OUT/train-$name/star-best.$ext" "$OUT/models/$name.$ext"
@@ -52,10 +57,12 @@ if [[ " $STAGES " == *" train "* ]]; then
     pids=()
     for variant in ${VARIANTS:-mask nstep scale}; do
         case "$variant" in
-        mask) train "star@mask-$REACH" --reach-mask "$REACH" & ;;
-        nstep) train "star@nstep-$N" --n-step "$N" & ;;
-        scale) train "star@scale-$SCALE" --reward-scale "$SCALE" & ;;
-        *) echo "unknown variant $variant (mask, nstep, scale)" >&2; exit 2 ;;
+        mask) train "star@mask-$REACH" 1 --reach-mask "$REACH" & ;;
+        nstep) train "star@nstep-$N" 1 --n-step "$N" & ;;
+        scale) train "star@scale-$SCALE" 1 --reward-scale "$SCALE" & ;;
+        eco-*) train "star@$variant" "${variant#eco-}" & ;;
+        credit-*) train "star@$variant" 1 --passenger-credit "${variant#credit-}" & ;;
+        *) echo "unknown variant $variant (mask, nstep, scale, eco-W, credit-K)" >&2; exit 2 ;;
         esac
         pids+=($!)
     done
@@ -68,6 +75,11 @@ COMMON=("${WINDOW[@]}" --split test --fleets "$FLEET" --seeds "${SEEDS:-10}" --j
 unmasked="none,star@eco-1"
 [[ " ${VARIANTS:-mask nstep scale} " == *" nstep "* ]] && unmasked="$unmasked,star@nstep-$N"
 [[ " ${VARIANTS:-mask nstep scale} " == *" scale "* ]] && unmasked="$unmasked,star@scale-$SCALE"
+for variant in ${VARIANTS:-}; do
+    if [[ "$variant" == eco-* || "$variant" == credit-* ]]; then
+        unmasked="$unmasked,star@$variant"
+    fi
+done
 "$STAR" eval --resume --policies "$unmasked" "${COMMON[@]}" --out "$OUT/eval" > "$OUT/eval.log" 2>&1
 scripts/move-efficiency.py "$OUT/eval" "$FLEET" > "$OUT/eval/moves.md"
 if [[ " ${VARIANTS:-mask nstep scale} " == *" mask "* ]]; then

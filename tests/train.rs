@@ -620,7 +620,43 @@ fn collect_logs_one_run_per_day_with_its_region_volumes() {
 #[test]
 fn the_eco_reward_charges_each_step_for_what_the_fleet_emitted_and_the_vehicles_parts_sum_to_it() {
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("sim");
+    // κ = 0: the plain CO2 price; κ = 0.5: each pickup credited 0.5 kg against it.
+    for credit in ["0", "0.5"] {
+        eco_reward_run_charges_what_the_fleet_emitted(dir.path(), credit);
+    }
+    let bad = fails(&[
+        "sim",
+        "--reward",
+        "eco",
+        "--eco-weight=-1",
+        "--out",
+        dir.path().join("bad").to_str().unwrap(),
+    ]);
+    assert!(
+        bad.contains("--eco-weight): need a non-negative number"),
+        "{bad}"
+    );
+    let bad_out = dir.path().join("bad");
+    for (flags, says) in [
+        (
+            &["--passenger-credit=-0.1", "--reward", "eco"][..],
+            "need a non-negative number of kg",
+        ),
+        (&["--passenger-credit", "0.5"][..], "needs --reward eco"),
+    ] {
+        let mut args = vec!["sim", "--out", bad_out.to_str().unwrap()];
+        args.extend(flags);
+        let bad = fails(&args);
+        assert!(bad.contains(says), "{flags:?}: {bad}");
+    }
+}
+
+/// One `star sim --reward eco --passenger-credit CREDIT` run: each logged step's reward is
+/// the paper's terms minus w3 · (the fleet's CO2 in the step − κ · its pickups), and the
+/// vehicles' own CO2 charges add up to the team's.
+fn eco_reward_run_charges_what_the_fleet_emitted(dir: &std::path::Path, credit: &str) {
+    let out = dir.join(format!("sim-credit-{credit}"));
+    let kappa: f64 = credit.parse().unwrap();
     let mut args = vec![
         "sim",
         "--policy",
@@ -629,6 +665,8 @@ fn the_eco_reward_charges_each_step_for_what_the_fleet_emitted_and_the_vehicles_
         "eco",
         "--eco-weight",
         "0.4",
+        "--passenger-credit",
+        credit,
         "--idle-threshold",
         "90",
     ];
@@ -661,12 +699,15 @@ fn the_eco_reward_charges_each_step_for_what_the_fleet_emitted_and_the_vehicles_
     let reference_kg = star_roadnet::Hbefa3Co2::default().grams_for(500.0, 90.0) / 1000.0;
     let w3 = parameters["co2_reward_weight_per_kg"].as_f64().unwrap();
     assert!((w3 * reference_kg - 0.4).abs() < 1e-9, "w3 = {w3} per kg");
+    assert_eq!(parameters["passenger_credit_kg"].as_f64(), Some(kappa));
     assert!(transitions.len() > 5);
-    let mut charged = 0.0;
+    let (mut charged, mut credited) = (0.0, 0);
     for t in &transitions {
         let at = steps.iter().position(|(s, _)| *s == t.step).unwrap();
         let emitted = steps[at].1 - steps[at - 1].1;
-        let expected = 0.5 * t.reward.idle + 0.5 * t.reward.service_rate - w3 * emitted;
+        let pickups: u32 = t.vehicle_rewards.iter().map(|r| r.pickups).sum();
+        let expected = 0.5 * t.reward.idle + 0.5 * t.reward.service_rate
+            - w3 * (emitted - kappa * f64::from(pickups));
         assert!(
             (t.reward.total - expected).abs() < 2e-3,
             "step {}: reward {} vs {expected}",
@@ -679,23 +720,13 @@ fn the_eco_reward_charges_each_step_for_what_the_fleet_emitted_and_the_vehicles_
             .map(|r| r.total - 0.5 * r.idle - 0.5 * f64::from(r.pickups))
             .sum();
         assert!(
-            (own + w3 * emitted).abs() < 2e-3,
+            (own + w3 * (emitted - kappa * f64::from(pickups))).abs() < 2e-3,
             "step {}: the vehicles' own CO2 charges add up to the fleet's",
             t.step
         );
         charged += emitted;
+        credited += pickups;
     }
     assert!(charged > 0.0, "the fleet drove");
-    let bad = fails(&[
-        "sim",
-        "--reward",
-        "eco",
-        "--eco-weight=-1",
-        "--out",
-        dir.path().join("bad").to_str().unwrap(),
-    ]);
-    assert!(
-        bad.contains("--eco-weight): need a non-negative number"),
-        "{bad}"
-    );
+    assert!(credited > 0, "the fleet picked passengers up");
 }

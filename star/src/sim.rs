@@ -130,6 +130,11 @@ pub struct SimArgs {
     /// what --reward sets (0 with `paper`).
     #[arg(long)]
     pub co2_reward_weight: Option<f64>,
+    /// kg of CO2 credited against the CO2 price for each passenger picked up (κ; 0: none), so
+    /// the price does not charge serving: a pickup pays when its trip costs less than κ.
+    /// A reference CO2 per passenger, e.g. `none`'s on the validation split.
+    #[arg(long, default_value_t = 0.0)]
+    pub passenger_credit: f64,
     /// Idle time after which a vehicle is rebalanced (N), seconds; also δ of the idle reward.
     #[arg(long, default_value_t = d::StarParameters::DEFAULT_REBALANCE_IDLE_THRESHOLD_S)]
     pub idle_threshold: f64,
@@ -242,6 +247,7 @@ impl SimArgs {
                 self.reward
                     .co2_weight_per_kg(self.eco_weight, d::StarParameters::DEFAULT_STEP_S)
             }),
+            passenger_credit_kg: self.passenger_credit,
             ..d::StarParameters::default()
         };
         SimulationSpec {

@@ -202,6 +202,15 @@ impl SimulationSpec {
             co2.is_finite() && co2 >= 0.0,
             "--co2-reward-weight (or --eco-weight): need a non-negative number, got {co2}"
         );
+        let credit = self.params.passenger_credit_kg;
+        anyhow::ensure!(
+            credit.is_finite() && credit >= 0.0,
+            "--passenger-credit: need a non-negative number of kg, got {credit}"
+        );
+        anyhow::ensure!(
+            credit == 0.0 || co2 > 0.0,
+            "--passenger-credit: credits a CO2 price, so it needs --reward eco (or --co2-reward-weight)"
+        );
         for (flag, v) in [
             ("--max-wait", limits.max_wait_s),
             ("--max-delay", limits.max_detour_s),

@@ -43,8 +43,8 @@ pub fn service_rate(served: u64, received: u64) -> Option<f64> {
 
 /// One vehicle's own part of r_t, for learners that reward each vehicle alone (DeepPool):
 /// r_v = w1·r_idle,v + w2·pickups_v, where r_idle,v = −tanh(γ(τ_v − δ)) while it idles and
-/// pickups_v counts the passengers it picked up during the step (minus w3 · its CO2 of the
-/// step when the reward prices CO2). Vehicles whose parts are all zero are left out of a
+/// pickups_v counts the passengers it picked up during the step (minus w3 · (its CO2 of the
+/// step − κ · pickups_v) when the reward prices CO2). Vehicles whose parts are all zero are left out of a
 /// transition's list; the idle parts of the others sum to the step's r_idle.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct VehicleReward {

@@ -66,6 +66,12 @@ pub struct StarParameters {
     /// Our addition, 0 in the paper: reward per kg of CO2 the fleet emitted during the step,
     /// subtracted (r_t = w1·r_idle + w2·r_sr − w3·ΔCO2), so that driving has a price.
     pub co2_reward_weight_per_kg: f64,
+    /// Our addition, 0 by default: kg of CO2 each pickup is credited against the price w3
+    /// (r_v = … − w3·(CO2_v − κ·pickups_v)). Without it the CO2 price charges a served
+    /// passenger the whole trip's CO2, so the reward prefers fewer passengers; with κ a
+    /// reference CO2 per passenger (e.g. `none`'s), a passenger pays exactly when it costs
+    /// less than that, the condition under which CO2 per passenger falls.
+    pub passenger_credit_kg: f64,
 }
 
 impl StarParameters {
@@ -82,11 +88,13 @@ impl StarParameters {
     /// How runs and checkpoints name the reward these parameters log: `paper` (no CO2
     /// price, Eq. 14–16) or `eco` with its price w3.
     pub fn reward_name(&self) -> String {
-        let w3 = self.co2_reward_weight_per_kg;
+        let (w3, kappa) = (self.co2_reward_weight_per_kg, self.passenger_credit_kg);
         if w3 == 0.0 {
             "paper".into()
-        } else {
+        } else if kappa == 0.0 {
             format!("eco (w3 = {w3:.4} per kg CO2)")
+        } else {
+            format!("eco (w3 = {w3:.4} per kg CO2, {kappa:.3} kg credited per pickup)")
         }
     }
 
@@ -112,6 +120,7 @@ impl Default for StarParameters {
             // δ = N: a vehicle is paid to idle until it is due for rebalancing.
             idle_reward_delta_s: Self::DEFAULT_REBALANCE_IDLE_THRESHOLD_S,
             co2_reward_weight_per_kg: 0.0,
+            passenger_credit_kg: 0.0,
         }
     }
 }

@@ -1,7 +1,8 @@
 //! The reward of a decision step (Eq. 14–16), as pure functions of what the step measured:
-//! r_t = w1·r_idle + w2·r_sr − w3·ΔCO2, with r_idle = Σ_v −tanh(γ(τ_v − δ)) over idling
-//! vehicles, r_sr = picked up / received so far and ΔCO2 the fleet's kg in the step (w3 = 0 is
-//! the paper's reward). Each vehicle's own part is r_v = w1·r_idle,v + w2·pickups_v − w3·CO2_v.
+//! r_t = w1·r_idle + w2·r_sr − w3·(ΔCO2 − κ·pickups), with r_idle = Σ_v −tanh(γ(τ_v − δ))
+//! over idling vehicles, r_sr = picked up / received so far, ΔCO2 the fleet's kg in the step
+//! and κ the kg credited per pickup (w3 = 0 is the paper's reward, κ = 0 the plain CO2 price).
+//! Each vehicle's own part is r_v = w1·r_idle,v + w2·pickups_v − w3·(CO2_v − κ·pickups_v).
 use super::LoopConfig;
 use star_domain as d;
 
@@ -11,6 +12,7 @@ pub(super) struct RewardWeights {
     pub(super) idle: f64,
     pub(super) service_rate: f64,
     pub(super) co2_per_kg: f64,
+    pub(super) credit_kg_per_pickup: f64,
     pub(super) gamma_per_s: f64,
     pub(super) delta_s: f64,
 }
@@ -21,6 +23,7 @@ impl RewardWeights {
             idle: cfg.params.idle_reward_weight,
             service_rate: cfg.params.service_rate_reward_weight,
             co2_per_kg: cfg.params.co2_reward_weight_per_kg,
+            credit_kg_per_pickup: cfg.params.passenger_credit_kg,
             gamma_per_s: cfg.params.idle_reward_gamma_per_s,
             delta_s: cfg.params.idle_reward_delta_s,
         }
@@ -33,7 +36,13 @@ impl RewardWeights {
 
     /// r_v of one vehicle's idle term, pickups and CO2 (kg) in the step.
     pub(super) fn vehicle(&self, idle: f64, pickups: u32, co2_kg: f64) -> f64 {
-        self.idle * idle + self.service_rate * f64::from(pickups) - self.co2_per_kg * co2_kg
+        self.idle * idle + self.service_rate * f64::from(pickups)
+            - self.co2_charge(co2_kg, u64::from(pickups))
+    }
+
+    /// w3·(kg − κ·pickups): the CO2 price net of the passengers' credit.
+    fn co2_charge(&self, co2_kg: f64, pickups: u64) -> f64 {
+        self.co2_per_kg * (co2_kg - self.credit_kg_per_pickup * pickups as f64)
     }
 
     /// r_t from the vehicles' parts, the pickups and requests so far and the fleet's CO2 (kg).
@@ -45,9 +54,11 @@ impl RewardWeights {
         co2_kg: f64,
     ) -> d::Reward {
         let idle: f64 = vehicles.iter().map(|r| r.idle).sum();
+        let pickups: u64 = vehicles.iter().map(|r| u64::from(r.pickups)).sum();
         let service_rate = d::service_rate(served, received).unwrap_or(0.0);
         d::Reward {
-            total: self.idle * idle + self.service_rate * service_rate - self.co2_per_kg * co2_kg,
+            total: self.idle * idle + self.service_rate * service_rate
+                - self.co2_charge(co2_kg, pickups),
             idle,
             service_rate,
         }
@@ -63,6 +74,7 @@ mod tests {
             idle: 0.5,
             service_rate: 0.5,
             co2_per_kg,
+            credit_kg_per_pickup: 0.0,
             gamma_per_s: 1.0 / 60.0,
             delta_s: 180.0,
         }
@@ -109,5 +121,30 @@ mod tests {
         // The vehicles' CO2 prices add up to the team's.
         let priced = |f: &dyn Fn(f64) -> f64| f(0.3) + f(0.1) - f(0.4);
         assert!(priced(&|kg| w.co2_per_kg * kg).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_passenger_credit_offsets_the_price_of_the_trip_for_vehicle_and_team_alike() {
+        let w = RewardWeights {
+            credit_kg_per_pickup: 0.8,
+            ..weights(5.0)
+        };
+        // A pickup whose trip costs exactly the credit is free; a cheaper one pays.
+        assert!((w.vehicle(0.0, 1, 0.8) - 0.5).abs() < 1e-12);
+        assert!(w.vehicle(0.0, 1, 0.4) > w.vehicle(0.0, 1, 0.8));
+        // Without a pickup the whole CO2 is charged.
+        assert!((w.vehicle(0.0, 0, 0.2) + 1.0).abs() < 1e-12);
+        let v = |pickups: u32, co2_kg: f64| d::VehicleReward {
+            vehicle: d::VehicleId("v".into()),
+            total: w.vehicle(0.0, pickups, co2_kg),
+            idle: 0.0,
+            pickups,
+        };
+        let (a, b) = (v(2, 1.0), v(0, 0.3));
+        let team = w.team(&[a.clone(), b.clone()], 2, 2, 1.3);
+        // The vehicles' CO2 charges, credits included, add up to the team's.
+        let co2_part = |r: &d::VehicleReward| r.total - 0.5 * f64::from(r.pickups);
+        let team_co2_part = team.total - 0.5 * team.service_rate;
+        assert!((co2_part(&a) + co2_part(&b) - team_co2_part).abs() < 1e-12);
     }
 }
