@@ -666,7 +666,7 @@ impl<'a> Episode<'a> {
     }
 
     /// Each vehicle's own reward for the step ending now (see [`d::VehicleReward`]; w3 prices
-    /// its own CO2 of the step) and the fleet's CO2 of the step, kg; the per-step counters
+    /// its own CO2 of the step net of κ per pickup) and the fleet's CO2 of the step, kg; the per-step counters
     /// restart for the next one.
     pub(super) fn vehicle_rewards(&mut self, now_s: f64) -> (Vec<d::VehicleReward>, f64) {
         let weights = RewardWeights::of(self.cfg);
