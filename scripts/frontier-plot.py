@@ -11,7 +11,7 @@ import csv
 import sys
 from pathlib import Path
 
-W, H, M = 720, 480, 70
+from svgplot import Axes, padded
 
 
 def point(table, fleet, policy):
@@ -42,29 +42,16 @@ def main():
         points.append((label, point(table, fleet, policy)))
     xs = [v for _, p in points for v in p[1:3]]
     ys = [v for _, p in points for v in p[4:6]]
-    pad = lambda lo, hi: (lo - 0.08 * (hi - lo), hi + 0.08 * (hi - lo))
-    (x0, x1), (y0, y1) = pad(min(xs), max(xs)), pad(min(ys), max(ys))
-    sx = lambda x: M + (x - x0) / (x1 - x0) * (W - 2 * M)
-    sy = lambda y: H - M - (y - y0) / (y1 - y0) * (H - 2 * M)
-    svg = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" font-family="sans-serif" font-size="12">',
-           f'<rect width="{W}" height="{H}" fill="white"/>',
-           f'<line x1="{M}" y1="{H - M}" x2="{W - M}" y2="{H - M}" stroke="black"/>',
-           f'<line x1="{M}" y1="{M}" x2="{M}" y2="{H - M}" stroke="black"/>',
-           f'<text x="{W / 2}" y="{H - 25}" text-anchor="middle">service rate (higher is better)</text>',
-           f'<text x="20" y="{H / 2}" text-anchor="middle" transform="rotate(-90 20 {H / 2})">CO2 per passenger, kg (lower is better)</text>',
-           f'<text x="{W / 2}" y="30" text-anchor="middle" font-size="14">Fleet {fleet}: mean and 95 % interval over seeds</text>']
-    for i in range(5):
-        x, y = x0 + (x1 - x0) * i / 4, y0 + (y1 - y0) * i / 4
-        svg.append(f'<text x="{sx(x):.1f}" y="{H - M + 16}" text-anchor="middle">{x:.3f}</text>')
-        svg.append(f'<text x="{M - 6}" y="{sy(y) + 4:.1f}" text-anchor="end">{y:.3f}</text>')
+    (x0, x1), (y0, y1) = padded(min(xs), max(xs)), padded(min(ys), max(ys))
+    axes = Axes((x0, x1), (y0, y1), f"Fleet {fleet}: mean and 95 % interval over seeds",
+                "service rate (higher is better)", "CO2 per passenger, kg (lower is better)")
+    axes.x_ticks(axes.even_ticks(x0, x1, 5))
+    axes.y_ticks(axes.even_ticks(y0, y1, 5))
     for label, (s, slo, shi, c, clo, chi) in points:
         colour = "#c0392b" if label.startswith("none") else "#2c3e50"
-        svg += [f'<line x1="{sx(slo):.1f}" y1="{sy(c):.1f}" x2="{sx(shi):.1f}" y2="{sy(c):.1f}" stroke="{colour}" stroke-opacity="0.5"/>',
-                f'<line x1="{sx(s):.1f}" y1="{sy(clo):.1f}" x2="{sx(s):.1f}" y2="{sy(chi):.1f}" stroke="{colour}" stroke-opacity="0.5"/>',
-                f'<circle cx="{sx(s):.1f}" cy="{sy(c):.1f}" r="4" fill="{colour}"/>',
-                f'<text x="{sx(s) + 7:.1f}" y="{sy(c) - 7:.1f}" fill="{colour}">{label}</text>']
-    svg.append("</svg>")
-    out.write_text("\n".join(svg) + "\n")
+        axes.error_bars(s, c, slo, shi, clo, chi, colour)
+        axes.dot(s, c, colour, label=label)
+    axes.save(out)
     print(f"wrote {out} ({len(points)} points)")
 
 
