@@ -7,7 +7,8 @@ does the value of rebalancing change as the fleet drifts away from where it star
 EVAL_DIR is a `star eval --out` folder (EVAL_DIR/fleet-F/POLICY/seed-S/steps.csv). steps.csv
 holds, per 90 s decision step, the run's cumulative requests received and served and the
 fleet's cumulative CO2; each interval's figures are the differences of those totals across
-it (CO2 by when it was emitted, passengers by when they were served). For every policy and
+it (CO2 by when it was emitted, passengers by when they were served); idle vehicles are the
+mean over the interval's decision steps. For every policy and
 interval: mean over seeds, and the paired difference to `none` with a 95 % t-interval.
 With --svg, also a plot of each policy's service rate and CO2 per passenger by interval.
 """
@@ -19,38 +20,23 @@ import sys
 from pathlib import Path
 
 from svgplot import COLOURS, Axes, padded
-
-# Two-sided 95 % Student t quantiles by degrees of freedom (1..30); normal beyond.
-T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
-       2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
-       2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
+from tinterval import fmt, interval
 
 
-def interval(xs):
-    m = statistics.fmean(xs)
-    if len(xs) < 2:
-        return m, None, None
-    t = T95[len(xs) - 2] if len(xs) - 1 <= len(T95) else 1.96
-    half = t * statistics.stdev(xs) / math.sqrt(len(xs))
-    return m, m - half, m + half
-
-
-def fmt(iv, digits=3):
-    m, lo, hi = iv
-    if lo is None:
-        return f"{m:+.{digits}f}"
-    star = "*" if lo > 0 or hi < 0 else ""
-    return f"{m:+.{digits}f} [{lo:+.{digits}f}, {hi:+.{digits}f}]{star}"
+def fmt_marked(iv):
+    return fmt(iv, digits=3, mark=True)
 
 
 def read_steps(path):
-    """(time_s, received, served, co2_kg) per row, cumulative; a clear error on a bad row."""
+    """(time_s, received, served, co2_kg, idle vehicles) per row (all but the last
+    cumulative); a clear error on a bad row."""
     rows = []
     with path.open(newline="") as f:
         for line, row in enumerate(csv.DictReader(f), start=2):
             try:
                 rows.append((float(row["time_s"]), int(row["requests_received"]),
-                             int(row["requests_served"]), float(row["fleet_co2_kg"])))
+                             int(row["requests_served"]), float(row["fleet_co2_kg"]),
+                             int(row["idle_vehicles"])))
             except (KeyError, TypeError, ValueError) as e:
                 sys.exit(f"{path}:{line}: not a steps.csv row ({e})")
     if not rows:
@@ -59,16 +45,18 @@ def read_steps(path):
 
 
 def per_interval(rows, begin_s, width_s):
-    """{interval index: (received, served, co2_kg)} from cumulative rows; a row is the step
-    that ends at its time_s, so it belongs to the interval that time closes."""
+    """{interval index: (received, served, co2_kg, mean idle vehicles)} from the rows; a row
+    is the step that ends at its time_s, so it belongs to the interval that time closes."""
     totals = {}
+    idle = {}
     previous = (0, 0, 0.0)
-    for time_s, received, served, co2 in rows:
+    for time_s, received, served, co2, idle_vehicles in rows:
         k = max(0, math.ceil((time_s - begin_s) / width_s) - 1)
         r, s, c = totals.get(k, (0, 0, 0.0))
         totals[k] = (r + received - previous[0], s + served - previous[1], c + co2 - previous[2])
+        idle.setdefault(k, []).append(idle_vehicles)
         previous = (received, served, co2)
-    return totals
+    return {k: (*t, statistics.fmean(idle[k])) for k, t in totals.items()}
 
 
 def main():
@@ -112,8 +100,8 @@ def main():
 
     print(f"Fleet {fleet}, intervals of {width_s / 60:.0f} min (`{Path(sys.argv[0]).name} {root} {fleet}`).\n")
     means = {}  # policy -> [(interval, service, co2 per passenger)]
-    print("| interval | policy | seeds | requests | CO2 / passenger (kg) | service | − none: CO2/pax | − none: service |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| interval | policy | seeds | requests | idle vehicles | CO2 / passenger (kg) | service | − none: CO2/pax | − none: service |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for k in intervals:
         for policy in policies:
             seeds = sorted(s for s, t in runs[policy].items() if k in t and t[k][1] > 0)
@@ -122,7 +110,8 @@ def main():
             co2_pax = {s: runs[policy][s][k][2] / runs[policy][s][k][1] for s in seeds}
             service = {s: runs[policy][s][k][1] / max(runs[policy][s][k][0], 1) for s in seeds}
             requests = statistics.fmean(runs[policy][s][k][0] for s in seeds)
-            row = [clock(k), policy, str(len(seeds)), f"{requests:.0f}",
+            idle = statistics.fmean(runs[policy][s][k][3] for s in seeds)
+            row = [clock(k), policy, str(len(seeds)), f"{requests:.0f}", f"{idle:.0f}",
                    f"{statistics.fmean(co2_pax.values()):.3f}", f"{statistics.fmean(service.values()):.3f}"]
             means.setdefault(policy, []).append(
                 (k, statistics.fmean(service.values()), statistics.fmean(co2_pax.values())))
@@ -132,8 +121,8 @@ def main():
                 paired = [s for s in seeds if k in runs["none"].get(s, {}) and runs["none"][s][k][1] > 0]
                 if paired:
                     none = runs["none"]
-                    row.append(fmt(interval([co2_pax[s] - none[s][k][2] / none[s][k][1] for s in paired])))
-                    row.append(fmt(interval([service[s] - none[s][k][1] / max(none[s][k][0], 1) for s in paired])))
+                    row.append(fmt_marked(interval([co2_pax[s] - none[s][k][2] / none[s][k][1] for s in paired])))
+                    row.append(fmt_marked(interval([service[s] - none[s][k][1] / max(none[s][k][0], 1) for s in paired])))
                 else:
                     row += ["–", "–"]
             print("| " + " | ".join(row) + " |")

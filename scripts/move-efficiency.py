@@ -11,34 +11,11 @@ the extra CO2 per extra passenger is below `none`'s CO2 per passenger, so the ta
 both, and how many extra passengers 100 moves bought. Means with 95 % t-intervals over seeds.
 """
 import json
-import math
 import statistics
 import sys
 from pathlib import Path
 
-# Two-sided 95 % Student t quantiles by degrees of freedom (1..30); normal beyond.
-T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
-       2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
-       2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
-
-
-def interval(xs):
-    if not xs:
-        return None
-    m = statistics.fmean(xs)
-    if len(xs) < 2:
-        return m, None, None
-    half = (T95[len(xs) - 2] if len(xs) - 1 <= len(T95) else 1.96) * statistics.stdev(xs) / math.sqrt(len(xs))
-    return m, m - half, m + half
-
-
-def fmt(iv, digits=2):
-    if iv is None:
-        return "–"
-    m, lo, hi = iv
-    if lo is None:
-        return f"{m:+.{digits}f}"
-    return f"{m:+.{digits}f} [{lo:+.{digits}f}, {hi:+.{digits}f}]"
+from tinterval import fmt, interval
 
 
 def runs(fleet_dir):
