@@ -1180,6 +1180,88 @@ fn the_weekday_scenario_is_generated_once_split_by_day_and_runs() {
     assert!(stdout.contains("(train split, day 2)"), "{stdout}");
 }
 
+/// `--fleet-start`: the taxis start on edges drawn from the pickups (default) or the
+/// drop-offs of the demand known before the window, and metrics.json says which.
+#[test]
+fn the_fleet_starts_at_known_pickups_or_dropoffs() {
+    let Some((data, _)) = real_data() else {
+        return;
+    };
+    let net = data.join("lower-manhattan/osm.net.xml.gz");
+    let requests = data.join("lower-manhattan/requests-days00-20.person.xml");
+    let begin = 806_400.0; // 08:00 of the file's day 9
+    let before = star_sumo_bridge::load_person_requests(&requests, Some((0.0, begin))).unwrap();
+    let pickups: std::collections::HashSet<String> =
+        before.iter().map(|r| r.from_edge.clone()).collect();
+    let dropoffs: std::collections::HashSet<String> =
+        before.iter().map(|r| r.to_edge.clone()).collect();
+    let dir = tempfile::tempdir().unwrap();
+    let start_edges = |start: Option<&str>| {
+        let out = dir.path().join(start.unwrap_or("default"));
+        let mut args = vec![
+            "sim".to_owned(),
+            "--net".into(),
+            net.display().to_string(),
+            "--requests".into(),
+            requests.display().to_string(),
+            "--begin".into(),
+            format!("{begin}"),
+            "--end".into(),
+            format!("{}", begin + 90.0),
+            "--fleet".into(),
+            "30".into(),
+            "--policy".into(),
+            "none".into(),
+            "--out".into(),
+            out.display().to_string(),
+        ];
+        if let Some(start) = start {
+            args.extend(["--fleet-start".to_owned(), start.to_owned()]);
+        }
+        let output = Command::new(env!("CARGO_BIN_EXE_star"))
+            .args(&args)
+            .output()
+            .unwrap();
+        assert!(
+            output.status.success(),
+            "star {args:?}: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        let fleet = std::fs::read_to_string(out.join("scenario/fleet.rou.xml")).unwrap();
+        let edges: Vec<String> = fleet
+            .split("<route edges=\"")
+            .skip(1)
+            .map(|rest| rest.split('"').next().unwrap().to_owned())
+            .collect();
+        assert_eq!(edges.len(), 30, "{fleet}");
+        (edges, report(&out)["fleet_start"].as_str().unwrap().to_owned())
+    };
+    let (at_pickups, named) = start_edges(None);
+    assert_eq!(named, "pickups");
+    assert!(at_pickups.iter().all(|e| pickups.contains(e)), "{at_pickups:?}");
+    let (at_dropoffs, named) = start_edges(Some("dropoffs"));
+    assert_eq!(named, "dropoffs");
+    assert!(at_dropoffs.iter().all(|e| dropoffs.contains(e)), "{at_dropoffs:?}");
+    assert_ne!(at_pickups, at_dropoffs, "the same seed draws from other edges");
+    let (uniform, named) = start_edges(Some("uniform"));
+    assert_eq!(named, "uniform");
+    assert!(
+        uniform.iter().any(|e| !pickups.contains(e) && !dropoffs.contains(e)),
+        "uniform over the network, not the demand: {uniform:?}"
+    );
+
+    let bad = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["sim", "--fleet-start", "depot"])
+        .output()
+        .unwrap();
+    assert!(!bad.status.success());
+    let stderr = String::from_utf8_lossy(&bad.stderr);
+    assert!(
+        stderr.contains("--fleet-start") && stderr.contains("pickups, dropoffs or uniform"),
+        "{stderr}"
+    );
+}
+
 #[test]
 fn loadtest_reports_latency_percentiles_and_statuses_and_health_probes_answer() {
     let dir = tempfile::tempdir().unwrap();

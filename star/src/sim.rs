@@ -15,7 +15,7 @@ use star_sumo_bridge::catalog::Split;
 use star_sumo_bridge::closed_loop::RunReport;
 use star_sumo_bridge::demand::DemandSpec;
 use star_sumo_bridge::simulation::{CheckpointRegions, PolicyHook, RegionsFrom, ServiceAddrs};
-use star_sumo_bridge::{ScenarioSource, Simulation, SimulationSpec};
+use star_sumo_bridge::{FleetStart, ScenarioSource, Simulation, SimulationSpec};
 use std::path::{Path, PathBuf};
 #[cfg(feature = "torch")]
 use std::sync::Arc;
@@ -55,6 +55,12 @@ pub struct SimArgs {
     /// Fleet size.
     #[arg(long, default_value_t = 10)]
     pub fleet: usize,
+    /// Where the taxis stand when the window begins, each on an edge drawn from the demand
+    /// known before it (the train split's for named scenarios): `pickups` (in proportion to
+    /// pickups: as if just rebalanced), `dropoffs` (in proportion to drop-offs: where a
+    /// fleet that has served without rebalancing stands), or `uniform` over the network.
+    #[arg(long, default_value = "pickups", value_parser = parse_fleet_start)]
+    pub fleet_start: FleetStart,
     /// Rebalancing policy: none, ha, random (with the exact dispatcher), gr (greedy
     /// baseline), oracle (a yardstick told every request before it is made: evaluation
     /// only), oracle-eco (the same, moving only for passengers cheaper than the run's
@@ -256,6 +262,7 @@ impl SimArgs {
             regions: self.regions,
             region_seed: self.region_seed,
             fleet: self.fleet,
+            fleet_start: self.fleet_start,
             policy: self.policy.clone(),
             begin_s: self.begin,
             end_s: self.end,
@@ -566,6 +573,13 @@ pub fn simulate(
     }
     println!("metrics: {}", out.join("metrics.json").display());
     Ok(report)
+}
+
+fn parse_fleet_start(text: &str) -> Result<FleetStart, String> {
+    [FleetStart::Pickups, FleetStart::Dropoffs, FleetStart::Uniform]
+        .into_iter()
+        .find(|start| start.name() == text)
+        .ok_or_else(|| format!("'{text}': expected pickups, dropoffs or uniform"))
 }
 
 fn parse_grid(text: &str) -> Result<(usize, usize), String> {

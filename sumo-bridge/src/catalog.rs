@@ -174,6 +174,9 @@ pub struct ResolvedScenario {
     pub background: Option<PathBuf>,
     /// Train-split pickups (edge ids): where regions and fleet starts come from.
     pub region_pickups: Vec<String>,
+    /// The drop-offs of the same train-split requests: where a fleet that has served without
+    /// rebalancing stands (`--fleet-start dropoffs`).
+    pub region_dropoffs: Vec<String>,
     /// What was generated, for the run's log (JSON of the demand manifest, if any).
     pub manifest: Option<PathBuf>,
     /// The day (weekday 0–4, or day of the paper's file) the split and seed chose.
@@ -331,16 +334,17 @@ fn weekday(
             })?;
         }
     }
-    let region_pickups = load_person_requests(&regions_file, None)?
+    let (region_pickups, region_dropoffs) = load_person_requests(&regions_file, None)?
         .into_iter()
-        .map(|r| r.from_edge)
-        .collect();
+        .map(|r| (r.from_edge, r.to_edge))
+        .unzip();
     Ok(ResolvedScenario {
         name: "lower-manhattan-weekday".into(),
         net: net_file.to_owned(),
         requests,
         background: Some(background),
         region_pickups,
+        region_dropoffs,
         manifest: Some(manifest),
         day: u32::from(day),
     })
@@ -395,17 +399,18 @@ fn paper(
             crate::demand::write_person_file(tmp, &shifted)
         })?;
     }
-    let region_pickups = all
+    let (region_pickups, region_dropoffs) = all
         .iter()
         .filter(|r| day_of(r) != PAPER_TEST_DAY)
-        .map(|r| r.from_edge.clone())
-        .collect();
+        .map(|r| (r.from_edge.clone(), r.to_edge.clone()))
+        .unzip();
     Ok(ResolvedScenario {
         name: "lower-manhattan-paper".into(),
         net: net_file.to_owned(),
         requests,
         background: None,
         region_pickups,
+        region_dropoffs,
         manifest: None,
         day,
     })

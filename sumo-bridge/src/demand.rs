@@ -220,9 +220,9 @@ pub struct FleetSpec {
     pub capacity: u32,
     pub depart_s: f64,
     pub seed: u64,
-    /// Where demand is known to appear (one entry per pickup, so busy edges repeat): each
-    /// taxi starts on one drawn uniformly from the usable ones, i.e. in proportion to
-    /// pickups. Empty: uniform over the usable main-component edges.
+    /// Where taxis may start, one entry per known pickup or drop-off (so busy edges repeat):
+    /// each taxi starts on one drawn uniformly from the usable ones, i.e. in proportion to
+    /// them. Empty: uniform over the usable main-component edges.
     pub start_edges: Vec<EdgeIdx>,
 }
 

@@ -20,6 +20,6 @@ pub mod zones;
 
 pub use requests::{RideRequest, load_person_requests};
 pub use scenario::{GridSpec, Scenario, ScenarioError};
-pub use simulation::{ScenarioManifest, ScenarioSource, Simulation, SimulationSpec};
+pub use simulation::{FleetStart, ScenarioManifest, ScenarioSource, Simulation, SimulationSpec};
 pub use sumo::{SumoError, SumoInstall};
 pub use traci::{Reservation, SubscriptionResult, TraciClient, TraciError, Value};

@@ -94,6 +94,38 @@ pub struct ServiceAddrs {
     pub forecast: Option<String>,
 }
 
+/// Where the fleet's taxis stand when the window begins (each on an edge drawn from the
+/// known demand, [`SimulationSpec::known_pickups`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FleetStart {
+    /// In proportion to pickups: where a perfect rebalancer would have put them, so a short
+    /// window measures rebalancing just after one.
+    #[default]
+    Pickups,
+    /// In proportion to drop-offs: where a fleet that has served without rebalancing stands.
+    Dropoffs,
+    /// Uniformly over the network's usable edges.
+    Uniform,
+}
+
+impl FleetStart {
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Pickups => "pickups",
+            Self::Dropoffs => "dropoffs",
+            Self::Uniform => "uniform",
+        }
+    }
+}
+
+/// Which end of a trip [`SimulationSpec::known_trip_ends`] takes.
+#[derive(Debug, Clone, Copy)]
+enum TripEnd {
+    Pickup,
+    Dropoff,
+}
+
 /// Everything a simulation run needs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimulationSpec {
@@ -107,6 +139,8 @@ pub struct SimulationSpec {
     pub checkpoint_regions: Option<CheckpointRegions>,
     pub region_seed: u64,
     pub fleet: usize,
+    /// Where the taxis stand when the window begins.
+    pub fleet_start: FleetStart,
     /// none, ha, random, gr, or a learned kind served through the [`PolicyHook`].
     pub policy: String,
     /// Simulated window, seconds.
@@ -151,6 +185,7 @@ impl SimulationSpec {
             checkpoint_regions: None,
             region_seed: 0,
             fleet: 10,
+            fleet_start: FleetStart::Pickups,
             policy: "ha".to_owned(),
             begin_s: 28_800.0,
             end_s: 32_400.0,
@@ -328,18 +363,37 @@ impl SimulationSpec {
         named: Option<&ResolvedScenario>,
         window: Option<&[RideRequest]>,
     ) -> anyhow::Result<Vec<EdgeIdx>> {
+        self.known_trip_ends(net, named, window, TripEnd::Pickup)
+    }
+
+    /// The pickup or drop-off edges of the demand [`Self::known_pickups`] describes.
+    fn known_trip_ends(
+        &self,
+        net: &RoadNetwork,
+        named: Option<&ResolvedScenario>,
+        window: Option<&[RideRequest]>,
+        end: TripEnd,
+    ) -> anyhow::Result<Vec<EdgeIdx>> {
+        let edge_of = |r: RideRequest| match end {
+            TripEnd::Pickup => r.from_edge,
+            TripEnd::Dropoff => r.to_edge,
+        };
         let edges: Vec<String> = match (named, self.request_file()) {
-            (Some(n), _) => n.region_pickups.clone(),
+            (Some(n), _) => match end {
+                TripEnd::Pickup => n.region_pickups.clone(),
+                TripEnd::Dropoff => n.region_dropoffs.clone(),
+            },
             (None, Some(file)) => {
                 let before = load_person_requests(file, Some((0.0, self.begin_s)))?;
                 if before.is_empty() {
                     window
                         .unwrap_or_default()
                         .iter()
-                        .map(|r| r.from_edge.clone())
+                        .cloned()
+                        .map(edge_of)
                         .collect()
                 } else {
-                    before.into_iter().map(|r| r.from_edge).collect()
+                    before.into_iter().map(edge_of).collect()
                 }
             }
             (None, None) => {
@@ -354,11 +408,29 @@ impl SimulationSpec {
                     self.begin_s,
                 )
                 .into_iter()
-                .map(|r| r.from_edge)
+                .map(edge_of)
                 .collect()
             }
         };
         Ok(edges.iter().filter_map(|e| net.edge_idx(e).ok()).collect())
+    }
+
+    /// The edges the fleet's taxis start on (drawn from, one per taxi; empty: uniform over
+    /// the network), by [`Self::fleet_start`].
+    fn fleet_start_edges(
+        &self,
+        net: &RoadNetwork,
+        named: Option<&ResolvedScenario>,
+        window: &[RideRequest],
+        pickups: &[EdgeIdx],
+    ) -> anyhow::Result<Vec<EdgeIdx>> {
+        Ok(match self.fleet_start {
+            FleetStart::Pickups => pickups.to_vec(),
+            FleetStart::Dropoffs => {
+                self.known_trip_ends(net, named, Some(window), TripEnd::Dropoff)?
+            }
+            FleetStart::Uniform => Vec::new(),
+        })
     }
 
     /// The run's regions, knowing where demand appears.
@@ -663,7 +735,12 @@ impl Simulation {
                 capacity: spec.params.limits.capacity,
                 depart_s: spec.begin_s,
                 seed: spec.seed,
-                start_edges: pickups.clone(),
+                start_edges: spec.fleet_start_edges(
+                    &scenario.network,
+                    named.as_ref(),
+                    &requests,
+                    &pickups,
+                )?,
             },
         )?;
         let mut route_files = vec![fleet_file];
@@ -725,6 +802,7 @@ impl Simulation {
             Some(algo) => self.bare_sumo(&self.sumo, algo)?,
             None => self.closed_loop(&self.sumo, hook)?,
         };
+        report.fleet_start = self.spec.fleet_start;
         if self.spec.services.policy.is_none() {
             report.reach_mask_s = self.spec.reach_mask.map(|m| m.reach_s);
             report.reach_mask_stays = self.spec.reach_mask.is_some_and(|m| m.masked_stays);
@@ -916,6 +994,7 @@ impl Simulation {
             forecast_fallbacks: 0,
             reach_mask_s: None,
             reach_mask_stays: false,
+            fleet_start: Default::default(),
             held_back_writes_max: 0,
             failed_write_attempts: 0,
             rejected_still_in_sumo: 0,

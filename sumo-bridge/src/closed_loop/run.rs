@@ -154,6 +154,8 @@ pub struct RunReport {
     pub seed: u64,
     pub begin_s: f64,
     pub end_s: f64,
+    /// Where the taxis stood when the window began (`SimulationSpec::fleet_start`).
+    pub fleet_start: crate::simulation::FleetStart,
     pub metrics: Metrics,
     pub timing: LoopTiming,
     pub dispatch_failures: u64,
