@@ -140,8 +140,8 @@ def plot(path, fleet, means, clock):
     for i, (column, y_label, title) in enumerate(panels):
         ys = [row[column] for series in means.values() for row in series]
         y_range = padded(min(ys), max(ys))
-        axes = Axes(x_range, y_range, title, "interval starting at", y_label, height=400, top=400 * i,
-                    parent=first, canvas=(720, 800))
+        axes = Axes(x_range, y_range, title, "interval starting at", y_label, width=860, height=400, top=400 * i,
+                    parent=first, canvas=(860, 800), right=200)
         first = first or axes
         axes.x_ticks(range(min(ks), max(ks) + 1), label=clock)
         axes.y_ticks(axes.even_ticks(*y_range, 5), grid=True)

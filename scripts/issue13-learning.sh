@@ -15,6 +15,10 @@
 #   star@credit-K     (variant credit-K, e.g. credit-0.786) eco weight 1 with --passenger-credit K:
 #                     each pickup credited K kg against the CO2 price (K: none's CO2 per
 #                     passenger on the validation split, never the test split's).
+#   star@dropoffs     (variant dropoffs) eco weight 1, every episode and validation with the
+#                     fleet starting at drop-offs (--fleet-start dropoffs), where a fleet that
+#                     has served without rebalancing stands; evaluate it with the same flag
+#                     (docs/results/issue13-fleet-start.md).
 # The yardstick star@eco-1 is the shipped models/star-lower-manhattan-weekday, trained the same
 # way without these changes for 30 episodes; its best validation was after episode 10 (of
 # validations at 5, 10, ..., 30), so it is also its best at a budget of 20 episodes.
@@ -62,7 +66,8 @@ if [[ " $STAGES " == *" train "* ]]; then
         scale) train "star@scale-$SCALE" 1 --reward-scale "$SCALE" & ;;
         eco-*) train "star@$variant" "${variant#eco-}" & ;;
         credit-*) train "star@$variant" 1 --passenger-credit "${variant#credit-}" & ;;
-        *) echo "unknown variant $variant (mask, nstep, scale, eco-W, credit-K)" >&2; exit 2 ;;
+        dropoffs) train "star@dropoffs" 1 --fleet-start dropoffs & ;;
+        *) echo "unknown variant $variant (mask, nstep, scale, eco-W, credit-K, dropoffs)" >&2; exit 2 ;;
         esac
         pids+=($!)
     done

@@ -16,10 +16,12 @@ class Axes:
     """An SVG of `width` × `height` px whose plot area spans `x_range` × `y_range`."""
 
     def __init__(self, x_range, y_range, title, x_label, y_label,
-                 width=720, height=480, margin=70, left=0, top=0, parent=None, canvas=None):
+                 width=720, height=480, margin=70, left=0, top=0, parent=None, canvas=None,
+                 right=None):
         """`left`, `top`: where this plot sits on the canvas; `parent`: the Axes whose canvas
         this plot is drawn on (one SVG, several panels); `canvas`: (width, height) of a new
-        canvas, this plot's size if None."""
+        canvas, this plot's size if None; `right`: the margin right of the plot area (the
+        legend goes there when it is wide enough, else inside the area's top right)."""
         self.x0, self.x1 = x_range
         self.y0, self.y1 = y_range
         if self.x1 == self.x0:
@@ -27,6 +29,7 @@ class Axes:
         if self.y1 == self.y0:
             self.y1 = self.y0 + 1
         self.w, self.h, self.m, self.left, self.top = width, height, margin, left, top
+        self.right = margin if right is None else right
         canvas_w, canvas_h = canvas or (width, height)
         self.parts = parent.parts if parent else [
             f'<svg xmlns="http://www.w3.org/2000/svg" width="{canvas_w}" height="{canvas_h}" '
@@ -36,14 +39,14 @@ class Axes:
         l, t, w, h, m = left, top, width, height, margin
         self.parts += [
             f'<text x="{l + w / 2}" y="{t + 28}" text-anchor="middle" font-size="14">{title}</text>',
-            f'<line x1="{l + m}" y1="{t + h - m}" x2="{l + w - m}" y2="{t + h - m}" stroke="black"/>',
+            f'<line x1="{l + m}" y1="{t + h - m}" x2="{l + w - self.right}" y2="{t + h - m}" stroke="black"/>',
             f'<line x1="{l + m}" y1="{t + m}" x2="{l + m}" y2="{t + h - m}" stroke="black"/>',
-            f'<text x="{l + w / 2}" y="{t + h - 25}" text-anchor="middle">{x_label}</text>',
+            f'<text x="{l + (m + w - self.right) / 2}" y="{t + h - 25}" text-anchor="middle">{x_label}</text>',
             f'<text x="{l + 18}" y="{t + h / 2}" text-anchor="middle" '
             f'transform="rotate(-90 {l + 18} {t + h / 2})">{y_label}</text>']
 
     def sx(self, x):
-        return self.left + self.m + (x - self.x0) / (self.x1 - self.x0) * (self.w - 2 * self.m)
+        return self.left + self.m + (x - self.x0) / (self.x1 - self.x0) * (self.w - self.m - self.right)
 
     def sy(self, y):
         return self.top + self.h - self.m - (y - self.y0) / (self.y1 - self.y0) * (self.h - 2 * self.m)
@@ -59,7 +62,7 @@ class Axes:
                               f'text-anchor="end">{label(v)}</text>')
             if grid:
                 self.parts.append(f'<line x1="{self.left + self.m}" y1="{self.sy(v):.1f}" '
-                                  f'x2="{self.left + self.w - self.m}" y2="{self.sy(v):.1f}" stroke="#ddd"/>')
+                                  f'x2="{self.left + self.w - self.right}" y2="{self.sy(v):.1f}" stroke="#ddd"/>')
 
     def even_ticks(self, lo, hi, n):
         return [lo + (hi - lo) * i / (n - 1) for i in range(n)]
@@ -85,7 +88,9 @@ class Axes:
             f'y2="{self.sy(y_hi):.1f}" stroke="{colour}" stroke-opacity="0.5"/>']
 
     def legend(self, label, colour):
-        x, y = self.left + self.w - self.m - 150, self.top + self.m + 18 * self.legend_rows
+        outside = self.right >= self.m + 100
+        x = self.left + self.w - (self.right - 12 if outside else self.m + 150)
+        y = self.top + self.m + 18 * self.legend_rows
         self.parts += [f'<rect x="{x}" y="{y - 9}" width="12" height="4" fill="{colour}"/>',
                        f'<text x="{x + 18}" y="{y - 4}">{label}</text>']
         self.legend_rows += 1
