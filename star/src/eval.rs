@@ -350,7 +350,7 @@ impl Results {
                 .iter()
                 .map(|(_, _, sim, _)| {
                     let done = sim.out.join("metrics.json");
-                    done.exists().then(|| finished_run(&done)).transpose()
+                    done.exists().then(|| finished_run(&done, sim)).transpose()
                 })
                 .collect::<anyhow::Result<_>>()?,
         };
@@ -391,7 +391,7 @@ fn run_all(args: &EvalArgs, runs: &[Run], results: &Results) -> Vec<anyhow::Resu
                     let done = sim.out.join("metrics.json");
                     let outcome = if args.resume && done.exists() {
                         println!("== run {}/{total}: fleet {fleet}, policy {policy}, seed {}: reused {}", i + 1, sim.seed, done.display());
-                        finished_run(&done)
+                        finished_run(&done, sim)
                     } else {
                         println!("== run {}/{total}: fleet {fleet}, policy {policy}, seed {} ({:.0} s elapsed)", i + 1, sim.seed, started.elapsed().as_secs_f64());
                         crate::sim::simulate(sim.clone(), checkpoint.as_deref(), None).map(|r| r.metrics)
@@ -451,13 +451,50 @@ fn write_outputs(
 }
 
 /// The metrics a finished run wrote (its metrics.json).
-fn finished_run(path: &Path) -> anyhow::Result<Metrics> {
+/// The metrics of a finished run that `--resume` reuses for `sim`, after checking that the
+/// run was made with its seed, window, fleet size and fleet start: an --out that holds runs
+/// of other settings is refused, not silently mixed into the tables.
+fn finished_run(path: &Path, sim: &SimulationSpec) -> anyhow::Result<Metrics> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
     let report: serde_json::Value =
         serde_json::from_str(&text).with_context(|| format!("{}: not JSON", path.display()))?;
-    serde_json::from_value(report["metrics"].clone())
-        .with_context(|| format!("{}: no readable \"metrics\"", path.display()))
+    let metrics: Metrics = serde_json::from_value(report["metrics"].clone())
+        .with_context(|| format!("{}: no readable \"metrics\"", path.display()))?;
+    // Runs written before `fleet_start` was recorded started at the pickups.
+    let fleet_start = report["fleet_start"].as_str().unwrap_or("pickups");
+    let recorded = (
+        report["seed"].as_u64(),
+        report["begin_s"].as_f64(),
+        report["end_s"].as_f64(),
+        metrics.fleet_size,
+        fleet_start,
+    );
+    let wanted = (
+        Some(sim.seed),
+        Some(sim.begin_s),
+        Some(sim.end_s),
+        sim.fleet,
+        sim.fleet_start.name(),
+    );
+    let shown = |v: Option<String>| v.unwrap_or_else(|| "?".to_owned());
+    anyhow::ensure!(
+        recorded == wanted,
+        "--resume: {} is a run of seed {}, window {}–{} s, fleet {}, --fleet-start {}, \
+         not of seed {}, window {}–{} s, fleet {}, --fleet-start {} (use another --out)",
+        path.display(),
+        shown(recorded.0.map(|v| v.to_string())),
+        shown(recorded.1.map(|v| v.to_string())),
+        shown(recorded.2.map(|v| v.to_string())),
+        recorded.3,
+        recorded.4,
+        sim.seed,
+        sim.begin_s,
+        sim.end_s,
+        sim.fleet,
+        wanted.4
+    );
+    Ok(metrics)
 }
 
 /// The policy kind a `--policies` entry runs: `star` of `star@eco`, the entry itself otherwise.
@@ -835,6 +872,56 @@ mod tests {
                 "2,star@masked,star,co2_per_passenger_kg,-0.375000,0.176777,-1.963250,1.213250,2",
             ]
         );
+    }
+
+    #[test]
+    fn resume_reuses_only_runs_of_the_same_seed_window_fleet_and_start() {
+        let metrics = Metrics {
+            co2_per_passenger_kg: Some(0.8),
+            service_rate: Some(0.5),
+            average_travel_distance_km: 1.0,
+            average_travel_delay_s: None,
+            average_waiting_time_s: None,
+            requests_received: 10,
+            requests_served: 5,
+            requests_rejected: 5,
+            passengers_delivered: 5,
+            fleet_co2_kg: 4.0,
+            fleet_size: 2,
+            service_rate_within_wait: Some(0.5),
+            late_pickups: 0,
+            mechanics: Default::default(),
+        };
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("metrics.json");
+        let write = |start: Option<&str>| {
+            let mut report = serde_json::json!({
+                "seed": 3, "begin_s": 28800.0, "end_s": 30600.0, "metrics": metrics,
+            });
+            if let Some(start) = start {
+                report["fleet_start"] = start.into();
+            }
+            std::fs::write(&file, report.to_string()).unwrap();
+        };
+        let mut sim = SimulationSpec::new(star_sumo_bridge::ScenarioSource::Grid { size: None }, "x");
+        (sim.seed, sim.begin_s, sim.end_s, sim.fleet) = (3, 28_800.0, 30_600.0, 2);
+        sim.fleet_start = star_sumo_bridge::FleetStart::Dropoffs;
+        write(Some("dropoffs"));
+        assert_eq!(finished_run(&file, &sim).unwrap(), metrics);
+        let refused = |sim: &SimulationSpec| format!("{:#}", finished_run(&file, sim).unwrap_err());
+        let other_start = SimulationSpec {
+            fleet_start: star_sumo_bridge::FleetStart::Pickups,
+            ..sim.clone()
+        };
+        let e = refused(&other_start);
+        assert!(e.contains("--resume") && e.contains("--fleet-start dropoffs"), "{e}");
+        assert!(refused(&SimulationSpec { seed: 4, ..sim.clone() }).contains("seed 3,"));
+        assert!(refused(&SimulationSpec { end_s: 39_600.0, ..sim.clone() }).contains("39600"));
+        assert!(refused(&SimulationSpec { fleet: 3, ..sim.clone() }).contains("fleet 2,"));
+        // A run written before the start was recorded started at the pickups.
+        write(None);
+        assert!(finished_run(&file, &other_start).is_ok());
+        assert!(refused(&sim).contains("--fleet-start pickups"));
     }
 
     #[test]
