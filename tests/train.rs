@@ -359,6 +359,14 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         std::fs::read_to_string(eval_out.join("table3.csv")).unwrap(),
         before
     );
+    // ... but not runs of another setting: they are refused, not mixed into the tables.
+    let mut other_start = args.clone();
+    other_start.extend(["--fleet-start", "dropoffs"]);
+    let refused = fails(&other_start);
+    assert!(
+        refused.contains("--resume") && refused.contains("--fleet-start pickups"),
+        "{refused}"
+    );
 
     // The same kind of sweep split into cells (as an Indexed Job runs it), each recording
     // its runs in one database; the tables are built from the database once every cell is in.
