@@ -1218,15 +1218,7 @@ fn the_fleet_starts_at_known_pickups_or_dropoffs() {
         if let Some(start) = start {
             args.extend(["--fleet-start".to_owned(), start.to_owned()]);
         }
-        let output = Command::new(env!("CARGO_BIN_EXE_star"))
-            .args(&args)
-            .output()
-            .unwrap();
-        assert!(
-            output.status.success(),
-            "star {args:?}: {}",
-            String::from_utf8_lossy(&output.stderr)
-        );
+        common::run(&args.iter().map(String::as_str).collect::<Vec<_>>());
         let fleet = std::fs::read_to_string(out.join("scenario/fleet.rou.xml")).unwrap();
         let edges: Vec<String> = fleet
             .split("<route edges=\"")
@@ -1234,28 +1226,37 @@ fn the_fleet_starts_at_known_pickups_or_dropoffs() {
             .map(|rest| rest.split('"').next().unwrap().to_owned())
             .collect();
         assert_eq!(edges.len(), 30, "{fleet}");
-        (edges, report(&out)["fleet_start"].as_str().unwrap().to_owned())
+        (
+            edges,
+            report(&out)["fleet_start"].as_str().unwrap().to_owned(),
+        )
     };
     let (at_pickups, named) = start_edges(None);
     assert_eq!(named, "pickups");
-    assert!(at_pickups.iter().all(|e| pickups.contains(e)), "{at_pickups:?}");
+    assert!(
+        at_pickups.iter().all(|e| pickups.contains(e)),
+        "{at_pickups:?}"
+    );
     let (at_dropoffs, named) = start_edges(Some("dropoffs"));
     assert_eq!(named, "dropoffs");
-    assert!(at_dropoffs.iter().all(|e| dropoffs.contains(e)), "{at_dropoffs:?}");
-    assert_ne!(at_pickups, at_dropoffs, "the same seed draws from other edges");
+    assert!(
+        at_dropoffs.iter().all(|e| dropoffs.contains(e)),
+        "{at_dropoffs:?}"
+    );
+    assert_ne!(
+        at_pickups, at_dropoffs,
+        "the same seed draws from other edges"
+    );
     let (uniform, named) = start_edges(Some("uniform"));
     assert_eq!(named, "uniform");
     assert!(
-        uniform.iter().any(|e| !pickups.contains(e) && !dropoffs.contains(e)),
+        uniform
+            .iter()
+            .any(|e| !pickups.contains(e) && !dropoffs.contains(e)),
         "uniform over the network, not the demand: {uniform:?}"
     );
 
-    let bad = Command::new(env!("CARGO_BIN_EXE_star"))
-        .args(["sim", "--fleet-start", "depot"])
-        .output()
-        .unwrap();
-    assert!(!bad.status.success());
-    let stderr = String::from_utf8_lossy(&bad.stderr);
+    let stderr = common::fails(&["sim", "--fleet-start", "depot"]);
     assert!(
         stderr.contains("--fleet-start") && stderr.contains("pickups, dropoffs or uniform"),
         "{stderr}"

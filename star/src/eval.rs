@@ -833,9 +833,9 @@ mod tests {
         assert!(ci95_half_width(1.0, 1).is_nan());
     }
 
-    #[test]
-    fn paired_tables_compare_with_the_chosen_baselines_only() {
-        let run = |co2: f64| Metrics {
+    /// A run of 2 vehicles that served 5 of 10 requests at `co2` kg each.
+    fn run_at(co2: f64) -> Metrics {
+        Metrics {
             co2_per_passenger_kg: Some(co2),
             service_rate: Some(0.5),
             average_travel_distance_km: 1.0,
@@ -850,7 +850,12 @@ mod tests {
             service_rate_within_wait: Some(0.5),
             late_pickups: 0,
             mechanics: Default::default(),
-        };
+        }
+    }
+
+    #[test]
+    fn paired_tables_compare_with_the_chosen_baselines_only() {
+        let run = run_at;
         let results = vec![
             (2, "none".to_owned(), vec![run(1.0), run(2.0)]),
             (2, "star".to_owned(), vec![run(1.5), run(2.5)]),
@@ -876,22 +881,7 @@ mod tests {
 
     #[test]
     fn resume_reuses_only_runs_of_the_same_seed_window_fleet_and_start() {
-        let metrics = Metrics {
-            co2_per_passenger_kg: Some(0.8),
-            service_rate: Some(0.5),
-            average_travel_distance_km: 1.0,
-            average_travel_delay_s: None,
-            average_waiting_time_s: None,
-            requests_received: 10,
-            requests_served: 5,
-            requests_rejected: 5,
-            passengers_delivered: 5,
-            fleet_co2_kg: 4.0,
-            fleet_size: 2,
-            service_rate_within_wait: Some(0.5),
-            late_pickups: 0,
-            mechanics: Default::default(),
-        };
+        let metrics = run_at(0.8);
         let dir = tempfile::tempdir().unwrap();
         let file = dir.path().join("metrics.json");
         let write = |start: Option<&str>| {
@@ -903,7 +893,8 @@ mod tests {
             }
             std::fs::write(&file, report.to_string()).unwrap();
         };
-        let mut sim = SimulationSpec::new(star_sumo_bridge::ScenarioSource::Grid { size: None }, "x");
+        let mut sim =
+            SimulationSpec::new(star_sumo_bridge::ScenarioSource::Grid { size: None }, "x");
         (sim.seed, sim.begin_s, sim.end_s, sim.fleet) = (3, 28_800.0, 30_600.0, 2);
         sim.fleet_start = star_sumo_bridge::FleetStart::Dropoffs;
         write(Some("dropoffs"));
@@ -914,10 +905,31 @@ mod tests {
             ..sim.clone()
         };
         let e = refused(&other_start);
-        assert!(e.contains("--resume") && e.contains("--fleet-start dropoffs"), "{e}");
-        assert!(refused(&SimulationSpec { seed: 4, ..sim.clone() }).contains("seed 3,"));
-        assert!(refused(&SimulationSpec { end_s: 39_600.0, ..sim.clone() }).contains("39600"));
-        assert!(refused(&SimulationSpec { fleet: 3, ..sim.clone() }).contains("fleet 2,"));
+        assert!(
+            e.contains("--resume") && e.contains("--fleet-start dropoffs"),
+            "{e}"
+        );
+        assert!(
+            refused(&SimulationSpec {
+                seed: 4,
+                ..sim.clone()
+            })
+            .contains("seed 3,")
+        );
+        assert!(
+            refused(&SimulationSpec {
+                end_s: 39_600.0,
+                ..sim.clone()
+            })
+            .contains("39600")
+        );
+        assert!(
+            refused(&SimulationSpec {
+                fleet: 3,
+                ..sim.clone()
+            })
+            .contains("fleet 2,")
+        );
         // A run written before the start was recorded started at the pickups.
         write(None);
         assert!(finished_run(&file, &other_start).is_ok());

@@ -576,10 +576,14 @@ pub fn simulate(
 }
 
 fn parse_fleet_start(text: &str) -> Result<FleetStart, String> {
-    [FleetStart::Pickups, FleetStart::Dropoffs, FleetStart::Uniform]
-        .into_iter()
-        .find(|start| start.name() == text)
-        .ok_or_else(|| format!("'{text}': expected pickups, dropoffs or uniform"))
+    [
+        FleetStart::Pickups,
+        FleetStart::Dropoffs,
+        FleetStart::Uniform,
+    ]
+    .into_iter()
+    .find(|start| start.name() == text)
+    .ok_or_else(|| format!("'{text}': expected pickups, dropoffs or uniform"))
 }
 
 fn parse_grid(text: &str) -> Result<(usize, usize), String> {
