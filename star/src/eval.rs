@@ -855,11 +855,10 @@ mod tests {
 
     #[test]
     fn paired_tables_compare_with_the_chosen_baselines_only() {
-        let run = run_at;
         let results = vec![
-            (2, "none".to_owned(), vec![run(1.0), run(2.0)]),
-            (2, "star".to_owned(), vec![run(1.5), run(2.5)]),
-            (2, "star@masked".to_owned(), vec![run(1.25), run(2.0)]),
+            (2, "none".to_owned(), vec![run_at(1.0), run_at(2.0)]),
+            (2, "star".to_owned(), vec![run_at(1.5), run_at(2.5)]),
+            (2, "star@masked".to_owned(), vec![run_at(1.25), run_at(2.0)]),
         ];
         let dir = tempfile::tempdir().unwrap();
         let baselines = ["star".to_owned(), "gr".to_owned()];
