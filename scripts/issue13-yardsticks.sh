@@ -25,5 +25,6 @@ for fleet in ${FLEETS:-100 10 5}; do
         "${WINDOW[@]}" --split test --checkpoints "$OUT/models" --out "$OUT/f$fleet" ${RESUME:+--resume} \
         > "$OUT/f$fleet.log" 2>&1
     scripts/move-efficiency.py "$OUT/f$fleet" "$fleet" > "$OUT/f$fleet/moves.md"
-    echo "fleet $fleet: $OUT/f$fleet/table3.md, paired.md, moves.md"
+    scripts/co2-by-duty.py "$OUT/f$fleet" "$fleet" > "$OUT/f$fleet/co2-by-duty.md"
+    echo "fleet $fleet: $OUT/f$fleet/table3.md, paired.md, moves.md, co2-by-duty.md"
 done

@@ -98,6 +98,21 @@ fn requests_are_served_within_the_limits_and_logged_to_sqlite() {
     assert!((rate - served as f64 / received as f64).abs() < 1e-9);
     assert!(m["co2_per_passenger_kg"].as_f64().unwrap() > 0.0);
     assert!(m["average_travel_distance_km"].as_f64().unwrap() > 0.0);
+    // Every gram of the fleet's CO2 is booked to one duty; `ha` moves vehicles, and a
+    // served passenger was both driven to and carried.
+    let share = |k: &str| m[k].as_f64().unwrap_or_else(|| panic!("{k} in {m}"));
+    let duties = [
+        "occupied_co2_share",
+        "to_pickup_co2_share",
+        "rebalancing_co2_share",
+        "idle_co2_share",
+    ];
+    let total: f64 = duties.iter().map(|k| share(k)).sum();
+    assert!((total - 1.0).abs() < 1e-9, "CO2 shares sum to {total}: {m}");
+    assert!(
+        share("occupied_co2_share") > 0.0 && share("to_pickup_co2_share") > 0.0,
+        "{m}"
+    );
 
     let rows = trips(out);
     assert_eq!(rows.len() as u64, served);

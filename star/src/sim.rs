@@ -576,14 +576,13 @@ pub fn simulate(
 }
 
 fn parse_fleet_start(text: &str) -> Result<FleetStart, String> {
-    [
-        FleetStart::Pickups,
-        FleetStart::Dropoffs,
-        FleetStart::Uniform,
-    ]
-    .into_iter()
-    .find(|start| start.name() == text)
-    .ok_or_else(|| format!("'{text}': expected pickups, dropoffs or uniform"))
+    FleetStart::ALL
+        .into_iter()
+        .find(|start| start.name() == text)
+        .ok_or_else(|| {
+            let names: Vec<&str> = FleetStart::ALL.iter().map(|s| s.name()).collect();
+            format!("'{text}': expected one of {}", names.join(", "))
+        })
 }
 
 fn parse_grid(text: &str) -> Result<(usize, usize), String> {
@@ -593,4 +592,21 @@ fn parse_grid(text: &str) -> Result<(usize, usize), String> {
         a.trim().parse().map_err(|_| bad())?,
         s.trim().parse().map_err(|_| bad())?,
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_fleet_start_is_parsed_by_name_and_a_bad_one_lists_the_choices() {
+        for start in FleetStart::ALL {
+            assert_eq!(parse_fleet_start(start.name()), Ok(start));
+        }
+        let err = parse_fleet_start("depot").unwrap_err();
+        assert!(
+            err.contains("'depot'") && err.contains("pickups, dropoffs, uniform"),
+            "{err}"
+        );
+    }
 }

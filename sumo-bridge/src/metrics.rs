@@ -37,6 +37,19 @@ pub struct Measurements {
     pub max_wait_s: f64,
 }
 
+/// What a fleet vehicle is doing while it emits: where the fleet's CO2 goes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FleetDuty {
+    /// At least one passenger on board.
+    Occupied,
+    /// Empty, driving to an assigned pickup.
+    ToPickup,
+    /// On a rebalancing trip (set by the policy, until it reaches its target edge).
+    Rebalancing,
+    /// No request and no rebalancing target: parked, or on the way to park.
+    Idle,
+}
+
 /// What shows whether the fleet's mechanics are healthy, as measured during a run.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct MechanicsMeasurements {
@@ -45,6 +58,11 @@ pub struct MechanicsMeasurements {
     /// Distance and CO2 driven while on a rebalancing trip.
     pub rebalancing_distance_m: f64,
     pub rebalancing_co2_g: f64,
+    /// CO2 emitted with a passenger on board, empty on the way to a pickup, and idle.
+    /// With `rebalancing_co2_g` these sum to the fleet's CO2.
+    pub occupied_co2_g: f64,
+    pub to_pickup_co2_g: f64,
+    pub idle_co2_g: f64,
     /// Distinct edges holding a fleet vehicle, at each decision step.
     pub distinct_edges_per_step: Vec<usize>,
     /// Most idle fleet vehicles parked at or heading to one edge at any decision step.
@@ -61,6 +79,19 @@ pub struct MechanicsMeasurements {
     pub planned_over_actual_pickup: Vec<f64>,
 }
 
+impl MechanicsMeasurements {
+    /// Books `co2_g` emitted by one vehicle on `duty`.
+    pub fn add_co2(&mut self, duty: FleetDuty, co2_g: f64) {
+        let account = match duty {
+            FleetDuty::Occupied => &mut self.occupied_co2_g,
+            FleetDuty::ToPickup => &mut self.to_pickup_co2_g,
+            FleetDuty::Rebalancing => &mut self.rebalancing_co2_g,
+            FleetDuty::Idle => &mut self.idle_co2_g,
+        };
+        *account += co2_g;
+    }
+}
+
 /// The mechanics figures `metrics.json` carries beside the five metrics.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct MechanicsHealth {
@@ -68,6 +99,16 @@ pub struct MechanicsHealth {
     pub rebalancing_km_per_vehicle: f64,
     /// Share of the fleet's CO2 emitted on rebalancing trips.
     pub rebalancing_co2_share: f64,
+    /// Shares emitted with a passenger on board, empty on the way to a pickup, and idle
+    /// (with the rebalancing share they sum to 1). The occupied share times CO2 per
+    /// passenger is what the served passengers' own rides cost: no positioning, however
+    /// clever, brings CO2 per passenger below it for the same rides.
+    #[serde(default)]
+    pub occupied_co2_share: f64,
+    #[serde(default)]
+    pub to_pickup_co2_share: f64,
+    #[serde(default)]
+    pub idle_co2_share: f64,
     /// Median over decision steps of the distinct edges holding a fleet vehicle.
     pub distinct_edges_occupied: f64,
     pub max_vehicles_per_target_edge: usize,
@@ -99,6 +140,13 @@ impl MechanicsHealth {
                 x / fleet_size as f64
             }
         };
+        let share = |co2_g: f64| {
+            if fleet_co2_g > 0.0 {
+                co2_g / fleet_co2_g
+            } else {
+                0.0
+            }
+        };
         let steps: Vec<f64> = m
             .distinct_edges_per_step
             .iter()
@@ -107,11 +155,10 @@ impl MechanicsHealth {
         Self {
             rebalancing_moves_per_vehicle: per_vehicle(m.rebalancing_moves as f64),
             rebalancing_km_per_vehicle: per_vehicle(m.rebalancing_distance_m / 1000.0),
-            rebalancing_co2_share: if fleet_co2_g > 0.0 {
-                m.rebalancing_co2_g / fleet_co2_g
-            } else {
-                0.0
-            },
+            rebalancing_co2_share: share(m.rebalancing_co2_g),
+            occupied_co2_share: share(m.occupied_co2_g),
+            to_pickup_co2_share: share(m.to_pickup_co2_g),
+            idle_co2_share: share(m.idle_co2_g),
             distinct_edges_occupied: quantile(&steps, 0.5).unwrap_or(0.0),
             max_vehicles_per_target_edge: m.max_vehicles_per_target_edge,
             teleports: m.teleports,
@@ -231,6 +278,16 @@ impl Metrics {
                 ),
             ),
             (
+                "CO2 occupied / to pickup / rebalancing / idle (%)",
+                format!(
+                    "{:.0} / {:.0} / {:.0} / {:.0}",
+                    100.0 * self.mechanics.occupied_co2_share,
+                    100.0 * self.mechanics.to_pickup_co2_share,
+                    100.0 * self.mechanics.rebalancing_co2_share,
+                    100.0 * self.mechanics.idle_co2_share
+                ),
+            ),
+            (
                 "planned/actual pickup (median)",
                 opt(self.mechanics.planned_over_actual_pickup_median, 3),
             ),
@@ -311,6 +368,9 @@ mod tests {
             rebalancing_moves: 6,
             rebalancing_distance_m: 3_000.0,
             rebalancing_co2_g: 250.0,
+            occupied_co2_g: 500.0,
+            to_pickup_co2_g: 150.0,
+            idle_co2_g: 100.0,
             distinct_edges_per_step: vec![4, 1, 3, 2, 5],
             max_vehicles_per_target_edge: 2,
             teleports: 1,
@@ -322,6 +382,14 @@ mod tests {
         assert_eq!(h.rebalancing_moves_per_vehicle, 2.0);
         assert_eq!(h.rebalancing_km_per_vehicle, 1.0);
         assert_eq!(h.rebalancing_co2_share, 0.25);
+        assert_eq!(
+            (
+                h.occupied_co2_share,
+                h.to_pickup_co2_share,
+                h.idle_co2_share
+            ),
+            (0.5, 0.15, 0.1)
+        );
         assert_eq!(h.distinct_edges_occupied, 3.0);
         assert_eq!(h.unserved_nearest_vehicle_median_m, Some(100.0));
         assert_eq!(h.planned_over_actual_pickup_median, Some(0.5));
@@ -331,6 +399,37 @@ mod tests {
         assert_eq!(quantile(&[f64::NAN, 2.0], 0.5), Some(2.0));
         let empty = MechanicsHealth::compute(&MechanicsMeasurements::default(), 0, 0.0);
         assert_eq!(empty.rebalancing_co2_share, 0.0);
+        assert_eq!(empty.occupied_co2_share, 0.0);
+    }
+
+    #[test]
+    fn co2_is_booked_to_the_duty_that_emitted_it() {
+        let mut m = MechanicsMeasurements::default();
+        for (duty, g) in [
+            (FleetDuty::Occupied, 3.0),
+            (FleetDuty::ToPickup, 2.0),
+            (FleetDuty::Rebalancing, 1.5),
+            (FleetDuty::Idle, 0.5),
+            (FleetDuty::Occupied, 1.0),
+        ] {
+            m.add_co2(duty, g);
+        }
+        assert_eq!(
+            (
+                m.occupied_co2_g,
+                m.to_pickup_co2_g,
+                m.rebalancing_co2_g,
+                m.idle_co2_g
+            ),
+            (4.0, 2.0, 1.5, 0.5)
+        );
+        let h = MechanicsHealth::compute(&m, 2, 8.0);
+        let total = h.occupied_co2_share
+            + h.to_pickup_co2_share
+            + h.rebalancing_co2_share
+            + h.idle_co2_share;
+        assert!((total - 1.0).abs() < 1e-12, "shares sum to {total}");
+        assert_eq!(h.occupied_co2_share, 0.5);
     }
 
     #[test]

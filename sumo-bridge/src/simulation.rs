@@ -110,6 +110,8 @@ pub enum FleetStart {
 }
 
 impl FleetStart {
+    pub const ALL: [Self; 3] = [Self::Pickups, Self::Dropoffs, Self::Uniform];
+
     pub fn name(self) -> &'static str {
         match self {
             Self::Pickups => "pickups",

@@ -1,7 +1,7 @@
 //! Episode state: the taxis, the passengers and everything one run counts, built fresh for
 //! each run, with the reads and bookkeeping each step needs.
 use crate::TraciError;
-use crate::metrics::{MechanicsMeasurements, ServedTrip, StepRecord};
+use crate::metrics::{FleetDuty, MechanicsMeasurements, ServedTrip, StepRecord};
 use crate::traci::{Reservation, SubscriptionResult, TraciClient, Value, ids};
 use star_domain as d;
 use star_features::ObservationParams;
@@ -102,6 +102,26 @@ impl Taxi {
 
     pub(super) fn is_parked(&self) -> bool {
         self.stop_state & 1 == 1
+    }
+
+    /// What the vehicle is doing: a request whose pickup has left the plan is on board.
+    pub(super) fn duty(&self) -> FleetDuty {
+        let on_board = |drop: &d::Stop| {
+            drop.kind == d::StopKind::Dropoff
+                && !self
+                    .stops
+                    .iter()
+                    .any(|s| s.kind == d::StopKind::Pickup && s.request == drop.request)
+        };
+        if self.rebalancing_to.is_some() {
+            FleetDuty::Rebalancing
+        } else if self.stops.iter().any(on_board) {
+            FleetDuty::Occupied
+        } else if !self.stops.is_empty() {
+            FleetDuty::ToPickup
+        } else {
+            FleetDuty::Idle
+        }
     }
 
     pub(super) fn idle_time_s(&self, now_s: f64) -> f64 {
@@ -887,6 +907,33 @@ mod tests {
         let mut t = idle_taxi(0.0);
         t.idle_since_s = None;
         assert!(!t.due_for_rebalancing(1_000.0, n, 1), "serving");
+    }
+
+    #[test]
+    fn a_vehicles_duty_follows_its_plan() {
+        let stop = |request: &str, kind| d::Stop {
+            request: d::RequestId(request.into()),
+            kind,
+            position: d::Position::new("E1", 0.0),
+            planned_arrival_s: None,
+        };
+        let mut t = idle_taxi(0.0);
+        assert_eq!(t.duty(), FleetDuty::Idle);
+        t.stops = vec![
+            stop("a", d::StopKind::Pickup),
+            stop("a", d::StopKind::Dropoff),
+        ];
+        assert_eq!(t.duty(), FleetDuty::ToPickup, "a is not picked up yet");
+        t.stops.remove(0);
+        assert_eq!(t.duty(), FleetDuty::Occupied, "a's pickup left the plan");
+        t.stops.extend([
+            stop("b", d::StopKind::Pickup),
+            stop("b", d::StopKind::Dropoff),
+        ]);
+        assert_eq!(t.duty(), FleetDuty::Occupied, "a still on board");
+        t.stops.clear();
+        t.rebalancing_to = Some("E2".into());
+        assert_eq!(t.duty(), FleetDuty::Rebalancing);
     }
 
     #[test]
