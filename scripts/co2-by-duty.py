@@ -42,6 +42,12 @@ def runs(fleet_dir):
     return out
 
 
+def level(iv):
+    """'m [lo, hi]' of a quantity that is never negative."""
+    m, lo, hi = iv
+    return f"{m:.3f}" if lo is None else f"{m:.3f} [{lo:.3f}, {hi:.3f}]"
+
+
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
@@ -59,8 +65,7 @@ def main():
         print("| policy | seeds | " + " | ".join(names) + " |")
         print("|---|---|" + "---|" * len(names))
         for policy, seeds in sorted(by_policy.items()):
-            cells = [fmt(interval(s[d] for s in seeds.values()), 3).lstrip("+")
-                     for d in names]
+            cells = [level(interval(s[d] for s in seeds.values())) for d in names]
             print(f"| {policy} | {len(seeds)} | " + " | ".join(cells) + " |")
         base = by_policy.get("none")
         if not base:
