@@ -13,8 +13,8 @@ same rides. Means with 95 % t-intervals over seeds.
 """
 import json
 import sys
-from pathlib import Path
 
+from evaldir import folder_and_fleets
 from tinterval import fmt, interval
 
 DUTIES = [("occupied", "occupied_co2_share"), ("to pickup", "to_pickup_co2_share"),
@@ -49,13 +49,7 @@ def level(iv):
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    root = Path(sys.argv[1])
-    fleets = [sys.argv[2]] if len(sys.argv) > 2 else sorted(
-        p.name.split("-")[1] for p in root.glob("fleet-*"))
-    if not fleets:
-        sys.exit(f"{root}: no fleet-*/ folders (a `star eval --out` folder?)")
+    root, fleets = folder_and_fleets(__doc__)
     names = [d for d, _ in DUTIES] + ["total"]
     for fleet in fleets:
         by_policy = runs(root / f"fleet-{fleet}")

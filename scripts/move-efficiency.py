@@ -13,8 +13,8 @@ both, and how many extra passengers 100 moves bought. Means with 95 % t-interval
 import json
 import statistics
 import sys
-from pathlib import Path
 
+from evaldir import folder_and_fleets
 from tinterval import fmt, interval
 
 
@@ -32,13 +32,7 @@ def runs(fleet_dir):
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    root = Path(sys.argv[1])
-    fleets = [sys.argv[2]] if len(sys.argv) > 2 else sorted(
-        p.name.split("-")[1] for p in root.glob("fleet-*"))
-    if not fleets:
-        sys.exit(f"{root}: no fleet-*/ folders (a `star eval --out` folder?)")
+    root, fleets = folder_and_fleets(__doc__)
     for fleet in fleets:
         by_policy = runs(root / f"fleet-{fleet}")
         base = by_policy.get("none")
