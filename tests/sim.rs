@@ -1273,7 +1273,7 @@ fn the_fleet_starts_at_known_pickups_or_dropoffs() {
 
     let stderr = common::fails(&["sim", "--fleet-start", "depot"]);
     assert!(
-        stderr.contains("--fleet-start") && stderr.contains("pickups, dropoffs or uniform"),
+        stderr.contains("--fleet-start") && stderr.contains("one of pickups, dropoffs, uniform"),
         "{stderr}"
     );
 }
