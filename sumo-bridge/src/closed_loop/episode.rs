@@ -735,6 +735,18 @@ impl Episode<'_> {
         self.taxis.iter().map(|t| t.co2_g).sum()
     }
 
+    /// Applies SUMO's reading of taxi `v`, booking what it drove and emitted since the last
+    /// reading to the duty it was on.
+    pub(super) fn read_taxi(&mut self, v: usize, r: &SubscriptionResult) {
+        let taxi = &mut self.taxis[v];
+        let (distance_m, co2_g, duty) = (taxi.distance_m, taxi.co2_g, taxi.duty());
+        taxi.update(r);
+        self.mechanics.add_co2(duty, taxi.co2_g - co2_g);
+        if duty == FleetDuty::Rebalancing {
+            self.mechanics.rebalancing_distance_m += taxi.distance_m - distance_m;
+        }
+    }
+
     /// One edge variable of every routable edge, in one round trip.
     pub(super) fn edge_values(
         &self,

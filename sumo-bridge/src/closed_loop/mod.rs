@@ -45,7 +45,7 @@ pub use clients::{DISPATCH_SLACK, FleetServices, RPC_DEADLINE, ServiceClients, S
 pub use run::*;
 
 use crate::SumoInstall;
-use crate::metrics::{FleetDuty, Measurements, Metrics, ServedTrip};
+use crate::metrics::{Measurements, Metrics, ServedTrip};
 use crate::traci::TraciClient;
 use episode::*;
 use star_domain as d;
@@ -145,14 +145,9 @@ pub async fn run_episode(
         let mut reported = vec![false; episode.taxis.len()];
         for r in &results {
             if let Some(&v) = episode.taxi_index.get(&r.object) {
-                let taxi = &mut episode.taxis[v];
-                let (distance_m, co2_g, duty) = (taxi.distance_m, taxi.co2_g, taxi.duty());
-                taxi.update(r);
+                episode.read_taxi(v, r);
                 reported[v] = true;
-                episode.mechanics.add_co2(duty, taxi.co2_g - co2_g);
-                if duty == FleetDuty::Rebalancing {
-                    episode.mechanics.rebalancing_distance_m += taxi.distance_m - distance_m;
-                }
+                let taxi = &mut episode.taxis[v];
                 if !taxi.is_parked() && taxi.speed_mps < 0.1 {
                     taxi.standstill_s += SUMO_STEP_S;
                     if taxi.standstill_s > STANDSTILL_GRACE_S {
@@ -181,11 +176,7 @@ pub async fn run_episode(
                 if pending.remove(&id) {
                     let first = traci.subscribe_vehicle(&id, &FLEET_VARIABLES)?;
                     let v = episode.taxi_index[&id];
-                    let (co2_g, duty) = (episode.taxis[v].co2_g, episode.taxis[v].duty());
-                    episode.taxis[v].update(&first);
-                    episode
-                        .mechanics
-                        .add_co2(duty, episode.taxis[v].co2_g - co2_g);
+                    episode.read_taxi(v, &first);
                     episode.taxis[v].subscribed = true;
                 }
             }
