@@ -9,7 +9,9 @@ EVAL_DIR is a `star eval --out` folder (EVAL_DIR/fleet-F/POLICY/seed-S/metrics.j
 runs recorded `occupied_co2_share` (the bridge books every gram to a duty). The occupied part
 is what the served passengers' own rides cost: rebalancing can only ever remove the other
 parts, so `none`'s empty-pickup and idle parts bound what any positioning can save for the
-same rides. Means with 95 % t-intervals over seeds.
+same rides. The last column, where the runs recorded it, is the share of served passengers
+who were pooled (shared their vehicle with another passenger for part of the ride): the part
+of the occupied CO2 that pooling splits. Means with 95 % t-intervals over seeds.
 """
 import json
 import sys
@@ -35,6 +37,8 @@ def runs(fleet_dir):
             continue
         parts = {duty: cpp * m.get(key, 0.0) for duty, key in DUTIES}
         parts["total"] = cpp
+        if "pooled_share" in m:
+            parts["pooled share"] = m["pooled_share"]
         out.setdefault(policy, {})[seed] = parts
     if skipped:
         print(f"{len(skipped)} runs under {fleet_dir} predate the CO2-by-duty shares "
@@ -50,11 +54,13 @@ def level(iv):
 
 def main():
     root, fleets = folder_and_fleets(__doc__)
-    names = [d for d, _ in DUTIES] + ["total"]
     for fleet in fleets:
         by_policy = runs(root / f"fleet-{fleet}")
         if not by_policy:
             sys.exit(f"{root}/fleet-{fleet}: no runs with CO2-by-duty shares")
+        names = [d for d, _ in DUTIES] + ["total"]
+        if all("pooled share" in s for seeds in by_policy.values() for s in seeds.values()):
+            names.append("pooled share")
         print(f"## Fleet {fleet}: CO2 per served passenger by duty (kg)\n")
         print("| policy | seeds | " + " | ".join(names) + " |")
         print("|---|---|" + "---|" * len(names))

@@ -113,6 +113,12 @@ fn requests_are_served_within_the_limits_and_logged_to_sqlite() {
         share("occupied_co2_share") > 0.0 && share("to_pickup_co2_share") > 0.0,
         "{m}"
     );
+    // Pooling takes two: never a single pooled passenger, never more than were served.
+    let pooled = (share("pooled_share") * served as f64).round() as u64;
+    assert!(
+        pooled != 1 && pooled <= served,
+        "{pooled} pooled of {served}"
+    );
 
     let rows = trips(out);
     assert_eq!(rows.len() as u64, served);

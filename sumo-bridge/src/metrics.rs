@@ -63,6 +63,9 @@ pub struct MechanicsMeasurements {
     pub occupied_co2_g: f64,
     pub to_pickup_co2_g: f64,
     pub idle_co2_g: f64,
+    /// Served passengers who shared their vehicle with another passenger for part of the
+    /// ride (pooled).
+    pub pooled_passengers: u64,
     /// Distinct edges holding a fleet vehicle, at each decision step.
     pub distinct_edges_per_step: Vec<usize>,
     /// Most idle fleet vehicles parked at or heading to one edge at any decision step.
@@ -109,6 +112,10 @@ pub struct MechanicsHealth {
     pub to_pickup_co2_share: f64,
     #[serde(default)]
     pub idle_co2_share: f64,
+    /// Share of the served passengers who shared their vehicle with another passenger for
+    /// part of the ride: how much of the occupied CO2 pooling splits.
+    #[serde(default)]
+    pub pooled_share: f64,
     /// Median over decision steps of the distinct edges holding a fleet vehicle.
     pub distinct_edges_occupied: f64,
     pub max_vehicles_per_target_edge: usize,
@@ -132,7 +139,12 @@ pub fn quantile(values: &[f64], q: f64) -> Option<f64> {
 }
 
 impl MechanicsHealth {
-    pub fn compute(m: &MechanicsMeasurements, fleet_size: usize, fleet_co2_g: f64) -> Self {
+    pub fn compute(
+        m: &MechanicsMeasurements,
+        fleet_size: usize,
+        fleet_co2_g: f64,
+        served: u64,
+    ) -> Self {
         let per_vehicle = |x: f64| {
             if fleet_size == 0 {
                 0.0
@@ -159,6 +171,11 @@ impl MechanicsHealth {
             occupied_co2_share: share(m.occupied_co2_g),
             to_pickup_co2_share: share(m.to_pickup_co2_g),
             idle_co2_share: share(m.idle_co2_g),
+            pooled_share: if served > 0 {
+                m.pooled_passengers as f64 / served as f64
+            } else {
+                0.0
+            },
             distinct_edges_occupied: quantile(&steps, 0.5).unwrap_or(0.0),
             max_vehicles_per_target_edge: m.max_vehicles_per_target_edge,
             teleports: m.teleports,
@@ -238,6 +255,7 @@ impl Metrics {
                 &m.mechanics,
                 m.fleet_distance_m.len(),
                 m.fleet_co2_g,
+                served,
             ),
         }
     }
@@ -286,6 +304,10 @@ impl Metrics {
                     100.0 * self.mechanics.rebalancing_co2_share,
                     100.0 * self.mechanics.idle_co2_share
                 ),
+            ),
+            (
+                "passengers pooled (%)",
+                format!("{:.1}", 100.0 * self.mechanics.pooled_share),
             ),
             (
                 "planned/actual pickup (median)",
@@ -371,6 +393,7 @@ mod tests {
             occupied_co2_g: 500.0,
             to_pickup_co2_g: 150.0,
             idle_co2_g: 100.0,
+            pooled_passengers: 3,
             distinct_edges_per_step: vec![4, 1, 3, 2, 5],
             max_vehicles_per_target_edge: 2,
             teleports: 1,
@@ -378,8 +401,9 @@ mod tests {
             unserved_nearest_vehicle_m: vec![100.0, 300.0],
             planned_over_actual_pickup: (1..=10).map(|i| f64::from(i) / 10.0).collect(),
         };
-        let h = MechanicsHealth::compute(&m, 3, 1_000.0);
+        let h = MechanicsHealth::compute(&m, 3, 1_000.0, 12);
         assert_eq!(h.rebalancing_moves_per_vehicle, 2.0);
+        assert_eq!(h.pooled_share, 0.25);
         assert_eq!(h.rebalancing_km_per_vehicle, 1.0);
         assert_eq!(h.rebalancing_co2_share, 0.25);
         assert_eq!(
@@ -397,9 +421,10 @@ mod tests {
         assert_eq!((h.teleports, h.max_vehicles_per_target_edge), (1, 2));
         assert_eq!(quantile(&[], 0.5), None);
         assert_eq!(quantile(&[f64::NAN, 2.0], 0.5), Some(2.0));
-        let empty = MechanicsHealth::compute(&MechanicsMeasurements::default(), 0, 0.0);
+        let empty = MechanicsHealth::compute(&MechanicsMeasurements::default(), 0, 0.0, 0);
         assert_eq!(empty.rebalancing_co2_share, 0.0);
         assert_eq!(empty.occupied_co2_share, 0.0);
+        assert_eq!(empty.pooled_share, 0.0);
     }
 
     #[test]
@@ -423,7 +448,7 @@ mod tests {
             ),
             (4.0, 2.0, 1.5, 0.5)
         );
-        let h = MechanicsHealth::compute(&m, 2, 8.0);
+        let h = MechanicsHealth::compute(&m, 2, 8.0, 0);
         let total = h.occupied_co2_share
             + h.to_pickup_co2_share
             + h.rebalancing_co2_share

@@ -104,18 +104,26 @@ impl Taxi {
         self.stop_state & 1 == 1
     }
 
-    /// What the vehicle is doing: a request whose pickup has left the plan is on board.
+    /// The requests on board: a request whose pickup has left the plan but whose drop-off
+    /// has not.
+    pub(super) fn on_board(&self) -> impl Iterator<Item = &d::RequestId> {
+        self.stops
+            .iter()
+            .filter(|drop| {
+                drop.kind == d::StopKind::Dropoff
+                    && !self
+                        .stops
+                        .iter()
+                        .any(|s| s.kind == d::StopKind::Pickup && s.request == drop.request)
+            })
+            .map(|drop| &drop.request)
+    }
+
+    /// What the vehicle is doing.
     pub(super) fn duty(&self) -> FleetDuty {
-        let on_board = |drop: &d::Stop| {
-            drop.kind == d::StopKind::Dropoff
-                && !self
-                    .stops
-                    .iter()
-                    .any(|s| s.kind == d::StopKind::Pickup && s.request == drop.request)
-        };
         if self.rebalancing_to.is_some() {
             FleetDuty::Rebalancing
-        } else if self.stops.iter().any(on_board) {
+        } else if self.on_board().next().is_some() {
             FleetDuty::Occupied
         } else if !self.stops.is_empty() {
             FleetDuty::ToPickup
@@ -167,6 +175,8 @@ pub(super) struct Passenger {
     pub(super) planned_pickup_s: Option<f64>,
     pub(super) pickup_s: Option<f64>,
     pub(super) finished: bool,
+    /// Another passenger was on board with it for part of its ride.
+    pub(super) pooled: bool,
 }
 
 /// Everything one episode accumulates; nothing carries over between runs.
@@ -450,6 +460,7 @@ impl<'a> Episode<'a> {
                         planned_pickup_s: None,
                         pickup_s: None,
                         finished: false,
+                        pooled: false,
                     },
                 );
                 self.open_version += 1;
@@ -519,7 +530,19 @@ impl<'a> Episode<'a> {
         taxi.pickups_this_step += 1;
         taxi.stops
             .retain(|s| !(s.request.as_str() == person && s.kind == d::StopKind::Pickup));
+        let riding_along: Vec<String> = taxi
+            .on_board()
+            .filter(|r| r.as_str() != person)
+            .map(|r| r.0.clone())
+            .collect();
         let vehicle = taxi.id.clone();
+        if !riding_along.is_empty() {
+            for other in riding_along.iter().map(String::as_str).chain([person]) {
+                if let Some(p) = self.passengers.get_mut(other) {
+                    p.pooled = true;
+                }
+            }
+        }
         self.emit(
             now_s,
             d::EventPayload::RequestPickedUp {
@@ -943,6 +966,11 @@ mod tests {
             stop("b", d::StopKind::Dropoff),
         ]);
         assert_eq!(t.duty(), FleetDuty::Occupied, "a still on board");
+        let on_board: Vec<&str> = t.on_board().map(|r| r.as_str()).collect();
+        assert_eq!(on_board, ["a"], "b is still to be picked up");
+        t.stops.remove(1);
+        let on_board: Vec<&str> = t.on_board().map(|r| r.as_str()).collect();
+        assert_eq!(on_board, ["a", "b"], "b rides along with a");
         t.stops.clear();
         t.rebalancing_to = Some("E2".into());
         assert_eq!(t.duty(), FleetDuty::Rebalancing);

@@ -257,6 +257,11 @@ pub async fn run_episode(
             ));
         }
     }
+    episode.mechanics.pooled_passengers = episode
+        .passengers
+        .values()
+        .filter(|p| p.pickup_s.is_some() && p.pooled)
+        .count() as u64;
     let measurements = Measurements {
         requests_received: episode.received,
         requests_rejected: episode.rejected,
