@@ -94,6 +94,8 @@ fn requests_are_served_within_the_limits_and_logged_to_sqlite() {
         "30 min at 60/h (×1.4 at 8 am) gives requests, got {received}"
     );
     assert!(served > 0, "nobody was served: {r}");
+    // The work limits, not the clock, ended every solve: the run is reproducible.
+    assert_eq!(r["dispatch_timed_out"].as_u64(), Some(0), "{r}");
     let rate = m["service_rate"].as_f64().unwrap();
     assert!((rate - served as f64 / received as f64).abs() < 1e-9);
     assert!(m["co2_per_passenger_kg"].as_f64().unwrap() > 0.0);
@@ -207,6 +209,44 @@ fn requests_are_served_within_the_limits_and_logged_to_sqlite() {
             );
             assert!(a.region < 13);
         }
+    }
+}
+
+#[test]
+fn a_run_whose_dispatch_ran_out_of_time_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path();
+    // A 1 ms budget runs out before the solver's work limits on every call with work to do.
+    let output = star(
+        out,
+        &[
+            "--fleet",
+            "4",
+            "--requests-per-hour",
+            "60",
+            "--background-per-hour",
+            "200",
+            "--policy",
+            "none",
+            "--dispatch-budget-ms",
+            "1",
+        ],
+    );
+    let r = report(out);
+    let timed_out = r["dispatch_timed_out"].as_u64().unwrap();
+    assert!(timed_out > 0, "{r}");
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        stdout.contains(&format!("{timed_out} dispatch calls ran out of time")),
+        "{stdout}"
+    );
+    // Out of time or not, every plan kept the limits.
+    for (id, _, planned_wait, ..) in trips(out) {
+        let planned_wait = planned_wait.expect("served requests were assigned");
+        assert!(
+            planned_wait <= 180.0 + 1e-6,
+            "{id}: planned wait {planned_wait} s"
+        );
     }
 }
 

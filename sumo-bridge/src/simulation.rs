@@ -992,6 +992,7 @@ impl Simulation {
                 ..Default::default()
             },
             dispatch_failures: 0,
+            dispatch_timed_out: 0,
             rebalance_fallbacks: 0,
             forecast_fallbacks: 0,
             reach_mask_s: None,
@@ -1046,7 +1047,12 @@ async fn loopback_services(
     hook: Option<PolicyHook>,
 ) -> anyhow::Result<(LoopbackServer, LoopbackServer)> {
     let budget = spec.params.dispatch_budget();
-    let dispatcher = Dispatcher::new(Arc::clone(&inputs.net), SolverConfig::default(), budget);
+    let config = SolverConfig {
+        shared_trips_per_vehicle: spec.params.dispatch_shared_trips_per_vehicle,
+        ilp_max_nodes: spec.params.dispatch_ilp_max_nodes,
+        ..SolverConfig::default()
+    };
+    let dispatcher = Dispatcher::new(Arc::clone(&inputs.net), config, budget);
     let dispatcher = spawn_loopback_server(
         tonic::service::Routes::new(DispatcherService::new(Arc::new(dispatcher)).into_server()),
         &[star_dispatcher::SERVICE_NAME],

@@ -49,8 +49,15 @@ pub struct StarParameters {
     pub step_s: f64,
     /// Seconds between dispatches, a multiple of SUMO's step and at most Δt.
     pub dispatch_interval_s: f64,
-    /// Solver budget per `Dispatch` call, milliseconds.
+    /// Solver budget per `Dispatch` call, milliseconds: the clock that backs up the two
+    /// work limits below.
     pub dispatch_budget_ms: u64,
+    /// The exact dispatch's work limit on enumeration: shared trips whose stop order is
+    /// searched per vehicle. Work limits, unlike the clock, give the same answer to the same
+    /// problem on any machine, so a run's seed fixes the run.
+    pub dispatch_shared_trips_per_vehicle: u32,
+    /// The exact dispatch's work limit on its ILP: branch-and-bound nodes.
+    pub dispatch_ilp_max_nodes: u32,
     /// Steps of history the forecaster reads (N_h).
     pub history_steps: u32,
     /// Nearest unassigned requests in an observation (k).
@@ -81,6 +88,8 @@ impl StarParameters {
     /// Δt/2 = 45 s of its 180 s wait limit.
     pub const DEFAULT_DISPATCH_INTERVAL_S: f64 = 30.0;
     pub const DEFAULT_DISPATCH_BUDGET_MS: u64 = 1_000;
+    pub const DEFAULT_DISPATCH_SHARED_TRIPS_PER_VEHICLE: u32 = 1_000;
+    pub const DEFAULT_DISPATCH_ILP_MAX_NODES: u32 = 500;
     pub const DEFAULT_HISTORY_STEPS: u32 = 12;
     pub const DEFAULT_NEAREST_REQUESTS: u32 = 3;
     pub const DEFAULT_IDLE_REWARD_GAMMA_PER_S: f64 = 1.0 / 60.0;
@@ -112,6 +121,8 @@ impl Default for StarParameters {
             step_s: Self::DEFAULT_STEP_S,
             dispatch_interval_s: Self::DEFAULT_DISPATCH_INTERVAL_S,
             dispatch_budget_ms: Self::DEFAULT_DISPATCH_BUDGET_MS,
+            dispatch_shared_trips_per_vehicle: Self::DEFAULT_DISPATCH_SHARED_TRIPS_PER_VEHICLE,
+            dispatch_ilp_max_nodes: Self::DEFAULT_DISPATCH_ILP_MAX_NODES,
             history_steps: Self::DEFAULT_HISTORY_STEPS,
             nearest_requests: Self::DEFAULT_NEAREST_REQUESTS,
             idle_reward_weight: 0.5,

@@ -156,7 +156,14 @@ impl Dispatcher {
         for (phase, ms) in &solution.phases_ms {
             metrics::histogram!("star_dispatch_phase_seconds", "phase" => *phase).record(ms / 1e3);
         }
-        tracing::debug!(resolve_ms, phases_ms = ?solution.phases_ms, "dispatch phases");
+        tracing::debug!(
+            resolve_ms,
+            phases_ms = ?solution.phases_ms,
+            trips = solution.trips_enumerated,
+            timed_out = solution.timed_out,
+            work_capped = solution.work_capped,
+            "dispatch phases"
+        );
         if !solution.late_commitments.is_empty() {
             // Expected under traffic noise (a simulated taxi runs late); the plan keeps the
             // passengers and serves them as early as still possible.

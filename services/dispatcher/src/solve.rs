@@ -17,8 +17,8 @@ use good_lp::{
     WithInitialSolution as _, variable,
 };
 use rayon::prelude::*;
-use star_domain::{DispatchMethod, TieBreak, UnassignedReason};
-use std::collections::{HashMap, HashSet};
+use star_domain::{DispatchMethod, StarParameters, TieBreak, UnassignedReason};
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
@@ -81,6 +81,14 @@ pub struct SolverConfig {
     /// Nearest (by pickup time) open requests a vehicle's trips are built from: bounds the
     /// pairs per vehicle (and so memory) whatever the number of open requests.
     pub requests_per_vehicle: usize,
+    /// Shared trips (two or more new requests) whose stop order is searched per vehicle
+    /// before its enumeration stops. The enumeration's budget counted in work, not time, so
+    /// that the same problem gets the same answer however loaded the machine is; the clock
+    /// (`enumeration_share` of the budget) only backs it up.
+    pub shared_trips_per_vehicle: u32,
+    /// Branch-and-bound nodes HiGHS may explore: the ILP's budget counted in work, for the
+    /// same reason; the time budget only backs it up.
+    pub ilp_max_nodes: u32,
 }
 
 impl Default for SolverConfig {
@@ -90,6 +98,8 @@ impl Default for SolverConfig {
             trips_per_vehicle: 60,
             enumeration_share: 0.5,
             requests_per_vehicle: 40,
+            shared_trips_per_vehicle: StarParameters::DEFAULT_DISPATCH_SHARED_TRIPS_PER_VEHICLE,
+            ilp_max_nodes: StarParameters::DEFAULT_DISPATCH_ILP_MAX_NODES,
         }
     }
 }
@@ -103,7 +113,11 @@ pub struct Solution {
     pub served_by: Vec<Option<usize>>,
     pub unassigned_reason: Vec<UnassignedReason>,
     pub optimal: bool,
+    /// The clock stopped a phase: the answer may differ on a faster or less loaded machine.
     pub timed_out: bool,
+    /// A work limit (`shared_trips_per_vehicle`, `ilp_max_nodes`) stopped a phase: the
+    /// answer is not proven best but is the same on any machine.
+    pub work_capped: bool,
     pub gap: Option<f64>,
     pub shareable_pairs: u64,
     pub trips_enumerated: u64,
@@ -269,6 +283,7 @@ impl<'a> Context<'a> {
             unassigned_reason,
             optimal: false,
             timed_out: false,
+            work_capped: false,
             gap: None,
             shareable_pairs: 0,
             trips_enumerated: 0,
@@ -618,7 +633,13 @@ fn exact(
                 .iter()
                 .filter_map(|&(_, i)| Some((i, ctx.plan(v, &[ctx.inst.open[i]])?)))
                 .collect();
-            list.sort_unstable_by_key(|(i, _)| *i);
+            // Cheapest to add first: trips are grown in this order, so a vehicle that reaches
+            // its work limit has searched the trips made of its cheapest requests.
+            list.sort_by(|(i, a), (j, b)| {
+                ctx.extra_cost(v, a)
+                    .total_cmp(&ctx.extra_cost(v, b))
+                    .then(i.cmp(j))
+            });
             list
         })
         .collect();
@@ -660,11 +681,15 @@ fn exact(
         .copied()
         .collect();
 
-    // Trips of size 2..=capacity per vehicle, each only when all its sub-trips are feasible.
-    let enumerated: Vec<Vec<Column>> = singles
+    // Trips of size 2..=capacity per vehicle, each only when all its sub-trips are feasible,
+    // smallest first, until `shared_trips_per_vehicle` stop orders have been searched. Each
+    // vehicle counts its own work, so which trips it has does not depend on the threads.
+    let enumerated: Vec<(Vec<Column>, bool)> = singles
         .par_iter()
         .enumerate()
         .map(|(v, list)| {
+            let mut searched = 0u32;
+            let mut capped = false;
             let mut columns: Vec<Column> = list
                 .iter()
                 .map(|(i, plan)| Column {
@@ -674,20 +699,21 @@ fn exact(
                 })
                 .collect();
             let capacity = ctx.vehicle(v).capacity as usize;
-            let mut level: Vec<Vec<usize>> = list.iter().map(|(i, _)| vec![*i]).collect();
-            let mut feasible_sets: HashSet<Vec<usize>> = level.iter().cloned().collect();
+            // Trips as increasing positions in `singles` (cheapest first), each set once.
             let singles: Vec<usize> = list.iter().map(|(i, _)| *i).collect();
-            for _size in 2..=capacity {
+            let mut level: Vec<Vec<usize>> = (0..singles.len()).map(|p| vec![p]).collect();
+            let mut feasible_sets: HashSet<Vec<usize>> = level.iter().cloned().collect();
+            'sizes: for _size in 2..=capacity {
                 if enumeration_over() {
                     break;
                 }
                 let mut next = Vec::new();
-                let mut seen = HashSet::new();
                 for set in &level {
                     let last = *set.last().expect("non-empty");
-                    for &i in singles.iter().filter(|i| **i > last) {
+                    for p in last + 1..singles.len() {
+                        let i = singles[p];
                         let mut candidate = set.clone();
-                        candidate.push(i);
+                        candidate.push(p);
                         let subsets_ok = (0..candidate.len()).all(|skip| {
                             let sub: Vec<usize> = candidate
                                 .iter()
@@ -697,13 +723,22 @@ fn exact(
                                 .collect();
                             sub.len() < 2 || feasible_sets.contains(&sub)
                         });
-                        let pairs_ok = set
-                            .iter()
-                            .all(|s| shareable.contains(&((*s).min(i), (*s).max(i))));
-                        if !subsets_ok || !pairs_ok || !seen.insert(candidate.clone()) {
+                        let pairs_ok = set.iter().all(|q| {
+                            let j = singles[*q];
+                            shareable.contains(&(j.min(i), j.max(i)))
+                        });
+                        if !subsets_ok || !pairs_ok {
                             continue;
                         }
-                        let trip: Vec<Rq> = candidate.iter().map(|k| ctx.inst.open[*k]).collect();
+                        if searched == config.shared_trips_per_vehicle {
+                            capped = true;
+                            break 'sizes;
+                        }
+                        searched += 1;
+                        let trip: Vec<Rq> = candidate
+                            .iter()
+                            .map(|q| ctx.inst.open[singles[*q]])
+                            .collect();
                         if let Some(plan) = ctx.plan(v, &trip) {
                             columns.push(Column {
                                 vehicle: v,
@@ -728,13 +763,14 @@ fn exact(
                 )
             });
             columns.truncate(config.trips_per_vehicle);
-            columns
+            (columns, capped)
         })
         .collect();
     if enumeration_over() {
         timed_out = true;
     }
-    let mut columns: Vec<Column> = enumerated.into_iter().flatten().collect();
+    let mut work_capped = enumerated.iter().any(|(_, capped)| *capped);
+    let mut columns: Vec<Column> = enumerated.into_iter().flat_map(|(c, _)| c).collect();
     let trips_enumerated = columns.len() as u64;
     phases_ms.push(("enumeration", ms(phase)));
 
@@ -771,11 +807,24 @@ fn exact(
     let solved = if cutoff.passed() || Instant::now() >= solve_by {
         None
     } else {
-        ilp(&ctx, &columns, &incumbent_ids, solve_by, &mut phases_ms)
+        ilp(
+            &ctx,
+            &columns,
+            &incumbent_ids,
+            solve_by,
+            config.ilp_max_nodes,
+            &mut phases_ms,
+        )
     };
     let phase = Instant::now();
     let (chosen, optimal, ilp_timed_out, gap) = match solved {
-        Some((chosen, optimal, hit_limit)) => {
+        Some(IlpResult {
+            chosen,
+            optimal,
+            timed_out: hit_limit,
+            node_capped,
+        }) => {
+            work_capped |= node_capped;
             let chosen_score = score(
                 &ctx,
                 &chosen
@@ -792,8 +841,9 @@ fn exact(
         None => (incumbent_ids, false, true, None),
     };
     let mut solution = ctx.finish(columns, chosen, &feasible, &vec![true; n_open]);
-    solution.optimal = optimal && !timed_out;
+    solution.optimal = optimal && !timed_out && !work_capped;
     solution.timed_out = timed_out || ilp_timed_out;
+    solution.work_capped = work_capped;
     solution.gap = if solution.optimal { gap } else { None };
     solution.shareable_pairs = shareable.len() as u64;
     solution.trips_enumerated = trips_enumerated;
@@ -806,24 +856,43 @@ fn exact(
 /// that ignore the time limit on large models (`presolve_rule_off` is a bit mask).
 const PRESOLVE_RULES_OFF: i32 = (1 << 15) | (1 << 16);
 
+/// What [`ilp`] found.
+struct IlpResult {
+    chosen: Vec<usize>,
+    /// Optimality proven.
+    optimal: bool,
+    /// The time limit stopped the solver.
+    timed_out: bool,
+    /// The node limit stopped the solver.
+    node_capped: bool,
+}
+
 /// Maximises served requests, then minimises the added cost, over (vehicle, trip) columns:
-/// at most one column per vehicle, each request at most once. Returns the chosen columns,
-/// whether optimality was proven, and whether the time limit stopped the solver. The
-/// solver gets the time left before `solve_by` once the model is built (building it for
-/// thousands of columns takes a share of the budget too).
+/// at most one column per vehicle, each request at most once. The solver gets the time
+/// left before `solve_by` once the model is built (building it for thousands of columns
+/// takes a share of the budget too) and at most `max_nodes` branch-and-bound nodes.
+///
+/// The model is built in column, vehicle and request order, never a hash map's: HiGHS's
+/// path, and so which of two equally good answers it returns, depends on the row order.
 fn ilp(
     ctx: &Context<'_>,
     columns: &[Column],
     start: &[usize],
     solve_by: Instant,
+    max_nodes: u32,
     phases_ms: &mut Vec<(&'static str, f64)>,
-) -> Option<(Vec<usize>, bool, bool)> {
+) -> Option<IlpResult> {
     if columns.is_empty() {
-        return Some((Vec::new(), true, false));
+        return Some(IlpResult {
+            chosen: Vec::new(),
+            optimal: true,
+            timed_out: false,
+            node_capped: false,
+        });
     }
     let phase = Instant::now();
     // One more served request must outweigh any possible cost saving.
-    let mut worst_per_vehicle: HashMap<usize, f64> = HashMap::new();
+    let mut worst_per_vehicle: BTreeMap<usize, f64> = BTreeMap::new();
     for c in columns {
         let e = worst_per_vehicle.entry(c.vehicle).or_insert(0.0);
         *e = e.max(ctx.extra_cost(c.vehicle, &c.plan));
@@ -854,8 +923,8 @@ fn ilp(
         .with_initial_solution(initial);
     // STAR_HIGHS_LOG=1 prints the solver's own log (where a solve's time goes).
     model.set_verbose(std::env::var_os("STAR_HIGHS_LOG").is_some());
-    let mut by_vehicle: HashMap<usize, Expression> = HashMap::new();
-    let mut by_request: HashMap<Rq, Expression> = HashMap::new();
+    let mut by_vehicle: BTreeMap<usize, Expression> = BTreeMap::new();
+    let mut by_request: BTreeMap<Rq, Expression> = BTreeMap::new();
     for (c, v) in columns.iter().zip(&x) {
         *by_vehicle.entry(c.vehicle).or_default() += *v;
         for r in &c.trip {
@@ -880,6 +949,10 @@ fn ilp(
     // call took 1.3–1.5 s. Without those two rules the solve ends at its limit (p50 1.05 s).
     let solved = model
         .set_option("presolve_rule_off", PRESOLVE_RULES_OFF)
+        .set_option(
+            "mip_max_nodes",
+            i32::try_from(max_nodes).unwrap_or(i32::MAX),
+        )
         .set_time_limit(time_left.as_secs_f64())
         .solve();
     phases_ms.push(("ilp_solve", ms(phase)));
@@ -899,6 +972,16 @@ fn ilp(
         .collect();
     use good_lp::solvers::SolutionStatus;
     let optimal = matches!(status, SolutionStatus::Optimal);
+    // good_lp reports HiGHS's node limit as a time limit too; the clock tells them apart.
     let hit_limit = matches!(status, SolutionStatus::TimeLimit);
-    Some((chosen, optimal, hit_limit))
+    let clock_ran_out = Instant::now() + CLOCK_MARGIN >= solve_by;
+    Some(IlpResult {
+        chosen,
+        optimal,
+        timed_out: hit_limit && clock_ran_out,
+        node_capped: hit_limit && !clock_ran_out,
+    })
 }
+
+/// A solver stopped this close to its time limit is taken to have been stopped by it.
+const CLOCK_MARGIN: Duration = Duration::from_millis(2);

@@ -126,6 +126,51 @@ fn a_tiny_budget_still_returns_feasible_schedules() {
     assert!(!outcome.stats.optimal);
 }
 
+/// The plans and assignments of an outcome: what the fleet does with it.
+fn decisions(outcome: &d::DispatchOutcome) -> (Vec<d::VehiclePlan>, Vec<d::RequestAssignment>) {
+    (outcome.plans.clone(), outcome.assignments.clone())
+}
+
+#[test]
+fn the_same_problem_gets_the_same_answer_whatever_the_time_budget() {
+    let g = grid();
+    // Pairs of empty taxis on the same spot: their columns tie exactly, so an answer that
+    // depended on the order the model was built in would show here.
+    let mut problem = instance(g, 21, 16, 36, d::DispatchMethod::Exact);
+    for k in (1..problem.vehicles.len()).step_by(2) {
+        problem.vehicles[k].position = problem.vehicles[k - 1].position.clone();
+        problem.vehicles[k].onboard.clear();
+        problem.vehicles[k - 1].onboard.clear();
+    }
+    // Work limits low enough that they, not the clock, end the enumeration.
+    let capped = SolverConfig {
+        shared_trips_per_vehicle: 15,
+        ..SolverConfig::default()
+    };
+    let mut answers = Vec::new();
+    for budget_s in [3, 30, 3, 30] {
+        let dispatcher =
+            Dispatcher::new(Arc::clone(&g.net), capped.clone(), Duration::from_secs(1));
+        problem.time_budget = Some(Duration::from_secs(budget_s));
+        let outcome = dispatcher.dispatch(&problem).unwrap();
+        check(g, &problem, &outcome);
+        assert!(!outcome.stats.timed_out, "{:?}", outcome.stats);
+        assert!(
+            !outcome.stats.optimal,
+            "a capped enumeration proves nothing"
+        );
+        answers.push((decisions(&outcome), outcome.stats.trips_enumerated));
+    }
+    assert!(answers.windows(2).all(|w| w[0] == w[1]));
+    // Without the cap the same solve is proven optimal: the cap, not the clock, was what
+    // stopped the capped ones.
+    problem.time_budget = Some(Duration::from_secs(30));
+    let uncapped = dispatcher().dispatch(&problem).unwrap();
+    check(g, &problem, &uncapped);
+    assert!(uncapped.stats.optimal, "{:?}", uncapped.stats);
+    assert!(uncapped.stats.trips_enumerated >= answers[0].1);
+}
+
 #[test]
 fn a_cancelled_call_stops_its_solve_and_a_passed_cutoff_ends_every_phase() {
     let g = grid();

@@ -205,6 +205,8 @@ pub(super) struct Episode<'a> {
     pub(super) attention: Vec<AttentionRecord>,
     pub(super) timing: LoopTiming,
     pub(super) dispatch_failures: u64,
+    /// Dispatch calls the clock stopped (`SolverStats::timed_out`).
+    pub(super) dispatch_timed_out: u64,
     pub(super) rebalance_fallbacks: u64,
     pub(super) forecast_fallbacks: u64,
     /// The last forecast the forecaster gave: ĥ_t when it fails.
@@ -302,6 +304,7 @@ impl<'a> Episode<'a> {
             attention: Vec::new(),
             timing: LoopTiming::default(),
             dispatch_failures: 0,
+            dispatch_timed_out: 0,
             rebalance_fallbacks: 0,
             forecast_fallbacks: 0,
             last_forecast: None,

@@ -285,6 +285,7 @@ pub async fn run_episode(
         metrics: Metrics::compute(&measurements),
         timing: episode.timing.clone(),
         dispatch_failures: episode.dispatch_failures,
+        dispatch_timed_out: episode.dispatch_timed_out,
         rebalance_fallbacks: episode.rebalance_fallbacks,
         forecast_fallbacks: episode.forecast_fallbacks,
         reach_mask_s: None,

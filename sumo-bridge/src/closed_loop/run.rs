@@ -159,6 +159,11 @@ pub struct RunReport {
     pub metrics: Metrics,
     pub timing: LoopTiming,
     pub dispatch_failures: u64,
+    /// Dispatch calls whose time budget ran out before the solver's work limits did. Their
+    /// answers depend on how fast and how loaded the machine was, so a run with any is not
+    /// reproducible run for run; 0 means the same seed gives the same run anywhere (raise
+    /// `--dispatch-budget-ms` to get there on a slow machine).
+    pub dispatch_timed_out: u64,
     /// Steps whose Rebalance failed (policy down, deadline): no vehicle moved (policy `none`).
     pub rebalance_fallbacks: u64,
     /// Steps whose ObserveVolumes or Predict failed: the last forecast stood in for ĥ_t.

@@ -71,6 +71,10 @@ pub(super) async fn dispatch_phase(
         match clients.dispatch(problem).await {
             Ok(outcome) => {
                 dispatch_ms = outcome.stats.solve_time_ms;
+                if outcome.stats.timed_out {
+                    ep.dispatch_timed_out += 1;
+                    metrics::counter!("star_bridge_dispatch_timed_out_total").increment(1);
+                }
                 apply_plans(ep, traci, now_s, &vehicles, outcome)?;
             }
             // A bad request is the bridge's bug (and a bad reply the service's): stop rather
