@@ -7,12 +7,16 @@
 #   scripts/dispatch-reproducibility.sh OUT_DIR
 #
 # Settings by environment: SEEDS (default 2), FLEET (100), BEGIN/END (28800/30600), POLICY
-# (none), SCENARIO (lower-manhattan-weekday).
+# (none), SCENARIO (lower-manhattan-weekday), LIMITS ("work clock": which of the two
+# settings to run) and EXTRA (more `star eval` arguments for every run, e.g.
+# "--dispatch-budget-ms 150").
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/experiment-env.sh"
 out="${1:?usage: $0 OUT_DIR}"
 SEEDS="${SEEDS:-2}" FLEET="${FLEET:-100}" BEGIN="${BEGIN:-28800}" END="${END:-30600}"
 POLICY="${POLICY:-none}" SCENARIO="${SCENARIO:-lower-manhattan-weekday}"
+LIMITS="${LIMITS:-work clock}"
+read -ra EXTRA <<< "${EXTRA:-}"
 mkdir -p "$out"
 # One debug line per solve: how often each limit, work or clock, ended one.
 export RUST_LOG="${RUST_LOG:-warn,star_dispatcher=debug}"
@@ -21,7 +25,7 @@ run() { # NAME EXTRA_ARGS...
   local name="$1"; shift
   "$STAR" eval --resume --policies "$POLICY" --fleets "$FLEET" --seeds "$SEEDS" --jobs 1 \
     --scenario "$SCENARIO" --begin "$BEGIN" --end "$END" --split test \
-    --out "$out/$name" "$@" > "$out/$name.log" 2>&1
+    --out "$out/$name" "${EXTRA[@]}" "$@" > "$out/$name.log" 2>&1
 }
 
 hogs=()
@@ -30,7 +34,7 @@ stop_hogs() { kill "${hogs[@]}" 2>/dev/null || true; hogs=(); }
 trap stop_hogs EXIT
 
 unlimited=(--shared-trips-per-vehicle 4000000000 --ilp-max-nodes 2000000000)
-for limits in work clock; do
+for limits in $LIMITS; do
   extra=()
   [[ "$limits" == clock ]] && extra=("${unlimited[@]}")
   run "$limits-quiet" "${extra[@]}"
@@ -42,8 +46,8 @@ done
 {
   echo "# Same seeds, quiet machine against two CPU hogs"
   echo
-  echo "\`$0 $out\` (SEEDS=$SEEDS FLEET=$FLEET BEGIN=$BEGIN END=$END POLICY=$POLICY)"
-  for limits in work clock; do
+  echo "\`$0 $out\` (SEEDS=$SEEDS FLEET=$FLEET BEGIN=$BEGIN END=$END POLICY=$POLICY EXTRA=\"${EXTRA[*]}\")"
+  for limits in $LIMITS; do
     echo
     echo "## $limits limits"
     echo
