@@ -36,6 +36,16 @@ fn star(out: &Path, extra: &[&str]) -> std::process::Output {
     output
 }
 
+/// Four taxis for 60 requests an hour in light background traffic: a quick run that serves.
+const SMALL_FLEET: [&str; 6] = [
+    "--fleet",
+    "4",
+    "--requests-per-hour",
+    "60",
+    "--background-per-hour",
+    "200",
+];
+
 fn report(out: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap()
 }
@@ -66,19 +76,7 @@ fn trips(out: &Path) -> Vec<(String, f64, Option<f64>, Option<f64>, f64, Option<
 fn requests_are_served_within_the_limits_and_logged_to_sqlite() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path();
-    let output = star(
-        out,
-        &[
-            "--fleet",
-            "4",
-            "--requests-per-hour",
-            "60",
-            "--background-per-hour",
-            "200",
-            "--policy",
-            "ha",
-        ],
-    );
+    let output = star(out, &[SMALL_FLEET.as_slice(), &["--policy", "ha"]].concat());
     let stdout = String::from_utf8_lossy(&output.stdout);
     assert!(
         stdout.contains("service rate"),
@@ -220,17 +218,10 @@ fn a_run_whose_dispatch_ran_out_of_time_says_so() {
     let output = star(
         out,
         &[
-            "--fleet",
-            "4",
-            "--requests-per-hour",
-            "60",
-            "--background-per-hour",
-            "200",
-            "--policy",
-            "none",
-            "--dispatch-budget-ms",
-            "1",
-        ],
+            SMALL_FLEET.as_slice(),
+            &["--policy", "none", "--dispatch-budget-ms", "1"],
+        ]
+        .concat(),
     );
     let r = report(out);
     let timed_out = r["dispatch_timed_out"].as_u64().unwrap();
