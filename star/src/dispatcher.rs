@@ -36,16 +36,23 @@ pub struct DispatcherArgs {
     /// grid's calibrated scale without --net, else 1.
     #[arg(long)]
     pub signal_delay_scale: Option<f64>,
-    /// The exact method's work limit on enumeration: shared trips whose stop order is
-    /// searched per vehicle. Work limits, unlike the time budget, give the same answer to the
-    /// same problem on any machine (`star sim` has the same two flags).
-    #[arg(long, default_value_t = star_domain::StarParameters::DEFAULT_DISPATCH_SHARED_TRIPS_PER_VEHICLE)]
-    pub shared_trips_per_vehicle: u32,
-    /// The exact method's work limit on the ILP: branch-and-bound nodes.
-    #[arg(long, default_value_t = star_domain::StarParameters::DEFAULT_DISPATCH_ILP_MAX_NODES)]
-    pub ilp_max_nodes: u32,
+    #[command(flatten)]
+    pub work_limits: DispatchWorkLimits,
     #[command(flatten)]
     pub server: ServerSettings,
+}
+
+/// The exact dispatch's work limits, the same flags on `star dispatcher` and `star sim`.
+/// Work limits, unlike the time budget, give the same answer to the same problem on any
+/// machine; the time budget only backs them up.
+#[derive(Debug, Clone, clap::Args)]
+pub struct DispatchWorkLimits {
+    /// Shared trips whose stop order is searched per vehicle.
+    #[arg(long, default_value_t = star_domain::StarParameters::DEFAULT_DISPATCH_SHARED_TRIPS_PER_VEHICLE)]
+    pub shared_trips_per_vehicle: u32,
+    /// Branch-and-bound nodes of the ILP.
+    #[arg(long, default_value_t = star_domain::StarParameters::DEFAULT_DISPATCH_ILP_MAX_NODES)]
+    pub ilp_max_nodes: u32,
 }
 
 /// The network and regions a region-aware service (policy, forecast) runs on.
@@ -137,8 +144,8 @@ pub async fn run(args: DispatcherArgs) -> anyhow::Result<()> {
     let dispatcher = Dispatcher::new(
         Arc::new(network),
         SolverConfig {
-            shared_trips_per_vehicle: args.shared_trips_per_vehicle,
-            ilp_max_nodes: args.ilp_max_nodes,
+            shared_trips_per_vehicle: args.work_limits.shared_trips_per_vehicle,
+            ilp_max_nodes: args.work_limits.ilp_max_nodes,
             ..SolverConfig::default()
         },
         Duration::from_millis(args.default_budget_ms),

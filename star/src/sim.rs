@@ -144,17 +144,12 @@ pub struct SimArgs {
     /// Idle time after which a vehicle is rebalanced (N), seconds; also δ of the idle reward.
     #[arg(long, default_value_t = d::StarParameters::DEFAULT_REBALANCE_IDLE_THRESHOLD_S)]
     pub idle_threshold: f64,
-    /// Solver budget per dispatch, milliseconds: backs up the two work limits below, which
-    /// make a run reproducible seed for seed while it does not run out first.
+    /// Solver budget per dispatch, milliseconds: backs up the work limits, which make a run
+    /// reproducible seed for seed while it does not run out first.
     #[arg(long, default_value_t = d::StarParameters::DEFAULT_DISPATCH_BUDGET_MS)]
     pub dispatch_budget_ms: u64,
-    /// The exact dispatch's work limit on enumeration: shared trips whose stop order is
-    /// searched per vehicle (the dispatcher service's flag of the same name).
-    #[arg(long, default_value_t = d::StarParameters::DEFAULT_DISPATCH_SHARED_TRIPS_PER_VEHICLE)]
-    pub shared_trips_per_vehicle: u32,
-    /// The exact dispatch's work limit on its ILP: branch-and-bound nodes.
-    #[arg(long, default_value_t = d::StarParameters::DEFAULT_DISPATCH_ILP_MAX_NODES)]
-    pub ilp_max_nodes: u32,
+    #[command(flatten)]
+    pub dispatch_work_limits: crate::dispatcher::DispatchWorkLimits,
     /// Multiplies every expected signal wait the planner adds to a signalised turn (1: the
     /// static programs' waits; actuated lights serve waiting vehicles sooner). Default: a
     /// named scenario's calibration (`star network calibrate --scenario NAME`, else its
@@ -256,8 +251,8 @@ impl SimArgs {
             rebalance_idle_threshold_s: self.idle_threshold,
             idle_reward_delta_s: self.idle_threshold,
             dispatch_budget_ms: self.dispatch_budget_ms,
-            dispatch_shared_trips_per_vehicle: self.shared_trips_per_vehicle,
-            dispatch_ilp_max_nodes: self.ilp_max_nodes,
+            dispatch_shared_trips_per_vehicle: self.dispatch_work_limits.shared_trips_per_vehicle,
+            dispatch_ilp_max_nodes: self.dispatch_work_limits.ilp_max_nodes,
             dispatch_interval_s: self.dispatch_interval,
             co2_reward_weight_per_kg: self.co2_reward_weight.unwrap_or_else(|| {
                 self.reward
