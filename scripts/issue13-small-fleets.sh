@@ -1,28 +1,38 @@
 #!/usr/bin/env bash
-# Issue 13: the Table 3 analogue at fleets 5 and 10 (docs/results/issue13-small-fleets.md).
+# Issue 13: the Table 3 analogue at fleets 5 and 10 (docs/results/issue13-small-fleets.md,
+# and on the 3-hour window docs/results/issue13-3h-small-fleets.md).
 # lower-manhattan-weekday, 08:00-08:30, the same budget as every fleet-100 training
 # (issue13-budget.md), stopped after $EPISODES episodes (default 10: the shipped STAR's best
 # validation was after episode 10 of that schedule): 300 gradient steps after each episode on
 # the train split (Mon/Wed), epsilon 1 -> 0.05 over 18 episodes, greedy validation on 2 runs
 # of the validation split (Thu) every 5 episodes, the best validation's checkpoint kept.
-# Trained at fleet $TRAIN_FLEET:
-#   star@f10-eco-1-sS  STAR with the eco reward (weight 1), training seed S for S in $SEEDS_TRAIN
-#                      (one row per training: the spread between them is the training noise);
-#   star@f10-paper     STAR with the paper's reward;
-#   deeppool           DeepPool with its paper reward (the baseline name of the paired tables).
+# Trained at fleet $TRAIN_FLEET, the ones named in $TRAINED (default all three):
+#   star-eco    star@f10-eco-1-sS  STAR with the eco reward (weight 1), training seed S for S
+#                                  in $SEEDS_TRAIN (one row per training: the spread between
+#                                  them is the training noise);
+#   star-paper  star@f10-paper     STAR with the paper's reward;
+#   deeppool    deeppool           DeepPool with its paper reward (the baseline name of the
+#                                  paired tables).
 # The trainings run at once (one SUMO each). Stage `eval`: at each fleet of $FLEETS, on the
-# test split (Tue/Fri), the same $SEEDS seeds for every policy, paired against none, gr and
-# deeppool: none, gr, ha, deeppool, the shipped STAR (star@eco-1, trained at fleet 100) and
-# the fleet-10 trainings.
+# test split (Tue/Fri) from $EVAL_BEGIN to $EVAL_END (default: the training window), the same
+# $SEEDS seeds for every policy, paired against none, gr and deeppool: none, gr, ha, the
+# shipped STAR (star@eco-1, trained at fleet 100) and the trainings.
+# A training that is still running when the sweep reaches it must end first: its
+# checkpoint is copied to $OUT/models when it does.
 #
-#   [STAGES="train eval" EPISODES=10 TRAIN_FLEET=10 SEEDS_TRAIN="1 2" FLEETS=5,10 SEEDS=10] \
+#   [STAGES="train eval" EPISODES=10 TRAIN_FLEET=10 TRAINED="star-eco star-paper deeppool" \
+#    SEEDS_TRAIN="1 2" FLEETS=5,10 SEEDS=10 EVAL_BEGIN=28800 EVAL_END=39600] \
 #       scripts/issue13-small-fleets.sh [OUT=out/issue13-small-fleets]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/experiment-env.sh"
 OUT="${1:-out/issue13-small-fleets}"
 TRAIN_FLEET="${TRAIN_FLEET:-10}"
 SEEDS_TRAIN="${SEEDS_TRAIN:-1 2}"
-WINDOW=(--scenario lower-manhattan-weekday --begin "${BEGIN:-28800}" --end "${END:-30600}")
+TRAINED="${TRAINED-star-eco star-paper deeppool}" # empty: none, eval the baselines only
+BEGIN="${BEGIN:-28800}"
+END="${END:-30600}"
+WINDOW=(--scenario lower-manhattan-weekday --begin "$BEGIN" --end "$END")
+EVAL_WINDOW=(--scenario lower-manhattan-weekday --begin "${EVAL_BEGIN:-$BEGIN}" --end "${EVAL_END:-$END}")
 BUDGET=(--episodes "${EPISODES:-10}" --epsilon-decay-episodes 18 --gradient-steps 300
     --validate-every 5 --validation-seeds 2)
 mkdir -p "$OUT/models"
@@ -31,8 +41,15 @@ for ext in safetensors json; do
 done
 STAGES="${STAGES:-train eval}"
 F="f$TRAIN_FLEET"
-trained="star@$F-paper,deeppool"
-for s in $SEEDS_TRAIN; do trained="star@$F-eco-1-s$s,$trained"; done
+trained=""
+for kind in $TRAINED; do
+    case "$kind" in
+        star-eco) for s in $SEEDS_TRAIN; do trained="$trained,star@$F-eco-1-s$s"; done ;;
+        star-paper) trained="$trained,star@$F-paper" ;;
+        deeppool) trained="$trained,deeppool" ;;
+        *) echo "TRAINED: unknown training '$kind' (star-eco, star-paper, deeppool)" >&2; exit 2 ;;
+    esac
+done
 
 train() { # NAME KIND FLAGS...
     local name="$1" kind="$2"
@@ -47,25 +64,36 @@ train() { # NAME KIND FLAGS...
 
 if [[ " $STAGES " == *" train "* ]]; then
     pids=()
-    for s in $SEEDS_TRAIN; do
-        train "star@$F-eco-1-s$s" star --reward eco --eco-weight 1 --seed "$s" &
+    if [[ " $TRAINED " == *" star-eco "* ]]; then
+        for s in $SEEDS_TRAIN; do
+            train "star@$F-eco-1-s$s" star --reward eco --eco-weight 1 --seed "$s" &
+            pids+=($!)
+        done
+    fi
+    if [[ " $TRAINED " == *" star-paper "* ]]; then
+        train "star@$F-paper" star --reward paper &
         pids+=($!)
-    done
-    train "star@$F-paper" star --reward paper &
-    pids+=($!)
-    train deeppool deeppool --reward paper &
-    pids+=($!)
+    fi
+    if [[ " $TRAINED " == *" deeppool "* ]]; then
+        train deeppool deeppool --reward paper &
+        pids+=($!)
+    fi
     for pid in "${pids[@]}"; do wait "$pid"; done # a failed training stops the script
 fi
 [[ " $STAGES " == *" eval "* ]] || exit 0
 
 FLEETS="${FLEETS:-5,10}"
-"$STAR" eval --resume --policies "none,gr,ha,star@eco-1,$trained" \
-    --baselines none,gr,deeppool "${WINDOW[@]}" --split test --fleets "$FLEETS" \
+baselines=none,gr
+[[ " $TRAINED " == *" deeppool "* ]] && baselines="$baselines,deeppool"
+# STAR and the trainings before ha and gr, so that a stopped sweep has them.
+"$STAR" eval --resume --policies "none,star@eco-1$trained,ha,gr" \
+    --baselines "$baselines" "${EVAL_WINDOW[@]}" --split test --fleets "$FLEETS" \
     --seeds "${SEEDS:-10}" --jobs 2 --checkpoints "$OUT/models" --out "$OUT/eval" \
     > "$OUT/eval.log" 2>&1
 : > "$OUT/eval/moves.md"
+: > "$OUT/eval/co2-by-duty.md"
 for fleet in ${FLEETS//,/ }; do
     scripts/move-efficiency.py "$OUT/eval" "$fleet" >> "$OUT/eval/moves.md"
+    scripts/co2-by-duty.py "$OUT/eval" "$fleet" >> "$OUT/eval/co2-by-duty.md"
 done
-echo "done: $OUT/eval (table3.md, paired.md, moves.md)"
+echo "done: $OUT/eval (table3.md, paired.md, moves.md, co2-by-duty.md)"
