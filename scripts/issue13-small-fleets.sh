@@ -41,12 +41,9 @@ for ext in safetensors json; do
 done
 STAGES="${STAGES:-train eval}"
 F="f$TRAIN_FLEET"
-trained=""
 for kind in $TRAINED; do
     case "$kind" in
-        star-eco) for s in $SEEDS_TRAIN; do trained="$trained,star@$F-eco-1-s$s"; done ;;
-        star-paper) trained="$trained,star@$F-paper" ;;
-        deeppool) trained="$trained,deeppool" ;;
+        star-eco | star-paper | deeppool) ;;
         *) echo "TRAINED: unknown training '$kind' (star-eco, star-paper, deeppool)" >&2; exit 2 ;;
     esac
 done
@@ -62,24 +59,26 @@ train() { # NAME KIND FLAGS...
     done
 }
 
-if [[ " $STAGES " == *" train "* ]]; then
-    pids=()
-    if [[ " $TRAINED " == *" star-eco "* ]]; then
-        for s in $SEEDS_TRAIN; do
-            train "star@$F-eco-1-s$s" star --reward eco --eco-weight 1 --seed "$s" &
-            pids+=($!)
-        done
-    fi
-    if [[ " $TRAINED " == *" star-paper "* ]]; then
-        train "star@$F-paper" star --reward paper &
+trained=""
+pids=()
+# NAME KIND FLAGS...: NAME joins the sweep, and is trained now when the train stage runs.
+training() {
+    trained="$trained,$1"
+    if [[ " $STAGES " == *" train "* ]]; then
+        train "$@" &
         pids+=($!)
     fi
-    if [[ " $TRAINED " == *" deeppool "* ]]; then
-        train deeppool deeppool --reward paper &
-        pids+=($!)
-    fi
-    for pid in "${pids[@]}"; do wait "$pid"; done # a failed training stops the script
-fi
+}
+for kind in $TRAINED; do
+    case "$kind" in
+        star-eco) for s in $SEEDS_TRAIN; do
+            training "star@$F-eco-1-s$s" star --reward eco --eco-weight 1 --seed "$s"
+        done ;;
+        star-paper) training "star@$F-paper" star --reward paper ;;
+        deeppool) training deeppool deeppool --reward paper ;;
+    esac
+done
+for pid in "${pids[@]}"; do wait "$pid"; done # a failed training stops the script
 [[ " $STAGES " == *" eval "* ]] || exit 0
 
 FLEETS="${FLEETS:-5,10}"
