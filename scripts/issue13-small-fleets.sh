@@ -18,11 +18,12 @@
 # $SEEDS seeds for every policy, paired against none, gr and deeppool: none, gr, ha, the
 # shipped STAR (star@eco-1, trained at fleet 100) and the trainings.
 # A training that is still running when the sweep reaches it must end first: its
-# checkpoint is copied to $OUT/models when it does.
+# checkpoint is copied to $OUT/models when it does. POLICIES replaces the sweep's policies
+# (the default is the list above); JOBS sets how many runs go at once (default 2).
 #
 #   [STAGES="train eval" EPISODES=10 TRAIN_FLEET=10 TRAINED="star-eco star-paper deeppool" \
-#    SEEDS_TRAIN="1 2" FLEETS=5,10 SEEDS=10 EVAL_BEGIN=28800 EVAL_END=39600] \
-#       scripts/issue13-small-fleets.sh [OUT=out/issue13-small-fleets]
+#    SEEDS_TRAIN="1 2" FLEETS=5,10 SEEDS=10 EVAL_BEGIN=28800 EVAL_END=39600 \
+#    POLICIES=none,star@eco-1,deeppool JOBS=2] scripts/issue13-small-fleets.sh [OUT=out/issue13-small-fleets]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/experiment-env.sh"
 OUT="${1:-out/issue13-small-fleets}"
@@ -85,9 +86,9 @@ FLEETS="${FLEETS:-5,10}"
 baselines=none,gr
 [[ " $TRAINED " == *" deeppool "* ]] && baselines="$baselines,deeppool"
 # STAR and the trainings before ha and gr, so that a stopped sweep has them.
-"$STAR" eval --resume --policies "none,star@eco-1$trained,ha,gr" \
+"$STAR" eval --resume --policies "${POLICIES:-none,star@eco-1$trained,ha,gr}" \
     --baselines "$baselines" "${EVAL_WINDOW[@]}" --split test --fleets "$FLEETS" \
-    --seeds "${SEEDS:-10}" --jobs 2 --checkpoints "$OUT/models" --out "$OUT/eval" \
+    --seeds "${SEEDS:-10}" --jobs "${JOBS:-2}" --checkpoints "$OUT/models" --out "$OUT/eval" \
     > "$OUT/eval.log" 2>&1
 : > "$OUT/eval/moves.md"
 : > "$OUT/eval/co2-by-duty.md"
