@@ -15,7 +15,7 @@
 #                                  paired tables).
 # The trainings run at once (one SUMO each). Stage `eval`: at each fleet of $FLEETS, on the
 # test split (Tue/Fri) from $EVAL_BEGIN to $EVAL_END (default: the training window), the same
-# $SEEDS seeds for every policy, paired against none, gr and deeppool: none, gr, ha, the
+# $SEEDS seeds for every policy, paired against none, gr, ha and deeppool: none, gr, ha, the
 # shipped STAR (star@eco-1, trained at fleet 100) and the trainings.
 # A training that is still running when the sweep reaches it must end first: its
 # checkpoint is copied to $OUT/models when it does. POLICIES replaces the sweep's policies
@@ -83,7 +83,7 @@ for pid in "${pids[@]}"; do wait "$pid"; done # a failed training stops the scri
 [[ " $STAGES " == *" eval "* ]] || exit 0
 
 FLEETS="${FLEETS:-5,10}"
-baselines=none,gr
+baselines=none,gr,ha
 [[ " $TRAINED " == *" deeppool "* ]] && baselines="$baselines,deeppool"
 # STAR and the trainings before ha and gr, so that a stopped sweep has them.
 "$STAR" eval --resume --policies "${POLICIES:-none,star@eco-1$trained,ha,gr}" \
