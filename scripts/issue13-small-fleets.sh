@@ -83,11 +83,10 @@ for pid in "${pids[@]}"; do wait "$pid"; done # a failed training stops the scri
 [[ " $STAGES " == *" eval "* ]] || exit 0
 
 FLEETS="${FLEETS:-5,10}"
-baselines=none,gr,ha
-[[ " $TRAINED " == *" deeppool "* ]] && baselines="$baselines,deeppool"
-# STAR and the trainings before ha and gr, so that a stopped sweep has them.
+# STAR and the trainings before ha and gr, so that a stopped sweep has them. Paired against
+# star eval's default baselines (none, gr, ha, deeppool), those of them that ran.
 "$STAR" eval --resume --policies "${POLICIES:-none,star@eco-1$trained,ha,gr}" \
-    --baselines "$baselines" "${EVAL_WINDOW[@]}" --split test --fleets "$FLEETS" \
+    "${EVAL_WINDOW[@]}" --split test --fleets "$FLEETS" \
     --seeds "${SEEDS:-10}" --jobs "${JOBS:-2}" --checkpoints "$OUT/models" --out "$OUT/eval" \
     > "$OUT/eval.log" 2>&1
 : > "$OUT/eval/moves.md"
