@@ -3,9 +3,11 @@
 # and on the 3-hour window docs/results/issue13-3h-small-fleets.md).
 # lower-manhattan-weekday, 08:00-08:30, the same budget as every fleet-100 training
 # (issue13-budget.md), stopped after $EPISODES episodes (default 10: the shipped STAR's best
-# validation was after episode 10 of that schedule): 300 gradient steps after each episode on
-# the train split (Mon/Wed), epsilon 1 -> 0.05 over 18 episodes, greedy validation on 2 runs
-# of the validation split (Thu) every 5 episodes, the best validation's checkpoint kept.
+# validation was after episode 10 of that schedule): $GRADIENT_STEPS (300) gradient steps after
+# each episode on the train split (Mon/Wed), epsilon 1 -> 0.05 over $EPSILON_DECAY_EPISODES (18)
+# episodes, greedy validation on 2 runs of the validation split (Thu) every $VALIDATE_EVERY (5)
+# episodes, the best validation's checkpoint kept. BEGIN/END set the training window (a window
+# other than the default half hour is named in the models, as in star@f100-180min-eco-1-s0).
 # Trained at fleet $TRAIN_FLEET, the ones named in $TRAINED (default all three):
 #   star-eco    star@f10-eco-1-sS  STAR with the eco reward (weight 1), training seed S for S
 #                                  in $SEEDS_TRAIN (one row per training: the spread between
@@ -21,7 +23,8 @@
 # checkpoint is copied to $OUT/models when it does. POLICIES replaces the sweep's policies
 # (the default is the list above); JOBS sets how many runs go at once (default 2).
 #
-#   [STAGES="train eval" EPISODES=10 TRAIN_FLEET=10 TRAINED="star-eco star-paper deeppool" \
+#   [STAGES="train eval" EPISODES=10 GRADIENT_STEPS=300 EPSILON_DECAY_EPISODES=18 VALIDATE_EVERY=5 \
+#    BEGIN=28800 END=30600 TRAIN_FLEET=10 TRAINED="star-eco star-paper deeppool" \
 #    SEEDS_TRAIN="1 2" FLEETS=5,10 SEEDS=10 EVAL_BEGIN=28800 EVAL_END=39600 \
 #    POLICIES=none,star@eco-1,deeppool JOBS=2] scripts/issue13-small-fleets.sh [OUT=out/issue13-small-fleets]
 set -euo pipefail
@@ -34,14 +37,16 @@ BEGIN="${BEGIN:-28800}"
 END="${END:-30600}"
 WINDOW=(--scenario lower-manhattan-weekday --begin "$BEGIN" --end "$END")
 EVAL_WINDOW=(--scenario lower-manhattan-weekday --begin "${EVAL_BEGIN:-$BEGIN}" --end "${EVAL_END:-$END}")
-BUDGET=(--episodes "${EPISODES:-10}" --epsilon-decay-episodes 18 --gradient-steps 300
-    --validate-every 5 --validation-seeds 2)
+BUDGET=(--episodes "${EPISODES:-10}" --epsilon-decay-episodes "${EPSILON_DECAY_EPISODES:-18}"
+    --gradient-steps "${GRADIENT_STEPS:-300}" --validate-every "${VALIDATE_EVERY:-5}" --validation-seeds 2)
 mkdir -p "$OUT/models"
 for ext in safetensors json; do
     cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@eco-1.$ext"
 done
 STAGES="${STAGES:-train eval}"
 F="f$TRAIN_FLEET"
+# A training window other than the default half hour is named in its models: f100-180min.
+(( END - BEGIN == 1800 )) || F="$F-$(( (END - BEGIN) / 60 ))min"
 for kind in $TRAINED; do
     case "$kind" in
         star-eco | star-paper | deeppool) ;;
