@@ -13,6 +13,35 @@ export DATABASE_URL="${DATABASE_URL:-postgres://$(id -un)@127.0.0.1:5432/postgre
 export REDIS_URL="${REDIS_URL:-redis://127.0.0.1:6379}"
 scripts/validate-k8s.sh
 cargo test --workspace --locked --all-features "$@"
+# Every feature set a user builds, and the README's run command as a newcomer runs it. The
+# tests build everything with libtorch; the light build (STAR_FEATURES= scripts/sim.sh) is
+# another one, and once it broke with nobody noticing.
+echo "test.sh: the light build of star (no libtorch)"
+cargo build --locked -p star-cli --bin star
+check_run() { # OUT POLICY: the run's metrics.json holds the paper's metrics for POLICY
+    "$STAR_PYTHON" - "$1" "$2" <<'PY'
+import json, sys
+out, policy = sys.argv[1], sys.argv[2]
+run = json.load(open(f"{out}/metrics.json"))
+assert run["policy"] == policy, f"{out}: policy {run['policy']}, not {policy}"
+m = run["metrics"]
+assert m["requests_received"] > 0 and m["requests_served"] > 0, f"{out}: nothing served"
+for key in ("co2_per_passenger_kg", "service_rate", "average_travel_distance_km",
+            "average_travel_delay_s", "average_waiting_time_s"):
+    assert isinstance(m[key], (int, float)), f"{out}: {key} is {m[key]!r}"
+print(f"test.sh: {out}: {policy} served {m['requests_served']} of {m['requests_received']}")
+PY
+}
+# The run command with no arguments (STAR beside none), on the test build's profile.
+echo "test.sh: scripts/sim.sh, as a newcomer runs it"
+rm -rf out/sim
+STAR_PROFILE=dev scripts/sim.sh
+check_run out/sim star
+check_run out/sim/none none
+echo "test.sh: scripts/sim.sh on the light build, a few simulated minutes"
+STAR_FEATURES= STAR_PROFILE=dev scripts/sim.sh --end 29400 --compare none --out out/ci-sim-light
+check_run out/ci-sim-light ha
+check_run out/ci-sim-light/none none
 # The containers end to end (docker-compose.yml on images built here), on the test build's
 # binary; opt-in: with the image builds it does not fit CI's budget.
 if [ "${STAR_TEST_COMPOSE:-0}" = 1 ]; then

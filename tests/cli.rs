@@ -46,7 +46,7 @@ fn bad_flags_exit_with_the_config_error_code() {
 fn sim_builds_and_summarises_the_default_scenario() {
     let dir = tempfile::tempdir().unwrap();
     let out = star()
-        .args(["sim", "--regions", "5", "--out"])
+        .args(["sim", "--policy", "ha", "--regions", "5", "--out"])
         .arg(dir.path())
         .output()
         .unwrap();
@@ -132,4 +132,66 @@ fn the_default_build_does_not_link_libtorch() {
         "with the feature it does (the check itself works): {}",
         String::from_utf8_lossy(&torch.stderr)
     );
+}
+
+/// What a service prints once it serves, or how it failed: the first line of its standard
+/// output that says it listens, else (it exited, or 120 s passed) everything it wrote.
+fn until_listening(mut child: std::process::Child) -> Result<String, String> {
+    use std::io::BufRead as _;
+    let stdout = child.stdout.take().unwrap();
+    let (lines, received) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        for line in std::io::BufReader::new(stdout).lines().map_while(Result::ok) {
+            if lines.send(line).is_err() {
+                break;
+            }
+        }
+    });
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+    let mut seen = Vec::new();
+    let result = loop {
+        let left = deadline.saturating_duration_since(std::time::Instant::now());
+        match received.recv_timeout(left) {
+            Ok(line) if line.contains("listening on") => break Ok(line),
+            Ok(line) => seen.push(line),
+            Err(_) => break Err(seen.join("\n")),
+        }
+    };
+    let _ = child.kill();
+    let output = child.wait_with_output().unwrap();
+    result.map_err(|stdout| format!("{stdout}\n{}", String::from_utf8_lossy(&output.stderr)))
+}
+
+/// Services started side by side in one folder each build the default scenario into
+/// `out/scenario` there: none may read another's half-written network (each once wrote
+/// `grid.net.xml` in place, and all but one died on malformed XML).
+#[test]
+fn services_started_side_by_side_each_get_a_whole_default_scenario() {
+    let dir = tempfile::tempdir().unwrap();
+    let spawn = |service: &str| {
+        star()
+            .args([service, "--listen", "127.0.0.1:0"])
+            .current_dir(dir.path())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    let services = ["dispatcher", "dispatcher", "dispatcher", "dispatcher", "policy"];
+    let children: Vec<_> = services.iter().map(|s| spawn(s)).collect();
+    for (service, child) in services.iter().zip(children) {
+        let listening = until_listening(child);
+        assert!(
+            listening
+                .as_ref()
+                .is_ok_and(|line| line.starts_with(&format!("{service} listening on"))),
+            "star {service}: {listening:?}"
+        );
+    }
+    let mut left: Vec<String> = std::fs::read_dir(dir.path().join("out/scenario"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    left.sort();
+    assert_eq!(left, ["grid.net.xml"], "no build folder or partial file is left behind");
 }

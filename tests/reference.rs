@@ -147,6 +147,10 @@ fn a_fixed_seed_run_on_lower_manhattan_reproduces_its_reference() {
             "gr",
             "--seed",
             "3",
+            // The reference was recorded planning with the static signal waits, before a
+            // user's network was calibrated on first use.
+            "--signal-delay-scale",
+            "1",
         ],
     );
 }

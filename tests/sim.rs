@@ -1264,6 +1264,9 @@ fn the_fleet_starts_at_known_pickups_or_dropoffs() {
             "30".into(),
             "--policy".into(),
             "none".into(),
+            // Where the taxis start does not depend on the planner: skip calibrating it.
+            "--signal-delay-scale".into(),
+            "1".into(),
             "--out".into(),
             out.display().to_string(),
         ];
@@ -1898,4 +1901,98 @@ fn run_store(out: &Path, rt: &tokio::runtime::Runtime) -> Store {
         out.join("star.sqlite").display()
     )))
     .unwrap()
+}
+
+/// A user's own network (`--net`, no named scenario) is planned as well as a named one: the
+/// first run on it fits the planner's signal waits to SUMO and caches the scale by the
+/// network's fingerprint; later runs and a dispatcher started on it plan with that scale.
+#[test]
+fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let cache = dir.path().join("cache");
+    // The user's network and requests: a grid of another size than the built-in one, built
+    // here, with its generated demand.
+    let made = dir.path().join("made");
+    common::run(&[
+        "sim", "--grid", "6x10", "--begin", "28800", "--end", "30600", "--fleet", "1",
+        "--policy", "none", "--out", made.to_str().unwrap(),
+    ]);
+    let scenario = made.join("scenario");
+    let (net, requests, background) = (
+        scenario.join("grid.net.xml"),
+        scenario.join("requests.person.xml"),
+        scenario.join("background.rou.xml"),
+    );
+    let run = |out: &Path| {
+        let output = Command::new(env!("CARGO_BIN_EXE_star"))
+            .arg("sim")
+            .arg("--net")
+            .arg(&net)
+            .arg("--requests")
+            .arg(&requests)
+            .arg("--background-file")
+            .arg(&background)
+            .args(["--begin", "28800", "--end", "30600", "--fleet", "6", "--policy", "none"])
+            .arg("--out")
+            .arg(out)
+            .env("STAR_CACHE_DIR", &cache)
+            .output()
+            .unwrap();
+        let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
+        assert!(
+            output.status.success(),
+            "{stdout}\n{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        stdout
+    };
+    let first = run(&dir.path().join("first"));
+    assert!(first.contains("not calibrated for this network yet"), "{first}");
+    let fingerprint = star_roadnet::RoadNetwork::load(&net).unwrap().fingerprint();
+    let file = cache
+        .join("networks")
+        .join(fingerprint.replace(':', "-"))
+        .join("calibration.json");
+    let calibration: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+    let scale = calibration["signal_delay_scale"].as_f64().unwrap();
+    let first_median = report(&dir.path().join("first"))["metrics"]["mechanics"]
+        ["planned_over_actual_pickup_median"]
+        .as_f64()
+        .unwrap();
+    assert!(
+        (first_median - 1.0).abs() <= 0.05,
+        "planned/actual pickup median {first_median} at scale {scale}: {calibration}"
+    );
+    let second = run(&dir.path().join("second"));
+    assert!(!second.contains("not calibrated"), "the second run reuses it: {second}");
+    assert_eq!(
+        report(&dir.path().join("second"))["metrics"]["mechanics"]["planned_over_actual_pickup_median"]
+            .as_f64(),
+        Some(first_median)
+    );
+    // A dispatcher started on the same network picks the scale up.
+    let mut dispatcher = Command::new(env!("CARGO_BIN_EXE_star"))
+        .args(["dispatcher", "--listen", "127.0.0.1:0", "--net"])
+        .arg(&net)
+        .env("STAR_CACHE_DIR", &cache)
+        .env("RUST_LOG", "info")
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let stderr = {
+        use std::io::BufRead as _;
+        let lines = std::io::BufReader::new(dispatcher.stderr.take().unwrap()).lines();
+        lines
+            .map_while(Result::ok)
+            .find(|l| l.contains("network loaded"))
+            .unwrap_or_default()
+    };
+    let _ = dispatcher.kill();
+    let _ = dispatcher.wait();
+    assert!(
+        stderr.contains(&format!("signal_delay_scale={scale}")),
+        "{stderr}"
+    );
 }

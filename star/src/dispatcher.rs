@@ -33,7 +33,8 @@ pub struct DispatcherArgs {
     pub default_budget_ms: u64,
     /// Multiplies every expected signal wait the planner adds (the bridge's
     /// --signal-delay-scale: both must plan with the same times). Default: the built-in
-    /// grid's calibrated scale without --net, else 1.
+    /// grid's calibrated scale without --net, else the network's cached calibration (what
+    /// `star sim` on it fitted), else 1.
     #[arg(long)]
     pub signal_delay_scale: Option<f64>,
     #[command(flatten)]
@@ -105,6 +106,21 @@ impl NetworkRegionArgs {
     }
 }
 
+/// The signal-wait scale runs on a user's network plan with: its calibration cached by
+/// fingerprint (`star sim` calibrates a network on first use, `star network calibrate`
+/// redoes it), else the static programs' waits, with a warning.
+fn cached_signal_delay_scale(
+    file: &std::path::Path,
+    net: &star_roadnet::RoadNetwork,
+) -> anyhow::Result<f64> {
+    let paths = star_sumo_bridge::catalog::CatalogPaths::from_env();
+    let cached = star_sumo_bridge::catalog::network_signal_delay_scale(&paths, &net.fingerprint())?;
+    Ok(cached.unwrap_or_else(|| {
+        tracing::warn!(network = %file.display(), "the planner is not calibrated for this network: planning with the static signal waits (run `star network calibrate --net … --requests …`, or one `star sim` on it, first)");
+        1.0
+    }))
+}
+
 /// The network a service runs on: `--net`, or the built-in grid built into `scenario_dir`.
 pub fn load_scenario(
     net: Option<&std::path::Path>,
@@ -131,14 +147,13 @@ pub async fn run(args: DispatcherArgs) -> anyhow::Result<()> {
         }
         None => {
             let scenario = load_scenario(args.net.as_deref(), &args.scenario_dir)?;
-            tracing::info!(network = %scenario.net_file.display(), summary = %scenario.network.summary(), "network loaded");
-            scenario
-                .network
-                .with_signal_delay_scale(args.signal_delay_scale.unwrap_or(if args.net.is_some() {
-                    1.0
-                } else {
-                    GridSpec::SIGNAL_DELAY_SCALE
-                }))
+            let scale = match (args.signal_delay_scale, &args.net) {
+                (Some(scale), _) => scale,
+                (None, None) => GridSpec::SIGNAL_DELAY_SCALE,
+                (None, Some(net)) => cached_signal_delay_scale(net, &scenario.network)?,
+            };
+            tracing::info!(network = %scenario.net_file.display(), summary = %scenario.network.summary(), signal_delay_scale = scale, "network loaded");
+            scenario.network.with_signal_delay_scale(scale)
         }
     };
     let dispatcher = Dispatcher::new(

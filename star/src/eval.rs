@@ -188,10 +188,10 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
         let kind = policy_kind(p);
         anyhow::ensure!(
             (star_domain::ALL_POLICIES.contains(&kind)
-                && (kind == p.as_str() || crate::sim::LEARNED_POLICIES.contains(&kind)))
+                && (kind == p.as_str() || star_domain::LEARNED_POLICIES.contains(&kind)))
                 || sumo_dispatcher(p).is_some(),
             "--policies: unknown policy '{p}' (none, ha, random, gr, oracle, oracle-eco, {}, or sumo-ALGO with ALGO one of {})",
-            crate::sim::LEARNED_POLICIES.join(", "),
+            star_domain::LEARNED_POLICIES.join(", "),
             SUMO_DISPATCHERS.join(", ")
         );
     }
@@ -220,7 +220,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                     .join(policy)
                     .join(format!("seed-{seed}"));
                 let checkpoint = match (&args.checkpoints, policy_kind(policy)) {
-                    (Some(dir), learned) if crate::sim::LEARNED_POLICIES.contains(&learned) => {
+                    (Some(dir), learned) if star_domain::LEARNED_POLICIES.contains(&learned) => {
                         Some(dir.join(policy))
                     }
                     _ => args

@@ -2,22 +2,9 @@
 use clap::{Parser, Subcommand};
 use star_runtime::{EXIT_BAD_CONFIG, TelemetrySettings, init_telemetry};
 
-mod collect;
-mod dispatcher;
-mod eval;
 #[cfg(feature = "torch")]
-mod forecast;
-mod loadtest;
-mod network;
-mod plot;
-mod policy;
-mod scenario;
-mod sim;
-mod traces;
-#[cfg(feature = "torch")]
-mod train;
-#[cfg(feature = "torch")]
-mod trainer_policy;
+use star_cli::{forecast, train, trainer_policy};
+use star_cli::{collect, dispatcher, eval, loadtest, network, policy, scenario, sim, traces};
 
 #[derive(Debug, Parser)]
 #[command(

@@ -1,5 +1,6 @@
 use anyhow::Context as _;
 use star_roadnet::{Regions, RoadNetwork, VehicleClass};
+use star_sumo_bridge::{ScenarioSource, SimulationSpec};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -15,7 +16,9 @@ pub struct NetworkCommand {
 #[derive(Debug, clap::Subcommand)]
 pub enum NetworkAction {
     /// Fit the planner's signal-wait scale to what SUMO does: short `none` runs of the
-    /// scenario until the median planned/actual time to pickup is within 3 % of 1.
+    /// scenario until the median planned/actual time to pickup is within 3 % of 1. The result
+    /// is cached for the named scenario or, for `--net`, for that network (by fingerprint),
+    /// and every later run and dispatcher on it plans with it.
     Calibrate(Box<CalibrateArgs>),
 }
 
@@ -68,23 +71,146 @@ struct CalibrationRun {
 /// The planner's bias is monotone in the scale (more expected waiting, longer plans), so a
 /// secant search from 1 and 0.5 converges in a few runs.
 fn calibrate(args: CalibrateArgs) -> anyhow::Result<()> {
+    anyhow::ensure!(!args.sim.bare, "calibration needs the bridge, not --bare");
+    let spec = args.sim.spec();
+    let calibration = fit_signal_delay_scale(&spec, args.max_runs)?
+        .context("no pickup to calibrate on (more fleet, demand or a longer window)")?;
+    let out = &spec.out;
+    let text = calibration.json()?;
+    write_calibration(&out.join("calibration.json"), &text)?;
+    let paths = star_sumo_bridge::catalog::CatalogPaths::from_env();
+    let cached = match &spec.scenario {
+        ScenarioSource::Named { name, .. } => {
+            Some(star_sumo_bridge::catalog::calibration_file(&paths, name))
+        }
+        ScenarioSource::Files { net, .. } => Some(
+            star_sumo_bridge::catalog::network_calibration_file(
+                &paths,
+                &RoadNetwork::load(net)?.fingerprint(),
+            ),
+        ),
+        ScenarioSource::Grid { .. } => None,
+    };
+    if let Some(file) = cached {
+        write_calibration(&file, &text)?;
+        println!("runs on this network now plan with this scale ({})", file.display());
+    }
+    println!(
+        "signal delay scale {:.3}: planned/actual pickup median {:.3} (written to {})",
+        calibration.best.signal_delay_scale,
+        calibration.best.planned_over_actual_pickup_median,
+        out.join("calibration.json").display()
+    );
+    Ok(())
+}
+
+/// A user's network (`--net`) planned for the first time: fits its signal-wait scale on the
+/// first hour of `spec`'s window and caches it by the network's fingerprint, so that this
+/// run, the next ones and a `star dispatcher --net` on it plan as the named scenarios do.
+/// A window with nothing to calibrate on (no pickup) leaves the network uncalibrated, with
+/// a warning, rather than failing the run.
+pub fn calibrate_on_first_use(spec: &SimulationSpec) -> anyhow::Result<()> {
+    let ScenarioSource::Files { net, .. } = &spec.scenario else {
+        return Ok(());
+    };
+    if spec.signal_delay_scale.is_some() || spec.bare_dispatch.is_some() {
+        return Ok(());
+    }
+    spec.validate()?;
+    let paths = star_sumo_bridge::catalog::CatalogPaths::from_env();
+    let fingerprint = RoadNetwork::load(net)?.fingerprint();
+    if star_sumo_bridge::catalog::network_signal_delay_scale(&paths, &fingerprint)?.is_some() {
+        return Ok(());
+    }
+    let file = star_sumo_bridge::catalog::network_calibration_file(&paths, &fingerprint);
+    let dir = file.parent().context("the calibration file has no folder")?;
+    println!(
+        "{}: the planner is not calibrated for this network yet; fitting its signal waits to SUMO on the window's first hour (once: cached in {}; redo with `star network calibrate`)",
+        net.display(),
+        file.display()
+    );
+    let first_hour = SimulationSpec {
+        end_s: spec.end_s.min(spec.begin_s + CALIBRATION_WINDOW_S),
+        services: Default::default(),
+        database_url: None,
+        redis_url: None,
+        explain: false,
+        ..spec.clone()
+    };
+    let first_hour = SimulationSpec {
+        out: dir.join("runs"),
+        ..first_hour
+    };
+    match fit_signal_delay_scale(&first_hour, CALIBRATION_RUNS_ON_FIRST_USE)? {
+        Some(calibration) => {
+            write_calibration(&file, &calibration.json()?)?;
+            println!(
+                "{}: planning with signal delay scale {:.3} (planned/actual pickup median {:.3})\n",
+                net.display(),
+                calibration.best.signal_delay_scale,
+                calibration.best.planned_over_actual_pickup_median
+            );
+        }
+        None => println!(
+            "warning: cannot calibrate {}: no pickup in the window's first hour; planning with the static signal waits (scale 1)",
+            net.display()
+        ),
+    }
+    Ok(())
+}
+
+/// How much of a run's window a first-use calibration simulates, seconds.
+const CALIBRATION_WINDOW_S: f64 = 3_600.0;
+/// Simulations a first-use calibration runs at most.
+const CALIBRATION_RUNS_ON_FIRST_USE: usize = 4;
+
+/// The runs of a calibration and the one closest to an unbiased planner.
+#[derive(Debug)]
+struct Calibration {
+    runs: Vec<CalibrationRun>,
+    best: CalibrationRun,
+}
+
+impl Calibration {
+    fn json(&self) -> anyhow::Result<String> {
+        let json = serde_json::json!({
+            "signal_delay_scale": self.best.signal_delay_scale,
+            "planned_over_actual_pickup_median": self.best.planned_over_actual_pickup_median,
+            "planned_over_actual_pickup_p90": self.best.planned_over_actual_pickup_p90,
+            "runs": self.runs,
+        });
+        Ok(serde_json::to_string_pretty(&json)? + "\n")
+    }
+}
+
+fn write_calibration(file: &std::path::Path, text: &str) -> anyhow::Result<()> {
+    star_runtime::write_by_rename(file, |partial| {
+        std::fs::write(partial, text).with_context(|| format!("cannot write {}", partial.display()))
+    })
+}
+
+/// Short `none` runs of `spec` (into OUT/scale-S) until the median planned/actual time to
+/// pickup is within 3 % of 1, at most `max_runs` (at least 2). None: the runs picked nobody
+/// up, so there is nothing to calibrate on.
+fn fit_signal_delay_scale(
+    spec: &SimulationSpec,
+    max_runs: usize,
+) -> anyhow::Result<Option<Calibration>> {
     const TOLERANCE: f64 = 0.03;
-    let out = args.sim.out.clone();
     let mut runs: Vec<CalibrationRun> = Vec::new();
     let mut scale = 1.0;
-    for i in 0..args.max_runs.max(2) {
-        anyhow::ensure!(!args.sim.bare, "calibration needs the bridge, not --bare");
-        let spec = star_sumo_bridge::SimulationSpec {
+    for i in 0..max_runs.max(2) {
+        let run = SimulationSpec {
             policy: "none".into(),
             signal_delay_scale: Some(scale),
-            out: out.join(format!("scale-{scale:.3}")),
-            ..args.sim.spec()
+            out: spec.out.join(format!("scale-{scale:.3}")),
+            ..spec.clone()
         };
-        let report = crate::sim::simulate(spec, None, None)?;
+        let report = crate::sim::simulate(run, None, None)?;
         let m = &report.metrics.mechanics;
-        let median = m
-            .planned_over_actual_pickup_median
-            .context("no pickup to calibrate on (more fleet, demand or a longer window)")?;
+        let Some(median) = m.planned_over_actual_pickup_median else {
+            return Ok(None);
+        };
         println!(
             "calibration run {}: scale {scale:.3} → planned/actual median {median:.3}",
             i + 1
@@ -127,34 +253,8 @@ fn calibrate(args: CalibrateArgs) -> anyhow::Result<()> {
                 .abs()
                 .total_cmp(&(b.planned_over_actual_pickup_median - 1.0).abs())
         })
-        .context("no calibration run")?;
-    let json = serde_json::json!({
-        "signal_delay_scale": best.signal_delay_scale,
-        "planned_over_actual_pickup_median": best.planned_over_actual_pickup_median,
-        "planned_over_actual_pickup_p90": best.planned_over_actual_pickup_p90,
-        "runs": runs,
-    });
-    let text = serde_json::to_string_pretty(&json)? + "\n";
-    std::fs::write(out.join("calibration.json"), &text)
-        .with_context(|| format!("cannot write {}", out.join("calibration.json").display()))?;
-    if let Some(name) = &args.sim.scenario {
-        let file = star_sumo_bridge::catalog::calibration_file(
-            &star_sumo_bridge::catalog::CatalogPaths::from_env(),
-            name,
-        );
-        if let Some(dir) = file.parent() {
-            std::fs::create_dir_all(dir)?;
-        }
-        std::fs::write(&file, &text).with_context(|| format!("cannot write {}", file.display()))?;
-        println!("{name}: runs now plan with this scale ({})", file.display());
-    }
-    println!(
-        "signal delay scale {:.3}: planned/actual pickup median {:.3} (written to {})",
-        best.signal_delay_scale,
-        best.planned_over_actual_pickup_median,
-        out.join("calibration.json").display()
-    );
-    Ok(())
+        .cloned();
+    Ok(best.map(|best| Calibration { runs, best }))
 }
 
 fn show(args: NetworkArgs) -> anyhow::Result<()> {

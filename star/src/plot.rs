@@ -67,7 +67,6 @@ pub fn write_steps_svg(path: &Path, steps: &[StepRecord], title: &str) -> anyhow
     Ok(())
 }
 
-#[cfg(feature = "torch")]
 /// Writes an SVG of one line per series over an integer x (epochs, episodes); NaN points
 /// are left out.
 pub fn write_lines_svg<const N: usize>(
@@ -129,7 +128,6 @@ pub fn write_lines_svg<const N: usize>(
     Ok(())
 }
 
-#[cfg(feature = "torch")]
 /// Writes an SVG of stacked panels sharing an integer x axis, one series each; NaN points are
 /// left out.
 pub fn write_panels_svg(

@@ -62,7 +62,7 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
     );
     let reach_mask = match args.reach.mask() {
         Some(mask) => Some(mask),
-        None => trained_reach_mask(&args.checkpoint)?,
+        None => crate::learned::trained_reach_mask(&args.checkpoint)?,
     };
     if let Some(mask) = &reach_mask {
         mask.validate().map_err(anyhow::Error::msg)?;
@@ -72,34 +72,14 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
     let rebalancer = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions))
         .with_observation_params(observation_params)
         .with_reach_mask(reach_mask);
-    #[cfg(feature = "torch")]
-    let rebalancer = if args.checkpoint.is_empty() {
-        rebalancer
-    } else {
-        let learned = Arc::new(
-            star_policy::learned::LearnedPolicies::new(regions.count(), args.nearest_requests)
-                .on(&net, &regions),
-        );
-        let reload = star_runtime::reload_on_hangup()?;
-        for stem in &args.checkpoint {
-            let (kind, version) = learned.load(stem).map_err(anyhow::Error::msg)?;
-            tracing::info!(%kind, %version, "checkpoint loaded");
-            let (watched, stem) = (Arc::clone(&learned), stem.clone());
-            let interval = std::time::Duration::from_millis(args.reload_poll_ms.max(10));
-            tokio::spawn(star_runtime::watch_and_reload(
-                star_runtime::stem_file(&stem, "json"),
-                interval,
-                Arc::clone(&reload),
-                move || watched.load(&stem).map(|(_, version)| version),
-            ));
-        }
-        rebalancer.with_learned(learned)
-    };
-    #[cfg(not(feature = "torch"))]
-    anyhow::ensure!(
-        args.checkpoint.is_empty(),
-        "--checkpoint: learned policies need a build with --features torch"
-    );
+    let rebalancer = crate::learned::serve_checkpoints(
+        rebalancer,
+        &args.checkpoint,
+        &net,
+        &regions,
+        args.nearest_requests,
+        std::time::Duration::from_millis(args.reload_poll_ms.max(10)),
+    )?;
     let mut service =
         PolicyService::new(Arc::new(rebalancer)).with_limits(args.server.limits.clone());
     if let Some(url) = &args.forecast_addr {
@@ -119,36 +99,4 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
     server
         .serve(routes, &[SERVICE_NAME], shutdown_signal())
         .await
-}
-
-/// The reach mask the first of `checkpoints` that was trained under one was trained with: its
-/// Q-values beyond the mask were never learned, so the service applies it unless told
-/// otherwise (`--reach-mask`).
-#[cfg(feature = "torch")]
-fn trained_reach_mask(
-    checkpoints: &[std::path::PathBuf],
-) -> anyhow::Result<Option<star_policy::ReachMask>> {
-    for stem in checkpoints {
-        let meta = star_marl::PolicyMeta::read(stem)
-            .map_err(|e| anyhow::anyhow!("--checkpoint {}: {e}", stem.display()))?;
-        if let Some((reach_s, masked_stays)) = meta
-            .trained_with
-            .and_then(|t| Some((t.reach_mask_s?, t.reach_mask_stays)))
-        {
-            let mask = star_policy::ReachMask {
-                reach_s,
-                masked_stays,
-            };
-            tracing::info!(checkpoint = %stem.display(), reach_s = mask.reach_s, "serving under the reach mask the checkpoint was trained with");
-            return Ok(Some(mask));
-        }
-    }
-    Ok(None)
-}
-
-#[cfg(not(feature = "torch"))]
-fn trained_reach_mask(
-    _checkpoints: &[std::path::PathBuf],
-) -> anyhow::Result<Option<star_policy::ReachMask>> {
-    Ok(None)
 }

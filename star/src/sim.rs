@@ -1,5 +1,6 @@
 //! `star sim`: flags → a [`SimulationSpec`] → [`Simulation::build`]`(spec).run(..)` (the
-//! harness in the bridge), plus what only the CLI does: loading learned checkpoints (torch),
+//! harness in the bridge), plus what only the CLI does: loading learned checkpoints
+//! ([`crate::learned`]),
 //! printing the run's summary and plotting steps.svg / attention.svg.
 //!
 //! The scenario is the built-in grid (generated network, synthetic requests and background
@@ -7,18 +8,17 @@
 //! dispatcher and policy run in-process on loopback gRPC unless `--dispatcher-addr/
 //! --policy-addr` name running services; transitions go to SQLite in the output directory
 //! unless `--database-url` names Postgres, events to an in-process bus unless `--redis-url`.
-#[cfg(feature = "torch")]
-use anyhow::Context as _;
 use star_domain as d;
 use star_roadnet::Regions;
 use star_sumo_bridge::catalog::Split;
 use star_sumo_bridge::closed_loop::RunReport;
 use star_sumo_bridge::demand::DemandSpec;
-use star_sumo_bridge::simulation::{CheckpointRegions, PolicyHook, RegionsFrom, ServiceAddrs};
+use crate::learned::{
+    ForecastChoice, Learned, checkpoint_serving, learned_policies, serve_forecast, serve_learned,
+};
+use star_sumo_bridge::simulation::{RegionsFrom, ServiceAddrs};
 use star_sumo_bridge::{FleetStart, ScenarioSource, Simulation, SimulationSpec};
 use std::path::{Path, PathBuf};
-#[cfg(feature = "torch")]
-use std::sync::Arc;
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct SimArgs {
@@ -72,6 +72,10 @@ pub struct SimArgs {
     /// Checkpoint stem (NAME for NAME.safetensors + NAME.json) of the learned policy.
     #[arg(long)]
     pub policy_checkpoint: Option<PathBuf>,
+    /// Also run these policies (comma-separated) on the same scenario and seed, each into
+    /// OUT/POLICY, and print their metrics beside this run's: what --policy buys over them.
+    #[arg(long, value_delimiter = ',', conflicts_with = "bare", value_parser = clap::builder::PossibleValuesParser::new(d::ALL_POLICIES))]
+    pub compare: Vec<String>,
     /// Simulation start, seconds (default 08:00 of day 0).
     #[arg(long, default_value_t = 28_800.0)]
     pub begin: f64,
@@ -98,10 +102,16 @@ pub struct SimArgs {
     /// A running policy service (default: one in-process on loopback).
     #[arg(long)]
     pub policy_addr: Option<String>,
-    /// A running forecast service (`star forecast`); without it the state's ĥ_t is the
-    /// observed h_t and Rebalance gets no forecast.
+    /// A running forecast service (`star forecast`); without it (and without
+    /// --forecast-checkpoint) the state's ĥ_t is the observed h_t and Rebalance gets no
+    /// forecast.
     #[arg(long)]
     pub forecast_addr: Option<String>,
+    /// An STGCN checkpoint stem served in-process for the run's ĥ_t, or `none`. Default: for
+    /// a learned policy, the shipped `models/stgcn-SCENARIO` where the scenario has one
+    /// (built with --features torch). `star sim` only (train, eval and collect run without).
+    #[arg(long, conflicts_with = "forecast_addr")]
+    pub forecast_checkpoint: Option<PathBuf>,
     /// Background (human-driven) vehicles departing per hour, scaled by the hourly profile.
     #[arg(long, default_value_t = DemandSpec::default().background_per_hour)]
     pub background_per_hour: f64,
@@ -319,152 +329,6 @@ impl ReachMaskArgs {
     }
 }
 
-/// The learned policies `star sim` can serve (with --features torch).
-pub use star_domain::LEARNED_POLICIES;
-
-/// Learned policies the in-process policy service serves (a trainer passes its own, whose
-/// checkpoint and exploration it updates between episodes).
-#[cfg(feature = "torch")]
-pub type Learned = Option<Arc<star_policy::learned::LearnedPolicies>>;
-#[cfg(not(feature = "torch"))]
-pub type Learned = Option<std::convert::Infallible>;
-
-/// Where the shipped STAR checkpoint of the default scenario lives.
-#[cfg(feature = "torch")]
-pub const SHIPPED_STAR_CHECKPOINT: &str = "models/star-grid-8x24";
-
-/// The shipped STAR checkpoint: `STAR_POLICY_CHECKPOINT`, else `models/` of the working
-/// directory, else of the source tree.
-#[cfg(feature = "torch")]
-fn shipped_star_checkpoint() -> PathBuf {
-    if let Some(stem) = std::env::var_os("STAR_POLICY_CHECKPOINT") {
-        return PathBuf::from(stem);
-    }
-    let here = PathBuf::from(SHIPPED_STAR_CHECKPOINT);
-    if star_runtime::stem_file(&here, "json").exists() {
-        return here;
-    }
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("..")
-        .join(SHIPPED_STAR_CHECKPOINT)
-}
-
-fn is_learned(policy: &str) -> bool {
-    LEARNED_POLICIES.contains(&policy)
-}
-
-#[cfg(feature = "torch")]
-fn learned_policies(
-    policy: &str,
-    checkpoint: Option<&Path>,
-    inputs: &star_sumo_bridge::closed_loop::SimulationInputs,
-    nearest_requests: usize,
-) -> anyhow::Result<Learned> {
-    let Some(stem) = checkpoint_stem(policy, checkpoint)? else {
-        return Ok(None);
-    };
-    let learned = Arc::new(
-        star_policy::learned::LearnedPolicies::new(inputs.regions.count(), nearest_requests)
-            .on(&inputs.net, &inputs.regions),
-    );
-    let (kind, version) = learned
-        .load(&stem)
-        .map_err(anyhow::Error::msg)
-        .with_context(|| format!("--policy-checkpoint {}", stem.display()))?;
-    anyhow::ensure!(
-        kind == policy,
-        "--policy-checkpoint {}: a '{kind}' checkpoint, not '{policy}'",
-        stem.display(),
-    );
-    println!("policy {kind}: checkpoint {version}");
-    Ok(Some(learned))
-}
-
-/// The checkpoint a learned `policy` is served from: `checkpoint`, or the shipped STAR one
-/// (None for a heuristic policy).
-#[cfg(feature = "torch")]
-fn checkpoint_stem(policy: &str, checkpoint: Option<&Path>) -> anyhow::Result<Option<PathBuf>> {
-    if !is_learned(policy) {
-        return Ok(None);
-    }
-    Ok(Some(match (checkpoint, policy) {
-        (Some(stem), _) => stem.to_owned(),
-        (None, "star") => shipped_star_checkpoint(),
-        (None, other) => {
-            anyhow::bail!("--policy {other}: give its checkpoint with --policy-checkpoint")
-        }
-    }))
-}
-
-/// What a learned policy's checkpoint says about serving it (all None for a heuristic).
-#[derive(Debug, Default)]
-struct CheckpointServing {
-    /// The network and regions it was trained on (None: not recorded).
-    regions: Option<CheckpointRegions>,
-    /// The reach mask it was trained under.
-    reach_mask: Option<star_policy::ReachMask>,
-}
-
-#[cfg(feature = "torch")]
-fn checkpoint_serving(
-    policy: &str,
-    checkpoint: Option<&Path>,
-) -> anyhow::Result<CheckpointServing> {
-    let Some(stem) = checkpoint_stem(policy, checkpoint)? else {
-        return Ok(CheckpointServing::default());
-    };
-    let meta = star_marl::PolicyMeta::read(&stem)
-        .with_context(|| format!("--policy-checkpoint {}", stem.display()))?;
-    let trained = meta.trained_with.as_ref();
-    Ok(CheckpointServing {
-        regions: meta.serves_on.map(|s| CheckpointRegions {
-            network: s.network,
-            centroids: s.region_centroids,
-        }),
-        reach_mask: trained.and_then(|t| {
-            Some(star_policy::ReachMask {
-                reach_s: t.reach_mask_s?,
-                masked_stays: t.reach_mask_stays,
-            })
-        }),
-    })
-}
-
-#[cfg(not(feature = "torch"))]
-fn checkpoint_serving(
-    _policy: &str,
-    _checkpoint: Option<&Path>,
-) -> anyhow::Result<CheckpointServing> {
-    Ok(CheckpointServing::default())
-}
-
-#[cfg(not(feature = "torch"))]
-fn learned_policies(
-    policy: &str,
-    _checkpoint: Option<&Path>,
-    _inputs: &star_sumo_bridge::closed_loop::SimulationInputs,
-    _nearest_requests: usize,
-) -> anyhow::Result<Learned> {
-    anyhow::ensure!(
-        !is_learned(policy),
-        "--policy {policy}: learned policies need a build with --features torch",
-    );
-    Ok(None)
-}
-
-/// The in-process policy service's hook that serves `learned`.
-fn serve_learned(learned: Learned) -> Option<PolicyHook> {
-    #[cfg(feature = "torch")]
-    {
-        learned.map(|l| Box::new(move |r: star_policy::Rebalancer| r.with_learned(l)) as PolicyHook)
-    }
-    #[cfg(not(feature = "torch"))]
-    {
-        let _ = learned;
-        None
-    }
-}
-
 /// steps.svg and, with attention records, attention.svg.
 fn write_plots(out: &Path, report: &RunReport) -> anyhow::Result<()> {
     let title = format!(
@@ -503,16 +367,67 @@ fn write_plots(out: &Path, report: &RunReport) -> anyhow::Result<()> {
 pub fn run(args: SimArgs) -> anyhow::Result<()> {
     // Scraped for the bridge's steps, SUMO step time and the in-process services' RPCs.
     let _metrics = args.metrics.serve_in_background()?;
-    simulate(args.spec(), args.policy_checkpoint.as_deref(), None).map(|_| ())
+    let spec = args.spec();
+    anyhow::ensure!(
+        !args.compare.iter().any(|p| *p == spec.policy),
+        "--compare: {} is already the run's --policy",
+        spec.policy
+    );
+    let forecast = if spec.services.forecast.is_some() {
+        ForecastChoice::Observed
+    } else {
+        ForecastChoice::from_flag(args.forecast_checkpoint.as_deref())
+    };
+    let report = simulate_with_forecast(
+        spec.clone(),
+        args.policy_checkpoint.as_deref(),
+        None,
+        &forecast,
+    )?;
+    if args.compare.is_empty() {
+        return Ok(());
+    }
+    let mut columns = vec![(spec.policy.clone(), report.metrics)];
+    for policy in &args.compare {
+        println!("\n{policy} on the same scenario and seed:");
+        let compared = SimulationSpec {
+            policy: policy.clone(),
+            out: spec.out.join(policy),
+            ..spec.clone()
+        };
+        columns.push((policy.clone(), simulate(compared, None, None)?.metrics));
+    }
+    let named: Vec<(&str, &star_sumo_bridge::metrics::Metrics)> =
+        columns.iter().map(|(p, m)| (p.as_str(), m)).collect();
+    println!(
+        "\n{} and {} on the same scenario and seed {}:\n{}",
+        spec.policy,
+        args.compare.join(", "),
+        spec.seed,
+        star_sumo_bridge::metrics::Metrics::side_by_side(&named)
+    );
+    Ok(())
 }
 
 /// Runs one simulation, prints its summary and writes its outputs and plots; `learned`
-/// replaces the policies loaded from `checkpoint` (a trainer's).
+/// replaces the policies loaded from `checkpoint` (a trainer's). ĥ_t is the observed h_t
+/// unless the spec names a forecast service.
 pub fn simulate(
-    mut spec: SimulationSpec,
+    spec: SimulationSpec,
     checkpoint: Option<&Path>,
     learned: Learned,
 ) -> anyhow::Result<RunReport> {
+    simulate_with_forecast(spec, checkpoint, learned, &ForecastChoice::Observed)
+}
+
+/// [`simulate`], with an STGCN served in-process as `forecast` chooses.
+pub fn simulate_with_forecast(
+    mut spec: SimulationSpec,
+    checkpoint: Option<&Path>,
+    learned: Learned,
+    forecast: &ForecastChoice,
+) -> anyhow::Result<RunReport> {
+    crate::network::calibrate_on_first_use(&spec)?;
     if learned.is_none() && spec.bare_dispatch.is_none() && spec.checkpoint_regions.is_none() {
         // A checkpoint's actions are its regions: rebuild them on this run's demand.
         let serving = checkpoint_serving(&spec.policy, checkpoint)?;
@@ -531,7 +446,17 @@ pub fn simulate(
             spec.reach_mask = Some(mask);
         }
     }
-    let simulation = Simulation::build(spec)?;
+    let mut simulation = Simulation::build(spec)?;
+    let forecaster = match forecast.checkpoint(&simulation.spec().policy, &simulation.inputs().scenario_name) {
+        Some(stem) if simulation.spec().bare_dispatch.is_none() => {
+            let inputs = simulation.inputs();
+            let served = serve_forecast(&stem, &inputs.net, &inputs.regions)?;
+            println!("forecast: STGCN {} ({}), in-process", served.version(), stem.display());
+            simulation = simulation.with_forecast_addr(served.url().to_owned());
+            Some(served)
+        }
+        _ => None,
+    };
     let (spec, inputs) = (simulation.spec(), simulation.inputs());
     println!(
         "scenario: {} ({})",
@@ -564,6 +489,7 @@ pub fn simulate(
         )?,
     };
     let report = simulation.run(serve_learned(learned))?;
+    drop(forecaster);
     write_plots(&out, &report)?;
     println!("{}", report.metrics.table());
     if !bare {

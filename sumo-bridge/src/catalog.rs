@@ -136,17 +136,50 @@ pub fn signal_delay_scale(paths: &CatalogPaths, name: &str) -> Result<f64, Scena
                 CATALOG.map(|c| c.name).join(", ")
             ),
         })?;
-    let file = calibration_file(paths, name);
-    let Ok(text) = std::fs::read_to_string(&file) else {
-        return Ok(entry.signal_delay_scale);
+    Ok(read_calibration(&calibration_file(paths, name))?.unwrap_or(entry.signal_delay_scale))
+}
+
+/// Where the calibration of any other network is cached, by the network's fingerprint
+/// ([`star_roadnet::RoadNetwork::fingerprint`]): what runs and dispatchers on a user's own
+/// network (`--net`) plan with.
+pub fn network_calibration_file(paths: &CatalogPaths, fingerprint: &str) -> PathBuf {
+    paths
+        .cache_dir
+        .join("networks")
+        .join(fingerprint.replace(':', "-"))
+        .join("calibration.json")
+}
+
+/// The cached calibration of the network with `fingerprint` (None: not calibrated yet).
+pub fn network_signal_delay_scale(
+    paths: &CatalogPaths,
+    fingerprint: &str,
+) -> Result<Option<f64>, ScenarioError> {
+    read_calibration(&network_calibration_file(paths, fingerprint))
+}
+
+/// The `signal_delay_scale` of a calibration file (`star network calibrate` writes them):
+/// None when there is no file, an error when it is there but holds no valid scale.
+fn read_calibration(file: &Path) -> Result<Option<f64>, ScenarioError> {
+    let text = match std::fs::read_to_string(file) {
+        Ok(text) => text,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => {
+            return Err(ScenarioError::File {
+                file: file.to_owned(),
+                message: format!("cannot read: {e}"),
+            });
+        }
     };
     serde_json::from_str::<serde_json::Value>(&text)
         .ok()
         .and_then(|v| v.get("signal_delay_scale")?.as_f64())
         .filter(|s| s.is_finite() && *s >= 0.0)
+        .map(Some)
         .ok_or_else(|| ScenarioError::File {
-            file,
-            message: "no valid signal_delay_scale in it".into(),
+            file: file.to_owned(),
+            message: "no valid signal_delay_scale in it (redo it with `star network calibrate`)"
+                .into(),
         })
 }
 

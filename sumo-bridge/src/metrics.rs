@@ -262,9 +262,53 @@ impl Metrics {
 
     /// The metrics as a table for the terminal.
     pub fn table(&self) -> String {
+        let rows = self.rows();
+        let width = rows.iter().map(|(k, _)| k.len()).max().unwrap_or(0);
+        let mut out = String::new();
+        for (k, v) in rows {
+            let _ = writeln!(out, "{k:<width$}  {v:>10}");
+        }
+        out
+    }
+
+    /// Several runs' metrics in one table, a column each under its name (e.g. the policy),
+    /// so that runs on the same scenario and seed read side by side.
+    pub fn side_by_side(columns: &[(&str, &Metrics)]) -> String {
+        let tables: Vec<Vec<(&'static str, String)>> =
+            columns.iter().map(|(_, m)| m.rows()).collect();
+        let Some(first) = tables.first() else {
+            return String::new();
+        };
+        let width = first.iter().map(|(k, _)| k.len()).max().unwrap_or(0);
+        let column = |i: usize| {
+            tables[i]
+                .iter()
+                .map(|(_, v)| v.len())
+                .chain([columns[i].0.len()])
+                .max()
+                .unwrap_or(0)
+                .max(10)
+        };
+        let mut out = format!("{:<width$}", "");
+        for (i, (name, _)) in columns.iter().enumerate() {
+            let _ = write!(out, "  {name:>w$}", w = column(i));
+        }
+        out.push('\n');
+        for (row, (key, _)) in first.iter().enumerate() {
+            let _ = write!(out, "{key:<width$}");
+            for (i, table) in tables.iter().enumerate() {
+                let _ = write!(out, "  {:>w$}", table[row].1, w = column(i));
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// The terminal table's rows: label and formatted value.
+    fn rows(&self) -> Vec<(&'static str, String)> {
         let opt =
             |v: Option<f64>, digits: usize| v.map_or("-".to_owned(), |v| format!("{v:.digits$}"));
-        let rows = [
+        vec![
             ("CO2 per passenger (kg)", opt(self.co2_per_passenger_kg, 3)),
             ("service rate", opt(self.service_rate, 3)),
             (
@@ -313,13 +357,7 @@ impl Metrics {
                 "planned/actual pickup (median)",
                 opt(self.mechanics.planned_over_actual_pickup_median, 3),
             ),
-        ];
-        let width = rows.iter().map(|(k, _)| k.len()).max().unwrap_or(0);
-        let mut out = String::new();
-        for (k, v) in rows {
-            let _ = writeln!(out, "{k:<width$}  {v:>10}");
-        }
-        out
+        ]
     }
 }
 
@@ -531,5 +569,38 @@ mod tests {
             (None, None, None)
         );
         assert!(metrics.table().contains("service rate"));
+    }
+
+    #[test]
+    fn runs_side_by_side_keep_each_column_under_its_name_and_each_row_under_its_label() {
+        let served = |co2_g: f64| {
+            Metrics::compute(&Measurements {
+                requests_received: 2,
+                served: vec![ServedTrip {
+                    wait_s: 60.0,
+                    planned_wait_s: None,
+                    ride_s: Some(300.0),
+                    direct_s: 300.0,
+                    direct_free_flow_s: 300.0,
+                }],
+                fleet_co2_g: co2_g,
+                fleet_distance_m: vec![1_000.0],
+                max_wait_s: 180.0,
+                ..Measurements::default()
+            })
+        };
+        let (star, none) = (served(800.0), served(1_200.0));
+        let table = Metrics::side_by_side(&[("star", &star), ("none", &none)]);
+        let lines: Vec<&str> = table.lines().collect();
+        assert_eq!(lines.len(), star.rows().len() + 1, "{table}");
+        let header: Vec<&str> = lines[0].split_whitespace().collect();
+        assert_eq!(header, ["star", "none"]);
+        let co2 = lines
+            .iter()
+            .find(|l| l.starts_with("CO2 per passenger (kg)"))
+            .unwrap();
+        let values: Vec<&str> = co2.split_whitespace().rev().take(2).collect();
+        assert_eq!(values, ["1.200", "0.800"], "{co2}");
+        assert_eq!(Metrics::side_by_side(&[]), "");
     }
 }

@@ -141,7 +141,10 @@ impl Scenario {
     }
 }
 
-/// Writes `grid.net.xml` into `dir` (created if needed) and returns its path.
+/// Writes `grid.net.xml` into `dir` (created if needed) and returns its path. The network and
+/// the tools' intermediate files are built in a private folder inside `dir` and the network
+/// renamed into place, so that services started side by side on the same `dir` each see a
+/// whole file, never one another's half-written one.
 pub fn build_grid_network(
     sumo: &SumoInstall,
     spec: &GridSpec,
@@ -152,6 +155,13 @@ pub fn build_grid_network(
         file: dir.to_owned(),
         message: format!("cannot create: {e}"),
     })?;
+    let build = tempfile::Builder::new()
+        .prefix(".grid-build")
+        .tempdir_in(dir)
+        .map_err(|e| ScenarioError::File {
+            file: dir.to_owned(),
+            message: format!("cannot create a build folder in it: {e}"),
+        })?;
     let (avenues, streets) = (spec.avenues.to_string(), spec.streets.to_string());
     let (dx, dy) = (
         spec.avenue_spacing_m.to_string(),
@@ -181,12 +191,12 @@ pub fn build_grid_network(
             "--output-file",
             "grid-two-way.net.xml",
         ],
-        dir,
+        build.path(),
     )?;
-    let nodes = read_node_positions(&dir.join("grid-plain.nod.xml"))?;
+    let nodes = read_node_positions(&build.path().join("grid-plain.nod.xml"))?;
     make_interior_one_way(
-        &dir.join("grid-plain.edg.xml"),
-        &dir.join("grid-one-way.edg.xml"),
+        &build.path().join("grid-plain.edg.xml"),
+        &build.path().join("grid-one-way.edg.xml"),
         &nodes,
     )?;
     sumo.run(
@@ -201,9 +211,16 @@ pub fn build_grid_network(
             "--output-file",
             "grid.net.xml",
         ],
-        dir,
+        build.path(),
     )?;
-    Ok(dir.join("grid.net.xml"))
+    let net_file = dir.join("grid.net.xml");
+    std::fs::rename(build.path().join("grid.net.xml"), &net_file).map_err(|e| {
+        ScenarioError::File {
+            file: net_file.clone(),
+            message: format!("cannot move the built network into place: {e}"),
+        }
+    })?;
+    Ok(net_file)
 }
 
 fn xml_error(file: &Path, e: impl std::fmt::Display) -> ScenarioError {

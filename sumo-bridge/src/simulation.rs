@@ -281,19 +281,21 @@ impl SimulationSpec {
         Ok(())
     }
 
-    /// The signal-wait scale of the run: the spec's, else the named scenario's calibrated
-    /// one, the built-in grid's ([`GridSpec::SIGNAL_DELAY_SCALE`]), or 1 for a user's network.
-    pub fn signal_delay_scale(&self) -> anyhow::Result<f64> {
+    /// The signal-wait scale of the run on `net`: the spec's, else the named scenario's
+    /// calibrated one, the built-in grid's ([`GridSpec::SIGNAL_DELAY_SCALE`]), or for a
+    /// user's network its cached calibration ([`catalog::network_signal_delay_scale`]; 1,
+    /// the static programs' waits, until it has one).
+    pub fn signal_delay_scale(&self, net: &RoadNetwork) -> anyhow::Result<f64> {
         if let Some(scale) = self.signal_delay_scale {
             return Ok(scale);
         }
+        let paths = CatalogPaths::from_env();
         match &self.scenario {
-            ScenarioSource::Named { name, .. } => Ok(catalog::signal_delay_scale(
-                &CatalogPaths::from_env(),
-                name,
-            )?),
+            ScenarioSource::Named { name, .. } => Ok(catalog::signal_delay_scale(&paths, name)?),
             ScenarioSource::Grid { .. } => Ok(GridSpec::SIGNAL_DELAY_SCALE),
-            ScenarioSource::Files { .. } => Ok(1.0),
+            ScenarioSource::Files { .. } => {
+                Ok(catalog::network_signal_delay_scale(&paths, &net.fingerprint())?.unwrap_or(1.0))
+            }
         }
     }
 
@@ -349,9 +351,8 @@ impl SimulationSpec {
                 })?
             }
         };
-        scenario.network = scenario
-            .network
-            .with_signal_delay_scale(self.signal_delay_scale()?);
+        let scale = self.signal_delay_scale(&scenario.network)?;
+        scenario.network = scenario.network.with_signal_delay_scale(scale);
         Ok(scenario)
     }
 
@@ -649,7 +650,7 @@ impl SimulationSpec {
         let manifest = ScenarioManifest {
             name,
             net: net_name,
-            signal_delay_scale: self.signal_delay_scale()?,
+            signal_delay_scale: net.signal_delay_scale(),
             regions: regions.count(),
             region_seed: self.region_seed,
             regions_from_demand: self.checkpoint_regions.is_none() && self.regions_from_demand(),
@@ -795,6 +796,13 @@ impl Simulation {
     /// Background vehicles departing in the window.
     pub fn background_vehicles(&self) -> usize {
         self.background
+    }
+
+    /// The same simulation asking the forecast service at `url` for ĥ_t (one started for
+    /// the run, on its network and regions).
+    pub fn with_forecast_addr(mut self, url: String) -> Self {
+        self.spec.services.forecast = Some(url);
+        self
     }
 
     /// Runs the closed loop (or bare SUMO with `bare_dispatch`) and writes the outputs.

@@ -1,0 +1,150 @@
+//! The one seam of the `torch` feature for code every build has: serving learned checkpoints
+//! in `star sim` and `star policy`. With the feature it loads them through libtorch; without
+//! it the same functions exist and refuse a learned policy with an error that says how to get
+//! one. Only the wholly learned subcommands (`star train`, `star trainer`, serving `star
+//! forecast`) are declared under the feature elsewhere, each as one module.
+use std::path::{Path, PathBuf};
+
+#[cfg(feature = "torch")]
+#[path = "learned/torch.rs"]
+mod imp;
+
+#[cfg(not(feature = "torch"))]
+#[path = "learned/light.rs"]
+mod imp;
+
+pub use imp::{
+    InProcessForecast, Learned, checkpoint_serving, learned_policies, serve_checkpoints,
+    serve_forecast, serve_learned, trained_reach_mask,
+};
+
+/// Whether this build serves learned policies (star, qmix, dqn, td3, deeppool).
+pub const BUILT_WITH_TORCH: bool = cfg!(feature = "torch");
+
+/// Where the shipped STAR checkpoint of the default scenario lives, relative to the
+/// repository.
+pub const SHIPPED_STAR_CHECKPOINT: &str = "models/star-grid-8x24";
+
+/// Whether `policy` is one of the learned ones.
+pub fn is_learned(policy: &str) -> bool {
+    star_domain::LEARNED_POLICIES.contains(&policy)
+}
+
+/// What a learned policy's checkpoint says about serving it (all None for a heuristic).
+#[derive(Debug, Default)]
+pub struct CheckpointServing {
+    /// The network and regions it was trained on (None: not recorded).
+    pub regions: Option<star_sumo_bridge::simulation::CheckpointRegions>,
+    /// The reach mask it was trained under.
+    pub reach_mask: Option<star_policy::ReachMask>,
+}
+
+/// The checkpoint a learned `policy` is served from: `checkpoint`, or the shipped STAR one
+/// (None for a heuristic policy).
+pub fn checkpoint_stem(policy: &str, checkpoint: Option<&Path>) -> anyhow::Result<Option<PathBuf>> {
+    if !is_learned(policy) {
+        return Ok(None);
+    }
+    Ok(Some(match (checkpoint, policy) {
+        (Some(stem), _) => stem.to_owned(),
+        (None, "star") => shipped_star_checkpoint(),
+        (None, other) => {
+            anyhow::bail!("--policy {other}: give its checkpoint with --policy-checkpoint")
+        }
+    }))
+}
+
+/// The shipped STAR checkpoint: `STAR_POLICY_CHECKPOINT`, else [`shipped_model`]'s.
+fn shipped_star_checkpoint() -> PathBuf {
+    if let Some(stem) = std::env::var_os("STAR_POLICY_CHECKPOINT") {
+        return PathBuf::from(stem);
+    }
+    let name = Path::new(SHIPPED_STAR_CHECKPOINT)
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    shipped_model(&name).unwrap_or_else(|| PathBuf::from(SHIPPED_STAR_CHECKPOINT))
+}
+
+/// The stem of the shipped model `models/NAME` (NAME.json + NAME.safetensors): in the
+/// working directory, else in the repository of the running binary (`target/PROFILE/star`
+/// of a checkout, so that `scripts/sim.sh` finds it from any directory). None if neither
+/// has it.
+pub fn shipped_model(name: &str) -> Option<PathBuf> {
+    let relative = Path::new("models").join(name);
+    if star_runtime::stem_file(&relative, "json").exists() {
+        return Some(relative);
+    }
+    let exe = std::env::current_exe().ok()?;
+    exe.ancestors()
+        .skip(1)
+        .map(|dir| dir.join(&relative))
+        .find(|stem| star_runtime::stem_file(stem, "json").exists())
+}
+
+/// Where a run's learned policy gets ĥ_t from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ForecastChoice {
+    /// No forecaster: ĥ_t is the observed h_t (or `--forecast-addr`'s service).
+    Observed,
+    /// This STGCN checkpoint, served in-process.
+    Checkpoint(PathBuf),
+    /// The shipped `models/stgcn-SCENARIO` of the run's scenario where the build can serve
+    /// it and the policy is learned, else [`Self::Observed`].
+    ShippedForScenario,
+}
+
+impl ForecastChoice {
+    /// `--forecast-checkpoint`: a stem, `none`, or absent (the shipped one).
+    pub fn from_flag(flag: Option<&Path>) -> Self {
+        match flag {
+            None => Self::ShippedForScenario,
+            Some(p) if p == Path::new("none") => Self::Observed,
+            Some(p) => Self::Checkpoint(p.to_owned()),
+        }
+    }
+
+    /// The checkpoint to serve for a run of `policy` on `scenario` (None: no forecaster).
+    pub fn checkpoint(&self, policy: &str, scenario: &str) -> Option<PathBuf> {
+        match self {
+            Self::Observed => None,
+            Self::Checkpoint(stem) => Some(stem.clone()),
+            Self::ShippedForScenario => (BUILT_WITH_TORCH && is_learned(policy))
+                .then(|| shipped_model(&format!("stgcn-{scenario}")))
+                .flatten(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn star_defaults_to_the_shipped_checkpoint_and_other_learned_policies_need_one() {
+        let stem = checkpoint_stem("star", None).unwrap().unwrap();
+        assert!(stem.ends_with(SHIPPED_STAR_CHECKPOINT), "{}", stem.display());
+        let err = checkpoint_stem("qmix", None).unwrap_err().to_string();
+        assert!(err.contains("--policy-checkpoint"), "{err}");
+        assert_eq!(checkpoint_stem("ha", None).unwrap(), None);
+        let given = Path::new("x/my-star");
+        assert_eq!(checkpoint_stem("star", Some(given)).unwrap().as_deref(), Some(given));
+    }
+
+    #[test]
+    fn the_shipped_forecast_goes_to_learned_policies_of_scenarios_that_have_one() {
+        let shipped = ForecastChoice::from_flag(None);
+        assert_eq!(shipped.checkpoint("ha", "grid-8x24"), None);
+        assert_eq!(shipped.checkpoint("star", "a-scenario-with-no-stgcn"), None);
+        let grid = shipped.checkpoint("star", "grid-8x24");
+        assert_eq!(grid.is_some(), BUILT_WITH_TORCH, "{grid:?}");
+        assert_eq!(
+            ForecastChoice::from_flag(Some(Path::new("none"))).checkpoint("star", "grid-8x24"),
+            None
+        );
+        assert_eq!(
+            ForecastChoice::from_flag(Some(Path::new("mine"))).checkpoint("ha", "x"),
+            Some(PathBuf::from("mine"))
+        );
+    }
+}

@@ -1,0 +1,21 @@
+//! The `star` command's subcommands as a library: `main.rs` parses the flags and calls one of
+//! these; tests link them directly. Learned-policy code reaches the rest through
+//! [`learned`], the one seam of the `torch` feature; the modules below that are wholly learned
+//! (training, serving forecasts) exist only with it.
+pub mod collect;
+pub mod dispatcher;
+pub mod eval;
+#[cfg(feature = "torch")]
+pub mod forecast;
+pub mod learned;
+pub mod loadtest;
+pub mod network;
+pub mod plot;
+pub mod policy;
+pub mod scenario;
+pub mod sim;
+pub mod traces;
+#[cfg(feature = "torch")]
+pub mod train;
+#[cfg(feature = "torch")]
+pub mod trainer_policy;
