@@ -1914,7 +1914,7 @@ fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() 
     // here, with its generated demand.
     let made = dir.path().join("made");
     common::run(&[
-        "sim", "--grid", "6x10", "--begin", "28800", "--end", "30600", "--fleet", "1",
+        "sim", "--grid", "6x10", "--begin", "28800", "--end", "32400", "--fleet", "1",
         "--policy", "none", "--out", made.to_str().unwrap(),
     ]);
     let scenario = made.join("scenario");
@@ -1932,7 +1932,7 @@ fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() 
             .arg(&requests)
             .arg("--background-file")
             .arg(&background)
-            .args(["--begin", "28800", "--end", "30600", "--fleet", "6", "--policy", "none"])
+            .args(["--begin", "28800", "--end", "32400", "--fleet", "8", "--policy", "none"])
             .arg("--out")
             .arg(out)
             .env("STAR_CACHE_DIR", &cache)
@@ -1956,7 +1956,7 @@ fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() 
     let calibration: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
     let scale = calibration["signal_delay_scale"].as_f64().unwrap();
-    let first_median = report(&dir.path().join("first"))["metrics"]["mechanics"]
+    let first_median = report(&dir.path().join("first"))["metrics"]
         ["planned_over_actual_pickup_median"]
         .as_f64()
         .unwrap();
@@ -1967,7 +1967,7 @@ fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() 
     let second = run(&dir.path().join("second"));
     assert!(!second.contains("not calibrated"), "the second run reuses it: {second}");
     assert_eq!(
-        report(&dir.path().join("second"))["metrics"]["mechanics"]["planned_over_actual_pickup_median"]
+        report(&dir.path().join("second"))["metrics"]["planned_over_actual_pickup_median"]
             .as_f64(),
         Some(first_median)
     );
@@ -1977,11 +1977,12 @@ fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() 
         .arg(&net)
         .env("STAR_CACHE_DIR", &cache)
         .env("RUST_LOG", "info")
+        .env("STAR_LOG_FORMAT", "json")
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    let stderr = {
+    let loaded = {
         use std::io::BufRead as _;
         let lines = std::io::BufReader::new(dispatcher.stderr.take().unwrap()).lines();
         lines
@@ -1991,8 +1992,10 @@ fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() 
     };
     let _ = dispatcher.kill();
     let _ = dispatcher.wait();
-    assert!(
-        stderr.contains(&format!("signal_delay_scale={scale}")),
-        "{stderr}"
+    let loaded: serde_json::Value = serde_json::from_str(&loaded).expect("a JSON log line");
+    assert_eq!(
+        loaded["fields"]["signal_delay_scale"].as_f64(),
+        Some(scale),
+        "{loaded}"
     );
 }

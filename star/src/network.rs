@@ -162,7 +162,7 @@ pub fn calibrate_on_first_use(spec: &SimulationSpec) -> anyhow::Result<()> {
 /// How much of a run's window a first-use calibration simulates, seconds.
 const CALIBRATION_WINDOW_S: f64 = 3_600.0;
 /// Simulations a first-use calibration runs at most.
-const CALIBRATION_RUNS_ON_FIRST_USE: usize = 4;
+const CALIBRATION_RUNS_ON_FIRST_USE: usize = 5;
 
 /// The runs of a calibration and the one closest to an unbiased planner.
 #[derive(Debug)]
