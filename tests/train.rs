@@ -243,6 +243,21 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         printed.contains("policy star: checkpoint star-grid-5x8-e2-g40"),
         "{printed}"
     );
+    // The checkpoint records the conditions it was trained and validated in (fleets 2 and
+    // 4, 08:00–08:30), and a run like them is inside.
+    let trained: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(stem.with_extension("json")).unwrap())
+            .unwrap();
+    assert_eq!(trained["envelope"]["fleet"], serde_json::json!([2.0, 4.0]));
+    assert_eq!(
+        trained["envelope"]["windows_s"],
+        serde_json::json!([[28800.0, 30600.0]])
+    );
+    assert_eq!(trained["envelope"]["scenarios"], serde_json::json!(["grid-5x8"]));
+    assert!(
+        printed.contains("policy star: inside its training envelope"),
+        "{printed}"
+    );
     let metrics: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(sim_out.join("metrics.json")).unwrap())
             .unwrap();
@@ -273,6 +288,31 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         );
     }
     assert!(sim_out.join("attention.svg").is_file());
+
+    // Served in the evening with a fleet five times its largest, it still runs, and says
+    // why it is outside what it was trained on, on screen and in metrics.json.
+    let evening = dir.path().join("evening");
+    let printed = run(&[
+        "sim", "--policy", "star", "--policy-checkpoint", stem.to_str().unwrap(),
+        "--grid", "5x8", "--begin", "61200", "--end", "63000", "--fleet", "20",
+        "--background-per-hour", "300", "--out", evening.to_str().unwrap(),
+    ]);
+    assert!(
+        printed.contains("warning: policy star is served outside its training envelope: window 17:00–17:30"),
+        "{printed}"
+    );
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(evening.join("metrics.json")).unwrap())
+            .unwrap();
+    let check = &metrics["training_envelope"];
+    assert_eq!(check["inside"], false, "{check}");
+    let reasons: Vec<&str> = check["outside"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r.as_str().unwrap())
+        .collect();
+    assert!(reasons.iter().any(|r| r.starts_with("fleet 20 (trained 2–4)")), "{reasons:?}");
 
     // A checkpoint of the wrong kind, or none for qmix, is a clear error.
     let refused = dir.path().join("refused");

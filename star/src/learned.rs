@@ -37,6 +37,11 @@ pub struct CheckpointServing {
     pub regions: Option<star_sumo_bridge::simulation::CheckpointRegions>,
     /// The reach mask it was trained under.
     pub reach_mask: Option<star_policy::ReachMask>,
+    /// Whether a learned checkpoint is served at all (and so the run checked against its
+    /// envelope).
+    pub learned: bool,
+    /// The conditions it was trained and validated in (None: not recorded).
+    pub envelope: Option<star_domain::TrainingEnvelope>,
 }
 
 /// The checkpoint a learned `policy` is served from: `checkpoint`, or the shipped STAR one

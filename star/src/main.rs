@@ -23,7 +23,7 @@ struct Cli {
 #[allow(clippy::large_enum_variant)] // parsed once per process: its size does not matter
 enum Command {
     /// Run the simulation on a scenario (default: the built-in Manhattan-like grid).
-    Sim(sim::SimArgs),
+    Sim(Box<sim::SimCommand>),
     /// Build scenario inputs from users' files (import-osm, demand, import-trips) and list the named scenarios.
     Scenario(scenario::ScenarioArgs),
     /// Load a SUMO network and print what the router, regions and projection see.
@@ -157,7 +157,7 @@ fn main() {
             }
         };
     let result = match cli.command {
-        Command::Sim(args) => sim::run(args),
+        Command::Sim(args) => sim::run(*args),
         Command::Network(args) => network::run(args),
         Command::Scenario(args) => scenario::run(args),
         Command::Dispatcher(args) => tokio_main(dispatcher::run(args)),
@@ -181,5 +181,16 @@ fn main() {
     if let Err(e) = result {
         eprintln!("error: {e:#}");
         std::process::exit(1);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// Every subcommand's flags are well formed (no two with one name, conflicts naming
+    /// flags that exist): clap checks this only when a subcommand is first parsed.
+    #[test]
+    fn the_command_line_is_well_formed() {
+        use clap::CommandFactory as _;
+        super::Cli::command().debug_assert();
     }
 }

@@ -20,6 +20,24 @@ use star_sumo_bridge::simulation::{RegionsFrom, ServiceAddrs};
 use star_sumo_bridge::{FleetStart, ScenarioSource, Simulation, SimulationSpec};
 use std::path::{Path, PathBuf};
 
+/// `star sim`: one run's flags, and what only a single run from the command line does.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SimCommand {
+    #[command(flatten)]
+    pub sim: SimArgs,
+    /// Also run these policies (comma-separated) on the same scenario and seed, each into
+    /// OUT/POLICY, and print their metrics beside this run's: what --policy buys over them.
+    #[arg(long, value_delimiter = ',', conflicts_with = "bare", value_parser = clap::builder::PossibleValuesParser::new(d::ALL_POLICIES))]
+    pub compare: Vec<String>,
+    /// An STGCN checkpoint stem served in-process for the run's ĥ_t, or `none`. Default: for
+    /// a learned policy, the shipped `models/stgcn-SCENARIO` where the scenario has one
+    /// (built with --features torch).
+    #[arg(long, conflicts_with = "forecast_addr")]
+    pub forecast_checkpoint: Option<PathBuf>,
+}
+
+/// One run's flags, shared by every command that simulates (`sim`, `train`, `eval`,
+/// `forecast collect`, `network calibrate`).
 #[derive(Debug, Clone, clap::Args)]
 pub struct SimArgs {
     /// A named scenario (`star scenario list`): its network, demand split and background;
@@ -72,10 +90,6 @@ pub struct SimArgs {
     /// Checkpoint stem (NAME for NAME.safetensors + NAME.json) of the learned policy.
     #[arg(long)]
     pub policy_checkpoint: Option<PathBuf>,
-    /// Also run these policies (comma-separated) on the same scenario and seed, each into
-    /// OUT/POLICY, and print their metrics beside this run's: what --policy buys over them.
-    #[arg(long, value_delimiter = ',', conflicts_with = "bare", value_parser = clap::builder::PossibleValuesParser::new(d::ALL_POLICIES))]
-    pub compare: Vec<String>,
     /// Simulation start, seconds (default 08:00 of day 0).
     #[arg(long, default_value_t = 28_800.0)]
     pub begin: f64,
@@ -107,11 +121,6 @@ pub struct SimArgs {
     /// forecast.
     #[arg(long)]
     pub forecast_addr: Option<String>,
-    /// An STGCN checkpoint stem served in-process for the run's ĥ_t, or `none`. Default: for
-    /// a learned policy, the shipped `models/stgcn-SCENARIO` where the scenario has one
-    /// (built with --features torch). `star sim` only (train, eval and collect run without).
-    #[arg(long, conflicts_with = "forecast_addr")]
-    pub forecast_checkpoint: Option<PathBuf>,
     /// Background (human-driven) vehicles departing per hour, scaled by the hourly profile.
     #[arg(long, default_value_t = DemandSpec::default().background_per_hour)]
     pub background_per_hour: f64,
@@ -364,19 +373,24 @@ fn write_plots(out: &Path, report: &RunReport) -> anyhow::Result<()> {
     Ok(())
 }
 
-pub fn run(args: SimArgs) -> anyhow::Result<()> {
+pub fn run(command: SimCommand) -> anyhow::Result<()> {
+    let SimCommand {
+        sim: args,
+        compare,
+        forecast_checkpoint,
+    } = command;
     // Scraped for the bridge's steps, SUMO step time and the in-process services' RPCs.
     let _metrics = args.metrics.serve_in_background()?;
     let spec = args.spec();
     anyhow::ensure!(
-        !args.compare.iter().any(|p| *p == spec.policy),
+        !compare.iter().any(|p| *p == spec.policy),
         "--compare: {} is already the run's --policy",
         spec.policy
     );
     let forecast = if spec.services.forecast.is_some() {
         ForecastChoice::Observed
     } else {
-        ForecastChoice::from_flag(args.forecast_checkpoint.as_deref())
+        ForecastChoice::from_flag(forecast_checkpoint.as_deref())
     };
     let report = simulate_with_forecast(
         spec.clone(),
@@ -384,11 +398,11 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
         None,
         &forecast,
     )?;
-    if args.compare.is_empty() {
+    if compare.is_empty() {
         return Ok(());
     }
     let mut columns = vec![(spec.policy.clone(), report.metrics)];
-    for policy in &args.compare {
+    for policy in &compare {
         println!("\n{policy} on the same scenario and seed:");
         let compared = SimulationSpec {
             policy: policy.clone(),
@@ -402,7 +416,7 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
     println!(
         "\n{} and {} on the same scenario and seed {}:\n{}",
         spec.policy,
-        args.compare.join(", "),
+        compare.join(", "),
         spec.seed,
         star_sumo_bridge::metrics::Metrics::side_by_side(&named)
     );
@@ -428,23 +442,28 @@ pub fn simulate_with_forecast(
     forecast: &ForecastChoice,
 ) -> anyhow::Result<RunReport> {
     crate::network::calibrate_on_first_use(&spec)?;
-    if learned.is_none() && spec.bare_dispatch.is_none() && spec.checkpoint_regions.is_none() {
+    // A trainer's own policies (`learned`) are being made, not served: nothing to check.
+    let serving = if learned.is_none() && spec.bare_dispatch.is_none() {
+        checkpoint_serving(&spec.policy, checkpoint)?
+    } else {
+        Default::default()
+    };
+    if spec.checkpoint_regions.is_none() {
         // A checkpoint's actions are its regions: rebuild them on this run's demand.
-        let serving = checkpoint_serving(&spec.policy, checkpoint)?;
-        spec.checkpoint_regions = serving.regions;
-        if let (None, Some(mask)) = (spec.reach_mask, serving.reach_mask) {
-            println!(
-                "policy {}: served under the reach mask it was trained with ({} s{})",
-                spec.policy,
-                mask.reach_s,
-                if mask.masked_stays {
-                    ", masked choices stay"
-                } else {
-                    ""
-                }
-            );
-            spec.reach_mask = Some(mask);
-        }
+        spec.checkpoint_regions = serving.regions.clone();
+    }
+    if let (None, Some(mask)) = (spec.reach_mask, serving.reach_mask) {
+        println!(
+            "policy {}: served under the reach mask it was trained with ({} s{})",
+            spec.policy,
+            mask.reach_s,
+            if mask.masked_stays {
+                ", masked choices stay"
+            } else {
+                ""
+            }
+        );
+        spec.reach_mask = Some(mask);
     }
     let mut simulation = Simulation::build(spec)?;
     let forecaster = match forecast.checkpoint(&simulation.spec().policy, &simulation.inputs().scenario_name) {
@@ -457,6 +476,11 @@ pub fn simulate_with_forecast(
         }
         _ => None,
     };
+    if serving.learned {
+        let check = star_domain::EnvelopeCheck::of(serving.envelope.as_ref(), &simulation.conditions());
+        report_envelope(&simulation.spec().policy, &check);
+        simulation = simulation.with_envelope_check(check);
+    }
     let (spec, inputs) = (simulation.spec(), simulation.inputs());
     println!(
         "scenario: {} ({})",
@@ -510,6 +534,23 @@ pub fn simulate_with_forecast(
     }
     println!("metrics: {}", out.join("metrics.json").display());
     Ok(report)
+}
+
+/// Says, before the run, whether the learned policy is served inside the conditions it was
+/// trained in: outside them it is not known to work, and metrics.json records why.
+fn report_envelope(policy: &str, check: &star_domain::EnvelopeCheck) {
+    match check.inside {
+        Some(true) => println!("policy {policy}: inside its training envelope"),
+        Some(false) => {
+            for reason in &check.outside {
+                tracing::warn!(policy, reason, "served outside its training envelope");
+                println!("warning: policy {policy} is served outside its training envelope: {reason}");
+            }
+        }
+        None => println!(
+            "warning: policy {policy}: its checkpoint records no training envelope, so whether this run is inside the conditions it was trained in is unknown"
+        ),
+    }
 }
 
 fn parse_fleet_start(text: &str) -> Result<FleetStart, String> {

@@ -687,6 +687,7 @@ pub struct Simulation {
     inputs: SimulationInputs,
     requests: Vec<RideRequest>,
     background: usize,
+    envelope_check: Option<star_domain::EnvelopeCheck>,
 }
 
 impl Simulation {
@@ -776,6 +777,7 @@ impl Simulation {
             inputs,
             requests,
             background: background_count,
+            envelope_check: None,
         })
     }
 
@@ -798,6 +800,25 @@ impl Simulation {
         self.background
     }
 
+    /// The ride requests of the run's window and its fleet, as a learned policy's training
+    /// envelope is checked against.
+    pub fn conditions(&self) -> star_domain::RunConditions {
+        star_domain::RunConditions {
+            scenario: self.inputs.scenario_name.clone(),
+            begin_s: self.spec.begin_s,
+            end_s: self.spec.end_s,
+            fleet: self.spec.fleet,
+            requests: self.requests.len(),
+        }
+    }
+
+    /// The same simulation, recording in its metrics.json where it stands against the
+    /// training envelope of the learned policy it serves.
+    pub fn with_envelope_check(mut self, check: star_domain::EnvelopeCheck) -> Self {
+        self.envelope_check = Some(check);
+        self
+    }
+
     /// The same simulation asking the forecast service at `url` for ĥ_t (one started for
     /// the run, on its network and regions).
     pub fn with_forecast_addr(mut self, url: String) -> Self {
@@ -813,6 +834,7 @@ impl Simulation {
             None => self.closed_loop(&self.sumo, hook)?,
         };
         report.fleet_start = self.spec.fleet_start;
+        report.training_envelope = self.envelope_check.clone();
         if self.spec.services.policy.is_none() {
             report.reach_mask_s = self.spec.reach_mask.map(|m| m.reach_s);
             report.reach_mask_stays = self.spec.reach_mask.is_some_and(|m| m.masked_stays);
@@ -1005,6 +1027,7 @@ impl Simulation {
             forecast_fallbacks: 0,
             reach_mask_s: None,
             reach_mask_stays: false,
+            training_envelope: None,
             fleet_start: Default::default(),
             held_back_writes_max: 0,
             failed_write_attempts: 0,

@@ -6,6 +6,7 @@
 //! can be checked without the road network.
 
 mod dispatch;
+mod envelope;
 mod events;
 mod forecast;
 mod ids;
@@ -15,6 +16,7 @@ mod rebalance;
 mod trip;
 
 pub use dispatch::*;
+pub use envelope::*;
 pub use events::*;
 pub use forecast::*;
 pub use ids::*;

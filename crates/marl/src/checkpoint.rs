@@ -72,6 +72,11 @@ pub struct PolicyMeta {
     /// How it was trained (absent in checkpoints written before it was recorded).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub trained_with: Option<TrainedWith>,
+    /// The conditions of its training and validation runs, against which every run serving
+    /// it is checked (absent in checkpoints written before it was recorded, and in those of
+    /// `star trainer policy`, which learns from runs it did not simulate).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub envelope: Option<star_domain::TrainingEnvelope>,
 }
 
 /// What a checkpoint's JSON says about its training, so a reader can reproduce it.
@@ -242,6 +247,13 @@ mod tests {
                 reach_mask_s: Some(300.0),
                 reach_mask_stays: false,
             }),
+            envelope: star_domain::TrainingEnvelope::of(&[star_domain::RunConditions {
+                scenario: "grid".into(),
+                begin_s: 28_800.0,
+                end_s: 30_600.0,
+                fleet: 10,
+                requests: 42,
+            }]),
         };
         let dir = tempfile::tempdir().unwrap();
         let stem = dir.path().join("sub").join("policy");
@@ -320,6 +332,7 @@ mod tests {
             config,
             serves_on: None,
             trained_with: None,
+            envelope: None,
         };
         let dir = tempfile::tempdir().unwrap();
         let stem = dir.path().join("td3");

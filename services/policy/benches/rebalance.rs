@@ -50,6 +50,7 @@ fn main() {
         config: config.clone(),
         serves_on: None,
         trained_with: None,
+        envelope: None,
     };
     star_marl::checkpoint::save(&vs, &meta, &stem).unwrap();
     let learned = Arc::new(LearnedPolicies::new(K, 3));

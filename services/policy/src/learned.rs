@@ -59,6 +59,8 @@ struct Loaded {
     _vs: tch::nn::VarStore,
     nets: AgentNets,
     version: String,
+    /// The conditions it was trained in (None: its checkpoint predates recording them).
+    envelope: Option<star_domain::TrainingEnvelope>,
 }
 
 /// The loaded learned policies by name, and the exploration rate (0 when serving; the
@@ -73,6 +75,9 @@ pub struct LearnedPolicies {
     // vehicles is one small forward pass (tens of microseconds).
     models: RwLock<HashMap<String, Arc<Mutex<Loaded>>>>,
     epsilon_bits: std::sync::atomic::AtomicU64,
+    /// (version, reason) pairs already warned about serving outside the envelope: the log
+    /// says it once per model version, the metric counts every call.
+    warned_outside: Mutex<std::collections::HashSet<(String, &'static str)>>,
 }
 
 impl std::fmt::Debug for LearnedPolicies {
@@ -91,6 +96,7 @@ impl LearnedPolicies {
             serves_on: None,
             models: RwLock::new(HashMap::new()),
             epsilon_bits: 0f64.to_bits().into(),
+            warned_outside: Mutex::new(std::collections::HashSet::new()),
         }
     }
 
@@ -130,6 +136,43 @@ impl LearnedPolicies {
                 .version
                 .clone()
         })
+    }
+
+    /// Reports a call to `name` at `now_s` for `vehicles` idle vehicles outside the
+    /// conditions its checkpoint was trained in (`star_policy_outside_envelope_total` by
+    /// reason, and a warning once per version and reason); returns the reasons.
+    pub fn check_envelope(&self, name: &str, now_s: f64, vehicles: usize) -> Vec<&'static str> {
+        let Some(model) = self
+            .models
+            .read()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .get(name)
+            .cloned()
+        else {
+            return Vec::new();
+        };
+        let (version, reasons) = {
+            let model = model.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+            let reasons = model
+                .envelope
+                .as_ref()
+                .map(|e| e.call_outside(now_s, vehicles))
+                .unwrap_or_default();
+            (model.version.clone(), reasons)
+        };
+        for reason in &reasons {
+            metrics::counter!("star_policy_outside_envelope_total", "kind" => name.to_owned(), "reason" => *reason)
+                .increment(1);
+            let first = self
+                .warned_outside
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+                .insert((version.clone(), *reason));
+            if first {
+                tracing::warn!(policy = name, %version, reason, now_s, vehicles, "served outside its training envelope");
+            }
+        }
+        reasons
     }
 
     pub fn set_epsilon(&self, epsilon: f64) {
@@ -178,10 +221,14 @@ impl LearnedPolicies {
         }
         let kind = checkpoint.meta.kind.clone();
         let version = checkpoint.meta.version.clone();
+        if checkpoint.meta.envelope.is_none() {
+            tracing::warn!(%version, "the checkpoint records no training envelope: calls outside the conditions it was trained in cannot be reported");
+        }
         let loaded = Arc::new(Mutex::new(Loaded {
             _vs: checkpoint.vs,
             nets: checkpoint.nets,
             version: version.clone(),
+            envelope: checkpoint.meta.envelope.clone(),
         }));
         let replaced = self
             .models

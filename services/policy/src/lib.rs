@@ -454,6 +454,7 @@ impl Rebalancer {
             .learned
             .as_ref()
             .ok_or_else(|| RebalanceError::NotServed(format!("policy '{name}' is not loaded")))?;
+        learned.check_envelope(name, query.now_s, query.vehicles.len());
         let forecast = match (&query.forecast, query.recent_volumes.last()) {
             (Some(f), _) => f.volumes.clone(),
             (None, Some(h)) => h.volumes.clone(),

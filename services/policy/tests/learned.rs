@@ -49,6 +49,17 @@ fn write_policy_with(
     version: &str,
     region_points: Vec<[f32; 2]>,
 ) {
+    write_policy_in(stem, kind, seed, version, region_points, None);
+}
+
+fn write_policy_in(
+    stem: &std::path::Path,
+    kind: PolicyKind,
+    seed: i64,
+    version: &str,
+    region_points: Vec<[f32; 2]>,
+    envelope: Option<d::TrainingEnvelope>,
+) {
     tch::manual_seed(seed);
     let vs = tch::nn::VarStore::new(tch::Device::Cpu);
     let config = PolicyConfig {
@@ -70,6 +81,7 @@ fn write_policy_with(
         config,
         serves_on: None,
         trained_with: None,
+        envelope,
     };
     star_marl::checkpoint::save(&vs, &meta, stem).unwrap();
 }
@@ -592,4 +604,39 @@ fn the_reach_mask_keeps_learned_vehicles_to_regions_they_reach_in_time() {
             }
         }
     }
+}
+
+/// A call outside the conditions the checkpoint was trained in is served, and reported: the
+/// service sees the time of day and the vehicles of one call.
+#[test]
+fn a_call_outside_the_training_envelope_is_reported_and_still_served() {
+    let f = fixture();
+    let stem = f.dir.path().join("star-morning");
+    // Trained 08:00–08:30 with 4 vehicles.
+    let morning = d::TrainingEnvelope::of(&[d::RunConditions {
+        scenario: "test".into(),
+        begin_s: 28_800.0,
+        end_s: 30_600.0,
+        fleet: 4,
+        requests: 30,
+    }]);
+    write_policy_in(&stem, PolicyKind::Star, 1, "star-morning", Vec::new(), morning);
+    let learned = Arc::new(LearnedPolicies::new(K, 3));
+    learned.load(&stem).unwrap();
+    assert!(learned.check_envelope("star", 29_000.0, 3).is_empty());
+    assert_eq!(learned.check_envelope("star", 64_800.0, 3), ["time_of_day"]);
+    assert_eq!(
+        learned.check_envelope("star", 64_800.0, 40),
+        ["time_of_day", "vehicles"]
+    );
+    // The evening call is still answered: reporting is not refusing.
+    let r = rebalancer(&f, &learned);
+    let mut evening = query(&f, "star", 3);
+    evening.now_s = 64_800.0;
+    assert_eq!(r.rebalance(&evening).unwrap().decisions.len(), 3);
+    // A checkpoint without an envelope has nothing to report against.
+    let old = f.dir.path().join("star-old");
+    write_policy(&old, PolicyKind::Star, 2, "star-old");
+    learned.load(&old).unwrap();
+    assert!(learned.check_envelope("star", 64_800.0, 40).is_empty());
 }

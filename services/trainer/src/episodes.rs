@@ -14,6 +14,7 @@ use crate::joint::Encoder;
 use crate::model;
 use anyhow::Context as _;
 use star_features::observation::ObservationFrame;
+use star_domain::TrainingEnvelope;
 use star_marl::{LearnerSettings, PolicyKind, PolicyLearner};
 use star_policy::learned::LearnedPolicies;
 use star_storage::Store;
@@ -195,7 +196,8 @@ pub fn train(
     let learned = Arc::new(LearnedPolicies::new(regions, nearest).on(&net, &net_regions));
     let save = |learner: &PolicyLearner,
                 episodes: usize,
-                metrics: serde_json::Value|
+                metrics: serde_json::Value,
+                envelope: Option<&TrainingEnvelope>|
      -> anyhow::Result<String> {
         let version = format!(
             "{kind}-{scenario}-e{episodes}-g{}",
@@ -214,12 +216,23 @@ pub fn train(
                 reach_mask_stays: sim.reach_mask.is_some_and(|m| m.masked_stays),
                 ..model::trained_with(sim.params.reward_name())
             },
+            envelope.cloned(),
             &job.checkpoint,
         )?;
         learned.load(&job.checkpoint).map_err(anyhow::Error::msg)?;
         Ok(version)
     };
-    save(&learner, 0, serde_json::Value::Null)?;
+    save(&learner, 0, serde_json::Value::Null, None)?;
+    // Every run it learned from or was validated on: where it is known to work.
+    let mut envelope: Option<TrainingEnvelope> = None;
+    let mut include = |report: &RunReport| {
+        let run = report.conditions();
+        match envelope.as_mut() {
+            Some(e) => e.include(&run),
+            None => envelope = TrainingEnvelope::of(&[run]),
+        }
+        envelope.clone()
+    };
     // One runtime for every store call: a connection pool stays bound to the runtime it was
     // opened on (each episode's simulation runs on its own).
     let store_runtime = tokio::runtime::Builder::new_current_thread()
@@ -303,7 +316,13 @@ pub fn train(
             simulate_s,
             learn_s,
         };
-        let version = save(&learner, episode + 1, serde_json::to_value(&record)?)?;
+        let known = include(&report);
+        let version = save(
+            &learner,
+            episode + 1,
+            serde_json::to_value(&record)?,
+            known.as_ref(),
+        )?;
         println!(
             "episode {episode}: reward {:.1}  service {}  loss {}  → {version}",
             record.reward,
@@ -329,7 +348,9 @@ pub fn train(
                         "== validation after episode {episode}: run {i} (seed {})",
                         spec.seed
                     );
-                    runs.push(simulate(spec, Arc::clone(&learned))?);
+                    let report = simulate(spec, Arc::clone(&learned))?;
+                    include(&report);
+                    runs.push(report);
                 }
                 let record = validation_record(trained, &runs, &validations);
                 if record.best {

@@ -139,6 +139,9 @@ pub async fn run(
                 spec.serves_on.clone(),
                 // The rewards of the runs it learned from (one, unless runs were mixed).
                 model::trained_with(rewards.iter().cloned().collect::<Vec<_>>().join("; ")),
+                // It learns from whatever runs were logged; their conditions are not known
+                // here.
+                None,
                 &spec.checkpoint,
             )?;
             println!(

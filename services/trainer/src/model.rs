@@ -59,7 +59,8 @@ pub fn learner(
 /// Writes `learner` to `stem` (NAME.safetensors, then NAME.json by rename, which is what a
 /// running service watches) as version `version` of `scenario`, after `episodes` episodes or
 /// runs; `metrics` go into the JSON, and `serves_on` the network and regions it was trained
-/// on (None when the trainer does not know them), `trained_with` how.
+/// on (None when the trainer does not know them), `trained_with` how, and `envelope` the
+/// conditions of the runs it learned and was validated on (None: not known).
 /// [`TrainedWith`] of this process: `reward` ([`star_domain::StarParameters::reward_name`]),
 /// its command line (arguments with spaces quoted) and the trainer's version.
 pub fn trained_with(reward: String) -> TrainedWith {
@@ -92,6 +93,7 @@ pub fn save_checkpoint(
     metrics: serde_json::Value,
     serves_on: Option<ServesOn>,
     trained_with: TrainedWith,
+    envelope: Option<star_domain::TrainingEnvelope>,
     stem: &Path,
 ) -> anyhow::Result<()> {
     let meta = PolicyMeta {
@@ -104,6 +106,7 @@ pub fn save_checkpoint(
         config: learner.config().clone(),
         serves_on,
         trained_with: Some(trained_with),
+        envelope,
     };
     learner.save(&meta, stem)?;
     Ok(())
@@ -141,6 +144,7 @@ mod tests {
             serde_json::Value::Null,
             None,
             trained_with("paper".into()),
+            None,
             &stem,
         )
         .unwrap();

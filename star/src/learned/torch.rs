@@ -51,6 +51,8 @@ pub fn checkpoint_serving(
         .with_context(|| format!("--policy-checkpoint {}", stem.display()))?;
     let trained = meta.trained_with.as_ref();
     Ok(CheckpointServing {
+        learned: true,
+        envelope: meta.envelope.clone(),
         regions: meta.serves_on.map(|s| CheckpointRegions {
             network: s.network,
             centroids: s.region_centroids,

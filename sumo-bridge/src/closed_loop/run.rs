@@ -174,6 +174,10 @@ pub struct RunReport {
     pub reach_mask_s: Option<f64>,
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub reach_mask_stays: bool,
+    /// Where the run stood against the training envelope of the learned policy it served
+    /// (absent for a heuristic policy).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub training_envelope: Option<star_domain::EnvelopeCheck>,
     /// The most store and bus writes an outage held back at once (0: none was ever late).
     pub held_back_writes_max: u64,
     /// Write attempts that found the store or bus unavailable (retried later).
@@ -188,6 +192,19 @@ pub struct RunReport {
     /// With `LoopConfig::explain` and a policy that has attention: one record per decision.
     #[serde(skip)]
     pub attention: Vec<AttentionRecord>,
+}
+
+impl RunReport {
+    /// What the run was, as a learned policy's training envelope records it.
+    pub fn conditions(&self) -> star_domain::RunConditions {
+        star_domain::RunConditions {
+            scenario: self.scenario.clone(),
+            begin_s: self.begin_s,
+            end_s: self.end_s,
+            fleet: self.metrics.fleet_size,
+            requests: self.metrics.requests_received as usize,
+        }
+    }
 }
 
 /// One vehicle's STAR attention weight at a decision step, with what the paper relates it to
