@@ -34,6 +34,10 @@ pub struct PolicyArgs {
     pub nearest_requests: usize,
     #[command(flatten)]
     pub reach: crate::sim::ReachMaskArgs,
+    /// Learned policies' vehicles stay unless the move brings them nearer an open request's
+    /// pickup (as `star sim --move-guard`).
+    #[arg(long)]
+    pub move_guard: bool,
     #[command(flatten)]
     pub network: crate::dispatcher::NetworkRegionArgs,
     #[command(flatten)]
@@ -71,7 +75,8 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
     let (net, regions) = (Arc::new(net), Arc::new(regions));
     let rebalancer = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions))
         .with_observation_params(observation_params)
-        .with_reach_mask(reach_mask);
+        .with_reach_mask(reach_mask)
+        .with_move_guard(args.move_guard);
     let rebalancer = crate::learned::serve_checkpoints(
         rebalancer,
         &args.checkpoint,

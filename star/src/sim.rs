@@ -187,6 +187,11 @@ pub struct SimArgs {
     pub explain: bool,
     #[command(flatten)]
     pub reach: ReachMaskArgs,
+    /// A learned policy's vehicle stays unless its move brings it nearer (free-flow time) the
+    /// pickup of some open request: the safety net for serving a policy outside the
+    /// conditions it was trained in (`star_policy::move_guard`).
+    #[arg(long)]
+    pub move_guard: bool,
     /// Run bare SUMO on the same scenario (its own taxi dispatch, no TraCI): the baseline of
     /// the bridge's overhead, and of dispatching. Writes metrics.json from SUMO's tripinfo.
     #[arg(long)]
@@ -308,6 +313,7 @@ impl SimArgs {
             free_flow: self.free_flow,
             explain: self.explain,
             reach_mask: self.reach.mask(),
+            move_guard: self.move_guard,
             bare_dispatch: self.bare.then(|| self.bare_dispatch.clone()),
             ..SimulationSpec::new(scenario, self.out.clone())
         }

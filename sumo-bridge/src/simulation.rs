@@ -170,6 +170,9 @@ pub struct SimulationSpec {
     /// The in-process policy service's action mask for learned policies
     /// (`star_policy::Rebalancer::with_reach_mask`); `None`: every region allowed.
     pub reach_mask: Option<star_policy::ReachMask>,
+    /// The in-process policy service keeps a learned policy's vehicle in place unless its
+    /// move brings it nearer an open request (`star_policy::move_guard`).
+    pub move_guard: bool,
     /// Run bare SUMO with this taxi dispatch algorithm instead of the closed loop.
     pub bare_dispatch: Option<String>,
 }
@@ -202,6 +205,7 @@ impl SimulationSpec {
             free_flow: false,
             explain: false,
             reach_mask: None,
+            move_guard: false,
             bare_dispatch: None,
         }
     }
@@ -838,6 +842,7 @@ impl Simulation {
         if self.spec.services.policy.is_none() {
             report.reach_mask_s = self.spec.reach_mask.map(|m| m.reach_s);
             report.reach_mask_stays = self.spec.reach_mask.is_some_and(|m| m.masked_stays);
+            report.move_guard = self.spec.move_guard;
         }
         write_outputs(&self.spec.out, &report)?;
         Ok(report)
@@ -1027,6 +1032,7 @@ impl Simulation {
             forecast_fallbacks: 0,
             reach_mask_s: None,
             reach_mask_stays: false,
+            move_guard: false,
             training_envelope: None,
             fleet_start: Default::default(),
             held_back_writes_max: 0,
@@ -1091,7 +1097,8 @@ async fn loopback_services(
     )
     .await?;
     let mut rebalancer = Rebalancer::new(Arc::clone(&inputs.net), Arc::clone(&inputs.regions))
-        .with_reach_mask(spec.reach_mask);
+        .with_reach_mask(spec.reach_mask)
+        .with_move_guard(spec.move_guard);
     if let Some(hook) = hook {
         rebalancer = hook(rebalancer);
     }

@@ -19,6 +19,7 @@
 //! vehicles of this call, so a region never draws the whole fleet onto one edge.
 #[cfg(feature = "torch")]
 pub mod learned;
+pub mod move_guard;
 
 use rand::{Rng, SeedableRng};
 use star_domain as d;
@@ -100,6 +101,8 @@ pub struct Rebalancer {
     frame: star_features::observation::ObservationFrame,
     observation_params: star_features::ObservationParams,
     reach_mask: Option<ReachMasker>,
+    /// Learned moves that bring the vehicle nearer no open request stay ([`move_guard`]).
+    move_guard: Option<move_guard::MoveGuard>,
     #[cfg(feature = "torch")]
     learned: Option<Arc<learned::LearnedPolicies>>,
 }
@@ -214,9 +217,17 @@ impl Rebalancer {
             frame,
             observation_params: star_features::ObservationParams::default(),
             reach_mask: None,
+            move_guard: None,
             #[cfg(feature = "torch")]
             learned: None,
         }
+    }
+
+    /// Keeps a learned policy's vehicle in place unless its move brings it nearer an open
+    /// request ([`move_guard`]); `false` drives every move the policy chooses.
+    pub fn with_move_guard(mut self, on: bool) -> Self {
+        self.move_guard = on.then(|| move_guard::MoveGuard::new(Arc::clone(&self.net)));
+        self
     }
 
     /// Masks the learned policies' actions (see [`ReachMask`]); `None` leaves every region
@@ -494,6 +505,12 @@ impl Rebalancer {
                 message: e.to_string(),
             })?;
         let mut spreader = self.spreader(here);
+        let pickups: Vec<EdgeIdx> = query
+            .open_requests
+            .iter()
+            .filter_map(|r| self.net.locate(r.pickup.edge.as_str(), r.pickup.offset_m).ok())
+            .collect();
+        let mut judge = self.move_guard.as_ref().map(|g| g.judge(&pickups));
         let decisions = query
             .vehicles
             .iter()
@@ -510,7 +527,15 @@ impl Rebalancer {
                 {
                     target = *own;
                 }
-                let target_edge = spreader.edge(target, *own, *edge);
+                let mut target_edge = spreader.edge(target, *own, *edge);
+                if let Some(judge) = judge.as_mut()
+                    && !judge.pays(*edge, target_edge)
+                {
+                    metrics::counter!("star_policy_moves_kept_in_place_total", "policy" => name.to_owned())
+                        .increment(1);
+                    target = *own;
+                    target_edge = *edge;
+                }
                 d::RebalanceDecision {
                     vehicle: v.vehicle.clone(),
                     target_region: target.0,

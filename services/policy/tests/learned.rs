@@ -640,3 +640,65 @@ fn a_call_outside_the_training_envelope_is_reported_and_still_served() {
     learned.load(&old).unwrap();
     assert!(learned.check_envelope("star", 64_800.0, 40).is_empty());
 }
+
+/// The move guard: a learned move is driven only if some open request's pickup is nearer the
+/// move's target than where the vehicle stands.
+#[test]
+fn the_move_guard_keeps_a_vehicle_in_place_where_its_move_cannot_pay() {
+    let f = fixture();
+    let stem = f.dir.path().join("star");
+    write_policy(&stem, PolicyKind::Star, 1, "star-v1");
+    let learned = Arc::new(LearnedPolicies::new(K, 3));
+    learned.load(&stem).unwrap();
+    let moves = |plan: &d::RebalancePlan, q: &d::RebalanceQuery| -> Vec<(EdgeIdx, EdgeIdx)> {
+        plan.decisions
+            .iter()
+            .zip(&q.vehicles)
+            .map(|(d, v)| {
+                (
+                    f.net.edge_idx(v.position.edge.as_str()).unwrap(),
+                    f.net.edge_idx(d.target_edge.as_str()).unwrap(),
+                )
+            })
+            .filter(|(from, to)| from != to)
+            .collect()
+    };
+    // The one open request waits where the first vehicle stands: no move of any vehicle
+    // brings it nearer than that vehicle already is… but others may be nearer it after a
+    // move; the first vehicle can only lose by moving.
+    let mut q = query(&f, "star", 6);
+    q.open_requests[0].pickup = q.vehicles[0].position.clone();
+    let free = rebalancer(&f, &learned).rebalance(&q).unwrap();
+    assert!(
+        !moves(&free, &q).is_empty(),
+        "the policy moves some vehicles unguarded (else this test shows nothing)"
+    );
+    let guarded = rebalancer(&f, &learned)
+        .with_move_guard(true)
+        .rebalance(&q)
+        .unwrap();
+    assert_eq!(
+        guarded.decisions[0].target_edge, q.vehicles[0].position.edge,
+        "the vehicle at the pickup stays"
+    );
+    // Every move kept brings its vehicle nearer the pickup; every move dropped did not.
+    let guard = star_policy::move_guard::MoveGuard::new(Arc::clone(&f.net));
+    let pickup = [f.net.edge_idx(q.open_requests[0].pickup.edge.as_str()).unwrap()];
+    let mut judge = guard.judge(&pickup);
+    let kept = moves(&guarded, &q);
+    for (from, to) in &kept {
+        assert!(judge.pays(*from, *to), "{from:?} → {to:?} was kept");
+    }
+    for (from, to) in moves(&free, &q) {
+        if !judge.pays(from, to) {
+            assert!(!kept.contains(&(from, to)), "{from:?} → {to:?} was driven");
+        }
+    }
+    // With no open request, nothing can pay: every vehicle stays.
+    q.open_requests.clear();
+    let empty = rebalancer(&f, &learned)
+        .with_move_guard(true)
+        .rebalance(&q)
+        .unwrap();
+    assert!(moves(&empty, &q).is_empty(), "{empty:?}");
+}

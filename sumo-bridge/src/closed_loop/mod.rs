@@ -290,6 +290,7 @@ pub async fn run_episode(
         forecast_fallbacks: episode.forecast_fallbacks,
         reach_mask_s: None,
         reach_mask_stays: false,
+        move_guard: false,
         training_envelope: None,
         fleet_start: Default::default(),
         held_back_writes_max: episode.outbox.max_pending as u64,
