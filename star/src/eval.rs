@@ -17,7 +17,8 @@ pub struct EvalArgs {
     /// Policies to compare; `sumo-greedy`, `sumo-greedyClosest`, `sumo-greedyShared` and
     /// `sumo-routeExtension` are SUMO's own dispatchers on the same scenario (bare SUMO).
     /// `KIND@VARIANT` (e.g. `star@eco`) is a second checkpoint of a learned kind, loaded from
-    /// `CHECKPOINTS/KIND@VARIANT` and reported under that name.
+    /// `CHECKPOINTS/KIND@VARIANT` and reported under that name; `+guard` after a learned
+    /// entry (`star+guard`) runs the same checkpoint with `--move-guard`.
     #[arg(
         long,
         value_delimiter = ',',
@@ -190,7 +191,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
             (star_domain::ALL_POLICIES.contains(&kind)
                 && (kind == p.as_str() || star_domain::LEARNED_POLICIES.contains(&kind)))
                 || sumo_dispatcher(p).is_some(),
-            "--policies: unknown policy '{p}' (none, ha, random, gr, oracle, oracle-eco, {}, or sumo-ALGO with ALGO one of {})",
+            "--policies: unknown policy '{p}' (none, ha, random, gr, oracle, oracle-eco, {} — with @VARIANT and +guard —, or sumo-ALGO with ALGO one of {})",
             star_domain::LEARNED_POLICIES.join(", "),
             SUMO_DISPATCHERS.join(", ")
         );
@@ -206,6 +207,8 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                 sim.fleet = fleet;
                 sim.policy = policy_kind(policy).to_owned();
                 sim.seed = seed;
+                let (checkpoint_name, guard) = guarded(policy);
+                sim.move_guard |= guard;
                 if let Some(algo) = sumo_dispatcher(policy) {
                     // Bare SUMO with its own dispatcher on the same scenario, starts and seed.
                     sim.bare_dispatch = Some(algo.to_owned());
@@ -221,13 +224,13 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                     .join(format!("seed-{seed}"));
                 let checkpoint = match (&args.checkpoints, policy_kind(policy)) {
                     (Some(dir), learned) if star_domain::LEARNED_POLICIES.contains(&learned) => {
-                        Some(dir.join(policy))
+                        Some(dir.join(checkpoint_name))
                     }
                     _ => args
                         .sim
                         .policy_checkpoint
                         .clone()
-                        .filter(|_| policy == &args.sim.policy),
+                        .filter(|_| checkpoint_name == args.sim.policy),
                 };
                 runs.push((fleet, policy.clone(), sim, checkpoint));
             }
@@ -497,10 +500,25 @@ fn finished_run(path: &Path, sim: &SimulationSpec) -> anyhow::Result<Metrics> {
     Ok(metrics)
 }
 
-/// The policy kind a `--policies` entry runs: `star` of `star@eco`, the entry itself otherwise.
+/// The policy kind a `--policies` entry runs: `star` of `star@eco` and `star+guard`, the
+/// entry itself otherwise.
 pub fn policy_kind(entry: &str) -> &str {
-    entry.split_once('@').map_or(entry, |(kind, _)| kind)
+    let (checkpoint, _) = guarded(entry);
+    checkpoint
+        .split_once('@')
+        .map_or(checkpoint, |(kind, _)| kind)
 }
+
+/// A `--policies` entry's checkpoint name and whether it runs under the move guard
+/// (`KIND[@VARIANT]+guard`: the same checkpoint with `--move-guard`).
+pub fn guarded(entry: &str) -> (&str, bool) {
+    match entry.strip_suffix(GUARD_SUFFIX) {
+        Some(checkpoint) => (checkpoint, true),
+        None => (entry, false),
+    }
+}
+
+const GUARD_SUFFIX: &str = "+guard";
 
 /// The decoders of the paper's Table 6.
 const TABLE6_DECODERS: [&str; 4] = ["dqn", "td3", "qmix", "star"];
@@ -940,6 +958,9 @@ mod tests {
         assert_eq!(policy_kind("star@eco"), "star");
         assert_eq!(policy_kind("star"), "star");
         assert_eq!(policy_kind("sumo-greedy"), "sumo-greedy");
+        assert_eq!(policy_kind("star@eco+guard"), "star");
+        assert_eq!(guarded("star@eco+guard"), ("star@eco", true));
+        assert_eq!(guarded("star"), ("star", false));
         let args = |policies: &str| {
             use clap::Parser as _;
             #[derive(clap::Parser)]
@@ -952,6 +973,9 @@ mod tests {
         // A variant of a rule-based policy means nothing: refused before anything runs.
         let e = run(args("none,ha@fast")).unwrap_err().to_string();
         assert!(e.contains("unknown policy 'ha@fast'"), "{e}");
+        // …and so does the guard, which only ever keeps a learned policy's moves.
+        let e = run(args("none,ha+guard")).unwrap_err().to_string();
+        assert!(e.contains("unknown policy 'ha+guard'"), "{e}");
     }
 
     #[test]
