@@ -105,12 +105,12 @@ fn calibrate(args: CalibrateArgs) -> anyhow::Result<()> {
 }
 
 /// A user's network (`--net`) planned for the first time: fits its signal-wait scale on the
-/// first hour of `spec`'s window and caches it by the network's fingerprint, so that this
+/// first hour or hours of `spec`'s window ([`calibration_end_s`]) and caches it by the network's fingerprint, so that this
 /// run, the next ones and a `star dispatcher --net` on it plan as the named scenarios do.
 /// A window with nothing to calibrate on (no pickup) leaves the network uncalibrated, with
 /// a warning, rather than failing the run.
 pub fn calibrate_on_first_use(spec: &SimulationSpec) -> anyhow::Result<()> {
-    let ScenarioSource::Files { net, .. } = &spec.scenario else {
+    let ScenarioSource::Files { net, requests } = &spec.scenario else {
         return Ok(());
     };
     if spec.signal_delay_scale.is_some() || spec.bare_dispatch.is_some() {
@@ -125,12 +125,13 @@ pub fn calibrate_on_first_use(spec: &SimulationSpec) -> anyhow::Result<()> {
     let file = star_sumo_bridge::catalog::network_calibration_file(&paths, &fingerprint);
     let dir = file.parent().context("the calibration file has no folder")?;
     println!(
-        "{}: the planner is not calibrated for this network yet; fitting its signal waits to SUMO on the window's first hour (once: cached in {}; redo with `star network calibrate`)",
+        "{}: the planner is not calibrated for this network yet; fitting its signal waits to SUMO on the first {:.0} min of the window (once: cached in {}; redo with `star network calibrate`)",
         net.display(),
+        (calibration_end_s(spec, requests)? - spec.begin_s) / 60.0,
         file.display()
     );
     let first_hour = SimulationSpec {
-        end_s: spec.end_s.min(spec.begin_s + CALIBRATION_WINDOW_S),
+        end_s: calibration_end_s(spec, requests)?,
         services: Default::default(),
         database_url: None,
         redis_url: None,
@@ -152,15 +153,34 @@ pub fn calibrate_on_first_use(spec: &SimulationSpec) -> anyhow::Result<()> {
             );
         }
         None => println!(
-            "warning: cannot calibrate {}: no pickup in the window's first hour; planning with the static signal waits (scale 1)",
+            "warning: cannot calibrate {}: no pickup in the calibration window; planning with the static signal waits (scale 1)",
             net.display()
         ),
     }
     Ok(())
 }
 
-/// How much of a run's window a first-use calibration simulates, seconds.
+/// A first-use calibration simulates the window's first hour, and more hours (up to
+/// [`CALIBRATION_MAX_WINDOW_S`] and the window's end) until it holds
+/// [`CALIBRATION_MIN_REQUESTS`]: the median planned/actual pickup of a few dozen pickups
+/// varies by ±0.1 from run to run, more than the 3 % the search aims at.
 const CALIBRATION_WINDOW_S: f64 = 3_600.0;
+const CALIBRATION_MAX_WINDOW_S: f64 = 3.0 * 3_600.0;
+const CALIBRATION_MIN_REQUESTS: usize = 150;
+
+/// Where a first-use calibration of `spec`'s window ends (see [`CALIBRATION_WINDOW_S`]).
+fn calibration_end_s(spec: &SimulationSpec, requests: &std::path::Path) -> anyhow::Result<f64> {
+    let longest = spec.end_s.min(spec.begin_s + CALIBRATION_MAX_WINDOW_S);
+    let mut end = spec.end_s.min(spec.begin_s + CALIBRATION_WINDOW_S);
+    while end < longest {
+        let held = star_sumo_bridge::load_person_requests(requests, Some((spec.begin_s, end)))?;
+        if held.len() >= CALIBRATION_MIN_REQUESTS {
+            break;
+        }
+        end = longest.min(end + CALIBRATION_WINDOW_S);
+    }
+    Ok(end)
+}
 /// Simulations a first-use calibration runs at most.
 const CALIBRATION_RUNS_ON_FIRST_USE: usize = 5;
 
