@@ -30,8 +30,8 @@ pub struct SimCommand {
     #[arg(long, value_delimiter = ',', conflicts_with = "bare", value_parser = clap::builder::PossibleValuesParser::new(d::ALL_POLICIES))]
     pub compare: Vec<String>,
     /// An STGCN checkpoint stem served in-process for the run's ĥ_t, or `none`. Default: for
-    /// a learned policy, the shipped `models/stgcn-SCENARIO` where the scenario has one
-    /// (built with --features torch).
+    /// a learned policy served in-process (no --policy-addr), the shipped
+    /// `models/stgcn-SCENARIO` where the scenario has one (built with --features torch).
     #[arg(long, conflicts_with = "forecast_addr")]
     pub forecast_checkpoint: Option<PathBuf>,
 }
@@ -393,7 +393,9 @@ pub fn run(command: SimCommand) -> anyhow::Result<()> {
         "--compare: {} is already the run's --policy",
         spec.policy
     );
-    let forecast = if spec.services.forecast.is_some() {
+    // A running policy service takes ĥ_t from its own forecaster (`star policy
+    // --forecast-addr`); the run serves one only to its in-process policy.
+    let forecast = if spec.services.forecast.is_some() || spec.services.policy.is_some() {
         ForecastChoice::Observed
     } else {
         ForecastChoice::from_flag(forecast_checkpoint.as_deref())
