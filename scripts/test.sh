@@ -13,6 +13,12 @@ export DATABASE_URL="${DATABASE_URL:-postgres://$(id -un)@127.0.0.1:5432/postgre
 export REDIS_URL="${REDIS_URL:-redis://127.0.0.1:6379}"
 scripts/validate-k8s.sh
 cargo test --workspace --locked --all-features "$@"
+# The containers end to end (docker-compose.yml on images built here), on the test build's
+# binary (before the light build below replaces target/debug/star); opt-in: with the image
+# builds it does not fit CI's budget.
+if [ "${STAR_TEST_COMPOSE:-0}" = 1 ]; then
+    STAR_DIST_PROFILE=debug scripts/compose-test.sh
+fi
 # Every feature set a user builds, and the README's run command as a newcomer runs it. The
 # tests build everything with libtorch; the light build (STAR_FEATURES= scripts/sim.sh) is
 # another one, and once it broke with nobody noticing.
@@ -26,8 +32,9 @@ run = json.load(open(f"{out}/metrics.json"))
 assert run["policy"] == policy, f"{out}: policy {run['policy']}, not {policy}"
 m = run["metrics"]
 assert m["requests_received"] > 0 and m["requests_served"] > 0, f"{out}: nothing served"
+# The travel delay is over delivered passengers: none yet in a short run is no number.
 for key in ("co2_per_passenger_kg", "service_rate", "average_travel_distance_km",
-            "average_travel_delay_s", "average_waiting_time_s"):
+            "average_waiting_time_s") + (("average_travel_delay_s",) if m["passengers_delivered"] else ()):
     assert isinstance(m[key], (int, float)), f"{out}: {key} is {m[key]!r}"
 print(f"test.sh: {out}: {policy} served {m['requests_served']} of {m['requests_received']}")
 PY
@@ -38,12 +45,7 @@ rm -rf out/sim
 STAR_PROFILE=dev scripts/sim.sh
 check_run out/sim star
 check_run out/sim/none none
-echo "test.sh: scripts/sim.sh on the light build, a few simulated minutes"
-STAR_FEATURES= STAR_PROFILE=dev scripts/sim.sh --end 29400 --compare none --out out/ci-sim-light
+echo "test.sh: scripts/sim.sh on the light build, half a simulated hour"
+STAR_FEATURES= STAR_PROFILE=dev scripts/sim.sh --end 30600 --compare none --out out/ci-sim-light
 check_run out/ci-sim-light ha
 check_run out/ci-sim-light/none none
-# The containers end to end (docker-compose.yml on images built here), on the test build's
-# binary; opt-in: with the image builds it does not fit CI's budget.
-if [ "${STAR_TEST_COMPOSE:-0}" = 1 ]; then
-    STAR_DIST_PROFILE=debug scripts/compose-test.sh
-fi
