@@ -124,25 +124,23 @@ pub fn calibrate_on_first_use(spec: &SimulationSpec) -> anyhow::Result<()> {
     }
     let file = star_sumo_bridge::catalog::network_calibration_file(&paths, &fingerprint);
     let dir = file.parent().context("the calibration file has no folder")?;
+    let end_s = calibration_end_s(spec, requests)?;
     println!(
         "{}: the planner is not calibrated for this network yet; fitting its signal waits to SUMO on the first {:.0} min of the window (once: cached in {}; redo with `star network calibrate`)",
         net.display(),
-        (calibration_end_s(spec, requests)? - spec.begin_s) / 60.0,
+        (end_s - spec.begin_s) / 60.0,
         file.display()
     );
-    let first_hour = SimulationSpec {
-        end_s: calibration_end_s(spec, requests)?,
+    let window = SimulationSpec {
+        end_s,
         services: Default::default(),
         database_url: None,
         redis_url: None,
         explain: false,
+        out: dir.join("runs"),
         ..spec.clone()
     };
-    let first_hour = SimulationSpec {
-        out: dir.join("runs"),
-        ..first_hour
-    };
-    match fit_signal_delay_scale(&first_hour, CALIBRATION_RUNS_ON_FIRST_USE)? {
+    match fit_signal_delay_scale(&window, CALIBRATION_RUNS_ON_FIRST_USE)? {
         Some(calibration) => {
             write_calibration(&file, &calibration.json()?)?;
             println!(
