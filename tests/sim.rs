@@ -1999,3 +1999,81 @@ fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() 
         "{loaded}"
     );
 }
+
+/// The idle worlds on one seed. `curb-idling` moves exactly as `park-anywhere` (only the
+/// engine differs) and books the stated idle rate for every second a vehicle stands with no
+/// request; `cruise` vehicles keep driving and book their kilometres as idle.
+#[test]
+fn each_idle_mode_books_what_an_idle_vehicle_costs() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |idle: &str| {
+        let out = dir.path().join(idle);
+        star(
+            &out,
+            &[
+                "--policy", "none", "--idle", idle, "--seed", "3", "--fleet", "4",
+                "--requests-per-hour", "24", "--background-per-hour", "100",
+            ],
+        );
+        let r = report(&out);
+        assert_eq!(r["idle_mode"], idle, "metrics.json records the world");
+        r["metrics"].clone()
+    };
+    let (park, curb, cruise) = (run("park-anywhere"), run("curb-idling"), run("cruise"));
+    let f = |m: &serde_json::Value, k: &str| m[k].as_f64().unwrap_or_else(|| panic!("{k}: {m}"));
+    assert!(f(&park, "requests_served") > 0.0, "{park}");
+    for k in ["requests_served", "average_travel_distance_km", "idle_standing_h_per_vehicle"] {
+        assert_eq!(park[k], curb[k], "{k}: curb-idling must move as park-anywhere does");
+    }
+    let standing_h = f(&curb, "idle_standing_h_per_vehicle");
+    assert!(standing_h > 0.2, "4 taxis for 12 requests stand most of the 30 minutes: {standing_h}");
+    let booked_kg = d::IdleMode::CURB_IDLE_CO2_G_PER_S * standing_h * 3600.0 * 4.0 / 1000.0;
+    let extra_kg = f(&curb, "fleet_co2_kg") - f(&park, "fleet_co2_kg");
+    assert!(
+        (extra_kg - booked_kg).abs() < 1e-6,
+        "curb-idling adds {extra_kg} kg, the stated rate gives {booked_kg} kg"
+    );
+    assert!(f(&park, "idle_co2_share") < 0.01, "a parked engine is off: {park}");
+    assert!(f(&curb, "idle_co2_share") > 0.2, "{curb}");
+    // Cruising: kilometres instead of standing.
+    assert!(f(&park, "idle_km_per_vehicle") < 0.5, "{park}");
+    assert!(f(&cruise, "idle_km_per_vehicle") > 2.0, "{cruise}");
+    assert!(f(&cruise, "idle_standing_h_per_vehicle") < 0.1 * standing_h, "{cruise}");
+    assert!(f(&cruise, "idle_co2_share") > 0.2, "{cruise}");
+    for m in [&park, &curb, &cruise] {
+        assert!(f(m, "system_co2_per_request_kg") >= f(m, "fleet_co2_kg") / f(m, "requests_received"));
+        assert!(f(m, "co2_per_passenger_km_kg") > 0.0);
+    }
+}
+
+/// A checkpoint trained in one idle world is refused in another, unless the caller asks for
+/// it; then the run records that it was outside the policy's envelope.
+#[cfg(feature = "torch")]
+#[test]
+fn a_checkpoint_is_refused_under_another_idle_mode_unless_allowed() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("cruise");
+    let sim = |extra: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_star"))
+            .args(["sim", "--policy", "star", "--idle", "cruise", "--fleet", "4", "--end", "29070", "--out"])
+            .arg(&out)
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let refused = sim(&[]);
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(!refused.status.success());
+    assert!(
+        stderr.contains("idle mode cruise (trained in park-anywhere)")
+            && stderr.contains("--allow-idle-mismatch"),
+        "{stderr}"
+    );
+    assert!(!out.join("metrics.json").exists(), "refused before running");
+    let allowed = sim(&["--allow-idle-mismatch"]);
+    assert!(allowed.status.success(), "{}", String::from_utf8_lossy(&allowed.stderr));
+    let r = report(&out);
+    assert_eq!(r["training_envelope"]["inside"], false, "{r}");
+    let reasons = r["training_envelope"]["outside"].to_string();
+    assert!(reasons.contains("idle mode cruise"), "{reasons}");
+}

@@ -82,14 +82,19 @@ fn sumo_dispatcher(policy: &str) -> Option<&'static str> {
     SUMO_DISPATCHERS.iter().copied().find(|a| *a == algo)
 }
 
-const METRICS: [(&str, &str); 6] = [
+const METRICS: [(&str, &str); 10] = [
     ("co2_per_passenger_kg", "CO2 / passenger (kg)"),
+    // Counts every request: an unserved one at the CO2 of its trip without this fleet.
+    ("system_co2_per_request_kg", "system CO2 / request (kg)"),
+    ("co2_per_passenger_km_kg", "CO2 / passenger-km (kg)"),
     ("service_rate", "service rate"),
     // The promise kept: SUMO's own dispatchers also pick up passengers who waited beyond W.
     ("service_rate_within_wait", "service rate within W"),
     ("average_travel_distance_km", "distance / vehicle (km)"),
     ("average_travel_delay_s", "travel delay (s)"),
     ("average_waiting_time_s", "waiting time (s)"),
+    ("rebalancing_moves_per_vehicle", "moves / vehicle"),
+    ("idle_km_per_vehicle", "idle km / vehicle"),
 ];
 
 fn metric(m: &Metrics, name: &str) -> Option<f64> {
@@ -100,6 +105,10 @@ fn metric(m: &Metrics, name: &str) -> Option<f64> {
         "average_travel_distance_km" => Some(m.average_travel_distance_km),
         "average_travel_delay_s" => m.average_travel_delay_s,
         "average_waiting_time_s" => m.average_waiting_time_s,
+        "system_co2_per_request_kg" => m.operator.system_co2_per_request_kg,
+        "co2_per_passenger_km_kg" => m.operator.co2_per_passenger_km_kg,
+        "rebalancing_moves_per_vehicle" => Some(m.mechanics.rebalancing_moves_per_vehicle),
+        "idle_km_per_vehicle" => Some(m.operator.idle_km_per_vehicle),
         _ => None,
     }
 }

@@ -192,6 +192,15 @@ pub struct SimArgs {
     /// conditions it was trained in (`star_policy::move_guard`).
     #[arg(long)]
     pub move_guard: bool,
+    /// What idle fleet vehicles do, a declared assumption of the world: `park-anywhere`
+    /// (off the road where they stand, engine off, no capacity limit: the optimistic bound),
+    /// `curb-idling` (the same, engine running at a measured idle rate), or `cruise` (SUMO's
+    /// randomCircling, the paper's own setting).
+    #[arg(long, default_value = "park-anywhere", value_parser = parse_idle_mode)]
+    pub idle: d::IdleMode,
+    /// Serve a learned checkpoint in an idle mode it was not trained in (refused otherwise).
+    #[arg(long)]
+    pub allow_idle_mismatch: bool,
     /// Run bare SUMO on the same scenario (its own taxi dispatch, no TraCI): the baseline of
     /// the bridge's overhead, and of dispatching. Writes metrics.json from SUMO's tripinfo.
     #[arg(long)]
@@ -314,10 +323,16 @@ impl SimArgs {
             explain: self.explain,
             reach_mask: self.reach.mask(),
             move_guard: self.move_guard,
+            idle: self.idle,
+            allow_idle_mismatch: self.allow_idle_mismatch,
             bare_dispatch: self.bare.then(|| self.bare_dispatch.clone()),
             ..SimulationSpec::new(scenario, self.out.clone())
         }
     }
+}
+
+fn parse_idle_mode(s: &str) -> Result<d::IdleMode, String> {
+    s.parse()
 }
 
 /// The action mask for learned policies, as `star sim` (and so train and eval) and
@@ -456,6 +471,20 @@ pub fn simulate_with_forecast(
     } else {
         Default::default()
     };
+    if serving.learned {
+        // What a move is worth depends on what an idle vehicle would do instead: a policy
+        // trained in another idle world is refused unless the caller asks for it knowingly.
+        let trained = serving.envelope.clone().unwrap_or_default();
+        if let Some(reason) = trained.idle_mismatch(spec.idle) {
+            anyhow::ensure!(
+                spec.allow_idle_mismatch,
+                "policy {}: its checkpoint was trained in another idle world than --idle {}: {reason}; \
+                 pass --allow-idle-mismatch to serve it anyway (the run records it as outside its envelope)",
+                spec.policy,
+                spec.idle
+            );
+        }
+    }
     if spec.checkpoint_regions.is_none() {
         // A checkpoint's actions are its regions: rebuild them on this run's demand.
         spec.checkpoint_regions = serving.regions.clone();

@@ -20,6 +20,8 @@ pub struct ServedTrip {
     pub direct_s: f64,
     /// The free-flow shortest-path time from pickup to drop-off (the planner's network).
     pub direct_free_flow_s: f64,
+    /// That path's length, metres (None where unknown: bare SUMO runs).
+    pub direct_m: Option<f64>,
 }
 
 /// Everything the metrics are computed from.
@@ -35,6 +37,9 @@ pub struct Measurements {
     pub mechanics: MechanicsMeasurements,
     /// The wait limit W the run promised, seconds (pickups later than this are late).
     pub max_wait_s: f64,
+    /// The direct (free-flow fastest path) length of every request received and never
+    /// picked up, metres; 0 for one with no route. None where unknown (bare SUMO runs).
+    pub unserved_direct_m: Option<Vec<f64>>,
 }
 
 /// What a fleet vehicle is doing while it emits: where the fleet's CO2 goes.
@@ -57,6 +62,13 @@ pub struct MechanicsMeasurements {
     pub rebalancing_moves: u64,
     /// Distance and CO2 driven while on a rebalancing trip.
     pub rebalancing_distance_m: f64,
+    /// Distance driven with a passenger on board, empty to a pickup, and idle (cruising, or
+    /// on the way to park).
+    pub occupied_distance_m: f64,
+    pub to_pickup_distance_m: f64,
+    pub idle_distance_m: f64,
+    /// Vehicle-seconds stood with no request (parked or at the curb).
+    pub idle_standing_s: f64,
     pub rebalancing_co2_g: f64,
     /// CO2 emitted with a passenger on board, empty on the way to a pickup, and idle.
     /// With `rebalancing_co2_g` these sum to the fleet's CO2.
@@ -92,6 +104,17 @@ impl MechanicsMeasurements {
             FleetDuty::Idle => &mut self.idle_co2_g,
         };
         *account += co2_g;
+    }
+
+    /// Books `distance_m` driven by one vehicle on `duty`.
+    pub fn add_distance(&mut self, duty: FleetDuty, distance_m: f64) {
+        let account = match duty {
+            FleetDuty::Occupied => &mut self.occupied_distance_m,
+            FleetDuty::ToPickup => &mut self.to_pickup_distance_m,
+            FleetDuty::Rebalancing => &mut self.rebalancing_distance_m,
+            FleetDuty::Idle => &mut self.idle_distance_m,
+        };
+        *account += distance_m.max(0.0);
     }
 }
 
@@ -214,8 +237,71 @@ pub struct Metrics {
     /// Pickups later than W.
     #[serde(default)]
     pub late_pickups: u64,
+    /// What an operator weighs beside CO2 per served passenger, which rewards serving fewer.
+    #[serde(flatten, default)]
+    pub operator: OperatorMetrics,
     #[serde(flatten, default)]
     pub mechanics: MechanicsHealth,
+}
+
+/// The share of a conventional for-hire car's kilometres driven empty, cruising and to
+/// pickups: app-based for-hire vehicles in the Manhattan core spent 41 % of their time
+/// without a passenger (NYC TLC and DOT, "Improving Efficiency and Managing Growth in New
+/// York's For-Hire Vehicle Sector", 2019); the time share stands in for the distance share.
+pub const FOR_HIRE_EMPTY_SHARE: f64 = 0.40;
+
+/// CO2 figures that count every request, and the idle fleet's own kilometres and hours.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct OperatorMetrics {
+    /// (Fleet CO2 + the CO2 of every unserved request's trip made without this fleet) / all
+    /// requests, kg. An unserved request is driven on its direct path by a conventional
+    /// for-hire car of the fleet's kind, at the fleet's CO2 per occupied km in this run, with
+    /// [`FOR_HIRE_EMPTY_SHARE`] of that car's kilometres empty on top.
+    pub system_co2_per_request_kg: Option<f64>,
+    /// The CO2 of those unserved trips, kg.
+    pub unserved_trips_co2_kg: Option<f64>,
+    /// Fleet CO2 / direct km of the served trips, kg.
+    pub co2_per_passenger_km_kg: Option<f64>,
+    /// The fleet's CO2 per km driven with a passenger on board, g (the conventional car's rate).
+    pub occupied_co2_g_per_km: Option<f64>,
+    /// Km driven idle (cruising, or on the way to park) per vehicle.
+    pub idle_km_per_vehicle: f64,
+    /// Hours stood with no request per vehicle.
+    pub idle_standing_h_per_vehicle: f64,
+}
+
+impl OperatorMetrics {
+    pub fn compute(m: &Measurements) -> Self {
+        let fleet = m.fleet_distance_m.len().max(1) as f64;
+        let km = m.mechanics.occupied_distance_m / 1000.0;
+        let occupied_co2_g_per_km = (km > 0.0).then(|| m.mechanics.occupied_co2_g / km);
+        let unserved_trips_co2_kg = match (&m.unserved_direct_m, occupied_co2_g_per_km) {
+            (Some(direct), Some(rate)) => Some(
+                direct.iter().sum::<f64>() / 1000.0 * rate / (1.0 - FOR_HIRE_EMPTY_SHARE) / 1000.0,
+            ),
+            // Nobody was carried, so there is no rate; with nobody unserved either, nothing.
+            (Some(direct), None) if direct.is_empty() => Some(0.0),
+            _ => None,
+        };
+        let served_km: Option<f64> = m
+            .served
+            .iter()
+            .map(|t| t.direct_m)
+            .sum::<Option<f64>>()
+            .map(|m| m / 1000.0);
+        Self {
+            system_co2_per_request_kg: unserved_trips_co2_kg
+                .filter(|_| m.requests_received > 0)
+                .map(|u| (m.fleet_co2_g / 1000.0 + u) / m.requests_received as f64),
+            unserved_trips_co2_kg,
+            co2_per_passenger_km_kg: served_km
+                .filter(|&k| k > 0.0)
+                .map(|k| m.fleet_co2_g / 1000.0 / k),
+            occupied_co2_g_per_km,
+            idle_km_per_vehicle: m.mechanics.idle_distance_m / 1000.0 / fleet,
+            idle_standing_h_per_vehicle: m.mechanics.idle_standing_s / 3600.0 / fleet,
+        }
+    }
 }
 
 fn mean(values: impl Iterator<Item = f64>) -> Option<f64> {
@@ -251,6 +337,7 @@ impl Metrics {
                     / m.requests_received as f64
             }),
             late_pickups: m.served.iter().filter(|t| t.wait_s > m.max_wait_s).count() as u64,
+            operator: OperatorMetrics::compute(m),
             mechanics: MechanicsHealth::compute(
                 &m.mechanics,
                 m.fleet_distance_m.len(),
@@ -331,6 +418,22 @@ impl Metrics {
             ("requests served", self.requests_served.to_string()),
             ("requests rejected", self.requests_rejected.to_string()),
             ("fleet CO2 (kg)", format!("{:.3}", self.fleet_co2_kg)),
+            (
+                "system CO2 per request (kg)",
+                opt(self.operator.system_co2_per_request_kg, 3),
+            ),
+            (
+                "CO2 per passenger-km (kg)",
+                opt(self.operator.co2_per_passenger_km_kg, 4),
+            ),
+            (
+                "idle km per vehicle",
+                format!("{:.2}", self.operator.idle_km_per_vehicle),
+            ),
+            (
+                "idle standing h per vehicle",
+                format!("{:.2}", self.operator.idle_standing_h_per_vehicle),
+            ),
             (
                 "rebalancing moves / km per vehicle",
                 format!(
@@ -507,6 +610,7 @@ mod tests {
                     ride_s: Some(400.0),
                     direct_s: 300.0,
                     direct_free_flow_s: 300.0,
+                    direct_m: None,
                 },
                 ServedTrip {
                     wait_s: 120.0,
@@ -514,6 +618,7 @@ mod tests {
                     ride_s: Some(250.0),
                     direct_s: 250.0,
                     direct_free_flow_s: 250.0,
+                    direct_m: None,
                 },
                 ServedTrip {
                     wait_s: 30.0,
@@ -521,12 +626,14 @@ mod tests {
                     ride_s: None,
                     direct_s: 100.0,
                     direct_free_flow_s: 100.0,
+                    direct_m: None,
                 },
             ],
             fleet_co2_g: 1500.0,
             fleet_distance_m: vec![10_000.0, 20_000.0],
             mechanics: MechanicsMeasurements::default(),
             max_wait_s: 100.0,
+            unserved_direct_m: None,
         };
         let metrics = Metrics::compute(&m);
         // The 120 s wait broke the 100 s limit: served, but not within W.
@@ -552,6 +659,55 @@ mod tests {
         ] {
             assert!(json.get(key).is_some(), "metrics.json lacks {key}");
         }
+    }
+
+    /// The rule on a hand-checked example: 2 served trips of 3 and 5 km, 2 unserved of 2 and
+    /// 4 km, a fleet that emitted 4 kg, 1.8 kg of it over 12 occupied km (150 g/km).
+    #[test]
+    fn system_co2_charges_every_unserved_trip_to_a_conventional_car() {
+        let trip = |km: f64| ServedTrip {
+            wait_s: 60.0,
+            planned_wait_s: None,
+            ride_s: Some(600.0),
+            direct_s: 500.0,
+            direct_free_flow_s: 450.0,
+            direct_m: Some(km * 1000.0),
+        };
+        let m = Measurements {
+            requests_received: 4,
+            served: vec![trip(3.0), trip(5.0)],
+            fleet_co2_g: 4_000.0,
+            fleet_distance_m: vec![10_000.0, 10_000.0],
+            mechanics: MechanicsMeasurements {
+                occupied_co2_g: 1_800.0,
+                occupied_distance_m: 12_000.0,
+                idle_distance_m: 3_000.0,
+                idle_standing_s: 7_200.0,
+                ..Default::default()
+            },
+            max_wait_s: 180.0,
+            unserved_direct_m: Some(vec![2_000.0, 4_000.0]),
+            ..Measurements::default()
+        };
+        let o = Metrics::compute(&m).operator;
+        let close = |a: Option<f64>, b: f64| assert!((a.unwrap() - b).abs() < 1e-9, "{a:?} vs {b}");
+        close(o.occupied_co2_g_per_km, 150.0);
+        // 6 km at 150 g/km with 40 % of the car's km empty: 0.9 kg / 0.6 = 1.5 kg.
+        close(o.unserved_trips_co2_kg, 1.5);
+        // (4 + 1.5) kg over 4 requests.
+        close(o.system_co2_per_request_kg, 1.375);
+        // 4 kg over 8 passenger-km.
+        close(o.co2_per_passenger_km_kg, 0.5);
+        assert_eq!(o.idle_km_per_vehicle, 1.5);
+        assert_eq!(o.idle_standing_h_per_vehicle, 1.0);
+        // Bare SUMO runs know no direct lengths: no figure rather than a wrong one.
+        let bare = Metrics::compute(&Measurements {
+            unserved_direct_m: None,
+            served: vec![ServedTrip { direct_m: None, ..trip(3.0) }],
+            ..m
+        })
+        .operator;
+        assert_eq!((bare.system_co2_per_request_kg, bare.co2_per_passenger_km_kg), (None, None));
     }
 
     #[test]
@@ -582,6 +738,7 @@ mod tests {
                     ride_s: Some(300.0),
                     direct_s: 300.0,
                     direct_free_flow_s: 300.0,
+                    direct_m: None,
                 }],
                 fleet_co2_g: co2_g,
                 fleet_distance_m: vec![1_000.0],

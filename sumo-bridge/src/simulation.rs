@@ -175,6 +175,10 @@ pub struct SimulationSpec {
     pub move_guard: bool,
     /// Run bare SUMO with this taxi dispatch algorithm instead of the closed loop.
     pub bare_dispatch: Option<String>,
+    /// What idle fleet vehicles do (a declared assumption of the world).
+    pub idle: d::IdleMode,
+    /// Serve a learned checkpoint trained in another idle mode (the CLI refuses otherwise).
+    pub allow_idle_mismatch: bool,
 }
 
 impl SimulationSpec {
@@ -207,6 +211,8 @@ impl SimulationSpec {
             reach_mask: None,
             move_guard: false,
             bare_dispatch: None,
+            idle: d::IdleMode::ParkAnywhere,
+            allow_idle_mismatch: false,
         }
     }
 
@@ -813,6 +819,7 @@ impl Simulation {
             end_s: self.spec.end_s,
             fleet: self.spec.fleet,
             requests: self.requests.len(),
+            idle: self.spec.idle,
         }
     }
 
@@ -889,6 +896,7 @@ impl Simulation {
             cfg.live_travel_times = !spec.free_flow;
             cfg.explain = spec.explain;
             cfg.reach_mask = spec.reach_mask;
+            cfg.idle = spec.idle;
             if matches!(cfg.policy, FleetPolicy::Oracle { .. }) {
                 // The yardstick alone is told the run's demand (sorted: SUMO's order).
                 cfg.upcoming_requests = self
@@ -958,6 +966,8 @@ impl Simulation {
                 &(spec.seed % i32::MAX as u64).to_string(),
                 "--device.taxi.dispatch-algorithm",
                 algo,
+                "--device.taxi.idle-algorithm",
+                spec.idle.sumo_idle_algorithm(),
                 "--device.emissions.explicit",
                 &inputs.fleet.join(","),
                 "--tripinfo-output",
@@ -1035,6 +1045,7 @@ impl Simulation {
             move_guard: false,
             training_envelope: None,
             fleet_start: Default::default(),
+            idle_mode: spec.idle,
             held_back_writes_max: 0,
             failed_write_attempts: 0,
             rejected_still_in_sumo: 0,

@@ -78,6 +78,7 @@ pub fn measurements(
                             ride_s: arrived.then(|| number(&e, "duration").unwrap_or(0.0)),
                             direct_s: direct_s[id],
                             direct_free_flow_s: direct_s[id],
+                            direct_m: None,
                         });
                     }
                     person = None;
@@ -101,6 +102,7 @@ pub fn measurements(
             .collect(),
         mechanics: Default::default(),
         max_wait_s,
+        unserved_direct_m: None,
     })
 }
 

@@ -1,6 +1,7 @@
 //! The conditions a learned policy was trained and validated in, and whether a run is inside
 //! them. A learned policy is only known to work where it was trained: a checkpoint records
 //! its envelope, and every run and service call that serves it outside is reported.
+use crate::IdleMode;
 use serde::{Deserialize, Serialize};
 
 /// Seconds in a day: windows are compared by time of day.
@@ -17,6 +18,8 @@ pub struct RunConditions {
     pub fleet: usize,
     /// Ride requests that appeared in the window.
     pub requests: usize,
+    /// What the fleet's idle vehicles did.
+    pub idle: IdleMode,
 }
 
 impl RunConditions {
@@ -59,6 +62,10 @@ pub struct TrainingEnvelope {
     pub requests_per_hour: Range,
     /// Ride requests per vehicle and hour, lowest and highest.
     pub requests_per_vehicle_hour: Range,
+    /// The idle modes trained in; empty in checkpoints written before idle modes existed,
+    /// which were all trained in `park-anywhere`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub idle_modes: Vec<IdleMode>,
 }
 
 impl TrainingEnvelope {
@@ -79,6 +86,7 @@ impl TrainingEnvelope {
             fleet: point(first.fleet as f64),
             requests_per_hour: point(first.requests_per_hour()),
             requests_per_vehicle_hour: point(first.requests_per_vehicle_hour()),
+            idle_modes: vec![first.idle],
         };
         for run in runs {
             envelope.include(run);
@@ -90,6 +98,9 @@ impl TrainingEnvelope {
     pub fn include(&mut self, run: &RunConditions) {
         if !self.scenarios.contains(&run.scenario) {
             self.scenarios.push(run.scenario.clone());
+        }
+        if !self.idle_modes.contains(&run.idle) {
+            self.idle_modes.push(run.idle);
         }
         let widen = |range: &mut Range, v: f64| {
             range[0] = range[0].min(v);
@@ -110,9 +121,32 @@ impl TrainingEnvelope {
         self.windows_s = merged;
     }
 
+    /// The idle modes the policy was trained in.
+    pub fn trained_idle_modes(&self) -> Vec<IdleMode> {
+        if self.idle_modes.is_empty() {
+            vec![IdleMode::ParkAnywhere]
+        } else {
+            self.idle_modes.clone()
+        }
+    }
+
+    /// Why a run in idle mode `idle` is in another world than the policy was trained in
+    /// (None: a mode it was trained in). What a move is worth depends on what the vehicle
+    /// would otherwise do, so a policy is refused there unless the caller allows it.
+    pub fn idle_mismatch(&self, idle: IdleMode) -> Option<String> {
+        let trained = self.trained_idle_modes();
+        (!trained.contains(&idle)).then(|| {
+            format!(
+                "idle mode {idle} (trained in {})",
+                trained.iter().map(|m| m.name()).collect::<Vec<_>>().join(", ")
+            )
+        })
+    }
+
     /// Why `run` is outside the envelope, one reason per condition it breaks (empty: inside).
     pub fn outside(&self, run: &RunConditions) -> Vec<String> {
         let mut reasons = Vec::new();
+        reasons.extend(self.idle_mismatch(run.idle));
         if !self.scenarios.contains(&run.scenario) {
             reasons.push(format!(
                 "scenario {} (trained on {})",
@@ -228,6 +262,7 @@ mod tests {
             end_s: 9.0 * DAY_S + (begin_h + hours) * 3600.0,
             fleet,
             requests,
+            idle: IdleMode::ParkAnywhere,
         }
     }
 
@@ -285,6 +320,34 @@ mod tests {
             envelope.outside(&other),
             ["scenario grid-8x24 (trained on lower-manhattan-weekday)"]
         );
+    }
+
+    #[test]
+    fn a_policy_trained_in_one_idle_mode_is_outside_in_another() {
+        let parked = TrainingEnvelope::of(&[run(8.0, 0.5, 100, 365)]).unwrap();
+        assert_eq!(parked.idle_modes, [IdleMode::ParkAnywhere]);
+        let cruising = RunConditions {
+            idle: IdleMode::Cruise,
+            ..run(8.0, 0.5, 100, 365)
+        };
+        assert_eq!(
+            parked.idle_mismatch(IdleMode::Cruise).as_deref(),
+            Some("idle mode cruise (trained in park-anywhere)")
+        );
+        assert_eq!(
+            parked.outside(&cruising),
+            ["idle mode cruise (trained in park-anywhere)"]
+        );
+        // A checkpoint written before idle modes existed was trained parked anywhere.
+        let legacy = TrainingEnvelope {
+            idle_modes: Vec::new(),
+            ..parked.clone()
+        };
+        assert_eq!(legacy.idle_mismatch(IdleMode::ParkAnywhere), None);
+        assert!(legacy.idle_mismatch(IdleMode::CurbIdling).is_some());
+        let mut both = parked;
+        both.include(&cruising);
+        assert_eq!(both.idle_mismatch(IdleMode::Cruise), None);
     }
 
     #[test]

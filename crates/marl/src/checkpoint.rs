@@ -253,6 +253,7 @@ mod tests {
                 end_s: 30_600.0,
                 fleet: 10,
                 requests: 42,
+                idle: star_domain::IdleMode::Cruise,
             }]),
         };
         let dir = tempfile::tempdir().unwrap();

@@ -457,6 +457,28 @@ impl RoadNetwork {
         Some((la - xa).max(0.0) / la * ta + f64::from(between) + xb.min(lb) / lb * tb)
     }
 
+    /// Length of the fastest path between two positions under `weights`, metres; `None`
+    /// when unreachable. One Dijkstra: for per-trip figures, not for the dispatcher's loops.
+    pub fn route_length_m(
+        &self,
+        weights: &EdgeWeights,
+        from: (EdgeIdx, f64),
+        to: (EdgeIdx, f64),
+    ) -> Option<f64> {
+        let (a, xa) = from;
+        let (b, xb) = to;
+        let (la, lb) = (self.edge(a).length_m, self.edge(b).length_m);
+        if a == b && xb >= xa {
+            return Some(xb - xa);
+        }
+        let route = self.route(weights, a, b)?;
+        let between: f64 = route.edges[1..route.edges.len() - 1]
+            .iter()
+            .map(|&e| self.edge(e).length_m)
+            .sum();
+        Some((la - xa).max(0.0) + between + xb.clamp(0.0, lb))
+    }
+
     /// Summary figures for logs and the CLI.
     pub fn summary(&self) -> NetworkSummary {
         let routable = self.edges.iter().filter(|e| e.routable).count();

@@ -135,6 +135,26 @@ fn live_travel_times_change_routes_and_co2() {
 }
 
 #[test]
+fn route_length_adds_partial_edges_to_the_edges_between() {
+    let net = load_grid(false);
+    let weights = net.free_flow();
+    let e = EdgeIdx(0);
+    let len = net.edge(e).length_m;
+    assert_eq!(net.route_length_m(&weights, (e, 10.0), (e, 30.0)), Some(20.0));
+    let (a, b) = (EdgeIdx(3), EdgeIdx(17));
+    let route = net.route(&weights, a, b).unwrap();
+    let inner: f64 = route.edges[1..route.edges.len() - 1]
+        .iter()
+        .map(|&x| net.edge(x).length_m)
+        .sum();
+    let got = net.route_length_m(&weights, (a, 5.0), (b, 7.0)).unwrap();
+    let expected = net.edge(a).length_m - 5.0 + inner + 7.0;
+    assert!((got - expected).abs() < 1e-9, "{got} vs {expected}");
+    // Behind on the same edge: around a loop, longer than the edge itself.
+    assert!(net.route_length_m(&weights, (e, len / 2.0), (e, 0.0)).unwrap() > len / 2.0);
+}
+
+#[test]
 fn position_travel_time_adds_partial_edges() {
     let net = load_grid(false);
     let table = TravelTimeTable::build(&net, net.free_flow()).unwrap();

@@ -619,6 +619,7 @@ fn a_call_outside_the_training_envelope_is_reported_and_still_served() {
         end_s: 30_600.0,
         fleet: 4,
         requests: 30,
+        idle: d::IdleMode::ParkAnywhere,
     }]);
     write_policy_in(&stem, PolicyKind::Star, 1, "star-morning", Vec::new(), morning);
     let learned = Arc::new(LearnedPolicies::new(K, 3));

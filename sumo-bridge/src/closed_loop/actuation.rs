@@ -77,7 +77,7 @@ pub(super) fn apply_plans(
 }
 
 /// Rebalancing: route to `edge` and park there until dispatched (`dispatchTaxi` replaces the
-/// stop). The stop is set before the idling stop is resumed, so SUMO's idle algorithm does not
+/// stop), or under `cruise` drive there and cruise on. The stop is set before the idling stop is resumed, so SUMO's idle algorithm does not
 /// park the vehicle again where it stands.
 pub(super) fn send_to(
     ep: &mut Episode<'_>,
@@ -98,7 +98,8 @@ pub(super) fn send_to(
     let taxi_id = ep.taxis[v].id.clone();
     let result = (|| -> Result<(), TraciError> {
         traci.change_target(taxi_id.as_str(), edge)?;
-        if lane_ok {
+        // A cruising fleet only drives there: it cruises on from the target, as idle.
+        if lane_ok && ep.cfg.idle.stands_at_targets() {
             traci.set_parking_stop(
                 taxi_id.as_str(),
                 edge,

@@ -6,7 +6,7 @@ use crate::traci::{Reservation, SubscriptionResult, TraciClient, Value, ids};
 use star_domain as d;
 use star_features::ObservationParams;
 use star_features::observation::{ObservationFrame, OpenRequest};
-use star_roadnet::{EdgeIdx, LazyTravelTimes, RoadNetwork};
+use star_roadnet::{EdgeIdx, LazyTravelTimes, RoadNetwork, TravelTimeOracle};
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 use std::sync::Arc;
 
@@ -167,6 +167,8 @@ pub(super) struct Passenger {
     /// the free-flow time where SUMO found no route.
     pub(super) direct_s: f64,
     pub(super) direct_free_flow_s: f64,
+    /// Length of the free-flow fastest path, metres (0 where there is none).
+    pub(super) direct_m: f64,
     pub(super) vehicle: Option<usize>,
     /// Pickup − request time as planned when the request was assigned.
     pub(super) planned_wait_s: Option<f64>,
@@ -442,6 +444,14 @@ impl<'a> Episode<'a> {
                     ),
                     _ => None,
                 };
+                let direct_m = match (&pickup, &dropoff) {
+                    (Some((pp, pe)), Some((dp, de))) => self.inputs.net.route_length_m(
+                        self.free_flow.weights(),
+                        (*pe, pp.offset_m),
+                        (*de, dp.offset_m),
+                    ),
+                    _ => None,
+                };
                 let sumo_direct_s = match (&pickup, &dropoff, direct_s) {
                     (Some((pp, pe)), Some((dp, de)), Some(_)) => {
                         self.sumo_direct_time(traci, (*pe, pp.offset_m), (*de, dp.offset_m))
@@ -457,6 +467,7 @@ impl<'a> Episode<'a> {
                         reservation: r.id.clone(),
                         direct_s: sumo_direct_s.or(direct_s).unwrap_or(0.0),
                         direct_free_flow_s: direct_s.unwrap_or(0.0),
+                        direct_m: direct_m.unwrap_or(0.0),
                         vehicle: None,
                         planned_wait_s: None,
                         assigned_at_s: None,
@@ -567,6 +578,7 @@ impl<'a> Episode<'a> {
             ride_s: Some(now_s - pickup_s),
             direct_s: p.direct_s,
             direct_free_flow_s: p.direct_free_flow_s,
+            direct_m: Some(p.direct_m),
         };
         self.served.push((person.to_owned(), trip));
         let Some(v) = p.vehicle else { return };
@@ -768,9 +780,21 @@ impl Episode<'_> {
         let (distance_m, co2_g, duty) = (taxi.distance_m, taxi.co2_g, taxi.duty());
         taxi.update(r);
         self.mechanics.add_co2(duty, taxi.co2_g - co2_g);
-        if duty == FleetDuty::Rebalancing {
-            self.mechanics.rebalancing_distance_m += taxi.distance_m - distance_m;
+        self.mechanics.add_distance(duty, taxi.distance_m - distance_m);
+    }
+
+    /// Books one second of vehicle `v` standing with no request: the standing time, and
+    /// under `curb-idling` the CO2 of its running engine (SUMO books none for a parked
+    /// vehicle), to the vehicle and to the idle duty.
+    pub(super) fn book_idle_standing(&mut self, v: usize, idle: d::IdleMode) {
+        let taxi = &mut self.taxis[v];
+        if taxi.duty() != FleetDuty::Idle || !taxi.is_parked() {
+            return;
         }
+        self.mechanics.idle_standing_s += SUMO_STEP_S;
+        let co2_g = idle.standing_co2_g_per_s() * SUMO_STEP_S;
+        taxi.co2_g += co2_g;
+        self.mechanics.add_co2(FleetDuty::Idle, co2_g);
     }
 
     /// One edge variable of every routable edge, in one round trip.

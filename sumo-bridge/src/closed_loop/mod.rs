@@ -116,7 +116,7 @@ pub async fn run_episode(
             "--device.taxi.dispatch-algorithm",
             "traci",
             "--device.taxi.idle-algorithm",
-            "stop",
+            cfg.idle.sumo_idle_algorithm(),
             "--ignore-route-errors",
             "true",
             "--no-warnings",
@@ -147,6 +147,7 @@ pub async fn run_episode(
             if let Some(&v) = episode.taxi_index.get(&r.object) {
                 episode.read_taxi(v, r);
                 reported[v] = true;
+                episode.book_idle_standing(v, cfg.idle);
                 let taxi = &mut episode.taxis[v];
                 if !taxi.is_parked() && taxi.speed_mps < 0.1 {
                     taxi.standstill_s += SUMO_STEP_S;
@@ -182,11 +183,13 @@ pub async fn run_episode(
             }
         }
         for taxi in &mut episode.taxis {
+            // A vehicle that stands at its targets has arrived once it parks there; a cruising
+            // one once it is on the target edge (it cruises on from there).
             if taxi
                 .rebalancing_to
                 .as_deref()
                 .is_some_and(|e| e == taxi.road)
-                && taxi.is_parked()
+                && (taxi.is_parked() || !cfg.idle.stands_at_targets())
             {
                 taxi.rebalancing_to = None;
                 taxi.rebalanced_at_s = Some(now_s);
@@ -253,6 +256,7 @@ pub async fn run_episode(
                     ride_s: None,
                     direct_s: p.direct_s,
                     direct_free_flow_s: p.direct_free_flow_s,
+                    direct_m: Some(p.direct_m),
                 },
             ));
         }
@@ -270,6 +274,14 @@ pub async fn run_episode(
         fleet_distance_m: episode.taxis.iter().map(|t| t.distance_m).collect(),
         mechanics: std::mem::take(&mut episode.mechanics),
         max_wait_s: cfg.params.limits.max_wait_s,
+        unserved_direct_m: Some(
+            episode
+                .passengers
+                .values()
+                .filter(|p| p.pickup_s.is_none())
+                .map(|p| p.direct_m)
+                .collect(),
+        ),
     };
     let _ = traci.close();
     episode.timing.total_s = started.elapsed().as_secs_f64();
@@ -293,6 +305,7 @@ pub async fn run_episode(
         move_guard: false,
         training_envelope: None,
         fleet_start: Default::default(),
+        idle_mode: cfg.idle,
         held_back_writes_max: episode.outbox.max_pending as u64,
         failed_write_attempts: episode.outbox.failed_attempts,
         rejected_still_in_sumo: episode.rejected_still_in_sumo.len() as u64,

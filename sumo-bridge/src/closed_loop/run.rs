@@ -93,6 +93,8 @@ pub struct LoopConfig {
     /// The learned policy's reach mask (the policy applies it; the loop logs each agent's
     /// allowed regions with its transitions for the learner).
     pub reach_mask: Option<star_policy::ReachMask>,
+    /// What idle fleet vehicles do: SUMO's idle algorithm, and the CO2 of standing.
+    pub idle: d::IdleMode,
 }
 
 impl LoopConfig {
@@ -107,6 +109,7 @@ impl LoopConfig {
             explain: false,
             upcoming_requests: Vec::new(),
             reach_mask: None,
+            idle: d::IdleMode::ParkAnywhere,
         }
     }
 }
@@ -156,6 +159,8 @@ pub struct RunReport {
     pub end_s: f64,
     /// Where the taxis stood when the window began (`SimulationSpec::fleet_start`).
     pub fleet_start: crate::simulation::FleetStart,
+    /// What idle fleet vehicles did.
+    pub idle_mode: d::IdleMode,
     pub metrics: Metrics,
     pub timing: LoopTiming,
     pub dispatch_failures: u64,
@@ -207,6 +212,7 @@ impl RunReport {
             end_s: self.end_s,
             fleet: self.metrics.fleet_size,
             requests: self.metrics.requests_received as usize,
+            idle: self.idle_mode,
         }
     }
 }
