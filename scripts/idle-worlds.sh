@@ -30,10 +30,13 @@ evaluate() { # WORLD OUTDIR POLICIES SEEDS [extra flags]
 for stage in ${STAGES:-yardstick star}; do
     case "$stage" in
         yardstick)
+            # Most informative first: park-anywhere's oracle-eco was measured before
+            # (issue13-3h.md), so it runs last; `none` in park-anywhere serves curb-idling too.
             evaluate cruise "$OUT/cruise" none,oracle-eco "$SEEDS"
-            evaluate park-anywhere "$OUT/park-anywhere" none,oracle-eco "$SEEDS"
+            evaluate park-anywhere "$OUT/park-anywhere" none "$SEEDS"
             evaluate curb-idling "$OUT/check" none 1
             evaluate curb-idling "$OUT/curb-idling" oracle-eco "$SEEDS"
+            evaluate park-anywhere "$OUT/park-anywhere-oracle" oracle-eco "$SEEDS"
             ;;
         star)
             evaluate park-anywhere "$OUT/park-anywhere-star" star@shipped "$SEEDS"

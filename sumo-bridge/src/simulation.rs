@@ -242,6 +242,12 @@ impl SimulationSpec {
             self.end_s
         );
         anyhow::ensure!(self.fleet > 0, "--fleet: need at least one vehicle");
+        anyhow::ensure!(
+            self.bare_dispatch.is_none() || self.idle == d::IdleMode::ParkAnywhere,
+            "--idle {}: bare SUMO runs park idle taxis where they stand (its own idle algorithm); \
+             other idle modes need the closed loop",
+            self.idle
+        );
         let limits = &self.params.limits;
         anyhow::ensure!(limits.capacity > 0, "--capacity: need at least one seat");
         let co2 = self.params.co2_reward_weight_per_kg;
@@ -966,8 +972,6 @@ impl Simulation {
                 &(spec.seed % i32::MAX as u64).to_string(),
                 "--device.taxi.dispatch-algorithm",
                 algo,
-                "--device.taxi.idle-algorithm",
-                spec.idle.sumo_idle_algorithm(),
                 "--device.emissions.explicit",
                 &inputs.fleet.join(","),
                 "--tripinfo-output",

@@ -16,8 +16,10 @@ pub enum IdleMode {
     /// `park-anywhere`, plus [`IdleMode::CURB_IDLE_CO2_G_PER_S`] for every second it stands
     /// with no request.
     CurbIdling,
-    /// Keeps driving: SUMO's `randomCircling` (the setting of the paper's public SUMO setup),
-    /// a random turn at every junction until it is dispatched or rebalanced.
+    /// Keeps driving around its region: the bridge sends a vehicle that stands with no
+    /// request to an edge drawn uniformly from its region, where it stops a second and is
+    /// sent on, until it is dispatched or rebalanced (cruising as the paper's public SUMO
+    /// setup has it with `randomCircling`, which on a city extract walks off its dead ends).
     Cruise,
 }
 
@@ -48,18 +50,13 @@ impl IdleMode {
         }
     }
 
-    /// SUMO's `--device.taxi.idle-algorithm` for the mode.
-    pub fn sumo_idle_algorithm(self) -> &'static str {
+    /// How long a rebalanced vehicle stops at its target, seconds: until dispatched, or
+    /// under `cruise` a second before it cruises on.
+    pub fn target_stop_s(self) -> f64 {
         match self {
-            Self::ParkAnywhere | Self::CurbIdling => "stop",
-            Self::Cruise => "randomCircling",
+            Self::ParkAnywhere | Self::CurbIdling => 86_400.0,
+            Self::Cruise => 1.0,
         }
-    }
-
-    /// Whether a vehicle that reaches a rebalancing target stands there (else it cruises on
-    /// from it).
-    pub fn stands_at_targets(self) -> bool {
-        !matches!(self, Self::Cruise)
     }
 }
 

@@ -7,6 +7,7 @@ use std::collections::HashMap;
 
 use super::LoopError;
 use super::episode::*;
+use crate::metrics::FleetDuty;
 /// Sends every vehicle whose plan changed its new stop list.
 pub(super) fn apply_plans(
     ep: &mut Episode<'_>,
@@ -77,18 +78,61 @@ pub(super) fn apply_plans(
 }
 
 /// Rebalancing: route to `edge` and park there until dispatched (`dispatchTaxi` replaces the
-/// stop), or under `cruise` drive there and cruise on. The stop is set before the idling stop is resumed, so SUMO's idle algorithm does not
-/// park the vehicle again where it stands.
+/// stop), or under `cruise` stop there a second and cruise on.
 pub(super) fn send_to(
     ep: &mut Episode<'_>,
     traci: &mut TraciClient,
     v: usize,
     edge: &str,
 ) -> Result<(), LoopError> {
+    let stop_s = ep.cfg.idle.target_stop_s();
+    if drive_to(ep, traci, v, edge, stop_s)? {
+        ep.taxis[v].rebalancing_to = Some(edge.to_owned());
+        ep.mechanics.rebalancing_moves += 1;
+    }
+    Ok(())
+}
+
+/// `--idle cruise`: sends every idle vehicle that stands on to its next leg.
+pub(super) fn cruise_on(ep: &mut Episode<'_>, traci: &mut TraciClient) -> Result<(), LoopError> {
+    let Some(mut cruising) = ep.cruising.take() else {
+        return Ok(());
+    };
+    let net = std::sync::Arc::clone(&ep.inputs.net);
+    for v in 0..ep.taxis.len() {
+        let taxi = &ep.taxis[v];
+        if !taxi.subscribed || !taxi.is_parked() || taxi.duty() != FleetDuty::Idle {
+            continue;
+        }
+        let Ok(from) = net.edge_idx(&taxi.road) else {
+            continue; // on a junction: next second
+        };
+        if let Some(to) = cruising.next_leg(&net, &ep.inputs.regions, from) {
+            let to = net.edge(to).id.clone();
+            drive_to(ep, traci, v, &to, CRUISE_STOP_S)?;
+        }
+    }
+    ep.cruising = Some(cruising);
+    Ok(())
+}
+
+/// A cruising leg ends with a stop this long: the vehicle then stands again and is sent on.
+const CRUISE_STOP_S: f64 = 1.0;
+
+/// Routes vehicle `v` to `edge` with a parking stop of `stop_s` there. The stop is set before
+/// the idling stop is resumed, so SUMO's idle algorithm does not park the vehicle again where
+/// it stands. False when SUMO refused (logged) or the edge is not on the network.
+fn drive_to(
+    ep: &mut Episode<'_>,
+    traci: &mut TraciClient,
+    v: usize,
+    edge: &str,
+    stop_s: f64,
+) -> Result<bool, LoopError> {
     let net = &ep.inputs.net;
     let Ok(idx) = net.edge_idx(edge) else {
         tracing::warn!(edge, "rebalancing target is not on the network");
-        return Ok(());
+        return Ok(false);
     };
     let e = net.edge(idx);
     let lane_ok = e
@@ -98,14 +142,8 @@ pub(super) fn send_to(
     let taxi_id = ep.taxis[v].id.clone();
     let result = (|| -> Result<(), TraciError> {
         traci.change_target(taxi_id.as_str(), edge)?;
-        // A cruising fleet only drives there: it cruises on from the target, as idle.
-        if lane_ok && ep.cfg.idle.stands_at_targets() {
-            traci.set_parking_stop(
-                taxi_id.as_str(),
-                edge,
-                (e.length_m * 0.5).max(0.1),
-                86_400.0,
-            )?;
+        if lane_ok {
+            traci.set_parking_stop(taxi_id.as_str(), edge, (e.length_m * 0.5).max(0.1), stop_s)?;
         }
         if ep.taxis[v].is_parked() {
             traci.resume(taxi_id.as_str())?;
@@ -113,14 +151,11 @@ pub(super) fn send_to(
         Ok(())
     })();
     match result {
-        Ok(()) => {
-            ep.taxis[v].rebalancing_to = Some(edge.to_owned());
-            ep.mechanics.rebalancing_moves += 1;
-        }
+        Ok(()) => Ok(true),
         Err(TraciError::Sumo { message, .. }) => {
-            tracing::warn!(vehicle = %taxi_id, edge, %message, "could not rebalance")
+            tracing::warn!(vehicle = %taxi_id, edge, %message, "could not send the vehicle");
+            Ok(false)
         }
-        Err(e) => return Err(e.into()),
+        Err(e) => Err(e.into()),
     }
-    Ok(())
 }

@@ -231,6 +231,8 @@ pub(super) struct Episode<'a> {
     pub(super) policy_model_version: String,
     /// The policy's reach mask, to log each agent's allowed regions with the transition.
     pub(super) reach_masker: Option<star_policy::ReachMasker>,
+    /// Where idle vehicles cruise next (`--idle cruise` only).
+    pub(super) cruising: Option<super::cruising::Cruising>,
 }
 
 pub(super) fn routable_edges(net: &RoadNetwork) -> Vec<EdgeIdx> {
@@ -285,6 +287,8 @@ impl<'a> Episode<'a> {
         });
         Self {
             reach_masker,
+            cruising: (cfg.idle == d::IdleMode::Cruise)
+                .then(|| super::cruising::Cruising::new(&inputs.net, &inputs.regions, cfg.seed)),
             inputs,
             cfg,
             run,

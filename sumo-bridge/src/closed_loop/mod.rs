@@ -34,6 +34,7 @@
 //! module's [`run_episode`] steps SUMO and calls them.
 mod actuation;
 mod clients;
+mod cruising;
 mod episode;
 pub mod oracle;
 mod outbox;
@@ -116,7 +117,7 @@ pub async fn run_episode(
             "--device.taxi.dispatch-algorithm",
             "traci",
             "--device.taxi.idle-algorithm",
-            cfg.idle.sumo_idle_algorithm(),
+            "stop",
             "--ignore-route-errors",
             "true",
             "--no-warnings",
@@ -183,18 +184,17 @@ pub async fn run_episode(
             }
         }
         for taxi in &mut episode.taxis {
-            // A vehicle that stands at its targets has arrived once it parks there; a cruising
-            // one once it is on the target edge (it cruises on from there).
             if taxi
                 .rebalancing_to
                 .as_deref()
                 .is_some_and(|e| e == taxi.road)
-                && (taxi.is_parked() || !cfg.idle.stands_at_targets())
+                && taxi.is_parked()
             {
                 taxi.rebalancing_to = None;
                 taxi.rebalanced_at_s = Some(now_s);
             }
         }
+        actuation::cruise_on(&mut episode, &mut traci)?;
         let reservations = traci.taxi_reservations(false)?;
         episode.track(&mut traci, now_s, reservations)?;
         episode.timing.traci_reads_s += t.elapsed().as_secs_f64();
