@@ -541,6 +541,7 @@ mod tests {
             stuck_vehicle_s: 12.0,
             unserved_nearest_vehicle_m: vec![100.0, 300.0],
             planned_over_actual_pickup: (1..=10).map(|i| f64::from(i) / 10.0).collect(),
+            ..Default::default()
         };
         let h = MechanicsHealth::compute(&m, 3, 1_000.0, 12);
         assert_eq!(h.rebalancing_moves_per_vehicle, 2.0);
