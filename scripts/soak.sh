@@ -12,7 +12,7 @@
 #
 #   [SOAK=10m OVERLOAD=20s DISPATCH_RATE=20 REBALANCE_RATE=200] scripts/soak.sh [OUT=out/soak]
 set -euo pipefail
-source "$(dirname "${BASH_SOURCE[0]}")/experiment-env.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/../experiments/lib/env.sh"
 OUT="${1:-out/soak}"
 mkdir -p "$OUT"
 SOAK="${SOAK:-10m}"

@@ -12,6 +12,9 @@ export STAR_DATA_DIR="${STAR_DATA_DIR:-$ROOT/../shared/data}"
 export DATABASE_URL="${DATABASE_URL:-postgres://$(id -un)@127.0.0.1:5432/postgres}"
 export REDIS_URL="${REDIS_URL:-redis://127.0.0.1:6379}"
 scripts/validate-k8s.sh
+# Every link and repository path the Markdown pages name resolves (pages move; commands in
+# them must keep pointing at something).
+python3 scripts/check-doc-links.py
 cargo test --workspace --locked --all-features "$@"
 # The containers end to end (docker-compose.yml on images built here), on the test build's
 # binary (before the light build below replaces target/debug/star); opt-in: with the image

@@ -13,7 +13,7 @@
 //!   weights are normalised to sum to 1 (over the agents present, over the hidden units), so
 //!   raising every Q_v by c raises Q_tot by at most c: with QMIX's free positive weights the
 //!   gain was about 30 at fleet 100, each bootstrap multiplied the values by γ × gain, and
-//!   training diverged (docs/results/issue13-budget.md, issue13-yardsticks.md).
+//!   training diverged (experiments/larger-training-budget/README.md, experiments/oracle-yardsticks/README.md).
 //! - Uniform ("DQN", no mixer): α_v = 1 / n.
 use tch::nn::{self, Module as _};
 use tch::{Kind, Tensor};

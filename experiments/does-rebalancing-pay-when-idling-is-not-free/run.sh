@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Does rebalancing pay for its CO2 when idling is not free
+# (experiments/does-rebalancing-pay-when-idling-is-not-free/README.md)? `none` and the `oracle-eco`
+# yardstick in each idle world, fleet 100, 08:00–11:00 of the test split of
+# lower-manhattan-weekday, the same seeds in every world, paired. Then the shipped STAR
+# (trained in park-anywhere) in every world, served outside its idle mode knowingly.
+# Needs a torch build: `cargo build --release -p star-cli --features torch --bin star`.
+#
+#   [SEEDS=10 STAGES="yardstick star" RESUME=1] experiments/does-rebalancing-pay-when-idling-is-not-free/run.sh [OUT=out/idle-worlds]
+#
+# Layout: OUT/WORLD/fleet-100/POLICY/seed-S/metrics.json (WORLD an --idle mode); OUT/check
+# holds one `none` run in curb-idling, the check that its motion is park-anywhere's.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/env.sh"
+OUT="${1:-out/idle-worlds}"
+SEEDS="${SEEDS:-10}"
+WINDOW=(--scenario lower-manhattan-weekday --split test --begin 28800 --end 39600 --fleets 100)
+mkdir -p "$OUT/models"
+for ext in safetensors json; do
+    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@shipped.$ext"
+done
+evaluate() { # WORLD OUTDIR POLICIES SEEDS [extra flags]
+    local world="$1" dir="$2" policies="$3" seeds="$4"
+    shift 4
+    echo "$(date -u +%H:%M) $world: $policies × $seeds seeds → $dir"
+    "$STAR" eval --policies "$policies" --seeds "$seeds" --jobs 2 --baselines none --idle "$world" \
+        "${WINDOW[@]}" --checkpoints "$OUT/models" --out "$dir" ${RESUME:+--resume} "$@" \
+        > "$dir.log" 2>&1
+}
+for stage in ${STAGES:-yardstick star}; do
+    case "$stage" in
+        yardstick)
+            # Most informative first: park-anywhere's oracle-eco was measured before
+            # (issue13-3h.md), so it runs last; `none` in park-anywhere serves curb-idling too.
+            evaluate cruise "$OUT/cruise" none,oracle-eco "$SEEDS"
+            evaluate park-anywhere "$OUT/park-anywhere" none "$SEEDS"
+            evaluate curb-idling "$OUT/check" none 1
+            evaluate curb-idling "$OUT/curb-idling" oracle-eco "$SEEDS"
+            evaluate park-anywhere "$OUT/park-anywhere-oracle" oracle-eco "$SEEDS"
+            ;;
+        star)
+            evaluate park-anywhere "$OUT/park-anywhere-star" star@shipped "$SEEDS"
+            evaluate cruise "$OUT/cruise-star" star@shipped "$SEEDS" --allow-idle-mismatch
+            evaluate curb-idling "$OUT/curb-idling-star" star@shipped "$SEEDS" --allow-idle-mismatch
+            ;;
+        *) echo "unknown stage $stage (yardstick, star)" >&2; exit 2 ;;
+    esac
+done
+echo "tables: experiments/does-rebalancing-pay-when-idling-is-not-free/tables.py $OUT"

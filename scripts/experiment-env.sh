@@ -1,8 +1,0 @@
-# Sourced by the experiment scripts (issue11-eval.sh, issue13-first.sh): the repository
-# root as working directory, the bootstrap's environment (.star-env) and the shared data.
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$ROOT"
-# shellcheck source=/dev/null
-source .star-env
-export STAR_DATA_DIR="${STAR_DATA_DIR:-$ROOT/../shared/data}"
-STAR="${STAR:-target/release/star}"
