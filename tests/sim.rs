@@ -2040,6 +2040,21 @@ fn each_idle_mode_books_what_an_idle_vehicle_costs() {
     assert!(f(&cruise, "idle_km_per_vehicle") > 2.0, "{cruise}");
     assert!(f(&cruise, "idle_standing_h_per_vehicle") < 0.1 * standing_h, "{cruise}");
     assert!(f(&cruise, "idle_co2_share") > 0.2, "{cruise}");
+    // Rebalanced, a cruising vehicle cruises on from its target rather than standing there.
+    let out = dir.path().join("cruise-random");
+    star(
+        &out,
+        &[
+            "--policy", "random", "--idle", "cruise", "--seed", "3", "--fleet", "4",
+            "--requests-per-hour", "24", "--background-per-hour", "100",
+        ],
+    );
+    let moved = report(&out)["metrics"].clone();
+    assert!(f(&moved, "rebalancing_moves_per_vehicle") >= 1.0, "{moved}");
+    assert!(
+        f(&moved, "average_travel_distance_km") > 0.8 * f(&cruise, "average_travel_distance_km"),
+        "moved vehicles must keep driving: {moved} vs {cruise}"
+    );
     for m in [&park, &curb, &cruise] {
         assert!(f(m, "system_co2_per_request_kg") >= f(m, "fleet_co2_kg") / f(m, "requests_received"));
         assert!(f(m, "co2_per_passenger_km_kg") > 0.0);

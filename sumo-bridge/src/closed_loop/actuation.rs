@@ -101,7 +101,16 @@ pub(super) fn cruise_on(ep: &mut Episode<'_>, traci: &mut TraciClient) -> Result
     let net = std::sync::Arc::clone(&ep.inputs.net);
     for v in 0..ep.taxis.len() {
         let taxi = &ep.taxis[v];
-        if !taxi.subscribed || !taxi.is_parked() || taxi.duty() != FleetDuty::Idle {
+        if !taxi.subscribed || !taxi.is_parked() {
+            continue;
+        }
+        // Sent to a target while driving to a leg's stop, a vehicle stops at that leg and
+        // SUMO's idle algorithm parks it there for good: send it on to its target from there.
+        if let Some(target) = taxi.rebalancing_to.clone().filter(|t| *t != taxi.road) {
+            drive_to(ep, traci, v, &target, ep.cfg.idle.target_stop_s())?;
+            continue;
+        }
+        if taxi.duty() != FleetDuty::Idle {
             continue;
         }
         let Ok(from) = net.edge_idx(&taxi.road) else {
