@@ -254,6 +254,11 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         serde_json::json!([[28800.0, 30600.0]])
     );
     assert_eq!(trained["envelope"]["scenarios"], serde_json::json!(["grid-5x8"]));
+    assert_eq!(
+        trained["envelope"]["idle_modes"],
+        serde_json::json!(["park-anywhere"]),
+        "the checkpoint records the idle world it was trained in"
+    );
     assert!(
         printed.contains("policy star: inside its training envelope"),
         "{printed}"
