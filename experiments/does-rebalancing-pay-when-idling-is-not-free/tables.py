@@ -82,7 +82,11 @@ def load(root):
         if path.parents[3].name == "check":
             check[seed] = report["metrics"]
             continue
-        runs.setdefault(world, {}).setdefault(policy, {})[seed] = report["metrics"]
+        metrics = dict(report["metrics"])
+        hours = (report["end_s"] - report["begin_s"]) / 3600
+        metrics["_wall_s_per_hour"] = report["timing"]["total_s"] / hours
+        metrics["_sumo_share"] = report["timing"]["sumo_step_s"] / report["timing"]["total_s"]
+        runs.setdefault(world, {}).setdefault(policy, {})[seed] = metrics
     none = runs.get("park-anywhere", {}).get("none")
     if none:
         curb = runs.setdefault("curb-idling", {})
@@ -137,6 +141,17 @@ def main():
             f = [figures(m) for m in seeds.values()]
             cells = [level(interval(x[k] for x in f if x[k] is not None), 3) for k in names]
             print(f"| {world} | {policy} | " + " | ".join(cells) + " |")
+    print("\n## Cost: wall time per simulated hour (two runs at once on 2 cores)\n")
+    print("| world | policy | runs | s per simulated hour | SUMO stepping share |")
+    print("|---|---|---|---|---|")
+    for world in WORLDS:
+        for policy, seeds in sorted(runs.get(world, {}).items()):
+            walls = [m["_wall_s_per_hour"] for m in seeds.values() if "_wall_s_per_hour" in m]
+            if not walls or (world == "curb-idling" and policy == "none"):
+                continue  # derived runs cost nothing of their own
+            share = [m["_sumo_share"] for m in seeds.values()]
+            print(f"| {world} | {policy} | {len(walls)} | {sum(walls) / len(walls):.0f} "
+                  f"({min(walls):.0f}–{max(walls):.0f}) | {100 * sum(share) / len(share):.0f} % |")
     if check:
         print("\n## Check: `none` in curb-idling, run by the bridge, against its park-anywhere "
               "run with the standing hours booked\n")

@@ -464,7 +464,7 @@ fn write_outputs(
 
 /// The metrics a finished run wrote (its metrics.json).
 /// The metrics of a finished run that `--resume` reuses for `sim`, after checking that the
-/// run was made with its seed, window, fleet size and fleet start: an --out that holds runs
+/// run was made with its seed, window, fleet size, fleet start and idle mode: an --out that holds runs
 /// of other settings is refused, not silently mixed into the tables.
 fn finished_run(path: &Path, sim: &SimulationSpec) -> anyhow::Result<Metrics> {
     let text =
@@ -473,14 +473,17 @@ fn finished_run(path: &Path, sim: &SimulationSpec) -> anyhow::Result<Metrics> {
         serde_json::from_str(&text).with_context(|| format!("{}: not JSON", path.display()))?;
     let metrics: Metrics = serde_json::from_value(report["metrics"].clone())
         .with_context(|| format!("{}: no readable \"metrics\"", path.display()))?;
-    // Runs written before `fleet_start` was recorded started at the pickups.
+    // Runs written before `fleet_start` and `idle_mode` were recorded started at the pickups
+    // and parked anywhere.
     let fleet_start = report["fleet_start"].as_str().unwrap_or("pickups");
+    let idle = report["idle_mode"].as_str().unwrap_or("park-anywhere");
     let recorded = (
         report["seed"].as_u64(),
         report["begin_s"].as_f64(),
         report["end_s"].as_f64(),
         metrics.fleet_size,
         fleet_start,
+        idle,
     );
     let wanted = (
         Some(sim.seed),
@@ -488,23 +491,26 @@ fn finished_run(path: &Path, sim: &SimulationSpec) -> anyhow::Result<Metrics> {
         Some(sim.end_s),
         sim.fleet,
         sim.fleet_start.name(),
+        sim.idle.name(),
     );
     let shown = |v: Option<String>| v.unwrap_or_else(|| "?".to_owned());
     anyhow::ensure!(
         recorded == wanted,
-        "--resume: {} is a run of seed {}, window {}–{} s, fleet {}, --fleet-start {}, \
-         not of seed {}, window {}–{} s, fleet {}, --fleet-start {} (use another --out)",
+        "--resume: {} is a run of seed {}, window {}–{} s, fleet {}, --fleet-start {}, --idle {}, \
+         not of seed {}, window {}–{} s, fleet {}, --fleet-start {}, --idle {} (use another --out)",
         path.display(),
         shown(recorded.0.map(|v| v.to_string())),
         shown(recorded.1.map(|v| v.to_string())),
         shown(recorded.2.map(|v| v.to_string())),
         recorded.3,
         recorded.4,
+        recorded.5,
         sim.seed,
         sim.begin_s,
         sim.end_s,
         sim.fleet,
-        wanted.4
+        wanted.4,
+        wanted.5
     );
     Ok(metrics)
 }
@@ -906,7 +912,7 @@ mod tests {
     }
 
     #[test]
-    fn resume_reuses_only_runs_of_the_same_seed_window_fleet_and_start() {
+    fn resume_reuses_only_runs_of_the_same_seed_window_fleet_start_and_idle_mode() {
         let metrics = run_at(0.8);
         let dir = tempfile::tempdir().unwrap();
         let file = dir.path().join("metrics.json");
@@ -955,6 +961,13 @@ mod tests {
                 ..sim.clone()
             })
             .contains("fleet 2,")
+        );
+        assert!(
+            refused(&SimulationSpec {
+                idle: star_domain::IdleMode::Cruise,
+                ..sim.clone()
+            })
+            .contains("--idle park-anywhere, not")
         );
         // A run written before the start was recorded started at the pickups.
         write(None);
