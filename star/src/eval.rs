@@ -882,6 +882,7 @@ mod tests {
             fleet_size: 2,
             service_rate_within_wait: Some(0.5),
             late_pickups: 0,
+            operator: Default::default(),
             mechanics: Default::default(),
         }
     }
