@@ -116,17 +116,15 @@ pub(super) fn cruise_on(ep: &mut Episode<'_>, traci: &mut TraciClient) -> Result
         let Ok(from) = net.edge_idx(&taxi.road) else {
             continue; // on a junction: next second
         };
-        if let Some(to) = cruising.next_leg(&net, &ep.inputs.regions, from) {
+        if let Some(to) = cruising.next_leg(&ep.inputs.regions, from) {
             let to = net.edge(to).id.clone();
-            drive_to(ep, traci, v, &to, CRUISE_STOP_S)?;
+            // A leg ends as a rebalancing trip does under `cruise`: a second's stop.
+            drive_to(ep, traci, v, &to, ep.cfg.idle.target_stop_s())?;
         }
     }
     ep.cruising = Some(cruising);
     Ok(())
 }
-
-/// A cruising leg ends with a stop this long: the vehicle then stands again and is sent on.
-const CRUISE_STOP_S: f64 = 1.0;
 
 /// Routes vehicle `v` to `edge` with a parking stop of `stop_s` there. The stop is set before
 /// the idling stop is resumed, so SUMO's idle algorithm does not park the vehicle again where

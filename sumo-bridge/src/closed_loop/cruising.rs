@@ -44,24 +44,10 @@ impl Cruising {
         }
     }
 
-    /// The next leg's end for a vehicle on `from`: another edge of `from`'s region (of the
-    /// nearest region's, for an edge outside every region).
-    pub(super) fn next_leg(
-        &mut self,
-        net: &RoadNetwork,
-        regions: &Regions,
-        from: EdgeIdx,
-    ) -> Option<EdgeIdx> {
-        let region = regions.of_edge(from).or_else(|| {
-            let p = net.edge(from).midpoint();
-            regions.iter().min_by(|a, b| {
-                let d = |r| {
-                    let c = regions.centroid(r);
-                    (c.x - p.x).powi(2) + (c.y - p.y).powi(2)
-                };
-                d(*a).total_cmp(&d(*b))
-            })
-        })?;
+    /// The next leg's end for a vehicle on `from`: another edge of `from`'s region (None off
+    /// every region: the fleet only ever stands on main-component edges).
+    pub(super) fn next_leg(&mut self, regions: &Regions, from: EdgeIdx) -> Option<EdgeIdx> {
+        let region = regions.of_edge(from)?;
         let candidates = &self.by_region[region.0 as usize];
         for _ in 0..8 {
             let &edge = candidates.choose(&mut self.rng)?;

@@ -790,13 +790,13 @@ impl Episode<'_> {
     /// Books one second of vehicle `v` standing with no request: the standing time, and
     /// under `curb-idling` the CO2 of its running engine (SUMO books none for a parked
     /// vehicle), to the vehicle and to the idle duty.
-    pub(super) fn book_idle_standing(&mut self, v: usize, idle: d::IdleMode) {
+    pub(super) fn book_idle_standing(&mut self, v: usize) {
         let taxi = &mut self.taxis[v];
         if taxi.duty() != FleetDuty::Idle || !taxi.is_parked() {
             return;
         }
         self.mechanics.idle_standing_s += SUMO_STEP_S;
-        let co2_g = idle.standing_co2_g_per_s() * SUMO_STEP_S;
+        let co2_g = self.cfg.idle.standing_co2_g_per_s() * SUMO_STEP_S;
         taxi.co2_g += co2_g;
         self.mechanics.add_co2(FleetDuty::Idle, co2_g);
     }

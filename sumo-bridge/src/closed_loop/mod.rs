@@ -148,7 +148,7 @@ pub async fn run_episode(
             if let Some(&v) = episode.taxi_index.get(&r.object) {
                 episode.read_taxi(v, r);
                 reported[v] = true;
-                episode.book_idle_standing(v, cfg.idle);
+                episode.book_idle_standing(v);
                 let taxi = &mut episode.taxis[v];
                 if !taxi.is_parked() && taxi.speed_mps < 0.1 {
                     taxi.standstill_s += SUMO_STEP_S;
