@@ -3,10 +3,11 @@
 # (experiments/does-rebalancing-pay-when-idling-is-not-free/README.md)? `none` and the `oracle-eco`
 # yardstick in each idle world, fleet 100, 08:00–11:00 of the test split of
 # lower-manhattan-weekday, the same seeds in every world, paired. Then the shipped STAR
-# (trained in park-anywhere) in every world, served outside its idle mode knowingly.
+# (trained in park-anywhere) in every world, served outside its idle mode knowingly. Stage 2
+# (train-cruise, eval-cruise): STAR and DeepPool trained in `cruise`, then tested there.
 # Needs a torch build: `cargo build --release -p star-cli --features torch --bin star`.
 #
-#   [SEEDS=10 STAGES="yardstick star" RESUME=1] experiments/does-rebalancing-pay-when-idling-is-not-free/run.sh [OUT=out/idle-worlds]
+#   [SEEDS=10 STAGES="yardstick star train-cruise eval-cruise" RESUME=1] experiments/does-rebalancing-pay-when-idling-is-not-free/run.sh [OUT=out/idle-worlds]
 #
 # Layout: OUT/WORLD/fleet-100/POLICY/seed-S/metrics.json (WORLD an --idle mode); OUT/check
 # holds one `none` run in curb-idling, the check that its motion is park-anywhere's.
@@ -23,9 +24,22 @@ evaluate() { # WORLD OUTDIR POLICIES SEEDS [extra flags]
     local world="$1" dir="$2" policies="$3" seeds="$4"
     shift 4
     echo "$(date -u +%H:%M) $world: $policies × $seeds seeds → $dir"
-    "$STAR" eval --policies "$policies" --seeds "$seeds" --jobs 2 --baselines none --idle "$world" \
+    "$STAR" eval --policies "$policies" --seeds "$seeds" --jobs 2 --baselines "${BASELINES:-none}" --idle "$world" \
         "${WINDOW[@]}" --checkpoints "$OUT/models" --out "$dir" ${RESUME:+--resume} "$@" \
         > "$dir.log" 2>&1
+}
+train_in_cruise() { # NAME KIND FLAGS...: trains KIND in `cruise`, its best checkpoint → OUT/models/NAME
+    local name="$1" kind="$2"
+    shift 2
+    echo "$(date -u +%H:%M) training $name in cruise"
+    "$STAR" train --policy "$kind" --idle cruise --scenario lower-manhattan-weekday \
+        --begin 28800 --end 30600 --fleet 100 --split train --episodes 10 \
+        --epsilon-decay-episodes 18 --gradient-steps 300 --validate-every 5 --validation-seeds 2 \
+        "$@" --checkpoint "$OUT/train-$name/$kind" --out "$OUT/train-$name" \
+        > "$OUT/train-$name.log" 2>&1
+    for ext in safetensors json; do
+        cp "$OUT/train-$name/$kind-best.$ext" "$OUT/models/$name.$ext"
+    done
 }
 for stage in ${STAGES:-yardstick star}; do
     case "$stage" in
@@ -43,7 +57,20 @@ for stage in ${STAGES:-yardstick star}; do
             evaluate cruise "$OUT/cruise-star" star@shipped "$SEEDS" --allow-idle-mismatch
             evaluate curb-idling "$OUT/curb-idling-star" star@shipped "$SEEDS" --allow-idle-mismatch
             ;;
-        *) echo "unknown stage $stage (yardstick, star)" >&2; exit 2 ;;
+        train-cruise)
+            # Stage 2 of the README: the shipped checkpoint's training protocol, in `cruise`.
+            pids=()
+            train_in_cruise star@cruise-eco-1 star --reward eco --eco-weight 1 --seed 0 &
+            pids+=($!)
+            train_in_cruise deeppool@cruise deeppool --reward paper &
+            pids+=($!)
+            for pid in "${pids[@]}"; do wait "$pid"; done # a failed training stops the script
+            ;;
+        eval-cruise)
+            BASELINES=none,deeppool@cruise evaluate cruise "$OUT/cruise-trained" \
+                none,star@cruise-eco-1,deeppool@cruise,star@shipped "$SEEDS" --allow-idle-mismatch
+            ;;
+        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise)" >&2; exit 2 ;;
     esac
 done
 echo "tables: experiments/does-rebalancing-pay-when-idling-is-not-free/tables.py $OUT"
