@@ -2,7 +2,7 @@
 # Installs whatever the project needs that this machine lacks, and writes
 # `.star-env` (sourced by the other scripts) with the paths it found.
 #
-#   scripts/bootstrap.sh [sumo] [libtorch] [services] [build-deps]   (no argument: all)
+#   scripts/bootstrap.sh [sumo] [libtorch] [services] [build-deps] [python-client] [browser]   (no argument: all)
 #
 # Idempotent: every step checks first and does nothing when its part is present.
 # SUMO goes into the project-local `.venv`; libtorch is cached once per user in
@@ -181,9 +181,15 @@ install_build_deps() {
     apt_install build-essential cmake libclang-dev pkg-config
 }
 
+# The dashboard's end-to-end test drives a real headless Chromium over WebDriver.
+install_browser() {
+    apt_install chromium chromium-driver
+    chromedriver --version >/dev/null
+}
+
 main() {
     local parts=("$@")
-    [ ${#parts[@]} -eq 0 ] && parts=(build-deps sumo libtorch services python-client)
+    [ ${#parts[@]} -eq 0 ] && parts=(build-deps sumo libtorch services python-client browser)
     for part in "${parts[@]}"; do
         case "$part" in
             sumo) install_sumo ;;
@@ -191,7 +197,8 @@ main() {
             services) ensure_postgres; ensure_redis ;;
             build-deps) install_build_deps ;;
             python-client) install_python_client ;;
-            *) log "unknown part '$part' (expected sumo, libtorch, services, build-deps, python-client)"; exit 64 ;;
+            browser) install_browser ;;
+            *) log "unknown part '$part' (expected sumo, libtorch, services, build-deps, python-client, browser)"; exit 64 ;;
         esac
     done
     {

@@ -1,7 +1,8 @@
 //! `TryFrom<pb::X> for domain::X` (validating) and `From<domain::X> for pb::X`.
 use crate::pb;
 use crate::validate::{
-    Result, each, enum_value, limit_s, non_empty, non_negative, positive, required, seats, unique,
+    Result, each, enum_value, finite, limit_s, non_empty, non_negative, positive, required, seats,
+    unique,
 };
 use star_domain as d;
 use star_domain::ValidationError;
@@ -844,6 +845,17 @@ impl TryFrom<pb::RebalanceResponse> for d::RebalancePlan {
 
 // ---------------------------------------------------------------- events
 
+impl From<d::FleetDuty> for pb::VehicleDuty {
+    fn from(duty: d::FleetDuty) -> Self {
+        match duty {
+            d::FleetDuty::Idle => Self::Idle,
+            d::FleetDuty::Rebalancing => Self::Rebalancing,
+            d::FleetDuty::ToPickup => Self::ToPickup,
+            d::FleetDuty::Occupied => Self::Occupied,
+        }
+    }
+}
+
 impl From<d::Event> for pb::Event {
     fn from(e: d::Event) -> Self {
         use pb::event::Payload as P;
@@ -856,6 +868,8 @@ impl From<d::Event> for pb::Event {
                 idle_time_s,
                 co2_g,
                 distance_m,
+                duty,
+                planned_stops,
             } => P::VehicleState(pb::VehicleState {
                 vehicle_id: vehicle.0,
                 position: Some(position.into()),
@@ -864,6 +878,40 @@ impl From<d::Event> for pb::Event {
                 idle_time_s,
                 co2_g,
                 distance_m,
+                duty: pb::VehicleDuty::from(duty) as i32,
+                planned_stops: planned_stops.into_iter().map(Into::into).collect(),
+            }),
+            d::EventPayload::RunStarted(h) => P::RunStarted(pb::RunStarted {
+                network_file: h.network_file,
+                policy: h.policy,
+                fleet_size: h.fleet_size,
+                seed: h.seed,
+                idle_mode: h.idle_mode,
+                begin_s: h.begin_s,
+                end_s: h.end_s,
+                max_wait_s: h.max_wait_s,
+                region_centroid_x: h.region_centroids.iter().map(|c| c.0).collect(),
+                region_centroid_y: h.region_centroids.iter().map(|c| c.1).collect(),
+            }),
+            d::EventPayload::StepCompleted(r) => P::StepCompleted(pb::StepCompleted {
+                step: r.step,
+                time_s: r.time_s,
+                requests_received: r.requests_received,
+                requests_served: r.requests_served,
+                requests_rejected: r.requests_rejected,
+                open_requests: r.open_requests,
+                idle_vehicles: r.idle_vehicles,
+                rebalanced: r.rebalanced,
+                fleet_co2_kg: r.fleet_co2_kg,
+                reward: r.reward,
+                dispatch_ms: r.dispatch_ms,
+                distinct_edges: r.distinct_edges,
+                max_vehicles_per_edge: r.max_vehicles_per_edge,
+                rebalancing_moves: r.rebalancing_moves,
+                occupied_co2_kg: r.occupied_co2_kg,
+                to_pickup_co2_kg: r.to_pickup_co2_kg,
+                rebalancing_co2_kg: r.rebalancing_co2_kg,
+                idle_co2_kg: r.idle_co2_kg,
             }),
             d::EventPayload::RequestCreated(r) => P::RequestCreated(pb::RequestCreated {
                 request: Some(r.into()),
@@ -947,7 +995,72 @@ impl TryFrom<pb::Event> for d::Event {
                 idle_time_s: non_negative(v.idle_time_s, "vehicle_state.idle_time_s")?,
                 co2_g: non_negative(v.co2_g, "vehicle_state.co2_g")?,
                 distance_m: non_negative(v.distance_m, "vehicle_state.distance_m")?,
+                duty: match enum_value::<pb::VehicleDuty>(v.duty, "vehicle_state.duty")? {
+                    pb::VehicleDuty::Unspecified | pb::VehicleDuty::Idle => d::FleetDuty::Idle,
+                    pb::VehicleDuty::Rebalancing => d::FleetDuty::Rebalancing,
+                    pb::VehicleDuty::ToPickup => d::FleetDuty::ToPickup,
+                    pb::VehicleDuty::Occupied => d::FleetDuty::Occupied,
+                },
+                planned_stops: v
+                    .planned_stops
+                    .into_iter()
+                    .enumerate()
+                    .map(|(i, p)| position(Some(p), &format!("vehicle_state.planned_stops[{i}]")))
+                    .collect::<Result<_>>()?,
             },
+            P::RunStarted(h) => {
+                if h.region_centroid_x.len() != h.region_centroid_y.len() {
+                    return Err(ValidationError::new(
+                        "run_started.region_centroid_y",
+                        format!(
+                            "must have one value per region_centroid_x ({}), got {}",
+                            h.region_centroid_x.len(),
+                            h.region_centroid_y.len()
+                        ),
+                    ));
+                }
+                let mut region_centroids = Vec::with_capacity(h.region_centroid_x.len());
+                for (i, (x, y)) in h.region_centroid_x.iter().zip(&h.region_centroid_y).enumerate() {
+                    region_centroids.push((
+                        finite(*x, &format!("run_started.region_centroid_x[{i}]"))?,
+                        finite(*y, &format!("run_started.region_centroid_y[{i}]"))?,
+                    ));
+                }
+                d::EventPayload::RunStarted(d::RunStarted {
+                    network_file: h.network_file,
+                    policy: h.policy,
+                    fleet_size: h.fleet_size,
+                    seed: h.seed,
+                    idle_mode: h.idle_mode,
+                    begin_s: non_negative(h.begin_s, "run_started.begin_s")?,
+                    end_s: non_negative(h.end_s, "run_started.end_s")?,
+                    max_wait_s: non_negative(h.max_wait_s, "run_started.max_wait_s")?,
+                    region_centroids,
+                })
+            }
+            P::StepCompleted(r) => {
+                let kg = |v: f64, f: &str| non_negative(v, &format!("step_completed.{f}"));
+                d::EventPayload::StepCompleted(d::StepRecord {
+                    step: r.step,
+                    time_s: kg(r.time_s, "time_s")?,
+                    requests_received: r.requests_received,
+                    requests_served: r.requests_served,
+                    requests_rejected: r.requests_rejected,
+                    open_requests: r.open_requests,
+                    idle_vehicles: r.idle_vehicles,
+                    rebalanced: r.rebalanced,
+                    fleet_co2_kg: kg(r.fleet_co2_kg, "fleet_co2_kg")?,
+                    reward: finite(r.reward, "step_completed.reward")?,
+                    dispatch_ms: kg(r.dispatch_ms, "dispatch_ms")?,
+                    distinct_edges: r.distinct_edges,
+                    max_vehicles_per_edge: r.max_vehicles_per_edge,
+                    rebalancing_moves: r.rebalancing_moves,
+                    occupied_co2_kg: kg(r.occupied_co2_kg, "occupied_co2_kg")?,
+                    to_pickup_co2_kg: kg(r.to_pickup_co2_kg, "to_pickup_co2_kg")?,
+                    rebalancing_co2_kg: kg(r.rebalancing_co2_kg, "rebalancing_co2_kg")?,
+                    idle_co2_kg: kg(r.idle_co2_kg, "idle_co2_kg")?,
+                })
+            }
             P::RequestCreated(r) => d::EventPayload::RequestCreated(
                 d::Request::try_from(required(r.request, "request_created.request")?)
                     .map_err(|e| e.within("request_created.request"))?,

@@ -32,6 +32,17 @@ pub(crate) fn non_negative(value: f64, field: &str) -> Result<f64> {
     Ok(value)
 }
 
+/// Any finite number within the wire's magnitude (a reward, a coordinate).
+pub(crate) fn finite(value: f64, field: &str) -> Result<f64> {
+    if !value.is_finite() || value.abs() > MAX_MAGNITUDE {
+        return Err(ValidationError::new(
+            field,
+            format!("must be a finite number within ±{MAX_MAGNITUDE:e}, got {value}"),
+        ));
+    }
+    Ok(value)
+}
+
 pub(crate) fn positive(value: f64, field: &str) -> Result<f64> {
     if !value.is_finite() || value <= 0.0 || value > MAX_MAGNITUDE {
         return Err(ValidationError::new(

@@ -205,7 +205,40 @@ fn every_event_roundtrips() {
             idle_time_s: 0.0,
             co2_g: 120.0,
             distance_m: 900.0,
+            duty: d::FleetDuty::ToPickup,
+            planned_stops: vec![d::Position::new("e2", 1.0), d::Position::new("e3", 0.0)],
         },
+        d::EventPayload::RunStarted(d::RunStarted {
+            network_file: "grid.net.xml".into(),
+            policy: "star".into(),
+            fleet_size: 10,
+            seed: 7,
+            idle_mode: "cruise".into(),
+            begin_s: 28_800.0,
+            end_s: 32_400.0,
+            max_wait_s: 180.0,
+            region_centroids: vec![(1.5, -2.0), (300.0, 40.25)],
+        }),
+        d::EventPayload::StepCompleted(d::StepRecord {
+            step: 4,
+            time_s: 29_160.0,
+            requests_received: 30,
+            requests_served: 20,
+            requests_rejected: 3,
+            open_requests: 7,
+            idle_vehicles: 2,
+            rebalanced: 1,
+            fleet_co2_kg: 4.5,
+            reward: -12.25,
+            dispatch_ms: 31.5,
+            distinct_edges: 9,
+            max_vehicles_per_edge: 2,
+            rebalancing_moves: 5,
+            occupied_co2_kg: 2.0,
+            to_pickup_co2_kg: 1.0,
+            rebalancing_co2_kg: 0.5,
+            idle_co2_kg: 1.0,
+        }),
         d::EventPayload::RequestCreated(request("r1", 1.0)),
         d::EventPayload::RequestAssigned {
             request: d::RequestId("r1".into()),
@@ -595,4 +628,20 @@ fn validation_errors_become_invalid_argument() {
     let status = err.into_status();
     assert_eq!(status.code(), tonic::Code::InvalidArgument);
     assert!(status.message().contains("run_id"));
+}
+
+#[test]
+fn a_run_started_event_with_unpaired_region_centroids_is_refused_naming_the_field() {
+    let wire = pb::Event {
+        run_id: "run".into(),
+        sequence: 1,
+        sim_time_s: 0.0,
+        payload: Some(pb::event::Payload::RunStarted(pb::RunStarted {
+            region_centroid_x: vec![1.0, 2.0],
+            region_centroid_y: vec![1.0],
+            ..Default::default()
+        })),
+    };
+    let err = d::Event::try_from(wire).expect_err("must be refused").to_string();
+    assert!(err.contains("run_started.region_centroid_y"), "{err}");
 }

@@ -3,6 +3,7 @@
 //! [`learned`], the one seam of the `torch` feature; the modules below that are wholly learned
 //! (training, serving forecasts) exist only with it.
 pub mod collect;
+pub mod dashboard;
 pub mod dispatcher;
 pub mod eval;
 #[cfg(feature = "torch")]

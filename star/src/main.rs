@@ -4,7 +4,7 @@ use star_runtime::{EXIT_BAD_CONFIG, TelemetrySettings, init_telemetry};
 
 #[cfg(feature = "torch")]
 use star_cli::{forecast, train, trainer_policy};
-use star_cli::{collect, dispatcher, eval, loadtest, network, policy, scenario, sim, traces};
+use star_cli::{collect, dashboard, dispatcher, eval, loadtest, network, policy, scenario, sim, traces};
 
 #[derive(Debug, Parser)]
 #[command(
@@ -50,6 +50,9 @@ enum Command {
     Traces(Box<traces::TracesArgs>),
     /// Every policy × fleet size × seed on a scenario: the Table 3 and Table 6 analogues.
     Eval(Box<eval::EvalArgs>),
+    /// The operator's dashboard in a browser: finished runs replayed (`--run DIR`, repeat to
+    /// compare two), or a run followed live on Redis.
+    Dashboard(Box<dashboard::DashboardArgs>),
     /// Train models from logged runs: the STGCN forecaster, or a rebalancing policy (built
     /// with --features torch).
     #[cfg(feature = "torch")]
@@ -77,6 +80,7 @@ impl Command {
             Command::Loadtest(_) => "star-loadtest",
             Command::Traces(_) => "star-traces",
             Command::Eval(_) => "star-eval",
+            Command::Dashboard(_) => "star-dashboard",
             #[cfg(feature = "torch")]
             Command::Trainer(_) => "star-trainer",
         }
@@ -164,6 +168,7 @@ fn main() {
         Command::Policy(args) => tokio_main(policy::run(args)),
         Command::Forecast(command) => forecast_main(command),
         Command::Eval(args) => eval::run(*args),
+        Command::Dashboard(args) => dashboard::run(*args),
         Command::Loadtest(args) => loadtest::run(*args),
         Command::Health(args) => tokio_main(loadtest::health(args)),
         Command::Traces(args) => tokio_main(traces::run(*args)),

@@ -34,6 +34,10 @@ pub struct SimCommand {
     /// `models/stgcn-SCENARIO` where the scenario has one (built with --features torch).
     #[arg(long, conflicts_with = "forecast_addr")]
     pub forecast_checkpoint: Option<PathBuf>,
+    /// Serve the operator's dashboard of this run at ADDR (e.g. 127.0.0.1:8090) while it
+    /// runs, and keep it up after the run until Ctrl-C.
+    #[arg(long, value_name = "ADDR", conflicts_with = "bare")]
+    pub dashboard: Option<std::net::SocketAddr>,
 }
 
 /// One run's flags, shared by every command that simulates (`sim`, `train`, `eval`,
@@ -399,6 +403,7 @@ pub fn run(command: SimCommand) -> anyhow::Result<()> {
         sim: args,
         compare,
         forecast_checkpoint,
+        dashboard,
     } = command;
     // Scraped for the bridge's steps, SUMO step time and the in-process services' RPCs.
     let _metrics = args.metrics.serve_in_background()?;
@@ -415,14 +420,25 @@ pub fn run(command: SimCommand) -> anyhow::Result<()> {
     } else {
         ForecastChoice::from_flag(forecast_checkpoint.as_deref())
     };
-    let report = simulate_with_forecast(
+    anyhow::ensure!(
+        dashboard.is_none() || spec.redis_url.is_none(),
+        "--dashboard follows the run on its in-process bus; to watch a run on Redis, run \
+         `star dashboard --redis-url URL --run-id ID --net FILE` beside it"
+    );
+    let (report, watched) = simulate_watched(
         spec.clone(),
         args.policy_checkpoint.as_deref(),
         None,
         &forecast,
+        dashboard,
     )?;
+    let steps = report.steps.len();
+    let finish = move || match watched {
+        Some(live) => live.run_finished_then_wait(steps),
+        None => Ok(()),
+    };
     if compare.is_empty() {
-        return Ok(());
+        return finish();
     }
     let mut columns = vec![(spec.policy.clone(), report.metrics)];
     for policy in &compare {
@@ -443,7 +459,7 @@ pub fn run(command: SimCommand) -> anyhow::Result<()> {
         spec.seed,
         star_sumo_bridge::metrics::Metrics::side_by_side(&named)
     );
-    Ok(())
+    finish()
 }
 
 /// Runs one simulation, prints its summary and writes its outputs and plots; `learned`
@@ -459,11 +475,23 @@ pub fn simulate(
 
 /// [`simulate`], with an STGCN served in-process as `forecast` chooses.
 pub fn simulate_with_forecast(
-    mut spec: SimulationSpec,
+    spec: SimulationSpec,
     checkpoint: Option<&Path>,
     learned: Learned,
     forecast: &ForecastChoice,
 ) -> anyhow::Result<RunReport> {
+    Ok(simulate_watched(spec, checkpoint, learned, forecast, None)?.0)
+}
+
+/// [`simulate_with_forecast`], and with `dashboard` the run served live on the operator's
+/// dashboard at that address (returned, still serving, once the run has ended).
+pub fn simulate_watched(
+    mut spec: SimulationSpec,
+    checkpoint: Option<&Path>,
+    learned: Learned,
+    forecast: &ForecastChoice,
+    dashboard: Option<std::net::SocketAddr>,
+) -> anyhow::Result<(RunReport, Option<crate::dashboard::LiveDashboard>)> {
     crate::network::calibrate_on_first_use(&spec)?;
     // A trainer's own policies (`learned`) are being made, not served: nothing to check.
     let serving = if learned.is_none() && spec.bare_dispatch.is_none() {
@@ -549,6 +577,22 @@ pub fn simulate_with_forecast(
             spec.params.nearest_requests as usize,
         )?,
     };
+    let watched = match dashboard {
+        Some(addr) => {
+            let bus: std::sync::Arc<dyn star_events::EventBus> =
+                std::sync::Arc::new(star_events::InProcessBus::new(star_events::DEFAULT_MAX_LEN));
+            simulation = simulation.with_event_bus(bus.clone());
+            let label = format!("{} (live)", simulation.spec().policy);
+            Some(crate::dashboard::LiveDashboard::start(
+                addr,
+                bus,
+                simulation.run_id(),
+                &label,
+                simulation.network_file(),
+            )?)
+        }
+        None => None,
+    };
     let report = simulation.run(serve_learned(learned))?;
     drop(forecaster);
     write_plots(&out, &report)?;
@@ -570,7 +614,7 @@ pub fn simulate_with_forecast(
         );
     }
     println!("metrics: {}", out.join("metrics.json").display());
-    Ok(report)
+    Ok((report, watched))
 }
 
 /// Says, before the run, whether the learned policy is served inside the conditions it was

@@ -43,17 +43,7 @@ pub struct Measurements {
 }
 
 /// What a fleet vehicle is doing while it emits: where the fleet's CO2 goes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum FleetDuty {
-    /// At least one passenger on board.
-    Occupied,
-    /// Empty, driving to an assigned pickup.
-    ToPickup,
-    /// On a rebalancing trip (set by the policy, until it reaches its target edge).
-    Rebalancing,
-    /// No request and no rebalancing target: parked, or on the way to park.
-    Idle,
-}
+pub use star_domain::FleetDuty;
 
 /// What shows whether the fleet's mechanics are healthy, as measured during a run.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -465,50 +455,7 @@ impl Metrics {
 }
 
 /// One decision step of the per-step time series.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct StepRecord {
-    pub step: u64,
-    pub time_s: f64,
-    pub requests_received: u64,
-    pub requests_served: u64,
-    pub requests_rejected: u64,
-    pub open_requests: usize,
-    pub idle_vehicles: usize,
-    pub rebalanced: usize,
-    pub fleet_co2_kg: f64,
-    pub reward: f64,
-    pub dispatch_ms: f64,
-    /// Distinct edges holding a fleet vehicle.
-    pub distinct_edges: usize,
-    /// Most idle vehicles parked at or heading to one edge.
-    pub max_vehicles_per_edge: usize,
-    /// Rebalancing trips started so far.
-    pub rebalancing_moves: u64,
-}
-
-impl StepRecord {
-    pub const CSV_HEADER: &'static str = "step,time_s,requests_received,requests_served,requests_rejected,open_requests,idle_vehicles,rebalanced,fleet_co2_kg,reward,dispatch_ms,distinct_edges,max_vehicles_per_edge,rebalancing_moves";
-
-    pub fn csv_row(&self) -> String {
-        format!(
-            "{},{:.0},{},{},{},{},{},{},{:.4},{:.4},{:.1},{},{},{}",
-            self.step,
-            self.time_s,
-            self.requests_received,
-            self.requests_served,
-            self.requests_rejected,
-            self.open_requests,
-            self.idle_vehicles,
-            self.rebalanced,
-            self.fleet_co2_kg,
-            self.reward,
-            self.dispatch_ms,
-            self.distinct_edges,
-            self.max_vehicles_per_edge,
-            self.rebalancing_moves
-        )
-    }
-}
+pub use star_domain::StepRecord;
 
 /// Writes `steps.csv` into `dir`.
 pub fn write_steps_csv(dir: &Path, steps: &[StepRecord]) -> std::io::Result<()> {

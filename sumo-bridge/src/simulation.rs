@@ -35,7 +35,7 @@ use crate::{GridSpec, RideRequest, Scenario, SumoInstall, load_person_requests};
 use anyhow::Context as _;
 use star_dispatcher::{Dispatcher, DispatcherService, SolverConfig};
 use star_domain as d;
-use star_events::{EventBus, InProcessBus, RedisBus};
+use star_events::{EventBus, InProcessBus, RECORDING_FILE, RecordingBus, RedisBus};
 use star_policy::{PolicyService, Rebalancer};
 use star_roadnet::{EdgeIdx, Regions, RoadNetwork};
 use star_runtime::{LoopbackServer, ServerSettings, spawn_loopback_server};
@@ -704,6 +704,8 @@ pub struct Simulation {
     requests: Vec<RideRequest>,
     background: usize,
     envelope_check: Option<star_domain::EnvelopeCheck>,
+    run: d::RunId,
+    event_bus: Option<Arc<dyn EventBus>>,
 }
 
 impl Simulation {
@@ -787,6 +789,7 @@ impl Simulation {
             fleet: demand::fleet_ids(spec.fleet),
             scenario_name: named.map_or(scenario.name, |n| n.name),
         };
+        let run = run_id(&spec, &inputs.scenario_name);
         Ok(Self {
             spec,
             sumo,
@@ -794,7 +797,26 @@ impl Simulation {
             requests,
             background: background_count,
             envelope_check: None,
+            run,
+            event_bus: None,
         })
+    }
+
+    /// The id the run's transitions and events are logged under.
+    pub fn run_id(&self) -> &d::RunId {
+        &self.run
+    }
+
+    /// The SUMO network file the run simulates.
+    pub fn network_file(&self) -> &Path {
+        &self.inputs.net_file
+    }
+
+    /// Publishes the run's events on `bus` (instead of the spec's Redis or a private
+    /// in-process bus): how a caller in the same process follows the run as it goes.
+    pub fn with_event_bus(mut self, bus: Arc<dyn EventBus>) -> Self {
+        self.event_bus = Some(bus);
+        self
     }
 
     pub fn spec(&self) -> &SimulationSpec {
@@ -892,11 +914,17 @@ impl Simulation {
             }
             let database_url = spec.database_url_or_default();
             let store = Store::connect(&database_url).await?;
-            let bus: Arc<dyn EventBus> = match &spec.redis_url {
-                Some(url) => Arc::new(RedisBus::connect(url, EVENT_STREAM_MAX_LEN).await?),
-                None => Arc::new(InProcessBus::new(EVENT_STREAM_MAX_LEN)),
+            let bus: Arc<dyn EventBus> = match (&self.event_bus, &spec.redis_url) {
+                (Some(bus), _) => bus.clone(),
+                (None, Some(url)) => Arc::new(RedisBus::connect(url, EVENT_STREAM_MAX_LEN).await?),
+                (None, None) => Arc::new(InProcessBus::new(EVENT_STREAM_MAX_LEN)),
             };
-            let sinks = Sinks { store, bus };
+            // Every run keeps its events beside its metrics, so any run can be replayed.
+            let recording = RecordingBus::create(bus, &spec.out.join(RECORDING_FILE))?;
+            let sinks = Sinks {
+                store,
+                bus: Arc::new(recording.clone()),
+            };
             let mut cfg = LoopConfig::new(FleetPolicy::parse(&spec.policy), spec.begin_s, spec.end_s, spec.seed);
             cfg.params = spec.params.clone();
             cfg.live_travel_times = !spec.free_flow;
@@ -917,7 +945,7 @@ impl Simulation {
                     })
                     .collect();
             }
-            let run = run_id(spec, &inputs.scenario_name);
+            let run = self.run.clone();
             println!(
                 "run {run}: transitions to {}",
                 star_domain::redact_url(&database_url)
@@ -932,6 +960,9 @@ impl Simulation {
             );
             let report = run_episode(sumo, inputs, &cfg, &mut clients, &sinks, run, Some(&bar)).await;
             bar.finish_and_clear();
+            if let Err(e) = recording.finish() {
+                tracing::warn!("the run's event recording is incomplete: {e}");
+            }
             if let Some((d, p)) = servers {
                 d.stop().await?;
                 p.stop().await?;

@@ -8,6 +8,10 @@
 //!
 //! Region-volume events also go to one shared stream ([`EventBus::read_volumes`]), so the
 //! forecaster follows every run with one read instead of discovering run streams.
+mod recording;
+
+pub use recording::{RECORDING_FILE, RecordingBus, RecordingError, read_recording};
+
 use prost::Message as _;
 use star_domain::{Event, RunId};
 use star_proto::pb;

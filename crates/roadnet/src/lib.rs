@@ -91,6 +91,17 @@ impl Edge {
     pub fn midpoint(&self) -> Point {
         spatial::point_along(self.shape(), 0.5)
     }
+
+    /// The point `offset_m` along the edge (on its shape, scaled to the edge length;
+    /// clamped to the edge).
+    pub fn point_at(&self, offset_m: f64) -> Point {
+        let fraction = if self.length_m > 0.0 {
+            offset_m / self.length_m
+        } else {
+            0.0
+        };
+        spatial::point_along(self.shape(), fraction)
+    }
 }
 
 /// Where a WGS84 point lies on the network ([`RoadNetwork::match_point`]).
@@ -422,13 +433,7 @@ impl RoadNetwork {
 
     /// The WGS84 point `offset_m` along `edge` (on its shape, scaled to the edge length).
     pub fn lon_lat_at(&self, edge: EdgeIdx, offset_m: f64) -> Result<LonLat, QueryError> {
-        let e = self.edge(edge);
-        let fraction = if e.length_m > 0.0 {
-            offset_m / e.length_m
-        } else {
-            0.0
-        };
-        self.to_lon_lat(spatial::point_along(e.shape(), fraction))
+        self.to_lon_lat(self.edge(edge).point_at(offset_m))
     }
 
     /// Free-flow weights of every edge.

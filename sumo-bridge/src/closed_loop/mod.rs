@@ -129,6 +129,27 @@ pub async fn run_episode(
     );
     let mut traci = TraciClient::launch(sumo, &args)?;
     let mut episode = Episode::new(inputs, cfg, run.clone());
+    episode.emit(
+        cfg.begin_s,
+        d::EventPayload::RunStarted(d::RunStarted {
+            network_file: inputs.net_file.display().to_string(),
+            policy: cfg.policy.name().to_owned(),
+            fleet_size: inputs.fleet.len() as u32,
+            seed: cfg.seed,
+            idle_mode: cfg.idle.name().to_owned(),
+            begin_s: cfg.begin_s,
+            end_s: cfg.end_s,
+            max_wait_s: cfg.params.limits.max_wait_s,
+            region_centroids: inputs
+                .regions
+                .iter()
+                .map(|r| {
+                    let c = inputs.regions.centroid(r);
+                    (c.x, c.y)
+                })
+                .collect(),
+        }),
+    );
     let mut pending: HashSet<String> = inputs.fleet.iter().cloned().collect();
     let step_s = cfg.params.step_s.round() as u64;
     let dispatch_every = interval_s.round() as u64;

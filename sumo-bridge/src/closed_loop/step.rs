@@ -561,15 +561,12 @@ async fn record(
                 idle_time_s: taxi.idle_time_s(now_s),
                 co2_g: taxi.co2_g,
                 distance_m: taxi.distance_m,
+                duty: taxi.duty(),
+                planned_stops: taxi.stops.iter().map(|s| s.position.clone()).collect(),
             };
             ep.emit(now_s, payload);
         }
     }
-    for event in std::mem::take(&mut ep.events) {
-        ep.outbox.push(Write::Event(Box::new(event)));
-    }
-    ep.outbox.flush(sinks).await?;
-    ep.volumes.push(h_t);
     let (distinct_edges, max_vehicles_per_edge) = ep.occupancy();
     ep.mechanics.distinct_edges_per_step.push(distinct_edges);
     ep.mechanics.max_vehicles_per_target_edge = ep
@@ -583,20 +580,31 @@ async fn record(
         requests_received: ep.received,
         requests_served: served,
         requests_rejected: ep.rejected,
-        open_requests: ep.active().filter(|p| p.vehicle.is_none()).count(),
+        open_requests: ep.active().filter(|p| p.vehicle.is_none()).count() as u64,
         idle_vehicles: ep
             .taxis
             .iter()
             .filter(|t| t.subscribed && t.stops.is_empty())
-            .count(),
-        rebalanced,
+            .count() as u64,
+        rebalanced: rebalanced as u64,
         fleet_co2_kg: ep.fleet_co2_g() / 1000.0,
         reward: reward.total,
         dispatch_ms,
-        distinct_edges,
-        max_vehicles_per_edge,
+        distinct_edges: distinct_edges as u64,
+        max_vehicles_per_edge: max_vehicles_per_edge as u64,
         rebalancing_moves: ep.mechanics.rebalancing_moves,
+        occupied_co2_kg: ep.mechanics.occupied_co2_g / 1000.0,
+        to_pickup_co2_kg: ep.mechanics.to_pickup_co2_g / 1000.0,
+        rebalancing_co2_kg: ep.mechanics.rebalancing_co2_g / 1000.0,
+        idle_co2_kg: ep.mechanics.idle_co2_g / 1000.0,
     };
+    // The step's last event: consumers (the dashboard) close the step on it.
+    ep.emit(now_s, d::EventPayload::StepCompleted(record.clone()));
+    for event in std::mem::take(&mut ep.events) {
+        ep.outbox.push(Write::Event(Box::new(event)));
+    }
+    ep.outbox.flush(sinks).await?;
+    ep.volumes.push(h_t);
     ep.steps.push(record);
     ep.timing.records_s += t.elapsed().as_secs_f64();
     Ok(())
