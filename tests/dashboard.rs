@@ -209,7 +209,7 @@ async fn a_run_is_replayed_compared_and_watched_live_in_a_browser() {
         );
     }
     let fleet = serde_json::from_str::<Value>(&std::fs::read_to_string(run.join("metrics.json")).unwrap())
-        .unwrap()["fleet_size"]
+        .unwrap()["metrics"]["fleet_size"]
         .as_u64()
         .unwrap();
     let (_server, url) = star_serving(&[
@@ -380,7 +380,8 @@ async fn synthetic_recording(dir: &Path, net_file: &str, vehicles: usize, steps:
             open_requests: 0, idle_vehicles: 0, rebalanced: 0, fleet_co2_kg: step as f64,
             reward: 0.0, dispatch_ms: 10.0, distinct_edges: 0, max_vehicles_per_edge: 0,
             rebalancing_moves: 0, occupied_co2_kg: step as f64, to_pickup_co2_kg: 0.0,
-            rebalancing_co2_kg: 0.0, idle_co2_kg: 0.0,
+            rebalancing_co2_kg: 0.0, idle_co2_kg: 0.0, fleet_distance_km: step as f64,
+            idle_km: 0.0, mean_wait_s: Some(60.0), mean_delay_s: Some(30.0), forecast: vec![1.0, 2.0],
         }))
         .await;
     }
@@ -410,17 +411,26 @@ async fn large_fleets_load_and_replay_in_a_browser() {
             _ => None,
         })
         .expect("a run's first event states its network");
+    // The grid of the run, and Lower Manhattan's network where the shared data is here.
+    let mut cases = vec![("grid", net_file.clone(), 100), ("grid", net_file, 1_000)];
+    let manhattan = std::env::var("STAR_DATA_DIR")
+        .map(|d| format!("{d}/lower-manhattan/osm.net.xml.gz"))
+        .ok()
+        .filter(|p| Path::new(p).exists());
+    if let Some(net) = manhattan {
+        cases.extend([("manhattan", net.clone(), 100), ("manhattan", net, 1_000)]);
+    }
     let mut args = vec!["dashboard".to_owned(), "--listen".into(), "127.0.0.1:0".into()];
-    for vehicles in [100, 1_000] {
-        let d = dir.path().join(format!("fleet-{vehicles}"));
-        synthetic_recording(&d, &net_file, vehicles, 120).await;
+    for (name, net, vehicles) in &cases {
+        let d = dir.path().join(format!("{name}-{vehicles}"));
+        synthetic_recording(&d, net, *vehicles, 120).await;
         args.extend(["--run".into(), d.display().to_string()]);
     }
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     let (_server, url) = star_serving(&args);
     let (_driver, client) = browser().await;
-    for vehicles in [100, 1_000] {
-        client.goto(&format!("{url}?run=fleet-{vehicles}")).await.unwrap();
+    for (name, _, vehicles) in &cases {
+        client.goto(&format!("{url}?run={name}-{vehicles}")).await.unwrap();
         wait_ready(&client).await;
         settle(&client).await;
         let loaded_ms = eval(&client, "return performance.now();").await.as_f64().unwrap();
@@ -430,7 +440,8 @@ async fn large_fleets_load_and_replay_in_a_browser() {
         let fps = eval(&client, "return window.starDashboard.fps;").await.as_f64().unwrap();
         let position = eval(&client, "return window.starDashboard.position;").await.as_f64().unwrap();
         assert!(position > 0.0, "the replay moves");
-        eprintln!("dashboard figures: {vehicles} vehicles, 120 steps: drawn {loaded_ms:.0} ms after navigation, replay {fps:.1} frames/s");
+        let edges = eval(&client, "return window.starDashboard.views[0].network.edges.length;").await;
+        eprintln!("dashboard figures: {name} ({edges} edges), {vehicles} vehicles, 120 steps: drawn {loaded_ms:.0} ms after navigation, replay {fps:.1} frames/s");
     }
     client.close().await.unwrap();
 }

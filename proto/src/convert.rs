@@ -912,6 +912,11 @@ impl From<d::Event> for pb::Event {
                 to_pickup_co2_kg: r.to_pickup_co2_kg,
                 rebalancing_co2_kg: r.rebalancing_co2_kg,
                 idle_co2_kg: r.idle_co2_kg,
+                fleet_distance_km: r.fleet_distance_km,
+                idle_km: r.idle_km,
+                mean_wait_s: r.mean_wait_s,
+                mean_delay_s: r.mean_delay_s,
+                forecast: r.forecast,
             }),
             d::EventPayload::RequestCreated(r) => P::RequestCreated(pb::RequestCreated {
                 request: Some(r.into()),
@@ -1059,6 +1064,20 @@ impl TryFrom<pb::Event> for d::Event {
                     to_pickup_co2_kg: kg(r.to_pickup_co2_kg, "to_pickup_co2_kg")?,
                     rebalancing_co2_kg: kg(r.rebalancing_co2_kg, "rebalancing_co2_kg")?,
                     idle_co2_kg: kg(r.idle_co2_kg, "idle_co2_kg")?,
+                    fleet_distance_km: kg(r.fleet_distance_km, "fleet_distance_km")?,
+                    idle_km: kg(r.idle_km, "idle_km")?,
+                    mean_wait_s: r.mean_wait_s.map(|v| kg(v, "mean_wait_s")).transpose()?,
+                    // A delay may be negative: a ride faster than SUMO's estimate.
+                    mean_delay_s: r
+                        .mean_delay_s
+                        .map(|v| finite(v, "step_completed.mean_delay_s"))
+                        .transpose()?,
+                    forecast: r
+                        .forecast
+                        .into_iter()
+                        .enumerate()
+                        .map(|(i, v)| kg(v, &format!("forecast[{i}]")))
+                        .collect::<Result<_>>()?,
                 })
             }
             P::RequestCreated(r) => d::EventPayload::RequestCreated(

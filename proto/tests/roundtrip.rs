@@ -238,6 +238,11 @@ fn every_event_roundtrips() {
             to_pickup_co2_kg: 1.0,
             rebalancing_co2_kg: 0.5,
             idle_co2_kg: 1.0,
+            fleet_distance_km: 12.5,
+            idle_km: 3.0,
+            mean_wait_s: Some(95.0),
+            mean_delay_s: None,
+            forecast: vec![0.5, 2.25],
         }),
         d::EventPayload::RequestCreated(request("r1", 1.0)),
         d::EventPayload::RequestAssigned {

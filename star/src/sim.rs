@@ -198,8 +198,9 @@ pub struct SimArgs {
     pub move_guard: bool,
     /// What idle fleet vehicles do, a declared assumption of the world: `park-anywhere`
     /// (off the road where they stand, engine off, no capacity limit: the optimistic bound),
-    /// `curb-idling` (the same, engine running at a measured idle rate), or `cruise` (SUMO's
-    /// randomCircling, the paper's own setting).
+    /// `curb-idling` (the same, engine running at a measured idle rate), or `cruise` (driving
+    /// on to random edges of its region until dispatched, the paper's own setting; the
+    /// bridge drives it, as SUMO's randomCircling leaves a city extract at its dead ends).
     #[arg(long, default_value = "park-anywhere", value_parser = parse_idle_mode)]
     pub idle: d::IdleMode,
     /// Serve a learned checkpoint in an idle mode it was not trained in (refused otherwise).

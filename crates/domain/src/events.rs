@@ -121,6 +121,16 @@ pub struct StepRecord {
     pub to_pickup_co2_kg: f64,
     pub rebalancing_co2_kg: f64,
     pub idle_co2_kg: f64,
+    /// The fleet's odometers so far, summed, km.
+    pub fleet_distance_km: f64,
+    /// Kilometres driven idle so far (cruising, or on the way to park), all vehicles.
+    pub idle_km: f64,
+    /// Mean wait of the passengers picked up so far, seconds (none before the first).
+    pub mean_wait_s: Option<f64>,
+    /// Mean travel delay (ride − direct trip) of the passengers delivered so far, seconds.
+    pub mean_delay_s: Option<f64>,
+    /// ĥ_t the policy was given this step, per region (h_t itself without a forecaster).
+    pub forecast: Vec<f64>,
 }
 
 impl StepRecord {

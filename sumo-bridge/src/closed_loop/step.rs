@@ -525,9 +525,10 @@ async fn record(
     let t = Instant::now();
     let (vehicle_rewards, step_co2_kg) = ep.vehicle_rewards(now_s);
     let reward = ep.reward(&vehicle_rewards, step_co2_kg);
+    let step_forecast = forecast.map_or_else(|| h_t.volumes.clone(), |f| f.volumes);
     let state = d::GlobalState {
         fleet_per_km: ep.fleet_per_km(),
-        forecast: forecast.map_or_else(|| h_t.volumes.clone(), |f| f.volumes),
+        forecast: step_forecast.clone(),
         observations,
         allowed_regions,
     };
@@ -597,6 +598,15 @@ async fn record(
         to_pickup_co2_kg: ep.mechanics.to_pickup_co2_g / 1000.0,
         rebalancing_co2_kg: ep.mechanics.rebalancing_co2_g / 1000.0,
         idle_co2_kg: ep.mechanics.idle_co2_g / 1000.0,
+        fleet_distance_km: ep.taxis.iter().map(|t| t.distance_m).sum::<f64>() / 1000.0,
+        idle_km: ep.mechanics.idle_distance_m / 1000.0,
+        mean_wait_s: crate::metrics::mean(ep.served.iter().map(|(_, t)| t.wait_s)),
+        mean_delay_s: crate::metrics::mean(
+            ep.served
+                .iter()
+                .filter_map(|(_, t)| Some(t.ride_s? - t.direct_s)),
+        ),
+        forecast: step_forecast,
     };
     // The step's last event: consumers (the dashboard) close the step on it.
     ep.emit(now_s, d::EventPayload::StepCompleted(record.clone()));

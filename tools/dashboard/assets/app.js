@@ -6,7 +6,8 @@
 const STATUS_COLOURS = {
   parked: '#7f8c8d', cruising: '#16a085', rebalancing: '#8e44ad', 'to-pickup': '#e67e22', occupied: '#2471a3',
 };
-const RUN_COLOURS = ['#1f77b4', '#ff7f0e'];
+// Runs in black and red, apart from the status and duty colours.
+const RUN_COLOURS = ['#222222', '#d62728'];
 const DUTIES = [
   ['occupied', 'occupied_co2_kg', '#2471a3'], ['to pickup', 'to_pickup_co2_kg', '#e67e22'],
   ['rebalancing', 'rebalancing_co2_kg', '#8e44ad'], ['idle', 'idle_co2_kg', '#16a085'],
@@ -83,7 +84,7 @@ class View {
   drawNetwork(frame) {
     const g = this.net.getContext('2d');
     g.clearRect(0, 0, this.net.width, this.net.height);
-    const volumes = frame ? frame.volumes : [];
+    const volumes = !frame ? [] : $('shade').value === 'forecast' ? frame.record.forecast : frame.volumes;
     const top = Math.max(1e-9, ...volumes);
     g.lineWidth = Math.max(1, devicePixelRatio);
     const { edges, edge_regions: regions } = this.network;
@@ -168,6 +169,11 @@ class View {
     set('service_rate', rec.requests_received ? (rec.requests_served / rec.requests_received).toFixed(3) : '–');
     set('co2_per_passenger', rec.requests_served ? (rec.fleet_co2_kg / rec.requests_served).toFixed(3) : '–');
     set('policy', frame.model_version ? `${frame.policy} (${frame.model_version})` : frame.policy);
+    const fleet = frame.vehicles.length || 1;
+    set('distance_per_vehicle', (rec.fleet_distance_km / fleet).toFixed(2));
+    set('idle_km_per_vehicle', (rec.idle_km / fleet).toFixed(2));
+    set('mean_wait_s', rec.mean_wait_s == null ? '–' : rec.mean_wait_s.toFixed(1));
+    set('mean_delay_s', rec.mean_delay_s == null ? '–' : rec.mean_delay_s.toFixed(1));
   }
 
   hover(e) {
@@ -236,11 +242,13 @@ function lineChart(canvas, series, now) {
     g.stroke();
   }
   if (Number.isFinite(now)) {
-    g.strokeStyle = '#c0392b';
+    g.strokeStyle = '#999';
+    g.setLineDash([3, 3]);
     g.beginPath();
     g.moveTo(X(now), 0);
     g.lineTo(X(now), canvas.height);
     g.stroke();
+    g.setLineDash([]);
   }
 }
 
@@ -259,6 +267,18 @@ function drawCharts() {
     if (views.length > 1) duty.push({ colour: v.colour, width: 2.5, points: step('fleet_co2_kg') });
   });
   lineChart($('chart-duty'), duty, now);
+  const fleetOf = (v) => (v.frames.length ? v.frames[v.frames.length - 1].vehicles.length : 1) || 1;
+  const distance = [];
+  const wait = [];
+  for (const v of views) {
+    const n = fleetOf(v);
+    distance.push({ colour: v.colour, points: v.frames.map((fr) => [fr.time_s, fr.record.fleet_distance_km / n]) });
+    distance.push({ colour: v.colour, width: 0.7, points: v.frames.map((fr) => [fr.time_s, fr.record.idle_km / n]) });
+    wait.push({ colour: v.colour, points: v.frames.map((fr) => [fr.time_s, fr.record.mean_wait_s ?? NaN]) });
+    wait.push({ colour: v.colour, width: 0.7, points: v.frames.map((fr) => [fr.time_s, fr.record.mean_delay_s ?? NaN]) });
+  }
+  lineChart($('chart-distance'), distance, now);
+  lineChart($('chart-wait'), wait, now);
 }
 
 function setPosition(p) {
@@ -362,6 +382,7 @@ async function main() {
   resize();
   $('slider').oninput = () => { $('follow').checked = false; setPosition(Number($('slider').value)); };
   $('play').onclick = () => setPlaying(!dashboard.playing);
+  $('shade').onchange = () => { for (const v of views) v.shown = -1; };
   setPosition(views.some((v) => v.run.live) ? dashboard.frameCount() - 1 : 0);
   dashboard.ready = true;
   requestAnimationFrame(tick);

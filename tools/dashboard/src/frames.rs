@@ -424,6 +424,11 @@ mod tests {
             to_pickup_co2_kg: 0.2,
             rebalancing_co2_kg: 0.2,
             idle_co2_kg: 0.1,
+            fleet_distance_km: 3.0,
+            idle_km: 0.5,
+            mean_wait_s: Some(60.0),
+            mean_delay_s: None,
+            forecast: vec![1.0, 2.0],
         }
     }
 
