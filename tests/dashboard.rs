@@ -459,9 +459,9 @@ fn http_get(addr: &str, path: &str) -> String {
 }
 
 /// `star dashboard --redis-url … --run-id …` follows a run another process published on
-/// Redis: every step of it reaches the dashboard.
+/// Redis: every step of it reaches the dashboard; `--database-url` replays it from its store.
 #[test]
-fn a_run_published_on_redis_is_followed_by_a_separate_dashboard() {
+fn a_run_published_on_redis_is_followed_and_replayed_from_its_store_by_a_separate_dashboard() {
     let redis = std::env::var("REDIS_URL").unwrap_or_else(|_| "redis://127.0.0.1:6379".into());
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
@@ -506,4 +506,29 @@ fn a_run_published_on_redis_is_followed_by_a_separate_dashboard() {
         );
         std::thread::sleep(Duration::from_millis(200));
     }
+
+    // The same run replayed from the store it logged to (OUT/star.sqlite by default).
+    let store = format!("sqlite://{}", out.join("star.sqlite").display());
+    let (_replay, url) = star_serving(&[
+        "dashboard", "--listen", "127.0.0.1:0", "--database-url", &store, "--run-id", run_id,
+    ]);
+    let addr = url.trim_start_matches("http://").trim_end_matches('/').to_owned();
+    let frames: Vec<Value> =
+        serde_json::from_str(&http_get(&addr, &format!("/api/runs/{run_id}/frames"))).unwrap();
+    let recorded = star_dashboard::frames::frames_of(
+        &star_roadnet::RoadNetwork::load(&net).unwrap(),
+        &events,
+    )
+    .1;
+    assert_eq!(frames.len(), steps);
+    assert_eq!(
+        frames,
+        // Through text, as the server sends them (an f32 read back from text is not the f32
+        // widened to f64).
+        recorded
+            .iter()
+            .map(|f| serde_json::from_str::<Value>(&serde_json::to_string(f).unwrap()).unwrap())
+            .collect::<Vec<_>>(),
+        "the store and the recording replay the same frames"
+    );
 }

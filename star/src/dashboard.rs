@@ -21,21 +21,36 @@ pub struct DashboardArgs {
     #[arg(long = "run", value_name = "DIR")]
     pub runs: Vec<PathBuf>,
     /// Follow a run live on this Redis (the bus `star sim --redis-url` publishes on); needs
-    /// --run-id.
-    #[arg(long, requires = "run_id")]
+    /// one --run-id.
+    #[arg(long, requires = "run_ids", conflicts_with = "database_url")]
     pub redis_url: Option<String>,
-    /// The run to follow on --redis-url (printed by `star sim` as "run ID: …").
-    #[arg(long, requires = "redis_url")]
-    pub run_id: Option<String>,
+    /// Replay runs logged in this store (`postgres://…` or `sqlite://FILE`, what `star sim
+    /// --database-url` logs to; by default a run logs to OUT/star.sqlite); needs --run-id.
+    #[arg(long, requires = "run_ids")]
+    pub database_url: Option<String>,
+    /// A run to follow on --redis-url or replay from --database-url (printed by `star sim` as
+    /// "run ID: …"); repeat it for several runs of a store.
+    #[arg(long = "run-id", value_name = "ID")]
+    pub run_ids: Vec<String>,
     /// The SUMO network to draw, instead of the one each run names (runs made elsewhere).
     #[arg(long)]
     pub net: Option<PathBuf>,
 }
 
 pub fn run(args: DashboardArgs) -> anyhow::Result<()> {
-    if args.runs.is_empty() && args.redis_url.is_none() {
-        anyhow::bail!("nothing to show: give --run DIR (a finished run) or --redis-url with --run-id");
+    if args.runs.is_empty() && args.redis_url.is_none() && args.database_url.is_none() {
+        anyhow::bail!(
+            "nothing to show: give --run DIR (a finished run), --database-url with --run-id, or --redis-url with --run-id"
+        );
     }
+    anyhow::ensure!(
+        args.redis_url.is_none() || args.run_ids.len() == 1,
+        "--redis-url follows one run: give exactly one --run-id"
+    );
+    anyhow::ensure!(
+        !args.run_ids.is_empty() == (args.redis_url.is_some() || args.database_url.is_some()),
+        "--run-id names a run of --redis-url or --database-url"
+    );
     let dashboard = Arc::new(Dashboard::default());
     for dir in &args.runs {
         let view = RunView::from_run_dir(dir, args.net.as_deref())
@@ -47,8 +62,23 @@ pub fn run(args: DashboardArgs) -> anyhow::Result<()> {
         .enable_all()
         .build()?;
     runtime.block_on(async move {
+        if let Some(url) = &args.database_url {
+            let store = star_storage::Store::connect(url)
+                .await
+                .with_context(|| format!("--database-url {}", star_domain::redact_url(url)))?;
+            for id in &args.run_ids {
+                let events = store
+                    .run_events(&RunId(id.clone()))
+                    .await
+                    .with_context(|| format!("--run-id {id}"))?;
+                let view = RunView::finished(id.clone(), &format!("run {id}"), &events, args.net.as_deref())
+                    .with_context(|| format!("--run-id {id}"))?;
+                eprintln!("run {id}: {} steps", view.frame_count());
+                dashboard.add(Arc::new(view));
+            }
+        }
         let (_stop, stopped) = watch::channel(false);
-        if let (Some(url), Some(run_id)) = (&args.redis_url, &args.run_id) {
+        if let (Some(url), Some(run_id)) = (&args.redis_url, args.run_ids.first()) {
             let net = args
                 .net
                 .as_ref()

@@ -288,6 +288,36 @@ impl Store {
         })
     }
 
+    /// The events a run published in decision step `step`, in order.
+    pub async fn log_step_events(
+        &self,
+        run: &RunId,
+        step: u64,
+        events: &[star_domain::Event],
+    ) -> Result<(), StoreError> {
+        let key = step_key(step)?;
+        let result = on_pool!(self, |pool| {
+            sqlx::query("INSERT INTO step_events (run_id, step, events) VALUES ($1, $2, $3)")
+                .bind(run.as_str())
+                .bind(key)
+                .bind(Json(events))
+                .execute(pool)
+                .await
+                .map(drop)
+        });
+        result.map_err(|e| {
+            StoreError::from_sqlx(e, run, || format!("events of run '{run}' step {step}"))
+        })
+    }
+
+    /// Every event a run logged, in step and publishing order (the dashboard's replay).
+    pub async fn run_events(&self, run: &RunId) -> Result<Vec<star_domain::Event>, StoreError> {
+        const SQL: &str = "SELECT events FROM step_events WHERE run_id = $1 ORDER BY step";
+        let steps: Vec<Vec<star_domain::Event>> =
+            rows_of_run!(self, SQL, run, |row| json_column(row, 0));
+        Ok(steps.into_iter().flatten().collect())
+    }
+
     /// A run's transitions in step order (the trainer samples its replay from these).
     pub async fn transitions(&self, run: &RunId) -> Result<Vec<Transition>, StoreError> {
         const SQL: &str = "SELECT step, state, actions, reward, reward_idle, reward_service_rate, next_state, vehicle_rewards \

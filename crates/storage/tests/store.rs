@@ -177,6 +177,32 @@ async fn behaves(store: &Store) {
         ]
     );
     assert!(store.eval_results("nothing").await.unwrap().is_empty());
+
+    // A run's events per step come back in step and publishing order, written once.
+    let event = |sequence: u64| d::Event {
+        run: d::RunId("b".into()),
+        sequence,
+        sim_time_s: sequence as f64,
+        payload: d::EventPayload::RequestRejected {
+            request: d::RequestId(format!("q{sequence}")),
+            reason: d::RejectionReason::WaitExceeded,
+        },
+    };
+    let b = d::RunId("b".into());
+    store.log_step_events(&b, 2, &[event(3), event(4)]).await.unwrap();
+    store.log_step_events(&b, 1, &[event(1), event(2)]).await.unwrap();
+    assert!(matches!(
+        store.log_step_events(&b, 1, &[event(9)]).await,
+        Err(StoreError::AlreadyExists { .. })
+    ));
+    assert_eq!(
+        store.run_events(&b).await.unwrap(),
+        (1..=4).map(event).collect::<Vec<_>>()
+    );
+    assert!(matches!(
+        store.log_step_events(&d::RunId("nobody".into()), 1, &[event(1)]).await,
+        Err(StoreError::UnknownRun(_))
+    ));
 }
 
 #[tokio::test]

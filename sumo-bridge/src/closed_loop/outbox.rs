@@ -17,6 +17,8 @@ pub(super) enum Write {
     Transition(Box<d::Transition>),
     Volumes(d::RunId, d::RegionVolumes),
     Event(Box<d::Event>),
+    /// The step's events, kept in the store too: a logged run replays from the database.
+    StepEvents(d::RunId, u64, Vec<d::Event>),
 }
 
 /// Writes held back by an outage, oldest first.
@@ -97,6 +99,9 @@ async fn deliver(sinks: &Sinks, write: &Write) -> Result<Delivery, LoopError> {
     let stored = match write {
         Write::Transition(t) => sinks.store.log_transition(t).await,
         Write::Volumes(run, h) => sinks.store.log_region_volumes(run, h).await,
+        Write::StepEvents(run, step, events) => {
+            sinks.store.log_step_events(run, *step, events).await
+        }
         Write::Event(e) => {
             return match sinks.bus.publish(e).await {
                 Ok(()) => Ok(Delivery::Delivered),

@@ -610,9 +610,12 @@ async fn record(
     };
     // The step's last event: consumers (the dashboard) close the step on it.
     ep.emit(now_s, d::EventPayload::StepCompleted(record.clone()));
-    for event in std::mem::take(&mut ep.events) {
-        ep.outbox.push(Write::Event(Box::new(event)));
+    let events = std::mem::take(&mut ep.events);
+    for event in &events {
+        ep.outbox.push(Write::Event(Box::new(event.clone())));
     }
+    ep.outbox
+        .push(Write::StepEvents(ep.run.clone(), step, events));
     ep.outbox.flush(sinks).await?;
     ep.volumes.push(h_t);
     ep.steps.push(record);

@@ -27,8 +27,10 @@ pub enum DashboardError {
     Recording(#[from] star_events::RecordingError),
     #[error("{0}: no {RECORDING_FILE}: the run was made before runs recorded their events, or is not a run directory")]
     NoRecording(PathBuf),
-    #[error("{path}: the recording has no RunStarted event, so its network is unknown: give --net")]
-    NoHeader { path: PathBuf },
+    #[error("{source_name}: the run's events have no RunStarted, so its network is unknown: give --net")]
+    NoHeader { source_name: String },
+    #[error("{0}: no events logged for this run (an unknown run id, or a run made before runs logged their events)")]
+    NoEvents(String),
     #[error(transparent)]
     Network(#[from] star_roadnet::NetworkError),
     #[error("event bus: {0}")]
@@ -80,20 +82,34 @@ impl RunView {
             return Err(DashboardError::NoRecording(dir.to_owned()));
         }
         let events = read_recording(&path)?;
-        let network_file = match net {
-            Some(n) => n.to_owned(),
-            None => PathBuf::from(
-                crate::frames::network_file(&events)
-                    .ok_or_else(|| DashboardError::NoHeader { path: path.clone() })?,
-            ),
-        };
-        let network = RoadNetwork::load(&network_file)?;
         let name = dir
             .file_name()
             .map_or_else(|| dir.display().to_string(), |n| n.to_string_lossy().into_owned());
-        let view = Self::new(name.clone(), name, false);
+        Self::finished(name, &path.display().to_string(), &events, net)
+    }
+
+    /// A finished run from its events (`source_name` says where they came from, for errors).
+    pub fn finished(
+        id: String,
+        source_name: &str,
+        events: &[Event],
+        net: Option<&Path>,
+    ) -> Result<Self, DashboardError> {
+        if events.is_empty() {
+            return Err(DashboardError::NoEvents(source_name.to_owned()));
+        }
+        let network_file = match net {
+            Some(n) => n.to_owned(),
+            None => PathBuf::from(crate::frames::network_file(events).ok_or_else(|| {
+                DashboardError::NoHeader {
+                    source_name: source_name.to_owned(),
+                }
+            })?),
+        };
+        let network = RoadNetwork::load(&network_file)?;
+        let view = Self::new(id.clone(), id, false);
         let mut builder = FrameBuilder::new(&network);
-        for event in &events {
+        for event in events {
             view.take(&network, &mut builder, event);
         }
         view.finish();
