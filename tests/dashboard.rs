@@ -382,6 +382,7 @@ async fn synthetic_recording(dir: &Path, net_file: &str, vehicles: usize, steps:
             rebalancing_moves: 0, occupied_co2_kg: step as f64, to_pickup_co2_kg: 0.0,
             rebalancing_co2_kg: 0.0, idle_co2_kg: 0.0, fleet_distance_km: step as f64,
             idle_km: 0.0, mean_wait_s: Some(60.0), mean_delay_s: Some(30.0), forecast: vec![1.0, 2.0],
+            system_co2_per_request_kg: Some(1.0), co2_per_passenger_km_kg: Some(0.4),
         }))
         .await;
     }

@@ -917,6 +917,8 @@ impl From<d::Event> for pb::Event {
                 mean_wait_s: r.mean_wait_s,
                 mean_delay_s: r.mean_delay_s,
                 forecast: r.forecast,
+                system_co2_per_request_kg: r.system_co2_per_request_kg,
+                co2_per_passenger_km_kg: r.co2_per_passenger_km_kg,
             }),
             d::EventPayload::RequestCreated(r) => P::RequestCreated(pb::RequestCreated {
                 request: Some(r.into()),
@@ -1078,6 +1080,14 @@ impl TryFrom<pb::Event> for d::Event {
                         .enumerate()
                         .map(|(i, v)| kg(v, &format!("forecast[{i}]")))
                         .collect::<Result<_>>()?,
+                    system_co2_per_request_kg: r
+                        .system_co2_per_request_kg
+                        .map(|v| kg(v, "system_co2_per_request_kg"))
+                        .transpose()?,
+                    co2_per_passenger_km_kg: r
+                        .co2_per_passenger_km_kg
+                        .map(|v| kg(v, "co2_per_passenger_km_kg"))
+                        .transpose()?,
                 })
             }
             P::RequestCreated(r) => d::EventPayload::RequestCreated(

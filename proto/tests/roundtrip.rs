@@ -243,6 +243,8 @@ fn every_event_roundtrips() {
             mean_wait_s: Some(95.0),
             mean_delay_s: None,
             forecast: vec![0.5, 2.25],
+            system_co2_per_request_kg: Some(0.25),
+            co2_per_passenger_km_kg: None,
         }),
         d::EventPayload::RequestCreated(request("r1", 1.0)),
         d::EventPayload::RequestAssigned {

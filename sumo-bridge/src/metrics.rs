@@ -266,9 +266,9 @@ impl OperatorMetrics {
         let km = m.mechanics.occupied_distance_m / 1000.0;
         let occupied_co2_g_per_km = (km > 0.0).then(|| m.mechanics.occupied_co2_g / km);
         let unserved_trips_co2_kg = match (&m.unserved_direct_m, occupied_co2_g_per_km) {
-            (Some(direct), Some(rate)) => Some(
-                direct.iter().sum::<f64>() / 1000.0 * rate / (1.0 - FOR_HIRE_EMPTY_SHARE) / 1000.0,
-            ),
+            (Some(direct), Some(rate)) => {
+                Some(unserved_trips_co2_kg(direct.iter().sum::<f64>() / 1000.0, rate))
+            }
             // Nobody was carried, so there is no rate; with nobody unserved either, nothing.
             (Some(direct), None) if direct.is_empty() => Some(0.0),
             _ => None,
@@ -292,6 +292,12 @@ impl OperatorMetrics {
             idle_standing_h_per_vehicle: m.mechanics.idle_standing_s / 3600.0 / fleet,
         }
     }
+}
+
+/// What unserved trips of `direct_km` in all cost driven by conventional for-hire cars at
+/// `occupied_co2_g_per_km`, with [`FOR_HIRE_EMPTY_SHARE`] of their kilometres empty: kg.
+pub fn unserved_trips_co2_kg(direct_km: f64, occupied_co2_g_per_km: f64) -> f64 {
+    direct_km * occupied_co2_g_per_km / (1.0 - FOR_HIRE_EMPTY_SHARE) / 1000.0
 }
 
 pub(crate) fn mean(values: impl Iterator<Item = f64>) -> Option<f64> {

@@ -131,6 +131,12 @@ pub struct StepRecord {
     pub mean_delay_s: Option<f64>,
     /// ĥ_t the policy was given this step, per region (h_t itself without a forecaster).
     pub forecast: Vec<f64>,
+    /// System CO2 per request so far: the fleet's CO2 plus the requests rejected so far
+    /// driven by conventional for-hire cars, over the requests received (the run's
+    /// `system_co2_per_request_kg`, with the requests still open counted as neither).
+    pub system_co2_per_request_kg: Option<f64>,
+    /// Fleet CO2 per direct km of the passengers picked up so far, kg.
+    pub co2_per_passenger_km_kg: Option<f64>,
 }
 
 impl StepRecord {

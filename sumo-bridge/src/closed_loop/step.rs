@@ -607,7 +607,10 @@ async fn record(
                 .filter_map(|(_, t)| Some(t.ride_s? - t.direct_s)),
         ),
         forecast: step_forecast,
+        system_co2_per_request_kg: None,
+        co2_per_passenger_km_kg: None,
     };
+    let record = with_operator_figures(ep, record);
     // The step's last event: consumers (the dashboard) close the step on it.
     ep.emit(now_s, d::EventPayload::StepCompleted(record.clone()));
     let events = std::mem::take(&mut ep.events);
@@ -621,4 +624,32 @@ async fn record(
     ep.steps.push(record);
     ep.timing.records_s += t.elapsed().as_secs_f64();
     Ok(())
+}
+
+/// `record` with the operator's CO2 figures so far: the requests rejected so far count as
+/// unserved (those still open as neither), at the run's occupied CO2 per km so far.
+fn with_operator_figures(ep: &Episode<'_>, mut record: StepRecord) -> StepRecord {
+    let km = |m: f64| m / 1000.0;
+    let occupied_km = km(ep.mechanics.occupied_distance_m);
+    let (mut rejected_km, mut served_km) = (0.0, 0.0);
+    for p in ep.passengers.values() {
+        match (p.pickup_s, p.finished) {
+            (Some(_), _) => served_km += km(p.direct_m),
+            (None, true) => rejected_km += km(p.direct_m),
+            (None, false) => {}
+        }
+    }
+    let rate = (occupied_km > 0.0).then(|| ep.mechanics.occupied_co2_g / occupied_km);
+    record.system_co2_per_request_kg = match rate {
+        _ if record.requests_received == 0 => None,
+        Some(rate) => Some(
+            (record.fleet_co2_kg + crate::metrics::unserved_trips_co2_kg(rejected_km, rate))
+                / record.requests_received as f64,
+        ),
+        None if rejected_km == 0.0 => Some(record.fleet_co2_kg / record.requests_received as f64),
+        None => None,
+    };
+    record.co2_per_passenger_km_kg =
+        (served_km > 0.0).then(|| record.fleet_co2_kg / served_km);
+    record
 }

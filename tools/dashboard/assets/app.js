@@ -172,6 +172,8 @@ class View {
     const fleet = frame.vehicles.length || 1;
     set('distance_per_vehicle', (rec.fleet_distance_km / fleet).toFixed(2));
     set('idle_km_per_vehicle', (rec.idle_km / fleet).toFixed(2));
+    set('system_co2_per_request_kg', rec.system_co2_per_request_kg == null ? '–' : rec.system_co2_per_request_kg.toFixed(3));
+    set('co2_per_passenger_km_kg', rec.co2_per_passenger_km_kg == null ? '–' : rec.co2_per_passenger_km_kg.toFixed(3));
     set('mean_wait_s', rec.mean_wait_s == null ? '–' : rec.mean_wait_s.toFixed(1));
     set('mean_delay_s', rec.mean_delay_s == null ? '–' : rec.mean_delay_s.toFixed(1));
   }
@@ -257,7 +259,10 @@ function drawCharts() {
   const now = views[0] && views[0].frameAt(dashboard.position) ? views[0].frameAt(dashboard.position).time_s : NaN;
   const per = (f) => views.map((v) => ({ colour: v.colour, points: v.frames.map((fr) => [fr.time_s, f(fr.record)]) }));
   lineChart($('chart-service'), per((r) => (r.requests_received ? r.requests_served / r.requests_received : NaN)), now);
-  lineChart($('chart-co2'), per((r) => (r.requests_served ? r.fleet_co2_kg / r.requests_served : NaN)), now);
+  lineChart($('chart-co2'), [
+    ...per((r) => (r.requests_served ? r.fleet_co2_kg / r.requests_served : NaN)),
+    ...per((r) => r.system_co2_per_request_kg ?? NaN).map((s) => ({ ...s, width: 0.7 })),
+  ], now);
   lineChart($('chart-dispatch'), per((r) => r.dispatch_ms), now);
   // CO2 per step by duty: the first run by duty; a compared run's total beside it.
   const duty = [];

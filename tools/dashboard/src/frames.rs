@@ -429,6 +429,8 @@ mod tests {
             mean_wait_s: Some(60.0),
             mean_delay_s: None,
             forecast: vec![1.0, 2.0],
+            system_co2_per_request_kg: Some(0.8),
+            co2_per_passenger_km_kg: Some(0.3),
         }
     }
 
