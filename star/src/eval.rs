@@ -633,6 +633,8 @@ fn write_paired(
                 let values =
                     |runs: &[Metrics]| runs.iter().map(|m| metric(m, name)).collect::<Vec<_>>();
                 match Paired::of(&values(runs), &values(base)) {
+                    // One seed has a difference but no interval.
+                    Some(p) if p.n < 2 => write!(md, " {:+.3} [–] n=1 |", p.mean)?,
                     Some(p) => {
                         let star = if p.significant() { "*" } else { "" };
                         write!(
@@ -910,6 +912,20 @@ mod tests {
                 "2,star@masked,star,co2_per_passenger_kg,-0.375000,0.176777,-1.963250,1.213250,2",
             ]
         );
+    }
+
+    #[test]
+    fn a_single_paired_seed_shows_its_difference_without_an_interval() {
+        let results = vec![
+            (2, "none".to_owned(), vec![run_at(1.0)]),
+            (2, "star".to_owned(), vec![run_at(1.5)]),
+        ];
+        let dir = tempfile::tempdir().unwrap();
+        write_paired(dir.path(), &results, &["none".to_owned()]).unwrap();
+        let md = std::fs::read_to_string(dir.path().join("paired.md")).unwrap();
+        let row = md.lines().find(|l| l.starts_with("| 2 | star | none |")).unwrap();
+        assert!(row.contains("+0.500 [–] n=1"), "{row}");
+        assert!(!row.contains("NaN"), "{row}");
     }
 
     #[test]
