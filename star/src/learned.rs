@@ -59,6 +59,17 @@ pub fn checkpoint_stem(policy: &str, checkpoint: Option<&Path>) -> anyhow::Resul
     }))
 }
 
+/// The checkpoint `--policy star` is served from on the named `scenario` without
+/// `--policy-checkpoint`: the scenario's own shipped `models/star-SCENARIO` where there is one
+/// (and `STAR_POLICY_CHECKPOINT` does not say otherwise); None leaves the default of
+/// [`checkpoint_stem`] (the default scenario's checkpoint).
+pub fn shipped_star_for_scenario(policy: &str, scenario: Option<&str>) -> Option<PathBuf> {
+    if policy != "star" || std::env::var_os("STAR_POLICY_CHECKPOINT").is_some() {
+        return None;
+    }
+    shipped_model(&format!("star-{}", scenario?))
+}
+
 /// The shipped STAR checkpoint: `STAR_POLICY_CHECKPOINT`, else [`shipped_model`]'s.
 fn shipped_star_checkpoint() -> PathBuf {
     if let Some(stem) = std::env::var_os("STAR_POLICY_CHECKPOINT") {
@@ -134,6 +145,15 @@ mod tests {
         assert_eq!(checkpoint_stem("ha", None).unwrap(), None);
         let given = Path::new("x/my-star");
         assert_eq!(checkpoint_stem("star", Some(given)).unwrap().as_deref(), Some(given));
+    }
+
+    #[test]
+    fn star_on_a_named_scenario_with_its_own_shipped_checkpoint_is_served_from_it() {
+        let stem = shipped_star_for_scenario("star", Some("lower-manhattan-weekday")).unwrap();
+        assert!(stem.ends_with("models/star-lower-manhattan-weekday"), "{}", stem.display());
+        assert_eq!(shipped_star_for_scenario("star", Some("no-such-scenario")), None);
+        assert_eq!(shipped_star_for_scenario("star", None), None);
+        assert_eq!(shipped_star_for_scenario("qmix", Some("lower-manhattan-weekday")), None);
     }
 
     #[test]

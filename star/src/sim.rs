@@ -494,6 +494,16 @@ pub fn simulate_watched(
     dashboard: Option<std::net::SocketAddr>,
 ) -> anyhow::Result<(RunReport, Option<crate::dashboard::LiveDashboard>)> {
     crate::network::calibrate_on_first_use(&spec)?;
+    // A named scenario with its own shipped STAR is served from it, not the grid's.
+    let named = match &spec.scenario {
+        star_sumo_bridge::ScenarioSource::Named { name, .. } => Some(name.as_str()),
+        _ => None,
+    };
+    let scenario_star = match checkpoint {
+        None if learned.is_none() => crate::learned::shipped_star_for_scenario(&spec.policy, named),
+        _ => None,
+    };
+    let checkpoint = checkpoint.or(scenario_star.as_deref());
     // A trainer's own policies (`learned`) are being made, not served: nothing to check.
     let serving = if learned.is_none() && spec.bare_dispatch.is_none() {
         checkpoint_serving(&spec.policy, checkpoint)?
