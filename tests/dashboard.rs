@@ -2,6 +2,8 @@
 //! (Debian's `chromium` and `chromium-driver`, which `scripts/bootstrap.sh` installs): a short
 //! `star sim` run and its `none` twin replayed and compared by `star dashboard`, and a run
 //! watched live through `star sim --dashboard`. What the page shows is read off the page.
+mod common;
+use common::{free_port, http_get};
 use fantoccini::{Client, ClientBuilder};
 use hyper_util::client::legacy::connect::HttpConnector;
 use serde_json::{Value, json};
@@ -60,13 +62,6 @@ fn star_serving(args: &[&str]) -> (Running, String) {
     (Running(child), url)
 }
 
-fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
-}
 
 /// chromedriver on a free port, and a headless Chromium session through it.
 async fn browser() -> (Running, Client) {
@@ -447,16 +442,11 @@ async fn large_fleets_load_and_replay_in_a_browser() {
     client.close().await.unwrap();
 }
 
-/// GET `path` from `addr` (host:port) with plain HTTP/1.1; the body.
-fn http_get(addr: &str, path: &str) -> String {
-    use std::io::{Read, Write};
-    let mut stream = std::net::TcpStream::connect(addr).unwrap();
-    write!(stream, "GET {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n").unwrap();
-    let mut response = String::new();
-    stream.read_to_string(&mut response).unwrap();
-    let (head, body) = response.split_once("\r\n\r\n").unwrap();
-    assert!(head.starts_with("HTTP/1.1 200"), "GET {path}: {head}");
-    body.to_owned()
+/// GET `path` from `addr`, which must answer 200; the body.
+fn get_ok(addr: &str, path: &str) -> String {
+    let (status, body) = http_get(addr, path);
+    assert_eq!(status, 200, "GET {path}: {body}");
+    body
 }
 
 /// `star dashboard --redis-url … --run-id …` follows a run another process published on
@@ -494,7 +484,7 @@ fn a_run_published_on_redis_is_followed_and_replayed_from_its_store_by_a_separat
     let started = Instant::now();
     loop {
         let frames: Vec<Value> =
-            serde_json::from_str(&http_get(&addr, &format!("/api/runs/{run_id}/frames"))).unwrap();
+            serde_json::from_str(&get_ok(&addr, &format!("/api/runs/{run_id}/frames"))).unwrap();
         if frames.len() == steps {
             let last = &frames[steps - 1]["record"];
             assert_eq!(last["step"], json!(steps), "the last step as steps.csv has it");
@@ -515,7 +505,7 @@ fn a_run_published_on_redis_is_followed_and_replayed_from_its_store_by_a_separat
     ]);
     let addr = url.trim_start_matches("http://").trim_end_matches('/').to_owned();
     let frames: Vec<Value> =
-        serde_json::from_str(&http_get(&addr, &format!("/api/runs/{run_id}/frames"))).unwrap();
+        serde_json::from_str(&get_ok(&addr, &format!("/api/runs/{run_id}/frames"))).unwrap();
     let recorded = star_dashboard::frames::frames_of(
         &star_roadnet::RoadNetwork::load(&net).unwrap(),
         &events,

@@ -2,6 +2,7 @@
 use std::process::Command;
 
 /// Runs `star ARGS`, which must succeed; returns its standard output.
+#[allow(dead_code)]
 pub fn run(args: &[&str]) -> String {
     let output = Command::new(env!("CARGO_BIN_EXE_star"))
         .args(args)
