@@ -4,7 +4,8 @@
 # yardstick in each idle world, fleet 100, 08:00–11:00 of the test split of
 # lower-manhattan-weekday, the same seeds in every world, paired. Then the shipped STAR
 # (trained in park-anywhere) in every world, served outside its idle mode knowingly. Stage 2
-# (train-cruise, eval-cruise): STAR and DeepPool trained in `cruise`, then tested there.
+# (train-cruise, eval-cruise): STAR and DeepPool trained in `cruise`, then tested there. Stage 3
+# (train-cruise-paper, eval-cruise-paper): STAR with the paper reward, two training seeds.
 # Needs a torch build: `cargo build --release -p star-cli --features torch --bin star`.
 #
 #   [SEEDS=10 STAGES="yardstick star train-cruise eval-cruise" RESUME=1] experiments/does-rebalancing-pay-when-idling-is-not-free/run.sh [OUT=out/idle-worlds]
@@ -70,7 +71,19 @@ for stage in ${STAGES:-yardstick star}; do
             BASELINES=none,deeppool@cruise evaluate cruise "$OUT/cruise-trained" \
                 none,star@cruise-eco-1,deeppool@cruise,star@shipped "$SEEDS" --allow-idle-mismatch
             ;;
-        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise)" >&2; exit 2 ;;
+        train-cruise-paper)
+            # Stage 3: is the eco reward why STAR missed? STAR with the paper reward, two seeds.
+            pids=()
+            for seed in 0 1; do
+                train_in_cruise "star@cruise-paper-$seed" star --reward paper --seed "$seed" &
+                pids+=($!)
+            done
+            for pid in "${pids[@]}"; do wait "$pid"; done
+            ;;
+        eval-cruise-paper)
+            evaluate cruise "$OUT/cruise-paper" none,star@cruise-paper-0,star@cruise-paper-1 "$SEEDS"
+            ;;
+        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper)" >&2; exit 2 ;;
     esac
 done
 echo "tables: experiments/does-rebalancing-pay-when-idling-is-not-free/tables.py $OUT"
