@@ -2,7 +2,7 @@
 # Installs whatever the project needs that this machine lacks, and writes
 # `.star-env` (sourced by the other scripts) with the paths it found.
 #
-#   scripts/bootstrap.sh [sumo] [libtorch] [services] [build-deps] [python-client] [browser]   (no argument: all)
+#   scripts/bootstrap.sh [sumo] [libtorch] [services] [build-deps] [python-client] [browser] [slurm]   (no argument: all)
 #
 # Idempotent: every step checks first and does nothing when its part is present.
 # SUMO goes into the project-local `.venv`; libtorch is cached once per user in
@@ -187,9 +187,16 @@ install_browser() {
     chromedriver --version >/dev/null
 }
 
+# `star eval` sweeps on a real Slurm cluster (scripts/slurm-cluster.sh starts a private
+# single-node one; scripts/slurm-sweep.sh submits to it or to any other).
+install_slurm() {
+    apt_install slurm-wlm munge
+    slurmctld -V >/dev/null
+}
+
 main() {
     local parts=("$@")
-    [ ${#parts[@]} -eq 0 ] && parts=(build-deps sumo libtorch services python-client browser)
+    [ ${#parts[@]} -eq 0 ] && parts=(build-deps sumo libtorch services python-client browser slurm)
     for part in "${parts[@]}"; do
         case "$part" in
             sumo) install_sumo ;;
@@ -198,7 +205,8 @@ main() {
             build-deps) install_build_deps ;;
             python-client) install_python_client ;;
             browser) install_browser ;;
-            *) log "unknown part '$part' (expected sumo, libtorch, services, build-deps, python-client, browser)"; exit 64 ;;
+            slurm) install_slurm ;;
+            *) log "unknown part '$part' (expected sumo, libtorch, services, build-deps, python-client, browser, slurm)"; exit 64 ;;
         esac
     done
     {
