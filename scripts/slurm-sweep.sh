@@ -26,13 +26,22 @@ done
 [ -n "$out" ] || { echo "slurm-sweep.sh: EVAL_ARGS must name --out" >&2; exit 64; }
 logs="$(mkdir -p "$out/slurm" && cd "$out/slurm" && pwd)"
 quoted="$(printf ' %q' "$@")"
+# Each job records its exit status: sbatch --wait says nothing useful about a job that Slurm
+# cancelled because a cell it depended on failed.
+rm -f "$logs"/*.status
 cat > "$logs/cell.sh" <<EOF
 #!/usr/bin/env bash
-exec $(printf '%q' "$STAR") eval$quoted --cell "\$SLURM_ARRAY_TASK_ID" --of $CELLS
+$(printf '%q' "$STAR") eval$quoted --cell "\$SLURM_ARRAY_TASK_ID" --of $CELLS
+status=\$?
+echo "\$status" > "$logs/cell-\$SLURM_ARRAY_TASK_ID.status"
+exit "\$status"
 EOF
 cat > "$logs/aggregate.sh" <<EOF
 #!/usr/bin/env bash
-exec $(printf '%q' "$STAR") eval$quoted --aggregate
+$(printf '%q' "$STAR") eval$quoted --aggregate
+status=\$?
+echo "\$status" > "$logs/aggregate.status"
+exit "\$status"
 EOF
 chmod +x "$logs/cell.sh" "$logs/aggregate.sh"
 # sbatch passes this environment on (SUMO_HOME, LD_LIBRARY_PATH, STAR_DATA_DIR, …).
@@ -41,9 +50,19 @@ cells="$(sbatch --parsable --job-name=star-eval --array="0-$((CELLS - 1))" \
 cells="${cells%%;*}"
 echo "slurm-sweep.sh: cells: job $cells (array 0-$((CELLS - 1))), logs in $logs"
 sbatch --wait --job-name=star-eval-aggregate --dependency="afterok:$cells" --kill-on-invalid-dep=yes \
-    --chdir="$PWD" --output="$logs/aggregate.log" "$logs/aggregate.sh" > /dev/null || {
-    status=$?
-    echo "slurm-sweep.sh: the aggregation did not succeed (exit $status): a cell failed or it did; see $logs" >&2
-    exit "$status"
-}
+    --chdir="$PWD" --output="$logs/aggregate.log" "$logs/aggregate.sh" > /dev/null || true
+if [ "$(cat "$logs/aggregate.status" 2>/dev/null)" != 0 ]; then
+    failed=()
+    for cell in $(seq 0 $((CELLS - 1))); do
+        [ "$(cat "$logs/cell-$cell.status" 2>/dev/null)" = 0 ] || failed+=("$cell")
+    done
+    if [ ${#failed[@]} -gt 0 ]; then
+        echo "slurm-sweep.sh: the aggregation did not succeed: cell(s) ${failed[*]} failed (logs: $logs/cell-N.log)" >&2
+        tail -n 3 "$logs/cell-${failed[0]}.log" >&2 || true
+    else
+        echo "slurm-sweep.sh: the aggregation did not succeed (log: $logs/aggregate.log)" >&2
+        tail -n 3 "$logs/aggregate.log" >&2 || true
+    fi
+    exit 1
+fi
 cat "$logs/aggregate.log"

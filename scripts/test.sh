@@ -16,6 +16,9 @@ scripts/validate-k8s.sh
 # them must keep pointing at something).
 python3 scripts/check-doc-links.py
 cargo test --workspace --locked --all-features "$@"
+# The benches the README and ARCHITECTURE.md name are built (not run: they measure, they do
+# not assert), so none of them rots.
+cargo build --workspace --locked --all-features --benches
 # The containers end to end (docker-compose.yml on images built here), on the test build's
 # binary (before the light build below replaces target/debug/star); opt-in: with the image
 # builds it does not fit CI's budget.

@@ -141,7 +141,10 @@ fn until_listening(mut child: std::process::Child) -> Result<String, String> {
     let stdout = child.stdout.take().unwrap();
     let (lines, received) = std::sync::mpsc::channel();
     std::thread::spawn(move || {
-        for line in std::io::BufReader::new(stdout).lines().map_while(Result::ok) {
+        for line in std::io::BufReader::new(stdout)
+            .lines()
+            .map_while(Result::ok)
+        {
             if lines.send(line).is_err() {
                 break;
             }
@@ -177,7 +180,13 @@ fn services_started_side_by_side_each_get_a_whole_default_scenario() {
             .spawn()
             .unwrap()
     };
-    let services = ["dispatcher", "dispatcher", "dispatcher", "dispatcher", "policy"];
+    let services = [
+        "dispatcher",
+        "dispatcher",
+        "dispatcher",
+        "dispatcher",
+        "policy",
+    ];
     let children: Vec<_> = services.iter().map(|s| spawn(s)).collect();
     for (service, child) in services.iter().zip(children) {
         let listening = until_listening(child);
@@ -193,5 +202,9 @@ fn services_started_side_by_side_each_get_a_whole_default_scenario() {
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
     left.sort();
-    assert_eq!(left, ["grid.net.xml"], "no build folder or partial file is left behind");
+    assert_eq!(
+        left,
+        ["grid.net.xml"],
+        "no build folder or partial file is left behind"
+    );
 }

@@ -62,7 +62,6 @@ fn star_serving(args: &[&str]) -> (Running, String) {
     (Running(child), url)
 }
 
-
 /// chromedriver on a free port, and a headless Chromium session through it.
 async fn browser() -> (Running, Client) {
     let port = free_port();
@@ -203,10 +202,11 @@ async fn a_run_is_replayed_compared_and_watched_live_in_a_browser() {
             d.display()
         );
     }
-    let fleet = serde_json::from_str::<Value>(&std::fs::read_to_string(run.join("metrics.json")).unwrap())
-        .unwrap()["metrics"]["fleet_size"]
-        .as_u64()
-        .unwrap();
+    let fleet =
+        serde_json::from_str::<Value>(&std::fs::read_to_string(run.join("metrics.json")).unwrap())
+            .unwrap()["metrics"]["fleet_size"]
+            .as_u64()
+            .unwrap();
     let (_server, url) = star_serving(&[
         "dashboard",
         "--listen",
@@ -269,36 +269,64 @@ async fn a_run_is_replayed_compared_and_watched_live_in_a_browser() {
     );
 
     // Compare: both runs side by side on one clock.
-    client.goto(&format!("{url}?compare=ha,none")).await.unwrap();
+    client
+        .goto(&format!("{url}?compare=ha,none"))
+        .await
+        .unwrap();
     wait_ready(&client).await;
     let views = eval(&client, "return document.querySelectorAll('.view').length;").await;
     assert_eq!(views, json!(2));
     for (view, policy) in [(0, "ha"), (1, "none")] {
-        assert_eq!(field(&client, view, "policy").await.split(' ').next(), Some(policy));
+        assert_eq!(
+            field(&client, view, "policy").await.split(' ').next(),
+            Some(policy)
+        );
         assert_eq!(field(&client, view, "vehicles").await, fleet.to_string());
     }
-    eval(&client, "window.starDashboard.setFrame(window.starDashboard.frameCount() - 1); return true;").await;
+    eval(
+        &client,
+        "window.starDashboard.setFrame(window.starDashboard.frameCount() - 1); return true;",
+    )
+    .await;
     settle(&client).await;
     let shots = screenshots_dir();
-    assert_not_blank(&client.screenshot().await.unwrap(), &shots.join("compare.png"));
+    assert_not_blank(
+        &client.screenshot().await.unwrap(),
+        &shots.join("compare.png"),
+    );
 
     // Live: a longer run watched as it goes; its clock advances on the page.
     let live_out = dir.path().join("live");
     let (_sim, live_url) = star_serving(
         &[
             SMALL_RUN.as_slice(),
-            &["--end", "36000", "--dashboard", "127.0.0.1:0", "--out", live_out.to_str().unwrap()],
+            &[
+                "--end",
+                "36000",
+                "--dashboard",
+                "127.0.0.1:0",
+                "--out",
+                live_out.to_str().unwrap(),
+            ],
         ]
         .concat(),
     );
     client.goto(&live_url).await.unwrap();
     wait_ready(&client).await;
     assert_eq!(
-        eval(&client, "return document.getElementById('mode').textContent;").await,
+        eval(
+            &client,
+            "return document.getElementById('mode').textContent;"
+        )
+        .await,
         json!("live")
     );
     let first = eval(&client, "return window.starDashboard.frameCount();").await;
-    let first_clock = eval(&client, "return document.getElementById('clock').textContent;").await;
+    let first_clock = eval(
+        &client,
+        "return document.getElementById('clock').textContent;",
+    )
+    .await;
     let started = Instant::now();
     loop {
         let now = eval(&client, "return window.starDashboard.frameCount();").await;
@@ -312,7 +340,11 @@ async fn a_run_is_replayed_compared_and_watched_live_in_a_browser() {
         tokio::time::sleep(Duration::from_millis(250)).await;
     }
     settle(&client).await;
-    let later_clock = eval(&client, "return document.getElementById('clock').textContent;").await;
+    let later_clock = eval(
+        &client,
+        "return document.getElementById('clock').textContent;",
+    )
+    .await;
     assert_ne!(first_clock, later_clock, "the clock follows the live run");
     assert_not_blank(&client.screenshot().await.unwrap(), &shots.join("live.png"));
     client.close().await.unwrap();
@@ -325,7 +357,8 @@ async fn synthetic_recording(dir: &Path, net_file: &str, vehicles: usize, steps:
     use star_domain as d;
     use star_events::EventBus as _;
     let net = star_roadnet::RoadNetwork::load(net_file).unwrap();
-    let edges: Vec<&star_roadnet::Edge> = net.edges().iter().filter(|e| e.in_main_component).collect();
+    let edges: Vec<&star_roadnet::Edge> =
+        net.edges().iter().filter(|e| e.in_main_component).collect();
     std::fs::create_dir_all(dir).unwrap();
     let bus = star_events::RecordingBus::create(
         std::sync::Arc::new(star_events::InProcessBus::new(1_000)),
@@ -336,49 +369,86 @@ async fn synthetic_recording(dir: &Path, net_file: &str, vehicles: usize, steps:
     let mut sequence = 0;
     let mut publish = async |t: f64, payload: d::EventPayload| {
         sequence += 1;
-        bus.publish(&d::Event { run: run.clone(), sequence, sim_time_s: t, payload })
-            .await
-            .unwrap();
+        bus.publish(&d::Event {
+            run: run.clone(),
+            sequence,
+            sim_time_s: t,
+            payload,
+        })
+        .await
+        .unwrap();
     };
-    publish(28_800.0, d::EventPayload::RunStarted(d::RunStarted {
-        network_file: net_file.to_owned(),
-        policy: "none".into(),
-        fleet_size: vehicles as u32,
-        seed: 0,
-        idle_mode: "cruise".into(),
-        begin_s: 28_800.0,
-        end_s: 28_800.0 + 90.0 * steps as f64,
-        max_wait_s: 180.0,
-        region_centroids: vec![(0.0, 0.0), (500.0, 500.0)],
-    }))
+    publish(
+        28_800.0,
+        d::EventPayload::RunStarted(d::RunStarted {
+            network_file: net_file.to_owned(),
+            policy: "none".into(),
+            fleet_size: vehicles as u32,
+            seed: 0,
+            idle_mode: "cruise".into(),
+            begin_s: 28_800.0,
+            end_s: 28_800.0 + 90.0 * steps as f64,
+            max_wait_s: 180.0,
+            region_centroids: vec![(0.0, 0.0), (500.0, 500.0)],
+        }),
+    )
     .await;
-    let duties = [d::FleetDuty::Idle, d::FleetDuty::Rebalancing, d::FleetDuty::ToPickup, d::FleetDuty::Occupied];
+    let duties = [
+        d::FleetDuty::Idle,
+        d::FleetDuty::Rebalancing,
+        d::FleetDuty::ToPickup,
+        d::FleetDuty::Occupied,
+    ];
     for step in 1..=steps {
         let t = 28_800.0 + 90.0 * step as f64;
         for v in 0..vehicles {
             let e = edges[(v * 7919 + step as usize * 104_729) % edges.len()];
-            publish(t, d::EventPayload::VehicleState {
-                vehicle: d::VehicleId(format!("taxi{v}")),
-                position: d::Position::new(e.id.clone(), e.length_m / 2.0),
-                speed_mps: 5.0,
-                onboard_count: 0,
-                idle_time_s: 0.0,
-                co2_g: 0.0,
-                distance_m: 0.0,
-                duty: duties[v % 4],
-                planned_stops: vec![],
-            })
+            publish(
+                t,
+                d::EventPayload::VehicleState {
+                    vehicle: d::VehicleId(format!("taxi{v}")),
+                    position: d::Position::new(e.id.clone(), e.length_m / 2.0),
+                    speed_mps: 5.0,
+                    onboard_count: 0,
+                    idle_time_s: 0.0,
+                    co2_g: 0.0,
+                    distance_m: 0.0,
+                    duty: duties[v % 4],
+                    planned_stops: vec![],
+                },
+            )
             .await;
         }
-        publish(t, d::EventPayload::StepCompleted(d::StepRecord {
-            step, time_s: t, requests_received: step, requests_served: step / 2, requests_rejected: 0,
-            open_requests: 0, idle_vehicles: 0, rebalanced: 0, fleet_co2_kg: step as f64,
-            reward: 0.0, dispatch_ms: 10.0, distinct_edges: 0, max_vehicles_per_edge: 0,
-            rebalancing_moves: 0, occupied_co2_kg: step as f64, to_pickup_co2_kg: 0.0,
-            rebalancing_co2_kg: 0.0, idle_co2_kg: 0.0, fleet_distance_km: step as f64,
-            idle_km: 0.0, mean_wait_s: Some(60.0), mean_delay_s: Some(30.0), forecast: vec![1.0, 2.0],
-            system_co2_per_request_kg: Some(1.0), co2_per_passenger_km_kg: Some(0.4),
-        }))
+        publish(
+            t,
+            d::EventPayload::StepCompleted(d::StepRecord {
+                step,
+                time_s: t,
+                requests_received: step,
+                requests_served: step / 2,
+                requests_rejected: 0,
+                open_requests: 0,
+                idle_vehicles: 0,
+                rebalanced: 0,
+                fleet_co2_kg: step as f64,
+                reward: 0.0,
+                dispatch_ms: 10.0,
+                distinct_edges: 0,
+                max_vehicles_per_edge: 0,
+                rebalancing_moves: 0,
+                occupied_co2_kg: step as f64,
+                to_pickup_co2_kg: 0.0,
+                rebalancing_co2_kg: 0.0,
+                idle_co2_kg: 0.0,
+                fleet_distance_km: step as f64,
+                idle_km: 0.0,
+                mean_wait_s: Some(60.0),
+                mean_delay_s: Some(30.0),
+                forecast: vec![1.0, 2.0],
+                system_co2_per_request_kg: Some(1.0),
+                co2_per_passenger_km_kg: Some(0.4),
+            }),
+        )
         .await;
     }
     bus.finish().unwrap();
@@ -416,7 +486,11 @@ async fn large_fleets_load_and_replay_in_a_browser() {
     if let Some(net) = manhattan {
         cases.extend([("manhattan", net.clone(), 100), ("manhattan", net, 1_000)]);
     }
-    let mut args = vec!["dashboard".to_owned(), "--listen".into(), "127.0.0.1:0".into()];
+    let mut args = vec![
+        "dashboard".to_owned(),
+        "--listen".into(),
+        "127.0.0.1:0".into(),
+    ];
     for (name, net, vehicles) in &cases {
         let d = dir.path().join(format!("{name}-{vehicles}"));
         synthetic_recording(&d, net, *vehicles, 120).await;
@@ -426,18 +500,36 @@ async fn large_fleets_load_and_replay_in_a_browser() {
     let (_server, url) = star_serving(&args);
     let (_driver, client) = browser().await;
     for (name, _, vehicles) in &cases {
-        client.goto(&format!("{url}?run={name}-{vehicles}")).await.unwrap();
+        client
+            .goto(&format!("{url}?run={name}-{vehicles}"))
+            .await
+            .unwrap();
         wait_ready(&client).await;
         settle(&client).await;
-        let loaded_ms = eval(&client, "return performance.now();").await.as_f64().unwrap();
+        let loaded_ms = eval(&client, "return performance.now();")
+            .await
+            .as_f64()
+            .unwrap();
         assert_eq!(field(&client, 0, "vehicles").await, vehicles.to_string());
         eval(&client, "document.getElementById('speed').value = '10'; window.starDashboard.play(true); return true;").await;
         tokio::time::sleep(Duration::from_secs(4)).await;
-        let fps = eval(&client, "return window.starDashboard.fps;").await.as_f64().unwrap();
-        let position = eval(&client, "return window.starDashboard.position;").await.as_f64().unwrap();
+        let fps = eval(&client, "return window.starDashboard.fps;")
+            .await
+            .as_f64()
+            .unwrap();
+        let position = eval(&client, "return window.starDashboard.position;")
+            .await
+            .as_f64()
+            .unwrap();
         assert!(position > 0.0, "the replay moves");
-        let edges = eval(&client, "return window.starDashboard.views[0].network.edges.length;").await;
-        eprintln!("dashboard figures: {name} ({edges} edges), {vehicles} vehicles, 120 steps: drawn {loaded_ms:.0} ms after navigation, replay {fps:.1} frames/s");
+        let edges = eval(
+            &client,
+            "return window.starDashboard.views[0].network.edges.length;",
+        )
+        .await;
+        eprintln!(
+            "dashboard figures: {name} ({edges} edges), {vehicles} vehicles, 120 steps: drawn {loaded_ms:.0} ms after navigation, replay {fps:.1} frames/s"
+        );
     }
     client.close().await.unwrap();
 }
@@ -462,7 +554,11 @@ fn a_run_published_on_redis_is_followed_and_replayed_from_its_store_by_a_separat
         .arg(&out)
         .output()
         .unwrap();
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     let stdout = String::from_utf8_lossy(&output.stdout);
     let run_id = stdout
         .lines()
@@ -477,9 +573,20 @@ fn a_run_published_on_redis_is_followed_and_replayed_from_its_store_by_a_separat
         })
         .unwrap();
     let (_dashboard, url) = star_serving(&[
-        "dashboard", "--listen", "127.0.0.1:0", "--redis-url", &redis, "--run-id", run_id, "--net", &net,
+        "dashboard",
+        "--listen",
+        "127.0.0.1:0",
+        "--redis-url",
+        &redis,
+        "--run-id",
+        run_id,
+        "--net",
+        &net,
     ]);
-    let addr = url.trim_start_matches("http://").trim_end_matches('/').to_owned();
+    let addr = url
+        .trim_start_matches("http://")
+        .trim_end_matches('/')
+        .to_owned();
     let steps = steps_csv(&out).len();
     let started = Instant::now();
     loop {
@@ -487,7 +594,11 @@ fn a_run_published_on_redis_is_followed_and_replayed_from_its_store_by_a_separat
             serde_json::from_str(&get_ok(&addr, &format!("/api/runs/{run_id}/frames"))).unwrap();
         if frames.len() == steps {
             let last = &frames[steps - 1]["record"];
-            assert_eq!(last["step"], json!(steps), "the last step as steps.csv has it");
+            assert_eq!(
+                last["step"],
+                json!(steps),
+                "the last step as steps.csv has it"
+            );
             break;
         }
         assert!(
@@ -501,16 +612,23 @@ fn a_run_published_on_redis_is_followed_and_replayed_from_its_store_by_a_separat
     // The same run replayed from the store it logged to (OUT/star.sqlite by default).
     let store = format!("sqlite://{}", out.join("star.sqlite").display());
     let (_replay, url) = star_serving(&[
-        "dashboard", "--listen", "127.0.0.1:0", "--database-url", &store, "--run-id", run_id,
+        "dashboard",
+        "--listen",
+        "127.0.0.1:0",
+        "--database-url",
+        &store,
+        "--run-id",
+        run_id,
     ]);
-    let addr = url.trim_start_matches("http://").trim_end_matches('/').to_owned();
+    let addr = url
+        .trim_start_matches("http://")
+        .trim_end_matches('/')
+        .to_owned();
     let frames: Vec<Value> =
         serde_json::from_str(&get_ok(&addr, &format!("/api/runs/{run_id}/frames"))).unwrap();
-    let recorded = star_dashboard::frames::frames_of(
-        &star_roadnet::RoadNetwork::load(&net).unwrap(),
-        &events,
-    )
-    .1;
+    let recorded =
+        star_dashboard::frames::frames_of(&star_roadnet::RoadNetwork::load(&net).unwrap(), &events)
+            .1;
     assert_eq!(frames.len(), steps);
     assert_eq!(
         frames,

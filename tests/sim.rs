@@ -1341,7 +1341,13 @@ fn loadtest_reports_latency_percentiles_and_statuses_and_health_probes_answer() 
                 "--fleet",
                 "10",
             ])
-            .args(["--duration", "2s", "--scenario-dir"])
+            .args([
+                "--duration",
+                "2s",
+                "--calibration-duration",
+                "1s",
+                "--scenario-dir",
+            ])
             .arg(&scenario)
             .arg("--out")
             .arg(&out)
@@ -1349,7 +1355,8 @@ fn loadtest_reports_latency_percentiles_and_statuses_and_health_probes_answer() 
             .output()
             .unwrap()
     };
-    let open = run(&["--rate", "50"]);
+    let payload = dir.path().join("payload.pb");
+    let open = run(&["--rate", "50", "--payload-out", payload.to_str().unwrap()]);
     assert!(
         open.status.success(),
         "{}",
@@ -1368,6 +1375,38 @@ fn loadtest_reports_latency_percentiles_and_statuses_and_health_probes_answer() 
     );
     assert!(0.0 < p50 && p50 <= p99 && p99 <= max, "{load}");
     assert!(out.join("seconds.csv").exists() && out.join("latency.svg").exists());
+    // Beside it, what the generator adds: how late its clock released calls, and the same
+    // schedule against the health check for --calibration-duration (50/s for 1 s).
+    let late = &load["send_lateness"];
+    assert!(late["p99_ms"].as_f64().unwrap() <= max, "{load}");
+    assert_eq!(load["floor"]["answered"].as_u64(), Some(50), "{load}");
+    assert_eq!(
+        load["floor"]["rpc"].as_str(),
+        Some("grpc.health.v1.Health/Check")
+    );
+    let csv = std::fs::read_to_string(out.join("loads.csv")).unwrap();
+    assert!(
+        csv.lines()
+            .next()
+            .unwrap()
+            .ends_with(",sent_late_p99_ms,floor_p50_ms,floor_p99_ms"),
+        "{csv}"
+    );
+    // The message it sent, for another generator: a Rebalance of 10 vehicles asking for ha.
+    let sent = <star_proto::pb::RebalanceRequest as prost::Message>::decode(
+        std::fs::read(&payload).unwrap().as_slice(),
+    )
+    .unwrap();
+    assert_eq!(sent.vehicles.len(), 10);
+    assert_eq!(sent.policy.as_deref(), Some("ha"));
+    // The built-in grid has no geo-reference: positions cannot be sent by GPS, and it says so.
+    let gps = run(&["--rate", "50", "--by-gps"]);
+    assert!(!gps.status.success());
+    let err = String::from_utf8_lossy(&gps.stderr);
+    assert!(
+        err.contains("--by-gps") && err.contains("geo-reference"),
+        "{err}"
+    );
     // The service's own count agrees with the client's, and its latency is a histogram.
     let scraped = common::scrape(&metrics);
     let rebalance = "method=\"/star.v1.RebalancingPolicy/Rebalance\"";
@@ -1458,6 +1497,69 @@ fn loadtest_reports_latency_percentiles_and_statuses_and_health_probes_answer() 
     assert!(String::from_utf8_lossy(&up.stdout).contains("Serving"));
     let down = health(&format!("http://127.0.0.1:{}", free_port()));
     assert!(!down.status.success(), "nobody listens there");
+}
+
+/// `scripts/loadtest-crosscheck.sh`: the same Rebalance sent by `star loadtest`, k6 and a
+/// plain grpcio client to one `star policy`; every generator's figures land in its table
+/// (on Lower Manhattan by GPS too, with `none` and the shipped STAR, when the data is here).
+#[test]
+fn the_loadtest_crosscheck_sends_one_call_from_three_generators() {
+    let lower_manhattan = real_data().is_some();
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("crosscheck");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scripts/loadtest-crosscheck.sh");
+    let run = Command::new(script)
+        .arg(env!("CARGO_BIN_EXE_star"))
+        .env("OUT", &out)
+        .env("RATE", "20")
+        .env("LOAD_S", "2")
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}{}",
+        String::from_utf8_lossy(&run.stdout),
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    let mut cases = vec!["none-1"];
+    if lower_manhattan {
+        cases.extend(["none-100-gps", "star-100-gps"]);
+    }
+    for case in &cases {
+        let row = summary
+            .lines()
+            .find(|l| l.starts_with(&format!("| {case} |")))
+            .unwrap_or_else(|| panic!("no {case} row in {summary}"));
+        // Seven columns of figures, each a number (p50 / p99 pairs).
+        let cells: Vec<&str> = row.trim_matches('|').split('|').map(str::trim).collect();
+        assert_eq!(cells.len(), 7, "{row}");
+        for cell in &cells[1..] {
+            for figure in cell.split(" / ") {
+                let ms: f64 = figure
+                    .parse()
+                    .unwrap_or_else(|_| panic!("{figure} in {row}"));
+                assert!(ms.is_finite() && ms >= 0.0, "{row}");
+            }
+        }
+        // Each generator really sent its calls: k6 counts 2 s at 20/s, grpcio 40 calls.
+        let k6: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join(case).join("k6.json")).unwrap())
+                .unwrap();
+        let sent = k6["metrics"]["iterations"]["count"].as_u64().unwrap_or(0);
+        assert!(sent >= 30, "{k6}");
+        assert_eq!(
+            k6["metrics"]["checks"]["passes"].as_u64(),
+            Some(sent),
+            "every k6 call OK: {k6}"
+        );
+        assert_eq!(k6["metrics"]["checks"]["fails"].as_u64(), Some(0), "{k6}");
+        let grpcio: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(out.join(case).join("grpcio.json")).unwrap(),
+        )
+        .unwrap();
+        assert_eq!(grpcio["rebalance"]["calls"].as_u64(), Some(40));
+    }
 }
 
 /// The shipped Lower Manhattan checkpoint (issue 13) serves held-out demand of its scenario,
@@ -1914,8 +2016,19 @@ fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() 
     // here, with its generated demand.
     let made = dir.path().join("made");
     common::run(&[
-        "sim", "--grid", "6x10", "--begin", "28800", "--end", "32400", "--fleet", "1",
-        "--policy", "none", "--out", made.to_str().unwrap(),
+        "sim",
+        "--grid",
+        "6x10",
+        "--begin",
+        "28800",
+        "--end",
+        "32400",
+        "--fleet",
+        "1",
+        "--policy",
+        "none",
+        "--out",
+        made.to_str().unwrap(),
     ]);
     let scenario = made.join("scenario");
     let (net, requests, background) = (
@@ -1932,7 +2045,9 @@ fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() 
             .arg(&requests)
             .arg("--background-file")
             .arg(&background)
-            .args(["--begin", "28800", "--end", "32400", "--fleet", "8", "--policy", "none"])
+            .args([
+                "--begin", "28800", "--end", "32400", "--fleet", "8", "--policy", "none",
+            ])
             .arg("--out")
             .arg(out)
             .env("STAR_CACHE_DIR", &cache)
@@ -1947,7 +2062,10 @@ fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() 
         stdout
     };
     let first = run(&dir.path().join("first"));
-    assert!(first.contains("not calibrated for this network yet"), "{first}");
+    assert!(
+        first.contains("not calibrated for this network yet"),
+        "{first}"
+    );
     let fingerprint = star_roadnet::RoadNetwork::load(&net).unwrap().fingerprint();
     let file = cache
         .join("networks")
@@ -1956,19 +2074,21 @@ fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() 
     let calibration: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
     let scale = calibration["signal_delay_scale"].as_f64().unwrap();
-    let first_median = report(&dir.path().join("first"))["metrics"]
-        ["planned_over_actual_pickup_median"]
-        .as_f64()
-        .unwrap();
+    let first_median =
+        report(&dir.path().join("first"))["metrics"]["planned_over_actual_pickup_median"]
+            .as_f64()
+            .unwrap();
     assert!(
         (first_median - 1.0).abs() <= 0.05,
         "planned/actual pickup median {first_median} at scale {scale}: {calibration}"
     );
     let second = run(&dir.path().join("second"));
-    assert!(!second.contains("not calibrated"), "the second run reuses it: {second}");
+    assert!(
+        !second.contains("not calibrated"),
+        "the second run reuses it: {second}"
+    );
     assert_eq!(
-        report(&dir.path().join("second"))["metrics"]["planned_over_actual_pickup_median"]
-            .as_f64(),
+        report(&dir.path().join("second"))["metrics"]["planned_over_actual_pickup_median"].as_f64(),
         Some(first_median)
     );
     // A dispatcher started on the same network picks the scale up.
@@ -2011,8 +2131,18 @@ fn each_idle_mode_books_what_an_idle_vehicle_costs() {
         star(
             &out,
             &[
-                "--policy", "none", "--idle", idle, "--seed", "3", "--fleet", "4",
-                "--requests-per-hour", "24", "--background-per-hour", "100",
+                "--policy",
+                "none",
+                "--idle",
+                idle,
+                "--seed",
+                "3",
+                "--fleet",
+                "4",
+                "--requests-per-hour",
+                "24",
+                "--background-per-hour",
+                "100",
             ],
         );
         let r = report(&out);
@@ -2022,31 +2152,57 @@ fn each_idle_mode_books_what_an_idle_vehicle_costs() {
     let (park, curb, cruise) = (run("park-anywhere"), run("curb-idling"), run("cruise"));
     let f = |m: &serde_json::Value, k: &str| m[k].as_f64().unwrap_or_else(|| panic!("{k}: {m}"));
     assert!(f(&park, "requests_served") > 0.0, "{park}");
-    for k in ["requests_served", "average_travel_distance_km", "idle_standing_h_per_vehicle"] {
-        assert_eq!(park[k], curb[k], "{k}: curb-idling must move as park-anywhere does");
+    for k in [
+        "requests_served",
+        "average_travel_distance_km",
+        "idle_standing_h_per_vehicle",
+    ] {
+        assert_eq!(
+            park[k], curb[k],
+            "{k}: curb-idling must move as park-anywhere does"
+        );
     }
     let standing_h = f(&curb, "idle_standing_h_per_vehicle");
-    assert!(standing_h > 0.2, "4 taxis for 12 requests stand most of the 30 minutes: {standing_h}");
+    assert!(
+        standing_h > 0.2,
+        "4 taxis for 12 requests stand most of the 30 minutes: {standing_h}"
+    );
     let booked_kg = d::IdleMode::CURB_IDLE_CO2_G_PER_S * standing_h * 3600.0 * 4.0 / 1000.0;
     let extra_kg = f(&curb, "fleet_co2_kg") - f(&park, "fleet_co2_kg");
     assert!(
         (extra_kg - booked_kg).abs() < 1e-6,
         "curb-idling adds {extra_kg} kg, the stated rate gives {booked_kg} kg"
     );
-    assert!(f(&park, "idle_co2_share") < 0.01, "a parked engine is off: {park}");
+    assert!(
+        f(&park, "idle_co2_share") < 0.01,
+        "a parked engine is off: {park}"
+    );
     assert!(f(&curb, "idle_co2_share") > 0.2, "{curb}");
     // Cruising: kilometres instead of standing.
     assert!(f(&park, "idle_km_per_vehicle") < 0.5, "{park}");
     assert!(f(&cruise, "idle_km_per_vehicle") > 2.0, "{cruise}");
-    assert!(f(&cruise, "idle_standing_h_per_vehicle") < 0.1 * standing_h, "{cruise}");
+    assert!(
+        f(&cruise, "idle_standing_h_per_vehicle") < 0.1 * standing_h,
+        "{cruise}"
+    );
     assert!(f(&cruise, "idle_co2_share") > 0.2, "{cruise}");
     // Rebalanced, a cruising vehicle cruises on from its target rather than standing there.
     let out = dir.path().join("cruise-random");
     star(
         &out,
         &[
-            "--policy", "random", "--idle", "cruise", "--seed", "3", "--fleet", "4",
-            "--requests-per-hour", "24", "--background-per-hour", "100",
+            "--policy",
+            "random",
+            "--idle",
+            "cruise",
+            "--seed",
+            "3",
+            "--fleet",
+            "4",
+            "--requests-per-hour",
+            "24",
+            "--background-per-hour",
+            "100",
         ],
     );
     let moved = report(&out)["metrics"].clone();
@@ -2056,7 +2212,9 @@ fn each_idle_mode_books_what_an_idle_vehicle_costs() {
         "moved vehicles must keep driving: {moved} vs {cruise}"
     );
     for m in [&park, &curb, &cruise] {
-        assert!(f(m, "system_co2_per_request_kg") >= f(m, "fleet_co2_kg") / f(m, "requests_received"));
+        assert!(
+            f(m, "system_co2_per_request_kg") >= f(m, "fleet_co2_kg") / f(m, "requests_received")
+        );
         assert!(f(m, "co2_per_passenger_km_kg") > 0.0);
     }
 }
@@ -2070,7 +2228,10 @@ fn a_checkpoint_is_refused_under_another_idle_mode_unless_allowed() {
     let out = dir.path().join("cruise");
     let sim = |extra: &[&str]| {
         Command::new(env!("CARGO_BIN_EXE_star"))
-            .args(["sim", "--policy", "star", "--idle", "cruise", "--fleet", "4", "--end", "29070", "--out"])
+            .args([
+                "sim", "--policy", "star", "--idle", "cruise", "--fleet", "4", "--end", "29070",
+                "--out",
+            ])
             .arg(&out)
             .args(extra)
             .output()
@@ -2086,7 +2247,11 @@ fn a_checkpoint_is_refused_under_another_idle_mode_unless_allowed() {
     );
     assert!(!out.join("metrics.json").exists(), "refused before running");
     let allowed = sim(&["--allow-idle-mismatch"]);
-    assert!(allowed.status.success(), "{}", String::from_utf8_lossy(&allowed.stderr));
+    assert!(
+        allowed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&allowed.stderr)
+    );
     let r = report(&out);
     assert_eq!(r["training_envelope"]["inside"], false, "{r}");
     let reasons = r["training_envelope"]["outside"].to_string();

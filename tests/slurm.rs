@@ -7,8 +7,8 @@ use common::run;
 use std::path::Path;
 use std::process::Command;
 
-const SWEEP: [&str; 14] = [
-    "eval",
+/// The sweep's `star eval` options (the script is given these; a local run adds `eval`).
+const SWEEP: [&str; 13] = [
     "--fleets",
     "2",
     "--seeds",
@@ -102,11 +102,20 @@ fn a_sweep_split_into_slurm_array_tasks_gives_the_tables_of_a_local_sweep() {
             .unwrap_or_else(|e| panic!("cell {cell} left no Slurm log: {e}"));
         assert!(log.contains(&format!("cell {cell} of 4: 1 runs")), "{log}");
     }
-    assert!(stdout.contains("| 2 |"), "the aggregation printed its table: {stdout}");
+    assert!(
+        stdout.contains("| 2 |"),
+        "the aggregation printed its table: {stdout}"
+    );
 
     let local = dir.path().join("local");
-    let mut args: Vec<&str> = SWEEP.to_vec();
-    args.extend(["--policies", "none,random", "--out", local.to_str().unwrap()]);
+    let mut args: Vec<&str> = vec!["eval"];
+    args.extend(SWEEP);
+    args.extend([
+        "--policies",
+        "none,random",
+        "--out",
+        local.to_str().unwrap(),
+    ]);
     run(&args);
     for table in ["table3.csv", "paired.csv"] {
         let slurm = std::fs::read_to_string(on_slurm.join(table)).unwrap();
@@ -118,16 +127,17 @@ fn a_sweep_split_into_slurm_array_tasks_gives_the_tables_of_a_local_sweep() {
         );
     }
 
-    // A cell that fails (its checkpoint is missing; the other cell's `none` runs) cancels the
-    // aggregation: the script ends with an error, not a wait.
+    // Cells that fail (2 and 3 run `star`, whose checkpoint is missing; 0 and 1 run `none`)
+    // cancel the aggregation: the script names them and ends with an error, not a wait.
     let failing = cluster.sweep(
-        "2",
+        "4",
         &dir.path().join("failing"),
         &["--policies", "none,star", "--checkpoints", "/nonexistent"],
     );
     assert!(!failing.status.success());
     assert!(
-        String::from_utf8_lossy(&failing.stderr).contains("the aggregation did not succeed"),
+        String::from_utf8_lossy(&failing.stderr)
+            .contains("the aggregation did not succeed: cell(s) 2 3 failed"),
         "{}",
         String::from_utf8_lossy(&failing.stderr)
     );

@@ -253,7 +253,10 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         trained["envelope"]["windows_s"],
         serde_json::json!([[28800.0, 30600.0]])
     );
-    assert_eq!(trained["envelope"]["scenarios"], serde_json::json!(["grid-5x8"]));
+    assert_eq!(
+        trained["envelope"]["scenarios"],
+        serde_json::json!(["grid-5x8"])
+    );
     assert_eq!(
         trained["envelope"]["idle_modes"],
         serde_json::json!(["park-anywhere"]),
@@ -298,12 +301,28 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
     // why it is outside what it was trained on, on screen and in metrics.json.
     let evening = dir.path().join("evening");
     let printed = run(&[
-        "sim", "--policy", "star", "--policy-checkpoint", stem.to_str().unwrap(),
-        "--grid", "5x8", "--begin", "61200", "--end", "63000", "--fleet", "20",
-        "--background-per-hour", "300", "--out", evening.to_str().unwrap(),
+        "sim",
+        "--policy",
+        "star",
+        "--policy-checkpoint",
+        stem.to_str().unwrap(),
+        "--grid",
+        "5x8",
+        "--begin",
+        "61200",
+        "--end",
+        "63000",
+        "--fleet",
+        "20",
+        "--background-per-hour",
+        "300",
+        "--out",
+        evening.to_str().unwrap(),
     ]);
     assert!(
-        printed.contains("warning: policy star is served outside its training envelope: window 17:00–17:30"),
+        printed.contains(
+            "warning: policy star is served outside its training envelope: window 17:00–17:30"
+        ),
         "{printed}"
     );
     let metrics: serde_json::Value =
@@ -317,7 +336,12 @@ fn training_writes_a_checkpoint_per_episode_that_sim_and_eval_run() {
         .iter()
         .map(|r| r.as_str().unwrap())
         .collect();
-    assert!(reasons.iter().any(|r| r.starts_with("fleet 20 (trained 2–4)")), "{reasons:?}");
+    assert!(
+        reasons
+            .iter()
+            .any(|r| r.starts_with("fleet 20 (trained 2–4)")),
+        "{reasons:?}"
+    );
 
     // A checkpoint of the wrong kind, or none for qmix, is a clear error.
     let refused = dir.path().join("refused");

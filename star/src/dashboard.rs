@@ -71,8 +71,13 @@ pub fn run(args: DashboardArgs) -> anyhow::Result<()> {
                     .run_events(&RunId(id.clone()))
                     .await
                     .with_context(|| format!("--run-id {id}"))?;
-                let view = RunView::finished(id.clone(), &format!("run {id}"), &events, args.net.as_deref())
-                    .with_context(|| format!("--run-id {id}"))?;
+                let view = RunView::finished(
+                    id.clone(),
+                    &format!("run {id}"),
+                    &events,
+                    args.net.as_deref(),
+                )
+                .with_context(|| format!("--run-id {id}"))?;
                 eprintln!("run {id}: {} steps", view.frame_count());
                 dashboard.add(Arc::new(view));
             }
@@ -139,9 +144,8 @@ impl LiveDashboard {
         let (stop, stopped) = watch::channel(false);
         let (bound, bound_rx) = std::sync::mpsc::channel();
         let follower = view.clone();
-        let thread = std::thread::Builder::new()
-            .name("dashboard".into())
-            .spawn(move || -> anyhow::Result<()> {
+        let thread = std::thread::Builder::new().name("dashboard".into()).spawn(
+            move || -> anyhow::Result<()> {
                 let runtime = tokio::runtime::Builder::new_multi_thread()
                     .worker_threads(1)
                     .enable_all()
@@ -163,7 +167,8 @@ impl LiveDashboard {
                     .await?;
                     Ok(())
                 })
-            })?;
+            },
+        )?;
         let addr = bound_rx
             .recv()
             .context("the dashboard thread stopped before listening")??;

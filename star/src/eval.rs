@@ -923,7 +923,10 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         write_paired(dir.path(), &results, &["none".to_owned()]).unwrap();
         let md = std::fs::read_to_string(dir.path().join("paired.md")).unwrap();
-        let row = md.lines().find(|l| l.starts_with("| 2 | star | none |")).unwrap();
+        let row = md
+            .lines()
+            .find(|l| l.starts_with("| 2 | star | none |"))
+            .unwrap();
         assert!(row.contains("+0.500 [–] n=1"), "{row}");
         assert!(!row.contains("NaN"), "{row}");
     }

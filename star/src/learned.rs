@@ -139,21 +139,38 @@ mod tests {
     #[test]
     fn star_defaults_to_the_shipped_checkpoint_and_other_learned_policies_need_one() {
         let stem = checkpoint_stem("star", None).unwrap().unwrap();
-        assert!(stem.ends_with(SHIPPED_STAR_CHECKPOINT), "{}", stem.display());
+        assert!(
+            stem.ends_with(SHIPPED_STAR_CHECKPOINT),
+            "{}",
+            stem.display()
+        );
         let err = checkpoint_stem("qmix", None).unwrap_err().to_string();
         assert!(err.contains("--policy-checkpoint"), "{err}");
         assert_eq!(checkpoint_stem("ha", None).unwrap(), None);
         let given = Path::new("x/my-star");
-        assert_eq!(checkpoint_stem("star", Some(given)).unwrap().as_deref(), Some(given));
+        assert_eq!(
+            checkpoint_stem("star", Some(given)).unwrap().as_deref(),
+            Some(given)
+        );
     }
 
     #[test]
     fn star_on_a_named_scenario_with_its_own_shipped_checkpoint_is_served_from_it() {
         let stem = shipped_star_for_scenario("star", Some("lower-manhattan-weekday")).unwrap();
-        assert!(stem.ends_with("models/star-lower-manhattan-weekday"), "{}", stem.display());
-        assert_eq!(shipped_star_for_scenario("star", Some("no-such-scenario")), None);
+        assert!(
+            stem.ends_with("models/star-lower-manhattan-weekday"),
+            "{}",
+            stem.display()
+        );
+        assert_eq!(
+            shipped_star_for_scenario("star", Some("no-such-scenario")),
+            None
+        );
         assert_eq!(shipped_star_for_scenario("star", None), None);
-        assert_eq!(shipped_star_for_scenario("qmix", Some("lower-manhattan-weekday")), None);
+        assert_eq!(
+            shipped_star_for_scenario("qmix", Some("lower-manhattan-weekday")),
+            None
+        );
     }
 
     #[test]

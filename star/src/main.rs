@@ -2,9 +2,11 @@
 use clap::{Parser, Subcommand};
 use star_runtime::{EXIT_BAD_CONFIG, TelemetrySettings, init_telemetry};
 
+use star_cli::{
+    collect, dashboard, dispatcher, eval, loadtest, network, policy, scenario, sim, traces,
+};
 #[cfg(feature = "torch")]
 use star_cli::{forecast, train, trainer_policy};
-use star_cli::{collect, dashboard, dispatcher, eval, loadtest, network, policy, scenario, sim, traces};
 
 #[derive(Debug, Parser)]
 #[command(

@@ -83,17 +83,20 @@ fn calibrate(args: CalibrateArgs) -> anyhow::Result<()> {
         ScenarioSource::Named { name, .. } => {
             Some(star_sumo_bridge::catalog::calibration_file(&paths, name))
         }
-        ScenarioSource::Files { net, .. } => Some(
-            star_sumo_bridge::catalog::network_calibration_file(
+        ScenarioSource::Files { net, .. } => {
+            Some(star_sumo_bridge::catalog::network_calibration_file(
                 &paths,
                 &RoadNetwork::load(net)?.fingerprint(),
-            ),
-        ),
+            ))
+        }
         ScenarioSource::Grid { .. } => None,
     };
     if let Some(file) = cached {
         write_calibration(&file, &text)?;
-        println!("runs on this network now plan with this scale ({})", file.display());
+        println!(
+            "runs on this network now plan with this scale ({})",
+            file.display()
+        );
     }
     println!(
         "signal delay scale {:.3}: planned/actual pickup median {:.3} (written to {})",
@@ -123,7 +126,9 @@ pub fn calibrate_on_first_use(spec: &SimulationSpec) -> anyhow::Result<()> {
         return Ok(());
     }
     let file = star_sumo_bridge::catalog::network_calibration_file(&paths, &fingerprint);
-    let dir = file.parent().context("the calibration file has no folder")?;
+    let dir = file
+        .parent()
+        .context("the calibration file has no folder")?;
     let end_s = calibration_end_s(spec, requests)?;
     println!(
         "{}: the planner is not calibrated for this network yet; fitting its signal waits to SUMO on the first {:.0} min of the window (once: cached in {}; redo with `star network calibrate`)",

@@ -8,14 +8,14 @@
 //! dispatcher and policy run in-process on loopback gRPC unless `--dispatcher-addr/
 //! --policy-addr` name running services; transitions go to SQLite in the output directory
 //! unless `--database-url` names Postgres, events to an in-process bus unless `--redis-url`.
+use crate::learned::{
+    ForecastChoice, Learned, checkpoint_serving, learned_policies, serve_forecast, serve_learned,
+};
 use star_domain as d;
 use star_roadnet::Regions;
 use star_sumo_bridge::catalog::Split;
 use star_sumo_bridge::closed_loop::RunReport;
 use star_sumo_bridge::demand::DemandSpec;
-use crate::learned::{
-    ForecastChoice, Learned, checkpoint_serving, learned_policies, serve_forecast, serve_learned,
-};
 use star_sumo_bridge::simulation::{RegionsFrom, ServiceAddrs};
 use star_sumo_bridge::{FleetStart, ScenarioSource, Simulation, SimulationSpec};
 use std::path::{Path, PathBuf};
@@ -542,18 +542,26 @@ pub fn simulate_watched(
         spec.reach_mask = Some(mask);
     }
     let mut simulation = Simulation::build(spec)?;
-    let forecaster = match forecast.checkpoint(&simulation.spec().policy, &simulation.inputs().scenario_name) {
+    let forecaster = match forecast.checkpoint(
+        &simulation.spec().policy,
+        &simulation.inputs().scenario_name,
+    ) {
         Some(stem) if simulation.spec().bare_dispatch.is_none() => {
             let inputs = simulation.inputs();
             let served = serve_forecast(&stem, &inputs.net, &inputs.regions)?;
-            println!("forecast: STGCN {} ({}), in-process", served.version(), stem.display());
+            println!(
+                "forecast: STGCN {} ({}), in-process",
+                served.version(),
+                stem.display()
+            );
             simulation = simulation.with_forecast_addr(served.url().to_owned());
             Some(served)
         }
         _ => None,
     };
     if serving.learned {
-        let check = star_domain::EnvelopeCheck::of(serving.envelope.as_ref(), &simulation.conditions());
+        let check =
+            star_domain::EnvelopeCheck::of(serving.envelope.as_ref(), &simulation.conditions());
         report_envelope(&simulation.spec().policy, &check);
         simulation = simulation.with_envelope_check(check);
     }
@@ -636,7 +644,9 @@ fn report_envelope(policy: &str, check: &star_domain::EnvelopeCheck) {
         Some(false) => {
             for reason in &check.outside {
                 tracing::warn!(policy, reason, "served outside its training envelope");
-                println!("warning: policy {policy} is served outside its training envelope: {reason}");
+                println!(
+                    "warning: policy {policy} is served outside its training envelope: {reason}"
+                );
             }
         }
         None => println!(

@@ -152,7 +152,9 @@ impl LearnedPolicies {
             return Vec::new();
         };
         let (version, reasons) = {
-            let model = model.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+            let model = model
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
             let reasons = model
                 .envelope
                 .as_ref()

@@ -508,7 +508,11 @@ impl Rebalancer {
         let pickups: Vec<EdgeIdx> = query
             .open_requests
             .iter()
-            .filter_map(|r| self.net.locate(r.pickup.edge.as_str(), r.pickup.offset_m).ok())
+            .filter_map(|r| {
+                self.net
+                    .locate(r.pickup.edge.as_str(), r.pickup.offset_m)
+                    .ok()
+            })
             .collect();
         let mut judge = self.move_guard.as_ref().map(|g| g.judge(&pickups));
         let decisions = query

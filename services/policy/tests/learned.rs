@@ -621,7 +621,14 @@ fn a_call_outside_the_training_envelope_is_reported_and_still_served() {
         requests: 30,
         idle: d::IdleMode::ParkAnywhere,
     }]);
-    write_policy_in(&stem, PolicyKind::Star, 1, "star-morning", Vec::new(), morning);
+    write_policy_in(
+        &stem,
+        PolicyKind::Star,
+        1,
+        "star-morning",
+        Vec::new(),
+        morning,
+    );
     let learned = Arc::new(LearnedPolicies::new(K, 3));
     learned.load(&stem).unwrap();
     assert!(learned.check_envelope("star", 29_000.0, 3).is_empty());
@@ -684,7 +691,10 @@ fn the_move_guard_keeps_a_vehicle_in_place_where_its_move_cannot_pay() {
     );
     // Every move kept brings its vehicle nearer the pickup; every move dropped did not.
     let guard = star_policy::move_guard::MoveGuard::new(Arc::clone(&f.net));
-    let pickup = [f.net.edge_idx(q.open_requests[0].pickup.edge.as_str()).unwrap()];
+    let pickup = [f
+        .net
+        .edge_idx(q.open_requests[0].pickup.edge.as_str())
+        .unwrap()];
     let mut judge = guard.judge(&pickup);
     let kept = moves(&guarded, &q);
     for (from, to) in &kept {

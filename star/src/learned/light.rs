@@ -7,8 +7,7 @@ use star_sumo_bridge::simulation::PolicyHook;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-const NEEDS_TORCH: &str =
-    "learned policies need a build with --features torch (scripts/sim.sh builds it unless STAR_FEATURES is set empty)";
+const NEEDS_TORCH: &str = "learned policies need a build with --features torch (scripts/sim.sh builds it unless STAR_FEATURES is set empty)";
 
 /// No learned policy can exist in this build.
 pub type Learned = Option<std::convert::Infallible>;
@@ -35,7 +34,9 @@ pub fn serve_learned(learned: Learned) -> Option<PolicyHook> {
     learned.map(|never| match never {})
 }
 
-pub fn trained_reach_mask(checkpoints: &[PathBuf]) -> anyhow::Result<Option<star_policy::ReachMask>> {
+pub fn trained_reach_mask(
+    checkpoints: &[PathBuf],
+) -> anyhow::Result<Option<star_policy::ReachMask>> {
     anyhow::ensure!(checkpoints.is_empty(), "--checkpoint: {NEEDS_TORCH}");
     Ok(None)
 }
@@ -71,5 +72,7 @@ pub fn serve_forecast(
     _net: &RoadNetwork,
     _regions: &Regions,
 ) -> anyhow::Result<InProcessForecast> {
-    anyhow::bail!("--forecast-checkpoint: the STGCN forecaster needs a build with --features torch (scripts/sim.sh builds it unless STAR_FEATURES is set empty)")
+    anyhow::bail!(
+        "--forecast-checkpoint: the STGCN forecaster needs a build with --features torch (scripts/sim.sh builds it unless STAR_FEATURES is set empty)"
+    )
 }

@@ -74,7 +74,9 @@ pub fn serve_learned(learned: Learned) -> Option<PolicyHook> {
 /// The reach mask the first of `checkpoints` that was trained under one was trained with: its
 /// Q-values beyond the mask were never learned, so the service applies it unless told
 /// otherwise (`--reach-mask`).
-pub fn trained_reach_mask(checkpoints: &[PathBuf]) -> anyhow::Result<Option<star_policy::ReachMask>> {
+pub fn trained_reach_mask(
+    checkpoints: &[PathBuf],
+) -> anyhow::Result<Option<star_policy::ReachMask>> {
     for stem in checkpoints {
         let meta = star_marl::PolicyMeta::read(stem)
             .map_err(|e| anyhow::anyhow!("--checkpoint {}: {e}", stem.display()))?;
@@ -107,7 +109,8 @@ pub fn serve_checkpoints(
     if checkpoints.is_empty() {
         return Ok(rebalancer);
     }
-    let learned = Arc::new(LearnedPolicies::new(regions.count(), nearest_requests).on(net, regions));
+    let learned =
+        Arc::new(LearnedPolicies::new(regions.count(), nearest_requests).on(net, regions));
     let reload = star_runtime::reload_on_hangup()?;
     for stem in checkpoints {
         let (kind, version) = learned.load(stem).map_err(anyhow::Error::msg)?;
@@ -172,7 +175,11 @@ pub fn serve_forecast(
     let routes = tonic::service::Routes::new(ForecastService::new(forecaster).into_server());
     runtime.spawn(async move {
         let served = server
-            .serve(routes, &[star_forecast::SERVICE_NAME], std::future::pending())
+            .serve(
+                routes,
+                &[star_forecast::SERVICE_NAME],
+                std::future::pending(),
+            )
             .await;
         if let Err(e) = served {
             tracing::error!("in-process forecast service stopped: {e:#}");

@@ -219,7 +219,9 @@ impl<'n> FrameBuilder<'n> {
                     }
                 }
             }
-            EventPayload::StepCompleted(record) => return Some(self.frame(event.sim_time_s, record)),
+            EventPayload::StepCompleted(record) => {
+                return Some(self.frame(event.sim_time_s, record));
+            }
         }
         None
     }
@@ -305,14 +307,28 @@ impl NetworkView {
     /// The routable edges of `net`, with the region of each edge nearest to `centroids`
     /// (how the bridge assigns edges to regions).
     pub fn new(net: &RoadNetwork, centroids: &[(f64, f64)]) -> Self {
-        let mut bounds = [f32::INFINITY, f32::INFINITY, f32::NEG_INFINITY, f32::NEG_INFINITY];
+        let mut bounds = [
+            f32::INFINITY,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NEG_INFINITY,
+        ];
         let mut edges = Vec::new();
         let mut edge_regions = Vec::new();
-        for edge in net.edges().iter().filter(|e| e.routable && !e.id.starts_with(':')) {
+        for edge in net
+            .edges()
+            .iter()
+            .filter(|e| e.routable && !e.id.starts_with(':'))
+        {
             let mut flat = Vec::with_capacity(edge.shape().len() * 2);
             for p in edge.shape() {
                 let (x, y) = (round(p.x), round(p.y));
-                bounds = [bounds[0].min(x), bounds[1].min(y), bounds[2].max(x), bounds[3].max(y)];
+                bounds = [
+                    bounds[0].min(x),
+                    bounds[1].min(y),
+                    bounds[2].max(x),
+                    bounds[3].max(y),
+                ];
                 flat.extend([x, y]);
             }
             let m = edge.midpoint();
@@ -390,7 +406,13 @@ mod tests {
         }
     }
 
-    fn vehicle(id: &str, edge: &str, offset_m: f64, speed_mps: f64, duty: FleetDuty) -> EventPayload {
+    fn vehicle(
+        id: &str,
+        edge: &str,
+        offset_m: f64,
+        speed_mps: f64,
+        duty: FleetDuty,
+    ) -> EventPayload {
         EventPayload::VehicleState {
             vehicle: VehicleId(id.into()),
             position: Position::new(edge, offset_m),
@@ -448,39 +470,59 @@ mod tests {
     fn a_step_shows_each_vehicle_where_it_is_doing_what_it_does() {
         let net = line();
         let events = [
-            event(1, 0.0, EventPayload::RunStarted(RunStarted {
-                network_file: "line.net.xml".into(),
-                policy: "ha".into(),
-                fleet_size: 3,
-                seed: 1,
-                idle_mode: "cruise".into(),
-                begin_s: 0.0,
-                end_s: 180.0,
-                max_wait_s: 180.0,
-                region_centroids: vec![(50.0, 0.0), (250.0, 0.0)],
-            })),
+            event(
+                1,
+                0.0,
+                EventPayload::RunStarted(RunStarted {
+                    network_file: "line.net.xml".into(),
+                    policy: "ha".into(),
+                    fleet_size: 3,
+                    seed: 1,
+                    idle_mode: "cruise".into(),
+                    begin_s: 0.0,
+                    end_s: 180.0,
+                    max_wait_s: 180.0,
+                    region_centroids: vec![(50.0, 0.0), (250.0, 0.0)],
+                }),
+            ),
             event(2, 10.0, request("q1", 10.0, "a")),
             event(3, 20.0, request("q2", 20.0, "b")),
-            event(4, 30.0, EventPayload::RequestAssigned {
-                request: RequestId("q2".into()),
-                vehicle: VehicleId("v2".into()),
-                planned_pickup_s: 60.0,
-            }),
+            event(
+                4,
+                30.0,
+                EventPayload::RequestAssigned {
+                    request: RequestId("q2".into()),
+                    vehicle: VehicleId("v2".into()),
+                    planned_pickup_s: 60.0,
+                },
+            ),
             event(5, 90.0, vehicle("v1", "a", 50.0, 0.0, FleetDuty::Idle)),
             event(6, 90.0, vehicle("v2", "b", 25.0, 8.0, FleetDuty::ToPickup)),
             event(7, 90.0, vehicle("v3", "c", 100.0, 6.0, FleetDuty::Idle)),
             event(8, 90.0, EventPayload::StepCompleted(record(1, 0))),
-            event(9, 150.0, EventPayload::RequestPickedUp {
-                request: RequestId("q2".into()),
-                vehicle: VehicleId("v2".into()),
-                wait_s: 130.0,
-            }),
-            event(10, 170.0, EventPayload::RebalanceDecided {
-                policy: "ha".into(),
-                model_version: "heuristic".into(),
-                decisions: vec![(VehicleId("v1".into()), 1, star_domain::EdgeId("c".into()))],
-            }),
-            event(11, 180.0, vehicle("v2", "c", 10.0, 8.0, FleetDuty::Occupied)),
+            event(
+                9,
+                150.0,
+                EventPayload::RequestPickedUp {
+                    request: RequestId("q2".into()),
+                    vehicle: VehicleId("v2".into()),
+                    wait_s: 130.0,
+                },
+            ),
+            event(
+                10,
+                170.0,
+                EventPayload::RebalanceDecided {
+                    policy: "ha".into(),
+                    model_version: "heuristic".into(),
+                    decisions: vec![(VehicleId("v1".into()), 1, star_domain::EdgeId("c".into()))],
+                },
+            ),
+            event(
+                11,
+                180.0,
+                vehicle("v2", "c", 10.0, 8.0, FleetDuty::Occupied),
+            ),
             event(12, 180.0, EventPayload::StepCompleted(record(2, 1))),
         ];
         let (header, frames) = frames_of(&net, &events);
@@ -495,11 +537,18 @@ mod tests {
         assert_eq!(v1.stops, vec![[250.0, 0.0]], "planned stops as x/y");
         assert_eq!(at(first, "v2").status, VehicleStatus::ToPickup);
         let v3 = at(first, "v3");
-        assert_eq!((v3.x, v3.status), (300.0, VehicleStatus::Cruising), "idle and moving");
+        assert_eq!(
+            (v3.x, v3.status),
+            (300.0, VehicleStatus::Cruising),
+            "idle and moving"
+        );
         assert_eq!(first.status_counts[&VehicleStatus::Parked], 1);
         assert_eq!(first.status_counts[&VehicleStatus::Occupied], 0);
-        let waits: Vec<(&str, f64, bool)> =
-            first.requests.iter().map(|r| (r.id.as_str(), r.wait_s, r.assigned)).collect();
+        let waits: Vec<(&str, f64, bool)> = first
+            .requests
+            .iter()
+            .map(|r| (r.id.as_str(), r.wait_s, r.assigned))
+            .collect();
         assert_eq!(waits, vec![("q1", 80.0, false), ("q2", 70.0, true)]);
         assert_eq!(first.requests[0].x, 25.0);
         assert!(first.moves.is_empty());
@@ -507,13 +556,21 @@ mod tests {
         let second = &frames[1];
         assert_eq!(at(second, "v2").status, VehicleStatus::Occupied);
         assert_eq!(
-            second.requests.iter().map(|r| r.id.as_str()).collect::<Vec<_>>(),
+            second
+                .requests
+                .iter()
+                .map(|r| r.id.as_str())
+                .collect::<Vec<_>>(),
             vec!["q1"],
             "a picked-up request is no longer waiting"
         );
         assert_eq!(second.moves.len(), 1);
         let m = &second.moves[0];
-        assert_eq!((m.from, m.to, m.region), ([50.0, 0.0], [250.0, 0.0], 1), "from where it stood to its target edge's middle");
+        assert_eq!(
+            (m.from, m.to, m.region),
+            ([50.0, 0.0], [250.0, 0.0], 1),
+            "from where it stood to its target edge's middle"
+        );
         assert_eq!(second.model_version, "heuristic");
         assert_eq!(second.record, record(2, 1));
     }

@@ -25,11 +25,17 @@ const STYLE_CSS: &str = include_str!("../assets/style.css");
 pub enum DashboardError {
     #[error(transparent)]
     Recording(#[from] star_events::RecordingError),
-    #[error("{0}: no {RECORDING_FILE}: the run was made before runs recorded their events, or is not a run directory")]
+    #[error(
+        "{0}: no {RECORDING_FILE}: the run was made before runs recorded their events, or is not a run directory"
+    )]
     NoRecording(PathBuf),
-    #[error("{source_name}: the run's events have no RunStarted, so its network is unknown: give --net")]
+    #[error(
+        "{source_name}: the run's events have no RunStarted, so its network is unknown: give --net"
+    )]
     NoHeader { source_name: String },
-    #[error("{0}: no events logged for this run (an unknown run id, or a run made before runs logged their events)")]
+    #[error(
+        "{0}: no events logged for this run (an unknown run id, or a run made before runs logged their events)"
+    )]
     NoEvents(String),
     #[error(transparent)]
     Network(#[from] star_roadnet::NetworkError),
@@ -82,9 +88,10 @@ impl RunView {
             return Err(DashboardError::NoRecording(dir.to_owned()));
         }
         let events = read_recording(&path)?;
-        let name = dir
-            .file_name()
-            .map_or_else(|| dir.display().to_string(), |n| n.to_string_lossy().into_owned());
+        let name = dir.file_name().map_or_else(
+            || dir.display().to_string(),
+            |n| n.to_string_lossy().into_owned(),
+        );
         Self::finished(name, &path.display().to_string(), &events, net)
     }
 
@@ -137,7 +144,8 @@ impl RunView {
     fn take(&self, net: &RoadNetwork, builder: &mut FrameBuilder<'_>, event: &Event) {
         if let star_domain::EventPayload::RunStarted(h) = &event.payload {
             let view = NetworkView::new(net, &h.region_centroids);
-            *write(&self.network) = Some(serde_json::to_string(&view).expect("serialisable").into());
+            *write(&self.network) =
+                Some(serde_json::to_string(&view).expect("serialisable").into());
             *write(&self.header) = Some(h.clone());
         }
         if let Some(frame) = builder.push(event) {
@@ -169,11 +177,13 @@ impl RunView {
 }
 
 fn read<T>(lock: &RwLock<T>) -> std::sync::RwLockReadGuard<'_, T> {
-    lock.read().unwrap_or_else(std::sync::PoisonError::into_inner)
+    lock.read()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
 }
 
 fn write<T>(lock: &RwLock<T>) -> std::sync::RwLockWriteGuard<'_, T> {
-    lock.write().unwrap_or_else(std::sync::PoisonError::into_inner)
+    lock.write()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
 }
 
 /// Follows `view`'s run on `bus` from its first event until `stop` turns true, building its
@@ -226,7 +236,11 @@ struct FromQuery {
 }
 
 fn not_found(id: &str) -> Response {
-    (StatusCode::NOT_FOUND, format!("no run {id} on this dashboard\n")).into_response()
+    (
+        StatusCode::NOT_FOUND,
+        format!("no run {id} on this dashboard\n"),
+    )
+        .into_response()
 }
 
 fn json(body: String) -> Response {
@@ -255,19 +269,21 @@ pub fn router(dashboard: Arc<Dashboard>) -> axum::Router {
         )
         .route(
             "/api/runs/{id}/network",
-            get(|State(d): State<Arc<Dashboard>>, UrlPath(id): UrlPath<String>| async move {
-                let Some(run) = d.get(&id) else {
-                    return not_found(&id);
-                };
-                match read(&run.network).clone() {
-                    Some(n) => json(n.to_string()),
-                    None => (
-                        StatusCode::SERVICE_UNAVAILABLE,
-                        format!("run {id} has not started yet\n"),
-                    )
-                        .into_response(),
-                }
-            }),
+            get(
+                |State(d): State<Arc<Dashboard>>, UrlPath(id): UrlPath<String>| async move {
+                    let Some(run) = d.get(&id) else {
+                        return not_found(&id);
+                    };
+                    match read(&run.network).clone() {
+                        Some(n) => json(n.to_string()),
+                        None => (
+                            StatusCode::SERVICE_UNAVAILABLE,
+                            format!("run {id} has not started yet\n"),
+                        )
+                            .into_response(),
+                    }
+                },
+            ),
         )
         .route(
             "/api/runs/{id}/frames",

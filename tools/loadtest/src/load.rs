@@ -285,6 +285,9 @@ pub async fn run_load(caller: &Caller, shape: Shape, duration: Duration) -> (Sum
                         let status = caller.call().await;
                         let second = due.duration_since(schedule.start).as_secs() as usize;
                         lock(&recorder).record(second, due.elapsed(), status);
+                        // The recorder goes before the permit: all permits back means
+                        // nobody holds the recorder any more.
+                        drop(recorder);
                         drop(permit);
                     });
                 });
@@ -306,6 +309,7 @@ pub async fn run_load(caller: &Caller, shape: Shape, duration: Duration) -> (Sum
                         let second = sent.duration_since(start).as_secs() as usize;
                         lock(&recorder).record(second, sent.elapsed(), status);
                     }
+                    drop(recorder);
                     drop(permit);
                 });
             }

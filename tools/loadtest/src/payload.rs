@@ -187,9 +187,9 @@ impl Payload {
             let edge = net
                 .edge_idx(&p.edge_id)
                 .map_err(|e| anyhow::anyhow!("--by-gps: {e}"))?;
-            let ll = net.lon_lat_at(edge, p.offset_m).map_err(|e| {
-                anyhow::anyhow!("--by-gps: the network has no geo-reference ({e})")
-            })?;
+            let ll = net
+                .lon_lat_at(edge, p.offset_m)
+                .map_err(|e| anyhow::anyhow!("--by-gps: the network has no geo-reference ({e})"))?;
             *p = pb::Position {
                 edge_id: String::new(),
                 offset_m: 0.0,

@@ -40,10 +40,16 @@ async fn an_open_loop_sends_every_call_on_schedule_and_reports_its_lateness_and_
     assert_eq!(s.answered, 100, "{s:?}");
     assert_eq!(s.statuses.get("OK"), Some(&100), "{s:?}");
     assert_eq!(s.client_overloaded, 0);
-    assert!(0.0 < s.p50_ms && s.p50_ms <= s.p99_ms && s.p99_ms <= s.max_ms, "{s:?}");
+    assert!(
+        0.0 < s.p50_ms && s.p50_ms <= s.p99_ms && s.p99_ms <= s.max_ms,
+        "{s:?}"
+    );
     // The clock's own lateness is measured, and is inside each latency it delayed.
     let late = s.send_lateness.expect("an open loop measures its lateness");
-    assert!(late.p50_ms <= late.max_ms && late.max_ms <= s.max_ms, "{s:?}");
+    assert!(
+        late.p50_ms <= late.max_ms && late.max_ms <= s.max_ms,
+        "{s:?}"
+    );
     // The calibration ran the same schedule against the health check for its own duration.
     let floor = s.floor.as_ref().expect("calibrated");
     assert_eq!(floor.answered, 50, "{floor:?}");
