@@ -44,13 +44,8 @@ fn gps_request(net: &RoadNetwork, regions: usize, policy: &str) -> pb::Rebalance
             .lon_lat_at(e, rng.random_range(0.0..1.0) * net.edge(e).length_m)
             .expect("Lower Manhattan is geo-referenced");
         pb::Position {
-            edge_id: String::new(),
-            offset_m: 0.0,
-            point: Some(pb::GeoPoint {
-                lat: ll.lat,
-                lon: ll.lon,
-                heading_deg: None,
-            }),
+            point: Some(star_proto::geo::point((ll.lat, ll.lon))),
+            ..Default::default()
         }
     };
     pb::RebalanceRequest {

@@ -51,10 +51,6 @@ impl Caller {
         }
     }
 
-    pub fn payload(&self) -> &Payload {
-        &self.payload
-    }
-
     /// One call; the gRPC status code's name (OK for success).
     pub async fn call(&self) -> String {
         fn named(r: Result<(), tonic::Status>) -> String {

@@ -191,13 +191,8 @@ impl Payload {
                 .lon_lat_at(edge, p.offset_m)
                 .map_err(|e| anyhow::anyhow!("--by-gps: the network has no geo-reference ({e})"))?;
             *p = pb::Position {
-                edge_id: String::new(),
-                offset_m: 0.0,
-                point: Some(pb::GeoPoint {
-                    lat: ll.lat,
-                    lon: ll.lon,
-                    heading_deg: None,
-                }),
+                point: Some(star_proto::geo::point((ll.lat, ll.lon))),
+                ..Default::default()
             };
         }
         Ok(())
