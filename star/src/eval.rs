@@ -17,8 +17,9 @@ pub struct EvalArgs {
     /// Policies to compare; `sumo-greedy`, `sumo-greedyClosest`, `sumo-greedyShared` and
     /// `sumo-routeExtension` are SUMO's own dispatchers on the same scenario (bare SUMO).
     /// `KIND@VARIANT` (e.g. `star@eco`) is a second checkpoint of a learned kind, loaded from
-    /// `CHECKPOINTS/KIND@VARIANT` and reported under that name; `+guard` after a learned
-    /// entry (`star+guard`) runs the same checkpoint with `--move-guard`.
+    /// `CHECKPOINTS/KIND@VARIANT` and reported under that name; `+guard[=RULE]` after a
+    /// learned entry (`star+guard`, `star+guard=unserved`) runs the same checkpoint with
+    /// `--move-guard[=RULE]`.
     #[arg(
         long,
         value_delimiter = ',',
@@ -195,12 +196,13 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
         "need at least one seed, fleet size and policy"
     );
     for p in &args.policies {
+        guarded(p).map_err(|e| anyhow::anyhow!("--policies: '{p}': {e}"))?;
         let kind = policy_kind(p);
         anyhow::ensure!(
             (star_domain::ALL_POLICIES.contains(&kind)
                 && (kind == p.as_str() || star_domain::LEARNED_POLICIES.contains(&kind)))
                 || sumo_dispatcher(p).is_some(),
-            "--policies: unknown policy '{p}' (none, ha, random, gr, oracle, oracle-eco, {} — with @VARIANT and +guard —, or sumo-ALGO with ALGO one of {})",
+            "--policies: unknown policy '{p}' (none, ha, random, gr, oracle, oracle-eco, {} — with @VARIANT and +guard[=RULE] —, or sumo-ALGO with ALGO one of {})",
             star_domain::LEARNED_POLICIES.join(", "),
             SUMO_DISPATCHERS.join(", ")
         );
@@ -216,8 +218,8 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
                 sim.fleet = fleet;
                 sim.policy = policy_kind(policy).to_owned();
                 sim.seed = seed;
-                let (checkpoint_name, guard) = guarded(policy);
-                sim.move_guard |= guard;
+                let (checkpoint_name, guard) = guarded(policy).map_err(anyhow::Error::msg)?;
+                sim.move_guard = guard.or(sim.move_guard);
                 if let Some(algo) = sumo_dispatcher(policy) {
                     // Bare SUMO with its own dispatcher on the same scenario, starts and seed.
                     sim.bare_dispatch = Some(algo.to_owned());
@@ -518,19 +520,27 @@ fn finished_run(path: &Path, sim: &SimulationSpec) -> anyhow::Result<Metrics> {
 /// The policy kind a `--policies` entry runs: `star` of `star@eco` and `star+guard`, the
 /// entry itself otherwise.
 pub fn policy_kind(entry: &str) -> &str {
-    let (checkpoint, _) = guarded(entry);
+    let checkpoint = entry.split_once(GUARD_SUFFIX).map_or(entry, |(c, _)| c);
     checkpoint
         .split_once('@')
         .map_or(checkpoint, |(kind, _)| kind)
 }
 
-/// A `--policies` entry's checkpoint name and whether it runs under the move guard
-/// (`KIND[@VARIANT]+guard`: the same checkpoint with `--move-guard`).
-pub fn guarded(entry: &str) -> (&str, bool) {
-    match entry.strip_suffix(GUARD_SUFFIX) {
-        Some(checkpoint) => (checkpoint, true),
-        None => (entry, false),
-    }
+/// A `--policies` entry's checkpoint name and the move guard it runs under
+/// (`KIND[@VARIANT]+guard[=RULE]`: the same checkpoint with `--move-guard[=RULE]`; the rule
+/// is `nearer` when not named).
+pub fn guarded(entry: &str) -> Result<(&str, Option<star_domain::MoveGuardRule>), String> {
+    let Some((checkpoint, rest)) = entry.split_once(GUARD_SUFFIX) else {
+        return Ok((entry, None));
+    };
+    let rule = match rest {
+        "" => star_domain::MoveGuardRule::Nearer,
+        _ => match rest.strip_prefix('=') {
+            Some(name) => star_domain::MoveGuardRule::parse(name)?,
+            None => return Err(format!("'{GUARD_SUFFIX}' must end the entry or be followed by =RULE")),
+        },
+    };
+    Ok((checkpoint, Some(rule)))
 }
 
 const GUARD_SUFFIX: &str = "+guard";
@@ -1001,8 +1011,12 @@ mod tests {
         assert_eq!(policy_kind("star"), "star");
         assert_eq!(policy_kind("sumo-greedy"), "sumo-greedy");
         assert_eq!(policy_kind("star@eco+guard"), "star");
-        assert_eq!(guarded("star@eco+guard"), ("star@eco", true));
-        assert_eq!(guarded("star"), ("star", false));
+        assert_eq!(policy_kind("star+guard=unserved"), "star");
+        use star_domain::MoveGuardRule::{Nearer, Unserved};
+        assert_eq!(guarded("star@eco+guard"), Ok(("star@eco", Some(Nearer))));
+        assert_eq!(guarded("star+guard=unserved"), Ok(("star", Some(Unserved))));
+        assert_eq!(guarded("star+guard=nearer"), Ok(("star", Some(Nearer))));
+        assert_eq!(guarded("star"), Ok(("star", None)));
         let args = |policies: &str| {
             use clap::Parser as _;
             #[derive(clap::Parser)]
@@ -1018,6 +1032,14 @@ mod tests {
         // …and so does the guard, which only ever keeps a learned policy's moves.
         let e = run(args("none,ha+guard")).unwrap_err().to_string();
         assert!(e.contains("unknown policy 'ha+guard'"), "{e}");
+        // An unknown rule is named with the rules there are.
+        let e = run(args("none,star+guard=far")).unwrap_err().to_string();
+        assert!(
+            e.contains("'star+guard=far'") && e.contains("unknown move-guard rule 'far' (one of nearer, unserved)"),
+            "{e}"
+        );
+        let e = run(args("none,star+guardx")).unwrap_err().to_string();
+        assert!(e.contains("'star+guardx'") && e.contains("=RULE"), "{e}");
     }
 
     #[test]

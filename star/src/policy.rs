@@ -36,8 +36,9 @@ pub struct PolicyArgs {
     pub reach: crate::sim::ReachMaskArgs,
     /// Learned policies' vehicles stay unless the move brings them nearer an open request's
     /// pickup (as `star sim --move-guard`).
-    #[arg(long)]
-    pub move_guard: bool,
+    #[arg(long, value_name = "RULE", num_args = 0..=1, require_equals = true,
+          default_missing_value = "nearer", value_parser = star_domain::MoveGuardRule::parse)]
+    pub move_guard: Option<star_domain::MoveGuardRule>,
     #[command(flatten)]
     pub network: crate::dispatcher::NetworkRegionArgs,
     #[command(flatten)]

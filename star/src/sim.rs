@@ -192,10 +192,13 @@ pub struct SimArgs {
     #[command(flatten)]
     pub reach: ReachMaskArgs,
     /// A learned policy's vehicle stays unless its move brings it nearer (free-flow time) the
-    /// pickup of some open request: the safety net for serving a policy outside the
-    /// conditions it was trained in (`star_policy::move_guard`).
-    #[arg(long)]
-    pub move_guard: bool,
+    /// pickup of some open request the rule counts: `nearer` (the default) every one,
+    /// `unserved` only those no idle vehicle reaches within the wait they have left. The
+    /// safety net for serving a policy outside the conditions it was trained in
+    /// (`star_policy::move_guard`).
+    #[arg(long, value_name = "RULE", num_args = 0..=1, require_equals = true,
+          default_missing_value = "nearer", value_parser = star_domain::MoveGuardRule::parse)]
+    pub move_guard: Option<star_domain::MoveGuardRule>,
     /// What idle fleet vehicles do, a declared assumption of the world: `park-anywhere`
     /// (off the road where they stand, engine off, no capacity limit: the optimistic bound),
     /// `curb-idling` (the same, engine running at a measured idle rate), or `cruise` (driving

@@ -171,8 +171,9 @@ pub struct SimulationSpec {
     /// (`star_policy::Rebalancer::with_reach_mask`); `None`: every region allowed.
     pub reach_mask: Option<star_policy::ReachMask>,
     /// The in-process policy service keeps a learned policy's vehicle in place unless its
-    /// move brings it nearer an open request (`star_policy::move_guard`).
-    pub move_guard: bool,
+    /// move brings it nearer an open request the rule counts (`star_policy::move_guard`);
+    /// `None`: every move is driven.
+    pub move_guard: Option<d::MoveGuardRule>,
     /// Run bare SUMO with this taxi dispatch algorithm instead of the closed loop.
     pub bare_dispatch: Option<String>,
     /// What idle fleet vehicles do (a declared assumption of the world).
@@ -209,7 +210,7 @@ impl SimulationSpec {
             free_flow: false,
             explain: false,
             reach_mask: None,
-            move_guard: false,
+            move_guard: None,
             bare_dispatch: None,
             idle: d::IdleMode::ParkAnywhere,
             allow_idle_mismatch: false,
@@ -1077,7 +1078,7 @@ impl Simulation {
             forecast_fallbacks: 0,
             reach_mask_s: None,
             reach_mask_stays: false,
-            move_guard: false,
+            move_guard: None,
             training_envelope: None,
             fleet_start: Default::default(),
             idle_mode: spec.idle,

@@ -29,6 +29,50 @@ pub const ALL_POLICIES: [&str; 11] = [
     "deeppool",
 ];
 
+/// The safety net for a learned policy served outside the conditions it was trained in
+/// (`star_policy::move_guard`): which of its moves are driven. Either way a move is driven
+/// only if its target edge is nearer, at free flow, than the vehicle's own edge to the pickup
+/// of some open request the rule counts:
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MoveGuardRule {
+    /// every open request;
+    Nearer,
+    /// only an open request no idle vehicle reaches, where it stands, within the wait it has
+    /// left (what the `oracle-eco` yardstick asks of the future, asked of the present).
+    Unserved,
+}
+
+impl MoveGuardRule {
+    pub const ALL: [MoveGuardRule; 2] = [MoveGuardRule::Nearer, MoveGuardRule::Unserved];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            MoveGuardRule::Nearer => "nearer",
+            MoveGuardRule::Unserved => "unserved",
+        }
+    }
+
+    /// The rule named `name`; the error lists the names.
+    pub fn parse(name: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|r| r.name() == name)
+            .ok_or_else(|| {
+                format!(
+                    "unknown move-guard rule '{name}' (one of {})",
+                    Self::ALL.map(Self::name).join(", ")
+                )
+            })
+    }
+}
+
+impl std::fmt::Display for MoveGuardRule {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// An idle vehicle's part of the rebalancing state: ξ_v = (location, τ_v, b_v).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct IdleVehicle {

@@ -101,7 +101,8 @@ pub struct Rebalancer {
     frame: star_features::observation::ObservationFrame,
     observation_params: star_features::ObservationParams,
     reach_mask: Option<ReachMasker>,
-    /// Learned moves that bring the vehicle nearer no open request stay ([`move_guard`]).
+    /// Learned moves that bring the vehicle nearer no open request the rule counts stay
+    /// ([`move_guard`]).
     move_guard: Option<move_guard::MoveGuard>,
     #[cfg(feature = "torch")]
     learned: Option<Arc<learned::LearnedPolicies>>,
@@ -224,9 +225,9 @@ impl Rebalancer {
     }
 
     /// Keeps a learned policy's vehicle in place unless its move brings it nearer an open
-    /// request ([`move_guard`]); `false` drives every move the policy chooses.
-    pub fn with_move_guard(mut self, on: bool) -> Self {
-        self.move_guard = on.then(|| move_guard::MoveGuard::new(Arc::clone(&self.net)));
+    /// request the rule counts ([`move_guard`]); `None` drives every move the policy chooses.
+    pub fn with_move_guard(mut self, rule: Option<d::MoveGuardRule>) -> Self {
+        self.move_guard = rule.map(|rule| move_guard::MoveGuard::new(Arc::clone(&self.net), rule));
         self
     }
 
@@ -505,16 +506,28 @@ impl Rebalancer {
                 message: e.to_string(),
             })?;
         let mut spreader = self.spreader(here);
-        let pickups: Vec<EdgeIdx> = query
-            .open_requests
-            .iter()
-            .filter_map(|r| {
-                self.net
-                    .locate(r.pickup.edge.as_str(), r.pickup.offset_m)
-                    .ok()
-            })
-            .collect();
-        let mut judge = self.move_guard.as_ref().map(|g| g.judge(&pickups));
+        let mut judge = self.move_guard.as_ref().map(|guard| {
+            let max_wait_s = query
+                .observation_params
+                .unwrap_or(self.observation_params)
+                .max_wait_s;
+            let open: Vec<move_guard::OpenPickup> = query
+                .open_requests
+                .iter()
+                .filter_map(|r| {
+                    let edge = self
+                        .net
+                        .locate(r.pickup.edge.as_str(), r.pickup.offset_m)
+                        .ok()?;
+                    Some(move_guard::OpenPickup {
+                        edge,
+                        wait_left_s: max_wait_s - (query.now_s - r.request_time_s).max(0.0),
+                    })
+                })
+                .collect();
+            let idle: Vec<EdgeIdx> = here.iter().map(|(edge, _)| *edge).collect();
+            guard.judge(&open, &idle)
+        });
         let decisions = query
             .vehicles
             .iter()
@@ -535,8 +548,12 @@ impl Rebalancer {
                 if let Some(judge) = judge.as_mut()
                     && !judge.pays(*edge, target_edge)
                 {
-                    metrics::counter!("star_policy_moves_kept_in_place_total", "policy" => name.to_owned())
-                        .increment(1);
+                    metrics::counter!(
+                        "star_policy_moves_kept_in_place_total",
+                        "policy" => name.to_owned(),
+                        "rule" => judge.rule().name()
+                    )
+                    .increment(1);
                     target = *own;
                     target_edge = *edge;
                 }

@@ -682,7 +682,7 @@ fn the_move_guard_keeps_a_vehicle_in_place_where_its_move_cannot_pay() {
         "the policy moves some vehicles unguarded (else this test shows nothing)"
     );
     let guarded = rebalancer(&f, &learned)
-        .with_move_guard(true)
+        .with_move_guard(Some(d::MoveGuardRule::Nearer))
         .rebalance(&q)
         .unwrap();
     assert_eq!(
@@ -690,12 +690,20 @@ fn the_move_guard_keeps_a_vehicle_in_place_where_its_move_cannot_pay() {
         "the vehicle at the pickup stays"
     );
     // Every move kept brings its vehicle nearer the pickup; every move dropped did not.
-    let guard = star_policy::move_guard::MoveGuard::new(Arc::clone(&f.net));
-    let pickup = [f
-        .net
-        .edge_idx(q.open_requests[0].pickup.edge.as_str())
-        .unwrap()];
-    let mut judge = guard.judge(&pickup);
+    let guard = star_policy::move_guard::MoveGuard::new(Arc::clone(&f.net), d::MoveGuardRule::Nearer);
+    let pickup = [star_policy::move_guard::OpenPickup {
+        edge: f
+            .net
+            .edge_idx(q.open_requests[0].pickup.edge.as_str())
+            .unwrap(),
+        wait_left_s: 300.0,
+    }];
+    let idle: Vec<EdgeIdx> = q
+        .vehicles
+        .iter()
+        .map(|v| f.net.edge_idx(v.position.edge.as_str()).unwrap())
+        .collect();
+    let mut judge = guard.judge(&pickup, &idle);
     let kept = moves(&guarded, &q);
     for (from, to) in &kept {
         assert!(judge.pays(*from, *to), "{from:?} → {to:?} was kept");
@@ -705,10 +713,43 @@ fn the_move_guard_keeps_a_vehicle_in_place_where_its_move_cannot_pay() {
             assert!(!kept.contains(&(from, to)), "{from:?} → {to:?} was driven");
         }
     }
+    // Under the `unserved` rule the first vehicle, standing at the pickup, already serves
+    // the only passenger: no move can pay, and every vehicle stays.
+    let unserved = rebalancer(&f, &learned)
+        .with_move_guard(Some(d::MoveGuardRule::Unserved))
+        .rebalance(&q)
+        .unwrap();
+    assert!(moves(&unserved, &q).is_empty(), "{unserved:?}");
+    // A passenger on an edge no vehicle stands on, with half a second of her wait left:
+    // nobody reaches her, so `unserved` counts her and drives the moves `nearer` drives.
+    let mut lonely = query(&f, "star", 6);
+    let edge7 = f.net.edge(EdgeIdx((7 * 7 % f.net.edges().len()) as u32));
+    lonely.open_requests[0].pickup = d::Position::new(edge7.id.clone(), 1.0);
+    lonely.open_requests[0].request_time_s = lonely.now_s - 200.0 + 0.5;
+    let counted = star_policy::move_guard::MoveGuard::new(Arc::clone(&f.net), d::MoveGuardRule::Unserved)
+        .judge(
+            &[star_policy::move_guard::OpenPickup {
+                edge: f.net.edge_idx(edge7.id.as_str()).unwrap(),
+                wait_left_s: 0.5,
+            }],
+            &idle,
+        )
+        .counted();
+    assert_eq!(counted, 1, "nobody reaches her in half a second");
+    let plan = |rule| {
+        rebalancer(&f, &learned)
+            .with_move_guard(Some(rule))
+            .rebalance(&lonely)
+            .unwrap()
+    };
+    assert_eq!(
+        moves(&plan(d::MoveGuardRule::Unserved), &lonely),
+        moves(&plan(d::MoveGuardRule::Nearer), &lonely)
+    );
     // With no open request, nothing can pay: every vehicle stays.
     q.open_requests.clear();
     let empty = rebalancer(&f, &learned)
-        .with_move_guard(true)
+        .with_move_guard(Some(d::MoveGuardRule::Nearer))
         .rebalance(&q)
         .unwrap();
     assert!(moves(&empty, &q).is_empty(), "{empty:?}");

@@ -323,7 +323,7 @@ pub async fn run_episode(
         forecast_fallbacks: episode.forecast_fallbacks,
         reach_mask_s: None,
         reach_mask_stays: false,
-        move_guard: false,
+        move_guard: None,
         training_envelope: None,
         fleet_start: Default::default(),
         idle_mode: cfg.idle,

@@ -179,10 +179,10 @@ pub struct RunReport {
     pub reach_mask_s: Option<f64>,
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub reach_mask_stays: bool,
-    /// Whether the in-process policy service kept learned moves that approach no open
-    /// request in place (`SimulationSpec::move_guard`).
-    #[serde(skip_serializing_if = "std::ops::Not::not")]
-    pub move_guard: bool,
+    /// The rule by which the in-process policy service kept learned moves that approach no
+    /// open request it counts in place (`SimulationSpec::move_guard`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub move_guard: Option<d::MoveGuardRule>,
     /// Where the run stood against the training envelope of the learned policy it served
     /// (absent for a heuristic policy).
     #[serde(skip_serializing_if = "Option::is_none")]
