@@ -537,7 +537,11 @@ pub fn guarded(entry: &str) -> Result<(&str, Option<star_domain::MoveGuardRule>)
         "" => star_domain::MoveGuardRule::Nearer,
         _ => match rest.strip_prefix('=') {
             Some(name) => star_domain::MoveGuardRule::parse(name)?,
-            None => return Err(format!("'{GUARD_SUFFIX}' must end the entry or be followed by =RULE")),
+            None => {
+                return Err(format!(
+                    "'{GUARD_SUFFIX}' must end the entry or be followed by =RULE"
+                ));
+            }
         },
     };
     Ok((checkpoint, Some(rule)))
@@ -1035,7 +1039,8 @@ mod tests {
         // An unknown rule is named with the rules there are.
         let e = run(args("none,star+guard=far")).unwrap_err().to_string();
         assert!(
-            e.contains("'star+guard=far'") && e.contains("unknown move-guard rule 'far' (one of nearer, unserved)"),
+            e.contains("'star+guard=far'")
+                && e.contains("unknown move-guard rule 'far' (one of nearer, unserved)"),
             "{e}"
         );
         let e = run(args("none,star+guardx")).unwrap_err().to_string();

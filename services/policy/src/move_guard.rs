@@ -257,13 +257,20 @@ mod tests {
         let patient = [waiting(e("d"), 300.0)];
         assert!(!unserved.judge(&patient, &[e("a")]).pays(e("a"), e("b")));
         // A vehicle standing on her edge reaches her at once.
-        assert_eq!(unserved.judge(&[waiting(e("d"), 1.0)], &[e("d")]).counted(), 0);
+        assert_eq!(
+            unserved.judge(&[waiting(e("d"), 1.0)], &[e("d")]).counted(),
+            0
+        );
         // A passenger whose wait is used up cannot be served by any move.
         let late = [waiting(e("d"), 0.0)];
         assert!(!unserved.judge(&late, &[e("a")]).pays(e("a"), e("b")));
         // The backward search agrees with the forward one at the limit: a wait left just
         // above the time from a's end reaches her; just below does not.
-        let at = |left: f64| unserved.judge(&[waiting(e("d"), left)], &[e("a")]).counted();
+        let at = |left: f64| {
+            unserved
+                .judge(&[waiting(e("d"), left)], &[e("a")])
+                .counted()
+        };
         assert_eq!(at(from_a + 0.01), 0);
         assert_eq!(at(from_a - 0.01), 1);
     }

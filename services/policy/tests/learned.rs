@@ -690,7 +690,8 @@ fn the_move_guard_keeps_a_vehicle_in_place_where_its_move_cannot_pay() {
         "the vehicle at the pickup stays"
     );
     // Every move kept brings its vehicle nearer the pickup; every move dropped did not.
-    let guard = star_policy::move_guard::MoveGuard::new(Arc::clone(&f.net), d::MoveGuardRule::Nearer);
+    let guard =
+        star_policy::move_guard::MoveGuard::new(Arc::clone(&f.net), d::MoveGuardRule::Nearer);
     let pickup = [star_policy::move_guard::OpenPickup {
         edge: f
             .net
@@ -726,15 +727,16 @@ fn the_move_guard_keeps_a_vehicle_in_place_where_its_move_cannot_pay() {
     let edge7 = f.net.edge(EdgeIdx((7 * 7 % f.net.edges().len()) as u32));
     lonely.open_requests[0].pickup = d::Position::new(edge7.id.clone(), 1.0);
     lonely.open_requests[0].request_time_s = lonely.now_s - 200.0 + 0.5;
-    let counted = star_policy::move_guard::MoveGuard::new(Arc::clone(&f.net), d::MoveGuardRule::Unserved)
-        .judge(
-            &[star_policy::move_guard::OpenPickup {
-                edge: f.net.edge_idx(edge7.id.as_str()).unwrap(),
-                wait_left_s: 0.5,
-            }],
-            &idle,
-        )
-        .counted();
+    let counted =
+        star_policy::move_guard::MoveGuard::new(Arc::clone(&f.net), d::MoveGuardRule::Unserved)
+            .judge(
+                &[star_policy::move_guard::OpenPickup {
+                    edge: f.net.edge_idx(edge7.id.as_str()).unwrap(),
+                    wait_left_s: 0.5,
+                }],
+                &idle,
+            )
+            .counted();
     assert_eq!(counted, 1, "nobody reaches her in half a second");
     let plan = |rule| {
         rebalancer(&f, &learned)

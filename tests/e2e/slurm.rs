@@ -2,8 +2,7 @@
 //! started private to a temporary directory by scripts/slurm-cluster.sh): four cells as a
 //! job array, the aggregation after them, and tables equal to a local `star eval` of the same
 //! runs. Needs root and `scripts/bootstrap.sh slurm` (the test command's bootstrap installs it).
-mod common;
-use common::run;
+use crate::common::run;
 use std::path::Path;
 use std::process::Command;
 

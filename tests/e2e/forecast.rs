@@ -1,8 +1,7 @@
 //! `star trainer forecast` on runs logged by `star sim`, and `star forecast` serving the
 //! checkpoint (built with `--features torch`).
 #![cfg(feature = "torch")]
-mod common;
-use common::{fails, run, wait_until_connected};
+use crate::common::{self, fails, run, wait_until_connected};
 use std::process::Command;
 
 #[test]

@@ -2,7 +2,7 @@
 //! metrics.json (wall times and the run id aside), trips.csv, steps.csv and logged
 //! transitions. On the built-in grid always; on Lower Manhattan when ../shared/data (or
 //! `STAR_DATA_DIR`) is there. A change that means to alter behaviour rewrites the references
-//! with `STAR_UPDATE_REFERENCE=1 cargo test --test reference` and says why in its commit.
+//! with `STAR_UPDATE_REFERENCE=1 cargo test --test e2e reference::` and says why in its commit.
 use star_storage::Store;
 use std::path::{Path, PathBuf};
 use std::process::Command;

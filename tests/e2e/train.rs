@@ -2,8 +2,7 @@
 //! checkpoint it wrote and the shipped one, `star eval` tabulating policies, and
 //! `star forecast collect` logging days (built with `--features torch`).
 #![cfg(feature = "torch")]
-mod common;
-use common::{fails, run};
+use crate::common::{fails, run};
 use std::process::Command;
 
 const TINY: [&str; 10] = [

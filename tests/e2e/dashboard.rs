@@ -2,8 +2,7 @@
 //! (Debian's `chromium` and `chromium-driver`, which `scripts/bootstrap.sh` installs): a short
 //! `star sim` run and its `none` twin replayed and compared by `star dashboard`, and a run
 //! watched live through `star sim --dashboard`. What the page shows is read off the page.
-mod common;
-use common::{free_port, http_get};
+use crate::common::{free_port, http_get};
 use fantoccini::{Client, ClientBuilder};
 use hyper_util::client::legacy::connect::HttpConnector;
 use serde_json::{Value, json};
