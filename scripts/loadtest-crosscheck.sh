@@ -28,14 +28,15 @@ mkdir -p "$OUT/stubs"
 [ -x "$ROOT/.venv/bin/k6" ] && "$PY" -c 'import grpc_tools' 2>/dev/null || scripts/bootstrap.sh python-client
 "$PY" -m grpc_tools.protoc -I proto/proto --python_out="$OUT/stubs" --grpc_python_out="$OUT/stubs" \
     proto/proto/star/v1/*.proto
-PIDS=()
-trap 'kill "${PIDS[@]}" 2>/dev/null || true' EXIT
+# Each server's pid goes to a file: `serve` runs in a command substitution (a subshell), so
+# an array it appended to would be lost and the servers left running after the script.
+trap 'for f in "$OUT"/*.pid; do [ -f "$f" ] && kill "$(cat "$f")" 2>/dev/null; done; true' EXIT
 
 # serve NAME ARGS…: `star policy` on a free loopback port; prints HOST:PORT.
 serve() {
     local name="$1"; shift
     "$STAR" policy --listen 127.0.0.1:0 "$@" > "$OUT/$name.addr" 2> "$OUT/$name.log" &
-    PIDS+=($!)
+    echo $! > "$OUT/$name.pid"
     for _ in $(seq 1 600); do
         if grep -q 'listening on' "$OUT/$name.addr" 2>/dev/null; then
             head -n1 "$OUT/$name.addr" | awk '{print $NF}'

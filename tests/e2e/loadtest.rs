@@ -246,6 +246,32 @@ fn the_loadtest_crosscheck_sends_one_call_from_three_generators() {
         .unwrap();
         assert_eq!(grpcio["rebalance"]["calls"].as_u64(), Some(40));
     }
+    // No server outlives the script (each one's pid is in OUT/NAME.pid).
+    let pids: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "pid"))
+        .map(|p| std::fs::read_to_string(p).unwrap().trim().to_owned())
+        .collect();
+    assert_eq!(pids.len(), if lower_manhattan { 2 } else { 1 }, "{pids:?}");
+    let gone = |pid: &String| {
+        (0..100).any(|_| {
+            let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap_or_default();
+            // Gone, or a zombie waiting for init to reap it.
+            let done = stat.is_empty()
+                || stat
+                    .rsplit(')')
+                    .next()
+                    .is_some_and(|r| r.trim_start().starts_with('Z'));
+            if !done {
+                std::thread::sleep(std::time::Duration::from_millis(100));
+            }
+            done
+        })
+    };
+    for pid in &pids {
+        assert!(gone(pid), "star policy {pid} still runs after the script");
+    }
 }
 
 /// An unmodified outside client — Python, grpcio, stubs generated from `proto/` — calls
