@@ -13,7 +13,9 @@
 #               STAR under the `unserved` rule.
 # Needs a torch build: `cargo build --release -p star-cli --features torch --bin star`.
 #
-#   [SEEDS=10 STAGES="evening morning-100 times" FLEETS=10 RESUME=1] experiments/star-outside-its-envelope/run.sh [OUT=out/envelope]
+#   [SEEDS=10 STAGES="evening morning-100 times" FLEETS=10 JOBS=2 POLICIES=… RESUME=1] experiments/star-outside-its-envelope/run.sh [OUT=out/envelope]
+# POLICIES replaces the stage's list (a subset when time is short; the rest can follow with
+# RESUME=1, which keeps every finished run).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../lib/env.sh"
 OUT="${1:-out/envelope}"
@@ -28,7 +30,7 @@ evaluate() { # OUTDIR POLICIES FLEETS [window and extra flags]
     shift 3
     mkdir -p "$(dirname "$dir")"
     echo "$(date -u +%H:%M) $policies × fleets $fleets × $SEEDS seeds → $dir"
-    "$STAR" eval --policies "$policies" --fleets "$fleets" --seeds "$SEEDS" --jobs 2 --baselines none \
+    "$STAR" eval --policies "$policies" --fleets "$fleets" --seeds "$SEEDS" --jobs "${JOBS:-2}" --baselines none \
         --checkpoints "$OUT/models" --out "$dir" ${RESUME:+--resume} "$@" > "$dir.log" 2>&1
 }
 D="$STAR_DATA_DIR/lower-manhattan"
@@ -38,22 +40,22 @@ for stage in ${STAGES:-evening morning-100 times}; do
     case "$stage" in
         evening)
             # The network given by path is calibrated on first use: once, before runs in parallel.
-            "$STAR" sim --net "$D/osm.net.xml.gz" --requests "$D/requests-days00-20.person.xml" \
+            [ -f "$OUT/evening-first-run/metrics.json" ] || "$STAR" sim --net "$D/osm.net.xml.gz" --requests "$D/requests-days00-20.person.xml" \
                 --begin 925200 --end 936000 --fleet 10 --policy none --seed 1000 \
                 --out "$OUT/evening-first-run" > "$OUT/evening-first-run.log" 2>&1
-            evaluate "$OUT/evening" none,gr,ha,star,star+guard,star+guard=unserved 10 \
+            evaluate "$OUT/evening" "${POLICIES:-none,gr,ha,star,star+guard,star+guard=unserved}" 10 \
                 --net "$D/osm.net.xml.gz" --requests "$D/requests-days00-20.person.xml" \
                 --begin 925200 --end 936000
             ;;
         morning-100)
-            evaluate "$OUT/morning-100" none,star,star+guard=unserved 100 \
+            evaluate "$OUT/morning-100" "${POLICIES:-none,star,star+guard=unserved}" 100 \
                 --scenario lower-manhattan-weekday --split test --begin 28800 --end 39600
             ;;
         times)
             for scenario in lower-manhattan-weekday lower-manhattan-paper; do
                 for w in "${WINDOWS[@]}"; do
                     read -r name begin end <<< "$w"
-                    evaluate "$OUT/times/$scenario/$name" none,gr,ha,star,star+guard=unserved "$FLEETS" \
+                    evaluate "$OUT/times/$scenario/$name" "${POLICIES:-none,gr,ha,star,star+guard=unserved}" "$FLEETS" \
                         --scenario "$scenario" --split test --begin "$begin" --end "$end"
                 done
             done
