@@ -24,6 +24,13 @@ pub struct TrainArgs {
     /// network learns what every fleet size needs.
     #[arg(long, value_delimiter = ',')]
     pub fleets: Vec<usize>,
+    /// Windows the episodes cycle through, BEGIN-END each (seconds as --begin/--end, or HH:MM
+    /// of the scenario day), e.g. `02:00-02:30,08:00-08:30,12:00-12:30,18:00-18:30`: a
+    /// curriculum over times of day (default: --begin/--end for all). With --fleets, the
+    /// episodes cycle through every (fleet, window) pair, and the validation runs through the
+    /// same pairs (give at least fleets × windows --validation-seeds to validate each).
+    #[arg(long, value_delimiter = ',', value_parser = parse_window)]
+    pub windows: Vec<(f64, f64)>,
     /// Continue from this checkpoint's weights instead of fresh ones.
     #[arg(long)]
     pub resume: Option<PathBuf>,
@@ -141,6 +148,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         gradient_steps: args.gradient_steps,
         checkpoint: args.checkpoint.clone(),
         fleets: args.fleets.clone(),
+        windows: args.windows.clone(),
         resume: args.resume.clone(),
         settings: LearnerSettings {
             epsilon_start: args.epsilon_start,
@@ -194,11 +202,68 @@ fn write_learning_curve(out: &std::path::Path, records: &[EpisodeRecord]) -> any
     )
 }
 
+/// One `--windows` entry: BEGIN-END, each seconds or HH:MM[:SS].
+fn parse_window(text: &str) -> Result<(f64, f64), String> {
+    let time = |t: &str| -> Result<f64, String> {
+        let parts: Vec<&str> = t.trim().split(':').collect();
+        let numbers: Vec<f64> = parts
+            .iter()
+            .map(|p| {
+                p.parse::<f64>()
+                    .map_err(|_| format!("'{t}' is not seconds or HH:MM"))
+            })
+            .collect::<Result<_, _>>()?;
+        match numbers.as_slice() {
+            [s] => Ok(*s),
+            [h, m] => Ok(h * 3600.0 + m * 60.0),
+            [h, m, s] => Ok(h * 3600.0 + m * 60.0 + s),
+            _ => Err(format!("'{t}' is not seconds or HH:MM")),
+        }
+    };
+    let (begin, end) = text
+        .split_once('-')
+        .ok_or_else(|| format!("'{text}': need BEGIN-END"))?;
+    let (begin, end) = (time(begin)?, time(end)?);
+    if !(begin.is_finite() && end.is_finite() && begin >= 0.0 && begin < end) {
+        return Err(format!("'{text}': need 0 <= BEGIN < END"));
+    }
+    Ok((begin, end))
+}
+
 /// A flag's value that must be a positive, finite number.
 fn positive_number(text: &str) -> Result<f64, String> {
     match text.parse::<f64>() {
         Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
         Ok(v) => Err(format!("need a positive number, got {v}")),
         Err(e) => Err(e.to_string()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_window;
+
+    #[test]
+    fn windows_are_seconds_or_clock_times_and_bad_ones_are_named() {
+        assert_eq!(parse_window("28800-30600"), Ok((28_800.0, 30_600.0)));
+        assert_eq!(parse_window("08:00-08:30"), Ok((28_800.0, 30_600.0)));
+        assert_eq!(parse_window("17:00:30-20:00"), Ok((61_230.0, 72_000.0)));
+        // A multi-day requests file: seconds past the first day.
+        assert_eq!(parse_window("925200-936000"), Ok((925_200.0, 936_000.0)));
+        assert!(
+            parse_window("08:00")
+                .unwrap_err()
+                .contains("need BEGIN-END")
+        );
+        assert!(
+            parse_window("09:00-08:00")
+                .unwrap_err()
+                .contains("BEGIN < END")
+        );
+        assert!(
+            parse_window("8h-9h")
+                .unwrap_err()
+                .contains("'8h' is not seconds or HH:MM")
+        );
     }
 }

@@ -806,3 +806,44 @@ fn eco_reward_run_charges_what_the_fleet_emitted(dir: &std::path::Path, credit: 
     assert!(charged > 0.0, "the fleet drove");
     assert!(credited > 0, "the fleet picked passengers up");
 }
+
+/// A curriculum over times of day: `--windows` gives each episode its window in turn, and
+/// the checkpoint's envelope holds every window trained on.
+#[test]
+fn a_curriculum_trains_each_window_in_turn_and_its_envelope_holds_them_all() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("train");
+    let stem = dir.path().join("ckpt/star");
+    let mut args = vec![
+        "train",
+        "--policy",
+        "star",
+        "--episodes",
+        "2",
+        "--gradient-steps",
+        "5",
+    ];
+    args.extend(TINY);
+    args.extend(["--windows", "08:00-08:10,28800+1200", "--out"]);
+    args.push(out.to_str().unwrap());
+    args.extend(["--checkpoint", stem.to_str().unwrap()]);
+    // A window that is not BEGIN-END is refused, naming the flag and the entry.
+    let refused = fails(&args);
+    assert!(
+        refused.contains("--windows") && refused.contains("'28800+1200': need BEGIN-END"),
+        "{refused}"
+    );
+    let at = args.iter().position(|a| *a == "--windows").unwrap() + 1;
+    args[at] = "08:00-08:10,08:20-08:30";
+    let log = run(&args);
+    assert!(log.contains("fleet 4, 28800–29400 s"), "{log}");
+    assert!(log.contains("fleet 4, 30000–30600 s"), "{log}");
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(stem.with_extension("json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        meta["envelope"]["windows_s"],
+        serde_json::json!([[28800.0, 29400.0], [30000.0, 30600.0]]),
+        "{meta}"
+    );
+}

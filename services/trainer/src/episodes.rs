@@ -13,8 +13,8 @@
 use crate::joint::Encoder;
 use crate::model;
 use anyhow::Context as _;
-use star_features::observation::ObservationFrame;
 use star_domain::TrainingEnvelope;
+use star_features::observation::ObservationFrame;
 use star_marl::{LearnerSettings, PolicyKind, PolicyLearner};
 use star_policy::learned::LearnedPolicies;
 use star_storage::Store;
@@ -63,6 +63,39 @@ pub fn validation_spec(sim: &SimulationSpec, episode: usize, i: usize) -> Simula
     spec
 }
 
+/// The (fleet, window) of training episode `episode`: the episodes cycle through every pair
+/// of `job.fleets` × `job.windows`, fleets fastest (an empty list: the simulation's own).
+pub fn episode_conditions(job: &EpisodeTraining, episode: usize) -> (usize, (f64, f64)) {
+    conditions(job, episode)
+}
+
+/// The (fleet, window) of validation run `i`. With `windows` (a curriculum), the same cycle
+/// as the episodes', so that with at least `fleets × windows` validation seeds every
+/// condition is validated, and every validation of a training runs the same set; without,
+/// the simulation's fleet and window (as before curricula, so earlier trainings reproduce).
+pub fn validation_conditions(job: &EpisodeTraining, i: usize) -> (usize, (f64, f64)) {
+    match job.windows.is_empty() {
+        true => (
+            job.simulation.fleet,
+            (job.simulation.begin_s, job.simulation.end_s),
+        ),
+        false => conditions(job, i),
+    }
+}
+
+fn conditions(job: &EpisodeTraining, k: usize) -> (usize, (f64, f64)) {
+    let sim = &job.simulation;
+    let fleet = match job.fleets.len() {
+        0 => sim.fleet,
+        n => job.fleets[k % n],
+    };
+    let window = match job.windows.len() {
+        0 => (sim.begin_s, sim.end_s),
+        n => job.windows[(k / job.fleets.len().max(1)) % n],
+    };
+    (fleet, window)
+}
+
 /// One validation of the curve: means over its runs.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct ValidationRecord {
@@ -86,6 +119,10 @@ pub struct EpisodeTraining {
     pub checkpoint: PathBuf,
     /// Fleet sizes the episodes cycle through (empty: the simulation's fleet for all).
     pub fleets: Vec<usize>,
+    /// Windows (begin, end seconds, as `SimulationSpec::begin_s`/`end_s`) the episodes cycle
+    /// through (empty: the simulation's window for all). With `fleets`, the episodes cycle
+    /// through every (fleet, window) pair: a curriculum over times of day and fleet sizes.
+    pub windows: Vec<(f64, f64)>,
     pub resume: Option<PathBuf>,
     /// The learner's settings, ε schedule included.
     pub settings: LearnerSettings,
@@ -148,6 +185,12 @@ pub fn train(
         job.fleets.iter().all(|f| *f > 0),
         "--fleets: every fleet needs at least one vehicle"
     );
+    for (begin, end) in &job.windows {
+        anyhow::ensure!(
+            begin.is_finite() && end.is_finite() && *begin >= 0.0 && begin < end,
+            "--windows: {begin}-{end} is not a window (need 0 <= begin < end)"
+        );
+    }
     anyhow::ensure!(
         job.simulation.bare_dispatch.is_none(),
         "--bare: training needs the closed loop"
@@ -253,9 +296,7 @@ pub fn train(
         learned.set_epsilon(epsilon);
         let mut spec = sim.clone();
         spec.seed = sim.seed + episode as u64;
-        if !job.fleets.is_empty() {
-            spec.fleet = job.fleets[episode % job.fleets.len()];
-        }
+        (spec.fleet, (spec.begin_s, spec.end_s)) = episode_conditions(job, episode);
         spec.out = sim.out.join(format!("episode-{episode:02}"));
         spec.database_url = Some(database_url.clone());
         if let Some(encoder) = &encoder {
@@ -263,8 +304,8 @@ pub fn train(
         }
         let started = std::time::Instant::now();
         println!(
-            "== episode {episode}: ε = {epsilon:.2}, seed {}, fleet {}",
-            spec.seed, spec.fleet
+            "== episode {episode}: ε = {epsilon:.2}, seed {}, fleet {}, {}–{} s",
+            spec.seed, spec.fleet, spec.begin_s, spec.end_s
         );
         let fleet = spec.fleet;
         let report = simulate(spec, Arc::clone(&learned))?;
@@ -341,6 +382,7 @@ pub fn train(
                 let mut runs = Vec::with_capacity(v.seeds);
                 for i in 0..v.seeds {
                     let mut spec = validation_spec(sim, episode, i);
+                    (spec.fleet, (spec.begin_s, spec.end_s)) = validation_conditions(job, i);
                     if let Some(encoder) = &encoder {
                         spec.services.forecast = Some(encoder.url());
                     }
@@ -489,6 +531,58 @@ fn write_learning_csv(out: &Path, records: &[EpisodeRecord]) -> anyhow::Result<(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn job(fleets: Vec<usize>, windows: Vec<(f64, f64)>) -> EpisodeTraining {
+        let mut simulation = SimulationSpec::new(ScenarioSource::Grid { size: None }, "out/t");
+        (simulation.fleet, simulation.begin_s, simulation.end_s) = (7, 100.0, 200.0);
+        EpisodeTraining {
+            kind: PolicyKind::Star,
+            episodes: 12,
+            gradient_steps: 1,
+            checkpoint: "out/t/policy".into(),
+            fleets,
+            windows,
+            resume: None,
+            settings: LearnerSettings::default(),
+            encoder: None,
+            validation: None,
+            simulation,
+        }
+    }
+
+    /// A curriculum: the episodes cycle through every (fleet, window) pair, fleets fastest,
+    /// and the validation runs through the same pairs; without windows, validation stays at
+    /// the simulation's fleet and window, as before curricula.
+    #[test]
+    fn a_curriculum_cycles_every_fleet_and_window_pair() {
+        let (night, peak) = ((7_200.0, 9_000.0), (28_800.0, 30_600.0));
+        let both = job(vec![10, 100], vec![night, peak]);
+        let seen: Vec<_> = (0..5).map(|e| episode_conditions(&both, e)).collect();
+        assert_eq!(
+            seen,
+            [
+                (10, night),
+                (100, night),
+                (10, peak),
+                (100, peak),
+                (10, night)
+            ]
+        );
+        assert_eq!(validation_conditions(&both, 3), (100, peak));
+        // Windows alone: the simulation's fleet in every one.
+        let windows = job(vec![], vec![night, peak]);
+        assert_eq!(episode_conditions(&windows, 1), (7, peak));
+        assert_eq!(validation_conditions(&windows, 2), (7, night));
+        // Fleets alone: episodes cycle them; validation keeps --fleet and the window.
+        let fleets = job(vec![5, 10], vec![]);
+        assert_eq!(episode_conditions(&fleets, 1), (10, (100.0, 200.0)));
+        assert_eq!(validation_conditions(&fleets, 1), (7, (100.0, 200.0)));
+        // Nothing given: the simulation's own.
+        assert_eq!(
+            episode_conditions(&job(vec![], vec![]), 3),
+            (7, (100.0, 200.0))
+        );
+    }
 
     #[test]
     fn checkpoints_name_their_scenario() {
