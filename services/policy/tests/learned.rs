@@ -721,12 +721,14 @@ fn the_move_guard_keeps_a_vehicle_in_place_where_its_move_cannot_pay() {
         .rebalance(&q)
         .unwrap();
     assert!(moves(&unserved, &q).is_empty(), "{unserved:?}");
-    // A passenger on an edge no vehicle stands on, with half a second of her wait left:
+    // A passenger on an edge no vehicle stands on, with half a second of her wait (W, the
+    // service's default) left:
     // nobody reaches her, so `unserved` counts her and drives the moves `nearer` drives.
     let mut lonely = query(&f, "star", 6);
     let edge7 = f.net.edge(EdgeIdx((7 * 7 % f.net.edges().len()) as u32));
     lonely.open_requests[0].pickup = d::Position::new(edge7.id.clone(), 1.0);
-    lonely.open_requests[0].request_time_s = lonely.now_s - 200.0 + 0.5;
+    let max_wait_s = d::ObservationParams::default().max_wait_s;
+    lonely.open_requests[0].request_time_s = lonely.now_s - max_wait_s + 0.5;
     let counted =
         star_policy::move_guard::MoveGuard::new(Arc::clone(&f.net), d::MoveGuardRule::Unserved)
             .judge(
