@@ -1016,10 +1016,11 @@ mod tests {
         assert_eq!(policy_kind("sumo-greedy"), "sumo-greedy");
         assert_eq!(policy_kind("star@eco+guard"), "star");
         assert_eq!(policy_kind("star+guard=unserved"), "star");
-        use star_domain::MoveGuardRule::{Nearer, Unserved};
+        use star_domain::MoveGuardRule::{Demand, Nearer, Unserved};
         assert_eq!(guarded("star@eco+guard"), Ok(("star@eco", Some(Nearer))));
         assert_eq!(guarded("star+guard=unserved"), Ok(("star", Some(Unserved))));
         assert_eq!(guarded("star+guard=nearer"), Ok(("star", Some(Nearer))));
+        assert_eq!(guarded("star+guard=demand"), Ok(("star", Some(Demand))));
         assert_eq!(guarded("star"), Ok(("star", None)));
         let args = |policies: &str| {
             use clap::Parser as _;
@@ -1040,7 +1041,7 @@ mod tests {
         let e = run(args("none,star+guard=far")).unwrap_err().to_string();
         assert!(
             e.contains("'star+guard=far'")
-                && e.contains("unknown move-guard rule 'far' (one of nearer, unserved)"),
+                && e.contains("unknown move-guard rule 'far' (one of nearer, unserved, demand)"),
             "{e}"
         );
         let e = run(args("none,star+guardx")).unwrap_err().to_string();

@@ -193,9 +193,11 @@ pub struct SimArgs {
     pub reach: ReachMaskArgs,
     /// A learned policy's vehicle stays unless its move brings it nearer (free-flow time) the
     /// pickup of some open request the rule counts: `nearer` (the default) every one,
-    /// `unserved` only those no idle vehicle reaches within the wait they have left. The
-    /// safety net for serving a policy outside the conditions it was trained in
-    /// (`star_policy::move_guard`).
+    /// `unserved` only those no idle vehicle reaches within the wait they have left; or, with
+    /// `demand`, unless the requests the run left waiting in its target region over the last
+    /// hour call for one more vehicle there (one passenger in the next 10 minutes per idle
+    /// vehicle). The safety net for serving a policy outside the conditions it was trained in
+    /// (`star_policy::move_guard`, `star_policy::demand_guard`).
     #[arg(long, value_name = "RULE", num_args = 0..=1, require_equals = true,
           default_missing_value = "nearer", value_parser = star_domain::MoveGuardRule::parse)]
     pub move_guard: Option<star_domain::MoveGuardRule>,

@@ -41,15 +41,25 @@ pub enum MoveGuardRule {
     /// only an open request no idle vehicle reaches, where it stands, within the wait it has
     /// left (what the `oracle-eco` yardstick asks of the future, asked of the present).
     Unserved,
+    /// not a waiting request but the demand left waiting: a move into another region is
+    /// driven only if the requests seen waiting there over the run's last hour, at their
+    /// rate, bring at least one passenger in the next 10 minutes for each vehicle standing
+    /// idle there, this one and any sent there earlier in the call included.
+    Demand,
 }
 
 impl MoveGuardRule {
-    pub const ALL: [MoveGuardRule; 2] = [MoveGuardRule::Nearer, MoveGuardRule::Unserved];
+    pub const ALL: [MoveGuardRule; 3] = [
+        MoveGuardRule::Nearer,
+        MoveGuardRule::Unserved,
+        MoveGuardRule::Demand,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
             MoveGuardRule::Nearer => "nearer",
             MoveGuardRule::Unserved => "unserved",
+            MoveGuardRule::Demand => "demand",
         }
     }
 

@@ -30,6 +30,9 @@ pub struct OpenRequest {
 #[derive(Debug, Clone)]
 pub struct ObservationFrame {
     net: Arc<RoadNetwork>,
+    /// Every edge's midpoint by edge index: a decision locates each vehicle and each open
+    /// request, and walking an edge's shape for each was a third of a learned decision.
+    midpoints: Vec<Point>,
     lo: Point,
     hi: Point,
 }
@@ -44,18 +47,26 @@ impl ObservationFrame {
             x: f64::NEG_INFINITY,
             y: f64::NEG_INFINITY,
         };
-        for edge in net.edges().iter().filter(|e| e.in_main_component) {
-            let p = edge.midpoint();
-            (lo.x, lo.y, hi.x, hi.y) = (lo.x.min(p.x), lo.y.min(p.y), hi.x.max(p.x), hi.y.max(p.y));
+        let midpoints: Vec<Point> = net.edges().iter().map(|e| e.midpoint()).collect();
+        for (edge, p) in net.edges().iter().zip(&midpoints) {
+            if edge.in_main_component {
+                (lo.x, lo.y, hi.x, hi.y) =
+                    (lo.x.min(p.x), lo.y.min(p.y), hi.x.max(p.x), hi.y.max(p.y));
+            }
         }
-        Self { net, lo, hi }
+        Self {
+            net,
+            midpoints,
+            lo,
+            hi,
+        }
     }
 
     /// An edge's midpoint; the origin for an edge the network does not have.
     pub fn point_of(&self, p: &d::Position) -> Point {
         self.net
             .edge_idx(p.edge.as_str())
-            .map_or(Point { x: 0.0, y: 0.0 }, |e| self.net.edge(e).midpoint())
+            .map_or(Point { x: 0.0, y: 0.0 }, |e| self.midpoints[e.index()])
     }
 
     pub fn normalised(&self, p: Point) -> (f32, f32) {
@@ -78,7 +89,7 @@ impl ObservationFrame {
     }
 
     /// The open requests' pickup and drop-off points, once per decision step rather than once
-    /// per vehicle (a midpoint walks the edge's shape).
+    /// per vehicle.
     pub fn prepare(&self, open: &[&d::Request]) -> Vec<OpenRequest> {
         open.iter()
             .map(|r| OpenRequest {

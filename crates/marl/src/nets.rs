@@ -103,6 +103,82 @@ impl Mlp {
         }
         h
     }
+
+    /// A copy of the current weights as plain matrices.
+    pub(crate) fn plain(&self) -> Result<PlainMlp, String> {
+        let layers = self
+            .layers
+            .iter()
+            .map(|layer| {
+                let size = layer.ws.size();
+                let [outputs, inputs] = size[..] else {
+                    return Err(format!("a linear layer's weights of shape {size:?}"));
+                };
+                let values = |t: &Tensor| {
+                    Vec::<f32>::try_from(t.detach().to_kind(Kind::Float).contiguous().reshape([-1]))
+                        .map_err(|e| e.to_string())
+                };
+                let weights = ndarray::Array2::from_shape_vec(
+                    (outputs as usize, inputs as usize),
+                    values(&layer.ws)?,
+                )
+                .map_err(|e| e.to_string())?;
+                let bias = match &layer.bs {
+                    Some(bs) => ndarray::Array1::from_vec(values(bs)?),
+                    None => ndarray::Array1::zeros(outputs as usize),
+                };
+                Ok(PlainLayer { weights, bias })
+            })
+            .collect::<Result<_, String>>()?;
+        Ok(PlainMlp { layers })
+    }
+}
+
+/// An MLP's weights outside libtorch, for serving: a decision for 100 vehicles is under a
+/// million multiply-adds, and libtorch's per-operation cost was most of its time
+/// (docs/results/loadtest.md). Same layers and ReLUs as [`Mlp::forward`].
+#[derive(Debug, Clone)]
+pub struct PlainMlp {
+    layers: Vec<PlainLayer>,
+}
+
+#[derive(Debug, Clone)]
+struct PlainLayer {
+    /// `[outputs × inputs]`, libtorch's layout of a linear layer.
+    weights: ndarray::Array2<f32>,
+    bias: ndarray::Array1<f32>,
+}
+
+impl PlainMlp {
+    pub fn input_dim(&self) -> usize {
+        self.layers.first().map_or(0, |l| l.weights.ncols())
+    }
+
+    pub fn output_dim(&self) -> usize {
+        self.layers.last().map_or(0, |l| l.weights.nrows())
+    }
+
+    /// `inputs` (`[rows × input_dim]`, row-major) → `[rows × output_dim]`, row-major.
+    pub fn forward(&self, inputs: &[f32], rows: usize) -> Result<Vec<f32>, String> {
+        if inputs.len() != rows * self.input_dim() {
+            return Err(format!(
+                "{} inputs for {rows} rows of {}",
+                inputs.len(),
+                self.input_dim()
+            ));
+        }
+        let mut h = ndarray::ArrayView2::from_shape((rows, self.input_dim()), inputs)
+            .map_err(|e| e.to_string())?
+            .to_owned();
+        for (i, layer) in self.layers.iter().enumerate() {
+            h = h.dot(&layer.weights.t()) + &layer.bias;
+            if i + 1 < self.layers.len() {
+                h.mapv_inplace(|v| v.max(0.0));
+            }
+        }
+        // Standard layout: the products above are row-major already.
+        Ok(h.as_standard_layout().iter().copied().collect())
+    }
 }
 
 #[derive(Debug)]
@@ -170,6 +246,11 @@ impl PolicyNets {
     /// `[batch, agents, D]` → Q-values `[batch, agents, K]`.
     pub fn q_values(&self, inputs: &Tensor) -> Tensor {
         self.agent.forward(inputs)
+    }
+
+    /// The agent network's current weights outside libtorch (what serving runs).
+    pub fn plain_agent(&self) -> Result<PlainMlp, String> {
+        self.agent.plain()
     }
 
     /// The mixing weights α `[batch, agents]` (None for QMIX, whose mixing is not a weighting).
@@ -265,6 +346,29 @@ mod tests {
         let mask = Tensor::from_slice(&present.iter().map(|p| *p as f32).collect::<Vec<_>>())
             .reshape([b, n]);
         (inputs, state, mask)
+    }
+
+    #[test]
+    fn the_plain_agent_network_computes_what_libtorch_computes() {
+        let (_vs, nets) = nets(MixerKind::Star);
+        let plain = nets.plain_agent().unwrap();
+        assert_eq!((plain.input_dim(), plain.output_dim()), (9, 4));
+        for rows in [0usize, 1, 7, 100] {
+            let inputs = Tensor::randn([rows as i64, 9], (Kind::Float, Device::Cpu));
+            let expected: Vec<f32> =
+                Vec::try_from(nets.q_values(&inputs.unsqueeze(0)).reshape([-1])).unwrap();
+            let flat: Vec<f32> = Vec::try_from(inputs.reshape([-1])).unwrap();
+            let got = plain.forward(&flat, rows).unwrap();
+            assert_eq!(got.len(), rows * 4);
+            for (g, e) in got.iter().zip(&expected) {
+                assert!(
+                    (g - e).abs() <= 1e-5 * (1.0 + e.abs()),
+                    "{g} against libtorch's {e}"
+                );
+            }
+        }
+        let err = plain.forward(&[0.0; 10], 1).unwrap_err();
+        assert!(err.contains("10 inputs for 1 rows of 9"), "{err}");
     }
 
     #[test]

@@ -1,7 +1,8 @@
 //! `Rebalance` decision latency of the learned STAR policy over loopback gRPC with 100 idle
 //! vehicles, at 1 and 16 concurrent clients, against the heuristic `none` (same request,
 //! same server, no model) as the same-process baseline; then the paper's Table 5: agent
-//! parameters and decision (forward + argmax) time for 5, 10, 100 and 1,000 vehicles.
+//! parameters and decision (forward + argmax) time for 5, 10, 100 and 1,000 vehicles, on
+//! libtorch (as training runs it) and on the plain weights the service runs.
 //!
 //! `cargo bench -p star-policy --features torch --bench rebalance [-- REQUESTS_PER_CLIENT]`
 use star_domain as d;
@@ -60,22 +61,42 @@ fn main() {
         "agent network: {} parameters, whatever the fleet size",
         PolicyNets::agent_parameter_count(&vs)
     );
+    // The agent network on libtorch (what training runs) and on its plain weights (what
+    // serving runs), on the same inputs: the ratio is the figure, not the milliseconds.
+    let plain = nets.plain_agent().unwrap();
     for vehicles in [5i64, 10, 100, 1000] {
         let inputs = tch::Tensor::randn(
             [vehicles, config.agent_input_dim()],
             (tch::Kind::Float, tch::Device::Cpu),
         );
-        let samples: Vec<Duration> = (0..500)
-            .map(|_| {
-                let t = Instant::now();
-                let _ = star_marl::learner::act(&nets, &inputs, None, 0.0, &mut rand::rng());
-                t.elapsed()
-            })
-            .collect();
-        let (p50, p99) = percentiles(samples);
+        let flat: Vec<f32> = Vec::try_from(inputs.reshape([-1])).unwrap();
+        let time = |decide: &dyn Fn()| {
+            let samples: Vec<Duration> = (0..500)
+                .map(|_| {
+                    let t = Instant::now();
+                    decide();
+                    t.elapsed()
+                })
+                .collect();
+            percentiles(samples)
+        };
+        let (torch50, torch99) = time(&|| {
+            let _ = star_marl::learner::act(&nets, &inputs, None, 0.0, &mut rand::rng());
+        });
+        let (plain50, plain99) = time(&|| {
+            let _ = star_marl::learner::act_plain(
+                &plain,
+                &flat,
+                vehicles as usize,
+                None,
+                0.0,
+                &mut rand::rng(),
+            );
+        });
         println!(
-            "{:<34} p50 {p50:>7.3} ms  p99 {p99:>7.3} ms",
-            format!("decision for {vehicles} vehicles")
+            "{:<34} libtorch p50 {torch50:>7.3} ms  p99 {torch99:>7.3} ms | plain p50 {plain50:>7.3} ms  p99 {plain99:>7.3} ms ({:.2}× libtorch's p50)",
+            format!("decision for {vehicles} vehicles"),
+            plain50 / torch50
         );
     }
 

@@ -6,7 +6,8 @@
 use rand::SeedableRng as _;
 use star_features::agent_input::{agent_input, global_state, relative_forecast};
 use star_features::observation::observation_dim;
-use star_marl::{AgentNets, PolicyCheckpoint, ServesOn, learner::act};
+use star_marl::nets::PlainMlp;
+use star_marl::{AgentNets, PolicyCheckpoint, ServesOn, learner::act_plain};
 use star_roadnet::{Regions, RoadNetwork};
 use std::collections::HashMap;
 use std::path::Path;
@@ -55,12 +56,20 @@ pub struct LearnedDecision {
 }
 
 struct Loaded {
-    // Keeps the weights alive: the networks' tensors live in this store.
-    _vs: tch::nn::VarStore,
-    nets: AgentNets,
+    // tch tensors are not Sync: the networks are used under a lock, only for what the plain
+    // weights do not serve (TD3's actor, the attention weights of an explanation).
+    torch: Mutex<TorchNets>,
+    /// The agent Q-network's weights outside libtorch (None for TD3): a decision takes no lock.
+    plain_agent: Option<PlainMlp>,
     version: String,
     /// The conditions it was trained in (None: its checkpoint predates recording them).
     envelope: Option<star_domain::TrainingEnvelope>,
+}
+
+struct TorchNets {
+    // Keeps the weights alive: the networks' tensors live in this store.
+    _vs: tch::nn::VarStore,
+    nets: AgentNets,
 }
 
 /// The loaded learned policies by name, and the exploration rate (0 when serving; the
@@ -71,9 +80,7 @@ pub struct LearnedPolicies {
     /// This service's network and regions, when it knows them: a checkpoint made for others
     /// is refused.
     serves_on: Option<ServesOn>,
-    // tch tensors are not Sync: each model is used under its own lock. A decision for 100
-    // vehicles is one small forward pass (tens of microseconds).
-    models: RwLock<HashMap<String, Arc<Mutex<Loaded>>>>,
+    models: RwLock<HashMap<String, Arc<Loaded>>>,
     epsilon_bits: std::sync::atomic::AtomicU64,
     /// (version, reason) pairs already warned about serving outside the envelope: the log
     /// says it once per model version, the metric counts every call.
@@ -130,12 +137,7 @@ impl LearnedPolicies {
             .models
             .read()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
-        models.get(name).map(|m| {
-            m.lock()
-                .unwrap_or_else(std::sync::PoisonError::into_inner)
-                .version
-                .clone()
-        })
+        models.get(name).map(|m| m.version.clone())
     }
 
     /// Reports a call to `name` at `now_s` for `vehicles` idle vehicles outside the
@@ -151,17 +153,12 @@ impl LearnedPolicies {
         else {
             return Vec::new();
         };
-        let (version, reasons) = {
-            let model = model
-                .lock()
-                .unwrap_or_else(std::sync::PoisonError::into_inner);
-            let reasons = model
-                .envelope
-                .as_ref()
-                .map(|e| e.call_outside(now_s, vehicles))
-                .unwrap_or_default();
-            (model.version.clone(), reasons)
-        };
+        let version = model.version.clone();
+        let reasons = model
+            .envelope
+            .as_ref()
+            .map(|e| e.call_outside(now_s, vehicles))
+            .unwrap_or_default();
         for reason in &reasons {
             metrics::counter!("star_policy_outside_envelope_total", "kind" => name.to_owned(), "reason" => *reason)
                 .increment(1);
@@ -226,12 +223,22 @@ impl LearnedPolicies {
         if checkpoint.meta.envelope.is_none() {
             tracing::warn!(%version, "the checkpoint records no training envelope: calls outside the conditions it was trained in cannot be reported");
         }
-        let loaded = Arc::new(Mutex::new(Loaded {
-            _vs: checkpoint.vs,
-            nets: checkpoint.nets,
+        let plain_agent =
+            match &checkpoint.nets {
+                AgentNets::Q(nets) => Some(nets.plain_agent().map_err(|e| {
+                    format!("checkpoint {version}: its agent network's weights: {e}")
+                })?),
+                AgentNets::Td3(_) => None,
+            };
+        let loaded = Arc::new(Loaded {
+            torch: Mutex::new(TorchNets {
+                _vs: checkpoint.vs,
+                nets: checkpoint.nets,
+            }),
+            plain_agent,
             version: version.clone(),
             envelope: checkpoint.meta.envelope.clone(),
-        }));
+        });
         let replaced = self
             .models
             .write()
@@ -239,11 +246,7 @@ impl LearnedPolicies {
             .insert(kind.clone(), loaded);
         // The version served per kind, as an info-style gauge (1 = served now, 0 = replaced).
         if let Some(old) = replaced {
-            let old = old
-                .lock()
-                .unwrap_or_else(std::sync::PoisonError::into_inner)
-                .version
-                .clone();
+            let old = old.version.clone();
             metrics::gauge!("star_policy_model_info", "kind" => kind.clone(), "version" => old)
                 .set(0.0);
         }
@@ -272,19 +275,13 @@ impl LearnedPolicies {
             .unwrap_or_else(std::sync::PoisonError::into_inner)
             .get(name)
             .cloned()?;
-        one_torch_thread();
         let relative = relative_forecast(forecast);
         let inputs: Vec<f32> = observations
             .iter()
             .flat_map(|o| agent_input(o, &relative))
             .collect();
-        let n = observations.len() as i64;
+        let n = observations.len();
         let epsilon = self.epsilon();
-        let loaded = model
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner);
-        let d = loaded.nets.config().agent_input_dim();
-        let inputs = Tensor::from_slice(&inputs).reshape([n, d]);
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
         let to_u32 = |actions: Vec<i64>| {
             actions
@@ -292,46 +289,54 @@ impl LearnedPolicies {
                 .map(|a| u32::try_from(a).map_err(|e| e.to_string()))
                 .collect::<Result<Vec<_>, _>>()
         };
-        let nets = match &loaded.nets {
-            AgentNets::Q(nets) => nets,
-            AgentNets::Td3(actor) => {
-                // TD3 has no per-region values to explain; its critics stay with the trainer.
-                let (actions, _points) = actor.act(&inputs, epsilon, &mut rng);
-                return Some(to_u32(actions).map(|actions| LearnedDecision {
-                    actions,
-                    q_values: Vec::new(),
-                    attention: None,
-                    version: loaded.version.clone(),
-                }));
-            }
+        let Some(agent) = &model.plain_agent else {
+            // TD3 has no per-region values to explain; its critics stay with the trainer.
+            one_torch_thread();
+            let torch = model
+                .torch
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            let AgentNets::Td3(actor) = &torch.nets else {
+                return Some(Err(format!(
+                    "{name}: a Q-network without its plain weights"
+                )));
+            };
+            let d = actor.config.agent_input_dim();
+            let inputs = Tensor::from_slice(&inputs).reshape([n as i64, d]);
+            let (actions, _points) = actor.act(&inputs, epsilon, &mut rng);
+            return Some(to_u32(actions).map(|actions| LearnedDecision {
+                actions,
+                q_values: Vec::new(),
+                attention: None,
+                version: model.version.clone(),
+            }));
         };
-        if let Some(allowed) = allowed
-            && allowed.len() != observations.len() * self.regions
-        {
-            return Some(Err(format!(
-                "allowed regions: {} values for {} agents × {} regions",
-                allowed.len(),
-                observations.len(),
-                self.regions
-            )));
-        }
-        let valid = allowed.map(|a| Tensor::from_slice(a).reshape([n, self.regions as i64]));
-        let (actions, q) = act(nets, &inputs, valid.as_ref(), epsilon, &mut rng);
         let result = (|| {
+            let (actions, q) = act_plain(agent, &inputs, n, allowed, epsilon, &mut rng)?;
             let actions = to_u32(actions)?;
             if !explain {
                 return Ok(LearnedDecision {
                     actions,
                     q_values: Vec::new(),
                     attention: None,
-                    version: loaded.version.clone(),
+                    version: model.version.clone(),
                 });
             }
-            let flat = Vec::<f32>::try_from(q.reshape([-1])).map_err(|e| e.to_string())?;
-            let q_values = flat.chunks(self.regions).map(<[f32]>::to_vec).collect();
+            let q_values = q.chunks(self.regions).map(<[f32]>::to_vec).collect();
+            // The attention weights α_v are the mixer's, asked of libtorch.
+            one_torch_thread();
+            let torch = model
+                .torch
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            let AgentNets::Q(nets) = &torch.nets else {
+                return Err(format!("{name}: plain weights for a TD3 actor"));
+            };
+            let d = nets.config.agent_input_dim();
+            let inputs = Tensor::from_slice(&inputs).reshape([n as i64, d]);
             let state = global_state(&relative, observations, self.observation_dim);
             let state = Tensor::from_slice(&state).reshape([1, -1]);
-            let mask = Tensor::ones([1, n], (tch::Kind::Float, tch::Device::Cpu));
+            let mask = Tensor::ones([1, n as i64], (tch::Kind::Float, tch::Device::Cpu));
             let attention = tch::no_grad(|| nets.weights(&inputs.unsqueeze(0), &state, &mask))
                 .map(|w| Vec::<f32>::try_from(w.reshape([-1])).map_err(|e| e.to_string()))
                 .transpose()?;
@@ -339,7 +344,7 @@ impl LearnedPolicies {
                 actions,
                 q_values,
                 attention,
-                version: loaded.version.clone(),
+                version: model.version.clone(),
             })
         })();
         Some(result)

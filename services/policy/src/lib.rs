@@ -17,6 +17,7 @@
 //! edge is the target). A vehicle sent elsewhere goes to the nearest of the region's target
 //! edges ([`Regions::targets`]) that holds fewer than [`Regions::VEHICLES_PER_TARGET_EDGE`]
 //! vehicles of this call, so a region never draws the whole fleet onto one edge.
+pub mod demand_guard;
 #[cfg(feature = "torch")]
 pub mod learned;
 pub mod move_guard;
@@ -104,6 +105,9 @@ pub struct Rebalancer {
     /// Learned moves that bring the vehicle nearer no open request the rule counts stay
     /// ([`move_guard`]).
     move_guard: Option<move_guard::MoveGuard>,
+    /// The `demand` rule: learned moves into a region whose recent unmet demand does not
+    /// call for one more vehicle stay ([`demand_guard`]).
+    demand_guard: Option<demand_guard::DemandGuard>,
     #[cfg(feature = "torch")]
     learned: Option<Arc<learned::LearnedPolicies>>,
 }
@@ -219,15 +223,25 @@ impl Rebalancer {
             observation_params: star_features::ObservationParams::default(),
             reach_mask: None,
             move_guard: None,
+            demand_guard: None,
             #[cfg(feature = "torch")]
             learned: None,
         }
     }
 
     /// Keeps a learned policy's vehicle in place unless its move brings it nearer an open
-    /// request the rule counts ([`move_guard`]); `None` drives every move the policy chooses.
+    /// request the rule counts ([`move_guard`]), or, under `demand`, unless its target region's
+    /// recent unmet demand calls for one more vehicle ([`demand_guard`]); `None` drives every
+    /// move the policy chooses.
     pub fn with_move_guard(mut self, rule: Option<d::MoveGuardRule>) -> Self {
-        self.move_guard = rule.map(|rule| move_guard::MoveGuard::new(Arc::clone(&self.net), rule));
+        (self.move_guard, self.demand_guard) = match rule {
+            None => (None, None),
+            Some(d::MoveGuardRule::Demand) => (None, Some(demand_guard::DemandGuard::new())),
+            Some(rule) => (
+                Some(move_guard::MoveGuard::new(Arc::clone(&self.net), rule)),
+                None,
+            ),
+        };
         self
     }
 
@@ -528,6 +542,27 @@ impl Rebalancer {
             let idle: Vec<EdgeIdx> = here.iter().map(|(edge, _)| *edge).collect();
             guard.judge(&open, &idle)
         });
+        let mut demand = self.demand_guard.as_ref().map(|guard| {
+            let waiting: Vec<(&str, RegionId)> = query
+                .open_requests
+                .iter()
+                .filter_map(|r| {
+                    let edge = self
+                        .net
+                        .locate(r.pickup.edge.as_str(), r.pickup.offset_m)
+                        .ok()?;
+                    Some((r.id.0.as_str(), self.regions.of_edge(edge)?))
+                })
+                .collect();
+            let idle: Vec<RegionId> = here.iter().map(|(_, region)| *region).collect();
+            guard.call(
+                &query.run.0,
+                query.now_s,
+                &waiting,
+                &idle,
+                self.regions.count(),
+            )
+        });
         let decisions = query
             .vehicles
             .iter()
@@ -552,6 +587,19 @@ impl Rebalancer {
                         "star_policy_moves_kept_in_place_total",
                         "policy" => name.to_owned(),
                         "rule" => judge.rule().name()
+                    )
+                    .increment(1);
+                    target = *own;
+                    target_edge = *edge;
+                }
+                if let Some(judge) = demand.as_mut()
+                    && target_edge != *edge
+                    && !judge.pays(*own, target)
+                {
+                    metrics::counter!(
+                        "star_policy_moves_kept_in_place_total",
+                        "policy" => name.to_owned(),
+                        "rule" => d::MoveGuardRule::Demand.name()
                     )
                     .increment(1);
                     target = *own;

@@ -11,7 +11,9 @@
 //! half the fleet's CO2 into moves and served half as many passengers as staying). A move
 //! toward a passenger an idle vehicle already reaches pays nothing either: that vehicle is
 //! sent. Where demand outruns the idle vehicles, as in the conditions STAR gains in, the
-//! passengers nobody reaches are the ones a move can serve.
+//! passengers nobody reaches are the ones a move can serve — or so `unserved` supposes; the
+//! moving vehicle does not reach them in time either, which is why the `demand` rule
+//! ([`crate::demand_guard`]) asks for demand to come instead.
 use star_domain::MoveGuardRule;
 use star_roadnet::{EdgeIdx, EdgeWeights, RoadNetwork};
 use std::cmp::Reverse;
@@ -65,6 +67,9 @@ impl MoveGuard {
     pub fn judge<'a>(&'a self, open: &[OpenPickup], idle: &[EdgeIdx]) -> MoveJudge<'a> {
         let pickups = match self.rule {
             MoveGuardRule::Nearer => open.iter().map(|p| p.edge).collect(),
+            // `demand` judges demand to come, which this guard does not see
+            // ([`crate::demand_guard`]): it counts no waiting pickup, so nothing moves.
+            MoveGuardRule::Demand => Vec::new(),
             MoveGuardRule::Unserved => {
                 let mut is_idle = vec![false; self.net.edges().len()];
                 for e in idle {

@@ -758,3 +758,86 @@ fn the_move_guard_keeps_a_vehicle_in_place_where_its_move_cannot_pay() {
         .unwrap();
     assert!(moves(&empty, &q).is_empty(), "{empty:?}");
 }
+
+/// The `demand` rule: with no unmet demand seen in the run, no learned move is driven; once
+/// the run has left many requests waiting in every region, every move the policy chooses is;
+/// another run's demand is not this run's.
+#[test]
+fn the_demand_guard_moves_only_where_the_run_left_demand_waiting() {
+    let f = fixture();
+    let stem = f.dir.path().join("star");
+    write_policy(&stem, PolicyKind::Star, 1, "star-v1");
+    let learned = Arc::new(LearnedPolicies::new(K, 3));
+    learned.load(&stem).unwrap();
+    let moved = |plan: &d::RebalancePlan, q: &d::RebalanceQuery| -> Vec<String> {
+        plan.decisions
+            .iter()
+            .zip(&q.vehicles)
+            .filter(|(d, v)| d.target_edge != v.position.edge)
+            .map(|(d, _)| d.vehicle.0.clone())
+            .collect()
+    };
+    let q = query(&f, "star", 6);
+    let free = rebalancer(&f, &learned).rebalance(&q).unwrap();
+    assert!(
+        !moved(&free, &q).is_empty(),
+        "the policy moves some vehicles unguarded (else this test shows nothing)"
+    );
+    let guarded = rebalancer(&f, &learned).with_move_guard(Some(d::MoveGuardRule::Demand));
+    // The run's first call has seen one waiting request: a rate of 1 per 300 s brings 2 in
+    // the next 600 s to one region at most, and every other region has none.
+    let first = guarded.rebalance(&q).unwrap();
+    let region_of = |edge: &d::EdgeId| {
+        f.regions
+            .of_edge(f.net.edge_idx(edge.as_str()).unwrap())
+            .unwrap()
+    };
+    let pickup_region = region_of(&q.open_requests[0].pickup.edge);
+    for (d, v) in first.decisions.iter().zip(&q.vehicles) {
+        if d.target_edge != v.position.edge {
+            assert_eq!(
+                star_roadnet::RegionId(d.target_region),
+                pickup_region,
+                "{} moved where no demand was seen",
+                v.vehicle.0
+            );
+        }
+    }
+    // Forty requests waiting on every edge's region, in a later call of the same run: then
+    // every region expects far more passengers than it has vehicles.
+    let mut busy = q.clone();
+    busy.now_s += 60.0;
+    busy.open_requests = (0..f.net.edges().len())
+        .filter(|i| i % 3 == 0)
+        .flat_map(|i| {
+            let edge = f.net.edge(EdgeIdx(i as u32)).id.clone();
+            (0..4).map(move |j| d::Request {
+                id: d::RequestId(format!("busy-{i}-{j}")),
+                request_time_s: 940.0,
+                pickup: d::Position::new(edge.clone(), 1.0),
+                dropoff: d::Position::new(edge.clone(), 1.0),
+                passengers: 1,
+            })
+        })
+        .collect();
+    let mut later = q.clone();
+    later.now_s += 120.0;
+    guarded.rebalance(&busy).unwrap();
+    let after = guarded.rebalance(&later).unwrap();
+    let unguarded = rebalancer(&f, &learned).rebalance(&later).unwrap();
+    assert_eq!(moved(&after, &later), moved(&unguarded, &later));
+    // Another run of the same service has seen nothing in the regions the policy picks
+    // (only its own single request).
+    let mut other = later.clone();
+    other.run = d::RunId("other".into());
+    let other_plan = guarded.rebalance(&other).unwrap();
+    assert!(
+        other_plan
+            .decisions
+            .iter()
+            .zip(&other.vehicles)
+            .all(|(d, v)| d.target_edge == v.position.edge
+                || star_roadnet::RegionId(d.target_region) == pickup_region),
+        "{other_plan:?}"
+    );
+}
