@@ -66,6 +66,16 @@ struct Loaded {
     envelope: Option<star_domain::TrainingEnvelope>,
 }
 
+impl Loaded {
+    /// The libtorch networks, locked, on a caller thread set to one torch thread.
+    fn torch(&self) -> std::sync::MutexGuard<'_, TorchNets> {
+        one_torch_thread();
+        self.torch
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+}
+
 struct TorchNets {
     // Keeps the weights alive: the networks' tensors live in this store.
     _vs: tch::nn::VarStore,
@@ -291,11 +301,7 @@ impl LearnedPolicies {
         };
         let Some(agent) = &model.plain_agent else {
             // TD3 has no per-region values to explain; its critics stay with the trainer.
-            one_torch_thread();
-            let torch = model
-                .torch
-                .lock()
-                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            let torch = model.torch();
             let AgentNets::Td3(actor) = &torch.nets else {
                 return Some(Err(format!(
                     "{name}: a Q-network without its plain weights"
@@ -324,11 +330,7 @@ impl LearnedPolicies {
             }
             let q_values = q.chunks(self.regions).map(<[f32]>::to_vec).collect();
             // The attention weights α_v are the mixer's, asked of libtorch.
-            one_torch_thread();
-            let torch = model
-                .torch
-                .lock()
-                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            let torch = model.torch();
             let AgentNets::Q(nets) = &torch.nets else {
                 return Err(format!("{name}: plain weights for a TD3 actor"));
             };

@@ -520,39 +520,42 @@ impl Rebalancer {
                 message: e.to_string(),
             })?;
         let mut spreader = self.spreader(here);
+        // The open requests' pickup edges, located once for whichever guard runs.
+        let pickups: Vec<(&d::Request, EdgeIdx)> =
+            if self.move_guard.is_some() || self.demand_guard.is_some() {
+                query
+                    .open_requests
+                    .iter()
+                    .filter_map(|r| {
+                        let edge = self
+                            .net
+                            .locate(r.pickup.edge.as_str(), r.pickup.offset_m)
+                            .ok()?;
+                        Some((r, edge))
+                    })
+                    .collect()
+            } else {
+                Vec::new()
+            };
         let mut judge = self.move_guard.as_ref().map(|guard| {
             let max_wait_s = query
                 .observation_params
                 .unwrap_or(self.observation_params)
                 .max_wait_s;
-            let open: Vec<move_guard::OpenPickup> = query
-                .open_requests
+            let open: Vec<move_guard::OpenPickup> = pickups
                 .iter()
-                .filter_map(|r| {
-                    let edge = self
-                        .net
-                        .locate(r.pickup.edge.as_str(), r.pickup.offset_m)
-                        .ok()?;
-                    Some(move_guard::OpenPickup {
-                        edge,
-                        wait_left_s: max_wait_s - (query.now_s - r.request_time_s).max(0.0),
-                    })
+                .map(|(r, edge)| move_guard::OpenPickup {
+                    edge: *edge,
+                    wait_left_s: max_wait_s - (query.now_s - r.request_time_s).max(0.0),
                 })
                 .collect();
             let idle: Vec<EdgeIdx> = here.iter().map(|(edge, _)| *edge).collect();
             guard.judge(&open, &idle)
         });
         let mut demand = self.demand_guard.as_ref().map(|guard| {
-            let waiting: Vec<(&str, RegionId)> = query
-                .open_requests
+            let waiting: Vec<(&str, RegionId)> = pickups
                 .iter()
-                .filter_map(|r| {
-                    let edge = self
-                        .net
-                        .locate(r.pickup.edge.as_str(), r.pickup.offset_m)
-                        .ok()?;
-                    Some((r.id.0.as_str(), self.regions.of_edge(edge)?))
-                })
+                .filter_map(|(r, edge)| Some((r.id.0.as_str(), self.regions.of_edge(*edge)?)))
                 .collect();
             let idle: Vec<RegionId> = here.iter().map(|(_, region)| *region).collect();
             guard.call(
@@ -580,26 +583,19 @@ impl Rebalancer {
                     target = *own;
                 }
                 let mut target_edge = spreader.edge(target, *own, *edge);
-                if let Some(judge) = judge.as_mut()
-                    && !judge.pays(*edge, target_edge)
-                {
+                let kept_by = if let Some(judge) = judge.as_mut() {
+                    (!judge.pays(*edge, target_edge)).then(|| judge.rule())
+                } else if let Some(judge) = demand.as_mut() {
+                    (target_edge != *edge && !judge.pays(*own, target))
+                        .then_some(d::MoveGuardRule::Demand)
+                } else {
+                    None
+                };
+                if let Some(rule) = kept_by {
                     metrics::counter!(
                         "star_policy_moves_kept_in_place_total",
                         "policy" => name.to_owned(),
-                        "rule" => judge.rule().name()
-                    )
-                    .increment(1);
-                    target = *own;
-                    target_edge = *edge;
-                }
-                if let Some(judge) = demand.as_mut()
-                    && target_edge != *edge
-                    && !judge.pays(*own, target)
-                {
-                    metrics::counter!(
-                        "star_policy_moves_kept_in_place_total",
-                        "policy" => name.to_owned(),
-                        "rule" => d::MoveGuardRule::Demand.name()
+                        "rule" => rule.name()
                     )
                     .increment(1);
                     target = *own;
