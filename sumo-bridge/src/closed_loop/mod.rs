@@ -36,11 +36,13 @@ mod actuation;
 mod clients;
 mod cruising;
 mod episode;
+mod ledger;
 pub mod oracle;
 mod outbox;
 mod reward;
 mod run;
 mod step;
+mod taxi;
 
 pub use clients::{DISPATCH_SLACK, FleetServices, RPC_DEADLINE, ServiceClients, ServiceError};
 pub use run::*;
@@ -54,6 +56,7 @@ use star_storage::RunInfo;
 use std::collections::HashSet;
 use std::time::Instant;
 use step::{decision_step, dispatch_phase};
+use taxi::Taxi;
 use tracing::Instrument as _;
 
 /// Runs one episode on SUMO and returns its metrics. `progress` (if any) is advanced in
