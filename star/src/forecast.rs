@@ -431,7 +431,7 @@ fn train_stgcn(
         .map(|e| (e.epoch, [e.train_mae, e.validation_mae, e.test_mae]))
         .collect();
     let curve_file = args.out.with_extension("curve.svg");
-    crate::plot::write_lines_svg(
+    star_eval::plot::write_lines_svg(
         &curve_file,
         &format!("STGCN on {}: MAE per epoch", args.scenario),
         "epoch",

@@ -11,7 +11,6 @@ pub mod forecast;
 pub mod learned;
 pub mod loadtest;
 pub mod network;
-pub mod plot;
 pub mod policy;
 pub mod scenario;
 pub mod sim;

@@ -215,7 +215,7 @@ pub fn run(args: LoadtestArgs) -> anyhow::Result<()> {
     });
     star_loadtest::report::write(&args.out, header, &outcome.summaries, outcome.last.as_ref())?;
     if let Some(recorder) = &outcome.last {
-        crate::plot::write_lines_svg(
+        star_eval::plot::write_lines_svg(
             &args.out.join("latency.svg"),
             &format!("{:?} latency over time (last load)", args.rpc),
             "second",

@@ -375,7 +375,7 @@ fn write_plots(out: &Path, report: &RunReport) -> anyhow::Result<()> {
         "{} — policy {}, seed {}",
         report.scenario, report.policy, report.seed
     );
-    crate::plot::write_steps_svg(&out.join("steps.svg"), &report.steps, &title)?;
+    star_eval::plot::write_steps_svg(&out.join("steps.svg"), &report.steps, &title)?;
     if !report.attention.is_empty() {
         let points =
             |x: &dyn Fn(&star_sumo_bridge::closed_loop::AttentionRecord) -> Option<f64>| {
@@ -386,7 +386,7 @@ fn write_plots(out: &Path, report: &RunReport) -> anyhow::Result<()> {
                     .filter_map(|a| Some((x(a)?, a.relative_weight)))
                     .collect::<Vec<_>>()
             };
-        crate::plot::write_scatter_panels_svg(
+        star_eval::plot::write_scatter_panels_svg(
             &out.join("attention.svg"),
             &format!("{title}: attention weight × agents (1 = uniform), steps with 2+ agents"),
             &[

@@ -187,7 +187,7 @@ fn write_learning_curve(out: &std::path::Path, records: &[EpisodeRecord]) -> any
             .map(|r| (r.episode, f(r).unwrap_or(f64::NAN)))
             .collect::<Vec<_>>()
     };
-    crate::plot::write_panels_svg(
+    star_eval::plot::write_panels_svg(
         &out.join("learning.svg"),
         "learning curve",
         "episode",

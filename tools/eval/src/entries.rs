@@ -1,0 +1,109 @@
+//! The entries of `star eval --policies`: a policy (`none`, `ha`, …), a learned kind with a
+//! checkpoint variant (`star@eco`) and a move guard (`star+guard=demand`), or one of SUMO's own
+//! dispatchers (`sumo-greedy`).
+
+/// SUMO's own taxi dispatchers (`star sim --bare --bare-dispatch ALGO`), compared as policy
+/// `sumo-ALGO`: they dispatch and never rebalance.
+pub const SUMO_DISPATCHERS: [&str; 4] =
+    ["greedy", "greedyClosest", "greedyShared", "routeExtension"];
+
+/// The SUMO dispatcher a `sumo-ALGO` entry names.
+pub fn sumo_dispatcher(policy: &str) -> Option<&'static str> {
+    let algo = policy.strip_prefix("sumo-")?;
+    SUMO_DISPATCHERS.iter().copied().find(|a| *a == algo)
+}
+
+/// Refuses an entry that names no policy, a variant or guard of a rule-based policy, or an
+/// unknown guard rule, with the policies there are.
+pub fn check(entry: &str) -> Result<(), String> {
+    guarded(entry).map_err(|e| format!("'{entry}': {e}"))?;
+    let kind = policy_kind(entry);
+    let known = (star_domain::ALL_POLICIES.contains(&kind)
+        && (kind == entry || star_domain::LEARNED_POLICIES.contains(&kind)))
+        || sumo_dispatcher(entry).is_some();
+    if known {
+        return Ok(());
+    }
+    Err(format!(
+        "unknown policy '{entry}' (none, ha, random, gr, oracle, oracle-eco, {} — with @VARIANT and +guard[=RULE] —, or sumo-ALGO with ALGO one of {})",
+        star_domain::LEARNED_POLICIES.join(", "),
+        SUMO_DISPATCHERS.join(", ")
+    ))
+}
+
+/// The policy kind a `--policies` entry runs: `star` of `star@eco` and `star+guard`, the
+/// entry itself otherwise.
+pub fn policy_kind(entry: &str) -> &str {
+    let checkpoint = entry.split_once(GUARD_SUFFIX).map_or(entry, |(c, _)| c);
+    checkpoint
+        .split_once('@')
+        .map_or(checkpoint, |(kind, _)| kind)
+}
+
+/// A `--policies` entry's checkpoint name and the move guard it runs under
+/// (`KIND[@VARIANT]+guard[=RULE]`: the same checkpoint with `--move-guard[=RULE]`; the rule
+/// is `nearer` when not named).
+pub fn guarded(entry: &str) -> Result<(&str, Option<star_domain::MoveGuardRule>), String> {
+    let Some((checkpoint, rest)) = entry.split_once(GUARD_SUFFIX) else {
+        return Ok((entry, None));
+    };
+    let rule = match rest {
+        "" => star_domain::MoveGuardRule::Nearer,
+        _ => match rest.strip_prefix('=') {
+            Some(name) => star_domain::MoveGuardRule::parse(name)?,
+            None => {
+                return Err(format!(
+                    "'{GUARD_SUFFIX}' must end the entry or be followed by =RULE"
+                ));
+            }
+        },
+    };
+    Ok((checkpoint, Some(rule)))
+}
+
+const GUARD_SUFFIX: &str = "+guard";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_variant_runs_its_kind_under_its_own_name() {
+        assert_eq!(policy_kind("star@eco"), "star");
+        assert_eq!(policy_kind("star"), "star");
+        assert_eq!(policy_kind("sumo-greedy"), "sumo-greedy");
+        assert_eq!(policy_kind("star@eco+guard"), "star");
+        assert_eq!(policy_kind("star+guard=unserved"), "star");
+        use star_domain::MoveGuardRule::{Demand, Nearer, Unserved};
+        assert_eq!(guarded("star@eco+guard"), Ok(("star@eco", Some(Nearer))));
+        assert_eq!(guarded("star+guard=unserved"), Ok(("star", Some(Unserved))));
+        assert_eq!(guarded("star+guard=nearer"), Ok(("star", Some(Nearer))));
+        assert_eq!(guarded("star+guard=demand"), Ok(("star", Some(Demand))));
+        assert_eq!(guarded("star"), Ok(("star", None)));
+        // A variant of a rule-based policy means nothing…
+        let e = check("ha@fast").unwrap_err();
+        assert!(e.contains("unknown policy 'ha@fast'"), "{e}");
+        // …and so does the guard, which only ever keeps a learned policy's moves.
+        let e = check("ha+guard").unwrap_err();
+        assert!(e.contains("unknown policy 'ha+guard'"), "{e}");
+        // An unknown rule is named with the rules there are.
+        let e = check("star+guard=far").unwrap_err();
+        assert!(
+            e.contains("'star+guard=far'")
+                && e.contains("unknown move-guard rule 'far' (one of nearer, unserved, demand)"),
+            "{e}"
+        );
+        let e = check("star+guardx").unwrap_err();
+        assert!(e.contains("'star+guardx'") && e.contains("=RULE"), "{e}");
+        assert_eq!(check("star@eco+guard=demand"), Ok(()));
+        assert_eq!(check("sumo-greedy"), Ok(()));
+    }
+
+    #[test]
+    fn sumo_dispatchers_are_policies_by_name() {
+        assert_eq!(sumo_dispatcher("sumo-greedyClosest"), Some("greedyClosest"));
+        assert_eq!(sumo_dispatcher("sumo-greedy"), Some("greedy"));
+        assert_eq!(sumo_dispatcher("sumo-fastest"), None);
+        assert_eq!(sumo_dispatcher("greedy"), None);
+    }
+}

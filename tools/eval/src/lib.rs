@@ -1,0 +1,14 @@
+//! Policy evaluations, as `star eval` runs them: every fleet size × policy × seed on one
+//! scenario ([`sweep`]), recorded per run and resumable, then the paper's Table 3 and Table 6
+//! analogues and the paired differences against baselines ([`tables`], on [`stats`]) and their
+//! charts ([`charts`], drawn with the shared [`plot`] helpers). The policy entries a sweep
+//! accepts are parsed in [`entries`]. The binary only turns flags into a [`sweep::SweepPlan`]
+//! and says how one run is simulated.
+pub mod charts;
+pub mod entries;
+pub mod plot;
+pub mod stats;
+pub mod sweep;
+pub mod tables;
+
+pub use stats::{Paired, ci95_half_width, mean_std, t_975};
