@@ -13,10 +13,12 @@
 //! - [`td3`]: the TD3 ablation (actor → target point → nearest region, twin critics);
 //! - [`trainer`]: one learner interface over all kinds;
 //! - [`checkpoint`]: versioned safetensors + JSON checkpoints.
+mod acting;
 pub mod checkpoint;
 pub mod kind;
 pub mod learner;
 pub mod nets;
+mod samples;
 pub mod td3;
 pub mod trainer;
 

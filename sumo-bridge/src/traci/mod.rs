@@ -7,11 +7,16 @@
 //! every reply starts with one status block per command.
 //!
 //! Blocking I/O on purpose: one simulation has one client and every call waits for SUMO.
+
+mod commands;
+mod wire;
+
 use crate::sumo::SumoInstall;
 use std::io::{BufReader, BufWriter, Read, Write};
 use std::net::{SocketAddr, TcpListener, TcpStream};
 use std::process::{Child, Stdio};
 use std::time::{Duration, Instant};
+use wire::{Cursor, Payload, read_subscription};
 
 /// Command and variable ids (SUMO's `traci/constants.py`).
 pub mod ids {
@@ -58,18 +63,6 @@ pub mod ids {
     pub const RTYPE_NOTIMPLEMENTED: u8 = 0x01;
     pub const RTYPE_ERR: u8 = 0xFF;
 }
-
-const TYPE_UBYTE: u8 = 0x07;
-const TYPE_BYTE: u8 = 0x08;
-const TYPE_INTEGER: u8 = 0x09;
-const TYPE_DOUBLE: u8 = 0x0B;
-const TYPE_STRING: u8 = 0x0C;
-const TYPE_STRINGLIST: u8 = 0x0E;
-const TYPE_COMPOUND: u8 = 0x0F;
-const TYPE_DOUBLELIST: u8 = 0x10;
-const TYPE_COLOR: u8 = 0x11;
-const POSITION_2D: u8 = 0x01;
-const POSITION_3D: u8 = 0x03;
 
 #[derive(Debug, thiserror::Error)]
 pub enum TraciError {
@@ -137,55 +130,6 @@ impl SubscriptionResult {
     }
 }
 
-/// Encoder of one command's payload.
-#[derive(Debug, Default)]
-struct Payload(Vec<u8>);
-
-impl Payload {
-    fn ubyte(mut self, v: u8) -> Self {
-        self.0.push(v);
-        self
-    }
-    fn double(mut self, v: f64) -> Self {
-        self.0.extend_from_slice(&v.to_be_bytes());
-        self
-    }
-    fn string(mut self, s: &str) -> Self {
-        self.0.extend_from_slice(&(s.len() as i32).to_be_bytes());
-        self.0.extend_from_slice(s.as_bytes());
-        self
-    }
-    fn typed_int(mut self, v: i32) -> Self {
-        self.0.push(TYPE_INTEGER);
-        self.0.extend_from_slice(&v.to_be_bytes());
-        self
-    }
-    fn typed_double(mut self, v: f64) -> Self {
-        self.0.push(TYPE_DOUBLE);
-        self.0.extend_from_slice(&v.to_be_bytes());
-        self
-    }
-    fn typed_byte(mut self, v: u8) -> Self {
-        self.0.push(TYPE_BYTE);
-        self.0.push(v);
-        self
-    }
-    fn compound(mut self, items: i32) -> Self {
-        self.0.push(TYPE_COMPOUND);
-        self.0.extend_from_slice(&items.to_be_bytes());
-        self
-    }
-    fn typed_string(self, s: &str) -> Self {
-        self.ubyte(TYPE_STRING).string(s)
-    }
-    fn typed_string_list(mut self, items: &[&str]) -> Self {
-        self.0.push(TYPE_STRINGLIST);
-        self.0
-            .extend_from_slice(&(items.len() as i32).to_be_bytes());
-        items.iter().fold(self, |p, s| p.string(s))
-    }
-}
-
 /// A taxi reservation: one or more persons waiting for a ride (SUMO's `Reservation`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Reservation {
@@ -235,97 +179,6 @@ impl Reservation {
         })
     }
 }
-
-/// Decoder over one reply.
-struct Cursor<'a> {
-    data: &'a [u8],
-    pos: usize,
-}
-
-impl<'a> Cursor<'a> {
-    fn take(&mut self, n: usize) -> Result<&'a [u8]> {
-        let end = self
-            .pos
-            .checked_add(n)
-            .filter(|e| *e <= self.data.len())
-            .ok_or_else(|| {
-                TraciError::Protocol(format!(
-                    "reply truncated: need {n} bytes at {}, have {}",
-                    self.pos,
-                    self.data.len()
-                ))
-            })?;
-        let s = &self.data[self.pos..end];
-        self.pos = end;
-        Ok(s)
-    }
-    fn ubyte(&mut self) -> Result<u8> {
-        Ok(self.take(1)?[0])
-    }
-    fn int(&mut self) -> Result<i32> {
-        Ok(i32::from_be_bytes(
-            self.take(4)?.try_into().expect("4 bytes"),
-        ))
-    }
-    fn double(&mut self) -> Result<f64> {
-        Ok(f64::from_be_bytes(
-            self.take(8)?.try_into().expect("8 bytes"),
-        ))
-    }
-    fn count(&mut self) -> Result<usize> {
-        let n = self.int()?;
-        usize::try_from(n).map_err(|_| TraciError::Protocol(format!("negative length {n}")))
-    }
-    fn string(&mut self) -> Result<String> {
-        let n = self.count()?;
-        Ok(String::from_utf8_lossy(self.take(n)?).into_owned())
-    }
-    fn value(&mut self) -> Result<Value> {
-        let ty = self.ubyte()?;
-        Ok(match ty {
-            TYPE_UBYTE => Value::UByte(self.ubyte()?),
-            TYPE_BYTE => Value::Byte(self.ubyte()? as i8),
-            TYPE_INTEGER => Value::Int(self.int()?),
-            TYPE_DOUBLE => Value::Double(self.double()?),
-            TYPE_STRING => Value::String(self.string()?),
-            TYPE_STRINGLIST => {
-                let n = self.count()?;
-                Value::StringList((0..n).map(|_| self.string()).collect::<Result<_>>()?)
-            }
-            TYPE_DOUBLELIST => {
-                let n = self.count()?;
-                Value::DoubleList((0..n).map(|_| self.double()).collect::<Result<_>>()?)
-            }
-            POSITION_2D => Value::Position2D(self.double()?, self.double()?),
-            POSITION_3D => Value::Position3D(self.double()?, self.double()?, self.double()?),
-            TYPE_COLOR => {
-                let c = self.take(4)?;
-                Value::Color([c[0], c[1], c[2], c[3]])
-            }
-            TYPE_COMPOUND => {
-                let n = self.count()?;
-                Value::Compound((0..n).map(|_| self.value()).collect::<Result<_>>()?)
-            }
-            other => {
-                return Err(TraciError::Protocol(format!(
-                    "unsupported value type 0x{other:02x}"
-                )));
-            }
-        })
-    }
-    /// The length prefix of a command inside a reply; returns the command's end offset.
-    fn command_start(&mut self) -> Result<usize> {
-        let start = self.pos;
-        let short = self.ubyte()?;
-        let len = if short == 0 {
-            self.count()?
-        } else {
-            usize::from(short)
-        };
-        Ok(start + len)
-    }
-}
-
 /// How long `TraciClient::launch` waits for SUMO to open its TraCI port, in seconds.
 pub const SUMO_START_TIMEOUT_VAR: &str = "STAR_SUMO_START_TIMEOUT_S";
 /// SUMO opens the port only after it has read the network, which on a busy 2-core machine
@@ -641,207 +494,6 @@ impl TraciClient {
         payload.0.extend_from_slice(&value.0);
         self.call(command, payload).map(drop)
     }
-
-    /// Open taxi reservations; with `only_new`, each is returned once.
-    pub fn taxi_reservations(&mut self, only_new: bool) -> Result<Vec<Reservation>> {
-        let parameter = Payload::default().typed_int(i32::from(only_new));
-        match self.get_with(
-            ids::CMD_GET_PERSON_VARIABLE,
-            ids::VAR_TAXI_RESERVATIONS,
-            "",
-            parameter,
-        )? {
-            Value::Compound(items) => items.into_iter().map(Reservation::from_value).collect(),
-            other => Err(TraciError::Protocol(format!(
-                "expected a compound of reservations, got {other:?}"
-            ))),
-        }
-    }
-
-    /// Sends `taxi` to serve `reservations`: one id means pickup then drop-off; several must
-    /// each appear twice, in pickup/drop-off order (ride sharing).
-    pub fn dispatch_taxi(&mut self, taxi: &str, reservations: &[&str]) -> Result<()> {
-        self.set(
-            ids::CMD_SET_VEHICLE_VARIABLE,
-            ids::CMD_TAXI_DISPATCH,
-            taxi,
-            Payload::default().typed_string_list(reservations),
-        )
-    }
-
-    /// Reroutes `vehicle` to end on `edge` (rebalancing).
-    pub fn change_target(&mut self, vehicle: &str, edge: &str) -> Result<()> {
-        self.set(
-            ids::CMD_SET_VEHICLE_VARIABLE,
-            ids::CMD_CHANGETARGET,
-            vehicle,
-            Payload::default().typed_string(edge),
-        )
-    }
-
-    /// Adds a parking stop of `duration_s` at `pos_m` on lane 0 of `edge` (a rebalancing target).
-    pub fn set_parking_stop(
-        &mut self,
-        vehicle: &str,
-        edge: &str,
-        pos_m: f64,
-        duration_s: f64,
-    ) -> Result<()> {
-        let value = Payload::default()
-            .compound(7)
-            .typed_string(edge)
-            .typed_double(pos_m)
-            .typed_byte(0)
-            .typed_double(duration_s)
-            .typed_byte(ids::STOP_PARKING)
-            .typed_double(ids::INVALID_DOUBLE)
-            .typed_double(ids::INVALID_DOUBLE);
-        self.set(ids::CMD_SET_VEHICLE_VARIABLE, ids::CMD_STOP, vehicle, value)
-    }
-
-    /// Ends the current stop of `vehicle`.
-    pub fn resume(&mut self, vehicle: &str) -> Result<()> {
-        self.set(
-            ids::CMD_SET_VEHICLE_VARIABLE,
-            ids::CMD_RESUME,
-            vehicle,
-            Payload::default().compound(0),
-        )
-    }
-
-    /// Removes a person from the simulation (a rejected request).
-    pub fn remove_person(&mut self, person: &str) -> Result<()> {
-        self.set(
-            ids::CMD_SET_PERSON_VARIABLE,
-            ids::REMOVE,
-            person,
-            Payload::default().typed_byte(ids::REMOVE_VAPORIZED),
-        )
-    }
-
-    /// The edges of `vehicle`'s route and its index on it.
-    pub fn route(&mut self, vehicle: &str) -> Result<(Vec<String>, usize)> {
-        let edges = match self.vehicle_variable(vehicle, ids::VAR_EDGES)? {
-            Value::StringList(l) => l,
-            other => {
-                return Err(TraciError::Protocol(format!(
-                    "route is not a string list: {other:?}"
-                )));
-            }
-        };
-        let index = match self.vehicle_variable(vehicle, ids::VAR_ROUTE_INDEX)? {
-            Value::Int(i) => usize::try_from(i).unwrap_or(0),
-            other => {
-                return Err(TraciError::Protocol(format!(
-                    "route index is not an integer: {other:?}"
-                )));
-            }
-        };
-        Ok((edges, index))
-    }
-
-    /// SUMO's current estimate of the time to traverse `edge`, seconds.
-    pub fn edge_travel_time(&mut self, edge: &str) -> Result<f64> {
-        self.get(
-            ids::CMD_GET_EDGE_VARIABLE,
-            ids::VAR_CURRENT_TRAVELTIME,
-            edge,
-        )?
-        .as_f64()
-        .ok_or_else(|| TraciError::Protocol("edge travel time is not a number".into()))
-    }
-
-    /// SUMO's own estimate of the fastest trip from the start of `from` to the end of `to`
-    /// for a vehicle of `vtype` leaving now, seconds, with the live (aggregated) travel
-    /// times its rerouting device keeps; `None` when SUMO finds no route.
-    pub fn find_route_time(&mut self, from: &str, to: &str, vtype: &str) -> Result<Option<f64>> {
-        let parameter = Payload::default()
-            .compound(5)
-            .typed_string(from)
-            .typed_string(to)
-            .typed_string(vtype)
-            .typed_double(-1.0)
-            .typed_int(ids::ROUTING_MODE_AGGREGATED);
-        // The answer is a stage: type, vType, line, destStop, edges, travelTime, cost, …
-        match self.get_with(ids::CMD_GET_SIM_VARIABLE, ids::FIND_ROUTE, "", parameter)? {
-            Value::Compound(items) => match (items.get(4), items.get(5)) {
-                (Some(Value::StringList(edges)), Some(Value::Double(t))) => {
-                    Ok((!edges.is_empty() && t.is_finite() && *t >= 0.0).then_some(*t))
-                }
-                _ => Err(TraciError::Protocol(format!(
-                    "findRoute answered {items:?}"
-                ))),
-            },
-            other => Err(TraciError::Protocol(format!(
-                "findRoute answered {other:?}"
-            ))),
-        }
-    }
-
-    pub fn vehicle_variable(&mut self, vehicle: &str, variable: u8) -> Result<Value> {
-        self.get(ids::CMD_GET_VEHICLE_VARIABLE, variable, vehicle)
-    }
-
-    pub fn sim_time(&mut self) -> Result<f64> {
-        self.get(ids::CMD_GET_SIM_VARIABLE, ids::VAR_TIME, "")?
-            .as_f64()
-            .ok_or_else(|| TraciError::Protocol("simulation time is not a number".into()))
-    }
-
-    fn sim_list(&mut self, variable: u8) -> Result<Vec<String>> {
-        match self.get(ids::CMD_GET_SIM_VARIABLE, variable, "")? {
-            Value::StringList(list) => Ok(list),
-            other => Err(TraciError::Protocol(format!(
-                "expected a string list, got {other:?}"
-            ))),
-        }
-    }
-
-    /// Vehicles that departed in the last step.
-    pub fn departed(&mut self) -> Result<Vec<String>> {
-        self.sim_list(ids::VAR_DEPARTED_VEHICLES_IDS)
-    }
-
-    /// Vehicles that arrived in the last step.
-    pub fn arrived(&mut self) -> Result<Vec<String>> {
-        self.sim_list(ids::VAR_ARRIVED_VEHICLES_IDS)
-    }
-
-    /// Vehicles SUMO started teleporting in the last step (stuck past `--time-to-teleport`).
-    pub fn teleporting(&mut self) -> Result<Vec<String>> {
-        self.sim_list(ids::VAR_TELEPORT_STARTING_VEHICLES_IDS)
-    }
-
-    /// Subscribes to `variables` of `vehicle`; returns the current values, which SUMO sends
-    /// with the subscription (later values arrive with each [`step`](Self::step)).
-    pub fn subscribe_vehicle(
-        &mut self,
-        vehicle: &str,
-        variables: &[u8],
-    ) -> Result<SubscriptionResult> {
-        let mut payload = Payload::default()
-            .double(0.0)
-            .double(f64::MAX)
-            .string(vehicle)
-            .ubyte(variables.len() as u8);
-        for v in variables {
-            payload = payload.ubyte(*v);
-        }
-        let reply = self.call(ids::CMD_SUBSCRIBE_VEHICLE_VARIABLE, payload)?;
-        read_subscription(&mut Cursor {
-            data: &reply,
-            pos: 0,
-        })
-    }
-
-    /// Ends the simulation and waits for SUMO to exit.
-    pub fn close(mut self) -> Result<()> {
-        self.call(ids::CMD_CLOSE, Payload::default())?;
-        if let Some(mut child) = self.child.take() {
-            child.wait()?;
-        }
-        Ok(())
-    }
 }
 
 impl Drop for TraciClient {
@@ -854,99 +506,9 @@ impl Drop for TraciClient {
     }
 }
 
-fn read_subscription(c: &mut Cursor<'_>) -> Result<SubscriptionResult> {
-    let end = c.command_start()?;
-    let response = c.ubyte()?;
-    let object = c.string()?;
-    let n = c.ubyte()?;
-    let mut values = Vec::with_capacity(usize::from(n));
-    for _ in 0..n {
-        let variable = c.ubyte()?;
-        let status = c.ubyte()?;
-        let value = c.value()?;
-        if status != ids::RTYPE_OK {
-            return Err(TraciError::Sumo {
-                command: response,
-                message: format!("subscribed variable 0x{variable:02x} of '{object}': {value:?}"),
-            });
-        }
-        values.push((variable, value));
-    }
-    if c.pos != end {
-        return Err(TraciError::Protocol(format!(
-            "subscription of '{object}' ended at {} instead of {end}",
-            c.pos
-        )));
-    }
-    Ok(SubscriptionResult {
-        response,
-        object,
-        values,
-    })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn decodes_nested_values() {
-        let mut data = vec![
-            TYPE_COMPOUND,
-            0,
-            0,
-            0,
-            3,
-            TYPE_INTEGER,
-            0,
-            0,
-            0,
-            7,
-            TYPE_STRING,
-            0,
-            0,
-            0,
-            2,
-            b'h',
-            b'i',
-        ];
-        data.push(TYPE_STRINGLIST);
-        data.extend_from_slice(&1i32.to_be_bytes());
-        data.extend_from_slice(&1i32.to_be_bytes());
-        data.push(b'x');
-        let mut c = Cursor {
-            data: &data,
-            pos: 0,
-        };
-        assert_eq!(
-            c.value().unwrap(),
-            Value::Compound(vec![
-                Value::Int(7),
-                Value::String("hi".into()),
-                Value::StringList(vec!["x".into()])
-            ])
-        );
-        assert_eq!(c.pos, data.len());
-    }
-
-    #[test]
-    fn truncated_replies_are_protocol_errors() {
-        let data = [TYPE_DOUBLE, 0, 0];
-        let err = Cursor {
-            data: &data,
-            pos: 0,
-        }
-        .value()
-        .unwrap_err();
-        assert!(matches!(err, TraciError::Protocol(_)), "{err}");
-        let err = Cursor {
-            data: &[0x42],
-            pos: 0,
-        }
-        .value()
-        .unwrap_err();
-        assert!(err.to_string().contains("unsupported value type 0x42"));
-    }
 
     #[test]
     fn the_sumo_start_timeout_defaults_parses_and_rejects_nonsense() {
