@@ -4,6 +4,7 @@
 //! loop (Algorithm 1) with the paper's metrics, and the simulation harness that runs it with
 //! the services in the loop ([`simulation`]).
 
+pub mod calibration;
 pub mod catalog;
 pub mod closed_loop;
 pub mod demand;
