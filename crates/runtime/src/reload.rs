@@ -67,9 +67,10 @@ pub struct WriteError {
 }
 
 /// Writes `path` by having `write` fill a hidden partial file beside it
-/// (`.STEM.partialPID.EXT`: same extension, for writers that pick a format from it), then
-/// renaming it into place, so that no reader — [`watch_and_reload`] above all — ever sees a
-/// half-written file, and two processes writing the same file do not mix. Creates the parent
+/// (`.STEM.partialPID-N.EXT`, N counting this process's writes: same extension, for writers
+/// that pick a format from it), then renaming it into place, so that no reader —
+/// [`watch_and_reload`] above all — ever sees a half-written file, and two processes or two
+/// threads writing the same file do not mix (each renames its own partial; the last wins). Creates the parent
 /// directory. `write`'s own errors come back as they are (the partial file removed); the
 /// directory and the rename fail as a [`WriteError`]. A checkpoint writes its watched
 /// metadata file last.
@@ -91,7 +92,14 @@ pub fn write_by_rename<E: From<WriteError>>(
         .extension()
         .map(|e| format!(".{}", e.to_string_lossy()))
         .unwrap_or_default();
-    let partial = path.with_file_name(format!(".{stem}.partial{}{extension}", std::process::id()));
+    // Threads of one process (`star eval --jobs`) generating the same cached file need
+    // partials of their own: with one per process, one thread's rename took the other's.
+    static WRITES: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = WRITES.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let partial = path.with_file_name(format!(
+        ".{stem}.partial{}-{n}{extension}",
+        std::process::id()
+    ));
     if let Err(e) = write(&partial) {
         let _ = std::fs::remove_file(&partial);
         return Err(e);
@@ -154,6 +162,32 @@ mod tests {
         );
         let left: Vec<_> = std::fs::read_dir(path.parent().unwrap()).unwrap().collect();
         assert_eq!(left.len(), 1, "no partial file is left behind");
+    }
+
+    #[test]
+    fn threads_writing_the_same_file_each_move_their_own_into_place() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("day09.person.xml");
+        let barrier = std::sync::Barrier::new(4);
+        std::thread::scope(|scope| {
+            for t in 0..4 {
+                let (path, barrier) = (&path, &barrier);
+                scope.spawn(move || {
+                    write_by_rename(path, |p| {
+                        std::fs::write(p, format!("writer {t}\n").repeat(1000)).unwrap();
+                        // Every writer has its partial on disk before any renames.
+                        barrier.wait();
+                        Ok::<_, WriteError>(())
+                    })
+                    .unwrap();
+                });
+            }
+        });
+        let text = std::fs::read_to_string(&path).unwrap();
+        let first = text.lines().next().unwrap().to_owned();
+        assert!(text.lines().all(|l| l == first), "one writer's whole file");
+        let left = std::fs::read_dir(dir.path()).unwrap().count();
+        assert_eq!(left, 1, "no partial file is left behind");
     }
 }
 
