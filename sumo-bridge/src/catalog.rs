@@ -44,12 +44,15 @@ pub enum Split {
 }
 
 impl Split {
-    pub fn parse(text: &str) -> Result<Self, String> {
+    pub fn parse(text: &str) -> Result<Self, star_domain::ParseError> {
         match text {
             "train" => Ok(Self::Train),
             "validation" => Ok(Self::Validation),
             "test" => Ok(Self::Test),
-            other => Err(format!("expected train, validation or test, got '{other}'")),
+            other => Err(star_domain::ParseError::one_of(
+                &["train", "validation", "test"],
+                other,
+            )),
         }
     }
 
@@ -500,7 +503,8 @@ mod tests {
         assert!(
             Split::parse("dev")
                 .unwrap_err()
-                .contains("train, validation or test")
+                .to_string()
+                .contains("expected train, validation or test, got 'dev'")
         );
     }
 }

@@ -107,6 +107,35 @@ impl ValidationError {
     }
 }
 
+/// A name or value that is none of the accepted ones (a flag's, a scenario field's): what is
+/// accepted, as a person reads it, and what was given.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("expected {expected}, got '{got}'")]
+pub struct ParseError {
+    /// `train, validation or test`, `HH:MM`.
+    pub expected: String,
+    pub got: String,
+}
+
+impl ParseError {
+    pub fn new(expected: impl Into<String>, got: impl Into<String>) -> Self {
+        Self {
+            expected: expected.into(),
+            got: got.into(),
+        }
+    }
+
+    /// One of `names` was expected: `a, b or c`.
+    pub fn one_of(names: &[&str], got: impl Into<String>) -> Self {
+        let expected = match names {
+            [] => String::from("nothing"),
+            [only] => (*only).to_owned(),
+            [rest @ .., last] => format!("{} or {last}", rest.join(", ")),
+        };
+        Self::new(expected, got)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

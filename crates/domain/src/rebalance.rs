@@ -64,16 +64,11 @@ impl MoveGuardRule {
     }
 
     /// The rule named `name`; the error lists the names.
-    pub fn parse(name: &str) -> Result<Self, String> {
+    pub fn parse(name: &str) -> Result<Self, crate::ParseError> {
         Self::ALL
             .into_iter()
             .find(|r| r.name() == name)
-            .ok_or_else(|| {
-                format!(
-                    "unknown move-guard rule '{name}' (one of {})",
-                    Self::ALL.map(Self::name).join(", ")
-                )
-            })
+            .ok_or_else(|| crate::ParseError::one_of(&Self::ALL.map(Self::name), name))
     }
 }
 

@@ -86,12 +86,12 @@ pub enum RegionsFrom {
 }
 
 impl RegionsFrom {
-    pub fn parse(text: &str) -> Result<Self, String> {
+    pub fn parse(text: &str) -> Result<Self, d::ParseError> {
         match text {
             "auto" => Ok(Self::Auto),
             "demand" => Ok(Self::Demand),
             "network" => Ok(Self::Network),
-            other => Err(format!("expected auto, demand or network, got '{other}'")),
+            other => Err(d::ParseError::one_of(&["auto", "demand", "network"], other)),
         }
     }
 }

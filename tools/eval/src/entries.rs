@@ -13,10 +13,28 @@ pub fn sumo_dispatcher(policy: &str) -> Option<&'static str> {
     SUMO_DISPATCHERS.iter().copied().find(|a| *a == algo)
 }
 
+/// Why a `--policies` entry was refused.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum EntryError {
+    #[error(
+        "unknown policy '{entry}' (none, ha, random, gr, oracle, oracle-eco, {learned} — with @VARIANT and +guard[=RULE] —, or sumo-ALGO with ALGO one of {sumo})",
+        learned = star_domain::LEARNED_POLICIES.join(", "),
+        sumo = SUMO_DISPATCHERS.join(", ")
+    )]
+    UnknownPolicy { entry: String },
+    #[error("'{entry}': unknown move-guard rule: {source}")]
+    UnknownGuardRule {
+        entry: String,
+        source: star_domain::ParseError,
+    },
+    #[error("'{entry}': '{GUARD_SUFFIX}' must end the entry or be followed by =RULE")]
+    GuardSyntax { entry: String },
+}
+
 /// Refuses an entry that names no policy, a variant or guard of a rule-based policy, or an
 /// unknown guard rule, with the policies there are.
-pub fn check(entry: &str) -> Result<(), String> {
-    guarded(entry).map_err(|e| format!("'{entry}': {e}"))?;
+pub fn check(entry: &str) -> Result<(), EntryError> {
+    guarded(entry)?;
     let kind = policy_kind(entry);
     let known = (star_domain::ALL_POLICIES.contains(&kind)
         && (kind == entry || star_domain::LEARNED_POLICIES.contains(&kind)))
@@ -24,11 +42,9 @@ pub fn check(entry: &str) -> Result<(), String> {
     if known {
         return Ok(());
     }
-    Err(format!(
-        "unknown policy '{entry}' (none, ha, random, gr, oracle, oracle-eco, {} — with @VARIANT and +guard[=RULE] —, or sumo-ALGO with ALGO one of {})",
-        star_domain::LEARNED_POLICIES.join(", "),
-        SUMO_DISPATCHERS.join(", ")
-    ))
+    Err(EntryError::UnknownPolicy {
+        entry: entry.to_owned(),
+    })
 }
 
 /// The policy kind a `--policies` entry runs: `star` of `star@eco` and `star+guard`, the
@@ -43,18 +59,23 @@ pub fn policy_kind(entry: &str) -> &str {
 /// A `--policies` entry's checkpoint name and the move guard it runs under
 /// (`KIND[@VARIANT]+guard[=RULE]`: the same checkpoint with `--move-guard[=RULE]`; the rule
 /// is `nearer` when not named).
-pub fn guarded(entry: &str) -> Result<(&str, Option<star_domain::MoveGuardRule>), String> {
+pub fn guarded(entry: &str) -> Result<(&str, Option<star_domain::MoveGuardRule>), EntryError> {
     let Some((checkpoint, rest)) = entry.split_once(GUARD_SUFFIX) else {
         return Ok((entry, None));
     };
     let rule = match rest {
         "" => star_domain::MoveGuardRule::Nearer,
         _ => match rest.strip_prefix('=') {
-            Some(name) => star_domain::MoveGuardRule::parse(name)?,
+            Some(name) => star_domain::MoveGuardRule::parse(name).map_err(|source| {
+                EntryError::UnknownGuardRule {
+                    entry: entry.to_owned(),
+                    source,
+                }
+            })?,
             None => {
-                return Err(format!(
-                    "'{GUARD_SUFFIX}' must end the entry or be followed by =RULE"
-                ));
+                return Err(EntryError::GuardSyntax {
+                    entry: entry.to_owned(),
+                });
             }
         },
     };
@@ -81,19 +102,21 @@ mod tests {
         assert_eq!(guarded("star+guard=demand"), Ok(("star", Some(Demand))));
         assert_eq!(guarded("star"), Ok(("star", None)));
         // A variant of a rule-based policy means nothing…
-        let e = check("ha@fast").unwrap_err();
+        let e = check("ha@fast").unwrap_err().to_string();
         assert!(e.contains("unknown policy 'ha@fast'"), "{e}");
         // …and so does the guard, which only ever keeps a learned policy's moves.
-        let e = check("ha+guard").unwrap_err();
+        let e = check("ha+guard").unwrap_err().to_string();
         assert!(e.contains("unknown policy 'ha+guard'"), "{e}");
         // An unknown rule is named with the rules there are.
         let e = check("star+guard=far").unwrap_err();
+        assert!(matches!(&e, EntryError::UnknownGuardRule { source, .. } if source.got == "far"));
+        let e = e.to_string();
         assert!(
             e.contains("'star+guard=far'")
-                && e.contains("unknown move-guard rule 'far' (one of nearer, unserved, demand)"),
+                && e.contains("expected nearer, unserved or demand, got 'far'"),
             "{e}"
         );
-        let e = check("star+guardx").unwrap_err();
+        let e = check("star+guardx").unwrap_err().to_string();
         assert!(e.contains("'star+guardx'") && e.contains("=RULE"), "{e}");
         assert_eq!(check("star@eco+guard=demand"), Ok(()));
         assert_eq!(check("sumo-greedy"), Ok(()));

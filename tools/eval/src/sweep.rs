@@ -56,7 +56,7 @@ pub struct SweepPlan<'a> {
 impl SweepPlan<'_> {
     /// Every run, fleet by fleet, then entry by entry, then seed by seed (the order `--cell`
     /// indexes).
-    pub fn runs(&self) -> Result<Vec<Run>, String> {
+    pub fn runs(&self) -> Result<Vec<Run>, crate::entries::EntryError> {
         let mut runs = Vec::new();
         for &fleet in self.fleets {
             for entry in self.entries {
