@@ -12,6 +12,7 @@ pub mod learned;
 pub mod loadtest;
 pub mod network;
 pub mod policy;
+pub mod report;
 pub mod scenario;
 pub mod sim;
 pub mod traces;

@@ -3,7 +3,7 @@ use clap::{Parser, Subcommand};
 use star_runtime::{EXIT_BAD_CONFIG, TelemetrySettings, init_telemetry};
 
 use star_cli::{
-    collect, dashboard, dispatcher, eval, loadtest, network, policy, scenario, sim, traces,
+    collect, dashboard, dispatcher, eval, loadtest, network, policy, report, scenario, sim, traces,
 };
 #[cfg(feature = "torch")]
 use star_cli::{forecast, train, trainer_policy};
@@ -52,6 +52,9 @@ enum Command {
     Traces(Box<traces::TracesArgs>),
     /// Every policy × fleet size × seed on a scenario: the Table 3 and Table 6 analogues.
     Eval(Box<eval::EvalArgs>),
+    /// Tables from finished runs (`robustness`: every policy of `star eval` folders against
+    /// `none`, paired by seed, with the pass bar outside the training conditions).
+    Report(report::ReportCommand),
     /// The operator's dashboard in a browser: finished runs replayed (`--run DIR`, repeat to
     /// compare two), or a run followed live on Redis.
     Dashboard(Box<dashboard::DashboardArgs>),
@@ -81,7 +84,7 @@ impl Command {
             Command::Health(_) => "star-health",
             Command::Loadtest(_) => "star-loadtest",
             Command::Traces(_) => "star-traces",
-            Command::Eval(_) => "star-eval",
+            Command::Eval(_) | Command::Report(_) => "star-eval",
             Command::Dashboard(_) => "star-dashboard",
             #[cfg(feature = "torch")]
             Command::Trainer(_) => "star-trainer",
@@ -140,6 +143,7 @@ fn main() {
         }) => true,
         Command::Sim(_)
         | Command::Eval(_)
+        | Command::Report(_)
         | Command::Loadtest(_)
         | Command::Forecast(ForecastCommand {
             action: Some(ForecastAction::Collect(_)),
@@ -170,6 +174,7 @@ fn main() {
         Command::Policy(args) => tokio_main(policy::run(args)),
         Command::Forecast(command) => forecast_main(command),
         Command::Eval(args) => eval::run(*args),
+        Command::Report(args) => report::run(args),
         Command::Dashboard(args) => dashboard::run(*args),
         Command::Loadtest(args) => loadtest::run(*args),
         Command::Health(args) => tokio_main(loadtest::health(args)),

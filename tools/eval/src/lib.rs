@@ -2,11 +2,13 @@
 //! scenario ([`sweep`]), recorded per run and resumable, then the paper's Table 3 and Table 6
 //! analogues and the paired differences against baselines ([`tables`], on [`stats`]) and their
 //! charts ([`charts`], drawn with the shared [`plot`] helpers). The policy entries a sweep
-//! accepts are parsed in [`entries`]. The binary only turns flags into a [`sweep::SweepPlan`]
+//! accepts are parsed in [`entries`]; [`robustness`] pairs every policy of finished sweeps with
+//! `none`, cell by cell, against the bar of a policy safe outside its training conditions. The binary only turns flags into a [`sweep::SweepPlan`]
 //! and says how one run is simulated.
 pub mod charts;
 pub mod entries;
 pub mod plot;
+pub mod robustness;
 pub mod stats;
 pub mod sweep;
 pub mod tables;
