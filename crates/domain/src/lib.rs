@@ -141,6 +141,19 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_name_that_is_none_of_the_accepted_ones_says_which_are() {
+        let e = ParseError::one_of(&["train", "validation", "test"], "dev");
+        assert_eq!(e.to_string(), "expected train, validation or test, got 'dev'");
+        assert_eq!(ParseError::one_of(&["auto"], "x").to_string(), "expected auto, got 'x'");
+        assert_eq!(ParseError::new("HH:MM", "8h").got, "8h");
+        assert_eq!(MoveGuardRule::parse("demand"), Ok(MoveGuardRule::Demand));
+        assert_eq!(
+            MoveGuardRule::parse("far").unwrap_err().to_string(),
+            "expected nearer, unserved or demand, got 'far'"
+        );
+    }
+
+    #[test]
     fn passwords_never_appear_in_a_redacted_url() {
         assert_eq!(
             redact_url("postgres://u:secret@h/db"),
