@@ -1,5 +1,6 @@
 //! Acting: greedy or ε-random valid actions for one decision step, on the libtorch networks or
 //! on the agent network's plain weights.
+use crate::error::NetError;
 use crate::nets::PolicyNets;
 use tch::Tensor;
 
@@ -37,16 +38,17 @@ pub fn act_plain(
     allowed: Option<&[f32]>,
     epsilon: f64,
     rng: &mut impl rand::Rng,
-) -> Result<(Vec<i64>, Vec<f32>), String> {
+) -> Result<(Vec<i64>, Vec<f32>), NetError> {
     let q = agent.forward(inputs, agents)?;
     let k = agent.output_dim();
     if let Some(allowed) = allowed
         && allowed.len() != agents * k
     {
-        return Err(format!(
-            "allowed regions: {} values for {agents} agents × {k} regions",
-            allowed.len()
-        ));
+        return Err(NetError::AllowedRegions {
+            values: allowed.len(),
+            agents,
+            regions: k,
+        });
     }
     let greedy = q
         .chunks(k.max(1))
@@ -160,7 +162,8 @@ mod tests {
             0.0,
             &mut rand::rng(),
         )
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
         assert!(err.contains("7 values for 40 agents × 5 regions"), "{err}");
     }
 }

@@ -192,10 +192,14 @@ impl PolicyCheckpoint {
             .ok_or_else(|| invalid(format!("unknown policy kind '{}'", meta.kind)))?;
         let mut vs = tch::nn::VarStore::new(tch::Device::Cpu);
         let nets = match kind {
-            PolicyKind::Td3 => {
-                AgentNets::Td3(Td3Actor::new(&vs.root(), meta.config.clone()).map_err(invalid)?)
-            }
-            _ => AgentNets::Q(PolicyNets::new(&vs.root(), meta.config.clone()).map_err(invalid)?),
+            PolicyKind::Td3 => AgentNets::Td3(
+                Td3Actor::new(&vs.root(), meta.config.clone())
+                    .map_err(|e| invalid(e.to_string()))?,
+            ),
+            _ => AgentNets::Q(
+                PolicyNets::new(&vs.root(), meta.config.clone())
+                    .map_err(|e| invalid(e.to_string()))?,
+            ),
         };
         let weights = star_runtime::stem_file(stem, "safetensors");
         vs.load(&weights).map_err(|e| file_error(&weights, &e))?;

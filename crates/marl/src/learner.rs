@@ -8,6 +8,7 @@
 //! With n-step returns the sample runs on to the n-th decision step after its own. Where the
 //! run was logged under a reach mask, the target's best action is taken among the allowed
 //! regions only.
+use crate::error::NetError;
 use crate::nets::{PolicyConfig, PolicyNets};
 use rand::{Rng as _, SeedableRng as _};
 use std::collections::VecDeque;
@@ -215,16 +216,14 @@ fn stack(rows: &[&Vec<f32>]) -> Tensor {
 }
 
 impl Learner {
-    pub fn new(config: PolicyConfig, settings: LearnerSettings) -> Result<Self, String> {
+    pub fn new(config: PolicyConfig, settings: LearnerSettings) -> Result<Self, NetError> {
         tch::manual_seed(settings.seed as i64);
         let vs = nn::VarStore::new(Device::Cpu);
         let nets = PolicyNets::new(&vs.root(), config.clone())?;
         let mut target_vs = nn::VarStore::new(Device::Cpu);
         let target = PolicyNets::new(&target_vs.root(), config)?;
-        target_vs.copy(&vs).map_err(|e| e.to_string())?;
-        let opt = nn::Adam::default()
-            .build(&vs, settings.learning_rate)
-            .map_err(|e| e.to_string())?;
+        target_vs.copy(&vs)?;
+        let opt = nn::Adam::default().build(&vs, settings.learning_rate)?;
         Ok(Self {
             vs,
             nets,
@@ -238,9 +237,9 @@ impl Learner {
     }
 
     /// Continues from a checkpoint's weights (the target starts equal to them).
-    pub fn load_weights(&mut self, vs: &nn::VarStore) -> Result<(), String> {
-        self.vs.copy(vs).map_err(|e| e.to_string())?;
-        self.target_vs.copy(vs).map_err(|e| e.to_string())
+    pub fn load_weights(&mut self, vs: &nn::VarStore) -> Result<(), NetError> {
+        self.vs.copy(vs)?;
+        Ok(self.target_vs.copy(vs)?)
     }
 
     pub fn replay_len(&self) -> usize {

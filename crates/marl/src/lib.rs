@@ -15,6 +15,7 @@
 //! - [`checkpoint`]: versioned safetensors + JSON checkpoints.
 mod acting;
 pub mod checkpoint;
+pub mod error;
 pub mod kind;
 pub mod learner;
 pub mod nets;
@@ -25,6 +26,7 @@ pub mod trainer;
 pub use checkpoint::{
     AgentNets, CheckpointError, PolicyCheckpoint, PolicyMeta, ServesOn, TrainedWith,
 };
+pub use error::{NetError, SampleError};
 pub use kind::PolicyKind;
 pub use learner::{Learner, LearnerSettings, Returns, Sample};
 pub use nets::{MixerKind, PolicyConfig, PolicyNets};

@@ -15,6 +15,7 @@
 //!   gain was about 30 at fleet 100, each bootstrap multiplied the values by γ × gain, and
 //!   training diverged (experiments/larger-training-budget/README.md, experiments/oracle-yardsticks/README.md).
 //! - Uniform ("DQN", no mixer): α_v = 1 / n.
+use crate::error::NetError;
 use tch::nn::{self, Module as _};
 use tch::{Kind, Tensor};
 
@@ -64,14 +65,14 @@ impl PolicyConfig {
         self.regions + self.observation_dim
     }
 
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), NetError> {
         if self.observation_dim < 1
             || self.regions < 2
             || self.hidden < 1
             || self.mixer_hidden < 1
             || self.max_agents < 1
         {
-            return Err(format!("invalid policy configuration {self:?}"));
+            return Err(NetError::InvalidConfig(Box::new(self.clone())));
         }
         Ok(())
     }
@@ -105,31 +106,29 @@ impl Mlp {
     }
 
     /// A copy of the current weights as plain matrices.
-    pub(crate) fn plain(&self) -> Result<PlainMlp, String> {
+    pub(crate) fn plain(&self) -> Result<PlainMlp, NetError> {
         let layers = self
             .layers
             .iter()
             .map(|layer| {
                 let size = layer.ws.size();
                 let [outputs, inputs] = size[..] else {
-                    return Err(format!("a linear layer's weights of shape {size:?}"));
+                    return Err(NetError::LayerShape(size.clone()));
                 };
                 let values = |t: &Tensor| {
                     Vec::<f32>::try_from(t.detach().to_kind(Kind::Float).contiguous().reshape([-1]))
-                        .map_err(|e| e.to_string())
                 };
                 let weights = ndarray::Array2::from_shape_vec(
                     (outputs as usize, inputs as usize),
                     values(&layer.ws)?,
-                )
-                .map_err(|e| e.to_string())?;
+                )?;
                 let bias = match &layer.bs {
                     Some(bs) => ndarray::Array1::from_vec(values(bs)?),
                     None => ndarray::Array1::zeros(outputs as usize),
                 };
                 Ok(PlainLayer { weights, bias })
             })
-            .collect::<Result<_, String>>()?;
+            .collect::<Result<_, NetError>>()?;
         Ok(PlainMlp { layers })
     }
 }
@@ -159,17 +158,15 @@ impl PlainMlp {
     }
 
     /// `inputs` (`[rows × input_dim]`, row-major) → `[rows × output_dim]`, row-major.
-    pub fn forward(&self, inputs: &[f32], rows: usize) -> Result<Vec<f32>, String> {
+    pub fn forward(&self, inputs: &[f32], rows: usize) -> Result<Vec<f32>, NetError> {
         if inputs.len() != rows * self.input_dim() {
-            return Err(format!(
-                "{} inputs for {rows} rows of {}",
-                inputs.len(),
-                self.input_dim()
-            ));
+            return Err(NetError::Inputs {
+                inputs: inputs.len(),
+                rows,
+                input_dim: self.input_dim(),
+            });
         }
-        let mut h = ndarray::ArrayView2::from_shape((rows, self.input_dim()), inputs)
-            .map_err(|e| e.to_string())?
-            .to_owned();
+        let mut h = ndarray::ArrayView2::from_shape((rows, self.input_dim()), inputs)?.to_owned();
         for (i, layer) in self.layers.iter().enumerate() {
             h = h.dot(&layer.weights.t()) + &layer.bias;
             if i + 1 < self.layers.len() {
@@ -214,7 +211,7 @@ fn masked_softmax(scores: &Tensor, mask: &Tensor) -> Tensor {
 }
 
 impl PolicyNets {
-    pub fn new(p: &nn::Path<'_>, config: PolicyConfig) -> Result<Self, String> {
+    pub fn new(p: &nn::Path<'_>, config: PolicyConfig) -> Result<Self, NetError> {
         config.validate()?;
         let (d, s, h) = (config.agent_input_dim(), config.state_dim(), config.hidden);
         let agent = Mlp::new(p / "agent", &[d, h, h, config.regions]);
@@ -249,7 +246,7 @@ impl PolicyNets {
     }
 
     /// The agent network's current weights outside libtorch (what serving runs).
-    pub fn plain_agent(&self) -> Result<PlainMlp, String> {
+    pub fn plain_agent(&self) -> Result<PlainMlp, NetError> {
         self.agent.plain()
     }
 
@@ -367,7 +364,7 @@ mod tests {
                 );
             }
         }
-        let err = plain.forward(&[0.0; 10], 1).unwrap_err();
+        let err = plain.forward(&[0.0; 10], 1).unwrap_err().to_string();
         assert!(err.contains("10 inputs for 1 rows of 9"), "{err}");
     }
 

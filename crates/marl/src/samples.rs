@@ -1,6 +1,7 @@
 //! Decision-step samples built from logged transitions (see [`crate::learner`]): each runs from
 //! one decision step to the next, or on to the n-th with n-step returns, its rewards summed with
 //! discount.
+use crate::error::SampleError;
 use star_domain as d;
 use star_features::agent_input::{agent_input, global_state, relative_forecast};
 use tch::Tensor;
@@ -67,7 +68,7 @@ pub fn samples_from_run(
     transitions: &[d::Transition],
     returns: Returns,
     observation_dim: usize,
-) -> Result<Vec<Sample>, String> {
+) -> Result<Vec<Sample>, SampleError> {
     let sorted = sorted_and_checked(transitions, observation_dim)?;
     let mut samples = Vec::new();
     for (i, t) in sorted.iter().enumerate() {
@@ -162,15 +163,15 @@ pub fn independent_samples_from_run(
     transitions: &[d::Transition],
     returns: Returns,
     observation_dim: usize,
-) -> Result<Vec<Sample>, String> {
+) -> Result<Vec<Sample>, SampleError> {
     let sorted = sorted_and_checked(transitions, observation_dim)?;
     if sorted.iter().any(|t| !t.actions.is_empty())
         && sorted.iter().all(|t| t.vehicle_rewards.is_empty())
     {
         let run = &sorted[0].run;
-        return Err(format!(
-            "run {run} has no per-vehicle rewards (logged before they were recorded); independent learners need them"
-        ));
+        return Err(SampleError::NoVehicleRewards {
+            run: run.to_string(),
+        });
     }
     let own_reward = |t: &d::Transition, v: &d::VehicleId| {
         t.vehicle_rewards
@@ -223,16 +224,15 @@ pub fn independent_samples_from_run(
 }
 
 /// Where the acting vehicle's observation is in the transition's state.
-fn observation_of(t: &d::Transition, a: &d::AgentAction) -> Result<usize, String> {
+fn observation_of(t: &d::Transition, a: &d::AgentAction) -> Result<usize, SampleError> {
     t.state
         .observations
         .iter()
         .position(|o| o.vehicle == a.vehicle)
-        .ok_or_else(|| {
-            format!(
-                "run {} step {}: action for {} without its observation",
-                t.run, t.step, a.vehicle
-            )
+        .ok_or_else(|| SampleError::ActionWithoutObservation {
+            run: t.run.to_string(),
+            step: t.step,
+            vehicle: a.vehicle.to_string(),
         })
 }
 
@@ -240,7 +240,7 @@ fn observation_of(t: &d::Transition, a: &d::AgentAction) -> Result<usize, String
 fn sorted_and_checked(
     transitions: &[d::Transition],
     observation_dim: usize,
-) -> Result<Vec<&d::Transition>, String> {
+) -> Result<Vec<&d::Transition>, SampleError> {
     let mut sorted: Vec<&d::Transition> = transitions.iter().collect();
     sorted.sort_by_key(|t| t.step);
     for t in &sorted {
@@ -251,13 +251,13 @@ fn sorted_and_checked(
             .chain(&t.next_state.observations)
         {
             if o.features.len() != observation_dim {
-                return Err(format!(
-                    "run {} step {}: observation of {} has {} features, the policy {observation_dim}",
-                    t.run,
-                    t.step,
-                    o.vehicle,
-                    o.features.len()
-                ));
+                return Err(SampleError::ObservationLength {
+                    run: t.run.to_string(),
+                    step: t.step,
+                    vehicle: o.vehicle.to_string(),
+                    features: o.features.len(),
+                    expected: observation_dim,
+                });
             }
         }
     }
@@ -371,6 +371,7 @@ mod tests {
         assert!(
             samples_from_run(&[bad], one_step_returns(0.5), 2)
                 .unwrap_err()
+                .to_string()
                 .contains("3 features")
         );
         let mut orphan = transition(1, &["a"], &[], 0.0);
@@ -378,6 +379,7 @@ mod tests {
         assert!(
             samples_from_run(&[orphan], one_step_returns(0.5), 2)
                 .unwrap_err()
+                .to_string()
                 .contains("zz")
         );
     }
@@ -432,6 +434,7 @@ mod tests {
         assert!(
             independent_samples_from_run(&old, one_step_returns(0.5), 2)
                 .unwrap_err()
+                .to_string()
                 .contains("no per-vehicle rewards")
         );
     }

@@ -10,6 +10,7 @@
 //! Actor and critics live in two var stores with their own optimisers; a checkpoint holds the
 //! actor in `NAME.safetensors` (all that serving needs) and the critics in
 //! `NAME.critic.safetensors` (for resuming training).
+use crate::error::NetError;
 use crate::learner::{LearnerSettings, Replay, Sample, pad, soft_update};
 use crate::nets::{Mlp, PolicyConfig};
 use tch::nn::{self, OptimizerConfig as _};
@@ -32,14 +33,13 @@ pub struct Td3Actor {
 }
 
 impl Td3Actor {
-    pub fn new(p: &nn::Path<'_>, config: PolicyConfig) -> Result<Self, String> {
+    pub fn new(p: &nn::Path<'_>, config: PolicyConfig) -> Result<Self, NetError> {
         config.validate()?;
         if config.region_points.len() != config.regions as usize {
-            return Err(format!(
-                "td3 needs one centroid per region: {} for K = {}",
-                config.region_points.len(),
-                config.regions
-            ));
+            return Err(NetError::Td3Centroids {
+                centroids: config.region_points.len(),
+                regions: config.regions,
+            });
         }
         let h = config.hidden;
         let actor = Mlp::new(p / "actor", &[config.agent_input_dim(), h, h, 2]);
@@ -156,7 +156,7 @@ pub struct Td3Learner {
 }
 
 impl Td3Learner {
-    pub fn new(config: PolicyConfig, settings: LearnerSettings) -> Result<Self, String> {
+    pub fn new(config: PolicyConfig, settings: LearnerSettings) -> Result<Self, NetError> {
         tch::manual_seed(settings.seed as i64);
         let actor_vs = nn::VarStore::new(Device::Cpu);
         let actor = Td3Actor::new(&actor_vs.root(), config.clone())?;
@@ -166,16 +166,10 @@ impl Td3Learner {
         let target_actor = Td3Actor::new(&target_actor_vs.root(), config.clone())?;
         let mut target_critic_vs = nn::VarStore::new(Device::Cpu);
         let target_critics = Critics::new(&target_critic_vs.root(), &config);
-        target_actor_vs.copy(&actor_vs).map_err(|e| e.to_string())?;
-        target_critic_vs
-            .copy(&critic_vs)
-            .map_err(|e| e.to_string())?;
-        let actor_opt = nn::Adam::default()
-            .build(&actor_vs, settings.learning_rate)
-            .map_err(|e| e.to_string())?;
-        let critic_opt = nn::Adam::default()
-            .build(&critic_vs, settings.learning_rate)
-            .map_err(|e| e.to_string())?;
+        target_actor_vs.copy(&actor_vs)?;
+        target_critic_vs.copy(&critic_vs)?;
+        let actor_opt = nn::Adam::default().build(&actor_vs, settings.learning_rate)?;
+        let critic_opt = nn::Adam::default().build(&critic_vs, settings.learning_rate)?;
         Ok(Self {
             actor_vs,
             actor,
@@ -198,15 +192,11 @@ impl Td3Learner {
         &mut self,
         actor: &nn::VarStore,
         critics: &nn::VarStore,
-    ) -> Result<(), String> {
-        self.actor_vs.copy(actor).map_err(|e| e.to_string())?;
-        self.critic_vs.copy(critics).map_err(|e| e.to_string())?;
-        self.target_actor_vs
-            .copy(actor)
-            .map_err(|e| e.to_string())?;
-        self.target_critic_vs
-            .copy(critics)
-            .map_err(|e| e.to_string())
+    ) -> Result<(), NetError> {
+        self.actor_vs.copy(actor)?;
+        self.critic_vs.copy(critics)?;
+        self.target_actor_vs.copy(actor)?;
+        Ok(self.target_critic_vs.copy(critics)?)
     }
 
     /// A var store shaped like the critics (to load a checkpoint's critic file into).
@@ -331,6 +321,7 @@ mod tests {
         assert!(
             Td3Actor::new(&vs.root(), bad)
                 .unwrap_err()
+                .to_string()
                 .contains("one centroid per region")
         );
     }

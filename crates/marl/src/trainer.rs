@@ -1,6 +1,7 @@
 //! One learner interface over the kinds: Q-learners (STAR, QMIX, DQN on team samples;
 //! DeepPool on per-vehicle samples) and TD3, so `star train` drives them the same way.
 use crate::checkpoint::{self, CheckpointError, PolicyCheckpoint, PolicyMeta};
+use crate::error::{NetError, SampleError};
 use crate::kind::PolicyKind;
 use crate::learner::{
     Learner, LearnerSettings, Returns, Sample, independent_samples_from_run, samples_from_run,
@@ -23,7 +24,7 @@ impl PolicyLearner {
         kind: PolicyKind,
         config: PolicyConfig,
         settings: LearnerSettings,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, NetError> {
         let config = PolicyConfig {
             mixer: kind.mixer(),
             ..config
@@ -40,7 +41,7 @@ impl PolicyLearner {
         transitions: &[d::Transition],
         returns: Returns,
         observation_dim: usize,
-    ) -> Result<Vec<Sample>, String> {
+    ) -> Result<Vec<Sample>, SampleError> {
         if kind.independent() {
             independent_samples_from_run(transitions, returns, observation_dim)
         } else {
@@ -77,17 +78,14 @@ impl PolicyLearner {
     }
 
     /// Continues from a checkpoint of the same configuration.
-    pub fn resume(&mut self, checkpoint: &PolicyCheckpoint, stem: &Path) -> Result<(), String> {
+    pub fn resume(&mut self, checkpoint: &PolicyCheckpoint, stem: &Path) -> Result<(), NetError> {
         if &checkpoint.meta.config != self.config() {
-            return Err(format!(
-                "{}: its configuration differs from this run's",
-                stem.display()
-            ));
+            return Err(NetError::ConfigMismatch(stem.to_owned()));
         }
         match self {
             Self::Q(l) => l.load_weights(&checkpoint.vs),
             Self::Td3(l) => {
-                let critics = checkpoint.load_critics(stem).map_err(|e| e.to_string())?;
+                let critics = checkpoint.load_critics(stem)?;
                 l.load_weights(&checkpoint.vs, &critics)
             }
         }

@@ -318,7 +318,8 @@ impl LearnedPolicies {
             }));
         };
         let result = (|| {
-            let (actions, q) = act_plain(agent, &inputs, n, allowed, epsilon, &mut rng)?;
+            let (actions, q) = act_plain(agent, &inputs, n, allowed, epsilon, &mut rng)
+                .map_err(|e| e.to_string())?;
             let actions = to_u32(actions)?;
             if !explain {
                 return Ok(LearnedDecision {

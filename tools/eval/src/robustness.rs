@@ -64,7 +64,10 @@ pub fn read_cells(root: &Path) -> anyhow::Result<Vec<CellRuns>> {
             by_policy: BTreeMap::new(),
         };
         for policy_dir in entries(&dir)? {
-            let Some(policy) = policy_dir.file_name().map(|n| n.to_string_lossy().into_owned()) else {
+            let Some(policy) = policy_dir
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+            else {
                 continue;
             };
             for run_dir in entries(&policy_dir)? {
@@ -82,7 +85,10 @@ pub fn read_cells(root: &Path) -> anyhow::Result<Vec<CellRuns>> {
                     .with_context(|| format!("cannot read {}", file.display()))?;
                 let run: RunFile = serde_json::from_str(&text)
                     .with_context(|| format!("{}: no readable \"metrics\"", file.display()))?;
-                cell.by_policy.entry(policy.clone()).or_default().insert(seed, run.metrics);
+                cell.by_policy
+                    .entry(policy.clone())
+                    .or_default()
+                    .insert(seed, run.metrics);
             }
         }
         if !cell.by_policy.is_empty() {
@@ -120,7 +126,11 @@ pub fn rows(cell: &CellRuns) -> anyhow::Result<Vec<Row>> {
     let base_co2 = mean(base.values().map(|m| m.co2_per_passenger_kg).collect());
     let mut rows = Vec::new();
     for (policy, runs) in &cell.by_policy {
-        let paired: Vec<u64> = runs.keys().copied().filter(|s| base.contains_key(s)).collect();
+        let paired: Vec<u64> = runs
+            .keys()
+            .copied()
+            .filter(|s| base.contains_key(s))
+            .collect();
         let of = |runs: &BTreeMap<u64, Metrics>, value: fn(&Metrics) -> Option<f64>| {
             paired.iter().map(|s| value(&runs[s])).collect::<Vec<_>>()
         };
@@ -144,8 +154,10 @@ pub fn rows(cell: &CellRuns) -> anyhow::Result<Vec<Row>> {
             service_vs_none,
             co2_per_passenger_kg: co2,
             co2_vs_none,
-            moves_per_vehicle: mean(of(runs, |m| Some(m.mechanics.rebalancing_moves_per_vehicle)))
-                .unwrap_or(0.0),
+            moves_per_vehicle: mean(of(runs, |m| {
+                Some(m.mechanics.rebalancing_moves_per_vehicle)
+            }))
+            .unwrap_or(0.0),
             passes,
         });
     }
@@ -182,9 +194,16 @@ pub fn markdown(rows: &[Row]) -> String {
             r.policy,
             r.seeds,
             r.service,
-            r.service_vs_none.as_ref().map_or(String::new(), paired_text),
-            r.co2_per_passenger_kg.map_or("–".to_owned(), |c| format!("{c:.3}")),
-            if none { String::new() } else { percent(r.co2_vs_none) },
+            r.service_vs_none
+                .as_ref()
+                .map_or(String::new(), paired_text),
+            r.co2_per_passenger_kg
+                .map_or("–".to_owned(), |c| format!("{c:.3}")),
+            if none {
+                String::new()
+            } else {
+                percent(r.co2_vs_none)
+            },
             r.moves_per_vehicle,
             match (none, r.passes) {
                 (true, _) => "",
@@ -221,7 +240,9 @@ pub fn markdown(rows: &[Row]) -> String {
             "| {policy} | {} of {} | {} | {} | {} | {} |",
             mine.iter().filter(|r| r.passes).count(),
             mine.len(),
-            low.service_vs_none.as_ref().map_or("–".to_owned(), paired_text),
+            low.service_vs_none
+                .as_ref()
+                .map_or("–".to_owned(), paired_text),
             low.cell,
             percent(high.co2_vs_none),
             high.cell
@@ -248,7 +269,10 @@ mod tests {
             by_policy: policies
                 .iter()
                 .map(|(p, runs)| {
-                    let runs = runs.iter().map(|&(s, sr, co2)| (s, run(sr, co2, 1.0))).collect();
+                    let runs = runs
+                        .iter()
+                        .map(|&(s, sr, co2)| (s, run(sr, co2, 1.0)))
+                        .collect();
                     ((*p).to_owned(), runs)
                 })
                 .collect(),
@@ -265,7 +289,15 @@ mod tests {
             ("ha", &[(1, 0.60, 1.20), (2, 0.62, 1.20), (3, 0.58, 1.20)]),
             // Better on two seeds, worse on one: the interval spans 0; 5 % more CO2. Seed 4
             // has no `none` run and is not counted.
-            ("star+guard=demand", &[(1, 0.63, 1.05), (2, 0.60, 1.05), (3, 0.61, 1.05), (4, 0.0, 9.0)]),
+            (
+                "star+guard=demand",
+                &[
+                    (1, 0.63, 1.05),
+                    (2, 0.60, 1.05),
+                    (3, 0.61, 1.05),
+                    (4, 0.0, 9.0),
+                ],
+            ),
         ]);
         let rows = rows(&c).unwrap();
         let by = |p: &str| rows.iter().find(|r| r.policy == p).unwrap();
@@ -278,8 +310,16 @@ mod tests {
         assert_eq!(guarded.seeds, 3);
         assert!((guarded.co2_vs_none.unwrap() - 0.05).abs() < 1e-9);
         let md = markdown(&rows);
-        assert!(md.contains("| envelope/evening fleet-10 | star | 3 | 0.500 | -0.100 ["), "{md}");
-        assert!(md.contains("| ha | 0 of 1 | +0.000 [+0.000, +0.000] | envelope/evening fleet-10 | +20 % |"), "{md}");
+        assert!(
+            md.contains("| envelope/evening fleet-10 | star | 3 | 0.500 | -0.100 ["),
+            "{md}"
+        );
+        assert!(
+            md.contains(
+                "| ha | 0 of 1 | +0.000 [+0.000, +0.000] | envelope/evening fleet-10 | +20 % |"
+            ),
+            "{md}"
+        );
         assert!(md.contains("| star+guard=demand | 1 of 1 |"), "{md}");
     }
 
@@ -287,15 +327,26 @@ mod tests {
     fn a_cell_without_none_runs_is_refused_by_name() {
         let c = cell(&[("star", &[(1, 0.5, 1.0)])]);
         let e = rows(&c).unwrap_err().to_string();
-        assert!(e.contains("envelope/evening fleet-10: no `none` runs"), "{e}");
+        assert!(
+            e.contains("envelope/evening fleet-10: no `none` runs"),
+            "{e}"
+        );
     }
 
     #[test]
     fn cells_are_read_from_an_eval_folder_by_fleet_policy_and_seed() {
         let dir = tempfile::tempdir().unwrap();
         let root = dir.path().join("times").join("night");
-        for (fleet, policy, seed) in [(100, "none", 1000), (10, "none", 1000), (10, "star", 1000), (10, "star", 1001)] {
-            let run_dir = root.join(format!("fleet-{fleet}")).join(policy).join(format!("seed-{seed}"));
+        for (fleet, policy, seed) in [
+            (100, "none", 1000),
+            (10, "none", 1000),
+            (10, "star", 1000),
+            (10, "star", 1001),
+        ] {
+            let run_dir = root
+                .join(format!("fleet-{fleet}"))
+                .join(policy)
+                .join(format!("seed-{seed}"));
             std::fs::create_dir_all(&run_dir).unwrap();
             let report = serde_json::json!({ "seed": seed, "metrics": run(0.5, 1.0, 2.0) });
             std::fs::write(run_dir.join("metrics.json"), report.to_string()).unwrap();
@@ -305,7 +356,13 @@ mod tests {
         let cells = read_cells(&root).unwrap();
         let names: Vec<&str> = cells.iter().map(|c| c.name.as_str()).collect();
         assert_eq!(names, ["times/night fleet-10", "times/night fleet-100"]);
-        assert_eq!(cells[0].by_policy["star"].keys().copied().collect::<Vec<_>>(), [1000, 1001]);
+        assert_eq!(
+            cells[0].by_policy["star"]
+                .keys()
+                .copied()
+                .collect::<Vec<_>>(),
+            [1000, 1001]
+        );
         let e = read_cells(dir.path()).unwrap_err().to_string();
         assert!(e.contains("no fleet-*/ folders"), "{e}");
     }
