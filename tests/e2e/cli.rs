@@ -43,6 +43,69 @@ fn bad_flags_exit_with_the_config_error_code() {
 }
 
 #[test]
+fn the_robustness_report_pairs_eval_folders_with_none_and_names_a_folder_it_cannot_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let eval = dir.path().join("times").join("night");
+    for (policy, seed, service, co2) in [
+        ("none", 1000, 0.5, 1.0),
+        ("none", 1001, 0.6, 1.0),
+        ("star", 1000, 0.3, 2.0),
+        ("star", 1001, 0.4, 2.0),
+    ] {
+        let run = eval
+            .join("fleet-10")
+            .join(policy)
+            .join(format!("seed-{seed}"));
+        std::fs::create_dir_all(&run).unwrap();
+        // The figures metrics.json carries beside the five metrics, at their defaults.
+        let mut metrics = serde_json::json!({
+            "co2_per_passenger_kg": co2, "service_rate": service,
+            "average_travel_distance_km": 1.0, "average_travel_delay_s": null,
+            "average_waiting_time_s": null, "requests_received": 10, "requests_served": 5,
+            "requests_rejected": 5, "passengers_delivered": 5, "fleet_co2_kg": 5.0,
+            "fleet_size": 10,
+        });
+        for part in [
+            serde_json::to_value(star_sumo_bridge::metrics::OperatorMetrics::default()),
+            serde_json::to_value(star_sumo_bridge::metrics::MechanicsHealth::default()),
+        ] {
+            let fields = part.unwrap().as_object().unwrap().clone();
+            metrics.as_object_mut().unwrap().extend(fields);
+        }
+        metrics["rebalancing_moves_per_vehicle"] = 2.0.into();
+        let report = serde_json::json!({ "metrics": metrics });
+        std::fs::write(run.join("metrics.json"), report.to_string()).unwrap();
+    }
+    let out = star()
+        .args(["report", "robustness"])
+        .arg(&eval)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        stdout.contains("| times/night fleet-10 | star | 2 | 0.350 | -0.200 [-0.200, -0.200]* | 2.000 | +100 % | 2.0 | **no** |"),
+        "{stdout}"
+    );
+    let missing = dir.path().join("nowhere");
+    let out = star()
+        .args(["report", "robustness"])
+        .arg(&missing)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains(&format!("cannot read {}", missing.display())),
+        "{stderr}"
+    );
+}
+
+#[test]
 fn sim_builds_and_summarises_the_default_scenario() {
     let dir = tempfile::tempdir().unwrap();
     let out = star()

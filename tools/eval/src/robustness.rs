@@ -228,8 +228,10 @@ pub fn markdown(rows: &[Row]) -> String {
             .iter()
             .min_by(|a, b| service(a).total_cmp(&service(b)))
             .expect("a policy listed has rows");
+        // The first of equally high cells (max_by alone keeps the last).
         let high = mine
             .iter()
+            .rev()
             .max_by(|a, b| {
                 let rel = |r: &Row| r.co2_vs_none.unwrap_or(f64::NEG_INFINITY);
                 rel(a).total_cmp(&rel(b))
