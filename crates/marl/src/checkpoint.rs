@@ -137,8 +137,8 @@ fn file_error(file: &Path, e: &dyn std::fmt::Display) -> CheckpointError {
     }
 }
 
-impl From<star_runtime::WriteError> for CheckpointError {
-    fn from(e: star_runtime::WriteError) -> Self {
+impl From<star_files::WriteError> for CheckpointError {
+    fn from(e: star_files::WriteError) -> Self {
         Self::File {
             file: e.file.display().to_string(),
             message: e.message,
@@ -151,7 +151,7 @@ fn write_weights(
     stem: &Path,
     extension: &str,
 ) -> Result<(), CheckpointError> {
-    star_runtime::write_by_rename(&star_runtime::stem_file(stem, extension), |p| {
+    star_files::write_by_rename(&star_files::stem_file(stem, extension), |p| {
         vs.save(p).map_err(|e| file_error(p, &e))
     })
 }
@@ -164,7 +164,7 @@ pub fn save_critics(vs: &tch::nn::VarStore, stem: &Path) -> Result<(), Checkpoin
 pub fn save(vs: &tch::nn::VarStore, meta: &PolicyMeta, stem: &Path) -> Result<(), CheckpointError> {
     write_weights(vs, stem, "safetensors")?;
     let json = serde_json::to_string_pretty(meta).expect("plain data");
-    star_runtime::write_by_rename(&star_runtime::stem_file(stem, "json"), |p| {
+    star_files::write_by_rename(&star_files::stem_file(stem, "json"), |p| {
         std::fs::write(p, json + "\n").map_err(|e| file_error(p, &e))
     })
 }
@@ -172,7 +172,7 @@ pub fn save(vs: &tch::nn::VarStore, meta: &PolicyMeta, stem: &Path) -> Result<()
 impl PolicyMeta {
     /// Reads `NAME.json` alone (no weights).
     pub fn read(stem: &Path) -> Result<Self, CheckpointError> {
-        let file = star_runtime::stem_file(stem, "json");
+        let file = star_files::stem_file(stem, "json");
         let text = std::fs::read_to_string(&file).map_err(|e| file_error(&file, &e))?;
         serde_json::from_str(&text).map_err(|e| file_error(&file, &e))
     }
@@ -180,7 +180,7 @@ impl PolicyMeta {
 
 impl PolicyCheckpoint {
     pub fn load(stem: &Path) -> Result<Self, CheckpointError> {
-        let meta_file = star_runtime::stem_file(stem, "json");
+        let meta_file = star_files::stem_file(stem, "json");
         let text = std::fs::read_to_string(&meta_file).map_err(|e| file_error(&meta_file, &e))?;
         let meta: PolicyMeta =
             serde_json::from_str(&text).map_err(|e| file_error(&meta_file, &e))?;
@@ -201,7 +201,7 @@ impl PolicyCheckpoint {
                     .map_err(|e| invalid(e.to_string()))?,
             ),
         };
-        let weights = star_runtime::stem_file(stem, "safetensors");
+        let weights = star_files::stem_file(stem, "safetensors");
         vs.load(&weights).map_err(|e| file_error(&weights, &e))?;
         Ok(Self {
             vs,
@@ -214,7 +214,7 @@ impl PolicyCheckpoint {
     /// TD3's critics from `NAME.critic.safetensors` (to resume training).
     pub fn load_critics(&self, stem: &Path) -> Result<tch::nn::VarStore, CheckpointError> {
         let mut vs = Td3Learner::critic_store(&self.meta.config);
-        let file = star_runtime::stem_file(stem, "critic.safetensors");
+        let file = star_files::stem_file(stem, "critic.safetensors");
         vs.load(&file).map_err(|e| file_error(&file, &e))?;
         Ok(vs)
     }

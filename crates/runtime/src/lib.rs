@@ -24,7 +24,8 @@ pub use layers::{
 };
 pub use limits::CallLimits;
 pub use prometheus::{BackgroundMetrics, MetricsEndpoint, MetricsSettings, serve_metrics};
-pub use reload::{WriteError, reload_on_hangup, stem_file, watch_and_reload, write_by_rename};
+pub use reload::{reload_on_hangup, watch_and_reload};
+pub use star_files::{WriteError, stem_file, write_by_rename};
 pub use server::{
     GrpcServer, LoopbackServer, ServerSettings, TestServer, spawn_loopback_server,
     spawn_test_server,
