@@ -13,9 +13,11 @@
 #               STAR under the `unserved` rule.
 # Needs a torch build: `cargo build --release -p star-cli --features torch --bin star`.
 #
-#   [SEEDS=10 STAGES="evening morning-100 times" FLEETS=10 JOBS=2 POLICIES=… RESUME=1] experiments/star-outside-its-envelope/run.sh [OUT=out/envelope]
-# POLICIES replaces the stage's list (a subset when time is short; the rest can follow with
-# RESUME=1, which keeps every finished run).
+#   [SEEDS=10 STAGES="evening morning-100 times" FLEETS=10 JOBS=2 POLICIES=… RESUME=1
+#    SCENARIOS="lower-manhattan-weekday lower-manhattan-paper" TIMES="night morning midday evening"]
+#   experiments/star-outside-its-envelope/run.sh [OUT=out/envelope]
+# POLICIES replaces the stage's list, SCENARIOS and TIMES narrow the `times` stage (a subset
+# when time is short; the rest can follow with RESUME=1, which keeps every finished run).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../lib/env.sh"
 OUT="${1:-out/envelope}"
@@ -52,9 +54,10 @@ for stage in ${STAGES:-evening morning-100 times}; do
                 --scenario lower-manhattan-weekday --split test --begin 28800 --end 39600
             ;;
         times)
-            for scenario in lower-manhattan-weekday lower-manhattan-paper; do
+            for scenario in ${SCENARIOS:-lower-manhattan-weekday lower-manhattan-paper}; do
                 for w in "${WINDOWS[@]}"; do
                     read -r name begin end <<< "$w"
+                    [[ " ${TIMES:-night morning midday evening} " == *" $name "* ]] || continue
                     evaluate "$OUT/times/$scenario/$name" "${POLICIES:-none,gr,ha,star,star+guard=unserved}" "$FLEETS" \
                         --scenario "$scenario" --split test --begin "$begin" --end "$end"
                 done
