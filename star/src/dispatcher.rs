@@ -166,6 +166,8 @@ pub async fn run(args: DispatcherArgs) -> anyhow::Result<()> {
         Duration::from_millis(args.default_budget_ms),
     );
     let limits = args.server.limits.clone();
+    // Before saying it listens: a stop signal from then on drains the server.
+    let shutdown = shutdown_signal();
     let server = GrpcServer::bind(args.listen, args.server).await?;
     println!("dispatcher listening on {}", server.local_addr());
     let routes = tonic::service::Routes::new(
@@ -173,7 +175,5 @@ pub async fn run(args: DispatcherArgs) -> anyhow::Result<()> {
             .with_limits(limits)
             .into_server(),
     );
-    server
-        .serve(routes, &[SERVICE_NAME], shutdown_signal())
-        .await
+    server.serve(routes, &[SERVICE_NAME], shutdown).await
 }

@@ -89,6 +89,8 @@ pub async fn serve(args: ForecastArgs) -> anyhow::Result<()> {
         tracing::info!("following region volumes on the event bus");
     }
     let limits = args.server.limits.clone();
+    // Before saying it listens: a stop signal from then on drains the server.
+    let shutdown = shutdown_signal();
     let server = GrpcServer::bind(args.listen, args.server).await?;
     println!("forecast listening on {}", server.local_addr());
     let routes = tonic::service::Routes::new(
@@ -97,7 +99,7 @@ pub async fn serve(args: ForecastArgs) -> anyhow::Result<()> {
             .into_server(),
     );
     server
-        .serve(routes, &[star_forecast::SERVICE_NAME], shutdown_signal())
+        .serve(routes, &[star_forecast::SERVICE_NAME], shutdown)
         .await
 }
 

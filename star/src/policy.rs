@@ -99,10 +99,10 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
             star_runtime::traced(channel),
         ));
     }
+    // Before saying it listens: a stop signal from then on drains the server.
+    let shutdown = shutdown_signal();
     let server = GrpcServer::bind(args.listen, args.server).await?;
     println!("policy listening on {}", server.local_addr());
     let routes = tonic::service::Routes::new(service.into_server());
-    server
-        .serve(routes, &[SERVICE_NAME], shutdown_signal())
-        .await
+    server.serve(routes, &[SERVICE_NAME], shutdown).await
 }
