@@ -9,12 +9,19 @@ fn sumo() -> SumoInstall {
 /// A 4 × 4 grid with three cars crossing it; returns (dir, client).
 fn run_grid() -> (tempfile::TempDir, TraciClient) {
     let dir = tempfile::tempdir().unwrap();
+    let args = grid_args(dir.path());
+    let client = TraciClient::launch(&sumo(), &args).unwrap();
+    (dir, client)
+}
+
+/// SUMO's arguments for [`run_grid`]'s scenario, written into `dir`.
+fn grid_args(dir: &std::path::Path) -> Vec<String> {
     let spec = GridSpec {
         avenues: 4,
         streets: 4,
         ..GridSpec::default()
     };
-    let scenario = Scenario::default_grid(&sumo(), &spec, dir.path()).unwrap();
+    let scenario = Scenario::default_grid(&sumo(), &spec, dir).unwrap();
     let edges: Vec<&str> = scenario
         .network
         .edges()
@@ -31,18 +38,16 @@ fn run_grid() -> (tempfile::TempDir, TraciClient) {
             )
         })
         .collect();
-    let routes = dir.path().join("trips.rou.xml");
+    let routes = dir.join("trips.rou.xml");
     std::fs::write(&routes, format!("<routes>\n{trips}</routes>\n")).unwrap();
-    let args = vec![
+    vec![
         "--net-file".to_owned(),
         scenario.net_file.display().to_string(),
         "--route-files".to_owned(),
         routes.display().to_string(),
         "--step-length".to_owned(),
         "1".to_owned(),
-    ];
-    let client = TraciClient::launch(&sumo(), &args).unwrap();
-    (dir, client)
+    ]
 }
 
 #[test]
@@ -91,6 +96,39 @@ fn handshake_step_subscribe_and_close() {
         Err(TraciError::Sumo { .. })
     ));
     traci.close().unwrap();
+}
+
+#[test]
+fn a_port_taken_before_sumo_binds_it_is_retried_on_another() {
+    let dir = tempfile::tempdir().unwrap();
+    // Another process holds this port (bound, not listening, so nothing answers on it): SUMO
+    // exits with "Address already in use".
+    let taken = socket2::Socket::new(socket2::Domain::IPV4, socket2::Type::STREAM, None).unwrap();
+    taken
+        .bind(&std::net::SocketAddr::from(([127, 0, 0, 1], 0)).into())
+        .unwrap();
+    let busy = taken.local_addr().unwrap().as_socket().unwrap().port();
+    let free = std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port();
+    let args = grid_args(dir.path());
+    let only_busy = TraciClient::launch_on_ports(&sumo(), &args, [Ok(busy)]).unwrap_err();
+    assert!(only_busy.port_taken(), "{only_busy}");
+    let mut traci = TraciClient::launch_on_ports(&sumo(), &args, [Ok(busy), Ok(free)]).unwrap();
+    traci.step(1.0).unwrap();
+    traci.close().unwrap();
+    // Any other failure is not retried: a missing network fails on the first port.
+    let broken = vec![
+        "--net-file".to_owned(),
+        dir.path().join("missing.net.xml").display().to_string(),
+    ];
+    let e = TraciClient::launch_on_ports(&sumo(), &broken, [Ok(busy), Ok(free)]).unwrap_err();
+    assert!(
+        !e.port_taken() && e.to_string().contains("missing.net.xml"),
+        "{e}"
+    );
 }
 
 #[test]

@@ -78,6 +78,13 @@ pub enum TraciError {
     Launch { binary: String, message: String },
 }
 
+impl TraciError {
+    /// SUMO could not listen on the port it was given (another process took it first).
+    pub fn port_taken(&self) -> bool {
+        matches!(self, Self::Launch { message, .. } if message.contains("Address already in use"))
+    }
+}
+
 pub type Result<T> = std::result::Result<T, TraciError>;
 
 /// A typed TraCI value.
@@ -179,6 +186,14 @@ impl Reservation {
         })
     }
 }
+/// Ports [`TraciClient::launch`] tries before it gives up on SUMO finding one free.
+pub const LAUNCH_ATTEMPTS: usize = 5;
+
+/// A port the OS says is free now, for SUMO to listen on (it listens, we connect).
+fn free_port() -> std::io::Result<u16> {
+    Ok(TcpListener::bind("127.0.0.1:0")?.local_addr()?.port())
+}
+
 /// How long `TraciClient::launch` waits for SUMO to open its TraCI port, in seconds.
 pub const SUMO_START_TIMEOUT_VAR: &str = "STAR_SUMO_START_TIMEOUT_S";
 /// SUMO opens the port only after it has read the network, which on a busy 2-core machine
@@ -213,13 +228,40 @@ pub struct TraciClient {
 impl TraciClient {
     /// Starts `sumo` with `args` plus a free `--remote-port`, and connects to it.
     pub fn launch(sumo: &SumoInstall, args: &[String]) -> Result<Self> {
+        Self::launch_on_ports(sumo, args, std::iter::repeat_with(free_port))
+    }
+
+    /// [`Self::launch`] on the first of `ports` SUMO can listen on: a port free when it was
+    /// chosen can be taken by another process before SUMO binds it (several simulations
+    /// starting at once), and SUMO then exits with "Address already in use"; the next port
+    /// is tried, [`LAUNCH_ATTEMPTS`] in all. Any other failure is returned at once.
+    pub fn launch_on_ports(
+        sumo: &SumoInstall,
+        args: &[String],
+        ports: impl IntoIterator<Item = std::io::Result<u16>>,
+    ) -> Result<Self> {
+        let mut last = None;
+        for port in ports.into_iter().take(LAUNCH_ATTEMPTS) {
+            match Self::launch_on(sumo, args, port?) {
+                Err(e) if e.port_taken() => {
+                    tracing::warn!(error = %e, "SUMO's TraCI port was taken before it bound it; trying another");
+                    last = Some(e);
+                }
+                other => return other,
+            }
+        }
+        Err(last.unwrap_or_else(|| TraciError::Launch {
+            binary: sumo.binary("sumo").display().to_string(),
+            message: "no port to listen on".into(),
+        }))
+    }
+
+    fn launch_on(sumo: &SumoInstall, args: &[String], port: u16) -> Result<Self> {
         let binary = sumo.binary("sumo");
         let launch_error = |message: String| TraciError::Launch {
             binary: binary.display().to_string(),
             message,
         };
-        // Ask the OS for a free port, then hand it to SUMO (it listens, we connect).
-        let port = TcpListener::bind("127.0.0.1:0")?.local_addr()?.port();
         let mut child = sumo
             .command("sumo")
             .args(args)
