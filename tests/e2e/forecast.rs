@@ -299,14 +299,18 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
 
     // kill -9 of the forecaster mid-run, restarted on its address two seconds later: the
     // steps in between fall back to the last forecast (counted), the bridge reconnects and
-    // the run logs every step.
+    // the run logs every step. Eight simulated hours of 90 s steps, so that on a fast machine
+    // the run still outlasts the restart by most of its steps (two hours took 3 s, and the
+    // restart came after most of them).
+    const STEPS: u64 = 320;
+    let end = (28_800 + STEPS * 90).to_string();
     let port: u16 = url.rsplit(':').next().unwrap().parse().unwrap();
     let db3 = format!("sqlite://{}", dir.path().join("killed.sqlite").display());
     let redis_url =
         std::env::var("REDIS_URL").unwrap_or_else(|_| "redis://127.0.0.1:6379".to_owned());
     let out = dir.path().join("forecaster-killed");
     let sim = Command::new(env!("CARGO_BIN_EXE_star"))
-        .args(["sim", "--grid", "5x8", "--begin", "28800", "--end", "36000"])
+        .args(["sim", "--grid", "5x8", "--begin", "28800", "--end", &end])
         .args([
             "--fleet",
             "3",
@@ -354,9 +358,9 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         .lines()
         .count()
         - 1;
-    assert_eq!(steps, 80);
+    assert_eq!(steps as u64, STEPS);
     assert!(
-        metrics["forecast_fallbacks"].as_u64().unwrap() < 40,
+        metrics["forecast_fallbacks"].as_u64().unwrap() < STEPS / 2,
         "the restarted forecaster was found again: {metrics}"
     );
     let run_id = star_domain::RunId(metrics["run"].as_str().unwrap().to_owned());
@@ -369,11 +373,11 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
     });
     assert_eq!(
         observed.iter().map(|v| v.step).collect::<Vec<_>>(),
-        (1..=80).collect::<Vec<u64>>()
+        (1..=STEPS).collect::<Vec<u64>>()
     );
     assert_eq!(
         transitions.iter().map(|t| t.step).collect::<Vec<_>>(),
-        (2..=80).collect::<Vec<u64>>()
+        (2..=STEPS).collect::<Vec<u64>>()
     );
     // Every event on the bus, once and in order.
     common::assert_events_complete(&redis_url, &rt, &run_id);
