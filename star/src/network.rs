@@ -3,7 +3,7 @@
 use anyhow::Context as _;
 use star_roadnet::{Regions, RoadNetwork, VehicleClass};
 use star_sumo_bridge::SimulationSpec;
-use star_sumo_bridge::calibration::{self, Simulate};
+use star_sumo_bridge::calibration;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -90,8 +90,7 @@ fn simulate(spec: SimulationSpec) -> anyhow::Result<star_sumo_bridge::closed_loo
 
 /// [`calibration::calibrate_on_first_use`] with `star sim`'s runs.
 pub fn calibrate_on_first_use(spec: &SimulationSpec) -> anyhow::Result<()> {
-    let simulate: &Simulate<'_> = &simulate;
-    calibration::calibrate_on_first_use(spec, simulate)
+    calibration::calibrate_on_first_use(spec, &simulate)
 }
 
 fn show(args: NetworkArgs) -> anyhow::Result<()> {

@@ -13,12 +13,6 @@ use std::path::{Path, PathBuf};
 /// How far above `none`'s mean CO2 per passenger a policy may be and pass.
 pub const CO2_MARGIN: f64 = 0.10;
 
-/// The part of a run's metrics.json the table reads.
-#[derive(Debug, serde::Deserialize)]
-struct RunFile {
-    metrics: Metrics,
-}
-
 /// One cell's runs: by policy (folder name), by seed.
 #[derive(Debug, Clone, Default)]
 pub struct CellRuns {
@@ -81,14 +75,11 @@ pub fn read_cells(root: &Path) -> anyhow::Result<Vec<CellRuns>> {
                 if !file.exists() {
                     continue; // a run not finished yet
                 }
-                let text = std::fs::read_to_string(&file)
-                    .with_context(|| format!("cannot read {}", file.display()))?;
-                let run: RunFile = serde_json::from_str(&text)
-                    .with_context(|| format!("{}: no readable \"metrics\"", file.display()))?;
+                let (_, metrics) = crate::sweep::read_report(&file)?;
                 cell.by_policy
                     .entry(policy.clone())
                     .or_default()
-                    .insert(seed, run.metrics);
+                    .insert(seed, metrics);
             }
         }
         if !cell.by_policy.is_empty() {

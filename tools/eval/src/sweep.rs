@@ -261,14 +261,23 @@ pub fn run_all(
         .collect()
 }
 
-/// of other settings is refused, not silently mixed into the tables.
-pub fn finished_run(path: &Path, sim: &SimulationSpec) -> anyhow::Result<Metrics> {
+/// A finished run's metrics.json: the whole report (for the settings it records) and its
+/// metrics.
+pub fn read_report(path: &Path) -> anyhow::Result<(serde_json::Value, Metrics)> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
     let report: serde_json::Value =
         serde_json::from_str(&text).with_context(|| format!("{}: not JSON", path.display()))?;
     let metrics: Metrics = serde_json::from_value(report["metrics"].clone())
         .with_context(|| format!("{}: no readable \"metrics\"", path.display()))?;
+    Ok((report, metrics))
+}
+
+/// The metrics of a finished run that `--resume` reuses for `sim`, after checking that the
+/// run was made with its seed, window, fleet size, fleet start and idle mode: an --out that
+/// holds runs of other settings is refused, not silently mixed into the tables.
+pub fn finished_run(path: &Path, sim: &SimulationSpec) -> anyhow::Result<Metrics> {
+    let (report, metrics) = read_report(path)?;
     // Runs written before `fleet_start` and `idle_mode` were recorded started at the pickups
     // and parked anywhere.
     let fleet_start = report["fleet_start"].as_str().unwrap_or("pickups");
