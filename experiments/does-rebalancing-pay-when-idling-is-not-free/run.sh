@@ -5,7 +5,8 @@
 # lower-manhattan-weekday, the same seeds in every world, paired. Then the shipped STAR
 # (trained in park-anywhere) in every world, served outside its idle mode knowingly. Stage 2
 # (train-cruise, eval-cruise): STAR and DeepPool trained in `cruise`, then tested there. Stage 3
-# (train-cruise-paper, eval-cruise-paper): STAR with the paper reward, two training seeds.
+# (train-cruise-paper, eval-cruise-paper): STAR with the paper reward, two training seeds. Stage 4
+# (curb-idling): `none` and the yardstick with engines idling at the curb.
 # Needs a torch build: `cargo build --release -p star-cli --features torch --bin star`.
 #
 #   [SEEDS=10 STAGES="yardstick star train-cruise eval-cruise" RESUME=1] experiments/does-rebalancing-pay-when-idling-is-not-free/run.sh [OUT=out/idle-worlds]
@@ -83,7 +84,11 @@ for stage in ${STAGES:-yardstick star}; do
         eval-cruise-paper)
             evaluate cruise "$OUT/cruise-paper" none,star@cruise-paper-0,star@cruise-paper-1 "$SEEDS"
             ;;
-        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper)" >&2; exit 2 ;;
+        curb-idling)
+            # Stage 4: the yardstick with idle engines running at the curb, `none` beside it.
+            evaluate curb-idling "$OUT/curb-idling-yardstick" none,oracle-eco "$SEEDS"
+            ;;
+        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper, curb-idling)" >&2; exit 2 ;;
     esac
 done
 echo "tables: experiments/does-rebalancing-pay-when-idling-is-not-free/tables.py $OUT"
