@@ -132,6 +132,30 @@ fn a_port_taken_before_sumo_binds_it_is_retried_on_another() {
 }
 
 #[test]
+fn a_port_another_server_listens_on_is_never_connected_to() {
+    let dir = tempfile::tempdir().unwrap();
+    // Another simulation's TraCI server took the port first: connecting to it would drive
+    // its simulation (and this client would wait for ever on a server that never answers).
+    let theirs = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    theirs.set_nonblocking(true).unwrap();
+    let taken = theirs.local_addr().unwrap().port();
+    let free = std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port();
+    let args = grid_args(dir.path());
+    let mut traci = TraciClient::launch_on_ports(&sumo(), &args, [Ok(taken), Ok(free)]).unwrap();
+    traci.step(1.0).unwrap();
+    traci.close().unwrap();
+    assert_eq!(
+        theirs.accept().map_err(|e| e.kind()).err(),
+        Some(std::io::ErrorKind::WouldBlock),
+        "the other server was connected to"
+    );
+}
+
+#[test]
 fn sumo_errors_carry_sumos_message() {
     let (_dir, mut traci) = run_grid();
     let err = traci

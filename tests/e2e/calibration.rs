@@ -1,5 +1,6 @@
 //! The planner's signal-wait calibration: fitted to simulated pickups, and a user's network
 //! calibrated on first use.
+use crate::common::Bounded as _;
 use crate::common::{self, report};
 use std::path::Path;
 use std::process::Command;
@@ -105,7 +106,7 @@ fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() 
             .arg("--out")
             .arg(out)
             .env("STAR_CACHE_DIR", &cache)
-            .output()
+            .bounded_output()
             .unwrap();
         let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
         assert!(

@@ -1,4 +1,5 @@
 //! The `star` binary as a user runs it.
+use crate::common::Bounded as _;
 use std::process::Command;
 
 fn star() -> Command {
@@ -10,7 +11,7 @@ fn a_malformed_network_names_the_file_and_line() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("broken.net.xml");
     std::fs::write(&file, "<net>\n  <edge id=\"a\" from=\"x\" to=\"y\">\n    <lane id=\"a_0\" index=\"0\" speed=\"fast\" length=\"10\" shape=\"0,0 1,1\"/>\n  </edge>\n</net>\n").unwrap();
-    let out = star().arg("network").arg(&file).output().unwrap();
+    let out = star().arg("network").arg(&file).bounded_output().unwrap();
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
@@ -27,13 +28,13 @@ fn a_malformed_network_names_the_file_and_line() {
 fn bad_flags_exit_with_the_config_error_code() {
     let out = star()
         .args(["network", "x.net.xml", "--regions", "many"])
-        .output()
+        .bounded_output()
         .unwrap();
     assert_eq!(out.status.code(), Some(64));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--regions"));
     let out = star()
         .args(["network", "x.net.xml", "--vclass", "hovercraft"])
-        .output()
+        .bounded_output()
         .unwrap();
     assert_eq!(out.status.code(), Some(1));
     assert!(
@@ -79,7 +80,7 @@ fn the_robustness_report_pairs_eval_folders_with_none_and_names_a_folder_it_cann
     let out = star()
         .args(["report", "robustness"])
         .arg(&eval)
-        .output()
+        .bounded_output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(
@@ -95,7 +96,7 @@ fn the_robustness_report_pairs_eval_folders_with_none_and_names_a_folder_it_cann
     let out = star()
         .args(["report", "robustness"])
         .arg(&missing)
-        .output()
+        .bounded_output()
         .unwrap();
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -111,7 +112,7 @@ fn sim_builds_and_summarises_the_default_scenario() {
     let out = star()
         .args(["sim", "--policy", "ha", "--regions", "5", "--out"])
         .arg(dir.path())
-        .output()
+        .bounded_output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(
@@ -143,7 +144,7 @@ fn sim_builds_and_summarises_the_default_scenario() {
     let out = star()
         .args(["sim", "--begin", "100", "--end", "50", "--out"])
         .arg(dir.path())
-        .output()
+        .bounded_output()
         .unwrap();
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--begin/--end"));
@@ -169,7 +170,7 @@ fn the_default_build_does_not_link_libtorch() {
             .args(features)
             .args(["-i", "tch"])
             .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
+            .bounded_output()
             .unwrap()
     };
     let default = tree(&[]);

@@ -3,12 +3,105 @@ use star_storage::Store;
 use std::path::Path;
 use std::process::Command;
 
+/// How long one command of a test may run before it is killed and the test fails: a hang
+/// (a deadlock, a peer that never answers) fails its test with what the command printed,
+/// instead of stalling the whole suite until CI's limit. Override with
+/// `STAR_E2E_COMMAND_TIMEOUT_S`.
+const DEFAULT_COMMAND_TIMEOUT: std::time::Duration = std::time::Duration::from_secs(900);
+
+fn command_timeout() -> std::time::Duration {
+    std::env::var("STAR_E2E_COMMAND_TIMEOUT_S")
+        .ok()
+        .and_then(|v| v.trim().parse::<f64>().ok())
+        .filter(|s| s.is_finite() && *s > 0.0)
+        .map_or(DEFAULT_COMMAND_TIMEOUT, std::time::Duration::from_secs_f64)
+}
+
+/// [`Command::output`] with a time limit ([`command_timeout`]).
+pub trait Bounded {
+    /// Runs the command to completion with stdout and stderr captured; past the limit its
+    /// whole process group (the command and what it started) is killed and an error gives
+    /// the command and what it had printed.
+    fn bounded_output(&mut self) -> std::io::Result<std::process::Output>;
+}
+
+impl Bounded for Command {
+    fn bounded_output(&mut self) -> std::io::Result<std::process::Output> {
+        use std::os::unix::process::CommandExt as _;
+        use wait_timeout::ChildExt as _;
+        let limit = command_timeout();
+        let described = format!("{:?}", self);
+        let mut child = self
+            .stdin(std::process::Stdio::null())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .process_group(0)
+            .spawn()?;
+        let stdout = Captured::from(child.stdout.take());
+        let stderr = Captured::from(child.stderr.take());
+        match child.wait_timeout(limit)? {
+            Some(status) => Ok(std::process::Output {
+                status,
+                stdout: stdout.bytes(),
+                stderr: stderr.bytes(),
+            }),
+            None => {
+                // The negative pid is the process group process_group(0) made.
+                let _ = Command::new("kill")
+                    .args(["-KILL", &format!("-{}", child.id())])
+                    .status();
+                let _ = child.wait();
+                Err(std::io::Error::new(
+                    std::io::ErrorKind::TimedOut,
+                    format!(
+                        "{described} still running after {:.0} s, killed\n--- stdout\n{}\n--- stderr\n{}",
+                        limit.as_secs_f64(),
+                        String::from_utf8_lossy(&stdout.bytes()),
+                        String::from_utf8_lossy(&stderr.bytes())
+                    ),
+                ))
+            }
+        }
+    }
+}
+
+/// A pipe read into a buffer as it comes, on a thread of its own.
+struct Captured {
+    bytes: std::sync::Arc<std::sync::Mutex<Vec<u8>>>,
+    at_end: std::sync::mpsc::Receiver<()>,
+}
+
+impl Captured {
+    fn from(pipe: Option<impl std::io::Read + Send + 'static>) -> Self {
+        let bytes = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+        let (ended, at_end) = std::sync::mpsc::channel::<()>();
+        if let Some(mut pipe) = pipe {
+            let bytes = bytes.clone();
+            std::thread::spawn(move || {
+                let mut chunk = [0u8; 8192];
+                while let Ok(n @ 1..) = pipe.read(&mut chunk) {
+                    bytes.lock().unwrap().extend_from_slice(&chunk[..n]);
+                }
+                drop(ended);
+            });
+        }
+        Self { bytes, at_end }
+    }
+
+    /// What was read, once the pipe closed or after 5 s: a daemon the command started can
+    /// hold the pipe open long after the command ended.
+    fn bytes(self) -> Vec<u8> {
+        let _ = self.at_end.recv_timeout(std::time::Duration::from_secs(5));
+        std::mem::take(&mut *self.bytes.lock().unwrap())
+    }
+}
+
 /// Runs `star ARGS`, which must succeed; returns its standard output.
 #[allow(dead_code)]
 pub fn run(args: &[&str]) -> String {
     let output = Command::new(env!("CARGO_BIN_EXE_star"))
         .args(args)
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(
         output.status.success(),
@@ -23,7 +116,7 @@ pub fn run(args: &[&str]) -> String {
 pub fn fails(args: &[&str]) -> String {
     let output = Command::new(env!("CARGO_BIN_EXE_star"))
         .args(args)
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(!output.status.success(), "star {args:?} should fail");
     String::from_utf8_lossy(&output.stderr).into_owned()
@@ -141,7 +234,7 @@ pub fn star(out: &Path, extra: &[&str]) -> std::process::Output {
         ])
         .arg(out)
         .args(extra)
-        .output()
+        .bounded_output()
         .expect("star runs");
     assert!(
         output.status.success(),

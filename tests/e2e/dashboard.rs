@@ -2,6 +2,7 @@
 //! (Debian's `chromium` and `chromium-driver`, which `scripts/bootstrap.sh` installs): a short
 //! `star sim` run and its `none` twin replayed and compared by `star dashboard`, and a run
 //! watched live through `star sim --dashboard`. What the page shows is read off the page.
+use crate::common::Bounded as _;
 use crate::common::{free_port, http_get};
 use fantoccini::{Client, ClientBuilder};
 use hyper_util::client::legacy::connect::HttpConnector;
@@ -551,7 +552,7 @@ fn a_run_published_on_redis_is_followed_and_replayed_from_its_store_by_a_separat
         .args(SMALL_RUN)
         .args(["--end", "29700", "--redis-url", &redis, "--out"])
         .arg(&out)
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(
         output.status.success(),

@@ -1,6 +1,7 @@
 //! The services as separate processes: the bridge driving them, a materialized scenario they
 //! serve, and what a run survives (services killed and restarted, Postgres and Redis
 //! stopped, a dispatcher host cut off).
+use crate::common::Bounded as _;
 use crate::common::{
     self, Service, assert_events_complete, free_port, report, run_store, wait_until_connected,
 };
@@ -112,7 +113,7 @@ fn services_started_from_a_materialized_scenario_serve_the_sims_network_and_regi
         .arg(&scenario)
         .args(scenario_flags)
         .args(["--fleet", "5"]) // a run's flag, accepted and ignored
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(
         materialized.status.success(),
@@ -150,7 +151,7 @@ fn services_started_from_a_materialized_scenario_serve_the_sims_network_and_regi
             "--out",
         ])
         .arg(&out)
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(
         sim.status.success(),
@@ -176,7 +177,7 @@ fn services_started_from_a_materialized_scenario_serve_the_sims_network_and_regi
     let refused = Command::new(env!("CARGO_BIN_EXE_star"))
         .args(["policy", "--listen", "127.0.0.1:0"])
         .args(from)
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(!refused.status.success());
     let stderr = String::from_utf8_lossy(&refused.stderr);
@@ -189,7 +190,7 @@ fn services_started_from_a_materialized_scenario_serve_the_sims_network_and_regi
     let missing = Command::new(env!("CARGO_BIN_EXE_star"))
         .args(["dispatcher", "--listen", "127.0.0.1:0", "--scenario-from"])
         .arg(dir.path().join("nowhere"))
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(!missing.status.success());
     let stderr = String::from_utf8_lossy(&missing.stderr);
@@ -389,7 +390,7 @@ impl PrivatePostgres {
             .command("initdb")
             .args(["--auth=trust", "--username=postgres", "--no-sync", "-D"])
             .arg(&this.data)
-            .output()
+            .bounded_output()
             .unwrap();
         assert!(
             init.status.success(),
@@ -426,7 +427,7 @@ impl PrivatePostgres {
             .arg(self.data.join("log"))
             .args(["-o", &options, "-D"])
             .arg(&self.data)
-            .output()
+            .bounded_output()
             .unwrap();
         assert!(
             started.status.success(),
@@ -442,7 +443,7 @@ impl PrivatePostgres {
             .command("pg_ctl")
             .args(["stop", "-m", "immediate", "-D"])
             .arg(&self.data)
-            .output();
+            .bounded_output();
     }
 }
 
@@ -588,7 +589,7 @@ impl NamespacedHost {
         let (veth_out, veth_in) = host.veths();
         let probe = Command::new("ip")
             .args(["netns", "add", &name])
-            .output()
+            .bounded_output()
             .expect("ip (iproute2)");
         if !probe.status.success() {
             eprintln!(
@@ -669,7 +670,7 @@ impl Drop for NamespacedHost {
 fn ip(args: &[&str]) {
     let out = Command::new("ip")
         .args(args)
-        .output()
+        .bounded_output()
         .expect("ip (iproute2)");
     assert!(
         out.status.success(),

@@ -1,6 +1,7 @@
 //! `star trainer forecast` on runs logged by `star sim`, and `star forecast` serving the
 //! checkpoint (built with `--features torch`).
 #![cfg(feature = "torch")]
+use crate::common::Bounded as _;
 use crate::common::{self, fails, run, wait_until_connected};
 use std::process::Command;
 
@@ -399,7 +400,7 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
         .arg(&net)
         .arg("--checkpoint")
         .arg(&later)
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(!refused.status.success());
     assert!(
@@ -464,7 +465,7 @@ fn the_trainer_learns_from_logged_runs_and_the_service_loads_its_checkpoint() {
             "--net",
             net.to_str().unwrap(),
         ])
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(!err.status.success());
     assert!(String::from_utf8_lossy(&err.stderr).contains("0 runs of 'nowhere'"));
@@ -630,7 +631,7 @@ fn a_decision_step_is_one_trace_across_sim_dispatcher_policy_and_forecast() {
         .arg("--out")
         .arg(&out)
         .env("OTEL_EXPORTER_OTLP_ENDPOINT", &otlp)
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(
         sim.status.success(),

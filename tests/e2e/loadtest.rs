@@ -1,5 +1,6 @@
 //! Clients of the services: `star loadtest` and its cross-check against k6 and grpcio, and
 //! a Python client rebalancing a fleet given by GPS.
+use crate::common::Bounded as _;
 use crate::common::{self, Service, free_port, real_data};
 use std::path::Path;
 use std::process::Command;
@@ -38,7 +39,7 @@ fn loadtest_reports_latency_percentiles_and_statuses_and_health_probes_answer() 
             .arg("--out")
             .arg(&out)
             .args(extra)
-            .output()
+            .bounded_output()
             .unwrap()
     };
     let payload = dir.path().join("payload.pb");
@@ -124,7 +125,7 @@ fn loadtest_reports_latency_percentiles_and_statuses_and_health_probes_answer() 
         .args(["sim", "--begin", "28800", "--end", "29400", "--fleet", "2"])
         .args(["--policy", "none", "--background-per-hour", "0", "--out"])
         .arg(&recorded_run)
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(
         sim.status.success(),
@@ -171,7 +172,7 @@ fn loadtest_reports_latency_percentiles_and_statuses_and_health_probes_answer() 
                 "--service",
                 "star.v1.RebalancingPolicy",
             ])
-            .output()
+            .bounded_output()
             .unwrap()
     };
     let up = health(&policy.1);
@@ -199,7 +200,7 @@ fn the_loadtest_crosscheck_sends_one_call_from_three_generators() {
         .env("OUT", &out)
         .env("RATE", "20")
         .env("LOAD_S", "2")
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(
         run.status.success(),
@@ -297,7 +298,7 @@ fn a_python_client_rebalances_a_fleet_given_by_gps() {
         .arg(format!("--python_out={}", stubs.display()))
         .arg(format!("--grpc_python_out={}", stubs.display()))
         .args(&protos)
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(
         generated.status.success(),
@@ -329,7 +330,7 @@ fn a_python_client_rebalances_a_fleet_given_by_gps() {
             .args(["--target", policy.1.trim_start_matches("http://")])
             .args(args)
             .env("PYTHONPATH", &stubs)
-            .output()
+            .bounded_output()
             .unwrap()
     };
     let answered = client(&[

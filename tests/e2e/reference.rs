@@ -3,6 +3,7 @@
 //! transitions. On the built-in grid always; on Lower Manhattan when ../shared/data (or
 //! `STAR_DATA_DIR`) is there. A change that means to alter behaviour rewrites the references
 //! with `STAR_UPDATE_REFERENCE=1 cargo test --test e2e reference::` and says why in its commit.
+use crate::common::Bounded as _;
 use star_storage::Store;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -57,7 +58,7 @@ fn check(name: &str, args: &[&str]) {
         .args(args)
         .arg("--out")
         .arg(&out)
-        .output()
+        .bounded_output()
         .expect("star runs");
     assert!(
         output.status.success(),

@@ -1,6 +1,7 @@
 //! `star sim` end to end: real SUMO on a tiny generated grid, the dispatcher and policy on
 //! loopback gRPC, transitions in SQLite and Postgres, events on a real Redis stream; the
 //! limits, bad inputs, fleet starts and idle modes.
+use crate::common::Bounded as _;
 use crate::common::{self, SMALL_FLEET, real_data, report, star};
 use star_domain as d;
 use star_storage::Store;
@@ -332,7 +333,7 @@ fn bad_inputs_are_clear_errors_naming_the_file() {
         .arg(&requests)
         .arg("--out")
         .arg(dir.path())
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(!output.status.success());
     let stderr = String::from_utf8_lossy(&output.stderr);
@@ -343,7 +344,7 @@ fn bad_inputs_are_clear_errors_naming_the_file() {
 
     let output = Command::new(env!("CARGO_BIN_EXE_star"))
         .args(["sim", "--fleet", "0"])
-        .output()
+        .bounded_output()
         .unwrap();
     assert!(!output.status.success());
     assert!(String::from_utf8_lossy(&output.stderr).contains("--fleet"));
@@ -351,7 +352,7 @@ fn bad_inputs_are_clear_errors_naming_the_file() {
         let output = Command::new(env!("CARGO_BIN_EXE_star"))
             .args(["sim", &format!("--reach-mask={reach}"), "--out"])
             .arg(dir.path())
-            .output()
+            .bounded_output()
             .unwrap();
         assert!(!output.status.success());
         let stderr = String::from_utf8_lossy(&output.stderr);

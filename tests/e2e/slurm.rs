@@ -2,6 +2,7 @@
 //! started private to a temporary directory by scripts/slurm-cluster.sh): four cells as a
 //! job array, the aggregation after them, and tables equal to a local `star eval` of the same
 //! runs. Needs root and `scripts/bootstrap.sh slurm` (the test command's bootstrap installs it).
+use crate::common::Bounded as _;
 use crate::common::run;
 use std::path::Path;
 use std::process::Command;
@@ -40,7 +41,7 @@ impl Cluster {
         let out = Command::new(script("slurm-cluster.sh"))
             .arg("start")
             .arg(dir)
-            .output()
+            .bounded_output()
             .unwrap();
         assert!(
             out.status.success(),
@@ -69,7 +70,7 @@ impl Cluster {
             .args(extra)
             .arg("--out")
             .arg(out)
-            .output()
+            .bounded_output()
             .unwrap()
     }
 }

@@ -9,6 +9,7 @@
 //! Blocking I/O on purpose: one simulation has one client and every call waits for SUMO.
 
 mod commands;
+mod listener;
 mod wire;
 
 use crate::sumo::SumoInstall;
@@ -217,6 +218,59 @@ fn parse_start_timeout(value: Option<&str>) -> std::result::Result<Duration, Str
     }
 }
 
+/// SUMO's standard error, read on a thread of its own for the whole run: each line goes to
+/// the log (target `sumo`), and the last ones are kept for an error message.
+struct StderrTail {
+    lines: std::sync::Arc<std::sync::Mutex<std::collections::VecDeque<String>>>,
+    closed: std::sync::mpsc::Receiver<()>,
+}
+
+impl StderrTail {
+    /// Lines kept for a launch error.
+    const KEPT: usize = 40;
+
+    fn drain(pipe: Option<std::process::ChildStderr>) -> Self {
+        let lines = std::sync::Arc::new(std::sync::Mutex::new(std::collections::VecDeque::new()));
+        let (at_end, closed) = std::sync::mpsc::channel::<()>();
+        if let Some(pipe) = pipe {
+            let kept = lines.clone();
+            std::thread::spawn(move || {
+                use std::io::BufRead as _;
+                for line in BufReader::new(pipe)
+                    .lines()
+                    .map_while(std::result::Result::ok)
+                {
+                    tracing::warn!(target: "sumo", "{line}");
+                    let mut kept = kept
+                        .lock()
+                        .unwrap_or_else(std::sync::PoisonError::into_inner);
+                    if kept.len() == Self::KEPT {
+                        kept.pop_front();
+                    }
+                    kept.push_back(line);
+                }
+                drop(at_end);
+            });
+        }
+        Self { lines, closed }
+    }
+
+    /// The last lines, once SUMO closed its end (it exited) or after 5 s.
+    fn until_closed(&self) -> String {
+        let _ = self.closed.recv_timeout(Duration::from_secs(5));
+        let kept = self
+            .lines
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        kept.iter()
+            .map(String::as_str)
+            .collect::<Vec<_>>()
+            .join("\n")
+            .trim()
+            .to_owned()
+    }
+}
+
 /// A connection to one SUMO process.
 #[derive(Debug)]
 pub struct TraciClient {
@@ -262,6 +316,7 @@ impl TraciClient {
             binary: binary.display().to_string(),
             message,
         };
+        let start_timeout = sumo_start_timeout().map_err(launch_error)?;
         let mut child = sumo
             .command("sumo")
             .args(args)
@@ -271,80 +326,81 @@ impl TraciClient {
             .stderr(Stdio::piped())
             .spawn()
             .map_err(|e| launch_error(e.to_string()))?;
+        // Read from the start: SUMO writes its loading warnings before it answers the
+        // handshake, and a full pipe would block it there for ever.
+        let stderr = StderrTail::drain(child.stderr.take());
         let addr: SocketAddr = ([127, 0, 0, 1], port).into();
-        let start_timeout = match sumo_start_timeout() {
-            Ok(timeout) => timeout,
-            Err(message) => {
-                let _ = child.kill();
-                return Err(launch_error(message));
-            }
-        };
         let started = Instant::now();
+        let mut held_by_another = false;
         loop {
             if let Some(status) = child.try_wait()? {
-                let mut stderr = String::new();
-                if let Some(mut s) = child.stderr.take() {
-                    let _ = s.read_to_string(&mut stderr);
-                }
                 return Err(launch_error(format!(
                     "exited with {status}: {}",
-                    stderr.trim()
+                    stderr.until_closed()
                 )));
             }
-            match TcpStream::connect_timeout(&addr, Duration::from_millis(200)) {
-                Ok(stream) => {
-                    let mut client = Self::from_stream(stream)?;
-                    // SUMO opens the port before it loads its inputs: a bad configuration shows
-                    // up as a dropped connection on the first command, so handshake here.
-                    return match client.version() {
-                        Ok((api, _)) if api == ids::TRACI_VERSION => {
-                            // Drain SUMO's stderr into the log: an unread pipe would fill up and
-                            // block SUMO on a long, warning-rich run.
-                            if let Some(stderr) = child.stderr.take() {
-                                std::thread::spawn(move || {
-                                    use std::io::BufRead as _;
-                                    for line in BufReader::new(stderr)
-                                        .lines()
-                                        .map_while(std::result::Result::ok)
-                                    {
-                                        tracing::warn!(target: "sumo", "{line}");
-                                    }
-                                });
-                            }
-                            client.child = Some(child);
-                            Ok(client)
-                        }
-                        Ok((api, version)) => {
-                            let _ = child.kill();
-                            Err(launch_error(format!(
-                                "{version} speaks TraCI {api}, expected {}",
-                                ids::TRACI_VERSION
-                            )))
-                        }
-                        Err(e) => {
-                            let status = child.wait()?;
-                            let mut stderr = String::new();
-                            if let Some(mut s) = child.stderr.take() {
-                                let _ = s.read_to_string(&mut stderr);
-                            }
-                            Err(launch_error(format!(
-                                "exited with {status} ({e}): {}",
-                                stderr.trim()
-                            )))
-                        }
-                    };
+            let listener = listener::on_port(port, child.id());
+            held_by_another |= listener == listener::Listener::Other;
+            let connected = match listener {
+                listener::Listener::Ours | listener::Listener::Unknown => {
+                    TcpStream::connect_timeout(&addr, Duration::from_millis(200)).ok()
                 }
-                Err(_) if started.elapsed() < start_timeout => {
-                    std::thread::sleep(Duration::from_millis(50))
-                }
-                Err(e) => {
+                // Another process's listener: ours is about to exit with "Address already
+                // in use" (seen above on the next turn), and theirs is not ours to take.
+                listener::Listener::Other | listener::Listener::Nobody => None,
+            };
+            let Some(stream) = connected else {
+                if started.elapsed() >= start_timeout {
                     let _ = child.kill();
+                    let _ = child.wait();
+                    let holder = if held_by_another {
+                        "; another process listens on it"
+                    } else {
+                        ""
+                    };
                     return Err(launch_error(format!(
-                        "no TraCI server on {addr} after {} s ({SUMO_START_TIMEOUT_VAR}): {e}",
+                        "no TraCI server of its own on {addr} after {} s ({SUMO_START_TIMEOUT_VAR}){holder}",
                         start_timeout.as_secs()
                     )));
                 }
-            }
+                std::thread::sleep(Duration::from_millis(50));
+                continue;
+            };
+            // SUMO opens the port before it loads its inputs: a bad configuration shows up
+            // as a dropped connection on the first command, so handshake here, within the
+            // start timeout (a SUMO that never answers is an error, not a hang).
+            stream.set_read_timeout(Some(start_timeout))?;
+            let mut client = Self::from_stream(stream)?;
+            let handshake = client.version();
+            client.reader.get_ref().set_read_timeout(None)?;
+            return match handshake {
+                Ok((api, _)) if api == ids::TRACI_VERSION => {
+                    client.child = Some(child);
+                    Ok(client)
+                }
+                Ok((api, version)) => {
+                    let _ = child.kill();
+                    let _ = child.wait();
+                    Err(launch_error(format!(
+                        "{version} speaks TraCI {api}, expected {}",
+                        ids::TRACI_VERSION
+                    )))
+                }
+                Err(e) => {
+                    // It dropped the connection because it is exiting: give it time to say why.
+                    let exited = Instant::now();
+                    while child.try_wait()?.is_none() && exited.elapsed() < Duration::from_secs(10)
+                    {
+                        std::thread::sleep(Duration::from_millis(50));
+                    }
+                    let _ = child.kill();
+                    let status = child.wait()?;
+                    Err(launch_error(format!(
+                        "exited with {status} ({e}): {}",
+                        stderr.until_closed()
+                    )))
+                }
+            };
         }
     }
 
