@@ -8,9 +8,12 @@
 //! - [`follow`]: the follow-trainer over Postgres/SQLite — reads every run a scenario logged,
 //!   trains, publishes a versioned checkpoint, and with `follow` keeps polling
 //!   (`star trainer policy`);
+//! - [`forecast`]: the STGCN trained on logged region volumes and scored against the
+//!   baselines on held-out days (`star trainer forecast`);
 //! - [`model`]: what both trainers share — the kind, the learner (fresh or resumed) and
 //!   checkpoint saving.
 pub mod episodes;
 pub mod follow;
+pub mod forecast;
 pub mod joint;
 pub mod model;
