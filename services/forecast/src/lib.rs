@@ -19,7 +19,7 @@ pub mod service;
 pub mod train;
 
 pub use graph::{GraphError, Matrix, chebyshev_basis, region_weights, scaled_laplacian};
-pub use model::{Stgcn, StgcnConfig};
+pub use model::{ModelError, Stgcn, StgcnConfig};
 pub use service::{
     CheckpointError, CheckpointMeta, ForecastError, ForecastService, Forecaster, SERVICE_NAME,
     load_model, read_meta, save_checkpoint,

@@ -43,27 +43,37 @@ impl StgcnConfig {
         self.history - 4 * (self.kt - 1)
     }
 
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ModelError> {
         if self.ks < 2 {
-            return Err(format!(
-                "ks = {}: the graph convolution needs Ks >= 2",
-                self.ks
-            ));
+            return Err(ModelError::Ks(self.ks));
         }
         if self.kt < 1 || self.remaining_steps() < 1 {
-            return Err(format!(
-                "history {} is too short for two blocks of kt = {}",
-                self.history, self.kt
-            ));
+            return Err(ModelError::History {
+                history: self.history,
+                kt: self.kt,
+            });
         }
         if self.regions < 2 || self.horizon < 1 {
-            return Err(format!(
-                "need >= 2 regions and horizon >= 1, got {} and {}",
-                self.regions, self.horizon
-            ));
+            return Err(ModelError::Shape {
+                regions: self.regions,
+                horizon: self.horizon,
+            });
         }
         Ok(())
     }
+}
+
+/// Why an STGCN cannot be built as configured.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ModelError {
+    #[error("ks = {0}: the graph convolution needs Ks >= 2")]
+    Ks(i64),
+    #[error("history {history} is too short for two blocks of kt = {kt}")]
+    History { history: i64, kt: i64 },
+    #[error("need >= 2 regions and horizon >= 1, got {regions} and {horizon}")]
+    Shape { regions: i64, horizon: i64 },
+    #[error("need {ks} basis matrices of {regions} × {regions}")]
+    Basis { ks: i64, regions: i64 },
 }
 
 /// Gated temporal convolution: (P + residual) ⊙ σ(Q) over windows of `kt` steps.
@@ -184,13 +194,17 @@ pub struct Stgcn {
 
 impl Stgcn {
     /// Builds the model in `vs` over the Chebyshev basis of the region graph.
-    pub fn new(vs: &nn::Path<'_>, config: StgcnConfig, basis: &[Matrix]) -> Result<Self, String> {
+    pub fn new(
+        vs: &nn::Path<'_>,
+        config: StgcnConfig,
+        basis: &[Matrix],
+    ) -> Result<Self, ModelError> {
         config.validate()?;
         if basis.len() != config.ks as usize || basis.iter().any(|m| m.n as i64 != config.regions) {
-            return Err(format!(
-                "need {} basis matrices of {} × {}",
-                config.ks, config.regions, config.regions
-            ));
+            return Err(ModelError::Basis {
+                ks: config.ks,
+                regions: config.regions,
+            });
         }
         let values: Vec<f32> = basis
             .iter()

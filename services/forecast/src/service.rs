@@ -136,7 +136,8 @@ pub fn load_model(
         )));
     }
     let mut vs = tch::nn::VarStore::new(tch::Device::Cpu);
-    let model = Stgcn::new(&vs.root(), config.clone(), &basis[..ks]).map_err(mismatch)?;
+    let model = Stgcn::new(&vs.root(), config.clone(), &basis[..ks])
+        .map_err(|e| mismatch(e.to_string()))?;
     let weights = star_runtime::stem_file(stem, "safetensors");
     vs.load(&weights).map_err(|e| file_error(&weights, &e))?;
     Ok((vs, model, meta))

@@ -74,6 +74,17 @@ pub fn mae(model: &Stgcn, windows: &[Window]) -> f64 {
     })
 }
 
+/// Why training could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum TrainError {
+    #[error("need training and validation windows, got {train} and {validation}")]
+    NoWindows { train: usize, validation: usize },
+    #[error(transparent)]
+    Model(#[from] crate::ModelError),
+    #[error("libtorch: {0}")]
+    Torch(#[from] tch::TchError),
+}
+
 /// Trains a fresh model; `on_epoch` sees each epoch's report (a progress bar, a log line).
 pub fn train(
     config: StgcnConfig,
@@ -83,13 +94,12 @@ pub fn train(
     test: &[Window],
     settings: &TrainSettings,
     mut on_epoch: impl FnMut(&EpochReport),
-) -> Result<Trained, String> {
+) -> Result<Trained, TrainError> {
     if train.is_empty() || validation.is_empty() {
-        return Err(format!(
-            "need training and validation windows, got {} and {}",
-            train.len(),
-            validation.len()
-        ));
+        return Err(TrainError::NoWindows {
+            train: train.len(),
+            validation: validation.len(),
+        });
     }
     tch::manual_seed(settings.seed);
     let mut vs = nn::VarStore::new(Device::Cpu);
@@ -103,9 +113,7 @@ pub fn train(
     model.set_normalisation(mean, std);
     let mut best = nn::VarStore::new(Device::Cpu);
     let _shadow = Stgcn::new(&best.root(), model.config.clone(), basis)?;
-    let mut opt = nn::Adam::default()
-        .build(&vs, settings.learning_rate)
-        .map_err(|e| e.to_string())?;
+    let mut opt = nn::Adam::default().build(&vs, settings.learning_rate)?;
     let n = train.len() as i64;
     let mut epochs = Vec::new();
     let (mut best_mae, mut best_epoch) = (f64::INFINITY, 0);
@@ -125,14 +133,14 @@ pub fn train(
         on_epoch(&report);
         if report.validation_mae < best_mae {
             (best_mae, best_epoch) = (report.validation_mae, epoch);
-            best.copy(&vs).map_err(|e| e.to_string())?;
+            best.copy(&vs)?;
         }
         epochs.push(report);
         if epoch - best_epoch >= settings.patience {
             break;
         }
     }
-    vs.copy(&best).map_err(|e| e.to_string())?;
+    vs.copy(&best)?;
     Ok(Trained {
         vs,
         model,

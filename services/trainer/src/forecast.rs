@@ -127,8 +127,7 @@ impl HeldOutDays {
             &self.test,
             settings,
             on_epoch,
-        )
-        .map_err(anyhow::Error::msg)?;
+        )?;
         let version = format!("stgcn-{}-e{}", self.scenario, trained.best_epoch);
         save_checkpoint(&trained.vs, &trained.model, stem, &version)?;
         Ok(TrainedStgcn {
