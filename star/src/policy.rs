@@ -70,7 +70,7 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
         None => crate::learned::trained_reach_mask(&args.checkpoint)?,
     };
     if let Some(mask) = &reach_mask {
-        mask.validate().map_err(anyhow::Error::msg)?;
+        mask.validate()?;
     }
     let (net, regions) = args.network.load()?;
     let (net, regions) = (Arc::new(net), Arc::new(regions));

@@ -10,16 +10,16 @@ fn stamp(file: &std::path::Path) -> Option<(SystemTime, u64)> {
     Some((meta.modified().ok()?, meta.len()))
 }
 
-
 /// Calls `load` (on a blocking thread) whenever `file` changes — its modification time and
 /// size are looked at every `interval`: a stat poll works on every filesystem, container
 /// volumes included, where change notifications do not — or when `reload` is notified. A
 /// load that fails is logged and the service keeps what it has; `load` returns the loaded
 /// version for the log. Runs until the task is dropped. Writers should write the watched
 /// file last, by rename, so a change means a complete checkpoint.
-pub async fn watch_and_reload<F>(file: PathBuf, interval: Duration, reload: Arc<Notify>, load: F)
+pub async fn watch_and_reload<F, E>(file: PathBuf, interval: Duration, reload: Arc<Notify>, load: F)
 where
-    F: Fn() -> Result<String, String> + Send + Sync + 'static,
+    F: Fn() -> Result<String, E> + Send + Sync + 'static,
+    E: std::fmt::Display + Send + 'static,
 {
     let load = Arc::new(load);
     let mut seen = stamp(&file);
@@ -49,7 +49,6 @@ where
         }
     }
 }
-
 
 /// A `Notify` that SIGHUP triggers, for [`watch_and_reload`].
 pub fn reload_on_hangup() -> std::io::Result<Arc<Notify>> {

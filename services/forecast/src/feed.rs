@@ -58,7 +58,7 @@ pub async fn watch_checkpoint(
 ) {
     let file = star_runtime::stem_file(&stem, "json");
     star_runtime::watch_and_reload(file, interval, reload, move || {
-        forecaster.load_checkpoint(&stem).map_err(|e| e.to_string())
+        forecaster.load_checkpoint(&stem)
     })
     .await;
 }

@@ -82,6 +82,34 @@ struct TorchNets {
     nets: AgentNets,
 }
 
+/// Why a checkpoint cannot be served by this service.
+#[derive(Debug, thiserror::Error)]
+pub enum LoadError {
+    #[error(transparent)]
+    Checkpoint(#[from] star_marl::CheckpointError),
+    #[error(
+        "checkpoint {version} has K = {regions} and o_v of {observation_dim}; this service has K = {service_regions} and o_v of {service_observation_dim}"
+    )]
+    Shape {
+        version: String,
+        regions: i64,
+        observation_dim: i64,
+        service_regions: usize,
+        service_observation_dim: usize,
+    },
+    #[error("checkpoint {version} ({stem}) cannot be served here: {reason}")]
+    ElsewhereMade {
+        version: String,
+        stem: String,
+        reason: String,
+    },
+    #[error("checkpoint {version}: its agent network's weights: {source}")]
+    Weights {
+        version: String,
+        source: star_marl::NetError,
+    },
+}
+
 /// The loaded learned policies by name, and the exploration rate (0 when serving; the
 /// trainer raises it during training episodes).
 pub struct LearnedPolicies {
@@ -197,29 +225,28 @@ impl LearnedPolicies {
 
     /// Loads a checkpoint and serves it under its kind, replacing that kind's model; requests
     /// already deciding finish on the old one. Returns (kind, version).
-    pub fn load(&self, stem: &Path) -> Result<(String, String), String> {
-        let checkpoint = PolicyCheckpoint::load(stem).map_err(|e| e.to_string())?;
+    pub fn load(&self, stem: &Path) -> Result<(String, String), LoadError> {
+        let checkpoint = PolicyCheckpoint::load(stem)?;
         let config = checkpoint.nets.config();
         if config.regions as usize != self.regions
             || config.observation_dim as usize != self.observation_dim
         {
-            return Err(format!(
-                "checkpoint {} has K = {} and o_v of {}; this service has K = {} and o_v of {}",
-                checkpoint.meta.version,
-                config.regions,
-                config.observation_dim,
-                self.regions,
-                self.observation_dim
-            ));
+            return Err(LoadError::Shape {
+                version: checkpoint.meta.version,
+                regions: config.regions,
+                observation_dim: config.observation_dim,
+                service_regions: self.regions,
+                service_observation_dim: self.observation_dim,
+            });
         }
         match (&checkpoint.meta.serves_on, &self.serves_on) {
             (Some(made_for), Some(here)) => {
                 if let Some(reason) = made_for.mismatch(here) {
-                    return Err(format!(
-                        "checkpoint {} ({}) cannot be served here: {reason}",
-                        checkpoint.meta.version,
-                        stem.display()
-                    ));
+                    return Err(LoadError::ElsewhereMade {
+                        version: checkpoint.meta.version.clone(),
+                        stem: stem.display().to_string(),
+                        reason,
+                    });
                 }
             }
             (None, Some(_)) => tracing::warn!(
@@ -233,13 +260,15 @@ impl LearnedPolicies {
         if checkpoint.meta.envelope.is_none() {
             tracing::warn!(%version, "the checkpoint records no training envelope: calls outside the conditions it was trained in cannot be reported");
         }
-        let plain_agent =
-            match &checkpoint.nets {
-                AgentNets::Q(nets) => Some(nets.plain_agent().map_err(|e| {
-                    format!("checkpoint {version}: its agent network's weights: {e}")
-                })?),
-                AgentNets::Td3(_) => None,
-            };
+        let plain_agent = match &checkpoint.nets {
+            AgentNets::Q(nets) => {
+                Some(nets.plain_agent().map_err(|source| LoadError::Weights {
+                    version: version.clone(),
+                    source,
+                })?)
+            }
+            AgentNets::Td3(_) => None,
+        };
         let loaded = Arc::new(Loaded {
             torch: Mutex::new(TorchNets {
                 _vs: checkpoint.vs,

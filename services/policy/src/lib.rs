@@ -27,7 +27,7 @@ mod service;
 mod targets;
 
 pub use heuristics::Heuristic;
-pub use reach::{ReachMask, ReachMasker};
+pub use reach::{ReachMask, ReachMaskError, ReachMasker};
 pub use service::PolicyService;
 
 use rand::{Rng, SeedableRng};

@@ -15,17 +15,19 @@ pub struct ReachMask {
 
 impl ReachMask {
     /// The mask's time must be a positive number of seconds (named as its flag).
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ReachMaskError> {
         if self.reach_s.is_finite() && self.reach_s > 0.0 {
             Ok(())
         } else {
-            Err(format!(
-                "--reach-mask: need a positive number of seconds, got {}",
-                self.reach_s
-            ))
+            Err(ReachMaskError(self.reach_s))
         }
     }
 }
+
+/// A reach mask's time that is not a positive number of seconds.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("--reach-mask: need a positive number of seconds, got {0}")]
+pub struct ReachMaskError(pub f64);
 
 /// A [`ReachMask`] over one network and its regions: which regions each vehicle may be sent
 /// to. The policy that applies it and the simulator that logs it for the learner share it,

@@ -326,7 +326,7 @@ fn learned_requests_are_validated_like_the_others() {
     );
     let other = LearnedPolicies::new(K + 1, 3);
     assert!(
-        other.load(&stem).unwrap_err().contains("K = 4"),
+        other.load(&stem).unwrap_err().to_string().contains("K = 4"),
         "a checkpoint for another region count is refused"
     );
 }
@@ -365,7 +365,7 @@ fn a_checkpoint_is_refused_on_another_network_or_other_regions() {
     moved.region_centroids[1][0] += 50.0;
     meta.serves_on = Some(moved);
     rewrite(&meta);
-    let refused = on_this_service().load(&stem).unwrap_err();
+    let refused = on_this_service().load(&stem).unwrap_err().to_string();
     assert!(
         refused.contains("cannot be served here") && refused.contains("region 1"),
         "{refused}"
@@ -376,7 +376,7 @@ fn a_checkpoint_is_refused_on_another_network_or_other_regions() {
         ..here
     });
     rewrite(&meta);
-    let refused = on_this_service().load(&stem).unwrap_err();
+    let refused = on_this_service().load(&stem).unwrap_err().to_string();
     assert!(refused.contains("sha256:0000000000000000"), "{refused}");
 }
 

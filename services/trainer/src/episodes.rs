@@ -262,7 +262,7 @@ pub fn train(
             envelope.cloned(),
             &job.checkpoint,
         )?;
-        learned.load(&job.checkpoint).map_err(anyhow::Error::msg)?;
+        learned.load(&job.checkpoint)?;
         Ok(version)
     };
     save(&learner, 0, serde_json::Value::Null, None)?;

@@ -28,7 +28,6 @@ pub fn learned_policies(
     );
     let (kind, version) = learned
         .load(&stem)
-        .map_err(anyhow::Error::msg)
         .with_context(|| format!("--policy-checkpoint {}", stem.display()))?;
     anyhow::ensure!(
         kind == policy,
@@ -113,7 +112,7 @@ pub fn serve_checkpoints(
         Arc::new(LearnedPolicies::new(regions.count(), nearest_requests).on(net, regions));
     let reload = star_runtime::reload_on_hangup()?;
     for stem in checkpoints {
-        let (kind, version) = learned.load(stem).map_err(anyhow::Error::msg)?;
+        let (kind, version) = learned.load(stem)?;
         tracing::info!(%kind, %version, "checkpoint loaded");
         let (watched, stem) = (Arc::clone(&learned), stem.clone());
         tokio::spawn(star_runtime::watch_and_reload(

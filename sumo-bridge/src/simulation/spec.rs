@@ -105,7 +105,7 @@ impl SimulationSpec {
             );
         }
         if let Some(mask) = &self.reach_mask {
-            mask.validate().map_err(anyhow::Error::msg)?;
+            mask.validate()?;
         }
         let step_s = self.params.step_s;
         anyhow::ensure!(
