@@ -74,7 +74,9 @@ fn the_robustness_report_pairs_eval_folders_with_none_and_names_a_folder_it_cann
             metrics.as_object_mut().unwrap().extend(fields);
         }
         metrics["rebalancing_moves_per_vehicle"] = 2.0.into();
-        let report = serde_json::json!({ "metrics": metrics });
+        let report = serde_json::json!({
+            "seed": seed, "begin_s": 0.0, "end_s": 1800.0, "metrics": metrics,
+        });
         std::fs::write(run.join("metrics.json"), report.to_string()).unwrap();
     }
     let out = star()

@@ -75,11 +75,11 @@ pub fn read_cells(root: &Path) -> anyhow::Result<Vec<CellRuns>> {
                 if !file.exists() {
                     continue; // a run not finished yet
                 }
-                let (_, metrics) = crate::sweep::read_report(&file)?;
+                let run = crate::sweep::RecordedRun::read(&file)?;
                 cell.by_policy
                     .entry(policy.clone())
                     .or_default()
-                    .insert(seed, metrics);
+                    .insert(seed, run.metrics);
             }
         }
         if !cell.by_policy.is_empty() {
@@ -341,7 +341,9 @@ mod tests {
                 .join(policy)
                 .join(format!("seed-{seed}"));
             std::fs::create_dir_all(&run_dir).unwrap();
-            let report = serde_json::json!({ "seed": seed, "metrics": run(0.5, 1.0, 2.0) });
+            let report = serde_json::json!({
+                "seed": seed, "begin_s": 0.0, "end_s": 1800.0, "metrics": run(0.5, 1.0, 2.0),
+            });
             std::fs::write(run_dir.join("metrics.json"), report.to_string()).unwrap();
         }
         // An unfinished run has no metrics.json and is left out.

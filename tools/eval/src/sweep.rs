@@ -261,63 +261,72 @@ pub fn run_all(
         .collect()
 }
 
-/// A finished run's metrics.json: the whole report (for the settings it records) and its
-/// metrics.
-pub fn read_report(path: &Path) -> anyhow::Result<(serde_json::Value, Metrics)> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-    let report: serde_json::Value =
-        serde_json::from_str(&text).with_context(|| format!("{}: not JSON", path.display()))?;
-    let metrics: Metrics = serde_json::from_value(report["metrics"].clone())
-        .with_context(|| format!("{}: no readable \"metrics\"", path.display()))?;
-    Ok((report, metrics))
+/// What a finished run's metrics.json records about how it was made, and its metrics: the
+/// part of `star_sumo_bridge::RunReport` a sweep reads back, by type. Runs written before
+/// `fleet_start` and `idle_mode` were recorded started at the pickups and parked anywhere
+/// (the defaults).
+#[derive(Debug, Clone, serde::Deserialize)]
+pub struct RecordedRun {
+    pub seed: u64,
+    pub begin_s: f64,
+    pub end_s: f64,
+    #[serde(default)]
+    pub fleet_start: star_sumo_bridge::FleetStart,
+    #[serde(default)]
+    pub idle_mode: star_domain::IdleMode,
+    pub metrics: Metrics,
+}
+
+impl RecordedRun {
+    /// Reads `path` (a run's metrics.json); the error names the file.
+    pub fn read(path: &Path) -> anyhow::Result<Self> {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("cannot read {}", path.display()))?;
+        serde_json::from_str(&text)
+            .with_context(|| format!("{}: not a run's metrics.json", path.display()))
+    }
 }
 
 /// The metrics of a finished run that `--resume` reuses for `sim`, after checking that the
 /// run was made with its seed, window, fleet size, fleet start and idle mode: an --out that
 /// holds runs of other settings is refused, not silently mixed into the tables.
 pub fn finished_run(path: &Path, sim: &SimulationSpec) -> anyhow::Result<Metrics> {
-    let (report, metrics) = read_report(path)?;
-    // Runs written before `fleet_start` and `idle_mode` were recorded started at the pickups
-    // and parked anywhere.
-    let fleet_start = report["fleet_start"].as_str().unwrap_or("pickups");
-    let idle = report["idle_mode"].as_str().unwrap_or("park-anywhere");
+    let run = RecordedRun::read(path)?;
     let recorded = (
-        report["seed"].as_u64(),
-        report["begin_s"].as_f64(),
-        report["end_s"].as_f64(),
-        metrics.fleet_size,
-        fleet_start,
-        idle,
+        run.seed,
+        run.begin_s,
+        run.end_s,
+        run.metrics.fleet_size,
+        run.fleet_start,
+        run.idle_mode,
     );
     let wanted = (
-        Some(sim.seed),
-        Some(sim.begin_s),
-        Some(sim.end_s),
+        sim.seed,
+        sim.begin_s,
+        sim.end_s,
         sim.fleet,
-        sim.fleet_start.name(),
-        sim.idle.name(),
+        sim.fleet_start,
+        sim.idle,
     );
-    let shown = |v: Option<String>| v.unwrap_or_else(|| "?".to_owned());
     anyhow::ensure!(
         recorded == wanted,
         "--resume: {} is a run of seed {}, window {}–{} s, fleet {}, --fleet-start {}, --idle {}, \
          not of seed {}, window {}–{} s, fleet {}, --fleet-start {}, --idle {} (use another --out)",
         path.display(),
-        shown(recorded.0.map(|v| v.to_string())),
-        shown(recorded.1.map(|v| v.to_string())),
-        shown(recorded.2.map(|v| v.to_string())),
-        recorded.3,
-        recorded.4,
-        recorded.5,
+        run.seed,
+        run.begin_s,
+        run.end_s,
+        run.metrics.fleet_size,
+        run.fleet_start.name(),
+        run.idle_mode.name(),
         sim.seed,
         sim.begin_s,
         sim.end_s,
         sim.fleet,
-        wanted.4,
-        wanted.5
+        sim.fleet_start.name(),
+        sim.idle.name()
     );
-    Ok(metrics)
+    Ok(run.metrics)
 }
 
 #[cfg(test)]
