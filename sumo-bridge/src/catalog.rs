@@ -329,10 +329,7 @@ fn weekday(
                     seed,
                 },
             )
-            .map_err(|message| ScenarioError::File {
-                file: rates_file.clone(),
-                message,
-            })
+            .map_err(|e| ScenarioError::file(&rates_file, e.to_string()))
         };
         if !regions_file.exists() {
             // Where demand appears: the non-test weekdays' morning pickups at the operator's

@@ -194,6 +194,17 @@ pub struct OdDemand {
     pub manifest: DemandManifest,
 }
 
+/// Why OD demand cannot be sampled as specified.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum OdDemandError {
+    #[error("the window must lie within one day, begin < end: got {begin_s}–{end_s} s")]
+    Window { begin_s: f64, end_s: f64 },
+    #[error("{name} must be in [0, 1], got {value}")]
+    Share { name: &'static str, value: f64 },
+    #[error("an expected trip count of {lambda} cannot be sampled: {message}")]
+    Rate { lambda: f64, message: String },
+}
+
 /// Samples requests (and background trips) for the window.
 pub fn generate(
     net: &RoadNetwork,
@@ -201,19 +212,19 @@ pub fn generate(
     rates: &[OdRate],
     source: &Path,
     spec: &OdDemandSpec,
-) -> Result<OdDemand, String> {
+) -> Result<OdDemand, OdDemandError> {
     if !(spec.end_s > spec.begin_s && spec.begin_s >= 0.0 && spec.end_s <= 86_400.0) {
-        return Err(format!(
-            "the window must lie within one day, begin < end: got {}–{} s",
-            spec.begin_s, spec.end_s
-        ));
+        return Err(OdDemandError::Window {
+            begin_s: spec.begin_s,
+            end_s: spec.end_s,
+        });
     }
-    for (name, v, upper) in [
-        ("share", spec.share, 1.0),
-        ("background share", spec.background_share, 1.0),
+    for (name, value) in [
+        ("share", spec.share),
+        ("background share", spec.background_share),
     ] {
-        if !(v.is_finite() && (0.0..=upper).contains(&v)) {
-            return Err(format!("{name} must be in [0, 1], got {v}"));
+        if !(value.is_finite() && (0.0..=1.0).contains(&value)) {
+            return Err(OdDemandError::Share { name, value });
         }
     }
     let days = spec.count_days.days(spec.weekday);
@@ -246,7 +257,10 @@ pub fn generate(
                 continue;
             }
             let n = Poisson::new(lambda)
-                .map_err(|e| e.to_string())?
+                .map_err(|e| OdDemandError::Rate {
+                    lambda,
+                    message: e.to_string(),
+                })?
                 .sample(&mut rng) as u64;
             for _ in 0..n {
                 let depart_s = rand::Rng::random_range(&mut rng, from..to);

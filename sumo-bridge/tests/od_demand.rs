@@ -230,6 +230,24 @@ fn od_rates_become_poisson_requests_inside_their_zones() {
         .manifest;
     assert!((m.count_days - 51.0).abs() < 1e-9);
     assert!((m.market_trips_per_hour - 400.0 * c1 * c2 * 2.0 / 51.0).abs() < 1e-6);
+
+    // A window past midnight or a share outside [0, 1] is refused, saying which.
+    let mut late = spec(0);
+    late.end_s = 25.0 * 3600.0;
+    assert_eq!(
+        od_demand::generate(&net, &zones, &rates, &csv, &late).unwrap_err(),
+        od_demand::OdDemandError::Window {
+            begin_s: 8.0 * 3600.0,
+            end_s: 25.0 * 3600.0
+        }
+    );
+    let mut greedy = spec(0);
+    greedy.background_share = 1.5;
+    let refused = od_demand::generate(&net, &zones, &rates, &csv, &greedy).unwrap_err();
+    assert_eq!(
+        refused.to_string(),
+        "background share must be in [0, 1], got 1.5"
+    );
 }
 
 #[test]
