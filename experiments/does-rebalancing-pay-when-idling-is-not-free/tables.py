@@ -5,8 +5,9 @@ from the runs of experiments/does-rebalancing-pay-when-idling-is-not-free/run.sh
     experiments/does-rebalancing-pay-when-idling-is-not-free/tables.py OUT > worlds.md
 
 Every OUT/*/fleet-*/POLICY/seed-S/metrics.json is one run; its world is the `idle_mode` it
-records. `none`'s curb-idling runs are its park-anywhere runs with the hours it stood booked
-at the curb-idling rate (the same motion: only the engine differs); OUT/check holds a real
+records. `none`'s curb-idling runs, where the bridge did not run them (stage 4 does), are its
+park-anywhere runs with the hours it stood booked at the curb-idling rate (the same motion:
+only the engine differs); OUT/check holds a real
 curb-idling `none` run to compare with that. Means with 95 % t-intervals over seeds, and every
 policy − none paired by seed (* where the interval excludes 0).
 """
@@ -87,10 +88,11 @@ def load(root):
         metrics["_wall_s_per_hour"] = report["timing"]["total_s"] / hours
         metrics["_sumo_share"] = report["timing"]["sumo_step_s"] / report["timing"]["total_s"]
         runs.setdefault(world, {}).setdefault(policy, {})[seed] = metrics
+    # Without a `none` run by the bridge at the curb (stage 4 has one), it is derived.
     none = runs.get("park-anywhere", {}).get("none")
-    if none:
-        curb = runs.setdefault("curb-idling", {})
-        curb["none"] = {s: at_the_curb(m) for s, m in none.items()}
+    curb = runs.setdefault("curb-idling", {})
+    if none and "none" not in curb:
+        curb["none"] = {s: dict(at_the_curb(m), _derived=True) for s, m in none.items()}
     return runs, check
 
 
@@ -147,7 +149,7 @@ def main():
     for world in WORLDS:
         for policy, seeds in sorted(runs.get(world, {}).items()):
             walls = [m["_wall_s_per_hour"] for m in seeds.values() if "_wall_s_per_hour" in m]
-            if not walls or (world == "curb-idling" and policy == "none"):
+            if not walls or any(m.get("_derived") for m in seeds.values()):
                 continue  # derived runs cost nothing of their own
             share = [m["_sumo_share"] for m in seeds.values()]
             print(f"| {world} | {policy} | {len(walls)} | {sum(walls) / len(walls):.0f} "
