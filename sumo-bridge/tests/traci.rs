@@ -98,6 +98,15 @@ fn handshake_step_subscribe_and_close() {
     traci.close().unwrap();
 }
 
+/// A loopback port nobody listens on (bound and released).
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
 #[test]
 fn a_port_taken_before_sumo_binds_it_is_retried_on_another() {
     let dir = tempfile::tempdir().unwrap();
@@ -108,11 +117,7 @@ fn a_port_taken_before_sumo_binds_it_is_retried_on_another() {
         .bind(&std::net::SocketAddr::from(([127, 0, 0, 1], 0)).into())
         .unwrap();
     let busy = taken.local_addr().unwrap().as_socket().unwrap().port();
-    let free = std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port();
+    let free = free_port();
     let args = grid_args(dir.path());
     let only_busy = TraciClient::launch_on_ports(&sumo(), &args, [Ok(busy)]).unwrap_err();
     assert!(only_busy.port_taken(), "{only_busy}");
@@ -139,11 +144,7 @@ fn a_port_another_server_listens_on_is_never_connected_to() {
     let theirs = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
     theirs.set_nonblocking(true).unwrap();
     let taken = theirs.local_addr().unwrap().port();
-    let free = std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port();
+    let free = free_port();
     let args = grid_args(dir.path());
     let mut traci = TraciClient::launch_on_ports(&sumo(), &args, [Ok(taken), Ok(free)]).unwrap();
     traci.step(1.0).unwrap();
