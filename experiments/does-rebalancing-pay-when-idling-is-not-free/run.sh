@@ -6,7 +6,8 @@
 # (trained in park-anywhere) in every world, served outside its idle mode knowingly. Stage 2
 # (train-cruise, eval-cruise): STAR and DeepPool trained in `cruise`, then tested there. Stage 3
 # (train-cruise-paper, eval-cruise-paper): STAR with the paper reward, two training seeds. Stage 4
-# (curb-idling): `none` and the yardstick with engines idling at the curb.
+# (curb-idling): `none` and the yardstick with engines idling at the curb. Stage 5
+# (train-curb-idling, eval-curb-idling): STAR and DeepPool trained and tested at the curb.
 # Needs a torch build: `cargo build --release -p star-cli --features torch --bin star`.
 #
 #   [SEEDS=10 STAGES="yardstick star train-cruise eval-cruise" RESUME=1] experiments/does-rebalancing-pay-when-idling-is-not-free/run.sh [OUT=out/idle-worlds]
@@ -30,11 +31,11 @@ evaluate() { # WORLD OUTDIR POLICIES SEEDS [extra flags]
         "${WINDOW[@]}" --checkpoints "$OUT/models" --out "$dir" ${RESUME:+--resume} "$@" \
         > "$dir.log" 2>&1
 }
-train_in_cruise() { # NAME KIND FLAGS...: trains KIND in `cruise`, its best checkpoint → OUT/models/NAME
-    local name="$1" kind="$2"
-    shift 2
-    echo "$(date -u +%H:%M) training $name in cruise"
-    "$STAR" train --policy "$kind" --idle cruise --scenario lower-manhattan-weekday \
+train_in() { # WORLD NAME KIND FLAGS...: trains KIND in WORLD, its best checkpoint → OUT/models/NAME
+    local world="$1" name="$2" kind="$3"
+    shift 3
+    echo "$(date -u +%H:%M) training $name in $world"
+    "$STAR" train --policy "$kind" --idle "$world" --scenario lower-manhattan-weekday \
         --begin 28800 --end 30600 --fleet 100 --split train --episodes 10 \
         --epsilon-decay-episodes 18 --gradient-steps 300 --validate-every 5 --validation-seeds 2 \
         "$@" --checkpoint "$OUT/train-$name/$kind" --out "$OUT/train-$name" \
@@ -62,9 +63,9 @@ for stage in ${STAGES:-yardstick star}; do
         train-cruise)
             # Stage 2 of the README: the shipped checkpoint's training protocol, in `cruise`.
             pids=()
-            train_in_cruise star@cruise-eco-1 star --reward eco --eco-weight 1 --seed 0 &
+            train_in cruise star@cruise-eco-1 star --reward eco --eco-weight 1 --seed 0 &
             pids+=($!)
-            train_in_cruise deeppool@cruise deeppool --reward paper &
+            train_in cruise deeppool@cruise deeppool --reward paper &
             pids+=($!)
             for pid in "${pids[@]}"; do wait "$pid"; done # a failed training stops the script
             ;;
@@ -76,7 +77,7 @@ for stage in ${STAGES:-yardstick star}; do
             # Stage 3: is the eco reward why STAR missed? STAR with the paper reward, two seeds.
             pids=()
             for seed in 0 1; do
-                train_in_cruise "star@cruise-paper-$seed" star --reward paper --seed "$seed" &
+                train_in cruise "star@cruise-paper-$seed" star --reward paper --seed "$seed" &
                 pids+=($!)
             done
             for pid in "${pids[@]}"; do wait "$pid"; done
@@ -88,7 +89,20 @@ for stage in ${STAGES:-yardstick star}; do
             # Stage 4: the yardstick with idle engines running at the curb, `none` beside it.
             evaluate curb-idling "$OUT/curb-idling-yardstick" none,oracle-eco "$SEEDS"
             ;;
-        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper, curb-idling)" >&2; exit 2 ;;
+        train-curb-idling)
+            # Stage 5: STAR (paper reward, stage 3's better STAR) and DeepPool, trained at the curb.
+            pids=()
+            train_in curb-idling star@curb-paper-0 star --reward paper --seed 0 &
+            pids+=($!)
+            train_in curb-idling deeppool@curb deeppool --reward paper &
+            pids+=($!)
+            for pid in "${pids[@]}"; do wait "$pid"; done
+            ;;
+        eval-curb-idling)
+            BASELINES=none,deeppool@curb evaluate curb-idling "$OUT/curb-idling-trained" \
+                none,star@curb-paper-0,deeppool@curb "$SEEDS"
+            ;;
+        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper, curb-idling, train-curb-idling, eval-curb-idling)" >&2; exit 2 ;;
     esac
 done
 echo "tables: experiments/does-rebalancing-pay-when-idling-is-not-free/tables.py $OUT"
