@@ -7,7 +7,8 @@
 # (train-cruise, eval-cruise): STAR and DeepPool trained in `cruise`, then tested there. Stage 3
 # (train-cruise-paper, eval-cruise-paper): STAR with the paper reward, two training seeds. Stage 4
 # (curb-idling): `none` and the yardstick with engines idling at the curb. Stage 5
-# (train-curb-idling, eval-curb-idling): STAR and DeepPool trained and tested at the curb.
+# (train-curb-idling, eval-curb-idling, and -1 for training seed 1): STAR and DeepPool trained
+# and tested at the curb.
 # Needs a torch build: `cargo build --release -p star-cli --features torch --bin star`.
 #
 #   [SEEDS=10 STAGES="yardstick star train-cruise eval-cruise" RESUME=1] experiments/does-rebalancing-pay-when-idling-is-not-free/run.sh [OUT=out/idle-worlds]
@@ -102,7 +103,23 @@ for stage in ${STAGES:-yardstick star}; do
             BASELINES=none,deeppool@curb evaluate curb-idling "$OUT/curb-idling-trained" \
                 none,star@curb-paper-0,deeppool@curb "$SEEDS"
             ;;
-        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper, curb-idling, train-curb-idling, eval-curb-idling)" >&2; exit 2 ;;
+        train-curb-idling-1)
+            # Stage 5, training seed 1 of both methods.
+            pids=()
+            train_in curb-idling star@curb-paper-1 star --reward paper --seed 1 &
+            pids+=($!)
+            train_in curb-idling deeppool@curb-1 deeppool --reward paper --seed 1 &
+            pids+=($!)
+            for pid in "${pids[@]}"; do wait "$pid"; done
+            ;;
+        eval-curb-idling-1)
+            # Paired with the seed-0 sweep's `none` runs, copied in and resumed over.
+            mkdir -p "$OUT/curb-idling-trained-1/fleet-100"
+            cp -rn "$OUT/curb-idling-trained/fleet-100/none" "$OUT/curb-idling-trained-1/fleet-100/"
+            BASELINES=none,deeppool@curb-1 RESUME=1 evaluate curb-idling "$OUT/curb-idling-trained-1" \
+                none,star@curb-paper-1,deeppool@curb-1 "$SEEDS"
+            ;;
+        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper, curb-idling, train-curb-idling, eval-curb-idling, train-curb-idling-1, eval-curb-idling-1)" >&2; exit 2 ;;
     esac
 done
 echo "tables: experiments/does-rebalancing-pay-when-idling-is-not-free/tables.py $OUT"
