@@ -49,7 +49,7 @@ for stage in ${STAGES:-yardstick star}; do
     case "$stage" in
         yardstick)
             # Most informative first: park-anywhere's oracle-eco was measured before
-            # (issue13-3h.md), so it runs last; `none` in park-anywhere serves curb-idling too.
+            # (../three-hour-window/README.md), so it runs last; `none` in park-anywhere serves curb-idling too.
             evaluate cruise "$OUT/cruise" none,oracle-eco "$SEEDS"
             evaluate park-anywhere "$OUT/park-anywhere" none "$SEEDS"
             evaluate curb-idling "$OUT/check" none 1

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The first run of issue 13's protocol (experiments/first-weekday-protocol/README.md): STAR
+# The first run of the evaluation protocol (experiments/first-weekday-protocol/README.md): STAR
 # trained on the train split of lower-manhattan-weekday (Mon/Wed), its checkpoint chosen on
 # the validation split (Thu), then compared on the test split (Tue/Fri) with none, gr and ha
 # over 10 seeds, paired. 30-minute windows (08:00–08:30) and fleet 10 keep it to about an

@@ -5,7 +5,7 @@ use crate::common::{real_data, report};
 use std::path::Path;
 use std::process::Command;
 
-/// The shipped Lower Manhattan checkpoint (issue 13) serves held-out demand of its scenario,
+/// The shipped Lower Manhattan checkpoint serves held-out demand of its scenario,
 /// and is refused on a network other than its own.
 #[test]
 fn the_shipped_lower_manhattan_checkpoint_serves_test_days_and_only_its_network() {
