@@ -630,6 +630,11 @@ pub fn simulate_watched(
             report.timing.dispatch_s,
             report.timing.rebalance_s
         );
+        if let (Some(own), Some(sumo)) =
+            (report.peak_rss_mib.loop_mib, report.peak_rss_mib.sumo_mib)
+        {
+            println!("peak memory {own:.0} MiB (this process), {sumo:.0} MiB (SUMO)");
+        }
     }
     if report.dispatch_timed_out > 0 {
         println!(

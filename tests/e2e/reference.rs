@@ -13,13 +13,13 @@ fn reference_dir() -> PathBuf {
 }
 
 /// What a run must reproduce: its outputs with everything that depends on the clock or the
-/// process (wall times, run ids) taken out.
+/// process (wall times, run ids, memory) taken out.
 fn observed(out: &Path) -> serde_json::Value {
     let mut metrics: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     let run = metrics["run"].as_str().unwrap().to_owned();
     let report = metrics.as_object_mut().unwrap();
-    for clock in ["run", "timing"] {
+    for clock in ["run", "timing", "peak_rss_mib"] {
         report.remove(clock);
     }
     let steps: Vec<String> = std::fs::read_to_string(out.join("steps.csv"))

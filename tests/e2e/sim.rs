@@ -62,6 +62,15 @@ fn requests_are_served_within_the_limits_and_logged_to_sqlite() {
     assert!(served > 0, "nobody was served: {r}");
     // The work limits, not the clock, ended every solve: the run is reproducible.
     assert_eq!(r["dispatch_timed_out"].as_u64(), Some(0), "{r}");
+    // Peak memory of the loop's process and of its SUMO (a real SUMO holds a network: MiBs).
+    for process in ["loop_mib", "sumo_mib"] {
+        let mib = r["peak_rss_mib"][process].as_f64();
+        assert!(mib.is_some_and(|m| m > 1.0), "peak_rss_mib.{process}: {r}");
+    }
+    assert!(
+        stdout.contains("MiB (SUMO)"),
+        "the peak memory is printed: {stdout}"
+    );
     let rate = m["service_rate"].as_f64().unwrap();
     assert!((rate - served as f64 / received as f64).abs() < 1e-9);
     assert!(m["co2_per_passenger_kg"].as_f64().unwrap() > 0.0);

@@ -1,14 +1,20 @@
 //! Dispatch solve time (p50/p99), service rate and peak memory on the Lower Manhattan
-//! network, with requests resampled from the real FHV requests, for 10/100/1,000 vehicles ×
-//! 5/50/300 new requests per step and the three methods.
+//! network, with requests resampled from the real FHV requests, for fleets × new requests
+//! per step (default 10/100/1,000 × 5/50/300) and the three methods, on the same instances.
 //!
-//! Run: `cargo bench -p star-dispatcher --bench dispatch [-- SAMPLES]` (default 10 steps per
-//! cell; data from `$STAR_DATA_DIR`, default `../shared/data`). Service rate is requests
-//! served / requests offered in the step; the exact method's is also given relative to GR's.
+//! Run: `cargo bench -p star-dispatcher --bench dispatch [-- SAMPLES] [--fleets 500,1000,2000]
+//! [--requests 100,300,600] [--csv FILE] [--svg FILE]` (default 10 steps per cell; data from
+//! `$STAR_DATA_DIR`, default `../shared/data`). Service rate is requests served / requests
+//! offered in the step; the exact method's is also given relative to GR's, with the steps on
+//! which it served fewer than GR (it must never: GR is one of its incumbents). The exact
+//! method's phases (median ms) say where its budget goes. `--csv` writes one row per step and
+//! method; `--svg` plots p50 solve time against fleet size, log-log, one line per method and
+//! request count.
 use rand::{Rng, SeedableRng};
-use star_dispatcher::{Dispatcher, SolverConfig};
+use star_dispatcher::{Cutoff, Dispatcher, SolverConfig};
 use star_domain as d;
 use star_roadnet::RoadNetwork;
+use std::io::Write as _;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -121,19 +127,87 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
     sorted[((sorted.len() as f64 - 1.0) * p).round() as usize]
 }
 
+/// Command-line options after `--`.
+struct Options {
+    samples: u64,
+    fleets: Vec<usize>,
+    requests: Vec<usize>,
+    csv: Option<PathBuf>,
+    svg: Option<PathBuf>,
+}
+
+fn list(flag: &str, value: Option<String>) -> Vec<usize> {
+    let value = value.unwrap_or_else(|| panic!("{flag} needs a comma-separated list"));
+    value
+        .split(',')
+        .map(|x| {
+            x.trim()
+                .parse()
+                .unwrap_or_else(|_| panic!("{flag}: {x:?} is not a count"))
+        })
+        .collect()
+}
+
+fn options() -> Options {
+    let mut o = Options {
+        samples: 10,
+        fleets: vec![10, 100, 1000],
+        requests: vec![5, 50, 300],
+        csv: None,
+        svg: None,
+    };
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--fleets" => o.fleets = list("--fleets", args.next()),
+            "--requests" => o.requests = list("--requests", args.next()),
+            "--csv" => o.csv = args.next().map(PathBuf::from),
+            "--svg" => o.svg = args.next().map(PathBuf::from),
+            // cargo bench passes --bench to every harness = false target.
+            "--bench" => {}
+            other => {
+                o.samples = other
+                    .parse()
+                    .unwrap_or_else(|_| panic!("unknown argument {other:?}"))
+            }
+        }
+    }
+    o
+}
+
+const METHODS: [d::DispatchMethod; 3] = [
+    d::DispatchMethod::Greedy,
+    d::DispatchMethod::Reference,
+    d::DispatchMethod::Exact,
+];
+
+fn name(method: d::DispatchMethod) -> String {
+    format!("{method:?}").to_lowercase()
+}
+
+/// One method's steps in one cell.
+struct Cell {
+    fleet: usize,
+    requests: usize,
+    method: d::DispatchMethod,
+    times_ms: Vec<f64>,
+    served: Vec<u32>,
+    /// Expected CO2 (g) of every vehicle's plan after the step.
+    co2_g: Vec<f64>,
+}
+
 fn main() {
-    let samples: u64 = std::env::args()
-        .skip(1)
-        .find_map(|a| a.parse().ok())
-        .unwrap_or(10);
+    let o = options();
     let dir = data_dir().join("lower-manhattan");
     let net =
         Arc::new(RoadNetwork::load(dir.join("osm.net.xml.gz")).unwrap_or_else(|e| panic!("{e}")));
     let pool = real_requests(&dir.join("requests-days00-20.person.xml"));
     println!(
-        "network: {}; {} real requests to resample; {samples} steps per cell",
+        "network: {}; {} real requests to resample; {} steps per cell; {} rayon threads",
         net.summary(),
-        pool.len()
+        pool.len(),
+        o.samples,
+        rayon::current_num_threads()
     );
     let dispatcher = Dispatcher::new(
         Arc::clone(&net),
@@ -141,53 +215,133 @@ fn main() {
         Duration::from_secs(1),
     );
     // Warm the free-flow travel-time rows once, as a long-running service has them.
-    let warm = step(&net, &pool, 1000, 300, 999, d::DispatchMethod::Greedy);
+    let biggest = *o.fleets.iter().max().unwrap_or(&1000);
+    let warm = step(&net, &pool, biggest, 300, 999, d::DispatchMethod::Greedy);
     let _ = dispatcher.dispatch(&warm);
     println!(
-        "{:>6} {:>5} {:>10} {:>9} {:>9} {:>8} {:>9} {:>8}",
+        "{:>6} {:>5} {:>10} {:>9} {:>9} {:>8} {:>9} {:>8}  exact: steps below GR; CO2 vs GR; phases p50 ms",
         "fleet", "req", "method", "p50 ms", "p99 ms", "served", "vs GR", "peak MB"
     );
-    let progress = indicatif::ProgressBar::new(9 * 3 * samples);
+    let cells = o.fleets.len() * o.requests.len();
+    let progress = indicatif::ProgressBar::new((cells * METHODS.len()) as u64 * o.samples);
     progress.set_style(
         indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps {elapsed}")
             .expect("valid template"),
     );
-    for fleet in [10, 100, 1000] {
-        for requests in [5, 50, 300] {
-            let mut gr_rate = f64::NAN;
-            for method in [
-                d::DispatchMethod::Greedy,
-                d::DispatchMethod::Reference,
-                d::DispatchMethod::Exact,
-            ] {
+    let mut csv = o.csv.as_ref().map(|path| {
+        let mut w = std::io::BufWriter::new(
+            std::fs::File::create(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())),
+        );
+        writeln!(
+            w,
+            "fleet,requests,method,sample,solve_ms,served,expected_co2_g,timed_out,phases_ms"
+        )
+        .expect("write csv");
+        w
+    });
+    let mut results: Vec<Cell> = Vec::new();
+    for &fleet in &o.fleets {
+        for &requests in &o.requests {
+            let mut gr: Vec<u32> = Vec::new();
+            let mut gr_co2: Vec<f64> = Vec::new();
+            for method in METHODS {
                 reset_peak_rss();
-                let mut times = Vec::new();
-                let (mut served, mut offered) = (0usize, 0usize);
+                let mut cell = Cell {
+                    fleet,
+                    requests,
+                    method,
+                    times_ms: Vec::new(),
+                    served: Vec::new(),
+                    co2_g: Vec::new(),
+                };
                 let mut timed_out = 0;
-                for s in 0..samples {
+                let mut phases: Vec<(&'static str, Vec<f64>)> = Vec::new();
+                for s in 0..o.samples {
                     let problem = step(&net, &pool, fleet, requests, s, method);
                     let started = Instant::now();
-                    let outcome = dispatcher.dispatch(&problem).expect("valid instance");
-                    times.push(started.elapsed().as_secs_f64() * 1e3);
-                    served += outcome.stats.requests_served as usize;
-                    offered += requests;
+                    let cutoff = Cutoff::new(started + dispatcher.budget(&problem));
+                    let (outcome, phases_ms) = dispatcher
+                        .dispatch_profiled(&problem, started, &cutoff)
+                        .expect("valid instance");
+                    let ms = started.elapsed().as_secs_f64() * 1e3;
+                    cell.times_ms.push(ms);
+                    cell.served.push(outcome.stats.requests_served);
+                    cell.co2_g.push(outcome.stats.total_expected_co2_g);
                     timed_out += usize::from(outcome.stats.timed_out);
+                    for (phase, t) in &phases_ms {
+                        match phases.iter_mut().find(|(p, _)| p == phase) {
+                            Some((_, ts)) => ts.push(*t),
+                            None => phases.push((phase, vec![*t])),
+                        }
+                    }
+                    if let Some(w) = csv.as_mut() {
+                        let phases: Vec<String> = phases_ms
+                            .iter()
+                            .map(|(p, t)| format!("{p}={t:.1}"))
+                            .collect();
+                        writeln!(
+                            w,
+                            "{fleet},{requests},{},{s},{ms:.2},{},{:.1},{},{}",
+                            name(method),
+                            outcome.stats.requests_served,
+                            outcome.stats.total_expected_co2_g,
+                            outcome.stats.timed_out,
+                            phases.join(" ")
+                        )
+                        .expect("write csv");
+                    }
                     progress.inc(1);
                 }
-                times.sort_by(f64::total_cmp);
-                let rate = served as f64 / offered as f64;
                 if method == d::DispatchMethod::Greedy {
-                    gr_rate = rate;
+                    gr = cell.served.clone();
+                    gr_co2 = cell.co2_g.clone();
                 }
+                let mut sorted = cell.times_ms.clone();
+                sorted.sort_by(f64::total_cmp);
+                let offered = (requests as u64 * o.samples) as f64;
+                let rate = cell.served.iter().map(|&x| f64::from(x)).sum::<f64>() / offered;
+                let gr_rate = gr.iter().map(|&x| f64::from(x)).sum::<f64>() / offered;
+                let exact_notes = if method == d::DispatchMethod::Exact {
+                    let below = cell.served.iter().zip(&gr).filter(|(e, g)| e < g).count();
+                    let phases: Vec<String> = phases
+                        .iter_mut()
+                        .map(|(p, ts)| {
+                            ts.sort_by(f64::total_cmp);
+                            format!("{p} {:.0}", percentile(ts, 0.5))
+                        })
+                        .collect();
+                    // Expected CO2 of the plans against GR's, on the steps both served alike.
+                    let same: Vec<f64> = (0..cell.served.len())
+                        .filter(|&k| cell.served[k] == gr[k] && gr_co2[k] > 0.0)
+                        .map(|k| cell.co2_g[k] / gr_co2[k] - 1.0)
+                        .collect();
+                    let co2 = if same.is_empty() {
+                        "–".to_owned()
+                    } else {
+                        format!(
+                            "{:+.1} %",
+                            100.0 * same.iter().sum::<f64>() / same.len() as f64
+                        )
+                    };
+                    format!(
+                        "  {below} of {}; CO2 vs GR {co2} ({} steps); {}",
+                        o.samples,
+                        same.len(),
+                        phases.join(", ")
+                    )
+                } else {
+                    String::new()
+                };
                 progress.suspend(|| {
                     println!(
-                        "{fleet:>6} {requests:>5} {:>10} {:>9.1} {:>9.1} {:>8.3} {:>9} {:>8.0}{}",
-                        format!("{method:?}").to_lowercase(),
-                        percentile(&times, 0.5),
-                        percentile(&times, 0.99),
+                        "{fleet:>6} {requests:>5} {:>10} {:>9.1} {:>9.1} {:>8.3} {:>9} {:>8.0}{}{}",
+                        name(method),
+                        percentile(&sorted, 0.5),
+                        percentile(&sorted, 0.99),
                         rate,
                         format!("{:+.3}", rate - gr_rate),
                         peak_rss_mb(),
+                        exact_notes,
                         if timed_out > 0 {
                             format!("  ({timed_out} budget-limited)")
                         } else {
@@ -195,8 +349,74 @@ fn main() {
                         }
                     )
                 });
+                results.push(cell);
             }
         }
     }
     progress.finish_and_clear();
+    if let Some(path) = &o.svg {
+        log_log_plot(path, &results).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        println!("plot: {}", path.display());
+    }
+}
+
+/// p50 solve time against fleet size, both axes logarithmic: one line per method and
+/// request count, so the slope is the exponent of the growth.
+fn log_log_plot(path: &std::path::Path, cells: &[Cell]) -> Result<(), Box<dyn std::error::Error>> {
+    use plotters::prelude::*;
+    let p50 = |c: &Cell| {
+        let mut t = c.times_ms.clone();
+        t.sort_by(f64::total_cmp);
+        percentile(&t, 0.5).max(0.01)
+    };
+    let (x_min, x_max) = cells.iter().fold((f64::MAX, 1.0f64), |(lo, hi), c| {
+        (lo.min(c.fleet as f64), hi.max(c.fleet as f64))
+    });
+    let (y_min, y_max) = cells.iter().fold((f64::MAX, 0.0f64), |(lo, hi), c| {
+        (lo.min(p50(c)), hi.max(p50(c)))
+    });
+    let root = SVGBackend::new(path, (900, 600)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            "dispatch solve time (p50) by fleet size",
+            ("sans-serif", 20),
+        )
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(
+            (x_min * 0.8..x_max * 1.25).log_scale(),
+            (y_min * 0.5..y_max * 2.0).log_scale(),
+        )?;
+    chart
+        .configure_mesh()
+        .x_desc("vehicles")
+        .y_desc("solve time p50 (ms)")
+        .draw()?;
+    let mut requests: Vec<usize> = cells.iter().map(|c| c.requests).collect();
+    requests.sort_unstable();
+    requests.dedup();
+    for (m, method) in METHODS.iter().enumerate() {
+        for (k, &r) in requests.iter().enumerate() {
+            let color = Palette99::pick(m * requests.len() + k).to_rgba();
+            let points: Vec<(f64, f64)> = cells
+                .iter()
+                .filter(|c| c.method == *method && c.requests == r)
+                .map(|c| (c.fleet as f64, p50(c)))
+                .collect();
+            chart
+                .draw_series(LineSeries::new(points, color.stroke_width(2)))?
+                .label(format!("{} · {r} requests", name(*method)))
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+        }
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperLeft)
+        .draw()?;
+    root.present()?;
+    Ok(())
 }

@@ -124,6 +124,18 @@ impl Dispatcher {
         started: Instant,
         cutoff: &Cutoff,
     ) -> Result<d::DispatchOutcome, DispatchError> {
+        self.dispatch_profiled(problem, started, cutoff)
+            .map(|(outcome, _)| outcome)
+    }
+
+    /// [`Self::dispatch_until`] with the wall time of each phase (ms, in order, `resolve`
+    /// first): where a budget went, for benches and profiling.
+    pub fn dispatch_profiled(
+        &self,
+        problem: &d::DispatchProblem,
+        started: Instant,
+        cutoff: &Cutoff,
+    ) -> Result<(d::DispatchOutcome, Vec<(&'static str, f64)>), DispatchError> {
         let oracle = self.oracle_for(problem)?;
         let travel = Travel {
             net: &self.net,
@@ -172,12 +184,11 @@ impl Dispatcher {
                 "commitments already late; planned as early as possible"
             );
         }
-        Ok(outcome(
-            problem,
-            &requests,
-            &open,
-            solution,
-            started.elapsed(),
+        let mut phases_ms = vec![("resolve", resolve_ms)];
+        phases_ms.extend_from_slice(&solution.phases_ms);
+        Ok((
+            outcome(problem, &requests, &open, solution, started.elapsed()),
+            phases_ms,
         ))
     }
 }

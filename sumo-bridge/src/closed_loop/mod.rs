@@ -307,6 +307,10 @@ pub async fn run_episode(
                 .collect(),
         ),
     };
+    let peak_rss_mib = PeakRss {
+        loop_mib: crate::traci::peak_rss_mib(std::process::id()),
+        sumo_mib: traci.sumo_peak_rss_mib(),
+    };
     let _ = traci.close();
     episode.timing.total_s = started.elapsed().as_secs_f64();
     Ok(RunReport {
@@ -320,6 +324,7 @@ pub async fn run_episode(
         end_s: cfg.end_s,
         metrics: Metrics::compute(&measurements),
         timing: episode.timing.clone(),
+        peak_rss_mib,
         dispatch_failures: episode.dispatch_failures,
         dispatch_timed_out: episode.dispatch_timed_out,
         rebalance_fallbacks: episode.rebalance_fallbacks,

@@ -145,6 +145,15 @@ pub struct LoopTiming {
     pub records_s: f64,
 }
 
+/// Peak resident memory (MiB) at the run's end: the process that ran the loop (with any
+/// in-process services, and every other run of a `star eval` sharing it) and its SUMO.
+/// `None` where /proc cannot tell (or, for the loop, a bare SUMO run).
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+pub struct PeakRss {
+    pub loop_mib: Option<f64>,
+    pub sumo_mib: Option<f64>,
+}
+
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct RunReport {
     pub run: String,
@@ -163,6 +172,7 @@ pub struct RunReport {
     pub idle_mode: d::IdleMode,
     pub metrics: Metrics,
     pub timing: LoopTiming,
+    pub peak_rss_mib: PeakRss,
     pub dispatch_failures: u64,
     /// Dispatch calls whose time budget ran out before the solver's work limits did. Their
     /// answers depend on how fast and how loaded the machine was, so a run with any is not

@@ -102,6 +102,7 @@ impl Simulation {
                 sumo_step_s: wall,
                 ..Default::default()
             },
+            peak_rss_mib: Default::default(),
             dispatch_failures: 0,
             dispatch_timed_out: 0,
             rebalance_fallbacks: 0,

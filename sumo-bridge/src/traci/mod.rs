@@ -10,7 +10,10 @@
 
 mod commands;
 mod listener;
+mod memory;
 mod wire;
+
+pub use memory::peak_rss_mib;
 
 use crate::sumo::SumoInstall;
 use std::io::{BufReader, BufWriter, Read, Write};
@@ -280,6 +283,12 @@ pub struct TraciClient {
 }
 
 impl TraciClient {
+    /// Peak resident memory (MiB) of the SUMO process this client started, so far; `None`
+    /// for a SUMO it did not start, or where /proc cannot tell.
+    pub fn sumo_peak_rss_mib(&self) -> Option<f64> {
+        peak_rss_mib(self.child.as_ref()?.id())
+    }
+
     /// Starts `sumo` with `args` plus a free `--remote-port`, and connects to it.
     pub fn launch(sumo: &SumoInstall, args: &[String]) -> Result<Self> {
         Self::launch_on_ports(sumo, args, std::iter::repeat_with(free_port))
