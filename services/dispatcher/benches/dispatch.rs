@@ -9,7 +9,9 @@
 //! which it served fewer than GR (it must never: GR is one of its incumbents). The exact
 //! method's phases (median ms) say where its budget goes. `--csv` writes one row per step and
 //! method; `--svg` plots p50 solve time against fleet size, log-log, one line per method and
-//! request count.
+//! request count. `--live` gives every step its own live travel times (each routable edge's
+//! free-flow time × a factor drawn in [1, 1.5], under a new version), as the closed loop does
+//! every decision step: the dispatcher then computes its travel-time rows afresh per call.
 use rand::{Rng, SeedableRng};
 use star_dispatcher::{Cutoff, Dispatcher, SolverConfig};
 use star_domain as d;
@@ -57,6 +59,7 @@ fn step(
     requests: usize,
     seed: u64,
     method: d::DispatchMethod,
+    live: bool,
 ) -> d::DispatchProblem {
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
     let main: Vec<&star_roadnet::Edge> =
@@ -110,6 +113,18 @@ fn step(
             passengers: 1,
         });
     }
+    let edge_travel_times = if live {
+        net.edges()
+            .iter()
+            .filter(|e| e.routable)
+            .map(|e| d::EdgeTravelTime {
+                edge: d::EdgeId::from(e.id.as_str()),
+                travel_time_s: e.free_flow_time_s() * rng.random_range(1.0..1.5),
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
     d::DispatchProblem {
         now_s: now,
         vehicles,
@@ -118,8 +133,9 @@ fn step(
         time_budget: Some(Duration::from_millis(900)),
         method,
         tie_break: d::TieBreak::Co2,
-        edge_travel_times: vec![],
-        travel_time_version: None,
+        edge_travel_times,
+        // A new version per call: each is another decision step's snapshot.
+        travel_time_version: live.then(|| format!("{fleet}-{requests}-{seed}-{method:?}")),
     }
 }
 
@@ -134,6 +150,7 @@ struct Options {
     requests: Vec<usize>,
     csv: Option<PathBuf>,
     svg: Option<PathBuf>,
+    live: bool,
 }
 
 fn list(flag: &str, value: Option<String>) -> Vec<usize> {
@@ -155,6 +172,7 @@ fn options() -> Options {
         requests: vec![5, 50, 300],
         csv: None,
         svg: None,
+        live: false,
     };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
@@ -163,6 +181,7 @@ fn options() -> Options {
             "--requests" => o.requests = list("--requests", args.next()),
             "--csv" => o.csv = args.next().map(PathBuf::from),
             "--svg" => o.svg = args.next().map(PathBuf::from),
+            "--live" => o.live = true,
             // cargo bench passes --bench to every harness = false target.
             "--bench" => {}
             other => {
@@ -203,21 +222,36 @@ fn main() {
         Arc::new(RoadNetwork::load(dir.join("osm.net.xml.gz")).unwrap_or_else(|e| panic!("{e}")));
     let pool = real_requests(&dir.join("requests-days00-20.person.xml"));
     println!(
-        "network: {}; {} real requests to resample; {} steps per cell; {} rayon threads",
+        "network: {}; {} real requests to resample; {} steps per cell; {} rayon threads; {}",
         net.summary(),
         pool.len(),
         o.samples,
-        rayon::current_num_threads()
+        rayon::current_num_threads(),
+        if o.live {
+            "live travel times per step"
+        } else {
+            "free-flow travel times (rows warm)"
+        }
     );
     let dispatcher = Dispatcher::new(
         Arc::clone(&net),
         SolverConfig::default(),
         Duration::from_secs(1),
     );
-    // Warm the free-flow travel-time rows once, as a long-running service has them.
-    let biggest = *o.fleets.iter().max().unwrap_or(&1000);
-    let warm = step(&net, &pool, biggest, 300, 999, d::DispatchMethod::Greedy);
-    let _ = dispatcher.dispatch(&warm);
+    // Warm the free-flow travel-time rows, as a long-running service has them: ten steps of
+    // 2,000 vehicles stand on nearly every edge, so no cell pays for rows another did not.
+    for seed in 990..1000 {
+        let warm = step(
+            &net,
+            &pool,
+            2000,
+            300,
+            seed,
+            d::DispatchMethod::Greedy,
+            false,
+        );
+        let _ = dispatcher.dispatch(&warm);
+    }
     println!(
         "{:>6} {:>5} {:>10} {:>9} {:>9} {:>8} {:>9} {:>8}  exact: steps below GR; CO2 vs GR; phases p50 ms",
         "fleet", "req", "method", "p50 ms", "p99 ms", "served", "vs GR", "peak MB"
@@ -257,7 +291,7 @@ fn main() {
                 let mut timed_out = 0;
                 let mut phases: Vec<(&'static str, Vec<f64>)> = Vec::new();
                 for s in 0..o.samples {
-                    let problem = step(&net, &pool, fleet, requests, s, method);
+                    let problem = step(&net, &pool, fleet, requests, s, method, o.live);
                     let started = Instant::now();
                     let cutoff = Cutoff::new(started + dispatcher.budget(&problem));
                     let (outcome, phases_ms) = dispatcher
