@@ -37,14 +37,7 @@ fn real_requests(path: &std::path::Path) -> Vec<(String, f64, String)> {
 }
 
 fn peak_rss_mb() -> f64 {
-    std::fs::read_to_string("/proc/self/status")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("VmHWM:"))
-                .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
-        })
-        .map_or(f64::NAN, |kb| kb / 1024.0)
+    star_sumo_bridge::traci::peak_rss_mib(std::process::id()).unwrap_or(f64::NAN)
 }
 
 fn reset_peak_rss() {
