@@ -29,9 +29,11 @@ python3 scripts/check-doc-links.py
 step "cargo test"
 cargo test --workspace --locked --all-features "$@"
 # The benches the README and ARCHITECTURE.md name are built (not run: they measure, they do
-# not assert), so none of them rots.
+# not assert), so none of them rots. Built with the tests' profile and features, they reuse
+# every crate the tests just built (seconds); `cargo build --benches` would compile the whole
+# workspace a second time with optimisation (the bench profile: minutes, for no more checking).
 step "benches build"
-cargo build --workspace --locked --all-features --benches
+cargo test --workspace --locked --all-features --benches --no-run
 # The containers end to end (docker-compose.yml on images built here), on the test build's
 # binary (before the light build below replaces target/debug/star); opt-in: with the image
 # builds it does not fit CI's budget.

@@ -483,34 +483,55 @@ mod tests {
         }))
     }
 
-    #[tokio::test(start_paused = true)]
-    async fn callers_deadline_wins_when_earlier() {
-        let request = http::Request::builder()
-            .header("grpc-timeout", "50m")
-            .body(())
-            .unwrap();
-        let started = tokio::time::Instant::now();
-        let response = never_answers(Duration::from_secs(5))
-            .oneshot(request)
-            .await
-            .unwrap();
-        assert_eq!(grpc_status(&response), Some("4"), "DEADLINE_EXCEEDED");
-        assert_eq!(started.elapsed(), Duration::from_millis(50));
+    /// `request` through a handler that never answers, behind a deadline layer whose server
+    /// default is `default`: the response, and how long it took. In real time (tokio's paused
+    /// clock would need its `test-util` feature, and that one feature made the light build
+    /// compile most of the workspace again); whichever deadline fired is told apart by a
+    /// 600-fold gap, so a loaded machine cannot blur it.
+    async fn deadline_response(
+        default: Duration,
+        request: http::Request<()>,
+    ) -> (HttpResponse, Duration) {
+        let started = std::time::Instant::now();
+        let response = tokio::time::timeout(Duration::from_secs(120), {
+            never_answers(default).oneshot(request)
+        })
+        .await
+        .expect("neither deadline fired within two minutes")
+        .unwrap();
+        (response, started.elapsed())
     }
 
-    #[tokio::test(start_paused = true)]
+    #[tokio::test]
+    async fn callers_deadline_wins_when_earlier() {
+        let request = http::Request::builder()
+            .header("grpc-timeout", "100m")
+            .body(())
+            .unwrap();
+        let (response, took) = deadline_response(Duration::from_secs(60), request).await;
+        assert_eq!(grpc_status(&response), Some("4"), "DEADLINE_EXCEEDED");
+        assert!(
+            took >= Duration::from_millis(100),
+            "fired before the caller's 100 ms: {took:?}"
+        );
+        assert!(
+            took < Duration::from_secs(60),
+            "the server's 60 s fired, not the caller's 100 ms"
+        );
+    }
+
+    #[tokio::test]
     async fn server_default_caps_a_later_caller_deadline() {
         let request = http::Request::builder()
             .header("grpc-timeout", "1H")
             .body(())
             .unwrap();
-        let started = tokio::time::Instant::now();
-        let response = never_answers(Duration::from_secs(5))
-            .oneshot(request)
-            .await
-            .unwrap();
-        assert_eq!(grpc_status(&response), Some("4"));
-        assert_eq!(started.elapsed(), Duration::from_secs(5));
+        let (response, took) = deadline_response(Duration::from_millis(100), request).await;
+        assert_eq!(grpc_status(&response), Some("4"), "DEADLINE_EXCEEDED");
+        assert!(
+            took >= Duration::from_millis(100),
+            "fired before the server's 100 ms: {took:?}"
+        );
     }
 
     /// A handler that answers with `status` before any message, as tonic does for errors.
