@@ -26,11 +26,9 @@ FLEET="${FLEET:-100}"
 COMMON=(--scenario lower-manhattan-weekday --begin "${BEGIN:-28800}" --end "${END:-30600}"
     --split test --fleets "$FLEET" --seeds "${SEEDS:-10}" --jobs 2 --checkpoints "$OUT/models")
 mkdir -p "$OUT/models"
-for ext in safetensors json; do
-    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@eco-1.$ext"
-    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@reach-$REACH.$ext"
-    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@veto-$REACH.$ext"
-done
+copy_unguarded models/star-lower-manhattan-weekday "$OUT/models/star@eco-1"
+copy_unguarded models/star-lower-manhattan-weekday "$OUT/models/star@reach-$REACH"
+copy_unguarded models/star-lower-manhattan-weekday "$OUT/models/star@veto-$REACH"
 STAGES="${STAGES:-mask parity}"
 
 if [[ " $STAGES " == *" mask "* ]]; then

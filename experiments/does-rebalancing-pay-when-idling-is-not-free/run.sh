@@ -21,9 +21,7 @@ OUT="${1:-out/idle-worlds}"
 SEEDS="${SEEDS:-10}"
 WINDOW=(--scenario lower-manhattan-weekday --split test --begin 28800 --end 39600 --fleets 100)
 mkdir -p "$OUT/models"
-for ext in safetensors json; do
-    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@shipped.$ext"
-done
+copy_unguarded models/star-lower-manhattan-weekday "$OUT/models/star@shipped"
 evaluate() { # WORLD OUTDIR POLICIES SEEDS [extra flags]
     local world="$1" dir="$2" policies="$3" seeds="$4"
     shift 4

@@ -112,9 +112,7 @@ if has score; then
 fi
 has eval || exit 0
 
-for ext in safetensors json; do
-    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@eco-1.$ext"
-done
+copy_unguarded models/star-lower-manhattan-weekday "$OUT/models/star@eco-1"
 EVAL=("${WINDOW[@]}" --split test --fleets 100 --seeds "${SEEDS:-10}" --jobs 2
     --checkpoints "$OUT/models" --out "$OUT/eval" --baselines none,star@eco-1)
 "$STAR" eval --resume --policies none,star@eco-1 "${EVAL[@]}" > "$OUT/eval.log" 2>&1

@@ -27,9 +27,7 @@ WINDOW=(--scenario lower-manhattan-weekday --begin "${BEGIN:-28800}" --end "${EN
 BUDGET=(--episodes "${EPISODES:-30}" --gradient-steps "${GRADIENT_STEPS:-300}"
     --validate-every "${VALIDATE_EVERY:-5}" --validation-seeds 2)
 mkdir -p "$OUT/models"
-for ext in safetensors json; do
-    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@shipped.$ext"
-done
+copy_unguarded models/star-lower-manhattan-weekday "$OUT/models/star@shipped"
 
 STAGES="${STAGES:-train eval}"
 pids=()

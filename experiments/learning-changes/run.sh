@@ -41,9 +41,7 @@ WINDOW=(--scenario lower-manhattan-weekday --begin "${BEGIN:-28800}" --end "${EN
 BUDGET=(--episodes "${EPISODES:-20}" --epsilon-decay-episodes 18 --gradient-steps 300
     --validate-every 5 --validation-seeds 2 --reward eco)
 mkdir -p "$OUT/models"
-for ext in safetensors json; do
-    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@eco-1.$ext"
-done
+copy_unguarded models/star-lower-manhattan-weekday "$OUT/models/star@eco-1"
 STAGES="${STAGES:-train eval}"
 
 train() { # NAME ECO_WEIGHT FLAGS...

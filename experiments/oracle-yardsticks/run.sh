@@ -17,9 +17,7 @@ OUT="${1:-out/oracle-yardsticks}"
 WINDOW=(--scenario lower-manhattan-weekday --begin "${BEGIN:-28800}" --end "${END:-30600}")
 POLICIES="${POLICIES:-none,gr,oracle,oracle-eco,star@shipped}"
 mkdir -p "$OUT/models"
-for ext in safetensors json; do
-    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@shipped.$ext"
-done
+copy_unguarded models/star-lower-manhattan-weekday "$OUT/models/star@shipped"
 for fleet in ${FLEETS:-100 10 5}; do
     "$STAR" eval --policies "$POLICIES" --fleets "$fleet" --seeds "${SEEDS:-10}" --jobs 2 \
         "${WINDOW[@]}" --split test --checkpoints "$OUT/models" --out "$OUT/f$fleet" ${RESUME:+--resume} \

@@ -40,9 +40,7 @@ EVAL_WINDOW=(--scenario lower-manhattan-weekday --begin "${EVAL_BEGIN:-$BEGIN}" 
 BUDGET=(--episodes "${EPISODES:-10}" --epsilon-decay-episodes "${EPSILON_DECAY_EPISODES:-18}"
     --gradient-steps "${GRADIENT_STEPS:-300}" --validate-every "${VALIDATE_EVERY:-5}" --validation-seeds 2)
 mkdir -p "$OUT/models"
-for ext in safetensors json; do
-    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star@eco-1.$ext"
-done
+copy_unguarded models/star-lower-manhattan-weekday "$OUT/models/star@eco-1"
 STAGES="${STAGES:-train eval}"
 F="f$TRAIN_FLEET"
 # A training window other than the default half hour is named in its models: f100-180min.

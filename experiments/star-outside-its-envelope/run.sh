@@ -24,9 +24,7 @@ OUT="${1:-out/envelope}"
 SEEDS="${SEEDS:-10}"
 FLEETS="${FLEETS:-10}"
 mkdir -p "$OUT/models"
-for ext in safetensors json; do
-    cp "models/star-lower-manhattan-weekday.$ext" "$OUT/models/star.$ext"
-done
+copy_unguarded models/star-lower-manhattan-weekday "$OUT/models/star"
 evaluate() { # OUTDIR POLICIES FLEETS [window and extra flags]
     local dir="$1" policies="$2" fleets="$3"
     shift 3

@@ -16,9 +16,9 @@ pub struct EvalArgs {
     /// Policies to compare; `sumo-greedy`, `sumo-greedyClosest`, `sumo-greedyShared` and
     /// `sumo-routeExtension` are SUMO's own dispatchers on the same scenario (bare SUMO).
     /// `KIND@VARIANT` (e.g. `star@eco`) is a second checkpoint of a learned kind, loaded from
-    /// `CHECKPOINTS/KIND@VARIANT` and reported under that name; `+guard[=RULE]` after a
-    /// learned entry (`star+guard`, `star+guard=unserved`) runs the same checkpoint with
-    /// `--move-guard[=RULE]`.
+    /// `CHECKPOINTS/KIND@VARIANT` and reported under that name; `+guard[=RULE|off]` after a
+    /// learned entry (`star+guard`, `star+guard=unserved`, `star+guard=off`) runs the same
+    /// checkpoint with `--move-guard[=RULE|off]` (without it, with the rule it ships with).
     #[arg(
         long,
         value_delimiter = ',',

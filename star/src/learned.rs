@@ -15,7 +15,7 @@ mod imp;
 
 pub use imp::{
     InProcessForecast, Learned, checkpoint_serving, learned_policies, serve_checkpoints,
-    serve_forecast, serve_learned, trained_reach_mask,
+    serve_forecast, serve_learned, shipped_move_guard, trained_reach_mask,
 };
 
 /// Whether this build serves learned policies (star, qmix, dqn, td3, deeppool).
@@ -37,6 +37,8 @@ pub struct CheckpointServing {
     pub regions: Option<star_sumo_bridge::simulation::CheckpointRegions>,
     /// The reach mask it was trained under.
     pub reach_mask: Option<star_policy::ReachMask>,
+    /// The move guard it ships with (`PolicyMeta::move_guard`).
+    pub move_guard: Option<star_domain::MoveGuardRule>,
     /// Whether a learned checkpoint is served at all (and so the run checked against its
     /// envelope).
     pub learned: bool,
@@ -187,6 +189,28 @@ mod tests {
         assert_eq!(
             ForecastChoice::from_flag(Some(Path::new("mine"))).checkpoint("ha", "x"),
             Some(PathBuf::from("mine"))
+        );
+    }
+
+    /// `star policy` without `--move-guard` serves the rule the first checkpoint that ships
+    /// one ships with: the shipped Lower Manhattan STAR's `demand`, the grid's none.
+    #[cfg(feature = "torch")]
+    #[test]
+    fn the_policy_service_takes_the_move_guard_a_checkpoint_ships_with() {
+        let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models");
+        let grid = models.join("star-grid-8x24");
+        let manhattan = models.join("star-lower-manhattan-weekday");
+        assert_eq!(
+            shipped_move_guard(&[grid.clone(), manhattan]).unwrap(),
+            Some(star_domain::MoveGuardRule::Demand)
+        );
+        assert_eq!(shipped_move_guard(&[grid]).unwrap(), None);
+        let missing = shipped_move_guard(&[models.join("no-such-checkpoint")])
+            .unwrap_err()
+            .to_string();
+        assert!(
+            missing.contains("--checkpoint") && missing.contains("no-such-checkpoint"),
+            "{missing}"
         );
     }
 }

@@ -35,10 +35,11 @@ pub struct PolicyArgs {
     #[command(flatten)]
     pub reach: crate::sim::ReachMaskArgs,
     /// Learned policies' vehicles stay unless the move brings them nearer an open request's
-    /// pickup (as `star sim --move-guard`).
+    /// pickup (as `star sim --move-guard`); without the flag, the rule the first checkpoint
+    /// ships with; `off` drives every move.
     #[arg(long, value_name = "RULE", num_args = 0..=1, require_equals = true,
-          default_missing_value = "nearer", value_parser = star_domain::MoveGuardRule::parse)]
-    pub move_guard: Option<star_domain::MoveGuardRule>,
+          default_missing_value = "nearer", value_parser = star_domain::MoveGuardChoice::parse)]
+    pub move_guard: Option<star_domain::MoveGuardChoice>,
     #[command(flatten)]
     pub network: crate::dispatcher::NetworkRegionArgs,
     #[command(flatten)]
@@ -72,12 +73,16 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
     if let Some(mask) = &reach_mask {
         mask.validate()?;
     }
+    let move_guard = match args.move_guard {
+        Some(choice) => choice.rule(),
+        None => crate::learned::shipped_move_guard(&args.checkpoint)?,
+    };
     let (net, regions) = args.network.load()?;
     let (net, regions) = (Arc::new(net), Arc::new(regions));
     let rebalancer = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions))
         .with_observation_params(observation_params)
         .with_reach_mask(reach_mask)
-        .with_move_guard(args.move_guard);
+        .with_move_guard(move_guard);
     let rebalancer = crate::learned::serve_checkpoints(
         rebalancer,
         &args.checkpoint,

@@ -197,10 +197,12 @@ pub struct SimArgs {
     /// `demand`, unless the requests the run left waiting in its target region over the last
     /// hour call for one more vehicle there (one passenger in the next 10 minutes per idle
     /// vehicle). The safety net for serving a policy outside the conditions it was trained in
-    /// (`star_policy::move_guard`, `star_policy::demand_guard`).
+    /// (`star_policy::move_guard`, `star_policy::demand_guard`). Without the flag a checkpoint
+    /// is served with the rule it ships with (`move_guard` in its JSON: `demand` for the
+    /// shipped Lower Manhattan STAR); `off` drives every move.
     #[arg(long, value_name = "RULE", num_args = 0..=1, require_equals = true,
-          default_missing_value = "nearer", value_parser = star_domain::MoveGuardRule::parse)]
-    pub move_guard: Option<star_domain::MoveGuardRule>,
+          default_missing_value = "nearer", value_parser = star_domain::MoveGuardChoice::parse)]
+    pub move_guard: Option<star_domain::MoveGuardChoice>,
     /// What idle fleet vehicles do, a declared assumption of the world: `park-anywhere`
     /// (off the road where they stand, engine off, no capacity limit: the optimistic bound),
     /// `curb-idling` (the same, engine running at a measured idle rate), or `cruise` (driving
@@ -545,6 +547,13 @@ pub fn simulate_watched(
             }
         );
         spec.reach_mask = Some(mask);
+    }
+    if let (None, Some(rule)) = (spec.move_guard, serving.move_guard) {
+        println!(
+            "policy {}: served with the move guard its checkpoint ships with ({rule}; --move-guard=off drives every move)",
+            spec.policy
+        );
+        spec.move_guard = Some(star_domain::MoveGuardChoice::Rule(rule));
     }
     let mut simulation = Simulation::build(spec)?;
     let forecaster = match forecast.checkpoint(

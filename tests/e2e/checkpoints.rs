@@ -77,21 +77,37 @@ fn the_shipped_lower_manhattan_checkpoint_serves_test_days_and_only_its_network(
             report(&out),
         )
     };
-    let (printed, report) = test_day("test-day", &[]);
+    // Shipped with the `demand` move guard (the rule that passed every held-out window of
+    // experiments/star-outside-its-envelope), served with it unless the caller says otherwise.
+    assert_eq!(meta["move_guard"], "demand");
+    let moves = |r: &serde_json::Value| {
+        r["metrics"]["rebalancing_moves_per_vehicle"]
+            .as_f64()
+            .unwrap()
+    };
+    let (printed, unguarded) = test_day("test-day-unguarded", &["--move-guard=off"]);
     assert!(
         printed.contains(meta["version"].as_str().unwrap()),
         "{printed}"
     );
-    assert!(report["metrics"]["requests_received"].as_u64().unwrap() > 30);
+    assert!(unguarded["metrics"]["requests_received"].as_u64().unwrap() > 30);
+    assert!(moves(&unguarded) > 0.0, "{unguarded}");
+    assert!(unguarded.get("move_guard").is_none(), "{unguarded}");
     assert!(
-        report["metrics"]["rebalancing_moves_per_vehicle"]
-            .as_f64()
-            .unwrap()
-            > 0.0
+        unguarded.get("reach_mask_s").is_none(),
+        "unmasked: {unguarded}"
     );
-    assert!(report.get("reach_mask_s").is_none(), "unmasked: {report}");
+    let (printed, guarded) = test_day("test-day", &[]);
+    assert!(
+        printed.contains("served with the move guard its checkpoint ships with (demand"),
+        "{printed}"
+    );
+    assert_eq!(guarded["move_guard"], "demand", "{guarded}");
     // The same day with a reach mask nothing passes: the policy still decides, nobody moves.
-    let (_, masked) = test_day("test-day-masked", &["--reach-mask", "0.001"]);
+    let (_, masked) = test_day(
+        "test-day-masked",
+        &["--move-guard=off", "--reach-mask", "0.001"],
+    );
     assert_eq!(masked["reach_mask_s"], 0.001);
     assert_eq!(
         masked["metrics"]["rebalancing_moves_per_vehicle"], 0.0,

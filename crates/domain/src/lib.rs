@@ -154,6 +154,25 @@ mod tests {
     }
 
     #[test]
+    fn a_callers_move_guard_choice_overrides_the_checkpoints_rule_and_off_turns_it_off() {
+        use MoveGuardChoice::{Off, Rule};
+        use MoveGuardRule::{Demand, Nearer};
+        assert_eq!(MoveGuardChoice::parse("off"), Ok(Off));
+        assert_eq!(MoveGuardChoice::parse("nearer"), Ok(Rule(Nearer)));
+        assert_eq!(
+            MoveGuardChoice::parse("none").unwrap_err().to_string(),
+            "expected nearer, unserved, demand or off, got 'none'"
+        );
+        assert_eq!(MoveGuardChoice::resolve(None, Some(Demand)), Some(Demand));
+        assert_eq!(MoveGuardChoice::resolve(None, None), None);
+        assert_eq!(MoveGuardChoice::resolve(Some(Off), Some(Demand)), None);
+        assert_eq!(
+            MoveGuardChoice::resolve(Some(Rule(Nearer)), Some(Demand)),
+            Some(Nearer)
+        );
+    }
+
+    #[test]
     fn passwords_never_appear_in_a_redacted_url() {
         assert_eq!(
             redact_url("postgres://u:secret@h/db"),

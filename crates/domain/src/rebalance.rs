@@ -78,6 +78,45 @@ impl std::fmt::Display for MoveGuardRule {
     }
 }
 
+/// A caller's `--move-guard=RULE|off`: a rule, or `off` (every learned move driven, even for a
+/// checkpoint shipped with a rule). A caller who says nothing gets the checkpoint's rule
+/// (`PolicyMeta::move_guard`), so the choice is kept apart from the rule it resolves to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum MoveGuardChoice {
+    Off,
+    Rule(MoveGuardRule),
+}
+
+impl MoveGuardChoice {
+    /// `off` or a rule's name; the error lists them all.
+    pub fn parse(name: &str) -> Result<Self, crate::ParseError> {
+        if name == "off" {
+            return Ok(Self::Off);
+        }
+        MoveGuardRule::parse(name).map(Self::Rule).map_err(|_| {
+            let mut names = MoveGuardRule::ALL.map(MoveGuardRule::name).to_vec();
+            names.push("off");
+            crate::ParseError::one_of(&names, name)
+        })
+    }
+
+    /// The rule applied (`None` for `off`).
+    pub fn rule(self) -> Option<MoveGuardRule> {
+        match self {
+            Self::Off => None,
+            Self::Rule(rule) => Some(rule),
+        }
+    }
+
+    /// What `caller` chose, or else the rule the checkpoint ships with (`None`: unguarded).
+    pub fn resolve(
+        caller: Option<Self>,
+        checkpoint: Option<MoveGuardRule>,
+    ) -> Option<MoveGuardRule> {
+        caller.map_or(checkpoint, Self::rule)
+    }
+}
+
 /// An idle vehicle's part of the rebalancing state: ξ_v = (location, τ_v, b_v).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct IdleVehicle {

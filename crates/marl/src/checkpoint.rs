@@ -77,6 +77,11 @@ pub struct PolicyMeta {
     /// `star trainer policy`, which learns from runs it did not simulate).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub envelope: Option<star_domain::TrainingEnvelope>,
+    /// The move guard it is served with unless the caller chooses (`--move-guard=RULE|off`):
+    /// set when a checkpoint is shipped, from evaluations of it outside its envelope, never by
+    /// training (a trainer's runs drive every move they learn from).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub move_guard: Option<star_domain::MoveGuardRule>,
 }
 
 /// What a checkpoint's JSON says about its training, so a reader can reproduce it.
@@ -259,7 +264,16 @@ mod tests {
                 requests: 42,
                 idle: star_domain::IdleMode::Cruise,
             }]),
+            move_guard: Some(star_domain::MoveGuardRule::Demand),
         };
+        // The rule it ships with is written by name, and a JSON without it (every checkpoint
+        // written before it was recorded) reads as unguarded.
+        let json = serde_json::to_value(&meta).unwrap();
+        assert_eq!(json["move_guard"], "demand");
+        let mut older = json.clone();
+        older.as_object_mut().unwrap().remove("move_guard");
+        let older: PolicyMeta = serde_json::from_value(older).unwrap();
+        assert_eq!(older.move_guard, None);
         let dir = tempfile::tempdir().unwrap();
         let stem = dir.path().join("sub").join("policy");
         save(&vs, &meta, &stem).unwrap();
@@ -338,6 +352,7 @@ mod tests {
             serves_on: None,
             trained_with: None,
             envelope: None,
+            move_guard: None,
         };
         let dir = tempfile::tempdir().unwrap();
         let stem = dir.path().join("td3");

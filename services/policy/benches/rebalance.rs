@@ -52,6 +52,7 @@ fn main() {
         serves_on: None,
         trained_with: None,
         envelope: None,
+        move_guard: None,
     };
     star_marl::checkpoint::save(&vs, &meta, &stem).unwrap();
     let learned = Arc::new(LearnedPolicies::new(K, 3));

@@ -82,6 +82,7 @@ fn write_policy_in(
         serves_on: None,
         trained_with: None,
         envelope,
+        move_guard: None,
     };
     star_marl::checkpoint::save(&vs, &meta, stem).unwrap();
 }

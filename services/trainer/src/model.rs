@@ -107,6 +107,7 @@ pub fn save_checkpoint(
         serves_on,
         trained_with: Some(trained_with),
         envelope,
+        move_guard: None,
     };
     learner.save(&meta, stem)?;
     Ok(())

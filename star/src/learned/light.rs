@@ -41,6 +41,13 @@ pub fn trained_reach_mask(
     Ok(None)
 }
 
+pub fn shipped_move_guard(
+    checkpoints: &[PathBuf],
+) -> anyhow::Result<Option<star_domain::MoveGuardRule>> {
+    anyhow::ensure!(checkpoints.is_empty(), "--checkpoint: {NEEDS_TORCH}");
+    Ok(None)
+}
+
 pub fn serve_checkpoints(
     rebalancer: Rebalancer,
     checkpoints: &[PathBuf],

@@ -52,6 +52,7 @@ pub fn checkpoint_serving(
     Ok(CheckpointServing {
         learned: true,
         envelope: meta.envelope.clone(),
+        move_guard: meta.move_guard,
         regions: meta.serves_on.map(|s| CheckpointRegions {
             network: s.network,
             centroids: s.region_centroids,
@@ -89,6 +90,22 @@ pub fn trained_reach_mask(
             };
             tracing::info!(checkpoint = %stem.display(), reach_s = mask.reach_s, "serving under the reach mask the checkpoint was trained with");
             return Ok(Some(mask));
+        }
+    }
+    Ok(None)
+}
+
+/// The move guard the first of `checkpoints` that ships with one ships with
+/// (`PolicyMeta::move_guard`): what the service applies unless told otherwise (`--move-guard`).
+pub fn shipped_move_guard(
+    checkpoints: &[PathBuf],
+) -> anyhow::Result<Option<star_domain::MoveGuardRule>> {
+    for stem in checkpoints {
+        let meta = star_marl::PolicyMeta::read(stem)
+            .map_err(|e| anyhow::anyhow!("--checkpoint {}: {e}", stem.display()))?;
+        if let Some(rule) = meta.move_guard {
+            tracing::info!(checkpoint = %stem.display(), %rule, "serving with the move guard the checkpoint ships with");
+            return Ok(Some(rule));
         }
     }
     Ok(None)

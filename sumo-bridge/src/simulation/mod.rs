@@ -184,8 +184,9 @@ pub struct SimulationSpec {
     pub reach_mask: Option<star_policy::ReachMask>,
     /// The in-process policy service keeps a learned policy's vehicle in place unless its
     /// move brings it nearer an open request the rule counts (`star_policy::move_guard`);
-    /// `None`: every move is driven.
-    pub move_guard: Option<d::MoveGuardRule>,
+    /// `Off`: every move is driven; `None`: the caller did not choose, so the rule the
+    /// checkpoint ships with (`PolicyMeta::move_guard`, which `star sim` reads), else none.
+    pub move_guard: Option<d::MoveGuardChoice>,
     /// Run bare SUMO with this taxi dispatch algorithm instead of the closed loop.
     pub bare_dispatch: Option<String>,
     /// What idle fleet vehicles do (a declared assumption of the world).

@@ -15,7 +15,7 @@ impl Simulation {
         if self.spec.services.policy.is_none() {
             report.reach_mask_s = self.spec.reach_mask.map(|m| m.reach_s);
             report.reach_mask_stays = self.spec.reach_mask.is_some_and(|m| m.masked_stays);
-            report.move_guard = self.spec.move_guard;
+            report.move_guard = self.spec.move_guard.and_then(d::MoveGuardChoice::rule);
         }
         write_outputs(&self.spec.out, &report)?;
         Ok(report)
@@ -131,7 +131,7 @@ pub(super) async fn loopback_services(
     .await?;
     let mut rebalancer = Rebalancer::new(Arc::clone(&inputs.net), Arc::clone(&inputs.regions))
         .with_reach_mask(spec.reach_mask)
-        .with_move_guard(spec.move_guard);
+        .with_move_guard(spec.move_guard.and_then(d::MoveGuardChoice::rule));
     if let Some(hook) = hook {
         rebalancer = hook(rebalancer);
     }

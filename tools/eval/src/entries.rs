@@ -56,17 +56,17 @@ pub fn policy_kind(entry: &str) -> &str {
         .map_or(checkpoint, |(kind, _)| kind)
 }
 
-/// A `--policies` entry's checkpoint name and the move guard it runs under
-/// (`KIND[@VARIANT]+guard[=RULE]`: the same checkpoint with `--move-guard[=RULE]`; the rule
-/// is `nearer` when not named).
-pub fn guarded(entry: &str) -> Result<(&str, Option<star_domain::MoveGuardRule>), EntryError> {
+/// A `--policies` entry's checkpoint name and the move guard it chooses
+/// (`KIND[@VARIANT]+guard[=RULE|off]`: the same checkpoint with `--move-guard[=RULE|off]`; the
+/// rule is `nearer` when not named; no `+guard`: the rule the checkpoint ships with).
+pub fn guarded(entry: &str) -> Result<(&str, Option<star_domain::MoveGuardChoice>), EntryError> {
     let Some((checkpoint, rest)) = entry.split_once(GUARD_SUFFIX) else {
         return Ok((entry, None));
     };
-    let rule = match rest {
-        "" => star_domain::MoveGuardRule::Nearer,
+    let choice = match rest {
+        "" => star_domain::MoveGuardChoice::Rule(star_domain::MoveGuardRule::Nearer),
         _ => match rest.strip_prefix('=') {
-            Some(name) => star_domain::MoveGuardRule::parse(name).map_err(|source| {
+            Some(name) => star_domain::MoveGuardChoice::parse(name).map_err(|source| {
                 EntryError::UnknownGuardRule {
                     entry: entry.to_owned(),
                     source,
@@ -79,7 +79,7 @@ pub fn guarded(entry: &str) -> Result<(&str, Option<star_domain::MoveGuardRule>)
             }
         },
     };
-    Ok((checkpoint, Some(rule)))
+    Ok((checkpoint, Some(choice)))
 }
 
 const GUARD_SUFFIX: &str = "+guard";
@@ -95,11 +95,25 @@ mod tests {
         assert_eq!(policy_kind("sumo-greedy"), "sumo-greedy");
         assert_eq!(policy_kind("star@eco+guard"), "star");
         assert_eq!(policy_kind("star+guard=unserved"), "star");
+        use star_domain::MoveGuardChoice::{Off, Rule};
         use star_domain::MoveGuardRule::{Demand, Nearer, Unserved};
-        assert_eq!(guarded("star@eco+guard"), Ok(("star@eco", Some(Nearer))));
-        assert_eq!(guarded("star+guard=unserved"), Ok(("star", Some(Unserved))));
-        assert_eq!(guarded("star+guard=nearer"), Ok(("star", Some(Nearer))));
-        assert_eq!(guarded("star+guard=demand"), Ok(("star", Some(Demand))));
+        assert_eq!(
+            guarded("star@eco+guard"),
+            Ok(("star@eco", Some(Rule(Nearer))))
+        );
+        assert_eq!(
+            guarded("star+guard=unserved"),
+            Ok(("star", Some(Rule(Unserved))))
+        );
+        assert_eq!(
+            guarded("star+guard=nearer"),
+            Ok(("star", Some(Rule(Nearer))))
+        );
+        assert_eq!(
+            guarded("star+guard=demand"),
+            Ok(("star", Some(Rule(Demand))))
+        );
+        assert_eq!(guarded("star+guard=off"), Ok(("star", Some(Off))));
         assert_eq!(guarded("star"), Ok(("star", None)));
         // A variant of a rule-based policy means nothing…
         let e = check("ha@fast").unwrap_err().to_string();
@@ -113,7 +127,7 @@ mod tests {
         let e = e.to_string();
         assert!(
             e.contains("'star+guard=far'")
-                && e.contains("expected nearer, unserved or demand, got 'far'"),
+                && e.contains("expected nearer, unserved, demand or off, got 'far'"),
             "{e}"
         );
         let e = check("star+guardx").unwrap_err().to_string();

@@ -427,7 +427,9 @@ mod tests {
         assert_eq!(star.spec.policy, "star");
         assert_eq!(
             star.spec.move_guard,
-            Some(star_domain::MoveGuardRule::Demand)
+            Some(star_domain::MoveGuardChoice::Rule(
+                star_domain::MoveGuardRule::Demand
+            ))
         );
         assert_eq!(star.checkpoint.as_deref(), Some(Path::new("ck/star@eco")));
         assert!(star.spec.explain);
