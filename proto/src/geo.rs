@@ -7,8 +7,13 @@ use crate::pb;
 use star_domain::ValidationError;
 
 /// Maps (lat, lon, heading) to (edge id, offset along it), or says why not (too far from
-/// every edge, network not geo-referenced).
-pub type Matcher<'a> = dyn FnMut(f64, f64, Option<f64>) -> Result<(String, f64), String> + 'a;
+/// every edge, network not geo-referenced): the matcher's error, whose sentence the field's
+/// INVALID_ARGUMENT carries.
+pub type Matcher<'a> =
+    dyn FnMut(f64, f64, Option<f64>) -> Result<(String, f64), MatchFailure> + 'a;
+
+/// Why the matcher refused a point (its `Display` is the message).
+pub type MatchFailure = Box<dyn std::error::Error + Send + Sync>;
 
 /// Gives the WGS84 point `offset` metres along an edge (its midpoint for `None`), when the
 /// network is geo-referenced.
@@ -55,7 +60,8 @@ fn match_one(
         return Err(invalid("set edge_id or point, not both".into()));
     }
     checked(&point).map_err(invalid)?;
-    let (edge, offset) = matcher(point.lat, point.lon, point.heading_deg).map_err(invalid)?;
+    let (edge, offset) = matcher(point.lat, point.lon, point.heading_deg)
+        .map_err(|e| invalid(e.to_string()))?;
     p.edge_id = edge;
     p.offset_m = offset;
     Ok(1)
@@ -224,7 +230,7 @@ mod tests {
 
         let mut far = rebalance();
         let mut too_far =
-            |_: f64, _: f64, _: Option<f64>| Err("212 m from the nearest drivable edge".to_owned());
+            |_: f64, _: f64, _: Option<f64>| Err("212 m from the nearest drivable edge".into());
         let err = match_rebalance_points(&mut far, &mut too_far).unwrap_err();
         assert_eq!(err.field, "vehicles[1].position.point");
         assert!(err.to_string().contains("212 m"), "{err}");

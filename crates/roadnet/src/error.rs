@@ -27,6 +27,29 @@ pub enum NetworkError {
     Network { file: PathBuf, message: String },
 }
 
+/// Why a WGS84 point was not matched to an edge ([`crate::RoadNetwork::match_to_edge`]): the
+/// sentence an operator's backend reads in INVALID_ARGUMENT.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MatchError {
+    #[error("this service's network is not geo-referenced: send edge_id and offset_m")]
+    NotGeoReferenced,
+    #[error(
+        "{distance_m:.0} m from the nearest drivable edge ('{edge}'); at most {max_distance_m:.0} m is matched (--max-match-distance-m)"
+    )]
+    TooFar {
+        distance_m: f64,
+        edge: String,
+        max_distance_m: f64,
+    },
+    #[error(transparent)]
+    Query(QueryError),
+}
+
+/// A vehicle class name SUMO's `allow`/`disallow` used that this build does not know.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown vehicle class '{0}'")]
+pub struct UnknownVehicleClass(pub String);
+
 /// Errors of queries against a loaded network.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum QueryError {

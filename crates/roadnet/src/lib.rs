@@ -23,7 +23,7 @@ mod spatial;
 mod vclass;
 
 pub use emissions::{Hbefa3Class, Hbefa3Co2};
-pub use error::{NetworkError, QueryError};
+pub use error::{MatchError, NetworkError, QueryError, UnknownVehicleClass};
 pub use projection::{LonLat, Projection};
 pub use regions::{RegionId, Regions};
 pub use routing::{
@@ -399,22 +399,20 @@ impl RoadNetwork {
         lon: f64,
         heading_deg: Option<f64>,
         max_distance_m: f64,
-    ) -> Result<(String, f64), String> {
+    ) -> Result<(String, f64), MatchError> {
         let matched = self
             .match_point(LonLat { lon, lat }, heading_deg)
             .map_err(|e| match e {
-                QueryError::NoProjection => {
-                    "this service's network is not geo-referenced: send edge_id and offset_m"
-                        .to_owned()
-                }
-                e => e.to_string(),
+                QueryError::NoProjection => MatchError::NotGeoReferenced,
+                e => MatchError::Query(e),
             })?;
         let edge = self.edge(matched.edge);
         if matched.distance_m > max_distance_m {
-            return Err(format!(
-                "{:.0} m from the nearest drivable edge ('{}'); at most {max_distance_m:.0} m is matched (--max-match-distance-m)",
-                matched.distance_m, edge.id
-            ));
+            return Err(MatchError::TooFar {
+                distance_m: matched.distance_m,
+                edge: edge.id.clone(),
+                max_distance_m,
+            });
         }
         Ok((edge.id.clone(), matched.offset_m))
     }

@@ -281,7 +281,7 @@ pub(crate) fn parse_str(
                 } else if let Some((edge, _)) = open_edge.as_mut() {
                     let permissions =
                         Permissions::from_attributes(a.get("allow"), a.get("disallow"))
-                            .map_err(|m| a.error(m))?;
+                            .map_err(|e| a.error(e.to_string()))?;
                     let shape = a
                         .shape("shape")?
                         .ok_or_else(|| a.error("missing attribute 'shape'"))?;

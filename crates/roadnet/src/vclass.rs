@@ -46,7 +46,10 @@ impl Permissions {
     pub const NONE: Self = Self(0);
 
     /// Parses SUMO's `allow`/`disallow` attributes; `None` when a class name is unknown.
-    pub fn from_attributes(allow: Option<&str>, disallow: Option<&str>) -> Result<Self, String> {
+    pub fn from_attributes(
+        allow: Option<&str>,
+        disallow: Option<&str>,
+    ) -> Result<Self, crate::UnknownVehicleClass> {
         match (allow, disallow) {
             (Some(allow), _) => Self::parse_list(allow),
             (None, Some(disallow)) => Ok(Self(Self::ALL.0 & !Self::parse_list(disallow)?.0)),
@@ -54,7 +57,7 @@ impl Permissions {
         }
     }
 
-    fn parse_list(list: &str) -> Result<Self, String> {
+    fn parse_list(list: &str) -> Result<Self, crate::UnknownVehicleClass> {
         let mut bits = 0u64;
         for name in list.split_whitespace() {
             match name {
@@ -64,7 +67,7 @@ impl Permissions {
                 _ => {
                     bits |= 1
                         << class_index(name)
-                            .ok_or_else(|| format!("unknown vehicle class '{name}'"))?
+                            .ok_or_else(|| crate::UnknownVehicleClass(name.to_owned()))?
                 }
             }
         }

@@ -414,13 +414,18 @@ fn gps_points_match_the_edge_in_their_heading_and_far_ones_are_refused() {
     let far = net
         .to_lon_lat(star_roadnet::Point { x: 50.0, y: 300.0 })
         .unwrap();
-    let err = net.match_to_edge(far.lat, far.lon, None, 50.0).unwrap_err();
+    let err = net
+        .match_to_edge(far.lat, far.lon, None, 50.0)
+        .unwrap_err()
+        .to_string();
     assert!(
         err.contains("298 m from the nearest drivable edge"),
         "{err}"
     );
     let flat = two_way_street(false);
     let err = flat.match_to_edge(lat, lon, None, 50.0).unwrap_err();
+    assert_eq!(err, star_roadnet::MatchError::NotGeoReferenced);
+    let err = err.to_string();
     assert!(err.contains("not geo-referenced"), "{err}");
     assert_eq!(flat.lat_lon_on_edge("a", None), None);
 }

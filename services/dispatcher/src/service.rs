@@ -306,7 +306,7 @@ impl pb::dispatcher_server::Dispatcher for DispatcherService {
         let net = self.inner.network();
         let max_distance = f64::from(self.limits.max_match_distance_m);
         star_proto::geo::match_dispatch_points(&mut request, &mut |lat, lon, heading| {
-            net.match_to_edge(lat, lon, heading, max_distance)
+            Ok(net.match_to_edge(lat, lon, heading, max_distance)?)
         })
         .map_err(DispatchError::Invalid)?;
         let problem = d::DispatchProblem::try_from(request).map_err(DispatchError::Invalid)?;

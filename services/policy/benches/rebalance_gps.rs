@@ -126,7 +126,7 @@ fn main() {
             let mut r = request.clone();
             let t = Instant::now();
             star_proto::geo::match_rebalance_points(&mut r, &mut |lat, lon, heading| {
-                net.match_to_edge(lat, lon, heading, 50.0)
+                Ok(net.match_to_edge(lat, lon, heading, 50.0)?)
             })
             .unwrap();
             phases[0].1.push(t.elapsed());

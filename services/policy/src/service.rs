@@ -52,7 +52,7 @@ impl pb::rebalancing_policy_server::RebalancingPolicy for PolicyService {
         let net = self.inner.network();
         let max_distance = f64::from(self.limits.max_match_distance_m);
         star_proto::geo::match_rebalance_points(&mut request, &mut |lat, lon, heading| {
-            net.match_to_edge(lat, lon, heading, max_distance)
+            Ok(net.match_to_edge(lat, lon, heading, max_distance)?)
         })
         .map_err(RebalanceError::Invalid)?;
         let mut query = d::RebalanceQuery::try_from(request).map_err(RebalanceError::Invalid)?;
