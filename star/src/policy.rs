@@ -73,10 +73,10 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
     if let Some(mask) = &reach_mask {
         mask.validate()?;
     }
-    let move_guard = match args.move_guard {
-        Some(choice) => choice.rule(),
-        None => crate::learned::shipped_move_guard(&args.checkpoint)?,
-    };
+    let move_guard = star_domain::MoveGuardChoice::resolve(
+        args.move_guard,
+        crate::learned::shipped_move_guard(&args.checkpoint)?,
+    );
     let (net, regions) = args.network.load()?;
     let (net, regions) = (Arc::new(net), Arc::new(regions));
     let rebalancer = Rebalancer::new(Arc::clone(&net), Arc::clone(&regions))

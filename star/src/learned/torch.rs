@@ -77,22 +77,17 @@ pub fn serve_learned(learned: Learned) -> Option<PolicyHook> {
 pub fn trained_reach_mask(
     checkpoints: &[PathBuf],
 ) -> anyhow::Result<Option<star_policy::ReachMask>> {
-    for stem in checkpoints {
-        let meta = star_marl::PolicyMeta::read(stem)
-            .map_err(|e| anyhow::anyhow!("--checkpoint {}: {e}", stem.display()))?;
-        if let Some((reach_s, masked_stays)) = meta
-            .trained_with
-            .and_then(|t| Some((t.reach_mask_s?, t.reach_mask_stays)))
-        {
-            let mask = star_policy::ReachMask {
-                reach_s,
-                masked_stays,
-            };
-            tracing::info!(checkpoint = %stem.display(), reach_s = mask.reach_s, "serving under the reach mask the checkpoint was trained with");
-            return Ok(Some(mask));
-        }
-    }
-    Ok(None)
+    let found = first_recorded(checkpoints, |meta| {
+        let t = meta.trained_with?;
+        Some(star_policy::ReachMask {
+            reach_s: t.reach_mask_s?,
+            masked_stays: t.reach_mask_stays,
+        })
+    })?;
+    Ok(found.map(|(stem, mask)| {
+        tracing::info!(checkpoint = %stem.display(), reach_s = mask.reach_s, "serving under the reach mask the checkpoint was trained with");
+        mask
+    }))
 }
 
 /// The move guard the first of `checkpoints` that ships with one ships with
@@ -100,12 +95,23 @@ pub fn trained_reach_mask(
 pub fn shipped_move_guard(
     checkpoints: &[PathBuf],
 ) -> anyhow::Result<Option<star_domain::MoveGuardRule>> {
+    let found = first_recorded(checkpoints, |meta| meta.move_guard)?;
+    Ok(found.map(|(stem, rule)| {
+        tracing::info!(checkpoint = %stem.display(), %rule, "the checkpoint ships with a move guard");
+        rule
+    }))
+}
+
+/// The first of `checkpoints` whose JSON records what `pick` reads, with its stem.
+fn first_recorded<T>(
+    checkpoints: &[PathBuf],
+    pick: impl Fn(star_marl::PolicyMeta) -> Option<T>,
+) -> anyhow::Result<Option<(&Path, T)>> {
     for stem in checkpoints {
         let meta = star_marl::PolicyMeta::read(stem)
             .map_err(|e| anyhow::anyhow!("--checkpoint {}: {e}", stem.display()))?;
-        if let Some(rule) = meta.move_guard {
-            tracing::info!(checkpoint = %stem.display(), %rule, "serving with the move guard the checkpoint ships with");
-            return Ok(Some(rule));
+        if let Some(found) = pick(meta) {
+            return Ok(Some((stem.as_path(), found)));
         }
     }
     Ok(None)
