@@ -8,7 +8,8 @@
 # (train-cruise-paper, eval-cruise-paper): STAR with the paper reward, two training seeds. Stage 4
 # (curb-idling): `none` and the yardstick with engines idling at the curb. Stage 5
 # (train-curb-idling, eval-curb-idling, and -1 for training seed 1): STAR and DeepPool trained
-# and tested at the curb.
+# and tested at the curb. Stage 6 (parking): `none`, the yardstick, `gr` and `ha` where idle
+# vehicles may stand only at legal curb places with a free space.
 # Needs a torch build: `cargo build --release -p star-cli --features torch --bin star`.
 #
 #   [SEEDS=10 STAGES="yardstick star train-cruise eval-cruise" RESUME=1] experiments/does-rebalancing-pay-when-idling-is-not-free/run.sh [OUT=out/idle-worlds]
@@ -117,7 +118,11 @@ for stage in ${STAGES:-yardstick star}; do
             BASELINES=none,deeppool@curb-1 RESUME=1 evaluate curb-idling "$OUT/curb-idling-trained-1" \
                 none,star@curb-paper-1,deeppool@curb-1 "$SEEDS"
             ;;
-        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper, curb-idling, train-curb-idling, eval-curb-idling, train-curb-idling-1, eval-curb-idling-1)" >&2; exit 2 ;;
+        parking)
+            # Stage 6: finite legal parking; `none` first, the yardstick, then the heuristics.
+            evaluate parking "$OUT/parking" none,oracle-eco,gr,ha "$SEEDS"
+            ;;
+        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper, curb-idling, train-curb-idling, eval-curb-idling, train-curb-idling-1, eval-curb-idling-1, parking)" >&2; exit 2 ;;
     esac
 done
 echo "tables: experiments/does-rebalancing-pay-when-idling-is-not-free/tables.py $OUT"

@@ -205,11 +205,17 @@ pub struct SimArgs {
     pub move_guard: Option<star_domain::MoveGuardChoice>,
     /// What idle fleet vehicles do, a declared assumption of the world: `park-anywhere`
     /// (off the road where they stand, engine off, no capacity limit: the optimistic bound),
+    /// `parking` (engine off, only at legal curb places with a free space: it drives to the
+    /// nearest, cruises when none is free within 5 minutes; see --parking-places),
     /// `curb-idling` (the same, engine running at a measured idle rate), or `cruise` (driving
     /// on to random edges of its region until dispatched, the paper's own setting; the
     /// bridge drives it, as SUMO's randomCircling leaves a city extract at its dead ends).
     #[arg(long, default_value = "park-anywhere", value_parser = parse_idle_mode)]
     pub idle: d::IdleMode,
+    /// `--idle parking`'s legal places: a CSV `edge,spaces` (e.g. from `star scenario
+    /// parking`). The named Lower Manhattan scenarios derive theirs from their map.
+    #[arg(long, value_name = "FILE")]
+    pub parking_places: Option<PathBuf>,
     /// Serve a learned checkpoint in an idle mode it was not trained in (refused otherwise).
     #[arg(long)]
     pub allow_idle_mismatch: bool,
@@ -336,6 +342,7 @@ impl SimArgs {
             reach_mask: self.reach.mask(),
             move_guard: self.move_guard,
             idle: self.idle,
+            parking_places: self.parking_places.clone(),
             allow_idle_mismatch: self.allow_idle_mismatch,
             bare_dispatch: self.bare.then(|| self.bare_dispatch.clone()),
             ..SimulationSpec::new(scenario, self.out.clone())

@@ -217,6 +217,14 @@ pub struct ResolvedScenario {
     pub manifest: Option<PathBuf>,
     /// The day (weekday 0–4, or day of the paper's file) the split and seed chose.
     pub day: u32,
+    /// The OpenStreetMap extract the network was converted from (its `netccfg` names it):
+    /// where `--idle parking` takes its legal places from.
+    pub osm: Option<PathBuf>,
+}
+
+/// The extract `lower-manhattan/osm.netccfg.xml` converted into the shared network.
+fn lower_manhattan_osm(paths: &CatalogPaths) -> Option<PathBuf> {
+    Some(paths.data_dir.join("lower-manhattan/osm_bbox.osm.xml.gz")).filter(|p| p.exists())
 }
 
 fn missing(what: &str, path: &Path, hint: &str) -> ScenarioError {
@@ -380,6 +388,7 @@ fn weekday(
         region_dropoffs,
         manifest: Some(manifest),
         day: u32::from(day),
+        osm: lower_manhattan_osm(paths),
     })
 }
 
@@ -446,6 +455,7 @@ fn paper(
         region_dropoffs,
         manifest: None,
         day,
+        osm: lower_manhattan_osm(paths),
     })
 }
 

@@ -10,6 +10,7 @@ pub mod closed_loop;
 pub mod demand;
 pub mod metrics;
 pub mod od_demand;
+pub mod parking;
 pub mod requests;
 pub mod scenario;
 pub mod simulation;

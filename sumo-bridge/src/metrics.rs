@@ -82,6 +82,23 @@ pub struct MechanicsMeasurements {
     pub unserved_nearest_vehicle_m: Vec<f64>,
     /// For each pickup: planned / actual time from assignment to pickup (both ≥ 30 s).
     pub planned_over_actual_pickup: Vec<f64>,
+    /// How the fleet used its legal places (`--idle parking` only).
+    pub parking: Option<ParkingUse>,
+}
+
+/// How the fleet used its legal places in a `--idle parking` run.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct ParkingUse {
+    pub places: usize,
+    pub spaces: u64,
+    /// Most spaces held at once (a vehicle holds its space from when it is sent to the place
+    /// until it is dispatched or sent elsewhere); never above `spaces`.
+    pub peak_spaces_held: u64,
+    /// Most vehicles holding a space at any one place, as a share of that place's spaces:
+    /// never above 1.
+    pub peak_place_fill: f64,
+    /// Times an idle vehicle found no free place within the search radius and cruised on.
+    pub searches_without_space: u64,
 }
 
 impl MechanicsMeasurements {
@@ -138,6 +155,9 @@ pub struct MechanicsHealth {
     pub unserved_nearest_vehicle_median_m: Option<f64>,
     pub planned_over_actual_pickup_median: Option<f64>,
     pub planned_over_actual_pickup_p90: Option<f64>,
+    /// `--idle parking` runs only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub parking: Option<ParkingUse>,
 }
 
 /// The `q`-quantile (0–1) by the nearest-rank method; `None` for no values.
@@ -196,6 +216,7 @@ impl MechanicsHealth {
             unserved_nearest_vehicle_median_m: quantile(&m.unserved_nearest_vehicle_m, 0.5),
             planned_over_actual_pickup_median: quantile(&m.planned_over_actual_pickup, 0.5),
             planned_over_actual_pickup_p90: quantile(&m.planned_over_actual_pickup, 0.9),
+            parking: m.parking.clone(),
         }
     }
 }
@@ -447,6 +468,12 @@ impl Metrics {
                     100.0 * self.mechanics.rebalancing_co2_share,
                     100.0 * self.mechanics.idle_co2_share
                 ),
+            ),
+            (
+                "parking: peak spaces held / no free place",
+                self.mechanics.parking.as_ref().map_or("-".to_owned(), |p| {
+                    format!("{}/{} / {}", p.peak_spaces_held, p.spaces, p.searches_without_space)
+                }),
             ),
             (
                 "passengers pooled (%)",

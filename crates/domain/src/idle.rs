@@ -16,6 +16,11 @@ pub enum IdleMode {
     /// `park-anywhere`, plus [`IdleMode::CURB_IDLE_CO2_G_PER_S`] for every second it stands
     /// with no request.
     CurbIdling,
+    /// Stands, engine off, only at a legal place with a free space: a vehicle with no
+    /// request drives to the nearest such place (curb spaces from the map's parking tags, a
+    /// share of them free for the fleet) and cruises on when none is free within reach;
+    /// a rebalancing target is the free place nearest the target the policy chose.
+    Parking,
     /// Keeps driving around its region: the bridge sends a vehicle that stands with no
     /// request to an edge drawn uniformly from its region, where it stops a second and is
     /// sent on, until it is dispatched or rebalanced (cruising as the paper's public SUMO
@@ -25,7 +30,12 @@ pub enum IdleMode {
 
 impl IdleMode {
     /// Every mode, in the order tables list them.
-    pub const ALL: [IdleMode; 3] = [Self::ParkAnywhere, Self::CurbIdling, Self::Cruise];
+    pub const ALL: [IdleMode; 4] = [
+        Self::ParkAnywhere,
+        Self::Parking,
+        Self::CurbIdling,
+        Self::Cruise,
+    ];
 
     /// CO2 of a gasoline passenger car idling with its engine running, g/s: 0.275 gal/h, the
     /// middle of the US DOE/Argonne range for passenger cars (0.16–0.39 gal/h, engine size
@@ -37,6 +47,7 @@ impl IdleMode {
     pub fn name(self) -> &'static str {
         match self {
             Self::ParkAnywhere => "park-anywhere",
+            Self::Parking => "parking",
             Self::CurbIdling => "curb-idling",
             Self::Cruise => "cruise",
         }
@@ -46,7 +57,7 @@ impl IdleMode {
     pub fn standing_co2_g_per_s(self) -> f64 {
         match self {
             Self::CurbIdling => Self::CURB_IDLE_CO2_G_PER_S,
-            Self::ParkAnywhere | Self::Cruise => 0.0,
+            Self::ParkAnywhere | Self::Parking | Self::Cruise => 0.0,
         }
     }
 
@@ -54,7 +65,7 @@ impl IdleMode {
     /// under `cruise` a second before it cruises on.
     pub fn target_stop_s(self) -> f64 {
         match self {
-            Self::ParkAnywhere | Self::CurbIdling => 86_400.0,
+            Self::ParkAnywhere | Self::Parking | Self::CurbIdling => 86_400.0,
             Self::Cruise => 1.0,
         }
     }

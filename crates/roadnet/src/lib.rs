@@ -28,6 +28,7 @@ pub use projection::{LonLat, Projection};
 pub use regions::{RegionId, Regions};
 pub use routing::{
     EdgeWeights, LazyTravelTimes, Route, TravelTimeOracle, TravelTimeTable, dijkstra_from,
+    nearest_by_time,
 };
 pub use vclass::{Permissions, VEHICLE_CLASSES, VehicleClass};
 

@@ -208,6 +208,52 @@ pub fn dijkstra_from(
     (time, co2)
 }
 
+/// The edge nearest `source` by time that `accept` takes, with the time from the end of
+/// `source` to its start: `source` itself first (at 0), then in order of time, up to
+/// `max_s`. A search that settles only what lies within `max_s`, for questions asked often
+/// (where is the nearest free parking place?) that a full [`dijkstra_from`] would answer
+/// for the whole network.
+pub fn nearest_by_time(
+    net: &RoadNetwork,
+    weights: &EdgeWeights,
+    source: EdgeIdx,
+    max_s: f32,
+    mut accept: impl FnMut(EdgeIdx) -> bool,
+) -> Option<(EdgeIdx, f32)> {
+    if accept(source) {
+        return Some((source, 0.0));
+    }
+    let mut time: std::collections::HashMap<u32, f32> = std::collections::HashMap::new();
+    let mut settled = std::collections::HashSet::new();
+    let mut heap = BinaryHeap::new();
+    for arc in net.arcs(source) {
+        let t = arc.junction_time_s;
+        if t <= max_s && time.get(&arc.to.0).is_none_or(|&old| t < old) {
+            time.insert(arc.to.0, t);
+            heap.push(Reverse((t.to_bits(), arc.to.0)));
+        }
+    }
+    while let Some(Reverse((bits, u))) = heap.pop() {
+        let t_u = f32::from_bits(bits);
+        if !settled.insert(u) || t_u > time[&u] {
+            continue;
+        }
+        let u = EdgeIdx(u);
+        if u != source && accept(u) {
+            return Some((u, t_u));
+        }
+        let leave = t_u + weights.time_s(u);
+        for arc in net.arcs(u) {
+            let t = leave + arc.junction_time_s;
+            if t <= max_s && time.get(&arc.to.0).is_none_or(|&old| t < old) {
+                time.insert(arc.to.0, t);
+                heap.push(Reverse((t.to_bits(), arc.to.0)));
+            }
+        }
+    }
+    None
+}
+
 /// A concrete shortest path between two edges.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Route {

@@ -61,6 +61,30 @@ fn shortest_times_match_an_independent_dijkstra() {
 }
 
 #[test]
+fn the_nearest_accepted_edge_is_the_one_an_independent_dijkstra_puts_first() {
+    let net = load_grid(true);
+    let expected = independent_times(&net);
+    let n = net.edges().len();
+    let weights = net.free_flow();
+    for a in 0..n {
+        let source = EdgeIdx(a as u32);
+        // Accept every third edge (never the source): the nearest of them within the radius.
+        let accepted = |e: EdgeIdx| e.index() % 3 == 1 && e != source;
+        let best = (0..n)
+            .filter(|&b| accepted(EdgeIdx(b as u32)))
+            .map(|b| expected[a][b])
+            .fold(f64::INFINITY, f64::min);
+        let found = nearest_by_time(&net, &weights, source, 1e9, accepted).expect("reachable");
+        assert!((f64::from(found.1) - best).abs() < 1e-3, "{a}: {found:?} vs {best}");
+        assert!((expected[a][found.0.index()] - best).abs() < 1e-3);
+        // Within a radius below the nearest: nothing.
+        assert_eq!(nearest_by_time(&net, &weights, source, (best * 0.99) as f32, accepted), None);
+        // The source itself, when accepted, at 0.
+        assert_eq!(nearest_by_time(&net, &weights, source, 0.0, |_| true), Some((source, 0.0)));
+    }
+}
+
+#[test]
 fn reversed_paths_take_the_same_time_on_a_symmetric_network() {
     let net = load_grid(false);
     let table = TravelTimeTable::build(&net, net.free_flow()).unwrap();

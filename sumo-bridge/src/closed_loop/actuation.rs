@@ -67,6 +67,9 @@ pub(super) fn apply_plans(
                 );
             }
         }
+        if let Some(parking) = ep.parking.as_mut() {
+            parking.release(v);
+        }
         let taxi = &mut ep.taxis[v];
         taxi.stops = plan.stops;
         taxi.idle_since_s = None;
@@ -78,7 +81,9 @@ pub(super) fn apply_plans(
 }
 
 /// Rebalancing: route to `edge` and park there until dispatched (`dispatchTaxi` replaces the
-/// stop), or under `cruise` stop there a second and cruise on.
+/// stop); under `cruise` stop there a second and cruise on; under `parking` go to the free
+/// place nearest `edge` instead (to `edge` itself when none is free within reach: the
+/// vehicle looks again where it stops).
 pub(super) fn send_to(
     ep: &mut Episode<'_>,
     traci: &mut TraciClient,
@@ -86,26 +91,54 @@ pub(super) fn send_to(
     edge: &str,
 ) -> Result<(), LoopError> {
     let stop_s = ep.cfg.idle.target_stop_s();
-    if drive_to(ep, traci, v, edge, stop_s)? {
-        ep.taxis[v].rebalancing_to = Some(edge.to_owned());
+    let net = std::sync::Arc::clone(&ep.inputs.net);
+    let mut target = edge.to_owned();
+    if let (Some(parking), Ok(idx)) = (ep.parking.as_mut(), net.edge_idx(edge)) {
+        if let Some(place) = parking.hold_nearest(&net, v, idx) {
+            target.clone_from(&net.edge(place).id);
+        }
+    }
+    if drive_to(ep, traci, v, &target, stop_s)? {
+        ep.taxis[v].rebalancing_to = Some(target);
         ep.mechanics.rebalancing_moves += 1;
+    } else if let Some(parking) = ep.parking.as_mut() {
+        parking.release(v);
     }
     Ok(())
 }
 
-/// `--idle cruise`: sends every idle vehicle that stands on to its next leg.
-pub(super) fn cruise_on(ep: &mut Episode<'_>, traci: &mut TraciClient) -> Result<(), LoopError> {
+/// `--idle cruise` and `--idle parking`: sends every idle vehicle that stands where it may
+/// not stay on: under `cruise` to its next leg; under `parking`, unless it stands at the
+/// place it holds a space at, to the nearest place with a free space, or (none free within
+/// reach) one cruising leg on.
+pub(super) fn move_idle(ep: &mut Episode<'_>, traci: &mut TraciClient) -> Result<(), LoopError> {
     let Some(mut cruising) = ep.cruising.take() else {
         return Ok(());
     };
+    let result = move_idle_with(ep, traci, &mut cruising);
+    ep.cruising = Some(cruising);
+    result
+}
+
+fn move_idle_with(
+    ep: &mut Episode<'_>,
+    traci: &mut TraciClient,
+    cruising: &mut super::cruising::Cruising,
+) -> Result<(), LoopError> {
     let net = std::sync::Arc::clone(&ep.inputs.net);
     for v in 0..ep.taxis.len() {
         let taxi = &ep.taxis[v];
-        if !taxi.subscribed || !taxi.is_parked() {
+        if !taxi.subscribed {
+            if let Some(parking) = ep.parking.as_mut() {
+                parking.release(v); // left the simulation
+            }
             continue;
         }
-        // Sent to a target while driving to a leg's stop, a vehicle stops at that leg and
-        // SUMO's idle algorithm parks it there for good: send it on to its target from there.
+        if !taxi.is_parked() {
+            continue;
+        }
+        // Sent to a target while driving to a leg's stop (or a place), a vehicle stops
+        // there and SUMO's idle algorithm parks it for good: send it on to its target.
         if let Some(target) = taxi.rebalancing_to.clone().filter(|t| *t != taxi.road) {
             drive_to(ep, traci, v, &target, ep.cfg.idle.target_stop_s())?;
             continue;
@@ -116,13 +149,29 @@ pub(super) fn cruise_on(ep: &mut Episode<'_>, traci: &mut TraciClient) -> Result
         let Ok(from) = net.edge_idx(&taxi.road) else {
             continue; // on a junction: next second
         };
+        if let Some(parking) = ep.parking.as_mut() {
+            if parking.held_edge(v) == Some(from) {
+                continue; // at its place
+            }
+            if let Some(place) = parking.hold_nearest(&net, v, from) {
+                let to = net.edge(place).id.clone();
+                if place == from {
+                    continue; // a free space where it stands: it holds it now
+                }
+                if !drive_to(ep, traci, v, &to, ep.cfg.idle.target_stop_s())? {
+                    if let Some(parking) = ep.parking.as_mut() {
+                        parking.release(v);
+                    }
+                }
+                continue;
+            }
+        }
         if let Some(to) = cruising.next_leg(&ep.inputs.regions, from) {
             let to = net.edge(to).id.clone();
-            // A leg ends as a rebalancing trip does under `cruise`: a second's stop.
-            drive_to(ep, traci, v, &to, ep.cfg.idle.target_stop_s())?;
+            // A leg ends with a second's stop, where the vehicle looks again.
+            drive_to(ep, traci, v, &to, 1.0)?;
         }
     }
-    ep.cruising = Some(cruising);
     Ok(())
 }
 

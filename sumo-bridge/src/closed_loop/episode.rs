@@ -99,8 +99,10 @@ pub(super) struct Episode<'a> {
     pub(super) policy_model_version: String,
     /// The policy's reach mask, to log each agent's allowed regions with the transition.
     pub(super) reach_masker: Option<star_policy::ReachMasker>,
-    /// Where idle vehicles cruise next (`--idle cruise` only).
+    /// Where idle vehicles cruise next (`--idle cruise`, and `parking` when no place is free).
     pub(super) cruising: Option<super::cruising::Cruising>,
+    /// The fleet's legal places and who holds a space where (`--idle parking` only).
+    pub(super) parking: Option<super::parking::Parking>,
 }
 
 pub(super) fn routable_edges(net: &RoadNetwork) -> Vec<EdgeIdx> {
@@ -155,8 +157,13 @@ impl<'a> Episode<'a> {
         });
         Self {
             reach_masker,
-            cruising: (cfg.idle == d::IdleMode::Cruise)
+            cruising: matches!(cfg.idle, d::IdleMode::Cruise | d::IdleMode::Parking)
                 .then(|| super::cruising::Cruising::new(&inputs.net, &inputs.regions, cfg.seed)),
+            parking: inputs
+                .parking
+                .as_ref()
+                .filter(|_| cfg.idle == d::IdleMode::Parking)
+                .map(|places| super::parking::Parking::new(&inputs.net, places, inputs.fleet.len())),
             inputs,
             cfg,
             run,

@@ -39,6 +39,7 @@ mod episode;
 mod ledger;
 pub mod oracle;
 mod outbox;
+mod parking;
 mod reward;
 mod run;
 mod step;
@@ -218,7 +219,7 @@ pub async fn run_episode(
                 taxi.rebalanced_at_s = Some(now_s);
             }
         }
-        actuation::cruise_on(&mut episode, &mut traci)?;
+        actuation::move_idle(&mut episode, &mut traci)?;
         let reservations = traci.taxi_reservations(false)?;
         episode.track(&mut traci, now_s, reservations)?;
         episode.timing.traci_reads_s += t.elapsed().as_secs_f64();
@@ -290,6 +291,7 @@ pub async fn run_episode(
         .values()
         .filter(|p| p.pickup_s.is_some() && p.pooled)
         .count() as u64;
+    episode.mechanics.parking = episode.parking.as_ref().map(parking::Parking::usage);
     let measurements = Measurements {
         requests_received: episode.received,
         requests_rejected: episode.rejected,

@@ -124,6 +124,8 @@ pub struct SimulationInputs {
     pub route_files: Vec<PathBuf>,
     pub fleet: Vec<String>,
     pub scenario_name: String,
+    /// Where idle vehicles may park under `--idle parking` (checked on `net`).
+    pub parking: Option<Arc<crate::parking::ParkingPlaces>>,
 }
 
 /// Where a run's records go.

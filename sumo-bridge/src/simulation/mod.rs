@@ -191,6 +191,9 @@ pub struct SimulationSpec {
     pub bare_dispatch: Option<String>,
     /// What idle fleet vehicles do (a declared assumption of the world).
     pub idle: d::IdleMode,
+    /// `--idle parking`'s legal places (`edge,spaces`); `None`: derived from the named
+    /// scenario's map ([`crate::parking::curb_places_from_osm`]).
+    pub parking_places: Option<PathBuf>,
     /// Serve a learned checkpoint trained in another idle mode (the CLI refuses otherwise).
     pub allow_idle_mismatch: bool,
 }
@@ -292,6 +295,9 @@ impl Simulation {
         demand::write_person_file(&person_file, &requests)?;
         route_files.push(person_file);
         let regions = Arc::new(spec.build_regions(&scenario.network, &pickups)?);
+        let parking = spec
+            .parking(&scenario.network, named.as_ref(), &dir)?
+            .map(Arc::new);
         let net = Arc::new(scenario.network);
         let inputs = SimulationInputs {
             net,
@@ -300,6 +306,7 @@ impl Simulation {
             route_files,
             fleet: demand::fleet_ids(spec.fleet),
             scenario_name: named.map_or(scenario.name, |n| n.name),
+            parking,
         };
         let run = run_id(&spec, &inputs.scenario_name);
         Ok(Self {

@@ -32,6 +32,7 @@ impl SimulationSpec {
             move_guard: None,
             bare_dispatch: None,
             idle: d::IdleMode::ParkAnywhere,
+            parking_places: None,
             allow_idle_mismatch: false,
         }
     }
@@ -66,6 +67,11 @@ impl SimulationSpec {
             self.bare_dispatch.is_none() || self.idle == d::IdleMode::ParkAnywhere,
             "--idle {}: bare SUMO runs park idle taxis where they stand (its own idle algorithm); \
              other idle modes need the closed loop",
+            self.idle
+        );
+        anyhow::ensure!(
+            self.parking_places.is_none() || self.idle == d::IdleMode::Parking,
+            "--parking-places: legal places are for --idle parking, not --idle {}",
             self.idle
         );
         let limits = &self.params.limits;
@@ -133,5 +139,52 @@ impl SimulationSpec {
                 Ok(catalog::network_signal_delay_scale(&paths, &net.fingerprint())?.unwrap_or(1.0))
             }
         }
+    }
+
+    /// `--idle parking`'s legal places on `net`: the spec's file, else derived from the named
+    /// scenario's map (written to `dir/parking.csv`, its totals printed); `None` in other
+    /// idle modes. Errors say how to give places where there are none.
+    pub(super) fn parking(
+        &self,
+        net: &RoadNetwork,
+        named: Option<&catalog::ResolvedScenario>,
+        dir: &Path,
+    ) -> anyhow::Result<Option<crate::parking::ParkingPlaces>> {
+        use crate::parking::{ParkingPlaces, curb_places_from_osm};
+        if self.idle != d::IdleMode::Parking {
+            return Ok(None);
+        }
+        let places = if let Some(file) = &self.parking_places {
+            let places = ParkingPlaces::load(file)?;
+            places
+                .check_on(net)
+                .map_err(|e| anyhow::anyhow!("--parking-places {}: {e}", file.display()))?;
+            places
+        } else if let Some(osm) = named.and_then(|n| n.osm.as_ref()) {
+            let (places, summary) = curb_places_from_osm(osm, net)?;
+            anyhow::ensure!(
+                !places.places.is_empty(),
+                "--idle parking: {} has no legal curb the fleet can use",
+                osm.display()
+            );
+            std::fs::create_dir_all(dir)?;
+            places.write(&dir.join("parking.csv"))?;
+            println!(
+                "parking: {} places, {} spaces for the fleet ({:.0} % of {:.0} legal curb spaces on {:.1} km, from {})",
+                summary.places,
+                summary.fleet_spaces,
+                crate::parking::FREE_SHARE * 100.0,
+                summary.curb_spaces,
+                summary.legal_curb_m / 1000.0,
+                osm.display()
+            );
+            places
+        } else {
+            anyhow::bail!(
+                "--idle parking needs legal places: --parking-places FILE (edge,spaces), e.g. \
+                 made from the network's OpenStreetMap extract with `star scenario parking`"
+            );
+        };
+        Ok(Some(places))
     }
 }
