@@ -553,3 +553,85 @@ fn each_idle_mode_books_what_an_idle_vehicle_costs() {
         assert!(f(m, "co2_per_passenger_km_kg") > 0.0);
     }
 }
+
+/// `--idle parking` on the grid with two one-space places for four taxis: no place ever holds
+/// more than its space, the vehicles that find none free cruise (idle kilometres) instead of
+/// standing anywhere, and a rebalancing target becomes a place. Without places the run is
+/// refused with how to give them; a places file outside `--idle parking` is refused too.
+#[test]
+fn parking_never_overfills_a_place_and_sends_the_rest_on() {
+    let dir = tempfile::tempdir().unwrap();
+    let places = dir.path().join("places.csv");
+    std::fs::write(&places, "edge,spaces\nB1B2,1\nD5D6,1\n").unwrap();
+    let places_arg = places.to_str().unwrap();
+    let run = |policy: &str| {
+        let out = dir.path().join(policy);
+        star(
+            &out,
+            &[
+                "--policy", policy, "--idle", "parking", "--parking-places", places_arg,
+                "--seed", "3", "--fleet", "4", "--requests-per-hour", "24",
+                "--background-per-hour", "100",
+            ],
+        );
+        let r = report(&out);
+        assert_eq!(r["idle_mode"], "parking");
+        r["metrics"].clone()
+    };
+    let none = run("none");
+    let parking = &none["parking"];
+    assert_eq!(parking["places"], 2, "{none}");
+    assert_eq!(parking["spaces"], 2, "{none}");
+    assert_eq!(parking["peak_spaces_held"], 2, "both spaces taken: {none}");
+    assert_eq!(parking["peak_place_fill"], 1.0, "never above one vehicle a space: {none}");
+    assert!(
+        parking["searches_without_space"].as_u64().unwrap() > 0,
+        "four taxis, two spaces: some found none free: {none}"
+    );
+    let f = |m: &serde_json::Value, k: &str| m[k].as_f64().unwrap_or_else(|| panic!("{k}: {m}"));
+    assert!(f(&none, "requests_served") > 0.0, "{none}");
+    assert!(
+        f(&none, "idle_km_per_vehicle") > 0.5,
+        "vehicles drive to places or cruise on: {none}"
+    );
+    assert!(f(&none, "idle_co2_share") > 0.05, "those drives are idle CO2: {none}");
+
+    let moved = run("random");
+    assert!(f(&moved, "rebalancing_moves_per_vehicle") >= 1.0, "{moved}");
+    assert!(moved["parking"]["peak_place_fill"].as_f64().unwrap() <= 1.0, "{moved}");
+
+    let stderr = common::fails(&["sim", "--idle", "parking", "--fleet", "2", "--end", "28900"]);
+    assert!(
+        stderr.contains("--idle parking needs legal places") && stderr.contains("--parking-places"),
+        "{stderr}"
+    );
+    let stderr = common::fails(&["sim", "--parking-places", places_arg, "--end", "28900"]);
+    assert!(stderr.contains("--parking-places") && stderr.contains("--idle parking"), "{stderr}");
+    std::fs::write(&places, "edge,spaces\nB5B6,1\nnowhere,2\n").unwrap();
+    let stderr = common::fails(&[
+        "sim", "--idle", "parking", "--parking-places", places_arg, "--end", "28900",
+    ]);
+    assert!(stderr.contains("'nowhere'") && stderr.contains("places.csv"), "{stderr}");
+}
+
+/// `star scenario parking` on the shared Lower Manhattan extract and network: the README's
+/// totals, a file `--parking-places` reads, and every place an edge of the network.
+#[test]
+fn the_lower_manhattan_curb_places_come_from_the_map() {
+    let Some((data, _)) = real_data() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("parking.csv");
+    let lm = data.join("lower-manhattan");
+    let stdout = common::run(&[
+        "scenario", "parking",
+        "--osm", lm.join("osm_bbox.osm.xml.gz").to_str().unwrap(),
+        "--net", lm.join("osm.net.xml.gz").to_str().unwrap(),
+        "-o", out.to_str().unwrap(),
+    ]);
+    assert!(stdout.contains("228 places, 736 spaces for the fleet"), "{stdout}");
+    assert!(stdout.contains("4844 legal curb spaces"), "{stdout}");
+    let places = star_sumo_bridge::parking::ParkingPlaces::load(&out).unwrap();
+    assert_eq!(places.total_spaces(), 736);
+    let net = star_roadnet::RoadNetwork::load(lm.join("osm.net.xml.gz")).unwrap();
+    places.check_on(&net).unwrap();
+}
