@@ -39,6 +39,18 @@ pub const FREE_SHARE: f64 = 0.15;
 /// Shortest edge a vehicle may be parked on (as a cruising leg's end).
 pub const MIN_EDGE_M: f64 = 10.0;
 
+/// A place a fleet vehicle cannot use.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PlaceError {
+    #[error("parking place edge '{0}' is not on the network")]
+    NotOnNetwork(String),
+    #[error(
+        "parking place edge '{0}' is not one a fleet vehicle can stand on (off the main \
+         component, not for its class, or under {MIN_EDGE_M} m)"
+    )]
+    NotParkable(String),
+}
+
 /// One place: an edge and the spaces on it the fleet may stand in.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ParkingPlace {
@@ -124,17 +136,13 @@ impl ParkingPlaces {
     }
 
     /// Places on `net` whose edges the fleet can stand on; names the first one that is not.
-    pub fn check_on(&self, net: &RoadNetwork) -> Result<(), String> {
+    pub fn check_on(&self, net: &RoadNetwork) -> Result<(), PlaceError> {
         for p in &self.places {
             let idx = net
                 .edge_idx(&p.edge)
-                .map_err(|_| format!("parking place edge '{}' is not on the network", p.edge))?;
+                .map_err(|_| PlaceError::NotOnNetwork(p.edge.clone()))?;
             if !parkable(net, idx) {
-                return Err(format!(
-                    "parking place edge '{}' is not one a fleet vehicle can stand on \
-                     (off the main component, not for its class, or under {MIN_EDGE_M} m)",
-                    p.edge
-                ));
+                return Err(PlaceError::NotParkable(p.edge.clone()));
             }
         }
         Ok(())
@@ -443,7 +451,7 @@ mod tests {
         assert!((summary.legal_curb_m - 305.0).abs() < 1e-9);
         places.check_on(&net).unwrap();
         let elsewhere = ParkingPlaces { places: vec![ParkingPlace { edge: "nowhere".into(), spaces: 1 }] };
-        assert!(elsewhere.check_on(&net).unwrap_err().contains("'nowhere'"));
+        assert_eq!(elsewhere.check_on(&net), Err(PlaceError::NotOnNetwork("nowhere".into())));
 
         std::fs::write(&osm, "<net/>").unwrap();
         let err = curb_places_from_osm(&osm, &net).unwrap_err().to_string();
