@@ -20,7 +20,7 @@ from tinterval import fmt, interval  # noqa: E402
 
 # IdleMode::CURB_IDLE_CO2_G_PER_S: 0.275 gal/h × 8.887 kg/gal.
 CURB_IDLE_CO2_G_PER_S = 0.275 * 8887.0 / 3600.0
-WORLDS = ["park-anywhere", "curb-idling", "cruise"]
+WORLDS = ["park-anywhere", "parking", "curb-idling", "cruise"]
 COLUMNS = [
     ("co2_pax", "CO2 / passenger (kg)", 3),
     ("system", "system CO2 / request (kg)", 3),
@@ -154,6 +154,19 @@ def main():
             share = [m["_sumo_share"] for m in seeds.values()]
             print(f"| {world} | {policy} | {len(walls)} | {sum(walls) / len(walls):.0f} "
                   f"({min(walls):.0f}–{max(walls):.0f}) | {100 * sum(share) / len(share):.0f} % |")
+    parked = runs.get("parking", {})
+    if parked:
+        print("\n## Parking: how the fleet used its legal places (`metrics.parking`)\n")
+        print("| policy | runs | spaces | most spaces held at once | fullest place (share) | searches with no free place in reach |")
+        print("|---|---|---|---|---|---|")
+        for policy, seeds in sorted(parked.items()):
+            use = [m["parking"] for m in seeds.values() if m.get("parking")]
+            if not use:
+                continue
+            spaces = use[0]["spaces"]
+            print(f"| {policy} | {len(use)} | {spaces} | {max(u['peak_spaces_held'] for u in use)} | "
+                  f"{max(u['peak_place_fill'] for u in use):.2f} | "
+                  f"{sum(u['searches_without_space'] for u in use) / len(use):.1f} (mean) |")
     if check:
         print("\n## Check: `none` in curb-idling, run by the bridge, against its park-anywhere "
               "run with the standing hours booked\n")

@@ -14,6 +14,20 @@ use std::path::Path;
 use std::sync::{Arc, Mutex, RwLock};
 use tch::Tensor;
 
+/// Why a loaded model could not decide.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DecideError {
+    /// The checkpoint's networks are not the kind its decision needs.
+    #[error("{model}: {what}")]
+    Nets { model: String, what: &'static str },
+    /// The network chose an action that is no region index.
+    #[error("the network chose action {0}, not a region")]
+    Action(i64),
+    /// The forward pass failed.
+    #[error("inference failed: {0}")]
+    Inference(String),
+}
+
 thread_local! {
     static ONE_THREAD: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
@@ -307,7 +321,7 @@ impl LearnedPolicies {
         allowed: Option<&[f32]>,
         explain: bool,
         seed: u64,
-    ) -> Option<Result<LearnedDecision, String>> {
+    ) -> Option<Result<LearnedDecision, DecideError>> {
         let model = self
             .models
             .read()
@@ -325,16 +339,17 @@ impl LearnedPolicies {
         let to_u32 = |actions: Vec<i64>| {
             actions
                 .into_iter()
-                .map(|a| u32::try_from(a).map_err(|e| e.to_string()))
+                .map(|a| u32::try_from(a).map_err(|_| DecideError::Action(a)))
                 .collect::<Result<Vec<_>, _>>()
         };
         let Some(agent) = &model.plain_agent else {
             // TD3 has no per-region values to explain; its critics stay with the trainer.
             let torch = model.torch();
             let AgentNets::Td3(actor) = &torch.nets else {
-                return Some(Err(format!(
-                    "{name}: a Q-network without its plain weights"
-                )));
+                return Some(Err(DecideError::Nets {
+                    model: name.to_owned(),
+                    what: "a Q-network without its plain weights",
+                }));
             };
             let d = actor.config.agent_input_dim();
             let inputs = Tensor::from_slice(&inputs).reshape([n as i64, d]);
@@ -348,7 +363,7 @@ impl LearnedPolicies {
         };
         let result = (|| {
             let (actions, q) = act_plain(agent, &inputs, n, allowed, epsilon, &mut rng)
-                .map_err(|e| e.to_string())?;
+                .map_err(|e| DecideError::Inference(e.to_string()))?;
             let actions = to_u32(actions)?;
             if !explain {
                 return Ok(LearnedDecision {
@@ -362,7 +377,10 @@ impl LearnedPolicies {
             // The attention weights α_v are the mixer's, asked of libtorch.
             let torch = model.torch();
             let AgentNets::Q(nets) = &torch.nets else {
-                return Err(format!("{name}: plain weights for a TD3 actor"));
+                return Err(DecideError::Nets {
+                    model: name.to_owned(),
+                    what: "plain weights for a TD3 actor",
+                });
             };
             let d = nets.config.agent_input_dim();
             let inputs = Tensor::from_slice(&inputs).reshape([n as i64, d]);
@@ -370,7 +388,10 @@ impl LearnedPolicies {
             let state = Tensor::from_slice(&state).reshape([1, -1]);
             let mask = Tensor::ones([1, n as i64], (tch::Kind::Float, tch::Device::Cpu));
             let attention = tch::no_grad(|| nets.weights(&inputs.unsqueeze(0), &state, &mask))
-                .map(|w| Vec::<f32>::try_from(w.reshape([-1])).map_err(|e| e.to_string()))
+                .map(|w| {
+                    Vec::<f32>::try_from(w.reshape([-1]))
+                        .map_err(|e| DecideError::Inference(e.to_string()))
+                })
                 .transpose()?;
             Ok(LearnedDecision {
                 actions,
