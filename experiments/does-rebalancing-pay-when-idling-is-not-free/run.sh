@@ -122,7 +122,16 @@ for stage in ${STAGES:-yardstick star}; do
             # Stage 6: finite legal parking; `none` first, the yardstick, then the heuristics.
             evaluate parking "$OUT/parking" none,oracle-eco,gr,ha "$SEEDS"
             ;;
-        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper, curb-idling, train-curb-idling, eval-curb-idling, train-curb-idling-1, eval-curb-idling-1, parking)" >&2; exit 2 ;;
+        parking-star)
+            # Not part of stage 6's decision (added after it): the shipped STAR, trained in
+            # park-anywhere, with and without its shipped guard, served knowingly in `parking`;
+            # paired with stage 6's `none` runs, copied in and resumed over.
+            mkdir -p "$OUT/parking-star/fleet-100"
+            cp -rn "$OUT/parking/fleet-100/none" "$OUT/parking-star/fleet-100/"
+            RESUME=1 evaluate parking "$OUT/parking-star" none,star@shipped,star@shipped+guard=demand \
+                "$SEEDS" --allow-idle-mismatch
+            ;;
+        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper, curb-idling, train-curb-idling, eval-curb-idling, train-curb-idling-1, eval-curb-idling-1, parking, parking-star)" >&2; exit 2 ;;
     esac
 done
 echo "tables: experiments/does-rebalancing-pay-when-idling-is-not-free/tables.py $OUT"

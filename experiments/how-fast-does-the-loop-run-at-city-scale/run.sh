@@ -5,7 +5,10 @@
 # fleets 500, 1,000 and 2,000: the closed loop (exact dispatch, `none`, services in process)
 # and the same scenario in bare SUMO with its own dispatcher, one run at a time.
 #
-#   [FLEETS="500 1000 2000" END=32400] experiments/how-fast-does-the-loop-run-at-city-scale/run.sh [OUT=out/city-scale]
+#   [FLEETS="500 1000 2000" END=32400 IDLE=park-anywhere BARE=1] experiments/how-fast-does-the-loop-run-at-city-scale/run.sh [OUT=out/city-scale]
+#
+# IDLE=parking BARE=0: the loop alone, idle vehicles standing only at the map's legal curb
+# places (736 spaces for the fleet: fewer than fleets of 1,000 and 2,000).
 #
 # Layout: OUT/fleet-F/{loop,bare}/metrics.json (+ bare.json); then the table.
 set -euo pipefail
@@ -18,7 +21,9 @@ for fleet in $FLEETS; do
     dir="$OUT/fleet-$fleet"
     mkdir -p "$dir"
     echo "$(date -u +%H:%M) fleet $fleet: the closed loop"
-    "$STAR" sim "${SCENARIO[@]}" --fleet "$fleet" --policy none --out "$dir/loop" > "$dir/loop.log" 2>&1
+    "$STAR" sim "${SCENARIO[@]}" --fleet "$fleet" --policy none --idle "${IDLE:-park-anywhere}" \
+        --out "$dir/loop" > "$dir/loop.log" 2>&1
+    [ "${BARE:-1}" = 1 ] || continue
     echo "$(date -u +%H:%M) fleet $fleet: bare SUMO (greedyClosest)"
     "$STAR" sim "${SCENARIO[@]}" --fleet "$fleet" --bare --bare-dispatch greedyClosest \
         --out "$dir/bare" > "$dir/bare.log" 2>&1

@@ -28,8 +28,9 @@ def main():
     print("| fleet | requests | simulated h | loop wall s per simulated h | × real time | "
           + " | ".join(name for _, name in PARTS)
           + " | bare SUMO s per simulated h | loop ÷ bare | dispatch calls out of time"
-          " | peak MiB loop / SUMO | service loop / bare |")
-    print("|---" * (10 + len(PARTS)) + "|")
+          " | peak MiB loop / SUMO | service loop / bare | idle km / vehicle"
+          " | parking: spaces held at most / no free place in reach |")
+    print("|---" * (12 + len(PARTS)) + "|")
     for loop, bare in rows:
         hours = (loop["end_s"] - loop["begin_s"]) / 3600
         t = loop["timing"]
@@ -44,7 +45,10 @@ def main():
               + f"{loop['dispatch_timed_out']} | "
               + f"{mem.get('loop_mib') or 0:.0f} / {mem.get('sumo_mib') or 0:.0f} | "
               + f"{m['service_rate']:.3f} / "
-              + (f"{bare['metrics']['service_rate']:.3f} |" if bare else "– |"))
+              + (f"{bare['metrics']['service_rate']:.3f} |" if bare else "– |")
+              + f" {m.get('idle_km_per_vehicle', 0):.2f} | "
+              + (f"{m['parking']['peak_spaces_held']}/{m['parking']['spaces']} / "
+                 f"{m['parking']['searches_without_space']} |" if m.get("parking") else "– |"))
 
 
 if __name__ == "__main__":
