@@ -128,6 +128,9 @@ fn tokio_main(
 }
 
 fn main() {
+    // A reader that closes the pipe early (`star scenario list | head`) ends the program
+    // quietly, as it does any Unix tool, instead of a panic inside println!.
+    sigpipe::reset();
     let mut cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) if e.use_stderr() => {

@@ -271,7 +271,10 @@ fn write_parent(file: &std::path::Path) -> anyhow::Result<()> {
 fn list() -> anyhow::Result<()> {
     let paths = star_sumo_bridge::catalog::CatalogPaths::from_env();
     for entry in star_sumo_bridge::catalog::CATALOG {
-        println!("{}\n    {}", entry.name, entry.description);
+        println!(
+            "{}\n    {}\n    assumes: {}",
+            entry.name, entry.description, entry.assumes
+        );
         let dir = paths.cache_dir.join("scenarios").join(entry.name);
         let mut manifests: Vec<PathBuf> = std::fs::read_dir(&dir)
             .into_iter()

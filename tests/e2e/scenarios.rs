@@ -144,6 +144,9 @@ fn the_weekday_scenario_is_generated_once_split_by_day_and_runs() {
         listed.contains("share0.15-test-day4-s1-28800-29400") && listed.contains("requests/h"),
         "{listed}"
     );
+    // Every named scenario states what its world assumes about idling and congestion.
+    assert_eq!(listed.matches("    assumes: idle vehicles park free").count(), 2, "{listed}");
+    assert!(listed.contains("736 spaces") && listed.contains("~28 km/h"), "{listed}");
     // A train run of the same seed gets a train weekday (Mon, Wed, Thu) and its own files.
     let stdout = star(&[
         "sim",
