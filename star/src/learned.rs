@@ -3,6 +3,7 @@
 //! it the same functions exist and refuse a learned policy with an error that says how to get
 //! one. Only the wholly learned subcommands (`star train`, `star trainer`, serving `star
 //! forecast`) are declared under the feature elsewhere, each as one module.
+use star_domain::{LearnedPolicy, PolicyChoice};
 use std::path::{Path, PathBuf};
 
 #[cfg(feature = "torch")]
@@ -25,10 +26,6 @@ pub const BUILT_WITH_TORCH: bool = cfg!(feature = "torch");
 /// repository.
 pub const SHIPPED_STAR_CHECKPOINT: &str = "models/star-grid-8x24";
 
-/// Whether `policy` is one of the learned ones.
-pub fn is_learned(policy: &str) -> bool {
-    star_domain::LEARNED_POLICIES.contains(&policy)
-}
 
 /// What a learned policy's checkpoint says about serving it (all None for a heuristic).
 #[derive(Debug, Default)]
@@ -48,13 +45,13 @@ pub struct CheckpointServing {
 
 /// The checkpoint a learned `policy` is served from: `checkpoint`, or the shipped STAR one
 /// (None for a heuristic policy).
-pub fn checkpoint_stem(policy: &str, checkpoint: Option<&Path>) -> anyhow::Result<Option<PathBuf>> {
-    if !is_learned(policy) {
+pub fn checkpoint_stem(policy: PolicyChoice, checkpoint: Option<&Path>) -> anyhow::Result<Option<PathBuf>> {
+    let Some(kind) = policy.learned() else {
         return Ok(None);
-    }
-    Ok(Some(match (checkpoint, policy) {
+    };
+    Ok(Some(match (checkpoint, kind) {
         (Some(stem), _) => stem.to_owned(),
-        (None, "star") => shipped_star_checkpoint(),
+        (None, LearnedPolicy::Star) => shipped_star_checkpoint(),
         (None, other) => {
             anyhow::bail!("--policy {other}: give its checkpoint with --policy-checkpoint")
         }
@@ -65,8 +62,8 @@ pub fn checkpoint_stem(policy: &str, checkpoint: Option<&Path>) -> anyhow::Resul
 /// `--policy-checkpoint`: the scenario's own shipped `models/star-SCENARIO` where there is one
 /// (and `STAR_POLICY_CHECKPOINT` does not say otherwise); None leaves the default of
 /// [`checkpoint_stem`] (the default scenario's checkpoint).
-pub fn shipped_star_for_scenario(policy: &str, scenario: Option<&str>) -> Option<PathBuf> {
-    if policy != "star" || std::env::var_os("STAR_POLICY_CHECKPOINT").is_some() {
+pub fn shipped_star_for_scenario(policy: PolicyChoice, scenario: Option<&str>) -> Option<PathBuf> {
+    if policy != PolicyChoice::Learned(LearnedPolicy::Star) || std::env::var_os("STAR_POLICY_CHECKPOINT").is_some() {
         return None;
     }
     shipped_model(&format!("star-{}", scenario?))
@@ -123,11 +120,11 @@ impl ForecastChoice {
     }
 
     /// The checkpoint to serve for a run of `policy` on `scenario` (None: no forecaster).
-    pub fn checkpoint(&self, policy: &str, scenario: &str) -> Option<PathBuf> {
+    pub fn checkpoint(&self, policy: PolicyChoice, scenario: &str) -> Option<PathBuf> {
         match self {
             Self::Observed => None,
             Self::Checkpoint(stem) => Some(stem.clone()),
-            Self::ShippedForScenario => (BUILT_WITH_TORCH && is_learned(policy))
+            Self::ShippedForScenario => (BUILT_WITH_TORCH && policy.learned().is_some())
                 .then(|| shipped_model(&format!("stgcn-{scenario}")))
                 .flatten(),
         }
@@ -138,39 +135,43 @@ impl ForecastChoice {
 mod tests {
     use super::*;
 
+    fn p(name: &str) -> PolicyChoice {
+        PolicyChoice::parse(name).unwrap()
+    }
+
     #[test]
     fn star_defaults_to_the_shipped_checkpoint_and_other_learned_policies_need_one() {
-        let stem = checkpoint_stem("star", None).unwrap().unwrap();
+        let stem = checkpoint_stem(p("star"), None).unwrap().unwrap();
         assert!(
             stem.ends_with(SHIPPED_STAR_CHECKPOINT),
             "{}",
             stem.display()
         );
-        let err = checkpoint_stem("qmix", None).unwrap_err().to_string();
+        let err = checkpoint_stem(p("qmix"), None).unwrap_err().to_string();
         assert!(err.contains("--policy-checkpoint"), "{err}");
-        assert_eq!(checkpoint_stem("ha", None).unwrap(), None);
+        assert_eq!(checkpoint_stem(p("ha"), None).unwrap(), None);
         let given = Path::new("x/my-star");
         assert_eq!(
-            checkpoint_stem("star", Some(given)).unwrap().as_deref(),
+            checkpoint_stem(p("star"), Some(given)).unwrap().as_deref(),
             Some(given)
         );
     }
 
     #[test]
     fn star_on_a_named_scenario_with_its_own_shipped_checkpoint_is_served_from_it() {
-        let stem = shipped_star_for_scenario("star", Some("lower-manhattan-weekday")).unwrap();
+        let stem = shipped_star_for_scenario(p("star"), Some("lower-manhattan-weekday")).unwrap();
         assert!(
             stem.ends_with("models/star-lower-manhattan-weekday"),
             "{}",
             stem.display()
         );
         assert_eq!(
-            shipped_star_for_scenario("star", Some("no-such-scenario")),
+            shipped_star_for_scenario(p("star"), Some("no-such-scenario")),
             None
         );
-        assert_eq!(shipped_star_for_scenario("star", None), None);
+        assert_eq!(shipped_star_for_scenario(p("star"), None), None);
         assert_eq!(
-            shipped_star_for_scenario("qmix", Some("lower-manhattan-weekday")),
+            shipped_star_for_scenario(p("qmix"), Some("lower-manhattan-weekday")),
             None
         );
     }

@@ -27,8 +27,8 @@ pub struct SimCommand {
     pub sim: SimArgs,
     /// Also run these policies (comma-separated) on the same scenario and seed, each into
     /// OUT/POLICY, and print their metrics beside this run's: what --policy buys over them.
-    #[arg(long, value_delimiter = ',', conflicts_with = "bare", value_parser = clap::builder::PossibleValuesParser::new(d::ALL_POLICIES))]
-    pub compare: Vec<String>,
+    #[arg(long, value_delimiter = ',', conflicts_with = "bare", value_parser = policy_choice())]
+    pub compare: Vec<d::PolicyChoice>,
     /// An STGCN checkpoint stem served in-process for the run's ĥ_t, or `none`. Default: for
     /// a learned policy served in-process (no --policy-addr), the shipped
     /// `models/stgcn-SCENARIO` where the scenario has one (built with --features torch).
@@ -89,8 +89,8 @@ pub struct SimArgs {
     /// average CO2 per passenger), or a learned one — star, qmix, dqn, td3, deeppool — from
     /// --policy-checkpoint (built with --features torch; star defaults to the shipped
     /// checkpoint of the default scenario).
-    #[arg(long, default_value = "ha", value_parser = clap::builder::PossibleValuesParser::new(d::ALL_POLICIES))]
-    pub policy: String,
+    #[arg(long, default_value = "ha", value_parser = policy_choice())]
+    pub policy: d::PolicyChoice,
     /// Checkpoint stem (NAME for NAME.safetensors + NAME.json) of the learned policy.
     #[arg(long)]
     pub policy_checkpoint: Option<PathBuf>,
@@ -319,7 +319,7 @@ impl SimArgs {
             region_seed: self.region_seed,
             fleet: self.fleet,
             fleet_start: self.fleet_start,
-            policy: self.policy.clone(),
+            policy: self.policy,
             begin_s: self.begin,
             end_s: self.end,
             seed: self.seed,
@@ -424,7 +424,7 @@ pub fn run(command: SimCommand) -> anyhow::Result<()> {
     let _metrics = args.metrics.serve_in_background()?;
     let spec = args.spec();
     anyhow::ensure!(
-        !compare.iter().any(|p| *p == spec.policy),
+        !compare.contains(&spec.policy),
         "--compare: {} is already the run's --policy",
         spec.policy
     );
@@ -455,22 +455,23 @@ pub fn run(command: SimCommand) -> anyhow::Result<()> {
     if compare.is_empty() {
         return finish();
     }
-    let mut columns = vec![(spec.policy.clone(), report.metrics)];
-    for policy in &compare {
+    let mut columns = vec![(spec.policy, report.metrics)];
+    for &policy in &compare {
         println!("\n{policy} on the same scenario and seed:");
         let compared = SimulationSpec {
-            policy: policy.clone(),
-            out: spec.out.join(policy),
+            policy,
+            out: spec.out.join(policy.name()),
             ..spec.clone()
         };
-        columns.push((policy.clone(), simulate(compared, None, None)?.metrics));
+        columns.push((policy, simulate(compared, None, None)?.metrics));
     }
     let named: Vec<(&str, &star_sumo_bridge::metrics::Metrics)> =
-        columns.iter().map(|(p, m)| (p.as_str(), m)).collect();
+        columns.iter().map(|(p, m)| (p.name(), m)).collect();
+    let compared: Vec<&str> = compare.iter().map(|p| p.name()).collect();
     println!(
         "\n{} and {} on the same scenario and seed {}:\n{}",
         spec.policy,
-        compare.join(", "),
+        compared.join(", "),
         spec.seed,
         star_sumo_bridge::metrics::Metrics::side_by_side(&named)
     );
@@ -514,13 +515,13 @@ pub fn simulate_watched(
         _ => None,
     };
     let scenario_star = match checkpoint {
-        None if learned.is_none() => crate::learned::shipped_star_for_scenario(&spec.policy, named),
+        None if learned.is_none() => crate::learned::shipped_star_for_scenario(spec.policy, named),
         _ => None,
     };
     let checkpoint = checkpoint.or(scenario_star.as_deref());
     // A trainer's own policies (`learned`) are being made, not served: nothing to check.
     let serving = if learned.is_none() && spec.bare_dispatch.is_none() {
-        checkpoint_serving(&spec.policy, checkpoint)?
+        checkpoint_serving(spec.policy, checkpoint)?
     } else {
         Default::default()
     };
@@ -564,7 +565,7 @@ pub fn simulate_watched(
     }
     let mut simulation = Simulation::build(spec)?;
     let forecaster = match forecast.checkpoint(
-        &simulation.spec().policy,
+        simulation.spec().policy,
         &simulation.inputs().scenario_name,
     ) {
         Some(stem) if simulation.spec().bare_dispatch.is_none() => {
@@ -583,7 +584,7 @@ pub fn simulate_watched(
     if serving.learned {
         let check =
             star_domain::EnvelopeCheck::of(serving.envelope.as_ref(), &simulation.conditions());
-        report_envelope(&simulation.spec().policy, &check);
+        report_envelope(simulation.spec().policy, &check);
         simulation = simulation.with_envelope_check(check);
     }
     let (spec, inputs) = (simulation.spec(), simulation.inputs());
@@ -611,7 +612,7 @@ pub fn simulate_watched(
         (_, true) => None,
         (Some(learned), false) => Some(learned),
         (None, false) => learned_policies(
-            &spec.policy,
+            spec.policy,
             checkpoint,
             inputs,
             spec.params.nearest_requests as usize,
@@ -664,7 +665,8 @@ pub fn simulate_watched(
 
 /// Says, before the run, whether the learned policy is served inside the conditions it was
 /// trained in: outside them it is not known to work, and metrics.json records why.
-fn report_envelope(policy: &str, check: &star_domain::EnvelopeCheck) {
+fn report_envelope(policy: d::PolicyChoice, check: &star_domain::EnvelopeCheck) {
+    let policy = policy.name();
     match check.inside {
         Some(true) => println!("policy {policy}: inside its training envelope"),
         Some(false) => {
@@ -679,6 +681,14 @@ fn report_envelope(policy: &str, check: &star_domain::EnvelopeCheck) {
             "warning: policy {policy}: its checkpoint records no training envelope, so whether this run is inside the conditions it was trained in is unknown"
         ),
     }
+}
+
+/// `--policy`'s parser: its help lists the names, and the value is the one choice every
+/// later step matches on.
+fn policy_choice() -> impl clap::builder::TypedValueParser<Value = d::PolicyChoice> {
+    use clap::builder::TypedValueParser as _;
+    clap::builder::PossibleValuesParser::new(d::PolicyChoice::names())
+        .try_map(|name| d::PolicyChoice::parse(&name))
 }
 
 fn parse_fleet_start(text: &str) -> Result<FleetStart, String> {

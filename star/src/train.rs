@@ -119,7 +119,7 @@ impl LearnerArgs {
 }
 
 pub fn run(args: TrainArgs) -> anyhow::Result<()> {
-    let kind = star_trainer::model::parse_kind(&args.sim.policy)?;
+    let kind = star_trainer::model::parse_kind(args.sim.policy.name())?;
     let joint = args.encoder == "joint";
     anyhow::ensure!(
         !joint || args.forecast_checkpoint.is_some(),

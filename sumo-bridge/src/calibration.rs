@@ -174,7 +174,7 @@ pub fn fit_signal_delay_scale(
 ) -> anyhow::Result<Option<Calibration>> {
     secant_search(max_runs, |i, scale| {
         let run = SimulationSpec {
-            policy: "none".into(),
+            policy: star_domain::PolicyChoice::NONE,
             signal_delay_scale: Some(scale),
             out: spec.out.join(format!("scale-{scale:.3}")),
             ..spec.clone()

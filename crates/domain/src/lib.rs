@@ -154,6 +154,29 @@ mod tests {
     }
 
     #[test]
+    fn every_policy_name_parses_back_to_its_choice_and_an_unknown_one_lists_them() {
+        for p in PolicyChoice::ALL {
+            assert_eq!(PolicyChoice::parse(p.name()), Ok(p));
+        }
+        let names = PolicyChoice::names();
+        let mut unique = names.to_vec();
+        unique.sort_unstable();
+        unique.dedup();
+        assert_eq!(unique.len(), names.len(), "{names:?}");
+        assert_eq!(
+            PolicyChoice::parse("STAR").unwrap_err().to_string(),
+            "expected none, random, ha, gr, oracle, oracle-eco, star, qmix, dqn, td3 or deeppool, got 'STAR'"
+        );
+        // Only the policies the policy service serves go into a Rebalance call.
+        assert_eq!(PolicyChoice::parse("ha").unwrap().rebalance_name(), Some("ha"));
+        assert_eq!(PolicyChoice::parse("deeppool").unwrap().learned(), Some(LearnedPolicy::DeepPool));
+        assert_eq!(PolicyChoice::Greedy.rebalance_name(), None);
+        assert_eq!(PolicyChoice::parse("oracle-eco"), Ok(PolicyChoice::Oracle { priced: true }));
+        assert_eq!(PolicyChoice::Oracle { priced: true }.rebalance_name(), None);
+        assert_eq!(HeuristicPolicy::ALL.len() + LearnedPolicy::ALL.len() + 3, PolicyChoice::ALL.len());
+    }
+
+    #[test]
     fn a_callers_move_guard_choice_overrides_the_checkpoints_rule_and_off_turns_it_off() {
         use MoveGuardChoice::{Off, Rule};
         use MoveGuardRule::{Demand, Nearer};

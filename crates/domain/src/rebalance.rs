@@ -1,33 +1,169 @@
 use crate::{EdgeId, Position, RegionVolumes, Request, RunId, VehicleId};
 use serde::{Deserialize, Serialize};
 
-/// The policies, named once: the heuristics the policy service always serves, the learned
-/// kinds (`star-marl`; served with the `torch` feature) and greedy rebalancing `gr` (the
-/// dispatcher's greedy assignment plus idle vehicles sent to unserved requests, run by the
-/// bridge).
-pub const HEURISTIC_POLICIES: [&str; 3] = ["none", "random", "ha"];
-pub const LEARNED_POLICIES: [&str; 5] = ["star", "qmix", "dqn", "td3", "deeppool"];
-pub const GREEDY_REBALANCING: &str = "gr";
-/// The bridge's yardstick that knows every request before it is made (evaluation only:
-/// how much rebalancing can buy at all; `star_sumo_bridge::closed_loop::oracle`).
-pub const ORACLE_REBALANCING: &str = "oracle";
-/// The yardstick that also prices each move: it moves only for a passenger no vehicle (idle
-/// or freeing up) would serve anyway, and who costs less CO2 than the run's average so far.
-pub const ORACLE_ECO_REBALANCING: &str = "oracle-eco";
-/// Every policy `star sim --policy` takes.
-pub const ALL_POLICIES: [&str; 11] = [
-    "none",
-    "random",
-    "ha",
-    "gr",
-    "oracle",
-    "oracle-eco",
-    "star",
-    "qmix",
-    "dqn",
-    "td3",
-    "deeppool",
-];
+/// A rule-based policy the policy service always serves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum HeuristicPolicy {
+    /// No rebalancing: idle vehicles do what the run's idle mode makes them do.
+    None,
+    /// Each idle vehicle to a uniformly drawn region.
+    Random,
+    /// `ha`: idle vehicles to the regions of highest historical-average volume.
+    HistoricalAverage,
+}
+
+impl HeuristicPolicy {
+    pub const ALL: [Self; 3] = [Self::None, Self::Random, Self::HistoricalAverage];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::None => "none",
+            Self::Random => "random",
+            Self::HistoricalAverage => "ha",
+        }
+    }
+
+    pub fn parse(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.name() == name)
+    }
+}
+
+/// A learned rebalancing kind (`star-marl`; served with the `torch` feature, or from plain
+/// weights by the light build).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum LearnedPolicy {
+    Star,
+    Qmix,
+    Dqn,
+    Td3,
+    DeepPool,
+}
+
+impl LearnedPolicy {
+    pub const ALL: [Self; 5] = [Self::Star, Self::Qmix, Self::Dqn, Self::Td3, Self::DeepPool];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Star => "star",
+            Self::Qmix => "qmix",
+            Self::Dqn => "dqn",
+            Self::Td3 => "td3",
+            Self::DeepPool => "deeppool",
+        }
+    }
+
+    pub fn parse(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.name() == name)
+    }
+}
+
+/// How a run's fleet is rebalanced: the one list of policies, parsed where a name enters
+/// (a flag, an eval entry) and matched on everywhere after.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PolicyChoice {
+    /// The exact dispatcher, then `Rebalance` with a rule-based policy.
+    Heuristic(HeuristicPolicy),
+    /// The exact dispatcher, then `Rebalance` with a learned policy.
+    Learned(LearnedPolicy),
+    /// `gr`, the paper's greedy baseline: the dispatcher's greedy mode, whose second phase
+    /// sends idle vehicles to unserved requests; no separate rebalancing (run by the bridge).
+    Greedy,
+    /// The bridge's yardstick that knows every request before it is made (evaluation only:
+    /// how much rebalancing can buy at all; `star_sumo_bridge::closed_loop::oracle`). With
+    /// `priced` (`oracle-eco`) it also prices each move: it moves only for a passenger no
+    /// vehicle (idle or freeing up) would serve anyway, and who costs less CO2 than the run's
+    /// average so far.
+    Oracle { priced: bool },
+}
+
+impl PolicyChoice {
+    pub const NONE: Self = Self::Heuristic(HeuristicPolicy::None);
+
+    /// Every policy `star sim --policy` takes, in the order its help lists them.
+    pub const ALL: [Self; 11] = [
+        Self::Heuristic(HeuristicPolicy::None),
+        Self::Heuristic(HeuristicPolicy::Random),
+        Self::Heuristic(HeuristicPolicy::HistoricalAverage),
+        Self::Greedy,
+        Self::Oracle { priced: false },
+        Self::Oracle { priced: true },
+        Self::Learned(LearnedPolicy::Star),
+        Self::Learned(LearnedPolicy::Qmix),
+        Self::Learned(LearnedPolicy::Dqn),
+        Self::Learned(LearnedPolicy::Td3),
+        Self::Learned(LearnedPolicy::DeepPool),
+    ];
+
+    /// The names of [`Self::ALL`] (for a flag's possible values).
+    pub fn names() -> [&'static str; 11] {
+        Self::ALL.map(Self::name)
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Heuristic(h) => h.name(),
+            Self::Learned(l) => l.name(),
+            Self::Greedy => "gr",
+            Self::Oracle { priced: false } => "oracle",
+            Self::Oracle { priced: true } => "oracle-eco",
+        }
+    }
+
+    /// The policy named `name`; the error lists the names.
+    pub fn parse(name: &str) -> Result<Self, crate::ParseError> {
+        Self::ALL
+            .into_iter()
+            .find(|p| p.name() == name)
+            .ok_or_else(|| crate::ParseError::one_of(&Self::names(), name))
+    }
+
+    /// The name a `Rebalance` call carries, for the policies the policy service serves.
+    pub fn rebalance_name(self) -> Option<&'static str> {
+        match self {
+            Self::Heuristic(_) | Self::Learned(_) => Some(self.name()),
+            Self::Greedy | Self::Oracle { .. } => None,
+        }
+    }
+
+    pub fn learned(self) -> Option<LearnedPolicy> {
+        match self {
+            Self::Learned(l) => Some(l),
+            _ => None,
+        }
+    }
+}
+
+impl std::fmt::Display for HeuristicPolicy {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::fmt::Display for LearnedPolicy {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::fmt::Display for PolicyChoice {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for PolicyChoice {
+    type Err = crate::ParseError;
+
+    fn from_str(name: &str) -> Result<Self, Self::Err> {
+        Self::parse(name)
+    }
+}
+
+impl PartialEq<&str> for PolicyChoice {
+    fn eq(&self, name: &&str) -> bool {
+        self.name() == *name
+    }
+}
 
 /// The safety net for a learned policy served outside the conditions it was trained in
 /// (`star_policy::move_guard`): which of its moves are driven. Either way a move is driven

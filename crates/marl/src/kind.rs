@@ -72,7 +72,7 @@ mod tests {
     #[test]
     fn the_kinds_are_the_domains_learned_policies() {
         let mut kinds: Vec<&str> = PolicyKind::ALL.iter().map(|k| k.name()).collect();
-        let mut named = star_domain::LEARNED_POLICIES.to_vec();
+        let mut named: Vec<&str> = star_domain::LearnedPolicy::ALL.iter().map(|l| l.name()).collect();
         kinds.sort_unstable();
         named.sort_unstable();
         assert_eq!(kinds, named);

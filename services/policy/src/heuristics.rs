@@ -1,33 +1,6 @@
 //! The rule-based policies (`none`, `random`, `ha`) and the volumes `ha` ranks regions by.
 use super::*;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Heuristic {
-    None,
-    Random,
-    HistoricalAverage,
-}
-
-impl Heuristic {
-    /// One of [`d::HEURISTIC_POLICIES`].
-    pub fn parse(name: &str) -> Option<Self> {
-        match name {
-            "none" => Some(Self::None),
-            "random" => Some(Self::Random),
-            "ha" => Some(Self::HistoricalAverage),
-            _ => None,
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::None => "none",
-            Self::Random => "random",
-            Self::HistoricalAverage => "ha",
-        }
-    }
-}
-
 impl Rebalancer {
     /// Mean volume per region over the recent steps, or the forecast when no history is given.
     pub(super) fn average_volumes(&self, query: &d::RebalanceQuery) -> Option<Vec<f64>> {

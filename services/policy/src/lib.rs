@@ -26,7 +26,6 @@ mod reach;
 mod service;
 mod targets;
 
-pub use heuristics::Heuristic;
 pub use reach::{ReachMask, ReachMaskError, ReachMasker};
 pub use service::PolicyService;
 
@@ -160,9 +159,9 @@ impl Rebalancer {
 
     fn available(&self) -> String {
         #[allow(unused_mut)]
-        let mut names: Vec<String> = d::HEURISTIC_POLICIES
+        let mut names: Vec<String> = d::HeuristicPolicy::ALL
             .iter()
-            .map(|n| (*n).to_owned())
+            .map(|h| h.name().to_owned())
             .collect();
         #[cfg(feature = "torch")]
         if let Some(learned) = &self.learned {
@@ -190,7 +189,7 @@ impl Rebalancer {
     /// Validates against the network and decides.
     pub fn rebalance(&self, query: &d::RebalanceQuery) -> Result<d::RebalancePlan, RebalanceError> {
         let name = query.policy.as_deref().unwrap_or(DEFAULT_POLICY);
-        let heuristic = Heuristic::parse(name);
+        let heuristic = d::HeuristicPolicy::parse(name);
         if heuristic.is_none() && !self.is_learned(name) {
             return Err(d::ValidationError::new(
                 "policy",
@@ -244,14 +243,14 @@ impl Rebalancer {
             return self.learned_plan(name, query, &here);
         };
         let targets: Vec<RegionId> = match policy {
-            Heuristic::None => here.iter().map(|(_, r)| *r).collect(),
-            Heuristic::Random => {
+            d::HeuristicPolicy::None => here.iter().map(|(_, r)| *r).collect(),
+            d::HeuristicPolicy::Random => {
                 let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(query.seed);
                 here.iter()
                     .map(|_| RegionId(rng.random_range(0..k as u32)))
                     .collect()
             }
-            Heuristic::HistoricalAverage => {
+            d::HeuristicPolicy::HistoricalAverage => {
                 let average = self.average_volumes(query).ok_or_else(|| {
                     RebalanceError::NeedsVolumes(
                         "policy 'ha' needs recent_volumes (or a forecast) to rank regions".into(),

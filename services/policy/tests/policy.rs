@@ -371,9 +371,8 @@ async fn grpc_rebalance_end_to_end() {
 
 #[test]
 fn every_heuristic_name_is_served() {
-    for name in star_domain::HEURISTIC_POLICIES {
-        let h = star_policy::Heuristic::parse(name).expect(name);
-        assert_eq!(h.name(), name);
+    for h in star_domain::HeuristicPolicy::ALL {
+        let name = h.name();
         let mut q = query(name, 1);
         q.recent_volumes = vec![volumes(1, [1.0, 2.0, 3.0, 4.0])]; // ha ranks regions by them
         assert!(rebalancer().rebalance(&q).is_ok(), "{name}");

@@ -1,6 +1,7 @@
 //! A build without libtorch: the heuristic policies only; asking for a learned one is an
 //! error that says how to build it.
-use super::{CheckpointServing, is_learned};
+use super::CheckpointServing;
+use star_domain::PolicyChoice;
 use star_policy::Rebalancer;
 use star_roadnet::{Regions, RoadNetwork};
 use star_sumo_bridge::simulation::PolicyHook;
@@ -13,20 +14,20 @@ const NEEDS_TORCH: &str = "learned policies need a build with --features torch (
 pub type Learned = Option<std::convert::Infallible>;
 
 pub fn learned_policies(
-    policy: &str,
+    policy: PolicyChoice,
     _checkpoint: Option<&Path>,
     _inputs: &star_sumo_bridge::closed_loop::SimulationInputs,
     _nearest_requests: usize,
 ) -> anyhow::Result<Learned> {
-    anyhow::ensure!(!is_learned(policy), "--policy {policy}: {NEEDS_TORCH}");
+    anyhow::ensure!(policy.learned().is_none(), "--policy {policy}: {NEEDS_TORCH}");
     Ok(None)
 }
 
 pub fn checkpoint_serving(
-    policy: &str,
+    policy: PolicyChoice,
     _checkpoint: Option<&Path>,
 ) -> anyhow::Result<CheckpointServing> {
-    anyhow::ensure!(!is_learned(policy), "--policy {policy}: {NEEDS_TORCH}");
+    anyhow::ensure!(policy.learned().is_none(), "--policy {policy}: {NEEDS_TORCH}");
     Ok(CheckpointServing::default())
 }
 

@@ -1,5 +1,6 @@
 //! Learned policies through libtorch (`--features torch`).
 use super::{CheckpointServing, checkpoint_stem};
+use star_domain::PolicyChoice;
 use anyhow::Context as _;
 use star_policy::Rebalancer;
 use star_policy::learned::LearnedPolicies;
@@ -14,7 +15,7 @@ pub type Learned = Option<Arc<LearnedPolicies>>;
 
 /// Loads the checkpoint `policy` is served from, on this run's network and regions.
 pub fn learned_policies(
-    policy: &str,
+    policy: PolicyChoice,
     checkpoint: Option<&Path>,
     inputs: &star_sumo_bridge::closed_loop::SimulationInputs,
     nearest_requests: usize,
@@ -30,7 +31,7 @@ pub fn learned_policies(
         .load(&stem)
         .with_context(|| format!("--policy-checkpoint {}", stem.display()))?;
     anyhow::ensure!(
-        kind == policy,
+        kind == policy.name(),
         "--policy-checkpoint {}: a '{kind}' checkpoint, not '{policy}'",
         stem.display(),
     );
@@ -40,7 +41,7 @@ pub fn learned_policies(
 
 /// The regions and reach mask `policy`'s checkpoint was trained with.
 pub fn checkpoint_serving(
-    policy: &str,
+    policy: PolicyChoice,
     checkpoint: Option<&Path>,
 ) -> anyhow::Result<CheckpointServing> {
     let Some(stem) = checkpoint_stem(policy, checkpoint)? else {

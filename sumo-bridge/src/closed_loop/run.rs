@@ -40,45 +40,14 @@ pub enum LoopError {
     UnknownVehicle(String),
 }
 
-/// How the fleet is dispatched and rebalanced.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum FleetPolicy {
-    /// The exact dispatcher, then `Rebalance` with this policy name (`none`, `ha`, `random`, …).
-    Rebalance(String),
-    /// The paper's GR baseline: the dispatcher's greedy mode, whose second phase sends idle
-    /// vehicles to unserved requests; no separate rebalancing.
-    Greedy,
-    /// The exact dispatcher, and the bridge's [`super::oracle`] (told the run's requests in
-    /// advance, `LoopConfig::upcoming_requests`) instead of a policy service; with `priced`,
-    /// a move must bring a passenger cheaper than the run's average (`oracle-eco`).
-    Oracle { priced: bool },
-}
-
-impl FleetPolicy {
-    pub fn parse(name: &str) -> Self {
-        match name {
-            d::GREEDY_REBALANCING => Self::Greedy,
-            d::ORACLE_REBALANCING => Self::Oracle { priced: false },
-            d::ORACLE_ECO_REBALANCING => Self::Oracle { priced: true },
-            other => Self::Rebalance(other.to_owned()),
-        }
-    }
-
-    pub fn name(&self) -> &str {
-        match self {
-            Self::Rebalance(name) => name,
-            Self::Greedy => d::GREEDY_REBALANCING,
-            Self::Oracle { priced: false } => d::ORACLE_REBALANCING,
-            Self::Oracle { priced: true } => d::ORACLE_ECO_REBALANCING,
-        }
-    }
-}
-
 #[derive(Debug, Clone)]
 pub struct LoopConfig {
     /// C, W, T, N, Δt, the dispatch interval and budget, and the reward's weights.
     pub params: d::StarParameters,
-    pub policy: FleetPolicy,
+    /// How the fleet is dispatched and rebalanced: `gr` dispatches greedily and sends idle
+    /// vehicles to unserved requests itself; every other choice dispatches exactly, then
+    /// asks the policy service (`Rebalance`) or the bridge's oracle where idle vehicles go.
+    pub policy: d::PolicyChoice,
     pub begin_s: f64,
     pub end_s: f64,
     pub seed: u64,
@@ -87,7 +56,7 @@ pub struct LoopConfig {
     /// Ask the policy to explain its decisions and record the STAR attention weights
     /// ([`RunReport::attention`]).
     pub explain: bool,
-    /// The run's requests by departure, for [`FleetPolicy::Oracle`] only (empty otherwise:
+    /// The run's requests by departure, for [`d::PolicyChoice::Oracle`] only (empty otherwise:
     /// no other policy may know the future).
     pub upcoming_requests: Vec<super::oracle::UpcomingRequest>,
     /// The learned policy's reach mask (the policy applies it; the loop logs each agent's
@@ -98,7 +67,7 @@ pub struct LoopConfig {
 }
 
 impl LoopConfig {
-    pub fn new(policy: FleetPolicy, begin_s: f64, end_s: f64, seed: u64) -> Self {
+    pub fn new(policy: d::PolicyChoice, begin_s: f64, end_s: f64, seed: u64) -> Self {
         Self {
             params: d::StarParameters::default(),
             policy,

@@ -48,8 +48,8 @@ pub(super) async fn dispatch_phase(
         .filter_map(|(v, p)| p.clone().map(|p| (v, ep.dispatcher_vehicle(v, p))))
         .collect();
     let method = match cfg.policy {
-        FleetPolicy::Greedy => d::DispatchMethod::Greedy,
-        FleetPolicy::Rebalance(_) | FleetPolicy::Oracle { .. } => d::DispatchMethod::Exact,
+        d::PolicyChoice::Greedy => d::DispatchMethod::Greedy,
+        _ => d::DispatchMethod::Exact,
     };
     let problem = d::DispatchProblem {
         now_s,
@@ -239,12 +239,12 @@ async fn rebalance(
         recent.remove(0);
     }
     let mut actions = Vec::new();
-    let plan = match (&cfg.policy, idle.is_empty()) {
-        (FleetPolicy::Rebalance(policy), false) => {
+    let plan = match (cfg.policy, idle.is_empty()) {
+        (d::PolicyChoice::Heuristic(_) | d::PolicyChoice::Learned(_), false) => {
             let query = d::RebalanceQuery {
                 run: ep.run.clone(),
                 now_s,
-                policy: Some(policy.clone()),
+                policy: cfg.policy.rebalance_name().map(str::to_owned),
                 vehicles: idle
                     .iter()
                     .map(|v| d::IdleVehicle {
@@ -280,8 +280,8 @@ async fn rebalance(
             };
             Some(plan)
         }
-        (FleetPolicy::Oracle { priced }, false) => {
-            Some(oracle_plan(ep, positions, &idle, now_s, *priced))
+        (d::PolicyChoice::Oracle { priced }, false) => {
+            Some(oracle_plan(ep, positions, &idle, now_s, priced))
         }
         _ => None,
     };
@@ -335,7 +335,7 @@ async fn rebalance(
     }
     ep.timing.rebalance_s += t.elapsed().as_secs_f64();
     let allowed_regions = match (&ep.reach_masker, &cfg.policy) {
-        (Some(masker), FleetPolicy::Rebalance(_)) => allowed_regions(ep, masker, positions, &idle),
+        (Some(masker), d::PolicyChoice::Heuristic(_) | d::PolicyChoice::Learned(_)) => allowed_regions(ep, masker, positions, &idle),
         _ => Vec::new(),
     };
     Ok(Decided {

@@ -20,7 +20,7 @@
 //! };
 //! let mut spec = SimulationSpec::new(scenario, "out/embedded");
 //! spec.fleet = 100;
-//! spec.policy = "none".into();
+//! spec.policy = star_domain::PolicyChoice::NONE;
 //! let report = Simulation::build(spec)?.run(None)?;
 //! println!("service rate {:?}", report.metrics.service_rate);
 //! # Ok::<(), anyhow::Error>(())
@@ -39,7 +39,7 @@ use resolve::KnownScenario;
 
 use crate::catalog::{self, CatalogPaths, ResolvedScenario, Split};
 use crate::closed_loop::{
-    FleetPolicy, LoopConfig, LoopTiming, RunReport, ServiceClients, SimulationInputs, Sinks,
+    LoopConfig, LoopTiming, RunReport, ServiceClients, SimulationInputs, Sinks,
     run_episode,
 };
 use crate::demand::{self, DemandSpec, FleetSpec};
@@ -155,8 +155,8 @@ pub struct SimulationSpec {
     pub fleet: usize,
     /// Where the taxis stand when the window begins.
     pub fleet_start: FleetStart,
-    /// none, ha, random, gr, or a learned kind served through the [`PolicyHook`].
-    pub policy: String,
+    /// none, ha, random, gr, an oracle, or a learned kind served through the [`PolicyHook`].
+    pub policy: d::PolicyChoice,
     /// Simulated window, seconds.
     pub begin_s: f64,
     pub end_s: f64,

@@ -63,13 +63,13 @@ impl Simulation {
                 store,
                 bus: Arc::new(recording.clone()),
             };
-            let mut cfg = LoopConfig::new(FleetPolicy::parse(&spec.policy), spec.begin_s, spec.end_s, spec.seed);
+            let mut cfg = LoopConfig::new(spec.policy, spec.begin_s, spec.end_s, spec.seed);
             cfg.params = spec.params.clone();
             cfg.live_travel_times = !spec.free_flow;
             cfg.explain = spec.explain;
             cfg.reach_mask = spec.reach_mask;
             cfg.idle = spec.idle;
-            if matches!(cfg.policy, FleetPolicy::Oracle { .. }) {
+            if matches!(cfg.policy, d::PolicyChoice::Oracle { .. }) {
                 // The yardstick alone is told the run's demand (sorted: SUMO's order).
                 cfg.upcoming_requests = self
                     .requests

@@ -15,7 +15,7 @@ impl SimulationSpec {
             region_seed: 0,
             fleet: 10,
             fleet_start: FleetStart::Pickups,
-            policy: "ha".to_owned(),
+            policy: d::PolicyChoice::Heuristic(d::HeuristicPolicy::HistoricalAverage),
             begin_s: 28_800.0,
             end_s: 32_400.0,
             seed: 0,

@@ -18,7 +18,7 @@ pub fn sumo_dispatcher(policy: &str) -> Option<&'static str> {
 pub enum EntryError {
     #[error(
         "unknown policy '{entry}' (none, ha, random, gr, oracle, oracle-eco, {learned} — with @VARIANT and +guard[=RULE] —, or sumo-ALGO with ALGO one of {sumo})",
-        learned = star_domain::LEARNED_POLICIES.join(", "),
+        learned = star_domain::LearnedPolicy::ALL.map(star_domain::LearnedPolicy::name).join(", "),
         sumo = SUMO_DISPATCHERS.join(", ")
     )]
     UnknownPolicy { entry: String },
@@ -34,17 +34,26 @@ pub enum EntryError {
 /// Refuses an entry that names no policy, a variant or guard of a rule-based policy, or an
 /// unknown guard rule, with the policies there are.
 pub fn check(entry: &str) -> Result<(), EntryError> {
+    entry_policy(entry).map(|_| ())
+}
+
+/// The policy an entry's runs are given: its kind (`star` of `star@eco+guard`), or `none`
+/// for a `sumo-ALGO` entry (bare SUMO dispatches; nothing rebalances).
+pub fn entry_policy(entry: &str) -> Result<star_domain::PolicyChoice, EntryError> {
     guarded(entry)?;
-    let kind = policy_kind(entry);
-    let known = (star_domain::ALL_POLICIES.contains(&kind)
-        && (kind == entry || star_domain::LEARNED_POLICIES.contains(&kind)))
-        || sumo_dispatcher(entry).is_some();
-    if known {
-        return Ok(());
+    if sumo_dispatcher(entry).is_some() {
+        return Ok(star_domain::PolicyChoice::NONE);
     }
-    Err(EntryError::UnknownPolicy {
+    let unknown = || EntryError::UnknownPolicy {
         entry: entry.to_owned(),
-    })
+    };
+    let kind = policy_kind(entry);
+    let policy = star_domain::PolicyChoice::parse(kind).map_err(|_| unknown())?;
+    // A variant or a guard names a checkpoint, which only a learned policy has.
+    if kind != entry && policy.learned().is_none() {
+        return Err(unknown());
+    }
+    Ok(policy)
 }
 
 /// The policy kind a `--policies` entry runs: `star` of `star@eco` and `star+guard`, the

@@ -1,7 +1,7 @@
 //! The sweep: every fleet × `--policies` entry × seed as one [`Run`], run on a pool of jobs
 //! (reusing the finished ones on resume) and recorded (each run's metrics.json, and the
 //! database's `eval_results` for `--aggregate`).
-use crate::entries::{guarded, policy_kind, sumo_dispatcher};
+use crate::entries::{entry_policy, guarded, sumo_dispatcher};
 use anyhow::Context as _;
 use star_sumo_bridge::SimulationSpec;
 use star_sumo_bridge::metrics::Metrics;
@@ -64,32 +64,30 @@ impl SweepPlan<'_> {
                 for seed in self.seeds.clone() {
                     let mut spec = self.base.clone();
                     spec.fleet = fleet;
-                    spec.policy = policy_kind(entry).to_owned();
+                    spec.policy = entry_policy(entry)?;
                     spec.seed = seed;
                     spec.move_guard = guard.or(spec.move_guard);
                     if let Some(algo) = sumo_dispatcher(entry) {
                         // Bare SUMO with its own dispatcher on the same scenario, starts and seed.
                         spec.bare_dispatch = Some(algo.to_owned());
-                        spec.policy = "none".to_owned();
                     }
                     // STAR's runs also record its attention weights (the paper's Fig. 5).
-                    spec.explain = spec.policy == "star";
+                    spec.explain =
+                        spec.policy == star_domain::PolicyChoice::Learned(star_domain::LearnedPolicy::Star);
                     spec.out = self
                         .base
                         .out
                         .join(format!("fleet-{fleet}"))
                         .join(entry)
                         .join(format!("seed-{seed}"));
-                    let checkpoint = match (self.checkpoints, policy_kind(entry)) {
-                        (Some(dir), learned)
-                            if star_domain::LEARNED_POLICIES.contains(&learned) =>
-                        {
+                    let checkpoint = match (self.checkpoints, spec.policy) {
+                        (Some(dir), star_domain::PolicyChoice::Learned(_)) => {
                             Some(dir.join(checkpoint_name))
                         }
                         _ => self
                             .policy_checkpoint
                             .map(Path::to_path_buf)
-                            .filter(|_| checkpoint_name == self.base.policy),
+                            .filter(|_| checkpoint_name == self.base.policy.name()),
                     };
                     runs.push(Run {
                         fleet,
@@ -402,7 +400,7 @@ mod tests {
     fn a_sweep_runs_every_fleet_entry_and_seed_with_its_own_checkpoint_and_guard() {
         let mut base =
             SimulationSpec::new(star_sumo_bridge::ScenarioSource::Grid { size: None }, "ev");
-        base.policy = "ha".into();
+        base.policy = star_domain::PolicyChoice::parse("ha").unwrap();
         let entries = [
             "none".to_owned(),
             "star@eco+guard=demand".to_owned(),
@@ -440,7 +438,7 @@ mod tests {
         let bare = &runs[4];
         assert_eq!(
             (
-                bare.spec.policy.as_str(),
+                bare.spec.policy.name(),
                 bare.spec.bare_dispatch.as_deref()
             ),
             ("none", Some("greedy"))
