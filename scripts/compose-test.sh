@@ -63,7 +63,7 @@ compose logs --no-color sim > "$SUMMARY_DIR/sim-1.log" 2>&1 || true
 # The trainer learns from the finished run and publishes; the policy reloads it.
 t2=$(date +%s)
 waited=0
-until compose logs --no-color policy 2>&1 | grep -q 'checkpoint reloaded'; do
+until compose logs --no-color policy 2>&1 | grep 'checkpoint reloaded' > /dev/null; do
     [ "$waited" -lt 300 ] || fail "no checkpoint reloaded by the policy in 300 s (trainer: $(compose logs --no-color --tail 3 trainer 2>&1 | tr '\n' ' '))"
     sleep 2
     waited=$((waited + 2))

@@ -99,13 +99,16 @@ measure none-1 "$grid" --policy none --fleet 1 --requests 0 --scenario-dir "$OUT
 if [ -f "$DATA/osm.net.xml.gz" ]; then
     "$STAR" scenario materialize --scenario lower-manhattan-weekday --out "$OUT/scenario-lm" > /dev/null
     args=(--scenario-from "$OUT/scenario-lm")
-    if "$STAR" policy --help | grep -q -- '--checkpoint'; then
+    # Read whole, not piped into `grep -q`: star ends quietly on a closed pipe (SIGPIPE), and
+    # under pipefail that early exit would read as "no --checkpoint".
+    policy_help="$("$STAR" policy --help)"
+    if [[ "$policy_help" == *--checkpoint* ]]; then
         lm="$(serve lm "${args[@]}" --checkpoint "$ROOT/models/star-lower-manhattan-weekday")"
     else
         lm="$(serve lm "${args[@]}")"
     fi
     measure none-100-gps "$lm" --policy none --fleet 100 --requests 20 --by-gps "${args[@]}"
-    if "$STAR" policy --help | grep -q -- '--checkpoint'; then
+    if [[ "$policy_help" == *--checkpoint* ]]; then
         measure star-100-gps "$lm" --policy star --fleet 100 --requests 20 --by-gps "${args[@]}"
     fi
 else

@@ -179,16 +179,16 @@ mod tests {
     #[test]
     fn the_shipped_forecast_goes_to_learned_policies_of_scenarios_that_have_one() {
         let shipped = ForecastChoice::from_flag(None);
-        assert_eq!(shipped.checkpoint("ha", "grid-8x24"), None);
-        assert_eq!(shipped.checkpoint("star", "a-scenario-with-no-stgcn"), None);
-        let grid = shipped.checkpoint("star", "grid-8x24");
+        assert_eq!(shipped.checkpoint(p("ha"), "grid-8x24"), None);
+        assert_eq!(shipped.checkpoint(p("star"), "a-scenario-with-no-stgcn"), None);
+        let grid = shipped.checkpoint(p("star"), "grid-8x24");
         assert_eq!(grid.is_some(), BUILT_WITH_TORCH, "{grid:?}");
         assert_eq!(
-            ForecastChoice::from_flag(Some(Path::new("none"))).checkpoint("star", "grid-8x24"),
+            ForecastChoice::from_flag(Some(Path::new("none"))).checkpoint(p("star"), "grid-8x24"),
             None
         );
         assert_eq!(
-            ForecastChoice::from_flag(Some(Path::new("mine"))).checkpoint("ha", "x"),
+            ForecastChoice::from_flag(Some(Path::new("mine"))).checkpoint(p("ha"), "x"),
             Some(PathBuf::from("mine"))
         );
     }

@@ -247,11 +247,11 @@ impl RewardChoice {
     /// The urban speed of the reference vehicle-step: about Manhattan's mean taxi speed.
     pub const REFERENCE_SPEED_KMH: f64 = 20.0;
 
-    pub fn parse(s: &str) -> Result<Self, String> {
+    pub fn parse(s: &str) -> Result<Self, d::ParseError> {
         match s {
             "paper" => Ok(Self::Paper),
             "eco" => Ok(Self::Eco),
-            _ => Err(format!("unknown reward '{s}': paper or eco")),
+            _ => Err(d::ParseError::one_of(&["paper", "eco"], s)),
         }
     }
 
