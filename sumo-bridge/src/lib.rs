@@ -14,8 +14,9 @@ pub mod parking;
 pub mod requests;
 pub mod scenario;
 pub mod simulation;
-pub mod sumo;
-pub mod traci;
+// The TraCI client and the SUMO install live in `star-traci`; kept at their old paths.
+pub use star_traci as traci;
+pub use star_traci::sumo;
 pub mod trip_records;
 pub mod tripinfo;
 pub mod zones;

@@ -11,6 +11,7 @@
 mod commands;
 mod listener;
 mod memory;
+pub mod sumo;
 mod wire;
 
 pub use memory::peak_rss_mib;
