@@ -25,6 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "lib"))
 from svgplot import COLOURS, Axes  # noqa: E402
 
 BEGIN_S = 28_800
+END_S = 39_600
 TARGET_MPH = 8.0
 BAND = 0.15
 MPS_TO_MPH = 2.236936
@@ -112,9 +113,15 @@ def main():
         stats = (root / f"stats-x{k}.xml").read_text()
         tele = re.search(r'teleports total="(\d+)" jam="(\d+)"', stats)
         vehicles = re.search(r'<vehicles loaded="(\d+)" inserted="(\d+)" running="(\d+)" waiting="(\d+)"', stats)
-        inside = all(lo <= v <= hi for v in mph.values())
+        ended = re.search(r'<performance [^>]*\bend="([\d.]+)"', stats)
+        stopped = ""
+        if ended and float(ended.group(1)) < END_S - 1:
+            # A run stopped before the window's end (SIGINT: SUMO still writes its outputs).
+            at = float(ended.group(1))
+            stopped = f" (stopped at {int(at // 3600):02d}:{int(at % 3600 // 60):02d})"
+        inside = all(lo <= v <= hi for v in mph.values()) and not stopped
         curves.append((k, [(s, mph[s]) for s in slots if s in mph]))
-        print(f"| × {k} | {sum(b[3] for b in by.values())} | "
+        print(f"| × {k}{stopped} | {sum(b[3] for b in by.values())} | "
               + " | ".join(f"{mph[s]:.1f}" if s in mph else "–" for s in slots)
               + " | " + " | ".join(f"{l1_mph[s]:.1f}" if s in l1_mph else "–" for s in slots)
               + f" | {duration / (duration - loss):.2f} | "
@@ -126,12 +133,12 @@ def main():
 
 def plot(path, slots, curves, lo, hi):
     """Speed per half hour of departure, one line per scale, the target band dashed."""
-    top = max([hi] + [v for _, c in curves for _, v in c]) * 1.1
+    top = 4 * math.ceil(max([hi] + [v for _, c in curves for _, v in c]) * 1.05 / 4)
     ax = Axes((min(slots) - 0.3, max(slots) + 0.3), (0, top),
               "Background trip speed by half hour of departure, 08:00–11:00",
               "half hour of departure", "mean trip speed (mph)", right=170)
     ax.x_ticks(slots, label=lambda s: f"{8 + s // 2:02d}:{30 * (s % 2):02d}")
-    ax.y_ticks(ax.even_ticks(0, top, 6), label=lambda v: f"{v:.0f}", grid=True)
+    ax.y_ticks(range(0, top + 1, 4), label=lambda v: f"{v:.0f}", grid=True)
     for y in (lo, hi):
         ax.parts.append(f'<line x1="{ax.sx(ax.x0):.1f}" y1="{ax.sy(y):.1f}" x2="{ax.sx(ax.x1):.1f}" '
                         f'y2="{ax.sy(y):.1f}" stroke="black" stroke-dasharray="5,4"/>')
