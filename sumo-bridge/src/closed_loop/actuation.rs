@@ -154,10 +154,10 @@ fn move_idle_with(
                 continue; // at its place
             }
             if let Some(place) = parking.hold_nearest(&net, v, from) {
-                let to = net.edge(place).id.clone();
                 if place == from {
                     continue; // a free space where it stands: it holds it now
                 }
+                let to = net.edge(place).id.clone();
                 if !drive_to(ep, traci, v, &to, ep.cfg.idle.target_stop_s())? {
                     if let Some(parking) = ep.parking.as_mut() {
                         parking.release(v);

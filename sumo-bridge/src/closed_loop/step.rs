@@ -239,12 +239,12 @@ async fn rebalance(
         recent.remove(0);
     }
     let mut actions = Vec::new();
-    let plan = match (cfg.policy, idle.is_empty()) {
-        (d::PolicyChoice::Heuristic(_) | d::PolicyChoice::Learned(_), false) => {
+    let plan = match (cfg.policy.rebalance_name(), cfg.policy, idle.is_empty()) {
+        (Some(policy), _, false) => {
             let query = d::RebalanceQuery {
                 run: ep.run.clone(),
                 now_s,
-                policy: cfg.policy.rebalance_name().map(str::to_owned),
+                policy: Some(policy.to_owned()),
                 vehicles: idle
                     .iter()
                     .map(|v| d::IdleVehicle {
@@ -280,7 +280,7 @@ async fn rebalance(
             };
             Some(plan)
         }
-        (d::PolicyChoice::Oracle { priced }, false) => {
+        (None, d::PolicyChoice::Oracle { priced }, false) => {
             Some(oracle_plan(ep, positions, &idle, now_s, priced))
         }
         _ => None,
@@ -334,8 +334,10 @@ async fn rebalance(
         );
     }
     ep.timing.rebalance_s += t.elapsed().as_secs_f64();
-    let allowed_regions = match (&ep.reach_masker, &cfg.policy) {
-        (Some(masker), d::PolicyChoice::Heuristic(_) | d::PolicyChoice::Learned(_)) => allowed_regions(ep, masker, positions, &idle),
+    let allowed_regions = match &ep.reach_masker {
+        Some(masker) if cfg.policy.rebalance_name().is_some() => {
+            allowed_regions(ep, masker, positions, &idle)
+        }
         _ => Vec::new(),
     };
     Ok(Decided {

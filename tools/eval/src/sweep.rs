@@ -61,10 +61,11 @@ impl SweepPlan<'_> {
         for &fleet in self.fleets {
             for entry in self.entries {
                 let (checkpoint_name, guard) = guarded(entry)?;
+                let policy = entry_policy(entry)?;
                 for seed in self.seeds.clone() {
                     let mut spec = self.base.clone();
                     spec.fleet = fleet;
-                    spec.policy = entry_policy(entry)?;
+                    spec.policy = policy;
                     spec.seed = seed;
                     spec.move_guard = guard.or(spec.move_guard);
                     if let Some(algo) = sumo_dispatcher(entry) {
