@@ -68,14 +68,14 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
     );
     let reach_mask = match args.reach.mask() {
         Some(mask) => Some(mask),
-        None => crate::learned::trained_reach_mask(&args.checkpoint)?,
+        None => star_serving::trained_reach_mask(&args.checkpoint)?,
     };
     if let Some(mask) = &reach_mask {
         mask.validate()?;
     }
     let move_guard = star_domain::MoveGuardChoice::resolve(
         args.move_guard,
-        crate::learned::shipped_move_guard(&args.checkpoint)?,
+        star_serving::shipped_move_guard(&args.checkpoint)?,
     );
     let (net, regions) = args.network.load()?;
     let (net, regions) = (Arc::new(net), Arc::new(regions));
@@ -83,7 +83,7 @@ pub async fn run(args: PolicyArgs) -> anyhow::Result<()> {
         .with_observation_params(observation_params)
         .with_reach_mask(reach_mask)
         .with_move_guard(move_guard);
-    let rebalancer = crate::learned::serve_checkpoints(
+    let rebalancer = star_serving::serve_checkpoints(
         rebalancer,
         &args.checkpoint,
         &net,

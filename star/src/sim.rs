@@ -1,23 +1,20 @@
 //! `star sim`: flags → a [`SimulationSpec`] → [`Simulation::build`]`(spec).run(..)` (the
-//! harness in the bridge), plus what only the CLI does: loading learned checkpoints
-//! ([`crate::learned`]),
-//! printing the run's summary and plotting steps.svg / attention.svg.
+//! harness in the bridge), served as its checkpoint says ([`star_serving::prepare`]), plus
+//! what only the CLI does: printing the run's summary and plotting steps.svg / attention.svg.
 //!
 //! The scenario is the built-in grid (generated network, synthetic requests and background
 //! traffic), a user's network with a person file of requests, or a named scenario. The
 //! dispatcher and policy run in-process on loopback gRPC unless `--dispatcher-addr/
 //! --policy-addr` name running services; transitions go to SQLite in the output directory
 //! unless `--database-url` names Postgres, events to an in-process bus unless `--redis-url`.
-use crate::learned::{
-    ForecastChoice, Learned, checkpoint_serving, learned_policies, serve_forecast, serve_learned,
-};
+use star_serving::{ForecastChoice, Learned, PreparedRun, serve_learned};
 use star_domain as d;
 use star_roadnet::Regions;
 use star_sumo_bridge::catalog::Split;
 use star_sumo_bridge::closed_loop::RunReport;
 use star_sumo_bridge::demand::DemandSpec;
 use star_sumo_bridge::simulation::{RegionsFrom, ServiceAddrs};
-use star_sumo_bridge::{FleetStart, ScenarioSource, Simulation, SimulationSpec};
+use star_sumo_bridge::{FleetStart, ScenarioSource, SimulationSpec};
 use std::path::{Path, PathBuf};
 
 /// `star sim`: one run's flags, and what only a single run from the command line does.
@@ -502,90 +499,21 @@ pub fn simulate_with_forecast(
 /// [`simulate_with_forecast`], and with `dashboard` the run served live on the operator's
 /// dashboard at that address (returned, still serving, once the run has ended).
 pub fn simulate_watched(
-    mut spec: SimulationSpec,
+    spec: SimulationSpec,
     checkpoint: Option<&Path>,
     learned: Learned,
     forecast: &ForecastChoice,
     dashboard: Option<std::net::SocketAddr>,
 ) -> anyhow::Result<(RunReport, Option<crate::dashboard::LiveDashboard>)> {
     crate::network::calibrate_on_first_use(&spec)?;
-    // A named scenario with its own shipped STAR is served from it, not the grid's.
-    let named = match &spec.scenario {
-        star_sumo_bridge::ScenarioSource::Named { name, .. } => Some(name.as_str()),
-        _ => None,
-    };
-    let scenario_star = match checkpoint {
-        None if learned.is_none() => crate::learned::shipped_star_for_scenario(spec.policy, named),
-        _ => None,
-    };
-    let checkpoint = checkpoint.or(scenario_star.as_deref());
-    // A trainer's own policies (`learned`) are being made, not served: nothing to check.
-    let serving = if learned.is_none() && spec.bare_dispatch.is_none() {
-        checkpoint_serving(spec.policy, checkpoint)?
-    } else {
-        Default::default()
-    };
-    if serving.learned {
-        // What a move is worth depends on what an idle vehicle would do instead: a policy
-        // trained in another idle world is refused unless the caller asks for it knowingly.
-        let trained = serving.envelope.clone().unwrap_or_default();
-        if let Some(reason) = trained.idle_mismatch(spec.idle) {
-            anyhow::ensure!(
-                spec.allow_idle_mismatch,
-                "policy {}: its checkpoint was trained in another idle world than --idle {}: {reason}; \
-                 pass --allow-idle-mismatch to serve it anyway (the run records it as outside its envelope)",
-                spec.policy,
-                spec.idle
-            );
-        }
-    }
-    if spec.checkpoint_regions.is_none() {
-        // A checkpoint's actions are its regions: rebuild them on this run's demand.
-        spec.checkpoint_regions = serving.regions.clone();
-    }
-    if let (None, Some(mask)) = (spec.reach_mask, serving.reach_mask) {
-        println!(
-            "policy {}: served under the reach mask it was trained with ({} s{})",
-            spec.policy,
-            mask.reach_s,
-            if mask.masked_stays {
-                ", masked choices stay"
-            } else {
-                ""
-            }
-        );
-        spec.reach_mask = Some(mask);
-    }
-    if let (None, Some(rule)) = (spec.move_guard, serving.move_guard) {
-        println!(
-            "policy {}: served with the move guard its checkpoint ships with ({rule}; --move-guard=off drives every move)",
-            spec.policy
-        );
-        spec.move_guard = Some(star_domain::MoveGuardChoice::Rule(rule));
-    }
-    let mut simulation = Simulation::build(spec)?;
-    let forecaster = match forecast.checkpoint(
-        simulation.spec().policy,
-        &simulation.inputs().scenario_name,
-    ) {
-        Some(stem) if simulation.spec().bare_dispatch.is_none() => {
-            let inputs = simulation.inputs();
-            let served = serve_forecast(&stem, &inputs.net, &inputs.regions)?;
-            println!(
-                "forecast: STGCN {} ({}), in-process",
-                served.version(),
-                stem.display()
-            );
-            simulation = simulation.with_forecast_addr(served.url().to_owned());
-            Some(served)
-        }
-        _ => None,
-    };
-    if serving.learned {
-        let check =
-            star_domain::EnvelopeCheck::of(serving.envelope.as_ref(), &simulation.conditions());
-        report_envelope(simulation.spec().policy, &check);
-        simulation = simulation.with_envelope_check(check);
+    let PreparedRun {
+        mut simulation,
+        learned,
+        forecaster,
+        notes,
+    } = star_serving::prepare(spec, checkpoint, learned, forecast)?;
+    for note in &notes {
+        println!("{note}");
     }
     let (spec, inputs) = (simulation.spec(), simulation.inputs());
     println!(
@@ -608,16 +536,6 @@ pub fn simulate_watched(
         (spec.end_s - spec.begin_s) / 3600.0,
         spec.bare_dispatch.is_some(),
     );
-    let learned = match (learned, bare) {
-        (_, true) => None,
-        (Some(learned), false) => Some(learned),
-        (None, false) => learned_policies(
-            spec.policy,
-            checkpoint,
-            inputs,
-            spec.params.nearest_requests as usize,
-        )?,
-    };
     let watched = match dashboard {
         Some(addr) => {
             let bus: std::sync::Arc<dyn star_events::EventBus> =
@@ -661,26 +579,6 @@ pub fn simulate_watched(
     }
     println!("metrics: {}", out.join("metrics.json").display());
     Ok((report, watched))
-}
-
-/// Says, before the run, whether the learned policy is served inside the conditions it was
-/// trained in: outside them it is not known to work, and metrics.json records why.
-fn report_envelope(policy: d::PolicyChoice, check: &star_domain::EnvelopeCheck) {
-    let policy = policy.name();
-    match check.inside {
-        Some(true) => println!("policy {policy}: inside its training envelope"),
-        Some(false) => {
-            for reason in &check.outside {
-                tracing::warn!(policy, reason, "served outside its training envelope");
-                println!(
-                    "warning: policy {policy} is served outside its training envelope: {reason}"
-                );
-            }
-        }
-        None => println!(
-            "warning: policy {policy}: its checkpoint records no training envelope, so whether this run is inside the conditions it was trained in is unknown"
-        ),
-    }
 }
 
 /// `--policy`'s parser: its help lists the names, and the value is the one choice every

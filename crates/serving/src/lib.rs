@@ -1,23 +1,29 @@
-//! The one seam of the `torch` feature for code every build has: serving learned checkpoints
-//! in `star sim` and `star policy`. With the feature it loads them through libtorch; without
-//! it the same functions exist and refuse a learned policy with an error that says how to get
-//! one. Only the wholly learned subcommands (`star train`, `star trainer`, serving `star
-//! forecast`) are declared under the feature elsewhere, each as one module.
+//! Serving learned checkpoints, for a simulation run and for the policy service: which
+//! checkpoint a policy is served from ([`checkpoint_stem`], the shipped models), what its JSON
+//! says about serving it ([`CheckpointServing`]: regions, reach mask, move guard, training
+//! envelope), and a whole run prepared from them ([`prepare`]).
+//!
+//! This is the one seam of the `torch` feature for code every build has. With the feature it
+//! loads checkpoints through libtorch; without it the same functions exist and refuse a learned
+//! policy with an error that says how to get one.
 use star_domain::{LearnedPolicy, PolicyChoice};
 use std::path::{Path, PathBuf};
 
 #[cfg(feature = "torch")]
-#[path = "learned/torch.rs"]
+#[path = "torch.rs"]
 mod imp;
 
 #[cfg(not(feature = "torch"))]
-#[path = "learned/light.rs"]
+#[path = "light.rs"]
 mod imp;
+
+mod prepare;
 
 pub use imp::{
     InProcessForecast, Learned, checkpoint_serving, learned_policies, serve_checkpoints,
     serve_forecast, serve_learned, shipped_move_guard, trained_reach_mask,
 };
+pub use prepare::{PreparedRun, prepare};
 
 /// Whether this build serves learned policies (star, qmix, dqn, td3, deeppool).
 pub const BUILT_WITH_TORCH: bool = cfg!(feature = "torch");
@@ -26,6 +32,36 @@ pub const BUILT_WITH_TORCH: bool = cfg!(feature = "torch");
 /// repository.
 pub const SHIPPED_STAR_CHECKPOINT: &str = "models/star-grid-8x24";
 
+/// Why a checkpoint could not be served. `flag` is the command-line flag that named it, so
+/// that the message points at what to change.
+#[derive(Debug, thiserror::Error)]
+pub enum ServingError {
+    #[error("--policy {policy}: give its checkpoint with --policy-checkpoint")]
+    NoCheckpoint { policy: PolicyChoice },
+    #[error("{flag}: {what} need a build with --features torch (scripts/sim.sh builds it unless STAR_FEATURES is set empty)")]
+    NeedsTorch {
+        flag: String,
+        what: &'static str,
+    },
+    #[error("{flag} {}: {message}", stem.display())]
+    Checkpoint {
+        flag: &'static str,
+        stem: PathBuf,
+        message: String,
+    },
+    #[error(
+        "policy {policy}: its checkpoint was trained in another idle world than --idle {idle}: {reason}; \
+         pass --allow-idle-mismatch to serve it anyway (the run records it as outside its envelope)"
+    )]
+    IdleMismatch {
+        policy: PolicyChoice,
+        idle: star_domain::IdleMode,
+        reason: String,
+    },
+    /// Building or starting what serves it (the simulation, a loopback server).
+    #[error("{0:#}")]
+    Setup(#[from] anyhow::Error),
+}
 
 /// What a learned policy's checkpoint says about serving it (all None for a heuristic).
 #[derive(Debug, Default)]
@@ -45,16 +81,17 @@ pub struct CheckpointServing {
 
 /// The checkpoint a learned `policy` is served from: `checkpoint`, or the shipped STAR one
 /// (None for a heuristic policy).
-pub fn checkpoint_stem(policy: PolicyChoice, checkpoint: Option<&Path>) -> anyhow::Result<Option<PathBuf>> {
+pub fn checkpoint_stem(
+    policy: PolicyChoice,
+    checkpoint: Option<&Path>,
+) -> Result<Option<PathBuf>, ServingError> {
     let Some(kind) = policy.learned() else {
         return Ok(None);
     };
     Ok(Some(match (checkpoint, kind) {
         (Some(stem), _) => stem.to_owned(),
         (None, LearnedPolicy::Star) => shipped_star_checkpoint(),
-        (None, other) => {
-            anyhow::bail!("--policy {other}: give its checkpoint with --policy-checkpoint")
-        }
+        (None, _) => return Err(ServingError::NoCheckpoint { policy }),
     }))
 }
 
@@ -63,7 +100,9 @@ pub fn checkpoint_stem(policy: PolicyChoice, checkpoint: Option<&Path>) -> anyho
 /// (and `STAR_POLICY_CHECKPOINT` does not say otherwise); None leaves the default of
 /// [`checkpoint_stem`] (the default scenario's checkpoint).
 pub fn shipped_star_for_scenario(policy: PolicyChoice, scenario: Option<&str>) -> Option<PathBuf> {
-    if policy != PolicyChoice::Learned(LearnedPolicy::Star) || std::env::var_os("STAR_POLICY_CHECKPOINT").is_some() {
+    if policy != PolicyChoice::Learned(LearnedPolicy::Star)
+        || std::env::var_os("STAR_POLICY_CHECKPOINT").is_some()
+    {
         return None;
     }
     shipped_model(&format!("star-{}", scenario?))
@@ -180,7 +219,10 @@ mod tests {
     fn the_shipped_forecast_goes_to_learned_policies_of_scenarios_that_have_one() {
         let shipped = ForecastChoice::from_flag(None);
         assert_eq!(shipped.checkpoint(p("ha"), "grid-8x24"), None);
-        assert_eq!(shipped.checkpoint(p("star"), "a-scenario-with-no-stgcn"), None);
+        assert_eq!(
+            shipped.checkpoint(p("star"), "a-scenario-with-no-stgcn"),
+            None
+        );
         let grid = shipped.checkpoint(p("star"), "grid-8x24");
         assert_eq!(grid.is_some(), BUILT_WITH_TORCH, "{grid:?}");
         assert_eq!(
@@ -193,12 +235,29 @@ mod tests {
         );
     }
 
+    /// A light build refuses a learned policy with the flag to change and how to get one,
+    /// and serves heuristics unchanged.
+    #[cfg(not(feature = "torch"))]
+    #[test]
+    fn a_light_build_refuses_learned_policies_and_says_how_to_build_them() {
+        let err = checkpoint_serving(p("star"), None).unwrap_err().to_string();
+        assert!(
+            err.contains("--policy star") && err.contains("--features torch"),
+            "{err}"
+        );
+        assert!(!checkpoint_serving(p("ha"), None).unwrap().learned);
+        let err = trained_reach_mask(&[PathBuf::from("x")])
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("--checkpoint"), "{err}");
+    }
+
     /// `star policy` without `--move-guard` serves the rule the first checkpoint that ships
     /// one ships with: the shipped Lower Manhattan STAR's `demand`, the grid's none.
     #[cfg(feature = "torch")]
     #[test]
     fn the_policy_service_takes_the_move_guard_a_checkpoint_ships_with() {
-        let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models");
+        let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models");
         let grid = models.join("star-grid-8x24");
         let manhattan = models.join("star-lower-manhattan-weekday");
         assert_eq!(

@@ -1,6 +1,6 @@
 //! A build without libtorch: the heuristic policies only; asking for a learned one is an
 //! error that says how to build it.
-use super::CheckpointServing;
+use super::{CheckpointServing, ServingError};
 use star_domain::PolicyChoice;
 use star_policy::Rebalancer;
 use star_roadnet::{Regions, RoadNetwork};
@@ -8,26 +8,44 @@ use star_sumo_bridge::simulation::PolicyHook;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-const NEEDS_TORCH: &str = "learned policies need a build with --features torch (scripts/sim.sh builds it unless STAR_FEATURES is set empty)";
-
 /// No learned policy can exist in this build.
 pub type Learned = Option<std::convert::Infallible>;
+
+fn heuristic_only(policy: PolicyChoice) -> Result<(), ServingError> {
+    match policy.learned() {
+        None => Ok(()),
+        Some(_) => Err(ServingError::NeedsTorch {
+            flag: format!("--policy {policy}"),
+            what: "learned policies",
+        }),
+    }
+}
+
+fn no_checkpoints(checkpoints: &[PathBuf]) -> Result<(), ServingError> {
+    match checkpoints.is_empty() {
+        true => Ok(()),
+        false => Err(ServingError::NeedsTorch {
+            flag: "--checkpoint".into(),
+            what: "learned policies",
+        }),
+    }
+}
 
 pub fn learned_policies(
     policy: PolicyChoice,
     _checkpoint: Option<&Path>,
     _inputs: &star_sumo_bridge::closed_loop::SimulationInputs,
     _nearest_requests: usize,
-) -> anyhow::Result<Learned> {
-    anyhow::ensure!(policy.learned().is_none(), "--policy {policy}: {NEEDS_TORCH}");
-    Ok(None)
+) -> Result<(Learned, Option<String>), ServingError> {
+    heuristic_only(policy)?;
+    Ok((None, None))
 }
 
 pub fn checkpoint_serving(
     policy: PolicyChoice,
     _checkpoint: Option<&Path>,
-) -> anyhow::Result<CheckpointServing> {
-    anyhow::ensure!(policy.learned().is_none(), "--policy {policy}: {NEEDS_TORCH}");
+) -> Result<CheckpointServing, ServingError> {
+    heuristic_only(policy)?;
     Ok(CheckpointServing::default())
 }
 
@@ -37,15 +55,15 @@ pub fn serve_learned(learned: Learned) -> Option<PolicyHook> {
 
 pub fn trained_reach_mask(
     checkpoints: &[PathBuf],
-) -> anyhow::Result<Option<star_policy::ReachMask>> {
-    anyhow::ensure!(checkpoints.is_empty(), "--checkpoint: {NEEDS_TORCH}");
+) -> Result<Option<star_policy::ReachMask>, ServingError> {
+    no_checkpoints(checkpoints)?;
     Ok(None)
 }
 
 pub fn shipped_move_guard(
     checkpoints: &[PathBuf],
-) -> anyhow::Result<Option<star_domain::MoveGuardRule>> {
-    anyhow::ensure!(checkpoints.is_empty(), "--checkpoint: {NEEDS_TORCH}");
+) -> Result<Option<star_domain::MoveGuardRule>, ServingError> {
+    no_checkpoints(checkpoints)?;
     Ok(None)
 }
 
@@ -56,8 +74,8 @@ pub fn serve_checkpoints(
     _regions: &Arc<Regions>,
     _nearest_requests: usize,
     _reload_poll: std::time::Duration,
-) -> anyhow::Result<Rebalancer> {
-    anyhow::ensure!(checkpoints.is_empty(), "--checkpoint: {NEEDS_TORCH}");
+) -> Result<Rebalancer, ServingError> {
+    no_checkpoints(checkpoints)?;
     Ok(rebalancer)
 }
 
@@ -79,8 +97,9 @@ pub fn serve_forecast(
     _stem: &Path,
     _net: &RoadNetwork,
     _regions: &Regions,
-) -> anyhow::Result<InProcessForecast> {
-    anyhow::bail!(
-        "--forecast-checkpoint: the STGCN forecaster needs a build with --features torch (scripts/sim.sh builds it unless STAR_FEATURES is set empty)"
-    )
+) -> Result<InProcessForecast, ServingError> {
+    Err(ServingError::NeedsTorch {
+        flag: "--forecast-checkpoint".into(),
+        what: "the STGCN forecaster",
+    })
 }

@@ -1,7 +1,6 @@
-//! Learned policies through libtorch (`--features torch`).
-use super::{CheckpointServing, checkpoint_stem};
+//! Learned policies and the STGCN through libtorch (`--features torch`).
+use super::{CheckpointServing, ServingError, checkpoint_stem};
 use star_domain::PolicyChoice;
-use anyhow::Context as _;
 use star_policy::Rebalancer;
 use star_policy::learned::LearnedPolicies;
 use star_roadnet::{Regions, RoadNetwork};
@@ -13,15 +12,24 @@ use std::sync::Arc;
 /// checkpoint and exploration it updates between episodes).
 pub type Learned = Option<Arc<LearnedPolicies>>;
 
-/// Loads the checkpoint `policy` is served from, on this run's network and regions.
+fn bad(flag: &'static str, stem: &Path, message: impl std::fmt::Display) -> ServingError {
+    ServingError::Checkpoint {
+        flag,
+        stem: stem.to_owned(),
+        message: message.to_string(),
+    }
+}
+
+/// Loads the checkpoint `policy` is served from, on this run's network and regions; with it,
+/// what was loaded (`policy KIND: checkpoint VERSION`).
 pub fn learned_policies(
     policy: PolicyChoice,
     checkpoint: Option<&Path>,
     inputs: &star_sumo_bridge::closed_loop::SimulationInputs,
     nearest_requests: usize,
-) -> anyhow::Result<Learned> {
+) -> Result<(Learned, Option<String>), ServingError> {
     let Some(stem) = checkpoint_stem(policy, checkpoint)? else {
-        return Ok(None);
+        return Ok((None, None));
     };
     let learned = Arc::new(
         LearnedPolicies::new(inputs.regions.count(), nearest_requests)
@@ -29,26 +37,30 @@ pub fn learned_policies(
     );
     let (kind, version) = learned
         .load(&stem)
-        .with_context(|| format!("--policy-checkpoint {}", stem.display()))?;
-    anyhow::ensure!(
-        kind == policy.name(),
-        "--policy-checkpoint {}: a '{kind}' checkpoint, not '{policy}'",
-        stem.display(),
-    );
-    println!("policy {kind}: checkpoint {version}");
-    Ok(Some(learned))
+        .map_err(|e| bad("--policy-checkpoint", &stem, e))?;
+    if kind != policy.name() {
+        return Err(bad(
+            "--policy-checkpoint",
+            &stem,
+            format!("a '{kind}' checkpoint, not '{policy}'"),
+        ));
+    }
+    Ok((
+        Some(learned),
+        Some(format!("policy {kind}: checkpoint {version}")),
+    ))
 }
 
 /// The regions and reach mask `policy`'s checkpoint was trained with.
 pub fn checkpoint_serving(
     policy: PolicyChoice,
     checkpoint: Option<&Path>,
-) -> anyhow::Result<CheckpointServing> {
+) -> Result<CheckpointServing, ServingError> {
     let Some(stem) = checkpoint_stem(policy, checkpoint)? else {
         return Ok(CheckpointServing::default());
     };
-    let meta = star_marl::PolicyMeta::read(&stem)
-        .with_context(|| format!("--policy-checkpoint {}", stem.display()))?;
+    let meta =
+        star_marl::PolicyMeta::read(&stem).map_err(|e| bad("--policy-checkpoint", &stem, e))?;
     let trained = meta.trained_with.as_ref();
     Ok(CheckpointServing {
         learned: true,
@@ -77,7 +89,7 @@ pub fn serve_learned(learned: Learned) -> Option<PolicyHook> {
 /// otherwise (`--reach-mask`).
 pub fn trained_reach_mask(
     checkpoints: &[PathBuf],
-) -> anyhow::Result<Option<star_policy::ReachMask>> {
+) -> Result<Option<star_policy::ReachMask>, ServingError> {
     let found = first_recorded(checkpoints, |meta| {
         let t = meta.trained_with?;
         Some(star_policy::ReachMask {
@@ -95,7 +107,7 @@ pub fn trained_reach_mask(
 /// (`PolicyMeta::move_guard`): what the service applies unless told otherwise (`--move-guard`).
 pub fn shipped_move_guard(
     checkpoints: &[PathBuf],
-) -> anyhow::Result<Option<star_domain::MoveGuardRule>> {
+) -> Result<Option<star_domain::MoveGuardRule>, ServingError> {
     let found = first_recorded(checkpoints, |meta| meta.move_guard)?;
     Ok(found.map(|(stem, rule)| {
         tracing::info!(checkpoint = %stem.display(), %rule, "the checkpoint ships with a move guard");
@@ -107,10 +119,9 @@ pub fn shipped_move_guard(
 fn first_recorded<T>(
     checkpoints: &[PathBuf],
     pick: impl Fn(star_marl::PolicyMeta) -> Option<T>,
-) -> anyhow::Result<Option<(&Path, T)>> {
+) -> Result<Option<(&Path, T)>, ServingError> {
     for stem in checkpoints {
-        let meta = star_marl::PolicyMeta::read(stem)
-            .map_err(|e| anyhow::anyhow!("--checkpoint {}: {e}", stem.display()))?;
+        let meta = star_marl::PolicyMeta::read(stem).map_err(|e| bad("--checkpoint", stem, e))?;
         if let Some(found) = pick(meta) {
             return Ok(Some((stem.as_path(), found)));
         }
@@ -128,15 +139,18 @@ pub fn serve_checkpoints(
     regions: &Arc<Regions>,
     nearest_requests: usize,
     reload_poll: std::time::Duration,
-) -> anyhow::Result<Rebalancer> {
+) -> Result<Rebalancer, ServingError> {
     if checkpoints.is_empty() {
         return Ok(rebalancer);
     }
     let learned =
         Arc::new(LearnedPolicies::new(regions.count(), nearest_requests).on(net, regions));
-    let reload = star_runtime::reload_on_hangup()?;
+    let reload = star_runtime::reload_on_hangup()
+        .map_err(|e| anyhow::anyhow!("cannot watch for SIGHUP: {e}"))?;
     for stem in checkpoints {
-        let (kind, version) = learned.load(stem)?;
+        let (kind, version) = learned
+            .load(stem)
+            .map_err(|e| bad("--checkpoint", stem, e))?;
         tracing::info!(%kind, %version, "checkpoint loaded");
         let (watched, stem) = (Arc::clone(&learned), stem.clone());
         tokio::spawn(star_runtime::watch_and_reload(
@@ -173,23 +187,23 @@ pub fn serve_forecast(
     stem: &Path,
     net: &RoadNetwork,
     regions: &Regions,
-) -> anyhow::Result<InProcessForecast> {
+) -> Result<InProcessForecast, ServingError> {
     use star_forecast::{
         ForecastService, Forecaster, chebyshev_basis, region_weights, scaled_laplacian,
     };
-    let context = || format!("--forecast-checkpoint {}", stem.display());
-    let basis = chebyshev_basis(
-        &scaled_laplacian(&region_weights(net, regions).with_context(context)?)
-            .with_context(context)?,
-        FORECAST_KS,
-    )
-    .with_context(context)?;
+    let flag = "--forecast-checkpoint";
+    let weights = region_weights(net, regions).map_err(|e| bad(flag, stem, e))?;
+    let laplacian = scaled_laplacian(&weights).map_err(|e| bad(flag, stem, e))?;
+    let basis = chebyshev_basis(&laplacian, FORECAST_KS).map_err(|e| bad(flag, stem, e))?;
     let forecaster = Arc::new(Forecaster::new(basis, FORECAST_HISTORY_STEPS));
-    let version = forecaster.load_checkpoint(stem).with_context(context)?;
+    let version = forecaster
+        .load_checkpoint(stem)
+        .map_err(|e| bad(flag, stem, e))?;
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(1)
         .enable_all()
-        .build()?;
+        .build()
+        .map_err(|e| anyhow::anyhow!("cannot start the forecaster's runtime: {e}"))?;
     let server = runtime.block_on(star_runtime::GrpcServer::bind(
         std::net::SocketAddr::from(([127, 0, 0, 1], 0)),
         star_runtime::ServerSettings::default(),
