@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# Can street friction make the Lower Manhattan scenario as slow as Lower Manhattan is, without
+# gridlock (experiments/can-street-friction-make-lower-manhattan-as-slow-as-it-is/README.md)?
+# The weekday background driven alone in SUMO with every vehicle's desired speed at F times the
+# speed limit (vType speedFactor F: the signals-to-pedestrians-to-double-parking friction the
+# network model lacks) and its volume scaled by K (SUMO's --scale). Calibrated on a train-split
+# day, the chosen (K, F) then checked on both test-split days.
+#
+#   [FRICTIONS="0.4 0.5 0.6"] [SCALES="1 2"] [JOBS=1] experiments/can-street-friction-make-lower-manhattan-as-slow-as-it-is/run.sh [OUT=out/street-friction]
+#
+# JOBS SUMO runs at once (a bare SUMO run's figures do not depend on the machine's load). A
+# finished run (its statistics written) is not run again.
+# Layout: OUT/calibration/{trips,stats,summary}-xK-fF.xml + speeds.md/.svg + chosen.txt;
+# OUT/test-SEED/ the chosen run on each test day, the same files.
+set -euo pipefail
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source "$HERE/../lib/env.sh"
+OUT="${1:-out/street-friction}"
+SPEEDS="$HERE/../how-much-traffic-makes-lower-manhattan-as-slow-as-it-is/speeds.py"
+SUMO="$(dirname "$STAR_PYTHON")/sumo"
+mkdir -p "$OUT"
+
+background_of() { # SPLIT SEED DIR: the window's background file, generated into the scenario cache
+    "$STAR" scenario materialize --scenario lower-manhattan-weekday --split "$1" --seed "$2" \
+        --begin 28800 --end 39600 --fleet 1 --out "$3/scenario" > "$3/materialize.log" 2>&1
+    local file
+    file="$(ls "${STAR_CACHE_DIR:-$HOME/.cache/star}"/scenarios/lower-manhattan-weekday/share0.15-"$1"-day*-s"$2"-28800-39600/demand.background.rou.xml 2>/dev/null | head -1)"
+    [ -n "$file" ] || { echo "no background file for $1 seed $2 (see $3/materialize.log)" >&2; exit 1; }
+    echo "$file"
+}
+
+JOBS="${JOBS:-1}"
+drive() { # DIR BACKGROUND K F, in the background once JOBS are running
+    while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n; done
+    drive_now "$@" &
+}
+
+drive_now() { # DIR BACKGROUND K F
+    local name="x$3-f$4"
+    [ -f "$1/stats-$name.xml" ] && grep -q vehicleTripStatistics "$1/stats-$name.xml" && return 0
+    sed "s|<vType id=\"hdv\" |<vType id=\"hdv\" speedFactor=\"$4\" |" "$2" > "$1/background-x$3-f$4.rou.xml"
+    grep -q "speedFactor=\"$4\"" "$1/background-x$3-f$4.rou.xml" || { echo "no hdv vType in $2" >&2; exit 1; }
+    echo "$(date -u +%H:%M) $1: background × $3, friction $4"
+    /usr/bin/time -f "$name wall %e s, peak %M KB" "$SUMO" \
+        -n "$STAR_DATA_DIR/lower-manhattan/osm.net.xml.gz" -r "$1/background-x$3-f$4.rou.xml" \
+        --begin 28800 --end 39600 --scale "$3" --time-to-teleport 300 \
+        --tripinfo-output "$1/trips-$name.xml" --statistic-output "$1/stats-$name.xml" \
+        --summary-output "$1/summary-$name.xml" \
+        --ignore-route-errors --no-step-log --no-warnings > "$1/$name.log" 2>&1
+    tail -1 "$1/$name.log"
+}
+
+# Calibration: a train-split day (seed 0: Monday), every (K, F) of the grid.
+CAL="$OUT/calibration"
+mkdir -p "$CAL"
+background="$(background_of train 0 "$CAL")"
+for f in ${FRICTIONS:-0.4 0.5 0.6}; do
+    for k in ${SCALES:-1 2}; do drive "$CAL" "$background" "$k" "$f"; done
+done
+wait
+for f in ${FRICTIONS:-0.4 0.5 0.6}; do
+    for k in ${SCALES:-1 2}; do
+        grep -qs vehicleTripStatistics "$CAL/stats-x$k-f$f.xml" || { echo "$CAL: run x$k-f$f did not finish (its log: $CAL/x$k-f$f.log)" >&2; exit 1; }
+    done
+done
+"$STAR_PYTHON" "$SPEEDS" "$CAL" > "$CAL/speeds.md"
+cat "$CAL/speeds.md"
+if ! "$STAR_PYTHON" "$SPEEDS" --pick "$CAL" > "$CAL/chosen.txt"; then
+    echo "no calibrated world: nothing to check on the test days"
+    exit 0
+fi
+chosen="$(cat "$CAL/chosen.txt")"
+k="${chosen#x}"; k="${k%%-f*}"; f="${chosen##*-f}"
+echo "chosen: × $k, friction $f"
+# Check: the chosen world on both test-split days (seeds 1000: Tuesday, 1001: Friday).
+for seed in 1000 1001; do
+    mkdir -p "$OUT/test-$seed"
+    drive "$OUT/test-$seed" "$(background_of test "$seed" "$OUT/test-$seed")" "$k" "$f"
+done
+wait
+for seed in 1000 1001; do
+    "$STAR_PYTHON" "$SPEEDS" "$OUT/test-$seed" > "$OUT/test-$seed/speeds.md"
+    cat "$OUT/test-$seed/speeds.md"
+done
