@@ -4,14 +4,18 @@
 # The weekday background driven alone in SUMO with every vehicle's desired speed at F times the
 # speed limit (vType speedFactor F: the signals-to-pedestrians-to-double-parking friction the
 # network model lacks) and its volume scaled by K (SUMO's --scale). Calibrated on a train-split
-# day, the chosen (K, F) then checked on both test-split days.
+# day, the chosen (K, F) then checked on both test-split days, and last the shipped
+# `lower-manhattan-realistic` scenario as built (its own network, every lane's speed limit
+# times the friction, and its own repeated background, vehicles at their default speed
+# factor) on the same test days.
 #
 #   [FRICTIONS="0.4 0.5 0.6"] [SCALES="1 2"] [JOBS=1] experiments/can-street-friction-make-lower-manhattan-as-slow-as-it-is/run.sh [OUT=out/street-friction]
 #
 # JOBS SUMO runs at once (a bare SUMO run's figures do not depend on the machine's load). A
 # finished run (its statistics written) is not run again.
 # Layout: OUT/calibration/{trips,stats,summary}-xK-fF.xml + speeds.md/.svg + chosen.txt;
-# OUT/test-SEED/ the chosen run on each test day, the same files.
+# OUT/test-SEED/ the chosen run on each test day, the same files; OUT/scenario-SEED/ the
+# scenario as built (trips-lower-manhattan-realistic.xml, ...).
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$HERE/../lib/env.sh"
@@ -35,19 +39,22 @@ drive() { # DIR BACKGROUND K F, in the background once JOBS are running
     drive_now "$@" &
 }
 
-drive_now() { # DIR BACKGROUND K F
+drive_now() { # DIR BACKGROUND K F: the background × K, every vehicle at F times the limit
     local name="x$3-f$4"
-    [ -f "$1/stats-$name.xml" ] && grep -q vehicleTripStatistics "$1/stats-$name.xml" && return 0
     sed "s|<vType id=\"hdv\" |<vType id=\"hdv\" speedFactor=\"$4\" |" "$2" > "$1/background-x$3-f$4.rou.xml"
     grep -q "speedFactor=\"$4\"" "$1/background-x$3-f$4.rou.xml" || { echo "no hdv vType in $2" >&2; exit 1; }
-    echo "$(date -u +%H:%M) $1: background × $3, friction $4"
-    /usr/bin/time -f "$name wall %e s, peak %M KB" "$SUMO" \
-        -n "$STAR_DATA_DIR/lower-manhattan/osm.net.xml.gz" -r "$1/background-x$3-f$4.rou.xml" \
-        --begin 28800 --end 39600 --scale "$3" --time-to-teleport 300 \
-        --tripinfo-output "$1/trips-$name.xml" --statistic-output "$1/stats-$name.xml" \
-        --summary-output "$1/summary-$name.xml" \
-        --ignore-route-errors --no-step-log --no-warnings > "$1/$name.log" 2>&1
-    tail -1 "$1/$name.log"
+    sumo_run "$1" "$name" "$STAR_DATA_DIR/lower-manhattan/osm.net.xml.gz" "$1/background-x$3-f$4.rou.xml" "$3"
+}
+
+sumo_run() { # DIR NAME NET ROUTES SCALE: bare SUMO, 08:00-11:00, unless NAME already finished
+    grep -qs vehicleTripStatistics "$1/stats-$2.xml" && return 0
+    echo "$(date -u +%H:%M) $1: $2"
+    /usr/bin/time -f "$2 wall %e s, peak %M KB" "$SUMO" -n "$3" -r "$4" \
+        --begin 28800 --end 39600 --scale "$5" --time-to-teleport 300 \
+        --tripinfo-output "$1/trips-$2.xml" --statistic-output "$1/stats-$2.xml" \
+        --summary-output "$1/summary-$2.xml" \
+        --ignore-route-errors --no-step-log --no-warnings > "$1/$2.log" 2>&1
+    tail -1 "$1/$2.log"
 }
 
 # Calibration: a train-split day (seed 0: Monday), every (K, F) of the grid.
@@ -81,4 +88,25 @@ wait
 for seed in 1000 1001; do
     "$STAR_PYTHON" "$SPEEDS" "$OUT/test-$seed" > "$OUT/test-$seed/speeds.md"
     cat "$OUT/test-$seed/speeds.md"
+done
+
+# The scenario as built, on the same test days: what every run of it drives.
+scenario_now() { # SEED
+    local dir="$OUT/scenario-$1" net background
+    "$STAR" scenario materialize --scenario lower-manhattan-realistic --split test --seed "$1" \
+        --begin 28800 --end 39600 --fleet 1 --out "$dir/scenario" > "$dir/materialize.log" 2>&1
+    net="$(ls "$dir"/scenario/*.net.xml.gz | head -1)"
+    background="$(ls "${STAR_CACHE_DIR:-$HOME/.cache/star}"/scenarios/lower-manhattan-realistic/share0.15-test-day*-s"$1"-28800-39600/background-x*.rou.xml | head -1)"
+    sumo_run "$dir" lower-manhattan-realistic "$net" "$background" 1
+}
+for seed in 1000 1001; do
+    mkdir -p "$OUT/scenario-$seed"
+    while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n; done
+    scenario_now "$seed" &
+done
+wait
+for seed in 1000 1001; do
+    dir="$OUT/scenario-$seed"
+    NET="$(ls "$dir"/scenario/*.net.xml.gz | head -1)" "$STAR_PYTHON" "$SPEEDS" "$dir" > "$dir/speeds.md"
+    cat "$dir/speeds.md"
 done

@@ -5,7 +5,8 @@
     speeds.py --pick OUT          (the run the calibration rule chooses, see pick())
 
 A run is named `xK` (background scaled by K) or `xK-fF` (and every background vehicle driving
-at F times the speed limit: `../can-street-friction-make-lower-manhattan-as-slow-as-it-is/`).
+at F times the speed limit: `../can-street-friction-make-lower-manhattan-as-slow-as-it-is/`),
+or after a named scenario whose own network and background it drove (`lower-manhattan-realistic`).
 Where OUT/summary-RUN.xml (SUMO's --summary-output) is there, a second table gives the mean
 number of vehicles on the network in each half hour.
 
@@ -85,16 +86,24 @@ def half_hours(trips, ends):
     return by
 
 
-RUN_NAME = re.compile(r"x(?P<k>[\d.]+)(?:-f(?P<f>[\d.]+))?$")
+RUN_NAME = re.compile(r"x(?P<k>[\d.]+)(?:-f(?P<f>[\d.]+))?$|(?P<scenario>lower-manhattan-[a-z]+)$")
 
 
 def run_of(path):
-    """(scale, friction or None) of OUT/trips-RUN.xml, or None for a file of another name."""
+    """(scale, friction or None) of OUT/trips-RUN.xml — (1, None) for a run of a named
+    scenario's own files, `trips-SCENARIO.xml` — or None for a file of another name."""
     m = RUN_NAME.match(path.stem.removeprefix("trips-"))
-    return (float(m["k"]), float(m["f"]) if m["f"] else None) if m else None
+    if not m:
+        return None
+    if m["scenario"]:
+        return (1.0, None)
+    return (float(m["k"]), float(m["f"]) if m["f"] else None)
 
 
 def label(path):
+    name = path.stem.removeprefix("trips-")
+    if name.startswith("lower-manhattan-"):
+        return f"{name} as built"
     k, f = run_of(path)
     return f"× {k:g}" + (f", friction {f:g}" if f is not None else "")
 
@@ -140,7 +149,7 @@ def main():
         sys.exit(__doc__)
     root = Path(args[0])
     # A run is complete once SUMO wrote its statistics (at its end).
-    runs = sorted((p for p in root.glob("trips-x*.xml")
+    runs = sorted((p for p in root.glob("trips-*.xml")
                    if run_of(p) and "vehicleTripStatistics"
                    in _text(root / p.name.replace("trips-", "stats-"))),
                   key=lambda p: (run_of(p)[1] or 1.0, run_of(p)[0]))

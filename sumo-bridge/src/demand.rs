@@ -212,6 +212,49 @@ pub fn write_background_file(path: &Path, trips: &[BackgroundTrip]) -> Result<()
     write(path, xml)
 }
 
+/// Writes `copies` of every trip of the background file `src` (as [`write_background_file`]
+/// writes them) to `out`: copy 0 keeps its id, copy k is `ID.k`, all with the same departure,
+/// origin and destination — what SUMO's `--scale K` does to a route file, for the background
+/// alone (`--scale` would copy the fleet too). `speed_dev` sets the background vehicle type's
+/// spread of desired speeds (SUMO's `speedDev`; its passenger default is 0.1).
+pub fn write_repeated_background(
+    src: &Path,
+    copies: u32,
+    speed_dev: Option<f64>,
+    out: &Path,
+) -> Result<(), ScenarioError> {
+    let text = std::fs::read_to_string(src)
+        .map_err(|e| ScenarioError::file(src, format!("cannot read: {e}")))?;
+    let mut xml = String::with_capacity(text.len() * copies as usize);
+    let mut trips = 0usize;
+    for (n, line) in text.lines().enumerate() {
+        let Some(rest) = line.trim_start().strip_prefix("<trip id=\"") else {
+            match (speed_dev, line.trim_start().strip_prefix("<vType id=\"hdv\" ")) {
+                (Some(dev), Some(attributes)) => {
+                    let _ = writeln!(xml, "    <vType id=\"hdv\" speedDev=\"{dev}\" {attributes}");
+                }
+                _ => {
+                    xml.push_str(line);
+                    xml.push('\n');
+                }
+            }
+            continue;
+        };
+        let (id, tail) = rest.split_once('"').ok_or_else(|| {
+            ScenarioError::file(src, format!("line {}: a trip id that never ends", n + 1))
+        })?;
+        for k in 0..copies {
+            let id = if k == 0 { id.to_owned() } else { format!("{id}.{k}") };
+            let _ = writeln!(xml, "    <trip id=\"{id}\"{tail}");
+        }
+        trips += 1;
+    }
+    if trips == 0 {
+        return Err(ScenarioError::file(src, "no <trip> in it: not a background file"));
+    }
+    write(out, xml)
+}
+
 /// The fleet: taxis with `personCapacity` = C and the paper's emission class, at seeded
 /// start edges on the network's strongly connected part.
 #[derive(Debug, Clone, PartialEq)]
@@ -315,4 +358,38 @@ pub fn write_fleet_file(
     xml.push_str("</routes>\n");
     write(path, xml)?;
     Ok(starts)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_repeated_background_holds_every_trip_k_times_under_distinct_ids() {
+        let dir = tempfile::tempdir().unwrap();
+        let (src, out) = (dir.path().join("bg.rou.xml"), dir.path().join("bg2.rou.xml"));
+        let trip = |id: &str, depart_s| BackgroundTrip {
+            id: id.into(),
+            depart_s,
+            from_edge: "a".into(),
+            to_edge: "b".into(),
+        };
+        write_background_file(&src, &[trip("bg0", 1.0), trip("bg1", 2.5)]).unwrap();
+        write_repeated_background(&src, 2, Some(0.2), &out).unwrap();
+        let text = std::fs::read_to_string(&out).unwrap();
+        let ids: Vec<&str> = text
+            .lines()
+            .filter_map(|l| l.trim().strip_prefix("<trip id=\"")?.split('"').next())
+            .collect();
+        assert_eq!(ids, ["bg0", "bg0.1", "bg1", "bg1.1"]);
+        assert_eq!(text.matches("depart=\"2.50\" from=\"a\" to=\"b\"").count(), 2, "{text}");
+        assert!(text.contains("<vType id=\"hdv\""), "the vehicle type is kept once: {text}");
+        assert_eq!(text.matches("<vType").count(), 1);
+        assert!(text.contains("<vType id=\"hdv\" speedDev=\"0.2\" vClass=\"passenger\""), "{text}");
+        write_repeated_background(&src, 1, None, &out).unwrap();
+        assert_eq!(std::fs::read_to_string(&out).unwrap(), std::fs::read_to_string(&src).unwrap());
+        std::fs::write(&src, "<routes>\n</routes>\n").unwrap();
+        let err = write_repeated_background(&src, 2, None, &out).unwrap_err().to_string();
+        assert!(err.contains("not a background file"), "{err}");
+    }
 }

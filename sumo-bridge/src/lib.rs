@@ -8,6 +8,7 @@ pub mod calibration;
 pub mod catalog;
 pub mod closed_loop;
 pub mod demand;
+pub mod friction;
 pub mod metrics;
 pub mod od_demand;
 pub mod parking;

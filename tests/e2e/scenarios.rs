@@ -113,6 +113,13 @@ fn the_weekday_scenario_is_generated_once_split_by_day_and_runs() {
         "--out",
         out.to_str().unwrap(),
     ]);
+    let background_vehicles = |stdout: &str| -> u64 {
+        let line = stdout.lines().find(|l| l.starts_with("demand ")).unwrap_or_default();
+        let words: Vec<&str> = line.split_whitespace().collect();
+        let at = words.iter().position(|w| *w == "background").unwrap_or_else(|| panic!("{stdout}"));
+        words[at - 1].parse().unwrap()
+    };
+    let weekday_background = background_vehicles(&stdout);
     assert!(
         stdout.contains("scenario lower-manhattan-weekday (test split, day 4)"),
         "{stdout}"
@@ -145,7 +152,7 @@ fn the_weekday_scenario_is_generated_once_split_by_day_and_runs() {
         "{listed}"
     );
     // Every named scenario states what its world assumes about idling and congestion.
-    assert_eq!(listed.matches("    assumes: idle vehicles park free").count(), 2, "{listed}");
+    assert_eq!(listed.matches("    assumes: idle vehicles park free").count(), 3, "{listed}");
     assert!(listed.contains("736 spaces") && listed.contains("~28 km/h"), "{listed}");
     // A train run of the same seed gets a train weekday (Mon, Wed, Thu) and its own files.
     let stdout = star(&[
@@ -168,4 +175,51 @@ fn the_weekday_scenario_is_generated_once_split_by_day_and_runs() {
         dir.path().join("train").to_str().unwrap(),
     ]);
     assert!(stdout.contains("(train split, day 2)"), "{stdout}");
+
+    // The realistic world: the same demand on streets with friction, so every planned trip
+    // takes longer by up to 1 / friction (signal waits do not scale) and nothing else changes.
+    let realistic = dir.path().join("realistic");
+    let same_seed = |scenario: &str, out: &std::path::Path| {
+        star(&[
+            "sim", "--scenario", scenario, "--split", "test", "--seed", "1", "--fleet", "5",
+            "--policy", "ha", "--begin", "28800", "--end", "29400", "--out", out.to_str().unwrap(),
+        ])
+    };
+    let stdout = same_seed("lower-manhattan-realistic", &realistic);
+    assert!(stdout.contains("osm-friction0.5.net.xml.gz"), "{stdout}");
+    assert_eq!(
+        background_vehicles(&stdout),
+        2 * weekday_background,
+        "the weekday background twice over"
+    );
+    let metrics = |dir: &std::path::Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(dir.join("metrics.json")).unwrap()).unwrap()
+    };
+    let (slow, fast) = (metrics(&realistic), metrics(&out));
+    assert_eq!(slow["scenario"], "lower-manhattan-realistic");
+    assert_eq!(
+        slow["metrics"]["requests_received"], fast["metrics"]["requests_received"],
+        "the same requests"
+    );
+    let free_flow = |dir: &std::path::Path| -> std::collections::HashMap<String, f64> {
+        std::fs::read_to_string(dir.join("trips.csv"))
+            .unwrap()
+            .lines()
+            .skip(1)
+            .map(|line| {
+                let cols: Vec<&str> = line.split(',').collect();
+                (cols[0].to_owned(), cols[5].parse().unwrap())
+            })
+            .collect()
+    };
+    let (slow, fast) = (free_flow(&realistic), free_flow(&out));
+    let ratios: Vec<f64> = slow
+        .iter()
+        .filter_map(|(id, s)| Some(s / fast.get(id)?))
+        .collect();
+    assert!(ratios.len() >= 2, "{} requests served in both", ratios.len());
+    assert!(
+        ratios.iter().all(|r| (1.2..=2.0 + 1e-6).contains(r)),
+        "planned free-flow times on the slower streets over the weekday's: {ratios:?}"
+    );
 }

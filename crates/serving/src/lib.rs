@@ -59,7 +59,7 @@ pub enum ServingError {
         reason: String,
     },
     /// Building or starting what serves it (the simulation, a loopback server).
-    #[error("{0:#}")]
+    #[error(transparent)]
     Setup(#[from] anyhow::Error),
 }
 
@@ -233,6 +233,15 @@ mod tests {
             ForecastChoice::from_flag(Some(Path::new("mine"))).checkpoint(p("ha"), "x"),
             Some(PathBuf::from("mine"))
         );
+    }
+
+    /// A failure to build what serves the policy reads as the failure itself, once, however
+    /// the caller prints its chain (`star` prints `{:#}`).
+    #[test]
+    fn a_setup_error_reads_once() {
+        let inner = anyhow::anyhow!("address in use").context("forecaster");
+        let e = anyhow::Error::from(ServingError::from(inner));
+        assert_eq!(format!("{e:#}"), "forecaster: address in use");
     }
 
     /// A light build refuses a learned policy with the flag to change and how to get one,
