@@ -9,8 +9,11 @@
 # times the friction, and its own repeated background, vehicles at their default speed
 # factor) on the same test days.
 #
-#   [FRICTIONS="0.4 0.5 0.6"] [SCALES="1 2"] [JOBS=1] experiments/can-street-friction-make-lower-manhattan-as-slow-as-it-is/run.sh [OUT=out/street-friction]
+#   [FRICTIONS="0.4 0.5 0.6"] [SCALES="1 2"] [JOBS=1] [STAGES="calibrate test scenario"] experiments/can-street-friction-make-lower-manhattan-as-slow-as-it-is/run.sh [OUT=out/street-friction]
 #
+# STAGES picks what runs: `calibrate` (the grid on the train day, the registered pick),
+# `test` (the pick on both test days; needs the calibration's chosen.txt) and `scenario` (the
+# shipped scenario as built, which needs neither).
 # JOBS SUMO runs at once (a bare SUMO run's figures do not depend on the machine's load). A
 # finished run (its statistics written) is not run again.
 # Layout: OUT/calibration/{trips,stats,summary}-xK-fF.xml + speeds.md/.svg + chosen.txt;
@@ -57,9 +60,13 @@ sumo_run() { # DIR NAME NET ROUTES SCALE: bare SUMO, 08:00-11:00, unless NAME al
     tail -1 "$1/$2.log"
 }
 
+STAGES="${STAGES:-calibrate test scenario}"
+wants() { [[ " $STAGES " == *" $1 "* ]]; }
+
 # Calibration: a train-split day (seed 0: Monday), every (K, F) of the grid.
 CAL="$OUT/calibration"
 mkdir -p "$CAL"
+if wants calibrate; then
 background="$(background_of train 0 "$CAL")"
 for f in ${FRICTIONS:-0.4 0.5 0.6}; do
     for k in ${SCALES:-1 2}; do drive "$CAL" "$background" "$k" "$f"; done
@@ -72,14 +79,15 @@ for f in ${FRICTIONS:-0.4 0.5 0.6}; do
 done
 "$STAR_PYTHON" "$SPEEDS" "$CAL" > "$CAL/speeds.md"
 cat "$CAL/speeds.md"
-if ! "$STAR_PYTHON" "$SPEEDS" --pick "$CAL" > "$CAL/chosen.txt"; then
-    echo "no calibrated world: nothing to check on the test days"
-    exit 0
+"$STAR_PYTHON" "$SPEEDS" --pick "$CAL" > "$CAL/chosen.txt" || echo "no calibrated world: nothing to check on the test days"
 fi
-chosen="$(cat "$CAL/chosen.txt")"
+
+# Check: the chosen world on both test-split days (seeds 1000: Tuesday, 1001: Friday).
+if wants test; then
+chosen="$(cat "$CAL/chosen.txt" 2>/dev/null || true)"
+[ -n "$chosen" ] || { echo "$CAL/chosen.txt: no calibrated world picked (run STAGES=calibrate first)" >&2; exit 1; }
 k="${chosen#x}"; k="${k%%-f*}"; f="${chosen##*-f}"
 echo "chosen: × $k, friction $f"
-# Check: the chosen world on both test-split days (seeds 1000: Tuesday, 1001: Friday).
 for seed in 1000 1001; do
     mkdir -p "$OUT/test-$seed"
     drive "$OUT/test-$seed" "$(background_of test "$seed" "$OUT/test-$seed")" "$k" "$f"
@@ -89,6 +97,7 @@ for seed in 1000 1001; do
     "$STAR_PYTHON" "$SPEEDS" "$OUT/test-$seed" > "$OUT/test-$seed/speeds.md"
     cat "$OUT/test-$seed/speeds.md"
 done
+fi
 
 # The scenario as built, on the same test days: what every run of it drives.
 scenario_now() { # SEED
@@ -99,6 +108,7 @@ scenario_now() { # SEED
     background="$(ls "${STAR_CACHE_DIR:-$HOME/.cache/star}"/scenarios/lower-manhattan-realistic/share0.15-test-day*-s"$1"-28800-39600/background-x*.rou.xml | head -1)"
     sumo_run "$dir" lower-manhattan-realistic "$net" "$background" 1
 }
+wants scenario || exit 0
 for seed in 1000 1001; do
     mkdir -p "$OUT/scenario-$seed"
     while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n; done

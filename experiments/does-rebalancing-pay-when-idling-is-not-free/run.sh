@@ -9,7 +9,9 @@
 # (curb-idling): `none` and the yardstick with engines idling at the curb. Stage 5
 # (train-curb-idling, eval-curb-idling, and -1 for training seed 1): STAR and DeepPool trained
 # and tested at the curb. Stage 6 (parking): `none`, the yardstick, `gr` and `ha` where idle
-# vehicles may stand only at legal curb places with a free space.
+# vehicles may stand only at legal curb places with a free space. Stage 7 (congestion,
+# congestion-heuristics): the yardstick in calibrated congestion (lower-manhattan-realistic), with
+# finite parking and cruising.
 # Needs a torch build: `cargo build --release -p star-cli --features torch --bin star`.
 #
 #   [SEEDS=10 STAGES="yardstick star train-cruise eval-cruise" RESUME=1] experiments/does-rebalancing-pay-when-idling-is-not-free/run.sh [OUT=out/idle-worlds]
@@ -131,7 +133,22 @@ for stage in ${STAGES:-yardstick star}; do
             RESUME=1 evaluate parking "$OUT/parking-star" none,star@shipped,star@shipped+guard=demand \
                 "$SEEDS" --allow-idle-mismatch
             ;;
-        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper, curb-idling, train-curb-idling, eval-curb-idling, train-curb-idling-1, eval-curb-idling-1, parking, parking-star)" >&2; exit 2 ;;
+        congestion)
+            # Stage 7: calibrated congestion, the same window, seeds and fleet; parking first
+            # (the honest world), then cruising (where the yardstick paid in light traffic).
+            WINDOW=(--scenario lower-manhattan-realistic --split test --begin 28800 --end 39600 --fleets 100)
+            evaluate parking "$OUT/congested-parking" none,oracle-eco "$SEEDS"
+            evaluate cruise "$OUT/congested-cruise" none,oracle-eco "$SEEDS"
+            ;;
+        congestion-heuristics)
+            # Stage 7, after the yardstick: gr and ha in calibrated congestion with parking,
+            # paired with the stage's `none` runs, copied in and resumed over.
+            WINDOW=(--scenario lower-manhattan-realistic --split test --begin 28800 --end 39600 --fleets 100)
+            mkdir -p "$OUT/congested-parking-heuristics/fleet-100"
+            cp -rn "$OUT/congested-parking/fleet-100/none" "$OUT/congested-parking-heuristics/fleet-100/"
+            RESUME=1 evaluate parking "$OUT/congested-parking-heuristics" none,gr,ha "$SEEDS"
+            ;;
+        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper, curb-idling, train-curb-idling, eval-curb-idling, train-curb-idling-1, eval-curb-idling-1, parking, parking-star, congestion, congestion-heuristics)" >&2; exit 2 ;;
     esac
 done
 echo "tables: experiments/does-rebalancing-pay-when-idling-is-not-free/tables.py $OUT"

@@ -5,7 +5,7 @@ from the runs of experiments/does-rebalancing-pay-when-idling-is-not-free/run.sh
     experiments/does-rebalancing-pay-when-idling-is-not-free/tables.py OUT > worlds.md
 
 Every OUT/*/fleet-*/POLICY/seed-S/metrics.json is one run; its world is the `idle_mode` it
-records. `none`'s curb-idling runs, where the bridge did not run them (stage 4 does), are its
+records, with "(calibrated congestion)" when its scenario is `lower-manhattan-realistic`. `none`'s curb-idling runs, where the bridge did not run them (stage 4 does), are its
 park-anywhere runs with the hours it stood booked at the curb-idling rate (the same motion:
 only the engine differs); OUT/check holds a real
 curb-idling `none` run to compare with that. Means with 95 % t-intervals over seeds, and every
@@ -20,7 +20,10 @@ from tinterval import fmt, interval  # noqa: E402
 
 # IdleMode::CURB_IDLE_CO2_G_PER_S: 0.275 gal/h × 8.887 kg/gal.
 CURB_IDLE_CO2_G_PER_S = 0.275 * 8887.0 / 3600.0
-WORLDS = ["park-anywhere", "parking", "curb-idling", "cruise"]
+IDLE_MODES = ["park-anywhere", "parking", "curb-idling", "cruise"]
+CONGESTED_SCENARIO = "lower-manhattan-realistic"
+CONGESTED = " (calibrated congestion)"
+WORLDS = IDLE_MODES + [mode + CONGESTED for mode in IDLE_MODES]
 COLUMNS = [
     ("co2_pax", "CO2 / passenger (kg)", 3),
     ("system", "system CO2 / request (kg)", 3),
@@ -78,6 +81,8 @@ def load(root):
     for path in sorted(root.glob("*/fleet-*/*/seed-*/metrics.json")):
         report = json.loads(path.read_text())
         world = report.get("idle_mode", "park-anywhere")
+        if report.get("scenario") == CONGESTED_SCENARIO:
+            world += CONGESTED
         policy = path.parent.parent.name
         seed = int(path.parent.name.split("-")[1])
         if path.parents[3].name == "check":
@@ -90,9 +95,9 @@ def load(root):
         runs.setdefault(world, {}).setdefault(policy, {})[seed] = metrics
     # Without a `none` run by the bridge at the curb (stage 4 has one), it is derived.
     none = runs.get("park-anywhere", {}).get("none")
-    curb = runs.setdefault("curb-idling", {})
-    if none and "none" not in curb:
-        curb["none"] = {s: dict(at_the_curb(m), _derived=True) for s, m in none.items()}
+    if none and "none" not in runs.get("curb-idling", {}):
+        runs.setdefault("curb-idling", {})["none"] = {
+            s: dict(at_the_curb(m), _derived=True) for s, m in none.items()}
     return runs, check
 
 
@@ -154,12 +159,11 @@ def main():
             share = [m["_sumo_share"] for m in seeds.values()]
             print(f"| {world} | {policy} | {len(walls)} | {sum(walls) / len(walls):.0f} "
                   f"({min(walls):.0f}–{max(walls):.0f}) | {100 * sum(share) / len(share):.0f} % |")
-    parked = runs.get("parking", {})
-    if parked:
-        print("\n## Parking: how the fleet used its legal places (`metrics.parking`)\n")
+    for world in (w for w in WORLDS if w.startswith("parking") and runs.get(w)):
+        print(f"\n## {world}: how the fleet used its legal places (`metrics.parking`)\n")
         print("| policy | runs | spaces | most spaces held at once | fullest place (share) | searches with no free place in reach |")
         print("|---|---|---|---|---|---|")
-        for policy, seeds in sorted(parked.items()):
+        for policy, seeds in sorted(runs[world].items()):
             use = [m["parking"] for m in seeds.values() if m.get("parking")]
             if not use:
                 continue
