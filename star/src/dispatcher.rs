@@ -1,7 +1,8 @@
 use anyhow::Context as _;
 use star_dispatcher::{Dispatcher, DispatcherService, SERVICE_NAME, SolverConfig};
 use star_runtime::{GrpcServer, ServerSettings, shutdown_signal};
-use star_sumo_bridge::{GridSpec, Scenario, ScenarioManifest, SumoInstall};
+use star_scenarios::{GridSpec, Scenario};
+use star_sumo_bridge::{ScenarioManifest, SumoInstall};
 use std::net::SocketAddr;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -93,7 +94,7 @@ impl NetworkRegionArgs {
         let regions = match &self.region_pickups {
             Some(file) => {
                 let pickups: Vec<star_roadnet::EdgeIdx> =
-                    star_sumo_bridge::load_person_requests(file, None)?
+                    star_scenarios::load_person_requests(file, None)?
                         .iter()
                         .filter_map(|r| net.edge_idx(&r.from_edge).ok())
                         .collect();
@@ -113,8 +114,8 @@ fn cached_signal_delay_scale(
     file: &std::path::Path,
     net: &star_roadnet::RoadNetwork,
 ) -> anyhow::Result<f64> {
-    let paths = star_sumo_bridge::catalog::CatalogPaths::from_env();
-    let cached = star_sumo_bridge::catalog::network_signal_delay_scale(&paths, &net.fingerprint())?;
+    let paths = star_scenarios::catalog::CatalogPaths::from_env();
+    let cached = star_scenarios::catalog::network_signal_delay_scale(&paths, &net.fingerprint())?;
     Ok(cached.unwrap_or_else(|| {
         tracing::warn!(network = %file.display(), "the planner is not calibrated for this network: planning with the static signal waits (run `star network calibrate --net … --requests …`, or one `star sim` on it, first)");
         1.0

@@ -1,7 +1,7 @@
 //! `star scenario`: building scenario inputs from users' files.
 use anyhow::Context as _;
-use star_sumo_bridge::od_demand::{self, CountDays, OdDemandSpec};
-use star_sumo_bridge::zones::ZoneMap;
+use star_scenarios::od_demand::{self, CountDays, OdDemandSpec};
+use star_scenarios::zones::ZoneMap;
 use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
@@ -136,9 +136,9 @@ pub fn write_demand(args: &DemandArgs) -> anyhow::Result<od_demand::DemandManife
         .map_err(anyhow::Error::msg)
         .context("cannot sample the demand")?;
     write_parent(&args.output)?;
-    star_sumo_bridge::demand::write_person_file(&args.output, &demand.requests)?;
+    star_scenarios::demand::write_person_file(&args.output, &demand.requests)?;
     let background = od_demand::sibling(&args.output, ".background.rou.xml");
-    star_sumo_bridge::demand::write_background_file(&background, &demand.background)?;
+    star_scenarios::demand::write_background_file(&background, &demand.background)?;
     let manifest_file = od_demand::sibling(&args.output, ".manifest.json");
     std::fs::write(
         &manifest_file,
@@ -152,7 +152,7 @@ pub fn run(args: ScenarioArgs) -> anyhow::Result<()> {
     match args.command {
         ScenarioCommand::ImportOsm { file, output } => {
             let sumo = star_sumo_bridge::SumoInstall::from_env()?;
-            let scenario = star_sumo_bridge::scenario::import_osm(&sumo, &file, &output)?;
+            let scenario = star_scenarios::scenario::import_osm(&sumo, &file, &output)?;
             println!(
                 "{}: {}",
                 scenario.net_file.display(),
@@ -167,7 +167,7 @@ pub fn run(args: ScenarioArgs) -> anyhow::Result<()> {
                 None => None,
             };
             let window = args.begin.zip(args.end);
-            let (requests, manifest) = star_sumo_bridge::trip_records::import_trips(
+            let (requests, manifest) = star_scenarios::trip_records::import_trips(
                 &args.file,
                 &net,
                 zones.as_ref(),
@@ -175,7 +175,7 @@ pub fn run(args: ScenarioArgs) -> anyhow::Result<()> {
                 args.seed,
             )?;
             write_parent(&args.output)?;
-            star_sumo_bridge::demand::write_person_file(&args.output, &requests)?;
+            star_scenarios::demand::write_person_file(&args.output, &requests)?;
             let manifest_file = od_demand::sibling(&args.output, ".manifest.json");
             std::fs::write(
                 &manifest_file,
@@ -196,7 +196,7 @@ pub fn run(args: ScenarioArgs) -> anyhow::Result<()> {
         ScenarioCommand::Parking { osm, net, output } => {
             let network = star_roadnet::RoadNetwork::load(&net)?;
             let (places, summary) =
-                star_sumo_bridge::parking::curb_places_from_osm(&osm, &network)?;
+                star_scenarios::parking::curb_places_from_osm(&osm, &network)?;
             anyhow::ensure!(
                 !places.places.is_empty(),
                 "{}: no legal curb on {} (no way of the extract carries unrestricted parking tags \
@@ -214,10 +214,10 @@ pub fn run(args: ScenarioArgs) -> anyhow::Result<()> {
                 output.display(),
                 summary.places,
                 summary.fleet_spaces,
-                star_sumo_bridge::parking::FREE_SHARE * 100.0,
+                star_scenarios::parking::FREE_SHARE * 100.0,
                 summary.curb_spaces,
                 summary.legal_curb_m / 1000.0,
-                star_sumo_bridge::parking::CURB_SPACE_M
+                star_scenarios::parking::CURB_SPACE_M
             );
             Ok(())
         }
@@ -269,8 +269,8 @@ fn write_parent(file: &std::path::Path) -> anyhow::Result<()> {
 /// `star scenario list`: each named scenario, and for those generated here (in the cache) the
 /// requests and background vehicles per hour their manifests state.
 fn list() -> anyhow::Result<()> {
-    let paths = star_sumo_bridge::catalog::CatalogPaths::from_env();
-    for entry in star_sumo_bridge::catalog::CATALOG {
+    let paths = star_scenarios::catalog::CatalogPaths::from_env();
+    for entry in star_scenarios::catalog::CATALOG {
         println!(
             "{}\n    {}\n    assumes: {}",
             entry.name, entry.description, entry.assumes

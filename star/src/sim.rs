@@ -10,9 +10,9 @@
 use star_serving::{ForecastChoice, Learned, PreparedRun, serve_learned};
 use star_domain as d;
 use star_roadnet::Regions;
-use star_sumo_bridge::catalog::Split;
+use star_scenarios::catalog::Split;
 use star_sumo_bridge::closed_loop::RunReport;
-use star_sumo_bridge::demand::DemandSpec;
+use star_scenarios::demand::DemandSpec;
 use star_sumo_bridge::simulation::{RegionsFrom, ServiceAddrs};
 use star_sumo_bridge::{FleetStart, ScenarioSource, SimulationSpec};
 use std::path::{Path, PathBuf};

@@ -1,26 +1,22 @@
 //! The bridge to the SUMO traffic simulator.
 //!
-//! Finding the SUMO installation, building scenarios, a TraCI client, the closed decision
-//! loop (Algorithm 1) with the paper's metrics, and the simulation harness that runs it with
-//! the services in the loop ([`simulation`]).
+//! The closed decision loop (Algorithm 1) with the paper's metrics, and the simulation
+//! harness that runs it with the services in the loop ([`simulation`]). Scenarios are built by
+//! `star-scenarios`, SUMO is launched and spoken to by `star-traci`; both are re-exported here
+//! at their old paths.
 
 pub mod calibration;
-pub mod catalog;
 pub mod closed_loop;
-pub mod demand;
-pub mod friction;
 pub mod metrics;
-pub mod od_demand;
-pub mod parking;
-pub mod requests;
-pub mod scenario;
 pub mod simulation;
-// The TraCI client and the SUMO install live in `star-traci`; kept at their old paths.
+// The TraCI client and the SUMO install live in `star-traci`, the scenarios in
+// `star-scenarios`; kept at their old paths.
+pub use star_scenarios::{
+    catalog, demand, friction, od_demand, parking, requests, scenario, trip_records, zones,
+};
 pub use star_traci as traci;
 pub use star_traci::sumo;
-pub mod trip_records;
 pub mod tripinfo;
-pub mod zones;
 
 pub use requests::{RideRequest, load_person_requests};
 pub use scenario::{GridSpec, Scenario, ScenarioError};

@@ -29,7 +29,7 @@ fn data_dir() -> PathBuf {
 
 /// (pickup edge, pickup offset, drop-off edge) of every request in the file.
 fn real_requests(path: &std::path::Path) -> Vec<(String, f64, String)> {
-    star_sumo_bridge::load_person_requests(path, None)
+    star_scenarios::load_person_requests(path, None)
         .unwrap_or_else(|e| panic!("{e}"))
         .into_iter()
         .map(|r| (r.from_edge, r.depart_pos_m, r.to_edge))
@@ -37,7 +37,7 @@ fn real_requests(path: &std::path::Path) -> Vec<(String, f64, String)> {
 }
 
 fn peak_rss_mb() -> f64 {
-    star_sumo_bridge::traci::peak_rss_mib(std::process::id()).unwrap_or(f64::NAN)
+    star_traci::peak_rss_mib(std::process::id()).unwrap_or(f64::NAN)
 }
 
 fn reset_peak_rss() {

@@ -12,7 +12,8 @@ use star_policy::learned::LearnedPolicies;
 use star_policy::{PolicyService, Rebalancer, SERVICE_NAME};
 use star_proto::pb;
 use star_roadnet::{EdgeIdx, Regions};
-use star_sumo_bridge::{GridSpec, Scenario, SumoInstall};
+use star_scenarios::{GridSpec, Scenario};
+use star_traci::sumo::SumoInstall;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 

@@ -3,7 +3,8 @@ use star_domain as d;
 use star_policy::{PolicyService, Rebalancer, SERVICE_NAME};
 use star_proto::pb;
 use star_roadnet::{EdgeIdx, Regions, RoadNetwork};
-use star_sumo_bridge::{GridSpec, Scenario, SumoInstall};
+use star_scenarios::{GridSpec, Scenario};
+use star_traci::sumo::SumoInstall;
 use std::sync::{Arc, OnceLock};
 
 struct Fixture {

@@ -53,7 +53,7 @@ pub fn validation_spec(sim: &SimulationSpec, episode: usize, i: usize) -> Simula
     let mut spec = sim.clone();
     match &mut spec.scenario {
         ScenarioSource::Named { split, .. } => {
-            *split = star_sumo_bridge::catalog::Split::Validation;
+            *split = star_scenarios::catalog::Split::Validation;
             spec.seed = i as u64;
         }
         _ => spec.seed = VALIDATION_SEED_BASE + i as u64,
@@ -164,7 +164,7 @@ pub fn scenario_name(spec: &SimulationSpec) -> String {
             .file_name()
             .map_or_else(|| "network".into(), |n| n.to_string_lossy().into_owned()),
         ScenarioSource::Grid { size } => {
-            let grid = star_sumo_bridge::GridSpec::default();
+            let grid = star_scenarios::GridSpec::default();
             let (a, s) = size.unwrap_or((grid.avenues, grid.streets));
             format!("grid-{a}x{s}")
         }
@@ -590,7 +590,7 @@ mod tests {
         let named = SimulationSpec::new(
             ScenarioSource::Named {
                 name: "lower-manhattan-weekday".into(),
-                split: star_sumo_bridge::catalog::Split::Train,
+                split: star_scenarios::catalog::Split::Train,
                 market_share: None,
             },
             out,

@@ -240,7 +240,7 @@ fn recorded_moment(
             .filter(|&e| net.edge(e).in_main_component)
             .map(|e| net.edge(e))
     };
-    let demand: Vec<(&Edge, f64, &Edge)> = star_sumo_bridge::load_person_requests(&file, None)
+    let demand: Vec<(&Edge, f64, &Edge)> = star_scenarios::load_person_requests(&file, None)
         .with_context(|| format!("--payload-from {}", file.display()))?
         .iter()
         .filter_map(|r| {

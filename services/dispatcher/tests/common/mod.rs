@@ -3,7 +3,8 @@
 #![allow(dead_code)]
 use star_domain as d;
 use star_roadnet::{EdgeIdx, RoadNetwork, TravelTimeOracle, TravelTimeTable};
-use star_sumo_bridge::{GridSpec, Scenario, SumoInstall};
+use star_scenarios::{GridSpec, Scenario};
+use star_traci::sumo::SumoInstall;
 use std::collections::{HashMap, HashSet};
 use std::sync::{Arc, OnceLock};
 

@@ -1,12 +1,12 @@
 //! Real-demand import on a small geo-referenced grid: zones from GeoJSON and a shapefile, OD
 //! rates sampled as Poisson arrivals, every end inside its zone and on a drivable edge.
-#[path = "../../crates/roadnet/tests/common/mod.rs"]
+#[path = "../../roadnet/tests/common/mod.rs"]
 #[allow(dead_code)]
 mod roadnet_common;
 
 use star_roadnet::{LonLat, Point, RoadNetwork};
-use star_sumo_bridge::od_demand::{self, CountDays, OdDemandSpec};
-use star_sumo_bridge::zones::ZoneMap;
+use star_scenarios::od_demand::{self, CountDays, OdDemandSpec};
+use star_scenarios::zones::ZoneMap;
 use std::path::Path;
 
 /// A 6 × 11 grid (1 km × 0.5 km, 100 m blocks) placed in UTM zone 18 near Manhattan.
@@ -322,7 +322,7 @@ fn tlc_trip_records_become_requests_in_seconds_since_the_first_day() {
     encoder.finish().unwrap();
     let window = Some((8.0 * 3600.0, 9.0 * 3600.0));
     let (requests, m) =
-        star_sumo_bridge::trip_records::import_trips(&gz, &net, None, window, 0).unwrap();
+        star_scenarios::trip_records::import_trips(&gz, &net, None, window, 0).unwrap();
     assert_eq!((m.rows, m.outside_window, m.off_network), (4, 1, 1));
     assert_eq!(m.day, "2016-01-05");
     let departs: Vec<f64> = requests.iter().map(|r| r.depart_s).collect();
@@ -343,12 +343,12 @@ fn tlc_trip_records_become_requests_in_seconds_since_the_first_day() {
     // Zone ids need zones; bad times name the line.
     let zoned = dir.path().join("zoned.csv");
     std::fs::write(&zoned, "lpep_pickup_datetime,PULocationID,DOLocationID\n2019-03-01 08:00:00,1,2\n2019-03-01 08:01:00,1,3\n").unwrap();
-    let e = star_sumo_bridge::trip_records::import_trips(&zoned, &net, None, None, 0).unwrap_err();
+    let e = star_scenarios::trip_records::import_trips(&zoned, &net, None, None, 0).unwrap_err();
     assert!(e.to_string().contains("--zones"), "{e}");
     write_geojson(&dir.path().join("zones.geojson"), &zone_rings(&net));
     let zones = ZoneMap::load(&dir.path().join("zones.geojson"), None, &net).unwrap();
     let (requests, m) =
-        star_sumo_bridge::trip_records::import_trips(&zoned, &net, Some(&zones), None, 0).unwrap();
+        star_scenarios::trip_records::import_trips(&zoned, &net, Some(&zones), None, 0).unwrap();
     assert_eq!(
         (requests.len(), m.off_network),
         (1, 1),
@@ -360,7 +360,7 @@ fn tlc_trip_records_become_requests_in_seconds_since_the_first_day() {
         "pickup_datetime,PULocationID,DOLocationID\n2019-03-01 08:00,1,2\n",
     )
     .unwrap();
-    let e = star_sumo_bridge::trip_records::import_trips(&bad, &net, Some(&zones), None, 0)
+    let e = star_scenarios::trip_records::import_trips(&bad, &net, Some(&zones), None, 0)
         .unwrap_err();
     assert!(
         e.to_string().contains("bad.csv") && e.to_string().contains("line 2"),
@@ -438,7 +438,7 @@ fn tlc_parquet_trip_records_import_like_their_csv() {
         let rows: Vec<_> = trips.iter().map(|t| (t.0 * per_s, t.1, t.2, t.3)).collect();
         write_trips_parquet(&file, unit, &rows);
         let (requests, m) =
-            star_sumo_bridge::trip_records::import_trips(&file, &net, Some(&zones), window, 7)
+            star_scenarios::trip_records::import_trips(&file, &net, Some(&zones), window, 7)
                 .unwrap();
         assert_eq!(
             (m.rows, m.outside_window, m.off_network),
@@ -459,7 +459,7 @@ fn tlc_parquet_trip_records_import_like_their_csv() {
     let broken = dir.path().join("broken.parquet");
     let bytes = std::fs::read(dir.path().join("yellow_tripdata_MICROS.bin")).unwrap();
     std::fs::write(&broken, &bytes[..bytes.len() / 2]).unwrap();
-    let e = star_sumo_bridge::trip_records::import_trips(&broken, &net, Some(&zones), None, 0)
+    let e = star_scenarios::trip_records::import_trips(&broken, &net, Some(&zones), None, 0)
         .unwrap_err();
     assert!(
         e.to_string().contains("broken.parquet") && e.to_string().contains("Parquet"),

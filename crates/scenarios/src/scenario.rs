@@ -5,7 +5,7 @@
 //! and streets (east–west); interior avenues and streets are then made one-way in alternating
 //! directions, as in Manhattan, while the perimeter stays two-way so that every edge can reach
 //! every other one.
-use crate::sumo::{SumoError, SumoInstall};
+use star_traci::sumo::{SumoError, SumoInstall};
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::{Reader, Writer};
 use star_roadnet::{NetworkError, QueryError, RoadNetwork};
@@ -26,8 +26,8 @@ pub enum ScenarioError {
     Grid(String),
 }
 
-impl From<star_runtime::WriteError> for ScenarioError {
-    fn from(e: star_runtime::WriteError) -> Self {
+impl From<star_files::WriteError> for ScenarioError {
+    fn from(e: star_files::WriteError) -> Self {
         Self::File {
             file: e.file,
             message: e.message,

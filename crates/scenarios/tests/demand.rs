@@ -1,8 +1,10 @@
 //! Synthetic demand on the generated grid: deterministic, shaped by the hourly profile,
 //! clustered around hot spots, and accepted by SUMO itself.
 use star_roadnet::Point;
-use star_sumo_bridge::demand::{self, DemandSpec, HOURLY_PROFILE};
-use star_sumo_bridge::{GridSpec, Scenario, SumoInstall, TraciClient, load_person_requests};
+use star_scenarios::demand::{self, DemandSpec, HOURLY_PROFILE};
+use star_scenarios::{GridSpec, Scenario, load_person_requests};
+use star_traci::TraciClient;
+use star_traci::sumo::SumoInstall;
 
 fn scenario(dir: &std::path::Path) -> Scenario {
     let sumo = SumoInstall::from_env().expect("SUMO_HOME (scripts/bootstrap.sh sumo)");

@@ -1,11 +1,11 @@
 //! Reading SUMO person files: the paper's real requests, and clear errors for broken files.
-use star_sumo_bridge::load_person_requests;
+use star_scenarios::load_person_requests;
 use std::path::PathBuf;
 
 fn real_file() -> Option<PathBuf> {
     let path = std::env::var_os("STAR_DATA_DIR")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/data"))
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data"))
         .join("lower-manhattan/requests-days00-20.person.xml");
     if path.exists() {
         return Some(path);

@@ -1,6 +1,7 @@
 //! The default scenario, built with the real netgenerate/netconvert.
 use star_roadnet::{EdgeIdx, Regions};
-use star_sumo_bridge::{GridSpec, Scenario, SumoInstall};
+use star_scenarios::{GridSpec, Scenario};
+use star_traci::sumo::SumoInstall;
 
 fn sumo() -> SumoInstall {
     SumoInstall::from_env().expect("SUMO_HOME must point at SUMO 1.28 (scripts/bootstrap.sh sumo)")

@@ -7,13 +7,29 @@ use crate::scenario::ScenarioError;
 use std::io::{Read as _, Write as _};
 use std::path::Path;
 
+/// Why a network's lane speeds could not be scaled.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FrictionError {
+    #[error("the friction factor must be in (0, 1], got {0}")]
+    Factor(f64),
+    /// A `<lane>` tag the scaling cannot read, by its line in the file.
+    #[error("line {line}: {message}")]
+    Lane { line: usize, message: String },
+    #[error("no <lane> with a speed: not a SUMO network")]
+    NoLanes,
+}
+
 /// `xml` (a SUMO `.net.xml`) with every `<lane>`'s `speed` multiplied by `factor`, junction
 /// lanes included; nothing else changes. Errors name the line of a lane whose speed is not a
 /// number, and a network with no lane speed at all.
-pub fn scale_lane_speeds(xml: &str, factor: f64) -> Result<String, String> {
+pub fn scale_lane_speeds(xml: &str, factor: f64) -> Result<String, FrictionError> {
     if !(factor > 0.0 && factor <= 1.0) {
-        return Err(format!("the friction factor must be in (0, 1], got {factor}"));
+        return Err(FrictionError::Factor(factor));
     }
+    let lane = |rest: &str, at: usize, message: String| FrictionError::Lane {
+        line: line_of(xml, rest, at),
+        message,
+    };
     let mut out = String::with_capacity(xml.len());
     let mut rest = xml;
     let mut scaled = 0usize;
@@ -21,7 +37,7 @@ pub fn scale_lane_speeds(xml: &str, factor: f64) -> Result<String, String> {
         let tag_end = rest[at..]
             .find('>')
             .map(|e| at + e)
-            .ok_or_else(|| format!("line {}: a <lane> tag that never ends", line_of(xml, rest, at)))?;
+            .ok_or_else(|| lane(rest, at, "a <lane> tag that never ends".into()))?;
         let tag = &rest[at..tag_end];
         out.push_str(&rest[..at]);
         match tag.find(" speed=\"") {
@@ -30,13 +46,10 @@ pub fn scale_lane_speeds(xml: &str, factor: f64) -> Result<String, String> {
                 let value_end = tag[value_start..]
                     .find('"')
                     .map(|e| value_start + e)
-                    .ok_or_else(|| format!("line {}: an unquoted lane speed", line_of(xml, rest, at)))?;
+                    .ok_or_else(|| lane(rest, at, "an unquoted lane speed".into()))?;
                 let speed: f64 = tag[value_start..value_end].parse().map_err(|_| {
-                    format!(
-                        "line {}: lane speed '{}' is not a number",
-                        line_of(xml, rest, at),
-                        &tag[value_start..value_end]
-                    )
+                    let value = &tag[value_start..value_end];
+                    lane(rest, at, format!("lane speed '{value}' is not a number"))
                 })?;
                 out.push_str(&tag[..value_start]);
                 out.push_str(&format!("{:.4}", speed * factor));
@@ -49,7 +62,7 @@ pub fn scale_lane_speeds(xml: &str, factor: f64) -> Result<String, String> {
     }
     out.push_str(rest);
     if scaled == 0 {
-        return Err("no <lane> with a speed: not a SUMO network".into());
+        return Err(FrictionError::NoLanes);
     }
     Ok(out)
 }
@@ -70,8 +83,9 @@ pub fn write_friction_network(net: &Path, factor: f64, out: &Path) -> Result<(),
         (&bytes[..]).read_to_string(&mut xml)
     };
     read.map_err(|e| ScenarioError::file(net, format!("cannot read: {e}")))?;
-    let scaled = scale_lane_speeds(&xml, factor).map_err(|e| ScenarioError::file(net, e))?;
-    star_runtime::write_by_rename(out, |tmp| {
+    let scaled =
+        scale_lane_speeds(&xml, factor).map_err(|e| ScenarioError::file(net, e.to_string()))?;
+    star_files::write_by_rename(out, |tmp| {
         let file = std::fs::File::create(tmp)
             .map_err(|e| ScenarioError::file(tmp, format!("cannot write: {e}")))?;
         let written = if out.extension().is_some_and(|e| e == "gz") {
@@ -117,11 +131,11 @@ mod tests {
 
     #[test]
     fn a_bad_factor_or_speed_is_an_error_naming_it() {
-        assert!(scale_lane_speeds(NET, 0.0).unwrap_err().contains("(0, 1]"));
-        assert!(scale_lane_speeds(NET, 1.5).unwrap_err().contains("1.5"));
+        assert_eq!(scale_lane_speeds(NET, 0.0), Err(FrictionError::Factor(0.0)));
+        assert!(scale_lane_speeds(NET, 1.5).unwrap_err().to_string().contains("(0, 1], got 1.5"));
         let bad = NET.replace(r#"speed="11.18" length="80.0" shape="0,3"#, r#"speed="fast" length="80.0" shape="0,3"#);
         let err = scale_lane_speeds(&bad, 0.5).unwrap_err();
-        assert!(err.contains("line 7") && err.contains("'fast'"), "{err}");
-        assert!(scale_lane_speeds("<net></net>", 0.5).unwrap_err().contains("not a SUMO network"));
+        assert!(matches!(&err, FrictionError::Lane { line: 7, message } if message.contains("'fast'")), "{err}");
+        assert_eq!(scale_lane_speeds("<net></net>", 0.5), Err(FrictionError::NoLanes));
     }
 }
