@@ -115,7 +115,7 @@ fn cached_signal_delay_scale(
     net: &star_roadnet::RoadNetwork,
 ) -> anyhow::Result<f64> {
     let paths = star_scenarios::catalog::CatalogPaths::from_env();
-    let cached = star_scenarios::catalog::network_signal_delay_scale(&paths, &net.fingerprint())?;
+    let cached = star_scenarios::catalog::network_signal_delay_scale(&paths, &net.timing_fingerprint())?;
     Ok(cached.unwrap_or_else(|| {
         tracing::warn!(network = %file.display(), "the planner is not calibrated for this network: planning with the static signal waits (run `star network calibrate --net … --requests …`, or one `star sim` on it, first)");
         1.0

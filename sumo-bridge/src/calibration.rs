@@ -45,7 +45,7 @@ pub fn calibrate(
         ScenarioSource::Named { name, .. } => Some(catalog::calibration_file(&paths, name)),
         ScenarioSource::Files { net, .. } => Some(catalog::network_calibration_file(
             &paths,
-            &RoadNetwork::load(net)?.fingerprint(),
+            &RoadNetwork::load(net)?.timing_fingerprint(),
         )),
         ScenarioSource::Grid { .. } => None,
     };
@@ -72,7 +72,7 @@ pub fn calibrate_on_first_use(
     }
     spec.validate()?;
     let paths = CatalogPaths::from_env();
-    let fingerprint = RoadNetwork::load(net)?.fingerprint();
+    let fingerprint = RoadNetwork::load(net)?.timing_fingerprint();
     if catalog::network_signal_delay_scale(&paths, &fingerprint)?.is_some() {
         return Ok(());
     }

@@ -62,7 +62,7 @@ fn calibration_fits_the_signal_wait_scale_to_simulated_pickups() {
 
 /// A user's own network (`--net`, no named scenario) is planned as well as a named one: the
 /// first run on it fits the planner's signal waits to SUMO and caches the scale by the
-/// network's fingerprint; later runs and a dispatcher started on it plan with that scale.
+/// network's timing fingerprint; later runs and a dispatcher started on it plan with that scale.
 #[test]
 fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() {
     let dir = tempfile::tempdir().unwrap();
@@ -121,7 +121,7 @@ fn a_users_network_is_calibrated_on_first_use_and_every_service_plans_with_it() 
         first.contains("not calibrated for this network yet"),
         "{first}"
     );
-    let fingerprint = star_roadnet::RoadNetwork::load(&net).unwrap().fingerprint();
+    let fingerprint = star_roadnet::RoadNetwork::load(&net).unwrap().timing_fingerprint();
     let file = cache
         .join("networks")
         .join(fingerprint.replace(':', "-"))

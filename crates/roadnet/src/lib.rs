@@ -279,6 +279,24 @@ impl RoadNetwork {
         hash.finish()
     }
 
+    /// [`Self::fingerprint`] with every main-component lane's speed limit too (to the cm/s):
+    /// what a travel-time calibration depends on. The same streets with other speed limits
+    /// (a street-friction network) are the same network to a checkpoint, whose actions are
+    /// its regions, but not to the planner's fitted signal waits.
+    pub fn timing_fingerprint(&self) -> String {
+        let mut main: Vec<&Edge> = self.edges.iter().filter(|e| e.in_main_component).collect();
+        main.sort_by(|a, b| a.id.cmp(&b.id));
+        let mut hash = fingerprint::Hasher::new();
+        for edge in main {
+            hash.text(&edge.id);
+            hash.number((edge.length_m * 10.0).round() as i64);
+            for lane in &edge.lanes {
+                hash.number((lane.speed_mps * 100.0).round() as i64);
+            }
+        }
+        hash.finish()
+    }
+
     pub fn edges(&self) -> &[Edge] {
         &self.edges
     }

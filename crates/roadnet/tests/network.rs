@@ -310,6 +310,22 @@ fn fingerprints_tell_networks_and_partitions_apart() {
     assert_ne!(wider.fingerprint(), net.fingerprint(), "another network");
 }
 
+/// The same streets with other speed limits (a street-friction network) keep the network's
+/// fingerprint, which a checkpoint checks, but not its timing fingerprint, which the planner's
+/// cached calibration is filed under.
+#[test]
+fn other_speed_limits_change_only_the_timing_fingerprint() {
+    let net = load_grid(false);
+    let xml = common::grid_net(3, 4, false);
+    assert!(xml.contains(" speed=\""), "the grid has lane speeds");
+    let slower = RoadNetwork::from_xml("slower.net.xml", &xml.replace(" speed=\"", " speed=\"1"), VehicleClass::TAXI)
+        .unwrap();
+    assert_eq!(slower.fingerprint(), net.fingerprint());
+    assert_ne!(slower.timing_fingerprint(), net.timing_fingerprint());
+    assert_eq!(net.timing_fingerprint(), load_grid(false).timing_fingerprint());
+    assert_ne!(net.timing_fingerprint(), net.fingerprint());
+}
+
 fn check_real_network(net: &std::sync::Arc<RoadNetwork>, orig_boundary: [f64; 4]) {
     let summary = net.summary();
     assert!(

@@ -164,9 +164,10 @@ pub fn signal_delay_scale(paths: &CatalogPaths, name: &str) -> Result<f64, Scena
     Ok(read_calibration(&calibration_file(paths, name))?.unwrap_or(entry.signal_delay_scale))
 }
 
-/// Where the calibration of any other network is cached, by the network's fingerprint
-/// ([`star_roadnet::RoadNetwork::fingerprint`]): what runs and dispatchers on a user's own
-/// network (`--net`) plan with.
+/// Where the calibration of any other network is cached, by the network's timing fingerprint
+/// ([`star_roadnet::RoadNetwork::timing_fingerprint`]: its streets and their speed limits, so
+/// a street-friction copy of a network is calibrated on its own): what runs and dispatchers
+/// on a user's own network (`--net`) plan with.
 pub fn network_calibration_file(paths: &CatalogPaths, fingerprint: &str) -> PathBuf {
     paths
         .cache_dir
