@@ -269,14 +269,7 @@ impl RoadNetwork {
     /// same file agree; another network (or the same one re-converted with other lanes)
     /// does not. A checkpoint records it so it is never served on another network.
     pub fn fingerprint(&self) -> String {
-        let mut main: Vec<&Edge> = self.edges.iter().filter(|e| e.in_main_component).collect();
-        main.sort_by(|a, b| a.id.cmp(&b.id));
-        let mut hash = fingerprint::Hasher::new();
-        for edge in main {
-            hash.text(&edge.id);
-            hash.number((edge.length_m * 10.0).round() as i64);
-        }
-        hash.finish()
+        self.main_component_hash(false)
     }
 
     /// [`Self::fingerprint`] with every main-component lane's speed limit too (to the cm/s):
@@ -284,14 +277,20 @@ impl RoadNetwork {
     /// (a street-friction network) are the same network to a checkpoint, whose actions are
     /// its regions, but not to the planner's fitted signal waits.
     pub fn timing_fingerprint(&self) -> String {
+        self.main_component_hash(true)
+    }
+
+    fn main_component_hash(&self, lane_speeds: bool) -> String {
         let mut main: Vec<&Edge> = self.edges.iter().filter(|e| e.in_main_component).collect();
         main.sort_by(|a, b| a.id.cmp(&b.id));
         let mut hash = fingerprint::Hasher::new();
         for edge in main {
             hash.text(&edge.id);
             hash.number((edge.length_m * 10.0).round() as i64);
-            for lane in &edge.lanes {
-                hash.number((lane.speed_mps * 100.0).round() as i64);
+            if lane_speeds {
+                for lane in &edge.lanes {
+                    hash.number((lane.speed_mps * 100.0).round() as i64);
+                }
             }
         }
         hash.finish()
