@@ -9,9 +9,11 @@
 # (curb-idling): `none` and the yardstick with engines idling at the curb. Stage 5
 # (train-curb-idling, eval-curb-idling, and -1 for training seed 1): STAR and DeepPool trained
 # and tested at the curb. Stage 6 (parking): `none`, the yardstick, `gr` and `ha` where idle
-# vehicles may stand only at legal curb places with a free space. Stage 7 (congestion,
-# congestion-heuristics): the yardstick in calibrated congestion (lower-manhattan-realistic), with
-# finite parking and cruising.
+# vehicles may stand only at legal curb places with a free space. Stage 7 (congestion, or its
+# halves congestion-parking and congestion-cruise; congestion-heuristics): the yardstick in
+# calibrated congestion (lower-manhattan-realistic), with finite parking and cruising. Stage 8
+# (train-congested-cruise, eval-congested-cruise): STAR and DeepPool trained and tested in
+# calibrated congestion with cruising.
 # Needs a torch build: `cargo build --release -p star-cli --features torch --bin star`.
 #
 #   [SEEDS=10 STAGES="yardstick star train-cruise eval-cruise" RESUME=1] experiments/does-rebalancing-pay-when-idling-is-not-free/run.sh [OUT=out/idle-worlds]
@@ -37,7 +39,7 @@ train_in() { # WORLD NAME KIND FLAGS...: trains KIND in WORLD, its best checkpoi
     local world="$1" name="$2" kind="$3"
     shift 3
     echo "$(date -u +%H:%M) training $name in $world"
-    "$STAR" train --policy "$kind" --idle "$world" --scenario lower-manhattan-weekday \
+    "$STAR" train --policy "$kind" --idle "$world" --scenario "${TRAIN_SCENARIO:-lower-manhattan-weekday}" \
         --begin 28800 --end 30600 --fleet 100 --split train --episodes 10 \
         --epsilon-decay-episodes 18 --gradient-steps 300 --validate-every 5 --validation-seeds 2 \
         "$@" --checkpoint "$OUT/train-$name/$kind" --out "$OUT/train-$name" \
@@ -133,12 +135,17 @@ for stage in ${STAGES:-yardstick star}; do
             RESUME=1 evaluate parking "$OUT/parking-star" none,star@shipped,star@shipped+guard=demand \
                 "$SEEDS" --allow-idle-mismatch
             ;;
-        congestion)
+        congestion | congestion-parking | congestion-cruise)
             # Stage 7: calibrated congestion, the same window, seeds and fleet; parking first
             # (the honest world), then cruising (where the yardstick paid in light traffic).
+            # `congestion` runs both; either half alone when the other's runs are on record.
             WINDOW=(--scenario lower-manhattan-realistic --split test --begin 28800 --end 39600 --fleets 100)
-            evaluate parking "$OUT/congested-parking" none,oracle-eco "$SEEDS"
-            evaluate cruise "$OUT/congested-cruise" none,oracle-eco "$SEEDS"
+            if [ "$stage" != congestion-cruise ]; then
+                evaluate parking "$OUT/congested-parking" none,oracle-eco "$SEEDS"
+            fi
+            if [ "$stage" != congestion-parking ]; then
+                evaluate cruise "$OUT/congested-cruise" none,oracle-eco "$SEEDS"
+            fi
             ;;
         congestion-heuristics)
             # Stage 7, after the yardstick: gr and ha in calibrated congestion with parking,
@@ -148,7 +155,24 @@ for stage in ${STAGES:-yardstick star}; do
             cp -rn "$OUT/congested-parking/fleet-100/none" "$OUT/congested-parking-heuristics/fleet-100/"
             RESUME=1 evaluate parking "$OUT/congested-parking-heuristics" none,gr,ha "$SEEDS"
             ;;
-        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper, curb-idling, train-curb-idling, eval-curb-idling, train-curb-idling-1, eval-curb-idling-1, parking, parking-star, congestion, congestion-heuristics)" >&2; exit 2 ;;
+        train-congested-cruise)
+            # Stage 8: stage 5's protocol in calibrated congestion with cruising, where stage 7's
+            # yardstick paid: STAR (paper reward) and DeepPool, one training seed each.
+            pids=()
+            TRAIN_SCENARIO=lower-manhattan-realistic train_in cruise star@congested-cruise-paper-0 star \
+                --reward paper --seed 0 &
+            pids+=($!)
+            TRAIN_SCENARIO=lower-manhattan-realistic train_in cruise deeppool@congested-cruise deeppool \
+                --reward paper &
+            pids+=($!)
+            for pid in "${pids[@]}"; do wait "$pid"; done
+            ;;
+        eval-congested-cruise)
+            WINDOW=(--scenario lower-manhattan-realistic --split test --begin 28800 --end 39600 --fleets 100)
+            BASELINES=none,deeppool@congested-cruise evaluate cruise "$OUT/congested-cruise-trained" \
+                none,star@congested-cruise-paper-0,deeppool@congested-cruise "$SEEDS"
+            ;;
+        *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper, curb-idling, train-curb-idling, eval-curb-idling, train-curb-idling-1, eval-curb-idling-1, parking, parking-star, congestion, congestion-parking, congestion-cruise, congestion-heuristics, train-congested-cruise, eval-congested-cruise)" >&2; exit 2 ;;
     esac
 done
 echo "tables: experiments/does-rebalancing-pay-when-idling-is-not-free/tables.py $OUT"
