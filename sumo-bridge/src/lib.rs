@@ -1,14 +1,14 @@
-//! The bridge to the SUMO traffic simulator.
+//! The bridge to the SUMO traffic simulator: the simulation harness ([`simulation`]) that runs
+//! the closed loop with its services in the loop, in-process on loopback gRPC or remote, and
+//! the planner's calibration against SUMO ([`calibration`]).
 //!
-//! The closed decision loop (Algorithm 1) with the paper's metrics, and the simulation
-//! harness that runs it with the services in the loop ([`simulation`]). Scenarios are built by
-//! `star-scenarios`, SUMO is launched and spoken to by `star-traci`; both are re-exported here
-//! at their old paths.
+//! The loop itself (Algorithm 1, behind the `FleetServices` port) and the paper's metrics are
+//! `star-closed-loop`; scenarios are built by `star-scenarios`; SUMO is launched and spoken to
+//! by `star-traci`. All three are re-exported here at their old paths.
 
 pub mod calibration;
-pub mod closed_loop;
-pub mod metrics;
 pub mod simulation;
+pub use star_closed_loop::{self as closed_loop, metrics};
 // The TraCI client and the SUMO install live in `star-traci`, the scenarios in
 // `star-scenarios`; kept at their old paths.
 pub use star_scenarios::{

@@ -1,8 +1,8 @@
 //! Applying decisions in SUMO: changed plans to `dispatchTaxi`, rebalancing targets to
 //! `changeTarget` and a parking stop.
-use crate::TraciError;
-use crate::traci::TraciClient;
 use star_domain as d;
+use star_traci::TraciClient;
+use star_traci::TraciError;
 use std::collections::HashMap;
 
 use super::LoopError;
@@ -24,7 +24,7 @@ pub(super) fn apply_plans(
         let Some(&v) = by_id.get(plan.vehicle.as_str()) else {
             return Err(LoopError::UnknownVehicle(plan.vehicle.0));
         };
-        if Episode::same_plan(&ep.taxis[v].stops, &plan.stops) || plan.stops.is_empty() {
+        if Episode::same_plan(&ep.fleet.taxis[v].stops, &plan.stops) || plan.stops.is_empty() {
             continue;
         }
         let sequence = ep.reservation_sequence(&plan.stops);
@@ -35,7 +35,7 @@ pub(super) fn apply_plans(
             "applying plan"
         );
         let refs: Vec<&str> = sequence.iter().map(String::as_str).collect();
-        match traci.dispatch_taxi(ep.taxis[v].id.as_str(), &refs) {
+        match traci.dispatch_taxi(ep.fleet.taxis[v].id.as_str(), &refs) {
             Ok(()) => {}
             Err(TraciError::Sumo { message, .. }) => {
                 // SUMO refuses a plan it cannot follow any more (e.g. a stop it is already
@@ -46,7 +46,7 @@ pub(super) fn apply_plans(
             Err(e) => return Err(e.into()),
         }
         for stop in &plan.stops {
-            let Some(p) = ep.passengers.get_mut(stop.request.as_str()) else {
+            let Some(p) = ep.ledger.passengers.get_mut(stop.request.as_str()) else {
                 continue;
             };
             if p.vehicle.is_none() && stop.kind == d::StopKind::Pickup {
@@ -55,7 +55,7 @@ pub(super) fn apply_plans(
                 p.planned_wait_s = Some(planned_pickup_s - p.request.request_time_s);
                 p.assigned_at_s = Some(now_s);
                 p.planned_pickup_s = Some(planned_pickup_s);
-                ep.open_version += 1;
+                ep.ledger.open_version += 1;
                 let (request, vehicle) = (p.request.id.clone(), plan.vehicle.clone());
                 ep.emit(
                     now_s,
@@ -67,10 +67,10 @@ pub(super) fn apply_plans(
                 );
             }
         }
-        if let Some(parking) = ep.parking.as_mut() {
+        if let Some(parking) = ep.fleet.parking.as_mut() {
             parking.release(v);
         }
-        let taxi = &mut ep.taxis[v];
+        let taxi = &mut ep.fleet.taxis[v];
         taxi.stops = plan.stops;
         taxi.idle_since_s = None;
         taxi.rebalancing_to = None;
@@ -93,15 +93,15 @@ pub(super) fn send_to(
     let stop_s = ep.cfg.idle.target_stop_s();
     let net = std::sync::Arc::clone(&ep.inputs.net);
     let mut target = edge.to_owned();
-    if let (Some(parking), Ok(idx)) = (ep.parking.as_mut(), net.edge_idx(edge)) {
+    if let (Some(parking), Ok(idx)) = (ep.fleet.parking.as_mut(), net.edge_idx(edge)) {
         if let Some(place) = parking.hold_nearest(&net, v, idx) {
             target.clone_from(&net.edge(place).id);
         }
     }
     if drive_to(ep, traci, v, &target, stop_s)? {
-        ep.taxis[v].rebalancing_to = Some(target);
-        ep.mechanics.rebalancing_moves += 1;
-    } else if let Some(parking) = ep.parking.as_mut() {
+        ep.fleet.taxis[v].rebalancing_to = Some(target);
+        ep.recorder.mechanics.rebalancing_moves += 1;
+    } else if let Some(parking) = ep.fleet.parking.as_mut() {
         parking.release(v);
     }
     Ok(())
@@ -112,11 +112,11 @@ pub(super) fn send_to(
 /// place it holds a space at, to the nearest place with a free space, or (none free within
 /// reach) one cruising leg on.
 pub(super) fn move_idle(ep: &mut Episode<'_>, traci: &mut TraciClient) -> Result<(), LoopError> {
-    let Some(mut cruising) = ep.cruising.take() else {
+    let Some(mut cruising) = ep.fleet.cruising.take() else {
         return Ok(());
     };
     let result = move_idle_with(ep, traci, &mut cruising);
-    ep.cruising = Some(cruising);
+    ep.fleet.cruising = Some(cruising);
     result
 }
 
@@ -126,10 +126,10 @@ fn move_idle_with(
     cruising: &mut super::cruising::Cruising,
 ) -> Result<(), LoopError> {
     let net = std::sync::Arc::clone(&ep.inputs.net);
-    for v in 0..ep.taxis.len() {
-        let taxi = &ep.taxis[v];
+    for v in 0..ep.fleet.taxis.len() {
+        let taxi = &ep.fleet.taxis[v];
         if !taxi.subscribed {
-            if let Some(parking) = ep.parking.as_mut() {
+            if let Some(parking) = ep.fleet.parking.as_mut() {
                 parking.release(v); // left the simulation
             }
             continue;
@@ -149,7 +149,7 @@ fn move_idle_with(
         let Ok(from) = net.edge_idx(&taxi.road) else {
             continue; // on a junction: next second
         };
-        if let Some(parking) = ep.parking.as_mut() {
+        if let Some(parking) = ep.fleet.parking.as_mut() {
             if parking.held_edge(v) == Some(from) {
                 continue; // at its place
             }
@@ -159,7 +159,7 @@ fn move_idle_with(
                 }
                 let to = net.edge(place).id.clone();
                 if !drive_to(ep, traci, v, &to, ep.cfg.idle.target_stop_s())? {
-                    if let Some(parking) = ep.parking.as_mut() {
+                    if let Some(parking) = ep.fleet.parking.as_mut() {
                         parking.release(v);
                     }
                 }
@@ -195,13 +195,13 @@ fn drive_to(
         .lanes
         .first()
         .is_some_and(|l| l.permissions.allows(net.routing_class()));
-    let taxi_id = ep.taxis[v].id.clone();
+    let taxi_id = ep.fleet.taxis[v].id.clone();
     let result = (|| -> Result<(), TraciError> {
         traci.change_target(taxi_id.as_str(), edge)?;
         if lane_ok {
             traci.set_parking_stop(taxi_id.as_str(), edge, (e.length_m * 0.5).max(0.1), stop_s)?;
         }
-        if ep.taxis[v].is_parked() {
+        if ep.fleet.taxis[v].is_parked() {
             traci.resume(taxi_id.as_str())?;
         }
         Ok(())

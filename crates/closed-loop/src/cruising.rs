@@ -3,8 +3,8 @@
 //! lost half a fleet within the first hour), so the bridge drives the walk: an idle vehicle
 //! that stands is sent to an edge drawn uniformly from its region's routable main-component
 //! edges, stops there for a second, and is sent on.
-use rand::seq::IndexedRandom as _;
 use rand::SeedableRng as _;
+use rand::seq::IndexedRandom as _;
 use rand_chacha::ChaCha8Rng;
 use star_roadnet::{EdgeIdx, Regions, RoadNetwork};
 
@@ -32,7 +32,10 @@ impl Cruising {
                         edge.routable
                             && edge.in_main_component
                             && edge.length_m >= MIN_EDGE_M
-                            && edge.lanes.first().is_some_and(|l| l.permissions.allows(class))
+                            && edge
+                                .lanes
+                                .first()
+                                .is_some_and(|l| l.permissions.allows(class))
                     })
                     .collect()
             })

@@ -1,11 +1,11 @@
 //! Episode state: the taxis, the passengers and everything one run counts, built fresh for
 //! each run, with the reads and bookkeeping each step needs.
 use crate::metrics::{FleetDuty, MechanicsMeasurements, ServedTrip, StepRecord};
-use crate::traci::{SubscriptionResult, TraciClient, ids};
 use star_domain as d;
 use star_features::ObservationParams;
 use star_features::observation::{ObservationFrame, OpenRequest};
 use star_roadnet::{EdgeIdx, LazyTravelTimes, RoadNetwork};
+use star_traci::{SubscriptionResult, TraciClient, ids};
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 use std::sync::Arc;
 
@@ -49,14 +49,52 @@ pub(super) struct Passenger {
     pub(super) pooled: bool,
 }
 
-/// Everything one episode accumulates; nothing carries over between runs.
+/// Everything one episode accumulates; nothing carries over between runs. Cut by concern:
+/// the network as the loop reads it, the fleet, the passengers, and what the run records.
 pub(super) struct Episode<'a> {
     pub(super) inputs: &'a SimulationInputs,
     pub(super) cfg: &'a LoopConfig,
     pub(super) run: d::RunId,
+    pub(super) network: NetworkView,
+    pub(super) fleet: Fleet,
+    pub(super) ledger: PassengerLedger,
+    pub(super) recorder: Recorder,
+    /// The last forecast the forecaster gave: ĥ_t when it fails.
+    pub(super) last_forecast: Option<d::RegionVolumes>,
+    /// The model version the policy answered with last (logged when it changes: a trainer's
+    /// new checkpoint, hot-reloaded by the policy service).
+    pub(super) policy_model_version: String,
+    /// The policy's reach mask, to log each agent's allowed regions with the transition.
+    pub(super) reach_masker: Option<star_features::ReachMasker>,
+}
+
+/// The network as the loop reads and normalises it: the routable edges in the order of the
+/// batched reads, free-flow times, region lengths and the observation frame.
+pub(super) struct NetworkView {
     pub(super) free_flow: LazyTravelTimes,
+    pub(super) edge_ids: Vec<String>,
+    pub(super) edge_idx: Vec<EdgeIdx>,
+    /// Position of each routable edge in `edge_ids`.
+    pub(super) edge_slot: HashMap<String, usize>,
+    /// Road length of each region, km (h_t is per km).
+    pub(super) region_km: Vec<f64>,
+    pub(super) frame: ObservationFrame,
+}
+
+/// The fleet: each taxi's state, and what its idle mode keeps (where it cruises next, who
+/// holds a space at which legal place).
+pub(super) struct Fleet {
     pub(super) taxis: Vec<Taxi>,
     pub(super) taxi_index: HashMap<String, usize>,
+    /// Where idle vehicles cruise next (`--idle cruise`, and `parking` when no place is free).
+    pub(super) cruising: Option<super::cruising::Cruising>,
+    /// The fleet's legal places and who holds a space where (`--idle parking` only).
+    pub(super) parking: Option<super::parking::Parking>,
+}
+
+/// The passengers: every request from arrival to delivery or rejection, and the counts the
+/// service rate is made of (its lifecycle methods are in `ledger`).
+pub(super) struct PassengerLedger {
     pub(super) passengers: BTreeMap<String, Passenger>,
     /// Ids of the passengers not yet delivered or rejected: what every per-second and
     /// per-step scan walks (sorted, so the dispatcher sees requests in a stable order).
@@ -67,7 +105,17 @@ pub(super) struct Episode<'a> {
     pub(super) received: u64,
     pub(super) rejected: u64,
     pub(super) served: Vec<(String, ServedTrip)>,
+    pub(super) rejected_still_in_sumo: HashSet<String>,
+    /// Bumped whenever the set of open requests changes (arrival, assignment, loss).
+    pub(super) open_version: u64,
+}
+
+/// What the run records and reports: steps, transitions and events (through the outbox),
+/// attention, timing, the mechanics and the failure counters.
+#[derive(Default)]
+pub(super) struct Recorder {
     pub(super) volumes: Vec<d::RegionVolumes>,
+    /// (s_{t-1}, a_{t-1}): the previous step's state and actions, logged with r_t and s_t.
     pub(super) previous: Option<(d::GlobalState, Vec<d::AgentAction>)>,
     pub(super) sequence: u64,
     pub(super) events: Vec<d::Event>,
@@ -79,30 +127,9 @@ pub(super) struct Episode<'a> {
     pub(super) dispatch_timed_out: u64,
     pub(super) rebalance_fallbacks: u64,
     pub(super) forecast_fallbacks: u64,
-    /// The last forecast the forecaster gave: ĥ_t when it fails.
-    pub(super) last_forecast: Option<d::RegionVolumes>,
     /// Store and bus writes not yet delivered.
     pub(super) outbox: super::outbox::Outbox,
-    pub(super) rejected_still_in_sumo: HashSet<String>,
-    pub(super) edge_ids: Vec<String>,
-    pub(super) edge_idx: Vec<EdgeIdx>,
-    /// Position of each routable edge in `edge_ids`.
-    pub(super) edge_slot: HashMap<String, usize>,
-    /// Road length of each region, km (h_t is per km).
-    pub(super) region_km: Vec<f64>,
-    pub(super) frame: ObservationFrame,
-    /// Bumped whenever the set of open requests changes (arrival, assignment, loss).
-    pub(super) open_version: u64,
     pub(super) mechanics: MechanicsMeasurements,
-    /// The model version the policy answered with last (logged when it changes: a trainer's
-    /// new checkpoint, hot-reloaded by the policy service).
-    pub(super) policy_model_version: String,
-    /// The policy's reach mask, to log each agent's allowed regions with the transition.
-    pub(super) reach_masker: Option<star_policy::ReachMasker>,
-    /// Where idle vehicles cruise next (`--idle cruise`, and `parking` when no place is free).
-    pub(super) cruising: Option<super::cruising::Cruising>,
-    /// The fleet's legal places and who holds a space where (`--idle parking` only).
-    pub(super) parking: Option<super::parking::Parking>,
 }
 
 pub(super) fn routable_edges(net: &RoadNetwork) -> Vec<EdgeIdx> {
@@ -149,7 +176,7 @@ impl<'a> Episode<'a> {
             .map(|(i, id)| (id.clone(), i))
             .collect();
         let reach_masker = cfg.reach_mask.map(|mask| {
-            star_policy::ReachMasker::new(
+            star_features::ReachMasker::new(
                 Arc::clone(&inputs.net),
                 Arc::clone(&inputs.regions),
                 mask,
@@ -157,68 +184,68 @@ impl<'a> Episode<'a> {
         });
         Self {
             reach_masker,
-            cruising: matches!(cfg.idle, d::IdleMode::Cruise | d::IdleMode::Parking)
-                .then(|| super::cruising::Cruising::new(&inputs.net, &inputs.regions, cfg.seed)),
-            parking: inputs
-                .parking
-                .as_ref()
-                .filter(|_| cfg.idle == d::IdleMode::Parking)
-                .map(|places| super::parking::Parking::new(&inputs.net, places, inputs.fleet.len())),
+            fleet: Fleet {
+                taxis,
+                taxi_index,
+                cruising: matches!(cfg.idle, d::IdleMode::Cruise | d::IdleMode::Parking).then(
+                    || super::cruising::Cruising::new(&inputs.net, &inputs.regions, cfg.seed),
+                ),
+                parking: inputs
+                    .parking
+                    .as_ref()
+                    .filter(|_| cfg.idle == d::IdleMode::Parking)
+                    .map(|places| {
+                        super::parking::Parking::new(&inputs.net, places, inputs.fleet.len())
+                    }),
+            },
+            network: NetworkView {
+                free_flow: LazyTravelTimes::new(Arc::clone(&inputs.net), inputs.net.free_flow()),
+                edge_ids,
+                edge_idx,
+                edge_slot,
+                region_km,
+                frame: ObservationFrame::new(Arc::clone(&inputs.net)),
+            },
+            ledger: PassengerLedger {
+                passengers: BTreeMap::new(),
+                unfinished: BTreeSet::new(),
+                served_count: 0,
+                by_reservation: HashMap::new(),
+                received: 0,
+                rejected: 0,
+                served: Vec::new(),
+                rejected_still_in_sumo: HashSet::new(),
+                open_version: 0,
+            },
+            recorder: Recorder::default(),
             inputs,
             cfg,
             run,
-            free_flow: LazyTravelTimes::new(Arc::clone(&inputs.net), inputs.net.free_flow()),
-            taxis,
-            taxi_index,
-            passengers: BTreeMap::new(),
-            unfinished: BTreeSet::new(),
-            served_count: 0,
-            by_reservation: HashMap::new(),
-            received: 0,
-            rejected: 0,
-            served: Vec::new(),
-            volumes: Vec::new(),
-            previous: None,
-            sequence: 0,
-            events: Vec::new(),
-            steps: Vec::new(),
-            attention: Vec::new(),
-            timing: LoopTiming::default(),
-            dispatch_failures: 0,
-            dispatch_timed_out: 0,
-            rebalance_fallbacks: 0,
-            forecast_fallbacks: 0,
             last_forecast: None,
-            outbox: Default::default(),
-            rejected_still_in_sumo: HashSet::new(),
-            edge_ids,
-            edge_idx,
-            edge_slot,
-            region_km,
-            frame: ObservationFrame::new(Arc::clone(&inputs.net)),
-            open_version: 0,
-            mechanics: MechanicsMeasurements::default(),
             policy_model_version: String::new(),
         }
     }
 
     /// The passengers still waiting or riding.
     pub(super) fn active(&self) -> impl Iterator<Item = &Passenger> {
-        self.unfinished.iter().map(|id| &self.passengers[id])
+        self.ledger
+            .unfinished
+            .iter()
+            .map(|id| &self.ledger.passengers[id])
     }
 
     pub(super) fn finish(&mut self, person: &str) {
-        if let Some(p) = self.passengers.get_mut(person) {
+        if let Some(p) = self.ledger.passengers.get_mut(person) {
             p.finished = true;
         }
-        self.unfinished.remove(person);
+        self.ledger.unfinished.remove(person);
     }
 
     pub(super) fn emit(&mut self, now_s: f64, payload: d::EventPayload) {
-        self.sequence += 1;
-        self.events.push(d::Event {
+        self.recorder.sequence += 1;
+        self.recorder.events.push(d::Event {
             run: self.run.clone(),
-            sequence: self.sequence,
+            sequence: self.recorder.sequence,
             sim_time_s: now_s,
             payload,
         });
@@ -238,7 +265,7 @@ impl<'a> Episode<'a> {
         traci: &mut TraciClient,
         v: usize,
     ) -> Result<Option<d::Position>, LoopError> {
-        let taxi = &self.taxis[v];
+        let taxi = &self.fleet.taxis[v];
         if !taxi.subscribed {
             return Ok(None);
         }
@@ -255,18 +282,19 @@ impl<'a> Episode<'a> {
     /// out, so moving the fleet never makes its destination look congested.
     pub(super) fn region_volumes(&self, step: u64, now_s: f64, counts: &[f64]) -> d::RegionVolumes {
         let moving_fleet = self
+            .fleet
             .taxis
             .iter()
             .filter(|t| t.subscribed && !t.is_parked())
-            .filter_map(|t| self.edge_slot.get(&t.road).copied());
+            .filter_map(|t| self.network.edge_slot.get(&t.road).copied());
         let background = background_counts(counts, moving_fleet);
         let mut volumes = vec![0.0; self.inputs.regions.count()];
-        for (e, n) in self.edge_idx.iter().zip(&background) {
+        for (e, n) in self.network.edge_idx.iter().zip(&background) {
             if let Some(r) = self.inputs.regions.of_edge(*e) {
                 volumes[r.0 as usize] += n;
             }
         }
-        for (v, km) in volumes.iter_mut().zip(&self.region_km) {
+        for (v, km) in volumes.iter_mut().zip(&self.network.region_km) {
             *v /= km;
         }
         d::RegionVolumes {
@@ -285,13 +313,13 @@ impl<'a> Episode<'a> {
         open: &[OpenRequest],
     ) -> d::Observation {
         let params = &self.cfg.params;
-        let taxi = &self.taxis[v];
+        let taxi = &self.fleet.taxis[v];
         let onboard = self
             .active()
             .filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some())
             .count() as u32;
         let observation_params = ObservationParams::from(params);
-        self.frame.observe(
+        self.network.frame.observe(
             &observation_params,
             now_s,
             &taxi.id,
@@ -314,7 +342,7 @@ impl<'a> Episode<'a> {
                 None => assigned.push(p.request.clone()),
             }
         }
-        let taxi = &self.taxis[v];
+        let taxi = &self.fleet.taxis[v];
         d::Vehicle {
             id: taxi.id.clone(),
             position,
@@ -331,7 +359,8 @@ impl<'a> Episode<'a> {
         let ids: Vec<String> = stops
             .iter()
             .filter_map(|s| {
-                self.passengers
+                self.ledger
+                    .passengers
                     .get(s.request.as_str())
                     .map(|p| p.reservation.clone())
             })
@@ -353,7 +382,12 @@ impl<'a> Episode<'a> {
     /// r_t from the step's per-vehicle parts (their idle terms sum to r_idle) and the fleet's
     /// CO2 of the step (`co2_kg`, priced by w3).
     pub(super) fn reward(&self, vehicle_rewards: &[d::VehicleReward], co2_kg: f64) -> d::Reward {
-        RewardWeights::of(self.cfg).team(vehicle_rewards, self.served_count, self.received, co2_kg)
+        RewardWeights::of(self.cfg).team(
+            vehicle_rewards,
+            self.ledger.served_count,
+            self.ledger.received,
+            co2_kg,
+        )
     }
 
     /// Each vehicle's own reward for the step ending now (see [`d::VehicleReward`]; w3 prices
@@ -363,7 +397,7 @@ impl<'a> Episode<'a> {
         let weights = RewardWeights::of(self.cfg);
         let mut fleet_co2_kg = 0.0;
         let mut rewards = Vec::new();
-        for taxi in &mut self.taxis {
+        for taxi in &mut self.fleet.taxis {
             let idling = taxi.idle_since_s.is_some() && taxi.subscribed;
             let idle = weights.idle_term(idling.then(|| taxi.idle_time_s(now_s)));
             let pickups = std::mem::take(&mut taxi.pickups_this_step);
@@ -403,17 +437,18 @@ pub(super) fn background_counts(
 impl Episode<'_> {
     /// The fleet's CO2 so far, grams.
     pub(super) fn fleet_co2_g(&self) -> f64 {
-        self.taxis.iter().map(|t| t.co2_g).sum()
+        self.fleet.taxis.iter().map(|t| t.co2_g).sum()
     }
 
     /// Applies SUMO's reading of taxi `v`, booking what it drove and emitted since the last
     /// reading to the duty it was on.
     pub(super) fn read_taxi(&mut self, v: usize, r: &SubscriptionResult) {
-        let taxi = &mut self.taxis[v];
+        let taxi = &mut self.fleet.taxis[v];
         let (distance_m, co2_g, duty) = (taxi.distance_m, taxi.co2_g, taxi.duty());
         taxi.update(r);
-        self.mechanics.add_co2(duty, taxi.co2_g - co2_g);
-        self.mechanics
+        self.recorder.mechanics.add_co2(duty, taxi.co2_g - co2_g);
+        self.recorder
+            .mechanics
             .add_distance(duty, taxi.distance_m - distance_m);
     }
 
@@ -421,14 +456,14 @@ impl Episode<'_> {
     /// under `curb-idling` the CO2 of its running engine (SUMO books none for a parked
     /// vehicle), to the vehicle and to the idle duty.
     pub(super) fn book_idle_standing(&mut self, v: usize) {
-        let taxi = &mut self.taxis[v];
+        let taxi = &mut self.fleet.taxis[v];
         if taxi.duty() != FleetDuty::Idle || !taxi.is_parked() {
             return;
         }
-        self.mechanics.idle_standing_s += SUMO_STEP_S;
+        self.recorder.mechanics.idle_standing_s += SUMO_STEP_S;
         let co2_g = self.cfg.idle.standing_co2_g_per_s() * SUMO_STEP_S;
         taxi.co2_g += co2_g;
-        self.mechanics.add_co2(FleetDuty::Idle, co2_g);
+        self.recorder.mechanics.add_co2(FleetDuty::Idle, co2_g);
     }
 
     /// One edge variable of every routable edge, in one round trip.
@@ -437,7 +472,7 @@ impl Episode<'_> {
         traci: &mut TraciClient,
         variable: u8,
     ) -> Result<Vec<f64>, LoopError> {
-        let edge_refs: Vec<&str> = self.edge_ids.iter().map(String::as_str).collect();
+        let edge_refs: Vec<&str> = self.network.edge_ids.iter().map(String::as_str).collect();
         Ok(traci.get_many_f64(ids::CMD_GET_EDGE_VARIABLE, variable, &edge_refs)?)
     }
 
@@ -452,6 +487,7 @@ impl Episode<'_> {
         }
         let times = self.edge_values(traci, ids::VAR_CURRENT_TRAVELTIME)?;
         Ok(self
+            .network
             .edge_idx
             .iter()
             .zip(times)
@@ -474,8 +510,8 @@ impl Episode<'_> {
         &self,
         traci: &mut TraciClient,
     ) -> Result<Vec<Option<d::Position>>, LoopError> {
-        let mut positions = Vec::with_capacity(self.taxis.len());
-        for v in 0..self.taxis.len() {
+        let mut positions = Vec::with_capacity(self.fleet.taxis.len());
+        for v in 0..self.fleet.taxis.len() {
             positions.push(self.taxi_position(traci, v)?);
         }
         Ok(positions)
@@ -486,7 +522,7 @@ impl Episode<'_> {
     pub(super) fn free_target(&self, v: usize, edge: &str) -> Option<String> {
         let net = &self.inputs.net;
         let mut load: HashMap<EdgeIdx, usize> = HashMap::new();
-        for (i, t) in self.taxis.iter().enumerate() {
+        for (i, t) in self.fleet.taxis.iter().enumerate() {
             if i == v || !t.subscribed || !t.stops.is_empty() {
                 continue;
             }
@@ -502,8 +538,9 @@ impl Episode<'_> {
         }
         let region = self.inputs.regions.of_edge(idx)?;
         let from = self
+            .network
             .frame
-            .point_of(&d::Position::new(self.taxis[v].road.clone(), 0.0));
+            .point_of(&d::Position::new(self.fleet.taxis[v].road.clone(), 0.0));
         self.inputs
             .regions
             .pick_target(net, region, from, &load, cap)
@@ -514,7 +551,7 @@ impl Episode<'_> {
     /// the state h_t leaves out.
     pub(super) fn fleet_per_km(&self) -> Vec<f64> {
         let mut counts = vec![0.0; self.inputs.regions.count()];
-        for taxi in self.taxis.iter().filter(|t| t.subscribed) {
+        for taxi in self.fleet.taxis.iter().filter(|t| t.subscribed) {
             let region = self
                 .inputs
                 .net
@@ -527,7 +564,7 @@ impl Episode<'_> {
         }
         counts
             .iter()
-            .zip(&self.region_km)
+            .zip(&self.network.region_km)
             .map(|(n, km)| n / km)
             .collect()
     }
@@ -535,7 +572,7 @@ impl Episode<'_> {
     /// Distinct edges holding a fleet vehicle, and the most idle vehicles parked at or
     /// heading to one edge.
     pub(super) fn occupancy(&self) -> (usize, usize) {
-        let located = self.taxis.iter().filter(|t| t.subscribed);
+        let located = self.fleet.taxis.iter().filter(|t| t.subscribed);
         let distinct: HashSet<&str> = located.clone().map(|t| t.road.as_str()).collect();
         let mut idle_at: HashMap<&str, usize> = HashMap::new();
         for t in located.filter(|t| t.stops.is_empty()) {
@@ -551,12 +588,12 @@ impl Episode<'_> {
         request: &d::Request,
         positions: &[Option<d::Position>],
     ) -> Option<f64> {
-        let pickup = self.frame.point_of(&request.pickup);
+        let pickup = self.network.frame.point_of(&request.pickup);
         positions
             .iter()
             .flatten()
             .map(|p| {
-                let q = self.frame.point_of(p);
+                let q = self.network.frame.point_of(p);
                 (q.x - pickup.x).hypot(q.y - pickup.y)
             })
             .min_by(f64::total_cmp)

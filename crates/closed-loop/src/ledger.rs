@@ -1,9 +1,9 @@
 //! The passenger ledger: requests arriving, rejected, assigned, picked up and delivered.
-use crate::TraciError;
 use crate::metrics::ServedTrip;
-use crate::traci::{Reservation, TraciClient};
 use star_domain as d;
 use star_roadnet::{EdgeIdx, TravelTimeOracle};
+use star_traci::TraciError;
+use star_traci::{Reservation, TraciClient};
 use std::collections::HashSet;
 
 use super::*;
@@ -21,7 +21,11 @@ impl Episode<'_> {
     ) -> Option<f64> {
         let net = &self.inputs.net;
         let (first, last) = (net.edge(from.0), net.edge(to.0));
-        let whole = match traci.find_route_time(&first.id, &last.id, crate::demand::TAXI_VTYPE) {
+        let whole = match traci.find_route_time(
+            &first.id,
+            &last.id,
+            star_scenarios::demand::TAXI_VTYPE,
+        ) {
             Ok(t) => t?,
             Err(e) => {
                 tracing::debug!(error = %e, from = %first.id, to = %last.id, "findRoute failed");
@@ -41,8 +45,8 @@ impl Episode<'_> {
         reason: d::RejectionReason,
     ) -> Result<(), LoopError> {
         self.finish(person);
-        self.rejected += 1;
-        self.open_version += 1;
+        self.ledger.rejected += 1;
+        self.ledger.open_version += 1;
         match traci.remove_person(person) {
             Ok(()) => {}
             // Already gone (e.g. SUMO removed it itself): nothing left to remove.
@@ -75,8 +79,8 @@ impl Episode<'_> {
                 continue;
             };
             present.insert(person.clone());
-            if !self.passengers.contains_key(&person) {
-                self.received += 1;
+            if !self.ledger.passengers.contains_key(&person) {
+                self.ledger.received += 1;
                 let pickup = self.position(&r.from_edge, r.depart_pos_m);
                 let dropoff = self.position(&r.to_edge, r.arrival_pos_m.max(0.0));
                 let passengers = r.persons.len() as u32;
@@ -94,7 +98,7 @@ impl Episode<'_> {
                 };
                 let direct_s = match (&pickup, &dropoff) {
                     (Some((pp, pe)), Some((dp, de))) => self.inputs.net.travel_time(
-                        &self.free_flow,
+                        &self.network.free_flow,
                         (*pe, pp.offset_m),
                         (*de, dp.offset_m),
                     ),
@@ -102,7 +106,7 @@ impl Episode<'_> {
                 };
                 let direct_m = match (&pickup, &dropoff) {
                     (Some((pp, pe)), Some((dp, de))) => self.inputs.net.route_length_m(
-                        self.free_flow.weights(),
+                        self.network.free_flow.weights(),
                         (*pe, pp.offset_m),
                         (*de, dp.offset_m),
                     ),
@@ -114,9 +118,11 @@ impl Episode<'_> {
                     }
                     _ => None,
                 };
-                self.by_reservation.insert(r.id.clone(), person.clone());
-                self.unfinished.insert(person.clone());
-                self.passengers.insert(
+                self.ledger
+                    .by_reservation
+                    .insert(r.id.clone(), person.clone());
+                self.ledger.unfinished.insert(person.clone());
+                self.ledger.passengers.insert(
                     person.clone(),
                     Passenger {
                         request: request.clone(),
@@ -133,7 +139,7 @@ impl Episode<'_> {
                         pooled: false,
                     },
                 );
-                self.open_version += 1;
+                self.ledger.open_version += 1;
                 self.emit(now_s, d::EventPayload::RequestCreated(request));
                 if direct_s.is_none() || passengers > limits.capacity {
                     // Off the routable network, unreachable, or larger than a vehicle.
@@ -141,9 +147,9 @@ impl Episode<'_> {
                     continue;
                 }
             }
-            let p = &self.passengers[&person];
+            let p = &self.ledger.passengers[&person];
             if p.finished && p.pickup_s.is_none() {
-                self.rejected_still_in_sumo.insert(person);
+                self.ledger.rejected_still_in_sumo.insert(person);
                 continue;
             }
             if r.state & 8 != 0 && p.pickup_s.is_none() && !p.finished {
@@ -152,18 +158,19 @@ impl Episode<'_> {
         }
         // Reservations SUMO no longer lists have been delivered.
         let gone: Vec<String> = self
+            .ledger
             .unfinished
             .iter()
             .filter(|id| !present.contains(*id))
             .cloned()
             .collect();
         for person in gone {
-            if self.passengers[&person].pickup_s.is_none() {
+            if self.ledger.passengers[&person].pickup_s.is_none() {
                 // Picked up and delivered within one second is impossible: the person left
                 // SUMO some other way. Counted as rejected so nothing is lost silently.
                 tracing::warn!(person, "reservation vanished before pickup");
                 self.finish(&person);
-                self.rejected += 1;
+                self.ledger.rejected += 1;
                 self.emit(
                     now_s,
                     d::EventPayload::RequestRejected {
@@ -179,15 +186,20 @@ impl Episode<'_> {
     }
 
     pub(super) fn picked_up(&mut self, now_s: f64, person: &str) {
-        self.served_count += 1;
-        let p = self.passengers.get_mut(person).expect("known passenger");
+        self.ledger.served_count += 1;
+        let p = self
+            .ledger
+            .passengers
+            .get_mut(person)
+            .expect("known passenger");
         p.pickup_s = Some(now_s);
         tracing::debug!(person, now_s, "picked up");
         let wait_s = now_s - p.request.request_time_s;
         if let (Some(assigned), Some(planned)) = (p.assigned_at_s, p.planned_pickup_s) {
             let (planned, actual) = (planned - assigned, now_s - assigned);
             if actual >= 30.0 && planned >= 30.0 {
-                self.mechanics
+                self.recorder
+                    .mechanics
                     .planned_over_actual_pickup
                     .push(planned / actual);
             }
@@ -196,7 +208,7 @@ impl Episode<'_> {
             tracing::warn!(person, "picked up by a vehicle the bridge did not assign");
             return;
         };
-        let taxi = &mut self.taxis[v];
+        let taxi = &mut self.fleet.taxis[v];
         taxi.pickups_this_step += 1;
         taxi.stops
             .retain(|s| !(s.request.as_str() == person && s.kind == d::StopKind::Pickup));
@@ -208,7 +220,7 @@ impl Episode<'_> {
         let vehicle = taxi.id.clone();
         if !riding_along.is_empty() {
             for other in riding_along.iter().map(String::as_str).chain([person]) {
-                if let Some(p) = self.passengers.get_mut(other) {
+                if let Some(p) = self.ledger.passengers.get_mut(other) {
                     p.pooled = true;
                 }
             }
@@ -225,7 +237,7 @@ impl Episode<'_> {
 
     pub(super) fn dropped_off(&mut self, now_s: f64, person: &str) {
         self.finish(person);
-        let p = &self.passengers[person];
+        let p = &self.ledger.passengers[person];
         let pickup_s = p.pickup_s.expect("picked up");
         tracing::debug!(person, now_s, "dropped off");
         let trip = ServedTrip {
@@ -236,9 +248,9 @@ impl Episode<'_> {
             direct_free_flow_s: p.direct_free_flow_s,
             direct_m: Some(p.direct_m),
         };
-        self.served.push((person.to_owned(), trip));
+        self.ledger.served.push((person.to_owned(), trip));
         let Some(v) = p.vehicle else { return };
-        let taxi = &mut self.taxis[v];
+        let taxi = &mut self.fleet.taxis[v];
         taxi.stops.retain(|s| s.request.as_str() != person);
         if taxi.stops.is_empty() {
             taxi.idle_since_s = Some(now_s);

@@ -1,4 +1,9 @@
-//! The decision loop of Algorithm 1 on a running SUMO.
+//! The decision loop of Algorithm 1 on a running SUMO, with the paper's metrics.
+//!
+//! The loop knows the services only through the domain-typed port [`FleetServices`] (its gRPC
+//! implementation is [`ServiceClients`]): it depends on no dispatcher or policy crate, so the
+//! services it drives can be in-process, on another host, or a test's double. The harness
+//! that builds its inputs and starts the services is `star-sumo-bridge`.
 //!
 //! SUMO advances one second at a time. Every second the bridge reads the fleet by
 //! subscription (never polling background vehicles) and the open taxi reservations, so pickup
@@ -31,12 +36,14 @@
 //! services, with trace propagation), `episode` (taxis, passengers, the reads and counters of
 //! one run), `outbox` (store and bus writes, held through outages), `step` (a dispatch phase, and a decision step as the numbered steps above),
 //! `reward` (Eq. 14–16 as pure functions), `actuation` (plans and targets into SUMO); this
-//! module's [`run_episode`] steps SUMO and calls them.
+//! module's [`run_episode`] steps SUMO and calls them. [`metrics`] turns what a run measured
+//! into the paper's metrics and the operator's.
 mod actuation;
 mod clients;
 mod cruising;
 mod episode;
 mod ledger;
+pub mod metrics;
 pub mod oracle;
 mod outbox;
 mod parking;
@@ -48,12 +55,12 @@ mod taxi;
 pub use clients::{DISPATCH_SLACK, FleetServices, RPC_DEADLINE, ServiceClients, ServiceError};
 pub use run::*;
 
-use crate::SumoInstall;
 use crate::metrics::{Measurements, Metrics, ServedTrip};
-use crate::traci::TraciClient;
 use episode::*;
 use star_domain as d;
 use star_storage::RunInfo;
+use star_traci::TraciClient;
+use star_traci::sumo::SumoInstall;
 use std::collections::HashSet;
 use std::time::Instant;
 use step::{decision_step, dispatch_phase};
@@ -164,21 +171,21 @@ pub async fn run_episode(
         let t = Instant::now();
         let results = traci.step(now_s)?;
         let sumo_step = t.elapsed().as_secs_f64();
-        episode.timing.sumo_step_s += sumo_step;
-        metrics::histogram!("star_bridge_sumo_step_seconds").record(sumo_step);
-        metrics::counter!("star_bridge_simulated_seconds_total").increment(1);
+        episode.recorder.timing.sumo_step_s += sumo_step;
+        ::metrics::histogram!("star_bridge_sumo_step_seconds").record(sumo_step);
+        ::metrics::counter!("star_bridge_simulated_seconds_total").increment(1);
         let t = Instant::now();
-        let mut reported = vec![false; episode.taxis.len()];
+        let mut reported = vec![false; episode.fleet.taxis.len()];
         for r in &results {
-            if let Some(&v) = episode.taxi_index.get(&r.object) {
+            if let Some(&v) = episode.fleet.taxi_index.get(&r.object) {
                 episode.read_taxi(v, r);
                 reported[v] = true;
                 episode.book_idle_standing(v);
-                let taxi = &mut episode.taxis[v];
+                let taxi = &mut episode.fleet.taxis[v];
                 if !taxi.is_parked() && taxi.speed_mps < 0.1 {
                     taxi.standstill_s += SUMO_STEP_S;
                     if taxi.standstill_s > STANDSTILL_GRACE_S {
-                        episode.mechanics.stuck_vehicle_s += SUMO_STEP_S;
+                        episode.recorder.mechanics.stuck_vehicle_s += SUMO_STEP_S;
                     }
                 } else {
                     taxi.standstill_s = 0.0;
@@ -186,13 +193,13 @@ pub async fn run_episode(
             }
         }
         for id in traci.teleporting()? {
-            if episode.taxi_index.contains_key(&id) {
+            if episode.fleet.taxi_index.contains_key(&id) {
                 tracing::warn!(vehicle = %id, now_s, "fleet vehicle teleported");
-                episode.mechanics.teleports += 1;
+                episode.recorder.mechanics.teleports += 1;
             }
         }
         // SUMO stops reporting a vehicle that left the simulation (arrived or teleported out).
-        for (taxi, seen) in episode.taxis.iter_mut().zip(reported) {
+        for (taxi, seen) in episode.fleet.taxis.iter_mut().zip(reported) {
             if taxi.subscribed && !seen {
                 tracing::warn!(vehicle = %taxi.id, now_s, "fleet vehicle left the simulation");
                 taxi.subscribed = false;
@@ -202,13 +209,13 @@ pub async fn run_episode(
             for id in traci.departed()? {
                 if pending.remove(&id) {
                     let first = traci.subscribe_vehicle(&id, &FLEET_VARIABLES)?;
-                    let v = episode.taxi_index[&id];
+                    let v = episode.fleet.taxi_index[&id];
                     episode.read_taxi(v, &first);
-                    episode.taxis[v].subscribed = true;
+                    episode.fleet.taxis[v].subscribed = true;
                 }
             }
         }
-        for taxi in &mut episode.taxis {
+        for taxi in &mut episode.fleet.taxis {
             if taxi
                 .rebalancing_to
                 .as_deref()
@@ -222,12 +229,12 @@ pub async fn run_episode(
         actuation::move_idle(&mut episode, &mut traci)?;
         let reservations = traci.taxi_reservations(false)?;
         episode.track(&mut traci, now_s, reservations)?;
-        episode.timing.traci_reads_s += t.elapsed().as_secs_f64();
+        episode.recorder.timing.traci_reads_s += t.elapsed().as_secs_f64();
         if second % step_s != 0 && second % dispatch_every == 0 {
             let t = Instant::now();
             let live = episode.live_travel_times(&mut traci)?;
             let positions = episode.fleet_positions(&mut traci)?;
-            episode.timing.traci_reads_s += t.elapsed().as_secs_f64();
+            episode.recorder.timing.traci_reads_s += t.elapsed().as_secs_f64();
             let version = format!("{}-t{second}", episode.run);
             // One trace per phase: its Dispatch call carries this span's context.
             let span = tracing::info_span!("dispatch_phase", run = %episode.run, time_s = now_s);
@@ -250,11 +257,14 @@ pub async fn run_episode(
             decision_step(&mut episode, &mut traci, clients, sinks, step_index, now_s)
                 .instrument(span)
                 .await?;
-            metrics::counter!("star_bridge_decision_steps_total").increment(1);
+            ::metrics::counter!("star_bridge_decision_steps_total").increment(1);
             if let Some(bar) = progress {
-                let served = episode.served_count;
-                let rate = d::service_rate(served, episode.received).unwrap_or(0.0);
-                bar.set_message(format!("served {served}/{} ({rate:.3})", episode.received));
+                let served = episode.ledger.served_count;
+                let rate = d::service_rate(served, episode.ledger.received).unwrap_or(0.0);
+                bar.set_message(format!(
+                    "served {served}/{} ({rate:.3})",
+                    episode.ledger.received
+                ));
             }
         }
         if let Some(bar) = progress {
@@ -263,14 +273,17 @@ pub async fn run_episode(
     }
     // Events since the last decision step, then what an outage held back, go out now (or
     // the run says what could not be delivered).
-    for event in std::mem::take(&mut episode.events) {
-        episode.outbox.push(outbox::Write::Event(Box::new(event)));
+    for event in std::mem::take(&mut episode.recorder.events) {
+        episode
+            .recorder
+            .outbox
+            .push(outbox::Write::Event(Box::new(event)));
     }
-    episode.outbox.drain(sinks).await?;
+    episode.recorder.outbox.drain(sinks).await?;
     sinks.store.mark_completed(&episode.run).await?;
     // Passengers on board when the run ends were served (picked up within W), not delivered.
-    let mut served: Vec<(String, ServedTrip)> = std::mem::take(&mut episode.served);
-    for (id, p) in &episode.passengers {
+    let mut served: Vec<(String, ServedTrip)> = std::mem::take(&mut episode.ledger.served);
+    for (id, p) in &episode.ledger.passengers {
         if let (Some(pickup_s), false) = (p.pickup_s, p.finished) {
             let wait_s = pickup_s - p.request.request_time_s;
             served.push((
@@ -286,22 +299,25 @@ pub async fn run_episode(
             ));
         }
     }
-    episode.mechanics.pooled_passengers = episode
+    episode.recorder.mechanics.pooled_passengers = episode
+        .ledger
         .passengers
         .values()
         .filter(|p| p.pickup_s.is_some() && p.pooled)
         .count() as u64;
-    episode.mechanics.parking = episode.parking.as_ref().map(parking::Parking::usage);
+    episode.recorder.mechanics.parking =
+        episode.fleet.parking.as_ref().map(parking::Parking::usage);
     let measurements = Measurements {
-        requests_received: episode.received,
-        requests_rejected: episode.rejected,
+        requests_received: episode.ledger.received,
+        requests_rejected: episode.ledger.rejected,
         served: served.iter().map(|(_, t)| *t).collect(),
         fleet_co2_g: episode.fleet_co2_g(),
-        fleet_distance_m: episode.taxis.iter().map(|t| t.distance_m).collect(),
-        mechanics: std::mem::take(&mut episode.mechanics),
+        fleet_distance_m: episode.fleet.taxis.iter().map(|t| t.distance_m).collect(),
+        mechanics: std::mem::take(&mut episode.recorder.mechanics),
         max_wait_s: cfg.params.limits.max_wait_s,
         unserved_direct_m: Some(
             episode
+                .ledger
                 .passengers
                 .values()
                 .filter(|p| p.pickup_s.is_none())
@@ -310,11 +326,11 @@ pub async fn run_episode(
         ),
     };
     let peak_rss_mib = PeakRss {
-        loop_mib: crate::traci::peak_rss_mib(std::process::id()),
+        loop_mib: star_traci::peak_rss_mib(std::process::id()),
         sumo_mib: traci.sumo_peak_rss_mib(),
     };
     let _ = traci.close();
-    episode.timing.total_s = started.elapsed().as_secs_f64();
+    episode.recorder.timing.total_s = started.elapsed().as_secs_f64();
     Ok(RunReport {
         run: run.0,
         scenario: inputs.scenario_name.clone(),
@@ -325,23 +341,23 @@ pub async fn run_episode(
         begin_s: cfg.begin_s,
         end_s: cfg.end_s,
         metrics: Metrics::compute(&measurements),
-        timing: episode.timing.clone(),
+        timing: episode.recorder.timing.clone(),
         peak_rss_mib,
-        dispatch_failures: episode.dispatch_failures,
-        dispatch_timed_out: episode.dispatch_timed_out,
-        rebalance_fallbacks: episode.rebalance_fallbacks,
-        forecast_fallbacks: episode.forecast_fallbacks,
+        dispatch_failures: episode.recorder.dispatch_failures,
+        dispatch_timed_out: episode.recorder.dispatch_timed_out,
+        rebalance_fallbacks: episode.recorder.rebalance_fallbacks,
+        forecast_fallbacks: episode.recorder.forecast_fallbacks,
         reach_mask_s: None,
         reach_mask_stays: false,
         move_guard: None,
         training_envelope: None,
         fleet_start: Default::default(),
         idle_mode: cfg.idle,
-        held_back_writes_max: episode.outbox.max_pending as u64,
-        failed_write_attempts: episode.outbox.failed_attempts,
-        rejected_still_in_sumo: episode.rejected_still_in_sumo.len() as u64,
-        steps: std::mem::take(&mut episode.steps),
-        attention: std::mem::take(&mut episode.attention),
+        held_back_writes_max: episode.recorder.outbox.max_pending as u64,
+        failed_write_attempts: episode.recorder.outbox.failed_attempts,
+        rejected_still_in_sumo: episode.ledger.rejected_still_in_sumo.len() as u64,
+        steps: std::mem::take(&mut episode.recorder.steps),
+        attention: std::mem::take(&mut episode.recorder.attention),
         trips: served,
     })
 }

@@ -287,9 +287,10 @@ impl OperatorMetrics {
         let km = m.mechanics.occupied_distance_m / 1000.0;
         let occupied_co2_g_per_km = (km > 0.0).then(|| m.mechanics.occupied_co2_g / km);
         let unserved_trips_co2_kg = match (&m.unserved_direct_m, occupied_co2_g_per_km) {
-            (Some(direct), Some(rate)) => {
-                Some(unserved_trips_co2_kg(direct.iter().sum::<f64>() / 1000.0, rate))
-            }
+            (Some(direct), Some(rate)) => Some(unserved_trips_co2_kg(
+                direct.iter().sum::<f64>() / 1000.0,
+                rate,
+            )),
             // Nobody was carried, so there is no rate; with nobody unserved either, nothing.
             (Some(direct), None) if direct.is_empty() => Some(0.0),
             _ => None,
@@ -472,7 +473,10 @@ impl Metrics {
             (
                 "parking: peak spaces held / no free place",
                 self.mechanics.parking.as_ref().map_or("-".to_owned(), |p| {
-                    format!("{}/{} / {}", p.peak_spaces_held, p.spaces, p.searches_without_space)
+                    format!(
+                        "{}/{} / {}",
+                        p.peak_spaces_held, p.spaces, p.searches_without_space
+                    )
                 }),
             ),
             (
@@ -684,11 +688,17 @@ mod tests {
         // Bare SUMO runs know no direct lengths: no figure rather than a wrong one.
         let bare = Metrics::compute(&Measurements {
             unserved_direct_m: None,
-            served: vec![ServedTrip { direct_m: None, ..trip(3.0) }],
+            served: vec![ServedTrip {
+                direct_m: None,
+                ..trip(3.0)
+            }],
             ..m
         })
         .operator;
-        assert_eq!((bare.system_co2_per_request_kg, bare.co2_per_passenger_km_kg), (None, None));
+        assert_eq!(
+            (bare.system_co2_per_request_kg, bare.co2_per_passenger_km_kg),
+            (None, None)
+        );
     }
 
     #[test]

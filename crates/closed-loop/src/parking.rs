@@ -5,8 +5,8 @@
 //! when it is sent there until it is dispatched or rebalanced elsewhere, so two vehicles
 //! never head for the last space of a place and no place ever holds more than its spaces.
 use crate::metrics::ParkingUse;
-use crate::parking::ParkingPlaces;
 use star_roadnet::{EdgeIdx, EdgeWeights, RoadNetwork, nearest_by_time};
+use star_scenarios::parking::ParkingPlaces;
 use std::collections::HashMap;
 
 /// How far an idle vehicle looks for a free space: 5 minutes' free-flow drive (about 2 km
@@ -107,32 +107,44 @@ impl Parking {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::parking::ParkingPlace;
+    use star_scenarios::parking::ParkingPlace;
 
     /// A line of five 100 m streets both ways, 10 m/s (10 s each), joined end to end.
     fn line() -> RoadNetwork {
-        let mut xml = String::from("<net version=\"1.20\"><location netOffset=\"0,0\" convBoundary=\"0,0,500,0\" origBoundary=\"0,0,500,0\" projParameter=\"!\"/>\n");
+        let mut xml = String::from(
+            "<net version=\"1.20\"><location netOffset=\"0,0\" convBoundary=\"0,0,500,0\" origBoundary=\"0,0,500,0\" projParameter=\"!\"/>\n",
+        );
         for i in 0..5 {
-            for (id, from, to) in [
-                (format!("F{i}"), i, i + 1),
-                (format!("B{i}"), i + 1, i),
-            ] {
+            for (id, from, to) in [(format!("F{i}"), i, i + 1), (format!("B{i}"), i + 1, i)] {
                 xml += &format!(
                     "<edge id=\"{id}\" from=\"J{from}\" to=\"J{to}\"><lane id=\"{id}_0\" index=\"0\" speed=\"10\" length=\"100\" shape=\"0,0 100,0\"/></edge>\n"
                 );
             }
         }
         for j in 0..6 {
-            xml += &format!("<junction id=\"J{j}\" type=\"priority\" x=\"{}\" y=\"0\"/>\n", j * 100);
+            xml += &format!(
+                "<junction id=\"J{j}\" type=\"priority\" x=\"{}\" y=\"0\"/>\n",
+                j * 100
+            );
         }
         for i in 0..5 {
             // Straight on both ways, and a U-turn at each end and in between.
             if i + 1 < 5 {
-                xml += &format!("<connection from=\"F{i}\" to=\"F{}\" fromLane=\"0\" toLane=\"0\" dir=\"s\" state=\"M\"/>\n", i + 1);
-                xml += &format!("<connection from=\"B{}\" to=\"B{i}\" fromLane=\"0\" toLane=\"0\" dir=\"s\" state=\"M\"/>\n", i + 1);
+                xml += &format!(
+                    "<connection from=\"F{i}\" to=\"F{}\" fromLane=\"0\" toLane=\"0\" dir=\"s\" state=\"M\"/>\n",
+                    i + 1
+                );
+                xml += &format!(
+                    "<connection from=\"B{}\" to=\"B{i}\" fromLane=\"0\" toLane=\"0\" dir=\"s\" state=\"M\"/>\n",
+                    i + 1
+                );
             }
-            xml += &format!("<connection from=\"F{i}\" to=\"B{i}\" fromLane=\"0\" toLane=\"0\" dir=\"t\" state=\"M\"/>\n");
-            xml += &format!("<connection from=\"B{i}\" to=\"F{i}\" fromLane=\"0\" toLane=\"0\" dir=\"t\" state=\"M\"/>\n");
+            xml += &format!(
+                "<connection from=\"F{i}\" to=\"B{i}\" fromLane=\"0\" toLane=\"0\" dir=\"t\" state=\"M\"/>\n"
+            );
+            xml += &format!(
+                "<connection from=\"B{i}\" to=\"F{i}\" fromLane=\"0\" toLane=\"0\" dir=\"t\" state=\"M\"/>\n"
+            );
         }
         xml += "</net>\n";
         RoadNetwork::from_xml("line", &xml, star_roadnet::VehicleClass::TAXI).unwrap()
@@ -181,7 +193,13 @@ mod tests {
         // it never holds two.
         assert_eq!(parking.hold_nearest(&net, 3, e("F0")), Some(e("F1")));
         assert_eq!(parking.held, vec![2, 1]);
-        assert!(parking.held.iter().zip(&parking.spaces).all(|(h, s)| h <= s));
+        assert!(
+            parking
+                .held
+                .iter()
+                .zip(&parking.spaces)
+                .all(|(h, s)| h <= s)
+        );
     }
 
     #[test]
@@ -189,15 +207,20 @@ mod tests {
         let net = line();
         let e = |id: &str| net.edge_idx(id).unwrap();
         let mut parking = Parking::new(&net, &places(&[("F4", 1), ("B0", 1)]), 2);
-        assert_eq!(parking.hold_nearest(&net, 0, e("B0")), Some(e("B0")), "where it stands");
+        assert_eq!(
+            parking.hold_nearest(&net, 0, e("B0")),
+            Some(e("B0")),
+            "where it stands"
+        );
         // From F0 the only other place, F4, is 3 streets (30 s) on: within 300 s.
         assert_eq!(parking.hold_nearest(&net, 1, e("F0")), Some(e("F4")));
 
         // Five minutes' radius: with every street at 200 s instead of 10 s, F4 is 600 s
         // from F0 (the end of F0 to the start of F4: three streets) and out of reach.
         let mut far = Parking::new(&net, &places(&[("F4", 1)]), 1);
-        let slow: Vec<(EdgeIdx, f64)> =
-            (0..net.edges().len() as u32).map(|i| (EdgeIdx(i), 200.0)).collect();
+        let slow: Vec<(EdgeIdx, f64)> = (0..net.edges().len() as u32)
+            .map(|i| (EdgeIdx(i), 200.0))
+            .collect();
         far.weights = EdgeWeights::with_live_times(&net, &slow).unwrap();
         assert_eq!(far.hold_nearest(&net, 0, e("F0")), None);
     }

@@ -8,6 +8,33 @@ use star_storage::Store;
 use std::path::PathBuf;
 use std::sync::Arc;
 
+/// Where the fleet's taxis stand when the window begins (each on an edge drawn from the
+/// known demand: the harness's `SimulationSpec::known_pickups`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FleetStart {
+    /// In proportion to pickups: where a perfect rebalancer would have put them, so a short
+    /// window measures rebalancing just after one.
+    #[default]
+    Pickups,
+    /// In proportion to drop-offs: where a fleet that has served without rebalancing stands.
+    Dropoffs,
+    /// Uniformly over the network's usable edges.
+    Uniform,
+}
+
+impl FleetStart {
+    pub const ALL: [Self; 3] = [Self::Pickups, Self::Dropoffs, Self::Uniform];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Pickups => "pickups",
+            Self::Dropoffs => "dropoffs",
+            Self::Uniform => "uniform",
+        }
+    }
+}
+
 /// Why a run stopped. The loop stops on what would leave it running with wrong state; a
 /// failed `Dispatch` (the service overloaded or away) is counted and the step goes on.
 #[derive(Debug, thiserror::Error)]
@@ -15,7 +42,7 @@ pub enum LoopError {
     #[error("bad loop configuration: {0}")]
     Config(String),
     #[error("SUMO: {0}")]
-    Sumo(#[from] crate::TraciError),
+    Sumo(#[from] star_traci::TraciError),
     #[error("store: {0}")]
     Store(#[from] star_storage::StoreError),
     #[error(transparent)]
@@ -61,7 +88,7 @@ pub struct LoopConfig {
     pub upcoming_requests: Vec<super::oracle::UpcomingRequest>,
     /// The learned policy's reach mask (the policy applies it; the loop logs each agent's
     /// allowed regions with its transitions for the learner).
-    pub reach_mask: Option<star_policy::ReachMask>,
+    pub reach_mask: Option<star_features::ReachMask>,
     /// What idle fleet vehicles do: SUMO's idle algorithm, and the CO2 of standing.
     pub idle: d::IdleMode,
 }
@@ -94,7 +121,7 @@ pub struct SimulationInputs {
     pub fleet: Vec<String>,
     pub scenario_name: String,
     /// Where idle vehicles may park under `--idle parking` (checked on `net`).
-    pub parking: Option<Arc<crate::parking::ParkingPlaces>>,
+    pub parking: Option<Arc<star_scenarios::parking::ParkingPlaces>>,
 }
 
 /// Where a run's records go.
@@ -138,7 +165,7 @@ pub struct RunReport {
     pub begin_s: f64,
     pub end_s: f64,
     /// Where the taxis stood when the window began (`SimulationSpec::fleet_start`).
-    pub fleet_start: crate::simulation::FleetStart,
+    pub fleet_start: FleetStart,
     /// What idle fleet vehicles did.
     pub idle_mode: d::IdleMode,
     pub metrics: Metrics,

@@ -1,9 +1,9 @@
 //! A dispatch phase (steps 1 and 3 of the module doc) and a whole decision step (1–5).
 use crate::metrics::StepRecord;
-use crate::traci::{TraciClient, ids};
 use star_domain as d;
 use star_features::ObservationParams;
 use star_roadnet::{EdgeIdx, RegionId};
+use star_traci::{TraciClient, ids};
 use std::time::Instant;
 
 use super::actuation::*;
@@ -30,8 +30,8 @@ pub(super) async fn dispatch_phase(
         .map(|p| p.request.id.0.clone())
         .collect();
     for person in expired {
-        if let Some(m) = ep.nearest_vehicle_m(&ep.passengers[&person].request, positions) {
-            ep.mechanics.unserved_nearest_vehicle_m.push(m);
+        if let Some(m) = ep.nearest_vehicle_m(&ep.ledger.passengers[&person].request, positions) {
+            ep.recorder.mechanics.unserved_nearest_vehicle_m.push(m);
         }
         ep.reject(traci, now_s, &person, d::RejectionReason::WaitExceeded)?;
     }
@@ -72,8 +72,8 @@ pub(super) async fn dispatch_phase(
             Ok(outcome) => {
                 dispatch_ms = outcome.stats.solve_time_ms;
                 if outcome.stats.timed_out {
-                    ep.dispatch_timed_out += 1;
-                    metrics::counter!("star_bridge_dispatch_timed_out_total").increment(1);
+                    ep.recorder.dispatch_timed_out += 1;
+                    ::metrics::counter!("star_bridge_dispatch_timed_out_total").increment(1);
                 }
                 apply_plans(ep, traci, now_s, &vehicles, outcome)?;
             }
@@ -83,13 +83,13 @@ pub(super) async fn dispatch_phase(
                 return Err(LoopError::Dispatch { now_s, source });
             }
             Err(e @ ServiceError::Failed { .. }) => {
-                ep.dispatch_failures += 1;
-                metrics::counter!("star_bridge_dispatch_failures_total").increment(1);
+                ep.recorder.dispatch_failures += 1;
+                ::metrics::counter!("star_bridge_dispatch_failures_total").increment(1);
                 tracing::warn!(now_s, error = %e, "dispatch failed; plans unchanged this step");
             }
         }
     }
-    ep.timing.dispatch_s += t.elapsed().as_secs_f64();
+    ep.recorder.timing.dispatch_s += t.elapsed().as_secs_f64();
     Ok(dispatch_ms)
 }
 
@@ -116,7 +116,7 @@ pub(super) async fn decision_step(
         h_t: ep.region_volumes(step, now_s, &counts),
         positions: ep.fleet_positions(traci)?,
     };
-    ep.timing.traci_reads_s += t.elapsed().as_secs_f64();
+    ep.recorder.timing.traci_reads_s += t.elapsed().as_secs_f64();
     // 1 and 3: expiry and dispatch.
     let version = format!("{}-{step}", ep.run);
     let dispatch_ms =
@@ -171,14 +171,14 @@ async fn forecast(
         }
         // A lost forecaster is not a reason to stop the fleet: the last forecast stands in.
         Err(e @ ServiceError::Failed { .. }) => {
-            ep.forecast_fallbacks += 1;
-            metrics::counter!("star_bridge_forecast_fallbacks_total").increment(1);
+            ep.recorder.forecast_fallbacks += 1;
+            ::metrics::counter!("star_bridge_forecast_fallbacks_total").increment(1);
             tracing::warn!(step, error = %e, "forecast failed; the last forecast stands in");
             ep.last_forecast.clone()
         }
         Err(source) => return Err(LoopError::Service { step, source }),
     };
-    ep.timing.forecast_s += t.elapsed().as_secs_f64();
+    ep.recorder.timing.forecast_s += t.elapsed().as_secs_f64();
     Ok(forecast)
 }
 
@@ -212,28 +212,29 @@ async fn rebalance(
         .map(|p| p.request.clone())
         .collect();
     let open_refs: Vec<&d::Request> = still_open.iter().collect();
-    let idle: Vec<usize> = (0..ep.taxis.len())
+    let idle: Vec<usize> = (0..ep.fleet.taxis.len())
         .filter(|v| {
-            let taxi = &ep.taxis[*v];
+            let taxi = &ep.fleet.taxis[*v];
             positions[*v].is_some()
                 && taxi.due_for_rebalancing(
                     now_s,
                     cfg.params.rebalance_idle_threshold_s,
-                    ep.open_version,
+                    ep.ledger.open_version,
                 )
         })
         .collect();
     let observations: Vec<d::Observation> = {
-        let open = ep.frame.prepare(&open_refs);
+        let open = ep.network.frame.prepare(&open_refs);
         idle.iter()
             .map(|v| ep.observation(now_s, *v, positions[*v].as_ref().expect("located"), &open))
             .collect()
     };
     let history_from = ep
+        .recorder
         .volumes
         .len()
         .saturating_sub(cfg.params.history_steps as usize);
-    let mut recent: Vec<d::RegionVolumes> = ep.volumes[history_from..].to_vec();
+    let mut recent: Vec<d::RegionVolumes> = ep.recorder.volumes[history_from..].to_vec();
     recent.push(h_t.clone());
     if recent.len() > cfg.params.history_steps as usize {
         recent.remove(0);
@@ -248,9 +249,9 @@ async fn rebalance(
                 vehicles: idle
                     .iter()
                     .map(|v| d::IdleVehicle {
-                        vehicle: ep.taxis[*v].id.clone(),
+                        vehicle: ep.fleet.taxis[*v].id.clone(),
                         position: positions[*v].clone().expect("located"),
-                        idle_time_s: ep.taxis[*v].idle_time_s(now_s),
+                        idle_time_s: ep.fleet.taxis[*v].idle_time_s(now_s),
                         onboard_count: 0,
                     })
                     .collect(),
@@ -267,8 +268,8 @@ async fn rebalance(
                 // A lost policy leaves the fleet where it is (policy `none`) for this step; the
                 // channel reconnects for the next.
                 Err(e @ ServiceError::Failed { .. }) => {
-                    ep.rebalance_fallbacks += 1;
-                    metrics::counter!("star_bridge_rebalance_fallbacks_total").increment(1);
+                    ep.recorder.rebalance_fallbacks += 1;
+                    ::metrics::counter!("star_bridge_rebalance_fallbacks_total").increment(1);
                     tracing::warn!(step, error = %e, "rebalance failed; no vehicle moves this step");
                     d::RebalancePlan {
                         decisions: Vec::new(),
@@ -290,7 +291,7 @@ async fn rebalance(
         record_attention(ep, &plan, positions, state_forecast, &still_open, step);
         let mut decided = Vec::new();
         for decision in &plan.decisions {
-            let Some(&v) = ep.taxi_index.get(decision.vehicle.as_str()) else {
+            let Some(&v) = ep.fleet.taxi_index.get(decision.vehicle.as_str()) else {
                 continue;
             };
             actions.push(d::AgentAction {
@@ -302,20 +303,20 @@ async fn rebalance(
                 decision.target_region,
                 decision.target_edge.clone(),
             ));
-            ep.taxis[v].decided_at_version = Some(ep.open_version);
+            ep.fleet.taxis[v].decided_at_version = Some(ep.ledger.open_version);
             if positions[v]
                 .as_ref()
                 .is_some_and(|p| p.edge == decision.target_edge)
             {
                 // Staying: the decision has taken effect.
-                ep.taxis[v].rebalanced_at_s = Some(now_s);
+                ep.fleet.taxis[v].rebalanced_at_s = Some(now_s);
                 continue;
             }
             // The policy spreads one call's vehicles; vehicles sent earlier count here too,
             // so no target edge holds more than the cap (else the next free target of the
             // region, else the vehicle stays).
             let Some(target) = ep.free_target(v, decision.target_edge.as_str()) else {
-                ep.taxis[v].rebalanced_at_s = Some(now_s);
+                ep.fleet.taxis[v].rebalanced_at_s = Some(now_s);
                 continue;
             };
             send_to(ep, traci, v, &target)?;
@@ -333,7 +334,7 @@ async fn rebalance(
             },
         );
     }
-    ep.timing.rebalance_s += t.elapsed().as_secs_f64();
+    ep.recorder.timing.rebalance_s += t.elapsed().as_secs_f64();
     let allowed_regions = match &ep.reach_masker {
         Some(masker) if cfg.policy.rebalance_name().is_some() => {
             allowed_regions(ep, masker, positions, &idle)
@@ -352,7 +353,7 @@ async fn rebalance(
 /// logged with every region allowed; its call failed and it stayed).
 fn allowed_regions(
     ep: &Episode<'_>,
-    masker: &star_policy::ReachMasker,
+    masker: &star_features::ReachMasker,
     positions: &[Option<d::Position>],
     idle: &[usize],
 ) -> Vec<Vec<u32>> {
@@ -387,6 +388,7 @@ fn oracle_plan(
 ) -> d::RebalancePlan {
     let net = &ep.inputs.net;
     let idle: Vec<super::oracle::IdleVehicle> = ep
+        .fleet
         .taxis
         .iter()
         .enumerate()
@@ -404,7 +406,8 @@ fn oracle_plan(
     // passenger must cost less than the run's passengers so far did (no moves before the
     // first pickup: nothing to compare with).
     let freeing: Vec<super::oracle::FreeingVehicle> = if priced {
-        ep.taxis
+        ep.fleet
+            .taxis
             .iter()
             .filter(|t| t.subscribed)
             .filter_map(|t| {
@@ -421,10 +424,10 @@ fn oracle_plan(
     let pricing = priced.then(|| super::oracle::Pricing {
         freeing: &freeing,
         budget: super::oracle::Co2Budget {
-            max_marginal_g: if ep.served_count == 0 {
+            max_marginal_g: if ep.ledger.served_count == 0 {
                 0.0
             } else {
-                ep.fleet_co2_g() / ep.served_count as f64
+                ep.fleet_co2_g() / ep.ledger.served_count as f64
             },
         },
     });
@@ -435,7 +438,7 @@ fn oracle_plan(
         ep.cfg.params.limits.max_wait_s,
         &ep.cfg.upcoming_requests,
         &idle,
-        &ep.free_flow,
+        &ep.network.free_flow,
         pricing,
     );
     d::RebalancePlan {
@@ -443,7 +446,7 @@ fn oracle_plan(
             .into_iter()
             .filter_map(|(v, pickup)| {
                 Some(d::RebalanceDecision {
-                    vehicle: ep.taxis[v].id.clone(),
+                    vehicle: ep.fleet.taxis[v].id.clone(),
                     target_region: ep.inputs.regions.of_edge(pickup)?.0,
                     target_edge: d::EdgeId(net.edge(pickup).id.clone()),
                     q_values: Vec::new(),
@@ -470,14 +473,14 @@ fn record_attention(
     for decision in &plan.decisions {
         let (Some(alpha), Some(&v)) = (
             decision.attention_weight,
-            ep.taxi_index.get(decision.vehicle.as_str()),
+            ep.fleet.taxi_index.get(decision.vehicle.as_str()),
         ) else {
             continue;
         };
         let Some(position) = positions[v].as_ref() else {
             continue;
         };
-        let here = ep.frame.point_of(position);
+        let here = ep.network.frame.point_of(position);
         let region = ep
             .inputs
             .net
@@ -490,11 +493,11 @@ fn record_attention(
         let nearest = still_open
             .iter()
             .map(|r| {
-                let p = ep.frame.point_of(&r.pickup);
+                let p = ep.network.frame.point_of(&r.pickup);
                 (p.x - here.x).hypot(p.y - here.y)
             })
             .min_by(f64::total_cmp);
-        ep.attention.push(AttentionRecord {
+        ep.recorder.attention.push(AttentionRecord {
             step,
             vehicle: decision.vehicle.as_str().to_owned(),
             relative_weight: f64::from(alpha) * plan.decisions.len() as f64,
@@ -534,20 +537,24 @@ async fn record(
         observations,
         allowed_regions,
     };
-    if let Some((previous_state, previous_actions)) = ep.previous.take() {
-        ep.outbox.push(Write::Transition(Box::new(d::Transition {
-            run: ep.run.clone(),
-            step,
-            state: previous_state,
-            actions: previous_actions,
-            reward,
-            vehicle_rewards,
-            next_state: state.clone(),
-        })));
+    if let Some((previous_state, previous_actions)) = ep.recorder.previous.take() {
+        ep.recorder
+            .outbox
+            .push(Write::Transition(Box::new(d::Transition {
+                run: ep.run.clone(),
+                step,
+                state: previous_state,
+                actions: previous_actions,
+                reward,
+                vehicle_rewards,
+                next_state: state.clone(),
+            })));
     }
     let rebalanced = actions.len();
-    ep.previous = Some((state, actions));
-    ep.outbox.push(Write::Volumes(ep.run.clone(), h_t.clone()));
+    ep.recorder.previous = Some((state, actions));
+    ep.recorder
+        .outbox
+        .push(Write::Volumes(ep.run.clone(), h_t.clone()));
     ep.emit(now_s, d::EventPayload::RegionVolumes(h_t.clone()));
     for (v, position) in positions.iter().enumerate() {
         if let Some(position) = position.clone() {
@@ -555,7 +562,7 @@ async fn record(
                 .active()
                 .filter(|p| p.vehicle == Some(v) && p.pickup_s.is_some())
                 .count() as u32;
-            let taxi = &ep.taxis[v];
+            let taxi = &ep.fleet.taxis[v];
             let payload = d::EventPayload::VehicleState {
                 vehicle: taxi.id.clone(),
                 position,
@@ -571,20 +578,25 @@ async fn record(
         }
     }
     let (distinct_edges, max_vehicles_per_edge) = ep.occupancy();
-    ep.mechanics.distinct_edges_per_step.push(distinct_edges);
-    ep.mechanics.max_vehicles_per_target_edge = ep
+    ep.recorder
+        .mechanics
+        .distinct_edges_per_step
+        .push(distinct_edges);
+    ep.recorder.mechanics.max_vehicles_per_target_edge = ep
+        .recorder
         .mechanics
         .max_vehicles_per_target_edge
         .max(max_vehicles_per_edge);
-    let served = ep.served_count;
+    let served = ep.ledger.served_count;
     let record = StepRecord {
         step,
         time_s: now_s,
-        requests_received: ep.received,
+        requests_received: ep.ledger.received,
         requests_served: served,
-        requests_rejected: ep.rejected,
+        requests_rejected: ep.ledger.rejected,
         open_requests: ep.active().filter(|p| p.vehicle.is_none()).count() as u64,
         idle_vehicles: ep
+            .fleet
             .taxis
             .iter()
             .filter(|t| t.subscribed && t.stops.is_empty())
@@ -595,16 +607,17 @@ async fn record(
         dispatch_ms,
         distinct_edges: distinct_edges as u64,
         max_vehicles_per_edge: max_vehicles_per_edge as u64,
-        rebalancing_moves: ep.mechanics.rebalancing_moves,
-        occupied_co2_kg: ep.mechanics.occupied_co2_g / 1000.0,
-        to_pickup_co2_kg: ep.mechanics.to_pickup_co2_g / 1000.0,
-        rebalancing_co2_kg: ep.mechanics.rebalancing_co2_g / 1000.0,
-        idle_co2_kg: ep.mechanics.idle_co2_g / 1000.0,
-        fleet_distance_km: ep.taxis.iter().map(|t| t.distance_m).sum::<f64>() / 1000.0,
-        idle_km: ep.mechanics.idle_distance_m / 1000.0,
-        mean_wait_s: crate::metrics::mean(ep.served.iter().map(|(_, t)| t.wait_s)),
+        rebalancing_moves: ep.recorder.mechanics.rebalancing_moves,
+        occupied_co2_kg: ep.recorder.mechanics.occupied_co2_g / 1000.0,
+        to_pickup_co2_kg: ep.recorder.mechanics.to_pickup_co2_g / 1000.0,
+        rebalancing_co2_kg: ep.recorder.mechanics.rebalancing_co2_g / 1000.0,
+        idle_co2_kg: ep.recorder.mechanics.idle_co2_g / 1000.0,
+        fleet_distance_km: ep.fleet.taxis.iter().map(|t| t.distance_m).sum::<f64>() / 1000.0,
+        idle_km: ep.recorder.mechanics.idle_distance_m / 1000.0,
+        mean_wait_s: crate::metrics::mean(ep.ledger.served.iter().map(|(_, t)| t.wait_s)),
         mean_delay_s: crate::metrics::mean(
-            ep.served
+            ep.ledger
+                .served
                 .iter()
                 .filter_map(|(_, t)| Some(t.ride_s? - t.direct_s)),
         ),
@@ -615,16 +628,19 @@ async fn record(
     let record = with_operator_figures(ep, record);
     // The step's last event: consumers (the dashboard) close the step on it.
     ep.emit(now_s, d::EventPayload::StepCompleted(record.clone()));
-    let events = std::mem::take(&mut ep.events);
+    let events = std::mem::take(&mut ep.recorder.events);
     for event in &events {
-        ep.outbox.push(Write::Event(Box::new(event.clone())));
+        ep.recorder
+            .outbox
+            .push(Write::Event(Box::new(event.clone())));
     }
-    ep.outbox
+    ep.recorder
+        .outbox
         .push(Write::StepEvents(ep.run.clone(), step, events));
-    ep.outbox.flush(sinks).await?;
-    ep.volumes.push(h_t);
-    ep.steps.push(record);
-    ep.timing.records_s += t.elapsed().as_secs_f64();
+    ep.recorder.outbox.flush(sinks).await?;
+    ep.recorder.volumes.push(h_t);
+    ep.recorder.steps.push(record);
+    ep.recorder.timing.records_s += t.elapsed().as_secs_f64();
     Ok(())
 }
 
@@ -632,16 +648,16 @@ async fn record(
 /// unserved (those still open as neither), at the run's occupied CO2 per km so far.
 fn with_operator_figures(ep: &Episode<'_>, mut record: StepRecord) -> StepRecord {
     let km = |m: f64| m / 1000.0;
-    let occupied_km = km(ep.mechanics.occupied_distance_m);
+    let occupied_km = km(ep.recorder.mechanics.occupied_distance_m);
     let (mut rejected_km, mut served_km) = (0.0, 0.0);
-    for p in ep.passengers.values() {
+    for p in ep.ledger.passengers.values() {
         match (p.pickup_s, p.finished) {
             (Some(_), _) => served_km += km(p.direct_m),
             (None, true) => rejected_km += km(p.direct_m),
             (None, false) => {}
         }
     }
-    let rate = (occupied_km > 0.0).then(|| ep.mechanics.occupied_co2_g / occupied_km);
+    let rate = (occupied_km > 0.0).then(|| ep.recorder.mechanics.occupied_co2_g / occupied_km);
     record.system_co2_per_request_kg = match rate {
         _ if record.requests_received == 0 => None,
         Some(rate) => Some(
@@ -651,7 +667,6 @@ fn with_operator_figures(ep: &Episode<'_>, mut record: StepRecord) -> StepRecord
         None if rejected_km == 0.0 => Some(record.fleet_co2_kg / record.requests_received as f64),
         None => None,
     };
-    record.co2_per_passenger_km_kg =
-        (served_km > 0.0).then(|| record.fleet_co2_kg / served_km);
+    record.co2_per_passenger_km_kg = (served_km > 0.0).then(|| record.fleet_co2_kg / served_km);
     record
 }

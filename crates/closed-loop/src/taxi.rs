@@ -1,7 +1,7 @@
 //! A fleet vehicle as the loop tracks it: its SUMO state, plan, duty and idle time.
 use crate::metrics::FleetDuty;
-use crate::traci::{SubscriptionResult, Value, ids};
 use star_domain as d;
+use star_traci::{SubscriptionResult, Value, ids};
 
 use super::*;
 

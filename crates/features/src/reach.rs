@@ -1,5 +1,7 @@
 //! Action masking for learned policies: the regions a vehicle reaches in time.
-use super::*;
+use star_roadnet::{EdgeIdx, RegionId, Regions, RoadNetwork};
+use std::collections::HashMap;
+use std::sync::Arc;
 
 /// Action masking for learned policies: a vehicle may stay in its region or go to a region
 /// whose nearest target edge it reaches within `reach_s` at free flow (the planner's

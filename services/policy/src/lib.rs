@@ -22,12 +22,12 @@ mod heuristics;
 #[cfg(feature = "torch")]
 pub mod learned;
 pub mod move_guard;
-mod reach;
 mod service;
 mod targets;
 
-pub use reach::{ReachMask, ReachMaskError, ReachMasker};
+// The action mask is what an agent may do, defined with what it sees (`star-features`).
 pub use service::PolicyService;
+pub use star_features::reach::{ReachMask, ReachMaskError, ReachMasker};
 
 use rand::{Rng, SeedableRng};
 use star_domain as d;

@@ -35,12 +35,13 @@ mod spec;
 
 use bare::count_background_vehicles;
 pub use manifest::ScenarioManifest;
+// Where the taxis stand when the window begins: the loop reports it, so it is defined there.
 use resolve::KnownScenario;
+pub use star_closed_loop::FleetStart;
 
 use crate::catalog::{self, CatalogPaths, ResolvedScenario, Split};
 use crate::closed_loop::{
-    LoopConfig, LoopTiming, RunReport, ServiceClients, SimulationInputs, Sinks,
-    run_episode,
+    LoopConfig, LoopTiming, RunReport, ServiceClients, SimulationInputs, Sinks, run_episode,
 };
 use crate::demand::{self, DemandSpec, FleetSpec};
 use crate::{GridSpec, RideRequest, Scenario, SumoInstall, load_person_requests};
@@ -104,33 +105,6 @@ pub struct ServiceAddrs {
     pub policy: Option<String>,
     /// Without a forecaster the state's ĥ_t is the observed h_t.
     pub forecast: Option<String>,
-}
-
-/// Where the fleet's taxis stand when the window begins (each on an edge drawn from the
-/// known demand, [`SimulationSpec::known_pickups`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum FleetStart {
-    /// In proportion to pickups: where a perfect rebalancer would have put them, so a short
-    /// window measures rebalancing just after one.
-    #[default]
-    Pickups,
-    /// In proportion to drop-offs: where a fleet that has served without rebalancing stands.
-    Dropoffs,
-    /// Uniformly over the network's usable edges.
-    Uniform,
-}
-
-impl FleetStart {
-    pub const ALL: [Self; 3] = [Self::Pickups, Self::Dropoffs, Self::Uniform];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Pickups => "pickups",
-            Self::Dropoffs => "dropoffs",
-            Self::Uniform => "uniform",
-        }
-    }
 }
 
 /// Which end of a trip [`SimulationSpec::known_trip_ends`] takes.

@@ -135,9 +135,11 @@ impl SimulationSpec {
         match &self.scenario {
             ScenarioSource::Named { name, .. } => Ok(catalog::signal_delay_scale(&paths, name)?),
             ScenarioSource::Grid { .. } => Ok(GridSpec::SIGNAL_DELAY_SCALE),
-            ScenarioSource::Files { .. } => {
-                Ok(catalog::network_signal_delay_scale(&paths, &net.timing_fingerprint())?.unwrap_or(1.0))
-            }
+            ScenarioSource::Files { .. } => Ok(catalog::network_signal_delay_scale(
+                &paths,
+                &net.timing_fingerprint(),
+            )?
+            .unwrap_or(1.0)),
         }
     }
 
