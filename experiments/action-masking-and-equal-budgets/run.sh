@@ -43,7 +43,7 @@ if [[ " $STAGES " == *" mask "* ]]; then
         [ "$variant" = veto ] && flags+=(--reach-mask-stays)
         "$STAR" eval --resume --policies "none,star@eco-1,star@$variant-$REACH" "${flags[@]}" \
             --baselines none,star@eco-1 "${COMMON[@]}" --out "$OUT/$variant" > "$OUT/$variant.log" 2>&1
-        experiments/lib/move-efficiency.py "$OUT/$variant" "$FLEET" > "$OUT/$variant/moves.md"
+        "$STAR" report moves "$OUT/$variant" --fleet "$FLEET" > "$OUT/$variant/moves.md"
         echo "$variant: $OUT/$variant/table3.md, paired.md, moves.md"
     done
 fi
@@ -56,6 +56,6 @@ if [[ " $STAGES " == *" parity "* ]]; then
     "$STAR" eval --resume --policies none,star@eco-1,deeppool,td3@eco-1 \
         --baselines none,deeppool,star@eco-1 "${COMMON[@]}" --out "$OUT/eval" \
         > "$OUT/eval.log" 2>&1
-    experiments/lib/move-efficiency.py "$OUT/eval" "$FLEET" > "$OUT/eval/moves.md"
+    "$STAR" report moves "$OUT/eval" --fleet "$FLEET" > "$OUT/eval/moves.md"
     echo "parity: $OUT/eval/table3.md, paired.md, moves.md"
 fi

@@ -137,5 +137,5 @@ done
 all="none,star@eco-1"
 for name in $new; do all="$all,$name"; done
 "$STAR" eval --aggregate --policies "$all" "${EVAL[@]}" >> "$OUT/eval.log" 2>&1
-experiments/lib/move-efficiency.py "$OUT/eval" 100 > "$OUT/eval/moves.md"
+"$STAR" report moves "$OUT/eval" --fleet 100 > "$OUT/eval/moves.md"
 echo "done: $OUT/forecast/{stgcn,tuned}.errors.md, $OUT/eval (table3.md, paired.md, moves.md)"

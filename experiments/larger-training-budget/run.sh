@@ -60,5 +60,5 @@ for pid in "${pids[@]}"; do wait "$pid"; done # a failed training stops the scri
 "$STAR" eval --policies "$policies" --fleets "$FLEET" --seeds "${SEEDS:-10}" --jobs 2 \
     "${WINDOW[@]}" --split test --checkpoints "$OUT/models" --out "$OUT/eval" \
     > "$OUT/eval.log" 2>&1
-experiments/lib/move-efficiency.py "$OUT/eval" "$FLEET" > "$OUT/eval/moves.md"
+"$STAR" report moves "$OUT/eval" --fleet "$FLEET" > "$OUT/eval/moves.md"
 echo "done: $OUT/eval/table3.md, $OUT/eval/paired.md, $OUT/eval/moves.md"

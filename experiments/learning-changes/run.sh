@@ -84,7 +84,7 @@ for variant in ${VARIANTS:-}; do
     fi
 done
 "$STAR" eval --resume --policies "$unmasked" "${COMMON[@]}" --out "$OUT/eval" > "$OUT/eval.log" 2>&1
-experiments/lib/move-efficiency.py "$OUT/eval" "$FLEET" > "$OUT/eval/moves.md"
+"$STAR" report moves "$OUT/eval" --fleet "$FLEET" > "$OUT/eval/moves.md"
 if [[ " ${VARIANTS:-mask nstep scale} " == *" mask "* ]]; then
     mkdir -p "$OUT/mask/fleet-$FLEET"
     for policy in none star@eco-1; do
@@ -92,6 +92,6 @@ if [[ " ${VARIANTS:-mask nstep scale} " == *" mask "* ]]; then
     done
     "$STAR" eval --resume --policies "none,star@eco-1,star@mask-$REACH" --reach-mask "$REACH" \
         "${COMMON[@]}" --out "$OUT/mask" > "$OUT/mask.log" 2>&1
-    experiments/lib/move-efficiency.py "$OUT/mask" "$FLEET" > "$OUT/mask/moves.md"
+    "$STAR" report moves "$OUT/mask" --fleet "$FLEET" > "$OUT/mask/moves.md"
 fi
 echo "done: $OUT/eval and $OUT/mask (table3.md, paired.md, moves.md)"

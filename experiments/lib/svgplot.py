@@ -1,4 +1,4 @@
-"""Plain-SVG axes for the result scripts (frontier-plot.py, learning-column-plot.py,
+"""Plain-SVG axes for the result scripts (learning-column-plot.py,
 co2-by-interval.py): one frame with a title, axis labels, ticks and a legend, and the
 marks drawn in data coordinates. No plotting library, so the scripts run on the bootstrap's
 bare Python."""

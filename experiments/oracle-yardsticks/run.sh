@@ -22,7 +22,7 @@ for fleet in ${FLEETS:-100 10 5}; do
     "$STAR" eval --policies "$POLICIES" --fleets "$fleet" --seeds "${SEEDS:-10}" --jobs 2 \
         "${WINDOW[@]}" --split test --checkpoints "$OUT/models" --out "$OUT/f$fleet" ${RESUME:+--resume} \
         > "$OUT/f$fleet.log" 2>&1
-    experiments/lib/move-efficiency.py "$OUT/f$fleet" "$fleet" > "$OUT/f$fleet/moves.md"
-    experiments/lib/co2-by-duty.py "$OUT/f$fleet" "$fleet" > "$OUT/f$fleet/co2-by-duty.md"
+    "$STAR" report moves "$OUT/f$fleet" --fleet "$fleet" > "$OUT/f$fleet/moves.md"
+    "$STAR" report duties "$OUT/f$fleet" --fleet "$fleet" > "$OUT/f$fleet/co2-by-duty.md"
     echo "fleet $fleet: $OUT/f$fleet/table3.md, paired.md, moves.md, co2-by-duty.md"
 done

@@ -95,7 +95,7 @@ FLEETS="${FLEETS:-5,10}"
 : > "$OUT/eval/moves.md"
 : > "$OUT/eval/co2-by-duty.md"
 for fleet in ${FLEETS//,/ }; do
-    experiments/lib/move-efficiency.py "$OUT/eval" "$fleet" >> "$OUT/eval/moves.md"
-    experiments/lib/co2-by-duty.py "$OUT/eval" "$fleet" >> "$OUT/eval/co2-by-duty.md"
+    "$STAR" report moves "$OUT/eval" --fleet "$fleet" >> "$OUT/eval/moves.md"
+    "$STAR" report duties "$OUT/eval" --fleet "$fleet" >> "$OUT/eval/co2-by-duty.md"
 done
 echo "done: $OUT/eval (table3.md, paired.md, moves.md, co2-by-duty.md)"

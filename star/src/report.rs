@@ -1,4 +1,6 @@
-//! `star report`: tables computed from finished runs, the ones the result pages show.
+//! `star report`: tables and charts computed from finished runs, the ones the result pages show.
+use star_eval::eval_dir::{CellRuns, read_cells};
+use star_eval::frontier::FrontierEntry;
 use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
@@ -19,6 +21,53 @@ pub enum ReportKind {
         #[arg(required = true)]
         folders: Vec<PathBuf>,
     },
+    /// What the rebalancing moves bought, paired against `none` on the same seeds: extra
+    /// passengers and extra CO2 per run, extra passengers per 100 moves, and extra CO2 per
+    /// extra passenger (a policy's CO2 per passenger is below `none`'s exactly when that is
+    /// below `none`'s CO2 per passenger). Markdown on standard output.
+    Moves(EvalFolder),
+    /// CO2 per served passenger split by duty (occupied, to pickup, rebalancing, idle), the
+    /// pooled share, and each part's paired difference against `none`. Markdown on standard
+    /// output.
+    Duties(EvalFolder),
+    /// CO2 per passenger against service rate, one policy of each of several `star eval`
+    /// runs as a point with its 95 % interval both ways: an SVG.
+    Frontier {
+        /// The SVG to write.
+        #[arg(long)]
+        out: PathBuf,
+        #[arg(long)]
+        fleet: u64,
+        /// LABEL=TABLE3_CSV:POLICY: the policy's row of an eval's table3.csv, and its label.
+        #[arg(required = true)]
+        entries: Vec<FrontierEntry>,
+    },
+}
+
+#[derive(Debug, clap::Args)]
+pub struct EvalFolder {
+    /// A `star eval --out` folder (fleet-F/POLICY/seed-S/metrics.json); runs still going are
+    /// left out.
+    folder: PathBuf,
+    /// Only this fleet size (default: every fleet-F folder).
+    #[arg(long)]
+    fleet: Option<u64>,
+}
+
+impl EvalFolder {
+    fn cells(&self) -> anyhow::Result<Vec<CellRuns>> {
+        let cells: Vec<CellRuns> = read_cells(&self.folder)?
+            .into_iter()
+            .filter(|c| self.fleet.is_none_or(|f| c.fleet == f))
+            .collect();
+        anyhow::ensure!(
+            !cells.is_empty(),
+            "{}: no finished runs{}",
+            self.folder.display(),
+            self.fleet.map_or(String::new(), |f| format!(" at fleet {f}"))
+        );
+        Ok(cells)
+    }
 }
 
 pub fn run(command: ReportCommand) -> anyhow::Result<()> {
@@ -26,12 +75,45 @@ pub fn run(command: ReportCommand) -> anyhow::Result<()> {
         ReportKind::Robustness { folders } => {
             let mut rows = Vec::new();
             for folder in &folders {
-                for cell in star_eval::robustness::read_cells(folder)? {
+                for cell in read_cells(folder)? {
                     rows.extend(star_eval::robustness::rows(&cell)?);
                 }
             }
             print!("{}", star_eval::robustness::markdown(&rows));
-            Ok(())
+        }
+        ReportKind::Moves(folder) => {
+            for cell in folder.cells()? {
+                print!(
+                    "{}",
+                    star_eval::moves::markdown(&star_eval::moves::table(&cell)?)
+                );
+            }
+        }
+        ReportKind::Duties(folder) => {
+            for cell in folder.cells()? {
+                let table = star_eval::duties::table(&cell);
+                if table.runs_without_shares > 0 {
+                    eprintln!(
+                        "{}: {} runs predate the CO2-by-duty shares; left out",
+                        cell.name, table.runs_without_shares
+                    );
+                }
+                anyhow::ensure!(
+                    !table.rows.is_empty(),
+                    "{}: no runs with CO2-by-duty shares",
+                    cell.name
+                );
+                print!("{}", star_eval::duties::markdown(&table));
+            }
+        }
+        ReportKind::Frontier {
+            out,
+            fleet,
+            entries,
+        } => {
+            let points = star_eval::frontier::write(&out, fleet, &entries)?;
+            println!("wrote {} ({} points)", out.display(), points.len());
         }
     }
+    Ok(())
 }

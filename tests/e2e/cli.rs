@@ -43,16 +43,11 @@ fn bad_flags_exit_with_the_config_error_code() {
     );
 }
 
-#[test]
-fn the_robustness_report_pairs_eval_folders_with_none_and_names_a_folder_it_cannot_read() {
-    let dir = tempfile::tempdir().unwrap();
-    let eval = dir.path().join("times").join("night");
-    for (policy, seed, service, co2) in [
-        ("none", 1000, 0.5, 1.0),
-        ("none", 1001, 0.6, 1.0),
-        ("star", 1000, 0.3, 2.0),
-        ("star", 1001, 0.4, 2.0),
-    ] {
+/// A `star eval --out` folder `ROOT/times/night` at fleet 10: (policy, seed, service rate, CO2
+/// per passenger) per run, 5 of 10 requests served, 2 moves per vehicle, CO2 80 % occupied.
+fn eval_folder(root: &std::path::Path, runs: &[(&str, u64, f64, f64)]) -> std::path::PathBuf {
+    let eval = root.join("times").join("night");
+    for &(policy, seed, service, co2) in runs {
         let run = eval
             .join("fleet-10")
             .join(policy)
@@ -62,8 +57,9 @@ fn the_robustness_report_pairs_eval_folders_with_none_and_names_a_folder_it_cann
         let mut metrics = serde_json::json!({
             "co2_per_passenger_kg": co2, "service_rate": service,
             "average_travel_distance_km": 1.0, "average_travel_delay_s": null,
-            "average_waiting_time_s": null, "requests_received": 10, "requests_served": 5,
-            "requests_rejected": 5, "passengers_delivered": 5, "fleet_co2_kg": 5.0,
+            "average_waiting_time_s": null, "requests_received": 10,
+            "requests_served": (service * 10.0).round() as u64,
+            "requests_rejected": 5, "passengers_delivered": 5, "fleet_co2_kg": co2 * service * 10.0,
             "fleet_size": 10,
         });
         for part in [
@@ -74,11 +70,28 @@ fn the_robustness_report_pairs_eval_folders_with_none_and_names_a_folder_it_cann
             metrics.as_object_mut().unwrap().extend(fields);
         }
         metrics["rebalancing_moves_per_vehicle"] = 2.0.into();
+        metrics["occupied_co2_share"] = 0.8.into();
+        metrics["idle_co2_share"] = 0.2.into();
         let report = serde_json::json!({
             "seed": seed, "begin_s": 0.0, "end_s": 1800.0, "metrics": metrics,
         });
         std::fs::write(run.join("metrics.json"), report.to_string()).unwrap();
     }
+    eval
+}
+
+#[test]
+fn the_robustness_report_pairs_eval_folders_with_none_and_names_a_folder_it_cannot_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let eval = eval_folder(
+        dir.path(),
+        &[
+            ("none", 1000, 0.5, 1.0),
+            ("none", 1001, 0.6, 1.0),
+            ("star", 1000, 0.3, 2.0),
+            ("star", 1001, 0.4, 2.0),
+        ],
+    );
     let out = star()
         .args(["report", "robustness"])
         .arg(&eval)
@@ -106,6 +119,64 @@ fn the_robustness_report_pairs_eval_folders_with_none_and_names_a_folder_it_cann
         stderr.contains(&format!("cannot read {}", missing.display())),
         "{stderr}"
     );
+}
+
+#[test]
+fn the_moves_duties_and_frontier_reports_read_an_eval_folder_as_the_pages_show_them() {
+    let dir = tempfile::tempdir().unwrap();
+    // `ha` serves one more passenger per seed (6 of 10 against 5) for 1.2 kg more CO2.
+    let eval = eval_folder(
+        dir.path(),
+        &[
+            ("none", 1000, 0.5, 1.0),
+            ("none", 1001, 0.5, 1.0),
+            ("ha", 1000, 0.6, 1.0333333333333334),
+            ("ha", 1001, 0.6, 1.0333333333333334),
+        ],
+    );
+    let report = |args: &[&str]| {
+        let out = star().arg("report").args(args).bounded_output().unwrap();
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stdout).into_owned(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let folder = eval.to_str().unwrap();
+    let (code, moves, err) = report(&["moves", folder]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(moves.contains("## Fleet 10: what the moves bought"), "{moves}");
+    // 20 moves per run; +1 passenger, +1.2 kg; 5 passengers per 100 moves; 1.2 kg each.
+    assert!(
+        moves.contains("| ha | 2 | 20.0 | +1.0 [+1.0, +1.0] | +1.20 [+1.20, +1.20] | +5.0 | 1.20 |"),
+        "{moves}"
+    );
+    let (code, duties, err) = report(&["duties", folder, "--fleet", "10"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(
+        duties.contains("| ha | 2 | 0.827 [0.827, 0.827] | 0.000 [0.000, 0.000] | 0.000 [0.000, 0.000] | 0.207 [0.207, 0.207] | 1.033 [1.033, 1.033] |"),
+        "{duties}"
+    );
+    assert!(duties.contains("| ha | 2 | +0.027 [+0.027, +0.027]* |"), "{duties}");
+    let (code, _, err) = report(&["moves", folder, "--fleet", "100"]);
+    assert_eq!(code, Some(1));
+    assert!(err.contains("no finished runs at fleet 100"), "{err}");
+    let table = dir.path().join("table3.csv");
+    std::fs::write(
+        &table,
+        "fleet,policy,metric,mean,std,runs,ci95_low,ci95_high\n\
+         10,none,service_rate,0.5,0,2,0.5,0.5\n10,none,co2_per_passenger_kg,1,0,2,1,1\n",
+    )
+    .unwrap();
+    let svg = dir.path().join("frontier.svg");
+    let entry = format!("doing nothing={}:none", table.display());
+    let (code, out, err) = report(&["frontier", "--out", svg.to_str().unwrap(), "--fleet", "10", &entry]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains("(1 points)"), "{out}");
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("doing nothing"));
+    let (code, _, err) = report(&["frontier", "--out", svg.to_str().unwrap(), "--fleet", "10", "none"]);
+    assert_eq!(code, Some(64), "{err}");
+    assert!(err.contains("expected LABEL=TABLE3_CSV:POLICY"), "{err}");
 }
 
 #[test]

@@ -103,67 +103,94 @@ pub fn write_bars(path: &Path, results: &[Cell]) -> anyhow::Result<()> {
 /// with ±1 std bars both ways (down and right is better). An eco-weight sweep run as
 /// `star@eco-W` variants shows as a curve of points beside the baselines.
 pub fn write_tradeoff(path: &Path, results: &[Cell]) -> anyhow::Result<()> {
-    let points: Vec<(String, f64, f64, f64, f64)> = results
+    let points: Vec<Point> = results
         .iter()
         .filter_map(|(fleet, policy, runs)| {
             let of = |name| mean_std(&runs.iter().map(|r| metric(r, name)).collect::<Vec<_>>());
             let (sr, sr_std, _) = of("service_rate")?;
             let (co2, co2_std, _) = of("co2_per_passenger_kg")?;
-            Some((
-                format!("{policy} (fleet {fleet})"),
-                sr,
-                sr_std,
-                co2,
-                co2_std,
-            ))
+            Some(Point {
+                label: format!("{policy} (fleet {fleet})"),
+                x: (sr, sr - sr_std, sr + sr_std),
+                y: (co2, co2 - co2_std, co2 + co2_std),
+            })
         })
         .collect();
+    write_points(
+        path,
+        "CO2 per passenger against service rate (mean ± std over seeds)",
+        ("service rate", "CO2 per passenger (kg)"),
+        &points,
+    )
+}
+
+/// A labelled point with a bar each way: (value, low, high) on each axis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Point {
+    pub label: String,
+    pub x: (f64, f64, f64),
+    pub y: (f64, f64, f64),
+}
+
+/// Points with their bars on one chart, a colour and legend entry each (nothing for none).
+/// A bar end that is not finite (a single run's interval) is drawn at the point.
+pub fn write_points(
+    path: &Path,
+    caption: &str,
+    (x_desc, y_desc): (&str, &str),
+    points: &[Point],
+) -> anyhow::Result<()> {
     if points.is_empty() {
         return Ok(());
     }
+    let bar = |(v, lo, hi): (f64, f64, f64)| {
+        let end = |e: f64| if e.is_finite() { e } else { v };
+        (v, end(lo), end(hi))
+    };
+    let points: Vec<Point> = points
+        .iter()
+        .map(|p| Point {
+            label: p.label.clone(),
+            x: bar(p.x),
+            y: bar(p.y),
+        })
+        .collect();
     let span = |lo: f64, hi: f64| {
         let pad = ((hi - lo) * 0.1).max(1e-3);
         (lo - pad)..(hi + pad)
     };
-    let (x_lo, x_hi) = points
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
-            (lo.min(p.1 - p.2), hi.max(p.1 + p.2))
-        });
-    let (y_lo, y_hi) = points
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
-            (lo.min(p.3 - p.4), hi.max(p.3 + p.4))
-        });
+    let range = |axis: fn(&Point) -> (f64, f64, f64)| {
+        points
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(axis(p).1), hi.max(axis(p).2))
+            })
+    };
+    let (x_lo, x_hi) = range(|p| p.x);
+    let (y_lo, y_hi) = range(|p| p.y);
     let root = SVGBackend::new(path, (900, 650)).into_drawing_area();
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&root)
-        .caption(
-            "CO2 per passenger against service rate (mean ± std over seeds)",
-            ("sans-serif", 18),
-        )
+        .caption(caption, ("sans-serif", 18))
         .margin(10)
         .x_label_area_size(40)
         .y_label_area_size(60)
         .build_cartesian_2d(span(x_lo, x_hi), span(y_lo, y_hi))?;
-    chart
-        .configure_mesh()
-        .x_desc("service rate")
-        .y_desc("CO2 per passenger (kg)")
-        .draw()?;
-    for (i, (label, sr, sr_std, co2, co2_std)) in points.iter().enumerate() {
+    chart.configure_mesh().x_desc(x_desc).y_desc(y_desc).draw()?;
+    for (i, p) in points.iter().enumerate() {
         let color = Palette99::pick(i).to_rgba();
+        let ((x, x_lo, x_hi), (y, y_lo, y_hi)) = (p.x, p.y);
         chart.draw_series(std::iter::once(PathElement::new(
-            vec![(sr - sr_std, *co2), (sr + sr_std, *co2)],
+            vec![(x_lo, y), (x_hi, y)],
             color,
         )))?;
         chart.draw_series(std::iter::once(PathElement::new(
-            vec![(*sr, co2 - co2_std), (*sr, co2 + co2_std)],
+            vec![(x, y_lo), (x, y_hi)],
             color,
         )))?;
         chart
-            .draw_series(std::iter::once(Circle::new((*sr, *co2), 5, color.filled())))?
-            .label(label.as_str())
+            .draw_series(std::iter::once(Circle::new((x, y), 5, color.filled())))?
+            .label(p.label.as_str())
             .legend(move |(x, y)| Circle::new((x + 5, y), 4, color.filled()));
     }
     crate::plot::draw_legend(&mut chart)?;

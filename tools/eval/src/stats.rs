@@ -54,6 +54,34 @@ impl Paired {
         })
     }
 
+    /// The mean of `values` themselves with its 95 % interval: differences already taken
+    /// seed by seed, or a level (None without any value).
+    pub fn of_values(values: &[f64]) -> Option<Self> {
+        let known: Vec<Option<f64>> = values.iter().copied().map(Some).collect();
+        Self::of(&known, &vec![Some(0.0); known.len()])
+    }
+
+    /// `+m [+lo, +hi]` with `digits` decimals, and `*` after it when `mark` and the interval
+    /// excludes 0; the mean alone for one value.
+    pub fn signed_text(&self, digits: usize, mark: bool) -> String {
+        if self.n < 2 {
+            return format!("{:+.digits$}", self.mean);
+        }
+        let star = if mark && self.significant() { "*" } else { "" };
+        format!(
+            "{:+.digits$} [{:+.digits$}, {:+.digits$}]{star}",
+            self.mean, self.low, self.high
+        )
+    }
+
+    /// `m [lo, hi]` of a quantity that is never negative; the mean alone for one value.
+    pub fn level_text(&self, digits: usize) -> String {
+        if self.n < 2 {
+            return format!("{:.digits$}", self.mean);
+        }
+        format!("{:.digits$} [{:.digits$}, {:.digits$}]", self.mean, self.low, self.high)
+    }
+
     /// Whether the interval excludes 0 (the difference is not chance at the 5 % level).
     pub fn significant(&self) -> bool {
         self.low > 0.0 || self.high < 0.0
@@ -116,5 +144,18 @@ mod tests {
         assert_eq!(t_975(10), 2.228);
         assert_eq!(t_975(100), 1.96);
         assert!(ci95_half_width(1.0, 1).is_nan());
+    }
+
+    #[test]
+    fn an_interval_of_values_is_printed_signed_or_as_a_level() {
+        // 1, 2, 3: mean 2, sd 1, t(2) = 4.303, half-width 2.484.
+        let p = Paired::of_values(&[1.0, 2.0, 3.0]).unwrap();
+        assert_eq!(p.signed_text(2, true), "+2.00 [-0.48, +4.48]");
+        assert_eq!(p.level_text(3), "2.000 [-0.484, 4.484]");
+        let sure = Paired::of_values(&[1.0, 1.1, 0.9]).unwrap();
+        assert_eq!(sure.signed_text(1, true), "+1.0 [+0.8, +1.2]*");
+        assert_eq!(sure.signed_text(1, false), "+1.0 [+0.8, +1.2]");
+        assert_eq!(Paired::of_values(&[-0.5]).unwrap().signed_text(3, true), "-0.500");
+        assert_eq!(Paired::of_values(&[]), None);
     }
 }
