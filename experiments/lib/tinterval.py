@@ -1,5 +1,5 @@
 """95 % Student t-intervals of a mean over seeds, for the result scripts not yet ported to `star report`
-(co2-by-interval.py, tables.py). The eval's own tables (`star eval`) compute theirs in Rust."""
+(tables.py). The eval's own tables (`star eval`) compute theirs in Rust."""
 import math
 import statistics
 

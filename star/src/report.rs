@@ -30,6 +30,22 @@ pub enum ReportKind {
     /// pooled share, and each part's paired difference against `none`. Markdown on standard
     /// output.
     Duties(EvalFolder),
+    /// CO2 per passenger and service rate interval by interval through the runs (from each
+    /// run's steps.csv: passengers by when they were served, CO2 by when it was emitted), with
+    /// idle vehicles, and the paired difference against `none`: does the value of rebalancing
+    /// change as the fleet drifts from where it started? Markdown on standard output.
+    ByInterval {
+        /// A `star eval --out` folder.
+        folder: PathBuf,
+        #[arg(long)]
+        fleet: u64,
+        /// Interval width, seconds.
+        #[arg(long, default_value_t = 1800.0)]
+        interval_s: f64,
+        /// Also plot each policy's service rate and CO2 per passenger by interval (SVG).
+        #[arg(long)]
+        svg: Option<PathBuf>,
+    },
     /// CO2 per passenger against service rate, one policy of each of several `star eval`
     /// runs as a point with its 95 % interval both ways: an SVG.
     Frontier {
@@ -104,6 +120,23 @@ pub fn run(command: ReportCommand) -> anyhow::Result<()> {
                     cell.name
                 );
                 print!("{}", star_eval::duties::markdown(&table));
+            }
+        }
+        ReportKind::ByInterval {
+            folder,
+            fleet,
+            interval_s,
+            svg,
+        } => {
+            let rows = star_eval::by_interval::rows(&folder.join(format!("fleet-{fleet}")), interval_s)?;
+            println!(
+                "Fleet {fleet}, intervals of {:.0} min (`star report by-interval {} --fleet {fleet}`).\n",
+                interval_s / 60.0,
+                folder.display()
+            );
+            print!("{}", star_eval::by_interval::markdown(&rows));
+            if let Some(svg) = svg {
+                star_eval::by_interval::write_svg(&svg, fleet, &rows)?;
             }
         }
         ReportKind::Frontier {

@@ -76,6 +76,17 @@ fn eval_folder(root: &std::path::Path, runs: &[(&str, u64, f64, f64)]) -> std::p
             "seed": seed, "begin_s": 0.0, "end_s": 1800.0, "metrics": metrics,
         });
         std::fs::write(run.join("metrics.json"), report.to_string()).unwrap();
+        // One decision step closing the half hour, with the run's totals.
+        std::fs::write(
+            run.join("steps.csv"),
+            format!(
+                "{}\n0,1800,10,{},0,0,3,0,{:.4},0,1.0,1,1,20\n",
+                star_sumo_bridge::metrics::StepRecord::CSV_HEADER,
+                metrics["requests_served"],
+                metrics["fleet_co2_kg"].as_f64().unwrap()
+            ),
+        )
+        .unwrap();
     }
     eval
 }
@@ -158,6 +169,12 @@ fn the_moves_duties_and_frontier_reports_read_an_eval_folder_as_the_pages_show_t
         "{duties}"
     );
     assert!(duties.contains("| ha | 2 | +0.027 [+0.027, +0.027]* |"), "{duties}");
+    let (code, by_interval, err) = report(&["by-interval", folder, "--fleet", "10"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(
+        by_interval.contains("| 00:00 | ha | 2 | 10 | 3 | 1.033 | 0.600 | +0.033 [+0.033, +0.033]* | +0.100 [+0.100, +0.100]* |"),
+        "{by_interval}"
+    );
     let (code, _, err) = report(&["moves", folder, "--fleet", "100"]);
     assert_eq!(code, Some(1));
     assert!(err.contains("no finished runs at fleet 100"), "{err}");

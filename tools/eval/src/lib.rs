@@ -4,10 +4,11 @@
 //! charts ([`charts`], drawn with the shared [`plot`] helpers). The policy entries a sweep
 //! accepts are parsed in [`entries`]; [`robustness`] pairs every policy of finished sweeps with
 //! `none`, cell by cell, against the bar of a policy safe outside its training conditions;
-//! [`moves`] prices the moves and [`duties`] splits CO2 per passenger by duty, both on the
-//! finished runs of an eval folder as [`eval_dir`] reads it; [`frontier`] draws one policy of
+//! [`moves`] prices the moves, [`duties`] splits CO2 per passenger by duty and [`by_interval`]
+//! follows both through the run, half hour by half hour, all on the finished runs of an eval folder as [`eval_dir`] reads it; [`frontier`] draws one policy of
 //! several evals on one CO2–service chart. The binary only turns flags into a
 //! [`sweep::SweepPlan`] and says how one run is simulated.
+pub mod by_interval;
 pub mod charts;
 pub mod duties;
 pub mod entries;

@@ -232,3 +232,76 @@ pub fn write_scatter_panels_svg(
     root.present()?;
     Ok(())
 }
+
+/// Writes an SVG of stacked panels sharing an integer x axis labelled by `x_labels`, one line
+/// per named series in each panel (a legend in the first); NaN points are left out.
+pub fn write_series_panels_svg(
+    path: &Path,
+    title: &str,
+    x_labels: &std::collections::BTreeMap<usize, String>,
+    panels: &[(&str, Vec<(String, Vec<(usize, f64)>)>)],
+) -> anyhow::Result<()> {
+    let (Some(first), Some(last)) = (x_labels.keys().next(), x_labels.keys().next_back()) else {
+        return Ok(());
+    };
+    let x_range = (*first as f64 - 0.2)..(*last as f64 + 0.2);
+    let root = SVGBackend::new(path, (900, 320 * panels.len().max(1) as u32)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let root = root.titled(title, ("sans-serif", 18))?;
+    for (i, ((y_desc, series), area)) in panels
+        .iter()
+        .zip(root.split_evenly((panels.len().max(1), 1)))
+        .enumerate()
+    {
+        let finite = || {
+            series
+                .iter()
+                .flat_map(|(_, p)| p.iter().map(|(_, y)| *y))
+                .filter(|y| y.is_finite())
+        };
+        let (low, high) = (
+            finite().fold(f64::INFINITY, f64::min),
+            finite().fold(f64::NEG_INFINITY, f64::max),
+        );
+        let (low, high) = if low.is_finite() { (low, high) } else { (0.0, 1.0) };
+        let pad = ((high - low) * 0.1).max(1e-3);
+        let mut chart = ChartBuilder::on(&area)
+            .margin(10)
+            .x_label_area_size(35)
+            .y_label_area_size(60)
+            .build_cartesian_2d(x_range.clone(), (low - pad)..(high + pad))?;
+        let label = |x: &f64| {
+            let k = x.round();
+            match x_labels.get(&(k as usize)) {
+                Some(text) if (x - k).abs() < 1e-6 && k >= 0.0 => text.clone(),
+                _ => String::new(),
+            }
+        };
+        chart
+            .configure_mesh()
+            .x_labels(x_labels.len() * 2 + 1)
+            .x_label_formatter(&label)
+            .x_desc("interval starting at")
+            .y_desc(*y_desc)
+            .draw()?;
+        for (j, (name, points)) in series.iter().enumerate() {
+            let color = Palette99::pick(j).to_rgba();
+            let finite = points.iter().filter(|(_, y)| y.is_finite());
+            let drawn = chart.draw_series(LineSeries::new(
+                finite.clone().map(|(x, y)| (*x as f64, *y)),
+                color.stroke_width(2),
+            ))?;
+            if i == 0 {
+                drawn
+                    .label(name.as_str())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+            }
+            chart.draw_series(finite.map(|(x, y)| Circle::new((*x as f64, *y), 3, color.filled())))?;
+        }
+        if i == 0 {
+            draw_legend(&mut chart)?;
+        }
+    }
+    root.present()?;
+    Ok(())
+}
