@@ -2,7 +2,7 @@
 # Does a seed fix a run? The same `star eval` seeds run twice, once on a quiet machine and
 # once with two CPU hogs beside it, with the dispatcher's work limits (the default) and with
 # them lifted so that only the clock stops a solve (the behaviour before the limits). Each
-# pair of runs is compared field by field (experiments/lib/compare-runs.py).
+# pair of runs is compared field by field (`star report compare`).
 #
 #   experiments/dispatch-reproducibility/run.sh OUT_DIR
 #
@@ -51,7 +51,7 @@ done
     echo
     echo "## $limits limits"
     echo
-    python3 experiments/lib/compare-runs.py "$out/$limits-quiet" "$out/$limits-loaded"
+    "$STAR" report compare "$out/$limits-quiet" "$out/$limits-loaded"
     for load in quiet loaded; do
       log="$out/$limits-$load.log"
       solves() { sed 's/\x1b\[[0-9;]*m//g' "$log" | grep 'dispatch phases'; }

@@ -1,5 +1,5 @@
-"""Plain-SVG axes for the result scripts (learning-column-plot.py and
-the speeds plot): one frame with a title, axis labels, ticks and a legend, and the
+"""Plain-SVG axes for the result scripts (the speeds plot of
+how-much-traffic-makes-lower-manhattan-as-slow-as-it-is): one frame with a title, axis labels, ticks and a legend, and the
 marks drawn in data coordinates. No plotting library, so the scripts run on the bootstrap's
 bare Python."""
 

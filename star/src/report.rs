@@ -1,6 +1,7 @@
 //! `star report`: tables and charts computed from finished runs, the ones the result pages show.
 use star_eval::eval_dir::{CellRuns, read_cells};
 use star_eval::frontier::FrontierEntry;
+use star_eval::learning::Curve;
 use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
@@ -45,6 +46,34 @@ pub enum ReportKind {
         /// Also plot each policy's service rate and CO2 per passenger by interval (SVG).
         #[arg(long)]
         svg: Option<PathBuf>,
+    },
+    /// How STAR's attention weight of a vehicle relates to its region's congestion and to
+    /// its distance from the nearest open request (the paper's Fig. 5 as numbers): Pearson's
+    /// and Spearman's correlation over every attention.csv of each policy folder. Markdown.
+    Attention {
+        /// A `star eval --out` folder.
+        folder: PathBuf,
+        /// Policy folders to read (default: every `star*` one).
+        policies: Vec<String>,
+    },
+    /// Whether two `star eval --out` folders hold the same runs: for every fleet/policy/seed
+    /// both hold, metrics.json field by field (run id and wall times aside) and trips.csv.
+    /// Markdown on standard output.
+    Compare { a: PathBuf, b: PathBuf },
+    /// One column of several `star train` learning curves (learning.csv) against the episode,
+    /// a line per training: an SVG.
+    Learning {
+        /// The SVG to write.
+        #[arg(long)]
+        out: PathBuf,
+        /// The learning.csv column, e.g. mean_forecast_mae.
+        #[arg(long)]
+        column: String,
+        #[arg(long)]
+        title: String,
+        /// LABEL=LEARNING_CSV.
+        #[arg(required = true)]
+        curves: Vec<Curve>,
     },
     /// CO2 per passenger against service rate, one policy of each of several `star eval`
     /// runs as a point with its 95 % interval both ways: an SVG.
@@ -138,6 +167,23 @@ pub fn run(command: ReportCommand) -> anyhow::Result<()> {
             if let Some(svg) = svg {
                 star_eval::by_interval::write_svg(&svg, fleet, &rows)?;
             }
+        }
+        ReportKind::Attention { folder, policies } => {
+            let rows = star_eval::attention::summaries(&folder, &policies)?;
+            print!("{}", star_eval::attention::markdown(&rows));
+        }
+        ReportKind::Compare { a, b } => {
+            let rows = star_eval::compare::compare(&a, &b)?;
+            print!("{}", star_eval::compare::markdown(&a, &b, &rows));
+        }
+        ReportKind::Learning {
+            out,
+            column,
+            title,
+            curves,
+        } => {
+            star_eval::learning::write_svg(&out, &column, &title, &curves)?;
+            println!("wrote {} ({} curves)", out.display(), curves.len());
         }
         ReportKind::Frontier {
             out,

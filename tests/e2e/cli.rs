@@ -175,6 +175,9 @@ fn the_moves_duties_and_frontier_reports_read_an_eval_folder_as_the_pages_show_t
         by_interval.contains("| 00:00 | ha | 2 | 10 | 3 | 1.033 | 0.600 | +0.033 [+0.033, +0.033]* | +0.100 [+0.100, +0.100]* |"),
         "{by_interval}"
     );
+    let (code, same, err) = report(&["compare", folder, folder]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(same.contains("4 of 4 runs identical."), "{same}");
     let (code, _, err) = report(&["moves", folder, "--fleet", "100"]);
     assert_eq!(code, Some(1));
     assert!(err.contains("no finished runs at fleet 100"), "{err}");

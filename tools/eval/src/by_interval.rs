@@ -233,6 +233,7 @@ pub fn write_svg(path: &Path, fleet: u64, rows: &[IntervalRow]) -> anyhow::Resul
     crate::plot::write_series_panels_svg(
         path,
         &format!("Fleet {fleet}: service rate and CO2 per passenger by interval (mean over seeds)"),
+        "interval starting at",
         &labels,
         &[
             ("service rate (higher is better)", series(|r| r.service)),

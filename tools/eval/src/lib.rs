@@ -5,15 +5,20 @@
 //! accepts are parsed in [`entries`]; [`robustness`] pairs every policy of finished sweeps with
 //! `none`, cell by cell, against the bar of a policy safe outside its training conditions;
 //! [`moves`] prices the moves, [`duties`] splits CO2 per passenger by duty and [`by_interval`]
-//! follows both through the run, half hour by half hour, all on the finished runs of an eval folder as [`eval_dir`] reads it; [`frontier`] draws one policy of
-//! several evals on one CO2–service chart. The binary only turns flags into a
+//! follows both through the run, half hour by half hour, [`attention`] correlates STAR's
+//! attention weights with congestion and distance, all on the finished runs of an eval folder as [`eval_dir`] reads it; [`frontier`] draws one policy of
+//! several evals on one CO2–service chart; [`compare`] tells whether two eval folders hold the
+//! same runs; [`learning`] plots one column of several learning curves. The binary only turns flags into a
 //! [`sweep::SweepPlan`] and says how one run is simulated.
+pub mod attention;
 pub mod by_interval;
 pub mod charts;
+pub mod compare;
 pub mod duties;
 pub mod entries;
 pub mod eval_dir;
 pub mod frontier;
+pub mod learning;
 pub mod moves;
 pub mod plot;
 pub mod robustness;

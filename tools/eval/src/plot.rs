@@ -238,6 +238,7 @@ pub fn write_scatter_panels_svg(
 pub fn write_series_panels_svg(
     path: &Path,
     title: &str,
+    x_desc: &str,
     x_labels: &std::collections::BTreeMap<usize, String>,
     panels: &[(&str, Vec<(String, Vec<(usize, f64)>)>)],
 ) -> anyhow::Result<()> {
@@ -281,7 +282,7 @@ pub fn write_series_panels_svg(
             .configure_mesh()
             .x_labels(x_labels.len() * 2 + 1)
             .x_label_formatter(&label)
-            .x_desc("interval starting at")
+            .x_desc(x_desc)
             .y_desc(*y_desc)
             .draw()?;
         for (j, (name, points)) in series.iter().enumerate() {
