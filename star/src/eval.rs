@@ -139,7 +139,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<()> {
 fn write_outputs(
     args: &EvalArgs,
     runs: &[Run],
-    outcomes: Vec<anyhow::Result<star_sumo_bridge::metrics::Metrics>>,
+    outcomes: Vec<anyhow::Result<star_closed_loop::metrics::Metrics>>,
 ) -> anyhow::Result<()> {
     let cells = tables::cells(runs.iter().map(|r| (r.fleet, r.entry.as_str())), outcomes)?;
     tables::write_all(&args.sim.out, &cells, args.seeds, &args.baselines)?;

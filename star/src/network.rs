@@ -84,7 +84,7 @@ fn calibrate(args: CalibrateArgs) -> anyhow::Result<()> {
 }
 
 /// A calibration's runs as `star sim` runs them (its summary and plots).
-fn simulate(spec: SimulationSpec) -> anyhow::Result<star_sumo_bridge::closed_loop::RunReport> {
+fn simulate(spec: SimulationSpec) -> anyhow::Result<star_closed_loop::RunReport> {
     crate::sim::simulate(spec, None, None)
 }
 

@@ -11,10 +11,11 @@ use star_serving::{ForecastChoice, Learned, PreparedRun, serve_learned};
 use star_domain as d;
 use star_roadnet::Regions;
 use star_scenarios::catalog::Split;
-use star_sumo_bridge::closed_loop::RunReport;
+use star_closed_loop::RunReport;
 use star_scenarios::demand::DemandSpec;
 use star_sumo_bridge::simulation::{RegionsFrom, ServiceAddrs};
-use star_sumo_bridge::{FleetStart, ScenarioSource, SimulationSpec};
+use star_closed_loop::FleetStart;
+use star_sumo_bridge::{ScenarioSource, SimulationSpec};
 use std::path::{Path, PathBuf};
 
 /// `star sim`: one run's flags, and what only a single run from the command line does.
@@ -384,7 +385,7 @@ fn write_plots(out: &Path, report: &RunReport) -> anyhow::Result<()> {
     star_eval::plot::write_steps_svg(&out.join("steps.svg"), &report.steps, &title)?;
     if !report.attention.is_empty() {
         let points =
-            |x: &dyn Fn(&star_sumo_bridge::closed_loop::AttentionRecord) -> Option<f64>| {
+            |x: &dyn Fn(&star_closed_loop::AttentionRecord) -> Option<f64>| {
                 report
                     .attention
                     .iter()
@@ -462,7 +463,7 @@ pub fn run(command: SimCommand) -> anyhow::Result<()> {
         };
         columns.push((policy, simulate(compared, None, None)?.metrics));
     }
-    let named: Vec<(&str, &star_sumo_bridge::metrics::Metrics)> =
+    let named: Vec<(&str, &star_closed_loop::metrics::Metrics)> =
         columns.iter().map(|(p, m)| (p.name(), m)).collect();
     let compared: Vec<&str> = compare.iter().map(|p| p.name()).collect();
     println!(
@@ -470,7 +471,7 @@ pub fn run(command: SimCommand) -> anyhow::Result<()> {
         spec.policy,
         compared.join(", "),
         spec.seed,
-        star_sumo_bridge::metrics::Metrics::side_by_side(&named)
+        star_closed_loop::metrics::Metrics::side_by_side(&named)
     );
     finish()
 }

@@ -34,7 +34,7 @@ fn no_checkpoints(checkpoints: &[PathBuf]) -> Result<(), ServingError> {
 pub fn learned_policies(
     policy: PolicyChoice,
     _checkpoint: Option<&Path>,
-    _inputs: &star_sumo_bridge::closed_loop::SimulationInputs,
+    _inputs: &star_closed_loop::SimulationInputs,
     _nearest_requests: usize,
 ) -> Result<(Learned, Option<String>), ServingError> {
     heuristic_only(policy)?;

@@ -25,7 +25,7 @@ fn bad(flag: &'static str, stem: &Path, message: impl std::fmt::Display) -> Serv
 pub fn learned_policies(
     policy: PolicyChoice,
     checkpoint: Option<&Path>,
-    inputs: &star_sumo_bridge::closed_loop::SimulationInputs,
+    inputs: &star_closed_loop::SimulationInputs,
     nearest_requests: usize,
 ) -> Result<(Learned, Option<String>), ServingError> {
     let Some(stem) = checkpoint_stem(policy, checkpoint)? else {

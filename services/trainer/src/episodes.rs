@@ -18,7 +18,7 @@ use star_features::observation::ObservationFrame;
 use star_marl::{LearnerSettings, PolicyKind, PolicyLearner};
 use star_policy::learned::LearnedPolicies;
 use star_storage::Store;
-use star_sumo_bridge::closed_loop::RunReport;
+use star_closed_loop::RunReport;
 use star_sumo_bridge::{ScenarioSource, SimulationSpec};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;

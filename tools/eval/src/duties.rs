@@ -6,7 +6,7 @@
 //! The last column is the share of served passengers who were pooled.
 use crate::eval_dir::CellRuns;
 use crate::stats::Paired;
-use star_sumo_bridge::metrics::Metrics;
+use star_closed_loop::metrics::Metrics;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 

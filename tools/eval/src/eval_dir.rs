@@ -2,7 +2,7 @@
 //! one cell per fleet size, runs by policy and seed. Unfinished runs (no metrics.json yet) are
 //! left out, so a report can be drawn while a sweep still runs.
 use anyhow::Context as _;
-use star_sumo_bridge::metrics::Metrics;
+use star_closed_loop::metrics::Metrics;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 

@@ -5,7 +5,7 @@
 use crate::eval_dir::CellRuns;
 use crate::stats::Paired;
 use anyhow::Context as _;
-use star_sumo_bridge::metrics::Metrics;
+use star_closed_loop::metrics::Metrics;
 use std::fmt::Write as _;
 
 /// One policy of a cell against `none`.

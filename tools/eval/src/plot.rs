@@ -1,6 +1,6 @@
 //! Pictures of results: a run's per-step service rate and fleet CO2, and learning curves.
 use plotters::prelude::*;
-use star_sumo_bridge::metrics::StepRecord;
+use star_closed_loop::metrics::StepRecord;
 use std::path::Path;
 
 /// The legend of every chart here: its labelled series on a translucent white box.

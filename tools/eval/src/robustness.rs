@@ -6,7 +6,7 @@
 pub use crate::eval_dir::{CellRuns, read_cells};
 use crate::stats::{Paired, mean_std};
 use anyhow::Context as _;
-use star_sumo_bridge::metrics::Metrics;
+use star_closed_loop::metrics::Metrics;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 

@@ -4,7 +4,7 @@
 use crate::entries::{entry_policy, guarded, sumo_dispatcher};
 use anyhow::Context as _;
 use star_sumo_bridge::SimulationSpec;
-use star_sumo_bridge::metrics::Metrics;
+use star_closed_loop::metrics::Metrics;
 use std::path::{Path, PathBuf};
 
 /// One run of the sweep.
@@ -261,7 +261,7 @@ pub fn run_all(
 }
 
 /// What a finished run's metrics.json records about how it was made, and its metrics: the
-/// part of `star_sumo_bridge::RunReport` a sweep reads back, by type. Runs written before
+/// part of `star_closed_loop::RunReport` a sweep reads back, by type. Runs written before
 /// `fleet_start` and `idle_mode` were recorded started at the pickups and parked anywhere
 /// (the defaults).
 #[derive(Debug, Clone, serde::Deserialize)]
@@ -270,7 +270,7 @@ pub struct RecordedRun {
     pub begin_s: f64,
     pub end_s: f64,
     #[serde(default)]
-    pub fleet_start: star_sumo_bridge::FleetStart,
+    pub fleet_start: star_closed_loop::FleetStart,
     #[serde(default)]
     pub idle_mode: star_domain::IdleMode,
     pub metrics: Metrics,
@@ -350,12 +350,12 @@ mod tests {
         let mut sim =
             SimulationSpec::new(star_sumo_bridge::ScenarioSource::Grid { size: None }, "x");
         (sim.seed, sim.begin_s, sim.end_s, sim.fleet) = (3, 28_800.0, 30_600.0, 2);
-        sim.fleet_start = star_sumo_bridge::FleetStart::Dropoffs;
+        sim.fleet_start = star_closed_loop::FleetStart::Dropoffs;
         write(Some("dropoffs"));
         assert_eq!(finished_run(&file, &sim).unwrap(), metrics);
         let refused = |sim: &SimulationSpec| format!("{:#}", finished_run(&file, sim).unwrap_err());
         let other_start = SimulationSpec {
-            fleet_start: star_sumo_bridge::FleetStart::Pickups,
+            fleet_start: star_closed_loop::FleetStart::Pickups,
             ..sim.clone()
         };
         let e = refused(&other_start);

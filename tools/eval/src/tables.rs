@@ -3,7 +3,7 @@
 //! Markdown and CSV.
 use crate::entries::policy_kind;
 use crate::stats::{Paired, ci95_half_width, mean_std};
-use star_sumo_bridge::metrics::Metrics;
+use star_closed_loop::metrics::Metrics;
 use std::fmt::Write as _;
 use std::path::Path;
 
