@@ -3,7 +3,8 @@
 //! `attention.csv` of an evaluation (a STAR run writes one). Pearson's and Spearman's
 //! correlation of the relative weight (α_v · n, 1 = uniform) with each; a mixer that learned
 //! credit assignment would show weights that move with them, |r| < 0.1 is no structure.
-use anyhow::Context as _;
+use crate::error::{ReportError, Result};
+use crate::eval_dir::{entries, name};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -80,17 +81,10 @@ pub fn spearman(xs: &[f64], ys: &[f64]) -> f64 {
 /// Every policy folder of `root/fleet-F/` whose name is in `policies` (default: every `star*`
 /// one), over all its seeds' attention.csv; a row that does not parse is an error naming the
 /// file and line.
-pub fn summaries(root: &Path, policies: &[String]) -> anyhow::Result<Vec<AttentionSummary>> {
-    let list = |dir: &Path| -> anyhow::Result<Vec<std::path::PathBuf>> {
-        let mut paths: Vec<_> = std::fs::read_dir(dir)
-            .with_context(|| format!("cannot read {}", dir.display()))?
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.is_dir())
-            .collect();
-        paths.sort();
-        Ok(paths)
+pub fn summaries(root: &Path, policies: &[String]) -> Result<Vec<AttentionSummary>> {
+    let list = |dir: &Path| -> Result<Vec<std::path::PathBuf>> {
+        Ok(entries(dir)?.into_iter().filter(|p| p.is_dir()).collect())
     };
-    let name = |p: &Path| p.file_name().unwrap_or_default().to_string_lossy().into_owned();
     let mut out = Vec::new();
     for fleet_dir in list(root)? {
         let Some(fleet) = name(&fleet_dir).strip_prefix("fleet-").and_then(|f| f.parse().ok())
@@ -113,10 +107,10 @@ pub fn summaries(root: &Path, policies: &[String]) -> anyhow::Result<Vec<Attenti
                 if !file.exists() {
                     continue;
                 }
-                let mut reader = csv::Reader::from_path(&file)
-                    .with_context(|| format!("cannot read {}", file.display()))?;
-                for (i, row) in reader.deserialize::<AttentionRow>().enumerate() {
-                    let row = row.with_context(|| format!("{}:{}", file.display(), i + 2))?;
+                let bad = |e| ReportError::csv(&file, "not an attention.csv row", e);
+                let mut reader = csv::Reader::from_path(&file).map_err(bad)?;
+                for row in reader.deserialize::<AttentionRow>() {
+                    let row = row.map_err(bad)?;
                     // One agent: its weight is 1 whatever it learned.
                     let Some(nearest) = row.nearest_request_m else {
                         continue;
@@ -207,7 +201,8 @@ mod tests {
         let none = summaries(dir.path(), &["none".to_owned()]).unwrap();
         assert!(markdown(&none).contains("| 10 | none | 0 | — |"));
         std::fs::write(star.join("attention.csv"), format!("{header}1,a,heavy,2,0.5,100\n")).unwrap();
-        let e = format!("{:#}", summaries(dir.path(), &[]).unwrap_err());
-        assert!(e.contains("attention.csv:2"), "{e}");
+        let e = summaries(dir.path(), &[]).unwrap_err();
+        assert!(matches!(e, ReportError::Csv { line: 2, .. }), "{e:?}");
+        assert!(e.to_string().contains("attention.csv:2: not an attention.csv row"), "{e}");
     }
 }

@@ -4,9 +4,10 @@
 //! served and the fleet's cumulative CO2; an interval's figures are the differences of those
 //! totals across it (CO2 by when it was emitted, passengers by when they were served), and
 //! its idle vehicles the mean over its decision steps.
+use crate::error::{ReportError, Result};
+use crate::eval_dir::{entries, name};
 use crate::stats::Paired;
 use crate::sweep::RecordedRun;
-use anyhow::Context as _;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -46,15 +47,13 @@ pub fn read_intervals(
     steps_csv: &Path,
     begin_s: f64,
     width_s: f64,
-) -> anyhow::Result<BTreeMap<usize, IntervalTotals>> {
-    let mut reader = csv::Reader::from_path(steps_csv)
-        .with_context(|| format!("cannot read {}", steps_csv.display()))?;
+) -> Result<BTreeMap<usize, IntervalTotals>> {
+    let bad = |e| ReportError::csv(steps_csv, "not a steps.csv row", e);
+    let mut reader = csv::Reader::from_path(steps_csv).map_err(bad)?;
     let mut totals: BTreeMap<usize, (IntervalTotals, u64, usize)> = BTreeMap::new();
     let (mut received, mut served, mut co2) = (0u64, 0u64, 0.0f64);
-    for (i, row) in reader.deserialize::<StepRow>().enumerate() {
-        let row = row.with_context(|| {
-            format!("{}:{}: not a steps.csv row", steps_csv.display(), i + 2)
-        })?;
+    for row in reader.deserialize::<StepRow>() {
+        let row = row.map_err(bad)?;
         let k = (((row.time_s - begin_s) / width_s).ceil() as i64 - 1).max(0) as usize;
         let (t, idle_sum, steps) = totals.entry(k).or_default();
         t.received += row.requests_received.saturating_sub(received);
@@ -64,7 +63,9 @@ pub fn read_intervals(
         *steps += 1;
         (received, served, co2) = (row.requests_received, row.requests_served, row.fleet_co2_kg);
     }
-    anyhow::ensure!(!totals.is_empty(), "{}: no steps", steps_csv.display());
+    if totals.is_empty() {
+        return Err(ReportError::Nothing(format!("{}: no steps", steps_csv.display())));
+    }
     Ok(totals
         .into_iter()
         .map(|(k, (mut t, idle_sum, steps))| {
@@ -93,28 +94,21 @@ pub struct IntervalRow {
 
 /// Every policy's runs of `fleet_dir` (`POLICY/seed-S/steps.csv` beside its metrics.json),
 /// interval by interval, `none` first in each interval; an error without `none` runs.
-pub fn rows(fleet_dir: &Path, width_s: f64) -> anyhow::Result<Vec<IntervalRow>> {
-    anyhow::ensure!(
-        width_s > 0.0,
-        "the interval must be a positive number of seconds, not {width_s}"
-    );
+pub fn rows(fleet_dir: &Path, width_s: f64) -> Result<Vec<IntervalRow>> {
+    if !(width_s > 0.0) {
+        return Err(ReportError::Nothing(format!(
+            "the interval must be a positive number of seconds, not {width_s}"
+        )));
+    }
     let mut runs: BTreeMap<String, BTreeMap<u64, BTreeMap<usize, IntervalTotals>>> =
         BTreeMap::new();
     let mut start = None;
-    let read = |dir: &Path| -> anyhow::Result<Vec<std::path::PathBuf>> {
-        let mut paths = std::fs::read_dir(dir)
-            .with_context(|| format!("cannot read {}", dir.display()))?
-            .map(|e| e.map(|e| e.path()))
-            .collect::<Result<Vec<_>, _>>()?;
-        paths.sort();
-        Ok(paths)
-    };
-    for policy_dir in read(fleet_dir)? {
-        let policy = policy_dir.file_name().unwrap_or_default().to_string_lossy().into_owned();
+    for policy_dir in entries(fleet_dir)? {
+        let policy = name(&policy_dir);
         if !policy_dir.is_dir() {
             continue;
         }
-        for run_dir in read(&policy_dir)? {
+        for run_dir in entries(&policy_dir)? {
             let (steps, metrics) = (run_dir.join("steps.csv"), run_dir.join("metrics.json"));
             if !steps.exists() || !metrics.exists() {
                 continue; // not a finished run
@@ -125,9 +119,9 @@ pub fn rows(fleet_dir: &Path, width_s: f64) -> anyhow::Result<Vec<IntervalRow>> 
             runs.entry(policy.clone()).or_default().insert(run.seed, intervals);
         }
     }
-    let base = runs
-        .get("none")
-        .with_context(|| format!("{}: no `none` runs to pair against", fleet_dir.display()))?;
+    let base = runs.get("none").ok_or_else(|| ReportError::NoNone {
+        cell: fleet_dir.display().to_string(),
+    })?;
     let start = start.unwrap_or(0.0);
     let clock = |k: usize| {
         let s = start + k as f64 * width_s;
@@ -208,7 +202,7 @@ pub fn markdown(rows: &[IntervalRow]) -> String {
 }
 
 /// Service rate (top) and CO2 per passenger (bottom) by interval, a line per policy.
-pub fn write_svg(path: &Path, fleet: u64, rows: &[IntervalRow]) -> anyhow::Result<()> {
+pub fn write_svg(path: &Path, fleet: u64, rows: &[IntervalRow]) -> Result<()> {
     let mut policies: Vec<&str> = Vec::new();
     for r in rows {
         if !policies.contains(&r.policy.as_str()) {
@@ -243,6 +237,7 @@ pub fn write_svg(path: &Path, fleet: u64, rows: &[IntervalRow]) -> anyhow::Resul
             ),
         ],
     )
+    .map_err(|e| ReportError::plot(path, e))
 }
 
 #[cfg(test)]
@@ -323,11 +318,12 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         write_run(dir.path(), "ha", 1, &[(29700.0, 1, 1, 1.0, 1)]);
         let e = rows(dir.path(), 1800.0).unwrap_err().to_string();
-        assert!(e.contains("no `none` runs to pair against"), "{e}");
+        assert!(e.contains("no `none` runs to pair with"), "{e}");
         let steps = dir.path().join("ha/seed-1/steps.csv");
         std::fs::write(&steps, format!("{HEADER}\n0,29700,ten,1,0,0,1,0,1.0,0,1.0,1,1,0\n")).unwrap();
-        let e = format!("{:#}", read_intervals(&steps, 28800.0, 1800.0).unwrap_err());
-        assert!(e.contains("steps.csv:2: not a steps.csv row"), "{e}");
+        let e = read_intervals(&steps, 28800.0, 1800.0).unwrap_err();
+        assert!(matches!(e, ReportError::Csv { line: 2, .. }), "{e:?}");
+        assert!(e.to_string().contains("steps.csv:2: not a steps.csv row"), "{e}");
         assert!(rows(dir.path(), 0.0).unwrap_err().to_string().contains("positive"));
     }
 }

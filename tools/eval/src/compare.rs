@@ -1,7 +1,8 @@
 //! Are two `star eval --out` folders the same runs? For every fleet/policy/seed both hold,
 //! metrics.json is compared field by field (the wall-clock fields `run` and `timing` aside)
 //! and trips.csv byte for byte: what a reproducibility check reads.
-use anyhow::Context as _;
+use crate::error::{ReportError, Result};
+use crate::eval_dir::{entries, name};
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -24,16 +25,11 @@ pub struct RunComparison {
 }
 
 /// `fleet-F/POLICY/seed-S` → run folder, for every finished run of an eval folder.
-fn runs(root: &Path) -> anyhow::Result<BTreeMap<String, PathBuf>> {
+fn runs(root: &Path) -> Result<BTreeMap<String, PathBuf>> {
     let mut found = BTreeMap::new();
-    let list = |dir: &Path| -> anyhow::Result<Vec<PathBuf>> {
-        Ok(std::fs::read_dir(dir)
-            .with_context(|| format!("cannot read {}", dir.display()))?
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.is_dir())
-            .collect())
+    let list = |dir: &Path| -> Result<Vec<PathBuf>> {
+        Ok(entries(dir)?.into_iter().filter(|p| p.is_dir()).collect())
     };
-    let name = |p: &Path| p.file_name().unwrap_or_default().to_string_lossy().into_owned();
     for fleet in list(root)?.into_iter().filter(|p| name(p).starts_with("fleet-")) {
         for policy in list(&fleet)? {
             for seed in list(&policy)?.into_iter().filter(|p| name(p).starts_with("seed-")) {
@@ -61,12 +57,15 @@ fn flatten(value: &Value, prefix: &str, out: &mut BTreeMap<String, Value>) {
     }
 }
 
-fn load(run: &Path) -> anyhow::Result<(Value, Option<Vec<u8>>)> {
+fn load(run: &Path) -> Result<(Value, Option<Vec<u8>>)> {
     let file = run.join("metrics.json");
-    let text =
-        std::fs::read_to_string(&file).with_context(|| format!("cannot read {}", file.display()))?;
-    let mut report: Value = serde_json::from_str(&text)
-        .with_context(|| format!("{}: not a run's metrics.json", file.display()))?;
+    let text = std::fs::read_to_string(&file).map_err(ReportError::read(&file))?;
+    let mut report: Value = serde_json::from_str(&text).map_err(|source| {
+        ReportError::NotMetrics {
+            path: file.clone(),
+            source,
+        }
+    })?;
     if let Value::Object(fields) = &mut report {
         for field in CLOCK_FIELDS {
             fields.remove(field);
@@ -77,7 +76,7 @@ fn load(run: &Path) -> anyhow::Result<(Value, Option<Vec<u8>>)> {
 }
 
 /// Every run both folders hold; an error when they share none.
-pub fn compare(a: &Path, b: &Path) -> anyhow::Result<Vec<RunComparison>> {
+pub fn compare(a: &Path, b: &Path) -> Result<Vec<RunComparison>> {
     let (a_runs, b_runs) = (runs(a)?, runs(b)?);
     let mut rows = Vec::new();
     for (key, a_dir) in &a_runs {
@@ -111,12 +110,13 @@ pub fn compare(a: &Path, b: &Path) -> anyhow::Result<Vec<RunComparison>> {
                 .map(|v| v.map(|v| v as u64)),
         });
     }
-    anyhow::ensure!(
-        !rows.is_empty(),
-        "{} and {} share no fleet-*/POLICY/seed-*/metrics.json",
-        a.display(),
-        b.display()
-    );
+    if rows.is_empty() {
+        return Err(ReportError::Nothing(format!(
+            "{} and {} share no fleet-*/POLICY/seed-*/metrics.json",
+            a.display(),
+            b.display()
+        )));
+    }
     Ok(rows)
 }
 

@@ -1,10 +1,24 @@
 //! A `star eval --out` folder as the reports read it: `FOLDER/fleet-F/POLICY/seed-S/metrics.json`,
 //! one cell per fleet size, runs by policy and seed. Unfinished runs (no metrics.json yet) are
 //! left out, so a report can be drawn while a sweep still runs.
-use anyhow::Context as _;
+use crate::error::{ReportError, Result};
 use star_closed_loop::metrics::Metrics;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+
+/// The entries of `dir`, sorted by path.
+pub fn entries(dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut found = std::fs::read_dir(dir)
+        .and_then(|listing| listing.map(|e| e.map(|e| e.path())).collect::<std::io::Result<Vec<_>>>())
+        .map_err(ReportError::read(dir))?;
+    found.sort();
+    Ok(found)
+}
+
+/// The last part of a path, as text.
+pub fn name(path: &Path) -> String {
+    path.file_name().unwrap_or_default().to_string_lossy().into_owned()
+}
 
 /// One cell's runs: by policy (folder name), by seed.
 #[derive(Debug, Clone, Default)]
@@ -16,27 +30,18 @@ pub struct CellRuns {
 }
 
 /// The cells of one `star eval --out` folder, by fleet size (`FOLDER/fleet-F/POLICY/seed-S/metrics.json`).
-pub fn read_cells(root: &Path) -> anyhow::Result<Vec<CellRuns>> {
+pub fn read_cells(root: &Path) -> Result<Vec<CellRuns>> {
     let number = |name: &str, prefix: &str| name.strip_prefix(prefix)?.parse::<u64>().ok();
-    let entries = |dir: &Path| -> anyhow::Result<Vec<PathBuf>> {
-        let listing =
-            std::fs::read_dir(dir).with_context(|| format!("cannot read {}", dir.display()))?;
-        let mut found = listing
-            .map(|e| e.map(|e| e.path()))
-            .collect::<Result<Vec<_>, _>>()
-            .with_context(|| format!("cannot read {}", dir.display()))?;
-        found.sort();
-        Ok(found)
-    };
     let mut fleets: Vec<(u64, PathBuf)> = entries(root)?
         .into_iter()
         .filter_map(|p| Some((number(&p.file_name()?.to_string_lossy(), "fleet-")?, p)))
         .collect();
-    anyhow::ensure!(
-        !fleets.is_empty(),
-        "{}: no fleet-*/ folders (a `star eval --out` folder?)",
-        root.display()
-    );
+    if fleets.is_empty() {
+        return Err(ReportError::Nothing(format!(
+            "{}: no fleet-*/ folders (a `star eval --out` folder?)",
+            root.display()
+        )));
+    }
     fleets.sort();
     let parts: Vec<String> = root
         .components()

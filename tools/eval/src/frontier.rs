@@ -2,7 +2,7 @@
 //! runs (read from their `table3.csv`) as a point, service rate against CO2 per passenger
 //! with its 95 % interval over seeds both ways — the trade-off that the yardsticks trace.
 use crate::charts::{Point, write_points};
-use anyhow::Context as _;
+use crate::error::{EntryFormatError, ReportError, Result};
 use std::path::{Path, PathBuf};
 
 /// `LABEL=TABLE3_CSV:POLICY`: which policy of which evaluation, and its legend label.
@@ -14,10 +14,13 @@ pub struct FrontierEntry {
 }
 
 impl std::str::FromStr for FrontierEntry {
-    type Err = String;
+    type Err = EntryFormatError;
 
-    fn from_str(text: &str) -> Result<Self, String> {
-        let bad = || format!("'{text}': expected LABEL=TABLE3_CSV:POLICY");
+    fn from_str(text: &str) -> std::result::Result<Self, EntryFormatError> {
+        let bad = || EntryFormatError {
+            text: text.to_owned(),
+            expected: "LABEL=TABLE3_CSV:POLICY",
+        };
         let (label, rest) = text.split_once('=').ok_or_else(bad)?;
         let (table, policy) = rest.rsplit_once(':').ok_or_else(bad)?;
         if label.is_empty() || table.is_empty() || policy.is_empty() {
@@ -44,14 +47,13 @@ struct TableRow {
 
 /// The entry's point at `fleet`: an error naming the file (and line, for a row that does not
 /// parse) or the missing fleet and policy.
-pub fn point(entry: &FrontierEntry, fleet: u64) -> anyhow::Result<Point> {
+pub fn point(entry: &FrontierEntry, fleet: u64) -> Result<Point> {
     let file = &entry.table;
-    let mut reader = csv::Reader::from_path(file)
-        .with_context(|| format!("cannot read {}", file.display()))?;
+    let bad = |e| ReportError::csv(file, "not a table3.csv row", e);
+    let mut reader = csv::Reader::from_path(file).map_err(bad)?;
     let (mut service, mut co2) = (None, None);
-    for (i, row) in reader.deserialize::<TableRow>().enumerate() {
-        // Line 1 is the header.
-        let row = row.with_context(|| format!("{}:{}", file.display(), i + 2))?;
+    for row in reader.deserialize::<TableRow>() {
+        let row = row.map_err(bad)?;
         if row.fleet != fleet || row.policy != entry.policy {
             continue;
         }
@@ -68,20 +70,20 @@ pub fn point(entry: &FrontierEntry, fleet: u64) -> anyhow::Result<Point> {
             x,
             y,
         }),
-        _ => anyhow::bail!(
+        _ => Err(ReportError::Nothing(format!(
             "{}: no fleet {fleet} rows of policy '{}' with both service_rate and co2_per_passenger_kg",
             file.display(),
             entry.policy
-        ),
+        ))),
     }
 }
 
 /// Reads every entry's point and draws them to `out` (SVG).
-pub fn write(out: &Path, fleet: u64, entries: &[FrontierEntry]) -> anyhow::Result<Vec<Point>> {
+pub fn write(out: &Path, fleet: u64, entries: &[FrontierEntry]) -> Result<Vec<Point>> {
     let points = entries
         .iter()
         .map(|e| point(e, fleet))
-        .collect::<anyhow::Result<Vec<_>>>()?;
+        .collect::<Result<Vec<_>>>()?;
     write_points(
         out,
         &format!("Fleet {fleet}: mean and 95 % interval over seeds"),
@@ -90,7 +92,8 @@ pub fn write(out: &Path, fleet: u64, entries: &[FrontierEntry]) -> anyhow::Resul
             "CO2 per passenger, kg (lower is better)",
         ),
         &points,
-    )?;
+    )
+    .map_err(|e| ReportError::plot(out, e))?;
     Ok(points)
 }
 
@@ -125,12 +128,16 @@ mod tests {
         let drawn = std::fs::read_to_string(&svg).unwrap();
         assert!(drawn.contains("<svg") && drawn.contains("oracle"), "{drawn}");
         for bad in ["none", "=t.csv:none", "none=t.csv", "none=:none"] {
-            let e = bad.parse::<FrontierEntry>().unwrap_err();
+            let e = bad.parse::<FrontierEntry>().unwrap_err().to_string();
             assert!(e.contains("expected LABEL=TABLE3_CSV:POLICY"), "{bad}: {e}");
         }
         std::fs::write(&table, format!("{TABLE}100,ha,service_rate,high,0,1,0,0\n")).unwrap();
         let ha = entry(&format!("ha={}:ha", table.display()));
-        let e = format!("{:#}", point(&ha, 100).unwrap_err());
-        assert!(e.contains("table3.csv:7"), "{e}");
+        let e = point(&ha, 100).unwrap_err();
+        assert!(matches!(e, ReportError::Csv { line: 7, .. }), "{e:?}");
+        assert!(e.to_string().contains("table3.csv:7: not a table3.csv row"), "{e}");
+        let e = point(&entry("x=nowhere.csv:none"), 100).unwrap_err();
+        assert!(matches!(e, ReportError::Read { .. }), "{e:?}");
+        assert!(e.to_string().starts_with("cannot read nowhere.csv"), "{e}");
     }
 }

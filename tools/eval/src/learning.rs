@@ -1,7 +1,7 @@
 //! One column of several `star train` learning curves (`OUT/learning.csv`) against the
 //! episode, a line per training: e.g. `mean_forecast_mae`, how far each joint training moved
 //! its encoder's forecasts. Episodes whose value is empty are left out of their line.
-use anyhow::Context as _;
+use crate::error::{EntryFormatError, ReportError, Result};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -13,63 +13,67 @@ pub struct Curve {
 }
 
 impl std::str::FromStr for Curve {
-    type Err = String;
+    type Err = EntryFormatError;
 
-    fn from_str(text: &str) -> Result<Self, String> {
+    fn from_str(text: &str) -> std::result::Result<Self, EntryFormatError> {
         match text.rsplit_once('=') {
             Some((label, file)) if !label.is_empty() && !file.is_empty() => Ok(Self {
                 label: label.to_owned(),
                 file: file.into(),
             }),
-            _ => Err(format!("'{text}': expected LABEL=LEARNING_CSV")),
+            _ => Err(EntryFormatError {
+                text: text.to_owned(),
+                expected: "LABEL=LEARNING_CSV",
+            }),
         }
     }
 }
 
 /// (episode, value) of `column` in a learning.csv; an error names the file, and the line of a
 /// value that is not a number, or the columns there are.
-pub fn series(file: &Path, column: &str) -> anyhow::Result<Vec<(usize, f64)>> {
-    let mut reader =
-        csv::Reader::from_path(file).with_context(|| format!("cannot read {}", file.display()))?;
-    let headers = reader
-        .headers()
-        .with_context(|| format!("{}: no header", file.display()))?
-        .clone();
+pub fn series(file: &Path, column: &str) -> Result<Vec<(usize, f64)>> {
+    let bad = |e| ReportError::csv(file, "not a learning.csv row", e);
+    let mut reader = csv::Reader::from_path(file).map_err(bad)?;
+    let headers = reader.headers().map_err(bad)?.clone();
     let find = |name: &str| {
-        headers.iter().position(|h| h == name).with_context(|| {
-            format!(
-                "{}: no column '{name}' (columns: {})",
-                file.display(),
-                headers.iter().collect::<Vec<_>>().join(", ")
-            )
-        })
+        headers
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| ReportError::NoColumn {
+                path: file.to_owned(),
+                column: name.to_owned(),
+                columns: headers.iter().map(str::to_owned).collect(),
+            })
     };
     let (episode, at) = (find("episode")?, find(column)?);
     let mut points = Vec::new();
     for (i, record) in reader.records().enumerate() {
         let line = i + 2;
-        let record = record.with_context(|| format!("{}:{line}", file.display()))?;
+        let record = record.map_err(bad)?;
         let value = record.get(at).unwrap_or("").trim();
         if value.is_empty() {
             continue;
         }
         let number = |text: &str| {
-            text.trim()
-                .parse::<f64>()
-                .map_err(|_| anyhow::anyhow!("{}:{line}: '{text}' is not a number", file.display()))
+            text.trim().parse::<f64>().map_err(|_| ReportError::NotANumber {
+                path: file.to_owned(),
+                line,
+                text: text.to_owned(),
+            })
         };
         points.push((number(record.get(episode).unwrap_or(""))? as usize, number(value)?));
     }
-    anyhow::ensure!(
-        !points.is_empty(),
-        "{}: column '{column}' is empty",
-        file.display()
-    );
+    if points.is_empty() {
+        return Err(ReportError::Nothing(format!(
+            "{}: column '{column}' is empty",
+            file.display()
+        )));
+    }
     Ok(points)
 }
 
 /// Reads every curve's column and draws them on one chart (SVG).
-pub fn write_svg(out: &Path, column: &str, title: &str, curves: &[Curve]) -> anyhow::Result<()> {
+pub fn write_svg(out: &Path, column: &str, title: &str, curves: &[Curve]) -> Result<()> {
     let mut lines = Vec::new();
     let mut episodes = BTreeMap::new();
     for c in curves {
@@ -80,6 +84,7 @@ pub fn write_svg(out: &Path, column: &str, title: &str, curves: &[Curve]) -> any
         lines.push((c.label.clone(), points));
     }
     crate::plot::write_series_panels_svg(out, title, "episode", &episodes, &[(column, lines)])
+        .map_err(|e| ReportError::plot(out, e))
 }
 
 #[cfg(test)]

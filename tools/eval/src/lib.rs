@@ -16,6 +16,7 @@ pub mod charts;
 pub mod compare;
 pub mod duties;
 pub mod entries;
+pub mod error;
 pub mod eval_dir;
 pub mod frontier;
 pub mod learning;
@@ -26,4 +27,5 @@ pub mod stats;
 pub mod sweep;
 pub mod tables;
 
+pub use error::ReportError;
 pub use stats::{Paired, ci95_half_width, mean_std, t_975};

@@ -3,8 +3,8 @@
 //! `none`'s exactly when its extra CO2 per extra passenger is below `none`'s CO2 per
 //! passenger, so the table shows both, and how many extra passengers 100 moves bought.
 use crate::eval_dir::CellRuns;
+use crate::error::{ReportError, Result};
 use crate::stats::Paired;
-use anyhow::Context as _;
 use star_closed_loop::metrics::Metrics;
 use std::fmt::Write as _;
 
@@ -39,11 +39,10 @@ fn moves(m: &Metrics) -> f64 {
 }
 
 /// The table of one cell; an error naming the cell when it has no `none` runs to pair with.
-pub fn table(cell: &CellRuns) -> anyhow::Result<MoveTable> {
-    let base = cell
-        .by_policy
-        .get("none")
-        .with_context(|| format!("{}: no runs of `none` to pair with", cell.name))?;
+pub fn table(cell: &CellRuns) -> Result<MoveTable> {
+    let base = cell.by_policy.get("none").ok_or_else(|| ReportError::NoNone {
+        cell: cell.name.clone(),
+    })?;
     let served: Vec<f64> = base
         .values()
         .filter(|m| m.requests_served > 0)
@@ -180,6 +179,6 @@ mod tests {
     fn a_cell_without_none_is_refused_by_name() {
         let c = cell(vec![("ha", vec![(1, run(1, 1.0, 1.0))])]);
         let e = table(&c).unwrap_err().to_string();
-        assert!(e.contains("moves fleet-10: no runs of `none`"), "{e}");
+        assert!(e.contains("moves fleet-10: no `none` runs to pair with"), "{e}");
     }
 }

@@ -4,8 +4,8 @@
 //! interval (the interval's upper end not below 0) and its mean CO2 per passenger at most
 //! [`CO2_MARGIN`] above `none`'s — and each policy's worst cell.
 pub use crate::eval_dir::{CellRuns, read_cells};
+use crate::error::{ReportError, Result};
 use crate::stats::{Paired, mean_std};
-use anyhow::Context as _;
 use star_closed_loop::metrics::Metrics;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -32,11 +32,10 @@ pub struct Row {
 
 /// The rows of one cell, `none` first among its policies' alphabetical order as run; an
 /// error naming the cell when it has no `none` runs to pair with.
-pub fn rows(cell: &CellRuns) -> anyhow::Result<Vec<Row>> {
-    let base = cell
-        .by_policy
-        .get("none")
-        .with_context(|| format!("{}: no `none` runs to pair with", cell.name))?;
+pub fn rows(cell: &CellRuns) -> Result<Vec<Row>> {
+    let base = cell.by_policy.get("none").ok_or_else(|| ReportError::NoNone {
+        cell: cell.name.clone(),
+    })?;
     let mean = |v: Vec<Option<f64>>| mean_std(&v).map(|(m, _, _)| m);
     let base_co2 = mean(base.values().map(|m| m.co2_per_passenger_kg).collect());
     let mut rows = Vec::new();

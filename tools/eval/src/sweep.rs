@@ -278,11 +278,13 @@ pub struct RecordedRun {
 
 impl RecordedRun {
     /// Reads `path` (a run's metrics.json); the error names the file.
-    pub fn read(path: &Path) -> anyhow::Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("cannot read {}", path.display()))?;
-        serde_json::from_str(&text)
-            .with_context(|| format!("{}: not a run's metrics.json", path.display()))
+    pub fn read(path: &Path) -> crate::error::Result<Self> {
+        use crate::error::ReportError;
+        let text = std::fs::read_to_string(path).map_err(ReportError::read(path))?;
+        serde_json::from_str(&text).map_err(|source| ReportError::NotMetrics {
+            path: path.to_owned(),
+            source,
+        })
     }
 }
 
