@@ -11,10 +11,9 @@ use star_serving::{ForecastChoice, Learned, PreparedRun, serve_learned};
 use star_domain as d;
 use star_roadnet::Regions;
 use star_scenarios::catalog::Split;
-use star_closed_loop::RunReport;
 use star_scenarios::demand::DemandSpec;
 use star_sumo_bridge::simulation::{RegionsFrom, ServiceAddrs};
-use star_closed_loop::FleetStart;
+use star_closed_loop::{FleetStart, RewardChoice, RunReport};
 use star_sumo_bridge::{ScenarioSource, SimulationSpec};
 use std::path::{Path, PathBuf};
 
@@ -231,46 +230,6 @@ pub struct SimArgs {
     pub metrics: star_runtime::MetricsSettings,
 }
 
-/// `--reward`: which reward the closed loop logs (and so what a learner optimises).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RewardChoice {
-    Paper,
-    Eco,
-}
-
-impl RewardChoice {
-    /// Driving a whole step costs as much as idling far past δ (−tanh → −1) times w1 = 0.5:
-    /// neither negligible beside the idle and service terms nor dominating them.
-    pub const DEFAULT_ECO_WEIGHT: f64 = 0.5;
-    /// The urban speed of the reference vehicle-step: about Manhattan's mean taxi speed.
-    pub const REFERENCE_SPEED_KMH: f64 = 20.0;
-
-    pub fn parse(s: &str) -> Result<Self, d::ParseError> {
-        match s {
-            "paper" => Ok(Self::Paper),
-            "eco" => Ok(Self::Eco),
-            _ => Err(d::ParseError::one_of(&["paper", "eco"], s)),
-        }
-    }
-
-    /// kg of CO2 the fleet's emission class emits driving one decision step of `step_s`
-    /// at [`Self::REFERENCE_SPEED_KMH`] (HBEFA3 PC_G_EU4, as SUMO computes it): 0.19 kg at 90 s.
-    pub fn reference_step_kg(step_s: f64) -> f64 {
-        let speed = Self::REFERENCE_SPEED_KMH / 3.6;
-        star_roadnet::Hbefa3Co2::default().grams_for(speed * step_s, step_s) / 1000.0
-    }
-
-    /// w3 per kg: 0 for the paper's reward; for eco, `eco_weight` per reference vehicle-step,
-    /// so the price is in the idle term's units whatever the step length or fleet size (each
-    /// vehicle is charged its own CO2; the team's charge is their sum).
-    pub fn co2_weight_per_kg(self, eco_weight: f64, step_s: f64) -> f64 {
-        match self {
-            Self::Paper => 0.0,
-            Self::Eco => eco_weight / Self::reference_step_kg(step_s),
-        }
-    }
-}
-
 impl SimArgs {
     /// `--database-url`, else SQLite in `--out`.
     pub fn database_url_or_default(&self) -> String {
@@ -374,41 +333,6 @@ impl ReachMaskArgs {
             masked_stays: self.reach_mask_stays,
         })
     }
-}
-
-/// steps.svg and, with attention records, attention.svg.
-fn write_plots(out: &Path, report: &RunReport) -> anyhow::Result<()> {
-    let title = format!(
-        "{} — policy {}, seed {}",
-        report.scenario, report.policy, report.seed
-    );
-    star_eval::plot::write_steps_svg(&out.join("steps.svg"), &report.steps, &title)?;
-    if !report.attention.is_empty() {
-        let points =
-            |x: &dyn Fn(&star_closed_loop::AttentionRecord) -> Option<f64>| {
-                report
-                    .attention
-                    .iter()
-                    .filter(|a| a.agents > 1)
-                    .filter_map(|a| Some((x(a)?, a.relative_weight)))
-                    .collect::<Vec<_>>()
-            };
-        star_eval::plot::write_scatter_panels_svg(
-            &out.join("attention.svg"),
-            &format!("{title}: attention weight × agents (1 = uniform), steps with 2+ agents"),
-            &[
-                (
-                    "congestion of the vehicle's region / mean",
-                    points(&|a| Some(a.relative_congestion).filter(|c| c.is_finite())),
-                ),
-                (
-                    "distance to the nearest open request (m)",
-                    points(&|a| a.nearest_request_m),
-                ),
-            ],
-        )?;
-    }
-    Ok(())
 }
 
 pub fn run(command: SimCommand) -> anyhow::Result<()> {
@@ -555,7 +479,7 @@ pub fn simulate_watched(
     };
     let report = simulation.run(serve_learned(learned))?;
     drop(forecaster);
-    write_plots(&out, &report)?;
+    star_eval::plot::write_run_plots(&out, &report)?;
     println!("{}", report.metrics.table());
     if !bare {
         println!(

@@ -53,6 +53,7 @@ mod step;
 mod taxi;
 
 pub use clients::{DISPATCH_SLACK, FleetServices, RPC_DEADLINE, ServiceClients, ServiceError};
+pub use reward::RewardChoice;
 pub use run::*;
 
 use crate::metrics::{Measurements, Metrics, ServedTrip};

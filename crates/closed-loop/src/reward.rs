@@ -65,6 +65,46 @@ impl RewardWeights {
     }
 }
 
+/// `--reward`: which reward the closed loop logs (and so what a learner optimises).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RewardChoice {
+    Paper,
+    Eco,
+}
+
+impl RewardChoice {
+    /// Driving a whole step costs as much as idling far past δ (−tanh → −1) times w1 = 0.5:
+    /// neither negligible beside the idle and service terms nor dominating them.
+    pub const DEFAULT_ECO_WEIGHT: f64 = 0.5;
+    /// The urban speed of the reference vehicle-step: about Manhattan's mean taxi speed.
+    pub const REFERENCE_SPEED_KMH: f64 = 20.0;
+
+    pub fn parse(s: &str) -> Result<Self, d::ParseError> {
+        match s {
+            "paper" => Ok(Self::Paper),
+            "eco" => Ok(Self::Eco),
+            _ => Err(d::ParseError::one_of(&["paper", "eco"], s)),
+        }
+    }
+
+    /// kg of CO2 the fleet's emission class emits driving one decision step of `step_s`
+    /// at [`Self::REFERENCE_SPEED_KMH`] (HBEFA3 PC_G_EU4, as SUMO computes it): 0.19 kg at 90 s.
+    pub fn reference_step_kg(step_s: f64) -> f64 {
+        let speed = Self::REFERENCE_SPEED_KMH / 3.6;
+        star_roadnet::Hbefa3Co2::default().grams_for(speed * step_s, step_s) / 1000.0
+    }
+
+    /// w3 per kg: 0 for the paper's reward; for eco, `eco_weight` per reference vehicle-step,
+    /// so the price is in the idle term's units whatever the step length or fleet size (each
+    /// vehicle is charged its own CO2; the team's charge is their sum).
+    pub fn co2_weight_per_kg(self, eco_weight: f64, step_s: f64) -> f64 {
+        match self {
+            Self::Paper => 0.0,
+            Self::Eco => eco_weight / Self::reference_step_kg(step_s),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -146,5 +186,18 @@ mod tests {
         let co2_part = |r: &d::VehicleReward| r.total - 0.5 * f64::from(r.pickups);
         let team_co2_part = team.total - 0.5 * team.service_rate;
         assert!((co2_part(&a) + co2_part(&b) - team_co2_part).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_eco_price_is_its_weight_per_reference_step_and_the_paper_prices_nothing() {
+        // 20 km/h for 90 s under HBEFA3 PC_G_EU4: about 0.19 kg.
+        let kg = RewardChoice::reference_step_kg(90.0);
+        assert!((0.17..0.21).contains(&kg), "{kg}");
+        assert_eq!(RewardChoice::Paper.co2_weight_per_kg(0.5, 90.0), 0.0);
+        let w3 = RewardChoice::Eco.co2_weight_per_kg(0.5, 90.0);
+        assert!((w3 * kg - 0.5).abs() < 1e-12, "one reference step costs the eco weight");
+        assert_eq!(RewardChoice::parse("eco"), Ok(RewardChoice::Eco));
+        let e = RewardChoice::parse("green").unwrap_err().to_string();
+        assert!(e.contains("paper") && e.contains("eco"), "{e}");
     }
 }

@@ -306,3 +306,39 @@ pub fn write_series_panels_svg(
     root.present()?;
     Ok(())
 }
+
+/// A run's own pictures in its output folder: steps.svg and, with attention records,
+/// attention.svg (each vehicle's weight against its region's congestion and the nearest request).
+pub fn write_run_plots(out: &Path, report: &star_closed_loop::RunReport) -> anyhow::Result<()> {
+    let title = format!(
+        "{} — policy {}, seed {}",
+        report.scenario, report.policy, report.seed
+    );
+    write_steps_svg(&out.join("steps.svg"), &report.steps, &title)?;
+    if !report.attention.is_empty() {
+        let points =
+            |x: &dyn Fn(&star_closed_loop::AttentionRecord) -> Option<f64>| {
+                report
+                    .attention
+                    .iter()
+                    .filter(|a| a.agents > 1)
+                    .filter_map(|a| Some((x(a)?, a.relative_weight)))
+                    .collect::<Vec<_>>()
+            };
+        write_scatter_panels_svg(
+            &out.join("attention.svg"),
+            &format!("{title}: attention weight × agents (1 = uniform), steps with 2+ agents"),
+            &[
+                (
+                    "congestion of the vehicle's region / mean",
+                    points(&|a| Some(a.relative_congestion).filter(|c| c.is_finite())),
+                ),
+                (
+                    "distance to the nearest open request (m)",
+                    points(&|a| a.nearest_request_m),
+                ),
+            ],
+        )?;
+    }
+    Ok(())
+}
