@@ -502,16 +502,25 @@ fn trainer_forecast<'a>(db: &'a str, net: &'a str, extra: &[&'a str]) -> Vec<&'a
 /// on ADDR"); returns the child and that line.
 fn spawn_listening(command: &mut Command) -> (std::process::Child, String) {
     use std::io::BufRead as _;
+    // Its log goes to a file (a pipe nobody reads would fill and stop it), shown if it never
+    // says where it listens.
+    let log = tempfile::NamedTempFile::new().unwrap();
     let mut child = command
         .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::null())
+        .stderr(log.reopen().unwrap())
         .spawn()
         .unwrap();
     let line = std::io::BufReader::new(child.stdout.take().unwrap())
         .lines()
         .next()
-        .expect("the service prints its address")
-        .unwrap();
+        .and_then(Result::ok)
+        .unwrap_or_else(|| {
+            let status = child.wait().ok();
+            panic!(
+                "the service did not print its address ({status:?}): {}",
+                std::fs::read_to_string(log.path()).unwrap_or_default()
+            )
+        });
     (child, line)
 }
 

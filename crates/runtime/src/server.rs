@@ -83,6 +83,9 @@ pub struct GrpcServer {
     listener: TcpListener,
     settings: ServerSettings,
     token: Option<crate::Secret>,
+    /// `--metrics-listen`'s endpoint, bound with the gRPC port so that a server that says it
+    /// listens can serve (a metrics port already taken fails here, not after the announcement).
+    metrics: Option<crate::prometheus::MetricsEndpoint>,
 }
 
 impl GrpcServer {
@@ -98,10 +101,12 @@ impl GrpcServer {
         let listener = TcpListener::bind(addr)
             .await
             .with_context(|| format!("failed to bind {addr}"))?;
+        let metrics = settings.metrics.serve().await?;
         Ok(Self {
             listener,
             settings,
             token,
+            metrics,
         })
     }
 
@@ -156,7 +161,7 @@ impl GrpcServer {
 
         let addr = self.local_addr();
         // Lives as long as the server: scraped while it drains too.
-        let _metrics = self.settings.metrics.serve().await?;
+        let _metrics = self.metrics;
         let (draining_tx, draining_rx) = oneshot::channel::<()>();
         let names: Vec<String> = service_names.iter().map(|s| (*s).to_owned()).collect();
         let health = reporter.clone();

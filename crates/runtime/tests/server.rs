@@ -508,3 +508,22 @@ async fn no_listener_beyond_loopback_without_authentication() {
         .await
         .expect("told explicitly");
 }
+
+#[tokio::test]
+async fn a_taken_metrics_port_fails_the_bind_before_the_server_says_it_listens() {
+    // Held for the test: `--metrics-listen` on it cannot be bound.
+    let taken = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let settings = ServerSettings {
+        metrics: star_runtime::MetricsSettings {
+            metrics_listen: Some(taken.local_addr().unwrap()),
+        },
+        ..ServerSettings::default()
+    };
+    let err = star_runtime::GrpcServer::bind(([127, 0, 0, 1], 0).into(), settings)
+        .await
+        .unwrap_err();
+    assert!(
+        format!("{err:#}").contains("failed to bind the metrics listener"),
+        "{err:#}"
+    );
+}
