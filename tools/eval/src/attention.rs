@@ -4,7 +4,7 @@
 //! correlation of the relative weight (α_v · n, 1 = uniform) with each; a mixer that learned
 //! credit assignment would show weights that move with them, |r| < 0.1 is no structure.
 use crate::error::{ReportError, Result};
-use crate::eval_dir::{entries, name};
+use crate::eval_dir::{name, subdirs};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -82,16 +82,13 @@ pub fn spearman(xs: &[f64], ys: &[f64]) -> f64 {
 /// one), over all its seeds' attention.csv; a row that does not parse is an error naming the
 /// file and line.
 pub fn summaries(root: &Path, policies: &[String]) -> Result<Vec<AttentionSummary>> {
-    let list = |dir: &Path| -> Result<Vec<std::path::PathBuf>> {
-        Ok(entries(dir)?.into_iter().filter(|p| p.is_dir()).collect())
-    };
     let mut out = Vec::new();
-    for fleet_dir in list(root)? {
+    for fleet_dir in subdirs(root)? {
         let Some(fleet) = name(&fleet_dir).strip_prefix("fleet-").and_then(|f| f.parse().ok())
         else {
             continue;
         };
-        for policy_dir in list(&fleet_dir)? {
+        for policy_dir in subdirs(&fleet_dir)? {
             let policy = name(&policy_dir);
             let wanted = if policies.is_empty() {
                 policy.starts_with("star")
@@ -102,7 +99,7 @@ pub fn summaries(root: &Path, policies: &[String]) -> Result<Vec<AttentionSummar
                 continue;
             }
             let (mut weight, mut congestion, mut distance) = (Vec::new(), Vec::new(), Vec::new());
-            for seed_dir in list(&policy_dir)? {
+            for seed_dir in subdirs(&policy_dir)? {
                 let file = seed_dir.join("attention.csv");
                 if !file.exists() {
                     continue;

@@ -5,7 +5,7 @@
 //! totals across it (CO2 by when it was emitted, passengers by when they were served), and
 //! its idle vehicles the mean over its decision steps.
 use crate::error::{ReportError, Result};
-use crate::eval_dir::{entries, name};
+use crate::eval_dir::{entries, name, subdirs};
 use crate::stats::Paired;
 use crate::sweep::RecordedRun;
 use std::collections::BTreeMap;
@@ -103,11 +103,8 @@ pub fn rows(fleet_dir: &Path, width_s: f64) -> Result<Vec<IntervalRow>> {
     let mut runs: BTreeMap<String, BTreeMap<u64, BTreeMap<usize, IntervalTotals>>> =
         BTreeMap::new();
     let mut start = None;
-    for policy_dir in entries(fleet_dir)? {
+    for policy_dir in subdirs(fleet_dir)? {
         let policy = name(&policy_dir);
-        if !policy_dir.is_dir() {
-            continue;
-        }
         for run_dir in entries(&policy_dir)? {
             let (steps, metrics) = (run_dir.join("steps.csv"), run_dir.join("metrics.json"));
             if !steps.exists() || !metrics.exists() {

@@ -2,7 +2,7 @@
 //! metrics.json is compared field by field (the wall-clock fields `run` and `timing` aside)
 //! and trips.csv byte for byte: what a reproducibility check reads.
 use crate::error::{ReportError, Result};
-use crate::eval_dir::{entries, name};
+use crate::eval_dir::{name, subdirs};
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -27,12 +27,9 @@ pub struct RunComparison {
 /// `fleet-F/POLICY/seed-S` → run folder, for every finished run of an eval folder.
 fn runs(root: &Path) -> Result<BTreeMap<String, PathBuf>> {
     let mut found = BTreeMap::new();
-    let list = |dir: &Path| -> Result<Vec<PathBuf>> {
-        Ok(entries(dir)?.into_iter().filter(|p| p.is_dir()).collect())
-    };
-    for fleet in list(root)?.into_iter().filter(|p| name(p).starts_with("fleet-")) {
-        for policy in list(&fleet)? {
-            for seed in list(&policy)?.into_iter().filter(|p| name(p).starts_with("seed-")) {
+    for fleet in subdirs(root)?.into_iter().filter(|p| name(p).starts_with("fleet-")) {
+        for policy in subdirs(&fleet)? {
+            for seed in subdirs(&policy)?.into_iter().filter(|p| name(p).starts_with("seed-")) {
                 if seed.join("metrics.json").exists() {
                     let key = format!("{}/{}/{}", name(&fleet), name(&policy), name(&seed));
                     found.insert(key, seed);

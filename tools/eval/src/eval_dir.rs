@@ -15,6 +15,11 @@ pub fn entries(dir: &Path) -> Result<Vec<PathBuf>> {
     Ok(found)
 }
 
+/// The folders in `dir`, sorted by path.
+pub fn subdirs(dir: &Path) -> Result<Vec<PathBuf>> {
+    Ok(entries(dir)?.into_iter().filter(|p| p.is_dir()).collect())
+}
+
 /// The last part of a path, as text.
 pub fn name(path: &Path) -> String {
     path.file_name().unwrap_or_default().to_string_lossy().into_owned()

@@ -38,12 +38,19 @@ pub struct Paired {
 impl Paired {
     /// `policy[i]` and `baseline[i]` are the same seed's values.
     pub fn of(policy: &[Option<f64>], baseline: &[Option<f64>]) -> Option<Self> {
-        let diffs: Vec<Option<f64>> = policy
+        let diffs: Vec<f64> = policy
             .iter()
             .zip(baseline)
-            .map(|(a, b)| Some((*a)? - (*b)?))
+            .filter_map(|(a, b)| Some((*a)? - (*b)?))
             .collect();
-        let (mean, std, n) = mean_std(&diffs)?;
+        Self::of_values(&diffs)
+    }
+
+    /// The mean of `values` themselves with its 95 % interval: differences already taken
+    /// seed by seed, or a level (None without any value).
+    pub fn of_values(values: &[f64]) -> Option<Self> {
+        let known: Vec<Option<f64>> = values.iter().copied().map(Some).collect();
+        let (mean, std, n) = mean_std(&known)?;
         let half = ci95_half_width(std, n);
         Some(Self {
             mean,
@@ -52,13 +59,6 @@ impl Paired {
             high: mean + half,
             n,
         })
-    }
-
-    /// The mean of `values` themselves with its 95 % interval: differences already taken
-    /// seed by seed, or a level (None without any value).
-    pub fn of_values(values: &[f64]) -> Option<Self> {
-        let known: Vec<Option<f64>> = values.iter().copied().map(Some).collect();
-        Self::of(&known, &vec![Some(0.0); known.len()])
     }
 
     /// `+m [+lo, +hi]` with `digits` decimals, and `*` after it when `mark` and the interval
