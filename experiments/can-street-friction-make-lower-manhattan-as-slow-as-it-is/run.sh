@@ -23,7 +23,12 @@ set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$HERE/../lib/env.sh"
 OUT="${1:-out/street-friction}"
-SPEEDS="$HERE/../how-much-traffic-makes-lower-manhattan-as-slow-as-it-is/speeds.py"
+# Mean trip speed per half hour against NYC DOT's 8 mph for Manhattan below 60th Street
+# (`star report speeds`); NET: the network the runs drove.
+speeds() { # DIR [--pick]
+    "$STAR" report speeds "$1" --net "${NET:-$STAR_DATA_DIR/lower-manhattan/osm.net.xml.gz}" \
+        --target-mph 8 "${@:2}"
+}
 SUMO="$(dirname "$STAR_PYTHON")/sumo"
 mkdir -p "$OUT"
 
@@ -77,9 +82,9 @@ for f in ${FRICTIONS:-0.4 0.5 0.6}; do
         grep -qs vehicleTripStatistics "$CAL/stats-x$k-f$f.xml" || { echo "$CAL: run x$k-f$f did not finish (its log: $CAL/x$k-f$f.log)" >&2; exit 1; }
     done
 done
-"$STAR_PYTHON" "$SPEEDS" "$CAL" > "$CAL/speeds.md"
+speeds "$CAL" --svg "$CAL/speeds.svg" > "$CAL/speeds.md"
 cat "$CAL/speeds.md"
-"$STAR_PYTHON" "$SPEEDS" --pick "$CAL" > "$CAL/chosen.txt" || echo "no calibrated world: nothing to check on the test days"
+speeds "$CAL" --pick > "$CAL/chosen.txt" || echo "no calibrated world: nothing to check on the test days"
 fi
 
 # Check: the chosen world on both test-split days (seeds 1000: Tuesday, 1001: Friday).
@@ -94,7 +99,7 @@ for seed in 1000 1001; do
 done
 wait
 for seed in 1000 1001; do
-    "$STAR_PYTHON" "$SPEEDS" "$OUT/test-$seed" > "$OUT/test-$seed/speeds.md"
+    speeds "$OUT/test-$seed" --svg "$OUT/test-$seed/speeds.svg" > "$OUT/test-$seed/speeds.md"
     cat "$OUT/test-$seed/speeds.md"
 done
 fi
@@ -117,6 +122,6 @@ done
 wait
 for seed in 1000 1001; do
     dir="$OUT/scenario-$seed"
-    NET="$(ls "$dir"/scenario/*.net.xml.gz | head -1)" "$STAR_PYTHON" "$SPEEDS" "$dir" > "$dir/speeds.md"
+    NET="$(ls "$dir"/scenario/*.net.xml.gz | head -1)" speeds "$dir" --svg "$dir/speeds.svg" > "$dir/speeds.md"
     cat "$dir/speeds.md"
 done

@@ -175,4 +175,4 @@ for stage in ${STAGES:-yardstick star}; do
         *) echo "unknown stage $stage (yardstick, star, train-cruise, eval-cruise, train-cruise-paper, eval-cruise-paper, curb-idling, train-curb-idling, eval-curb-idling, train-curb-idling-1, eval-curb-idling-1, parking, parking-star, congestion, congestion-parking, congestion-cruise, congestion-heuristics, train-congested-cruise, eval-congested-cruise)" >&2; exit 2 ;;
     esac
 done
-echo "tables: experiments/does-rebalancing-pay-when-idling-is-not-free/tables.py $OUT"
+echo "tables: $STAR report worlds $OUT"

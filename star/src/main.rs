@@ -53,7 +53,7 @@ enum Command {
     /// Every policy × fleet size × seed on a scenario: the Table 3 and Table 6 analogues.
     Eval(Box<eval::EvalArgs>),
     /// Tables and charts from finished runs: robustness, moves, duties, by-interval, attention,
-    /// compare, learning, frontier (each paired against `none` where it compares policies).
+    /// worlds, speeds, compare, learning, frontier (each paired against `none` where it compares policies).
     Report(report::ReportCommand),
     /// The operator's dashboard in a browser: finished runs replayed (`--run DIR`, repeat to
     /// compare two), or a run followed live on Redis.

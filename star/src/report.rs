@@ -56,6 +56,56 @@ pub enum ReportKind {
         /// Policy folders to read (default: every `star*` one).
         policies: Vec<String>,
     },
+    /// The same policies across worlds: every run under an experiment's folder of `star eval`
+    /// outputs (EVAL/fleet-F/POLICY/seed-S/metrics.json), placed by the idle mode and scenario
+    /// its metrics.json records; levels, − none paired by seed within each world, CO2 by duty,
+    /// wall time, and the legal places' use under `parking`. Markdown on standard output.
+    Worlds {
+        /// The experiment's output folder (one `star eval --out` folder per world or stage).
+        root: PathBuf,
+        /// Where a world has no `none` run at the curb, derive it from the same scenario's
+        /// park-anywhere `none` runs, every hour stood booked at the curb-idling rate (the
+        /// motion is the same; only the engine differs).
+        #[arg(long)]
+        derive_curb_idling: bool,
+        /// A top folder of ROOT whose `none` runs check the derivation seed by seed instead
+        /// of being rows.
+        #[arg(long, value_name = "FOLDER")]
+        check: Option<String>,
+    },
+    /// How fast the traffic of bare SUMO runs moves, half hour by half hour of departure,
+    /// against a measured street speed: a folder of trips-RUN.xml (--tripinfo-output),
+    /// stats-RUN.xml (--statistic-output) and optional summary-RUN.xml (--summary-output);
+    /// mean trip speed and the grid (L1) speed taxi records measure, travel-time index,
+    /// teleports, vehicles on the network. Markdown on standard output, or with --pick the
+    /// run the calibration rule chooses.
+    Speeds {
+        /// The folder of runs (runs without stats-RUN.xml are still going: left out).
+        folder: PathBuf,
+        /// The network the runs drove (lane shapes for the L1 distances).
+        #[arg(long)]
+        net: PathBuf,
+        /// The measured mean speed to calibrate against, mph.
+        #[arg(long)]
+        target_mph: f64,
+        /// Tolerance around it, as a share.
+        #[arg(long, default_value_t = 0.15)]
+        band: f64,
+        /// Window start and end, seconds of the day: the half hours of departure counted
+        /// (runs may drive past the end, so that the last half hour's trips can arrive).
+        #[arg(long, default_value_t = 28_800.0)]
+        begin: f64,
+        #[arg(long, default_value_t = 39_600.0)]
+        end: f64,
+        /// Print only the name of the run in the band in every half hour with no jam
+        /// teleport that is nearest the target (smaller background scale on a tie); fail when
+        /// none is.
+        #[arg(long)]
+        pick: bool,
+        /// Also plot the speeds (SVG).
+        #[arg(long)]
+        svg: Option<PathBuf>,
+    },
     /// Whether two `star eval --out` folders hold the same runs: for every fleet/policy/seed
     /// both hold, metrics.json field by field (run id and wall times aside) and trips.csv.
     /// Markdown on standard output.
@@ -171,6 +221,53 @@ pub fn run(command: ReportCommand) -> anyhow::Result<()> {
         ReportKind::Attention { folder, policies } => {
             let rows = star_eval::attention::summaries(&folder, &policies)?;
             print!("{}", star_eval::attention::markdown(&rows));
+        }
+        ReportKind::Worlds {
+            root,
+            derive_curb_idling,
+            check,
+        } => {
+            let options = star_eval::worlds::Options {
+                derive_curb_idling,
+                check,
+            };
+            print!("{}", star_eval::worlds::markdown(&star_eval::worlds::read(&root, &options)?));
+        }
+        ReportKind::Speeds {
+            folder,
+            net,
+            target_mph,
+            band,
+            begin,
+            end,
+            pick,
+            svg,
+        } => {
+            anyhow::ensure!(target_mph > 0.0, "--target-mph {target_mph}: a speed above 0");
+            anyhow::ensure!((0.0..1.0).contains(&band), "--band {band}: a share in [0, 1)");
+            anyhow::ensure!(end > begin, "--end {end} is not after --begin {begin}");
+            let check = star_eval::speeds::SpeedCheck {
+                begin_s: begin,
+                end_s: end,
+                target_mph,
+                band,
+            };
+            let runs = star_eval::speeds::read_runs(&folder, &net, &check)?;
+            if pick {
+                let (lo, hi) = check.band_mph();
+                let Some(run) = star_eval::speeds::pick(&runs, &check) else {
+                    anyhow::bail!(
+                        "{}: no run is in {lo:.1}–{hi:.1} mph in every half hour without jam teleports",
+                        folder.display()
+                    );
+                };
+                println!("{}", run.name);
+                return Ok(());
+            }
+            print!("{}", star_eval::speeds::markdown(&runs, &check));
+            if let Some(svg) = svg {
+                star_eval::speeds::write_svg(&svg, &runs, &check)?;
+            }
         }
         ReportKind::Compare { a, b } => {
             let rows = star_eval::compare::compare(&a, &b)?;

@@ -73,7 +73,8 @@ fn eval_folder(root: &std::path::Path, runs: &[(&str, u64, f64, f64)]) -> std::p
         metrics["occupied_co2_share"] = 0.8.into();
         metrics["idle_co2_share"] = 0.2.into();
         let report = serde_json::json!({
-            "seed": seed, "begin_s": 0.0, "end_s": 1800.0, "metrics": metrics,
+            "seed": seed, "scenario": "test-city", "idle_mode": "cruise", "begin_s": 0.0,
+            "end_s": 1800.0, "timing": { "total_s": 90.0, "sumo_step_s": 45.0 }, "metrics": metrics,
         });
         std::fs::write(run.join("metrics.json"), report.to_string()).unwrap();
         // One decision step closing the half hour, with the run's totals.
@@ -197,6 +198,63 @@ fn the_moves_duties_and_frontier_reports_read_an_eval_folder_as_the_pages_show_t
     let (code, _, err) = report(&["frontier", "--out", svg.to_str().unwrap(), "--fleet", "10", "none"]);
     assert_eq!(code, Some(64), "{err}");
     assert!(err.contains("expected LABEL=TABLE3_CSV:POLICY"), "{err}");
+    // The folder above the eval folder is an experiment's: its runs by the world they record.
+    let experiment = eval.parent().unwrap().to_str().unwrap();
+    let (code, worlds, err) = report(&["worlds", experiment]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(worlds.contains("| cruise, test-city, fleet 10 | ha | 2 | +0.033 [+0.033, +0.033]* |"), "{worlds}");
+    // 90 s of wall time for half an hour simulated.
+    assert!(worlds.contains("| cruise, test-city, fleet 10 | none | 2 | 180 (180–180) | 50 % |"), "{worlds}");
+}
+
+#[test]
+fn the_speeds_report_reads_bare_sumo_outputs_and_picks_the_run_in_the_band() {
+    let dir = tempfile::tempdir().unwrap();
+    let net = dir.path().join("net.net.xml");
+    std::fs::write(
+        &net,
+        r#"<net><edge id="a"><lane id="a_0" shape="0.00,0.00 10.00,0.00"/></edge></net>"#,
+    )
+    .unwrap();
+    // x1: 1 km in 280 s (8.0 mph); x2: in 500 s (4.5 mph, out of 8 ± 15 %).
+    for (name, duration) in [("x1", 280.0), ("x2", 500.0)] {
+        std::fs::write(
+            dir.path().join(format!("trips-{name}.xml")),
+            format!(r#"<tripinfos><tripinfo id="t" depart="28860" departLane="a_0" arrivalLane="a_0" duration="{duration}" routeLength="1000" timeLoss="10"/></tripinfos>"#),
+        )
+        .unwrap();
+        std::fs::write(
+            dir.path().join(format!("stats-{name}.xml")),
+            r#"<statistics><performance end="30600"/><vehicles loaded="1" inserted="1" running="0" waiting="0"/><teleports total="0" jam="0"/><vehicleTripStatistics count="1"/></statistics>"#,
+        )
+        .unwrap();
+    }
+    let speeds = |extra: &[&str]| {
+        let out = star()
+            .args(["report", "speeds"])
+            .arg(dir.path())
+            .arg("--net")
+            .arg(&net)
+            .args(["--target-mph", "8", "--end", "30600"])
+            .args(extra)
+            .bounded_output()
+            .unwrap();
+        let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
+        (out.status.code(), text(&out.stdout), text(&out.stderr))
+    };
+    let (code, table, err) = speeds(&[]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(table.contains("| × 1 | 1 | 8.0 | – |"), "a trip of L1 0 m has no grid speed: {table}");
+    assert!(table.contains("| × 2 | 1 | 4.5 | – | 1.02 | 0 (0) | 0 | 0 | no |"), "{table}");
+    let (code, picked, err) = speeds(&["--pick"]);
+    assert_eq!((code, picked.trim()), (Some(0), "x1"), "{err}");
+    std::fs::remove_file(dir.path().join("stats-x1.xml")).unwrap();
+    let (code, _, err) = speeds(&["--pick"]);
+    assert_eq!(code, Some(1));
+    assert!(err.contains("no run is in 6.8–9.2 mph in every half hour"), "{err}");
+    let (code, _, err) = speeds(&["--band", "1.5"]);
+    assert_eq!(code, Some(1));
+    assert!(err.contains("--band 1.5"), "{err}");
 }
 
 #[test]

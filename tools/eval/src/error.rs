@@ -40,6 +40,12 @@ pub enum ReportError {
     /// A comparison against `none` without `none` runs.
     #[error("{cell}: no `none` runs to pair with")]
     NoNone { cell: String },
+    #[error("{}: position {position}: {message}", path.display())]
+    Xml {
+        path: PathBuf,
+        position: u64,
+        message: String,
+    },
     #[error("cannot draw {}: {message}", path.display())]
     Plot { path: PathBuf, message: String },
 }

@@ -8,7 +8,9 @@
 //! follows both through the run, half hour by half hour, [`attention`] correlates STAR's
 //! attention weights with congestion and distance, all on the finished runs of an eval folder as [`eval_dir`] reads it; [`frontier`] draws one policy of
 //! several evals on one CO2–service chart; [`compare`] tells whether two eval folders hold the
-//! same runs; [`learning`] plots one column of several learning curves. The binary only turns flags into a
+//! same runs; [`learning`] plots one column of several learning curves; [`worlds`] sets the same policies side
+//! by side across the worlds (idle mode × scenario) an experiment ran them in; [`speeds`] checks
+//! bare SUMO runs' traffic speed half hour by half hour against a measured street speed. The binary only turns flags into a
 //! [`sweep::SweepPlan`] and says how one run is simulated.
 pub mod attention;
 pub mod by_interval;
@@ -23,9 +25,11 @@ pub mod learning;
 pub mod moves;
 pub mod plot;
 pub mod robustness;
+pub mod speeds;
 pub mod stats;
 pub mod sweep;
 pub mod tables;
+pub mod worlds;
 
 pub use error::ReportError;
 pub use stats::{Paired, ci95_half_width, mean_std, t_975};
