@@ -51,7 +51,8 @@ pub enum ServingError {
     },
     #[error(
         "policy {policy}: its checkpoint was trained in another idle world than --idle {idle}: {reason}; \
-         pass --allow-idle-mismatch to serve it anyway (the run records it as outside its envelope)"
+         run it with the --idle it was trained in, or pass --allow-idle-mismatch to serve it anyway \
+         (the run records it as outside its envelope)"
     )]
     IdleMismatch {
         policy: PolicyChoice,
