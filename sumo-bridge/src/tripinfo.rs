@@ -11,14 +11,16 @@ use quick_xml::events::{BytesStart, Event};
 use std::collections::{HashMap, HashSet};
 use std::path::Path;
 
-fn attribute(e: &BytesStart<'_>, key: &str) -> Option<String> {
+/// Attribute `key` of a SUMO output element, unescaped (shared by readers of SUMO's XML outputs).
+pub fn attribute(e: &BytesStart<'_>, key: &str) -> Option<String> {
     e.attributes()
         .flatten()
         .find(|a| a.key.as_ref() == key.as_bytes())
         .and_then(|a| a.unescape_value().ok().map(|v| v.into_owned()))
 }
 
-fn number(e: &BytesStart<'_>, key: &str) -> Option<f64> {
+/// Attribute `key` as a finite number.
+pub fn number(e: &BytesStart<'_>, key: &str) -> Option<f64> {
     attribute(e, key)?
         .parse()
         .ok()

@@ -18,6 +18,7 @@ use crate::error::{ReportError, Result};
 use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
 use std::collections::{BTreeMap, HashMap};
+use star_sumo_bridge::tripinfo::{attribute, number};
 use std::fmt::Write as _;
 use std::io::BufRead;
 use std::path::{Path, PathBuf};
@@ -128,17 +129,6 @@ impl RunSpeeds {
         let (lo, hi) = check.band_mph();
         self.mph().iter().all(|v| (lo..=hi).contains(v)) && self.stopped_early(check).is_none()
     }
-}
-
-fn attribute(e: &BytesStart<'_>, key: &str) -> Option<String> {
-    e.attributes()
-        .flatten()
-        .find(|a| a.key.as_ref() == key.as_bytes())
-        .and_then(|a| a.unescape_value().ok().map(|v| v.into_owned()))
-}
-
-fn number(e: &BytesStart<'_>, key: &str) -> Option<f64> {
-    attribute(e, key)?.parse().ok().filter(|v: &f64| v.is_finite())
 }
 
 /// Calls `each` with every element start of an XML file (gzip-compressed if it ends in .gz).
